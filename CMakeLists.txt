@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(asr_sim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(ASR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ASR_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Dependencies (see docs/architecture.md and the pitfalls in docs/dependencies.md).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+# Bullet's own CMake config is broken on Debian (relative paths); pkg-config gives absolute ones.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+# OSMesa only: linking libGL/libOpenGL as well makes every gl* call hit the GLVND dispatcher.
+pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+find_package(assimp 5.2 REQUIRED)
+find_package(yaml-cpp 0.7 REQUIRED)
+if(NOT TARGET yaml-cpp::yaml-cpp)
+  add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)   # 0.7 exports only the plain name
+endif()
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 2 CONFIG REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(sim)
+add_subdirectory(app)
+
+if(ASR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,8 @@
+# asr_sim: the world and every adapter to a library (one folder per adapter, docs/architecture.md).
+file(GLOB_RECURSE ASR_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(asr_sim STATIC ${ASR_SIM_SOURCES})
+target_include_directories(asr_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(asr_sim
+  PUBLIC asr_core nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::BULLET PkgConfig::OSMesa assimp::assimp yaml-cpp::yaml-cpp
+          opencv_core opencv_imgproc opencv_imgcodecs)

@@ -1,0 +1,29 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Every *_test.cpp below tests/ (mirroring core/, sim/ and app/) goes into one test program per
+# top-level area, so tests stay where their sources are without a list to maintain.
+set(ASR_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+foreach(area core sim app)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
+  if(NOT sources)
+    continue()
+  endif()
+  add_executable(${area}_tests ${sources})
+  target_include_directories(${area}_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${area}_tests PRIVATE asr_sim GTest::gtest_main)
+  target_compile_definitions(${area}_tests PRIVATE
+      ASR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      ASR_TEST_DATA_DIR="${ASR_TEST_DATA_DIR}"
+      ASR_BINARY_DIR="${PROJECT_BINARY_DIR}"
+      ASR_CLI_PATH="$<TARGET_FILE:asr>")
+  gtest_discover_tests(${area}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endforeach()
+add_dependencies(app_tests asr)
+
+add_subdirectory(core/layering)
+
+if(ASR_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

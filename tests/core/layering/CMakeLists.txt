@@ -1,0 +1,18 @@
+# Proves the layering guard of core/: a core-like translation unit that includes a library
+# header from sim/'s world must fail to compile. Built on demand by CTest, expected to fail.
+foreach(probe yaml_cpp assimp osmesa sqlite opencv bullet)
+  add_library(core_layering_probe_${probe} OBJECT EXCLUDE_FROM_ALL probe_${probe}.cpp)
+  target_link_libraries(core_layering_probe_${probe} PRIVATE Eigen3::Eigen)
+  asr_guard_core_includes(core_layering_probe_${probe})
+  add_test(NAME CoreLayering.RejectsInclude_${probe}
+           COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target core_layering_probe_${probe})
+  set_tests_properties(CoreLayering.RejectsInclude_${probe} PROPERTIES WILL_FAIL TRUE)
+endforeach()
+
+# And a translation unit with Eigen and the standard library alone compiles.
+add_library(core_layering_probe_eigen OBJECT EXCLUDE_FROM_ALL probe_eigen.cpp)
+target_link_libraries(core_layering_probe_eigen PRIVATE Eigen3::Eigen)
+asr_guard_core_includes(core_layering_probe_eigen)
+target_include_directories(core_layering_probe_eigen PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME CoreLayering.AcceptsEigenAndStd
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target core_layering_probe_eigen)
