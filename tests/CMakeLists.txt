@@ -12,7 +12,12 @@ foreach(area core sim app)
   endif()
   add_executable(${area}_tests ${sources})
   target_include_directories(${area}_tests PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${area}_tests PRIVATE asr_sim GTest::gtest_main)
+  if(area STREQUAL "core")
+    target_link_libraries(${area}_tests PRIVATE asr_core GTest::gtest_main)
+  else()
+    target_link_libraries(${area}_tests PRIVATE asr_sim GTest::gtest_main
+                          opencv_core opencv_imgcodecs yaml-cpp::yaml-cpp)
+  endif()
   target_compile_definitions(${area}_tests PRIVATE
       ASR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       ASR_TEST_DATA_DIR="${ASR_TEST_DATA_DIR}"
@@ -20,7 +25,9 @@ foreach(area core sim app)
       ASR_CLI_PATH="$<TARGET_FILE:asr>")
   gtest_discover_tests(${area}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endforeach()
-add_dependencies(app_tests asr)
+if(TARGET app_tests)
+  add_dependencies(app_tests asr)
+endif()
 
 add_subdirectory(core/layering)
 

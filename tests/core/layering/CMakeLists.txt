@@ -6,7 +6,9 @@ foreach(probe yaml_cpp assimp osmesa sqlite opencv bullet)
   asr_guard_core_includes(core_layering_probe_${probe})
   add_test(NAME CoreLayering.RejectsInclude_${probe}
            COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target core_layering_probe_${probe})
-  set_tests_properties(CoreLayering.RejectsInclude_${probe} PROPERTIES WILL_FAIL TRUE)
+  # Pass only when the build fails for the right reason: the guard's #error message.
+  set_tests_properties(CoreLayering.RejectsInclude_${probe} PROPERTIES
+      PASS_REGULAR_EXPRESSION "core/ depends on Eigen only" RUN_SERIAL TRUE)
 endforeach()
 
 # And a translation unit with Eigen and the standard library alone compiles.
@@ -16,3 +18,4 @@ asr_guard_core_includes(core_layering_probe_eigen)
 target_include_directories(core_layering_probe_eigen PRIVATE ${PROJECT_SOURCE_DIR})
 add_test(NAME CoreLayering.AcceptsEigenAndStd
          COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target core_layering_probe_eigen)
+set_tests_properties(CoreLayering.AcceptsEigenAndStd PROPERTIES RUN_SERIAL TRUE)
