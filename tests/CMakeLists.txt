@@ -1,12 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Every *_test.cpp below tests/ (mirroring core/, sim/ and app/) goes into one test program per
-# top-level area, so tests stay where their sources are without a list to maintain.
+# Every .cpp below tests/<area>/ (tests mirror core/, sim/, app/ and scenarios/; helpers sit beside
+# them) goes into one test program per area, so there is no list to maintain.
 set(ASR_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
-foreach(area core sim app)
-  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
+foreach(area core sim app scenarios)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  list(FILTER sources EXCLUDE REGEX "/layering/")
   if(NOT sources)
     continue()
   endif()
@@ -16,7 +17,7 @@ foreach(area core sim app)
     target_link_libraries(${area}_tests PRIVATE asr_core GTest::gtest_main)
   else()
     target_link_libraries(${area}_tests PRIVATE asr_sim GTest::gtest_main
-                          opencv_core opencv_imgcodecs yaml-cpp::yaml-cpp)
+                          opencv_core opencv_imgcodecs yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json)
   endif()
   target_compile_definitions(${area}_tests PRIVATE
       ASR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -21,4 +21,11 @@ Pose3 relativePose(const Pose3& X_WA, const Pose3& X_WB);
 // Orientation of a pose as a unit quaternion (w >= 0, so equal rotations compare equal).
 Eigen::Quaterniond orientationOf(const Pose3& X);
 
+// True when every entry of the pose's matrix is finite.
+bool isFinite(const Pose3& X);
+
+// The pose a fraction t in [0, 1] of the way from a to b: position interpolated linearly,
+// orientation by slerp along the shorter arc. Throws std::invalid_argument for t outside [0, 1].
+Pose3 interpolate(const Pose3& a, const Pose3& b, double t);
+
 }  // namespace asr

@@ -170,6 +170,12 @@ struct Parameters {
   unsigned long long seed = 1;
 };
 
+// Where a key of the YAML file was (1-based), so checks after loading can still point at it.
+struct SourceLocation {
+  int line = 0;
+  int column = 0;
+};
+
 struct Scenario {
   std::string name;        // from the file (`name:`) or the file's stem
   std::string source_path; // the YAML file it was read from
@@ -179,6 +185,8 @@ struct Scenario {
   std::vector<SceneDemonstration> scenes;
   std::vector<Constellation> constellations;
   Parameters parameters;
+  // Key path (e.g. "constellations[0].robot_start") -> location of its value in source_path.
+  std::map<std::string, SourceLocation> source_map;
 
   const ObjectType* findType(const std::string& name) const;
   const Constellation* findConstellation(int number) const;

@@ -1,0 +1,62 @@
+#include "sim/io/scenario_loader.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sim/io/scenario_sections.h"
+#include "sim/io/yaml_document.h"
+
+namespace asr::sim {
+
+asr::Scenario loadScenario(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ScenarioError({Diagnostic{path, 0, 0, "", "is a directory, not a scenario file"}});
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError({Diagnostic{path, 0, 0, "", "cannot open the file"}});
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ScenarioError({Diagnostic{path, 0, 0, "", "cannot read the file"}});
+  return loadScenarioFromString(text.str(), path);
+}
+
+asr::Scenario loadScenarioFromString(const std::string& yaml_text,
+                                     const std::string& path_for_messages) {
+  DiagnosticSink sink(path_for_messages);
+  const auto document = parseYamlDocument(yaml_text, sink);
+  if (!document) sink.throwIfAny();
+
+  const std::filesystem::path file = std::filesystem::absolute(path_for_messages).lexically_normal();
+  asr::Scenario scenario;
+  scenario.source_path = file.string();
+  scenario.name = file.stem().string();
+
+  if (document->IsNull()) {
+    sink.errorAtLine(1, 1, "", "the file is empty (expected a mapping of scenario keys)");
+    sink.throwIfAny();
+  }
+  YamlReader reader(sink);
+  scenario_io::Context ctx{reader, file.parent_path(), std::nullopt, std::nullopt, true};
+  MapReader top(reader, YamlField{*document, "", document->Mark()},
+                {"name", "world", "object_types", "robot", "scenes", "constellations",
+                 "parameters"});
+  if (!top.valid()) sink.throwIfAny();
+
+  scenario.name = top.string("name", scenario.name);
+  // Order matters: the room bounds the positions, the types are referenced by scenes and
+  // constellations, the PTU limits bound the robot starts.
+  if (const auto f = top.require("world")) scenario.world = scenario_io::readWorld(ctx, *f);
+  if (const auto f = top.require("object_types"))
+    scenario.object_types = scenario_io::readObjectTypes(ctx, *f);
+  if (const auto f = top.require("robot")) scenario.robot = scenario_io::readRobot(ctx, *f);
+  if (const auto f = top.get("scenes")) scenario.scenes = scenario_io::readScenes(ctx, *f);
+  if (const auto f = top.require("constellations"))
+    scenario.constellations = scenario_io::readConstellations(ctx, *f, scenario.robot);
+  if (const auto f = top.get("parameters"))
+    scenario.parameters = scenario_io::readParameters(ctx, *f);
+  sink.throwIfAny();
+  return scenario;
+}
+
+}  // namespace asr::sim

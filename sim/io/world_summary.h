@@ -1,0 +1,29 @@
+#pragma once
+// The JSON summary that `asr run` writes beside the overview picture (README: outputs).
+
+#include <string>
+#include <vector>
+
+#include "core/scenario/scenario.h"
+#include "sim/physics/collision_world.h"
+
+namespace asr::sim {
+
+struct OutputFile {
+  std::string role;  // e.g. "overview"
+  std::string file;  // relative to the output folder
+};
+
+struct RenderInfo {
+  std::string gl_version, gl_renderer;
+  int width = 0, height = 0, msaa_samples = 1;
+  double render_ms = 0, encode_ms = 0;
+};
+
+// A pretty-printed JSON document describing the scenario, the constellation, the built world,
+// the renderer and the files written.
+std::string worldSummaryJson(const Scenario& scenario, const Constellation& constellation,
+                             const CollisionWorld& world, const RenderInfo& render,
+                             const std::vector<OutputFile>& outputs);
+
+}  // namespace asr::sim

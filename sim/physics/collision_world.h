@@ -1,0 +1,58 @@
+#pragma once
+// The Bullet collision world of one constellation: floor, walls, furniture and the true objects
+// (paper Sec. VII: the objects that are really in the world). Bullet stays behind this interface.
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/scenario/scenario.h"
+#include "sim/assets/mesh_loader.h"
+
+namespace asr::sim {
+
+struct RayHit {
+  Eigen::Vector3d point_W;
+  Eigen::Vector3d normal_W;
+  double fraction = 1.0;  // along the ray, in [0, 1]
+  std::string owner;      // furniture, wall or "type/id" of an object; "floor"
+};
+
+// A contact deeper than a tolerance between two bodies that should not overlap.
+struct Penetration {
+  std::string a, b;
+  double depth = 0.0;  // m
+};
+
+class CollisionWorld {
+ public:
+  // Objects are convex hulls of their meshes (or boxes of their type's size, origin at the centre
+  // of the bottom face); mesh furniture is a static triangle mesh.
+  CollisionWorld(const Scenario& scenario, const Constellation& constellation, MeshLibrary& meshes);
+  ~CollisionWorld();
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  int staticBodyCount() const;
+  int objectCount() const;
+
+  // The first hit along the segment from `from_W` to `to_W`, if any.
+  std::optional<RayHit> castRay(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const;
+
+  // Whether a vertical cylinder of `radius` standing on the floor at (x, y) (from 2 cm above the
+  // floor up to `height`) overlaps anything static or any object by more than `tolerance`.
+  bool cylinderCollides(double x, double y, double radius, double height,
+                        double tolerance = 0.005) const;
+
+  // Objects that overlap furniture, walls or each other by more than `tolerance`: a scenario
+  // placing an object inside a table top is almost always a typo.
+  std::vector<Penetration> objectPenetrations(double tolerance = 0.01) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace asr::sim

@@ -1,0 +1,28 @@
+#include "sim/render/scene_meshes.h"
+
+namespace asr::sim {
+
+std::string projectAssetDir() { return ASR_ASSET_DIR; }
+
+SceneMeshes::SceneMeshes(Renderer& renderer, MeshLibrary& library)
+    : renderer_(renderer), library_(library) {}
+
+MeshId SceneMeshes::unitBox() {
+  const std::string key = "<unit box>";
+  if (auto it = uploaded_.find(key); it != uploaded_.end()) return it->second;
+  return uploaded_[key] = renderer_.upload(makeBoxMesh(Eigen::Vector3f::Ones()));
+}
+
+MeshId SceneMeshes::mesh(const std::string& path) {
+  if (auto it = uploaded_.find(path); it != uploaded_.end()) return it->second;
+  return uploaded_[path] = renderer_.upload(library_.get(path));
+}
+
+SceneMeshes::Drawable SceneMeshes::objectType(const ObjectType& type) {
+  if (!type.mesh_path.empty()) return Drawable{mesh(type.mesh_path)};
+  Drawable d{unitBox(), type.size};
+  d.X_OM = Eigen::Translation3d(0, 0, type.size.z() / 2);
+  return d;
+}
+
+}  // namespace asr::sim

@@ -1,0 +1,38 @@
+#pragma once
+// The meshes of one scenario uploaded to one renderer, each once: object types, mesh furniture,
+// the robot's parts and a unit box for box-shaped parts.
+
+#include <map>
+#include <string>
+
+#include "core/scenario/scenario.h"
+#include "sim/assets/mesh_loader.h"
+#include "sim/render/renderer.h"
+
+namespace asr::sim {
+
+// Folder of the project's own meshes (robot parts), compiled in as <source>/assets.
+std::string projectAssetDir();
+
+class SceneMeshes {
+ public:
+  SceneMeshes(Renderer& renderer, MeshLibrary& library);
+
+  MeshId unitBox();                            // 1 x 1 x 1 m, centred on its origin
+  MeshId mesh(const std::string& path);        // any mesh file, uploaded on first use
+  // The object type's mesh; a type without one is a box of its size (origin at its bottom face),
+  // returned as the unit box plus the scale and offset to draw it with.
+  struct Drawable {
+    MeshId mesh;
+    Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+    Pose3 X_OM = Pose3::Identity();  // mesh frame in the object frame
+  };
+  Drawable objectType(const ObjectType& type);
+
+ private:
+  Renderer& renderer_;
+  MeshLibrary& library_;
+  std::map<std::string, MeshId> uploaded_;
+};
+
+}  // namespace asr::sim

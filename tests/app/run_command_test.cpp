@@ -1,0 +1,79 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "sim/render/image_io.h"
+#include "tests/app/cli_runner.h"
+
+namespace asr::testing {
+namespace {
+
+const std::string kC1 = std::string(ASR_SOURCE_DIR) + "/scenarios/C1.yaml";
+
+nlohmann::json readJson(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+std::string readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(RunCommand, WritesOverviewAndSummaryOfC1) {
+  const std::string out = makeTempDir() + "/c1";
+  const auto r = runCli("run " + kC1 + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find(out + "/overview.png"), std::string::npos) << r.out;
+
+  const sim::Image png = sim::readPng(out + "/overview.png");
+  EXPECT_EQ(png.width, 1280);
+  EXPECT_EQ(png.height, 720);
+  // The picture is not blank: the purple box's hue shows up somewhere.
+  int purple = 0;
+  for (int y = 0; y < png.height; ++y)
+    for (int x = 0; x < png.width; ++x) {
+      const auto p = png.at(x, y);
+      if (p.b > 1.15 * p.g + 20 && p.r > 1.15 * p.g + 20) ++purple;
+    }
+  EXPECT_GT(purple, 20);
+
+  const auto j = readJson(out + "/summary.json");
+  EXPECT_EQ(j["scenario"], "C1");
+  EXPECT_EQ(j["constellation"], 1);
+  EXPECT_EQ(j["world"]["objects"], 4);
+  EXPECT_EQ(j["objects"].size(), 4u);
+  EXPECT_EQ(j["outputs"]["overview"], "overview.png");
+  EXPECT_FALSE(j["renderer"]["gl_version"].get<std::string>().empty());
+  std::filesystem::remove_all(std::filesystem::path(out).parent_path());
+}
+
+TEST(RunCommand, SameScenarioGivesTheSameImage) {
+  const std::string a = makeTempDir(), b = makeTempDir();
+  ASSERT_EQ(runCli("run " + kC1 + " -c 2 --out " + a).exit_code, 0);
+  ASSERT_EQ(runCli("run " + kC1 + " -c 2 --out " + b).exit_code, 0);
+  EXPECT_EQ(readBytes(a + "/overview.png"), readBytes(b + "/overview.png"));
+  std::filesystem::remove_all(a);
+  std::filesystem::remove_all(b);
+}
+
+TEST(RunCommand, InvalidScenarioWritesNothing) {
+  const std::string out = makeTempDir() + "/never";
+  const auto bad = std::string(ASR_TEST_DATA_DIR) + "/scenarios/geometry/robot_start_in_table.yaml";
+  const auto r = runCli("run " + bad + " --out " + out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(RunCommand, UnknownConstellationIsInvalidInput) {
+  const std::string out = makeTempDir() + "/never";
+  const auto r = runCli("run " + kC1 + " --constellation 9 --out " + out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no constellation 9"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
+}  // namespace asr::testing

@@ -1,0 +1,2 @@
+# Only comments: no document at all.
+# expect line 1: - | empty

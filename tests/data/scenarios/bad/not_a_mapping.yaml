@@ -1,0 +1,3 @@
+# The top level is a list.
+- world  # expect: - | mapping
+- robot

@@ -1,0 +1,11 @@
+# A quaternion of norm sqrt(2): no silent normalisation.
+world:
+  room: {size: [8, 6, 2.6]}
+object_types:
+  - {name: cup, size: [0.08, 0.08, 0.1]}
+robot: {}
+constellations:
+  - number: 1
+    robot_start: {x: 1, y: 1}
+    objects:
+      - {type: cup, position: [2, 2, 0.8], orientation: [1, 1, 0, 0]}  # expect: constellations[0].objects[0].orientation | unit

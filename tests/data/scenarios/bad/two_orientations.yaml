@@ -1,0 +1,12 @@
+# yaw and orientation given for one pose.
+world:
+  room: {size: [8, 6, 2.6]}
+object_types:
+  - {name: cup, size: [0.08, 0.08, 0.1]}
+robot: {}
+constellations:
+  - number: 1
+    robot_start: {x: 1, y: 1}
+    objects:
+      - {type: cup, position: [2, 2, 0.8], yaw: 30,
+         orientation: [1, 0, 0, 0]}  # expect: constellations[0].objects[0].orientation | more than one

@@ -1,0 +1,13 @@
+# The robot's start footprint overlaps the table: `asr validate` must reject it.
+world:
+  room: {size: [4.0, 4.0, 2.5]}
+  furniture:
+    - {name: table, kind: table, position: [2.0, 2.0], size: [1.0, 0.6, 0.75]}
+object_types:
+  - {name: box, size: [0.1, 0.1, 0.1]}
+robot: {radius: 0.3}
+constellations:
+  - number: 1
+    robot_start: {x: 2.0, y: 1.6, heading: 90}
+    objects:
+      - {type: box, position: [2.0, 2.0, 0.75]}
