@@ -28,6 +28,7 @@ if(NOT TARGET yaml-cpp::yaml-cpp)
 endif()
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(SQLite3 REQUIRED)                      # original ASR recordings (sim/io)
 find_package(CLI11 2 CONFIG REQUIRED)
 
 add_subdirectory(core)

@@ -4,7 +4,7 @@ add_library(asr_sim STATIC ${ASR_SIM_SOURCES})
 target_include_directories(asr_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(asr_sim
   PUBLIC asr_core
-  PRIVATE nlohmann_json::nlohmann_json PkgConfig::BULLET PkgConfig::OSMesa assimp::assimp yaml-cpp::yaml-cpp
+  PRIVATE nlohmann_json::nlohmann_json SQLite::SQLite3 PkgConfig::BULLET PkgConfig::OSMesa assimp::assimp yaml-cpp::yaml-cpp
           opencv_core opencv_imgproc opencv_imgcodecs)
 # The project's own meshes (robot parts) are found through this compiled-in folder.
 target_compile_definitions(asr_sim PRIVATE ASR_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -5,8 +5,6 @@
 #include <vector>
 
 #include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/exceptions.h>
-#include <yaml-cpp/node/parse.h>
 #include <yaml-cpp/parser.h>
 
 namespace asr::sim {
@@ -129,7 +127,15 @@ std::optional<YAML::Node> parseYamlDocument(const std::string& text, DiagnosticS
       sink.error(checker.documentStart(), "",
                  "a second YAML document ('---'); a scenario file holds exactly one");
   } catch (const YAML::ParserException& e) {
-    sink.error(e.mark, checker.currentPath(), "YAML syntax error: " + e.msg);
+    // After a syntax error yaml-cpp may emit made-up events (e.g. complex keys, "?"); the path
+    // up to the first of them is where the parser really was.
+    std::string path = checker.currentPath();
+    if (const auto bogus = path.find(".?"); bogus != std::string::npos) path.resize(bogus);
+    const std::size_t content_end = text.find_last_not_of(" \t\r\n");
+    const bool at_end = content_end == std::string::npos ||
+                        (e.mark.pos >= 0 && static_cast<std::size_t>(e.mark.pos) > content_end);
+    sink.error(e.mark, path,
+               "YAML syntax error: " + e.msg + (at_end ? " (the file may be cut short)" : ""));
     return std::nullopt;
   }
   // Everything after an unterminated quote was swallowed into the string: checking the rest of

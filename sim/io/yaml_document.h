@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include <yaml-cpp/node/node.h>
+#include <yaml-cpp/yaml.h>
 
 #include "sim/io/yaml_diagnostics.h"
 

@@ -3,8 +3,6 @@
 #include <cmath>
 #include <sstream>
 
-#include <yaml-cpp/node/convert.h>
-#include <yaml-cpp/node/iterator.h>
 
 #include "core/geometry/angles.h"
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <yaml-cpp/node/node.h>
+#include <yaml-cpp/yaml.h>
 
 #include "sim/io/yaml_diagnostics.h"
 

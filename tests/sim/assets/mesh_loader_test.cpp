@@ -1,5 +1,6 @@
 #include "sim/assets/mesh_loader.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -45,14 +46,14 @@ TEST(LoadMesh, ColladaYUpInCentimetresComesOutUprightInMetres) {
 }
 
 TEST(LoadMesh, ColladaZUpInCentimetresIsUnchangedApartFromUnits) {
-  // box_z_up_cm.dae: 10 x 20 x 30 cm, z up, lifted by two nested nodes (10 + 5 cm).
+  // box_z_up_cm.dae: 10 x 20 x 30 cm, z up, moved by two nested nodes (z 10 + 5 cm, y 5 cm).
   const TriangleMesh mesh = loadMesh(kData + "box_z_up_cm.dae");
-  expectCorners(mesh, {-0.05f, -0.10f, 0.0f}, {0.05f, 0.10f, 0.30f});
+  expectCorners(mesh, {-0.05f, -0.05f, 0.0f}, {0.05f, 0.15f, 0.30f});
 }
 
 TEST(LoadMesh, ColladaIgnoresTheUnitsPassedIn) {
   const TriangleMesh mesh = loadMesh(kData + "box_z_up_cm.dae", MeshUnits{0.001, UpAxis::Y});
-  expectCorners(mesh, {-0.05f, -0.10f, 0.0f}, {0.05f, 0.10f, 0.30f});
+  expectCorners(mesh, {-0.05f, -0.05f, 0.0f}, {0.05f, 0.15f, 0.30f});
 }
 
 TEST(LoadMesh, ColladaNormalsFollowTheUpAxisConversion) {
@@ -73,23 +74,42 @@ TEST(LoadMesh, ColladaNormalsFollowTheUpAxisConversion) {
   EXPECT_EQ(down, 4);
 }
 
+TEST(LoadMesh, NodeTransformsThatMirrorOrShearKeepWindingAndNormalsRight) {
+  // sheared_mirrored.dae: a unit box under scale(-1, 1, 1) and the shear x += y.
+  const TriangleMesh mesh = loadMesh(kData + "sheared_mirrored.dae");
+  expectCorners(mesh, {-1.0f, -0.5f, 0.0f}, {1.0f, 0.5f, 1.0f});
+  ASSERT_EQ(mesh.triangleCount(), 12u);
+  for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+    const Eigen::Vector3f& a = mesh.positions[mesh.indices[t]];
+    const Eigen::Vector3f& b = mesh.positions[mesh.indices[t + 1]];
+    const Eigen::Vector3f& c = mesh.positions[mesh.indices[t + 2]];
+    const Eigen::Vector3f winding = (b - a).cross(c - a).normalized();
+    for (int k = 0; k < 3; ++k) {
+      // Flat faces: each vertex normal is the face's outward normal, perpendicular to the face.
+      EXPECT_TRUE(mesh.normals[mesh.indices[t + k]].isApprox(winding, 1e-5f))
+          << "triangle " << t / 3 << ": normal " << mesh.normals[mesh.indices[t + k]].transpose()
+          << ", winding " << winding.transpose();
+    }
+  }
+}
+
 TEST(LoadMesh, ExplicitUnitsScaleAndTurnAnObj) {
   const std::string mm = kData + "units/box_mm.obj";  // 100 x 60 x 40 mm
   expectCorners(loadMesh(mm, MeshUnits{0.001, UpAxis::Z}), {-0.05f, -0.03f, 0.0f},
                 {0.05f, 0.03f, 0.04f});
   // The same numbers read as metres.
   expectCorners(loadMesh(mm, MeshUnits{}), {-50.0f, -30.0f, 0.0f}, {50.0f, 30.0f, 40.0f}, 1e-3f);
-  // Height along the file's y: y up turns it upright, (x, y, z) -> (x, -z, y).
+  // Height along the file's y, depth along its -z: y up turns it upright, (x, y, z) -> (x, -z, y).
   const std::string y_up = kData + "units/box_y_up.obj";
-  expectCorners(loadMesh(y_up, MeshUnits{1.0, UpAxis::Y}), {-0.05f, -0.10f, 0.0f},
-                {0.05f, 0.10f, 0.30f});
+  expectCorners(loadMesh(y_up, MeshUnits{1.0, UpAxis::Y}), {-0.05f, 0.0f, 0.0f},
+                {0.05f, 0.20f, 0.30f});
 }
 
 TEST(LoadMesh, ObjTakesItsUnitsFromTheManifestBesideIt) {
   expectCorners(loadMesh(kData + "units/box_mm.obj"), {-0.05f, -0.03f, 0.0f},
                 {0.05f, 0.03f, 0.04f});
-  expectCorners(loadMesh(kData + "units/box_y_up.obj"), {-0.05f, -0.10f, 0.0f},
-                {0.05f, 0.10f, 0.30f});
+  expectCorners(loadMesh(kData + "units/box_y_up.obj"), {-0.05f, 0.0f, 0.0f},
+                {0.05f, 0.20f, 0.30f});
 }
 
 TEST(LoadMesh, TheNearestManifestListingTheMeshWins) {

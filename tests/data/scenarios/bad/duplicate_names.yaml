@@ -3,7 +3,7 @@ world:
   room: {size: [8, 6, 2.6]}
   furniture:
     - {name: table, position: [1, 1], size: [1, 1, 0.7]}
-    - {name: table, position: [3, 1], size: [1, 1, 0.7]}  # expect: world.furniture[1].name | line 6
+    - {name: table, position: [3, 1], size: [1, 1, 0.7]}  # expect: world.furniture[1].name | line 5
 object_types:
   - {name: cup, size: [0.08, 0.08, 0.1]}
   - {name: cup, size: [0.08, 0.08, 0.1]}  # expect: object_types[1].name | duplicate

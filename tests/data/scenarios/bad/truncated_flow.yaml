@@ -1,5 +1,5 @@
 # Cut short inside a flow sequence.
-# expect line 12: constellations[0].objects[0].position | sequence
+# expect line 12: constellations[0].objects[0] | cut short
 world:
   room: {size: [8, 6, 2.6]}
 object_types:

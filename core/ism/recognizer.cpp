@@ -1,0 +1,447 @@
+#include "core/ism/recognizer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "core/ism/voting_space.h"
+
+namespace asr::ism {
+namespace {
+
+// Poses are equal when every position coordinate and quaternion component differs by less than
+// this (the original's GeometryHelper tolerance, no sign canonicalisation).
+constexpr double kPoseEqualTol = 1e-5;
+// A bin stops searching once a result reaches this confidence (ism-original.md 4.4, step 5).
+constexpr double kFullConfidence = 1.0 - 1e-6;
+// A self-vote has a radius below this (metres) and an identity relative orientation.
+constexpr double kSelfVoteRadius = 1e-5;
+
+bool nearlyEqual(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return ((a - b).array().abs() < kPoseEqualTol).all();
+}
+
+bool nearlyEqual(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+  return ((a.coeffs() - b.coeffs()).array().abs() < kPoseEqualTol).all();
+}
+
+bool isSelfVote(const Vote& v) {
+  return v.radius < kSelfVoteRadius &&
+         nearlyEqual(v.objectToRefPoseQuat.normalized(), Eigen::Quaterniond::Identity());
+}
+
+// A vote with its polar encoding expanded into offsets, precomputed once per model.
+struct CompiledVote {
+  Eigen::Vector3d d_OF;      // position of F in the frame of o: R(objectToRefQuat) x̂ radius
+  Eigen::Quaterniond q_OF;   // objectToRefPoseQuat
+  Eigen::Vector3d d_FO;      // position of o in the frame of F: R(refToObjectQuat) x̂ radius
+  Eigen::Quaterniond q_FO;   // refToObjectPoseQuat
+  bool self_vote = false;    // a vote of the reference object on its own pose
+};
+
+struct CompiledMember {
+  ObjectKey key;       // object member; {-1, -1} for a child ISM
+  int child = -1;      // child ISM index in the tree
+  int vote_begin = 0;
+  int vote_count = 0;
+  int rank = 0;        // position in the order in which a bin tries origins
+};
+
+struct CompiledIsm {
+  std::vector<CompiledMember> members;
+  std::vector<CompiledVote> votes;
+  double W = 0;
+  int parent = -1;
+  int parent_member = -1;  // index of this ISM's member in the parent
+  int height = 0;
+};
+
+struct CompiledTree {
+  std::vector<CompiledIsm> isms;
+  int root = 0;
+  std::vector<std::vector<int>> isms_at_height;
+  std::vector<ObjectKey> leaves;  // distinct object members of all ISMs
+};
+
+// An object voting in one ISM: a real input object or a result of a child ISM (4.6).
+struct Voter {
+  Eigen::Vector3d p;
+  Eigen::Quaterniond q;
+  Eigen::Matrix3d R;
+  double weight = 1.0;
+  int member = -1;
+  int input = -1;   // index into the input, or -1
+  int result = -1;  // index into the child ISM's results, or -1
+};
+
+// One voted reference pose with what the back-projection test of its vote needs.
+struct VotedPose {
+  Eigen::Vector3d p;        // voted reference position
+  Eigen::Quaterniond q;     // voted reference orientation
+  Eigen::Vector3d d_FO;     // the vote's offset from reference to source object
+  Eigen::Quaterniond q_FO;  // the vote's orientation of the source relative to the reference
+  Eigen::Vector3d src_p;    // the source object's actual pose
+  Eigen::Quaterniond src_q;
+  double weight = 1.0;      // the source's weight
+  int member = -1;
+  int voter = -1;
+  int rank = 0;
+  bool self_vote = false;
+};
+
+struct Result {
+  Eigen::Vector3d p;
+  Eigen::Quaterniond q;
+  double confidence = 0;
+  double weight = 0;         // unnormalised score: sum of the matched (rated) weights
+  std::vector<int> leaves;   // matched input objects, sorted, distinct
+};
+
+}  // namespace
+
+struct Recognizer::Impl {
+  RecognitionParams params;
+  Rater rater;
+  std::vector<CompiledTree> trees;
+
+  Impl(const SceneModelSet& models, const RecognitionParams& p);
+  std::vector<Result> evaluateIsm(const CompiledIsm& ism, const std::vector<Observation>& input,
+                                  const std::vector<Eigen::Quaterniond>& input_q,
+                                  const std::vector<std::vector<Result>>& results) const;
+};
+
+namespace {
+
+CompiledIsm compileIsm(const SceneModelSet& models, const IsmTree& tree, int index) {
+  const Ism& ism = tree.isms[index];
+  const auto where = "Recognizer: ISM '" + ism.name + "' of scene '" + tree.scene_name + "'";
+  if (!(ism.expected_max_weight > 0)) {
+    throw std::invalid_argument(where + " has expected_max_weight " +
+                                std::to_string(ism.expected_max_weight) + ", must be > 0");
+  }
+  CompiledIsm out;
+  out.W = ism.expected_max_weight;
+  out.parent = ism.parent;
+  out.height = ism.height;
+
+  // Bins try origins grouped by voter (type name, instance string) in lexicographic order, as the
+  // original's std::map keyed by these strings does; a child ISM votes as (its name, "").
+  std::vector<std::pair<std::string, std::string>> names;
+  for (const IsmMember& m : ism.members) {
+    CompiledMember c;
+    c.key = m.object;
+    c.child = m.child_ism;
+    c.vote_begin = m.vote_begin;
+    c.vote_count = m.vote_count;
+    if (m.vote_begin < 0 || m.vote_count < 0 ||
+        m.vote_begin + m.vote_count > static_cast<int>(ism.votes.size())) {
+      throw std::invalid_argument(where + " has a member whose votes lie outside Ism::votes");
+    }
+    if (m.isChildIsm()) {
+      if (m.child_ism >= static_cast<int>(tree.isms.size())) {
+        throw std::invalid_argument(where + " has a child index out of range");
+      }
+      names.emplace_back(tree.isms[m.child_ism].name, "");
+    } else {
+      if (m.object.type < 0 || m.object.type >= static_cast<int>(models.type_names.size()) ||
+          m.object.instance < 0 ||
+          m.object.instance >= static_cast<int>(models.instance_ids.size())) {
+        throw std::invalid_argument(where + " has a member with an unknown type or instance id");
+      }
+      names.emplace_back(models.type_names[m.object.type], models.instance_ids[m.object.instance]);
+    }
+    out.members.push_back(c);
+  }
+  std::vector<int> order(out.members.size());
+  for (int i = 0; i < static_cast<int>(order.size()); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return names[a] < names[b]; });
+  for (int r = 0; r < static_cast<int>(order.size()); ++r) out.members[order[r]].rank = r;
+
+  out.votes.reserve(ism.votes.size());
+  for (const Vote& v : ism.votes) {
+    CompiledVote c;
+    c.d_OF = v.objectToRefQuat.normalized() * Eigen::Vector3d::UnitX() * v.radius;
+    c.q_OF = v.objectToRefPoseQuat.normalized();
+    c.d_FO = v.refToObjectQuat.normalized() * Eigen::Vector3d::UnitX() * v.radius;
+    c.q_FO = v.refToObjectPoseQuat.normalized();
+    c.self_vote = false;
+    out.votes.push_back(c);
+  }
+  if (ism.reference_member >= 0 && ism.reference_member < static_cast<int>(ism.members.size())) {
+    const IsmMember& ref = ism.members[ism.reference_member];
+    for (int k = ref.vote_begin; k < ref.vote_begin + ref.vote_count; ++k) {
+      out.votes[k].self_vote = isSelfVote(ism.votes[k]);
+    }
+  }
+  return out;
+}
+
+CompiledTree compileTree(const SceneModelSet& models, const IsmTree& tree) {
+  const int n = static_cast<int>(tree.isms.size());
+  if (tree.root < 0 || tree.root >= n) {
+    throw std::invalid_argument("Recognizer: scene '" + tree.scene_name + "' has no root ISM");
+  }
+  CompiledTree out;
+  out.root = tree.root;
+  int max_height = 0;
+  for (int i = 0; i < n; ++i) {
+    out.isms.push_back(compileIsm(models, tree, i));
+    max_height = std::max(max_height, tree.isms[i].height);
+  }
+  out.isms_at_height.resize(max_height + 1);
+  for (int i = 0; i < n; ++i) {
+    const Ism& ism = tree.isms[i];
+    if (ism.height < 0) {
+      throw std::invalid_argument("Recognizer: ISM '" + ism.name + "' has a negative height");
+    }
+    out.isms_at_height[ism.height].push_back(i);
+    for (int m = 0; m < static_cast<int>(ism.members.size()); ++m) {
+      const IsmMember& member = ism.members[m];
+      if (member.isChildIsm()) {
+        CompiledIsm& child = out.isms[member.child_ism];
+        if (child.parent_member >= 0 || tree.isms[member.child_ism].parent != i ||
+            tree.isms[member.child_ism].height != ism.height + 1) {
+          throw std::invalid_argument("Recognizer: ISM '" + tree.isms[member.child_ism].name +
+                                      "' is not a proper child of '" + ism.name + "'");
+        }
+        child.parent_member = m;
+      } else if (std::find(out.leaves.begin(), out.leaves.end(), member.object) ==
+                 out.leaves.end()) {
+        out.leaves.push_back(member.object);
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<int> mergeSorted(const std::vector<int>& a, const std::vector<int>& b) {
+  std::vector<int> out;
+  out.reserve(a.size() + b.size());
+  std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+
+}  // namespace
+
+Recognizer::Impl::Impl(const SceneModelSet& models, const RecognitionParams& p)
+    : params(p), rater(p.rater, p.sensitivity, p.max_angle_deviation) {
+  for (const IsmTree& tree : models.scenes) trees.push_back(compileTree(models, tree));
+}
+
+std::vector<Result> Recognizer::Impl::evaluateIsm(
+    const CompiledIsm& ism, const std::vector<Observation>& input,
+    const std::vector<Eigen::Quaterniond>& input_q,
+    const std::vector<std::vector<Result>>& results) const {
+  // the voters: input objects of the object members, results of the child ISMs (4.6)
+  std::vector<Voter> voters;
+  for (int m = 0; m < static_cast<int>(ism.members.size()); ++m) {
+    const CompiledMember& member = ism.members[m];
+    if (member.child >= 0) {
+      const std::vector<Result>& child_results = results[member.child];
+      for (int r = 0; r < static_cast<int>(child_results.size()); ++r) {
+        const Result& res = child_results[r];
+        voters.push_back(Voter{res.p, res.q, res.q.toRotationMatrix(), res.weight, m, -1, r});
+      }
+    } else {
+      for (int i = 0; i < static_cast<int>(input.size()); ++i) {
+        if (input[i].type != member.key.type || input[i].instance != member.key.instance) continue;
+        voters.push_back(Voter{input[i].X_WO.translation(), input_q[i],
+                               input_q[i].toRotationMatrix(), input[i].weight, m, i, -1});
+      }
+    }
+  }
+  if (voters.empty()) return {};
+
+  // every voter casts every vote of its member (Sec. IV-A: T_F = T * T_oF)
+  std::vector<VotedPose> voted;
+  for (int v = 0; v < static_cast<int>(voters.size()); ++v) {
+    const Voter& voter = voters[v];
+    const CompiledMember& member = ism.members[voter.member];
+    for (int k = member.vote_begin; k < member.vote_begin + member.vote_count; ++k) {
+      const CompiledVote& vote = ism.votes[k];
+      VotedPose vp;
+      vp.p = voter.p + voter.R * vote.d_OF;
+      vp.q = voter.q * vote.q_OF;
+      vp.d_FO = vote.d_FO;
+      vp.q_FO = vote.q_FO;
+      vp.src_p = voter.p;
+      vp.src_q = voter.q;
+      vp.weight = voter.weight;
+      vp.member = voter.member;
+      vp.voter = v;
+      vp.rank = member.rank;
+      vp.self_vote = vote.self_vote;
+      voted.push_back(vp);
+    }
+  }
+
+  // within a bin, origins go by voter key, then by descending weight, then in voting order
+  std::stable_sort(voted.begin(), voted.end(), [](const VotedPose& a, const VotedPose& b) {
+    if (a.rank != b.rank) return a.rank < b.rank;
+    return a.weight > b.weight;
+  });
+  VotingSpace space(params.sensitivity);
+  for (int i = 0; i < static_cast<int>(voted.size()); ++i) space.insert(voted[i].p, i);
+  space.sortBins();
+
+  const int n_members = static_cast<int>(ism.members.size());
+  const double r2 = rater.maxDistanceSquared();
+  std::vector<int> neighbourhood;
+  std::vector<double> best(n_members);
+  std::vector<int> best_voter(n_members);
+  std::vector<int> kept_voter(n_members);
+  std::vector<Result> out;
+
+  for (const VotingSpace::Bin& bin : space.bins()) {
+    // the votes of the 3x3x3 bins around this one hold every vote within √3/2·b of its votes
+    neighbourhood.clear();
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dz = -1; dz <= 1; ++dz) {
+          const std::vector<int>* items = space.find(bin.coords + Eigen::Vector3i(dx, dy, dz));
+          if (items) neighbourhood.insert(neighbourhood.end(), items->begin(), items->end());
+        }
+      }
+    }
+
+    double bin_best = -std::numeric_limits<double>::infinity();
+    double bin_weight = 0;
+    int bin_origin = -1;
+    const VotedPose* previous = nullptr;
+    for (const int o : bin.items) {
+      const VotedPose& origin = voted[o];
+      if (previous && previous->member == origin.member && nearlyEqual(previous->p, origin.p) &&
+          nearlyEqual(previous->q, origin.q)) {
+        continue;
+      }
+      previous = &origin;
+
+      // self-vote check: where the reference votes on itself, only such votes are origins
+      if (params.self_vote_check && !origin.self_vote) {
+        bool sphere_has_self_vote = false;
+        for (const int c : neighbourhood) {
+          if (voted[c].self_vote && (voted[c].p - origin.p).squaredNorm() <= r2) {
+            sphere_has_self_vote = true;
+            break;
+          }
+        }
+        if (sphere_has_self_vote) continue;
+      }
+
+      // back-projection of every other voter's vote in the sphere (4.4 step 3, Sec. IV-C)
+      std::fill(best.begin(), best.end(), -std::numeric_limits<double>::infinity());
+      std::fill(best_voter.begin(), best_voter.end(), -1);
+      const Eigen::Matrix3d R_origin = origin.q.toRotationMatrix();
+      for (const int c : neighbourhood) {
+        const VotedPose& cand = voted[c];
+        if (cand.member == origin.member) continue;
+        if ((cand.p - origin.p).squaredNorm() > r2) continue;
+        const double d2 = (origin.p + R_origin * cand.d_FO - cand.src_p).squaredNorm();
+        if (!rater.acceptsDistanceSquared(d2)) continue;
+        const Eigen::Quaterniond q_expected = origin.q * cand.q_FO;
+        if (!rater.acceptsAbsDot(std::abs(q_expected.dot(cand.src_q)))) continue;
+        const double angle =
+            rater.type() == RaterType::Simple ? 0.0 : q_expected.angularDistance(cand.src_q);
+        const double rating = rater.rate(cand.weight, d2, angle);
+        if (rating > best[cand.member]) {
+          best[cand.member] = rating;
+          best_voter[cand.member] = cand.voter;
+        }
+      }
+
+      // confidence (4.5): the origin's full weight plus the best rated vote of every other key
+      double weight = origin.weight;
+      for (int m = 0; m < n_members; ++m) {
+        if (best_voter[m] >= 0) weight += best[m];
+      }
+      const double confidence = weight / ism.W;
+      if (confidence > bin_best) {
+        bin_best = confidence;
+        bin_weight = weight;
+        bin_origin = o;
+        kept_voter = best_voter;
+        kept_voter[origin.member] = origin.voter;
+        if (confidence >= kFullConfidence) break;
+      }
+    }
+    if (bin_origin < 0) continue;
+
+    Result res;
+    res.p = voted[bin_origin].p;
+    res.q = voted[bin_origin].q;
+    res.confidence = bin_best;
+    res.weight = bin_weight;
+    for (const int v : kept_voter) {
+      if (v < 0) continue;
+      const Voter& voter = voters[v];
+      if (voter.input >= 0) {
+        res.leaves = mergeSorted(res.leaves, {voter.input});
+      } else {
+        res.leaves = mergeSorted(res.leaves, results[ism.members[voter.member].child][voter.result].leaves);
+      }
+    }
+
+    // deduplicate by equal reference pose, keeping the higher confidence
+    bool merged = false;
+    for (Result& existing : out) {
+      if (nearlyEqual(existing.p, res.p) && nearlyEqual(existing.q, res.q)) {
+        if (res.confidence > existing.confidence) existing = std::move(res);
+        merged = true;
+        break;
+      }
+    }
+    if (!merged) out.push_back(std::move(res));
+  }
+  return out;
+}
+
+Recognizer::Recognizer(const SceneModelSet& models, const RecognitionParams& params)
+    : impl_(std::make_unique<Impl>(models, params)) {}
+
+Recognizer::~Recognizer() = default;
+Recognizer::Recognizer(Recognizer&&) noexcept = default;
+Recognizer& Recognizer::operator=(Recognizer&&) noexcept = default;
+
+const RecognitionParams& Recognizer::params() const { return impl_->params; }
+
+std::vector<SceneInstance> Recognizer::recognize(const std::vector<Observation>& input) const {
+  std::vector<Eigen::Quaterniond> input_q;
+  input_q.reserve(input.size());
+  for (const Observation& obs : input) input_q.push_back(Eigen::Quaterniond(obs.X_WO.linear()).normalized());
+
+  std::vector<SceneInstance> instances;
+  for (int s = 0; s < static_cast<int>(impl_->trees.size()); ++s) {
+    const CompiledTree& tree = impl_->trees[s];
+
+    // level by level from the deepest ISMs up to the root (Sec. IV-B)
+    std::vector<std::vector<Result>> results(tree.isms.size());
+    for (int h = static_cast<int>(tree.isms_at_height.size()) - 1; h >= 0; --h) {
+      for (const int i : tree.isms_at_height[h]) {
+        results[i] = impl_->evaluateIsm(tree.isms[i], input, input_q, results);
+      }
+    }
+
+    for (const Result& res : results[tree.root]) {
+      SceneInstance inst;
+      inst.scene = s;
+      inst.X_WF = makePose(res.p, res.q);
+      inst.confidence = res.confidence;
+      for (const int i : res.leaves) inst.matched.push_back(input[i]);
+      for (const ObjectKey& leaf : tree.leaves) {
+        const bool found = std::any_of(inst.matched.begin(), inst.matched.end(), [&](const Observation& o) {
+          return o.type == leaf.type && o.instance == leaf.instance;
+        });
+        if (!found) inst.missing.push_back(leaf);
+      }
+      instances.push_back(std::move(inst));
+    }
+  }
+  std::stable_sort(instances.begin(), instances.end(),
+                   [](const SceneInstance& a, const SceneInstance& b) { return a.confidence > b.confidence; });
+  return instances;
+}
+
+}  // namespace asr::ism

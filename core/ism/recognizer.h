@@ -1,0 +1,54 @@
+#pragma once
+// Scene recognition with trees of ISMs (paper Sec. IV-A, IV-B), reproducing the original
+// library's algorithm (ism-original.md 4): level by level from the deepest ISMs up, every object
+// votes for reference poses in a voxel grid, each occupied bin yields the best mutually consistent
+// set of votes, and every result of an ISM is an input object of its parent. Single-threaded and
+// deterministic.
+
+#include <memory>
+#include <vector>
+
+#include "core/geometry/pose.h"
+#include "core/ism/ism_model.h"
+#include "core/ism/rater.h"
+
+namespace asr::ism {
+
+struct RecognitionParams {
+  double sensitivity = 0.1;            // bin edge b (m); also the back-projection tolerance √3/2·b
+  double max_angle_deviation = 0.5235987755982988;  // θ_max (rad), 30°: back-projection tolerance
+  RaterType rater = RaterType::Simple;
+  bool self_vote_check = false;        // only reference self-votes may be origins where present
+};
+
+// One recognised scene instance (a root result).
+struct SceneInstance {
+  int scene = -1;                   // index into SceneModelSet::scenes
+  Pose3 X_WF = Pose3::Identity();   // pose of the scene reference in the world
+  double confidence = 0.0;          // (matched rated weight) / W of the root ISM; 1 when complete
+  std::vector<Observation> matched; // the input objects in this instance (each once)
+  std::vector<ObjectKey> missing;   // leaf objects of the scene's tree not matched
+};
+
+// Compiled, immutable recogniser for a set of scene models.
+class Recognizer {
+ public:
+  // Throws std::invalid_argument for invalid parameters or an inconsistent model.
+  Recognizer(const SceneModelSet& models, const RecognitionParams& params);
+  ~Recognizer();
+  Recognizer(Recognizer&&) noexcept;
+  Recognizer& operator=(Recognizer&&) noexcept;
+
+  // All root results of all scenes, by descending confidence (stable: ties keep scene order and
+  // then grid order). Input orientations are normalised. Type or instance ids that no model uses
+  // are ignored.
+  std::vector<SceneInstance> recognize(const std::vector<Observation>& input) const;
+
+  const RecognitionParams& params() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace asr::ism

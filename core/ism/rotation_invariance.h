@@ -1,0 +1,18 @@
+#pragma once
+// Normalisation of rotationally symmetric objects (cups, plates) before learning or recognition
+// (ism-original.md 6.3). Such objects are symmetric about their own Y axis, so their spin about Y
+// is not observable; votes stay consistent only if every observation fixes it the same way.
+
+#include "core/geometry/pose.h"
+
+namespace asr::ism {
+
+// The pose X_WO with its spin about its own Y axis replaced by a canonical one: the Y axis (and
+// the position) stay unchanged, and the X axis is the one that coincides with the X axis of the
+// reference frame X_WR once the object's Y axis is turned onto the reference Y axis along the
+// shortest arc. X_WR is the map frame (identity) or the pose of a chosen reference object.
+// The recorded story_1 data already holds normalised poses (map frame), so importers do not
+// apply this; simulated observations of symmetric objects must.
+Pose3 normalizeRotationInvariant(const Pose3& X_WO, const Pose3& X_WR = Pose3::Identity());
+
+}  // namespace asr::ism
