@@ -110,7 +110,8 @@ struct Recognizer::Impl {
   Impl(const SceneModelSet& models, const RecognitionParams& p);
   std::vector<Result> evaluateIsm(const CompiledIsm& ism, const std::vector<Observation>& input,
                                   const std::vector<Eigen::Quaterniond>& input_q,
-                                  const std::vector<std::vector<Result>>& results) const;
+                                  const std::vector<std::vector<Result>>& results,
+                                  int& voted_poses) const;
 };
 
 namespace {
@@ -234,7 +235,7 @@ Recognizer::Impl::Impl(const SceneModelSet& models, const RecognitionParams& p)
 std::vector<Result> Recognizer::Impl::evaluateIsm(
     const CompiledIsm& ism, const std::vector<Observation>& input,
     const std::vector<Eigen::Quaterniond>& input_q,
-    const std::vector<std::vector<Result>>& results) const {
+    const std::vector<std::vector<Result>>& results, int& voted_poses) const {
   // the voters: input objects of the object members, results of the child ISMs (4.6)
   std::vector<Voter> voters;
   for (int m = 0; m < static_cast<int>(ism.members.size()); ++m) {
@@ -277,6 +278,8 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(
       voted.push_back(vp);
     }
   }
+
+  voted_poses += static_cast<int>(voted.size());
 
   // within a bin, origins go by voter key, then by descending weight, then in voting order
   std::stable_sort(voted.begin(), voted.end(), [](const VotedPose& a, const VotedPose& b) {
@@ -407,7 +410,10 @@ Recognizer& Recognizer::operator=(Recognizer&&) noexcept = default;
 
 const RecognitionParams& Recognizer::params() const { return impl_->params; }
 
-std::vector<SceneInstance> Recognizer::recognize(const std::vector<Observation>& input) const {
+std::vector<SceneInstance> Recognizer::recognize(const std::vector<Observation>& input,
+                                                 RecognitionStats* stats) const {
+  RecognitionStats local;
+  local.voters = static_cast<int>(input.size());
   std::vector<Eigen::Quaterniond> input_q;
   input_q.reserve(input.size());
   for (const Observation& obs : input) input_q.push_back(Eigen::Quaterniond(obs.X_WO.linear()).normalized());
@@ -420,7 +426,8 @@ std::vector<SceneInstance> Recognizer::recognize(const std::vector<Observation>&
     std::vector<std::vector<Result>> results(tree.isms.size());
     for (int h = static_cast<int>(tree.isms_at_height.size()) - 1; h >= 0; --h) {
       for (const int i : tree.isms_at_height[h]) {
-        results[i] = impl_->evaluateIsm(tree.isms[i], input, input_q, results);
+        results[i] = impl_->evaluateIsm(tree.isms[i], input, input_q, results, local.voted_poses);
+        if (i != tree.root) local.voters += static_cast<int>(results[i].size());
       }
     }
 
@@ -441,6 +448,7 @@ std::vector<SceneInstance> Recognizer::recognize(const std::vector<Observation>&
   }
   std::stable_sort(instances.begin(), instances.end(),
                    [](const SceneInstance& a, const SceneInstance& b) { return a.confidence > b.confidence; });
+  if (stats) *stats = local;
   return instances;
 }
 

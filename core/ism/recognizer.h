@@ -30,6 +30,12 @@ struct SceneInstance {
   std::vector<ObjectKey> missing;   // leaf objects of the scene's tree not matched
 };
 
+// The size of the voting work of one call (as the original's voting cache reports it).
+struct RecognitionStats {
+  int voters = 0;       // input objects plus results of non-root ISMs fed to their parents
+  int voted_poses = 0;  // votes cast, over all ISMs
+};
+
 // Compiled, immutable recogniser for a set of scene models.
 class Recognizer {
  public:
@@ -42,7 +48,9 @@ class Recognizer {
   // All root results of all scenes, by descending confidence (stable: ties keep scene order and
   // then grid order). Input orientations are normalised. Type or instance ids that no model uses
   // are ignored.
-  std::vector<SceneInstance> recognize(const std::vector<Observation>& input) const;
+  // With `stats`, also the size of the voting work.
+  std::vector<SceneInstance> recognize(const std::vector<Observation>& input,
+                                       RecognitionStats* stats = nullptr) const;
 
   const RecognitionParams& params() const;
 

@@ -58,8 +58,8 @@ std::optional<Eigen::Quaterniond> readOrientation(Context& ctx, MapReader& map) 
   const auto wxyz = ctx.reader.numbers(f, {4});
   if (!wxyz) return std::nullopt;
   if (!isUnitQuaternion(*wxyz, kUnitTolerance)) {
-    ctx.reader.error(f, "must be a unit quaternion [w, x, y, z] (norm within 1e-3 of 1), got norm " +
-                            formatNumber(wxyz->norm()));
+    ctx.reader.error(f, "must be a unit quaternion [w, x, y, z] (norm within 1e-3 of 1), "
+                        "got norm " + formatNumber(wxyz->norm()));
     return std::nullopt;
   }
   // Accepted within the tolerance; made exactly unit so that rotations stay orthonormal.
@@ -112,7 +112,8 @@ void checkInsideRoom(Context& ctx, const YamlField& field, const Eigen::Vector3d
   if (inside) return;
   std::string room = "[0, " + formatNumber(r.x()) + "] x [0, " + formatNumber(r.y()) + "]";
   if (check_z) room += " x [0, " + formatNumber(r.z()) + "]";
-  ctx.reader.error(field, what + " " + formatPoint(point, check_z) + " is outside the room " + room);
+  ctx.reader.error(field,
+                   what + " " + formatPoint(point, check_z) + " is outside the room " + room);
 }
 
 void checkObjectType(Context& ctx, const YamlField& field, const std::string& type) {

@@ -27,7 +27,8 @@ asr::Scenario loadScenarioFromString(const std::string& yaml_text,
   const auto document = parseYamlDocument(yaml_text, sink);
   if (!document) sink.throwIfAny();
 
-  const std::filesystem::path file = std::filesystem::absolute(path_for_messages).lexically_normal();
+  const std::filesystem::path file =
+      std::filesystem::absolute(path_for_messages).lexically_normal();
   asr::Scenario scenario;
   scenario.source_path = file.string();
   scenario.name = file.stem().string();

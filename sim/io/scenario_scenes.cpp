@@ -68,7 +68,8 @@ std::optional<std::vector<Pose3>> readSlideSquare(Context& ctx, const YamlField&
   std::vector<Pose3> poses = slideSquare(rule);
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const std::size_t errors_before = ctx.reader.sink().size();
-    checkInsideRoom(ctx, field, poses[i].translation(), true, "sample " + std::to_string(i) + " at");
+    checkInsideRoom(ctx, field, poses[i].translation(), true,
+                    "sample " + std::to_string(i) + " at");
     if (ctx.reader.sink().size() != errors_before) return std::nullopt;  // one report suffices
   }
   return poses;

@@ -120,7 +120,8 @@ std::optional<Furniture> readFurniture(Context& ctx, const YamlField& field,
 
 World readWorld(Context& ctx, const YamlField& field) {
   World world;
-  MapReader m(ctx.reader, field, {"room", "boundary_walls", "wall_thickness", "walls", "furniture"});
+  MapReader m(ctx.reader, field,
+              {"room", "boundary_walls", "wall_thickness", "walls", "furniture"});
   if (!m.valid()) return world;
   if (const auto room_field = m.require("room")) {
     MapReader room(ctx.reader, *room_field, {"size"});

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 #include <stdexcept>
 
@@ -37,7 +38,8 @@ TEST(SlideSquare, FirstSamplesOfALargerGridStayInTheSquare) {
   for (const Pose3& X : poses) {
     EXPECT_LE(std::abs(X.translation().x() - 1.0), 0.05 + 1e-12);
     EXPECT_LE(std::abs(X.translation().y() - 2.0), 0.05 + 1e-12);
-    distinct.insert({std::lround(X.translation().x() * 1e6), std::lround(X.translation().y() * 1e6)});
+    distinct.insert(
+        {std::lround(X.translation().x() * 1e6), std::lround(X.translation().y() * 1e6)});
   }
   EXPECT_EQ(distinct.size(), 10u);
   // Consecutive samples are grid neighbours: the object slides, it does not jump.

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "core/geometry/angles.h"
 
@@ -126,8 +128,8 @@ TEST(ScenarioLoader, FullExampleLoadsEveryKey) {
 
   ASSERT_EQ(s.scenes.size(), 3u);
   EXPECT_EQ(s.scenes[1].trajectories[0].X_WO.size(), 16u);
-  EXPECT_EQ(s.scenes[2].recording_path,
-            fs::absolute(kScenarios + "/recordings/placeholder.sqlite").lexically_normal().string());
+  const fs::path recording = fs::absolute(kScenarios + "/recordings/placeholder.sqlite");
+  EXPECT_EQ(s.scenes[2].recording_path, recording.lexically_normal().string());
   EXPECT_EQ(s.scenes[2].recording_pattern, "gedeck");
   EXPECT_TRUE(s.scenes[2].trajectories.empty());
 
@@ -151,6 +153,29 @@ TEST(ScenarioLoader, FullExampleLoadsEveryKey) {
   EXPECT_NEAR(p.render.overview_fovy, degToRad(50), 1e-12);
   EXPECT_NEAR(s.robot.frustum.fovy, degToRad(20), 1e-12);
   EXPECT_NEAR(s.robot.max_angular_accel, degToRad(90), 1e-12);
+}
+
+// The annotated example in the format's documentation is valid and means the same as full.yaml.
+TEST(ScenarioLoader, DocumentationExampleLoads) {
+  std::ifstream in(std::string(ASR_SOURCE_DIR) + "/docs/scenario-format.md");
+  std::stringstream doc;
+  doc << in.rdbuf();
+  const std::string text = doc.str();
+  const auto section = text.find("## Complete example");
+  ASSERT_NE(section, std::string::npos);
+  const auto begin = text.find("```yaml\n", section);
+  ASSERT_NE(begin, std::string::npos);
+  const auto end = text.find("```", begin + 8);
+  ASSERT_NE(end, std::string::npos);
+  const Scenario example =
+      loadScenarioFromString(text.substr(begin + 8, end - begin - 8), kScenarios + "/doc.yaml");
+  const Scenario full = loadScenario(kScenarios + "/full.yaml");
+  EXPECT_EQ(example.name, full.name);
+  EXPECT_EQ(example.world.furniture.size(), full.world.furniture.size());
+  EXPECT_EQ(example.scenes.size(), full.scenes.size());
+  EXPECT_EQ(example.scenes[1].trajectories[0].X_WO.size(), 16u);
+  EXPECT_EQ(example.constellations.size(), full.constellations.size());
+  EXPECT_EQ(example.parameters.recognition.rater, full.parameters.recognition.rater);
 }
 
 TEST(ScenarioLoader, RelativePathsResolveAgainstThePathForMessages) {
