@@ -7,11 +7,10 @@
 // SceneModelSet::type_names (e.g. "Cup", "marker_3"), instance ids index
 // SceneModelSet::instance_ids (the recorded observedId string, e.g. "011021054100").
 
+#include <Eigen/Geometry>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "core/geometry/pose.h"
 
@@ -26,8 +25,8 @@ struct ObjectKey {
 
 // One observed object: what recognition takes as input.
 struct Observation {
-  int type = -1;      // index into SceneModelSet::type_names
-  int instance = -1;  // index into SceneModelSet::instance_ids
+  int type = -1;                   // index into SceneModelSet::type_names
+  int instance = -1;               // index into SceneModelSet::instance_ids
   Pose3 X_WO = Pose3::Identity();  // object pose in the world (metres)
   double weight = 1.0;             // weight in the confidence sum; 1 for a real object
 };
@@ -66,32 +65,33 @@ Pose3 backProject(const Pose3& X_WF, const Vote& vote);
 // One member (voter) of an ISM: either a real object (type, instance) or a child ISM of the same
 // tree, whose recognition results vote in this ISM like objects (Sec. IV-B).
 struct IsmMember {
-  ObjectKey object;     // the voting object; {-1, -1} for a child-ISM member
-  int child_ism = -1;   // index into IsmTree::isms of the child ISM; -1 for an object member
-  int vote_begin = 0;   // first vote of this member in Ism::votes
-  int vote_count = 0;   // number of votes (one per demonstration time step)
+  ObjectKey object;    // the voting object; {-1, -1} for a child-ISM member
+  int child_ism = -1;  // index into IsmTree::isms of the child ISM; -1 for an object member
+  int vote_begin = 0;  // first vote of this member in Ism::votes
+  int vote_count = 0;  // number of votes (one per demonstration time step)
 
   bool isChildIsm() const { return child_ism >= 0; }
 };
 
 // One ISM: a star of relations from its members towards its reference member (Sec. IV-A).
 struct Ism {
-  std::string name;                 // e.g. "gedeck" (root) or "gedeck_sub0"
-  std::vector<IsmMember> members;   // in a fixed order; a member's index is its key in recognition
-  std::vector<Vote> votes;          // all votes, member by member, contiguous (see IsmMember)
-  int reference_member = -1;        // index into members of the reference object o_F
-  double expected_max_weight = 0;   // W: number of leaf objects below this ISM (confidence denominator)
-  int parent = -1;                  // index into IsmTree::isms of the parent; -1 for the root
-  std::vector<int> children;        // indices into IsmTree::isms of the child ISMs
-  int height = 0;                   // depth below the root (root 0); recognition runs deepest first
+  std::string name;                // e.g. "gedeck" (root) or "gedeck_sub0"
+  std::vector<IsmMember> members;  // in a fixed order; a member's index is its key in recognition
+  std::vector<Vote> votes;         // all votes, member by member, contiguous (see IsmMember)
+  int reference_member = -1;       // index into members of the reference object o_F
+  double expected_max_weight =
+      0;                      // W: number of leaf objects below this ISM (confidence denominator)
+  int parent = -1;            // index into IsmTree::isms of the parent; -1 for the root
+  std::vector<int> children;  // indices into IsmTree::isms of the child ISMs
+  int height = 0;             // depth below the root (root 0); recognition runs deepest first
 };
 
 // A hierarchical ISM (tree of ISMs, Sec. IV-B) for one scene. isms[root] is the root ISM.
 struct IsmTree {
   std::string scene_name;  // the scene (= root ISM name)
   std::vector<Ism> isms;
-  int root = 0;            // index into isms of the root
-  int max_height = 0;      // the largest Ism::height in the tree
+  int root = 0;        // index into isms of the root
+  int max_height = 0;  // the largest Ism::height in the tree
 };
 
 // Several scene models recognised together, with the name tables their ids refer to.
@@ -111,7 +111,8 @@ int findName(const std::vector<std::string>& table, const std::string& name);
 struct Track {
   int type = -1;      // index into the type name table the demonstration was loaded with
   int instance = -1;  // index into the instance id table
-  std::vector<std::optional<Pose3>> poses;  // X_WO per time step; nullopt where the object is absent
+  std::vector<std::optional<Pose3>>
+      poses;  // X_WO per time step; nullopt where the object is absent
 };
 
 // One demonstration of a scene: all tracks share the same time steps.

@@ -35,19 +35,19 @@ bool isSelfVote(const Vote& v) {
 
 // A vote with its polar encoding expanded into offsets, precomputed once per model.
 struct CompiledVote {
-  Eigen::Vector3d d_OF;      // position of F in the frame of o: R(objectToRefQuat) x̂ radius
-  Eigen::Quaterniond q_OF;   // objectToRefPoseQuat
-  Eigen::Vector3d d_FO;      // position of o in the frame of F: R(refToObjectQuat) x̂ radius
-  Eigen::Quaterniond q_FO;   // refToObjectPoseQuat
-  bool self_vote = false;    // a vote of the reference object on its own pose
+  Eigen::Vector3d d_OF;     // position of F in the frame of o: R(objectToRefQuat) x̂ radius
+  Eigen::Quaterniond q_OF;  // objectToRefPoseQuat
+  Eigen::Vector3d d_FO;     // position of o in the frame of F: R(refToObjectQuat) x̂ radius
+  Eigen::Quaterniond q_FO;  // refToObjectPoseQuat
+  bool self_vote = false;   // a vote of the reference object on its own pose
 };
 
 struct CompiledMember {
-  ObjectKey key;       // object member; {-1, -1} for a child ISM
-  int child = -1;      // child ISM index in the tree
+  ObjectKey key;   // object member; {-1, -1} for a child ISM
+  int child = -1;  // child ISM index in the tree
   int vote_begin = 0;
   int vote_count = 0;
-  int rank = 0;        // position in the order in which a bin tries origins
+  int rank = 0;  // position in the order in which a bin tries origins
 };
 
 struct CompiledIsm {
@@ -85,7 +85,7 @@ struct VotedPose {
   Eigen::Quaterniond q_FO;  // the vote's orientation of the source relative to the reference
   Eigen::Vector3d src_p;    // the source object's actual pose
   Eigen::Quaterniond src_q;
-  double weight = 1.0;      // the source's weight
+  double weight = 1.0;  // the source's weight
   int member = -1;
   int voter = -1;
   int rank = 0;
@@ -96,8 +96,8 @@ struct Result {
   Eigen::Vector3d p;
   Eigen::Quaterniond q;
   double confidence = 0;
-  double weight = 0;         // unnormalised score: sum of the matched (rated) weights
-  std::vector<int> leaves;   // matched input objects, sorted, distinct
+  double weight = 0;        // unnormalised score: sum of the matched (rated) weights
+  std::vector<int> leaves;  // matched input objects, sorted, distinct
 };
 
 }  // namespace
@@ -232,26 +232,33 @@ Recognizer::Impl::Impl(const SceneModelSet& models, const RecognitionParams& p)
   for (const IsmTree& tree : models.scenes) trees.push_back(compileTree(models, tree));
 }
 
-std::vector<Result> Recognizer::Impl::evaluateIsm(
-    const CompiledIsm& ism, const std::vector<Observation>& input,
-    const std::vector<Eigen::Quaterniond>& input_q,
-    const std::vector<std::vector<Result>>& results, int& voted_poses) const {
-  // the voters: input objects of the object members, results of the child ISMs (4.6)
+std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
+                                                  const std::vector<Observation>& input,
+                                                  const std::vector<Eigen::Quaterniond>& input_q,
+                                                  const std::vector<std::vector<Result>>& results,
+                                                  int& voted_poses) const {
+  // the voters in the original's order: input objects as given, then the results of the child
+  // ISMs (4.6), child by child in name order, each in grid order
   std::vector<Voter> voters;
-  for (int m = 0; m < static_cast<int>(ism.members.size()); ++m) {
+  for (int i = 0; i < static_cast<int>(input.size()); ++i) {
+    for (int m = 0; m < static_cast<int>(ism.members.size()); ++m) {
+      const CompiledMember& member = ism.members[m];
+      if (member.child >= 0 || input[i].type != member.key.type ||
+          input[i].instance != member.key.instance)
+        continue;
+      voters.push_back(Voter{input[i].X_WO.translation(), input_q[i], input_q[i].toRotationMatrix(),
+                             input[i].weight, m, i, -1});
+    }
+  }
+  std::vector<int> by_rank(ism.members.size());
+  for (int m = 0; m < static_cast<int>(ism.members.size()); ++m) by_rank[ism.members[m].rank] = m;
+  for (const int m : by_rank) {
     const CompiledMember& member = ism.members[m];
-    if (member.child >= 0) {
-      const std::vector<Result>& child_results = results[member.child];
-      for (int r = 0; r < static_cast<int>(child_results.size()); ++r) {
-        const Result& res = child_results[r];
-        voters.push_back(Voter{res.p, res.q, res.q.toRotationMatrix(), res.weight, m, -1, r});
-      }
-    } else {
-      for (int i = 0; i < static_cast<int>(input.size()); ++i) {
-        if (input[i].type != member.key.type || input[i].instance != member.key.instance) continue;
-        voters.push_back(Voter{input[i].X_WO.translation(), input_q[i],
-                               input_q[i].toRotationMatrix(), input[i].weight, m, i, -1});
-      }
+    if (member.child < 0) continue;
+    const std::vector<Result>& child_results = results[member.child];
+    for (int r = 0; r < static_cast<int>(child_results.size()); ++r) {
+      const Result& res = child_results[r];
+      voters.push_back(Voter{res.p, res.q, res.q.toRotationMatrix(), res.weight, m, -1, r});
     }
   }
   if (voters.empty()) return {};
@@ -281,17 +288,21 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(
 
   voted_poses += static_cast<int>(voted.size());
 
-  // within a bin, origins go by voter key, then by descending weight, then in voting order
-  std::stable_sort(voted.begin(), voted.end(), [](const VotedPose& a, const VotedPose& b) {
-    if (a.rank != b.rank) return a.rank < b.rank;
-    return a.weight > b.weight;
-  });
+  // the order in which a bin tries origins: by voter key, within a key by descending weight.
+  // Equal weights keep the order that the original's unstable std::sort by weight leaves
+  // (libstdc++), which decides which of equally good origins becomes a sub-ISM's reference pose
+  // and so the votes of its parent; the golden parity test depends on it.
+  std::sort(voted.begin(), voted.end(),
+            [](const VotedPose& a, const VotedPose& b) { return a.weight > b.weight; });
+  std::stable_sort(voted.begin(), voted.end(),
+                   [](const VotedPose& a, const VotedPose& b) { return a.rank < b.rank; });
   VotingSpace space(params.sensitivity);
   for (int i = 0; i < static_cast<int>(voted.size()); ++i) space.insert(voted[i].p, i);
   space.sortBins();
 
   const int n_members = static_cast<int>(ism.members.size());
   const double r2 = rater.maxDistanceSquared();
+  const bool simple = rater.type() == RaterType::Simple;
   std::vector<int> neighbourhood;
   std::vector<double> best(n_members);
   std::vector<int> best_voter(n_members);
@@ -341,6 +352,9 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(
       for (const int c : neighbourhood) {
         const VotedPose& cand = voted[c];
         if (cand.member == origin.member) continue;
+        // with SimpleRater the rating is the weight: a lighter or equal vote cannot replace the
+        // best
+        if (simple && best_voter[cand.member] >= 0 && cand.weight <= best[cand.member]) continue;
         if ((cand.p - origin.p).squaredNorm() > r2) continue;
         const double d2 = (origin.p + R_origin * cand.d_FO - cand.src_p).squaredNorm();
         if (!rater.acceptsDistanceSquared(d2)) continue;
@@ -383,7 +397,8 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(
       if (voter.input >= 0) {
         res.leaves = mergeSorted(res.leaves, {voter.input});
       } else {
-        res.leaves = mergeSorted(res.leaves, results[ism.members[voter.member].child][voter.result].leaves);
+        res.leaves =
+            mergeSorted(res.leaves, results[ism.members[voter.member].child][voter.result].leaves);
       }
     }
 
@@ -416,7 +431,8 @@ std::vector<SceneInstance> Recognizer::recognize(const std::vector<Observation>&
   local.voters = static_cast<int>(input.size());
   std::vector<Eigen::Quaterniond> input_q;
   input_q.reserve(input.size());
-  for (const Observation& obs : input) input_q.push_back(Eigen::Quaterniond(obs.X_WO.linear()).normalized());
+  for (const Observation& obs : input)
+    input_q.push_back(Eigen::Quaterniond(obs.X_WO.linear()).normalized());
 
   std::vector<SceneInstance> instances;
   for (int s = 0; s < static_cast<int>(impl_->trees.size()); ++s) {
@@ -438,16 +454,18 @@ std::vector<SceneInstance> Recognizer::recognize(const std::vector<Observation>&
       inst.confidence = res.confidence;
       for (const int i : res.leaves) inst.matched.push_back(input[i]);
       for (const ObjectKey& leaf : tree.leaves) {
-        const bool found = std::any_of(inst.matched.begin(), inst.matched.end(), [&](const Observation& o) {
-          return o.type == leaf.type && o.instance == leaf.instance;
-        });
+        const bool found =
+            std::any_of(inst.matched.begin(), inst.matched.end(), [&](const Observation& o) {
+              return o.type == leaf.type && o.instance == leaf.instance;
+            });
         if (!found) inst.missing.push_back(leaf);
       }
       instances.push_back(std::move(inst));
     }
   }
-  std::stable_sort(instances.begin(), instances.end(),
-                   [](const SceneInstance& a, const SceneInstance& b) { return a.confidence > b.confidence; });
+  std::stable_sort(
+      instances.begin(), instances.end(),
+      [](const SceneInstance& a, const SceneInstance& b) { return a.confidence > b.confidence; });
   if (stats) *stats = local;
   return instances;
 }

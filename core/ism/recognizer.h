@@ -15,19 +15,19 @@
 namespace asr::ism {
 
 struct RecognitionParams {
-  double sensitivity = 0.1;            // bin edge b (m); also the back-projection tolerance √3/2·b
+  double sensitivity = 0.1;  // bin edge b (m); also the back-projection tolerance √3/2·b
   double max_angle_deviation = 0.5235987755982988;  // θ_max (rad), 30°: back-projection tolerance
   RaterType rater = RaterType::Simple;
-  bool self_vote_check = false;        // only reference self-votes may be origins where present
+  bool self_vote_check = false;  // only reference self-votes may be origins where present
 };
 
 // One recognised scene instance (a root result).
 struct SceneInstance {
-  int scene = -1;                   // index into SceneModelSet::scenes
-  Pose3 X_WF = Pose3::Identity();   // pose of the scene reference in the world
-  double confidence = 0.0;          // (matched rated weight) / W of the root ISM; 1 when complete
-  std::vector<Observation> matched; // the input objects in this instance (each once)
-  std::vector<ObjectKey> missing;   // leaf objects of the scene's tree not matched
+  int scene = -1;                    // index into SceneModelSet::scenes
+  Pose3 X_WF = Pose3::Identity();    // pose of the scene reference in the world
+  double confidence = 0.0;           // (matched rated weight) / W of the root ISM; 1 when complete
+  std::vector<Observation> matched;  // the input objects in this instance (each once)
+  std::vector<ObjectKey> missing;    // leaf objects of the scene's tree not matched
 };
 
 // The size of the voting work of one call (as the original's voting cache reports it).

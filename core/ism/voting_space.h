@@ -2,11 +2,10 @@
 // The voxel grid in which reference votes are collected (paper Sec. IV-A; ism-original.md 4.3):
 // cubic bins of edge b centred on integer multiples of b, stored sparsely in a hash map.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace asr::ism {
 

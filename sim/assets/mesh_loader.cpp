@@ -166,7 +166,7 @@ TriangleMesh loadMesh(const std::string& path, const MeshUnits& units) {
   TriangleMesh mesh = flattener.take();
   if (mesh.triangleCount() == 0) fail(path, "the file has no triangles");
   for (const auto& p : mesh.positions) {
-    if (false) fail(path, "the file has non-finite vertex coordinates");
+    if (!p.allFinite()) fail(path, "the file has non-finite vertex coordinates");
   }
   repairNormals(mesh);
   return mesh;

@@ -21,7 +21,8 @@ constexpr double kIdentityTolerance = 1e-5;
 class Database {
  public:
   explicit Database(const std::string& path) : path_(path) {
-    if (!std::filesystem::is_regular_file(path)) fail("file does not exist or is not a regular file");
+    if (!std::filesystem::is_regular_file(path))
+      fail("file does not exist or is not a regular file");
     if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
       const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
       sqlite3_close(db_);
@@ -83,7 +84,8 @@ class Database {
 
   // A column as a double; SQL NULL gives NaN so that the row checks reject it.
   static double real(sqlite3_stmt* s, int col) {
-    return sqlite3_column_type(s, col) == SQLITE_NULL ? std::nan("") : sqlite3_column_double(s, col);
+    return sqlite3_column_type(s, col) == SQLITE_NULL ? std::nan("")
+                                                      : sqlite3_column_double(s, col);
   }
 
  private:
@@ -134,16 +136,17 @@ ism::SceneModelSet loadIsmModels(const std::string& sqlite_path, const std::stri
   std::map<int, std::string> pattern_name;
   std::map<int, double> pattern_weight;
   std::map<std::string, int> pattern_by_name;
-  db.forEachRow("SELECT id, name, expectedMaxWeight FROM model_patterns ORDER BY id", [&](sqlite3_stmt* s) {
-    const int id = sqlite3_column_int(s, 0);
-    const std::string name = Database::text(s, 1);
-    const double w = Database::real(s, 2);
-    if (name.empty()) db.failRow("model_patterns", id, "empty name");
-    if (!(w > 0)) db.failRow("model_patterns", id, "expectedMaxWeight must be > 0");
-    pattern_name[id] = name;
-    pattern_weight[id] = w;
-    pattern_by_name[name] = id;
-  });
+  db.forEachRow("SELECT id, name, expectedMaxWeight FROM model_patterns ORDER BY id",
+                [&](sqlite3_stmt* s) {
+                  const int id = sqlite3_column_int(s, 0);
+                  const std::string name = Database::text(s, 1);
+                  const double w = Database::real(s, 2);
+                  if (name.empty()) db.failRow("model_patterns", id, "empty name");
+                  if (!(w > 0)) db.failRow("model_patterns", id, "expectedMaxWeight must be > 0");
+                  pattern_name[id] = name;
+                  pattern_weight[id] = w;
+                  pattern_by_name[name] = id;
+                });
   std::map<int, std::string> object_type;
   db.forEachRow("SELECT id, type FROM model_objects", [&](sqlite3_stmt* s) {
     object_type[sqlite3_column_int(s, 0)] = Database::text(s, 1);
@@ -158,11 +161,14 @@ ism::SceneModelSet loadIsmModels(const std::string& sqlite_path, const std::stri
         const long long id = sqlite3_column_int64(s, 0);
         const int pattern = sqlite3_column_int(s, 1);
         const int object = sqlite3_column_int(s, 2);
-        if (!pattern_name.count(pattern)) db.failRow("model_votes", id, "unknown patternId " + std::to_string(pattern));
-        if (!object_type.count(object)) db.failRow("model_votes", id, "unknown objectId " + std::to_string(object));
+        if (!pattern_name.count(pattern))
+          db.failRow("model_votes", id, "unknown patternId " + std::to_string(pattern));
+        if (!object_type.count(object))
+          db.failRow("model_votes", id, "unknown objectId " + std::to_string(object));
         ism::Vote v;
         v.radius = Database::real(s, 4);
-        if (!std::isfinite(v.radius) || v.radius < 0) db.failRow("model_votes", id, "radius is not a finite number >= 0");
+        if (!std::isfinite(v.radius) || v.radius < 0)
+          db.failRow("model_votes", id, "radius is not a finite number >= 0");
         v.objectToRefQuat = readQuaternion(db, s, 5, "model_votes", id, "qw..qz");
         v.objectToRefPoseQuat = readQuaternion(db, s, 9, "model_votes", id, "qw2..qz2");
         v.refToObjectQuat = readQuaternion(db, s, 13, "model_votes", id, "qpw..qpz");
@@ -190,8 +196,8 @@ ism::SceneModelSet loadIsmModels(const std::string& sqlite_path, const std::stri
       if (child->second == pattern) db.fail("ISM '" + m.type + "' votes in itself (model_votes)");
       const auto [it, added] = parent_of.emplace(child->second, pattern);
       if (!added && it->second != pattern) {
-        db.fail("ISM '" + m.type + "' is a member of both '" + pattern_name[it->second] + "' and '" +
-                pattern_name[pattern] + "' (model_votes)");
+        db.fail("ISM '" + m.type + "' is a member of both '" + pattern_name[it->second] +
+                "' and '" + pattern_name[pattern] + "' (model_votes)");
       }
     }
   }
@@ -227,7 +233,8 @@ ism::SceneModelSet loadIsmModels(const std::string& sqlite_path, const std::stri
       for (const MemberRows& m : members_of[p]) {
         const auto child = pattern_by_name.find(m.type);
         if (child == pattern_by_name.end()) continue;
-        if (index_of.count(child->second)) db.fail("ISM tree of '" + tree.scene_name + "' has a cycle");
+        if (index_of.count(child->second))
+          db.fail("ISM tree of '" + tree.scene_name + "' has a cycle");
         index_of[child->second] = static_cast<int>(index_of.size());
         todo.push(child->second);
       }
@@ -249,18 +256,21 @@ ism::SceneModelSet loadIsmModels(const std::string& sqlite_path, const std::stri
           member.child_ism = index_of[child->second];
           ism.children.push_back(member.child_ism);
         } else {
-          member.object = {ism::internName(out.type_names, m.type), ism::internName(out.instance_ids, m.observed_id)};
+          member.object = {ism::internName(out.type_names, m.type),
+                           ism::internName(out.instance_ids, m.observed_id)};
         }
         member.vote_begin = static_cast<int>(ism.votes.size());
         member.vote_count = static_cast<int>(m.votes.size());
         ism.votes.insert(ism.votes.end(), m.votes.begin(), m.votes.end());
-        if (ism.reference_member < 0 && std::all_of(m.votes.begin(), m.votes.end(), isReferenceVote)) {
+        if (ism.reference_member < 0 &&
+            std::all_of(m.votes.begin(), m.votes.end(), isReferenceVote)) {
           ism.reference_member = static_cast<int>(ism.members.size());
         }
         ism.members.push_back(member);
       }
       if (ism.reference_member < 0) {
-        db.fail("ISM '" + ism.name + "' has no reference member (no member whose votes all have radius 0 "
+        db.fail("ISM '" + ism.name +
+                "' has no reference member (no member whose votes all have radius 0 "
                 "and identity qw2..qz2)");
       }
     }
@@ -286,7 +296,7 @@ std::vector<ism::Demonstration> loadRecordings(const std::string& sqlite_path,
     demo.scene_name = scene_name;
 
     // the poses of the scene's sets in set order; a new set id starts a new time step
-    std::map<std::pair<int, int>, int> track_of;  // (type, instance) -> track index
+    std::map<std::pair<int, int>, int> track_of;            // (type, instance) -> track index
     std::vector<std::vector<std::pair<int, Pose3>>> steps;  // per time step: (track, pose)
     int current_set = -1;
     db.forEachRow(
@@ -309,7 +319,8 @@ std::vector<ism::Demonstration> loadRecordings(const std::string& sqlite_path,
           const auto [it, added] = track_of.emplace(key, static_cast<int>(track_of.size()));
           for (const auto& [track, pose] : steps.back()) {
             if (track == it->second) {
-              db.failRow("recorded_poses", id, "a second pose of the same object in set " + std::to_string(set));
+              db.failRow("recorded_poses", id,
+                         "a second pose of the same object in set " + std::to_string(set));
             }
           }
           steps.back().emplace_back(it->second, makePose(p, q));

@@ -24,7 +24,8 @@ class RecordingError : public std::runtime_error {
 // identity qw2..qz2. Members are ordered by their first vote row, votes by row id. With
 // `only_scene`, only that root's tree is returned (RecordingError listing the roots if absent).
 // Each tree holds its root at index 0 and the other ISMs in breadth-first order.
-ism::SceneModelSet loadIsmModels(const std::string& sqlite_path, const std::string& only_scene = "");
+ism::SceneModelSet loadIsmModels(const std::string& sqlite_path,
+                                 const std::string& only_scene = "");
 
 // The recorded demonstrations, one per recorded_patterns row (ascending id). Time steps are the
 // scene's recorded_sets in ascending id order; sets without poses are dropped (as the original

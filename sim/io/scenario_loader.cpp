@@ -27,8 +27,10 @@ asr::Scenario loadScenarioFromString(const std::string& yaml_text,
   const auto document = parseYamlDocument(yaml_text, sink);
   if (!document) sink.throwIfAny();
 
-  const std::filesystem::path file =
-      std::filesystem::absolute(path_for_messages).lexically_normal();
+  std::error_code ec;
+  std::filesystem::path file = std::filesystem::absolute(path_for_messages, ec);
+  if (ec) file = path_for_messages;  // e.g. an empty name: relative paths resolve against "."
+  file = file.lexically_normal();
   asr::Scenario scenario;
   scenario.source_path = file.string();
   scenario.name = file.stem().string();

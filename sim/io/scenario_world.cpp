@@ -73,6 +73,7 @@ std::optional<Furniture> readFurniture(Context& ctx, const YamlField& field,
 
   // The kind decides which of size / mesh / levels are required, allowed or forbidden.
   const std::string kind_name = kind_field ? kind_field->node.Scalar() : "box";
+  bool size_valid = false;
   if (f.kind == FurnitureKind::Mesh) {
     if (const auto size = m.get("size")) {
       ctx.reader.error(*size, "not allowed for kind mesh (the mesh gives the size)");
@@ -93,6 +94,7 @@ std::optional<Furniture> readFurniture(Context& ctx, const YamlField& field,
     if (const auto size = m.require("size")) {
       const auto s = ctx.reader.numbers(*size, {3}, NumberRange::positive());
       ok = ok && s.has_value();
+      size_valid = s.has_value();
       if (s) f.size = *s;
     } else {
       ok = false;
@@ -105,7 +107,9 @@ std::optional<Furniture> readFurniture(Context& ctx, const YamlField& field,
     }
     const auto items = ctx.reader.list(*levels);
     if (!items) return std::nullopt;
-    const NumberRange range = NumberRange::leftOpen(0.0, f.size.z());
+    // Without a valid size the height is unknown; the size error is reported already.
+    const NumberRange range = size_valid ? NumberRange::leftOpen(0.0, f.size.z())
+                                         : NumberRange::positive();
     for (const auto& item : *items) {
       const auto level = ctx.reader.number(item, range);
       ok = ok && level.has_value();

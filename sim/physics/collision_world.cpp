@@ -159,7 +159,7 @@ bool CollisionWorld::cylinderCollides(double x, double y, double radius, double 
                                       double tolerance) const {
   constexpr double kFloorClearance = 0.02;
   const double h = std::max(height - kFloorClearance, 1e-3);
-  btCylinderShapeZ cylinder(btVector3(btScalar(radius), btScalar(radius), btScalar(h / 2)));
+  btCylinderShapeZ cylinder{btVector3(btScalar(radius), btScalar(radius), btScalar(h / 2))};
   btCollisionObject probe;
   probe.setCollisionShape(&cylinder);
   probe.setWorldTransform(toBt(Pose3(Eigen::Translation3d(x, y, kFloorClearance + h / 2))));

@@ -102,13 +102,13 @@ TEST(LearningTreeTest, FlatModeLearnsOneIsm) {
 }
 
 TEST(LearningTreeTest, NoStableRelationGivesOneRootIsm) {
-  // Three objects circling independently: every pair breaks its direction.
+  // One still object, two circling it in opposite directions: every pair breaks its direction.
   std::vector<Pose3> a, b, c;
   for (int t = 0; t < 40; ++t) {
     const double phi = 2 * M_PI * t / 20;
     a.push_back(at(0, 0));
     b.push_back(at(std::cos(phi), std::sin(phi)));
-    c.push_back(at(3 + std::cos(-2 * phi), std::sin(-2 * phi)));
+    c.push_back(at(2 * std::cos(-2 * phi), 2 * std::sin(-2 * phi)));
   }
   Demonstration demo{"loose", {track(0, a), track(1, b), track(2, c)}};
   const IsmTree tree = learnSceneModel(demo);

@@ -18,7 +18,7 @@ constexpr int kSteps = 20;
 Pose3 at(double x, double y, double yaw) { return makePlanarPose(x, y, yaw, 0.8); }
 
 // Objects 0, 1 still; objects 2, 3 circling at 1 m, 3 wobbling by 1 cm around its place beside 2
-// (so that every vote of 3 differs). Learnt as root(sub0(0, 1), sub1(2, 3)).
+// (so that every relative pose of 2 and 3 differs). Learnt as root(sub0(0, 1), sub1(2, 3)).
 Demonstration demonstration() {
   Demonstration demo;
   demo.scene_name = "pairs";
@@ -42,7 +42,14 @@ class PredictionTest : public ::testing::Test {
     models_.type_names = {"a", "b", "c", "d"};
     models_.instance_ids = {"0"};
     addSceneModel(models_, learnSceneModel(demo_));
-    ASSERT_EQ(models_.scenes[0].isms.size(), 3u);
+    const IsmTree& tree = models_.scenes[0];
+    ASSERT_EQ(tree.isms.size(), 3u);
+    // sub1 relates objects 2 and 3; `moving_` is its non-reference member.
+    const Ism& sub1 = tree.isms[tree.isms[0].members[1].child_ism];
+    sub1_ = &sub1;
+    moving_member_ = 1 - sub1.reference_member;
+    moving_ = sub1.members[moving_member_].object.type;
+    others_ = {{0, 0}, {1, 0}, {5 - moving_, 0}};
   }
 
   std::vector<Observation> setWithout(int t, int removed) const {
@@ -74,6 +81,10 @@ class PredictionTest : public ::testing::Test {
   Demonstration demo_ = demonstration();
   SceneModelSet models_;
   RecognitionParams params_;
+  const Ism* sub1_ = nullptr;
+  int moving_member_ = -1;
+  int moving_ = -1;               // type of sub1's non-reference object (2 or 3)
+  std::vector<ObjectKey> others_;  // every object but that one
 };
 
 TEST_F(PredictionTest, ShortestPathsAreShortestAndPredictOnlyMissingObjects) {
@@ -94,12 +105,11 @@ TEST_F(PredictionTest, PredictedPosesChainTheBackProjections) {
   const IsmTree& tree = models_.scenes[0];
   const Pose3 X_WF = at(1.0, -2.0, 0.7);
   const Ism& root = tree.isms[0];
-  const Ism& sub1 = tree.isms[root.members[1].child_ism];
   const Vote& v_root = root.votes[root.members[1].vote_begin + 7];
-  const Vote& v_sub = sub1.votes[sub1.members[1].vote_begin + 3];
+  const Vote& v_sub = sub1_->votes[sub1_->members[moving_member_].vote_begin + 3];
   const Pose3 expected = backProject(backProject(X_WF, v_root), v_sub);
   std::mt19937_64 rng(1);
-  const auto cloud = predictor.predict(X_WF, {{0, 0}, {1, 0}, {2, 0}}, rng);
+  const auto cloud = predictor.predict(X_WF, others_, rng);
   ASSERT_EQ(cloud.size(), static_cast<std::size_t>(kSteps * kSteps));
   const Pose3& got = cloud[7 * kSteps + 3].X_WO;  // last edge fastest
   EXPECT_LT((got.translation() - expected.translation()).norm(), 1e-12);
@@ -123,7 +133,7 @@ TEST_F(PredictionTest, TrueMissingPoseIsCoveredByBothPredictors) {
 
 TEST_F(PredictionTest, SameSeedSameCloudOtherSeedOtherCloud) {
   const ShortestPathPredictor predictor(models_, 0, {200});
-  const SceneInstance instance = recognise(setWithout(5, 3));
+  const SceneInstance instance = recognise(setWithout(5, moving_));
   std::mt19937_64 a(7), b(7), c(8);
   const auto ca = predictor.predict(instance, a);
   const auto cb = predictor.predict(instance, b);
@@ -148,21 +158,21 @@ std::set<std::vector<double>> distinctPositions(const std::vector<PredictedPose>
 
 TEST_F(PredictionTest, ExhaustiveCountsAndCap) {
   const ExhaustivePredictor uncapped(models_, 0, {});
-  // Object 3 (member of sub1, not its reference): 20 x 20 combinations; object 2 is sub1's
-  // reference: its self-votes count once, 20 x 1.
-  EXPECT_EQ(uncapped.combinationCount(3), 400.0);
-  EXPECT_EQ(uncapped.combinationCount(2), 20.0);
+  // sub1's non-reference object: 20 x 20 combinations; its reference's self-votes count once,
+  // 20 x 1 (leaves in the order 0, 1, 2, 3).
+  EXPECT_EQ(uncapped.combinationCount(moving_), 400.0);
+  EXPECT_EQ(uncapped.combinationCount(5 - moving_), 20.0);
   std::mt19937_64 rng(3);
-  const auto all = uncapped.predict(Pose3::Identity(), {{0, 0}, {1, 0}, {2, 0}}, rng);
+  const auto all = uncapped.predict(Pose3::Identity(), others_, rng);
   EXPECT_EQ(all.size(), 400u);
   EXPECT_EQ(distinctPositions(all).size(), 400u);
 
   for (const int cap : {50, 150}) {  // far above the cap (rejection) and near it (shuffle)
     const ExhaustivePredictor capped(models_, 0, {cap});
     std::mt19937_64 r1(5), r2(5), r3(6);
-    const auto c1 = capped.predict(Pose3::Identity(), {{0, 0}, {1, 0}, {2, 0}}, r1);
-    const auto c2 = capped.predict(Pose3::Identity(), {{0, 0}, {1, 0}, {2, 0}}, r2);
-    const auto c3 = capped.predict(Pose3::Identity(), {{0, 0}, {1, 0}, {2, 0}}, r3);
+    const auto c1 = capped.predict(Pose3::Identity(), others_, r1);
+    const auto c2 = capped.predict(Pose3::Identity(), others_, r2);
+    const auto c3 = capped.predict(Pose3::Identity(), others_, r3);
     ASSERT_EQ(c1.size(), static_cast<std::size_t>(cap));
     EXPECT_EQ(distinctPositions(c1).size(), static_cast<std::size_t>(cap));  // no repeats
     EXPECT_EQ(distinctPositions(c1), distinctPositions(c2));

@@ -197,7 +197,7 @@ TEST(IsmModelFileTest, BadFilesGiveFileLineAndKey) {
       {replaced("reference: 1", "reference: 2"), "bad.yaml:10:20: scenes[0].isms[0].reference: member index 2 out of range"},
       {replaced("[0.5, 1, 0, 0, 0,", "[0.5, 1, 0, 0,"), "bad.yaml:15:17: scenes[0].isms[0].members[0].votes[0]: a vote has 18 entries"},
       {replaced("[0.5,", "[abc,"), "bad.yaml:15:18: scenes[0].isms[0].members[0].votes[0][0]: 'abc' is not a finite number"},
-      {replaced("[0.5, 1, 0, 0, 0, 1", "[0.5, 1, 0, 0, 0, 2"), "bad.yaml:15:33: scenes[0].isms[0].members[0].votes[0][5]: quaternion 2 is not of unit norm"},
+      {replaced("[0.5, 1, 0, 0, 0, 1", "[0.5, 1, 0, 0, 0, 2"), "bad.yaml:15:35: scenes[0].isms[0].members[0].votes[0][5]: quaternion 2 is not of unit norm"},
       {replaced("root: s", "root: t"), "bad.yaml:6:11: scenes[0].root: no ISM named 't'"},
       {replaced("expected_max_weight: 2", "expected_max_wieght: 2"), "bad.yaml:9:9: scenes[0].isms[0].expected_max_wieght: unknown key 'expected_max_wieght'; did you mean 'expected_max_weight'?"},
       {replaced("          - type: Cup\n            instance: \"0\"\n", "          - child: s\n"), "bad.yaml:12:20: scenes[0].isms[0].members[0].child: the root ISM cannot be a child"},

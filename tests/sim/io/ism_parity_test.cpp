@@ -1,6 +1,6 @@
 // Parity with the original ISM library: every recognition call recorded in
 // shared/reference/libism-golden (story_1 models and recordings, SimpleRater, no self-vote check)
-// must give the same best confidence to 4 decimals.
+// must give the same best confidence to 4 decimals and the same number of root results.
 
 #include <gtest/gtest.h>
 
@@ -21,7 +21,8 @@
 namespace asr::sim {
 namespace {
 
-const std::string kRecordings = ASR_SOURCE_DIR "/../shared/data/asr-recordings/story_1/story_1.sqlite";
+const std::string kRecordings =
+    ASR_SOURCE_DIR "/../shared/data/asr-recordings/story_1/story_1.sqlite";
 const std::string kGolden = ASR_SOURCE_DIR "/../shared/reference/libism-golden";
 
 struct GoldenCall {
@@ -82,6 +83,30 @@ std::string fixed4(double v) {
   return buf;
 }
 
+// Every way of taking the objects of the `removed` types out of `set` (one object per entry).
+std::vector<std::vector<ism::Observation>> removalChoices(const std::vector<ism::Observation>& set,
+                                                          const std::vector<std::string>& removed,
+                                                          const ism::SceneModelSet& models) {
+  if (removed.empty()) return {set};
+  std::vector<std::vector<ism::Observation>> out;
+  const std::vector<std::string> rest(removed.begin() + 1, removed.end());
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (models.type_names[set[i].type] != removed.front()) continue;
+    std::vector<ism::Observation> fewer = set;
+    fewer.erase(fewer.begin() + static_cast<long>(i));
+    for (auto& choice : removalChoices(fewer, rest, models)) {
+      const bool seen = std::any_of(out.begin(), out.end(), [&](const auto& c) {
+        return std::equal(c.begin(), c.end(), choice.begin(), choice.end(),
+                          [](const auto& a, const auto& b) {
+                            return a.type == b.type && a.instance == b.instance;
+                          });
+      });
+      if (!seen) out.push_back(std::move(choice));
+    }
+  }
+  return out;
+}
+
 class IsmParityTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(IsmParityTest, BestConfidenceMatchesOriginalLibraryOnEveryCall) {
@@ -122,38 +147,44 @@ TEST_P(IsmParityTest, BestConfidenceMatchesOriginalLibraryOnEveryCall) {
   int count_mismatches = 0;
   for (const GoldenCall& call : golden.calls) {
     ASSERT_LT(call.set, demo->length());
-    // the set, minus the first object of every removed type (Spuelkorb_3 holds two PlateDeep)
-    std::vector<ism::Observation> input;
+    std::vector<ism::Observation> set;
     for (const ism::Track& track : demo->tracks) {
-      if (track.poses[call.set]) input.push_back({track.type, track.instance, *track.poses[call.set], 1.0});
+      if (track.poses[call.set])
+        set.push_back({track.type, track.instance, *track.poses[call.set], 1.0});
     }
-    for (const std::string& type : call.removed) {
-      const auto it = std::find_if(input.begin(), input.end(), [&](const ism::Observation& o) {
-        return models.type_names[o.type] == type;
-      });
-      ASSERT_NE(it, input.end()) << "no " << type << " in set " << call.set;
-      input.erase(it);
-    }
-    ASSERT_EQ(static_cast<int>(input.size()), call.n_in) << call.variant << " set " << call.set;
-
-    ism::RecognitionStats stats;
-    const std::vector<ism::SceneInstance> results = recognizer.recognize(input, &stats);
-    const double best = results.empty() ? 0.0 : results.front().confidence;
+    // `removed` names types only; where a type has several instances (Spuelkorb_3 holds two
+    // PlateDeep) every choice is tried: best_conf must match for each, n_results_scene for one
+    const std::vector<std::vector<ism::Observation>> inputs =
+        removalChoices(set, call.removed, models);
+    ASSERT_FALSE(inputs.empty()) << call.variant << " set " << call.set
+                                 << ": removed types not in the set";
     const std::string label = scene + " " + call.variant + " set " + std::to_string(call.set);
-    if (fixed4(best) != call.best_conf) {
-      ++conf_mismatches;
-      ADD_FAILURE() << label << ": best_conf " << fixed4(best) << ", original " << call.best_conf;
+    bool count_matched = false;
+    std::string counts;
+    for (const std::vector<ism::Observation>& input : inputs) {
+      ASSERT_EQ(static_cast<int>(input.size()), call.n_in) << label;
+      ism::RecognitionStats stats;
+      const std::vector<ism::SceneInstance> results = recognizer.recognize(input, &stats);
+      const double best = results.empty() ? 0.0 : results.front().confidence;
+      if (fixed4(best) != call.best_conf) {
+        ++conf_mismatches;
+        ADD_FAILURE() << label << ": best_conf " << fixed4(best) << ", original " << call.best_conf;
+      }
+      count_matched |= static_cast<int>(results.size()) == call.n_results_scene;
+      counts += " " + std::to_string(results.size()) + " (voters " + std::to_string(stats.voters) +
+                ", voted poses " + std::to_string(stats.voted_poses) + ")";
     }
-    if (static_cast<int>(results.size()) != call.n_results_scene) {
+    if (!count_matched) {
       ++count_mismatches;
-      std::printf("[ info ] %s: %zu root results, original %d (voters %d / %d, voted poses %d / %d)\n",
-                  label.c_str(), results.size(), call.n_results_scene, stats.voters, call.n_voters,
-                  stats.voted_poses, call.n_voted_poses);
+      ADD_FAILURE() << label << ": root results" << counts << ", original " << call.n_results_scene
+                    << " (voters " << call.n_voters << ", voted poses " << call.n_voted_poses
+                    << ")";
     }
   }
   std::printf("[ parity ] %s: %zu calls, best_conf mismatches %d, n_results_scene mismatches %d\n",
               scene.c_str(), golden.calls.size(), conf_mismatches, count_mismatches);
   EXPECT_EQ(conf_mismatches, 0);
+  EXPECT_EQ(count_mismatches, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Story1, IsmParityTest,

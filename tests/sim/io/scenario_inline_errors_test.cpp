@@ -215,6 +215,20 @@ TEST(ScenarioInlineErrors, HalfBrokenSectionsDoNotCascade) {
   for (const auto& x : d) EXPECT_EQ(x.message.rfind("expected a ", 0), 0u) << x.str();
 }
 
+TEST(ScenarioInlineErrors, EmptyPathForMessagesStillLoads) {
+  // No file name: the name is empty and paths resolve against the working directory.
+  EXPECT_EQ(loadScenarioFromString(kValid, "").name, "");
+}
+
+TEST(ScenarioInlineErrors, ShelfLevelsAreNotJudgedAgainstABadSize) {
+  const auto d = errorsOf(replaced(
+      kValid, "  room: {size: [8, 6, 2.6]}\n",
+      "  room: {size: [8, 6, 2.6]}\n"
+      "  furniture: [{name: s, kind: shelf, position: [1, 1], size: [1, 1], levels: [1.5]}]\n"));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].key_path, "world.furniture[0].size");
+}
+
 // A file cut off at any byte either still loads or fails with a ScenarioError; never anything
 // else. Exercises every half-written state of every construct in the full example.
 TEST(ScenarioInlineErrors, EveryTruncationOfTheFullExampleFailsCleanly) {

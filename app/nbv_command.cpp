@@ -1,0 +1,129 @@
+// `asr nbv PROBLEM.yaml [--exhaustive] [--repeat N] [--json]`: one next-best-view estimation
+// (paper Sec. VI-C) on a problem file, e.g. from a real robot's planner; and
+// `asr nbv --generate c2-like --seed S -o PROBLEM.yaml` for reproducible benchmark problems.
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "app/commands.h"
+#include "core/geometry/angles.h"
+#include "core/nbv/nbv_estimator.h"
+#include "core/nbv/random_problem.h"
+#include "sim/io/nbv_problem_file.h"
+#include "sim/io/nbv_result_json.h"
+#include "sim/io/yaml_diagnostics.h"
+
+namespace asr::app {
+namespace {
+
+struct NbvOptions {
+  std::string problem;
+  bool exhaustive = false;
+  int repeat = 1;
+  bool json = false;
+  std::string generate;
+  unsigned long long seed = 1;
+  std::string output;
+};
+
+void printText(const nbv::NbvProblem& pb, const nbv::NbvResult& r, std::optional<double> median) {
+  if (!r.found) {
+    std::cout << "no view with any utility\n";
+    return;
+  }
+  const auto& v = r.best;
+  const Eigen::Vector3d p = v.X_WP.translation();
+  std::cout << "view: position (" << p.x() << ", " << p.y() << ", " << p.z() << ") m\n";
+  std::cout << "objects:";
+  for (int t : v.types) std::cout << " " << pb.poses.types()[t].name;
+  const auto& c = v.configuration;
+  std::cout << "\nconfiguration: x " << c.x << " m, y " << c.y << " m, heading "
+            << radToDeg(c.heading) << " deg, pan " << radToDeg(c.pan) << " deg, tilt "
+            << radToDeg(c.tilt) << " deg\n";
+  std::cout << "utility: " << v.utility << "\ncosts: base distance " << v.costs.base_distance
+            << ", base rotation " << v.costs.base_rotation << ", ptu ("
+            << (v.costs.ptu_uses_pan ? "pan" : "tilt") << ") " << v.costs.ptu << ", recognition "
+            << v.recognition << "\nreward: " << v.reward
+            << "\ncandidates rated: " << r.candidates_rated << " in " << r.steps.size()
+            << " iteration steps\n";
+  if (median) std::cout << "median time: " << *median << " ms\n";
+}
+
+int run(const NbvOptions& o) {
+  if (!o.generate.empty()) {
+    if (o.generate != "c2-like") {
+      std::cerr << "unknown problem kind '" << o.generate << "' (expected c2-like)\n";
+      return kInvalidInput;
+    }
+    if (o.output.empty()) {
+      std::cerr << "--generate needs -o FILE\n";
+      return kInvalidInput;
+    }
+    sim::saveNbvProblem(nbv::randomProblem(nbv::c2LikeSpec(), o.seed), o.output);
+    std::cout << "wrote " << o.output << "\n";
+    return kOk;
+  }
+  if (o.problem.empty()) {
+    std::cerr << "missing PROBLEM.yaml (or --generate)\n";
+    return kInvalidInput;
+  }
+  const nbv::NbvProblem pb = sim::loadNbvProblem(o.problem);
+  nbv::NbvResult result;
+  std::vector<double> ms;
+  for (int i = 0; i < o.repeat; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    nbv::NbvResult r;
+    if (o.exhaustive) {
+      const nbv::NbvResult h = nbv::estimateNbv(pb);
+      const double radius = h.steps.empty() ? pb.params.hex_radius : h.steps.back().hex_radius;
+      r = nbv::exhaustiveNbv(pb, radius);
+    } else {
+      r = nbv::estimateNbv(pb);
+    }
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    result = std::move(r);
+  }
+  std::optional<double> median;
+  if (o.repeat > 1) {
+    std::sort(ms.begin(), ms.end());
+    median = ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
+  }
+  if (o.json) std::cout << sim::nbvResultJson(pb, result, median) << "\n";
+  else printText(pb, result, median);
+  return result.found ? kOk : kRuntimeFailure;
+}
+
+}  // namespace
+
+void addNbvCommand(CLI::App& cli, int& exit_code) {
+  auto* cmd = cli.add_subcommand("nbv", "Estimate the next-best view of an NBV problem file");
+  auto o = std::make_shared<NbvOptions>();
+  cmd->add_option("problem", o->problem, "NBV problem YAML file");
+  cmd->add_flag("--exhaustive", o->exhaustive,
+                "Rate a uniform grid at the hierarchical search's final resolution instead");
+  cmd->add_option("--repeat", o->repeat, "Run N times and report the median time")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--json", o->json, "Print the result as JSON");
+  cmd->add_option("--generate", o->generate, "Write a random problem instead (kind: c2-like)");
+  cmd->add_option("--seed", o->seed, "Seed of --generate");
+  cmd->add_option("-o,--output", o->output, "Output file of --generate");
+  cmd->callback([o, &exit_code] {
+    try {
+      exit_code = run(*o);
+    } catch (const sim::ScenarioError& e) {
+      for (const auto& d : e.diagnostics()) std::cerr << d.str() << "\n";
+      exit_code = kInvalidInput;
+    } catch (const std::invalid_argument& e) {
+      std::cerr << o->problem << ": " << e.what() << "\n";
+      exit_code = kInvalidInput;
+    } catch (const std::exception& e) {
+      std::cerr << "asr nbv: " << e.what() << "\n";
+      exit_code = kRuntimeFailure;
+    }
+  });
+}
+
+}  // namespace asr::app

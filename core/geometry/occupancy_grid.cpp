@@ -1,0 +1,82 @@
+#include "core/geometry/occupancy_grid.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace asr {
+
+OccupancyGrid::OccupancyGrid(const Eigen::Vector2d& origin, double resolution, int width,
+                             int height, CellState fill)
+    : origin_(origin), resolution_(resolution), width_(width), height_(height) {
+  if (!origin.allFinite()) throw std::invalid_argument("occupancy grid origin must be finite");
+  if (!std::isfinite(resolution) || resolution <= 0)
+    throw std::invalid_argument("occupancy grid resolution must be > 0");
+  if (width < 0 || height < 0)
+    throw std::invalid_argument("occupancy grid width and height must be >= 0");
+  cells_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), fill);
+}
+
+CellState OccupancyGrid::state(int ix, int iy) const {
+  if (!inBounds(ix, iy))
+    throw std::out_of_range("occupancy cell (" + std::to_string(ix) + ", " + std::to_string(iy) +
+                            ") outside the " + std::to_string(width_) + " x " +
+                            std::to_string(height_) + " grid");
+  return cells_[static_cast<std::size_t>(iy) * width_ + ix];
+}
+
+void OccupancyGrid::setState(int ix, int iy, CellState s) {
+  if (!inBounds(ix, iy))
+    throw std::out_of_range("occupancy cell (" + std::to_string(ix) + ", " + std::to_string(iy) +
+                            ") outside the " + std::to_string(width_) + " x " +
+                            std::to_string(height_) + " grid");
+  cells_[static_cast<std::size_t>(iy) * width_ + ix] = s;
+}
+
+std::optional<Eigen::Vector2i> OccupancyGrid::cellOf(const Eigen::Vector2d& p_W) const {
+  const Eigen::Vector2d q = (p_W - origin_) / resolution_;
+  if (!q.allFinite()) return std::nullopt;
+  const double fx = std::floor(q.x()), fy = std::floor(q.y());
+  if (fx < 0 || fy < 0 || fx >= width_ || fy >= height_) return std::nullopt;
+  return Eigen::Vector2i(static_cast<int>(fx), static_cast<int>(fy));
+}
+
+Eigen::Vector2d OccupancyGrid::cellCenter(int ix, int iy) const {
+  return origin_ + (Eigen::Vector2d(ix, iy) + Eigen::Vector2d::Constant(0.5)) * resolution_;
+}
+
+CellState OccupancyGrid::stateAt(const Eigen::Vector2d& p_W) const {
+  const auto c = cellOf(p_W);
+  return c ? cells_[static_cast<std::size_t>(c->y()) * width_ + c->x()] : CellState::Unknown;
+}
+
+OccupancyGrid OccupancyGrid::inflated(double radius) const {
+  if (!std::isfinite(radius) || radius < 0)
+    throw std::invalid_argument("inflation radius must be finite and >= 0");
+  OccupancyGrid out = *this;
+  const int reach = static_cast<int>(std::floor(radius / resolution_));
+  std::vector<Eigen::Vector2i> disk;
+  for (int dy = -reach; dy <= reach; ++dy)
+    for (int dx = -reach; dx <= reach; ++dx)
+      if (std::hypot(dx, dy) * resolution_ <= radius) disk.emplace_back(dx, dy);
+  for (int iy = 0; iy < height_; ++iy)
+    for (int ix = 0; ix < width_; ++ix) {
+      if (cells_[static_cast<std::size_t>(iy) * width_ + ix] != CellState::Occupied) continue;
+      for (const auto& d : disk) {
+        const int x = ix + d.x(), y = iy + d.y();
+        if (inBounds(x, y)) out.cells_[static_cast<std::size_t>(y) * width_ + x] = CellState::Occupied;
+      }
+    }
+  return out;
+}
+
+void OccupancyGrid::fillBox(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, CellState s) {
+  for (int iy = 0; iy < height_; ++iy)
+    for (int ix = 0; ix < width_; ++ix) {
+      const Eigen::Vector2d c = cellCenter(ix, iy);
+      if ((c.array() >= lo.array()).all() && (c.array() <= hi.array()).all())
+        cells_[static_cast<std::size_t>(iy) * width_ + ix] = s;
+    }
+}
+
+}  // namespace asr

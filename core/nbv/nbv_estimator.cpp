@@ -1,0 +1,217 @@
+#include "core/nbv/nbv_estimator.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/geometry/stereo_frustum.h"
+#include "core/nbv/candidate_sampling.h"
+#include "core/nbv/object_set.h"
+#include "core/nbv/position_rater.h"
+#include "core/nbv/utility.h"
+#include "core/robot/inverse_kinematics.h"
+
+namespace asr::nbv {
+namespace {
+
+std::vector<int> maskToTypes(const std::vector<TypeScore>& scores, std::uint64_t mask) {
+  std::vector<int> out;
+  for (std::size_t i = 0; i < scores.size(); ++i)
+    if (mask >> i & 1u) out.push_back(scores[i].type);
+  return out;
+}
+
+// Rates whole iteration steps; holds every buffer so that rating allocates only while the
+// buffers grow.
+class StepRater {
+ public:
+  explicit StepRater(const NbvProblem& pb)
+      : pb_(pb),
+        map_(pb.map.inflated(pb.params.robot_radius)),
+        rater_(pb.poses, pb.target_types,
+               reachableOrientations(pb.params.sphere_samples, pb.params.ptu), pb.params) {
+    // The configuration of orientation q at floor position (0, 0); a candidate at (x, y) only
+    // shifts the base by (x, y), so the IK runs once per orientation.
+    for (const auto& o : rater_.orientations()) {
+      const auto c = configurationForView(pb.params.mount, pb.params.ptu,
+                                          reachablePivotPose(pb.params.mount, 0, 0, o.azimuth, o.tilt),
+                                          pb.current.heading);
+      if (!c) throw std::logic_error("a sampled orientation is not reachable");
+      config_at_origin_.push_back(*c);
+    }
+  }
+
+  const PositionRater& rater() const { return rater_; }
+
+  IterationStep rate(const std::vector<Eigen::Vector2d>& positions, double contractor,
+                     double hex_radius) {
+    IterationStep step;
+    step.contractor = contractor;
+    step.hex_radius = hex_radius;
+    stored_.clear();
+    flat_.clear();
+    double u_max = 0;
+    const std::size_t orientation_count = rater_.orientations().size();
+    // Pass 1: utilities per (position, orientation, type), and U_max.
+    for (const auto& xy : positions) {
+      if (map_.stateAt(xy) != CellState::Free) continue;
+      if (!rater_.rate(xy, rating_)) continue;
+      const int position = static_cast<int>(step.positions.size());
+      step.positions.push_back(xy);
+      step.candidates_rated += orientation_count;
+      for (std::size_t i = 0; i < rating_.orientations.size(); ++i) {
+        const int begin = rating_.offsets[i], end = rating_.offsets[i + 1];
+        double u = 0;
+        for (int k = begin; k < end; ++k) u += rating_.scores[k].utility_sum;
+        u_max = std::max(u_max, u);
+        stored_.push_back(Stored{position, rating_.orientations[i], static_cast<int>(flat_.size()),
+                                 end - begin});
+        flat_.insert(flat_.end(), rating_.scores.begin() + begin, rating_.scores.begin() + end);
+      }
+    }
+    step.u_max = u_max;
+    // Pass 2: inverse costs, best object set and reward; the first strictly best wins.
+    double best_reward = 0;
+    const Stored* best = nullptr;
+    std::uint64_t best_mask = 0;
+    for (const auto& s : stored_) {
+      scores_.assign(flat_.begin() + s.offset, flat_.begin() + s.offset + s.count);
+      RobotConfiguration c = config_at_origin_[s.orientation];
+      c.x += step.positions[s.position].x();
+      c.y += step.positions[s.position].y();
+      const InverseCosts costs = movementInverseCosts(pb_.current, c, pb_.params);
+      double reward = 0;
+      const std::uint64_t mask = bestObjectSet(scores_, costs.weighted_movement,
+                                               rater_.totalRuntime(), u_max, pb_.params, reward);
+      if (!best || reward > best_reward) {
+        best = &s;
+        best_reward = reward;
+        best_mask = mask;
+      }
+    }
+    if (!best) return step;
+    step.found = true;
+    scores_.assign(flat_.begin() + best->offset, flat_.begin() + best->offset + best->count);
+    const auto& o = rater_.orientations()[best->orientation];
+    const Eigen::Vector2d xy = step.positions[best->position];
+    RatedView& v = step.best;
+    v.X_WP = reachablePivotPose(pb_.params.mount, xy.x(), xy.y(), o.azimuth, o.tilt);
+    v.configuration = config_at_origin_[best->orientation];
+    v.configuration.x += xy.x();
+    v.configuration.y += xy.y();
+    v.costs = movementInverseCosts(pb_.current, v.configuration, pb_.params);
+    v.types = maskToTypes(scores_, best_mask);
+    v.reward = rewardOf(scores_, best_mask, v.costs.weighted_movement, rater_.totalRuntime(),
+                        u_max, pb_.params, &v.utility, &v.recognition);
+    return step;
+  }
+
+ private:
+  struct Stored {
+    int position, orientation, offset, count;
+  };
+  const NbvProblem& pb_;
+  OccupancyGrid map_;
+  PositionRater rater_;
+  std::vector<RobotConfiguration> config_at_origin_;
+  PositionRating rating_;
+  std::vector<Stored> stored_;
+  std::vector<TypeScore> flat_, scores_;
+};
+
+Eigen::Vector2d currentPivotXY(const NbvProblem& pb) {
+  return cameraPoses(pb.params.mount, pb.current).X_WP.translation().head<2>();
+}
+
+}  // namespace
+
+NbvResult estimateNbv(const NbvProblem& pb) {
+  StepRater rater(pb);
+  NbvResult result;
+  const auto& p = pb.params;
+  Eigen::Vector2d centre = currentPivotXY(pb);
+  double c = 1.0, previous_reward = 0.0;
+  std::vector<Eigen::Vector2d> grid;
+  for (int k = 0; k < p.max_iterations; ++k, c *= 0.5) {
+    hexGrid(centre, c, p.hex_radius, p.spacing_exponent, pb.map.size(), grid);
+    IterationStep step = rater.rate(grid, c, hexRadius(c, p.hex_radius, p.spacing_exponent));
+    result.candidates_rated += step.candidates_rated;
+    const bool found = step.found;
+    result.steps.push_back(std::move(step));
+    if (!found) break;
+    const RatedView& best = result.steps.back().best;
+    const Eigen::Vector2d position = best.X_WP.translation().head<2>();
+    const bool converged = p.stop_rule == StopRule::RatingChange
+                               ? std::abs(best.reward - previous_reward) <= p.epsilon
+                               : (position - centre).norm() < p.position_threshold;
+    result.found = true;
+    result.best = best;
+    previous_reward = best.reward;
+    centre = position;
+    if (converged) break;
+  }
+  return result;
+}
+
+NbvResult exhaustiveNbv(const NbvProblem& pb, double hex_radius) {
+  if (!std::isfinite(hex_radius) || hex_radius <= 0)
+    throw std::invalid_argument("exhaustive hexagon radius must be > 0");
+  StepRater rater(pb);
+  std::vector<Eigen::Vector2d> lattice;
+  hexLatticeOver(currentPivotXY(pb), hex_radius, pb.map.origin(), pb.map.origin() + pb.map.size(),
+                 lattice);
+  NbvResult result;
+  result.steps.push_back(rater.rate(lattice, 0.0, hex_radius));
+  result.found = result.steps.back().found;
+  result.best = result.steps.back().best;
+  result.candidates_rated = result.steps.back().candidates_rated;
+  return result;
+}
+
+RatedView rateView(const NbvProblem& pb, const Pose3& X_WP, double u_max) {
+  const auto& p = pb.params;
+  validate(p);
+  const auto config = configurationForView(p.mount, p.ptu, X_WP, pb.current.heading);
+  if (!config) throw std::invalid_argument("the view cannot be realised by the robot");
+  const StereoFrustum frustum(X_WP, p.stereo_baseline, p.frustum);
+  const Eigen::Vector3d camera = X_WP.translation();
+  const Eigen::Vector3d axis = X_WP.linear().col(0);
+  const int types = static_cast<int>(pb.poses.types().size());
+  std::vector<std::uint8_t> target(types, pb.target_types.empty() ? 1 : 0);
+  for (int t : pb.target_types) target.at(t) = 1;
+  std::vector<double> u(types, 0.0);
+  std::vector<int> n(types, 0);
+  std::vector<std::uint8_t> has_pose(types, 0);
+  for (const auto& pose : pb.poses.poses()) {
+    if (!target[pose.type]) continue;
+    if (!pose.lines_W.empty() && pose.activeCount() == 0) continue;
+    has_pose[pose.type] = 1;
+    const Eigen::Vector3d x_p = pose.X_WO.translation();
+    if (!frustum.contains(x_p, p.stereo_mode)) continue;
+    ++n[pose.type];
+    u[pose.type] += poseUtility(camera, axis, x_p, pose.lines_W, pose.active, p);
+  }
+  double total_runtime = 0, u_all = 0;
+  std::vector<TypeScore> scores;
+  for (int t = 0; t < types; ++t) {
+    if (has_pose[t]) total_runtime += pb.poses.types()[t].detection_runtime_s;
+    if (u[t] > 0) {
+      scores.push_back(TypeScore{t, u[t], n[t], pb.poses.types()[t].detection_runtime_s});
+      u_all += u[t];
+    }
+  }
+  RatedView v;
+  v.X_WP = X_WP;
+  v.configuration = *config;
+  v.costs = movementInverseCosts(pb.current, *config, p);
+  const double norm = u_max > 0 ? u_max : u_all;
+  if (scores.empty()) return v;
+  const ObjectSetChoice choice =
+      chooseObjectSet(scores, v.costs.weighted_movement, total_runtime, norm, p);
+  v.types = choice.types;
+  v.utility = choice.utility;
+  v.recognition = choice.recognition;
+  v.reward = choice.reward;
+  return v;
+}
+
+}  // namespace asr::nbv

@@ -1,0 +1,70 @@
+#pragma once
+// Next-best-view estimation (paper Sec. VI-C, Algorithms 1-3): the best combination of a camera
+// view and the object set to search there, from predicted poses with lines of sight, the
+// current robot configuration and an occupancy grid. Deterministic: same input, same result,
+// bit for bit.
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/geometry/occupancy_grid.h"
+#include "core/geometry/pose.h"
+#include "core/nbv/inverse_cost.h"
+#include "core/nbv/nbv_parameters.h"
+#include "core/nbv/predicted_poses.h"
+#include "core/robot/kinematics.h"
+
+namespace asr::nbv {
+
+struct NbvProblem {
+  PredictedPoses poses;
+  std::vector<int> target_types;   // type indices to search; empty = every type
+  RobotConfiguration current;      // C_C
+  OccupancyGrid map;               // raw; inflated by params.robot_radius for the search
+  NbvParameters params;
+};
+
+struct RatedView {
+  Pose3 X_WP = Pose3::Identity();   // camera pivot pose (the view V)
+  RobotConfiguration configuration; // realises X_WP (core/robot/inverse_kinematics.h)
+  std::vector<int> types;           // the object set {o} to search, ascending type indices
+  double utility = 0;               // WeightedSum: sum of U_t; Mean: the paper's mean
+  InverseCosts costs;               // movement terms, unweighted
+  double recognition = 0;           // io of the set, unweighted
+  double reward = 0;
+};
+
+struct IterationStep {
+  double contractor = 1;                    // c = 1 / 2^k
+  double hex_radius = 0;                    // m, r = c^exponent R
+  std::vector<Eigen::Vector2d> positions;   // positions rated (after pruning)
+  std::size_t candidates_rated = 0;         // positions x orientations
+  double u_max = 0;                         // the step's utility normaliser (WeightedSum)
+  bool found = false;
+  RatedView best;
+};
+
+struct NbvResult {
+  bool found = false;  // false when no candidate has any utility
+  RatedView best;
+  std::size_t candidates_rated = 0;
+  std::vector<IterationStep> steps;
+};
+
+// Algorithm 1: hexagon grids of contractor c = 1, 1/2, 1/4, ... centred on the best view so
+// far, until params.stop_rule holds or max_iterations steps ran. Throws std::invalid_argument
+// for invalid parameters or target types.
+NbvResult estimateNbv(const NbvProblem& problem);
+
+// The exhaustive reference: the same rating over a hexagon lattice of radius `hex_radius`
+// (anchored at the current pivot) covering the whole occupancy grid, in one step.
+NbvResult exhaustiveNbv(const NbvProblem& problem, double hex_radius);
+
+// The rating of one view by the plain per-pose formulas (no prefilters), normalised by
+// `u_max` (WeightedSum; <= 0 means the view's own U(V, all types)). The view must be
+// realisable (reachablePivotPose); throws std::invalid_argument otherwise.
+RatedView rateView(const NbvProblem& problem, const Pose3& X_WP, double u_max);
+
+}  // namespace asr::nbv

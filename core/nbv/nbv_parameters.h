@@ -1,0 +1,97 @@
+#pragma once
+// Every parameter of the next-best-view estimation (paper Sec. VI-B, VI-C; defaults from the
+// original system, reference sections 1.3-1.12 and 2.1-2.2). Metres, radians, seconds.
+
+#include <string>
+
+#include "core/geometry/angles.h"
+#include "core/geometry/frustum.h"
+#include "core/geometry/stereo_frustum.h"
+#include "core/scenario/scenario.h"
+
+namespace asr::nbv {
+
+// How utility and inverse cost combine into the reward of (object set, view).
+enum class Aggregation {
+  // Original system (reference 1.9): r = (w_U U(V,T)/U_max + C(V,T)) / N, U = sum of per-type
+  // utility sums, U_max = the largest U(V, all types) of the iteration step.
+  WeightedSum,
+  // Paper, Algo. 2 line 9: r = mean utility over the culled poses x normalised inverse cost.
+  MeanTimesInverseCost,
+};
+
+// How the best object set of one view is found (Algo. 2 line 7).
+enum class ObjectSetSearch { PerType, PowerSet };
+
+// The direction a line of sight is compared with. Lines of sight point from the object towards
+// a camera that can detect it (docs/scenario-format.md), so the paper's angle to the view
+// direction x(V) becomes the angle to -x(V) (OpticalAxis); the original system uses the ray
+// from the pose to the camera (Ray), which is what the simulated detector checks.
+enum class LineReference { Ray, OpticalAxis };
+
+// When Algorithm 1 stops: the original's rating change <= epsilon, or the paper's best position
+// moving less than position_threshold.
+enum class StopRule { RatingChange, PositionChange };
+
+struct NbvParameters {
+  // ---- sensor and robot (from the scenario's robot) ----
+  FrustumParams frustum;                       // per camera: 30 x 20 deg, 0.4 .. 1.5 m
+  double stereo_baseline = 0.153;              // m
+  StereoMode stereo_mode = StereoMode::Both;   // a pose counts when both cameras see it
+  PanTiltUnit ptu;                             // pan +-20 deg, tilt -45 .. 25 deg
+  CameraMount mount;
+  double robot_radius = 0.35;                  // m, inflation of the occupancy grid
+
+  // ---- candidate generation (reference 1.3-1.5) ----
+  int sphere_samples = 384;                    // golden-angle spiral orientations
+  double hex_radius = 0.15;                    // m, hexagon radius R at contractor c = 1
+  double spacing_exponent = 0.382;             // hexagon radius r = c^exponent * R
+  // ---- iteration (Algo. 1) ----
+  StopRule stop_rule = StopRule::RatingChange;
+  double epsilon = 0.01;                       // reward change that stops the iteration
+  double position_threshold = 0.01;            // m, best-position move that stops it
+  int max_iterations = 20;
+
+  // ---- utility (reference 1.7) ----
+  double normal_angle_threshold = kPi / 4;     // rad, un's max angle to a line of sight
+  double update_angle_threshold = kPi / 4;     // rad, updateSet's deactivation angle
+  LineReference line_reference = LineReference::Ray;
+  bool use_side_utility = true;                // ua
+  bool use_proximity_utility = true;           // ud
+  bool use_orientation_utility = true;         // un
+
+  // ---- inverse cost and reward (reference 1.8-1.9) ----
+  double omega_utility = 60, omega_pan = 1, omega_tilt = 1, omega_rotation = 10,
+         omega_base = 135, omega_recognition = 10;
+  double sigma_base = 2.0;                     // m, Gaussian of the base distance term
+  Aggregation aggregation = Aggregation::WeightedSum;
+  ObjectSetSearch object_set_search = ObjectSetSearch::PerType;
+};
+
+// Defaults above overridden by the scenario's NBV parameters and robot (frustum, PTU, mount,
+// baseline, radius). Throws std::invalid_argument if the result is invalid.
+NbvParameters nbvParametersFrom(const NbvParams& nbv, const Robot& robot);
+
+// Throws std::invalid_argument naming the first bad field.
+void validate(const NbvParameters& p);
+
+// The normalisation N of the weighted-sum reward: the largest value its numerator can take,
+// w_U + w_B + max(w_pan, w_tilt) + w_R + w_Rec (216 with the defaults; the original's
+// uninitialised w_PTU made it 214).
+double ratingNormalization(const NbvParameters& p);
+
+// Sum of the inverse-cost weights, w_B + max(w_pan, w_tilt) + w_R + w_Rec: divides Algo. 3's
+// inverse cost into [0, 1] for the paper's reward.
+double inverseCostNormalization(const NbvParameters& p);
+
+const char* toString(Aggregation a);
+const char* toString(ObjectSetSearch s);
+const char* toString(LineReference r);
+const char* toString(StopRule r);
+// Inverses of toString; throw std::invalid_argument listing the accepted names.
+Aggregation parseAggregation(const std::string& s);
+ObjectSetSearch parseObjectSetSearch(const std::string& s);
+LineReference parseLineReference(const std::string& s);
+StopRule parseStopRule(const std::string& s);
+
+}  // namespace asr::nbv

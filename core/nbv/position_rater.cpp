@@ -1,0 +1,271 @@
+#include "core/nbv/position_rater.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/geometry/camera_convention.h"
+#include "core/nbv/raised_cosine.h"
+#include "core/robot/inverse_kinematics.h"
+
+namespace asr::nbv {
+namespace {
+
+constexpr double kBandGrowth = 1.25;
+
+// The unit direction through (u, v) on face `face` (axis = face / 2, sign from face % 2).
+Eigen::Vector3d faceDirection(int face, double u, double v) {
+  Eigen::Vector3d d;
+  const int axis = face / 2;
+  const double sign = face % 2 ? -1.0 : 1.0;
+  d[axis] = sign;
+  d[(axis + 1) % 3] = u;
+  d[(axis + 2) % 3] = v;
+  return d.normalized();
+}
+
+double angleBetweenUnit(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+}  // namespace
+
+void PositionRating::clear() {
+  orientations.clear();
+  offsets.clear();
+  scores.clear();
+}
+
+PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>& target_types,
+                             std::vector<OrientationSample> orientations,
+                             const NbvParameters& params)
+    : params_(params), orientations_(std::move(orientations)) {
+  validate(params_);
+  if (orientations_.empty())
+    throw std::invalid_argument("no camera orientation is reachable within the PTU's tilt limits");
+  type_count_ = static_cast<int>(poses.types().size());
+  std::vector<std::uint8_t> is_target(type_count_, target_types.empty() ? 1 : 0);
+  for (int t : target_types) {
+    if (t < 0 || t >= type_count_)
+      throw std::invalid_argument("unknown target type index " + std::to_string(t));
+    is_target[t] = 1;
+  }
+  runtime_.assign(type_count_, 0.0);
+  std::vector<std::uint8_t> has_pose(type_count_, 0);
+  for (int t = 0; t < type_count_; ++t) runtime_[t] = poses.types()[t].detection_runtime_s;
+
+  // Pivot frames and heights.
+  double z_min = 1e300, z_max = -1e300;
+  for (const auto& o : orientations_) {
+    Frame f;
+    f.R_WP = panTiltRotation(o.azimuth, o.tilt).linear();
+    f.z = pivotHeight(params_.mount, o.tilt);
+    z_min = std::min(z_min, f.z);
+    z_max = std::max(z_max, f.z);
+    frames_.push_back(f);
+  }
+  z_ref_ = 0.5 * (z_min + z_max);
+  double dz_max = 0;
+  for (auto& f : frames_) {
+    f.dz = f.z - z_ref_;
+    dz_max = std::max(dz_max, std::abs(f.dz));
+  }
+  const auto& fr = params_.frustum;
+  const double tx = std::tan(0.5 * fr.fovx), ty = std::tan(0.5 * fr.fovy);
+  const double m = dz_max + 0.5 * params_.stereo_baseline;  // camera centres from the reference
+  reach_ = m + fr.fcp * std::sqrt(1 + tx * tx + ty * ty);
+  d0_ = std::max(fr.ncp - m, 1e-9);
+  for (double d = d0_; d <= reach_; d *= kBandGrowth) band_lo_.push_back(d);
+
+  // Searchable poses.
+  for (const auto& p : poses.poses()) {
+    if (!is_target[p.type]) continue;
+    const bool seen_anywhere = p.lines_W.empty();
+    if (!seen_anywhere && p.activeCount() == 0) continue;
+    const Eigen::Vector3d x = p.X_WO.translation();
+    px_.push_back(x.x());
+    py_.push_back(x.y());
+    pz_.push_back(x.z());
+    ptype_.push_back(p.type);
+    line_begin_.push_back(static_cast<int>(lines_.size()));
+    for (std::size_t k = 0; k < p.lines_W.size(); ++k)
+      if (p.active[k]) lines_.push_back(p.lines_W[k]);
+    line_end_.push_back(static_cast<int>(lines_.size()));
+    has_pose[p.type] = 1;
+  }
+  for (int t = 0; t < type_count_; ++t)
+    if (is_target[t] && has_pose[t]) total_runtime_ += runtime_[t];
+
+  // Uniform grid.
+  if (!px_.empty()) {
+    const double lo_x = *std::min_element(px_.begin(), px_.end());
+    const double lo_y = *std::min_element(py_.begin(), py_.end());
+    const double hi_x = *std::max_element(px_.begin(), px_.end());
+    const double hi_y = *std::max_element(py_.begin(), py_.end());
+    grid_lo_ = Eigen::Vector2d(lo_x, lo_y);
+    grid_w_ = static_cast<int>((hi_x - lo_x) / reach_) + 1;
+    grid_h_ = static_cast<int>((hi_y - lo_y) / reach_) + 1;
+    std::vector<int> cell(px_.size());
+    cell_start_.assign(static_cast<std::size_t>(grid_w_) * grid_h_ + 1, 0);
+    for (std::size_t i = 0; i < px_.size(); ++i) {
+      const int cx = std::min(grid_w_ - 1, static_cast<int>((px_[i] - lo_x) / reach_));
+      const int cy = std::min(grid_h_ - 1, static_cast<int>((py_[i] - lo_y) / reach_));
+      cell[i] = cy * grid_w_ + cx;
+      ++cell_start_[cell[i] + 1];
+    }
+    for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+    cell_poses_.resize(px_.size());
+    std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < px_.size(); ++i) cell_poses_[fill[cell[i]]++] = static_cast<int>(i);
+  }
+
+  // Cube map lists. Counting the poses of a view (the paper's mean) needs the whole frustum;
+  // otherwise only the ua cone can hold utility.
+  const bool need_frustum =
+      params_.aggregation == Aggregation::MeanTimesInverseCost || !params_.use_side_utility;
+  const double cone = need_frustum ? std::atan(std::sqrt(tx * tx + ty * ty))
+                                   : 0.5 * std::min(fr.fovx, fr.fovy);
+  const double offset = need_frustum ? m : dz_max;
+  const int G = kCubeCells;
+  const int bands = static_cast<int>(band_lo_.size());
+  list_start_.assign(static_cast<std::size_t>(6 * G * G * bands) + 1, 0);
+  for (int face = 0; face < 6; ++face)
+    for (int iu = 0; iu < G; ++iu)
+      for (int iv = 0; iv < G; ++iv) {
+        const double u0 = -1 + 2.0 * iu / G, u1 = -1 + 2.0 * (iu + 1) / G;
+        const double v0 = -1 + 2.0 * iv / G, v1 = -1 + 2.0 * (iv + 1) / G;
+        const Eigen::Vector3d centre = faceDirection(face, 0.5 * (u0 + u1), 0.5 * (v0 + v1));
+        double radius = 0;
+        for (double u : {u0, u1})
+          for (double v : {v0, v1})
+            radius = std::max(radius, angleBetweenUnit(centre, faceDirection(face, u, v)));
+        for (int b = 0; b < bands; ++b) {
+          const double margin = offset < band_lo_[b] ? std::asin(offset / band_lo_[b]) : kPi;
+          const double limit = cone + margin + radius + 1e-9;
+          const int list = (face * G * G + iu * G + iv) * bands + b;
+          for (int q = 0; q < static_cast<int>(orientations_.size()); ++q)
+            if (angleBetweenUnit(orientations_[q].axis, centre) <= limit) {
+              list_items_.push_back(q);
+              ++list_start_[list + 1];
+            }
+        }
+      }
+  for (std::size_t i = 1; i < list_start_.size(); ++i) list_start_[i] += list_start_[i - 1];
+
+  acc_u_.assign(orientations_.size() * type_count_, 0.0);
+  acc_n_.assign(orientations_.size() * type_count_, 0);
+  touched_flag_.assign(orientations_.size(), 0);
+}
+
+int PositionRater::cellOfDirection(const Eigen::Vector3d& d) const {
+  const Eigen::Vector3d a = d.cwiseAbs();
+  const int axis = a.x() >= a.y() ? (a.x() >= a.z() ? 0 : 2) : (a.y() >= a.z() ? 1 : 2);
+  const int face = axis * 2 + (d[axis] < 0 ? 1 : 0);
+  const double inv = 1.0 / a[axis];
+  const int G = kCubeCells;
+  const int iu = std::clamp(static_cast<int>((d[(axis + 1) % 3] * inv + 1) * 0.5 * G), 0, G - 1);
+  const int iv = std::clamp(static_cast<int>((d[(axis + 2) % 3] * inv + 1) * 0.5 * G), 0, G - 1);
+  return face * G * G + iu * G + iv;
+}
+
+int PositionRater::bandOf(double dist) const {
+  int b = 0;
+  while (b + 1 < static_cast<int>(band_lo_.size()) && dist >= band_lo_[b + 1]) ++b;
+  return b;
+}
+
+bool PositionRater::rate(const Eigen::Vector2d& xy, PositionRating& out) {
+  out.clear();
+  if (px_.empty()) return false;
+  const auto& fr = params_.frustum;
+  const double tx = std::tan(0.5 * fr.fovx), ty = std::tan(0.5 * fr.fovy);
+  const double half_b = 0.5 * params_.stereo_baseline;
+  const double mid = 0.5 * (fr.fcp + fr.ncp), half_depth = 0.5 * std::abs(fr.fcp - fr.ncp);
+  const double side_max = 0.5 * std::min(fr.fovx, fr.fovy);
+  const double cos_side = std::cos(side_max);
+  const int bands = static_cast<int>(band_lo_.size());
+  const double reach2 = reach_ * reach_;
+  const int cx = static_cast<int>(std::floor((xy.x() - grid_lo_.x()) / reach_));
+  const int cy = static_cast<int>(std::floor((xy.y() - grid_lo_.y()) / reach_));
+  bool any = false;
+
+  for (int gy = std::max(0, cy - 1); gy <= std::min(grid_h_ - 1, cy + 1); ++gy)
+    for (int gx = std::max(0, cx - 1); gx <= std::min(grid_w_ - 1, cx + 1); ++gx) {
+      const int cell = gy * grid_w_ + gx;
+      for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+        const int i = cell_poses_[k];
+        const Eigen::Vector3d d(px_[i] - xy.x(), py_[i] - xy.y(), pz_[i] - z_ref_);
+        const double dist2 = d.squaredNorm();
+        if (dist2 > reach2) continue;
+        any = true;
+        const double dist = std::sqrt(dist2);
+        if (dist < d0_) continue;  // closer than any frustum's near plane
+        const int list = cellOfDirection(d / dist) * bands + bandOf(dist);
+        const int t = ptype_[i];
+        for (int li = list_start_[list]; li < list_start_[list + 1]; ++li) {
+          const int q = list_items_[li];
+          const Frame& f = frames_[q];
+          const Eigen::Vector3d e(d.x(), d.y(), d.z() - f.dz);  // pivot -> pose
+          const Eigen::Vector3d local = f.R_WP.transpose() * e;
+          const double x = local.x();
+          if (!(x >= fr.ncp && x <= fr.fcp && std::abs(local.z()) <= x * ty)) continue;
+          const bool in_left = std::abs(local.y() - half_b) <= x * tx;
+          const bool in_right = std::abs(local.y() + half_b) <= x * tx;
+          bool in = false;
+          switch (params_.stereo_mode) {
+            case StereoMode::Both: in = in_left && in_right; break;
+            case StereoMode::Either: in = in_left || in_right; break;
+            case StereoMode::Left: in = in_left; break;
+            case StereoMode::Right: in = in_right; break;
+          }
+          if (!in) continue;
+          const std::size_t slot = static_cast<std::size_t>(q) * type_count_ + t;
+          if (!touched_flag_[q]) {
+            touched_flag_[q] = 1;
+            touched_.push_back(q);
+          }
+          ++acc_n_[slot];
+          const double norm = e.norm();
+          double u = 1.0;
+          if (params_.use_side_utility) {
+            const double c = x / norm;
+            if (!(c > cos_side)) continue;
+            u = raisedCosine(clampedAcos(c), side_max);
+          }
+          if (params_.use_proximity_utility) u *= raisedCosine(std::abs(x - mid), half_depth);
+          if (line_begin_[i] != line_end_[i] && params_.use_orientation_utility) {
+            const Eigen::Vector3d ref = params_.line_reference == LineReference::Ray
+                                            ? Eigen::Vector3d(-e / norm)
+                                            : Eigen::Vector3d(-f.R_WP.col(0));
+            double best = -2.0;
+            for (int l = line_begin_[i]; l < line_end_[i]; ++l)
+              best = std::max(best, lines_[l].dot(ref));
+            u *= raisedCosine(clampedAcos(best), params_.normal_angle_threshold);
+          }
+          acc_u_[slot] += u;
+        }
+      }
+    }
+
+  std::sort(touched_.begin(), touched_.end());
+  for (int q : touched_) {
+    const std::size_t base = static_cast<std::size_t>(q) * type_count_;
+    const int begin = static_cast<int>(out.scores.size());
+    for (int t = 0; t < type_count_; ++t) {
+      if (acc_u_[base + t] > 0)
+        out.scores.push_back(TypeScore{t, acc_u_[base + t], acc_n_[base + t], runtime_[t]});
+      acc_u_[base + t] = 0;
+      acc_n_[base + t] = 0;
+    }
+    touched_flag_[q] = 0;
+    if (static_cast<int>(out.scores.size()) > begin) {
+      out.orientations.push_back(q);
+      out.offsets.push_back(begin);
+    }
+  }
+  touched_.clear();
+  if (!out.orientations.empty()) out.offsets.push_back(static_cast<int>(out.scores.size()));
+  return any;
+}
+
+}  // namespace asr::nbv

@@ -1,0 +1,94 @@
+#pragma once
+// Rates every candidate orientation at one robot position at once (paper Algo. 2 lines 4-9,
+// the utility part): frustum culling and ua ud un per type. Built once per NBV estimation from
+// the searchable poses; rating a position allocates nothing once its buffers have grown.
+//
+// Speed comes from two exact prefilters, neither of which changes a rating:
+// - a uniform xy grid over the poses finds those within reach of the position (the stereo
+//   frustum's circumradius plus the camera offsets);
+// - a cube map of directions lists, per direction cell and distance band, the orientations
+//   whose frustum (or, when only utilities matter, whose ua cone) can contain a pose seen in
+//   that direction, so each pose meets a handful of orientations instead of all of them.
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/nbv/candidate_sampling.h"
+#include "core/nbv/nbv_parameters.h"
+#include "core/nbv/object_set.h"
+#include "core/nbv/predicted_poses.h"
+
+namespace asr::nbv {
+
+// The per-orientation type scores of one position: orientation `orientations[i]` owns
+// scores[offsets[i] .. offsets[i + 1]); only orientations with a type of positive utility.
+struct PositionRating {
+  std::vector<int> orientations;
+  std::vector<int> offsets;
+  std::vector<TypeScore> scores;
+  void clear();
+};
+
+class PositionRater {
+ public:
+  // `target_types`: type indices to search (empty = all). Throws std::invalid_argument for
+  // invalid parameters or an empty orientation set.
+  PositionRater(const PredictedPoses& poses, const std::vector<int>& target_types,
+                std::vector<OrientationSample> orientations, const NbvParameters& params);
+
+  // Rates all orientations at floor position xy into `out`. Returns false (and leaves `out`
+  // empty) when no searchable pose is within reach: the position is pruned (Algo. 2 line 2).
+  bool rate(const Eigen::Vector2d& xy, PositionRating& out);
+
+  const std::vector<OrientationSample>& orientations() const { return orientations_; }
+  // The pivot height of orientation q (it depends on the tilt through the mount).
+  double pivotZ(int q) const { return frames_[q].z; }
+  // Sum of t(o) over the target types that have poses.
+  double totalRuntime() const { return total_runtime_; }
+  // Searchable poses (target type, at least one active line or no lines at all).
+  std::size_t searchablePoses() const { return px_.size(); }
+  double reach() const { return reach_; }
+
+ private:
+  struct Frame {
+    Eigen::Matrix3d R_WP;  // columns: view axis, left, up
+    double z = 0;          // pivot height
+    double dz = 0;         // z - z_ref
+  };
+  int cellOfDirection(const Eigen::Vector3d& dir) const;
+  int bandOf(double dist) const;
+
+  NbvParameters params_;
+  std::vector<OrientationSample> orientations_;
+  std::vector<Frame> frames_;
+  int type_count_ = 0;
+  std::vector<double> runtime_;  // per type
+  double total_runtime_ = 0;
+  double z_ref_ = 0, reach_ = 0, d0_ = 0;
+  std::vector<double> band_lo_;  // lower distance of each band
+
+  // Searchable poses, structure of arrays.
+  std::vector<double> px_, py_, pz_;
+  std::vector<int> ptype_;
+  std::vector<int> line_begin_, line_end_;  // into lines_; begin == end: seen from everywhere
+  std::vector<Eigen::Vector3d> lines_;      // active lines only
+
+  // Uniform xy grid over the poses (cell = reach), CSR.
+  Eigen::Vector2d grid_lo_ = Eigen::Vector2d::Zero();
+  int grid_w_ = 0, grid_h_ = 0;
+  std::vector<int> cell_start_, cell_poses_;
+
+  // Cube map: 6 faces x G x G cells x bands, each a CSR list of orientation indices.
+  static constexpr int kCubeCells = 16;
+  std::vector<int> list_start_, list_items_;
+
+  // Scratch, reused across positions.
+  std::vector<double> acc_u_;
+  std::vector<int> acc_n_;
+  std::vector<std::uint8_t> touched_flag_;
+  std::vector<int> touched_;
+};
+
+}  // namespace asr::nbv

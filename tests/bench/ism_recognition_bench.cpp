@@ -1,0 +1,136 @@
+// ISM scene recognition on the shipped story_1 gedeck model (one scene tree loaded, b = 0.1 m,
+// θ_max = 30°, SimpleRater), the case whose original timings are in ism-original.md 8:
+// one object removed 1,104 ms median, all 336 golden calls 917 ms median per call.
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/geometry/angles.h"
+#include "core/ism/recognizer.h"
+#include "sim/io/ism_sqlite.h"
+
+namespace {
+
+using namespace asr;
+
+const std::string kRecordings =
+    ASR_SOURCE_DIR "/../shared/data/asr-recordings/story_1/story_1.sqlite";
+const std::string kGolden = ASR_SOURCE_DIR "/../shared/reference/libism-golden/story_1-gedeck.csv";
+
+struct Gedeck {
+  ism::SceneModelSet models;
+  ism::Demonstration demo;
+};
+
+const Gedeck* loadGedeck() {
+  static const Gedeck* gedeck = []() -> const Gedeck* {
+    if (!std::filesystem::exists(kRecordings)) return nullptr;
+    auto* g = new Gedeck;
+    g->models = sim::loadIsmModels(kRecordings, "gedeck");
+    for (auto& d : sim::loadRecordings(kRecordings, g->models.type_names, g->models.instance_ids)) {
+      if (d.scene_name == "gedeck") g->demo = d;
+    }
+    return g;
+  }();
+  return gedeck;
+}
+
+ism::RecognitionParams params() {
+  ism::RecognitionParams p;
+  p.sensitivity = 0.1;
+  p.max_angle_deviation = degToRad(30.0);
+  return p;
+}
+
+// Set t without the objects whose type names are in `removed`.
+std::vector<ism::Observation> inputOf(const Gedeck& g, int t,
+                                      const std::vector<std::string>& removed) {
+  std::vector<ism::Observation> input;
+  for (const ism::Track& track : g.demo.tracks) {
+    if (!track.poses[t]) continue;
+    if (std::find(removed.begin(), removed.end(), g.models.type_names[track.type]) != removed.end())
+      continue;
+    input.push_back({track.type, track.instance, *track.poses[t], 1.0});
+  }
+  return input;
+}
+
+double medianOf(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// Every gedeck set with the Cup removed, one call per iteration, cycling through the sets.
+void BM_GedeckMinusCup(benchmark::State& state) {
+  const Gedeck* g = loadGedeck();
+  if (!g) {
+    state.SkipWithError(("story_1 recordings not found at " + kRecordings).c_str());
+    return;
+  }
+  const ism::Recognizer recognizer(g->models, params());
+  std::vector<std::vector<ism::Observation>> inputs;
+  for (int t = 0; t < g->demo.length(); ++t) inputs.push_back(inputOf(*g, t, {"Cup"}));
+  std::vector<double> ms;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    auto results = recognizer.recognize(inputs[i++ % inputs.size()]);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                     .count());
+    benchmark::DoNotOptimize(results);
+  }
+  state.counters["median_ms"] = medianOf(ms);
+  state.counters["original_median_ms"] = 1104.0;
+}
+BENCHMARK(BM_GedeckMinusCup)->Unit(benchmark::kMillisecond)->Iterations(112);
+
+// All calls of the golden gedeck file (full, minus1, minus2 for each of the 112 sets).
+void BM_GedeckAllGoldenCalls(benchmark::State& state) {
+  const Gedeck* g = loadGedeck();
+  if (!g || !std::filesystem::exists(kGolden)) {
+    state.SkipWithError("story_1 recordings or golden gedeck results not found");
+    return;
+  }
+  std::vector<std::vector<ism::Observation>> inputs;
+  std::ifstream in(kGolden);
+  std::string line;
+  std::getline(in, line);
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    if (line.rfind("SUMMARY", 0) == 0 || line.empty()) continue;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    std::vector<std::string> removed;
+    std::stringstream rs(f[3]);
+    for (std::string x; std::getline(rs, x, '+');) {
+      if (x != "-") removed.push_back(x);
+    }
+    inputs.push_back(inputOf(*g, std::stoi(f[1]), removed));
+  }
+  const ism::Recognizer recognizer(g->models, params());
+  std::vector<double> ms;
+  for (auto _ : state) {
+    for (const auto& input : inputs) {
+      const auto start = std::chrono::steady_clock::now();
+      auto results = recognizer.recognize(input);
+      ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count());
+      benchmark::DoNotOptimize(results);
+    }
+  }
+  state.counters["calls"] = static_cast<double>(inputs.size());
+  state.counters["median_ms_per_call"] = medianOf(ms);
+  state.counters["original_median_ms_per_call"] = 917.1;
+}
+BENCHMARK(BM_GedeckAllGoldenCalls)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace

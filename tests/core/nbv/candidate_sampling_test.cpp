@@ -1,0 +1,55 @@
+// Spiral orientations and hexagon grids (reference 1.3, 1.5).
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/geometry/angles.h"
+#include "core/nbv/candidate_sampling.h"
+
+namespace asr::nbv {
+namespace {
+
+TEST(Spiral, UnitAxesAndTheReferenceCountWithinThePtuLimits) {
+  const auto all = spiralOrientations(384);
+  ASSERT_EQ(all.size(), 384u);
+  EXPECT_NEAR(all[0].axis.z(), 1.0 - 1.0 / 384, 1e-12);
+  for (const auto& s : all) EXPECT_NEAR(s.axis.norm(), 1.0, 1e-12);
+  PanTiltUnit ptu;  // tilt -45 .. 25 deg
+  EXPECT_EQ(reachableOrientations(384, ptu).size(), 217u);
+  EXPECT_EQ(reachableOrientations(128, ptu).size(), 72u);
+  ptu.tilt_max = degToRad(45);
+  EXPECT_EQ(reachableOrientations(384, ptu).size(), 272u);
+}
+
+TEST(HexGrid, ReferenceCountsForATenMetreMap) {
+  std::vector<Eigen::Vector2d> grid;
+  hexGrid({5, 5}, 1.0, 0.15, 0.382, {10, 10}, grid);
+  EXPECT_EQ(grid.size(), 12325u);
+  EXPECT_EQ(grid.front(), Eigen::Vector2d(5, 5));
+  hexGrid({5, 5}, 0.5, 0.15, 0.382, {10, 10}, grid);
+  EXPECT_EQ(grid.size(), 5513u);
+}
+
+TEST(HexGrid, NeighboursAreOneHexagonRadiusApart) {
+  std::vector<Eigen::Vector2d> grid;
+  hexGrid({0, 0}, 1.0, 0.2, 0.382, {2, 2}, grid);
+  double nearest = 1e9;
+  for (std::size_t i = 2; i < grid.size(); ++i) nearest = std::min(nearest, (grid[i] - grid[1]).norm());
+  EXPECT_NEAR(nearest, 0.2, 1e-12);
+  EXPECT_NEAR(hexRadius(0.25, 0.2, 0.5), 0.1, 1e-15);
+}
+
+TEST(HexGrid, LatticeCoversTheBox) {
+  std::vector<Eigen::Vector2d> grid;
+  hexLatticeOver({0.3, 0.3}, 0.1, {0, 0}, {2, 1}, grid);
+  for (const auto& p : grid) {
+    EXPECT_GE(p.x(), 0);
+    EXPECT_LE(p.y(), 1);
+  }
+  // 2 vertices per 2h x 1.5r cell: 2 / (2 * 0.0866 * 0.15) per square metre.
+  EXPECT_NEAR(static_cast<double>(grid.size()) / 2.0, 2.0 / (2 * 0.1 * std::cos(kPi / 6) * 0.15),
+              8.0);
+}
+
+}  // namespace
+}  // namespace asr::nbv

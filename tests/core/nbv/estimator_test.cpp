@@ -1,0 +1,142 @@
+// Algorithm 1 end to end: the fast position rater agrees with the plain formulas, a toy problem
+// with a known optimum is solved, results are bit-for-bit reproducible, and the hierarchical
+// search stays close to the exhaustive reference.
+#include <cmath>
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "core/geometry/angles.h"
+#include "core/geometry/camera_convention.h"
+#include "core/nbv/candidate_sampling.h"
+#include "core/nbv/nbv_estimator.h"
+#include "core/nbv/position_rater.h"
+#include "core/nbv/random_problem.h"
+#include "core/robot/inverse_kinematics.h"
+
+namespace asr::nbv {
+namespace {
+
+NbvProblem smallProblem(std::uint64_t seed) {
+  RandomProblemSpec spec;
+  spec.poses = 400;
+  NbvProblem pb = randomProblem(spec, seed);
+  pb.params.hex_radius = 0.3;
+  return pb;
+}
+
+TEST(PositionRater, AgreesWithThePlainFormulas) {
+  for (Aggregation a : {Aggregation::WeightedSum, Aggregation::MeanTimesInverseCost}) {
+    NbvProblem pb = smallProblem(3);
+    pb.params.aggregation = a;
+    const auto orientations = reachableOrientations(pb.params.sphere_samples, pb.params.ptu);
+    PositionRater rater(pb.poses, {}, orientations, pb.params);
+    PositionRating out;
+    int compared = 0;
+    const Eigen::Vector3d c = pb.poses.poses()[0].X_WO.translation();
+    for (double dx = -1.5; dx <= 1.5; dx += 0.5)
+      for (double dy = -1.5; dy <= 1.5; dy += 0.5) {
+        const Eigen::Vector2d xy(c.x() + dx, c.y() + dy);
+        rater.rate(xy, out);
+        std::vector<double> fast(orientations.size(), 0.0);
+        for (std::size_t i = 0; i < out.orientations.size(); ++i)
+          for (int k = out.offsets[i]; k < out.offsets[i + 1]; ++k)
+            fast[out.orientations[i]] += out.scores[k].utility_sum;
+        for (std::size_t q = 0; q < orientations.size(); ++q) {
+          const Pose3 X = reachablePivotPose(pb.params.mount, xy.x(), xy.y(),
+                                             orientations[q].azimuth, orientations[q].tilt);
+          // With w_Rec = 0 every type with utility is chosen, so the view's utility is the
+          // total over all types.
+          NbvProblem all = pb;
+          all.params.omega_recognition = 0;
+          all.params.aggregation = Aggregation::WeightedSum;
+          const double plain = rateView(all, X, 1.0).utility;
+          ASSERT_NEAR(fast[q], plain, 1e-9) << "q " << q;
+          compared += plain > 0;
+        }
+      }
+    EXPECT_GT(compared, 10);
+  }
+}
+
+// Twelve poses on a ring of radius 0.25 m around a pillar, each seen only from straight
+// outside (one radial line of sight), at the camera height of tilt 0. The best view looks at
+// the pillar horizontally from the robot's side, with a ring pose at the ideal depth 0.95 m.
+TEST(Estimator, RingAroundAPillar) {
+  NbvProblem pb;
+  pb.map = OccupancyGrid({0, 0}, 0.05, 200, 200, CellState::Free);
+  pb.map.fillBox({4.8, 4.8}, {5.2, 5.2}, CellState::Occupied);
+  const int ring = pb.poses.addType({"ring", {{1, 0, 0}}, 3.0});
+  const double z = pivotHeight(pb.params.mount, 0.0);
+  for (int i = 0; i < 12; ++i) {
+    const double a = kTwoPi * i / 12;
+    pb.poses.addPose(ring, "r", makePlanarPose(5 + 0.25 * std::cos(a), 5 + 0.25 * std::sin(a), a, z));
+  }
+  pb.current = RobotConfiguration{5, 2.5, kPi / 2, 0, 0};  // south of the pillar, facing it
+  const NbvResult r = estimateNbv(pb);
+  ASSERT_TRUE(r.found);
+  const Eigen::Vector3d p = r.best.X_WP.translation();
+  const Eigen::Vector3d v = viewDirection(r.best.X_WP);
+  // On the robot's side, looking at the pillar axis, level.
+  EXPECT_LT(p.y(), 5.0);
+  const Eigen::Vector2d to_axis = (Eigen::Vector2d(5, 5) - p.head<2>()).normalized();
+  EXPECT_GT(v.head<2>().normalized().dot(to_axis), std::cos(degToRad(6)));
+  EXPECT_LT(std::abs(tiltOf(v)), degToRad(6));
+  // A ring pose sits near the middle of the depth range, seen along its line of sight.
+  const double depth = (Eigen::Vector2d(5, 5) - p.head<2>()).norm() - 0.25;
+  EXPECT_NEAR(depth, 0.95, 0.15);
+  EXPECT_EQ(r.best.types, std::vector<int>{ring});
+  EXPECT_GT(r.best.utility, 0.8);
+  // The configuration realises the view.
+  const auto X = cameraPoses(pb.params.mount, r.best.configuration).X_WP;
+  EXPECT_TRUE(X.isApprox(r.best.X_WP, 1e-9));
+  // Every step is recorded; the stop rule ended it before the limit.
+  EXPECT_GE(r.steps.size(), 2u);
+  EXPECT_LT(static_cast<int>(r.steps.size()), pb.params.max_iterations);
+}
+
+TEST(Estimator, BitForBitDeterministic) {
+  const NbvProblem pb = smallProblem(11);
+  const NbvResult a = estimateNbv(pb), b = estimateNbv(pb);
+  ASSERT_TRUE(a.found);
+  EXPECT_EQ(std::memcmp(a.best.X_WP.data(), b.best.X_WP.data(), sizeof(double) * 16), 0);
+  EXPECT_EQ(std::memcmp(&a.best.reward, &b.best.reward, sizeof(double)), 0);
+  EXPECT_EQ(a.candidates_rated, b.candidates_rated);
+  EXPECT_EQ(a.steps.size(), b.steps.size());
+}
+
+TEST(Estimator, CloseToTheExhaustiveOptimum) {
+  NbvProblem pb = smallProblem(5);
+  const NbvResult h = estimateNbv(pb);
+  ASSERT_TRUE(h.found);
+  const NbvResult e = exhaustiveNbv(pb, h.steps.back().hex_radius);
+  ASSERT_TRUE(e.found);
+  // Compare both views under the exhaustive run's normaliser.
+  const double u_max = e.steps.back().u_max;
+  const double hierarchical = rateView(pb, h.best.X_WP, u_max).reward;
+  const double optimum = rateView(pb, e.best.X_WP, u_max).reward;
+  EXPECT_NEAR(optimum, e.best.reward, 1e-9);
+  EXPECT_GT(hierarchical, 0.9 * optimum);
+}
+
+TEST(Estimator, NothingToSeeIsNotFound) {
+  NbvProblem pb = smallProblem(2);
+  for (std::size_t i = 0; i < pb.poses.size(); ++i)
+    for (std::size_t k = 0; k < pb.poses.poses()[i].active.size(); ++k) pb.poses.setActive(i, k, false);
+  const NbvResult r = estimateNbv(pb);
+  EXPECT_FALSE(r.found);
+  EXPECT_EQ(r.steps.size(), 1u);
+}
+
+TEST(Estimator, UpdateSetMovesTheNextView) {
+  NbvProblem pb = smallProblem(8);
+  const NbvResult first = estimateNbv(pb);
+  ASSERT_TRUE(first.found);
+  pb.poses.updateSet(first.best.X_WP, first.best.types, pb.params);
+  const NbvResult second = estimateNbv(pb);
+  ASSERT_TRUE(second.found);
+  EXPECT_FALSE(second.best.X_WP.isApprox(first.best.X_WP, 1e-6));
+}
+
+}  // namespace
+}  // namespace asr::nbv

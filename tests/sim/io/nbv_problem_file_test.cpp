@@ -1,0 +1,70 @@
+#include "sim/io/nbv_problem_file.h"
+
+#include <gtest/gtest.h>
+
+#include "core/nbv/random_problem.h"
+#include "sim/io/nbv_result_json.h"
+#include "sim/io/yaml_diagnostics.h"
+
+namespace asr::sim {
+namespace {
+
+TEST(NbvProblemFile, RoundTripKeepsEverything) {
+  nbv::RandomProblemSpec spec;
+  spec.poses = 60;
+  spec.objects = 3;
+  spec.map_resolution = 0.25;
+  nbv::NbvProblem pb = nbv::randomProblem(spec, 4);
+  pb.poses.setActive(2, 1, false);
+  pb.params.aggregation = nbv::Aggregation::MeanTimesInverseCost;
+  pb.target_types = {0, 2};
+  const nbv::NbvProblem back = parseNbvProblem(nbvProblemYaml(pb), "mem.yaml");
+  EXPECT_EQ(back.map, pb.map);
+  ASSERT_EQ(back.poses.size(), pb.poses.size());
+  for (std::size_t i = 0; i < pb.poses.size(); ++i) {
+    EXPECT_TRUE(back.poses.poses()[i].X_WO.isApprox(pb.poses.poses()[i].X_WO, 1e-14));
+    EXPECT_EQ(back.poses.poses()[i].active, pb.poses.poses()[i].active);
+  }
+  EXPECT_EQ(back.target_types, pb.target_types);
+  EXPECT_EQ(back.params.aggregation, pb.params.aggregation);
+  EXPECT_NEAR(back.params.ptu.tilt_min, pb.params.ptu.tilt_min, 1e-15);
+  EXPECT_NEAR(back.current.heading, pb.current.heading, 1e-14);
+  EXPECT_EQ(back.poses.types()[1].lines_O.size(), pb.poses.types()[1].lines_O.size());
+}
+
+TEST(NbvProblemFile, ErrorsNameFileLineAndKey) {
+  const std::string text =
+      "nbv_problem: 1\n"
+      "nbv: {aggregation: median}\n"
+      "map: {origin: [0, 0], resolution: 1, width: 2, height: 1, rows: [\".x\"]}\n"
+      "types: [{name: cup}]\n"
+      "poses:\n"
+      "  - {type: mug, position: [0, 0, 1]}\n";
+  try {
+    parseNbvProblem(text, "p.yaml");
+    FAIL() << "expected an error";
+  } catch (const ScenarioError& e) {
+    const std::string all = e.what();
+    EXPECT_NE(all.find("p.yaml:2:"), std::string::npos) << all;
+    EXPECT_NE(all.find("nbv.aggregation"), std::string::npos) << all;
+    EXPECT_NE(all.find("p.yaml:3:"), std::string::npos) << all;
+    EXPECT_NE(all.find("unknown cell 'x'"), std::string::npos) << all;
+    EXPECT_NE(all.find("p.yaml:6:"), std::string::npos) << all;
+    EXPECT_NE(all.find("unknown object type 'mug'"), std::string::npos) << all;
+  }
+}
+
+TEST(NbvResultJson, HasTheIssueKeys) {
+  nbv::RandomProblemSpec spec;
+  spec.poses = 200;
+  nbv::NbvProblem pb = nbv::randomProblem(spec, 2);
+  pb.params.hex_radius = 0.4;
+  pb.params.max_iterations = 2;
+  const std::string j = nbvResultJson(pb, nbv::estimateNbv(pb), 1.5);
+  for (const char* key : {"\"view\"", "\"objects\"", "\"configuration\"", "\"utility\"",
+                          "\"costs\"", "\"reward\"", "\"candidates_rated\"", "\"median_ms\""})
+    EXPECT_NE(j.find(key), std::string::npos) << key;
+}
+
+}  // namespace
+}  // namespace asr::sim
