@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   int exit_code = asr::app::kOk;
   asr::app::addValidateCommand(cli, exit_code);
   asr::app::addRunCommand(cli, exit_code);
+  asr::app::addNbvCommand(cli, exit_code);
 
   try {
     cli.parse(argc, argv);

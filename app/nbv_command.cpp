@@ -14,7 +14,7 @@
 #include "core/nbv/random_problem.h"
 #include "sim/io/nbv_problem_file.h"
 #include "sim/io/nbv_result_json.h"
-#include "sim/io/yaml_diagnostics.h"
+#include "sim/io/diagnostic.h"
 
 namespace asr::app {
 namespace {

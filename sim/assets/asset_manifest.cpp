@@ -102,7 +102,8 @@ MeshManifest readMeshManifest(const fs::path& manifest_file) {
       fail(manifest_file, kv.first.Mark(),
            "mesh key '" + mesh + "' must be a path relative to the manifest's folder");
     }
-    manifest.meshes[fs::weakly_canonical(folder / mesh)] = readEntry(manifest_file, mesh, kv.second);
+    manifest.meshes[fs::weakly_canonical(folder / mesh)] =
+        readEntry(manifest_file, mesh, kv.second);
   }
   return manifest;
 }

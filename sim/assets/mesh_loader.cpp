@@ -53,10 +53,9 @@ Eigen::Affine3d fileToObject(const std::string& path, const MeshUnits& units) {
 
 Eigen::Affine3d toEigen(const aiMatrix4x4& m) {
   Eigen::Matrix4d M;
-  M << m.a1, m.a2, m.a3, m.a4,
-       m.b1, m.b2, m.b3, m.b4,
-       m.c1, m.c2, m.c3, m.c4,
-       m.d1, m.d2, m.d3, m.d4;
+  for (unsigned row = 0; row < 4; ++row) {
+    for (unsigned col = 0; col < 4; ++col) M(row, col) = m[row][col];
+  }
   return Eigen::Affine3d(M);
 }
 
@@ -109,8 +108,8 @@ class SceneFlattener {
     for (unsigned f = 0; f < in.mNumFaces; ++f) {
       const aiFace& face = in.mFaces[f];
       const unsigned b = mirrored ? 2 : 1, c = mirrored ? 1 : 2;
-      out_.indices.insert(out_.indices.end(),
-                          {first + face.mIndices[0], first + face.mIndices[b], first + face.mIndices[c]});
+      out_.indices.insert(out_.indices.end(), {first + face.mIndices[0], first + face.mIndices[b],
+                                               first + face.mIndices[c]});
     }
   }
 

@@ -234,7 +234,7 @@ NbvProblem parseNbvProblem(const std::string& text, const std::string& file_name
                 {"nbv_problem", "robot", "current", "nbv", "map", "types", "target_types", "poses"});
     if (m.valid()) {
       if (const auto f = m.require("nbv_problem"))
-        if (const auto v = r.integer(*f, kFormatVersion, kFormatVersion, "format version 1")) {}
+        (void)r.integer(*f, kFormatVersion, kFormatVersion, "format version 1");
       if (const auto f = m.get("robot")) readRobot(r, *f, pb.params);
       if (const auto f = m.get("nbv")) readNbv(r, *f, pb.params);
       if (const auto f = m.get("current")) readCurrent(r, *f, pb.current);

@@ -8,6 +8,25 @@
 #include "sim/io/yaml_document.h"
 
 namespace asr::sim {
+namespace {
+
+// Records the 1-based position of every mapping value and sequence item under its key path, so
+// checks after loading (geometry, meshes) can still point at the line.
+void recordSourceMap(const YAML::Node& node, const std::string& path,
+                     std::map<std::string, SourceLocation>& map) {
+  const YAML::Mark mark = node.Mark();
+  if (mark.line >= 0) map.emplace(path, SourceLocation{mark.line + 1, mark.column + 1});
+  if (node.IsMap()) {
+    for (const auto& entry : node)
+      if (entry.first.IsScalar())
+        recordSourceMap(entry.second, childKeyPath(path, entry.first.Scalar()), map);
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      recordSourceMap(node[i], indexKeyPath(path, i), map);
+  }
+}
+
+}  // namespace
 
 asr::Scenario loadScenario(const std::string& path) {
   std::error_code ec;
@@ -59,6 +78,7 @@ asr::Scenario loadScenarioFromString(const std::string& yaml_text,
   if (const auto f = top.get("parameters"))
     scenario.parameters = scenario_io::readParameters(ctx, *f);
   sink.throwIfAny();
+  recordSourceMap(*document, "", scenario.source_map);
   return scenario;
 }
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "core/scenario/scenario.h"
-#include "sim/io/yaml_diagnostics.h"
+#include "sim/io/diagnostic.h"
 
 namespace asr::sim {
 

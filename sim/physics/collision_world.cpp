@@ -1,5 +1,6 @@
 #include "sim/physics/collision_world.h"
 
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <btBulletCollisionCommon.h>
 
 #include <algorithm>
@@ -112,7 +113,7 @@ CollisionWorld::CollisionWorld(const Scenario& scenario, const Constellation& co
 
   for (const auto& part : staticSolidParts(scenario.world)) {
     auto box = std::make_unique<btBoxShape>(toBt(part.box.size / 2));
-    box->setMargin(0.0f);
+    box->setMargin(0.001f);  // GJK ray casts need a non-zero margin; it lies inside the box
     I.add(std::move(box), toBt(part.box.X_WB), part.owner, BodyKind::Static);
   }
   for (const auto& f : scenario.world.furniture) {
@@ -128,7 +129,9 @@ CollisionWorld::CollisionWorld(const Scenario& scenario, const Constellation& co
     if (!type->mesh_path.empty()) {
       shape = Impl::convexHull(meshes.get(type->mesh_path));
     } else {
-      shape = std::make_unique<btBoxShape>(toBt(type->size / 2));
+      auto box = std::make_unique<btBoxShape>(toBt(type->size / 2));
+      box->setMargin(0.001f);  // a small margin inside the box keeps it exactly its size
+      shape = std::move(box);
       X_WS = placed.X_WO * Eigen::Translation3d(0, 0, type->size.z() / 2);
     }
     I.add(std::move(shape), toBt(X_WS), placed.type + "/" + placed.id, BodyKind::Object);
@@ -145,6 +148,8 @@ std::optional<RayHit> CollisionWorld::castRay(const Eigen::Vector3d& from_W,
                                               const Eigen::Vector3d& to_W) const {
   const btVector3 from = toBt(from_W), to = toBt(to_W);
   btCollisionWorld::ClosestRayResultCallback cb(from, to);
+  // The default subsimplex cast stops a few millimetres short of convex hulls; GJK is exact.
+  cb.m_flags |= btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
   impl_->world.rayTest(from, to, cb);
   if (!cb.hasHit()) return std::nullopt;
   RayHit hit;
@@ -178,13 +183,14 @@ std::vector<Penetration> CollisionWorld::objectPenetrations(double tolerance) co
   std::vector<Penetration> out;
   for (const auto& [pair, depth] : contacts.depth) {
     if (depth <= tolerance) continue;
-    const Body& a = I.body(pair.first);
-    const Body& b = I.body(pair.second);
-    if (a.owner == "floor" || b.owner == "floor") {
+    const Body* a = &I.body(pair.first);
+    const Body* b = &I.body(pair.second);
+    if (b->owner < a->owner) std::swap(a, b);  // name order, not address order
+    if (a->owner == "floor" || b->owner == "floor") {
       // Resting on the floor is fine; sinking into it is not.
       if (depth <= 2 * tolerance) continue;
     }
-    out.push_back({a.owner, b.owner, depth});
+    out.push_back({a->owner, b->owner, depth});
   }
   std::sort(out.begin(), out.end(), [](const Penetration& p, const Penetration& q) {
     return std::tie(p.a, p.b) < std::tie(q.a, q.b);

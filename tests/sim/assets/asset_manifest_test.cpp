@@ -132,8 +132,8 @@ TEST_F(ManifestFiles, FindsTheNearestListingFolderUpwards) {
 TEST(MeshManifestData, TheTestManifestListsItsMeshes) {
   const MeshManifest manifest = readMeshManifest(kData / "units" / "manifest.yaml");
   EXPECT_EQ(manifest.meshes.size(), 4u);
-  EXPECT_DOUBLE_EQ(manifest.meshes.at(fs::canonical(kData / "units" / "box_mm.obj")).metres_per_unit,
-                   0.001);
+  const fs::path mm = fs::canonical(kData / "units" / "box_mm.obj");
+  EXPECT_DOUBLE_EQ(manifest.meshes.at(mm).metres_per_unit, 0.001);
 }
 
 }  // namespace

@@ -160,7 +160,7 @@ TEST_P(IsmParityTest, BestConfidenceMatchesOriginalLibraryOnEveryCall) {
                                  << ": removed types not in the set";
     const std::string label = scene + " " + call.variant + " set " + std::to_string(call.set);
     bool count_matched = false;
-    std::string counts;
+    std::ostringstream counts;
     for (const std::vector<ism::Observation>& input : inputs) {
       ASSERT_EQ(static_cast<int>(input.size()), call.n_in) << label;
       ism::RecognitionStats stats;
@@ -171,12 +171,12 @@ TEST_P(IsmParityTest, BestConfidenceMatchesOriginalLibraryOnEveryCall) {
         ADD_FAILURE() << label << ": best_conf " << fixed4(best) << ", original " << call.best_conf;
       }
       count_matched |= static_cast<int>(results.size()) == call.n_results_scene;
-      counts += " " + std::to_string(results.size()) + " (voters " + std::to_string(stats.voters) +
-                ", voted poses " + std::to_string(stats.voted_poses) + ")";
+      counts << " " << results.size() << " (voters " << stats.voters << ", voted poses "
+             << stats.voted_poses << ")";
     }
     if (!count_matched) {
       ++count_mismatches;
-      ADD_FAILURE() << label << ": root results" << counts << ", original " << call.n_results_scene
+      ADD_FAILURE() << label << ": root results" << counts.str() << ", original " << call.n_results_scene
                     << " (voters " << call.n_voters << ", voted poses " << call.n_voted_poses
                     << ")";
     }
