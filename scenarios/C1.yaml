@@ -133,6 +133,6 @@ parameters:
   render:
     width: 1280
     height: 720
-    overview_eye: [3.4, -1.2, 4.2]
-    overview_target: [3.4, 2.6, 0.6]
-    overview_fovy: 55
+    overview_eye: [3.5, -2.6, 6.2]
+    overview_target: [3.5, 2.4, 0.3]
+    overview_fovy: 50
