@@ -11,5 +11,6 @@ enum ExitCode : int { kOk = 0, kRuntimeFailure = 1, kInvalidInput = 2 };
 void addValidateCommand(CLI::App& cli, int& exit_code);
 void addRunCommand(CLI::App& cli, int& exit_code);
 void addNbvCommand(CLI::App& cli, int& exit_code);
+void addIsmCommands(CLI::App& cli, int& exit_code);  // learn, recognize, predict
 
 }  // namespace asr::app

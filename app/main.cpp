@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   asr::app::addValidateCommand(cli, exit_code);
   asr::app::addRunCommand(cli, exit_code);
   asr::app::addNbvCommand(cli, exit_code);
+  asr::app::addIsmCommands(cli, exit_code);
 
   try {
     cli.parse(argc, argv);
