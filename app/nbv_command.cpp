@@ -23,6 +23,7 @@ struct NbvOptions {
   std::string problem;
   bool exhaustive = false;
   int repeat = 1;
+  bool timed = false;  // --repeat was given: report the median time
   bool json = false;
   std::string generate;
   unsigned long long seed = 1;
@@ -87,7 +88,7 @@ int run(const NbvOptions& o) {
     result = std::move(r);
   }
   std::optional<double> median;
-  if (o.repeat > 1) {
+  if (o.timed) {
     std::sort(ms.begin(), ms.end());
     median = ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
   }
@@ -105,7 +106,8 @@ void addNbvCommand(CLI::App& cli, int& exit_code) {
   cmd->add_flag("--exhaustive", o->exhaustive,
                 "Rate a uniform grid at the hierarchical search's final resolution instead");
   cmd->add_option("--repeat", o->repeat, "Run N times and report the median time")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::PositiveNumber)
+      ->each([o](const std::string&) { o->timed = true; });
   cmd->add_flag("--json", o->json, "Print the result as JSON");
   cmd->add_option("--generate", o->generate, "Write a random problem instead (kind: c2-like)");
   cmd->add_option("--seed", o->seed, "Seed of --generate");
