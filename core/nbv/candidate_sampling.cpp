@@ -56,9 +56,10 @@ void hexGrid(const Eigen::Vector2d& centre, double c, double R, double exponent,
     }
 }
 
-void hexLatticeOver(const Eigen::Vector2d& anchor, double r, const Eigen::Vector2d& lo,
-                    const Eigen::Vector2d& hi, std::vector<Eigen::Vector2d>& out) {
-  out.clear();
+namespace {
+
+void appendLattice(const Eigen::Vector2d& anchor, double r, const Eigen::Vector2d& lo,
+                   const Eigen::Vector2d& hi, std::vector<Eigen::Vector2d>& out) {
   const double h = r * std::cos(kPi / 6);
   const long x0 = static_cast<long>(std::floor((lo.x() - anchor.x()) / (2 * h))) - 1;
   const long x1 = static_cast<long>(std::ceil((hi.x() - anchor.x()) / (2 * h))) + 1;
@@ -74,6 +75,22 @@ void hexLatticeOver(const Eigen::Vector2d& anchor, double r, const Eigen::Vector
         if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) out.push_back(p);
       }
     }
+}
+
+}  // namespace
+
+void hexLatticeOver(const Eigen::Vector2d& anchor, double r, const Eigen::Vector2d& lo,
+                    const Eigen::Vector2d& hi, std::vector<Eigen::Vector2d>& out) {
+  out.clear();
+  appendLattice(anchor, r, lo, hi, out);
+}
+
+void hexGridInBox(const Eigen::Vector2d& centre, double r, const Eigen::Vector2d& lo,
+                  const Eigen::Vector2d& hi, std::vector<Eigen::Vector2d>& out) {
+  out.clear();
+  out.push_back(centre);
+  // Lattice vertices sit at +-r/2 off the rows through the anchor, so none equals the centre.
+  appendLattice(centre, r, lo, hi, out);
 }
 
 }  // namespace asr::nbv

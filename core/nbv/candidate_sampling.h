@@ -41,4 +41,9 @@ void hexGrid(const Eigen::Vector2d& centre, double contractor, double hex_radius
 void hexLatticeOver(const Eigen::Vector2d& anchor, double r, const Eigen::Vector2d& lo,
                     const Eigen::Vector2d& hi, std::vector<Eigen::Vector2d>& out);
 
+// The Doubling rule's grid (nbv_parameters.h): `centre` first, then the lattice of radius r
+// aligned to `centre` over the box [lo, hi]. Appends to `out` (cleared first).
+void hexGridInBox(const Eigen::Vector2d& centre, double r, const Eigen::Vector2d& lo,
+                  const Eigen::Vector2d& hi, std::vector<Eigen::Vector2d>& out);
+
 }  // namespace asr::nbv

@@ -1,5 +1,6 @@
 #include "core/nbv/nbv_estimator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -128,26 +129,44 @@ NbvResult estimateNbv(const NbvProblem& pb) {
   StepRater rater(pb);
   NbvResult result;
   const auto& p = pb.params;
+  const Eigen::Vector2d map_lo = pb.map.origin(), map_hi = pb.map.origin() + pb.map.size();
   Eigen::Vector2d centre = currentPivotXY(pb);
   double c = 1.0, previous_reward = 0.0;
   std::vector<Eigen::Vector2d> grid;
   for (int k = 0; k < p.max_iterations; ++k, c *= 0.5) {
-    hexGrid(centre, c, p.hex_radius, p.spacing_exponent, pb.map.size(), grid);
-    IterationStep step = rater.rate(grid, c, hexRadius(c, p.hex_radius, p.spacing_exponent));
+    double r = 0;
+    bool finest = false;
+    if (p.spacing_rule == SpacingRule::Doubling) {
+      // Radius start/2^k; step 0 covers the map, step k a box of side (map size)/2^k.
+      r = std::max(p.start_spacing * c, p.min_spacing);
+      finest = r <= p.min_spacing;
+      Eigen::Vector2d lo = map_lo, hi = map_hi;
+      if (k > 0) {
+        const Eigen::Vector2d half = 0.5 * c * pb.map.size();
+        lo = (centre - half).cwiseMax(map_lo);
+        hi = (centre + half).cwiseMin(map_hi);
+      }
+      hexGridInBox(centre, r, lo, hi, grid);
+    } else {
+      r = hexRadius(c, p.hex_radius, p.spacing_exponent);
+      hexGrid(centre, c, p.hex_radius, p.spacing_exponent, pb.map.size(), grid);
+    }
+    IterationStep step = rater.rate(grid, c, r);
     result.candidates_rated += step.candidates_rated;
     const bool found = step.found;
     result.steps.push_back(std::move(step));
     if (!found) break;
     const RatedView& best = result.steps.back().best;
     const Eigen::Vector2d position = best.X_WP.translation().head<2>();
+    // The position rule compares consecutive steps' bests; step 0 has no predecessor.
     const bool converged = p.stop_rule == StopRule::RatingChange
                                ? std::abs(best.reward - previous_reward) <= p.epsilon
-                               : (position - centre).norm() < p.position_threshold;
+                               : k > 0 && (position - centre).norm() < p.position_threshold;
     result.found = true;
     result.best = best;
     previous_reward = best.reward;
     centre = position;
-    if (converged) break;
+    if (converged || finest) break;
   }
   return result;
 }

@@ -38,7 +38,7 @@ struct RatedView {
 
 struct IterationStep {
   double contractor = 1;                    // c = 1 / 2^k
-  double hex_radius = 0;                    // m, r = c^exponent R
+  double hex_radius = 0;                    // m, this step's hexagon radius (spacing_rule)
   std::vector<Eigen::Vector2d> positions;   // positions rated (after pruning)
   std::size_t candidates_rated = 0;         // positions x orientations
   double u_max = 0;                         // the step's utility normaliser (WeightedSum)
@@ -54,7 +54,8 @@ struct NbvResult {
 };
 
 // Algorithm 1: hexagon grids of contractor c = 1, 1/2, 1/4, ... centred on the best view so
-// far, until params.stop_rule holds or max_iterations steps ran. Throws std::invalid_argument
+// far and shrinking by params.spacing_rule, until params.stop_rule holds, the Doubling rule's
+// min_spacing step ran, or max_iterations steps ran. Throws std::invalid_argument
 // for invalid parameters or target types.
 NbvResult estimateNbv(const NbvProblem& problem);
 

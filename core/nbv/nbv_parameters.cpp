@@ -63,6 +63,9 @@ void validate(const NbvParameters& p) {
   require(finite(p.robot_radius) && p.robot_radius >= 0, "robot_radius must be >= 0");
   require(p.sphere_samples >= 1, "sphere_samples must be >= 1");
   require(finite(p.hex_radius) && p.hex_radius > 0, "hex_radius must be > 0");
+  require(finite(p.start_spacing) && p.start_spacing > 0, "start_spacing must be > 0");
+  require(finite(p.min_spacing) && p.min_spacing > 0 && p.min_spacing <= p.start_spacing,
+          "min_spacing must be in (0, start_spacing]");
   require(finite(p.spacing_exponent) && p.spacing_exponent >= 0 && p.spacing_exponent <= 2,
           "spacing_exponent must be in [0, 2]");
   require(finite(p.epsilon) && p.epsilon >= 0, "epsilon must be >= 0");
@@ -106,6 +109,10 @@ const char* toString(StopRule r) {
   return r == StopRule::RatingChange ? "rating_change" : "position_change";
 }
 
+const char* toString(SpacingRule r) {
+  return r == SpacingRule::Doubling ? "doubling" : "original";
+}
+
 Aggregation parseAggregation(const std::string& s) {
   return parseEnum(s, {Aggregation::WeightedSum, Aggregation::MeanTimesInverseCost},
                    "aggregation");
@@ -118,6 +125,10 @@ LineReference parseLineReference(const std::string& s) {
 }
 StopRule parseStopRule(const std::string& s) {
   return parseEnum(s, {StopRule::RatingChange, StopRule::PositionChange}, "stop rule");
+}
+
+SpacingRule parseSpacingRule(const std::string& s) {
+  return parseEnum(s, {SpacingRule::Doubling, SpacingRule::Original}, "spacing rule");
 }
 
 }  // namespace asr::nbv

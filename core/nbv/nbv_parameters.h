@@ -30,8 +30,20 @@ enum class ObjectSetSearch { PerType, PowerSet };
 enum class LineReference { Ray, OpticalAxis };
 
 // When Algorithm 1 stops: the original's rating change <= epsilon, or the paper's best position
-// moving less than position_threshold.
+// moving less than position_threshold (checked from step 1 on, against the previous step's best).
 enum class StopRule { RatingChange, PositionChange };
+
+// How the hexagon grids of Algorithm 1 shrink from step to step.
+enum class SpacingRule {
+  // Paper / issue: step k has radius start_spacing / 2^k (doubled resolution) over a box of
+  // half the previous side (halved extent; step 0 covers the whole map), centred on the best
+  // view so far. Every step holds about the same number of positions. The step whose radius
+  // reaches min_spacing is the last.
+  Doubling,
+  // Original system (reference 1.3): r = c^spacing_exponent * hex_radius with c = 1/2^k and a
+  // span from the map size times c.
+  Original,
+};
 
 struct NbvParameters {
   // ---- sensor and robot (from the scenario's robot) ----
@@ -44,10 +56,13 @@ struct NbvParameters {
 
   // ---- candidate generation (reference 1.3-1.5) ----
   int sphere_samples = 384;                    // golden-angle spiral orientations
-  double hex_radius = 0.15;                    // m, hexagon radius R at contractor c = 1
-  double spacing_exponent = 0.382;             // hexagon radius r = c^exponent * R
+  SpacingRule spacing_rule = SpacingRule::Doubling;
+  double start_spacing = 1.0;                  // m, Doubling: hexagon radius of step 0
+  double min_spacing = 0.0625;                 // m, Doubling: the finest radius (last step)
+  double hex_radius = 0.15;                    // m, Original: hexagon radius R at c = 1
+  double spacing_exponent = 0.382;             // Original: hexagon radius r = c^exponent * R
   // ---- iteration (Algo. 1) ----
-  StopRule stop_rule = StopRule::RatingChange;
+  StopRule stop_rule = StopRule::PositionChange;
   double epsilon = 0.01;                       // reward change that stops the iteration
   double position_threshold = 0.01;            // m, best-position move that stops it
   int max_iterations = 20;
@@ -88,10 +103,12 @@ const char* toString(Aggregation a);
 const char* toString(ObjectSetSearch s);
 const char* toString(LineReference r);
 const char* toString(StopRule r);
+const char* toString(SpacingRule r);
 // Inverses of toString; throw std::invalid_argument listing the accepted names.
 Aggregation parseAggregation(const std::string& s);
 ObjectSetSearch parseObjectSetSearch(const std::string& s);
 LineReference parseLineReference(const std::string& s);
 StopRule parseStopRule(const std::string& s);
+SpacingRule parseSpacingRule(const std::string& s);
 
 }  // namespace asr::nbv

@@ -129,6 +129,8 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
   const int G = kCubeCells;
   const int bands = static_cast<int>(band_lo_.size());
   list_start_.assign(static_cast<std::size_t>(6 * G * G * bands) + 1, 0);
+  const int orientation_count = static_cast<int>(orientations_.size());
+  std::vector<double> cell_dot(orientation_count);
   for (int face = 0; face < 6; ++face)
     for (int iu = 0; iu < G; ++iu)
       for (int iv = 0; iv < G; ++iv) {
@@ -139,12 +141,16 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
         for (double u : {u0, u1})
           for (double v : {v0, v1})
             radius = std::max(radius, angleBetweenUnit(centre, faceDirection(face, u, v)));
+        // One dot product per (cell, orientation), compared per band with the cosine of the
+        // angle limit; the extra 1e-7 rad keeps the lists a superset of the exact bound.
+        for (int q = 0; q < orientation_count; ++q) cell_dot[q] = orientations_[q].axis.dot(centre);
         for (int b = 0; b < bands; ++b) {
           const double margin = offset < band_lo_[b] ? std::asin(offset / band_lo_[b]) : kPi;
-          const double limit = cone + margin + radius + 1e-9;
+          const double limit = cone + margin + radius + 1e-7;
+          const double cos_limit = limit >= kPi ? -2.0 : std::cos(limit);
           const int list = (face * G * G + iu * G + iv) * bands + b;
-          for (int q = 0; q < static_cast<int>(orientations_.size()); ++q)
-            if (angleBetweenUnit(orientations_[q].axis, centre) <= limit) {
+          for (int q = 0; q < orientation_count; ++q)
+            if (cell_dot[q] >= cos_limit) {
               list_items_.push_back(q);
               ++list_start_[list + 1];
             }
@@ -183,6 +189,8 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, PositionRating& out) {
   const double mid = 0.5 * (fr.fcp + fr.ncp), half_depth = 0.5 * std::abs(fr.fcp - fr.ncp);
   const double side_max = 0.5 * std::min(fr.fovx, fr.fovy);
   const double cos_side = std::cos(side_max);
+  // Below this cosine the best line's angle is surely >= the threshold, so un = 0.
+  const double cos_normal_zero = std::cos(std::min(kPi, params_.normal_angle_threshold + 1e-9));
   const int bands = static_cast<int>(band_lo_.size());
   const double reach2 = reach_ * reach_;
   const int cx = static_cast<int>(std::floor((xy.x() - grid_lo_.x()) / reach_));
@@ -226,22 +234,24 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, PositionRating& out) {
           }
           ++acc_n_[slot];
           const double norm = e.norm();
-          double u = 1.0;
-          if (params_.use_side_utility) {
-            const double c = x / norm;
-            if (!(c > cos_side)) continue;
-            u = raisedCosine(clampedAcos(c), side_max);
-          }
-          if (params_.use_proximity_utility) u *= raisedCosine(std::abs(x - mid), half_depth);
-          if (line_begin_[i] != line_end_[i] && params_.use_orientation_utility) {
+          // Cheap cosine tests first: a factor that is certainly 0 skips the acos/cos calls
+          // (adding 0 would not change the sum).
+          const double c = x / norm;
+          if (params_.use_side_utility && !(c > cos_side)) continue;
+          double best = 1.0;
+          const bool use_lines = line_begin_[i] != line_end_[i] && params_.use_orientation_utility;
+          if (use_lines) {
             const Eigen::Vector3d ref = params_.line_reference == LineReference::Ray
                                             ? Eigen::Vector3d(-e / norm)
                                             : Eigen::Vector3d(-f.R_WP.col(0));
-            double best = -2.0;
+            best = -2.0;
             for (int l = line_begin_[i]; l < line_end_[i]; ++l)
               best = std::max(best, lines_[l].dot(ref));
-            u *= raisedCosine(clampedAcos(best), params_.normal_angle_threshold);
+            if (best < cos_normal_zero) continue;
           }
+          double u = params_.use_side_utility ? raisedCosine(clampedAcos(c), side_max) : 1.0;
+          if (params_.use_proximity_utility) u *= raisedCosine(std::abs(x - mid), half_depth);
+          if (use_lines) u *= raisedCosine(clampedAcos(best), params_.normal_angle_threshold);
           acc_u_[slot] += u;
         }
       }

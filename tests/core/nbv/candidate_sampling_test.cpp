@@ -51,5 +51,22 @@ TEST(HexGrid, LatticeCoversTheBox) {
               8.0);
 }
 
+TEST(HexGrid, BoxGridStartsAtTheCentreAndStaysInTheBox) {
+  std::vector<Eigen::Vector2d> grid;
+  const Eigen::Vector2d centre(1.0, 0.5), lo(0.5, 0.0), hi(1.5, 1.0);
+  hexGridInBox(centre, 0.1, lo, hi, grid);
+  ASSERT_GT(grid.size(), 10u);
+  EXPECT_EQ(grid[0], centre);
+  for (std::size_t i = 1; i < grid.size(); ++i) {
+    EXPECT_TRUE((grid[i].array() >= lo.array()).all() && (grid[i].array() <= hi.array()).all());
+    EXPECT_GT((grid[i] - centre).norm(), 0.049);  // the centre is not repeated
+  }
+  // Halving the radius and the box side keeps the count (the Doubling rule's steps).
+  std::vector<Eigen::Vector2d> finer;
+  hexGridInBox(centre, 0.05, centre - 0.25 * (hi - lo), centre + 0.25 * (hi - lo), finer);
+  EXPECT_NEAR(static_cast<double>(finer.size()), static_cast<double>(grid.size()),
+              0.25 * static_cast<double>(grid.size()));
+}
+
 }  // namespace
 }  // namespace asr::nbv

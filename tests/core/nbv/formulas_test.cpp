@@ -112,6 +112,12 @@ TEST(Parameters, FromScenarioAndValidation) {
   EXPECT_THROW(nbvParametersFrom(nbv, robot), std::invalid_argument);
   EXPECT_EQ(parseAggregation("mean_times_inverse_cost"), Aggregation::MeanTimesInverseCost);
   EXPECT_THROW(parseStopRule("never"), std::invalid_argument);
+  NbvParameters q;
+  EXPECT_NO_THROW(validate(q));
+  q.min_spacing = 2 * q.start_spacing;  // the finest step cannot be coarser than the first
+  EXPECT_THROW(validate(q), std::invalid_argument);
+  q.min_spacing = 0;
+  EXPECT_THROW(validate(q), std::invalid_argument);
 }
 
 }  // namespace
