@@ -265,6 +265,9 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
 
   // every voter casts every vote of its member (Sec. IV-A: T_F = T * T_oF)
   std::vector<VotedPose> voted;
+  int n_votes = 0;
+  for (const Voter& voter : voters) n_votes += ism.members[voter.member].vote_count;
+  voted.reserve(n_votes);
   for (int v = 0; v < static_cast<int>(voters.size()); ++v) {
     const Voter& voter = voters[v];
     const CompiledMember& member = ism.members[voter.member];
@@ -292,10 +295,20 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
   // Equal weights keep the order that the original's unstable std::sort by weight leaves
   // (libstdc++), which decides which of equally good origins becomes a sub-ISM's reference pose
   // and so the votes of its parent; the golden parity test depends on it.
-  std::sort(voted.begin(), voted.end(),
-            [](const VotedPose& a, const VotedPose& b) { return a.weight > b.weight; });
-  std::stable_sort(voted.begin(), voted.end(),
-                   [](const VotedPose& a, const VotedPose& b) { return a.rank < b.rank; });
+  // Sorting indices instead of the large VotedPose records performs the same comparisons at the
+  // same positions, so it yields the same permutation.
+  std::vector<int> order(voted.size());
+  for (int i = 0; i < static_cast<int>(order.size()); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return voted[a].weight > voted[b].weight; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return voted[a].rank < voted[b].rank; });
+  {
+    std::vector<VotedPose> sorted;
+    sorted.reserve(voted.size());
+    for (const int i : order) sorted.push_back(voted[i]);
+    voted = std::move(sorted);
+  }
   VotingSpace space(params.sensitivity);
   for (int i = 0; i < static_cast<int>(voted.size()); ++i) space.insert(voted[i].p, i);
   space.sortBins();
@@ -304,6 +317,7 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
   const double r2 = rater.maxDistanceSquared();
   const bool simple = rater.type() == RaterType::Simple;
   std::vector<int> neighbourhood;
+  std::vector<double> cap(n_members);
   std::vector<double> best(n_members);
   std::vector<int> best_voter(n_members);
   std::vector<int> kept_voter(n_members);
@@ -319,6 +333,17 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
           if (items) neighbourhood.insert(neighbourhood.end(), items->begin(), items->end());
         }
       }
+    }
+
+    // An upper bound of what each other member can add to an origin's weight: its heaviest vote
+    // in the neighbourhood (a rating never exceeds (w - 1) + 1), or 0 when it has none or only
+    // negative ones. Floating-point addition and division are monotone, so an origin whose bound
+    // cannot beat the bin's best confidence is skipped without changing the result.
+    std::fill(cap.begin(), cap.end(), 0.0);
+    for (const int c : neighbourhood) {
+      const VotedPose& cand = voted[c];
+      const double top = simple ? cand.weight : cand.weight - 1.0 + 1.0;
+      cap[cand.member] = std::max(cap[cand.member], top);
     }
 
     double bin_best = -std::numeric_limits<double>::infinity();
@@ -344,6 +369,12 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
         }
         if (sphere_has_self_vote) continue;
       }
+
+      double bound = origin.weight;
+      for (int m = 0; m < n_members; ++m) {
+        if (m != origin.member) bound += cap[m];
+      }
+      if (bound / ism.W <= bin_best) continue;
 
       // back-projection of every other voter's vote in the sphere (4.4 step 3, Sec. IV-C)
       std::fill(best.begin(), best.end(), -std::numeric_limits<double>::infinity());
