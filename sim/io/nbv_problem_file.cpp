@@ -73,13 +73,17 @@ void readRobot(YamlReader& r, const YamlField& field, NbvParameters& p) {
 
 void readNbv(YamlReader& r, const YamlField& field, NbvParameters& p) {
   MapReader m(r, field,
-              {"sphere_samples", "hex_radius", "spacing_exponent", "stop_rule", "epsilon",
+              {"sphere_samples", "spacing_rule", "start_spacing", "min_spacing", "hex_radius",
+               "spacing_exponent", "stop_rule", "epsilon",
                "position_threshold", "max_iterations", "normal_angle_threshold",
                "update_angle_threshold", "line_reference", "use_side_utility",
                "use_proximity_utility", "use_orientation_utility", "omega_utility", "omega_pan",
                "omega_tilt", "omega_rotation", "omega_base", "omega_recognition", "sigma_base",
                "aggregation", "object_set_search", "stereo_mode"});
   p.sphere_samples = m.integer("sphere_samples", p.sphere_samples, 1, "a positive integer");
+  p.spacing_rule = enumValue(m, "spacing_rule", p.spacing_rule, &nbv::parseSpacingRule);
+  p.start_spacing = m.number("start_spacing", p.start_spacing, NumberRange::positive());
+  p.min_spacing = m.number("min_spacing", p.min_spacing, NumberRange::positive());
   p.hex_radius = m.number("hex_radius", p.hex_radius, NumberRange::positive());
   p.spacing_exponent = m.number("spacing_exponent", p.spacing_exponent, NumberRange::closed(0, 2));
   p.stop_rule = enumValue(m, "stop_rule", p.stop_rule, &nbv::parseStopRule);
@@ -309,6 +313,9 @@ std::string nbvProblemYaml(const NbvProblem& pb) {
 
   out << YAML::Key << "nbv" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "sphere_samples" << YAML::Value << p.sphere_samples;
+  out << YAML::Key << "spacing_rule" << YAML::Value << nbv::toString(p.spacing_rule);
+  out << YAML::Key << "start_spacing" << YAML::Value << p.start_spacing;
+  out << YAML::Key << "min_spacing" << YAML::Value << p.min_spacing;
   out << YAML::Key << "hex_radius" << YAML::Value << p.hex_radius;
   out << YAML::Key << "spacing_exponent" << YAML::Value << p.spacing_exponent;
   out << YAML::Key << "stop_rule" << YAML::Value << nbv::toString(p.stop_rule);

@@ -17,6 +17,9 @@ TEST(NbvProblemFile, RoundTripKeepsEverything) {
   nbv::NbvProblem pb = nbv::randomProblem(spec, 4);
   pb.poses.setActive(2, 1, false);
   pb.params.aggregation = nbv::Aggregation::MeanTimesInverseCost;
+  pb.params.spacing_rule = nbv::SpacingRule::Original;
+  pb.params.start_spacing = 0.7;
+  pb.params.min_spacing = 0.05;
   pb.target_types = {0, 2};
   const nbv::NbvProblem back = parseNbvProblem(nbvProblemYaml(pb), "mem.yaml");
   EXPECT_EQ(back.map, pb.map);
@@ -27,6 +30,9 @@ TEST(NbvProblemFile, RoundTripKeepsEverything) {
   }
   EXPECT_EQ(back.target_types, pb.target_types);
   EXPECT_EQ(back.params.aggregation, pb.params.aggregation);
+  EXPECT_EQ(back.params.spacing_rule, nbv::SpacingRule::Original);
+  EXPECT_EQ(back.params.start_spacing, 0.7);
+  EXPECT_EQ(back.params.min_spacing, 0.05);
   EXPECT_NEAR(back.params.ptu.tilt_min, pb.params.ptu.tilt_min, 1e-15);
   EXPECT_NEAR(back.current.heading, pb.current.heading, 1e-14);
   EXPECT_EQ(back.poses.types()[1].lines_O.size(), pb.poses.types()[1].lines_O.size());
