@@ -7,6 +7,7 @@
 #include <random>
 
 #include "app/commands.h"
+#include "app/median.h"
 #include "core/ism/exhaustive_predictor.h"
 #include "core/ism/scene_demonstration.h"
 #include "core/ism/shortest_path_predictor.h"
@@ -107,10 +108,7 @@ int guarded(const std::function<int()>& body) {
   } catch (const sim::ScenarioError& e) {
     for (const auto& d : e.diagnostics()) std::cerr << d.str() << "\n";
     return kInvalidInput;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << e.what() << "\n";
-    return kInvalidInput;
-  } catch (const std::exception& e) {  // recording and model file errors name the file
+  } catch (const std::exception& e) {  // bad arguments, recording and model file errors
     std::cerr << e.what() << "\n";
     return kInvalidInput;
   }
@@ -133,11 +131,7 @@ int recognize(const RecognitionOptions& o, int repeat) {
                      .count());
   }
   std::optional<sim::CallTiming> timing;
-  if (repeat > 0) {
-    std::sort(ms.begin(), ms.end());
-    const std::size_t n = ms.size();
-    timing = sim::CallTiming{n % 2 ? ms[n / 2] : (ms[n / 2 - 1] + ms[n / 2]) / 2, int(n)};
-  }
+  if (repeat > 0) timing = sim::CallTiming{median(ms), int(ms.size())};
   if (o.json) {
     std::cout << sim::recognitionJson(models, result, timing);
     return kOk;

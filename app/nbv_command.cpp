@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/median.h"
 #include "core/geometry/angles.h"
 #include "core/nbv/nbv_estimator.h"
 #include "core/nbv/random_problem.h"
@@ -88,10 +89,7 @@ int run(const NbvOptions& o) {
     result = std::move(r);
   }
   std::optional<double> median;
-  if (o.timed) {
-    std::sort(ms.begin(), ms.end());
-    median = ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
-  }
+  if (o.timed) median = app::median(ms);
   if (o.json) std::cout << sim::nbvResultJson(pb, result, median) << "\n";
   else printText(pb, result, median);
   return result.found ? kOk : kRuntimeFailure;
