@@ -1,0 +1,17 @@
+#include "core/asr/run_report.h"
+
+namespace asr {
+
+const char* outcomeName(RunOutcome outcome) {
+  switch (outcome) {
+    case RunOutcome::AllScenesRecognized: return "all_scenes_recognized";
+    case RunOutcome::PredictionsExhausted: return "predictions_exhausted";
+    case RunOutcome::ViewLimit: return "view_limit";
+    case RunOutcome::TimeLimit: return "time_limit";
+    case RunOutcome::NothingDetected: return "nothing_detected";
+    case RunOutcome::ViewsExhausted: return "views_exhausted";
+  }
+  return "unknown";
+}
+
+}  // namespace asr

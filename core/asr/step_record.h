@@ -1,0 +1,49 @@
+#pragma once
+// Everything a picture of one NBV step needs (issue: snapshots of every NBV step), recorded by
+// the ASR loop after the detection at the step's view and handed to an observer. Plain data:
+// core fills it, sim/render draws it.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/asr/robot_interface.h"
+#include "core/nbv/nbv_estimator.h"
+#include "core/nbv/predicted_poses.h"
+
+namespace asr {
+
+// The current best instance of one scene, for relation lines (paper Sec. IV footnote 2).
+struct SceneSnapshot {
+  std::string name;
+  double confidence = 0;
+  bool complete = false;
+  Pose3 X_WF = Pose3::Identity();   // the scene reference
+  std::vector<Detection> matched;   // objects in the instance
+  int missing = 0;                  // objects of the scene not matched
+};
+
+struct StepRecord {
+  int step = 0;                        // 1-based, one per NBV estimate that led to a view
+  std::string state;                   // the state that recorded it
+  double sim_time_s = 0;               // when recorded, since the run's start
+  double wall_time_s = 0;
+  RobotConfiguration before;           // configuration when the NBV was estimated
+  CameraPoses cameras_before;          // the current view pair (drawn red)
+  std::optional<nbv::NbvResult> nbv;   // the estimate: best view (blue), iteration samples
+  std::vector<std::string> searched_types;  // the NBV's object set, by name
+  nbv::PredictedPoses predictions;     // the cloud (with active flags) the NBV was rated on
+  RobotConfiguration reached;          // after moving
+  CameraPoses cameras_reached;         // where the camera images are taken
+  std::vector<Eigen::Vector2d> path_W; // base positions driven so far (x, y), m
+  std::vector<Detection> detected;     // found at this step's view
+  std::vector<Detection> found;        // found so far, this step included
+  std::vector<SceneSnapshot> scenes;   // best instance per scene after this step
+};
+
+using StepObserver = std::function<void(const StepRecord&)>;
+
+}  // namespace asr
