@@ -1,16 +1,24 @@
-// `asr run SCENARIO`: validates the scenario, builds the world of one constellation and writes
-// DIR/overview.png and DIR/summary.json (DIR defaults to out/<scenario-name>).
+// `asr run SCENARIO [--constellation N] [--strategy asr] [--seed S] [--snapshots all|final|none]
+// [--out DIR]`: validates the scenario, learns its scene models, runs the search with the
+// simulated robot in one constellation and writes DIR/run.json and DIR/log.jsonl (every
+// transition), plus DIR/overview.png and DIR/summary.json (DIR defaults to out/<scenario-name>).
+// Progress goes to stderr, one line per transition; the paths written to stdout.
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "app/commands.h"
+#include "core/asr/asr_loop.h"
 #include "sim/io/atomic_file.h"
+#include "sim/io/run_report_json.h"
+#include "sim/io/scenario_scene_models.h"
 #include "sim/io/world_summary.h"
 #include "sim/physics/collision_world.h"
 #include "sim/render/image_io.h"
 #include "sim/render/overview.h"
+#include "sim/robot/simulated_robot.h"
 #include "sim/scenario_checks.h"
 
 namespace asr::app {
@@ -20,11 +28,39 @@ struct RunOptions {
   std::string scenario;
   std::optional<int> constellation;
   std::optional<unsigned long long> seed;
+  std::string strategy = "asr";
+  std::string snapshots = "all";
   std::string out_dir;
 };
 
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The simulated robot's noise draws come from their own generator, seeded apart from the loop's.
+std::uint64_t robotSeed(std::uint64_t seed) { return seed * 0x9E3779B97F4A7C15ULL + 1; }
+
+void printProgress(const TransitionRecord& t) {
+  char times[64];
+  std::snprintf(times, sizeof times, "[%8.1f s sim %7.2f s wall]", t.sim_time_s, t.wall_time_s);
+  std::cerr << "asr run: " << times << " " << t.state << " --" << t.outcome << "--> " << t.next
+            << (t.detail.empty() ? "" : ": " + t.detail) << "\n";
+}
+
+sim::RenderInfo writeOverview(const Scenario& s, const Constellation& c, sim::MeshLibrary& meshes,
+                              const std::filesystem::path& dir) {
+  const auto& rp = s.parameters.render;
+  sim::Renderer renderer(rp.width, rp.height);
+  sim::SceneMeshes scene_meshes(renderer, meshes);
+  auto t0 = std::chrono::steady_clock::now();
+  const sim::Image overview =
+      sim::renderOverview(renderer, scene_meshes, s, c, sim::defaultOverviewView(s));
+  sim::RenderInfo info{renderer.context().versionString(), renderer.context().rendererString(),
+                       rp.width, rp.height, renderer.msaaSamples(), msSince(t0), 0.0};
+  t0 = std::chrono::steady_clock::now();
+  sim::writePng(overview, (dir / "overview.png").string());
+  info.encode_ms = msSince(t0);
+  return info;
 }
 
 int run(const RunOptions& opt) {
@@ -47,43 +83,55 @@ int run(const RunOptions& opt) {
     return kInvalidInput;
   }
 
+  const AsrParameters params = asrParametersFrom(s);
+  const ism::SceneModelSet models = sim::learnScenarioSceneModels(s);
+  sim::SimulatedRobot robot(s, *c, meshes, robotSeed(s.parameters.seed));
+  AsrCallbacks callbacks;
+  callbacks.on_transition = printProgress;
+  const RunReport report = runAsr(robot, s, models, params, s.parameters.seed, callbacks);
+
   const std::filesystem::path dir = opt.out_dir.empty() ? "out/" + s.name : opt.out_dir;
   std::filesystem::create_directories(dir);
-
+  const sim::RunInfo info{s.name, c->number, opt.strategy, s.parameters.seed};
+  std::vector<sim::OutputFile> outputs{{"run", "run.json"}, {"log", "log.jsonl"}};
+  sim::RenderInfo render;
+  if (opt.snapshots != "none") {
+    render = writeOverview(s, *c, meshes, dir);
+    outputs.push_back({"overview", "overview.png"});
+  }
+  outputs.push_back({"summary", "summary.json"});
+  sim::writeFileAtomically((dir / "log.jsonl").string(), sim::transitionLogJsonl(report));
+  sim::writeFileAtomically((dir / "run.json").string(), sim::runReportJson(report, info));
   const sim::CollisionWorld world(s, *c, meshes);
-
-  const auto& rp = s.parameters.render;
-  sim::Renderer renderer(rp.width, rp.height);
-  sim::SceneMeshes scene_meshes(renderer, meshes);
-  auto t0 = std::chrono::steady_clock::now();
-  const sim::Image overview =
-      sim::renderOverview(renderer, scene_meshes, s, *c, sim::defaultOverviewView(s));
-  sim::RenderInfo info{renderer.context().versionString(), renderer.context().rendererString(),
-                       rp.width, rp.height, renderer.msaaSamples(), msSince(t0), 0.0};
-  t0 = std::chrono::steady_clock::now();
-  sim::writePng(overview, (dir / "overview.png").string());
-  info.encode_ms = msSince(t0);
-
-  const std::vector<sim::OutputFile> outputs{{"overview", "overview.png"},
-                                             {"summary", "summary.json"}};
   sim::writeFileAtomically((dir / "summary.json").string(),
-                           sim::worldSummaryJson(s, *c, world, info, outputs));
+                           sim::worldSummaryJson(s, *c, world, render, outputs));
+
+  int complete = 0;
+  for (const auto& scene : report.scenes) complete += scene.complete;
   std::cerr << "asr run: " << s.name << " constellation " << c->number << ": "
-            << world.objectCount() << " objects, " << world.staticBodyCount()
-            << " static bodies\n";
-  std::cout << (dir / "overview.png").string() << "\n" << (dir / "summary.json").string() << "\n";
+            << outcomeName(report.outcome) << " after " << report.views.size() << " views, "
+            << complete << "/" << report.scenes.size() << " scenes complete, "
+            << report.found.size() << " objects found, " << report.sim_time_s << " s simulated, "
+            << report.wall_time_s << " s wall\n";
+  for (const auto& o : outputs) std::cout << (dir / o.file).string() << "\n";
   return kOk;
 }
 
 }  // namespace
 
 void addRunCommand(CLI::App& cli, int& exit_code) {
-  auto* cmd = cli.add_subcommand("run", "Run a scenario and write its outputs");
+  auto* cmd = cli.add_subcommand("run", "Run active scene recognition in a scenario and write its outputs");
   auto opt = std::make_shared<RunOptions>();
   cmd->add_option("scenario", opt->scenario, "Scenario YAML file")->required();
   cmd->add_option("--constellation,-c", opt->constellation,
                   "Constellation number (default: the first in the file)");
-  cmd->add_option("--seed", opt->seed, "Seed of every random draw (default: the file's)");
+  cmd->add_option("--strategy", opt->strategy, "Search strategy: asr (the ASR loop, default)")
+      ->check(CLI::IsMember({"asr"}));
+  cmd->add_option("--seed", opt->seed, "Seed of every random draw (default: the file's)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--snapshots", opt->snapshots,
+                  "Pictures: all (default), final or none (run.json and log.jsonl only)")
+      ->check(CLI::IsMember({"all", "final", "none"}));
   cmd->add_option("--out,-o", opt->out_dir, "Output folder (default: out/<scenario-name>)");
   cmd->callback([opt, &exit_code] {
     try {

@@ -173,7 +173,7 @@ scenes:
 constellations:
   - number: 3
     description: S2 and S3 as demonstrated; the robot stands in front of cup and plate
-    robot_start: {x: 2.5, y: 0.7, heading: 90, pan: 0, tilt: -30}
+    robot_start: {x: 2.8, y: 0.75, heading: 105, pan: 0, tilt: -32}
     objects: &c2_demonstrated
       - {type: cup, id: "1", position: [2.35, 1.80, 0.75], yaw: -90}
       - {type: plate, id: "1", position: [2.65, 1.85, 0.75], yaw: 0}
@@ -187,7 +187,7 @@ constellations:
       constellation 3 with shifted objects (paper footnote 11): cup, plate, salt and pepper 30 cm
       towards -x (their relative poses kept), the tea box 30 cm along its shelf (+y); the boxes
       stay, so cup and plate see them 30 cm away from their trained poses
-    robot_start: {x: 2.2, y: 0.7, heading: 90, pan: 0, tilt: -30}
+    robot_start: {x: 2.5, y: 0.75, heading: 105, pan: 0, tilt: -32}
     objects:
       - {type: cup, id: "1", position: [2.05, 1.80, 0.75], yaw: -90}
       - {type: plate, id: "1", position: [2.35, 1.85, 0.75], yaw: 0}
@@ -200,7 +200,7 @@ constellations:
     description: >-
       constellation 3 with the two boxes turned clockwise by 10 deg (paper footnote 12); the
       robot stands in front of them
-    robot_start: {x: 7.5, y: 0.7, heading: 90, pan: 0, tilt: -30}
+    robot_start: {x: 6.9, y: 0.8, heading: 60, pan: 0, tilt: -26}
     objects:
       - {type: cup, id: "1", position: [2.35, 1.80, 0.75], yaw: -90}
       - {type: plate, id: "1", position: [2.65, 1.85, 0.75], yaw: 0}

@@ -1,11 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Every .cpp below tests/<area>/ (tests mirror core/, sim/, app/ and scenarios/; helpers sit beside
-# them) goes into one test program per area, so there is no list to maintain.
+# Every .cpp below tests/<area>/ (tests mirror core/, sim/, app/ and scenarios/; regression/ holds
+# the view-count golden table; helpers sit beside them) goes into one test program per area, so
+# there is no list to maintain.
 set(ASR_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
-foreach(area core sim app scenarios)
+foreach(area core sim app scenarios regression)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   list(FILTER sources EXCLUDE REGEX "/layering/")
   if(NOT sources)

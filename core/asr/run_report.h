@@ -27,6 +27,7 @@ const char* outcomeName(RunOutcome outcome);
 // One transition of the state machine, as logged to log.jsonl.
 struct TransitionRecord {
   std::string state;    // e.g. "NBV_CALCULATION"
+  std::string machine;  // "ASR" (top level) or "OBJECT_SEARCH" (the sub-machine)
   std::string outcome;  // e.g. "found_next_best_view"
   std::string next;     // the next state, or the terminal outcome
   double sim_time_s = 0;   // simulated time when the state finished, since the run's start

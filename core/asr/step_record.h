@@ -35,7 +35,8 @@ struct StepRecord {
   CameraPoses cameras_before;          // the current view pair (drawn red)
   std::optional<nbv::NbvResult> nbv;   // the estimate: best view (blue), iteration samples
   std::vector<std::string> searched_types;  // the NBV's object set, by name
-  nbv::PredictedPoses predictions;     // the cloud (with active flags) the NBV was rated on
+  nbv::PredictedPoses predictions;     // the cloud (with active flags) the NBV was rated on;
+                                       // poses are bounding-box centres, X_WO * (0, 0, size.z/2)
   RobotConfiguration reached;          // after moving
   CameraPoses cameras_reached;         // where the camera images are taken
   std::vector<Eigen::Vector2d> path_W; // base positions driven so far (x, y), m

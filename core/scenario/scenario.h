@@ -11,6 +11,7 @@
 
 #include "core/geometry/frustum.h"
 #include "core/geometry/pose.h"
+#include "core/geometry/stereo_frustum.h"
 
 namespace asr {
 
@@ -127,6 +128,45 @@ struct Constellation {
   std::vector<PlacedObject> objects;
 };
 
+// ---- simulation (docs/simulator.md) ---------------------------------------------------------
+
+struct NavigationParams {
+  double grid_resolution_m = 0.05;        // cell edge of the rasterised floor map, m
+  double clearance_m = 0.10;              // preferred extra distance to obstacles when planning, m
+  double goal_tolerance_m = 0.05;         // the base stops this close to the goal position, m
+  double goal_tolerance_rad = 3.0 * M_PI / 180;  // and this close to the goal heading, rad
+  double position_noise_m = 0.03;         // std. dev. of the final position per axis, m
+  double heading_noise_rad = 2.0 * M_PI / 180;   // std. dev. of the final heading, rad
+  double max_drive_time_s = 300;          // a move that takes longer is aborted, simulated s
+  int max_planner_expansions = 1000000;   // A* gives up after expanding this many cells
+};
+
+struct DetectionSimParams {
+  StereoMode frustum_mode = StereoMode::Both;  // which cameras must see an object
+  double startup_s = 2.0;                 // fixed cost of one detection request, s
+  double favourable_angle_rad = 63.43 * M_PI / 180;  // max angle to a line of sight, rad
+  int occlusion_points = 9;               // points of an object tested by rays per camera
+  double min_visible_fraction = 0.5;      // share of those points that must be unoccluded
+  double position_noise_m = 0.0;          // std. dev. of the detected position per axis, m
+  double orientation_noise_rad = 0.0;     // std. dev. of the detected rotation per axis, rad
+  double false_negative_rate = 0.0;       // chance a visible object is missed, per request
+  double false_positive_rate = 0.0;       // chance of a wrong detection, per searched type
+};
+
+struct LaserParams {
+  double height_m = 0.3;                  // scan plane above the floor, m
+  double fov_rad = 270.0 * M_PI / 180;    // full opening angle, centred on the heading, rad
+  int beams = 541;
+  double max_range_m = 10.0;              // m
+};
+
+struct SimulationParams {
+  double time_step_s = 0.05;              // fixed integration step of the base, s
+  NavigationParams navigation;
+  DetectionSimParams detection;
+  LaserParams laser;
+};
+
 // ---- parameters -----------------------------------------------------------------------------
 
 struct RecognitionParams {
@@ -145,6 +185,7 @@ struct NbvParams {
   double omega_utility = 60, omega_pan = 1, omega_tilt = 1, omega_rotation = 10,
          omega_base = 135, omega_recognition = 10;
   double sigma_base = 2.0;                         // m, Gaussian of the base distance term
+  double clearance = 0.1;                          // m, views keep this beyond the robot radius
 };
 
 struct StateMachineParams {
@@ -153,6 +194,15 @@ struct StateMachineParams {
   double required_scene_confidence = 0.85;
   int max_views = 50;
   double time_limit_s = 3600;                      // simulated seconds
+  // The ASR loop's remaining settings (docs/asr-loop.md; original-system.md 3.3, 3.4, 3.7).
+  bool filter_viewports = true;                    // skip types searched at a stored view nearby
+  double viewport_distance = 0.225;                // m, stored views closer than this ...
+  double viewport_angle = 15.0 * M_PI / 180;       // rad, ... and turned less than this are equal
+  int remaining_attempts = 1;                      // views retiring no line before a cloud is dropped
+  std::string instance_selection = "greedy";       // "greedy" (paper) | "resampling" (original)
+  int importance_resampled_size = 20;              // resampling: instances drawn per cloud
+  double prediction_generation_factor = 1.0;       // scales the poses predicted per object
+  bool aim_views = true;                           // turn each NBV to the centre of its poses
 };
 
 struct RenderParams {
@@ -160,6 +210,10 @@ struct RenderParams {
   std::optional<Eigen::Vector3d> overview_eye;     // world, m; default: derived from the room
   std::optional<Eigen::Vector3d> overview_target;
   double overview_fovy = 50.0 * M_PI / 180;        // rad
+  int camera_width = 640;                          // pixels, step camera images (height: fov)
+  // Step overviews: "step" looks along overview_eye -> overview_target from as close as fits
+  // the step's robot, views and predictions; "room" uses overview_eye/target as they are.
+  std::string overview_framing = "step";
 };
 
 struct Parameters {
@@ -185,6 +239,7 @@ struct Scenario {
   std::vector<SceneDemonstration> scenes;
   std::vector<Constellation> constellations;
   Parameters parameters;
+  SimulationParams simulation;  // the `simulation:` section
   // Key path (e.g. "constellations[0].robot_start") -> location of its value in source_path.
   std::map<std::string, SourceLocation> source_map;
 

@@ -10,6 +10,8 @@ std::vector<Pose3> slideSquare(const SlideSquare& rule) {
   if (rule.samples <= 0) throw std::invalid_argument("slideSquare: samples must be > 0");
   if (rule.heights.size() > static_cast<std::size_t>(rule.samples))
     throw std::invalid_argument("slideSquare: more heights than samples");
+  if (rule.phase < 0 || rule.phase >= rule.samples)
+    throw std::invalid_argument("slideSquare: phase must be in [0, samples)");
 
   const auto n = static_cast<std::size_t>(rule.samples);
   const auto k = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
@@ -20,8 +22,9 @@ std::vector<Pose3> slideSquare(const SlideSquare& rule) {
   std::vector<Pose3> poses;
   poses.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t row = i / k;
-    const std::size_t step = i % k;
+    const std::size_t j = (i + static_cast<std::size_t>(rule.phase)) % n;  // serpentine point
+    const std::size_t row = j / k;
+    const std::size_t step = j % k;
     const std::size_t column = (row % 2 == 0) ? step : k - 1 - step;
     Pose3 X_WO = rule.X_WO_centre;
     Eigen::Vector3d p(centre.x() - half + spacing * static_cast<double>(column),

@@ -62,7 +62,7 @@ asr::Scenario loadScenarioFromString(const std::string& yaml_text,
   scenario_io::Context ctx{reader, file.parent_path(), std::nullopt, std::nullopt, true};
   MapReader top(reader, YamlField{*document, "", document->Mark()},
                 {"name", "world", "object_types", "robot", "scenes", "constellations",
-                 "parameters"});
+                 "parameters", "simulation"});
   if (!top.valid()) sink.throwIfAny();
 
   scenario.name = top.string("name", scenario.name);
@@ -77,6 +77,8 @@ asr::Scenario loadScenarioFromString(const std::string& yaml_text,
     scenario.constellations = scenario_io::readConstellations(ctx, *f, scenario.robot);
   if (const auto f = top.get("parameters"))
     scenario.parameters = scenario_io::readParameters(ctx, *f);
+  if (const auto f = top.get("simulation"))
+    scenario.simulation = scenario_io::readSimulation(ctx, *f);
   sink.throwIfAny();
   recordSourceMap(*document, "", scenario.source_map);
   return scenario;

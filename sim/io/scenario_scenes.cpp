@@ -32,7 +32,7 @@ std::optional<std::vector<Pose3>> readListedTrajectory(Context& ctx, const YamlF
 }
 
 std::optional<std::vector<Pose3>> readSlideSquare(Context& ctx, const YamlField& field) {
-  MapReader m(ctx.reader, field, withPoseKeys({"side", "samples", "heights"}));
+  MapReader m(ctx.reader, field, withPoseKeys({"side", "samples", "heights", "phase"}));
   if (!m.valid()) return std::nullopt;
   SlideSquare rule;
   const auto centre = readPose(ctx, m, false);
@@ -41,6 +41,12 @@ std::optional<std::vector<Pose3>> readSlideSquare(Context& ctx, const YamlField&
   if (const auto f = m.require("samples"))
     samples = ctx.reader.integer(*f, 1, 1000000, "a positive integer (at most 1000000)");
   bool ok = centre && side && samples;
+  if (const auto f = m.get("phase")) {
+    const auto phase = ctx.reader.integer(*f, 0, samples ? *samples - 1 : 999999,
+                                          "an integer in [0, samples)");
+    ok = ok && phase.has_value();
+    if (phase) rule.phase = static_cast<int>(*phase);
+  }
   if (const auto heights = m.get("heights")) {
     if (const auto items = ctx.reader.list(*heights)) {
       if (items->empty()) {

@@ -66,5 +66,6 @@ std::vector<SceneDemonstration> readScenes(Context& ctx, const YamlField& field)
 std::vector<Constellation> readConstellations(Context& ctx, const YamlField& field,
                                               const Robot& robot);
 Parameters readParameters(Context& ctx, const YamlField& field);
+SimulationParams readSimulation(Context& ctx, const YamlField& field);  // scenario_simulation.cpp
 
 }  // namespace asr::sim::scenario_io

@@ -175,6 +175,20 @@ bool CollisionWorld::cylinderCollides(double x, double y, double radius, double 
   return false;
 }
 
+bool CollisionWorld::boxCollides(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                 double tolerance) const {
+  btBoxShape box{toBt((hi - lo) / 2)};
+  box.setMargin(0.0f);  // the probe is exactly the box
+  btCollisionObject probe;
+  probe.setCollisionShape(&box);
+  probe.setWorldTransform(toBt(Pose3(Eigen::Translation3d((lo + hi) / 2))));
+  DeepestContacts contacts;
+  impl_->world.contactTest(&probe, contacts);
+  for (const auto& [pair, depth] : contacts.depth)
+    if (depth > tolerance) return true;
+  return false;
+}
+
 std::vector<Penetration> CollisionWorld::objectPenetrations(double tolerance) const {
   auto& I = *impl_;
   DeepestContacts contacts;

@@ -46,6 +46,11 @@ class CollisionWorld {
   bool cylinderCollides(double x, double y, double radius, double height,
                         double tolerance = 0.005) const;
 
+  // Whether the axis-aligned box [lo, hi] (world, m) overlaps anything static or any object by
+  // more than `tolerance` (the floor map's cells, sim/navigation/occupancy_rasterizer.h).
+  bool boxCollides(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                   double tolerance = 0.001) const;
+
   // Objects that overlap furniture, walls or each other by more than `tolerance`: a scenario
   // placing an object inside a table top is almost always a typo.
   std::vector<Penetration> objectPenetrations(double tolerance = 0.01) const;

@@ -57,4 +57,19 @@ void Image::set(int x, int y, Rgba8 value) {
   rgba[i + 3] = value.a;
 }
 
+void paste(Image& canvas, const Image& tile, int x, int y) {
+  if (x < 0 || y < 0 || x + tile.width > canvas.width || y + tile.height > canvas.height) {
+    throw std::out_of_range("paste: " + std::to_string(tile.width) + " x " +
+                            std::to_string(tile.height) + " at (" + std::to_string(x) + ", " +
+                            std::to_string(y) + ") outside " + std::to_string(canvas.width) +
+                            " x " + std::to_string(canvas.height));
+  }
+  if (tile.width == 0) return;
+  const std::size_t row_bytes = static_cast<std::size_t>(tile.width) * 4;
+  for (int row = 0; row < tile.height; ++row) {
+    std::copy_n(tile.rgba.begin() + static_cast<std::ptrdiff_t>(row * row_bytes), row_bytes,
+                canvas.rgba.begin() + static_cast<std::ptrdiff_t>(offsetOf(canvas, x, y + row)));
+  }
+}
+
 }  // namespace asr::sim

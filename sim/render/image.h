@@ -36,4 +36,8 @@ struct Image {
   bool operator==(const Image&) const = default;
 };
 
+// Copies `tile` into `canvas` with its top-left pixel at (x, y). Throws std::out_of_range unless
+// the tile lies inside the canvas.
+void paste(Image& canvas, const Image& tile, int x, int y);
+
 }  // namespace asr::sim

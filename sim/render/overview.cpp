@@ -5,6 +5,7 @@
 #include "core/geometry/camera_convention.h"
 #include "core/geometry/stereo_frustum.h"
 #include "core/scenario/furniture_geometry.h"
+#include "sim/render/shape_vertices.h"
 
 namespace asr::sim {
 namespace {
@@ -33,16 +34,6 @@ void drawFloor(Renderer& r, SceneMeshes& m, const World& w) {
   r.drawLines(lines, kGridColor, 1.0f);
 }
 
-std::vector<Eigen::Vector3d> frustumEdges(const Frustum& f) {
-  const auto c = f.corners();
-  std::vector<Eigen::Vector3d> e;
-  for (int i = 0; i < 4; ++i) {
-    const int j = (i + 1) % 4;
-    e.insert(e.end(), {c[i], c[j], c[4 + i], c[4 + j], c[i], c[4 + i]});
-  }
-  return e;
-}
-
 }  // namespace
 
 OverviewView defaultOverviewView(const Scenario& s) {
@@ -56,9 +47,14 @@ OverviewView defaultOverviewView(const Scenario& s) {
   return v;
 }
 
-void drawWorld(Renderer& r, SceneMeshes& m, const Scenario& s, const Constellation& c) {
+void drawWorld(Renderer& r, SceneMeshes& m, const Scenario& s, const Constellation& c,
+               Walls walls) {
   drawFloor(r, m, s.world);
   for (auto part : wallParts(s.world)) {
+    if (walls == Walls::Full) {
+      drawBox(r, m, part.box, part.color);
+      continue;
+    }
     const double cut = std::min(kWallCutHeight, part.box.size.z());
     part.box.X_WB.translation().z() = cut / 2;
     part.box.size.z() = cut;

@@ -22,9 +22,13 @@ struct OverviewView {
 // The scenario's configured overview camera, or one looking at the room from its -y side.
 OverviewView defaultOverviewView(const Scenario& scenario);
 
+// How high walls are drawn: cut at knee height so a camera above the room looks in, or full
+// height (what the robot's cameras see).
+enum class Walls { CutAway, Full };
+
 // Draws the static world and the constellation's objects into the current frame.
 void drawWorld(Renderer& renderer, SceneMeshes& meshes, const Scenario& scenario,
-               const Constellation& constellation);
+               const Constellation& constellation, Walls walls = Walls::CutAway);
 
 // Draws the robot at `config` and, if `frustum_color` is set, its two camera frustums.
 void drawRobot(Renderer& renderer, SceneMeshes& meshes, const Scenario& scenario,

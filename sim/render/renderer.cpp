@@ -37,6 +37,20 @@ void setCamera(GLuint program, const Eigen::Matrix4f& view, const Eigen::Matrix4
   glUniformMatrix4fv(uniform(program, "uProjection"), 1, GL_FALSE, projection.data());
 }
 
+// Per instance: model matrix (16 floats, column-major), normal matrix (9), colour (4).
+constexpr int kInstanceFloats = 29;
+
+void appendInstance(const MeshInstance& instance, std::vector<float>& data) {
+  Eigen::Matrix4d model = instance.X_WO.matrix();
+  model.block<3, 3>(0, 0) = instance.X_WO.linear() * instance.scale.asDiagonal();
+  const Eigen::Matrix4f m = model.cast<float>();
+  const Eigen::Matrix3f normal = m.block<3, 3>(0, 0).inverse().transpose();
+  data.insert(data.end(), m.data(), m.data() + 16);
+  data.insert(data.end(), normal.data(), normal.data() + 9);
+  const Rgba& c = instance.color;
+  data.insert(data.end(), {c.r, c.g, c.b, c.a});
+}
+
 void checkGl(const char* what) {
   const GLenum error = glGetError();
   if (error != GL_NO_ERROR) {
@@ -53,6 +67,8 @@ Renderer::Renderer(int width, int height, int msaa_samples)
   mesh_program_ = buildProgram(kMeshShader, "mesh");
   flat_program_ = buildProgram(kFlatShader, "flat");
   line_program_ = buildProgram(kLineShader, "line");
+  instanced_program_ = buildProgram(kInstancedMeshShader, "instanced mesh");
+  glGenBuffers(1, &instance_buffer_);
 
   glGenVertexArrays(1, &dynamic_vertex_array_);
   glGenBuffers(1, &dynamic_buffer_);
@@ -117,6 +133,8 @@ Renderer::~Renderer() {
   }
   glDeleteVertexArrays(1, &dynamic_vertex_array_);
   glDeleteBuffers(1, &dynamic_buffer_);
+  glDeleteBuffers(1, &instance_buffer_);
+  glDeleteProgram(instanced_program_);
   glDeleteProgram(mesh_program_);
   glDeleteProgram(flat_program_);
   glDeleteProgram(line_program_);
@@ -184,40 +202,79 @@ void Renderer::requireFrame(const char* what) const {
 }
 
 void Renderer::beginFrame(const RenderCamera& camera, const Rgba& background) {
+  beginFrame(camera, background, width_, height_);
+}
+
+void Renderer::beginFrame(const RenderCamera& camera, const Rgba& background, int frame_width,
+                          int frame_height) {
+  if (frame_width < 1 || frame_height < 1 || frame_width > width_ || frame_height > height_) {
+    throw std::invalid_argument("Renderer::beginFrame: frame " + std::to_string(frame_width) +
+                                " x " + std::to_string(frame_height) + " outside 1 x 1 .. " +
+                                std::to_string(width_) + " x " + std::to_string(height_));
+  }
   if (in_frame_) {
     throw std::logic_error("Renderer::beginFrame called twice without endFrame");
   }
   context_->makeCurrent();
   in_frame_ = true;
+  frame_width_ = frame_width;
+  frame_height_ = frame_height;
   view_ = camera.viewMatrix();
   projection_ = camera.projectionMatrix();
   orthographic_ = camera.isOrthographic();
   deferred_.clear();
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-  glViewport(0, 0, width_, height_);
+  glViewport(0, 0, frame_width_, frame_height_);
   glDepthMask(GL_TRUE);
   glClearColor(background.r, background.g, background.b, background.a);
+  // Only the frame's corner: clearing the whole buffer would cost as much as a full frame.
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(0, 0, frame_width_, frame_height_);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
 }
 
 void Renderer::drawMesh(MeshId mesh, const Pose3& X_WO, const Rgba& color,
-                        const Eigen::Vector3d& scale) {
+                        const Eigen::Vector3d& scale, Shading shading) {
   requireFrame("drawMesh");
-  if (mesh >= meshes_.size()) {
-    throw std::out_of_range("Renderer::drawMesh: unknown mesh id " + std::to_string(mesh));
-  }
+  requireMesh(mesh, "drawMesh");
   if (!(scale.minCoeff() > 0.0)) {
     throw std::invalid_argument("Renderer::drawMesh: scale must be positive");
   }
   Eigen::Matrix4d model = X_WO.matrix();
   model.block<3, 3>(0, 0) = X_WO.linear() * scale.asDiagonal();
   if (color.a < 1.0f) {
-    deferred_.push_back({Primitive::kMesh, mesh, model.cast<float>(), color, {}, 0.0f});
+    deferred_.push_back(
+        {Primitive::kMesh, mesh, model.cast<float>(), color, {}, 0.0f, {}, shading});
     return;
   }
-  submitMesh(mesh, model.cast<float>(), color);
+  submitMesh(mesh, model.cast<float>(), color, shading);
+}
+
+void Renderer::requireMesh(MeshId mesh, const char* what) const {
+  if (mesh >= meshes_.size()) {
+    throw std::out_of_range(std::string("Renderer::") + what + ": unknown mesh id " +
+                            std::to_string(mesh));
+  }
+}
+
+void Renderer::drawMeshInstances(MeshId mesh, const std::vector<MeshInstance>& instances) {
+  requireFrame("drawMeshInstances");
+  requireMesh(mesh, "drawMeshInstances");
+  std::vector<float> opaque, translucent;
+  for (const MeshInstance& instance : instances) {
+    if (!(instance.scale.minCoeff() > 0.0)) {
+      throw std::invalid_argument("Renderer::drawMeshInstances: scale must be positive");
+    }
+    appendInstance(instance, instance.color.a < 1.0f ? translucent : opaque);
+  }
+  if (!translucent.empty()) {
+    deferred_.push_back({Primitive::kMeshInstances, mesh, Eigen::Matrix4f::Identity(), Rgba{},
+                         {}, 0.0f, std::move(translucent)});
+  }
+  submitInstances(mesh, opaque);
 }
 
 void Renderer::drawLines(const std::vector<Eigen::Vector3d>& segment_endpoints_W,
@@ -232,7 +289,7 @@ void Renderer::drawLines(const std::vector<Eigen::Vector3d>& segment_endpoints_W
   }
   if (color.a < 1.0f) {
     deferred_.push_back({Primitive::kLines, 0, Eigen::Matrix4f::Identity(), color,
-                         toFloat(segment_endpoints_W), width_px});
+                         toFloat(segment_endpoints_W), width_px, {}});
     return;
   }
   submitDynamic(Primitive::kLines, toFloat(segment_endpoints_W), color, width_px);
@@ -248,7 +305,7 @@ void Renderer::drawTriangles(const std::vector<Eigen::Vector3d>& tri_vertices_W,
   }
   if (color.a < 1.0f) {
     deferred_.push_back({Primitive::kTriangles, 0, Eigen::Matrix4f::Identity(), color,
-                         toFloat(tri_vertices_W), 0.0f});
+                         toFloat(tri_vertices_W), 0.0f, {}});
     return;
   }
   submitDynamic(Primitive::kTriangles, toFloat(tri_vertices_W), color, 0.0f);
@@ -263,7 +320,8 @@ std::vector<Eigen::Vector3f> Renderer::toFloat(const std::vector<Eigen::Vector3d
   return result;
 }
 
-void Renderer::submitMesh(MeshId mesh, const Eigen::Matrix4f& model, const Rgba& color) {
+void Renderer::submitMesh(MeshId mesh, const Eigen::Matrix4f& model, const Rgba& color,
+                          Shading shading) {
   const Eigen::Matrix3f normal_matrix = model.block<3, 3>(0, 0).inverse().transpose();
   glUseProgram(mesh_program_);
   setCamera(mesh_program_, view_, projection_);
@@ -271,12 +329,47 @@ void Renderer::submitMesh(MeshId mesh, const Eigen::Matrix4f& model, const Rgba&
   glUniformMatrix3fv(uniform(mesh_program_, "uNormalMatrix"), 1, GL_FALSE, normal_matrix.data());
   glUniform3fv(uniform(mesh_program_, "uLightDirW"), 1, kLightDirW.data());
   glUniform1i(uniform(mesh_program_, "uOrthographic"), orthographic_ ? 1 : 0);
+  glUniform1i(uniform(mesh_program_, "uUnlit"), shading == Shading::Unlit ? 1 : 0);
   setColor(mesh_program_, color);
   // Meshes without a colour buffer read attribute 2's constant value: white.
   glVertexAttrib4f(2, 1.0f, 1.0f, 1.0f, 1.0f);
   const GpuMesh& gpu = meshes_[mesh];
   glBindVertexArray(gpu.vertex_array);
   glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
+  glBindVertexArray(0);
+}
+
+void Renderer::submitInstances(MeshId mesh, const std::vector<float>& instance_data) {
+  if (instance_data.empty()) {
+    return;
+  }
+  glUseProgram(instanced_program_);
+  setCamera(instanced_program_, view_, projection_);
+  glUniform3fv(uniform(instanced_program_, "uLightDirW"), 1, kLightDirW.data());
+  glUniform1i(uniform(instanced_program_, "uOrthographic"), orthographic_ ? 1 : 0);
+  glUniform1i(uniform(instanced_program_, "uUnlit"), 0);
+  setColor(instanced_program_, Rgba{1.0f, 1.0f, 1.0f, 1.0f});
+  glVertexAttrib4f(2, 1.0f, 1.0f, 1.0f, 1.0f);
+  const GpuMesh& gpu = meshes_[mesh];
+  glBindVertexArray(gpu.vertex_array);
+  glBindBuffer(GL_ARRAY_BUFFER, instance_buffer_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instance_data.size() * sizeof(float)),
+               instance_data.data(), GL_STREAM_DRAW);
+  // Attributes 3..10 of the mesh's vertex array read the instance buffer, one step per instance;
+  // they are switched off again below so plain draws of this mesh never see them.
+  constexpr GLsizei stride = kInstanceFloats * sizeof(float);
+  const auto attribute = [&](GLuint location, GLint size, int first_float) {
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(first_float * sizeof(float)));
+    glVertexAttribDivisor(location, 1);
+  };
+  for (int column = 0; column < 4; ++column) attribute(3 + column, 4, 4 * column);
+  for (int column = 0; column < 3; ++column) attribute(7 + column, 3, 16 + 3 * column);
+  attribute(10, 4, 25);
+  glDrawElementsInstanced(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr,
+                          static_cast<GLsizei>(instance_data.size() / kInstanceFloats));
+  for (GLuint location = 3; location <= 10; ++location) glDisableVertexAttribArray(location);
   glBindVertexArray(0);
 }
 
@@ -290,8 +383,8 @@ void Renderer::submitDynamic(Primitive primitive, const std::vector<Eigen::Vecto
   setCamera(program, view_, projection_);
   setColor(program, color);
   if (primitive == Primitive::kLines) {
-    glUniform2f(uniform(program, "uViewportPx"), static_cast<float>(width_),
-                static_cast<float>(height_));
+    glUniform2f(uniform(program, "uViewportPx"), static_cast<float>(frame_width_),
+                static_cast<float>(frame_height_));
     glUniform1f(uniform(program, "uWidthPx"), width_px);
   }
   glBindVertexArray(dynamic_vertex_array_);
@@ -314,7 +407,9 @@ Image Renderer::endFrame() {
     glDepthMask(GL_FALSE);
     for (const DeferredDraw& draw : deferred_) {
       if (draw.primitive == Primitive::kMesh) {
-        submitMesh(draw.mesh, draw.model, draw.color);
+        submitMesh(draw.mesh, draw.model, draw.color, draw.shading);
+      } else if (draw.primitive == Primitive::kMeshInstances) {
+        submitInstances(draw.mesh, draw.instance_data);
       } else {
         submitDynamic(draw.primitive, draw.vertices_W, draw.color, draw.width_px);
       }
@@ -326,18 +421,18 @@ Image Renderer::endFrame() {
   if (framebuffer_ != 0) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
+    glBlitFramebuffer(0, 0, frame_width_, frame_height_, 0, 0, frame_width_, frame_height_,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
   }
-  Image image(width_, height_);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  Image image(frame_width_, frame_height_);
+  glReadPixels(0, 0, frame_width_, frame_height_, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
   checkGl("Renderer::endFrame");
 
   // GL's row 0 is the bottom; Image's is the top. Flipped in place: a second full-size buffer
   // costs more in fresh-page faults than the copy itself.
-  const std::size_t row_bytes = static_cast<std::size_t>(width_) * 4;
-  for (int top = 0, bottom = height_ - 1; top < bottom; ++top, --bottom) {
+  const std::size_t row_bytes = static_cast<std::size_t>(frame_width_) * 4;
+  for (int top = 0, bottom = frame_height_ - 1; top < bottom; ++top, --bottom) {
     const auto top_row = image.rgba.begin() + static_cast<std::ptrdiff_t>(top * row_bytes);
     std::swap_ranges(top_row, top_row + static_cast<std::ptrdiff_t>(row_bytes),
                      image.rgba.begin() + static_cast<std::ptrdiff_t>(bottom * row_bytes));

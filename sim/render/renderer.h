@@ -17,6 +17,17 @@ namespace asr::sim {
 
 using MeshId = std::uint32_t;
 
+// Lit: the lighting of docs/rendering.md. Unlit: the albedo as it is (maps, where a colour must
+// match its legend exactly).
+enum class Shading { Lit, Unlit };
+
+// One copy of a mesh in drawMeshInstances: its pose, per-axis scale (> 0) and colour.
+struct MeshInstance {
+  Pose3 X_WO = Pose3::Identity();
+  Rgba color;
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+};
+
 class Renderer {
  public:
   // Owns an OSMesa context of width x height (current on the calling thread). With
@@ -40,9 +51,18 @@ class Renderer {
 
   // Starts a frame: clears to `background` and fixes the camera for the draws that follow.
   void beginFrame(const RenderCamera& camera, const Rgba& background);
+  // A frame of frame_width x frame_height pixels (each in 1 .. the renderer's size), drawn in a
+  // corner of the buffer, so images of several sizes share one context and its uploaded meshes.
+  // Throws std::invalid_argument for a size outside that range.
+  void beginFrame(const RenderCamera& camera, const Rgba& background, int frame_width,
+                  int frame_height);
   // Draws an uploaded mesh at X_WO, scaled per object axis (scale > 0) before posing.
   void drawMesh(MeshId mesh, const Pose3& X_WO, const Rgba& color,
-                const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
+                const Eigen::Vector3d& scale = Eigen::Vector3d::Ones(),
+                Shading shading = Shading::Lit);
+  // Many copies of one mesh in one instanced draw call (predicted poses: thousands per frame).
+  // Looks like one drawMesh per instance; instances with alpha < 1 are deferred like drawMesh.
+  void drawMeshInstances(MeshId mesh, const std::vector<MeshInstance>& instances);
   // Unlit segments: endpoints pairwise (0-1, 2-3, ...), width in pixels.
   void drawLines(const std::vector<Eigen::Vector3d>& segment_endpoints_W, const Rgba& color,
                  float width_px = 1.0f);
@@ -58,7 +78,7 @@ class Renderer {
     unsigned int buffers[4] = {0, 0, 0, 0};  // positions, normals, colours, indices
     int index_count = 0;
   };
-  enum class Primitive { kMesh, kLines, kTriangles };
+  enum class Primitive { kMesh, kMeshInstances, kLines, kTriangles };
   struct DeferredDraw {
     Primitive primitive;
     MeshId mesh;
@@ -66,11 +86,16 @@ class Renderer {
     Rgba color;
     std::vector<Eigen::Vector3f> vertices_W;
     float width_px;
+    std::vector<float> instance_data;  // kMeshInstances: kInstanceFloats per instance
+    Shading shading = Shading::Lit;    // kMesh
   };
 
   void createFramebuffer(int requested_samples);
   void requireFrame(const char* what) const;
-  void submitMesh(MeshId mesh, const Eigen::Matrix4f& model, const Rgba& color);
+  void submitMesh(MeshId mesh, const Eigen::Matrix4f& model, const Rgba& color,
+                  Shading shading);
+  void submitInstances(MeshId mesh, const std::vector<float>& instance_data);
+  void requireMesh(MeshId mesh, const char* what) const;
   void submitDynamic(Primitive primitive, const std::vector<Eigen::Vector3f>& vertices_W,
                      const Rgba& color, float width_px);
   static std::vector<Eigen::Vector3f> toFloat(const std::vector<Eigen::Vector3d>& points);
@@ -84,11 +109,15 @@ class Renderer {
   unsigned int mesh_program_ = 0;
   unsigned int flat_program_ = 0;
   unsigned int line_program_ = 0;
+  unsigned int instanced_program_ = 0;
+  unsigned int instance_buffer_ = 0;
   unsigned int dynamic_vertex_array_ = 0;
   unsigned int dynamic_buffer_ = 0;
   std::vector<GpuMesh> meshes_;
 
   bool in_frame_ = false;
+  int frame_width_ = 0;
+  int frame_height_ = 0;
   Eigen::Matrix4f view_;
   Eigen::Matrix4f projection_;
   bool orthographic_ = false;

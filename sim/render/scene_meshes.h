@@ -23,9 +23,10 @@ class SceneMeshes {
   // The object type's mesh; a type without one is a box of its size (origin at its bottom face),
   // returned as the unit box plus the scale and offset to draw it with.
   struct Drawable {
-    MeshId mesh;
+    MeshId mesh = 0;
     Eigen::Vector3d scale = Eigen::Vector3d::Ones();
     Pose3 X_OM = Pose3::Identity();  // mesh frame in the object frame
+    Eigen::AlignedBox3d bounds_O;    // what is drawn, in the object frame
   };
   Drawable objectType(const ObjectType& type);
 

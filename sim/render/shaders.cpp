@@ -9,6 +9,65 @@
 
 namespace asr::sim {
 
+namespace {
+
+// Lighting shared by plain and instanced meshes.
+constexpr const char* kLitFragmentShader = R"(#version 330 core
+in vec3 vNormalW;
+in vec3 vPositionE;
+in vec4 vColor;
+uniform mat4 uView;
+uniform vec4 uColor;
+uniform vec3 uLightDirW;  // unit, towards the light
+uniform bool uOrthographic;
+uniform bool uUnlit;
+out vec4 fragColor;
+const float kAmbient = 0.3;
+const float kSun = 0.5;
+const float kHeadlight = 0.4;
+void main() {
+  vec4 albedo = uColor * vColor;
+  if (uUnlit) {
+    fragColor = albedo;
+    return;
+  }
+  vec3 nW = normalize(vNormalW);
+  vec3 nE = mat3(uView) * nW;
+  vec3 toEyeE = uOrthographic ? vec3(0.0, 0.0, 1.0) : normalize(-vPositionE);
+  // Culling is off and meshes may be open or wound inconsistently: light the visible side.
+  if (dot(nE, toEyeE) < 0.0) {
+    nW = -nW;
+    nE = -nE;
+  }
+  float light = kAmbient + kSun * max(dot(nW, uLightDirW), 0.0) +
+                kHeadlight * max(dot(nE, toEyeE), 0.0);
+  fragColor = vec4(min(albedo.rgb * light, vec3(1.0)), albedo.a);
+}
+)";
+
+constexpr const char* kInstancedMeshVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec4 aColor;
+layout(location = 3) in mat4 aModel;         // per instance: object to world
+layout(location = 7) in mat3 aNormalMatrix;  // per instance
+layout(location = 10) in vec4 aInstanceColor;
+uniform mat4 uView;
+uniform mat4 uProjection;
+out vec3 vNormalW;
+out vec3 vPositionE;
+out vec4 vColor;
+void main() {
+  vec4 positionE = uView * (aModel * vec4(aPosition, 1.0));
+  vNormalW = aNormalMatrix * aNormal;
+  vPositionE = positionE.xyz;
+  vColor = aColor * aInstanceColor;
+  gl_Position = uProjection * positionE;
+}
+)";
+
+}  // namespace
+
 const ShaderSources kMeshShader{
     R"(#version 330 core
 layout(location = 0) in vec3 aPosition;
@@ -30,34 +89,9 @@ void main() {
   gl_Position = uProjection * positionE;
 }
 )",
-    nullptr,
-    R"(#version 330 core
-in vec3 vNormalW;
-in vec3 vPositionE;
-in vec4 vColor;
-uniform mat4 uView;
-uniform vec4 uColor;
-uniform vec3 uLightDirW;  // unit, towards the light
-uniform bool uOrthographic;
-out vec4 fragColor;
-const float kAmbient = 0.3;
-const float kSun = 0.5;
-const float kHeadlight = 0.4;
-void main() {
-  vec3 nW = normalize(vNormalW);
-  vec3 nE = mat3(uView) * nW;
-  vec3 toEyeE = uOrthographic ? vec3(0.0, 0.0, 1.0) : normalize(-vPositionE);
-  // Culling is off and meshes may be open or wound inconsistently: light the visible side.
-  if (dot(nE, toEyeE) < 0.0) {
-    nW = -nW;
-    nE = -nE;
-  }
-  float light = kAmbient + kSun * max(dot(nW, uLightDirW), 0.0) +
-                kHeadlight * max(dot(nE, toEyeE), 0.0);
-  vec4 albedo = uColor * vColor;
-  fragColor = vec4(min(albedo.rgb * light, vec3(1.0)), albedo.a);
-}
-)"};
+    nullptr, kLitFragmentShader};
+
+const ShaderSources kInstancedMeshShader{kInstancedMeshVertexShader, nullptr, kLitFragmentShader};
 
 namespace {
 

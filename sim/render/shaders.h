@@ -12,6 +12,9 @@ struct ShaderSources {
 // Lit meshes: attributes 0 position, 1 normal, 2 colour (object frame); Lambert from a fixed
 // world light plus ambient plus a headlight, normals turned towards the viewer (open meshes).
 extern const ShaderSources kMeshShader;
+// The same lighting for many copies of one mesh: per-instance model matrix (attributes 3-6),
+// normal matrix (7-9) and colour (10), read with divisor 1.
+extern const ShaderSources kInstancedMeshShader;
 // Unlit world-frame triangles in one colour (attribute 0 position).
 extern const ShaderSources kFlatShader;
 // World-frame line segments widened to uWidthPx pixels in screen space by a geometry shader, so

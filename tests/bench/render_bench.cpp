@@ -1,4 +1,6 @@
-// Cost of one overview-sized frame on llvmpipe and of encoding it as PNG (docs/rendering.md).
+// Cost of one overview-sized frame on llvmpipe and of encoding it as PNG, and of the pictures of
+// one NBV step: the C2 overview with 2100 predicted poses, the top view, a camera image, and a
+// whole C1 step written as four PNGs (docs/rendering.md, docs/benchmarks.md).
 
 #include <benchmark/benchmark.h>
 
@@ -9,8 +11,17 @@
 #include <unistd.h>
 
 #include "sim/assets/mesh.h"
+#include "sim/navigation/occupancy_rasterizer.h"
+#include "sim/physics/collision_world.h"
+#include "sim/render/camera_view.h"
 #include "sim/render/image_io.h"
 #include "sim/render/renderer.h"
+#include "sim/render/sample_steps.h"
+#include "sim/render/snapshot_captions.h"
+#include "sim/render/snapshot_layout.h"
+#include "sim/render/snapshot_writer.h"
+#include "sim/render/step_overview.h"
+#include "sim/scenario_checks.h"
 
 namespace asr::sim {
 namespace {
@@ -89,6 +100,107 @@ void BM_WritePng1280x720(benchmark::State& state) {
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_WritePng1280x720)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A scenario's constellation with its floor map and the first step of a sample search.
+struct StepWorld {
+  StepWorld(const std::string& name, int constellation, int poses_per_object)
+      : scenario(loadCheckedScenario(std::string(ASR_SOURCE_DIR) + "/scenarios/" + name + ".yaml",
+                                     meshes)),
+        constellation(*scenario.findConstellation(constellation)) {
+    const CollisionWorld world(scenario, this->constellation, meshes);
+    map = rasterizeFloor(world, scenario.world.room_size.head<2>(),
+                         scenario.simulation.navigation.grid_resolution_m,
+                         FloorBand{0.02, scenario.robot.mount.ptu_position_R.z()});
+    SampleSearchSpec spec;
+    spec.max_steps = 1;
+    spec.poses_per_object = poses_per_object;
+    steps = sampleSearch(scenario, this->constellation, map, spec, 7);
+  }
+
+  MeshLibrary meshes;
+  Scenario scenario;
+  const Constellation& constellation;
+  OccupancyGrid map;
+  std::vector<StepRecord> steps;
+};
+
+StepWorld& c2() {
+  static StepWorld world("C2", 3, 300);  // 7 objects, 2100 predicted poses
+  return world;
+}
+
+// The step overview as written: picture, framing and caption column, 1280 x 720.
+void BM_StepOverviewC2(benchmark::State& state) {
+  StepWorld& w = c2();
+  const int column = captionColumnWidth(kWidth);
+  Renderer renderer(kWidth, kHeight);
+  SceneMeshes meshes(renderer, w.meshes);
+  const StepScene scene{w.scenario, w.constellation,
+                        nbv::nbvParametersFrom(w.scenario.parameters.nbv, w.scenario.robot)};
+  const StepRecord& step = w.steps.front();
+  const OverviewView view = stepOverviewView(scene, step, defaultOverviewView(w.scenario),
+                                             static_cast<double>(kWidth - column) / kHeight);
+  for (auto _ : state) {
+    const Image picture =
+        renderStepOverview(renderer, meshes, scene, step, view, kWidth - column, kHeight);
+    benchmark::DoNotOptimize(
+        withCaptionColumn(picture, column, overviewCaption(scene, step), overviewLegend()));
+  }
+  state.counters["poses"] = static_cast<double>(step.predictions.size());
+}
+BENCHMARK(BM_StepOverviewC2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_TopViewC2(benchmark::State& state) {
+  StepWorld& w = c2();
+  const int column = captionColumnWidth(kWidth);
+  Renderer renderer(kWidth, kHeight);
+  SceneMeshes meshes(renderer, w.meshes);
+  const StepScene scene{w.scenario, w.constellation,
+                        nbv::nbvParametersFrom(w.scenario.parameters.nbv, w.scenario.robot)};
+  const TopView top(renderer, w.map, scene.nbv.robot_radius);
+  const StepRecord& step = w.steps.front();
+  for (auto _ : state) {
+    const Image picture = top.render(renderer, meshes, scene, step, kWidth - column, kHeight);
+    benchmark::DoNotOptimize(
+        withCaptionColumn(picture, column, topViewCaption(step), topViewLegend(step)));
+  }
+}
+BENCHMARK(BM_TopViewC2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_CameraImageC2(benchmark::State& state) {
+  StepWorld& w = c2();
+  const int width = w.scenario.parameters.render.camera_width;
+  const int height = cameraImageHeight(w.scenario.robot.frustum, width);
+  Renderer renderer(width, height);
+  SceneMeshes meshes(renderer, w.meshes);
+  const StepScene scene{w.scenario, w.constellation,
+                        nbv::nbvParametersFrom(w.scenario.parameters.nbv, w.scenario.robot)};
+  const StepRecord& step = w.steps.front();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(renderCameraView(renderer, meshes, scene, step.cameras_reached.X_WL,
+                                              step.detected, width, height));
+  }
+}
+BENCHMARK(BM_CameraImageC2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One whole step of C1 as `asr run` writes it: four pictures rendered, captioned, encoded and
+// written, plus its contact-sheet row.
+void BM_WriteStepC1(benchmark::State& state) {
+  static StepWorld w("C1", 1, 40);
+  const std::string dir = (std::filesystem::temp_directory_path() /
+                           ("asr_render_bench_step_" + std::to_string(::getpid())))
+                              .string();
+  SnapshotWriter writer(w.scenario, w.constellation, w.meshes, w.map,
+                        dir);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(writer.writeStep(w.steps.front()));
+  }
+  const SnapshotTiming& t = writer.timing();
+  state.counters["render_ms"] = 1e3 * t.render_s / t.steps;
+  state.counters["encode_ms"] = 1e3 * t.encode_s / t.steps;
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_WriteStepC1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace asr::sim

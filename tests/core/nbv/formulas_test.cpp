@@ -108,6 +108,7 @@ TEST(Parameters, FromScenarioAndValidation) {
   const NbvParameters p = nbvParametersFrom(nbv, robot);
   EXPECT_EQ(p.sphere_samples, 100);
   EXPECT_EQ(p.ptu.pan_min, -1);
+  EXPECT_DOUBLE_EQ(p.robot_radius, robot.radius + nbv.clearance);
   nbv.hex_radius = -1;
   EXPECT_THROW(nbvParametersFrom(nbv, robot), std::invalid_argument);
   EXPECT_EQ(parseAggregation("mean_times_inverse_cost"), Aggregation::MeanTimesInverseCost);

@@ -70,6 +70,9 @@ parameters:
         omega_utility: 60, omega_pan: 1, omega_tilt: 1, omega_rotation: 10, omega_base: 135,
         omega_recognition: 10, sigma_base: 2.0}
   state_machine: {min_utility_for_moving: 0.1, too_many_deactivated_ratio: 0.8,
-                  required_scene_confidence: 0.85, max_views: 50, time_limit: 3600}
+                  required_scene_confidence: 0.85, max_views: 50, time_limit: 3600,
+                  filter_viewports: false, viewport_distance: 0.2, viewport_angle: 20,
+                  remaining_attempts: 2, instance_selection: resampling,
+                  importance_resampled_size: 10, prediction_generation_factor: 1.5}
   render: {width: 640, height: 480, overview_eye: [4, -2, 5], overview_target: [4, 3, 0],
-           overview_fovy: 50}
+           overview_fovy: 50, overview_framing: room, camera_width: 320}

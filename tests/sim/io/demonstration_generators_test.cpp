@@ -61,6 +61,25 @@ TEST(SlideSquare, OneSampleIsTheCentre) {
   EXPECT_TRUE(poses[0].isApprox(rule(1).X_WO_centre));
 }
 
+TEST(SlideSquare, PhaseStartsFurtherAlongTheSerpentine) {
+  SlideSquare r = rule(9);
+  r.heights = {0.5, 0.9};
+  const std::vector<Pose3> plain = slideSquare(rule(9));
+  r.phase = 3;
+  const std::vector<Pose3> shifted = slideSquare(r);
+  ASSERT_EQ(shifted.size(), 9u);
+  for (std::size_t i = 0; i < 9; ++i) {
+    EXPECT_TRUE(shifted[i].translation().head<2>().isApprox(
+        plain[(i + 3) % 9].translation().head<2>()))
+        << i;
+    EXPECT_DOUBLE_EQ(shifted[i].translation().z(), i * 2 < 9 ? 0.5 : 0.9);  // heights follow i
+  }
+  r.phase = 9;
+  EXPECT_THROW(slideSquare(r), std::invalid_argument);
+  r.phase = -1;
+  EXPECT_THROW(slideSquare(r), std::invalid_argument);
+}
+
 TEST(SlideSquare, RejectsBadRules) {
   EXPECT_THROW(slideSquare(rule(0)), std::invalid_argument);
   EXPECT_THROW(slideSquare(rule(4, 0.0)), std::invalid_argument);

@@ -147,10 +147,19 @@ TEST(ScenarioLoader, FullExampleLoadsEveryKey) {
   EXPECT_DOUBLE_EQ(p.nbv.omega_base, 135);
   EXPECT_EQ(p.state_machine.max_views, 50);
   EXPECT_DOUBLE_EQ(p.state_machine.time_limit_s, 3600);
+  EXPECT_FALSE(p.state_machine.filter_viewports);
+  EXPECT_DOUBLE_EQ(p.state_machine.viewport_distance, 0.2);
+  EXPECT_NEAR(p.state_machine.viewport_angle, degToRad(20), 1e-12);
+  EXPECT_EQ(p.state_machine.remaining_attempts, 2);
+  EXPECT_EQ(p.state_machine.instance_selection, "resampling");
+  EXPECT_EQ(p.state_machine.importance_resampled_size, 10);
+  EXPECT_DOUBLE_EQ(p.state_machine.prediction_generation_factor, 1.5);
   EXPECT_EQ(p.render.width, 640);
   ASSERT_TRUE(p.render.overview_eye.has_value());
   EXPECT_TRUE(p.render.overview_eye->isApprox(Eigen::Vector3d(4, -2, 5)));
   EXPECT_NEAR(p.render.overview_fovy, degToRad(50), 1e-12);
+  EXPECT_EQ(p.render.overview_framing, "room");
+  EXPECT_EQ(p.render.camera_width, 320);
   EXPECT_NEAR(s.robot.frustum.fovy, degToRad(20), 1e-12);
   EXPECT_NEAR(s.robot.max_angular_accel, degToRad(90), 1e-12);
 }
@@ -176,6 +185,9 @@ TEST(ScenarioLoader, DocumentationExampleLoads) {
   EXPECT_EQ(example.scenes[1].trajectories[0].X_WO.size(), 16u);
   EXPECT_EQ(example.constellations.size(), full.constellations.size());
   EXPECT_EQ(example.parameters.recognition.rater, full.parameters.recognition.rater);
+  EXPECT_EQ(example.parameters.render.overview_framing, full.parameters.render.overview_framing);
+  EXPECT_EQ(example.parameters.state_machine.instance_selection,
+            full.parameters.state_machine.instance_selection);
 }
 
 TEST(ScenarioLoader, RelativePathsResolveAgainstThePathForMessages) {

@@ -1,4 +1,4 @@
-# Unknown furniture kind and rater, with did-you-mean.
+# Unknown furniture kind, rater, overview framing and instance selection, with did-you-mean.
 world:
   room: {size: [8, 6, 2.6]}
   furniture:
@@ -13,3 +13,5 @@ constellations:
       - {type: cup, position: [2, 2, 0.8]}
 parameters:
   recognition: {rater: simpel}  # expect: parameters.recognition.rater | 'simple'
+  render: {overview_framing: stpe}  # expect: parameters.render.overview_framing | 'step'
+  state_machine: {instance_selection: greddy}  # expect: parameters.state_machine.instance_selection | 'greedy'

@@ -1,0 +1,32 @@
+#pragma once
+// The Active Scene Recognition loop (paper Sec. VI-A/B, Fig. 1): runs the state machine of
+// core/asr/state_machine.h against a robot until a terminal outcome, and reports what it found,
+// every view, the time per state and every transition (core/asr/run_report.h).
+
+#include <cstdint>
+#include <functional>
+
+#include "core/asr/asr_parameters.h"
+#include "core/asr/robot_interface.h"
+#include "core/asr/run_report.h"
+#include "core/asr/step_record.h"
+#include "core/ism/ism_model.h"
+#include "core/scenario/scenario.h"
+
+namespace asr {
+
+struct AsrCallbacks {
+  StepObserver on_step;                                      // one per NBV step (pictures)
+  std::function<void(const TransitionRecord&)> on_transition;  // progress, as it happens
+};
+
+// Runs ASR from the robot's current configuration. `models` are the learnt scene models (one
+// tree per scene); object types come from `scenario` (lines of sight, detection runtimes).
+// Every random draw comes from one std::mt19937_64 seeded with `seed`, so a deterministic robot
+// gives the same report (wall times aside). Throws std::invalid_argument for models the
+// scenario does not describe, std::logic_error if a state returns an outcome the table lacks.
+RunReport runAsr(RobotInterface& robot, const Scenario& scenario, const ism::SceneModelSet& models,
+                 const AsrParameters& params, std::uint64_t seed,
+                 const AsrCallbacks& callbacks = {});
+
+}  // namespace asr

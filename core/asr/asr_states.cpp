@@ -1,0 +1,140 @@
+#include "core/asr/asr_states.h"
+
+#include <sstream>
+
+#include "core/asr/prediction_cloud.h"
+
+namespace asr {
+namespace {
+
+std::string names(const std::vector<Detection>& detections) {
+  std::string s;
+  for (const auto& d : detections) s += (s.empty() ? "" : ", ") + d.type + "/" + d.id;
+  return s;
+}
+
+std::vector<ism::Observation> observationsOf(const std::vector<Detection>& found,
+                                             const ism::SceneModelSet& models) {
+  std::vector<ism::Observation> input;
+  for (const auto& d : found) {
+    const int type = ism::findName(models.type_names, d.type);
+    const int instance = ism::findName(models.instance_ids, d.id);
+    if (type < 0 || instance < 0) continue;  // an object no scene contains
+    input.push_back({type, instance, d.X_WO, 1.0});
+  }
+  return input;
+}
+
+SceneSnapshot snapshotOf(const ism::SceneInstance& instance, const ism::SceneModelSet& models) {
+  SceneSnapshot s;
+  s.name = models.scenes.at(instance.scene).scene_name;
+  s.confidence = instance.confidence;
+  s.complete = instance.missing.empty();
+  s.X_WF = instance.X_WF;
+  for (const auto& o : instance.matched)
+    s.matched.push_back({models.type_names.at(o.type), models.instance_ids.at(o.instance), o.X_WO});
+  s.missing = static_cast<int>(instance.missing.size());
+  return s;
+}
+
+std::vector<ism::ObjectKey> keysOf(const std::vector<ism::Observation>& matched) {
+  std::vector<ism::ObjectKey> keys;
+  for (const auto& o : matched) keys.push_back({o.type, o.instance});
+  return keys;
+}
+
+}  // namespace
+
+// Sec. VI-A: ASR begins once an initial set of objects is detected; at the start every type of
+// every scene is searched.
+Outcome initialObjectDetection(LoopContext& ctx) {
+  const DetectionResult r = ctx.robot.detect(ctx.scene_types);
+  ctx.recordView(ctx.robot.configuration(), ctx.scene_types, r);
+  const std::vector<Detection> added = ctx.addFound(r.detections);
+  ctx.detail = added.empty() ? "nothing detected" : "found " + names(added);
+  return added.empty() ? Outcome::NoObjectsFound : Outcome::FoundObjects;
+}
+
+// Sec. VI-A: every localised object goes to passive recognition; scenes whose best instance is
+// complete are done, the incomplete instances of the other scenes fill the buffer.
+Outcome sceneRecognition(LoopContext& ctx) {
+  const std::vector<ism::SceneInstance> results =
+      ctx.recognizer.recognize(observationsOf(ctx.report.found, ctx.models));
+  std::vector<bool> seen(ctx.models.scenes.size(), false);
+  std::vector<bool> recognised(ctx.models.scenes.size(), false);
+  for (const auto& r : results) {  // by descending confidence: the first per scene is its best
+    if (!seen[r.scene]) ctx.scenes[r.scene] = snapshotOf(r, ctx.models);
+    seen[r.scene] = true;
+    if (r.missing.empty() && r.confidence >= ctx.params.required_scene_confidence)
+      recognised[r.scene] = true;
+  }
+  std::vector<ism::SceneInstance> incomplete;
+  for (const auto& r : results)
+    if (!r.missing.empty() && !recognised[r.scene]) incomplete.push_back(r);
+  ctx.buffer.replace(std::move(incomplete));
+  ctx.flushStep();
+
+  std::ostringstream note;
+  for (const auto& s : ctx.scenes)
+    note << s.name << " " << s.confidence << (s.complete ? " complete" : "") << "; ";
+  note << ctx.buffer.size() << " incomplete instances buffered";
+  ctx.detail = note.str();
+  if (ctx.allObjectsFound()) return Outcome::FoundAllObjects;
+  if (std::all_of(recognised.begin(), recognised.end(), [](bool b) { return b; }))
+    return Outcome::FoundAllRequiredScenes;
+  return Outcome::FoundScenes;
+}
+
+// Sec. VI-A: the next instance from the buffer predicts the poses of the objects it misses.
+// Instances whose predictions are all of objects found already are skipped.
+Outcome posePrediction(LoopContext& ctx) {
+  int skipped = 0;
+  while (!ctx.buffer.empty()) {
+    std::vector<ism::PredictedPose> predictions;
+    std::ostringstream note;
+    if (ctx.params.instance_selection == InstanceSelection::Greedy) {
+      const ism::SceneInstance instance = ctx.buffer.takeBest(ctx.rng);
+      predictions = ctx.predictors[instance.scene].predict(instance.X_WF, keysOf(instance.matched),
+                                                           ctx.rng);
+      note << ctx.models.scenes[instance.scene].scene_name << " instance (confidence "
+           << instance.confidence << ", " << instance.missing.size() << " missing)";
+    } else {
+      const auto drawn = ctx.buffer.takeResampled(ctx.params.importance_resampled_size, ctx.rng);
+      for (const auto& d : drawn)
+        for (int k = 0; k < d.times; ++k) {
+          auto p = ctx.predictors[d.instance.scene].predict(d.instance.X_WF,
+                                                            keysOf(d.instance.matched), ctx.rng);
+          predictions.insert(predictions.end(), p.begin(), p.end());
+        }
+      note << drawn.size() << " resampled instances";
+    }
+    ctx.cloud = makePredictionCloud(predictions, ctx.models, ctx.scenario, ctx.report.found);
+    if (ctx.cloud.size() == 0) {
+      ++skipped;
+      continue;
+    }
+    note << ": " << ctx.cloud.size() << " poses of " << ctx.cloud.lineCounts().objects.size()
+         << " objects; " << ctx.buffer.size() << " instances left";
+    if (skipped > 0) note << " (" << skipped << " skipped: nothing left to predict)";
+    ctx.detail = note.str();
+    return Outcome::Predicted;
+  }
+  ctx.detail = "the buffer of incomplete instances is empty";
+  return Outcome::NoPredictionsLeft;
+}
+
+Outcome runState(State state, LoopContext& ctx) {
+  switch (state) {
+    case State::ObjectDetection: return initialObjectDetection(ctx);
+    case State::SceneRecognition: return sceneRecognition(ctx);
+    case State::PosePrediction: return posePrediction(ctx);
+    case State::NbvSetPointCloud: return nbvSetPointCloud(ctx);
+    case State::NbvCalculation: return nbvCalculation(ctx);
+    case State::MoveToView: return moveToView(ctx);
+    case State::SearchDetection: return searchDetection(ctx);
+    case State::NbvUpdatePointCloud: return nbvUpdatePointCloud(ctx);
+  }
+  throw std::logic_error("unknown state");
+}
+
+}  // namespace asr

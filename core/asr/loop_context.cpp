@@ -1,0 +1,111 @@
+#include "core/asr/loop_context.h"
+
+#include <algorithm>
+#include <set>
+
+namespace asr {
+namespace {
+
+// Poses per missing object and prediction (reference 3.4): the original draws
+// importance_resampled_size instances and predicts ceil(avg_votes * factor / size) poses from
+// each; greedy selection predicts from one instance, so it takes the whole count.
+int posesPerPrediction(const ism::SceneModelSet& models, const AsrParameters& p) {
+  const double share = p.instance_selection == InstanceSelection::Greedy
+                           ? 1.0
+                           : 1.0 / p.importance_resampled_size;
+  return ism::originalPoseCount(models, share, p.prediction_generation_factor);
+}
+
+std::vector<ism::ShortestPathPredictor> makePredictors(const ism::SceneModelSet& models,
+                                                       const AsrParameters& p) {
+  const ism::ShortestPathParams sp{posesPerPrediction(models, p)};
+  std::vector<ism::ShortestPathPredictor> predictors;
+  for (int s = 0; s < static_cast<int>(models.scenes.size()); ++s)
+    predictors.emplace_back(models, s, sp);
+  return predictors;
+}
+
+std::vector<std::string> typesOfScenes(const std::vector<ism::ShortestPathPredictor>& predictors,
+                                       const ism::SceneModelSet& models) {
+  std::set<std::string> types;
+  for (const auto& p : predictors)
+    for (const auto& leaf : p.leafObjects()) types.insert(models.type_names.at(leaf.type));
+  return {types.begin(), types.end()};
+}
+
+}  // namespace
+
+LoopContext::LoopContext(RobotInterface& robot_, const Scenario& scenario_,
+                         const ism::SceneModelSet& models_, const AsrParameters& params_,
+                         std::uint64_t seed, const AsrCallbacks& callbacks_)
+    : robot(robot_),
+      scenario(scenario_),
+      models(models_),
+      params(params_),
+      callbacks(callbacks_),
+      recognizer(models_, params_.recognition),
+      predictors(makePredictors(models_, params_)),
+      scene_types(typesOfScenes(predictors, models_)),
+      rng(seed),
+      log(robot_) {
+  if (models.scenes.empty()) throw std::invalid_argument("ASR needs at least one scene model");
+  for (const auto& t : scene_types)
+    if (scenario.findType(t) == nullptr)
+      throw std::invalid_argument("scene models use object type '" + t +
+                                  "', which the scenario does not declare");
+  const RobotConfiguration start = robot.configuration();
+  path_W.emplace_back(start.x, start.y);
+  for (const auto& tree : models.scenes) {
+    SceneSnapshot s;
+    s.name = tree.scene_name;
+    scenes.push_back(s);
+  }
+  for (std::size_t i = 0; i < scenes.size(); ++i)
+    scenes[i].missing = static_cast<int>(predictors[i].leafObjects().size());
+}
+
+std::vector<Detection> LoopContext::addFound(const std::vector<Detection>& detections) {
+  std::vector<Detection> added;
+  for (const auto& d : detections) {
+    const auto same = [&](const Detection& f) { return f.type == d.type && f.id == d.id; };
+    if (std::any_of(report.found.begin(), report.found.end(), same)) continue;
+    if (std::any_of(added.begin(), added.end(), same)) continue;
+    added.push_back(d);
+  }
+  report.found.insert(report.found.end(), added.begin(), added.end());
+  return added;
+}
+
+void LoopContext::recordView(const RobotConfiguration& goal, const std::vector<std::string>& types,
+                             const DetectionResult& result) {
+  ViewRecord v;
+  v.goal = goal;
+  v.reached = robot.configuration();
+  v.searched_types = types;
+  v.detections = result.detections;
+  v.sim_time_s = log.simNow();
+  report.views.push_back(std::move(v));
+  memory.add(robot.cameraPoses().X_WP, types);
+}
+
+bool LoopContext::allObjectsFound() const {
+  for (const auto& p : predictors)
+    for (const auto& leaf : p.leafObjects()) {
+      const std::string& type = models.type_names.at(leaf.type);
+      const std::string& id = models.instance_ids.at(leaf.instance);
+      const bool found = std::any_of(report.found.begin(), report.found.end(), [&](const auto& f) {
+        return f.type == type && f.id == id;
+      });
+      if (!found) return false;
+    }
+  return true;
+}
+
+void LoopContext::flushStep() {
+  if (!pending_step) return;
+  pending_step->scenes = scenes;
+  if (callbacks.on_step) callbacks.on_step(*pending_step);
+  pending_step.reset();
+}
+
+}  // namespace asr

@@ -1,0 +1,65 @@
+#pragma once
+// What the states of one ASR run share (the run's state, apart from the immutable scenario,
+// models and parameters): found objects, the instance buffer, the current cloud and NBV, the
+// stored views, the report being filled and the transition log.
+
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/asr/asr_loop.h"
+#include "core/asr/scene_instance_buffer.h"
+#include "core/asr/transition_log.h"
+#include "core/asr/viewport_memory.h"
+#include "core/ism/recognizer.h"
+#include "core/ism/shortest_path_predictor.h"
+#include "core/nbv/nbv_estimator.h"
+
+namespace asr {
+
+struct LoopContext {
+  LoopContext(RobotInterface& robot, const Scenario& scenario, const ism::SceneModelSet& models,
+              const AsrParameters& params, std::uint64_t seed, const AsrCallbacks& callbacks);
+
+  // ---- fixed for the run ----
+  RobotInterface& robot;
+  const Scenario& scenario;
+  const ism::SceneModelSet& models;
+  const AsrParameters& params;
+  const AsrCallbacks& callbacks;
+  ism::Recognizer recognizer;
+  std::vector<ism::ShortestPathPredictor> predictors;  // one per scene, index = scene
+  std::vector<std::string> scene_types;  // every type of every scene, sorted: the first search
+
+  // ---- changing ----
+  std::mt19937_64 rng;
+  TransitionLog log;
+  RunReport report;                    // views, found, distance filled as the run goes
+  std::vector<SceneSnapshot> scenes;   // best instance per scene, after the last recognition
+  SceneInstanceBuffer buffer;
+  ViewportMemory memory;
+  nbv::PredictedPoses cloud;           // OBJECT_SEARCH's poses with lines
+  int attempts_left = 0;
+  std::optional<nbv::NbvResult> nbv;   // the last NBV estimate
+  std::vector<std::string> nbv_types;  // its object set after filtering stored views
+  bool update_at_nbv = false;          // NBV_UPDATE_POINT_CLOUD retires lines at the NBV itself
+  std::vector<Eigen::Vector2d> path_W; // base positions: the start, then every reached one
+  std::optional<StepRecord> pending_step;  // recorded at a detection, sent after recognition
+  int steps = 0;
+  std::string detail;                  // the current state's note for the log
+
+  // Adds detections of objects not found before (first detection counts) to report.found and
+  // returns them.
+  std::vector<Detection> addFound(const std::vector<Detection>& detections);
+  // Records a view at which detection ran and stores it (viewport memory).
+  void recordView(const RobotConfiguration& goal, const std::vector<std::string>& types,
+                  const DetectionResult& result);
+  // True when every object of every scene has been found.
+  bool allObjectsFound() const;
+  // Sends the pending step record, if any, with the current scene snapshots.
+  void flushStep();
+};
+
+}  // namespace asr

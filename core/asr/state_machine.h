@@ -1,0 +1,110 @@
+#pragma once
+// The states, outcomes and transitions of the ASR decision-making system (paper Fig. 1 and
+// Sec. VI-A/B; the original's SMACH machine, reference original-system.md 3.2) as one explicit
+// table. The top level runs OBJECT_DETECTION once, then SCENE_RECOGNITION -> POSE_PREDICTION ->
+// OBJECT_SEARCH in a loop; OBJECT_SEARCH is the sub-machine NBV_SET_POINT_CLOUD ->
+// NBV_CALCULATION -> MOVE_TO_VIEW -> OBJECT_DETECTION -> NBV_UPDATE_POINT_CLOUD. Both detection
+// states are called OBJECT_DETECTION, as in the paper (and counted together in run reports);
+// their machine tells them apart. The diagram is in docs/asr-loop.md.
+
+#include <array>
+#include <optional>
+
+#include "core/asr/run_report.h"
+
+namespace asr {
+
+enum class State {
+  ObjectDetection,      // top level: detect every type at the start view
+  SceneRecognition,
+  PosePrediction,
+  NbvSetPointCloud,     // OBJECT_SEARCH from here on
+  NbvCalculation,
+  MoveToView,
+  SearchDetection,      // OBJECT_SEARCH's OBJECT_DETECTION: the NBV's object set at its view
+  NbvUpdatePointCloud,
+};
+
+enum class Outcome {
+  FoundObjects,            // detection found at least one object not found before
+  NoObjectsFound,
+  FoundScenes,             // some scene is still incomplete
+  FoundAllObjects,         // every object of every scene is found
+  FoundAllRequiredScenes,  // every scene has a complete instance with the required confidence
+  Predicted,               // a scene instance gave a non-empty cloud of predicted poses
+  NoPredictionsLeft,       // the buffer of incomplete instances is empty
+  PointCloudSet,
+  TooManyDeactivatedLines, // stored views already looked along nearly every line of the cloud
+  FoundNextBestView,
+  ViewAlreadySearched,     // every type of the NBV was searched at a stored view close to it
+  NoNbvFound,              // no view with utility >= min_utility_for_moving
+  ViewLimit,
+  TimeLimit,
+  Reached,                 // the robot stopped at (or near) the view
+  MoveFailed,              // unreachable or aborted: the view is retired without a detection
+  Updated,
+  LinesExhausted,          // the current instance is discarded (lines or attempts used up)
+};
+
+inline constexpr int kStateCount = 8;
+inline constexpr int kOutcomeCount = 18;
+
+// Where a transition leads: another state, or the end of the run with a RunOutcome.
+struct Target {
+  bool terminal = false;
+  State state = State::ObjectDetection;     // when !terminal
+  RunOutcome result = RunOutcome::PredictionsExhausted;  // when terminal
+};
+
+struct Transition {
+  State from;
+  Outcome outcome;
+  Target to;
+};
+
+constexpr Target toState(State s) { return {false, s, RunOutcome::PredictionsExhausted}; }
+constexpr Target stop(RunOutcome r) { return {true, State::ObjectDetection, r}; }
+
+// Every (state, outcome) pair a state handler may return, and where it leads.
+inline constexpr std::array<Transition, 20> kTransitions{{
+    {State::ObjectDetection, Outcome::FoundObjects, toState(State::SceneRecognition)},
+    {State::ObjectDetection, Outcome::NoObjectsFound, stop(RunOutcome::NothingDetected)},
+
+    {State::SceneRecognition, Outcome::FoundScenes, toState(State::PosePrediction)},
+    {State::SceneRecognition, Outcome::FoundAllObjects, stop(RunOutcome::AllScenesRecognized)},
+    {State::SceneRecognition, Outcome::FoundAllRequiredScenes,
+     stop(RunOutcome::AllScenesRecognized)},
+
+    {State::PosePrediction, Outcome::Predicted, toState(State::NbvSetPointCloud)},
+    {State::PosePrediction, Outcome::NoPredictionsLeft, stop(RunOutcome::PredictionsExhausted)},
+
+    {State::NbvSetPointCloud, Outcome::PointCloudSet, toState(State::NbvCalculation)},
+    {State::NbvSetPointCloud, Outcome::TooManyDeactivatedLines, toState(State::PosePrediction)},
+
+    {State::NbvCalculation, Outcome::FoundNextBestView, toState(State::MoveToView)},
+    {State::NbvCalculation, Outcome::ViewAlreadySearched, toState(State::NbvUpdatePointCloud)},
+    {State::NbvCalculation, Outcome::NoNbvFound, toState(State::PosePrediction)},
+    {State::NbvCalculation, Outcome::ViewLimit, stop(RunOutcome::ViewLimit)},
+    {State::NbvCalculation, Outcome::TimeLimit, stop(RunOutcome::TimeLimit)},
+
+    {State::MoveToView, Outcome::Reached, toState(State::SearchDetection)},
+    {State::MoveToView, Outcome::MoveFailed, toState(State::NbvUpdatePointCloud)},
+
+    {State::SearchDetection, Outcome::FoundObjects, toState(State::SceneRecognition)},
+    {State::SearchDetection, Outcome::NoObjectsFound, toState(State::NbvUpdatePointCloud)},
+
+    {State::NbvUpdatePointCloud, Outcome::Updated, toState(State::NbvCalculation)},
+    {State::NbvUpdatePointCloud, Outcome::LinesExhausted, toState(State::PosePrediction)},
+}};
+
+// The target of (state, outcome), or nothing when the table has no such row.
+std::optional<Target> transitionOf(State state, Outcome outcome);
+
+// "OBJECT_DETECTION", "NBV_CALCULATION", ... (both detection states are "OBJECT_DETECTION").
+const char* stateName(State state);
+// "ASR" for the top level, "OBJECT_SEARCH" for the sub-machine.
+const char* machineOf(State state);
+// "found_objects", "no_nbv_found", ... (snake case, stable: used in log files).
+const char* outcomeName(Outcome outcome);
+
+}  // namespace asr

@@ -1,0 +1,42 @@
+#pragma once
+// Logs every transition of the state machine with simulated time (the robot's clock) and wall
+// time (std::chrono::steady_clock), both since the run's start, and sums the time per state.
+
+#include <chrono>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/asr/robot_interface.h"
+#include "core/asr/run_report.h"
+#include "core/asr/state_machine.h"
+
+namespace asr {
+
+class TransitionLog {
+ public:
+  // Both clocks start now.
+  explicit TransitionLog(const RobotInterface& robot);
+
+  double simNow() const;   // s since the start, robot clock
+  double wallNow() const;  // s since the start, steady clock
+
+  // Marks the start of the next state.
+  void enter();
+  // Records the end of `state` with `outcome`, leading to `to`; returns the record.
+  const TransitionRecord& leave(State state, Outcome outcome, const Target& to,
+                                std::string detail);
+
+  const std::vector<TransitionRecord>& records() const { return records_; }
+  const std::map<std::string, StateStats>& stats() const { return stats_; }
+
+ private:
+  const RobotInterface& robot_;
+  double sim_start_ = 0;
+  std::chrono::steady_clock::time_point wall_start_;
+  double sim_entered_ = 0, wall_entered_ = 0;
+  std::vector<TransitionRecord> records_;
+  std::map<std::string, StateStats> stats_;
+};
+
+}  // namespace asr

@@ -1,0 +1,292 @@
+#include "core/asr/uninformed_tour.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "core/asr/support_surfaces.h"
+#include "core/geometry/angles.h"
+#include "core/geometry/geodesic_sphere.h"
+#include "core/geometry/segment_box.h"
+#include "core/geometry/stereo_frustum.h"
+#include "core/robot/kinematics.h"
+#include "core/scenario/furniture_geometry.h"
+
+namespace asr {
+namespace {
+
+void requirePositive(double value, const char* field) {
+  if (!(value > 0) || !std::isfinite(value))
+    throw std::invalid_argument(std::string("uninformed search: ") + field +
+                                " must be > 0 and finite");
+}
+
+// Cells of `grid` that are free and 4-connected to the free cell nearest to start_W.
+std::vector<bool> reachableCells(const OccupancyGrid& grid, const Eigen::Vector2d& start_W) {
+  const int w = grid.width(), h = grid.height();
+  std::vector<bool> reached(static_cast<std::size_t>(w) * h, false);
+  std::optional<Eigen::Vector2i> seed;
+  double best = std::numeric_limits<double>::infinity();
+  for (int iy = 0; iy < h; ++iy)
+    for (int ix = 0; ix < w; ++ix) {
+      if (grid.state(ix, iy) != CellState::Free) continue;
+      const double d = (grid.cellCenter(ix, iy) - start_W).squaredNorm();
+      if (d < best) best = d, seed = Eigen::Vector2i(ix, iy);
+    }
+  if (!seed) return reached;
+  std::deque<Eigen::Vector2i> open{*seed};
+  reached[static_cast<std::size_t>(seed->y()) * w + seed->x()] = true;
+  while (!open.empty()) {
+    const Eigen::Vector2i c = open.front();
+    open.pop_front();
+    for (const Eigen::Vector2i& d : {Eigen::Vector2i(1, 0), Eigen::Vector2i(-1, 0),
+                                    Eigen::Vector2i(0, 1), Eigen::Vector2i(0, -1)}) {
+      const Eigen::Vector2i n = c + d;
+      if (!grid.inBounds(n.x(), n.y()) || grid.state(n.x(), n.y()) != CellState::Free) continue;
+      const std::size_t i = static_cast<std::size_t>(n.y()) * w + n.x();
+      if (reached[i]) continue;
+      reached[i] = true;
+      open.push_back(n);
+    }
+  }
+  return reached;
+}
+
+// Grid centres over the room that are free and connected to the start on `inflated`.
+std::vector<Eigen::Vector2d> candidatePositions(const World& world, const OccupancyGrid& inflated,
+                                                const Eigen::Vector2d& start_W, double spacing) {
+  const std::vector<bool> reachable = reachableCells(inflated, start_W);
+  std::vector<Eigen::Vector2d> out;
+  const int nx = static_cast<int>(std::floor(world.room_size.x() / spacing));
+  const int ny = static_cast<int>(std::floor(world.room_size.y() / spacing));
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const Eigen::Vector2d p((i + 0.5) * spacing, (j + 0.5) * spacing);
+      const auto cell = inflated.cellOf(p);
+      if (cell && reachable[static_cast<std::size_t>(cell->y()) * inflated.width() + cell->x()])
+        out.push_back(p);
+    }
+  return out;
+}
+
+// The side of a sample the camera at eye_W looks from: the quadrant of its direction in the
+// surface's frame (0: +x, 1: +y, 2: -x, 3: -y).
+int sideOf(const Eigen::Vector3d& sample_W, double surface_yaw, const Eigen::Vector3d& eye_W) {
+  const Eigen::Vector3d d = eye_W - sample_W;
+  const double a = wrapToTwoPi(std::atan2(d.y(), d.x()) - surface_yaw + M_PI / 4);
+  return std::min(3, static_cast<int>(a / (M_PI / 2)));
+}
+
+// Both cameras' inward half-spaces of one view.
+std::array<Eigen::Vector4d, 12> viewPlanes(const Robot& robot, const RobotConfiguration& c) {
+  const auto [X_WL, X_WR] =
+      stereoCameraPoses(cameraPoses(robot.mount, c).X_WP, robot.mount.stereo_baseline);
+  const auto l = Frustum(X_WL, robot.frustum).planes(), r = Frustum(X_WR, robot.frustum).planes();
+  std::array<Eigen::Vector4d, 12> out;
+  std::copy(l.begin(), l.end(), out.begin());
+  std::copy(r.begin(), r.end(), out.begin() + 6);
+  return out;
+}
+
+// Whether the ball of `radius` around p lies in both frustums.
+bool ballInside(const std::array<Eigen::Vector4d, 12>& planes, const Eigen::Vector3d& p,
+                double radius) {
+  return std::all_of(planes.begin(), planes.end(), [&](const Eigen::Vector4d& h) {
+    return h.head<3>().dot(p) + h.w() >= radius;
+  });
+}
+
+// The targets (sample, side) some view of (position, heading) sees, and those views (in the
+// given order). `visible` lists the samples within reach and in line of sight of the position,
+// `sides` the side each is seen from.
+struct Coverage {
+  std::vector<int> targets;
+  std::vector<PanTilt> views;
+};
+Coverage coverageOf(const Robot& robot, const Eigen::Vector2d& position, double heading,
+                    const std::vector<PanTilt>& views, const std::vector<Eigen::Vector3d>& samples,
+                    const std::vector<int>& visible, const std::vector<int>& sides,
+                    double object_radius) {
+  Coverage out;
+  std::vector<bool> seen(visible.size(), false);
+  for (const PanTilt& v : views) {
+    const auto planes =
+        viewPlanes(robot, {position.x(), position.y(), heading, v.pan, v.tilt});
+    bool useful = false;
+    for (std::size_t k = 0; k < visible.size(); ++k) {
+      if (!ballInside(planes, samples[visible[k]], object_radius)) continue;
+      seen[k] = true;
+      useful = true;
+    }
+    if (useful) out.views.push_back(v);
+  }
+  for (std::size_t k = 0; k < visible.size(); ++k)
+    if (seen[k]) out.targets.push_back(visible[k] * 4 + sides[k]);
+  return out;
+}
+
+// The camera pivot at `position` (tilt 0): where the tour planner looks from.
+Eigen::Vector3d eyeAt(const Robot& robot, const Eigen::Vector2d& position) {
+  return cameraPoses(robot.mount, {position.x(), position.y(), 0, 0, 0}).X_WP.translation();
+}
+
+// Samples within the far clipping distance of the eye that no solid part hides from it.
+std::vector<int> visibleSamples(const Robot& robot, const Eigen::Vector3d& eye,
+                                const std::vector<Eigen::Vector3d>& samples,
+                                const std::vector<SolidPart>& solids) {
+  std::vector<int> out;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if ((samples[i] - eye).norm() > robot.frustum.fcp) continue;
+    const bool hidden = std::any_of(solids.begin(), solids.end(), [&](const SolidPart& s) {
+      return segmentIntersectsBox(eye, samples[i], s.box);
+    });
+    if (!hidden) out.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+struct Candidate {
+  Eigen::Vector2d position;
+  double heading = 0;
+  Coverage coverage;  // targets sample * 4 + side, ascending, and the views that see them
+};
+
+// Greedy set cover over the candidates while one adds at least `min_gain` targets; returns the
+// chosen ones in choice order and the targets they cover.
+std::vector<TourStop> chooseStops(const std::vector<Candidate>& candidates, int target_count,
+                                  int min_gain, std::vector<bool>& covered) {
+  covered.assign(static_cast<std::size_t>(target_count), false);
+  std::vector<TourStop> stops;
+  for (;;) {
+    int best = -1, best_gain = min_gain - 1;
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      int gain = 0;
+      for (int t : candidates[i].coverage.targets) gain += covered[t] ? 0 : 1;
+      if (gain > best_gain) best_gain = gain, best = static_cast<int>(i);
+    }
+    if (best < 0) return stops;
+    const Candidate& c = candidates[best];
+    for (int t : c.coverage.targets) covered[t] = true;
+    stops.push_back({c.position.x(), c.position.y(), c.heading, c.coverage.views, best_gain});
+  }
+}
+
+std::vector<TourStop> nearestNeighbourOrder(std::vector<TourStop> stops, Eigen::Vector2d from) {
+  std::vector<TourStop> out;
+  while (!stops.empty()) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < stops.size(); ++i)
+      if ((Eigen::Vector2d(stops[i].x, stops[i].y) - from).norm() <
+          (Eigen::Vector2d(stops[best].x, stops[best].y) - from).norm())
+        best = i;
+    from = {stops[best].x, stops[best].y};
+    out.push_back(stops[best]);
+    stops.erase(stops.begin() + static_cast<std::ptrdiff_t>(best));
+  }
+  return out;
+}
+
+}  // namespace
+
+void UninformedSearchParams::validate() const {
+  requirePositive(grid_spacing, "grid_spacing");
+  if (!(clearance >= 0) || !std::isfinite(clearance))
+    throw std::invalid_argument("uninformed search: clearance must be >= 0 and finite");
+  requirePositive(heading_step, "heading_step");
+  if (view_spacing) requirePositive(*view_spacing, "view_spacing");
+  requirePositive(surface_sample_spacing, "surface_sample_spacing");
+  if (!(sample_height >= 0) || !std::isfinite(sample_height))
+    throw std::invalid_argument("uninformed search: sample_height must be >= 0 and finite");
+  if (!(object_radius >= 0) || !std::isfinite(object_radius))
+    throw std::invalid_argument("uninformed search: object_radius must be >= 0 and finite");
+  if (min_new_targets < 1)
+    throw std::invalid_argument("uninformed search: min_new_targets must be >= 1");
+  if (max_views < 1) throw std::invalid_argument("uninformed search: max_views must be >= 1");
+}
+
+std::vector<PanTilt> tessellatedViews(const PanTiltUnit& ptu, double spacing) {
+  std::vector<PanTilt> left;
+  for (const Eigen::Vector3d& d : geodesicSphere(geodesicFrequencyFor(spacing))) {
+    const PanTilt v{std::atan2(d.y(), d.x()), std::asin(std::clamp(d.z(), -1.0, 1.0))};
+    if (v.pan >= ptu.pan_min && v.pan <= ptu.pan_max && v.tilt >= ptu.tilt_min &&
+        v.tilt <= ptu.tilt_max)
+      left.push_back(v);
+  }
+  std::sort(left.begin(), left.end(), [](const PanTilt& a, const PanTilt& b) {
+    return a.pan != b.pan ? a.pan < b.pan : a.tilt < b.tilt;
+  });
+  std::vector<PanTilt> chain;
+  while (!left.empty()) {
+    std::size_t next = 0;
+    if (!chain.empty()) {
+      const auto dist = [&](const PanTilt& v) {
+        return std::hypot(v.pan - chain.back().pan, v.tilt - chain.back().tilt);
+      };
+      for (std::size_t i = 1; i < left.size(); ++i)
+        if (dist(left[i]) < dist(left[next])) next = i;
+    }
+    chain.push_back(left[next]);
+    left.erase(left.begin() + static_cast<std::ptrdiff_t>(next));
+  }
+  return chain;
+}
+
+UninformedTour planUninformedTour(const Scenario& scenario, const OccupancyGrid& floor,
+                                  const Eigen::Vector2d& start_W,
+                                  const UninformedSearchParams& params) {
+  params.validate();
+  const Robot& robot = scenario.robot;
+  UninformedTour tour;
+  const std::vector<PanTilt> views = tessellatedViews(
+      robot.ptu,
+      params.view_spacing.value_or(std::min(robot.frustum.fovx, robot.frustum.fovy) / 2));
+  tour.sphere_views = static_cast<int>(views.size());
+
+  std::vector<Eigen::Vector3d> samples;
+  std::vector<double> surface_yaw;  // per sample
+  for (const SupportSurface& s : supportSurfaces(scenario.world)) {
+    const auto more = surfaceSamples(s, params.surface_sample_spacing, params.sample_height);
+    samples.insert(samples.end(), more.begin(), more.end());
+    const Eigen::Vector3d x_W = s.X_WS.linear().col(0);
+    surface_yaw.insert(surface_yaw.end(), more.size(), std::atan2(x_W.y(), x_W.x()));
+  }
+  tour.surface_samples = static_cast<int>(samples.size());
+
+  const OccupancyGrid inflated = floor.inflated(robot.radius + params.clearance);
+  const auto positions =
+      candidatePositions(scenario.world, inflated, start_W, params.grid_spacing);
+  tour.candidates = static_cast<int>(positions.size());
+  const std::vector<SolidPart> solids = staticSolidParts(scenario.world);
+  const int headings = std::max(1, static_cast<int>(std::lround(2 * M_PI / params.heading_step)));
+
+  std::vector<Candidate> candidates;
+  for (const Eigen::Vector2d& p : positions) {
+    const Eigen::Vector3d eye = eyeAt(robot, p);
+    const std::vector<int> visible = visibleSamples(robot, eye, samples, solids);
+    if (visible.empty()) continue;
+    std::vector<int> sides;
+    for (int i : visible) sides.push_back(sideOf(samples[i], surface_yaw[i], eye));
+    for (int k = 0; k < headings; ++k) {
+      const double heading = wrapToPi(k * 2 * M_PI / headings);
+      Coverage c =
+          coverageOf(robot, p, heading, views, samples, visible, sides, params.object_radius);
+      if (!c.targets.empty()) candidates.push_back({p, heading, std::move(c)});
+    }
+  }
+  std::vector<bool> covered;
+  tour.stops = nearestNeighbourOrder(
+      chooseStops(candidates, 4 * tour.surface_samples, params.min_new_targets, covered), start_W);
+  for (int i = 0; i < tour.surface_samples; ++i) {
+    const int sides = static_cast<int>(covered[4 * i]) + covered[4 * i + 1] + covered[4 * i + 2] +
+                      covered[4 * i + 3];
+    tour.covered_samples += sides > 0;
+    tour.covered_targets += sides;
+  }
+  return tour;
+}
+
+}  // namespace asr

@@ -1,0 +1,49 @@
+#include "core/asr/viewport_memory.h"
+
+#include <algorithm>
+
+namespace asr {
+
+void ViewportMemory::add(const Pose3& X_WP, std::vector<std::string> types) {
+  views_.push_back({X_WP, std::move(types)});
+}
+
+std::vector<std::string> ViewportMemory::unsearchedTypes(const Pose3& X_WP,
+                                                         const std::vector<std::string>& types,
+                                                         double distance, double angle) const {
+  const Eigen::Quaterniond q = orientationOf(X_WP);
+  std::vector<std::string> left;
+  for (const auto& t : types) {
+    bool searched = false;
+    for (const auto& v : views_) {
+      if ((v.X_WP.translation() - X_WP.translation()).norm() > distance) continue;
+      if (orientationOf(v.X_WP).angularDistance(q) > angle) continue;
+      if (std::find(v.types.begin(), v.types.end(), t) != v.types.end()) {
+        searched = true;
+        break;
+      }
+    }
+    if (!searched) left.push_back(t);
+  }
+  return left;
+}
+
+int ViewportMemory::replayOn(nbv::PredictedPoses& cloud, const nbv::NbvParameters& params) const {
+  int retired = 0;
+  for (const auto& v : views_) {
+    const std::vector<int> types = typeIndices(cloud, v.types);
+    if (types.empty()) continue;  // an empty list would mean every type
+    retired += cloud.updateSet(v.X_WP, types, params).deactivated;
+  }
+  return retired;
+}
+
+std::vector<int> typeIndices(const nbv::PredictedPoses& cloud,
+                             const std::vector<std::string>& names) {
+  std::vector<int> indices;
+  for (const auto& n : names)
+    if (const int i = cloud.typeIndex(n); i >= 0) indices.push_back(i);
+  return indices;
+}
+
+}  // namespace asr

@@ -1,0 +1,43 @@
+#pragma once
+// The stored views of a run (paper Sec. VI-A): every view at which detection ran, with the
+// object types searched there. They keep OBJECT_SEARCH from searching a view for the same
+// objects twice, in two ways: NBV_SET_POINT_CLOUD replays them on each new cloud (updateSet per
+// stored view, reference original-system.md 1.11), and NBV_CALCULATION drops the types already
+// searched at a stored view close to the NBV (filter_viewports, reference 3.3 and 3.7).
+
+#include <string>
+#include <vector>
+
+#include "core/geometry/pose.h"
+#include "core/nbv/nbv_parameters.h"
+#include "core/nbv/predicted_poses.h"
+
+namespace asr {
+
+struct StoredView {
+  Pose3 X_WP = Pose3::Identity();  // camera pivot where the detection ran
+  std::vector<std::string> types;  // object types searched there
+};
+
+class ViewportMemory {
+ public:
+  void add(const Pose3& X_WP, std::vector<std::string> types);
+  const std::vector<StoredView>& views() const { return views_; }
+
+  // The types of `types` (in their order) that no stored view within `distance` (m) of X_WP's
+  // position and `angle` (rad, between the orientations) has searched.
+  std::vector<std::string> unsearchedTypes(const Pose3& X_WP, const std::vector<std::string>& types,
+                                           double distance, double angle) const;
+
+  // updateSet(V) on `cloud` for every stored view V with its searched types (those the cloud
+  // has). Returns the number of lines retired.
+  int replayOn(nbv::PredictedPoses& cloud, const nbv::NbvParameters& params) const;
+
+ private:
+  std::vector<StoredView> views_;
+};
+
+// Indices in `cloud` of the named types it has (names it lacks are skipped).
+std::vector<int> typeIndices(const nbv::PredictedPoses& cloud, const std::vector<std::string>& names);
+
+}  // namespace asr

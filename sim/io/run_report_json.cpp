@@ -1,0 +1,89 @@
+#include "sim/io/run_report_json.h"
+
+#include <nlohmann/json.hpp>
+
+#include "core/geometry/angles.h"
+
+namespace asr::sim {
+namespace {
+
+using nlohmann::json;
+
+json detectionJson(const Detection& d) {
+  const Eigen::Vector3d p = d.X_WO.translation();
+  const Eigen::Quaterniond q = orientationOf(d.X_WO);
+  return {{"type", d.type},
+          {"id", d.id},
+          {"position", {p.x(), p.y(), p.z()}},
+          {"orientation", {q.w(), q.x(), q.y(), q.z()}}};
+}
+
+json configurationJson(const RobotConfiguration& c) {
+  return {{"x", c.x},
+          {"y", c.y},
+          {"heading_deg", radToDeg(c.heading)},
+          {"pan_deg", radToDeg(c.pan)},
+          {"tilt_deg", radToDeg(c.tilt)}};
+}
+
+}  // namespace
+
+std::string runReportJson(const RunReport& r, const RunInfo& info) {
+  json j;
+  j["scenario"] = info.scenario;
+  j["constellation"] = info.constellation;
+  j["strategy"] = info.strategy;
+  j["seed"] = info.seed;
+  j["outcome"] = outcomeName(r.outcome);
+  j["views"] = r.views.size();
+  json found = json::array();
+  for (const auto& d : r.found) found.push_back(detectionJson(d));
+  j["found"] = found;
+  json scenes = json::array();
+  for (const auto& s : r.scenes)
+    scenes.push_back({{"name", s.name}, {"confidence", s.confidence}, {"complete", s.complete}});
+  j["scenes"] = scenes;
+  j["sim_time_s"] = r.sim_time_s;
+  j["wall_time_s"] = r.wall_time_s;
+  j["distance_m"] = r.distance_m;
+  json states = json::object();
+  for (const auto& [name, s] : r.states)
+    states[name] = {{"count", s.count},
+                    {"avg_wall_s", s.count ? s.total_wall_s / s.count : 0.0},
+                    {"avg_sim_s", s.count ? s.total_sim_s / s.count : 0.0}};
+  j["states"] = states;
+  j["transitions"] = r.transitions.size();
+  json views = json::array();
+  for (const auto& v : r.views) {
+    json detected = json::array();
+    for (const auto& d : v.detections) detected.push_back(detectionJson(d));
+    views.push_back({{"goal", configurationJson(v.goal)},
+                     {"reached", configurationJson(v.reached)},
+                     {"searched_types", v.searched_types},
+                     {"detected", detected},
+                     {"sim_time_s", v.sim_time_s}});
+  }
+  j["view_log"] = views;
+  return j.dump(2) + "\n";
+}
+
+std::string transitionLogJsonl(const RunReport& r) {
+  std::string out;
+  for (std::size_t i = 0; i < r.transitions.size(); ++i) {
+    const TransitionRecord& t = r.transitions[i];
+    const json j = {{"index", i},
+                    {"state", t.state},
+                    {"machine", t.machine},
+                    {"outcome", t.outcome},
+                    {"next", t.next},
+                    {"sim_time_s", t.sim_time_s},
+                    {"wall_time_s", t.wall_time_s},
+                    {"sim_duration_s", t.sim_duration_s},
+                    {"wall_duration_s", t.wall_duration_s},
+                    {"detail", t.detail}};
+    out += j.dump() + "\n";
+  }
+  return out;
+}
+
+}  // namespace asr::sim

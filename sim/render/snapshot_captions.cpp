@@ -1,0 +1,160 @@
+#include "sim/render/snapshot_captions.h"
+
+#include <cstdio>
+
+#include "core/geometry/angles.h"
+#include "sim/render/snapshot_style.h"
+#include "sim/render/step_overview.h"
+
+namespace asr::sim {
+namespace {
+
+std::string format(const char* fmt, auto... args) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof buffer, fmt, args...);
+  return buffer;
+}
+
+std::string joined(const std::vector<std::string>& items, const std::string& none) {
+  if (items.empty()) return none;
+  std::string out;
+  for (const std::string& item : items) out += (out.empty() ? "" : ", ") + item;
+  return out;
+}
+
+std::vector<std::string> names(const std::vector<Detection>& detections) {
+  std::vector<std::string> out;
+  for (const Detection& d : detections) out.push_back(d.type + " #" + d.id);
+  return out;
+}
+
+// "prefix: a, b, c" broken into lines of about `width` characters; later lines are indented.
+std::vector<TextLine> wrapped(const std::string& prefix, const std::vector<std::string>& items,
+                              const std::string& none, std::size_t width = 38) {
+  std::vector<TextLine> lines;
+  std::string line = prefix + ": ";
+  if (items.empty()) return {TextLine(line + none)};
+  bool line_has_item = false;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const std::string item = items[i] + (i + 1 < items.size() ? ", " : "");
+    if (line_has_item && line.size() + item.size() > width) {
+      lines.emplace_back(line);
+      line = "  ";
+    }
+    line += item;
+    line_has_item = true;
+  }
+  lines.emplace_back(line);
+  return lines;
+}
+
+void append(std::vector<TextLine>& to, const std::vector<TextLine>& more) {
+  to.insert(to.end(), more.begin(), more.end());
+}
+
+std::vector<TextLine> header(const StepRecord& step, const std::string& what) {
+  return {TextLine(format("Step %d  |  %s", step.step, what.c_str())),
+          TextLine(format("state %s", step.state.c_str())),
+          TextLine(format("simulated time %.1f s", step.sim_time_s))};
+}
+
+std::vector<TextLine> configuration(const std::string& name, const RobotConfiguration& c) {
+  return {TextLine(format("%s (%.2f, %.2f) m, heading %.0f deg", name.c_str(), c.x, c.y,
+                          radToDeg(c.heading))),
+          TextLine(format("  pan %.0f deg, tilt %.0f deg", radToDeg(c.pan), radToDeg(c.tilt)))};
+}
+
+Rgba8 swatch(const Rgba& c) { return toRgba8(c); }
+
+}  // namespace
+
+std::vector<TextLine> overviewCaption(const StepScene& scene, const StepRecord& step) {
+  std::vector<TextLine> lines = header(step, "overview");
+  append(lines, wrapped("searched", step.searched_types, "-"));
+  if (step.nbv && step.nbv->found) {
+    const nbv::RatedView& v = step.nbv->best;
+    lines.emplace_back(format("NBV utility %.3f, reward %.3f", v.utility, v.reward),
+                       swatch(style::kNextBestView));
+    lines.emplace_back("inverse costs:");
+    lines.emplace_back(format("  base %.2f, rotation %.2f", v.costs.base_distance,
+                              v.costs.base_rotation));
+    lines.emplace_back(format("  pan %.2f, tilt %.2f, recognition %.2f", v.costs.pan,
+                              v.costs.tilt, v.recognition));
+  } else {
+    lines.emplace_back(step.nbv ? "NBV: no view with any utility" : "NBV: not estimated");
+  }
+  int inside = 0;
+  if (const auto nbv = nbvStereoFrustum(scene, step)) {
+    for (const auto& p : step.predictions.poses()) {
+      inside += nbv->contains(p.X_WO.translation(), scene.nbv.stereo_mode) ? 1 : 0;
+    }
+  }
+  lines.emplace_back(format("predicted poses %zu, %d in the NBV", step.predictions.size(),
+                            inside));
+  lines.emplace_back(format("active lines of sight %d", step.predictions.lineCounts().active));
+  append(lines, wrapped("detected", names(step.detected), "nothing"));
+  lines.emplace_back(format("found so far %zu", step.found.size()));
+  for (const SceneSnapshot& s : step.scenes) {
+    lines.emplace_back(format("scene %s: confidence %.2f%s", s.name.c_str(), s.confidence,
+                              s.complete ? ", complete" : ""),
+                       swatch(style::relationColor(static_cast<int>(s.matched.size()), s.missing)));
+    lines.emplace_back(format("  %zu matched, %d missing", s.matched.size(), s.missing));
+  }
+  return lines;
+}
+
+std::vector<TextLine> overviewLegend() {
+  return {{"current view pair", swatch(style::kCurrentView)},
+          {"next best view pair", swatch(style::kNextBestView)},
+          {"lines of sight (active)", swatch(style::kLineOfSight)},
+          {"detected at the reached view", swatch(style::kDetected)},
+          {"predicted poses, half size:"},
+          {"  own colour inside the NBV, grey outside"},
+          {"scene relations, all matched", swatch(style::kRelationComplete)},
+          {"  .. none matched", swatch(style::kRelationEmpty)}};
+}
+
+std::vector<TextLine> topViewCaption(const StepRecord& step) {
+  std::vector<TextLine> lines = header(step, "top view");
+  append(lines, configuration("before ", step.before));
+  if (step.nbv && step.nbv->found) {
+    append(lines, configuration("NBV    ", step.nbv->best.configuration));
+    lines.emplace_back(format("%zu iterations, %zu views rated", step.nbv->steps.size(),
+                              step.nbv->candidates_rated));
+  }
+  append(lines, configuration("reached", step.reached));
+  return lines;
+}
+
+std::vector<TextLine> topViewLegend(const StepRecord& step) {
+  std::vector<TextLine> lines;
+  if (step.nbv) {
+    for (std::size_t k = 0; k < step.nbv->steps.size(); ++k) {
+      const nbv::IterationStep& it = step.nbv->steps[k];
+      lines.emplace_back(format("iteration %zu: r %.3f m, %zu positions", k, it.hex_radius,
+                                it.positions.size()),
+                         swatch(style::iterationColor(k)));
+    }
+    lines.emplace_back("  large dot: its best position and view");
+  }
+  lines.emplace_back("robot before, current view pair", swatch(style::kCurrentView));
+  lines.emplace_back("robot reached, NBV view pair", swatch(style::kNextBestView));
+  lines.emplace_back("path so far", swatch(style::kPath));
+  lines.emplace_back("occupied", swatch(style::kMapOccupied));
+  lines.emplace_back("too close to an obstacle", swatch(style::kMapInflated));
+  return lines;
+}
+
+std::vector<TextLine> cameraCaption(const StepRecord& step, const std::string& which) {
+  return {TextLine(format("Step %d  |  %s camera at the reached view", step.step, which.c_str())),
+          TextLine("detected: " + joined(names(step.detected), "nothing"))};
+}
+
+std::string contactSheetLabel(const StepRecord& step) {
+  std::string label = format("Step %d  %s  t = %.0f s", step.step, step.state.c_str(),
+                             step.sim_time_s);
+  if (step.nbv && step.nbv->found) label += format("  U = %.2f", step.nbv->best.utility);
+  return label + "  detected: " + joined(names(step.detected), "-");
+}
+
+}  // namespace asr::sim

@@ -1,0 +1,27 @@
+#pragma once
+// The text of the step pictures: captions (step, state, objects searched, utility, inverse cost
+// terms, simulated time; issue 7 part 2) and the legends that explain their colours.
+
+#include <string>
+#include <vector>
+
+#include "core/asr/step_record.h"
+#include "sim/render/step_scene.h"
+#include "sim/render/text_overlay.h"
+
+namespace asr::sim {
+
+std::vector<TextLine> overviewCaption(const StepScene& scene, const StepRecord& step);
+std::vector<TextLine> overviewLegend();
+
+std::vector<TextLine> topViewCaption(const StepRecord& step);
+// One entry per NBV iteration (its colour, hexagon radius and positions), then the markers.
+std::vector<TextLine> topViewLegend(const StepRecord& step);
+
+// `which` is "left" or "right".
+std::vector<TextLine> cameraCaption(const StepRecord& step, const std::string& which);
+
+// One short line for the step's row of the contact sheet.
+std::string contactSheetLabel(const StepRecord& step);
+
+}  // namespace asr::sim

@@ -1,0 +1,70 @@
+#include "sim/render/snapshot_layout.h"
+
+#include <algorithm>
+
+namespace asr::sim {
+namespace {
+
+constexpr Rgba8 kColumnBackground{243, 244, 246, 255};
+constexpr Rgba8 kColumnText{25, 28, 34, 255};
+constexpr int kMinFontPx = 7;
+
+TextPanelStyle columnStyle(int font_px) {
+  TextPanelStyle s;
+  s.font_px = font_px;
+  s.text = kColumnText;
+  s.panel = kColumnBackground;
+  s.panel_opacity = 1.0;
+  s.padding_px = std::max(3, font_px / 2);
+  return s;
+}
+
+// The largest font up to `font_px` whose panel for `lines` is at most `width` wide.
+TextPanelStyle fitted(const std::vector<TextLine>& lines, int font_px, int width) {
+  TextPanelStyle s = columnStyle(font_px);
+  while (s.font_px > kMinFontPx && measureTextPanel(lines, s).width > width) {
+    s = columnStyle(s.font_px - 1);
+  }
+  return s;
+}
+
+// The font for strip captions under an image this wide: 640 px gives 14 px.
+int stripFontPx(int image_width) { return std::max(kMinFontPx, image_width / 45); }
+
+}  // namespace
+
+int captionColumnWidth(int image_width) { return image_width * 3 / 10; }
+
+Image withCaptionColumn(const Image& picture, int column_width,
+                        const std::vector<TextLine>& caption,
+                        const std::vector<TextLine>& legend) {
+  Image out(picture.width + column_width, picture.height, kColumnBackground);
+  paste(out, picture, 0, 0);
+  const int font = captionFontPx(picture.height);
+  const int x = picture.width;
+  const TextPanelStyle caption_style = fitted(caption, font, column_width);
+  drawTextPanelAt(out, caption, x, 0, caption_style);
+  // The legend uses a smaller font than the caption, and never a larger one.
+  const TextPanelStyle legend_style =
+      fitted(legend, std::min(caption_style.font_px, font * 4 / 5), column_width);
+  const int legend_h = measureTextPanel(legend, legend_style).height;
+  drawTextPanelAt(out, legend, x, std::max(0, out.height - legend_h), legend_style);
+  return out;
+}
+
+int captionStripHeight(int image_width, int lines) {
+  if (lines <= 0) return 0;
+  std::vector<TextLine> probe(static_cast<std::size_t>(lines), TextLine{"x"});
+  return measureTextPanel(probe, columnStyle(stripFontPx(image_width))).height;
+}
+
+Image withCaptionStrip(const Image& picture, const std::vector<TextLine>& caption) {
+  const int strip = captionStripHeight(picture.width, static_cast<int>(caption.size()));
+  Image out(picture.width, picture.height + strip, kColumnBackground);
+  paste(out, picture, 0, 0);
+  drawTextPanelAt(out, caption, 0, picture.height,
+                  fitted(caption, stripFontPx(picture.width), picture.width));
+  return out;
+}
+
+}  // namespace asr::sim

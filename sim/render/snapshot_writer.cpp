@@ -1,0 +1,137 @@
+#include "sim/render/snapshot_writer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "sim/render/camera_view.h"
+#include "sim/render/image_io.h"
+#include "sim/render/snapshot_captions.h"
+#include "sim/render/snapshot_layout.h"
+#include "sim/render/step_overview.h"
+
+namespace asr::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+SnapshotMode parseSnapshotMode(const std::string& name) {
+  if (name == "all") return SnapshotMode::All;
+  if (name == "final") return SnapshotMode::Final;
+  if (name == "none") return SnapshotMode::None;
+  throw std::invalid_argument("snapshot mode '" + name + "': expected all, final or none");
+}
+
+const char* toString(SnapshotMode mode) {
+  switch (mode) {
+    case SnapshotMode::All: return "all";
+    case SnapshotMode::Final: return "final";
+    case SnapshotMode::None: return "none";
+  }
+  return "?";
+}
+
+std::string snapshotFileName(int step, const std::string& kind) {
+  char prefix[32];
+  std::snprintf(prefix, sizeof prefix, "step-%02d-", step);
+  return prefix + kind + ".png";
+}
+
+SnapshotWriter::SnapshotWriter(const Scenario& scenario, const Constellation& constellation,
+                               MeshLibrary& meshes, const OccupancyGrid& map, std::string out_dir)
+    : scene_{scenario, constellation, nbv::nbvParametersFrom(scenario.parameters.nbv, scenario.robot)},
+      renderer_(std::max(scenario.parameters.render.width, scenario.parameters.render.camera_width),
+                std::max(scenario.parameters.render.height,
+                         cameraImageHeight(scenario.robot.frustum,
+                                           scenario.parameters.render.camera_width))),
+      meshes_(renderer_, meshes),
+      top_(renderer_, map, scene_.nbv.robot_radius),
+      view_(defaultOverviewView(scenario)),
+      camera_width_(scenario.parameters.render.camera_width),
+      camera_height_(cameraImageHeight(scenario.robot.frustum, camera_width_)),
+      out_dir_(std::move(out_dir)) {}
+
+StepImages SnapshotWriter::renderPictures(const StepRecord& step) {
+  const auto& rp = scene_.scenario.parameters.render;
+  const int picture_width = rp.width - captionColumnWidth(rp.width);
+  const double aspect = static_cast<double>(picture_width) / rp.height;
+  const OverviewView view =
+      rp.overview_framing == "room" ? view_ : stepOverviewView(scene_, step, view_, aspect);
+  StepImages images;
+  images.overview =
+      renderStepOverview(renderer_, meshes_, scene_, step, view, picture_width, rp.height);
+  images.top = top_.render(renderer_, meshes_, scene_, step, picture_width, rp.height);
+  images.left = renderCameraView(renderer_, meshes_, scene_, step.cameras_reached.X_WL,
+                                 step.detected, camera_width_, camera_height_);
+  images.right = renderCameraView(renderer_, meshes_, scene_, step.cameras_reached.X_WRc,
+                                  step.detected, camera_width_, camera_height_);
+  return images;
+}
+
+void SnapshotWriter::addCaptions(StepImages& images, const StepRecord& step) const {
+  const int column = captionColumnWidth(scene_.scenario.parameters.render.width);
+  images.overview = withCaptionColumn(images.overview, column, overviewCaption(scene_, step),
+                                      overviewLegend());
+  images.top = withCaptionColumn(images.top, column, topViewCaption(step), topViewLegend(step));
+  images.left = withCaptionStrip(images.left, cameraCaption(step, "left"));
+  images.right = withCaptionStrip(images.right, cameraCaption(step, "right"));
+}
+
+StepImages SnapshotWriter::renderStep(const StepRecord& step) {
+  const auto t0 = Clock::now();
+  StepImages images = renderPictures(step);
+  addCaptions(images, step);
+  timing_.render_s += secondsSince(t0);
+  return images;
+}
+
+std::vector<std::string> SnapshotWriter::writeStep(const StepRecord& step) {
+  auto t0 = Clock::now();
+  StepImages images = renderPictures(step);
+  // The contact sheet shows the pictures without captions, which would be unreadable there;
+  // its row label says what matters.
+  sheet_.addRow(contactSheetLabel(step),
+                {&images.overview, &images.top, &images.left, &images.right});
+  addCaptions(images, step);
+  timing_.render_s += secondsSince(t0);
+
+  t0 = Clock::now();
+  const std::filesystem::path dir = std::filesystem::path(out_dir_) / "snapshots";
+  std::filesystem::create_directories(dir);
+  std::vector<std::string> paths;
+  const std::pair<const char*, const Image*> files[] = {
+      {"overview", &images.overview}, {"top", &images.top}, {"left", &images.left},
+      {"right", &images.right}};
+  for (const auto& [kind, image] : files) {
+    paths.push_back((dir / snapshotFileName(step.step, kind)).string());
+    writePng(*image, paths.back());
+  }
+  timing_.encode_s += secondsSince(t0);
+  ++timing_.steps;
+  return paths;
+}
+
+std::string SnapshotWriter::writeContactSheet() {
+  if (sheet_.rows() == 0) {
+    throw std::logic_error("SnapshotWriter::writeContactSheet: no step was written");
+  }
+  auto t0 = Clock::now();
+  const Image sheet = sheet_.compose();
+  timing_.render_s += secondsSince(t0);
+  t0 = Clock::now();
+  std::filesystem::create_directories(out_dir_);
+  const std::string path = (std::filesystem::path(out_dir_) / "contact-sheet.png").string();
+  writePng(sheet, path);
+  timing_.encode_s += secondsSince(t0);
+  return path;
+}
+
+}  // namespace asr::sim

@@ -1,0 +1,162 @@
+#include "sim/render/step_overview.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "core/geometry/stereo_frustum.h"
+#include "sim/render/shape_vertices.h"
+#include "sim/render/snapshot_style.h"
+
+namespace asr::sim {
+namespace {
+
+constexpr double kPredictionScale = 0.5;     // predicted poses drawn at half size
+constexpr double kLineOfSightLength = 0.1;   // m
+constexpr double kDetectionMargin = 0.03;    // m, detection boxes around the object
+constexpr double kReferenceMarker = 0.05;    // m, cube at a scene's reference
+constexpr double kReferenceLift = 0.3;       // m, the marker above the reference
+constexpr double kObjectLift = 0.15;         // m, relation lines end above each object
+
+Rgba greyed(const Rgba& c) {
+  const float grey = 0.55f;
+  const float k = style::kOutsideSaturation;
+  return {grey + k * (c.r - grey), grey + k * (c.g - grey), grey + k * (c.b - grey), 1.0f};
+}
+
+void drawPredictions(Renderer& r, SceneMeshes& m, const StepScene& scene,
+                     const StepRecord& step, const std::optional<StereoFrustum>& nbv) {
+  const auto& types = step.predictions.types();
+  std::map<MeshId, std::vector<MeshInstance>> batches;
+  Vertices lines;
+  for (const nbv::PredictedPose& pose : step.predictions.poses()) {
+    const ObjectType* type = scene.scenario.findType(types[pose.type].name);
+    const Eigen::Vector3d p = pose.X_WO.translation();
+    for (std::size_t i = 0; i < pose.lines_W.size(); ++i) {
+      if (pose.active[i]) lines.insert(lines.end(), {p, p + kLineOfSightLength * pose.lines_W[i]});
+    }
+    if (type == nullptr) continue;
+    const SceneMeshes::Drawable d = m.objectType(*type);
+    // Scaling about the object origin: X_WO * S * X_OM = X_WO * (R_OM, s t_OM) * S.
+    Pose3 X_OM = d.X_OM;
+    X_OM.translation() *= kPredictionScale;
+    const bool inside = nbv && nbv->contains(p, scene.nbv.stereo_mode);
+    batches[d.mesh].push_back(
+        {pose.X_WO * X_OM, inside ? type->color : greyed(type->color), kPredictionScale * d.scale});
+  }
+  for (const auto& [mesh, instances] : batches) r.drawMeshInstances(mesh, instances);
+  r.drawLines(lines, style::kLineOfSight, 1.0f);
+}
+
+// Relation lines run above the objects, from a marker over the scene reference, so the objects
+// and their predictions do not hide them.
+void drawScenes(Renderer& r, SceneMeshes& m, const std::vector<SceneSnapshot>& scenes) {
+  for (const SceneSnapshot& scene : scenes) {
+    const Rgba color =
+        style::relationColor(static_cast<int>(scene.matched.size()), scene.missing);
+    const Eigen::Vector3d ref = scene.X_WF.translation() + Eigen::Vector3d(0, 0, kReferenceLift);
+    Vertices lines;
+    for (const Detection& d : scene.matched) {
+      const Eigen::Vector3d above = d.X_WO.translation() + Eigen::Vector3d(0, 0, kObjectLift);
+      lines.insert(lines.end(), {ref, above, above, d.X_WO.translation()});
+    }
+    r.drawLines(lines, color, 3.0f);
+    Pose3 X_WM = scene.X_WF;  // the marker: the reference's orientation, lifted
+    X_WM.translation() = ref;
+    r.drawMesh(m.unitBox(), X_WM, color, Eigen::Vector3d::Constant(kReferenceMarker));
+  }
+}
+
+}  // namespace
+
+Vertices detectionBoxes(SceneMeshes& m, const Scenario& s, const std::vector<Detection>& dets,
+                        double margin) {
+  Vertices edges;
+  for (const Detection& det : dets) {
+    const ObjectType* type = s.findType(det.type);
+    if (type == nullptr) continue;
+    const Eigen::AlignedBox3d b = m.objectType(*type).bounds_O;
+    const Vertices e = boxEdges({det.X_WO * Eigen::Translation3d(b.center()),
+                                 b.sizes() + Eigen::Vector3d::Constant(margin)});
+    edges.insert(edges.end(), e.begin(), e.end());
+  }
+  return edges;
+}
+
+std::optional<StereoFrustum> nbvStereoFrustum(const StepScene& scene, const StepRecord& step) {
+  if (!step.nbv || !step.nbv->found) return std::nullopt;
+  return StereoFrustum(step.nbv->best.X_WP, scene.nbv.stereo_baseline, scene.nbv.frustum);
+}
+
+void drawViewPair(Renderer& r, const Pose3& X_WL, const Pose3& X_WR, const FrustumParams& frustum,
+                  const Rgba& color) {
+  for (const Pose3* X : {&X_WL, &X_WR}) {
+    const Frustum f(*X, frustum);
+    r.drawTriangles(frustumFaces(f), style::withAlpha(color, style::kFrustumFaceAlpha));
+    r.drawLines(frustumEdges(f), color, 2.0f);
+  }
+}
+
+OverviewView stepOverviewView(const StepScene& scene, const StepRecord& step,
+                              const OverviewView& base, double aspect) {
+  Eigen::AlignedBox3d content;
+  const double robot_height = scene.scenario.robot.mount.ptu_position_R.z();
+  const auto addRobot = [&](const RobotConfiguration& c) {
+    content.extend(Eigen::Vector3d(c.x, c.y, 0));
+    content.extend(Eigen::Vector3d(c.x, c.y, robot_height));
+  };
+  const auto addFrustum = [&](const Pose3& X_WC) {
+    for (const Eigen::Vector3d& corner : Frustum(X_WC, scene.nbv.frustum).corners())
+      content.extend(corner);
+  };
+  addRobot(step.before);
+  addFrustum(step.cameras_before.X_WL);
+  addFrustum(step.cameras_before.X_WRc);
+  if (const auto nbv = nbvStereoFrustum(scene, step)) {
+    addRobot(step.nbv->best.configuration);
+    addFrustum(nbv->left().pose());
+    addFrustum(nbv->right().pose());
+  }
+  for (const auto& p : step.predictions.poses()) content.extend(p.X_WO.translation());
+  for (const Detection& d : step.detected) content.extend(d.X_WO.translation());
+
+  // The bounding sphere of the content fits the narrower of the two fields of view.
+  const double fovx = 2 * std::atan(aspect * std::tan(base.fovy / 2));
+  const double radius = std::max(0.5, 0.5 * content.diagonal().norm());
+  const double distance = radius / std::sin(std::min(base.fovy, fovx) / 2);
+  OverviewView v = base;
+  v.target_W = content.center();
+  v.eye_W = v.target_W + distance * (base.eye_W - base.target_W).normalized();
+  return v;
+}
+
+Image renderStepOverview(Renderer& r, SceneMeshes& m, const StepScene& scene,
+                         const StepRecord& step, const OverviewView& view, int frame_width,
+                         int frame_height) {
+  const Scenario& s = scene.scenario;
+  const double aspect = static_cast<double>(frame_width) / frame_height;
+  const double far = 4.0 * (s.world.room_size.norm() + (view.eye_W - view.target_W).norm());
+  r.beginFrame(RenderCamera::lookAt(view.eye_W, view.target_W, view.fovy, aspect, 0.05, far),
+               style::kBackground, frame_width, frame_height);
+  drawWorld(r, m, s, scene.constellation);
+  drawRobot(r, m, s, step.before, std::nullopt);
+  const std::optional<StereoFrustum> nbv = nbvStereoFrustum(scene, step);
+  drawPredictions(r, m, scene, step, nbv);
+  r.drawLines(detectionBoxes(m, s, step.detected, kDetectionMargin), style::kDetected, 2.5f);
+  drawScenes(r, m, step.scenes);
+  drawViewPair(r, step.cameras_before.X_WL, step.cameras_before.X_WRc, scene.nbv.frustum,
+               style::kCurrentView);
+  if (nbv) {
+    drawViewPair(r, nbv->left().pose(), nbv->right().pose(), scene.nbv.frustum,
+                 style::kNextBestView);
+    Vertices footprint;
+    const RobotConfiguration& goal = step.nbv->best.configuration;
+    appendCircle(footprint, {goal.x, goal.y}, s.robot.radius, 0.01);
+    appendArrow(footprint, {goal.x, goal.y}, {std::cos(goal.heading), std::sin(goal.heading)},
+                s.robot.radius, 0.01);
+    r.drawLines(footprint, style::kNextBestView, 2.0f);
+  }
+  return r.endFrame();
+}
+
+}  // namespace asr::sim

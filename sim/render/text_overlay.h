@@ -1,0 +1,52 @@
+#pragma once
+// Captions and legends drawn into a rendered Image (OpenCV's Hershey font, anti-aliased): lines
+// of text, each with an optional colour swatch, on a translucent panel.
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sim/render/image.h"
+
+namespace asr::sim {
+
+struct TextLine {
+  // Implicit, so lists of lines read {"text"} or {"text", swatch}.
+  TextLine(std::string text_, std::optional<Rgba8> swatch_ = std::nullopt)
+      : text(std::move(text_)), swatch(swatch_) {}
+
+  std::string text;
+  std::optional<Rgba8> swatch;  // a small filled square before the text (legend entries)
+};
+
+struct TextPanelStyle {
+  int font_px = 16;                          // cap height of the font, pixels (>= 4)
+  Rgba8 text{255, 255, 255, 255};
+  Rgba8 panel{20, 24, 32, 255};
+  double panel_opacity = 0.72;               // in [0, 1]
+  int padding_px = 6;
+};
+
+enum class PanelCorner { TopLeft, TopRight, BottomLeft, BottomRight };
+
+// Draws `lines` on a panel that fits them, in `corner` of the image, `margin_px` from its edges;
+// text past the image's width is cut off. Returns the panel's height in pixels (0 for no lines).
+int drawTextPanel(Image& image, const std::vector<TextLine>& lines, PanelCorner corner,
+                  const TextPanelStyle& style, int margin_px = 8);
+
+// The size in pixels of the panel drawTextPanel would draw for `lines`.
+struct PanelSize {
+  int width = 0;
+  int height = 0;
+};
+PanelSize measureTextPanel(const std::vector<TextLine>& lines, const TextPanelStyle& style);
+
+// The same with the panel's top-left corner at pixel (x, y).
+int drawTextPanelAt(Image& image, const std::vector<TextLine>& lines, int x, int y,
+                    const TextPanelStyle& style);
+
+// Font size for an image `height_px` tall: readable at 720 px and still legible at 240 px.
+int captionFontPx(int height_px);
+
+}  // namespace asr::sim

@@ -1,0 +1,195 @@
+#include "sim/render/top_view.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "core/geometry/camera_convention.h"
+#include "core/scenario/furniture_geometry.h"
+#include "sim/render/shape_vertices.h"
+#include "sim/render/snapshot_style.h"
+#include "sim/render/step_overview.h"
+
+namespace asr::sim {
+namespace {
+
+// Overlays are drawn above everything in the room (the view looks down, larger z wins), each
+// kind on its own layer, so the map never hides them and their order is fixed.
+constexpr double kLayerPredictions = 3.0;
+constexpr double kLayerFrustums = 3.1;
+constexpr double kLayerPath = 3.2;
+constexpr double kLayerSamples = 3.3;  // + 0.01 per iteration
+constexpr double kLayerBest = 3.8;
+constexpr double kLayerRobot = 3.9;
+constexpr double kPredictionDot = 0.018;  // m
+constexpr double kViewArrow = 0.35;       // m
+
+enum class MapClass { Free, TooClose, Occupied, Unknown };
+
+Rgba classColor(MapClass c) {
+  switch (c) {
+    case MapClass::Free: return style::kMapFree;
+    case MapClass::TooClose: return style::kMapInflated;
+    case MapClass::Occupied: return style::kMapOccupied;
+    case MapClass::Unknown: return style::kMapUnknown;
+  }
+  return style::kMapUnknown;
+}
+
+// One quad per run of equal cells in a row: a C2-sized map (200 x 200 cells) becomes a few
+// thousand triangles.
+TriangleMesh mapMesh(const OccupancyGrid& map, const OccupancyGrid& inflated) {
+  TriangleMesh mesh;
+  const auto classOf = [&](int ix, int iy) {
+    switch (map.state(ix, iy)) {
+      case CellState::Occupied: return MapClass::Occupied;
+      case CellState::Unknown: return MapClass::Unknown;
+      case CellState::Free: break;
+    }
+    return inflated.state(ix, iy) == CellState::Occupied ? MapClass::TooClose : MapClass::Free;
+  };
+  const double res = map.resolution();
+  for (int iy = 0; iy < map.height(); ++iy) {
+    for (int ix = 0; ix < map.width();) {
+      const MapClass c = classOf(ix, iy);
+      int end = ix + 1;
+      while (end < map.width() && classOf(end, iy) == c) ++end;
+      const Eigen::Vector2d lo = map.origin() + res * Eigen::Vector2d(ix, iy);
+      const Eigen::Vector2d hi = map.origin() + res * Eigen::Vector2d(end, iy + 1);
+      const auto first = static_cast<std::uint32_t>(mesh.positions.size());
+      const Rgba rgba = classColor(c);
+      for (const Eigen::Vector2d& corner :
+           {lo, Eigen::Vector2d(hi.x(), lo.y()), hi, Eigen::Vector2d(lo.x(), hi.y())}) {
+        mesh.positions.emplace_back(static_cast<float>(corner.x()),
+                                    static_cast<float>(corner.y()), 0.0f);
+        mesh.normals.push_back(Eigen::Vector3f::UnitZ());
+        mesh.colors.emplace_back(rgba.r, rgba.g, rgba.b, 1.0f);
+      }
+      mesh.indices.insert(mesh.indices.end(),
+                          {first, first + 1, first + 2, first, first + 2, first + 3});
+      ix = end;
+    }
+  }
+  return mesh;
+}
+
+Vertices flattened(Vertices v, double z) {
+  for (Eigen::Vector3d& p : v) p.z() = z;
+  return v;
+}
+
+void drawPairFootprint(Renderer& r, const Pose3& X_WL, const Pose3& X_WR,
+                       const FrustumParams& frustum, const Rgba& color) {
+  for (const Pose3* X : {&X_WL, &X_WR}) {
+    r.drawLines(flattened(frustumEdges(Frustum(*X, frustum)), kLayerFrustums), color, 1.5f);
+  }
+}
+
+void drawRobotFootprint(Renderer& r, const RobotConfiguration& c, double radius,
+                        const Rgba& color, float width_px) {
+  Vertices v;
+  appendCircle(v, {c.x, c.y}, radius, kLayerRobot);
+  appendArrow(v, {c.x, c.y}, {std::cos(c.heading), std::sin(c.heading)}, radius, kLayerRobot);
+  r.drawLines(v, color, width_px);
+}
+
+void drawPredictionDots(Renderer& r, const StepScene& scene, const StepRecord& step) {
+  const std::optional<StereoFrustum> nbv = nbvStereoFrustum(scene, step);
+  std::map<std::pair<int, bool>, Vertices> dots;  // (type, inside the NBV)
+  for (const nbv::PredictedPose& pose : step.predictions.poses()) {
+    const Eigen::Vector3d p = pose.X_WO.translation();
+    const bool inside = nbv && nbv->contains(p, scene.nbv.stereo_mode);
+    appendDisc(dots[{pose.type, inside}], p.head<2>(), kPredictionDot, kLayerPredictions, 6);
+  }
+  for (const auto& [key, triangles] : dots) {
+    const ObjectType* type = scene.scenario.findType(step.predictions.types()[key.first].name);
+    Rgba color = type != nullptr ? type->color : style::kPath;
+    if (!key.second) color = style::withAlpha(color, 0.45f);
+    r.drawTriangles(triangles, color);
+  }
+}
+
+void drawIterations(Renderer& r, const nbv::NbvResult& result) {
+  for (std::size_t k = 0; k < result.steps.size(); ++k) {
+    const nbv::IterationStep& it = result.steps[k];
+    Vertices discs;
+    const double radius = sampleDotRadius(it.hex_radius);
+    for (const Eigen::Vector2d& p : it.positions) {
+      appendDisc(discs, p, radius, kLayerSamples + 0.01 * static_cast<double>(k), 8);
+    }
+    r.drawTriangles(discs, style::iterationColor(k));
+  }
+  // Best positions on top of all samples, outlined, with their view direction.
+  for (std::size_t k = 0; k < result.steps.size(); ++k) {
+    const nbv::IterationStep& it = result.steps[k];
+    if (!it.found) continue;
+    const double z = kLayerBest + 0.01 * static_cast<double>(k);
+    const Eigen::Vector2d p = it.best.X_WP.translation().head<2>();
+    const double radius = std::max(0.035, 1.6 * sampleDotRadius(it.hex_radius));
+    Vertices disc, outline;
+    appendDisc(disc, p, radius, z, 16);
+    appendCircle(outline, p, radius, z + 0.001, 16);
+    appendArrow(outline, p, viewDirection(it.best.X_WP).head<2>(), kViewArrow, z + 0.001);
+    r.drawTriangles(disc, style::iterationColor(k));
+    r.drawLines(outline, style::kOutline, 1.5f);
+  }
+}
+
+}  // namespace
+
+double sampleDotRadius(double hex_radius) { return std::clamp(0.2 * hex_radius, 0.01, 0.05); }
+
+TopView::TopView(Renderer& r, const OccupancyGrid& map, double robot_radius) {
+  if (map.width() == 0 || map.height() == 0) return;
+  map_mesh_ = r.upload(mapMesh(map, map.inflated(robot_radius)));
+  map_extent_ = Eigen::AlignedBox2d(map.origin(), map.origin() + map.size());
+}
+
+double TopView::widthShown(const Scenario& s, double aspect) const {
+  Eigen::AlignedBox2d shown(Eigen::Vector2d::Zero(), s.world.room_size.head<2>());
+  if (map_mesh_) shown.extend(map_extent_);
+  const Eigen::Vector2d size = shown.sizes();
+  return 1.04 * std::max(size.x(), size.y() * aspect);  // a small margin around the room
+}
+
+Image TopView::render(Renderer& r, SceneMeshes& m, const StepScene& scene,
+                      const StepRecord& step, int frame_width, int frame_height) const {
+  const Scenario& s = scene.scenario;
+  const double aspect = static_cast<double>(frame_width) / frame_height;
+  Eigen::AlignedBox2d shown(Eigen::Vector2d::Zero(), s.world.room_size.head<2>());
+  if (map_mesh_) shown.extend(map_extent_);
+  r.beginFrame(RenderCamera::topDown(shown.center(), widthShown(s, aspect), aspect),
+               style::kBackground, frame_width, frame_height);
+  if (map_mesh_) {
+    r.drawMesh(*map_mesh_, Pose3::Identity(), {1.0f, 1.0f, 1.0f, 1.0f}, Eigen::Vector3d::Ones(),
+               Shading::Unlit);
+  }
+  for (const SolidPart& wall : wallParts(s.world)) {
+    r.drawMesh(m.unitBox(), wall.box.X_WB, style::kMapOccupied, wall.box.size, Shading::Unlit);
+  }
+  for (const PlacedObject& placed : scene.constellation.objects) {
+    const ObjectType* type = s.findType(placed.type);
+    if (type == nullptr) continue;
+    const SceneMeshes::Drawable d = m.objectType(*type);
+    r.drawMesh(d.mesh, placed.X_WO * d.X_OM, type->color, d.scale);
+  }
+  drawPredictionDots(r, scene, step);
+  drawPairFootprint(r, step.cameras_before.X_WL, step.cameras_before.X_WRc, scene.nbv.frustum,
+                    style::kCurrentView);
+  if (const auto nbv = nbvStereoFrustum(scene, step)) {
+    drawPairFootprint(r, nbv->left().pose(), nbv->right().pose(), scene.nbv.frustum,
+                      style::kNextBestView);
+  }
+  Vertices path;
+  for (std::size_t i = 1; i < step.path_W.size(); ++i) {
+    path.insert(path.end(), {{step.path_W[i - 1].x(), step.path_W[i - 1].y(), kLayerPath},
+                             {step.path_W[i].x(), step.path_W[i].y(), kLayerPath}});
+  }
+  r.drawLines(path, style::kPath, 2.5f);
+  if (step.nbv) drawIterations(r, *step.nbv);
+  drawRobotFootprint(r, step.before, s.robot.radius, style::kCurrentView, 2.0f);
+  drawRobotFootprint(r, step.reached, s.robot.radius, style::kNextBestView, 2.0f);
+  return r.endFrame();
+}
+
+}  // namespace asr::sim

@@ -1,0 +1,41 @@
+#pragma once
+// The top view of one NBV step (issue 7 part 2; paper Figs. 4 and 5): the occupancy map (free,
+// occupied, and free cells too close to an obstacle for the robot's base), the true objects,
+// the predicted poses as dots, the robot's path so far, the hexagon-grid positions of every
+// iteration of Algorithm 1 in its own colour, each iteration's best position with its view
+// direction, and the footprints of the current (red) and NBV (blue) view pairs.
+
+#include <optional>
+
+#include "core/asr/step_record.h"
+#include "core/geometry/occupancy_grid.h"
+#include "sim/render/image.h"
+#include "sim/render/renderer.h"
+#include "sim/render/scene_meshes.h"
+#include "sim/render/step_scene.h"
+
+namespace asr::sim {
+
+class TopView {
+ public:
+  // Uploads the map to `renderer` once, coloured by cell state; cells within `robot_radius`
+  // (m) of an occupied cell show as "too close" (the map the NBV search inflates).
+  TopView(Renderer& renderer, const OccupancyGrid& map, double robot_radius);
+
+  // Renders the step at frame_width x frame_height (at most the renderer's size), looking
+  // straight down at the room and the map; world +x points right, +y up. No caption.
+  Image render(Renderer& renderer, SceneMeshes& meshes, const StepScene& scene,
+               const StepRecord& step, int frame_width, int frame_height) const;
+
+  // Metres shown across the frame's width for a frame of this aspect (width / height).
+  double widthShown(const Scenario& scenario, double aspect) const;
+
+ private:
+  std::optional<MeshId> map_mesh_;  // none for an empty map
+  Eigen::AlignedBox2d map_extent_;
+};
+
+// Radius of the dots that mark the positions of an iteration with this hexagon radius (m).
+double sampleDotRadius(double hex_radius);
+
+}  // namespace asr::sim

@@ -1,0 +1,34 @@
+#pragma once
+// One search run in simulation, the same for `asr run`, `asr experiments` and the view-count
+// regression tests: a fresh simulated robot at the constellation's start, then the ASR loop
+// (core/asr/asr_loop.h) or the uninformed search (core/asr/uninformed_search.h).
+
+#include <cstdint>
+#include <string>
+
+#include "core/asr/asr_loop.h"
+#include "core/asr/run_report.h"
+#include "core/asr/uninformed_tour.h"
+#include "core/ism/ism_model.h"
+#include "core/scenario/scenario.h"
+#include "sim/assets/mesh_loader.h"
+
+namespace asr::sim {
+
+enum class Strategy { Asr, Us };
+
+// "asr" | "us"; throws std::invalid_argument for anything else.
+Strategy parseStrategy(const std::string& name);
+const char* toString(Strategy strategy);
+
+// The simulated robot's noise draws come from their own generator, seeded apart from the loop's.
+std::uint64_t robotSeed(std::uint64_t seed);
+
+// Runs `strategy` in constellation `c` of `s` with scene models `models` (learnt from s) and the
+// parameters of s (asrParametersFrom), every random draw from `seed` (the loop's generator and,
+// through robotSeed, the robot's). US uses `us_params`. `callbacks.on_step` is ASR only.
+RunReport runSearch(const Scenario& s, const Constellation& c, const ism::SceneModelSet& models,
+                    Strategy strategy, std::uint64_t seed, MeshLibrary& meshes,
+                    const AsrCallbacks& callbacks = {}, const UninformedSearchParams& us_params = {});
+
+}  // namespace asr::sim

@@ -1,0 +1,138 @@
+// The loop's parts on their own: the instance buffer, the prediction cloud and its discard rule,
+// the viewport memory.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/asr/prediction_cloud.h"
+#include "core/asr/scene_instance_buffer.h"
+#include "core/asr/viewport_memory.h"
+#include "core/geometry/angles.h"
+#include "core/geometry/camera_convention.h"
+
+namespace asr {
+namespace {
+
+ism::SceneInstance instance(int scene, double confidence, double x = 0) {
+  ism::SceneInstance i;
+  i.scene = scene;
+  i.confidence = confidence;
+  i.X_WF = makePlanarPose(x, 0, 0);
+  i.missing = {{0, 0}};
+  return i;
+}
+
+TEST(SceneInstanceBuffer, TakesTheBestFirst) {
+  SceneInstanceBuffer b;
+  b.replace({instance(0, 0.25), instance(1, 0.75), instance(0, 0.5)});
+  std::mt19937_64 rng(1);
+  EXPECT_DOUBLE_EQ(b.takeBest(rng).confidence, 0.75);
+  EXPECT_DOUBLE_EQ(b.takeBest(rng).confidence, 0.5);
+  EXPECT_DOUBLE_EQ(b.takeBest(rng).confidence, 0.25);
+  EXPECT_TRUE(b.empty());
+  EXPECT_THROW(b.takeBest(rng), std::logic_error);
+}
+
+TEST(SceneInstanceBuffer, BreaksTiesAtRandomButReproducibly) {
+  std::set<double> firsts;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    SceneInstanceBuffer a, b;
+    a.replace({instance(0, 0.5, 1), instance(1, 0.5, 2), instance(0, 0.25, 3)});
+    b = a;
+    std::mt19937_64 r1(seed), r2(seed);
+    const double xa = a.takeBest(r1).X_WF.translation().x();
+    EXPECT_EQ(xa, b.takeBest(r2).X_WF.translation().x());
+    EXPECT_NE(xa, 3.0);  // never the worse one
+    firsts.insert(xa);
+  }
+  EXPECT_EQ(firsts.size(), 2u);  // both tied instances come first for some seed
+}
+
+TEST(SceneInstanceBuffer, ResamplesEqualNumbersPerScene) {
+  SceneInstanceBuffer b;
+  // Scene 0 has three instances, scene 1 one: only the best of scene 0 and scene 1's take part.
+  b.replace({instance(0, 0.9, 1), instance(0, 0.8, 2), instance(0, 0.7, 3), instance(1, 0.1, 4)});
+  std::mt19937_64 rng(3);
+  const auto drawn = b.takeResampled(20, rng);
+  int total = 0;
+  for (const auto& d : drawn) {
+    total += d.times;
+    const double x = d.instance.X_WF.translation().x();
+    EXPECT_TRUE(x == 1 || x == 4) << x;
+  }
+  EXPECT_EQ(total, 20);
+  EXPECT_EQ(b.size(), 4u - drawn.size());
+}
+
+nbv::PredictedPoses twoObjectCloud() {
+  nbv::PredictedPoses c;
+  std::vector<Eigen::Vector3d> lines;
+  for (int i = 0; i < 10; ++i)
+    lines.emplace_back(std::cos(i * 0.6), std::sin(i * 0.6), 0.0);
+  const int a = c.addType({"a", lines, 3.0});
+  const int b = c.addType({"b", lines, 3.0});
+  c.addPose(a, "1", makePlanarPose(1, 1, 0, 0.75));
+  c.addPose(b, "1", makePlanarPose(2, 1, 0, 0.75));
+  return c;
+}
+
+TEST(PredictionCloud, DropsObjectsAtTheDeactivationRatio) {
+  nbv::PredictedPoses c = twoObjectCloud();
+  for (int l = 0; l < 8; ++l) c.setActive(0, l, false);  // a: 8 of 10 retired
+  for (int l = 0; l < 7; ++l) c.setActive(1, l, false);  // b: 7 of 10 retired
+  const auto removed = dropExhaustedObjects(c, 0.8);
+  ASSERT_EQ(removed, std::vector<std::string>{"a/1"});
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c.types()[c.poses()[0].type].name, "b");
+  EXPECT_EQ(c.poses()[0].activeCount(), 3);  // flags survive the rebuild
+  EXPECT_TRUE(dropExhaustedObjects(c, 0.8).empty());
+}
+
+TEST(PredictionCloud, LeavesOutFoundObjectsAndNeedsDeclaredTypes) {
+  Scenario s;
+  ObjectType a;
+  a.name = "a";
+  a.lines_of_sight = {{1, 0, 0}};
+  s.object_types = {a};
+  ism::SceneModelSet models;
+  models.type_names = {"a", "ghost"};
+  models.instance_ids = {"1", "2"};
+  const std::vector<ism::PredictedPose> preds{{0, 0, makePlanarPose(1, 0, 0)},
+                                              {0, 1, makePlanarPose(2, 0, 0)}};
+  const auto cloud = makePredictionCloud(preds, models, s, {{"a", "1", Pose3::Identity()}});
+  ASSERT_EQ(cloud.size(), 1u);
+  EXPECT_EQ(cloud.poses()[0].instance_id, "2");
+  EXPECT_EQ(cloud.poses()[0].lines_W.size(), 1u);
+  EXPECT_THROW(makePredictionCloud({{1, 0, Pose3::Identity()}}, models, s, {}),
+               std::invalid_argument);
+}
+
+TEST(ViewportMemory, FiltersTypesSearchedAtAnEqualView) {
+  ViewportMemory m;
+  const Pose3 v = lookAt({1, 1, 1.4}, {2, 1, 0.8});
+  m.add(v, {"a", "b"});
+  const std::vector<std::string> ab{"a", "b", "c"};
+  EXPECT_EQ(m.unsearchedTypes(v, ab, 0.225, degToRad(15)), std::vector<std::string>{"c"});
+  // 0.2 m away and 10 deg turned: still the same view.
+  const Pose3 near = lookAt({1, 1.2, 1.4}, {2, 1.3, 0.8});
+  EXPECT_EQ(m.unsearchedTypes(near, ab, 0.225, degToRad(15)), std::vector<std::string>{"c"});
+  // 0.3 m away or 30 deg turned: another view.
+  EXPECT_EQ(m.unsearchedTypes(lookAt({1, 1.3, 1.4}, {2, 1.3, 0.8}), ab, 0.225, degToRad(15)), ab);
+  EXPECT_EQ(m.unsearchedTypes(lookAt({1, 1, 1.4}, {2, 1.6, 0.8}), ab, 0.225, degToRad(15)), ab);
+}
+
+TEST(ViewportMemory, ReplaysStoredViewsOnANewCloud) {
+  nbv::PredictedPoses c = twoObjectCloud();
+  nbv::NbvParameters p;
+  ViewportMemory m;
+  // A view of pose a from 1 m in front (-y), searching a only.
+  m.add(lookAt({1, 0.0, 1.3}, {1, 1, 0.75}), {"a"});
+  const int retired = m.replayOn(c, p);
+  EXPECT_GT(retired, 0);
+  EXPECT_EQ(c.poses()[0].activeCount(), 10 - retired);
+  EXPECT_EQ(c.poses()[1].activeCount(), 10);
+  EXPECT_EQ(typeIndices(c, {"b", "zzz"}), std::vector<int>{1});
+}
+
+}  // namespace
+}  // namespace asr

@@ -1,0 +1,16 @@
+#pragma once
+// A small scenario for the ASR loop's tests, built in code: a 6 m x 5 m room with one table and
+// three boxes (a, b close together, c further right), scene "breakfast" demonstrated by sliding
+// each box in its own 10 cm square (different phases, so relative poses vary), and the robot in
+// front of box a.
+
+#include "core/ism/ism_model.h"
+#include "core/scenario/scenario.h"
+
+namespace asr::testing {
+
+Scenario tableScenario();
+// The scene models learnt from the scenario's demonstrations (trees, default parameters).
+ism::SceneModelSet learnModels(const Scenario& scenario);
+
+}  // namespace asr::testing
