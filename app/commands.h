@@ -12,5 +12,6 @@ void addValidateCommand(CLI::App& cli, int& exit_code);
 void addRunCommand(CLI::App& cli, int& exit_code);
 void addNbvCommand(CLI::App& cli, int& exit_code);
 void addIsmCommands(CLI::App& cli, int& exit_code);  // learn, recognize, predict
+void addExperimentsCommand(CLI::App& cli, int& exit_code);  // the paper's Tables I-III
 
 }  // namespace asr::app

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   asr::app::addRunCommand(cli, exit_code);
   asr::app::addNbvCommand(cli, exit_code);
   asr::app::addIsmCommands(cli, exit_code);
+  asr::app::addExperimentsCommand(cli, exit_code);
 
   try {
     cli.parse(argc, argv);

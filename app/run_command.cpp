@@ -1,13 +1,18 @@
-// `asr run SCENARIO [--constellation N] [--strategy asr] [--seed S] [--snapshots all|final|none]
+// `asr run SCENARIO [--constellation N] [--strategy asr|us] [--seed S] [--snapshots all|final|none]
 // [--out DIR]`: validates the scenario, learns its scene models, runs the search with the
 // simulated robot in one constellation and writes DIR/run.json and DIR/log.jsonl (every
 // transition), plus DIR/overview.png and DIR/summary.json (DIR defaults to out/<scenario-name>).
-// Progress goes to stderr, one line per transition; the paths written to stdout.
+// With --snapshots all (default) the pictures of every NBV step go to DIR/snapshots/ as the loop
+// reaches it and DIR/contact-sheet.png shows them in order; with final, only the last step's
+// (docs/rendering.md). Progress goes to stderr, one line per transition; the paths written to
+// stdout.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "app/commands.h"
 #include "core/asr/asr_loop.h"
@@ -17,9 +22,11 @@
 #include "sim/io/world_summary.h"
 #include "sim/physics/collision_world.h"
 #include "sim/render/image_io.h"
+#include "sim/render/floor_map.h"
 #include "sim/render/overview.h"
-#include "sim/robot/simulated_robot.h"
+#include "sim/render/snapshot_writer.h"
 #include "sim/scenario_checks.h"
+#include "sim/search_run.h"
 
 namespace asr::app {
 namespace {
@@ -37,14 +44,25 @@ double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The simulated robot's noise draws come from their own generator, seeded apart from the loop's.
-std::uint64_t robotSeed(std::uint64_t seed) { return seed * 0x9E3779B97F4A7C15ULL + 1; }
-
 void printProgress(const TransitionRecord& t) {
   char times[64];
   std::snprintf(times, sizeof times, "[%8.1f s sim %7.2f s wall]", t.sim_time_s, t.wall_time_s);
   std::cerr << "asr run: " << times << " " << t.state << " --" << t.outcome << "--> " << t.next
             << (t.detail.empty() ? "" : ": " + t.detail) << "\n";
+}
+
+// The share of the run's wall time spent on step pictures (docs/benchmarks.md: at most half).
+// Steps written during the loop are part of its wall time; a final step is written after it.
+void printSnapshotTiming(const sim::SnapshotTiming& t, double loop_wall_s) {
+  const double pictures_s = t.render_s + t.encode_s;
+  const double wall_s = std::max(loop_wall_s, pictures_s);
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "asr run: snapshots: %d steps, %.2f s rendering + %.2f s PNG encoding = %.0f %% of "
+                "%.2f s wall\n",
+                t.steps, t.render_s, t.encode_s, wall_s > 0 ? 100.0 * pictures_s / wall_s : 0.0,
+                wall_s);
+  std::cerr << line;
 }
 
 sim::RenderInfo writeOverview(const Scenario& s, const Constellation& c, sim::MeshLibrary& meshes,
@@ -83,21 +101,39 @@ int run(const RunOptions& opt) {
     return kInvalidInput;
   }
 
-  const AsrParameters params = asrParametersFrom(s);
   const ism::SceneModelSet models = sim::learnScenarioSceneModels(s);
-  sim::SimulatedRobot robot(s, *c, meshes, robotSeed(s.parameters.seed));
+  const std::filesystem::path dir = opt.out_dir.empty() ? "out/" + s.name : opt.out_dir;
+  // Step pictures are written as the loop reports each step (US reports none).
+  const sim::SnapshotMode mode = sim::parseSnapshotMode(opt.snapshots);
+  std::unique_ptr<sim::SnapshotWriter> snapshots;
+  if (mode != sim::SnapshotMode::None) {
+    snapshots = std::make_unique<sim::SnapshotWriter>(s, *c, meshes,
+                                                      sim::robotFloorMap(s, *c, meshes),
+                                                      dir.string());
+  }
+  std::optional<StepRecord> last_step;
   AsrCallbacks callbacks;
   callbacks.on_transition = printProgress;
-  const RunReport report = runAsr(robot, s, models, params, s.parameters.seed, callbacks);
+  callbacks.on_step = [&](const StepRecord& step) {
+    if (mode == sim::SnapshotMode::All) snapshots->writeStep(step);
+    if (mode == sim::SnapshotMode::Final) last_step = step;
+  };
+  const RunReport report = sim::runSearch(s, *c, models, sim::parseStrategy(opt.strategy),
+                                          s.parameters.seed, meshes, callbacks);
 
-  const std::filesystem::path dir = opt.out_dir.empty() ? "out/" + s.name : opt.out_dir;
   std::filesystem::create_directories(dir);
   const sim::RunInfo info{s.name, c->number, opt.strategy, s.parameters.seed};
   std::vector<sim::OutputFile> outputs{{"run", "run.json"}, {"log", "log.jsonl"}};
   sim::RenderInfo render;
-  if (opt.snapshots != "none") {
+  if (mode != sim::SnapshotMode::None) {
     render = writeOverview(s, *c, meshes, dir);
     outputs.push_back({"overview", "overview.png"});
+    if (last_step) snapshots->writeStep(*last_step);
+    if (snapshots->timing().steps > 0) {
+      snapshots->writeContactSheet();
+      outputs.push_back({"contact_sheet", "contact-sheet.png"});
+    }
+    printSnapshotTiming(snapshots->timing(), report.wall_time_s);
   }
   outputs.push_back({"summary", "summary.json"});
   sim::writeFileAtomically((dir / "log.jsonl").string(), sim::transitionLogJsonl(report));
@@ -125,8 +161,9 @@ void addRunCommand(CLI::App& cli, int& exit_code) {
   cmd->add_option("scenario", opt->scenario, "Scenario YAML file")->required();
   cmd->add_option("--constellation,-c", opt->constellation,
                   "Constellation number (default: the first in the file)");
-  cmd->add_option("--strategy", opt->strategy, "Search strategy: asr (the ASR loop, default)")
-      ->check(CLI::IsMember({"asr"}));
+  cmd->add_option("--strategy", opt->strategy,
+                  "Search strategy: asr (the ASR loop, default) or us (the uninformed search)")
+      ->check(CLI::IsMember({"asr", "us"}));
   cmd->add_option("--seed", opt->seed, "Seed of every random draw (default: the file's)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--snapshots", opt->snapshots,

@@ -89,6 +89,8 @@ robot:
     fcp: 1.5
 
 # S1: every box slid by hand in a 10 cm square around its pose on table_1 (paper Sec. VII-A).
+# The phases (serpentine start steps) let the boxes move slightly out of step, so relative poses
+# vary by up to about 5 cm over the demonstration (docs/asr-loop.md, "The scenarios").
 scenes:
   - name: S1
     objects:
@@ -97,13 +99,13 @@ scenes:
         slide_square: {position: [2.25, 3.05, 0.75], yaw: -70, side: 0.10, samples: 25}
       - type: box_small_red
         id: "1"
-        slide_square: {position: [2.50, 2.90, 0.75], yaw: -105, side: 0.10, samples: 25}
+        slide_square: {position: [2.50, 2.90, 0.75], yaw: -105, side: 0.10, samples: 25, phase: 1}
       - type: box_purple
         id: "1"
         slide_square: {position: [3.00, 3.00, 0.75], yaw: -90, side: 0.10, samples: 25}
       - type: box_big_red
         id: "1"
-        slide_square: {position: [3.70, 2.95, 0.75], yaw: -60, side: 0.10, samples: 25}
+        slide_square: {position: [3.70, 2.95, 0.75], yaw: -60, side: 0.10, samples: 25, phase: 2}
 
 constellations:
   - number: 1

@@ -135,7 +135,8 @@ robot:
     fcp: 1.5
 
 # Objects slid by hand in 10 cm squares around their poses; the tea box on two shelf levels
-# (paper Sec. VII-A, footnote 8).
+# (paper Sec. VII-A, footnote 8). The phases (serpentine start steps) let paired objects move
+# slightly out of step, so relative poses vary (docs/asr-loop.md, "The scenarios").
 scenes:
   - name: S2
     objects:
@@ -144,11 +145,11 @@ scenes:
         slide_square: {position: [7.30, 1.90, 0.75], yaw: -90, side: 0.10, samples: 32}
       - type: milk_carton
         id: "1"
-        slide_square: {position: [7.70, 1.80, 0.75], yaw: -80, side: 0.10, samples: 32}
+        slide_square: {position: [7.70, 1.80, 0.75], yaw: -80, side: 0.10, samples: 32, phase: 1}
       - type: tea_box
         id: "1"
         slide_square: {position: [9.70, 4.50, 1.25], yaw: 180, side: 0.10, samples: 32,
-                       heights: [0.75, 1.25]}
+                       heights: [0.75, 1.25], phase: 2}
   - name: S3
     objects:
       - type: cup
@@ -156,19 +157,19 @@ scenes:
         slide_square: {position: [2.35, 1.80, 0.75], yaw: -90, side: 0.10, samples: 25}
       - type: plate
         id: "1"
-        slide_square: {position: [2.65, 1.85, 0.75], yaw: 0, side: 0.10, samples: 25}
+        slide_square: {position: [2.65, 1.85, 0.75], yaw: 0, side: 0.10, samples: 25, phase: 1}
       - type: cereal_box
         id: "1"
         slide_square: {position: [7.30, 1.90, 0.75], yaw: -90, side: 0.10, samples: 25}
       - type: milk_carton
         id: "1"
-        slide_square: {position: [7.70, 1.80, 0.75], yaw: -80, side: 0.10, samples: 25}
+        slide_square: {position: [7.70, 1.80, 0.75], yaw: -80, side: 0.10, samples: 25, phase: 1}
       - type: salt_shaker
         id: "1"
         slide_square: {position: [2.85, 6.35, 0.75], yaw: 0, side: 0.10, samples: 25}
       - type: pepper_mill
         id: "1"
-        slide_square: {position: [3.15, 6.40, 0.75], yaw: 0, side: 0.10, samples: 25}
+        slide_square: {position: [3.15, 6.40, 0.75], yaw: 0, side: 0.10, samples: 25, phase: 1}
 
 constellations:
   - number: 3

@@ -1,6 +1,8 @@
 #include "core/asr/asr_states.h"
 
+#include <algorithm>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/asr/prediction_cloud.h"
 

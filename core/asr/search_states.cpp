@@ -4,6 +4,7 @@
 
 #include "core/asr/asr_states.h"
 #include "core/asr/prediction_cloud.h"
+#include "core/asr/seen_lines.h"
 #include "core/asr/view_aiming.h"
 
 namespace asr {
@@ -26,7 +27,8 @@ std::vector<std::string> typeNames(const nbv::PredictedPoses& cloud, const std::
 // Lines of sight are attached when the cloud is built (POSE_PREDICTION); here every stored view
 // is replayed on it (updateSet per view), and objects with nearly all lines retired leave it.
 Outcome nbvSetPointCloud(LoopContext& ctx) {
-  const int retired = ctx.memory.replayOn(ctx.cloud, ctx.params.nbv);
+  const int retired =
+      ctx.memory.replayOn(ctx.cloud, boxSizesOf(ctx.cloud, ctx.scenario), ctx.params.nbv);
   const auto removed = dropExhaustedObjects(ctx.cloud, ctx.params.too_many_deactivated_ratio);
   ctx.attempts_left = ctx.params.remaining_attempts;
   std::ostringstream note;
@@ -51,6 +53,17 @@ Outcome nbvCalculation(LoopContext& ctx) {
   nbv::NbvProblem problem{ctx.cloud, {}, ctx.robot.configuration(), ctx.robot.occupancyGrid(),
                           ctx.params.nbv};
   ctx.nbv = nbv::estimateNbv(problem);
+  // The first grid of Algorithm 1 is coarse (1 m): a small patch of good positions, e.g. between
+  // a table and the inflated obstacles around it, can fall between its points. Before giving up,
+  // the estimate is repeated with the start spacing halved, twice at most (1 -> 0.25 m with the
+  // defaults; finer whole-map grids would cost seconds).
+  int retries = 0;
+  while (!ctx.nbv->found && problem.params.spacing_rule == nbv::SpacingRule::Doubling &&
+         retries < 2 && problem.params.start_spacing / 2 >= problem.params.min_spacing) {
+    problem.params.start_spacing /= 2;
+    ctx.nbv = nbv::estimateNbv(problem);
+    ++retries;
+  }
   const nbv::RatedView& best = ctx.nbv->best;
   if (!ctx.nbv->found || best.utility < ctx.params.min_utility_for_moving) {
     ctx.detail = ctx.nbv->found ? "utility " + std::to_string(best.utility) + " below the minimum"
@@ -74,6 +87,7 @@ Outcome nbvCalculation(LoopContext& ctx) {
   note << "view (" << p.x() << ", " << p.y() << ", " << p.z() << ") for " << joined(chosen)
        << ", utility " << best.utility << ", reward " << best.reward << ", "
        << ctx.nbv->candidates_rated << " candidates" << (aimed ? ", aimed" : "");
+  if (retries > 0) note << ", start spacing " << problem.params.start_spacing << " m";
   if (ctx.nbv_types.empty()) {
     ctx.update_at_nbv = true;
     ctx.detail = note.str() + "; already searched there";
@@ -137,24 +151,25 @@ Outcome searchDetection(LoopContext& ctx) {
   return Outcome::NoObjectsFound;
 }
 
-// Sec. VI-B: updateSet(V_C) retires the lines the current view looked along; if lines exist but
-// none could be retired, updateSet(V_N) at the NBV instead. A view retiring nothing uses up an
-// attempt (remaining_attempts); objects with too many retired lines leave the cloud, and an
-// empty cloud or no attempts left discards the instance.
+// Sec. VI-B: updateSet(V_C) retires the lines the current view looked along (for poses whose
+// whole box it saw, seen_lines.h); if lines exist but none could be retired, updateSet(V_N) at
+// the NBV instead (nbv's rule on the poses' centres, so the search moves on). Views that were
+// not searched (unreachable, or searched before) retire at V_N directly. A view retiring nothing
+// uses up an attempt (remaining_attempts); objects with too many retired lines leave the cloud,
+// and an empty cloud or no attempts left discards the instance.
 Outcome nbvUpdatePointCloud(LoopContext& ctx) {
   const nbv::RatedView& best = ctx.nbv->best;
   const std::vector<int> types = ctx.update_at_nbv ? best.types : typeIndices(ctx.cloud, ctx.nbv_types);
   int retired = 0;
   std::string where = "the NBV";
-  if (ctx.update_at_nbv) {
-    retired = ctx.cloud.updateSet(best.X_WP, types, ctx.params.nbv).deactivated;
-  } else {
-    retired = ctx.cloud.updateSet(ctx.robot.cameraPoses().X_WP, types, ctx.params.nbv).deactivated;
+  if (!ctx.update_at_nbv) {
+    retired = retireLinesSeenFrom(ctx.cloud, ctx.robot.cameraPoses().X_WP, types,
+                                  boxSizesOf(ctx.cloud, ctx.scenario), ctx.params.nbv);
     where = "the current view";
-    if (retired == 0) {
-      retired = ctx.cloud.updateSet(best.X_WP, types, ctx.params.nbv).deactivated;
-      where = "the NBV (none at the current view)";
-    }
+  }
+  if (retired == 0) {
+    retired = ctx.cloud.updateSet(best.X_WP, types, ctx.params.nbv).deactivated;
+    if (!ctx.update_at_nbv) where = "the NBV (none at the current view)";
   }
   ctx.update_at_nbv = false;
   std::ostringstream note;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/asr/seen_lines.h"
+
 namespace asr {
 
 void ViewportMemory::add(const Pose3& X_WP, std::vector<std::string> types) {
@@ -28,12 +30,13 @@ std::vector<std::string> ViewportMemory::unsearchedTypes(const Pose3& X_WP,
   return left;
 }
 
-int ViewportMemory::replayOn(nbv::PredictedPoses& cloud, const nbv::NbvParameters& params) const {
+int ViewportMemory::replayOn(nbv::PredictedPoses& cloud, const std::vector<Eigen::Vector3d>& sizes,
+                             const nbv::NbvParameters& params) const {
   int retired = 0;
   for (const auto& v : views_) {
     const std::vector<int> types = typeIndices(cloud, v.types);
     if (types.empty()) continue;  // an empty list would mean every type
-    retired += cloud.updateSet(v.X_WP, types, params).deactivated;
+    retired += retireLinesSeenFrom(cloud, v.X_WP, types, sizes, params);
   }
   return retired;
 }

@@ -29,9 +29,10 @@ class ViewportMemory {
   std::vector<std::string> unsearchedTypes(const Pose3& X_WP, const std::vector<std::string>& types,
                                            double distance, double angle) const;
 
-  // updateSet(V) on `cloud` for every stored view V with its searched types (those the cloud
-  // has). Returns the number of lines retired.
-  int replayOn(nbv::PredictedPoses& cloud, const nbv::NbvParameters& params) const;
+  // Retires on `cloud` the lines every stored view V has looked along for its searched types
+  // (retireLinesSeenFrom with the box `sizes` per cloud type). Returns the number retired.
+  int replayOn(nbv::PredictedPoses& cloud, const std::vector<Eigen::Vector3d>& sizes,
+               const nbv::NbvParameters& params) const;
 
  private:
   std::vector<StoredView> views_;

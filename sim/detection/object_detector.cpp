@@ -85,6 +85,7 @@ ObjectDetector::ObjectDetector(const Scenario& scenario, const Constellation& co
     const ObjectType* type = scenario.findType(placed.type);
     if (type == nullptr) throw std::invalid_argument("unknown object type '" + placed.type + "'");
     objects_.push_back(describe(placed, *type, meshes, params_.occlusion_points));
+    objects_.back().body = world.objectIndex(objects_.back().owner);
   }
 }
 
@@ -123,8 +124,7 @@ Visibility ObjectDetector::visibilityFrom(const Pose3& X_WC, const DetectableObj
   const double needed = params_.min_visible_fraction * static_cast<double>(o.samples_O.size());
   int reached = 0, left = static_cast<int>(o.samples_O.size());
   for (const auto& s_O : o.samples_O) {
-    const auto hit = world_.castRay(camera_W, X_WO * s_O);
-    if (!hit || hit->owner == o.owner) ++reached;
+    if (!world_.segmentBlocked(camera_W, X_WO * s_O, o.body)) ++reached;
     --left;
     if (reached >= needed) return Visibility::Visible;
     if (reached + left < needed) break;  // cannot reach the share any more

@@ -35,6 +35,7 @@ struct DetectableObject {
   const PlacedObject* placed = nullptr;
   const ObjectType* type = nullptr;
   std::string owner;                    // "type/id", the collision world's name of the body
+  int body = -1;                        // its CollisionWorld::objectIndex
   std::array<Eigen::Vector3d, 8> corners_O;
   Eigen::Vector3d centre_O = Eigen::Vector3d::Zero();  // of the bounding box
   std::vector<Eigen::Vector3d> samples_O;              // occlusion test points

@@ -138,12 +138,19 @@ std::vector<Eigen::Vector2d> AStarPlanner::shortcut(const std::vector<int>& cell
     points.back() = goal_W;
   const double comfortable = safe_ + options_.clearance;
 
-  std::vector<Eigen::Vector2d> out{points.front()};
-  std::size_t i = 0;
-  while (i + 1 < points.size()) {
+  // The legs from an unsafe start to the first safe cell and from the last safe cell to an
+  // unsafe goal stay cell by cell: there A* moved straight away from (or towards) the obstacle,
+  // which a shortcut would skim instead.
+  std::size_t first = 0, last = points.size() - 1;
+  while (first < last && clearanceAt(points[first]) < safe_) ++first;
+  while (last > first && clearanceAt(points[last]) < safe_) --last;
+
+  std::vector<Eigen::Vector2d> out(points.begin(), points.begin() + first + 1);
+  std::size_t i = first;
+  while (i < last) {
     std::size_t best = i + 1;
     double stretch = std::min(clearanceAt(points[i]), clearanceAt(points[i + 1]));
-    for (std::size_t j = i + 2; j < points.size(); ++j) {
+    for (std::size_t j = i + 2; j <= last; ++j) {
       stretch = std::min(stretch, clearanceAt(points[j]));
       if (segmentClearance(points[i], points[j]) + 1e-9 < std::min(stretch, comfortable)) break;
       best = j;
@@ -151,6 +158,7 @@ std::vector<Eigen::Vector2d> AStarPlanner::shortcut(const std::vector<int>& cell
     out.push_back(points[best]);
     i = best;
   }
+  out.insert(out.end(), points.begin() + last + 1, points.end());
   return out;
 }
 

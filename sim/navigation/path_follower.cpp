@@ -9,7 +9,9 @@
 namespace asr::sim {
 namespace {
 
-constexpr double kGentleTurn = 30.0 * M_PI / 180;  // corners below this are driven through
+constexpr double kGentleTurn = 15.0 * M_PI / 180;  // corners below this are driven through
+constexpr double kGentleSwitch = 0.05;             // m before a gentle corner: the next segment
+constexpr double kAligned = 2.0 * M_PI / 180;      // a turn in place ends within this error
 constexpr double kSteerGain = 3.0;                 // 1/s: turn rate per radian of heading error
 constexpr int kMaxReapproaches = 3;
 
@@ -41,7 +43,8 @@ FollowResult PathFollower::follow(DiffDriveBase& base, const std::vector<Eigen::
   std::size_t k = std::min<std::size_t>(1, path.size() - 1);
   Eigen::Vector2d seg_start(base.state().x, base.state().y);
   Eigen::Vector2d recorded = seg_start;
-  bool turning = false;
+  bool turning = false;   // at the goal, turning to its heading
+  bool aligning = false;  // stopped to turn in place towards the path
   int reapproaches = 0;
 
   for (long step = 0;; ++step) {
@@ -63,7 +66,7 @@ FollowResult PathFollower::follow(DiffDriveBase& base, const std::vector<Eigen::
         const Eigen::Vector2d next = path[k + 1] - target;
         const double turn = std::abs(angleDifference(bearingOf(next), bearingOf(u)));
         const bool gentle = turn < kGentleTurn;
-        const bool passed = gentle ? along <= options_.lookahead_m / 2
+        const bool passed = gentle ? along <= kGentleSwitch
                                    : (along <= 0.02 && std::abs(s.v) < 0.05) || along <= -0.05;
         if (!passed) break;
         seg_start = target;
@@ -91,8 +94,12 @@ FollowResult PathFollower::follow(DiffDriveBase& base, const std::vector<Eigen::
       const Eigen::Vector2d carrot = target - u * std::max(0.0, along - options_.lookahead_m);
       const double bearing = along > 0.05 ? bearingOf(carrot - p) : bearingOf(u);
       const double err = angleDifference(bearing, s.heading);
+      // Hysteresis: a large error stops the base until it has turned almost onto the path, so
+      // it never drives off sideways while still turning.
+      if (std::abs(err) > options_.turn_in_place_rad) aligning = true;
+      if (std::abs(err) <= kAligned) aligning = false;
       if (!at_goal_line) w_cmd = turnRate(err, base);  // at the goal line: brake to a stop
-      if (!at_goal_line && std::abs(err) <= options_.turn_in_place_rad)
+      if (!at_goal_line && !aligning)
         v_cmd = std::sqrt(2 * base.linearAccel() * std::max(0.0, stop_distance)) *
                 std::cos(err);
     }
@@ -113,6 +120,11 @@ FollowResult PathFollower::follow(DiffDriveBase& base, const std::vector<Eigen::
       BaseState back = s;
       back.v = back.w = 0;
       base.setState(back);
+      // Touching something on the last metres within the goal tolerance is arriving.
+      if (!turning && (path.back() - p).norm() <= options_.goal_tolerance_m) {
+        turning = true;
+        continue;
+      }
       result.status = FollowStatus::Blocked;
       break;
     }

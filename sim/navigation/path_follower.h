@@ -1,11 +1,13 @@
 #pragma once
 // Drives a differential-drive base along a planned path (docs/simulator.md, "Navigation"), one
-// fixed time step at a time: turn in place towards the next waypoint when the heading error is
-// large, otherwise drive with a speed that lets the base stop at the next sharp corner (or the
-// goal) within its acceleration limit, steering towards a point a little ahead on the path. At
-// the goal position (within the tolerance) it turns in place to the goal heading. Every step
-// that moves the base is checked against the world: a step into collision is undone and the
-// follow stops as Blocked. Bounded by a maximum simulated time.
+// fixed time step at a time: when the heading error to the path exceeds turn_in_place_rad, stop
+// and turn in place until it is below 2 degrees; otherwise drive with a speed that lets the base
+// stop at the next corner sharper than 15 degrees (or the goal) within its acceleration limit,
+// steering towards a point a little ahead on the path. At the goal position (within the
+// tolerance) it turns in place to the goal heading. Every step that moves the base is checked
+// against the world: a step into collision is undone and the follow stops as Blocked, unless
+// the base is already within the goal tolerance (then it has arrived). Bounded by a maximum
+// simulated time.
 
 #include <functional>
 #include <vector>

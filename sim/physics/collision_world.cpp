@@ -4,6 +4,7 @@
 #include <btBulletCollisionCommon.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "core/scenario/furniture_geometry.h"
@@ -43,6 +44,86 @@ struct DeepestContacts : btCollisionWorld::ContactResultCallback {
   }
 };
 
+// Stops at the first hit; used for the shapes tested by Bullet's own ray test.
+struct AnyHit : btCollisionWorld::RayResultCallback {
+  btScalar addSingleResult(btCollisionWorld::LocalRayResult& r, bool) override {
+    m_collisionObject = r.m_collisionObject;
+    m_closestHitFraction = 0;
+    return 0;
+  }
+};
+
+// Whether the segment a -> b (in the box's frame) meets the box [-h, h] (slab test).
+bool segmentMeetsBox(const btVector3& a, const btVector3& b, const btVector3& h) {
+  double enter = 0, leave = 1;
+  for (int i = 0; i < 3; ++i) {
+    const double d = b[i] - a[i];
+    if (std::abs(d) < 1e-12) {
+      if (std::abs(a[i]) > h[i]) return false;
+      continue;
+    }
+    double t0 = (-h[i] - a[i]) / d, t1 = (h[i] - a[i]) / d;
+    if (t0 > t1) std::swap(t0, t1);
+    enter = std::max(enter, t0);
+    leave = std::min(leave, t1);
+    if (enter > leave) return false;
+  }
+  return true;
+}
+
+// Visits the bodies whose bounds the segment crosses and tests each exactly: boxes and planes
+// in closed form, every other shape (hulls, triangle meshes) with Bullet's GJK ray test.
+struct SegmentTester : btBroadphaseRayCallback {
+  btVector3 from, to;
+  btTransform from_t, to_t;
+  const btCollisionObject* ignored = nullptr;
+  bool hit = false;
+
+  SegmentTester(const btVector3& a, const btVector3& b) : from(a), to(b) {
+    from_t.setIdentity();
+    from_t.setOrigin(a);
+    to_t.setIdentity();
+    to_t.setOrigin(b);
+    btVector3 dir = b - a;
+    dir.normalize();
+    for (int i = 0; i < 3; ++i) {
+      m_rayDirectionInverse[i] = dir[i] == 0 ? btScalar(BT_LARGE_FLOAT) : 1 / dir[i];
+      m_signs[i] = m_rayDirectionInverse[i] < 0;
+    }
+    m_lambda_max = dir.dot(b - a);
+  }
+
+  bool process(const btBroadphaseProxy* proxy) override {
+    if (hit) return false;
+    auto* object = static_cast<btCollisionObject*>(proxy->m_clientObject);
+    if (object == ignored) return true;
+    const btCollisionShape* shape = object->getCollisionShape();
+    const btTransform& X = object->getWorldTransform();
+    switch (shape->getShapeType()) {
+      case BOX_SHAPE_PROXYTYPE: {
+        const btTransform inv = X.inverse();
+        hit = segmentMeetsBox(inv * from, inv * to,
+                              static_cast<const btBoxShape*>(shape)->getHalfExtentsWithMargin());
+        break;
+      }
+      case STATIC_PLANE_PROXYTYPE: {
+        const auto* plane = static_cast<const btStaticPlaneShape*>(shape);
+        const btVector3 n = X.getBasis() * plane->getPlaneNormal();
+        const btScalar c = plane->getPlaneConstant() + n.dot(X.getOrigin());
+        hit = std::min(n.dot(from), n.dot(to)) <= c;  // the solid side is below the plane
+        break;
+      }
+      default: {
+        AnyHit cb;
+        cb.m_flags |= btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;  // exact
+        btCollisionWorld::rayTestSingle(from_t, to_t, object, shape, X, cb);
+        hit = cb.hasHit();
+      }
+    }
+    return !hit;
+  }
+};
+
 }  // namespace
 
 struct CollisionWorld::Impl {
@@ -58,6 +139,7 @@ struct CollisionWorld::Impl {
   std::vector<std::vector<float>> vertex_storage;
   std::vector<std::vector<int>> index_storage;
   int static_count = 0, object_count = 0;
+  std::vector<const btCollisionObject*> object_bodies;  // the objects, in constellation order
 
   ~Impl() {
     for (auto& o : objects) world.removeCollisionObject(o.get());
@@ -75,6 +157,7 @@ struct CollisionWorld::Impl {
     objects.push_back(std::move(object));
     bodies.push_back(std::move(body));
     (kind == BodyKind::Object ? object_count : static_count)++;
+    if (kind == BodyKind::Object) object_bodies.push_back(objects.back().get());
   }
 
   std::unique_ptr<btCollisionShape> triangleMeshShape(const TriangleMesh& mesh) {
@@ -158,6 +241,22 @@ std::optional<RayHit> CollisionWorld::castRay(const Eigen::Vector3d& from_W,
   hit.fraction = cb.m_closestHitFraction;
   hit.owner = impl_->body(cb.m_collisionObject).owner;
   return hit;
+}
+
+int CollisionWorld::objectIndex(const std::string& owner) const {
+  const auto& bodies = impl_->object_bodies;
+  for (std::size_t i = 0; i < bodies.size(); ++i)
+    if (impl_->body(bodies[i]).owner == owner) return static_cast<int>(i);
+  return -1;
+}
+
+bool CollisionWorld::segmentBlocked(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W,
+                                    int except_object) const {
+  SegmentTester tester(toBt(from_W), toBt(to_W));
+  if (except_object >= 0 && except_object < static_cast<int>(impl_->object_bodies.size()))
+    tester.ignored = impl_->object_bodies[except_object];
+  impl_->broadphase.rayTest(tester.from, tester.to, tester);
+  return tester.hit;
 }
 
 bool CollisionWorld::cylinderCollides(double x, double y, double radius, double height,

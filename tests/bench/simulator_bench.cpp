@@ -45,7 +45,7 @@ void BM_FollowPathC1(benchmark::State& state) {
   state.counters["per_10s_driving"] =
       benchmark::Counter(simulated / 10, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_FollowPathC1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FollowPathC1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Whole moves (plan, follow, noise, PTU correction) back and forth across C1's room.
 void BM_MoveToC1(benchmark::State& state) {
@@ -62,7 +62,7 @@ void BM_MoveToC1(benchmark::State& state) {
   state.counters["per_10s_driving"] =
       benchmark::Counter(simulated / 10, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_MoveToC1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MoveToC1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Ten box types, one object each, in a 5 x 2 grid on a table 1 m in front of the cameras; with
 // `occluded`, a panel stands between the cameras and the table, so every ray test is needed.

@@ -6,6 +6,7 @@
 
 #include "core/asr/prediction_cloud.h"
 #include "core/asr/scene_instance_buffer.h"
+#include "core/asr/seen_lines.h"
 #include "core/asr/viewport_memory.h"
 #include "core/geometry/angles.h"
 #include "core/geometry/camera_convention.h"
@@ -127,11 +128,31 @@ TEST(ViewportMemory, ReplaysStoredViewsOnANewCloud) {
   ViewportMemory m;
   // A view of pose a from 1 m in front (-y), searching a only.
   m.add(lookAt({1, 0.0, 1.3}, {1, 1, 0.75}), {"a"});
-  const int retired = m.replayOn(c, p);
+  const std::vector<Eigen::Vector3d> sizes(2, Eigen::Vector3d::Constant(0.1));
+  const int retired = m.replayOn(c, sizes, p);
   EXPECT_GT(retired, 0);
   EXPECT_EQ(c.poses()[0].activeCount(), 10 - retired);
   EXPECT_EQ(c.poses()[1].activeCount(), 10);
   EXPECT_EQ(typeIndices(c, {"b", "zzz"}), std::vector<int>{1});
+}
+
+TEST(SeenLines, RetireOnlyWhereTheWholeBoxWasInView) {
+  nbv::NbvParameters p;
+  const Pose3 view = lookAt({1, 0.0, 1.3}, {1, 1, 0.75});  // pose a in the middle, 1.14 m away
+  nbv::PredictedPoses small = twoObjectCloud();
+  const int retired =
+      retireLinesSeenFrom(small, view, {}, std::vector<Eigen::Vector3d>(2, {0.1, 0.1, 0.1}), p);
+  EXPECT_EQ(retired, 10 - small.poses()[0].activeCount());
+  EXPECT_GT(retired, 0);
+  EXPECT_EQ(small.poses()[1].activeCount(), 10);  // pose b is 1 m to the side
+  // A box 0.5 m high does not fit into the 20 deg high frustum at 1.14 m: nothing is retired,
+  // although nbv's updateSet, testing the centre only, retires lines.
+  nbv::PredictedPoses tall = twoObjectCloud();
+  EXPECT_EQ(retireLinesSeenFrom(tall, view, {}, std::vector<Eigen::Vector3d>(2, {0.1, 0.1, 0.5}), p), 0);
+  EXPECT_GT(tall.updateSet(view, {}, p).deactivated, 0);
+  // Only the searched types.
+  nbv::PredictedPoses other = twoObjectCloud();
+  EXPECT_EQ(retireLinesSeenFrom(other, view, {1}, std::vector<Eigen::Vector3d>(2, {0.1, 0.1, 0.1}), p), 0);
 }
 
 }  // namespace

@@ -54,6 +54,26 @@ TEST(IsmLearntTreesTest, C1GivesThePapersTree) {
   EXPECT_NEAR(results.front().confidence, 1.0, 1e-9);
 }
 
+// S2: the box pair and the tea box; S3: three pairs (cup + plate, cereal + milk, salt +
+// pepper), each an ISM, connected by two more ISMs (paper footnote 9).
+TEST(IsmLearntTreesTest, C2GivesThePapersTrees) {
+  const Scenario scenario = loadScenario(ASR_SOURCE_DIR "/scenarios/C2.yaml");
+  ism::SceneModelSet set;
+  for (const auto& scene : scenario.scenes)
+    ism::addSceneModel(set, ism::learnSceneModel(ism::demonstrationFromScenario(scene, set)));
+  ASSERT_EQ(set.scenes.size(), 2u);
+  std::set<std::set<std::string>> s2, s3;
+  for (const auto& ism : set.scenes[0].isms) s2.insert(memberNames(set, set.scenes[0], ism));
+  for (const auto& ism : set.scenes[1].isms) s3.insert(memberNames(set, set.scenes[1], ism));
+  EXPECT_EQ(s2, (std::set<std::set<std::string>>{{"cereal_box", "milk_carton"},
+                                                 {"S2_sub0", "tea_box"}}));
+  ASSERT_EQ(set.scenes[1].isms.size(), 5u);
+  EXPECT_TRUE(s3.count({"cup", "plate"}));
+  EXPECT_TRUE(s3.count({"cereal_box", "milk_carton"}));
+  EXPECT_TRUE(s3.count({"salt_shaker", "pepper_mill"}));
+  EXPECT_DOUBLE_EQ(set.scenes[1].isms[0].expected_max_weight, 6.0);
+}
+
 struct Story1 {
   ism::SceneModelSet models;  // one tree per recorded scene, in recording order
   std::vector<ism::Demonstration> demos;

@@ -65,7 +65,10 @@ TEST(AStarPlanner, LeavesAStartCloseToAnObstacle) {
   ASSERT_LT(planner.clearanceAt({2.2, 1.0}), planner.safeDistance());
   const Plan plan = planner.plan({2.2, 1.0}, {1.0, 1.0});
   ASSERT_EQ(plan.status, PlanStatus::Found);
-  EXPECT_NEAR(plan.length_m, 1.2, 1e-9);  // straight away from the wall
+  // Straight away from the wall: the leg inside the safe distance runs cell by cell, so the
+  // length may exceed the straight 1.2 m by the step onto the cell centres (< one 0.05 m cell).
+  EXPECT_GE(plan.length_m, 1.2 - 1e-9);
+  EXPECT_LT(plan.length_m, 1.2 + 0.05);
 }
 
 TEST(AStarPlanner, PrefersClearanceOverTheShortestWay) {

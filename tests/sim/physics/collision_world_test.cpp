@@ -83,5 +83,19 @@ TEST(CollisionWorld, MeshObjectIsItsConvexHull) {
   EXPECT_NEAR(hit->point_W.z(), 0.85, 3e-3);  // the big red box is 0.10 m high
 }
 
+TEST(CollisionWorld, SegmentBlockedIgnoresTheExceptedObjectOnly) {
+  MeshLibrary meshes;
+  const CollisionWorld w(tableScenario(), withBoxAt(0.75), meshes);
+  const int box = w.objectIndex("box/1");
+  EXPECT_EQ(box, 0);
+  EXPECT_EQ(w.objectIndex("box/2"), -1);
+  // From above into the box's centre: blocked by the box itself unless it is excepted.
+  EXPECT_TRUE(w.segmentBlocked({2, 2, 2}, {2, 2, 0.85}));
+  EXPECT_FALSE(w.segmentBlocked({2, 2, 2}, {2, 2, 0.85}, box));
+  // Through the box down to below the table top: the table still blocks.
+  EXPECT_TRUE(w.segmentBlocked({2, 2, 2}, {2, 2, 0.7}, box));
+  EXPECT_FALSE(w.segmentBlocked({0.5, 0.5, 2}, {0.5, 0.5, 0.5}));
+}
+
 }  // namespace
 }  // namespace asr::sim

@@ -1,0 +1,97 @@
+// `asr experiments [--scenarios DIR] [--seed S] [--out DIR]`: runs ASR and the uninformed search
+// in every constellation of DIR/C1.yaml (1, 2) and DIR/C2.yaml (3, 4, 5) with the simulated robot
+// and writes the paper's Tables I-III beside its own numbers, plus every run, as Markdown and CSV
+// (docs/asr-loop.md, "Experiments"). Progress on stderr, the paths written on stdout.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "app/commands.h"
+#include "sim/io/atomic_file.h"
+#include "sim/io/experiment_tables.h"
+#include "sim/io/scenario_scene_models.h"
+#include "sim/scenario_checks.h"
+#include "sim/search_run.h"
+
+namespace asr::app {
+namespace {
+
+struct ExperimentsOptions {
+  std::string scenarios = "scenarios";
+  unsigned long long seed = 1;
+  std::string out_dir = "out/experiments";
+};
+
+// The paper's constellations (Sec. VII-B/C): 1 and 2 of C1, 3 to 5 of C2.
+struct Plan {
+  const char* scenario;
+  std::vector<int> constellations;
+};
+const std::vector<Plan> kPlan{{"C1", {1, 2}}, {"C2", {3, 4, 5}}};
+
+int run(const ExperimentsOptions& opt) {
+  std::vector<sim::ExperimentRun> runs;
+  for (const Plan& plan : kPlan) {
+    const std::string path = (std::filesystem::path(opt.scenarios) / plan.scenario).string() + ".yaml";
+    sim::MeshLibrary meshes;
+    Scenario s;
+    try {
+      s = sim::loadCheckedScenario(path, meshes);
+    } catch (const sim::ScenarioError& e) {
+      for (const auto& d : e.diagnostics()) std::cerr << d.str() << "\n";
+      return kInvalidInput;
+    }
+    const ism::SceneModelSet models = sim::learnScenarioSceneModels(s);
+    for (int number : plan.constellations) {
+      const Constellation* c = s.findConstellation(number);
+      if (c == nullptr) {
+        std::cerr << path << ": no constellation " << number << "\n";
+        return kInvalidInput;
+      }
+      for (sim::Strategy strategy : {sim::Strategy::Asr, sim::Strategy::Us}) {
+        sim::ExperimentRun r{plan.scenario, number, sim::toString(strategy), opt.seed,
+                             static_cast<int>(c->objects.size()),
+                             sim::runSearch(s, *c, models, strategy, opt.seed, meshes)};
+        std::cerr << "asr experiments: " << r.scenario << " constellation " << number << " "
+                  << r.strategy << ": " << outcomeName(r.report.outcome) << ", "
+                  << r.report.views.size() << " views, " << r.report.found.size() << "/"
+                  << r.objects << " objects, " << r.report.sim_time_s << " s simulated, "
+                  << r.report.wall_time_s << " s wall\n";
+        runs.push_back(std::move(r));
+      }
+    }
+  }
+  const sim::ExperimentTables tables = sim::experimentTables(runs);
+  const std::filesystem::path dir = opt.out_dir;
+  std::filesystem::create_directories(dir);
+  const std::vector<std::pair<const char*, const std::string*>> files{
+      {"experiments.md", &tables.markdown}, {"table1.csv", &tables.table1_csv},
+      {"table2.csv", &tables.table2_csv},   {"table3.csv", &tables.table3_csv},
+      {"runs.csv", &tables.runs_csv},       {"steps.csv", &tables.steps_csv}};
+  for (const auto& [name, content] : files) {
+    sim::writeFileAtomically((dir / name).string(), *content);
+    std::cout << (dir / name).string() << "\n";
+  }
+  return kOk;
+}
+
+}  // namespace
+
+void addExperimentsCommand(CLI::App& cli, int& exit_code) {
+  auto* cmd = cli.add_subcommand(
+      "experiments", "Run ASR and the uninformed search in constellations 1-5 and write the paper's Tables I-III");
+  auto opt = std::make_shared<ExperimentsOptions>();
+  cmd->add_option("--scenarios", opt->scenarios, "Folder with C1.yaml and C2.yaml (default: scenarios)");
+  cmd->add_option("--seed", opt->seed, "Seed of every run (default: 1)");
+  cmd->add_option("--out,-o", opt->out_dir, "Output folder (default: out/experiments)");
+  cmd->callback([opt, &exit_code] {
+    try {
+      exit_code = run(*opt);
+    } catch (const std::exception& e) {
+      std::cerr << "asr experiments: " << e.what() << "\n";
+      exit_code = kRuntimeFailure;
+    }
+  });
+}
+
+}  // namespace asr::app

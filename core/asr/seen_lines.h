@@ -1,0 +1,30 @@
+#pragma once
+// updateSet(V) (paper Sec. VI-B) as the detector sees: the simulated detector, like the
+// original's, finds an object only when the eight corners of its box are inside the frustums,
+// so a predicted pose counts as seen from a view only when its whole box is. nbv's updateSet
+// tests the pose's centre alone; for a tall object at the edge of a view that retires lines
+// along which the object could not have been detected, and one such view can drop the object
+// from the search (docs/asr-loop.md). Lines are retired with nbv's angle rule otherwise.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/nbv/nbv_parameters.h"
+#include "core/nbv/predicted_poses.h"
+#include "core/scenario/scenario.h"
+
+namespace asr {
+
+// The box size of every type of `cloud`, by type index, from the scenario's object types.
+// Throws std::invalid_argument for a type the scenario does not declare.
+std::vector<Eigen::Vector3d> boxSizesOf(const nbv::PredictedPoses& cloud, const Scenario& scenario);
+
+// For every pose of a type in `types` (indices; empty = all) whose box of `sizes[type]`, centred
+// on the pose, lies inside the stereo frustum of pivot X_WP (params.stereo_mode), retires each
+// active line within params.update_angle_threshold of the reference direction
+// (params.line_reference). Returns the number of lines retired.
+int retireLinesSeenFrom(nbv::PredictedPoses& cloud, const Pose3& X_WP, const std::vector<int>& types,
+                        const std::vector<Eigen::Vector3d>& sizes, const nbv::NbvParameters& params);
+
+}  // namespace asr
