@@ -1,12 +1,12 @@
 // One full ASR run without pictures (issue 6: C1 constellation 1 in at most 2 s wall): learning
-// the scene models, building the simulated robot and running the loop, as `asr run --snapshots
-// none` does after reading the scenario. Counters: views and the loop's own wall time.
+// the scene models, building the simulated robot and running the loop (sim::runSearch, the wiring
+// of `asr run --snapshots none` after reading the scenario). Counters: views, whether every scene
+// was recognised, and the loop's own wall time.
 #include <benchmark/benchmark.h>
 
-#include "core/asr/asr_loop.h"
 #include "sim/io/scenario_scene_models.h"
-#include "sim/robot/simulated_robot.h"
 #include "sim/scenario_checks.h"
+#include "sim/search_run.h"
 
 namespace {
 
@@ -15,12 +15,11 @@ using namespace asr;
 void runScenario(benchmark::State& state, const char* file, int constellation) {
   sim::MeshLibrary meshes;
   const Scenario s = sim::loadCheckedScenario(std::string(ASR_SOURCE_DIR) + file, meshes);
-  const AsrParameters params = asrParametersFrom(s);
   RunReport report;
   for (auto _ : state) {
     const ism::SceneModelSet models = sim::learnScenarioSceneModels(s);
-    sim::SimulatedRobot robot(s, *s.findConstellation(constellation), meshes, 1);
-    report = runAsr(robot, s, models, params, s.parameters.seed);
+    report = sim::runSearch(s, *s.findConstellation(constellation), models, sim::Strategy::Asr,
+                            s.parameters.seed, meshes);
     benchmark::DoNotOptimize(report.views.size());
   }
   state.counters["views"] = static_cast<double>(report.views.size());
