@@ -1,5 +1,5 @@
 // `asr run` as the ASR loop: run.json keys and values, one log.jsonl line per transition,
-// --snapshots none, determinism of the seed, and bad option values.
+// --strategy us, --snapshots none, determinism of the seed, and bad option values.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -98,6 +98,20 @@ TEST(RunAsr, RecognisesBothScenesOfConstellation3) {
     if (s["complete"].get<bool>()) complete.insert(s["name"].get<std::string>());
   EXPECT_EQ(complete, (std::set<std::string>{"S2", "S3"}));
   EXPECT_LE(j["views"].get<int>(), 10);
+  std::filesystem::remove_all(out);
+}
+
+TEST(RunAsr, TheUninformedSearchFindsEveryObjectWithManyMoreViews) {
+  const std::string out = makeTempDir();
+  const auto r = runCli("run " + kC1 + " --strategy us --snapshots none --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("US_TOUR_PLANNING"), std::string::npos) << r.err;  // progress per step
+  const auto j = readJson(out + "/run.json");
+  EXPECT_EQ(j["strategy"], "us");
+  EXPECT_EQ(j["outcome"], "all_scenes_recognized");
+  EXPECT_EQ(j["found"].size(), 4u);
+  EXPECT_GE(j["views"].get<int>(), 12);  // the paper's claim: at least 3x ASR's views (<= 4 here)
+  EXPECT_EQ(readJsonLines(out + "/log.jsonl").front()["machine"], "US");
   std::filesystem::remove_all(out);
 }
 
