@@ -13,5 +13,6 @@ void addRunCommand(CLI::App& cli, int& exit_code);
 void addNbvCommand(CLI::App& cli, int& exit_code);
 void addIsmCommands(CLI::App& cli, int& exit_code);  // learn, recognize, predict
 void addExperimentsCommand(CLI::App& cli, int& exit_code);  // the paper's Tables I-III
+void addFiguresCommand(CLI::App& cli, int& exit_code);      // the paper's Figs. 4-9
 
 }  // namespace asr::app

@@ -1,5 +1,5 @@
-// `asr nbv PROBLEM.yaml [--exhaustive] [--repeat N] [--json]`: one next-best-view estimation
-// (paper Sec. VI-C) on a problem file, e.g. from a real robot's planner; and
+// `asr nbv PROBLEM.yaml [--exhaustive] [--repeat N] [--threads T] [--json]`: one next-best-view
+// estimation (paper Sec. VI-C) on a problem file, e.g. from a real robot's planner; and
 // `asr nbv --generate c2-like --seed S -o PROBLEM.yaml` for reproducible benchmark problems.
 #include <algorithm>
 #include <chrono>
@@ -24,6 +24,7 @@ struct NbvOptions {
   std::string problem;
   bool exhaustive = false;
   int repeat = 1;
+  int threads = 1;
   bool timed = false;  // --repeat was given: report the median time
   bool json = false;
   std::string generate;
@@ -72,7 +73,8 @@ int run(const NbvOptions& o) {
     std::cerr << "missing PROBLEM.yaml (or --generate)\n";
     return kInvalidInput;
   }
-  const nbv::NbvProblem pb = sim::loadNbvProblem(o.problem);
+  nbv::NbvProblem pb = sim::loadNbvProblem(o.problem);
+  pb.params.threads = o.threads;
   nbv::NbvResult result;
   std::vector<double> ms;
   for (int i = 0; i < o.repeat; ++i) {
@@ -106,6 +108,9 @@ void addNbvCommand(CLI::App& cli, int& exit_code) {
   cmd->add_option("--repeat", o->repeat, "Run N times and report the median time")
       ->check(CLI::PositiveNumber)
       ->each([o](const std::string&) { o->timed = true; });
+  cmd->add_option("--threads", o->threads,
+                  "Threads rating candidates (the result is the same for any count)")
+      ->check(CLI::Range(1, 256));
   cmd->add_flag("--json", o->json, "Print the result as JSON");
   cmd->add_option("--generate", o->generate, "Write a random problem instead (kind: c2-like)");
   cmd->add_option("--seed", o->seed, "Seed of --generate");

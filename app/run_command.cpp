@@ -51,17 +51,18 @@ void printProgress(const TransitionRecord& t) {
             << (t.detail.empty() ? "" : ": " + t.detail) << "\n";
 }
 
-// The share of the run's wall time spent on step pictures (docs/benchmarks.md: at most half).
-// Steps written during the loop are part of its wall time; a final step is written after it.
-void printSnapshotTiming(const sim::SnapshotTiming& t, double loop_wall_s) {
+// The share of the command's wall time spent on step pictures (docs/benchmarks.md, issue 7:
+// at most half), and of the loop's: steps written as they happen are part of the loop's wall
+// time, a final step is written after it.
+void printSnapshotTiming(const sim::SnapshotTiming& t, double loop_wall_s, double command_wall_s) {
   const double pictures_s = t.render_s + t.encode_s;
-  const double wall_s = std::max(loop_wall_s, pictures_s);
-  char line[200];
+  const double loop_s = std::max(loop_wall_s, pictures_s);
+  char line[240];
   std::snprintf(line, sizeof line,
                 "asr run: snapshots: %d steps, %.2f s rendering + %.2f s PNG encoding = %.0f %% of "
-                "%.2f s wall\n",
-                t.steps, t.render_s, t.encode_s, wall_s > 0 ? 100.0 * pictures_s / wall_s : 0.0,
-                wall_s);
+                "the command's %.2f s wall (%.0f %% of the loop's %.2f s)\n",
+                t.steps, t.render_s, t.encode_s, 100.0 * pictures_s / command_wall_s,
+                command_wall_s, loop_s > 0 ? 100.0 * pictures_s / loop_s : 0.0, loop_s);
   std::cerr << line;
 }
 
@@ -82,6 +83,7 @@ sim::RenderInfo writeOverview(const Scenario& s, const Constellation& c, sim::Me
 }
 
 int run(const RunOptions& opt) {
+  const auto t_start = std::chrono::steady_clock::now();
   sim::MeshLibrary meshes;
   Scenario s;
   try {
@@ -133,7 +135,6 @@ int run(const RunOptions& opt) {
       snapshots->writeContactSheet();
       outputs.push_back({"contact_sheet", "contact-sheet.png"});
     }
-    printSnapshotTiming(snapshots->timing(), report.wall_time_s);
   }
   outputs.push_back({"summary", "summary.json"});
   sim::writeFileAtomically((dir / "log.jsonl").string(), sim::transitionLogJsonl(report));
@@ -142,6 +143,7 @@ int run(const RunOptions& opt) {
   sim::writeFileAtomically((dir / "summary.json").string(),
                            sim::worldSummaryJson(s, *c, world, render, outputs));
 
+  if (snapshots) printSnapshotTiming(snapshots->timing(), report.wall_time_s, msSince(t_start) / 1e3);
   int complete = 0;
   for (const auto& scene : report.scenes) complete += scene.complete;
   std::cerr << "asr run: " << s.name << " constellation " << c->number << ": "

@@ -19,6 +19,17 @@ constexpr double kPoseEqualTol = 1e-5;
 constexpr double kFullConfidence = 1.0 - 1e-6;
 // A self-vote has a radius below this (metres) and an identity relative orientation.
 constexpr double kSelfVoteRadius = 1e-5;
+// Slack (metres) of the culling tests on groups of votes (VoterRun); far above the rounding
+// errors by which they differ from the exact per-vote tests, so they never reject a vote that
+// would be accepted.
+constexpr double kCullMargin = 1e-6;
+// The most votes in one chunk of a voter's run: consecutive votes of a voter come from
+// neighbouring time steps and one bin, so short chunks have tight bounds.
+constexpr int kChunkLength = 8;
+// A bin whose origins times neighbourhood votes stay below this is searched by a direct scan of
+// its neighbourhood; above it, regrouping the votes into runs (VoterRun) pays off. Both give the
+// same result.
+constexpr double kDirectScanWork = 100000;
 
 bool nearlyEqual(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return ((a - b).array().abs() < kPoseEqualTol).all();
@@ -27,6 +38,10 @@ bool nearlyEqual(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 bool nearlyEqual(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   return ((a.coeffs() - b.coeffs()).array().abs() < kPoseEqualTol).all();
 }
+
+// The highest rating a vote of source weight w can get: w with SimpleRater, (w - 1) + 1 with
+// APORater (its scores are at most 1; computed as the rater adds, so it holds after rounding).
+double topRating(double w, bool simple) { return simple ? w : w - 1.0 + 1.0; }
 
 bool isSelfVote(const Vote& v) {
   return v.radius < kSelfVoteRadius &&
@@ -90,6 +105,56 @@ struct VotedPose {
   int voter = -1;
   int rank = 0;
   bool self_vote = false;
+};
+
+// A neighbourhood vote with just what the back-projection test reads, for a compact scan.
+struct Candidate {
+  Eigen::Vector3d p;  // voted reference position
+  Eigen::Vector3d d_FO;
+  Eigen::Vector3d src_p;
+  Eigen::Quaterniond q_FO;
+  Eigen::Quaterniond src_q;
+  double weight = 1.0;
+  double top = 1.0;  // the highest rating this vote can get (topRating)
+  int voter = -1;
+  int pos = 0;  // position in the neighbourhood's scan order, which decides ties
+};
+
+// Consecutive candidates of one voter in a neighbourhood (cands[begin, end)) with bounds that
+// let an origin reject them all at once: a voter's whole run, or a chunk of it.
+struct VoterRun {
+  int begin = 0;
+  int end = 0;
+  int member = -1;
+  double top = 0;     // topRating of the voter's weight
+  int first_pos = 0;  // the smallest scan position among them
+  Eigen::Vector3d lo;  // bounding box of their voted reference positions
+  Eigen::Vector3d hi;
+  Eigen::Vector3d src_p;  // the voter's position
+  double rho_min = 0;     // range of their vote radii |d_FO|
+  double rho_max = 0;
+  int chunk_end = 0;  // a voter's run: its chunks are chunks[previous run's chunk_end, chunk_end)
+  Eigen::Vector3d d_lo;  // bounding box of their offsets d_FO
+  Eigen::Vector3d d_hi;
+
+  // Whether some candidate may pass the sphere test and the back-projection distance test of an
+  // origin at p (r: the tolerance √3/2·b): its box of voted positions must come within r of p,
+  // and by the triangle inequality the source's distance from p must differ from some vote
+  // radius by at most r.
+  bool mayAccept(const Eigen::Vector3d& p, double r) const {
+    const Eigen::Array3d gap = (lo - p).array().max((p - hi).array()).max(0.0);
+    if (gap.matrix().norm() > r + kCullMargin) return false;
+    const double dist = (src_p - p).norm();
+    return dist <= rho_max + r + kCullMargin && dist >= rho_min - r - kCullMargin;
+  }
+
+  // Whether some candidate's offset d_FO may lie within r of `offset`, the voter's position in
+  // the frame of the origin (R_origin^T (src_p - p)): the back-projection distance
+  // |p + R_origin d_FO - src_p| equals |d_FO - offset| up to rounding, which the margin covers.
+  bool mayMatchOffset(const Eigen::Vector3d& offset, double r) const {
+    const Eigen::Array3d gap = (d_lo - offset).array().max((offset - d_hi).array()).max(0.0);
+    return gap.matrix().norm() <= r + kCullMargin;
+  }
 };
 
 struct Result {
@@ -316,11 +381,28 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
   const int n_members = static_cast<int>(ism.members.size());
   const double r2 = rater.maxDistanceSquared();
   const bool simple = rater.type() == RaterType::Simple;
+  const double r_max = std::sqrt(r2);
+  std::vector<double> reach_cap(n_members);
   std::vector<int> neighbourhood;
+  std::vector<int> first_pos(voters.size(), -1);  // per voter, -1 outside the current bin
+  std::vector<int> run_size(voters.size());
+  std::vector<int> run_fill(voters.size());
+  std::vector<int> seen;  // the voters in the neighbourhood
+  std::vector<int> grouped;
+  std::vector<Candidate> cands;
+  std::vector<VoterRun> runs;    // one per voter in the neighbourhood
+  std::vector<VoterRun> chunks;  // the runs cut into pieces of at most kChunkLength
+  std::vector<int> run_begin(n_members + 1);
+  std::vector<char> alive;                // per run, for the current origin
+  std::vector<Eigen::Vector3d> offsets;  // per live run: its voter in the origin's frame
   std::vector<double> cap(n_members);
   std::vector<double> best(n_members);
   std::vector<int> best_voter(n_members);
+  std::vector<int> best_pos(n_members);
   std::vector<int> kept_voter(n_members);
+  std::vector<char> searched(n_members);
+  std::vector<int> member_order(n_members);
+  for (int m = 0; m < n_members; ++m) member_order[m] = m;
   std::vector<Result> out;
 
   for (const VotingSpace::Bin& bin : space.bins()) {
@@ -334,6 +416,78 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
         }
       }
     }
+    const int n = static_cast<int>(neighbourhood.size());
+    // small bins are scanned directly; the grouping below pays off only for large ones
+    const bool direct = static_cast<double>(bin.items.size()) * n <= kDirectScanWork;
+
+    // The neighbourhood regrouped into runs of one voter's votes: by member, by descending weight,
+    // by the voter's first position in scan order, and by scan order within a run. Which vote of
+    // a member is best depends only on ratings and scan positions (ties go to the vote scanned
+    // first), not on the order of the search, so an origin may search run by run and skip runs
+    // that cannot hold an accepted vote or cannot beat the best found.
+    seen.clear();
+    for (int pos = 0; pos < (direct ? 0 : n); ++pos) {
+      const int v = voted[neighbourhood[pos]].voter;
+      if (first_pos[v] < 0) {
+        first_pos[v] = pos;
+        run_size[v] = 0;
+        seen.push_back(v);
+      }
+      ++run_size[v];
+    }
+    std::sort(seen.begin(), seen.end(), [&](int a, int b) {
+      if (voters[a].member != voters[b].member) return voters[a].member < voters[b].member;
+      if (voters[a].weight != voters[b].weight) return voters[a].weight > voters[b].weight;
+      return first_pos[a] < first_pos[b];
+    });
+    {
+      int offset = 0;
+      for (const int v : seen) {
+        run_fill[v] = offset;
+        offset += run_size[v];
+      }
+    }
+    grouped.resize(direct ? 0 : n);
+    for (int pos = 0; pos < static_cast<int>(grouped.size()); ++pos) {
+      grouped[run_fill[voted[neighbourhood[pos]].voter]++] = pos;
+    }
+    cands.clear();
+    runs.clear();
+    chunks.clear();
+    for (const int pos : grouped) {
+      const VotedPose& v = voted[neighbourhood[pos]];
+      const double top = topRating(v.weight, simple);
+      const double rho = v.d_FO.norm();
+      const bool new_run = runs.empty() || cands.back().voter != v.voter;
+      if (new_run) {
+        runs.push_back(VoterRun{static_cast<int>(cands.size()), 0, v.member, top, pos, v.p, v.p,
+                                v.src_p, rho, rho, 0, v.d_FO, v.d_FO});
+      }
+      if (new_run || chunks.back().end - chunks.back().begin == kChunkLength) {
+        chunks.push_back(VoterRun{static_cast<int>(cands.size()), 0, v.member, top, pos, v.p, v.p,
+                                  v.src_p, rho, rho, 0, v.d_FO, v.d_FO});
+      }
+      runs.back().chunk_end = static_cast<int>(chunks.size());
+      for (VoterRun* run : {&runs.back(), &chunks.back()}) {
+        run->end = static_cast<int>(cands.size()) + 1;
+        run->lo = run->lo.cwiseMin(v.p);
+        run->hi = run->hi.cwiseMax(v.p);
+        run->rho_min = std::min(run->rho_min, rho);
+        run->rho_max = std::max(run->rho_max, rho);
+        run->d_lo = run->d_lo.cwiseMin(v.d_FO);
+        run->d_hi = run->d_hi.cwiseMax(v.d_FO);
+      }
+      cands.push_back(
+          Candidate{v.p, v.d_FO, v.src_p, v.q_FO, v.src_q, v.weight, top, v.voter, pos});
+    }
+    for (const int v : seen) first_pos[v] = -1;
+    std::fill(run_begin.begin(), run_begin.end(), static_cast<int>(runs.size()));
+    for (int r = static_cast<int>(runs.size()) - 1; r >= 0; --r) run_begin[runs[r].member] = r;
+    for (int m = n_members - 1; m >= 0; --m) {
+      run_begin[m] = std::min(run_begin[m], run_begin[m + 1]);
+    }
+    alive.resize(runs.size());
+    offsets.resize(runs.size());
 
     // An upper bound of what each other member can add to an origin's weight: its heaviest vote
     // in the neighbourhood (a rating never exceeds (w - 1) + 1), or 0 when it has none or only
@@ -341,9 +495,7 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
     // cannot beat the bin's best confidence is skipped without changing the result.
     std::fill(cap.begin(), cap.end(), 0.0);
     for (const int c : neighbourhood) {
-      const VotedPose& cand = voted[c];
-      const double top = simple ? cand.weight : cand.weight - 1.0 + 1.0;
-      cap[cand.member] = std::max(cap[cand.member], top);
+      cap[voted[c].member] = std::max(cap[voted[c].member], topRating(voted[c].weight, simple));
     }
 
     double bin_best = -std::numeric_limits<double>::infinity();
@@ -376,28 +528,111 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
       }
       if (bound / ism.W <= bin_best) continue;
 
-      // back-projection of every other voter's vote in the sphere (4.4 step 3, Sec. IV-C)
+      const Eigen::Matrix3d R_origin = origin.q.toRotationMatrix();
       std::fill(best.begin(), best.end(), -std::numeric_limits<double>::infinity());
       std::fill(best_voter.begin(), best_voter.end(), -1);
-      const Eigen::Matrix3d R_origin = origin.q.toRotationMatrix();
-      for (const int c : neighbourhood) {
-        const VotedPose& cand = voted[c];
-        if (cand.member == origin.member) continue;
-        // with SimpleRater the rating is the weight: a lighter or equal vote cannot replace the
-        // best
-        if (simple && best_voter[cand.member] >= 0 && cand.weight <= best[cand.member]) continue;
-        if ((cand.p - origin.p).squaredNorm() > r2) continue;
-        const double d2 = (origin.p + R_origin * cand.d_FO - cand.src_p).squaredNorm();
-        if (!rater.acceptsDistanceSquared(d2)) continue;
-        const Eigen::Quaterniond q_expected = origin.q * cand.q_FO;
-        if (!rater.acceptsAbsDot(std::abs(q_expected.dot(cand.src_q)))) continue;
-        const double angle =
-            rater.type() == RaterType::Simple ? 0.0 : q_expected.angularDistance(cand.src_q);
-        const double rating = rater.rate(cand.weight, d2, angle);
-        if (rating > best[cand.member]) {
-          best[cand.member] = rating;
-          best_voter[cand.member] = cand.voter;
+      if (direct) {
+        // back-projection of every other voter's vote in the sphere (4.4 step 3, Sec. IV-C)
+        for (const int c : neighbourhood) {
+          const VotedPose& cand = voted[c];
+          if (cand.member == origin.member) continue;
+          // with SimpleRater the rating is the weight: a lighter or equal vote cannot replace
+          if (simple && best_voter[cand.member] >= 0 && cand.weight <= best[cand.member]) continue;
+          if ((cand.p - origin.p).squaredNorm() > r2) continue;
+          const double d2 = (origin.p + R_origin * cand.d_FO - cand.src_p).squaredNorm();
+          if (!rater.acceptsDistanceSquared(d2)) continue;
+          const Eigen::Quaterniond q_expected = origin.q * cand.q_FO;
+          if (!rater.acceptsAbsDot(std::abs(q_expected.dot(cand.src_q)))) continue;
+          const double angle = simple ? 0.0 : q_expected.angularDistance(cand.src_q);
+          const double rating = rater.rate(cand.weight, d2, angle);
+          if (rating > best[cand.member]) {
+            best[cand.member] = rating;
+            best_voter[cand.member] = cand.voter;
+          }
         }
+      } else {
+        // A run can hold an accepted vote only if its box of voted positions meets the sphere of
+        // radius √3/2·b around the origin and, by the triangle inequality, the source's distance
+        // from the origin differs from some vote's radius by at most √3/2·b, and its offsets d_FO
+        // come that close to the voter seen from the origin. The heaviest live run of each member
+        // bounds what that member can add, more tightly than `cap`.
+        for (int m = 0; m < n_members; ++m) reach_cap[m] = 0.0;
+        for (int r = 0; r < static_cast<int>(runs.size()); ++r) {
+          const VoterRun& run = runs[r];
+          alive[r] = 0;
+          if (run.member == origin.member || !run.mayAccept(origin.p, r_max)) continue;
+          offsets[r] = R_origin.transpose() * (run.src_p - origin.p);
+          if (!run.mayMatchOffset(offsets[r], r_max)) continue;
+          alive[r] = 1;
+          reach_cap[run.member] = std::max(reach_cap[run.member], run.top);
+        }
+        double reach_bound = origin.weight;
+        for (int m = 0; m < n_members; ++m) {
+          if (m != origin.member) reach_bound += reach_cap[m];
+        }
+        if (reach_bound / ism.W <= bin_best) continue;
+
+        // the same search run by run, member by member. After a member falls short of its bound
+        // the bound is recomputed with the values found so far, in the same summation order, and
+        // the origin is dropped once it cannot win.
+        std::fill(searched.begin(), searched.end(), 0);
+        bool beaten = false;
+        for (int j = 0; j < n_members && !beaten; ++j) {
+          const int m = member_order[j];
+          if (m == origin.member) continue;
+          searched[m] = 1;
+          for (int r = run_begin[m]; r < run_begin[m + 1]; ++r) {
+            const VoterRun& run = runs[r];
+            // runs come by descending weight, and a vote rates at most its top rating
+            if (best_voter[m] >= 0) {
+              if (run.top < best[m]) break;
+              if (run.top == best[m] && run.first_pos > best_pos[m]) continue;
+            }
+            if (!alive[r]) continue;
+            const Eigen::Vector3d& offset = offsets[r];
+            for (int h = r == 0 ? 0 : runs[r - 1].chunk_end; h < run.chunk_end; ++h) {
+            const VoterRun& chunk = chunks[h];
+            if (best_voter[m] >= 0 && chunk.top == best[m] && chunk.first_pos > best_pos[m]) break;
+            if (!chunk.mayMatchOffset(offset, r_max) || !chunk.mayAccept(origin.p, r_max))
+              continue;
+            for (int i = chunk.begin; i < chunk.end; ++i) {
+              const Candidate& cand = cands[i];
+              if (best_voter[m] >= 0 && cand.top == best[m] && cand.pos > best_pos[m]) break;
+              if ((cand.p - origin.p).squaredNorm() > r2) continue;
+              const double d2 = (origin.p + R_origin * cand.d_FO - cand.src_p).squaredNorm();
+              if (!rater.acceptsDistanceSquared(d2)) continue;
+              const Eigen::Quaterniond q_expected = origin.q * cand.q_FO;
+              if (!rater.acceptsAbsDot(std::abs(q_expected.dot(cand.src_q)))) continue;
+              const double angle = simple ? 0.0 : q_expected.angularDistance(cand.src_q);
+              const double rating = rater.rate(cand.weight, d2, angle);
+              // equal ratings go to the vote scanned first, as in a scan in neighbourhood order
+              if (rating > best[m] || (rating == best[m] && cand.pos < best_pos[m])) {
+                best[m] = rating;
+                best_voter[m] = cand.voter;
+                best_pos[m] = cand.pos;
+              }
+            }
+            }
+          }
+          if (best_voter[m] >= 0 && best[m] >= reach_cap[m]) continue;
+          double partial = origin.weight;
+          for (int k = 0; k < n_members; ++k) {
+            if (k == origin.member) continue;
+            if (!searched[k]) {
+              partial += reach_cap[k];
+            } else if (best_voter[k] >= 0) {
+              partial += best[k];
+            }
+          }
+          beaten = partial / ism.W <= bin_best;
+          // the member that sank this origin is searched first for the next ones, which tend to
+          // fail on it too
+          if (beaten) {
+            std::rotate(member_order.begin(), member_order.begin() + j,
+                        member_order.begin() + j + 1);
+          }
+        }
+        if (beaten) continue;
       }
 
       // confidence (4.5): the origin's full weight plus the best rated vote of every other key

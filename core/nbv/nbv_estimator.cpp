@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
 
 #include "core/geometry/stereo_frustum.h"
 #include "core/nbv/candidate_sampling.h"
@@ -48,27 +49,61 @@ class StepRater {
     IterationStep step;
     step.contractor = contractor;
     step.hex_radius = hex_radius;
+    const std::size_t orientation_count = rater_.orientations().size();
+    // Pass 1: utilities per (position, orientation, type). Contiguous chunks of positions go to
+    // the threads and are joined in position order, so the result does not depend on the
+    // thread count.
+    const std::size_t threads = std::min<std::size_t>(
+        static_cast<std::size_t>(pb_.params.threads), std::max<std::size_t>(1, positions.size()));
+    if (chunks_.size() < threads) chunks_.resize(threads);
+    auto work = [&](std::size_t c) {
+      Chunk& ch = chunks_[c];
+      if (ch.scratch.acc_u.empty()) ch.scratch = PositionRater::Scratch(rater_);
+      ch.positions.clear();
+      ch.stored.clear();
+      ch.flat.clear();
+      const std::size_t begin = positions.size() * c / threads;
+      const std::size_t end = positions.size() * (c + 1) / threads;
+      for (std::size_t p = begin; p < end; ++p) {
+        const Eigen::Vector2d& xy = positions[p];
+        if (map_.stateAt(xy) != CellState::Free) continue;
+        if (!rater_.rate(xy, ch.scratch, ch.rating)) continue;
+        const int position = static_cast<int>(ch.positions.size());
+        ch.positions.push_back(xy);
+        const PositionRating& r = ch.rating;
+        for (std::size_t i = 0; i < r.orientations.size(); ++i) {
+          const int b = r.offsets[i], e = r.offsets[i + 1];
+          ch.stored.push_back(Stored{position, r.orientations[i], static_cast<int>(ch.flat.size()),
+                                     e - b});
+          ch.flat.insert(ch.flat.end(), r.scores.begin() + b, r.scores.begin() + e);
+        }
+      }
+    };
+    if (threads == 1) {
+      work(0);
+    } else {
+      std::vector<std::thread> pool;
+      for (std::size_t c = 1; c < threads; ++c) pool.emplace_back(work, c);
+      work(0);
+      for (auto& t : pool) t.join();
+    }
     stored_.clear();
     flat_.clear();
     double u_max = 0;
-    const std::size_t orientation_count = rater_.orientations().size();
-    // Pass 1: utilities per (position, orientation, type), and U_max.
-    for (const auto& xy : positions) {
-      if (map_.stateAt(xy) != CellState::Free) continue;
-      if (!rater_.rate(xy, rating_)) continue;
-      const int position = static_cast<int>(step.positions.size());
-      step.positions.push_back(xy);
-      step.candidates_rated += orientation_count;
-      for (std::size_t i = 0; i < rating_.orientations.size(); ++i) {
-        const int begin = rating_.offsets[i], end = rating_.offsets[i + 1];
+    for (std::size_t c = 0; c < threads; ++c) {
+      const Chunk& ch = chunks_[c];
+      const int position0 = static_cast<int>(step.positions.size());
+      const int offset0 = static_cast<int>(flat_.size());
+      step.positions.insert(step.positions.end(), ch.positions.begin(), ch.positions.end());
+      for (const Stored& s : ch.stored) {
         double u = 0;
-        for (int k = begin; k < end; ++k) u += rating_.scores[k].utility_sum;
+        for (int k = s.offset; k < s.offset + s.count; ++k) u += ch.flat[k].utility_sum;
         u_max = std::max(u_max, u);
-        stored_.push_back(Stored{position, rating_.orientations[i], static_cast<int>(flat_.size()),
-                                 end - begin});
-        flat_.insert(flat_.end(), rating_.scores.begin() + begin, rating_.scores.begin() + end);
+        stored_.push_back(Stored{position0 + s.position, s.orientation, offset0 + s.offset, s.count});
       }
+      flat_.insert(flat_.end(), ch.flat.begin(), ch.flat.end());
     }
+    step.candidates_rated = step.positions.size() * orientation_count;
     step.u_max = u_max;
     // Pass 2: inverse costs, best object set and reward; the first strictly best wins.
     double best_reward = 0;
@@ -110,11 +145,19 @@ class StepRater {
   struct Stored {
     int position, orientation, offset, count;
   };
+  // One thread's share of pass 1.
+  struct Chunk {
+    PositionRater::Scratch scratch;
+    PositionRating rating;
+    std::vector<Eigen::Vector2d> positions;
+    std::vector<Stored> stored;
+    std::vector<TypeScore> flat;
+  };
   const NbvProblem& pb_;
   OccupancyGrid map_;
   PositionRater rater_;
   std::vector<RobotConfiguration> config_at_origin_;
-  PositionRating rating_;
+  std::vector<Chunk> chunks_;
   std::vector<Stored> stored_;
   std::vector<TypeScore> flat_, scores_;
 };
@@ -137,12 +180,15 @@ NbvResult estimateNbv(const NbvProblem& pb) {
     double r = 0;
     bool finest = false;
     if (p.spacing_rule == SpacingRule::Doubling) {
-      // Radius start/2^k; step 0 covers the map, step k a box of side (map size)/2^k.
+      // Radius start/2^k; step 0 covers the map, step k a box of side box_radii * r around the
+      // previous best (or (map size)/2^k when box_radii is 0).
       r = std::max(p.start_spacing * c, p.min_spacing);
       finest = r <= p.min_spacing;
       Eigen::Vector2d lo = map_lo, hi = map_hi;
       if (k > 0) {
-        const Eigen::Vector2d half = 0.5 * c * pb.map.size();
+        const Eigen::Vector2d half = p.box_radii > 0
+                                         ? Eigen::Vector2d::Constant(0.5 * p.box_radii * r)
+                                         : Eigen::Vector2d(0.5 * c * pb.map.size());
         lo = (centre - half).cwiseMax(map_lo);
         hi = (centre + half).cwiseMin(map_hi);
       }

@@ -70,6 +70,8 @@ void validate(const NbvParameters& p) {
           "min_spacing must be in (0, start_spacing]");
   require(finite(p.spacing_exponent) && p.spacing_exponent >= 0 && p.spacing_exponent <= 2,
           "spacing_exponent must be in [0, 2]");
+  require(finite(p.box_radii) && p.box_radii >= 0, "box_radii must be >= 0");
+  require(p.threads >= 1 && p.threads <= 256, "threads must be in [1, 256]");
   require(finite(p.epsilon) && p.epsilon >= 0, "epsilon must be >= 0");
   require(finite(p.position_threshold) && p.position_threshold >= 0,
           "position_threshold must be >= 0");

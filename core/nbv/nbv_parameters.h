@@ -57,14 +57,21 @@ struct NbvParameters {
   // ---- candidate generation (reference 1.3-1.5) ----
   int sphere_samples = 384;                    // golden-angle spiral orientations
   SpacingRule spacing_rule = SpacingRule::Doubling;
-  double start_spacing = 1.0;                  // m, Doubling: hexagon radius of step 0
+  double start_spacing = 0.5;                  // m, Doubling: hexagon radius of step 0
   double min_spacing = 0.0625;                 // m, Doubling: the finest radius (last step)
   double hex_radius = 0.15;                    // m, Original: hexagon radius R at c = 1
   double spacing_exponent = 0.382;             // Original: hexagon radius r = c^exponent * R
+  // Doubling, steps k >= 1: the side of the square box around the previous best, in multiples
+  // of the step's radius r_k (6: +-3 r_k = +-1.5 r_{k-1}, about 28 positions per step). 0 uses
+  // (map size) / 2^k, which makes the step's size grow with the map.
+  double box_radii = 6;
   // ---- iteration (Algo. 1) ----
   StopRule stop_rule = StopRule::PositionChange;
   double epsilon = 0.01;                       // reward change that stops the iteration
-  double position_threshold = 0.01;            // m, best-position move that stops it
+  // m, best-position move that stops it. 0 (never) by default: on a Doubling grid the best
+  // either stays at the centre or moves >= r_k / 2, so a small threshold stops at the first
+  // step whose centre stays best, however coarse (docs/nbv.md).
+  double position_threshold = 0;
   int max_iterations = 20;
 
   // ---- utility (reference 1.7) ----
@@ -79,8 +86,14 @@ struct NbvParameters {
   double omega_utility = 60, omega_pan = 1, omega_tilt = 1, omega_rotation = 10,
          omega_base = 135, omega_recognition = 10;
   double sigma_base = 2.0;                     // m, Gaussian of the base distance term
+  // Measured on C1/C2 with the ASR loop: a tie (118 views against the mean's 117); the mean is
+  // slower and further from its exhaustive optimum (docs/nbv.md).
   Aggregation aggregation = Aggregation::WeightedSum;
   ObjectSetSearch object_set_search = ObjectSetSearch::PerType;
+
+  // ---- execution ----
+  // Threads rating one step's positions; the result is the same bit for bit for any count.
+  int threads = 1;
 };
 
 // Defaults above overridden by the scenario's NBV parameters and robot (frustum, PTU, mount,

@@ -76,8 +76,22 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
   reach_ = m + fr.fcp * std::sqrt(1 + tx * tx + ty * ty);
   d0_ = std::max(fr.ncp - m, 1e-9);
   for (double d = d0_; d <= reach_; d *= kBandGrowth) band_lo_.push_back(d);
+  // The pivots of all orientations lie within dz_max of the reference height, so each pivot's
+  // ray to a pose at distance >= band_lo is within asin(dz_max / band_lo) of the reference
+  // point's ray: a pose whose every line is further than threshold + that angle from the
+  // reference ray has un = 0 in every orientation of the position.
+  lines_prefilter_ = params_.line_reference == LineReference::Ray &&
+                     params_.use_orientation_utility;
+  for (double lo : band_lo_) {
+    const double slack = dz_max < lo ? std::asin(dz_max / lo) : kPi;
+    const double limit = params_.normal_angle_threshold + slack + 1e-9;
+    line_skip_cos_.push_back(limit >= kPi ? -2.0 : std::cos(limit));
+  }
 
   // Searchable poses.
+  std::size_t line_total = 0;
+  for (const auto& p : poses.poses()) line_total += p.lines_W.size();
+  lines_.reserve(line_total);
   for (const auto& p : poses.poses()) {
     if (!is_target[p.type]) continue;
     const bool seen_anywhere = p.lines_W.empty();
@@ -121,16 +135,27 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
 
   // Cube map lists. Counting the poses of a view (the paper's mean) needs the whole frustum;
   // otherwise only the ua cone can hold utility.
-  const bool need_frustum =
-      params_.aggregation == Aggregation::MeanTimesInverseCost || !params_.use_side_utility;
+  counts_needed_ = params_.aggregation == Aggregation::MeanTimesInverseCost;
+  const bool need_frustum = counts_needed_ || !params_.use_side_utility;
   const double cone = need_frustum ? std::atan(std::sqrt(tx * tx + ty * ty))
                                    : 0.5 * std::min(fr.fovx, fr.fovy);
   const double offset = need_frustum ? m : dz_max;
   const int G = kCubeCells;
   const int bands = static_cast<int>(band_lo_.size());
-  list_start_.assign(static_cast<std::size_t>(6 * G * G * bands) + 1, 0);
   const int orientation_count = static_cast<int>(orientations_.size());
-  std::vector<double> cell_dot(orientation_count);
+  list_start_.assign(static_cast<std::size_t>(6 * G * G) + 1, 0);
+  list_count_.assign(static_cast<std::size_t>(6 * G * G) * bands, 0);
+  // The angle bound only shrinks from band to band (asin(offset / distance) falls), so each
+  // cell's lists are prefixes of one list, ordered by the last band an orientation is in.
+  std::vector<int> last_band(orientation_count), per_band(bands + 1), fill(bands + 1);
+  list_items_.reserve(static_cast<std::size_t>(6 * G * G) * orientation_count);
+  std::vector<double> cos_limit(bands), ax(orientation_count), ay(orientation_count),
+      az(orientation_count), dot(orientation_count), reached(orientation_count);
+  for (int q = 0; q < orientation_count; ++q) {
+    ax[q] = orientations_[q].axis.x();
+    ay[q] = orientations_[q].axis.y();
+    az[q] = orientations_[q].axis.z();
+  }
   for (int face = 0; face < 6; ++face)
     for (int iu = 0; iu < G; ++iu)
       for (int iv = 0; iv < G; ++iv) {
@@ -141,26 +166,47 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
         for (double u : {u0, u1})
           for (double v : {v0, v1})
             radius = std::max(radius, angleBetweenUnit(centre, faceDirection(face, u, v)));
-        // One dot product per (cell, orientation), compared per band with the cosine of the
+        // One dot product per (cell, orientation), compared with the cosine of each band's
         // angle limit; the extra 1e-7 rad keeps the lists a superset of the exact bound.
-        for (int q = 0; q < orientation_count; ++q) cell_dot[q] = orientations_[q].axis.dot(centre);
         for (int b = 0; b < bands; ++b) {
           const double margin = offset < band_lo_[b] ? std::asin(offset / band_lo_[b]) : kPi;
           const double limit = cone + margin + radius + 1e-7;
-          const double cos_limit = limit >= kPi ? -2.0 : std::cos(limit);
-          const int list = (face * G * G + iu * G + iv) * bands + b;
-          for (int q = 0; q < orientation_count; ++q)
-            if (cell_dot[q] >= cos_limit) {
-              list_items_.push_back(q);
-              ++list_start_[list + 1];
-            }
+          cos_limit[b] = limit >= kPi ? -2.0 : std::cos(limit);
         }
+        // Branch-free loops over plain arrays (they vectorise): the last band of q is the
+        // number of limits its dot product reaches, minus one (-1: in no band's list).
+        for (int q = 0; q < orientation_count; ++q)
+          dot[q] = ax[q] * centre.x() + ay[q] * centre.y() + az[q] * centre.z();
+        std::fill(reached.begin(), reached.end(), 0.0);
+        for (int b = 0; b < bands; ++b) {
+          const double limit = cos_limit[b];
+          for (int q = 0; q < orientation_count; ++q) reached[q] += dot[q] >= limit ? 1.0 : 0.0;
+        }
+        std::fill(per_band.begin(), per_band.end(), 0);
+        for (int q = 0; q < orientation_count; ++q) {
+          last_band[q] = static_cast<int>(reached[q]) - 1;
+          ++per_band[last_band[q] + 1];
+        }
+        const int cell = face * G * G + iu * G + iv;
+        // Counting sort by last band, descending: band b's list is the first
+        // (orientations with last band >= b) items.
+        int in_lists = 0;
+        for (int b = bands; b >= 1; --b) {
+          in_lists += per_band[b];
+          list_count_[static_cast<std::size_t>(cell) * bands + (b - 1)] = in_lists;
+        }
+        const std::size_t base = list_items_.size();
+        list_items_.resize(base + in_lists);
+        for (int b = bands, at = 0; b >= 1; --b) {
+          fill[b] = at;
+          at += per_band[b];
+        }
+        for (int q = 0; q < orientation_count; ++q)
+          if (last_band[q] >= 0) list_items_[base + fill[last_band[q] + 1]++] = q;
+        list_start_[cell + 1] = static_cast<int>(list_items_.size());
       }
-  for (std::size_t i = 1; i < list_start_.size(); ++i) list_start_[i] += list_start_[i - 1];
 
-  acc_u_.assign(orientations_.size() * type_count_, 0.0);
-  acc_n_.assign(orientations_.size() * type_count_, 0);
-  touched_flag_.assign(orientations_.size(), 0);
+  scratch_ = Scratch(*this);
 }
 
 int PositionRater::cellOfDirection(const Eigen::Vector3d& d) const {
@@ -180,7 +226,18 @@ int PositionRater::bandOf(double dist) const {
   return b;
 }
 
+PositionRater::Scratch::Scratch(const PositionRater& rater) {
+  const std::size_t slots = rater.orientations_.size() * rater.type_count_;
+  acc_u.assign(slots, 0.0);
+  acc_n.assign(slots, 0);
+  touched_flag.assign(rater.orientations_.size(), 0);
+}
+
 bool PositionRater::rate(const Eigen::Vector2d& xy, PositionRating& out) {
+  return rate(xy, scratch_, out);
+}
+
+bool PositionRater::rate(const Eigen::Vector2d& xy, Scratch& scratch, PositionRating& out) const {
   out.clear();
   if (px_.empty()) return false;
   const auto& fr = params_.frustum;
@@ -199,8 +256,8 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, PositionRating& out) {
 
   for (int gy = std::max(0, cy - 1); gy <= std::min(grid_h_ - 1, cy + 1); ++gy)
     for (int gx = std::max(0, cx - 1); gx <= std::min(grid_w_ - 1, cx + 1); ++gx) {
-      const int cell = gy * grid_w_ + gx;
-      for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+      const int xy_cell = gy * grid_w_ + gx;
+      for (int k = cell_start_[xy_cell]; k < cell_start_[xy_cell + 1]; ++k) {
         const int i = cell_poses_[k];
         const Eigen::Vector3d d(px_[i] - xy.x(), py_[i] - xy.y(), pz_[i] - z_ref_);
         const double dist2 = d.squaredNorm();
@@ -208,9 +265,24 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, PositionRating& out) {
         any = true;
         const double dist = std::sqrt(dist2);
         if (dist < d0_) continue;  // closer than any frustum's near plane
-        const int list = cellOfDirection(d / dist) * bands + bandOf(dist);
+        const Eigen::Vector3d dir = d / dist;
+        const int band = bandOf(dist);
+        // un = 0 in every orientation (see lines_prefilter_): the pose adds no utility here and
+        // is skipped, unless the mean needs its count.
+        bool unseen = false;
+        if (lines_prefilter_ && line_begin_[i] != line_end_[i]) {
+          double best0 = -2.0;
+          for (int l = line_begin_[i]; l < line_end_[i]; ++l)
+            best0 = std::max(best0, -lines_[l].dot(dir));
+          unseen = best0 < line_skip_cos_[band];
+          if (unseen && !counts_needed_) continue;
+        }
+        const int cell = cellOfDirection(dir);
         const int t = ptype_[i];
-        for (int li = list_start_[list]; li < list_start_[list + 1]; ++li) {
+        const int list_begin = list_start_[cell];
+        const int list_end =
+            list_begin + list_count_[static_cast<std::size_t>(cell) * bands + band];
+        for (int li = list_begin; li < list_end; ++li) {
           const int q = list_items_[li];
           const Frame& f = frames_[q];
           const Eigen::Vector3d e(d.x(), d.y(), d.z() - f.dz);  // pivot -> pose
@@ -228,11 +300,12 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, PositionRating& out) {
           }
           if (!in) continue;
           const std::size_t slot = static_cast<std::size_t>(q) * type_count_ + t;
-          if (!touched_flag_[q]) {
-            touched_flag_[q] = 1;
-            touched_.push_back(q);
+          if (!scratch.touched_flag[q]) {
+            scratch.touched_flag[q] = 1;
+            scratch.touched.push_back(q);
           }
-          ++acc_n_[slot];
+          ++scratch.acc_n[slot];
+          if (unseen) continue;
           const double norm = e.norm();
           // Cheap cosine tests first: a factor that is certainly 0 skips the acos/cos calls
           // (adding 0 would not change the sum).
@@ -252,28 +325,28 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, PositionRating& out) {
           double u = params_.use_side_utility ? raisedCosine(clampedAcos(c), side_max) : 1.0;
           if (params_.use_proximity_utility) u *= raisedCosine(std::abs(x - mid), half_depth);
           if (use_lines) u *= raisedCosine(clampedAcos(best), params_.normal_angle_threshold);
-          acc_u_[slot] += u;
+          scratch.acc_u[slot] += u;
         }
       }
     }
 
-  std::sort(touched_.begin(), touched_.end());
-  for (int q : touched_) {
+  std::sort(scratch.touched.begin(), scratch.touched.end());
+  for (int q : scratch.touched) {
     const std::size_t base = static_cast<std::size_t>(q) * type_count_;
     const int begin = static_cast<int>(out.scores.size());
     for (int t = 0; t < type_count_; ++t) {
-      if (acc_u_[base + t] > 0)
-        out.scores.push_back(TypeScore{t, acc_u_[base + t], acc_n_[base + t], runtime_[t]});
-      acc_u_[base + t] = 0;
-      acc_n_[base + t] = 0;
+      if (scratch.acc_u[base + t] > 0)
+        out.scores.push_back(TypeScore{t, scratch.acc_u[base + t], scratch.acc_n[base + t], runtime_[t]});
+      scratch.acc_u[base + t] = 0;
+      scratch.acc_n[base + t] = 0;
     }
-    touched_flag_[q] = 0;
+    scratch.touched_flag[q] = 0;
     if (static_cast<int>(out.scores.size()) > begin) {
       out.orientations.push_back(q);
       out.offsets.push_back(begin);
     }
   }
-  touched_.clear();
+  scratch.touched.clear();
   if (!out.orientations.empty()) out.offsets.push_back(static_cast<int>(out.scores.size()));
   return any;
 }

@@ -3,12 +3,14 @@
 // the utility part): frustum culling and ua ud un per type. Built once per NBV estimation from
 // the searchable poses; rating a position allocates nothing once its buffers have grown.
 //
-// Speed comes from two exact prefilters, neither of which changes a rating:
+// Speed comes from three exact prefilters, none of which changes a rating:
 // - a uniform xy grid over the poses finds those within reach of the position (the stereo
 //   frustum's circumradius plus the camera offsets);
 // - a cube map of directions lists, per direction cell and distance band, the orientations
 //   whose frustum (or, when only utilities matter, whose ua cone) can contain a pose seen in
-//   that direction, so each pose meets a handful of orientations instead of all of them.
+//   that direction, so each pose meets a handful of orientations instead of all of them;
+// - a pose none of whose active lines of sight comes within reach of the threshold from the
+//   position's rays (un = 0 in every orientation) adds no utility there and is skipped.
 
 #include <cstdint>
 #include <vector>
@@ -38,9 +40,21 @@ class PositionRater {
   PositionRater(const PredictedPoses& poses, const std::vector<int>& target_types,
                 std::vector<OrientationSample> orientations, const NbvParameters& params);
 
+  // The per-position buffers of rate(); one per thread rating positions at once.
+  struct Scratch {
+    explicit Scratch(const PositionRater& rater);
+    Scratch() = default;
+    std::vector<double> acc_u;
+    std::vector<int> acc_n;
+    std::vector<std::uint8_t> touched_flag;
+    std::vector<int> touched;
+  };
+
   // Rates all orientations at floor position xy into `out`. Returns false (and leaves `out`
   // empty) when no searchable pose is within reach: the position is pruned (Algo. 2 line 2).
   bool rate(const Eigen::Vector2d& xy, PositionRating& out);
+  // The same with the caller's buffers: safe to call from several threads, one Scratch each.
+  bool rate(const Eigen::Vector2d& xy, Scratch& scratch, PositionRating& out) const;
 
   const std::vector<OrientationSample>& orientations() const { return orientations_; }
   // The pivot height of orientation q (it depends on the tilt through the mount).
@@ -68,6 +82,9 @@ class PositionRater {
   double total_runtime_ = 0;
   double z_ref_ = 0, reach_ = 0, d0_ = 0;
   std::vector<double> band_lo_;  // lower distance of each band
+  bool counts_needed_ = false;    // the mean aggregation divides by culled pose counts
+  bool lines_prefilter_ = false;  // skip poses no line of sight can see from the position
+  std::vector<double> line_skip_cos_;  // per band: below this best cosine, un = 0 everywhere
 
   // Searchable poses, structure of arrays.
   std::vector<double> px_, py_, pz_;
@@ -80,15 +97,12 @@ class PositionRater {
   int grid_w_ = 0, grid_h_ = 0;
   std::vector<int> cell_start_, cell_poses_;
 
-  // Cube map: 6 faces x G x G cells x bands, each a CSR list of orientation indices.
+  // Cube map: 6 faces x G x G cells, each a CSR list of orientation indices whose first
+  // list_count_[cell * bands + band] items are the list of that distance band.
   static constexpr int kCubeCells = 16;
-  std::vector<int> list_start_, list_items_;
+  std::vector<int> list_start_, list_items_, list_count_;
 
-  // Scratch, reused across positions.
-  std::vector<double> acc_u_;
-  std::vector<int> acc_n_;
-  std::vector<std::uint8_t> touched_flag_;
-  std::vector<int> touched_;
+  Scratch scratch_;  // for the single-threaded rate()
 };
 
 }  // namespace asr::nbv

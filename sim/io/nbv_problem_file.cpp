@@ -73,7 +73,7 @@ void readRobot(YamlReader& r, const YamlField& field, NbvParameters& p) {
 
 void readNbv(YamlReader& r, const YamlField& field, NbvParameters& p) {
   MapReader m(r, field,
-              {"sphere_samples", "spacing_rule", "start_spacing", "min_spacing", "hex_radius",
+              {"sphere_samples", "spacing_rule", "start_spacing", "min_spacing", "box_radii", "hex_radius",
                "spacing_exponent", "stop_rule", "epsilon",
                "position_threshold", "max_iterations", "normal_angle_threshold",
                "update_angle_threshold", "line_reference", "use_side_utility",
@@ -84,6 +84,7 @@ void readNbv(YamlReader& r, const YamlField& field, NbvParameters& p) {
   p.spacing_rule = enumValue(m, "spacing_rule", p.spacing_rule, &nbv::parseSpacingRule);
   p.start_spacing = m.number("start_spacing", p.start_spacing, NumberRange::positive());
   p.min_spacing = m.number("min_spacing", p.min_spacing, NumberRange::positive());
+  p.box_radii = m.number("box_radii", p.box_radii, NumberRange::nonNegative());
   p.hex_radius = m.number("hex_radius", p.hex_radius, NumberRange::positive());
   p.spacing_exponent = m.number("spacing_exponent", p.spacing_exponent, NumberRange::closed(0, 2));
   p.stop_rule = enumValue(m, "stop_rule", p.stop_rule, &nbv::parseStopRule);
@@ -316,6 +317,7 @@ std::string nbvProblemYaml(const NbvProblem& pb) {
   out << YAML::Key << "spacing_rule" << YAML::Value << nbv::toString(p.spacing_rule);
   out << YAML::Key << "start_spacing" << YAML::Value << p.start_spacing;
   out << YAML::Key << "min_spacing" << YAML::Value << p.min_spacing;
+  out << YAML::Key << "box_radii" << YAML::Value << p.box_radii;
   out << YAML::Key << "hex_radius" << YAML::Value << p.hex_radius;
   out << YAML::Key << "spacing_exponent" << YAML::Value << p.spacing_exponent;
   out << YAML::Key << "stop_rule" << YAML::Value << nbv::toString(p.stop_rule);

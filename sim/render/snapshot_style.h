@@ -19,6 +19,7 @@ inline constexpr Rgba kPath{0.15f, 0.15f, 0.15f, 1.0f};
 inline constexpr Rgba kOutline{0.0f, 0.0f, 0.0f, 1.0f};
 inline constexpr Rgba kRelationComplete{0.1f, 0.8f, 0.1f, 1.0f};     // every object matched
 inline constexpr Rgba kRelationEmpty{0.9f, 0.1f, 0.1f, 1.0f};        // none matched
+inline constexpr Rgba kGhost{0.2f, 0.45f, 1.0f, 0.4f};  // a reference constellation (Fig. 9)
 // Predicted poses outside the NBV keep this much of their type colour (the rest is grey).
 inline constexpr float kOutsideSaturation = 0.25f;
 

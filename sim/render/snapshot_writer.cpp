@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "sim/io/atomic_file.h"
 #include "sim/render/camera_view.h"
 #include "sim/render/image_io.h"
 #include "sim/render/snapshot_captions.h"
@@ -39,10 +40,24 @@ const char* toString(SnapshotMode mode) {
   return "?";
 }
 
-std::string snapshotFileName(int step, const std::string& kind) {
+namespace {
+std::string stepPrefix(int step) {
   char prefix[32];
   std::snprintf(prefix, sizeof prefix, "step-%02d-", step);
-  return prefix + kind + ".png";
+  return prefix;
+}
+}  // namespace
+
+std::string snapshotFileName(int step, const std::string& kind) {
+  return stepPrefix(step) + kind + ".png";
+}
+
+std::string snapshotCaptionFileName(int step) { return stepPrefix(step) + "caption.txt"; }
+
+std::string captionText(const std::vector<TextLine>& lines) {
+  std::string text;
+  for (const TextLine& line : lines) text += line.text + "\n";
+  return text;
 }
 
 SnapshotWriter::SnapshotWriter(const Scenario& scenario, const Constellation& constellation,
@@ -114,6 +129,8 @@ std::vector<std::string> SnapshotWriter::writeStep(const StepRecord& step) {
     paths.push_back((dir / snapshotFileName(step.step, kind)).string());
     writePng(*image, paths.back());
   }
+  paths.push_back((dir / snapshotCaptionFileName(step.step)).string());
+  writeFileAtomically(paths.back(), captionText(overviewCaption(scene_, step)));
   timing_.encode_s += secondsSince(t0);
   ++timing_.steps;
   return paths;

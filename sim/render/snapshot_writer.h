@@ -1,6 +1,7 @@
 #pragma once
 // Pictures of every NBV step of a run (issue 7 parts 2 and 4): for each StepRecord the ASR loop
-// hands over, DIR/snapshots/step-NN-overview.png, -top.png, -left.png and -right.png, and at
+// hands over, DIR/snapshots/step-NN-overview.png, -top.png, -left.png and -right.png and the
+// overview's caption as plain text in step-NN-caption.txt, and at
 // the end one contact sheet DIR/contact-sheet.png with a row per step. One GL context and one
 // upload of every mesh (and of the occupancy map) serve the whole run. docs/rendering.md.
 
@@ -16,6 +17,7 @@
 #include "sim/render/renderer.h"
 #include "sim/render/scene_meshes.h"
 #include "sim/render/step_scene.h"
+#include "sim/render/text_overlay.h"
 #include "sim/render/top_view.h"
 
 namespace asr::sim {
@@ -52,8 +54,8 @@ class SnapshotWriter {
   // render.overview_framing ("step": stepOverviewView; "room": overviewView() as it is).
   StepImages renderStep(const StepRecord& step);
 
-  // Renders the step, writes its four PNGs (creating DIR/snapshots) and keeps a contact-sheet
-  // row. Returns the paths written: overview, top, left, right.
+  // Renders the step, writes its four PNGs and its caption file (creating DIR/snapshots) and
+  // keeps a contact-sheet row. Returns the paths written: overview, top, left, right, caption.
   std::vector<std::string> writeStep(const StepRecord& step);
 
   // Writes DIR/contact-sheet.png from the steps written so far and returns its path. Throws
@@ -79,7 +81,12 @@ class SnapshotWriter {
   SnapshotTiming timing_;
 };
 
-// Name of a step's file: "step-07-overview.png" (two digits, more when needed).
+// Name of a step's picture: "step-07-overview.png" (two digits, more when needed).
 std::string snapshotFileName(int step, const std::string& kind);
+// Name of a step's caption file: "step-07-caption.txt".
+std::string snapshotCaptionFileName(int step);
+
+// Caption lines as plain text, one per line (swatches dropped).
+std::string captionText(const std::vector<TextLine>& lines);
 
 }  // namespace asr::sim

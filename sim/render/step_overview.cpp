@@ -48,9 +48,11 @@ void drawPredictions(Renderer& r, SceneMeshes& m, const StepScene& scene,
   r.drawLines(lines, style::kLineOfSight, 1.0f);
 }
 
+}  // namespace
+
 // Relation lines run above the objects, from a marker over the scene reference, so the objects
 // and their predictions do not hide them.
-void drawScenes(Renderer& r, SceneMeshes& m, const std::vector<SceneSnapshot>& scenes) {
+void drawSceneRelations(Renderer& r, SceneMeshes& m, const std::vector<SceneSnapshot>& scenes) {
   for (const SceneSnapshot& scene : scenes) {
     const Rgba color =
         style::relationColor(static_cast<int>(scene.matched.size()), scene.missing);
@@ -66,8 +68,6 @@ void drawScenes(Renderer& r, SceneMeshes& m, const std::vector<SceneSnapshot>& s
     r.drawMesh(m.unitBox(), X_WM, color, Eigen::Vector3d::Constant(kReferenceMarker));
   }
 }
-
-}  // namespace
 
 Vertices detectionBoxes(SceneMeshes& m, const Scenario& s, const std::vector<Detection>& dets,
                         double margin) {
@@ -130,20 +130,32 @@ OverviewView stepOverviewView(const StepScene& scene, const StepRecord& step,
   return v;
 }
 
+void drawGhostObjects(Renderer& r, SceneMeshes& m, const Scenario& s, const Constellation& c,
+                      const Rgba& color) {
+  for (const PlacedObject& placed : c.objects) {
+    const ObjectType* type = s.findType(placed.type);
+    if (type == nullptr) continue;
+    const SceneMeshes::Drawable d = m.objectType(*type);
+    // Slightly larger than the object, so a ghost at the true pose still shows around it.
+    r.drawMesh(d.mesh, placed.X_WO * d.X_OM, color, 1.04 * d.scale);
+  }
+}
+
 Image renderStepOverview(Renderer& r, SceneMeshes& m, const StepScene& scene,
                          const StepRecord& step, const OverviewView& view, int frame_width,
-                         int frame_height) {
+                         int frame_height, const Constellation* reference) {
   const Scenario& s = scene.scenario;
   const double aspect = static_cast<double>(frame_width) / frame_height;
   const double far = 4.0 * (s.world.room_size.norm() + (view.eye_W - view.target_W).norm());
   r.beginFrame(RenderCamera::lookAt(view.eye_W, view.target_W, view.fovy, aspect, 0.05, far),
                style::kBackground, frame_width, frame_height);
   drawWorld(r, m, s, scene.constellation);
+  if (reference != nullptr) drawGhostObjects(r, m, s, *reference, style::kGhost);
   drawRobot(r, m, s, step.before, std::nullopt);
   const std::optional<StereoFrustum> nbv = nbvStereoFrustum(scene, step);
   drawPredictions(r, m, scene, step, nbv);
   r.drawLines(detectionBoxes(m, s, step.detected, kDetectionMargin), style::kDetected, 2.5f);
-  drawScenes(r, m, step.scenes);
+  drawSceneRelations(r, m, step.scenes);
   drawViewPair(r, step.cameras_before.X_WL, step.cameras_before.X_WRc, scene.nbv.frustum,
                style::kCurrentView);
   if (nbv) {

@@ -19,10 +19,21 @@
 namespace asr::sim {
 
 // Renders the step at frame_width x frame_height (at most the renderer's size) from `view`,
-// without caption (see snapshot_captions.h).
+// without caption (see snapshot_captions.h). The objects of `reference`, if given, are drawn
+// as translucent blue ghosts: the constellation a shifted or rotated one derives from (paper
+// Fig. 9).
 Image renderStepOverview(Renderer& renderer, SceneMeshes& meshes, const StepScene& scene,
                          const StepRecord& step, const OverviewView& view, int frame_width,
-                         int frame_height);
+                         int frame_height, const Constellation* reference = nullptr);
+
+// Each scene's best instance as relation lines from a marker above its reference to its matched
+// objects, coloured by the share of objects missing (style::relationColor).
+void drawSceneRelations(Renderer& renderer, SceneMeshes& meshes,
+                        const std::vector<SceneSnapshot>& scenes);
+
+// Draws the objects of `constellation` translucent in `color` (alpha < 1) into the frame.
+void drawGhostObjects(Renderer& renderer, SceneMeshes& meshes, const Scenario& scenario,
+                      const Constellation& constellation, const Rgba& color);
 
 // The view along base.eye_W -> base.target_W (same field of view) moved as close as fits the
 // step's content in a frame of this aspect: the robot before and at the NBV, both view pairs'

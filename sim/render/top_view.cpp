@@ -153,13 +153,19 @@ double TopView::widthShown(const Scenario& s, double aspect) const {
 }
 
 Image TopView::render(Renderer& r, SceneMeshes& m, const StepScene& scene,
-                      const StepRecord& step, int frame_width, int frame_height) const {
+                      const StepRecord& step, int frame_width, int frame_height,
+                      const std::optional<Eigen::AlignedBox2d>& region) const {
   const Scenario& s = scene.scenario;
   const double aspect = static_cast<double>(frame_width) / frame_height;
   Eigen::AlignedBox2d shown(Eigen::Vector2d::Zero(), s.world.room_size.head<2>());
   if (map_mesh_) shown.extend(map_extent_);
-  r.beginFrame(RenderCamera::topDown(shown.center(), widthShown(s, aspect), aspect),
-               style::kBackground, frame_width, frame_height);
+  double width_m = widthShown(s, aspect);
+  if (region && !region->isEmpty()) {
+    shown = *region;
+    width_m = std::max(shown.sizes().x(), shown.sizes().y() * aspect);
+  }
+  r.beginFrame(RenderCamera::topDown(shown.center(), width_m, aspect), style::kBackground,
+               frame_width, frame_height);
   if (map_mesh_) {
     r.drawMesh(*map_mesh_, Pose3::Identity(), {1.0f, 1.0f, 1.0f, 1.0f}, Eigen::Vector3d::Ones(),
                Shading::Unlit);

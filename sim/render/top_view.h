@@ -7,6 +7,8 @@
 
 #include <optional>
 
+#include <Eigen/Geometry>
+
 #include "core/asr/step_record.h"
 #include "core/geometry/occupancy_grid.h"
 #include "sim/render/image.h"
@@ -23,9 +25,11 @@ class TopView {
   TopView(Renderer& renderer, const OccupancyGrid& map, double robot_radius);
 
   // Renders the step at frame_width x frame_height (at most the renderer's size), looking
-  // straight down at the room and the map; world +x points right, +y up. No caption.
+  // straight down at the room and the map, or at `region` (x, y in m) when given (a close-up of
+  // one NBV iteration, paper Fig. 5); world +x points right, +y up. No caption.
   Image render(Renderer& renderer, SceneMeshes& meshes, const StepScene& scene,
-               const StepRecord& step, int frame_width, int frame_height) const;
+               const StepRecord& step, int frame_width, int frame_height,
+               const std::optional<Eigen::AlignedBox2d>& region = std::nullopt) const;
 
   // Metres shown across the frame's width for a frame of this aspect (width / height).
   double widthShown(const Scenario& scenario, double aspect) const;

@@ -25,6 +25,16 @@ void BM_NbvC2Like(benchmark::State& state) {
 }
 BENCHMARK(BM_NbvC2Like)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
+// The same problem with positions rated on 2 threads (same result bit for bit); wall time is
+// the figure here, so it is measured in real time.
+void BM_NbvC2LikeThreads(benchmark::State& state) {
+  NbvProblem pb = randomProblem(c2LikeSpec(), 1);
+  pb.params.threads = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(estimateNbv(pb).best.reward);
+  state.counters["threads"] = pb.params.threads;
+}
+BENCHMARK(BM_NbvC2LikeThreads)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
 void BM_NbvPoses(benchmark::State& state) {
   RandomProblemSpec spec = c2LikeSpec();
   spec.poses = static_cast<int>(state.range(0));
@@ -44,7 +54,9 @@ void BM_NbvObjects(benchmark::State& state) {
 BENCHMARK(BM_NbvObjects)->Arg(1)->Arg(2)->Arg(5)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond);
 
 // Median over random problems of (hierarchical reward / exhaustive reward), both under the
-// exhaustive run's utility normaliser, and of (hierarchical / exhaustive candidates rated).
+// exhaustive run's utility normaliser, and of (hierarchical / exhaustive candidates rated); the
+// exhaustive lattice has the final step's radius (min_spacing) over the whole map
+// (docs/nbv.md, "What candidates rated counts").
 void BM_NbvQuality(benchmark::State& state) {
   const int problems = static_cast<int>(state.range(0));
   std::vector<double> reward_ratio, candidate_ratio;

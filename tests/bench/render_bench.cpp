@@ -1,9 +1,13 @@
 // Cost of one overview-sized frame on llvmpipe and of encoding it as PNG, and of the pictures of
 // one NBV step: the C2 overview with 2100 predicted poses, the top view, a camera image, and a
-// whole C1 step written as four PNGs (docs/rendering.md, docs/benchmarks.md).
+// whole C1 step written as four PNGs; the C2 overview of the ASR loop's own first step; and a
+// whole C1 run with every step's pictures written, with the share of its wall time that goes to
+// rendering and PNG encoding (issue 7 targets; docs/rendering.md, docs/benchmarks.md).
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -11,6 +15,9 @@
 #include <unistd.h>
 
 #include "sim/assets/mesh.h"
+#include "sim/figures/recorded_run.h"
+#include "sim/io/scenario_scene_models.h"
+#include "sim/render/floor_map.h"
 #include "sim/navigation/occupancy_rasterizer.h"
 #include "sim/physics/collision_world.h"
 #include "sim/render/camera_view.h"
@@ -201,6 +208,77 @@ void BM_WriteStepC1(benchmark::State& state) {
   std::filesystem::remove_all(dir);
 }
 BENCHMARK(BM_WriteStepC1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The first NBV step of a real ASR run in C2 (constellation 3, seed 1): the loop's own predicted
+// poses and NBV, not the sample search's.
+struct RealStepC2 {
+  RealStepC2()
+      : scenario(loadCheckedScenario(std::string(ASR_SOURCE_DIR) + "/scenarios/C2.yaml", meshes)),
+        run(recordRun(scenario, 3, learnScenarioSceneModels(scenario), Strategy::Asr, 1, meshes)) {}
+  MeshLibrary meshes;
+  Scenario scenario;
+  RecordedRun run;
+};
+
+// Issue 7 target: at most 150 ms median for this frame, caption column included.
+void BM_StepOverviewC2RealStep(benchmark::State& state) {
+  static RealStepC2 w;
+  if (w.run.steps.empty()) {
+    state.SkipWithError("the C2 run made no NBV step");
+    return;
+  }
+  const int column = captionColumnWidth(kWidth);
+  Renderer renderer(kWidth, kHeight);
+  SceneMeshes meshes(renderer, w.meshes);
+  const StepScene scene{w.scenario, *w.run.constellation,
+                        nbv::nbvParametersFrom(w.scenario.parameters.nbv, w.scenario.robot)};
+  const StepRecord& step = w.run.steps.front();
+  const OverviewView view = stepOverviewView(scene, step, defaultOverviewView(w.scenario),
+                                             static_cast<double>(kWidth - column) / kHeight);
+  for (auto _ : state) {
+    const Image picture =
+        renderStepOverview(renderer, meshes, scene, step, view, kWidth - column, kHeight);
+    benchmark::DoNotOptimize(
+        withCaptionColumn(picture, column, overviewCaption(scene, step), overviewLegend()));
+  }
+  state.counters["poses"] = static_cast<double>(step.predictions.size());
+}
+BENCHMARK(BM_StepOverviewC2RealStep)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A whole ASR run in C1 (constellation 1) as `asr run --snapshots all` does it: the scenario
+// loaded and its models learnt, the snapshot writer made, every step's four pictures and caption
+// written as the loop reports it, then the contact sheet. Issue 7 target: pictures_share
+// (rendering + PNG encoding over the wall time of all of that) at most 0.5; loop_share is the
+// same over the loop's wall time alone (the simulated loop itself takes a few tens of ms).
+void BM_RunC1WithSnapshots(benchmark::State& state) {
+  const std::string dir = (std::filesystem::temp_directory_path() /
+                           ("asr_render_bench_run_" + std::to_string(::getpid())))
+                              .string();
+  double pictures_s = 0, wall_s = 0, loop_s = 0, steps = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    MeshLibrary library;
+    const Scenario scenario =
+        loadCheckedScenario(std::string(ASR_SOURCE_DIR) + "/scenarios/C1.yaml", library);
+    const ism::SceneModelSet models = learnScenarioSceneModels(scenario);
+    const Constellation& c = *scenario.findConstellation(1);
+    SnapshotWriter writer(scenario, c, library, robotFloorMap(scenario, c, library), dir);
+    AsrCallbacks callbacks;
+    callbacks.on_step = [&writer](const StepRecord& step) { writer.writeStep(step); };
+    loop_s = runSearch(scenario, c, models, Strategy::Asr, 1, library, callbacks).wall_time_s;
+    writer.writeContactSheet();
+    wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    pictures_s = writer.timing().render_s + writer.timing().encode_s;
+    steps = writer.timing().steps;
+  }
+  state.counters["pictures_share"] = pictures_s / wall_s;
+  state.counters["loop_share"] = pictures_s / std::max(loop_s, pictures_s);
+  state.counters["pictures_s"] = pictures_s;
+  state.counters["wall_s"] = wall_s;
+  state.counters["steps"] = steps;
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_RunC1WithSnapshots)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1)->Repetitions(3);
 
 }  // namespace
 }  // namespace asr::sim

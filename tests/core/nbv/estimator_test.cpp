@@ -106,8 +106,8 @@ TEST(Estimator, BitForBitDeterministic) {
   EXPECT_EQ(a.steps.size(), b.steps.size());
 }
 
-// The quality goal is a median over problems: the coarse 1 m start can settle in a
-// lesser basin on single problems (81% on seed 5), so the median and a floor are checked.
+// The quality goal is a median over problems: the coarse 0.5 m start can settle in a
+// lesser basin on single problems (74% on seed 4), so the median and a floor are checked.
 TEST(Estimator, CloseToTheExhaustiveOptimum) {
   std::vector<double> ratios;
   for (std::uint64_t seed = 1; seed <= 7; ++seed) {
@@ -125,7 +125,7 @@ TEST(Estimator, CloseToTheExhaustiveOptimum) {
   }
   std::sort(ratios.begin(), ratios.end());
   EXPECT_GE(ratios[ratios.size() / 2], 0.95);
-  EXPECT_GT(ratios.front(), 0.75);
+  EXPECT_GT(ratios.front(), 0.7);
 }
 
 TEST(Estimator, NothingToSeeIsNotFound) {
@@ -148,26 +148,67 @@ TEST(Estimator, UpdateSetMovesTheNextView) {
 }
 
 // The Doubling rule (default): radius start_spacing / 2^k, never below min_spacing, with the
-// step whose radius reaches min_spacing the last one; each later step lies in a box of half the
-// previous side around the previous best.
+// step whose radius reaches min_spacing the last one; each later step lies in a box of side
+// box_radii * r_k around the previous best.
 TEST(Estimator, DoublingRuleHalvesRadiusAndExtent) {
   NbvProblem pb = smallProblem(4);
-  pb.params.position_threshold = 0;  // never converge early: run to min_spacing
-  const NbvResult r = estimateNbv(pb);
+  const NbvResult r = estimateNbv(pb);  // position_threshold 0: runs to min_spacing
   ASSERT_TRUE(r.found);
   const auto& p = pb.params;
-  ASSERT_EQ(r.steps.size(), 5u);  // 1, 0.5, 0.25, 0.125, 0.0625 m
+  ASSERT_EQ(r.steps.size(), 4u);  // 0.5, 0.25, 0.125, 0.0625 m
   for (std::size_t k = 0; k < r.steps.size(); ++k) {
-    EXPECT_DOUBLE_EQ(r.steps[k].hex_radius, p.start_spacing / std::pow(2.0, k));
+    const double radius = p.start_spacing / std::pow(2.0, k);
+    EXPECT_DOUBLE_EQ(r.steps[k].hex_radius, radius);
     if (k == 0) continue;
     const Eigen::Vector2d centre = r.steps[k - 1].best.X_WP.translation().head<2>();
-    const Eigen::Vector2d half = 0.5 * std::pow(0.5, k) * pb.map.size();
+    const double half = 0.5 * p.box_radii * radius;
     for (const auto& xy : r.steps[k].positions)
+      EXPECT_TRUE(((xy - centre).cwiseAbs().array() <= half + 1e-12).all()) << "step " << k;
+  }
+  // box_radii 0: the box of side (map size) / 2^k.
+  pb.params.box_radii = 0;
+  const NbvResult m = estimateNbv(pb);
+  for (std::size_t k = 1; k < m.steps.size(); ++k) {
+    const Eigen::Vector2d centre = m.steps[k - 1].best.X_WP.translation().head<2>();
+    const Eigen::Vector2d half = 0.5 * std::pow(0.5, k) * pb.map.size();
+    for (const auto& xy : m.steps[k].positions)
       EXPECT_TRUE(((xy - centre).cwiseAbs().array() <= half.array() + 1e-12).all()) << "step " << k;
   }
+  EXPECT_GT(m.candidates_rated, r.candidates_rated);
   // Far fewer candidates than the exhaustive lattice at the final radius.
   const NbvResult e = exhaustiveNbv(pb, r.steps.back().hex_radius);
-  EXPECT_LT(r.candidates_rated * 10, e.candidates_rated);
+  EXPECT_LT(r.candidates_rated * 20, e.candidates_rated);
+}
+
+// Rating positions on several threads joins their results in position order: the same result
+// bit for bit as one thread, for both aggregations.
+TEST(Estimator, SameResultBitForBitOnAnyThreadCount) {
+  for (Aggregation a : {Aggregation::WeightedSum, Aggregation::MeanTimesInverseCost}) {
+    NbvProblem pb = smallProblem(6);
+    pb.params.aggregation = a;
+    const NbvResult one = estimateNbv(pb);
+    ASSERT_TRUE(one.found);
+    for (int threads : {2, 3, 7}) {
+      pb.params.threads = threads;
+      const NbvResult many = estimateNbv(pb);
+      EXPECT_EQ(std::memcmp(one.best.X_WP.data(), many.best.X_WP.data(), sizeof(double) * 16), 0);
+      EXPECT_EQ(std::memcmp(&one.best.reward, &many.best.reward, sizeof(double)), 0);
+      EXPECT_EQ(one.best.types, many.best.types);
+      EXPECT_EQ(one.candidates_rated, many.candidates_rated);
+      ASSERT_EQ(one.steps.size(), many.steps.size());
+      for (std::size_t k = 0; k < one.steps.size(); ++k) {
+        EXPECT_EQ(one.steps[k].positions, many.steps[k].positions);
+        EXPECT_EQ(std::memcmp(&one.steps[k].u_max, &many.steps[k].u_max, sizeof(double)), 0);
+      }
+      const NbvResult e1 = exhaustiveNbv(pb, 0.25);
+      pb.params.threads = 1;
+      const NbvResult e0 = exhaustiveNbv(pb, 0.25);
+      EXPECT_EQ(std::memcmp(&e0.best.reward, &e1.best.reward, sizeof(double)), 0);
+    }
+  }
+  NbvParameters bad;
+  bad.threads = 0;
+  EXPECT_THROW(validate(bad), std::invalid_argument);
 }
 
 TEST(Estimator, OriginalSpacingRuleIsSelectable) {

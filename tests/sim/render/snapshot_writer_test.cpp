@@ -1,4 +1,4 @@
-// The step pictures end to end: four files per step and a contact sheet, identical bytes for
+// The step pictures end to end: four pictures and a caption file per step and a contact sheet, identical bytes for
 // identical input, golden images of the overview, the top view and a camera image, and the
 // colours that carry meaning where they belong.
 #include "sim/render/snapshot_writer.h"
@@ -37,19 +37,23 @@ std::string bytesOf(const std::string& path) {
   return s.str();
 }
 
-TEST(SnapshotWriter, WritesFourPicturesPerStepAndAContactSheet) {
+TEST(SnapshotWriter, WritesFourPicturesAndACaptionPerStepAndAContactSheet) {
   auto& f = stepFixture();
   ASSERT_GE(f.steps.size(), 2u);
   const std::string dir = freshDir("files");
   SnapshotWriter writer(f.scenario, *f.constellation, f.meshes, f.map, dir);
   for (const StepRecord& step : f.steps) {
     const auto paths = writer.writeStep(step);
-    ASSERT_EQ(paths.size(), 4u);
+    ASSERT_EQ(paths.size(), 5u);
     const char* kinds[] = {"overview", "top", "left", "right"};
     for (int i = 0; i < 4; ++i) {
       EXPECT_EQ(paths[i], (fs::path(dir) / "snapshots" / snapshotFileName(step.step, kinds[i])).string());
       EXPECT_TRUE(fs::is_regular_file(paths[i])) << paths[i];
     }
+    EXPECT_EQ(paths[4], (fs::path(dir) / "snapshots" / snapshotCaptionFileName(step.step)).string());
+    const std::string caption = bytesOf(paths[4]);
+    EXPECT_EQ(caption.rfind("Step " + std::to_string(step.step), 0), 0u) << caption;
+    EXPECT_NE(caption.find("simulated time"), std::string::npos) << caption;
     EXPECT_EQ(readPng(paths[0]).width, 320);
     EXPECT_EQ(readPng(paths[0]).height, 180);
     EXPECT_EQ(readPng(paths[1]).width, 320);
@@ -69,6 +73,7 @@ TEST(SnapshotWriter, WritesFourPicturesPerStepAndAContactSheet) {
 TEST(SnapshotWriter, FileNamesNumberSteps) {
   EXPECT_EQ(snapshotFileName(3, "top"), "step-03-top.png");
   EXPECT_EQ(snapshotFileName(123, "left"), "step-123-left.png");
+  EXPECT_EQ(snapshotCaptionFileName(4), "step-04-caption.txt");
 }
 
 TEST(SnapshotWriter, SameStepsGiveIdenticalFiles) {

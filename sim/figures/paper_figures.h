@@ -1,0 +1,40 @@
+#pragma once
+// Analogues of the paper's Figs. 4-9 from runs of the shipped scenarios C1 and C2 with the
+// simulated robot (`asr figures`, docs/rendering.md "Figures"). Each figure is one PNG of
+// numbered panels plus a plain-text caption that says what every panel shows and which run it
+// comes from.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sim/render/image.h"
+
+namespace asr::sim {
+
+struct FigureOptions {
+  std::string scenarios_dir = "scenarios";  // holds C1.yaml and C2.yaml
+  std::uint64_t seed = 1;                   // of every run
+  int panel_width = 800;                    // px; panels are 5/8 as high
+};
+
+struct Figure {
+  std::string name;     // "fig4" .. "fig9"
+  Image image;
+  std::string caption;  // several lines of text
+};
+
+// Loads both scenarios (throwing sim::ScenarioError for bad files before any run), runs ASR in
+// constellations 1, 2 (C1) and 3, 4, 5 (C2) and the uninformed search in 1 and 3, and renders
+// the six figures. `progress` (if set) receives one line per run. Throws std::invalid_argument
+// for a panel width below 160 px and std::runtime_error if a run lacks what a figure needs (no
+// NBV step at all).
+std::vector<Figure> makePaperFigures(const FigureOptions& options,
+                                     const std::function<void(const std::string&)>& progress = {});
+
+// Writes DIR/<name>.png and DIR/<name>.txt for every figure (creating DIR) and returns the paths
+// in that order.
+std::vector<std::string> writeFigures(const std::vector<Figure>& figures, const std::string& dir);
+
+}  // namespace asr::sim

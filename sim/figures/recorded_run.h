@@ -1,0 +1,31 @@
+#pragma once
+// One search run kept for the figures (asr figures, docs/rendering.md): the report and every
+// NBV step record the ASR loop handed to its observer. The uninformed search reports no steps;
+// its views are in the report.
+
+#include <cstdint>
+#include <vector>
+
+#include "core/asr/run_report.h"
+#include "core/asr/step_record.h"
+#include "core/ism/ism_model.h"
+#include "core/scenario/scenario.h"
+#include "sim/assets/mesh_loader.h"
+#include "sim/search_run.h"
+
+namespace asr::sim {
+
+struct RecordedRun {
+  const Scenario* scenario = nullptr;
+  const Constellation* constellation = nullptr;
+  Strategy strategy = Strategy::Asr;
+  RunReport report;
+  std::vector<StepRecord> steps;
+};
+
+// Runs `strategy` in constellation `number` of `scenario` (sim::runSearch, every draw from
+// `seed`) and records its steps. Throws std::invalid_argument for an unknown constellation.
+RecordedRun recordRun(const Scenario& scenario, int number, const ism::SceneModelSet& models,
+                      Strategy strategy, std::uint64_t seed, MeshLibrary& meshes);
+
+}  // namespace asr::sim

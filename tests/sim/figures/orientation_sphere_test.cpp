@@ -1,0 +1,64 @@
+// The orientation set of Fig. 4: rated close to the NBV search, drawn around the pivot.
+#include "sim/figures/orientation_sphere.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "core/nbv/candidate_sampling.h"
+#include "sim/render/scene_meshes.h"
+#include "tests/sim/render/golden.h"
+#include "tests/sim/render/step_fixture.h"
+
+namespace asr::sim {
+namespace {
+
+TEST(OrientationSphere, TheChosenOrientationHasTheEstimatorsUtility) {
+  auto& f = testing::stepFixture();
+  const StepScene scene{f.scenario, *f.constellation,
+                        nbv::nbvParametersFrom(f.scenario.parameters.nbv, f.scenario.robot)};
+  const StepRecord& step = f.steps.front();
+  ASSERT_TRUE(step.nbv && !step.nbv->steps.empty() && step.nbv->steps.front().found);
+  const nbv::IterationStep& first = step.nbv->steps.front();
+  const auto rated = rateOrientations(stepProblem(scene, step, f.map),
+                                      first.best.X_WP.translation().head<2>(), first.u_max);
+  EXPECT_EQ(rated.size(),
+            nbv::reachableOrientations(scene.nbv.sphere_samples, scene.nbv.ptu).size());
+  // The estimator's chosen orientation is on the sphere, rated close to the estimator's reward
+  // (not equal: rateView splits the azimuth into heading and pan its own way, which changes the
+  // inverse costs and with them the object set chosen).
+  const Eigen::Vector3d chosen = first.best.X_WP.linear().col(0);
+  const RatedOrientation* match = nullptr;
+  for (const RatedOrientation& o : rated) {
+    if (o.axis.dot(chosen) > 1 - 1e-9) match = &o;
+  }
+  ASSERT_NE(match, nullptr);
+  EXPECT_GT(match->utility, 0.0);
+  EXPECT_NEAR(match->reward, first.best.reward, 0.1 * first.best.reward);
+}
+
+TEST(OrientationSphere, DrawsTheSamplesAndTheChosenArrow) {
+  auto& f = testing::stepFixture();
+  const StepScene scene{f.scenario, *f.constellation,
+                        nbv::nbvParametersFrom(f.scenario.parameters.nbv, f.scenario.robot)};
+  const StepRecord& step = f.steps.front();
+  const nbv::IterationStep& first = step.nbv->steps.front();
+  const auto rated = rateOrientations(stepProblem(scene, step, f.map),
+                                      first.best.X_WP.translation().head<2>(), first.u_max);
+  Renderer renderer(320, 200);
+  SceneMeshes meshes(renderer, f.meshes);
+  const Image image = renderOrientationSphere(renderer, meshes, scene, step, rated,
+                                              defaultOverviewView(f.scenario), 320, 200);
+  EXPECT_EQ(image.width, 320);
+  // The chosen orientation's blue arrow (style::kNextBestView) is drawn.
+  EXPECT_GT(testing::countNear(image, toRgba8({0.1f, 0.3f, 0.95f, 1.0f}), 10), 20);
+
+  StepRecord without = step;
+  without.nbv.reset();
+  EXPECT_THROW(renderOrientationSphere(renderer, meshes, scene, without, rated,
+                                       defaultOverviewView(f.scenario), 320, 200),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace asr::sim
