@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -119,6 +120,23 @@ struct Candidate {
   int voter = -1;
   int pos = 0;  // position in the neighbourhood's scan order, which decides ties
 };
+
+// The back-projection test of one vote against an origin (4.4 step 3, Sec. IV-C): the vote's
+// source, seen from the origin through the vote, must lie within the rater's distance and
+// orientation bounds. Returns the vote's rating, or nothing when it is not accepted (APORater
+// ratings can be negative, so no sentinel value).
+template <class Vote>
+std::optional<double> backProjectionRating(const Vote& cand, const VotedPose& origin,
+                            const Eigen::Matrix3d& R_origin, double r2, const Rater& rater,
+                            bool simple) {
+  if ((cand.p - origin.p).squaredNorm() > r2) return std::nullopt;
+  const double d2 = (origin.p + R_origin * cand.d_FO - cand.src_p).squaredNorm();
+  if (!rater.acceptsDistanceSquared(d2)) return std::nullopt;
+  const Eigen::Quaterniond q_expected = origin.q * cand.q_FO;
+  if (!rater.acceptsAbsDot(std::abs(q_expected.dot(cand.src_q)))) return std::nullopt;
+  const double angle = simple ? 0.0 : q_expected.angularDistance(cand.src_q);
+  return rater.rate(cand.weight, d2, angle);
+}
 
 // Consecutive candidates of one voter in a neighbourhood (cands[begin, end)) with bounds that
 // let an origin reject them all at once: a voter's whole run, or a chunk of it.
@@ -538,13 +556,9 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
           if (cand.member == origin.member) continue;
           // with SimpleRater the rating is the weight: a lighter or equal vote cannot replace
           if (simple && best_voter[cand.member] >= 0 && cand.weight <= best[cand.member]) continue;
-          if ((cand.p - origin.p).squaredNorm() > r2) continue;
-          const double d2 = (origin.p + R_origin * cand.d_FO - cand.src_p).squaredNorm();
-          if (!rater.acceptsDistanceSquared(d2)) continue;
-          const Eigen::Quaterniond q_expected = origin.q * cand.q_FO;
-          if (!rater.acceptsAbsDot(std::abs(q_expected.dot(cand.src_q)))) continue;
-          const double angle = simple ? 0.0 : q_expected.angularDistance(cand.src_q);
-          const double rating = rater.rate(cand.weight, d2, angle);
+          const auto accepted = backProjectionRating(cand, origin, R_origin, r2, rater, simple);
+          if (!accepted) continue;
+          const double rating = *accepted;
           if (rating > best[cand.member]) {
             best[cand.member] = rating;
             best_voter[cand.member] = cand.voter;
@@ -591,27 +605,25 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
             if (!alive[r]) continue;
             const Eigen::Vector3d& offset = offsets[r];
             for (int h = r == 0 ? 0 : runs[r - 1].chunk_end; h < run.chunk_end; ++h) {
-            const VoterRun& chunk = chunks[h];
-            if (best_voter[m] >= 0 && chunk.top == best[m] && chunk.first_pos > best_pos[m]) break;
-            if (!chunk.mayMatchOffset(offset, r_max) || !chunk.mayAccept(origin.p, r_max))
-              continue;
-            for (int i = chunk.begin; i < chunk.end; ++i) {
-              const Candidate& cand = cands[i];
-              if (best_voter[m] >= 0 && cand.top == best[m] && cand.pos > best_pos[m]) break;
-              if ((cand.p - origin.p).squaredNorm() > r2) continue;
-              const double d2 = (origin.p + R_origin * cand.d_FO - cand.src_p).squaredNorm();
-              if (!rater.acceptsDistanceSquared(d2)) continue;
-              const Eigen::Quaterniond q_expected = origin.q * cand.q_FO;
-              if (!rater.acceptsAbsDot(std::abs(q_expected.dot(cand.src_q)))) continue;
-              const double angle = simple ? 0.0 : q_expected.angularDistance(cand.src_q);
-              const double rating = rater.rate(cand.weight, d2, angle);
-              // equal ratings go to the vote scanned first, as in a scan in neighbourhood order
-              if (rating > best[m] || (rating == best[m] && cand.pos < best_pos[m])) {
-                best[m] = rating;
-                best_voter[m] = cand.voter;
-                best_pos[m] = cand.pos;
+              const VoterRun& chunk = chunks[h];
+              if (best_voter[m] >= 0 && chunk.top == best[m] && chunk.first_pos > best_pos[m])
+                break;
+              if (!chunk.mayMatchOffset(offset, r_max) || !chunk.mayAccept(origin.p, r_max))
+                continue;
+              for (int i = chunk.begin; i < chunk.end; ++i) {
+                const Candidate& cand = cands[i];
+                if (best_voter[m] >= 0 && cand.top == best[m] && cand.pos > best_pos[m]) break;
+                const auto accepted =
+                    backProjectionRating(cand, origin, R_origin, r2, rater, simple);
+                if (!accepted) continue;
+                const double rating = *accepted;
+                // equal ratings go to the vote scanned first, as in a scan in neighbourhood order
+                if (rating > best[m] || (rating == best[m] && cand.pos < best_pos[m])) {
+                  best[m] = rating;
+                  best_voter[m] = cand.voter;
+                  best_pos[m] = cand.pos;
+                }
               }
-            }
             }
           }
           if (best_voter[m] >= 0 && best[m] >= reach_cap[m]) continue;

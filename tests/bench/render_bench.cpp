@@ -137,15 +137,16 @@ StepWorld& c2() {
 }
 
 // The step overview as written: picture, framing and caption column, 1280 x 720.
-void BM_StepOverviewC2(benchmark::State& state) {
-  StepWorld& w = c2();
+// One step overview of `step` at kWidth x kHeight with its caption column, per iteration.
+void renderStepOverviewLoop(benchmark::State& state, const Scenario& scenario,
+                            const Constellation& constellation, MeshLibrary& mesh_library,
+                            const StepRecord& step) {
   const int column = captionColumnWidth(kWidth);
   Renderer renderer(kWidth, kHeight);
-  SceneMeshes meshes(renderer, w.meshes);
-  const StepScene scene{w.scenario, w.constellation,
-                        nbv::nbvParametersFrom(w.scenario.parameters.nbv, w.scenario.robot)};
-  const StepRecord& step = w.steps.front();
-  const OverviewView view = stepOverviewView(scene, step, defaultOverviewView(w.scenario),
+  SceneMeshes meshes(renderer, mesh_library);
+  const StepScene scene{scenario, constellation,
+                        nbv::nbvParametersFrom(scenario.parameters.nbv, scenario.robot)};
+  const OverviewView view = stepOverviewView(scene, step, defaultOverviewView(scenario),
                                              static_cast<double>(kWidth - column) / kHeight);
   for (auto _ : state) {
     const Image picture =
@@ -154,6 +155,11 @@ void BM_StepOverviewC2(benchmark::State& state) {
         withCaptionColumn(picture, column, overviewCaption(scene, step), overviewLegend()));
   }
   state.counters["poses"] = static_cast<double>(step.predictions.size());
+}
+
+void BM_StepOverviewC2(benchmark::State& state) {
+  StepWorld& w = c2();
+  renderStepOverviewLoop(state, w.scenario, w.constellation, w.meshes, w.steps.front());
 }
 BENCHMARK(BM_StepOverviewC2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -227,21 +233,7 @@ void BM_StepOverviewC2RealStep(benchmark::State& state) {
     state.SkipWithError("the C2 run made no NBV step");
     return;
   }
-  const int column = captionColumnWidth(kWidth);
-  Renderer renderer(kWidth, kHeight);
-  SceneMeshes meshes(renderer, w.meshes);
-  const StepScene scene{w.scenario, *w.run.constellation,
-                        nbv::nbvParametersFrom(w.scenario.parameters.nbv, w.scenario.robot)};
-  const StepRecord& step = w.run.steps.front();
-  const OverviewView view = stepOverviewView(scene, step, defaultOverviewView(w.scenario),
-                                             static_cast<double>(kWidth - column) / kHeight);
-  for (auto _ : state) {
-    const Image picture =
-        renderStepOverview(renderer, meshes, scene, step, view, kWidth - column, kHeight);
-    benchmark::DoNotOptimize(
-        withCaptionColumn(picture, column, overviewCaption(scene, step), overviewLegend()));
-  }
-  state.counters["poses"] = static_cast<double>(step.predictions.size());
+  renderStepOverviewLoop(state, w.scenario, *w.run.constellation, w.meshes, w.run.steps.front());
 }
 BENCHMARK(BM_StepOverviewC2RealStep)->Unit(benchmark::kMillisecond)->UseRealTime();
 
