@@ -22,11 +22,15 @@ void writePng(const Image& image, const std::string& path) {
   // cv::Mat does not take const data; the conversion below only reads it.
   const cv::Mat rgba(image.height, image.width, CV_8UC4,
                      const_cast<std::uint8_t*>(image.rgba.data()));
-  cv::Mat bgra;
-  cv::cvtColor(rgba, bgra, cv::COLOR_RGBA2BGRA);
+  // An opaque image is written without its alpha channel: the same pixels, a quarter less data
+  // for zlib to compress (most pictures are opaque; readPng gives them alpha 255 again).
+  bool opaque = true;
+  for (std::size_t i = 3; i < image.rgba.size() && opaque; i += 4) opaque = image.rgba[i] == 255;
+  cv::Mat bgr;
+  cv::cvtColor(rgba, bgr, opaque ? cv::COLOR_RGBA2BGR : cv::COLOR_RGBA2BGRA);
   std::vector<std::uint8_t> bytes;
   try {
-    if (!cv::imencode(".png", bgra, bytes)) {
+    if (!cv::imencode(".png", bgr, bytes)) {
       throw std::runtime_error("writePng: PNG encoding failed for " + path);
     }
   } catch (const cv::Exception& e) {

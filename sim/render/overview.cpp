@@ -77,13 +77,12 @@ void drawWorld(Renderer& r, SceneMeshes& m, const Scenario& s, const Constellati
 
 void drawRobot(Renderer& r, SceneMeshes& m, const Scenario& s, const RobotConfiguration& config,
                const std::optional<Rgba>& frustum_color) {
-  const std::string dir = projectAssetDir() + "/robot/";
   const Pose3 X_WR = basePose(config);
-  r.drawMesh(m.mesh(dir + "mild_base.obj"), X_WR, kRobotColor);
+  r.drawMesh(m.robotPart(RobotPart::Base), X_WR, kRobotColor);
   const Pose3 X_WT = X_WR * Eigen::Translation3d(s.robot.mount.ptu_position_R);
-  r.drawMesh(m.mesh(dir + "ptu.obj"), X_WT * panTiltRotation(config.pan, config.tilt), kPtuColor);
+  r.drawMesh(m.robotPart(RobotPart::Ptu), X_WT * panTiltRotation(config.pan, config.tilt), kPtuColor);
   const CameraPoses cams = cameraPoses(s.robot.mount, config);
-  r.drawMesh(m.mesh(dir + "stereo_camera.obj"), cams.X_WP, kPtuColor);
+  r.drawMesh(m.robotPart(RobotPart::StereoCamera), cams.X_WP, kPtuColor);
   if (!frustum_color) return;
   for (const Pose3* X : {&cams.X_WL, &cams.X_WRc})
     r.drawLines(frustumEdges(Frustum(*X, s.robot.frustum)), *frustum_color, 2.0f);

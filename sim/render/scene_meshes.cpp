@@ -5,7 +5,11 @@ namespace asr::sim {
 std::string projectAssetDir() { return ASR_ASSET_DIR; }
 
 SceneMeshes::SceneMeshes(Renderer& renderer, MeshLibrary& library)
-    : renderer_(renderer), library_(library) {}
+    : renderer_(renderer), library_(library) {
+  const std::string dir = projectAssetDir() + "/robot/";
+  robot_parts_ = {mesh(dir + "mild_base.obj"), mesh(dir + "ptu.obj"),
+                  mesh(dir + "stereo_camera.obj")};
+}
 
 MeshId SceneMeshes::unitBox() {
   const std::string key = "<unit box>";

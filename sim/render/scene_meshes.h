@@ -2,6 +2,7 @@
 // The meshes of one scenario uploaded to one renderer, each once: object types, mesh furniture,
 // the robot's parts and a unit box for box-shaped parts.
 
+#include <array>
 #include <map>
 #include <string>
 
@@ -14,12 +15,18 @@ namespace asr::sim {
 // Folder of the project's own meshes (robot parts), compiled in as <source>/assets.
 std::string projectAssetDir();
 
+// The robot's parts, each a mesh of assets/robot/.
+enum class RobotPart { Base, Ptu, StereoCamera };
+
 class SceneMeshes {
  public:
+  // Loads and uploads the robot's parts at once, which every picture draws, so that no picture
+  // of a run pays for reading their files.
   SceneMeshes(Renderer& renderer, MeshLibrary& library);
 
   MeshId unitBox();                            // 1 x 1 x 1 m, centred on its origin
   MeshId mesh(const std::string& path);        // any mesh file, uploaded on first use
+  MeshId robotPart(RobotPart part) const { return robot_parts_[static_cast<int>(part)]; }
   // The object type's mesh; a type without one is a box of its size (origin at its bottom face),
   // returned as the unit box plus the scale and offset to draw it with.
   struct Drawable {
@@ -34,6 +41,7 @@ class SceneMeshes {
   Renderer& renderer_;
   MeshLibrary& library_;
   std::map<std::string, MeshId> uploaded_;
+  std::array<MeshId, 3> robot_parts_{};
 };
 
 }  // namespace asr::sim

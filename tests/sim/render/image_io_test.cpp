@@ -77,12 +77,20 @@ TEST_F(ImageIo, LeavesOnlyTheTargetFile) {
   EXPECT_EQ(readPng(path("only.png")).width, 5);
 }
 
-TEST_F(ImageIo, FileIsBgraOnDiskLikeOpenCvExpects) {
-  Image red(2, 2, {255, 0, 0, 255});
-  writePng(red, path("red.png"));
-  const cv::Mat loaded = cv::imread(path("red.png"), cv::IMREAD_UNCHANGED);
-  ASSERT_EQ(loaded.type(), CV_8UC4);
-  EXPECT_EQ(loaded.at<cv::Vec4b>(0, 0), cv::Vec4b(0, 0, 255, 255));
+TEST_F(ImageIo, OpaqueImagesAreBgrOnDiskTranslucentOnesBgra) {
+  writePng(Image(2, 2, {255, 0, 0, 255}), path("red.png"));
+  const cv::Mat opaque = cv::imread(path("red.png"), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(opaque.type(), CV_8UC3);
+  EXPECT_EQ(opaque.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 255));
+  EXPECT_EQ(readPng(path("red.png")).at(1, 1), (Rgba8{255, 0, 0, 255}));
+
+  Image half(2, 2, {255, 0, 0, 255});
+  half.rgba[3] = 128;  // one translucent pixel keeps the alpha channel
+  writePng(half, path("half.png"));
+  const cv::Mat translucent = cv::imread(path("half.png"), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(translucent.type(), CV_8UC4);
+  EXPECT_EQ(translucent.at<cv::Vec4b>(0, 0), cv::Vec4b(0, 0, 255, 128));
+  EXPECT_EQ(readPng(path("half.png")).at(0, 0), (Rgba8{255, 0, 0, 128}));
 }
 
 TEST_F(ImageIo, ReadsRgbAndGreyFilesAsOpaqueRgba) {
