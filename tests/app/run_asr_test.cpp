@@ -75,7 +75,9 @@ TEST(RunAsr, WritesRunJsonAndTheTransitionLog) {
     for (const char* key : {"state", "machine", "outcome", "next", "sim_time_s", "wall_time_s",
                             "sim_duration_s", "wall_duration_s", "detail"})
       EXPECT_TRUE(log[i].contains(key)) << i << " " << key;
-    if (i > 0) EXPECT_EQ(log[i]["state"], log[i - 1]["next"]) << i;
+    if (i > 0) {
+      EXPECT_EQ(log[i]["state"], log[i - 1]["next"]) << i;
+    }
   }
   // One progress line per transition on stderr.
   std::size_t lines = 0;
