@@ -1,6 +1,6 @@
+#include "sim/render/printf_format.h"
 #include "sim/render/snapshot_captions.h"
 
-#include <cstdio>
 
 #include "core/geometry/angles.h"
 #include "sim/render/snapshot_style.h"
@@ -8,12 +8,6 @@
 
 namespace asr::sim {
 namespace {
-
-std::string format(const char* fmt, auto... args) {
-  char buffer[256];
-  std::snprintf(buffer, sizeof buffer, fmt, args...);
-  return buffer;
-}
 
 std::string joined(const std::vector<std::string>& items, const std::string& none) {
   if (items.empty()) return none;
@@ -53,15 +47,15 @@ void append(std::vector<TextLine>& to, const std::vector<TextLine>& more) {
 }
 
 std::vector<TextLine> header(const StepRecord& step, const std::string& what) {
-  return {TextLine(format("Step %d  |  %s", step.step, what.c_str())),
-          TextLine(format("state %s", step.state.c_str())),
-          TextLine(format("simulated time %.1f s", step.sim_time_s))};
+  return {TextLine(textf("Step %d  |  %s", step.step, what.c_str())),
+          TextLine(textf("state %s", step.state.c_str())),
+          TextLine(textf("simulated time %.1f s", step.sim_time_s))};
 }
 
 std::vector<TextLine> configuration(const std::string& name, const RobotConfiguration& c) {
-  return {TextLine(format("%s (%.2f, %.2f) m, heading %.0f deg", name.c_str(), c.x, c.y,
-                          radToDeg(c.heading))),
-          TextLine(format("  pan %.0f deg, tilt %.0f deg", radToDeg(c.pan), radToDeg(c.tilt)))};
+  return {TextLine(textf("%s (%.2f, %.2f) m, heading %.0f deg", name.c_str(), c.x, c.y,
+                         radToDeg(c.heading))),
+          TextLine(textf("  pan %.0f deg, tilt %.0f deg", radToDeg(c.pan), radToDeg(c.tilt)))};
 }
 
 Rgba8 swatch(const Rgba& c) { return toRgba8(c); }
@@ -73,13 +67,13 @@ std::vector<TextLine> overviewCaption(const StepScene& scene, const StepRecord& 
   append(lines, wrapped("searched", step.searched_types, "-"));
   if (step.nbv && step.nbv->found) {
     const nbv::RatedView& v = step.nbv->best;
-    lines.emplace_back(format("NBV utility %.3f, reward %.3f", v.utility, v.reward),
+    lines.emplace_back(textf("NBV utility %.3f, reward %.3f", v.utility, v.reward),
                        swatch(style::kNextBestView));
     lines.emplace_back("inverse costs:");
-    lines.emplace_back(format("  base %.2f, rotation %.2f", v.costs.base_distance,
-                              v.costs.base_rotation));
-    lines.emplace_back(format("  pan %.2f, tilt %.2f, recognition %.2f", v.costs.pan,
-                              v.costs.tilt, v.recognition));
+    lines.emplace_back(textf("  base %.2f, rotation %.2f", v.costs.base_distance,
+                             v.costs.base_rotation));
+    lines.emplace_back(textf("  pan %.2f, tilt %.2f, recognition %.2f", v.costs.pan,
+                             v.costs.tilt, v.recognition));
   } else {
     lines.emplace_back(step.nbv ? "NBV: no view with any utility" : "NBV: not estimated");
   }
@@ -89,16 +83,16 @@ std::vector<TextLine> overviewCaption(const StepScene& scene, const StepRecord& 
       inside += nbv->contains(p.X_WO.translation(), scene.nbv.stereo_mode) ? 1 : 0;
     }
   }
-  lines.emplace_back(format("predicted poses %zu, %d in the NBV", step.predictions.size(),
-                            inside));
-  lines.emplace_back(format("active lines of sight %d", step.predictions.lineCounts().active));
+  lines.emplace_back(textf("predicted poses %zu, %d in the NBV", step.predictions.size(),
+                           inside));
+  lines.emplace_back(textf("active lines of sight %d", step.predictions.lineCounts().active));
   append(lines, wrapped("detected", names(step.detected), "nothing"));
-  lines.emplace_back(format("found so far %zu", step.found.size()));
+  lines.emplace_back(textf("found so far %zu", step.found.size()));
   for (const SceneSnapshot& s : step.scenes) {
-    lines.emplace_back(format("scene %s: confidence %.2f%s", s.name.c_str(), s.confidence,
-                              s.complete ? ", complete" : ""),
+    lines.emplace_back(textf("scene %s: confidence %.2f%s", s.name.c_str(), s.confidence,
+                             s.complete ? ", complete" : ""),
                        swatch(style::relationColor(static_cast<int>(s.matched.size()), s.missing)));
-    lines.emplace_back(format("  %zu matched, %d missing", s.matched.size(), s.missing));
+    lines.emplace_back(textf("  %zu matched, %d missing", s.matched.size(), s.missing));
   }
   return lines;
 }
@@ -119,8 +113,8 @@ std::vector<TextLine> topViewCaption(const StepRecord& step) {
   append(lines, configuration("before ", step.before));
   if (step.nbv && step.nbv->found) {
     append(lines, configuration("NBV    ", step.nbv->best.configuration));
-    lines.emplace_back(format("%zu iterations, %zu views rated", step.nbv->steps.size(),
-                              step.nbv->candidates_rated));
+    lines.emplace_back(textf("%zu iterations, %zu views rated", step.nbv->steps.size(),
+                             step.nbv->candidates_rated));
   }
   append(lines, configuration("reached", step.reached));
   return lines;
@@ -131,8 +125,8 @@ std::vector<TextLine> topViewLegend(const StepRecord& step) {
   if (step.nbv) {
     for (std::size_t k = 0; k < step.nbv->steps.size(); ++k) {
       const nbv::IterationStep& it = step.nbv->steps[k];
-      lines.emplace_back(format("iteration %zu: r %.3f m, %zu positions", k, it.hex_radius,
-                                it.positions.size()),
+      lines.emplace_back(textf("iteration %zu: r %.3f m, %zu positions", k, it.hex_radius,
+                               it.positions.size()),
                          swatch(style::iterationColor(k)));
     }
     lines.emplace_back("  large dot: its best position and view");
@@ -146,14 +140,14 @@ std::vector<TextLine> topViewLegend(const StepRecord& step) {
 }
 
 std::vector<TextLine> cameraCaption(const StepRecord& step, const std::string& which) {
-  return {TextLine(format("Step %d  |  %s camera at the reached view", step.step, which.c_str())),
+  return {TextLine(textf("Step %d  |  %s camera at the reached view", step.step, which.c_str())),
           TextLine("detected: " + joined(names(step.detected), "nothing"))};
 }
 
 std::string contactSheetLabel(const StepRecord& step) {
-  std::string label = format("Step %d  %s  t = %.0f s", step.step, step.state.c_str(),
-                             step.sim_time_s);
-  if (step.nbv && step.nbv->found) label += format("  U = %.2f", step.nbv->best.utility);
+  std::string label = textf("Step %d  %s  t = %.0f s", step.step, step.state.c_str(),
+                            step.sim_time_s);
+  if (step.nbv && step.nbv->found) label += textf("  U = %.2f", step.nbv->best.utility);
   return label + "  detected: " + joined(names(step.detected), "-");
 }
 

@@ -10,21 +10,18 @@
 #include <stdexcept>
 
 namespace asr::testing {
-namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-}  // namespace
 
 std::string makeTempDir() {
   std::string pattern = (std::filesystem::temp_directory_path() / "asr-cli-XXXXXX").string();
   if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
   return pattern;
+}
+
+std::string readTextFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 CliResult runCli(const std::string& args) {
@@ -34,8 +31,8 @@ CliResult runCli(const std::string& args) {
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(dir + "/out");
-  r.err = slurp(dir + "/err");
+  r.out = readTextFile(dir + "/out");
+  r.err = readTextFile(dir + "/err");
   std::filesystem::remove_all(dir);
   return r;
 }

@@ -13,6 +13,9 @@ struct CliResult {
 
 CliResult runCli(const std::string& args);
 
+// The whole content of a text file ("" when it cannot be read).
+std::string readTextFile(const std::string& path);
+
 // A fresh empty folder below the system's temporary directory.
 std::string makeTempDir();
 

@@ -4,20 +4,11 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "tests/app/cli_runner.h"
 
 namespace asr::testing {
 namespace {
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 int lineCount(const std::string& text) {
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
@@ -33,14 +24,14 @@ TEST(ExperimentsCommand, WritesTablesOneToThreeAndEveryRun) {
     EXPECT_NE(r.out.find(out + "/" + f), std::string::npos) << f;
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
   }
-  const std::string md = readFile(out + "/experiments.md");
+  const std::string md = readTextFile(out + "/experiments.md");
   EXPECT_NE(md.find("| Views (paper) | 69 | 7 | 117 | 6 |"), std::string::npos) << md;
   EXPECT_NE(md.find("## Table II"), std::string::npos);
   EXPECT_NE(md.find("## Table III"), std::string::npos);
-  EXPECT_EQ(lineCount(readFile(out + "/table1.csv")), 1 + 4);
-  EXPECT_EQ(lineCount(readFile(out + "/table2.csv")), 1 + 5);
-  EXPECT_EQ(lineCount(readFile(out + "/runs.csv")), 1 + 5 * 2);  // 5 constellations x 2
-  const std::string runs = readFile(out + "/runs.csv");
+  EXPECT_EQ(lineCount(readTextFile(out + "/table1.csv")), 1 + 4);
+  EXPECT_EQ(lineCount(readTextFile(out + "/table2.csv")), 1 + 5);
+  EXPECT_EQ(lineCount(readTextFile(out + "/runs.csv")), 1 + 5 * 2);  // 5 constellations x 2
+  const std::string runs = readTextFile(out + "/runs.csv");
   for (const char* run : {"C1,1,asr,", "C1,1,us,", "C1,2,us,", "C2,3,asr,", "C2,5,us,"})
     EXPECT_NE(runs.find(run), std::string::npos) << run;
   EXPECT_NE(r.err.find("asr experiments: C2 constellation 5 us: "), std::string::npos) << r.err;
