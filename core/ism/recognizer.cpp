@@ -108,6 +108,13 @@ struct VotedPose {
   bool self_vote = false;
 };
 
+// What the scans of a neighbourhood read first of each vote: where it votes, its member and weight.
+struct ScanVote {
+  Eigen::Vector3d p;  // voted reference position
+  double weight = 1.0;
+  int member = -1;
+};
+
 // A neighbourhood vote with just what the back-projection test reads, for a compact scan.
 struct Candidate {
   Eigen::Vector3d p;  // voted reference position
@@ -125,14 +132,14 @@ struct Candidate {
 // source, seen from the origin through the vote, must lie within the rater's distance and
 // orientation bounds. Returns the vote's rating, or nothing when it is not accepted (APORater
 // ratings can be negative, so no sentinel value).
-template <class Vote>
-std::optional<double> backProjectionRating(const Vote& cand, const VotedPose& origin,
-                            const Eigen::Matrix3d& R_origin, double r2, const Rater& rater,
-                            bool simple) {
-  if ((cand.p - origin.p).squaredNorm() > r2) return std::nullopt;
-  const double d2 = (origin.p + R_origin * cand.d_FO - cand.src_p).squaredNorm();
+std::optional<double> backProjectionRating(const Candidate& cand, const Eigen::Vector3d& origin_p,
+                                           const Eigen::Quaterniond& origin_q,
+                                           const Eigen::Matrix3d& R_origin, double r2,
+                                           const Rater& rater, bool simple) {
+  if ((cand.p - origin_p).squaredNorm() > r2) return std::nullopt;
+  const double d2 = (origin_p + R_origin * cand.d_FO - cand.src_p).squaredNorm();
   if (!rater.acceptsDistanceSquared(d2)) return std::nullopt;
-  const Eigen::Quaterniond q_expected = origin.q * cand.q_FO;
+  const Eigen::Quaterniond q_expected = origin_q * cand.q_FO;
   if (!rater.acceptsAbsDot(std::abs(q_expected.dot(cand.src_q)))) return std::nullopt;
   const double angle = simple ? 0.0 : q_expected.angularDistance(cand.src_q);
   return rater.rate(cand.weight, d2, angle);
@@ -373,6 +380,7 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
   }
 
   voted_poses += static_cast<int>(voted.size());
+  const bool simple = rater.type() == RaterType::Simple;
 
   // the order in which a bin tries origins: by voter key, within a key by descending weight.
   // Equal weights keep the order that the original's unstable std::sort by weight leaves
@@ -386,22 +394,44 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
             [&](int a, int b) { return voted[a].weight > voted[b].weight; });
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return voted[a].rank < voted[b].rank; });
-  {
-    std::vector<VotedPose> sorted;
-    sorted.reserve(voted.size());
-    for (const int i : order) sorted.push_back(voted[i]);
-    voted = std::move(sorted);
-  }
   VotingSpace space(params.sensitivity);
-  for (int i = 0; i < static_cast<int>(voted.size()); ++i) space.insert(voted[i].p, i);
+  for (int i = 0; i < static_cast<int>(order.size()); ++i) space.insert(voted[order[i]].p, i);
   space.sortBins();
+
+  // The votes in scan order: bins ascending by (x, y, z), within a bin in the origin order above.
+  // A 3x3x3 neighbourhood read bin by bin (dx, dy, dz ascending) visits its votes in this order,
+  // so a bin's votes are one range of these arrays and a neighbourhood is nine ranges (the three
+  // bins along z are adjacent in the order). Positions in it decide ties like the original's scan.
+  const std::vector<VotingSpace::Bin>& bins = space.bins();
+  const int n_voted = static_cast<int>(voted.size());
+  std::vector<ScanVote> scan;                // hot part: read for every neighbourhood vote
+  std::vector<Candidate> scan_cands;         // what the back-projection test reads
+  std::vector<Eigen::Quaterniond> scan_q;    // voted reference orientation (origins)
+  std::vector<char> scan_self;               // self-vote flag
+  std::vector<int> bin_start(bins.size() + 1);
+  scan.reserve(n_voted);
+  scan_cands.reserve(n_voted);
+  scan_q.reserve(n_voted);
+  scan_self.reserve(n_voted);
+  for (int b = 0; b < static_cast<int>(bins.size()); ++b) {
+    bin_start[b] = static_cast<int>(scan.size());
+    for (const int item : bins[b].items) {
+      const VotedPose& v = voted[order[item]];
+      const int s = static_cast<int>(scan.size());
+      scan.push_back(ScanVote{v.p, v.weight, v.member});
+      scan_cands.push_back(Candidate{v.p, v.d_FO, v.src_p, v.q_FO, v.src_q, v.weight,
+                                     topRating(v.weight, simple), v.voter, s});
+      scan_q.push_back(v.q);
+      scan_self.push_back(v.self_vote ? 1 : 0);
+    }
+  }
+  bin_start[bins.size()] = n_voted;
 
   const int n_members = static_cast<int>(ism.members.size());
   const double r2 = rater.maxDistanceSquared();
-  const bool simple = rater.type() == RaterType::Simple;
   const double r_max = std::sqrt(r2);
-  std::vector<double> reach_cap(n_members);
-  std::vector<int> neighbourhood;
+  std::vector<int> neighbourhood;                 // scan positions, for the grouped search
+  std::vector<std::pair<int, int>> ranges;        // the neighbourhood as ranges of scan positions
   std::vector<int> first_pos(voters.size(), -1);  // per voter, -1 outside the current bin
   std::vector<int> run_size(voters.size());
   std::vector<int> run_fill(voters.size());
@@ -411,8 +441,6 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
   std::vector<VoterRun> runs;    // one per voter in the neighbourhood
   std::vector<VoterRun> chunks;  // the runs cut into pieces of at most kChunkLength
   std::vector<int> run_begin(n_members + 1);
-  std::vector<char> alive;                // per run, for the current origin
-  std::vector<Eigen::Vector3d> offsets;  // per live run: its voter in the origin's frame
   std::vector<double> cap(n_members);
   std::vector<double> best(n_members);
   std::vector<int> best_voter(n_members);
@@ -423,20 +451,34 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
   for (int m = 0; m < n_members; ++m) member_order[m] = m;
   std::vector<Result> out;
 
-  for (const VotingSpace::Bin& bin : space.bins()) {
+  for (int b = 0; b < static_cast<int>(bins.size()); ++b) {
+    const VotingSpace::Bin& bin = bins[b];
     // the votes of the 3x3x3 bins around this one hold every vote within √3/2·b of its votes
-    neighbourhood.clear();
+    ranges.clear();
+    int n = 0;
     for (int dx = -1; dx <= 1; ++dx) {
       for (int dy = -1; dy <= 1; ++dy) {
+        int first = -1;
+        int last = -1;
         for (int dz = -1; dz <= 1; ++dz) {
-          const std::vector<int>* items = space.find(bin.coords + Eigen::Vector3i(dx, dy, dz));
-          if (items) neighbourhood.insert(neighbourhood.end(), items->begin(), items->end());
+          const int k = space.findIndex(bin.coords + Eigen::Vector3i(dx, dy, dz));
+          if (k < 0) continue;
+          if (first < 0) first = k;
+          last = k;
         }
+        if (first < 0) continue;
+        ranges.emplace_back(bin_start[first], bin_start[last + 1]);
+        n += bin_start[last + 1] - bin_start[first];
       }
     }
-    const int n = static_cast<int>(neighbourhood.size());
     // small bins are scanned directly; the grouping below pays off only for large ones
     const bool direct = static_cast<double>(bin.items.size()) * n <= kDirectScanWork;
+    neighbourhood.clear();
+    if (!direct) {
+      for (const auto& [begin, end] : ranges) {
+        for (int s = begin; s < end; ++s) neighbourhood.push_back(s);
+      }
+    }
 
     // The neighbourhood regrouped into runs of one voter's votes: by member, by descending weight,
     // by the voter's first position in scan order, and by scan order within a run. Which vote of
@@ -445,7 +487,7 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
     // that cannot hold an accepted vote or cannot beat the best found.
     seen.clear();
     for (int pos = 0; pos < (direct ? 0 : n); ++pos) {
-      const int v = voted[neighbourhood[pos]].voter;
+      const int v = scan_cands[neighbourhood[pos]].voter;
       if (first_pos[v] < 0) {
         first_pos[v] = pos;
         run_size[v] = 0;
@@ -467,22 +509,23 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
     }
     grouped.resize(direct ? 0 : n);
     for (int pos = 0; pos < static_cast<int>(grouped.size()); ++pos) {
-      grouped[run_fill[voted[neighbourhood[pos]].voter]++] = pos;
+      grouped[run_fill[scan_cands[neighbourhood[pos]].voter]++] = pos;
     }
     cands.clear();
     runs.clear();
     chunks.clear();
     for (const int pos : grouped) {
-      const VotedPose& v = voted[neighbourhood[pos]];
-      const double top = topRating(v.weight, simple);
+      const Candidate& v = scan_cands[neighbourhood[pos]];
+      const int member = scan[neighbourhood[pos]].member;
+      const double top = v.top;
       const double rho = v.d_FO.norm();
       const bool new_run = runs.empty() || cands.back().voter != v.voter;
       if (new_run) {
-        runs.push_back(VoterRun{static_cast<int>(cands.size()), 0, v.member, top, pos, v.p, v.p,
+        runs.push_back(VoterRun{static_cast<int>(cands.size()), 0, member, top, pos, v.p, v.p,
                                 v.src_p, rho, rho, 0, v.d_FO, v.d_FO});
       }
       if (new_run || chunks.back().end - chunks.back().begin == kChunkLength) {
-        chunks.push_back(VoterRun{static_cast<int>(cands.size()), 0, v.member, top, pos, v.p, v.p,
+        chunks.push_back(VoterRun{static_cast<int>(cands.size()), 0, member, top, pos, v.p, v.p,
                                   v.src_p, rho, rho, 0, v.d_FO, v.d_FO});
       }
       runs.back().chunk_end = static_cast<int>(chunks.size());
@@ -495,8 +538,8 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
         run->d_lo = run->d_lo.cwiseMin(v.d_FO);
         run->d_hi = run->d_hi.cwiseMax(v.d_FO);
       }
-      cands.push_back(
-          Candidate{v.p, v.d_FO, v.src_p, v.q_FO, v.src_q, v.weight, top, v.voter, pos});
+      cands.push_back(v);
+      cands.back().pos = pos;
     }
     for (const int v : seen) first_pos[v] = -1;
     std::fill(run_begin.begin(), run_begin.end(), static_cast<int>(runs.size()));
@@ -504,37 +547,37 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
     for (int m = n_members - 1; m >= 0; --m) {
       run_begin[m] = std::min(run_begin[m], run_begin[m + 1]);
     }
-    alive.resize(runs.size());
-    offsets.resize(runs.size());
 
     // An upper bound of what each other member can add to an origin's weight: its heaviest vote
     // in the neighbourhood (a rating never exceeds (w - 1) + 1), or 0 when it has none or only
     // negative ones. Floating-point addition and division are monotone, so an origin whose bound
     // cannot beat the bin's best confidence is skipped without changing the result.
     std::fill(cap.begin(), cap.end(), 0.0);
-    for (const int c : neighbourhood) {
-      cap[voted[c].member] = std::max(cap[voted[c].member], topRating(voted[c].weight, simple));
+    for (const auto& [begin, end] : ranges) {
+      for (int s = begin; s < end; ++s) {
+        cap[scan[s].member] = std::max(cap[scan[s].member], scan_cands[s].top);
+      }
     }
 
     double bin_best = -std::numeric_limits<double>::infinity();
     double bin_weight = 0;
     int bin_origin = -1;
-    const VotedPose* previous = nullptr;
-    for (const int o : bin.items) {
-      const VotedPose& origin = voted[o];
-      if (previous && previous->member == origin.member && nearlyEqual(previous->p, origin.p) &&
-          nearlyEqual(previous->q, origin.q)) {
+    int previous = -1;
+    for (int o = bin_start[b]; o < bin_start[b + 1]; ++o) {
+      const ScanVote& origin = scan[o];
+      const Eigen::Quaterniond& origin_q = scan_q[o];
+      if (previous >= 0 && scan[previous].member == origin.member &&
+          nearlyEqual(scan[previous].p, origin.p) && nearlyEqual(scan_q[previous], origin_q)) {
         continue;
       }
-      previous = &origin;
+      previous = o;
 
       // self-vote check: where the reference votes on itself, only such votes are origins
-      if (params.self_vote_check && !origin.self_vote) {
+      if (params.self_vote_check && !scan_self[o]) {
         bool sphere_has_self_vote = false;
-        for (const int c : neighbourhood) {
-          if (voted[c].self_vote && (voted[c].p - origin.p).squaredNorm() <= r2) {
-            sphere_has_self_vote = true;
-            break;
+        for (const auto& [begin, end] : ranges) {
+          for (int s = begin; s < end && !sphere_has_self_vote; ++s) {
+            sphere_has_self_vote = scan_self[s] && (scan[s].p - origin.p).squaredNorm() <= r2;
           }
         }
         if (sphere_has_self_vote) continue;
@@ -546,49 +589,34 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
       }
       if (bound / ism.W <= bin_best) continue;
 
-      const Eigen::Matrix3d R_origin = origin.q.toRotationMatrix();
+      const Eigen::Matrix3d R_origin = origin_q.toRotationMatrix();
       std::fill(best.begin(), best.end(), -std::numeric_limits<double>::infinity());
       std::fill(best_voter.begin(), best_voter.end(), -1);
       if (direct) {
         // back-projection of every other voter's vote in the sphere (4.4 step 3, Sec. IV-C)
-        for (const int c : neighbourhood) {
-          const VotedPose& cand = voted[c];
-          if (cand.member == origin.member) continue;
-          // with SimpleRater the rating is the weight: a lighter or equal vote cannot replace
-          if (simple && best_voter[cand.member] >= 0 && cand.weight <= best[cand.member]) continue;
-          const auto accepted = backProjectionRating(cand, origin, R_origin, r2, rater, simple);
-          if (!accepted) continue;
-          const double rating = *accepted;
-          if (rating > best[cand.member]) {
-            best[cand.member] = rating;
-            best_voter[cand.member] = cand.voter;
+        for (const auto& [begin, end] : ranges) {
+          for (int s = begin; s < end; ++s) {
+            const ScanVote& cand = scan[s];
+            const int m = cand.member;
+            if (m == origin.member) continue;
+            // with SimpleRater the rating is the weight: a lighter or equal vote cannot replace
+            if (simple && best_voter[m] >= 0 && cand.weight <= best[m]) continue;
+            if ((cand.p - origin.p).squaredNorm() > r2) continue;
+            const auto accepted =
+                backProjectionRating(scan_cands[s], origin.p, origin_q, R_origin, r2, rater, simple);
+            if (!accepted) continue;
+            const double rating = *accepted;
+            if (rating > best[m]) {
+              best[m] = rating;
+              best_voter[m] = scan_cands[s].voter;
+            }
           }
         }
       } else {
-        // A run can hold an accepted vote only if its box of voted positions meets the sphere of
-        // radius √3/2·b around the origin and, by the triangle inequality, the source's distance
-        // from the origin differs from some vote's radius by at most √3/2·b, and its offsets d_FO
-        // come that close to the voter seen from the origin. The heaviest live run of each member
-        // bounds what that member can add, more tightly than `cap`.
-        for (int m = 0; m < n_members; ++m) reach_cap[m] = 0.0;
-        for (int r = 0; r < static_cast<int>(runs.size()); ++r) {
-          const VoterRun& run = runs[r];
-          alive[r] = 0;
-          if (run.member == origin.member || !run.mayAccept(origin.p, r_max)) continue;
-          offsets[r] = R_origin.transpose() * (run.src_p - origin.p);
-          if (!run.mayMatchOffset(offsets[r], r_max)) continue;
-          alive[r] = 1;
-          reach_cap[run.member] = std::max(reach_cap[run.member], run.top);
-        }
-        double reach_bound = origin.weight;
-        for (int m = 0; m < n_members; ++m) {
-          if (m != origin.member) reach_bound += reach_cap[m];
-        }
-        if (reach_bound / ism.W <= bin_best) continue;
-
-        // the same search run by run, member by member. After a member falls short of its bound
-        // the bound is recomputed with the values found so far, in the same summation order, and
-        // the origin is dropped once it cannot win.
+        // The search run by run, member by member. After a member falls short of its bound the
+        // bound is recomputed with the values found so far (`cap` for the members not searched
+        // yet), in the same summation order, and the origin is dropped once it cannot win; so
+        // a losing origin usually costs the runs of one member only.
         std::fill(searched.begin(), searched.end(), 0);
         bool beaten = false;
         for (int j = 0; j < n_members && !beaten; ++j) {
@@ -602,8 +630,13 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
               if (run.top < best[m]) break;
               if (run.top == best[m] && run.first_pos > best_pos[m]) continue;
             }
-            if (!alive[r]) continue;
-            const Eigen::Vector3d& offset = offsets[r];
+            // A run can hold an accepted vote only if its box of voted positions meets the sphere
+            // of radius √3/2·b around the origin and, by the triangle inequality, the source's
+            // distance from the origin differs from some vote's radius by at most √3/2·b, and its
+            // offsets d_FO come that close to the voter seen from the origin.
+            if (!run.mayAccept(origin.p, r_max)) continue;
+            const Eigen::Vector3d offset = R_origin.transpose() * (run.src_p - origin.p);
+            if (!run.mayMatchOffset(offset, r_max)) continue;
             for (int h = r == 0 ? 0 : runs[r - 1].chunk_end; h < run.chunk_end; ++h) {
               const VoterRun& chunk = chunks[h];
               if (best_voter[m] >= 0 && chunk.top == best[m] && chunk.first_pos > best_pos[m])
@@ -614,7 +647,7 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
                 const Candidate& cand = cands[i];
                 if (best_voter[m] >= 0 && cand.top == best[m] && cand.pos > best_pos[m]) break;
                 const auto accepted =
-                    backProjectionRating(cand, origin, R_origin, r2, rater, simple);
+                    backProjectionRating(cand, origin.p, origin_q, R_origin, r2, rater, simple);
                 if (!accepted) continue;
                 const double rating = *accepted;
                 // equal ratings go to the vote scanned first, as in a scan in neighbourhood order
@@ -626,12 +659,12 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
               }
             }
           }
-          if (best_voter[m] >= 0 && best[m] >= reach_cap[m]) continue;
+          if (best_voter[m] >= 0 && best[m] >= cap[m]) continue;
           double partial = origin.weight;
           for (int k = 0; k < n_members; ++k) {
             if (k == origin.member) continue;
             if (!searched[k]) {
-              partial += reach_cap[k];
+              partial += cap[k];
             } else if (best_voter[k] >= 0) {
               partial += best[k];
             }
@@ -658,15 +691,15 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
         bin_weight = weight;
         bin_origin = o;
         kept_voter = best_voter;
-        kept_voter[origin.member] = origin.voter;
+        kept_voter[origin.member] = scan_cands[o].voter;
         if (confidence >= kFullConfidence) break;
       }
     }
     if (bin_origin < 0) continue;
 
     Result res;
-    res.p = voted[bin_origin].p;
-    res.q = voted[bin_origin].q;
+    res.p = scan[bin_origin].p;
+    res.q = scan_q[bin_origin];
     res.confidence = bin_best;
     res.weight = bin_weight;
     for (const int v : kept_voter) {

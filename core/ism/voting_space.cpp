@@ -68,4 +68,9 @@ const std::vector<int>* VotingSpace::find(const Eigen::Vector3i& coords) const {
   return it == index_.end() ? nullptr : &bins_[it->second].items;
 }
 
+int VotingSpace::findIndex(const Eigen::Vector3i& coords) const {
+  const auto it = index_.find(pack(coords));
+  return it == index_.end() ? -1 : it->second;
+}
+
 }  // namespace asr::ism

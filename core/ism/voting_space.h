@@ -36,6 +36,9 @@ class VotingSpace {
   // The items of the bin at `coords`, or nullptr when it is empty.
   const std::vector<int>* find(const Eigen::Vector3i& coords) const;
 
+  // The index in bins() of the bin at `coords`, or -1 when it is empty.
+  int findIndex(const Eigen::Vector3i& coords) const;
+
   double binSize() const { return bin_size_; }
 
  private:

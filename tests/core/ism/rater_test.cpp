@@ -74,6 +74,10 @@ TEST(VotingSpaceTest, GroupsItemsPerBinInInsertionOrder) {
   EXPECT_EQ(space.bins()[1].items, (std::vector<int>{0, 2}));
   ASSERT_NE(space.find(Eigen::Vector3i(3, 0, 0)), nullptr);
   EXPECT_EQ(space.find(Eigen::Vector3i(1, 0, 0)), nullptr);
+  // after sorting, indices follow the (x, y, z) order
+  EXPECT_EQ(space.findIndex(Eigen::Vector3i(0, 0, 0)), 0);
+  EXPECT_EQ(space.findIndex(Eigen::Vector3i(3, 0, 0)), 1);
+  EXPECT_EQ(space.findIndex(Eigen::Vector3i(1, 0, 0)), -1);
 }
 
 }  // namespace
