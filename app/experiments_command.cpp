@@ -1,12 +1,14 @@
-// `asr experiments [--scenarios DIR] [--seed S] [--out DIR]`: runs ASR and the uninformed search
-// in every constellation of DIR/C1.yaml (1, 2) and DIR/C2.yaml (3, 4, 5) with the simulated robot
-// and writes the paper's Tables I-III beside its own numbers, plus every run, as Markdown and CSV
+// `asr experiments [--scenarios DIR] [--seed S] [--aggregation weighted_sum|mean_times_inverse_cost]
+// [--out DIR]`: runs ASR (with the NBV reward form --aggregation, docs/nbv.md) and the uninformed
+// search in every constellation of DIR/C1.yaml (1, 2) and DIR/C2.yaml (3, 4, 5) with the simulated
+// robot and writes the paper's Tables I-III beside its own numbers, plus every run, as Markdown and CSV
 // (docs/asr-loop.md, "Experiments"). Progress on stderr, the paths written on stdout.
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "app/commands.h"
+#include "app/search_options.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/experiment_tables.h"
 #include "sim/io/scenario_scene_models.h"
@@ -19,6 +21,7 @@ namespace {
 struct ExperimentsOptions {
   std::string scenarios = "scenarios";
   unsigned long long seed = 1;
+  SearchOptions search;
   std::string out_dir = "out/experiments";
 };
 
@@ -30,6 +33,7 @@ struct Plan {
 const std::vector<Plan> kPlan{{"C1", {1, 2}}, {"C2", {3, 4, 5}}};
 
 int run(const ExperimentsOptions& opt) {
+  const sim::SearchOverrides overrides = opt.search.overrides();
   std::vector<sim::ExperimentRun> runs;
   for (const Plan& plan : kPlan) {
     const std::string path = (std::filesystem::path(opt.scenarios) / plan.scenario).string() + ".yaml";
@@ -51,7 +55,8 @@ int run(const ExperimentsOptions& opt) {
       for (sim::Strategy strategy : {sim::Strategy::Asr, sim::Strategy::Us}) {
         sim::ExperimentRun r{plan.scenario, number, sim::toString(strategy), opt.seed,
                              static_cast<int>(c->objects.size()),
-                             sim::runSearch(s, *c, models, strategy, opt.seed, meshes)};
+                             sim::runSearch(s, *c, models, strategy, opt.seed, meshes, {}, {},
+                                            overrides)};
         std::cerr << "asr experiments: " << r.scenario << " constellation " << number << " "
                   << r.strategy << ": " << outcomeName(r.report.outcome) << ", "
                   << r.report.views.size() << " views, " << r.report.found.size() << "/"
@@ -83,6 +88,7 @@ void addExperimentsCommand(CLI::App& cli, int& exit_code) {
   auto opt = std::make_shared<ExperimentsOptions>();
   cmd->add_option("--scenarios", opt->scenarios, "Folder with C1.yaml and C2.yaml (default: scenarios)");
   cmd->add_option("--seed", opt->seed, "Seed of every run (default: 1)");
+  addSearchOptions(cmd, opt->search);
   cmd->add_option("--out,-o", opt->out_dir, "Output folder (default: out/experiments)");
   cmd->callback([opt, &exit_code] {
     try {

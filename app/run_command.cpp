@@ -1,6 +1,7 @@
 // `asr run SCENARIO [--constellation N] [--strategy asr|us] [--seed S] [--snapshots all|final|none]
-// [--out DIR]`: validates the scenario, learns its scene models, runs the search with the
-// simulated robot in one constellation and writes DIR/run.json and DIR/log.jsonl (every
+// [--aggregation weighted_sum|mean_times_inverse_cost] [--out DIR]`: validates the scenario, learns
+// its scene models, runs the search with the simulated robot in one constellation (with the NBV
+// reward form --aggregation, docs/nbv.md) and writes DIR/run.json and DIR/log.jsonl (every
 // transition), plus DIR/overview.png and DIR/summary.json (DIR defaults to out/<scenario-name>).
 // With --snapshots all (default) the pictures of every NBV step go to DIR/snapshots/ as the loop
 // reaches it and DIR/contact-sheet.png shows them in order; with final, only the last step's
@@ -15,15 +16,14 @@
 #include <optional>
 
 #include "app/commands.h"
+#include "app/search_options.h"
 #include "core/asr/asr_loop.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/run_report_json.h"
 #include "sim/io/scenario_scene_models.h"
 #include "sim/io/world_summary.h"
 #include "sim/physics/collision_world.h"
-#include "sim/render/image_io.h"
 #include "sim/render/floor_map.h"
-#include "sim/render/overview.h"
 #include "sim/render/snapshot_writer.h"
 #include "sim/scenario_checks.h"
 #include "sim/search_run.h"
@@ -37,6 +37,7 @@ struct RunOptions {
   std::optional<unsigned long long> seed;
   std::string strategy = "asr";
   std::string snapshots = "all";
+  SearchOptions search;
   std::string out_dir;
 };
 
@@ -51,35 +52,25 @@ void printProgress(const TransitionRecord& t) {
             << (t.detail.empty() ? "" : ": " + t.detail) << "\n";
 }
 
-// The share of the command's wall time spent on step pictures (docs/benchmarks.md, issue 7:
-// at most half), and of the loop's: steps written as they happen are part of the loop's wall
-// time, a final step is written after it.
-void printSnapshotTiming(const sim::SnapshotTiming& t, double loop_wall_s, double command_wall_s) {
-  const double pictures_s = t.render_s + t.encode_s;
-  const double loop_s = std::max(loop_wall_s, pictures_s);
-  char line[240];
+// The share of the command's wall time spent on pictures (docs/benchmarks.md, issue 7: at most
+// half): the renderer's set-up, drawing and PNG encoding of every step picture, the overview and
+// the contact sheet.
+void printSnapshotTiming(const sim::SnapshotTiming& t, double command_wall_s) {
+  char line[320];
   std::snprintf(line, sizeof line,
-                "asr run: snapshots: %d steps, %.2f s rendering + %.2f s PNG encoding = %.0f %% of "
-                "the command's %.2f s wall (%.0f %% of the loop's %.2f s)\n",
-                t.steps, t.render_s, t.encode_s, 100.0 * pictures_s / command_wall_s,
-                command_wall_s, loop_s > 0 ? 100.0 * pictures_s / loop_s : 0.0, loop_s);
+                "asr run: pictures: %d steps, %.2f s set-up + %.2f s drawing + %.2f s waiting for "
+                "the PNG writer = %.0f %% of the command's %.2f s wall (the writer thread worked "
+                "%.2f s beside the loop)\n",
+                t.steps, t.setup_s, t.render_s, t.wait_s,
+                100.0 * t.callerSeconds() / command_wall_s, command_wall_s, t.encode_s);
   std::cerr << line;
 }
 
-sim::RenderInfo writeOverview(const Scenario& s, const Constellation& c, sim::MeshLibrary& meshes,
-                              const std::filesystem::path& dir) {
-  const auto& rp = s.parameters.render;
-  sim::Renderer renderer(rp.width, rp.height);
-  sim::SceneMeshes scene_meshes(renderer, meshes);
-  auto t0 = std::chrono::steady_clock::now();
-  const sim::Image overview =
-      sim::renderOverview(renderer, scene_meshes, s, c, sim::defaultOverviewView(s));
-  sim::RenderInfo info{renderer.context().versionString(), renderer.context().rendererString(),
-                       rp.width, rp.height, renderer.msaaSamples(), msSince(t0), 0.0};
-  t0 = std::chrono::steady_clock::now();
-  sim::writePng(overview, (dir / "overview.png").string());
-  info.encode_ms = msSince(t0);
-  return info;
+sim::RenderInfo writeOverview(const Scenario& s, sim::SnapshotWriter& snapshots) {
+  const sim::OverviewTiming t = snapshots.writeOverview();
+  const sim::Renderer& r = snapshots.renderer();
+  return {r.context().versionString(), r.context().rendererString(), s.parameters.render.width,
+          s.parameters.render.height, r.msaaSamples(), 1e3 * t.render_s};
 }
 
 int run(const RunOptions& opt) {
@@ -121,16 +112,18 @@ int run(const RunOptions& opt) {
     if (mode == sim::SnapshotMode::Final) last_step = step;
   };
   const RunReport report = sim::runSearch(s, *c, models, sim::parseStrategy(opt.strategy),
-                                          s.parameters.seed, meshes, callbacks);
+                                          s.parameters.seed, meshes, callbacks, {},
+                                          opt.search.overrides());
 
   std::filesystem::create_directories(dir);
   const sim::RunInfo info{s.name, c->number, opt.strategy, s.parameters.seed};
   std::vector<sim::OutputFile> outputs{{"run", "run.json"}, {"log", "log.jsonl"}};
   sim::RenderInfo render;
   if (mode != sim::SnapshotMode::None) {
-    render = writeOverview(s, *c, meshes, dir);
+    render = writeOverview(s, *snapshots);
     outputs.push_back({"overview", "overview.png"});
     if (last_step) snapshots->writeStep(*last_step);
+    snapshots->finish();
     if (snapshots->timing().steps > 0) {
       snapshots->writeContactSheet();
       outputs.push_back({"contact_sheet", "contact-sheet.png"});
@@ -143,7 +136,7 @@ int run(const RunOptions& opt) {
   sim::writeFileAtomically((dir / "summary.json").string(),
                            sim::worldSummaryJson(s, *c, world, render, outputs));
 
-  if (snapshots) printSnapshotTiming(snapshots->timing(), report.wall_time_s, msSince(t_start) / 1e3);
+  if (snapshots) printSnapshotTiming(snapshots->timing(), msSince(t_start) / 1e3);
   int complete = 0;
   for (const auto& scene : report.scenes) complete += scene.complete;
   std::cerr << "asr run: " << s.name << " constellation " << c->number << ": "
@@ -171,6 +164,7 @@ void addRunCommand(CLI::App& cli, int& exit_code) {
   cmd->add_option("--snapshots", opt->snapshots,
                   "Pictures: all (default), final or none (run.json and log.jsonl only)")
       ->check(CLI::IsMember({"all", "final", "none"}));
+  addSearchOptions(cmd, opt->search);
   cmd->add_option("--out,-o", opt->out_dir, "Output folder (default: out/<scenario-name>)");
   cmd->callback([opt, &exit_code] {
     try {

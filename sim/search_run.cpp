@@ -20,8 +20,10 @@ std::uint64_t robotSeed(std::uint64_t seed) { return seed * 0x9E3779B97F4A7C15UL
 
 RunReport runSearch(const Scenario& s, const Constellation& c, const ism::SceneModelSet& models,
                     Strategy strategy, std::uint64_t seed, MeshLibrary& meshes,
-                    const AsrCallbacks& callbacks, const UninformedSearchParams& us_params) {
-  const AsrParameters params = asrParametersFrom(s);
+                    const AsrCallbacks& callbacks, const UninformedSearchParams& us_params,
+                    const SearchOverrides& overrides) {
+  AsrParameters params = asrParametersFrom(s);
+  if (overrides.aggregation) params.nbv.aggregation = *overrides.aggregation;
   SimulatedRobot robot(s, c, meshes, robotSeed(seed));
   if (strategy == Strategy::Asr) return runAsr(robot, s, models, params, seed, callbacks);
   return runUninformedSearch(robot, s, models, params, us_params, callbacks.on_transition);

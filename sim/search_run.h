@@ -4,12 +4,14 @@
 // (core/asr/asr_loop.h) or the uninformed search (core/asr/uninformed_search.h).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "core/asr/asr_loop.h"
 #include "core/asr/run_report.h"
 #include "core/asr/uninformed_tour.h"
 #include "core/ism/ism_model.h"
+#include "core/nbv/nbv_parameters.h"
 #include "core/scenario/scenario.h"
 #include "sim/assets/mesh_loader.h"
 
@@ -21,14 +23,22 @@ enum class Strategy { Asr, Us };
 Strategy parseStrategy(const std::string& name);
 const char* toString(Strategy strategy);
 
+// Settings of one run that replace the scenario's (`asr run`, `asr experiments` options).
+struct SearchOverrides {
+  // The NBV reward form (docs/nbv.md, "Choosing the aggregation"); unset: NbvParameters' default.
+  std::optional<nbv::Aggregation> aggregation;
+};
+
 // The simulated robot's noise draws come from their own generator, seeded apart from the loop's.
 std::uint64_t robotSeed(std::uint64_t seed);
 
 // Runs `strategy` in constellation `c` of `s` with scene models `models` (learnt from s) and the
-// parameters of s (asrParametersFrom), every random draw from `seed` (the loop's generator and,
-// through robotSeed, the robot's). US uses `us_params`. `callbacks.on_step` is ASR only.
+// parameters of s (asrParametersFrom) changed by `overrides`, every random draw from `seed` (the
+// loop's generator and, through robotSeed, the robot's). US uses `us_params`.
+// `callbacks.on_step` is ASR only.
 RunReport runSearch(const Scenario& s, const Constellation& c, const ism::SceneModelSet& models,
                     Strategy strategy, std::uint64_t seed, MeshLibrary& meshes,
-                    const AsrCallbacks& callbacks = {}, const UninformedSearchParams& us_params = {});
+                    const AsrCallbacks& callbacks = {}, const UninformedSearchParams& us_params = {},
+                    const SearchOverrides& overrides = {});
 
 }  // namespace asr::sim

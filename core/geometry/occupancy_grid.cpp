@@ -1,5 +1,6 @@
 #include "core/geometry/occupancy_grid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -55,16 +56,21 @@ OccupancyGrid OccupancyGrid::inflated(double radius) const {
     throw std::invalid_argument("inflation radius must be finite and >= 0");
   OccupancyGrid out = *this;
   const int reach = static_cast<int>(std::floor(radius / resolution_));
-  std::vector<Eigen::Vector2i> disk;
+  // The disk's cells in row dy are dx in [-w(dy), w(dy)] (the distance grows with |dx|), so each
+  // occupied cell stamps one span per row; w < 0: the row holds none.
+  std::vector<int> half_width(2 * reach + 1, -1);
   for (int dy = -reach; dy <= reach; ++dy)
-    for (int dx = -reach; dx <= reach; ++dx)
-      if (std::hypot(dx, dy) * resolution_ <= radius) disk.emplace_back(dx, dy);
+    for (int dx = 0; dx <= reach; ++dx)
+      if (std::hypot(dx, dy) * resolution_ <= radius) half_width[dy + reach] = dx;
   for (int iy = 0; iy < height_; ++iy)
     for (int ix = 0; ix < width_; ++ix) {
       if (cells_[static_cast<std::size_t>(iy) * width_ + ix] != CellState::Occupied) continue;
-      for (const auto& d : disk) {
-        const int x = ix + d.x(), y = iy + d.y();
-        if (inBounds(x, y)) out.cells_[static_cast<std::size_t>(y) * width_ + x] = CellState::Occupied;
+      for (int dy = -reach; dy <= reach; ++dy) {
+        const int w = half_width[dy + reach], y = iy + dy;
+        if (w < 0 || y < 0 || y >= height_) continue;
+        const auto row = out.cells_.begin() + static_cast<std::ptrdiff_t>(y) * width_;
+        std::fill(row + std::max(0, ix - w), row + std::min(width_ - 1, ix + w) + 1,
+                  CellState::Occupied);
       }
     }
   return out;

@@ -86,9 +86,9 @@ struct NbvParameters {
   double omega_utility = 60, omega_pan = 1, omega_tilt = 1, omega_rotation = 10,
          omega_base = 135, omega_recognition = 10;
   double sigma_base = 2.0;                     // m, Gaussian of the base distance term
-  // Measured on C1/C2 with the ASR loop: a tie (118 views against the mean's 117); the mean is
-  // slower and further from its exhaustive optimum (docs/nbv.md).
-  Aggregation aggregation = Aggregation::WeightedSum;
+  // The paper's form: with the ASR loop on C1 1-2 and C2 3-5, seeds 1-10, it completed 40 scenes
+  // in 385 views against the weighted sum's 38 in 396 (docs/nbv.md, "Choosing the aggregation").
+  Aggregation aggregation = Aggregation::MeanTimesInverseCost;
   ObjectSetSearch object_set_search = ObjectSetSearch::PerType;
 
   // ---- execution ----

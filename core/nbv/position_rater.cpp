@@ -88,58 +88,83 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
     line_skip_cos_.push_back(limit >= kPi ? -2.0 : std::cos(limit));
   }
 
-  // Searchable poses.
-  std::size_t line_total = 0;
-  for (const auto& p : poses.poses()) line_total += p.lines_W.size();
-  lines_.reserve(line_total);
+  // Searchable poses, gathered in pose order, then stored cell by cell of the uniform grid (in
+  // pose order within a cell): rate() walks the cells' poses in the same order as before, so the
+  // sums are the same bit for bit, but reads them contiguously.
+  struct Searchable {
+    Eigen::Vector3d x;
+    int type, line_begin, line_end;
+  };
+  std::vector<Searchable> found;
+  std::vector<Eigen::Vector3d> found_lines;
   for (const auto& p : poses.poses()) {
     if (!is_target[p.type]) continue;
     const bool seen_anywhere = p.lines_W.empty();
     if (!seen_anywhere && p.activeCount() == 0) continue;
-    const Eigen::Vector3d x = p.X_WO.translation();
-    px_.push_back(x.x());
-    py_.push_back(x.y());
-    pz_.push_back(x.z());
-    ptype_.push_back(p.type);
-    line_begin_.push_back(static_cast<int>(lines_.size()));
+    Searchable f{p.X_WO.translation(), p.type, static_cast<int>(found_lines.size()), 0};
     for (std::size_t k = 0; k < p.lines_W.size(); ++k)
-      if (p.active[k]) lines_.push_back(p.lines_W[k]);
-    line_end_.push_back(static_cast<int>(lines_.size()));
+      if (p.active[k]) found_lines.push_back(p.lines_W[k]);
+    f.line_end = static_cast<int>(found_lines.size());
+    found.push_back(f);
     has_pose[p.type] = 1;
   }
   for (int t = 0; t < type_count_; ++t)
     if (is_target[t] && has_pose[t]) total_runtime_ += runtime_[t];
 
-  // Uniform grid.
-  if (!px_.empty()) {
-    const double lo_x = *std::min_element(px_.begin(), px_.end());
-    const double lo_y = *std::min_element(py_.begin(), py_.end());
-    const double hi_x = *std::max_element(px_.begin(), px_.end());
-    const double hi_y = *std::max_element(py_.begin(), py_.end());
+  // Uniform grid (cell = reach), CSR over the stored order.
+  if (!found.empty()) {
+    double lo_x = found[0].x.x(), lo_y = found[0].x.y(), hi_x = lo_x, hi_y = lo_y;
+    for (const auto& f : found) {
+      lo_x = std::min(lo_x, f.x.x());
+      lo_y = std::min(lo_y, f.x.y());
+      hi_x = std::max(hi_x, f.x.x());
+      hi_y = std::max(hi_y, f.x.y());
+    }
     grid_lo_ = Eigen::Vector2d(lo_x, lo_y);
     grid_w_ = static_cast<int>((hi_x - lo_x) / reach_) + 1;
     grid_h_ = static_cast<int>((hi_y - lo_y) / reach_) + 1;
-    std::vector<int> cell(px_.size());
+    std::vector<int> cell(found.size());
     cell_start_.assign(static_cast<std::size_t>(grid_w_) * grid_h_ + 1, 0);
-    for (std::size_t i = 0; i < px_.size(); ++i) {
-      const int cx = std::min(grid_w_ - 1, static_cast<int>((px_[i] - lo_x) / reach_));
-      const int cy = std::min(grid_h_ - 1, static_cast<int>((py_[i] - lo_y) / reach_));
+    for (std::size_t i = 0; i < found.size(); ++i) {
+      const int cx = std::min(grid_w_ - 1, static_cast<int>((found[i].x.x() - lo_x) / reach_));
+      const int cy = std::min(grid_h_ - 1, static_cast<int>((found[i].x.y() - lo_y) / reach_));
       cell[i] = cy * grid_w_ + cx;
       ++cell_start_[cell[i] + 1];
     }
     for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
-    cell_poses_.resize(px_.size());
+    std::vector<int> order(found.size());
     std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < px_.size(); ++i) cell_poses_[fill[cell[i]]++] = static_cast<int>(i);
+    for (std::size_t i = 0; i < found.size(); ++i) order[fill[cell[i]]++] = static_cast<int>(i);
+    const std::size_t n = found.size();
+    px_.resize(n);
+    py_.resize(n);
+    pz_.resize(n);
+    ptype_.resize(n);
+    line_begin_.resize(n);
+    line_end_.resize(n);
+    lines_.reserve(found_lines.size());
+    for (std::size_t k = 0; k < n; ++k) {
+      const Searchable& f = found[order[k]];
+      px_[k] = f.x.x();
+      py_[k] = f.x.y();
+      pz_[k] = f.x.z();
+      ptype_[k] = f.type;
+      line_begin_[k] = static_cast<int>(lines_.size());
+      lines_.insert(lines_.end(), found_lines.begin() + f.line_begin, found_lines.begin() + f.line_end);
+      line_end_[k] = static_cast<int>(lines_.size());
+    }
   }
 
   // Cube map lists. Counting the poses of a view (the paper's mean) needs the whole frustum;
-  // otherwise only the ua cone can hold utility.
+  // otherwise only the ua cone can hold utility. Both regions have their apex at the pivot, up to
+  // dz_max from the reference point, except that a single camera's frustum (stereo modes either,
+  // left, right) has its apex b/2 to the side: in mode both a pose within both cameras'
+  // frustums has |y| <= x tan(fovx / 2) - b/2, so it lies in the pivot's frustum.
   counts_needed_ = params_.aggregation == Aggregation::MeanTimesInverseCost;
   const bool need_frustum = counts_needed_ || !params_.use_side_utility;
   const double cone = need_frustum ? std::atan(std::sqrt(tx * tx + ty * ty))
                                    : 0.5 * std::min(fr.fovx, fr.fovy);
-  const double offset = need_frustum ? m : dz_max;
+  const double offset = need_frustum && params_.stereo_mode != StereoMode::Both ? m : dz_max;
   const int G = kCubeCells;
   const int bands = static_cast<int>(band_lo_.size());
   const int orientation_count = static_cast<int>(orientations_.size());
@@ -147,45 +172,63 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
   list_count_.assign(static_cast<std::size_t>(6 * G * G) * bands, 0);
   // The angle bound only shrinks from band to band (asin(offset / distance) falls), so each
   // cell's lists are prefixes of one list, ordered by the last band an orientation is in.
-  std::vector<int> last_band(orientation_count), per_band(bands + 1), fill(bands + 1);
-  list_items_.reserve(static_cast<std::size_t>(6 * G * G) * orientation_count);
-  std::vector<double> cos_limit(bands), ax(orientation_count), ay(orientation_count),
-      az(orientation_count), dot(orientation_count), reached(orientation_count);
+  // (The order inside a list does not matter: each orientation sums into its own slots.)
+  // A cell's angular radius, and so its band limits, depend on (iu, iv) only: the six faces are
+  // images of one another under axis permutations and sign flips.
+  std::vector<double> margin(bands), cos_limit(static_cast<std::size_t>(G) * G * bands),
+      ax(orientation_count), ay(orientation_count), az(orientation_count), dot(orientation_count);
+  std::vector<int> in_cell, in_cell_band, per_band(bands + 1), fill(bands + 1);
+  in_cell.reserve(orientation_count);
+  in_cell_band.reserve(orientation_count);
+  const auto cellCentre = [G](int i) { return 0.5 * ((-1 + 2.0 * i / G) + (-1 + 2.0 * (i + 1) / G)); };
+  for (int b = 0; b < bands; ++b)
+    margin[b] = offset < band_lo_[b] ? std::asin(offset / band_lo_[b]) : kPi;
+  for (int iu = 0; iu < G; ++iu)
+    for (int iv = 0; iv < G; ++iv) {
+      const double u0 = -1 + 2.0 * iu / G, u1 = -1 + 2.0 * (iu + 1) / G;
+      const double v0 = -1 + 2.0 * iv / G, v1 = -1 + 2.0 * (iv + 1) / G;
+      const Eigen::Vector3d centre = faceDirection(0, cellCentre(iu), cellCentre(iv));
+      double radius = 0;
+      for (double u : {u0, u1})
+        for (double v : {v0, v1})
+          radius = std::max(radius, angleBetweenUnit(centre, faceDirection(0, u, v)));
+      // Compared with one dot product per (cell, orientation); the extra 1e-7 rad keeps the
+      // lists a superset of the exact bound (and covers the rounding of the symmetry). The
+      // cosines are made non-decreasing from band to band (a no-op in exact arithmetic, and it
+      // only widens lists), so an orientation's last band is where its scan stops.
+      double* limits = &cos_limit[(static_cast<std::size_t>(iu) * G + iv) * bands];
+      for (int b = 0; b < bands; ++b) {
+        const double limit = cone + margin[b] + radius + 1e-7;
+        limits[b] = limit >= kPi ? -2.0 : std::cos(limit);
+      }
+      for (int b = bands - 2; b >= 0; --b) limits[b] = std::min(limits[b], limits[b + 1]);
+    }
   for (int q = 0; q < orientation_count; ++q) {
     ax[q] = orientations_[q].axis.x();
     ay[q] = orientations_[q].axis.y();
     az[q] = orientations_[q].axis.z();
   }
+  list_items_.reserve(static_cast<std::size_t>(6 * G * G) * 16);
   for (int face = 0; face < 6; ++face)
     for (int iu = 0; iu < G; ++iu)
       for (int iv = 0; iv < G; ++iv) {
-        const double u0 = -1 + 2.0 * iu / G, u1 = -1 + 2.0 * (iu + 1) / G;
-        const double v0 = -1 + 2.0 * iv / G, v1 = -1 + 2.0 * (iv + 1) / G;
-        const Eigen::Vector3d centre = faceDirection(face, 0.5 * (u0 + u1), 0.5 * (v0 + v1));
-        double radius = 0;
-        for (double u : {u0, u1})
-          for (double v : {v0, v1})
-            radius = std::max(radius, angleBetweenUnit(centre, faceDirection(face, u, v)));
-        // One dot product per (cell, orientation), compared with the cosine of each band's
-        // angle limit; the extra 1e-7 rad keeps the lists a superset of the exact bound.
-        for (int b = 0; b < bands; ++b) {
-          const double margin = offset < band_lo_[b] ? std::asin(offset / band_lo_[b]) : kPi;
-          const double limit = cone + margin + radius + 1e-7;
-          cos_limit[b] = limit >= kPi ? -2.0 : std::cos(limit);
-        }
-        // Branch-free loops over plain arrays (they vectorise): the last band of q is the
-        // number of limits its dot product reaches, minus one (-1: in no band's list).
+        const Eigen::Vector3d centre = faceDirection(face, cellCentre(iu), cellCentre(iv));
+        const double* limits = &cos_limit[(static_cast<std::size_t>(iu) * G + iv) * bands];
+        // A branch-free loop over plain arrays (it vectorises), then a scan of the few
+        // orientations inside band 0's cone.
         for (int q = 0; q < orientation_count; ++q)
           dot[q] = ax[q] * centre.x() + ay[q] * centre.y() + az[q] * centre.z();
-        std::fill(reached.begin(), reached.end(), 0.0);
-        for (int b = 0; b < bands; ++b) {
-          const double limit = cos_limit[b];
-          for (int q = 0; q < orientation_count; ++q) reached[q] += dot[q] >= limit ? 1.0 : 0.0;
-        }
+        in_cell.clear();
+        in_cell_band.clear();
         std::fill(per_band.begin(), per_band.end(), 0);
+        const double widest = limits[0];
         for (int q = 0; q < orientation_count; ++q) {
-          last_band[q] = static_cast<int>(reached[q]) - 1;
-          ++per_band[last_band[q] + 1];
+          if (!(dot[q] >= widest)) continue;
+          int last = 0;
+          while (last + 1 < bands && dot[q] >= limits[last + 1]) ++last;
+          in_cell.push_back(q);
+          in_cell_band.push_back(last);
+          ++per_band[last + 1];
         }
         const int cell = face * G * G + iu * G + iv;
         // Counting sort by last band, descending: band b's list is the first
@@ -201,15 +244,17 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
           fill[b] = at;
           at += per_band[b];
         }
-        for (int q = 0; q < orientation_count; ++q)
-          if (last_band[q] >= 0) list_items_[base + fill[last_band[q] + 1]++] = q;
+        for (std::size_t k = 0; k < in_cell.size(); ++k)
+          list_items_[base + fill[in_cell_band[k] + 1]++] = in_cell[k];
         list_start_[cell + 1] = static_cast<int>(list_items_.size());
       }
 
   scratch_ = Scratch(*this);
 }
 
-int PositionRater::cellOfDirection(const Eigen::Vector3d& d) const {
+// Inline (and defined before rate()): in a shared-library build an out-of-line member could be
+// interposed, so the compiler would keep the call in rate()'s per-pose loop.
+inline int PositionRater::cellOfDirection(const Eigen::Vector3d& d) const {
   const Eigen::Vector3d a = d.cwiseAbs();
   const int axis = a.x() >= a.y() ? (a.x() >= a.z() ? 0 : 2) : (a.y() >= a.z() ? 1 : 2);
   const int face = axis * 2 + (d[axis] < 0 ? 1 : 0);
@@ -220,7 +265,7 @@ int PositionRater::cellOfDirection(const Eigen::Vector3d& d) const {
   return face * G * G + iu * G + iv;
 }
 
-int PositionRater::bandOf(double dist) const {
+inline int PositionRater::bandOf(double dist) const {
   int b = 0;
   while (b + 1 < static_cast<int>(band_lo_.size()) && dist >= band_lo_[b + 1]) ++b;
   return b;
@@ -246,6 +291,8 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, Scratch& scratch, PositionRa
   const double mid = 0.5 * (fr.fcp + fr.ncp), half_depth = 0.5 * std::abs(fr.fcp - fr.ncp);
   const double side_max = 0.5 * std::min(fr.fovx, fr.fovy);
   const double cos_side = std::cos(side_max);
+  // x^2 below this times |e|^2: surely c <= cos_side (for a side angle under 90 degrees).
+  const double cos_side_sq_low = cos_side > 0 ? cos_side * cos_side * (1 - 1e-9) : -1.0;
   // Below this cosine the best line's angle is surely >= the threshold, so un = 0.
   const double cos_normal_zero = std::cos(std::min(kPi, params_.normal_angle_threshold + 1e-9));
   const int bands = static_cast<int>(band_lo_.size());
@@ -257,8 +304,7 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, Scratch& scratch, PositionRa
   for (int gy = std::max(0, cy - 1); gy <= std::min(grid_h_ - 1, cy + 1); ++gy)
     for (int gx = std::max(0, cx - 1); gx <= std::min(grid_w_ - 1, cx + 1); ++gx) {
       const int xy_cell = gy * grid_w_ + gx;
-      for (int k = cell_start_[xy_cell]; k < cell_start_[xy_cell + 1]; ++k) {
-        const int i = cell_poses_[k];
+      for (int i = cell_start_[xy_cell]; i < cell_start_[xy_cell + 1]; ++i) {
         const Eigen::Vector3d d(px_[i] - xy.x(), py_[i] - xy.y(), pz_[i] - z_ref_);
         const double dist2 = d.squaredNorm();
         if (dist2 > reach2) continue;
@@ -267,16 +313,22 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, Scratch& scratch, PositionRa
         if (dist < d0_) continue;  // closer than any frustum's near plane
         const Eigen::Vector3d dir = d / dist;
         const int band = bandOf(dist);
-        // un = 0 in every orientation (see lines_prefilter_): the pose adds no utility here and
-        // is skipped, unless the mean needs its count.
+        const int lines_begin = line_begin_[i], lines_end = line_end_[i];
+        // un = 0 in every orientation (see lines_prefilter_) unless some active line comes
+        // within the band's limit: the pose adds no utility here and is skipped, unless the
+        // mean needs its count. The first line within the limit decides.
         bool unseen = false;
-        if (lines_prefilter_ && line_begin_[i] != line_end_[i]) {
-          double best0 = -2.0;
-          for (int l = line_begin_[i]; l < line_end_[i]; ++l)
-            best0 = std::max(best0, -lines_[l].dot(dir));
-          unseen = best0 < line_skip_cos_[band];
+        if (lines_prefilter_ && lines_begin != lines_end) {
+          const double limit = line_skip_cos_[band];
+          unseen = true;
+          for (int l = lines_begin; l < lines_end; ++l)
+            if (-lines_[l].dot(dir) >= limit) {
+              unseen = false;
+              break;
+            }
           if (unseen && !counts_needed_) continue;
         }
+        const bool use_lines = lines_begin != lines_end && params_.use_orientation_utility;
         const int cell = cellOfDirection(dir);
         const int t = ptype_[i];
         const int list_begin = list_start_[cell];
@@ -286,11 +338,14 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, Scratch& scratch, PositionRa
           const int q = list_items_[li];
           const Frame& f = frames_[q];
           const Eigen::Vector3d e(d.x(), d.y(), d.z() - f.dz);  // pivot -> pose
-          const Eigen::Vector3d local = f.R_WP.transpose() * e;
-          const double x = local.x();
-          if (!(x >= fr.ncp && x <= fr.fcp && std::abs(local.z()) <= x * ty)) continue;
-          const bool in_left = std::abs(local.y() - half_b) <= x * tx;
-          const bool in_right = std::abs(local.y() + half_b) <= x * tx;
+          // The pose in the pivot frame (R_WP^T e), one coordinate at a time so that most
+          // orientations are rejected after one or two dot products.
+          const double x = f.R_WP.col(0).dot(e);
+          if (!(x >= fr.ncp && x <= fr.fcp)) continue;
+          if (!(std::abs(f.R_WP.col(2).dot(e)) <= x * ty)) continue;
+          const double y = f.R_WP.col(1).dot(e);
+          const bool in_left = std::abs(y - half_b) <= x * tx;
+          const bool in_right = std::abs(y + half_b) <= x * tx;
           bool in = false;
           switch (params_.stereo_mode) {
             case StereoMode::Both: in = in_left && in_right; break;
@@ -306,20 +361,30 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, Scratch& scratch, PositionRa
           }
           ++scratch.acc_n[slot];
           if (unseen) continue;
-          const double norm = e.norm();
-          // Cheap cosine tests first: a factor that is certainly 0 skips the acos/cos calls
-          // (adding 0 would not change the sum).
+          // Cheap tests first: a factor that is certainly 0 skips the sqrt, division and
+          // acos/cos calls (adding 0 would not change the sum). x > 0 here, so ua = 0 when
+          // x^2 <= cos^2(side_max) |e|^2; the factor below 1 keeps that test on the safe side
+          // of rounding, and the exact test on c = x / |e| follows.
+          const double norm2 = e.squaredNorm();
+          if (params_.use_side_utility && x * x <= cos_side_sq_low * norm2) continue;
+          const double norm = std::sqrt(norm2);  // e.norm()
           const double c = x / norm;
           if (params_.use_side_utility && !(c > cos_side)) continue;
           double best = 1.0;
-          const bool use_lines = line_begin_[i] != line_end_[i] && params_.use_orientation_utility;
           if (use_lines) {
             const Eigen::Vector3d ref = params_.line_reference == LineReference::Ray
                                             ? Eigen::Vector3d(-e / norm)
                                             : Eigen::Vector3d(-f.R_WP.col(0));
-            best = -2.0;
-            for (int l = line_begin_[i]; l < line_end_[i]; ++l)
-              best = std::max(best, lines_[l].dot(ref));
+            // The best line's cosine; two independent maxima (the max does not depend on
+            // the order) halve the loop's dependency chain.
+            double best0 = -2.0, best1 = -2.0;
+            int l = lines_begin;
+            for (; l + 1 < lines_end; l += 2) {
+              best0 = std::max(best0, lines_[l].dot(ref));
+              best1 = std::max(best1, lines_[l + 1].dot(ref));
+            }
+            if (l < lines_end) best0 = std::max(best0, lines_[l].dot(ref));
+            best = std::max(best0, best1);
             if (best < cos_normal_zero) continue;
           }
           double u = params_.use_side_utility ? raisedCosine(clampedAcos(c), side_max) : 1.0;

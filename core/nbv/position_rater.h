@@ -86,16 +86,17 @@ class PositionRater {
   bool lines_prefilter_ = false;  // skip poses no line of sight can see from the position
   std::vector<double> line_skip_cos_;  // per band: below this best cosine, un = 0 everywhere
 
-  // Searchable poses, structure of arrays.
+  // Searchable poses, structure of arrays, in the uniform grid's cell order.
   std::vector<double> px_, py_, pz_;
   std::vector<int> ptype_;
   std::vector<int> line_begin_, line_end_;  // into lines_; begin == end: seen from everywhere
   std::vector<Eigen::Vector3d> lines_;      // active lines only
 
-  // Uniform xy grid over the poses (cell = reach), CSR.
+  // Uniform xy grid over the poses (cell = reach): the poses above are stored cell by cell,
+  // cell c holding poses cell_start_[c] .. cell_start_[c + 1].
   Eigen::Vector2d grid_lo_ = Eigen::Vector2d::Zero();
   int grid_w_ = 0, grid_h_ = 0;
-  std::vector<int> cell_start_, cell_poses_;
+  std::vector<int> cell_start_;
 
   // Cube map: 6 faces x G x G cells, each a CSR list of orientation indices whose first
   // list_count_[cell * bands + band] items are the list of that distance band.

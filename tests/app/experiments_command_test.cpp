@@ -45,5 +45,14 @@ TEST(ExperimentsCommand, RejectsAFolderWithoutTheScenarios) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+TEST(ExperimentsCommand, RejectsAnUnknownAggregation) {
+  const std::string out = makeTempDir() + "/tables";
+  const auto r = runCli("experiments --scenarios " + std::string(ASR_SOURCE_DIR) +
+                        "/scenarios --aggregation median --out " + out);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--aggregation"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 }  // namespace
 }  // namespace asr::testing

@@ -1,5 +1,5 @@
 // `asr run` as the ASR loop: run.json keys and values, one log.jsonl line per transition,
-// --strategy us, --snapshots none, determinism of the seed, and bad option values.
+// --strategy us, --snapshots none, --aggregation, determinism of the seed, and bad option values.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "core/nbv/nbv_parameters.h"
 #include "tests/app/cli_runner.h"
 
 namespace asr::testing {
@@ -128,10 +129,30 @@ TEST(RunAsr, SameSeedSameViews) {
   std::filesystem::remove_all(b);
 }
 
+// The two reward forms choose different views in C2 constellation 3 (docs/nbv.md, "Choosing the
+// aggregation"), and naming the default changes nothing.
+TEST(RunAsr, AggregationOptionReachesTheNbvEstimation) {
+  const auto viewLog = [](const std::string& option) {
+    const std::string out = makeTempDir();
+    const auto r = runCli("run " + kC2 + " -c 3 --seed 1 --snapshots none " + option + " --out " + out);
+    EXPECT_EQ(r.exit_code, 0) << option << "\n" << r.err;
+    const auto log = readJson(out + "/run.json")["view_log"];
+    std::filesystem::remove_all(out);
+    return log;
+  };
+  const auto sum = viewLog("--aggregation weighted_sum");
+  const auto mean = viewLog("--aggregation mean_times_inverse_cost");
+  ASSERT_FALSE(sum.empty());
+  ASSERT_FALSE(mean.empty());
+  EXPECT_NE(sum, mean);
+  const bool sum_is_default = nbv::NbvParameters{}.aggregation == nbv::Aggregation::WeightedSum;
+  EXPECT_EQ(viewLog(""), sum_is_default ? sum : mean);
+}
+
 TEST(RunAsr, BadOptionValuesAreInvalidInput) {
   const std::string out = makeTempDir() + "/never";
   for (const std::string opt : {"--strategy greedy", "--snapshots some", "--seed -1",
-                                "--constellation x"}) {
+                                "--constellation x", "--aggregation median"}) {
     const auto r = runCli("run " + kC1 + " " + opt + " --out " + out);
     EXPECT_EQ(r.exit_code, 2) << opt << "\n" << r.err;
   }

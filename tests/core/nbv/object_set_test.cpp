@@ -43,6 +43,7 @@ TEST(ObjectSet, PerTypeEqualsPowerSetOnRandomScores) {
 
 TEST(ObjectSet, WeightedSumTakesEveryTypeWithPositiveGain) {
   NbvParameters p;  // w_U 60, w_Rec 10
+  p.aggregation = Aggregation::WeightedSum;
   // Gains with U_max 10, total runtime 9: 60*5/10 - 10*3/9 > 0, 60*0.1/10 - 10*3/9 < 0.
   const std::vector<TypeScore> s{{0, 5.0, 3, 3.0}, {1, 0.1, 1, 3.0}, {2, 4.0, 2, 3.0}};
   const ObjectSetChoice c = chooseObjectSet(s, 100, 9.0, 10.0, p);

@@ -1,0 +1,34 @@
+#pragma once
+// The options `asr run` and `asr experiments` share that change a run's parameters
+// (sim::SearchOverrides): --aggregation weighted_sum|mean_times_inverse_cost.
+
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "core/nbv/nbv_parameters.h"
+#include "sim/search_run.h"
+
+namespace asr::app {
+
+struct SearchOptions {
+  std::string aggregation;  // empty: the default of core/nbv/nbv_parameters.h
+  sim::SearchOverrides overrides() const {
+    sim::SearchOverrides o;
+    if (!aggregation.empty()) o.aggregation = nbv::parseAggregation(aggregation);
+    return o;
+  }
+};
+
+inline void addSearchOptions(CLI::App* cmd, SearchOptions& opt) {
+  const nbv::Aggregation defaults = nbv::NbvParameters{}.aggregation;
+  cmd->add_option("--aggregation", opt.aggregation,
+                  std::string("NBV reward form: weighted_sum (the original system's) or "
+                              "mean_times_inverse_cost (the paper's); default ") +
+                      nbv::toString(defaults) + " (docs/nbv.md)")
+      ->check(CLI::IsMember({nbv::toString(nbv::Aggregation::WeightedSum),
+                             nbv::toString(nbv::Aggregation::MeanTimesInverseCost)}));
+}
+
+}  // namespace asr::app
