@@ -191,7 +191,8 @@ Figure fig4(Context& ctx) {
 
   Figure fig{"fig4", {}, {}};
   fig.image = composeFigure(
-      {{top.render(f.renderer, f.meshes, scene, step, ctx.width, ctx.height),
+      {{top.render(f.renderer, f.meshes, scene, step, ctx.width, ctx.height, std::nullopt,
+                  Antialiasing::Msaa),
         textf("position samples, %zu iterations", step.nbv->steps.size())},
        {renderOrientationSphere(f.renderer, f.meshes, scene, step, rated, base, ctx.width,
                                 ctx.height),
@@ -268,7 +269,8 @@ Figure fig5(Context& ctx) {
     for (std::size_t j = 0; j < k; ++j) upto.nbv->steps[j].positions.clear();
     std::optional<Eigen::AlignedBox2d> region;  // iteration 0 covers the whole map
     if (k > 0) region = zoomRegion(it);
-    panels.push_back({top.render(f.renderer, f.meshes, scene, upto, ctx.width, ctx.height, region),
+    panels.push_back({top.render(f.renderer, f.meshes, scene, upto, ctx.width, ctx.height, region,
+                               Antialiasing::Msaa),
                       textf("iteration %zu, r = %.3f m, %zu positions", k, it.hex_radius,
                             it.positions.size())});
     lines += textf("%zu: iteration %zu, hexagon radius %.3f m, %zu positions, %zu views rated, "

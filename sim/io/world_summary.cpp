@@ -69,8 +69,7 @@ std::string worldSummaryJson(const Scenario& s, const Constellation& c, const Co
 
   j["renderer"] = {{"gl_version", render.gl_version}, {"gl_renderer", render.gl_renderer},
                    {"width", render.width},           {"height", render.height},
-                   {"msaa_samples", render.msaa_samples}, {"render_ms", render.render_ms},
-                   {"png_encode_ms", render.encode_ms}};
+                   {"msaa_samples", render.msaa_samples}, {"render_ms", render.render_ms}};
   ordered_json files = ordered_json::object();
   for (const auto& f : outputs) files[f.role] = f.file;
   j["outputs"] = files;

@@ -17,7 +17,7 @@ struct OutputFile {
 struct RenderInfo {
   std::string gl_version, gl_renderer;
   int width = 0, height = 0, msaa_samples = 1;
-  double render_ms = 0, encode_ms = 0;
+  double render_ms = 0;  // drawing overview.png (its PNG is written by the snapshot worker)
 };
 
 // A pretty-printed JSON document describing the scenario, the constellation, the built world,

@@ -18,10 +18,11 @@ Image renderCameraView(Renderer& r, SceneMeshes& m, const StepScene& scene, cons
                        const std::vector<Detection>& detections, int frame_width,
                        int frame_height) {
   const FrustumParams& f = scene.nbv.frustum;
-  // The frame's own aspect, so a frame that does not match the frustum is not distorted.
+  // The frame's own aspect, so a frame that does not match the frustum is not distorted. One
+  // sample per pixel, as a camera's sensor takes: MSAA would cost 2.4x the frame.
   const double aspect = static_cast<double>(frame_width) / frame_height;
   r.beginFrame(RenderCamera::perspective(X_WC, f.fovy, aspect, f.ncp, f.fcp),
-               style::kCameraBackground, frame_width, frame_height);
+               style::kCameraBackground, frame_width, frame_height, Antialiasing::None);
   drawWorld(r, m, scene.scenario, scene.constellation, Walls::Full);
   r.drawLines(detectionBoxes(m, scene.scenario, detections, 0.02), style::kDetected, 2.0f);
   return r.endFrame();

@@ -90,9 +90,15 @@ void drawRobot(Renderer& r, SceneMeshes& m, const Scenario& s, const RobotConfig
 
 Image renderOverview(Renderer& r, SceneMeshes& m, const Scenario& s, const Constellation& c,
                      const OverviewView& view) {
+  return renderOverview(r, m, s, c, view, r.width(), r.height());
+}
+
+Image renderOverview(Renderer& r, SceneMeshes& m, const Scenario& s, const Constellation& c,
+                     const OverviewView& view, int width, int height) {
   const double far = 4.0 * (s.world.room_size.norm() + (view.eye_W - view.target_W).norm());
-  r.beginFrame(RenderCamera::lookAt(view.eye_W, view.target_W, view.fovy, r.aspect(), 0.05, far),
-               Rgba{1.0f, 1.0f, 1.0f, 1.0f});
+  const double aspect = static_cast<double>(width) / height;
+  r.beginFrame(RenderCamera::lookAt(view.eye_W, view.target_W, view.fovy, aspect, 0.05, far),
+               Rgba{1.0f, 1.0f, 1.0f, 1.0f}, width, height);
   drawWorld(r, m, s, c);
   drawRobot(r, m, s, configurationOf(c.robot_start), kStartViewColor);
   return r.endFrame();

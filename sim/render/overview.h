@@ -34,8 +34,12 @@ void drawWorld(Renderer& renderer, SceneMeshes& meshes, const Scenario& scenario
 void drawRobot(Renderer& renderer, SceneMeshes& meshes, const Scenario& scenario,
                const RobotConfiguration& config, const std::optional<Rgba>& frustum_color);
 
-// One complete frame: world, constellation, robot at its start, start frustums in red.
+// One complete frame: world, constellation, robot at its start, start frustums in red; the
+// renderer's size, or width x height (within it).
 Image renderOverview(Renderer& renderer, SceneMeshes& meshes, const Scenario& scenario,
                      const Constellation& constellation, const OverviewView& view);
+Image renderOverview(Renderer& renderer, SceneMeshes& meshes, const Scenario& scenario,
+                     const Constellation& constellation, const OverviewView& view, int width,
+                     int height);
 
 }  // namespace asr::sim

@@ -206,7 +206,7 @@ void Renderer::beginFrame(const RenderCamera& camera, const Rgba& background) {
 }
 
 void Renderer::beginFrame(const RenderCamera& camera, const Rgba& background, int frame_width,
-                          int frame_height) {
+                          int frame_height, Antialiasing antialiasing) {
   if (frame_width < 1 || frame_height < 1 || frame_width > width_ || frame_height > height_) {
     throw std::invalid_argument("Renderer::beginFrame: frame " + std::to_string(frame_width) +
                                 " x " + std::to_string(frame_height) + " outside 1 x 1 .. " +
@@ -223,7 +223,8 @@ void Renderer::beginFrame(const RenderCamera& camera, const Rgba& background, in
   projection_ = camera.projectionMatrix();
   orthographic_ = camera.isOrthographic();
   deferred_.clear();
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+  frame_target_ = antialiasing == Antialiasing::Msaa ? framebuffer_ : 0;
+  glBindFramebuffer(GL_FRAMEBUFFER, frame_target_);
   glViewport(0, 0, frame_width_, frame_height_);
   glDepthMask(GL_TRUE);
   glClearColor(background.r, background.g, background.b, background.a);
@@ -418,8 +419,8 @@ Image Renderer::endFrame() {
     glDisable(GL_BLEND);
     deferred_.clear();
   }
-  if (framebuffer_ != 0) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
+  if (frame_target_ != 0) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, frame_target_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     glBlitFramebuffer(0, 0, frame_width_, frame_height_, 0, 0, frame_width_, frame_height_,
                       GL_COLOR_BUFFER_BIT, GL_NEAREST);

@@ -21,6 +21,10 @@ using MeshId = std::uint32_t;
 // match its legend exactly).
 enum class Shading { Lit, Unlit };
 
+// Per frame: drawn into the multisampled framebuffer (smooth edges, about four times the
+// rasteriser's work on llvmpipe) or straight into the context's single-sampled buffer.
+enum class Antialiasing { Msaa, None };
+
 // One copy of a mesh in drawMeshInstances: its pose, per-axis scale (> 0) and colour.
 struct MeshInstance {
   Pose3 X_WO = Pose3::Identity();
@@ -53,9 +57,10 @@ class Renderer {
   void beginFrame(const RenderCamera& camera, const Rgba& background);
   // A frame of frame_width x frame_height pixels (each in 1 .. the renderer's size), drawn in a
   // corner of the buffer, so images of several sizes share one context and its uploaded meshes.
-  // Throws std::invalid_argument for a size outside that range.
+  // Throws std::invalid_argument for a size outside that range. Antialiasing::None draws that
+  // frame without MSAA even when the renderer has it.
   void beginFrame(const RenderCamera& camera, const Rgba& background, int frame_width,
-                  int frame_height);
+                  int frame_height, Antialiasing antialiasing = Antialiasing::Msaa);
   // Draws an uploaded mesh at X_WO, scaled per object axis (scale > 0) before posing.
   void drawMesh(MeshId mesh, const Pose3& X_WO, const Rgba& color,
                 const Eigen::Vector3d& scale = Eigen::Vector3d::Ones(),
@@ -105,6 +110,7 @@ class Renderer {
   std::unique_ptr<GlContext> context_;
   int msaa_samples_ = 1;
   unsigned int framebuffer_ = 0;  // multisampled target, 0 = the context's own buffer
+  unsigned int frame_target_ = 0;  // the current frame's: framebuffer_ or 0
   unsigned int renderbuffers_[2] = {0, 0};  // colour, depth
   unsigned int mesh_program_ = 0;
   unsigned int flat_program_ = 0;

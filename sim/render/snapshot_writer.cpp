@@ -72,7 +72,9 @@ SnapshotWriter::SnapshotWriter(const Scenario& scenario, const Constellation& co
       view_(defaultOverviewView(scenario)),
       camera_width_(scenario.parameters.render.camera_width),
       camera_height_(cameraImageHeight(scenario.robot.frustum, camera_width_)),
-      out_dir_(std::move(out_dir)) {}
+      out_dir_(std::move(out_dir)) {
+  timing_.setup_s = secondsSince(created_);
+}
 
 StepImages SnapshotWriter::renderPictures(const StepRecord& step) {
   const auto& rp = scene_.scenario.parameters.render;
@@ -108,46 +110,82 @@ StepImages SnapshotWriter::renderStep(const StepRecord& step) {
   return images;
 }
 
+void SnapshotWriter::enqueue(std::function<void()> job) {
+  // Each job first waits for the one before it (and so rethrows its error): one worker at a
+  // time, steps written in order, and the first failure ends the chain.
+  std::shared_future<void> previous = last_job_;
+  last_job_ = std::async(std::launch::async, [this, previous, job = std::move(job)] {
+                if (previous.valid()) previous.get();
+                const auto t0 = Clock::now();
+                job();
+                timing_.encode_s += secondsSince(t0);
+              }).share();
+}
+
+void SnapshotWriter::finish() {
+  if (!last_job_.valid()) return;
+  const auto t0 = Clock::now();
+  last_job_.wait();
+  timing_.wait_s += secondsSince(t0);
+  last_job_.get();
+}
+
+SnapshotWriter::~SnapshotWriter() {
+  if (last_job_.valid()) last_job_.wait();
+}
+
 std::vector<std::string> SnapshotWriter::writeStep(const StepRecord& step) {
-  auto t0 = Clock::now();
-  StepImages images = renderPictures(step);
-  // The contact sheet shows the pictures without captions, which would be unreadable there;
-  // its row label says what matters.
-  sheet_.addRow(contactSheetLabel(step),
-                {&images.overview, &images.top, &images.left, &images.right});
-  addCaptions(images, step);
+  const auto t0 = Clock::now();
+  auto images = std::make_shared<StepImages>(renderPictures(step));
   timing_.render_s += secondsSince(t0);
 
-  t0 = Clock::now();
   const std::filesystem::path dir = std::filesystem::path(out_dir_) / "snapshots";
-  std::filesystem::create_directories(dir);
   std::vector<std::string> paths;
-  const std::pair<const char*, const Image*> files[] = {
-      {"overview", &images.overview}, {"top", &images.top}, {"left", &images.left},
-      {"right", &images.right}};
-  for (const auto& [kind, image] : files) {
+  for (const char* kind : {"overview", "top", "left", "right"}) {
     paths.push_back((dir / snapshotFileName(step.step, kind)).string());
-    writePng(*image, paths.back());
   }
   paths.push_back((dir / snapshotCaptionFileName(step.step)).string());
-  writeFileAtomically(paths.back(), captionText(overviewCaption(scene_, step)));
-  timing_.encode_s += secondsSince(t0);
   ++timing_.steps;
+  enqueue([this, images, step, dir, paths] {
+    // The contact sheet shows the pictures without captions, which would be unreadable there;
+    // its row label says what matters.
+    sheet_.addRow(contactSheetLabel(step),
+                  {&images->overview, &images->top, &images->left, &images->right});
+    addCaptions(*images, step);
+    std::filesystem::create_directories(dir);
+    const Image* files[] = {&images->overview, &images->top, &images->left, &images->right};
+    for (int i = 0; i < 4; ++i) writePng(*files[i], paths[i]);
+    writeFileAtomically(paths[4], captionText(overviewCaption(scene_, step)));
+  });
   return paths;
 }
 
+OverviewTiming SnapshotWriter::writeOverview() {
+  const auto& rp = scene_.scenario.parameters.render;
+  const auto t0 = Clock::now();
+  auto overview = std::make_shared<Image>(renderOverview(
+      renderer_, meshes_, scene_.scenario, scene_.constellation, view_, rp.width, rp.height));
+  OverviewTiming t{secondsSince(t0)};
+  timing_.render_s += t.render_s;
+  const std::string dir = out_dir_;
+  enqueue([overview, dir] {
+    std::filesystem::create_directories(dir);
+    writePng(*overview, (std::filesystem::path(dir) / "overview.png").string());
+  });
+  return t;
+}
+
 std::string SnapshotWriter::writeContactSheet() {
+  finish();
   if (sheet_.rows() == 0) {
     throw std::logic_error("SnapshotWriter::writeContactSheet: no step was written");
   }
   auto t0 = Clock::now();
   const Image sheet = sheet_.compose();
-  timing_.render_s += secondsSince(t0);
-  t0 = Clock::now();
   std::filesystem::create_directories(out_dir_);
   const std::string path = (std::filesystem::path(out_dir_) / "contact-sheet.png").string();
   writePng(sheet, path);
-  timing_.encode_s += secondsSince(t0);
+  timing_.render_s += secondsSince(t0);
   return path;
 }
 

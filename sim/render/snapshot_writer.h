@@ -3,8 +3,15 @@
 // hands over, DIR/snapshots/step-NN-overview.png, -top.png, -left.png and -right.png and the
 // overview's caption as plain text in step-NN-caption.txt, and at
 // the end one contact sheet DIR/contact-sheet.png with a row per step. One GL context and one
-// upload of every mesh (and of the occupancy map) serve the whole run. docs/rendering.md.
+// upload of every mesh (and of the occupancy map) serve the whole run. Drawing happens on the
+// calling thread (the GL context's); captions, contact-sheet rows, PNG encoding and file writes
+// of each step run on a worker thread, one step after another, so the loop goes on while a
+// step's pictures are compressed. docs/rendering.md.
 
+#include <chrono>
+#include <functional>
+#include <future>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,10 +36,20 @@ SnapshotMode parseSnapshotMode(const std::string& name);
 const char* toString(SnapshotMode mode);
 
 // Wall-clock seconds spent so far, for the run report and the speed budget (docs/benchmarks.md).
+// Seconds of wall-clock time. The calling thread is busy with pictures for setup_s + render_s +
+// wait_s; encode_s is the worker's time, mostly overlapping the loop's own work.
 struct SnapshotTiming {
   int steps = 0;          // steps written
-  double render_s = 0;    // drawing, read-back and captions
-  double encode_s = 0;    // PNG encoding and writing (contact sheet included)
+  double setup_s = 0;     // the GL context, its shaders and the mesh and map uploads
+  double render_s = 0;    // drawing and read-back; the contact sheet, composed and written at the end
+  double encode_s = 0;    // worker: captions, contact-sheet rows, PNG encoding, file writes
+  double wait_s = 0;      // the calling thread waiting for the worker (finish())
+  double callerSeconds() const { return setup_s + render_s + wait_s; }
+};
+
+// What writeOverview spent drawing, for summary.json (its encoding is the worker's).
+struct OverviewTiming {
+  double render_s = 0;
 };
 
 struct StepImages {
@@ -54,21 +71,39 @@ class SnapshotWriter {
   // render.overview_framing ("step": stepOverviewView; "room": overviewView() as it is).
   StepImages renderStep(const StepRecord& step);
 
-  // Renders the step, writes its four PNGs and its caption file (creating DIR/snapshots) and
-  // keeps a contact-sheet row. Returns the paths written: overview, top, left, right, caption.
+  // Draws the step's four pictures and queues their captions, PNGs, caption file (creating
+  // DIR/snapshots) and contact-sheet row for the worker. Returns the paths it will write:
+  // overview, top, left, right, caption. The files are complete after finish().
   std::vector<std::string> writeStep(const StepRecord& step);
 
-  // Writes DIR/contact-sheet.png from the steps written so far and returns its path. Throws
-  // std::logic_error if no step was written.
+  // Waits until every queued file is written; rethrows the first error of the worker (a file
+  // that could not be written), after which nothing more is written.
+  void finish();
+
+  // Queues DIR/overview.png: the constellation at the robot's start (renderOverview, the
+  // scenario's overview camera, render.width x render.height). Drawn with the writer's context,
+  // so a run compiles its shaders and uploads its meshes once; its time counts in timing() too.
+  OverviewTiming writeOverview();
+
+  // finish(), then writes DIR/contact-sheet.png from the steps written so far and returns its
+  // path. Throws std::logic_error if no step was written.
   std::string writeContactSheet();
+
+  ~SnapshotWriter();  // waits for the worker; its errors are only reported by finish()
+  SnapshotWriter(const SnapshotWriter&) = delete;
+  SnapshotWriter& operator=(const SnapshotWriter&) = delete;
 
   const SnapshotTiming& timing() const { return timing_; }
   const OverviewView& overviewView() const { return view_; }
+  const Renderer& renderer() const { return renderer_; }
 
  private:
   StepImages renderPictures(const StepRecord& step);  // without captions
   void addCaptions(StepImages& images, const StepRecord& step) const;
+  // Runs `job` on the worker after every job queued before it; its time adds to encode_s.
+  void enqueue(std::function<void()> job);
 
+  std::chrono::steady_clock::time_point created_ = std::chrono::steady_clock::now();  // first
   StepScene scene_;
   Renderer renderer_;
   SceneMeshes meshes_;
@@ -77,8 +112,9 @@ class SnapshotWriter {
   int camera_width_;
   int camera_height_;
   std::string out_dir_;
-  ContactSheet sheet_;
+  ContactSheet sheet_;      // touched by worker jobs only, until finish()
   SnapshotTiming timing_;
+  std::shared_future<void> last_job_;  // the newest worker job; each waits for the one before
 };
 
 // Name of a step's picture: "step-07-overview.png" (two digits, more when needed).

@@ -154,7 +154,8 @@ double TopView::widthShown(const Scenario& s, double aspect) const {
 
 Image TopView::render(Renderer& r, SceneMeshes& m, const StepScene& scene,
                       const StepRecord& step, int frame_width, int frame_height,
-                      const std::optional<Eigen::AlignedBox2d>& region) const {
+                      const std::optional<Eigen::AlignedBox2d>& region,
+                      Antialiasing antialiasing) const {
   const Scenario& s = scene.scenario;
   const double aspect = static_cast<double>(frame_width) / frame_height;
   Eigen::AlignedBox2d shown(Eigen::Vector2d::Zero(), s.world.room_size.head<2>());
@@ -165,7 +166,7 @@ Image TopView::render(Renderer& r, SceneMeshes& m, const StepScene& scene,
     width_m = std::max(shown.sizes().x(), shown.sizes().y() * aspect);
   }
   r.beginFrame(RenderCamera::topDown(shown.center(), width_m, aspect), style::kBackground,
-               frame_width, frame_height);
+               frame_width, frame_height, antialiasing);
   if (map_mesh_) {
     r.drawMesh(*map_mesh_, Pose3::Identity(), {1.0f, 1.0f, 1.0f, 1.0f}, Eigen::Vector3d::Ones(),
                Shading::Unlit);

@@ -26,10 +26,13 @@ class TopView {
 
   // Renders the step at frame_width x frame_height (at most the renderer's size), looking
   // straight down at the room and the map, or at `region` (x, y in m) when given (a close-up of
-  // one NBV iteration, paper Fig. 5); world +x points right, +y up. No caption.
+  // one NBV iteration, paper Fig. 5); world +x points right, +y up. No caption. Step snapshots
+  // draw it without MSAA (a third of the cost; flat map colours need little smoothing), the
+  // paper's figures with it.
   Image render(Renderer& renderer, SceneMeshes& meshes, const StepScene& scene,
                const StepRecord& step, int frame_width, int frame_height,
-               const std::optional<Eigen::AlignedBox2d>& region = std::nullopt) const;
+               const std::optional<Eigen::AlignedBox2d>& region = std::nullopt,
+               Antialiasing antialiasing = Antialiasing::None) const;
 
   // Metres shown across the frame's width for a frame of this aspect (width / height).
   double widthShown(const Scenario& scenario, double aspect) const;

@@ -197,7 +197,7 @@ void BM_CameraImageC2(benchmark::State& state) {
 BENCHMARK(BM_CameraImageC2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // One whole step of C1 as `asr run` writes it: four pictures rendered, captioned, encoded and
-// written, plus its contact-sheet row.
+// written, plus its contact-sheet row; here the caller waits for the worker after each step.
 void BM_WriteStepC1(benchmark::State& state) {
   static StepWorld w("C1", 1, 40);
   const std::string dir = (std::filesystem::temp_directory_path() /
@@ -207,10 +207,11 @@ void BM_WriteStepC1(benchmark::State& state) {
                         dir);
   for (auto _ : state) {
     benchmark::DoNotOptimize(writer.writeStep(w.steps.front()));
+    writer.finish();
   }
   const SnapshotTiming& t = writer.timing();
   state.counters["render_ms"] = 1e3 * t.render_s / t.steps;
-  state.counters["encode_ms"] = 1e3 * t.encode_s / t.steps;
+  state.counters["encode_ms"] = 1e3 * t.encode_s / t.steps;  // on the worker thread
   std::filesystem::remove_all(dir);
 }
 BENCHMARK(BM_WriteStepC1)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -237,11 +238,13 @@ void BM_StepOverviewC2RealStep(benchmark::State& state) {
 }
 BENCHMARK(BM_StepOverviewC2RealStep)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// A whole ASR run in C1 (constellation 1) as `asr run --snapshots all` does it: the scenario
-// loaded and its models learnt, the snapshot writer made, every step's four pictures and caption
-// written as the loop reports it, then the contact sheet. Issue 7 target: pictures_share
-// (rendering + PNG encoding over the wall time of all of that) at most 0.5; loop_share is the
-// same over the loop's wall time alone (the simulated loop itself takes a few tens of ms).
+// A whole ASR run in C1 (constellation 1) as `asr run --snapshots all` does it in-process: the
+// scenario loaded and its models learnt, the snapshot writer made, every step's pictures drawn
+// as the loop reports it and written by the worker, then overview.png and the contact sheet.
+// pictures_share: the time the calling thread spends on pictures (set-up, drawing, waiting for
+// the worker) over the wall time of all of that; the command's own figure is in
+// docs/benchmarks.md (issue 7 target: at most half). loop_share is the same over the loop's wall
+// time alone (the simulated loop itself takes a few tens of ms).
 void BM_RunC1WithSnapshots(benchmark::State& state) {
   const std::string dir = (std::filesystem::temp_directory_path() /
                            ("asr_render_bench_run_" + std::to_string(::getpid())))
@@ -258,9 +261,10 @@ void BM_RunC1WithSnapshots(benchmark::State& state) {
     AsrCallbacks callbacks;
     callbacks.on_step = [&writer](const StepRecord& step) { writer.writeStep(step); };
     loop_s = runSearch(scenario, c, models, Strategy::Asr, 1, library, callbacks).wall_time_s;
+    writer.writeOverview();
     writer.writeContactSheet();
     wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    pictures_s = writer.timing().render_s + writer.timing().encode_s;
+    pictures_s = writer.timing().callerSeconds();
     steps = writer.timing().steps;
   }
   state.counters["pictures_share"] = pictures_s / wall_s;

@@ -264,9 +264,9 @@ TEST(Renderer, MultisamplingSmoothsEdges) {
   // A white triangle on black: without MSAA every pixel is one or the other.
   const std::vector<Eigen::Vector3d> triangle = {{2.0, 0.7, -0.5}, {2.0, -0.6, -0.4},
                                                  {2.0, 0.1, 0.6}};
-  const auto intermediatePixels = [&](int samples) {
+  const auto intermediatePixels = [&](int samples, Antialiasing aa = Antialiasing::Msaa) {
     Renderer renderer(kWidth, kHeight, samples);
-    renderer.beginFrame(originCamera(), {0.0f, 0.0f, 0.0f, 1.0f});
+    renderer.beginFrame(originCamera(), {0.0f, 0.0f, 0.0f, 1.0f}, kWidth, kHeight, aa);
     renderer.drawTriangles(triangle, {1.0f, 1.0f, 1.0f, 1.0f});
     const Image image = renderer.endFrame();
     int n = 0;
@@ -277,6 +277,29 @@ TEST(Renderer, MultisamplingSmoothsEdges) {
   };
   EXPECT_EQ(intermediatePixels(1), 0);
   EXPECT_GT(intermediatePixels(4), 10);
+  EXPECT_EQ(intermediatePixels(4, Antialiasing::None), 0);
+}
+
+TEST(Renderer, FramesWithAndWithoutMsaaShareOneContext) {
+  Renderer renderer(kWidth, kHeight, 4);
+  const std::vector<Eigen::Vector3d> triangle = {{2.0, 0.7, -0.5}, {2.0, -0.6, -0.4},
+                                                 {2.0, 0.1, 0.6}};
+  const auto frame = [&](Antialiasing aa) {
+    renderer.beginFrame(originCamera(), kBackground, kWidth, kHeight, aa);
+    renderer.drawTriangles(triangle, {1.0f, 1.0f, 1.0f, 1.0f});
+    return renderer.endFrame();
+  };
+  const Image smooth = frame(Antialiasing::Msaa);
+  const Image sharp = frame(Antialiasing::None);
+  EXPECT_EQ(frame(Antialiasing::Msaa).rgba, smooth.rgba);
+  EXPECT_EQ(frame(Antialiasing::None).rgba, sharp.rgba);
+  EXPECT_NE(smooth.rgba, sharp.rgba);
+  // The same triangle either way: its centroid moves by less than a pixel.
+  double xs = 0, ys = 0, xh = 0, yh = 0;
+  ASSERT_TRUE(foregroundCentroid(smooth, xs, ys));
+  ASSERT_TRUE(foregroundCentroid(sharp, xh, yh));
+  EXPECT_NEAR(xs, xh, 1.0);
+  EXPECT_NEAR(ys, yh, 1.0);
 }
 
 TEST(Renderer, MatchesGoldenImage) {

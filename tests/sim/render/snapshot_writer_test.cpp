@@ -42,8 +42,12 @@ TEST(SnapshotWriter, WritesFourPicturesAndACaptionPerStepAndAContactSheet) {
   ASSERT_GE(f.steps.size(), 2u);
   const std::string dir = freshDir("files");
   SnapshotWriter writer(f.scenario, *f.constellation, f.meshes, f.map, dir);
-  for (const StepRecord& step : f.steps) {
-    const auto paths = writer.writeStep(step);
+  std::vector<std::vector<std::string>> written;
+  for (const StepRecord& step : f.steps) written.push_back(writer.writeStep(step));
+  writer.finish();
+  for (std::size_t k = 0; k < f.steps.size(); ++k) {
+    const StepRecord& step = f.steps[k];
+    const auto& paths = written[k];
     ASSERT_EQ(paths.size(), 5u);
     const char* kinds[] = {"overview", "top", "left", "right"};
     for (int i = 0; i < 4; ++i) {
@@ -93,6 +97,33 @@ TEST(SnapshotWriter, SameStepsGiveIdenticalFiles) {
   }
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+TEST(SnapshotWriter, WritesTheOverviewAtTheRenderSize) {
+  auto& f = stepFixture();
+  const std::string dir = freshDir("overview");
+  SnapshotWriter writer(f.scenario, *f.constellation, f.meshes, f.map, dir);
+  EXPECT_GT(writer.writeOverview().render_s, 0.0);
+  writer.finish();
+  const Image overview = readPng((fs::path(dir) / "overview.png").string());
+  EXPECT_EQ(overview.width, f.scenario.parameters.render.width);
+  EXPECT_EQ(overview.height, f.scenario.parameters.render.height);
+  fs::remove_all(dir);
+}
+
+// The worker writes the files; a failure there (here: DIR/snapshots is a file) reaches the
+// caller through finish(), for this step and every one queued after it.
+TEST(SnapshotWriter, AFileTheWorkerCannotWriteIsReportedByFinish) {
+  auto& f = stepFixture();
+  const std::string dir = freshDir("blocked");
+  fs::create_directories(dir);
+  std::ofstream(fs::path(dir) / "snapshots") << "not a folder";
+  SnapshotWriter writer(f.scenario, *f.constellation, f.meshes, f.map, dir);
+  writer.writeStep(f.steps.front());
+  EXPECT_THROW(writer.finish(), std::runtime_error);
+  writer.writeStep(f.steps.front());
+  EXPECT_THROW(writer.writeContactSheet(), std::runtime_error);
+  fs::remove_all(dir);
 }
 
 TEST(SnapshotWriter, ContactSheetNeedsAStep) {
