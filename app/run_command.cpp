@@ -52,9 +52,9 @@ void printProgress(const TransitionRecord& t) {
             << (t.detail.empty() ? "" : ": " + t.detail) << "\n";
 }
 
-// The share of the command's wall time spent on pictures (docs/benchmarks.md, issue 7: at most
-// half): the renderer's set-up, drawing and PNG encoding of every step picture, the overview and
-// the contact sheet.
+// The share of the command's wall time its own thread spends on pictures (docs/benchmarks.md,
+// issue 7: at most half): the renderer's set-up, drawing every picture and the contact sheet, and
+// waiting for the PNG writer; the writer's own time runs beside the loop.
 void printSnapshotTiming(const sim::SnapshotTiming& t, double command_wall_s) {
   char line[320];
   std::snprintf(line, sizeof line,
@@ -67,10 +67,10 @@ void printSnapshotTiming(const sim::SnapshotTiming& t, double command_wall_s) {
 }
 
 sim::RenderInfo writeOverview(const Scenario& s, sim::SnapshotWriter& snapshots) {
-  const sim::OverviewTiming t = snapshots.writeOverview();
+  const double drawing_s = snapshots.writeOverview();
   const sim::Renderer& r = snapshots.renderer();
   return {r.context().versionString(), r.context().rendererString(), s.parameters.render.width,
-          s.parameters.render.height, r.msaaSamples(), 1e3 * t.render_s};
+          s.parameters.render.height, r.msaaSamples(), 1e3 * drawing_s};
 }
 
 int run(const RunOptions& opt) {

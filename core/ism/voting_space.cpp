@@ -63,14 +63,14 @@ void VotingSpace::sortBins() {
   for (int i = 0; i < static_cast<int>(bins_.size()); ++i) index_[pack(bins_[i].coords)] = i;
 }
 
-const std::vector<int>* VotingSpace::find(const Eigen::Vector3i& coords) const {
-  const auto it = index_.find(pack(coords));
-  return it == index_.end() ? nullptr : &bins_[it->second].items;
-}
-
 int VotingSpace::findIndex(const Eigen::Vector3i& coords) const {
   const auto it = index_.find(pack(coords));
   return it == index_.end() ? -1 : it->second;
+}
+
+const std::vector<int>* VotingSpace::find(const Eigen::Vector3i& coords) const {
+  const int k = findIndex(coords);
+  return k < 0 ? nullptr : &bins_[k].items;
 }
 
 }  // namespace asr::ism

@@ -89,11 +89,6 @@ void drawRobot(Renderer& r, SceneMeshes& m, const Scenario& s, const RobotConfig
 }
 
 Image renderOverview(Renderer& r, SceneMeshes& m, const Scenario& s, const Constellation& c,
-                     const OverviewView& view) {
-  return renderOverview(r, m, s, c, view, r.width(), r.height());
-}
-
-Image renderOverview(Renderer& r, SceneMeshes& m, const Scenario& s, const Constellation& c,
                      const OverviewView& view, int width, int height) {
   const double far = 4.0 * (s.world.room_size.norm() + (view.eye_W - view.target_W).norm());
   const double aspect = static_cast<double>(width) / height;

@@ -34,10 +34,8 @@ void drawWorld(Renderer& renderer, SceneMeshes& meshes, const Scenario& scenario
 void drawRobot(Renderer& renderer, SceneMeshes& meshes, const Scenario& scenario,
                const RobotConfiguration& config, const std::optional<Rgba>& frustum_color);
 
-// One complete frame: world, constellation, robot at its start, start frustums in red; the
-// renderer's size, or width x height (within it).
-Image renderOverview(Renderer& renderer, SceneMeshes& meshes, const Scenario& scenario,
-                     const Constellation& constellation, const OverviewView& view);
+// One complete frame of width x height (within the renderer's size): world, constellation, robot
+// at its start, start frustums in red.
 Image renderOverview(Renderer& renderer, SceneMeshes& meshes, const Scenario& scenario,
                      const Constellation& constellation, const OverviewView& view, int width,
                      int height);

@@ -160,19 +160,19 @@ std::vector<std::string> SnapshotWriter::writeStep(const StepRecord& step) {
   return paths;
 }
 
-OverviewTiming SnapshotWriter::writeOverview() {
+double SnapshotWriter::writeOverview() {
   const auto& rp = scene_.scenario.parameters.render;
   const auto t0 = Clock::now();
   auto overview = std::make_shared<Image>(renderOverview(
       renderer_, meshes_, scene_.scenario, scene_.constellation, view_, rp.width, rp.height));
-  OverviewTiming t{secondsSince(t0)};
-  timing_.render_s += t.render_s;
+  const double drawing_s = secondsSince(t0);
+  timing_.render_s += drawing_s;
   const std::string dir = out_dir_;
   enqueue([overview, dir] {
     std::filesystem::create_directories(dir);
     writePng(*overview, (std::filesystem::path(dir) / "overview.png").string());
   });
-  return t;
+  return drawing_s;
 }
 
 std::string SnapshotWriter::writeContactSheet() {

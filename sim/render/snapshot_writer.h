@@ -36,7 +36,7 @@ SnapshotMode parseSnapshotMode(const std::string& name);
 const char* toString(SnapshotMode mode);
 
 // Wall-clock seconds spent so far, for the run report and the speed budget (docs/benchmarks.md).
-// Seconds of wall-clock time. The calling thread is busy with pictures for setup_s + render_s +
+// The calling thread is busy with pictures for setup_s + render_s +
 // wait_s; encode_s is the worker's time, mostly overlapping the loop's own work.
 struct SnapshotTiming {
   int steps = 0;          // steps written
@@ -45,11 +45,6 @@ struct SnapshotTiming {
   double encode_s = 0;    // worker: captions, contact-sheet rows, PNG encoding, file writes
   double wait_s = 0;      // the calling thread waiting for the worker (finish())
   double callerSeconds() const { return setup_s + render_s + wait_s; }
-};
-
-// What writeOverview spent drawing, for summary.json (its encoding is the worker's).
-struct OverviewTiming {
-  double render_s = 0;
 };
 
 struct StepImages {
@@ -83,7 +78,8 @@ class SnapshotWriter {
   // Queues DIR/overview.png: the constellation at the robot's start (renderOverview, the
   // scenario's overview camera, render.width x render.height). Drawn with the writer's context,
   // so a run compiles its shaders and uploads its meshes once; its time counts in timing() too.
-  OverviewTiming writeOverview();
+  // Returns the seconds spent drawing it (for summary.json; its encoding is the worker's).
+  double writeOverview();
 
   // finish(), then writes DIR/contact-sheet.png from the steps written so far and returns its
   // path. Throws std::logic_error if no step was written.

@@ -103,7 +103,7 @@ TEST(SnapshotWriter, WritesTheOverviewAtTheRenderSize) {
   auto& f = stepFixture();
   const std::string dir = freshDir("overview");
   SnapshotWriter writer(f.scenario, *f.constellation, f.meshes, f.map, dir);
-  EXPECT_GT(writer.writeOverview().render_s, 0.0);
+  EXPECT_GT(writer.writeOverview(), 0.0);
   writer.finish();
   const Image overview = readPng((fs::path(dir) / "overview.png").string());
   EXPECT_EQ(overview.width, f.scenario.parameters.render.width);
