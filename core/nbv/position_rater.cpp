@@ -24,6 +24,12 @@ Eigen::Vector3d faceDirection(int face, double u, double v) {
   return d.normalized();
 }
 
+// The parameters, validated before any member is built from them.
+const NbvParameters& validated(const NbvParameters& p) {
+  validate(p);
+  return p;
+}
+
 double angleBetweenUnit(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
@@ -39,8 +45,11 @@ void PositionRating::clear() {
 PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>& target_types,
                              std::vector<OrientationSample> orientations,
                              const NbvParameters& params)
-    : params_(params), orientations_(std::move(orientations)) {
-  validate(params_);
+    : params_(validated(params)),
+      orientations_(std::move(orientations)),
+      side_shape_(0.5 * std::min(params_.frustum.fovx, params_.frustum.fovy)),
+      normal_shape_(params_.normal_angle_threshold),
+      depth_shape_(0.5 * std::abs(params_.frustum.fcp - params_.frustum.ncp)) {
   if (orientations_.empty())
     throw std::invalid_argument("no camera orientation is reachable within the PTU's tilt limits");
   type_count_ = static_cast<int>(poses.types().size());
@@ -176,6 +185,7 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
   // A cell's angular radius, and so its band limits, depend on (iu, iv) only: the six faces are
   // images of one another under axis permutations and sign flips.
   std::vector<double> margin(bands), cos_limit(static_cast<std::size_t>(G) * G * bands),
+      plane_limit(static_cast<std::size_t>(G) * G * bands),
       ax(orientation_count), ay(orientation_count), az(orientation_count), dot(orientation_count);
   std::vector<int> in_cell, in_cell_band, per_band(bands + 1), fill(bands + 1);
   in_cell.reserve(orientation_count);
@@ -202,7 +212,28 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
         limits[b] = limit >= kPi ? -2.0 : std::cos(limit);
       }
       for (int b = bands - 2; b >= 0; --b) limits[b] = std::min(limits[b], limits[b + 1]);
+      // The frustum is a rectangular pyramid, narrower than its circumscribed cone: a direction
+      // within angle a of it lies within a of each of its four side half-spaces, so its dot
+      // product with each inward unit normal is at least -sin(a).
+      double* planes = &plane_limit[(static_cast<std::size_t>(iu) * G + iv) * bands];
+      for (int b = 0; b < bands; ++b) {
+        const double slack = margin[b] + radius + 1e-7;
+        planes[b] = slack >= 0.5 * kPi ? -2.0 : -std::sin(slack);
+      }
+      for (int b = bands - 2; b >= 0; --b) planes[b] = std::min(planes[b], planes[b + 1]);
     }
+  // The side planes' inward unit normals per orientation, in the world (pivot frame: x forward,
+  // y left, z up; y <= x tan(fovx / 2) has the normal (tan(fovx / 2), -1, 0) / |.|, and so on).
+  std::vector<Eigen::Matrix<double, 3, 4>> normals(orientation_count);
+  {
+    const double nx = std::sqrt(1 + tx * tx), ny = std::sqrt(1 + ty * ty);
+    Eigen::Matrix<double, 3, 4> n_P;
+    n_P.col(0) = Eigen::Vector3d(tx, -1, 0) / nx;
+    n_P.col(1) = Eigen::Vector3d(tx, 1, 0) / nx;
+    n_P.col(2) = Eigen::Vector3d(ty, 0, -1) / ny;
+    n_P.col(3) = Eigen::Vector3d(ty, 0, 1) / ny;
+    for (int q = 0; q < orientation_count; ++q) normals[q] = frames_[q].R_WP * n_P;
+  }
   for (int q = 0; q < orientation_count; ++q) {
     ax[q] = orientations_[q].axis.x();
     ay[q] = orientations_[q].axis.y();
@@ -214,6 +245,7 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
       for (int iv = 0; iv < G; ++iv) {
         const Eigen::Vector3d centre = faceDirection(face, cellCentre(iu), cellCentre(iv));
         const double* limits = &cos_limit[(static_cast<std::size_t>(iu) * G + iv) * bands];
+        const double* planes = &plane_limit[(static_cast<std::size_t>(iu) * G + iv) * bands];
         // A branch-free loop over plain arrays (it vectorises), then a scan of the few
         // orientations inside band 0's cone.
         for (int q = 0; q < orientation_count; ++q)
@@ -226,6 +258,11 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
           if (!(dot[q] >= widest)) continue;
           int last = 0;
           while (last + 1 < bands && dot[q] >= limits[last + 1]) ++last;
+          if (need_frustum) {
+            const double nearest = (normals[q].transpose() * centre).minCoeff();
+            while (last >= 0 && !(nearest >= planes[last])) --last;
+            if (last < 0) continue;
+          }
           in_cell.push_back(q);
           in_cell_band.push_back(last);
           ++per_band[last + 1];
@@ -288,8 +325,8 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, Scratch& scratch, PositionRa
   const auto& fr = params_.frustum;
   const double tx = std::tan(0.5 * fr.fovx), ty = std::tan(0.5 * fr.fovy);
   const double half_b = 0.5 * params_.stereo_baseline;
-  const double mid = 0.5 * (fr.fcp + fr.ncp), half_depth = 0.5 * std::abs(fr.fcp - fr.ncp);
-  const double side_max = 0.5 * std::min(fr.fovx, fr.fovy);
+  const double mid = 0.5 * (fr.fcp + fr.ncp);
+  const double side_max = side_shape_.max();
   const double cos_side = std::cos(side_max);
   // x^2 below this times |e|^2: surely c <= cos_side (for a side angle under 90 degrees).
   const double cos_side_sq_low = cos_side > 0 ? cos_side * cos_side * (1 - 1e-9) : -1.0;
@@ -297,6 +334,9 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, Scratch& scratch, PositionRa
   const double cos_normal_zero = std::cos(std::min(kPi, params_.normal_angle_threshold + 1e-9));
   const int bands = static_cast<int>(band_lo_.size());
   const double reach2 = reach_ * reach_;
+  const bool stereo_both = params_.stereo_mode == StereoMode::Both;
+  const bool stereo_either = params_.stereo_mode == StereoMode::Either;
+  const bool stereo_left = params_.stereo_mode == StereoMode::Left;
   const int cx = static_cast<int>(std::floor((xy.x() - grid_lo_.x()) / reach_));
   const int cy = static_cast<int>(std::floor((xy.y() - grid_lo_.y()) / reach_));
   bool any = false;
@@ -338,21 +378,20 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, Scratch& scratch, PositionRa
           const int q = list_items_[li];
           const Frame& f = frames_[q];
           const Eigen::Vector3d e(d.x(), d.y(), d.z() - f.dz);  // pivot -> pose
-          // The pose in the pivot frame (R_WP^T e), one coordinate at a time so that most
-          // orientations are rejected after one or two dot products.
+          // The pose in the pivot frame (R_WP^T e). All tests are evaluated and combined
+          // without branching: which orientations of a list hold the pose is unpredictable, and
+          // one mispredicted branch costs more than the dot products it would save.
           const double x = f.R_WP.col(0).dot(e);
-          if (!(x >= fr.ncp && x <= fr.fcp)) continue;
-          if (!(std::abs(f.R_WP.col(2).dot(e)) <= x * ty)) continue;
           const double y = f.R_WP.col(1).dot(e);
-          const bool in_left = std::abs(y - half_b) <= x * tx;
-          const bool in_right = std::abs(y + half_b) <= x * tx;
-          bool in = false;
-          switch (params_.stereo_mode) {
-            case StereoMode::Both: in = in_left && in_right; break;
-            case StereoMode::Either: in = in_left || in_right; break;
-            case StereoMode::Left: in = in_left; break;
-            case StereoMode::Right: in = in_right; break;
-          }
+          const double z = f.R_WP.col(2).dot(e);
+          const double half_width = x * tx;
+          const bool in_left = std::abs(y - half_b) <= half_width;
+          const bool in_right = std::abs(y + half_b) <= half_width;
+          const bool in_stereo = stereo_both   ? in_left & in_right
+                                 : stereo_either ? in_left | in_right
+                                 : stereo_left   ? in_left
+                                                 : in_right;
+          const bool in = (x >= fr.ncp) & (x <= fr.fcp) & (std::abs(z) <= x * ty) & in_stereo;
           if (!in) continue;
           const std::size_t slot = static_cast<std::size_t>(q) * type_count_ + t;
           if (!scratch.touched_flag[q]) {
@@ -387,9 +426,9 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, Scratch& scratch, PositionRa
             best = std::max(best0, best1);
             if (best < cos_normal_zero) continue;
           }
-          double u = params_.use_side_utility ? raisedCosine(clampedAcos(c), side_max) : 1.0;
-          if (params_.use_proximity_utility) u *= raisedCosine(std::abs(x - mid), half_depth);
-          if (use_lines) u *= raisedCosine(clampedAcos(best), params_.normal_angle_threshold);
+          double u = params_.use_side_utility ? side_shape_(c) : 1.0;
+          if (params_.use_proximity_utility) u *= depth_shape_(std::abs(x - mid));
+          if (use_lines) u *= normal_shape_(best);
           scratch.acc_u[slot] += u;
         }
       }

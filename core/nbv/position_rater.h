@@ -21,6 +21,7 @@
 #include "core/nbv/nbv_parameters.h"
 #include "core/nbv/object_set.h"
 #include "core/nbv/predicted_poses.h"
+#include "core/nbv/raised_cosine.h"
 
 namespace asr::nbv {
 
@@ -76,6 +77,10 @@ class PositionRater {
 
   NbvParameters params_;
   std::vector<OrientationSample> orientations_;
+  // ua and un as functions of their angles' cosines, ud of the distance from the middle depth
+  // (no acos, cos in the inner loop)
+  RaisedCosineOfCosine side_shape_, normal_shape_;
+  RaisedCosineShape depth_shape_;
   std::vector<Frame> frames_;
   int type_count_ = 0;
   std::vector<double> runtime_;  // per type

@@ -4,8 +4,10 @@
 // Monotonically decreasing, f(0, max) = 1 and f(max, max) = 0.
 
 #include <cmath>
+#include <optional>
 
 #include "core/geometry/angles.h"
+#include "core/nbv/fitted_polynomial.h"
 
 namespace asr::nbv {
 
@@ -16,5 +18,55 @@ inline double raisedCosine(double x, double max) {
 
 // The angle in [0, pi] whose cosine is `c` (clamped, so rounding never yields NaN).
 inline double clampedAcos(double c) { return std::acos(c < -1.0 ? -1.0 : (c > 1.0 ? 1.0 : c)); }
+
+// The same shapes for the NBV rater's inner loop, without acos and cos: fitted polynomials that
+// agree with the formulas above within kShapeTolerance (about two ulps of 1). Where no
+// polynomial of FittedPolynomial::kMaxDegree is that close (an angle's max near pi, where
+// cos(k acos c) stops being smooth at c = -1), they evaluate the formulas themselves.
+inline constexpr double kShapeTolerance = 4e-16;
+
+// f(x, max) for x >= 0 (a distance from the ideal). cos(pi x / max) is entire in x.
+class RaisedCosineShape {
+ public:
+  // max > 0 and finite; throws std::invalid_argument otherwise.
+  explicit RaisedCosineShape(double max);
+  double operator()(double x) const {
+    if (!(x < max_)) return 0.0;
+    if (!fit_) return raisedCosine(x, max_);
+    return clampUnit((*fit_)(x));
+  }
+  double max() const { return max_; }
+  bool fitted() const { return fit_.has_value(); }
+  int degree() const { return fit_ ? fit_->degree() : -1; }
+
+ private:
+  static double clampUnit(double f) { return f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f); }
+  double max_;
+  std::optional<FittedPolynomial> fit_;
+  friend class RaisedCosineOfCosine;
+};
+
+// f(acos(c), max) as a function of the cosine c of the angle: the rater knows the cosines of
+// ua's angle (to the optical axis) and un's (to the best line of sight). cos(k acos c) is even in
+// the angle, so analytic in c on (-1, 1] (for integer k = pi / max a polynomial:
+// f(acos c, pi / 4) = (2 c^2 - 1)^2), and a fit over [cos max, 1] converges fast.
+class RaisedCosineOfCosine {
+ public:
+  // max in (0, pi]; throws std::invalid_argument otherwise.
+  explicit RaisedCosineOfCosine(double max);
+  double operator()(double c) const {
+    if (!fit_) return raisedCosine(clampedAcos(c), max_);
+    if (!(c > cos_max_)) return 0.0;
+    return RaisedCosineShape::clampUnit((*fit_)(c > 1.0 ? 1.0 : c));
+  }
+  double max() const { return max_; }
+  bool fitted() const { return fit_.has_value(); }
+  int degree() const { return fit_ ? fit_->degree() : -1; }
+
+ private:
+  double max_;
+  double cos_max_;  // at or below it the angle is >= max and f is 0
+  std::optional<FittedPolynomial> fit_;
+};
 
 }  // namespace asr::nbv

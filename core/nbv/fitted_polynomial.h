@@ -1,0 +1,51 @@
+#pragma once
+// A smooth function on [lo, hi] replaced by the polynomial that interpolates it at Chebyshev
+// points, for inner loops that would otherwise call acos and cos (core/nbv/raised_cosine.h).
+//
+// The fit runs in long double against a long-double reference and is accepted only when a
+// dense check finds it within `tolerance` of the reference everywhere on [lo, hi]: a function
+// steep in its variable (cos(k acos c) near c = 1) would lose many ulps to a single rounding of
+// a node in double. The polynomial is fitted over the map x(t) = mid + t / inv_half with the
+// double values that evaluation uses, so that map adds no error of that kind either.
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace asr::nbv {
+
+class FittedPolynomial {
+ public:
+  using Reference = std::function<long double(long double)>;
+  static constexpr int kMaxDegree = 40;
+
+  // The lowest-degree fit (up to kMaxDegree) within `tolerance` of `reference` on [lo, hi], or
+  // nothing when none is. Requires lo < hi.
+  static std::optional<FittedPolynomial> fit(const Reference& reference, double lo, double hi,
+                                             double tolerance);
+
+  // The polynomial at x (meant for x in [lo, hi]); sum_k m_k t^k, t = (x - mid) inv_half,
+  // evaluated as E(t^2) + t O(t^2): two independent Horner chains instead of one twice as long.
+  double operator()(double x) const {
+    const double t = (x - mid_) * inv_half_;
+    const double t2 = t * t;
+    double even = 0.0, odd = 0.0;
+    for (int i = static_cast<int>(even_.size()) - 1; i >= 0; --i) {
+      even = even * t2 + even_[i];
+      odd = odd * t2 + odd_[i];
+    }
+    return even + t * odd;
+  }
+
+  int degree() const { return degree_; }
+
+ private:
+  FittedPolynomial() = default;
+  double mid_ = 0;
+  double inv_half_ = 0;
+  int degree_ = 0;
+  // m_0, m_2, ... and m_1, m_3, ... of t^k, the shorter padded with a leading 0
+  std::vector<double> even_, odd_;
+};
+
+}  // namespace asr::nbv
