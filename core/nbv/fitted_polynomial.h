@@ -6,7 +6,9 @@
 // dense check finds it within `tolerance` of the reference everywhere on [lo, hi]: a function
 // steep in its variable (cos(k acos c) near c = 1) would lose many ulps to a single rounding of
 // a node in double. The polynomial is fitted over the map x(t) = mid + t / inv_half with the
-// double values that evaluation uses, so that map adds no error of that kind either.
+// double values that evaluation uses, so that map adds no error of that kind either. Where long
+// double is no wider than double (valgrind's x87 emulation, some compilers), fits of steep
+// functions fail the check and their callers use the formula instead.
 
 #include <functional>
 #include <optional>

@@ -17,8 +17,11 @@ RaisedCosineShape::RaisedCosineShape(double max) : max_(max) {
     throw std::invalid_argument("raised cosine: max " + std::to_string(max) + " must be finite and > 0");
   const Real m = max;
   fit_ = FittedPolynomial::fit(
-      [m](Real x) { return x < m ? 0.5L + 0.5L * std::cos(kPiL * x / m) : Real(0); }, 0.0, max,
-      kShapeTolerance);
+      [m](Real x2) {
+        const Real x = std::sqrt(std::max(x2, Real(0)));
+        return x < m ? 0.5L + 0.5L * std::cos(kPiL * x / m) : Real(0);
+      },
+      0.0, max * max, kShapeTolerance);
 }
 
 RaisedCosineOfCosine::RaisedCosineOfCosine(double max) : max_(max), cos_max_(std::cos(max)) {

@@ -25,7 +25,8 @@ inline double clampedAcos(double c) { return std::acos(c < -1.0 ? -1.0 : (c > 1.
 // cos(k acos c) stops being smooth at c = -1), they evaluate the formulas themselves.
 inline constexpr double kShapeTolerance = 4e-16;
 
-// f(x, max) for x >= 0 (a distance from the ideal). cos(pi x / max) is entire in x.
+// f(x, max) for x >= 0 (a distance from the ideal). cos(pi x / max) is even and entire in x, so
+// a polynomial in x^2: fitted over x^2 in [0, max^2], it needs half the degree of a fit in x.
 class RaisedCosineShape {
  public:
   // max > 0 and finite; throws std::invalid_argument otherwise.
@@ -33,7 +34,7 @@ class RaisedCosineShape {
   double operator()(double x) const {
     if (!(x < max_)) return 0.0;
     if (!fit_) return raisedCosine(x, max_);
-    return clampUnit((*fit_)(x));
+    return clampUnit((*fit_)(x * x));
   }
   double max() const { return max_; }
   bool fitted() const { return fit_.has_value(); }
