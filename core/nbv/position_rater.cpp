@@ -239,6 +239,37 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
     ay[q] = orientations_[q].axis.y();
     az[q] = orientations_[q].axis.z();
   }
+  // Candidates per block of kBlock x kBlock cells: the orientations within band 0's widest angle
+  // of some cell of the block, by one dot product with the block's centre (every cell centre lies
+  // within the block's radius of it), so a cell tests a few dozen orientations instead of all.
+  constexpr int kBlock = 4;
+  const int blocks = G / kBlock;
+  double widest_angle = 0;  // band 0's angle over all cells
+  for (int iu = 0; iu < G; ++iu)
+    for (int iv = 0; iv < G; ++iv) {
+      const double c = cos_limit[(static_cast<std::size_t>(iu) * G + iv) * bands];
+      widest_angle = std::max(widest_angle, c <= -1.0 ? kPi : std::acos(c));
+    }
+  std::vector<std::vector<int>> block_candidates(static_cast<std::size_t>(6) * blocks * blocks);
+  for (int bu = 0; bu < blocks; ++bu)
+    for (int bv = 0; bv < blocks; ++bv) {
+      const double u0 = -1 + 2.0 * bu * kBlock / G, u1 = -1 + 2.0 * (bu + 1) * kBlock / G;
+      const double v0 = -1 + 2.0 * bv * kBlock / G, v1 = -1 + 2.0 * (bv + 1) * kBlock / G;
+      const Eigen::Vector3d centre0 = faceDirection(0, 0.5 * (u0 + u1), 0.5 * (v0 + v1));
+      double radius = 0;
+      for (double u : {u0, u1})
+        for (double v : {v0, v1})
+          radius = std::max(radius, angleBetweenUnit(centre0, faceDirection(0, u, v)));
+      const double limit = widest_angle + radius + 1e-7;
+      const double cos_block = limit >= kPi ? -2.0 : std::cos(limit);
+      for (int face = 0; face < 6; ++face) {
+        const Eigen::Vector3d centre = faceDirection(face, 0.5 * (u0 + u1), 0.5 * (v0 + v1));
+        std::vector<int>& candidates = block_candidates[(face * blocks + bu) * blocks + bv];
+        for (int q = 0; q < orientation_count; ++q)
+          if (ax[q] * centre.x() + ay[q] * centre.y() + az[q] * centre.z() >= cos_block)
+            candidates.push_back(q);
+      }
+    }
   list_items_.reserve(static_cast<std::size_t>(6 * G * G) * 16);
   for (int face = 0; face < 6; ++face)
     for (int iu = 0; iu < G; ++iu)
@@ -246,15 +277,14 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
         const Eigen::Vector3d centre = faceDirection(face, cellCentre(iu), cellCentre(iv));
         const double* limits = &cos_limit[(static_cast<std::size_t>(iu) * G + iv) * bands];
         const double* planes = &plane_limit[(static_cast<std::size_t>(iu) * G + iv) * bands];
-        // A branch-free loop over plain arrays (it vectorises), then a scan of the few
-        // orientations inside band 0's cone.
-        for (int q = 0; q < orientation_count; ++q)
-          dot[q] = ax[q] * centre.x() + ay[q] * centre.y() + az[q] * centre.z();
+        const std::vector<int>& candidates =
+            block_candidates[(face * blocks + iu / kBlock) * blocks + iv / kBlock];
         in_cell.clear();
         in_cell_band.clear();
         std::fill(per_band.begin(), per_band.end(), 0);
         const double widest = limits[0];
-        for (int q = 0; q < orientation_count; ++q) {
+        for (const int q : candidates) {
+          dot[q] = ax[q] * centre.x() + ay[q] * centre.y() + az[q] * centre.z();
           if (!(dot[q] >= widest)) continue;
           int last = 0;
           while (last + 1 < bands && dot[q] >= limits[last + 1]) ++last;
