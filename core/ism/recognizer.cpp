@@ -28,9 +28,10 @@ constexpr double kCullMargin = 1e-6;
 // neighbouring time steps and one bin, so short chunks have tight bounds.
 constexpr int kChunkLength = 8;
 // A bin whose origins times neighbourhood votes stay below this is searched by a direct scan of
-// its neighbourhood; above it, regrouping the votes into runs (VoterRun) pays off. Both give the
-// same result.
-constexpr double kDirectScanWork = 100000;
+// its neighbourhood; above it, joining the bins' voter groups into runs (VoterRun) pays off. Both
+// give the same result; with the groups built once per ISM, 0-5,000 ran alike on story_1 (the
+// per-neighbourhood regrouping of before needed 100,000).
+constexpr double kDirectScanWork = 5000;
 
 bool nearlyEqual(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return ((a - b).array().abs() < kPoseEqualTol).all();
@@ -93,21 +94,6 @@ struct Voter {
   int result = -1;  // index into the child ISM's results, or -1
 };
 
-// One voted reference pose with what the back-projection test of its vote needs.
-struct VotedPose {
-  Eigen::Vector3d p;        // voted reference position
-  Eigen::Quaterniond q;     // voted reference orientation
-  Eigen::Vector3d d_FO;     // the vote's offset from reference to source object
-  Eigen::Quaterniond q_FO;  // the vote's orientation of the source relative to the reference
-  Eigen::Vector3d src_p;    // the source object's actual pose
-  Eigen::Quaterniond src_q;
-  double weight = 1.0;  // the source's weight
-  int member = -1;
-  int voter = -1;
-  int rank = 0;
-  bool self_vote = false;
-};
-
 // What the scans of a neighbourhood read first of each vote: where it votes, its member and weight.
 struct ScanVote {
   Eigen::Vector3d p;  // voted reference position
@@ -145,8 +131,9 @@ std::optional<double> backProjectionRating(const Candidate& cand, const Eigen::V
   return rater.rate(cand.weight, d2, angle);
 }
 
-// Consecutive candidates of one voter in a neighbourhood (cands[begin, end)) with bounds that
-// let an origin reject them all at once: a voter's whole run, or a chunk of it.
+// Candidates of one voter with bounds that let an origin reject them all at once: a voter's run
+// in a neighbourhood, the group of its votes in one bin, or a chunk of consecutive votes of a
+// group (grouped_cands[begin, end)).
 struct VoterRun {
   int begin = 0;
   int end = 0;
@@ -158,29 +145,116 @@ struct VoterRun {
   Eigen::Vector3d src_p;  // the voter's position
   double rho_min = 0;     // range of their vote radii |d_FO|
   double rho_max = 0;
-  int chunk_end = 0;  // a voter's run: its chunks are chunks[previous run's chunk_end, chunk_end)
+  // a run: its chunks are listed in run_chunks[previous run's chunk_end, chunk_end)
+  int chunk_end = 0;
   Eigen::Vector3d d_lo;  // bounding box of their offsets d_FO
   Eigen::Vector3d d_hi;
+  double dist_lo2 = 0;  // squared range of source distances from an origin that may pass (finish)
+  double dist_hi2 = 0;
+
+  // Widens the bounds to cover `other`'s candidates too.
+  void merge(const VoterRun& other) {
+    lo = lo.cwiseMin(other.lo);
+    hi = hi.cwiseMax(other.hi);
+    rho_min = std::min(rho_min, other.rho_min);
+    rho_max = std::max(rho_max, other.rho_max);
+    d_lo = d_lo.cwiseMin(other.d_lo);
+    d_hi = d_hi.cwiseMax(other.d_hi);
+  }
+
+  // Whether some candidate's voted position may lie within r of some point of the box
+  // [box_lo, box_hi] (r_cull2 as in mayAccept).
+  bool mayReach(const Eigen::Vector3d& box_lo, const Eigen::Vector3d& box_hi,
+                double r_cull2) const {
+    const Eigen::Array3d gap = (lo - box_hi).array().max((box_lo - hi).array()).max(0.0);
+    return gap.matrix().squaredNorm() <= r_cull2;
+  }
+
+  // Sets the squared distance range for the tolerance r = √3/2·b once the radii are known: by
+  // the triangle inequality the source's distance from an accepting origin differs from some vote
+  // radius by at most r.
+  void finish(double r) {
+    const double dist_hi = rho_max + r + kCullMargin;
+    const double dist_lo = rho_min - r - kCullMargin;
+    dist_hi2 = dist_hi * dist_hi;
+    dist_lo2 = dist_lo > 0 ? dist_lo * dist_lo : -1.0;
+  }
 
   // Whether some candidate may pass the sphere test and the back-projection distance test of an
-  // origin at p (r: the tolerance √3/2·b): its box of voted positions must come within r of p,
-  // and by the triangle inequality the source's distance from p must differ from some vote
-  // radius by at most r.
-  bool mayAccept(const Eigen::Vector3d& p, double r) const {
+  // origin at p (r_cull2 = (r + kCullMargin)²): its box of voted positions must come within r of
+  // p, and the source's distance from p must lie in the range of finish(). Squared distances
+  // differ from the squares of the exact ones by rounding only, far below the margin.
+  bool mayAccept(const Eigen::Vector3d& p, double r_cull2) const {
     const Eigen::Array3d gap = (lo - p).array().max((p - hi).array()).max(0.0);
-    if (gap.matrix().norm() > r + kCullMargin) return false;
-    const double dist = (src_p - p).norm();
-    return dist <= rho_max + r + kCullMargin && dist >= rho_min - r - kCullMargin;
+    if (gap.matrix().squaredNorm() > r_cull2) return false;
+    const double d2 = (src_p - p).squaredNorm();
+    return d2 <= dist_hi2 && d2 >= dist_lo2;
   }
 
   // Whether some candidate's offset d_FO may lie within r of `offset`, the voter's position in
   // the frame of the origin (R_origin^T (src_p - p)): the back-projection distance
   // |p + R_origin d_FO - src_p| equals |d_FO - offset| up to rounding, which the margin covers.
-  bool mayMatchOffset(const Eigen::Vector3d& offset, double r) const {
+  bool mayMatchOffset(const Eigen::Vector3d& offset, double r_cull2) const {
     const Eigen::Array3d gap = (d_lo - offset).array().max((offset - d_hi).array()).max(0.0);
-    return gap.matrix().norm() <= r + kCullMargin;
+    return gap.matrix().squaredNorm() <= r_cull2;
   }
 };
+
+// A cast vote's source weight and its index in cast order, for the origin-order sort.
+struct ByWeight {
+  double weight;
+  int cast;
+};
+
+// The votes of one voter in one bin (BinGroup::bounds), cut into chunks.
+struct BinGroup {
+  int voter = -1;
+  int chunk_begin = 0;  // its chunks are chunks[chunk_begin, chunk_end)
+  int chunk_end = 0;
+  VoterRun bounds;  // of all its votes
+};
+
+// The large per-ISM arrays of evaluateIsm, kept per thread between calls: an ISM of a story_1
+// tree casts up to ~40,000 votes, and fresh arrays of that size cost more in page faults and
+// construction than in use. Sizes only grow; evaluateIsm uses the first n elements.
+struct Scratch {
+  std::vector<Eigen::Vector3d> cast_p;
+  std::vector<int> cast_voter;
+  std::vector<int> cast_vote;
+  std::vector<ByWeight> by_weight;
+  std::vector<int> order;
+  std::vector<Eigen::Vector3d> ordered_p;
+  std::vector<ScanVote> scan;
+  std::vector<Candidate> scan_cands;
+  std::vector<Eigen::Quaterniond> scan_q;
+  std::vector<char> scan_self;
+  std::vector<double> scan_x;
+  std::vector<double> scan_y;
+  std::vector<double> scan_z;
+  std::vector<int> near;
+  std::vector<double> bin_cap;
+  std::vector<Eigen::Vector3d> bin_lo;
+  std::vector<Eigen::Vector3d> bin_hi;
+  std::vector<Candidate> grouped_cands;
+  std::vector<VoterRun> chunks;
+  std::vector<BinGroup> groups;
+  std::vector<int> nb_groups;
+  std::vector<int> run_groups;
+  std::vector<VoterRun> runs;
+  std::vector<int> run_chunks;
+  VotingSpace space{1.0};
+};
+
+template <class T>
+std::vector<T>& atLeast(std::vector<T>& v, std::size_t n) {
+  if (v.size() < n) v.resize(n);
+  return v;
+}
+
+Scratch& threadScratch() {
+  static thread_local Scratch scratch;
+  return scratch;
+}
 
 struct Result {
   Eigen::Vector3d p;
@@ -353,93 +427,193 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
   }
   if (voters.empty()) return {};
 
-  // every voter casts every vote of its member (Sec. IV-A: T_F = T * T_oF)
-  std::vector<VotedPose> voted;
-  int n_votes = 0;
-  for (const Voter& voter : voters) n_votes += ism.members[voter.member].vote_count;
-  voted.reserve(n_votes);
-  for (int v = 0; v < static_cast<int>(voters.size()); ++v) {
-    const Voter& voter = voters[v];
-    const CompiledMember& member = ism.members[voter.member];
-    for (int k = member.vote_begin; k < member.vote_begin + member.vote_count; ++k) {
-      const CompiledVote& vote = ism.votes[k];
-      VotedPose vp;
-      vp.p = voter.p + voter.R * vote.d_OF;
-      vp.q = voter.q * vote.q_OF;
-      vp.d_FO = vote.d_FO;
-      vp.q_FO = vote.q_FO;
-      vp.src_p = voter.p;
-      vp.src_q = voter.q;
-      vp.weight = voter.weight;
-      vp.member = voter.member;
-      vp.voter = v;
-      vp.rank = member.rank;
-      vp.self_vote = vote.self_vote;
-      voted.push_back(vp);
+  // every voter casts every vote of its member (Sec. IV-A: T_F = T * T_oF), voter by voter
+  int n_voted = 0;
+  for (const Voter& voter : voters) n_voted += ism.members[voter.member].vote_count;
+  Scratch& scratch = threadScratch();
+  std::vector<Eigen::Vector3d>& cast_p = atLeast(scratch.cast_p, n_voted);
+  std::vector<int>& cast_voter = atLeast(scratch.cast_voter, n_voted);
+  std::vector<int>& cast_vote = atLeast(scratch.cast_vote, n_voted);  // index into ism.votes
+  {
+    int i = 0;
+    for (int v = 0; v < static_cast<int>(voters.size()); ++v) {
+      const Voter& voter = voters[v];
+      const CompiledMember& member = ism.members[voter.member];
+      for (int k = member.vote_begin; k < member.vote_begin + member.vote_count; ++k, ++i) {
+        cast_p[i] = voter.p + voter.R * ism.votes[k].d_OF;
+        cast_voter[i] = v;
+        cast_vote[i] = k;
+      }
     }
   }
-
-  voted_poses += static_cast<int>(voted.size());
+  voted_poses += n_voted;
   const bool simple = rater.type() == RaterType::Simple;
+  const double r2 = rater.maxDistanceSquared();
+  const double r_max = std::sqrt(r2);  // √3/2·b
+  const double r_cull2 = (r_max + kCullMargin) * (r_max + kCullMargin);
 
   // the order in which a bin tries origins: by voter key, within a key by descending weight.
   // Equal weights keep the order that the original's unstable std::sort by weight leaves
   // (libstdc++), which decides which of equally good origins becomes a sub-ISM's reference pose
   // and so the votes of its parent; the golden parity test depends on it.
-  // Sorting indices instead of the large VotedPose records performs the same comparisons at the
-  // same positions, so it yields the same permutation.
-  std::vector<int> order(voted.size());
-  for (int i = 0; i < static_cast<int>(order.size()); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(),
-            [&](int a, int b) { return voted[a].weight > voted[b].weight; });
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return voted[a].rank < voted[b].rank; });
-  VotingSpace space(params.sensitivity);
-  for (int i = 0; i < static_cast<int>(order.size()); ++i) space.insert(voted[order[i]].p, i);
-  space.sortBins();
+  // std::sort's permutation depends only on the outcomes of its comparisons, so sorting compact
+  // (weight, index) pairs by weight yields the one the original's sort of vote records does; the
+  // stable sort by rank that follows is a counting sort.
+  std::vector<ByWeight>& by_weight = scratch.by_weight;
+  by_weight.clear();
+  for (int i = 0; i < n_voted; ++i) by_weight.push_back({voters[cast_voter[i]].weight, i});
+  std::sort(by_weight.begin(), by_weight.end(),
+            [](const ByWeight& a, const ByWeight& b) { return a.weight > b.weight; });
+  std::vector<int>& order = atLeast(scratch.order, n_voted);
+  {
+    std::vector<int> rank_start(ism.members.size() + 1, 0);
+    for (const ByWeight& e : by_weight) {
+      ++rank_start[ism.members[voters[cast_voter[e.cast]].member].rank + 1];
+    }
+    for (std::size_t r = 1; r < rank_start.size(); ++r) rank_start[r] += rank_start[r - 1];
+    for (const ByWeight& e : by_weight) {
+      order[rank_start[ism.members[voters[cast_voter[e.cast]].member].rank]++] = e.cast;
+    }
+  }
+  std::vector<Eigen::Vector3d>& ordered_p = scratch.ordered_p;
+  ordered_p.clear();
+  for (int i = 0; i < n_voted; ++i) ordered_p.push_back(cast_p[order[i]]);
+  VotingSpace& space = scratch.space;
+  if (space.binSize() != params.sensitivity) space = VotingSpace(params.sensitivity);
+  space.assign(ordered_p);
 
   // The votes in scan order: bins ascending by (x, y, z), within a bin in the origin order above.
   // A 3x3x3 neighbourhood read bin by bin (dx, dy, dz ascending) visits its votes in this order,
   // so a bin's votes are one range of these arrays and a neighbourhood is nine ranges (the three
   // bins along z are adjacent in the order). Positions in it decide ties like the original's scan.
   const std::vector<VotingSpace::Bin>& bins = space.bins();
-  const int n_voted = static_cast<int>(voted.size());
-  std::vector<ScanVote> scan;                // hot part: read for every neighbourhood vote
-  std::vector<Candidate> scan_cands;         // what the back-projection test reads
-  std::vector<Eigen::Quaterniond> scan_q;    // voted reference orientation (origins)
-  std::vector<char> scan_self;               // self-vote flag
+  const int n_members = static_cast<int>(ism.members.size());
+  // hot part: read for every neighbourhood vote
+  std::vector<ScanVote>& scan = atLeast(scratch.scan, n_voted);
+  // what the back-projection test reads
+  std::vector<Candidate>& scan_cands = atLeast(scratch.scan_cands, n_voted);
+  // voted reference orientation (origins)
+  std::vector<Eigen::Quaterniond>& scan_q = atLeast(scratch.scan_q, n_voted);
+  std::vector<char>& scan_self = atLeast(scratch.scan_self, n_voted);  // self-vote flag
+  // the voted positions once more, coordinate by coordinate, for the direct scan's first pass
+  std::vector<double>& scan_x = atLeast(scratch.scan_x, n_voted);
+  std::vector<double>& scan_y = atLeast(scratch.scan_y, n_voted);
+  std::vector<double>& scan_z = atLeast(scratch.scan_z, n_voted);
   std::vector<int> bin_start(bins.size() + 1);
-  scan.reserve(n_voted);
-  scan_cands.reserve(n_voted);
-  scan_q.reserve(n_voted);
-  scan_self.reserve(n_voted);
+  // per bin and member the highest rating one of its votes can get (0 when none)
+  std::vector<double>& bin_cap = scratch.bin_cap;
+  bin_cap.assign(bins.size() * n_members, 0.0);
   for (int b = 0; b < static_cast<int>(bins.size()); ++b) {
-    bin_start[b] = static_cast<int>(scan.size());
-    for (const int item : bins[b].items) {
-      const VotedPose& v = voted[order[item]];
-      const int s = static_cast<int>(scan.size());
-      scan.push_back(ScanVote{v.p, v.weight, v.member});
-      scan_cands.push_back(Candidate{v.p, v.d_FO, v.src_p, v.q_FO, v.src_q, v.weight,
-                                     topRating(v.weight, simple), v.voter, s});
-      scan_q.push_back(v.q);
-      scan_self.push_back(v.self_vote ? 1 : 0);
+    bin_start[b] = bins[b].begin;
+    for (int s = bins[b].begin; s < bins[b].end; ++s) {
+      const int c = order[space.items()[s]];
+      const Voter& voter = voters[cast_voter[c]];
+      const CompiledVote& vote = ism.votes[cast_vote[c]];
+      const double top = topRating(voter.weight, simple);
+      scan[s] = ScanVote{cast_p[c], voter.weight, voter.member};
+      scan_x[s] = cast_p[c].x();
+      scan_y[s] = cast_p[c].y();
+      scan_z[s] = cast_p[c].z();
+      scan_cands[s] = Candidate{cast_p[c], vote.d_FO, voter.p, vote.q_FO, voter.q, voter.weight,
+                                top, cast_voter[c], s};
+      scan_q[s] = voter.q * vote.q_OF;
+      scan_self[s] = vote.self_vote ? 1 : 0;
+      double& cap = bin_cap[static_cast<std::size_t>(b) * n_members + voter.member];
+      cap = std::max(cap, top);
     }
   }
   bin_start[bins.size()] = n_voted;
+  // per bin the box of its voted positions, which are also its origins
+  std::vector<Eigen::Vector3d>& bin_lo = scratch.bin_lo;
+  std::vector<Eigen::Vector3d>& bin_hi = scratch.bin_hi;
+  bin_lo.clear();
+  bin_hi.clear();
+  for (int b = 0; b < static_cast<int>(bins.size()); ++b) {
+    bin_lo.push_back(scan[bin_start[b]].p);
+    bin_hi.push_back(scan[bin_start[b]].p);
+    for (int s = bin_start[b] + 1; s < bin_start[b + 1]; ++s) {
+      bin_lo.back() = bin_lo.back().cwiseMin(scan[s].p);
+      bin_hi.back() = bin_hi.back().cwiseMax(scan[s].p);
+    }
+  }
 
-  const int n_members = static_cast<int>(ism.members.size());
-  const double r2 = rater.maxDistanceSquared();
-  const double r_max = std::sqrt(r2);
-  std::vector<int> neighbourhood;                 // scan positions, for the grouped search
-  std::vector<std::pair<int, int>> ranges;        // the neighbourhood as ranges of scan positions
+  // Every bin's votes grouped by voter (voters in order of their first vote, scan order within a
+  // group), each group cut into chunks of at most kChunkLength consecutive votes, with bounds that
+  // let an origin reject a chunk at once (VoterRun). Built once and shared by the 27
+  // neighbourhoods a bin belongs to; a neighbourhood joins its voters' groups into runs.
+  // The candidates bin by bin, group by group:
+  std::vector<Candidate>& grouped_cands = atLeast(scratch.grouped_cands, n_voted);
+  std::vector<VoterRun>& chunks = scratch.chunks;
+  std::vector<BinGroup>& groups = scratch.groups;
+  chunks.clear();
+  groups.clear();
+  std::vector<int> bin_group_start(bins.size() + 1);
   std::vector<int> first_pos(voters.size(), -1);  // per voter, -1 outside the current bin
   std::vector<int> run_size(voters.size());
   std::vector<int> run_fill(voters.size());
-  std::vector<int> seen;  // the voters in the neighbourhood
-  std::vector<int> grouped;
-  std::vector<Candidate> cands;
-  std::vector<VoterRun> runs;    // one per voter in the neighbourhood
-  std::vector<VoterRun> chunks;  // the runs cut into pieces of at most kChunkLength
+  std::vector<int> seen;
+  {
+    const auto extend = [](VoterRun& run, const Candidate& c, double rho) {
+      run.lo = run.lo.cwiseMin(c.p);
+      run.hi = run.hi.cwiseMax(c.p);
+      run.rho_min = std::min(run.rho_min, rho);
+      run.rho_max = std::max(run.rho_max, rho);
+      run.d_lo = run.d_lo.cwiseMin(c.d_FO);
+      run.d_hi = run.d_hi.cwiseMax(c.d_FO);
+    };
+    int fill = 0;
+    for (int b = 0; b < static_cast<int>(bins.size()); ++b) {
+      bin_group_start[b] = static_cast<int>(groups.size());
+      seen.clear();
+      for (int s = bin_start[b]; s < bin_start[b + 1]; ++s) {
+        const int v = scan_cands[s].voter;
+        if (first_pos[v] < 0) {
+          first_pos[v] = s;
+          run_size[v] = 0;
+          seen.push_back(v);
+        }
+        ++run_size[v];
+      }
+      for (const int v : seen) {
+        run_fill[v] = fill;
+        fill += run_size[v];
+      }
+      for (int s = bin_start[b]; s < bin_start[b + 1]; ++s) {
+        grouped_cands[run_fill[scan_cands[s].voter]++] = scan_cands[s];
+      }
+      for (const int v : seen) {
+        const int end = run_fill[v];
+        const int begin = end - run_size[v];
+        BinGroup g;
+        g.voter = v;
+        g.chunk_begin = static_cast<int>(chunks.size());
+        for (int i = begin; i < end; ++i) {
+          const Candidate& c = grouped_cands[i];
+          const double rho = c.d_FO.norm();
+          const VoterRun one{i, i + 1, voters[v].member, c.top, c.pos, c.p, c.p, c.src_p, rho, rho,
+                             0, c.d_FO, c.d_FO};
+          if (i == begin) g.bounds = one;
+          if ((i - begin) % kChunkLength == 0) chunks.push_back(one);
+          chunks.back().end = i + 1;
+          extend(chunks.back(), c, rho);
+          extend(g.bounds, c, rho);
+        }
+        g.chunk_end = static_cast<int>(chunks.size());
+        for (int h = g.chunk_begin; h < g.chunk_end; ++h) chunks[h].finish(r_max);
+        groups.push_back(g);
+        first_pos[v] = -1;
+      }
+    }
+    bin_group_start[bins.size()] = static_cast<int>(groups.size());
+  }
+
+  std::vector<std::pair<int, int>> ranges;        // the neighbourhood as ranges of scan positions
+  std::vector<std::pair<int, int>> bin_ranges;    // ... and as ranges of bins
+  std::vector<int>& nb_groups = scratch.nb_groups;    // the neighbourhood's groups, in bin order
+  std::vector<int>& run_groups = scratch.run_groups;  // the same, voter by voter in run order
+  std::vector<VoterRun>& runs = scratch.runs;         // one per voter in the neighbourhood
+  // the chunks of run r: run_chunks[runs[r - 1].chunk_end, runs[r].chunk_end)
+  std::vector<int>& run_chunks = scratch.run_chunks;
   std::vector<int> run_begin(n_members + 1);
   std::vector<double> cap(n_members);
   std::vector<double> best(n_members);
@@ -455,93 +629,82 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
     const VotingSpace::Bin& bin = bins[b];
     // the votes of the 3x3x3 bins around this one hold every vote within √3/2·b of its votes
     ranges.clear();
+    bin_ranges.clear();
     int n = 0;
     for (int dx = -1; dx <= 1; ++dx) {
       for (int dy = -1; dy <= 1; ++dy) {
-        int first = -1;
-        int last = -1;
-        for (int dz = -1; dz <= 1; ++dz) {
-          const int k = space.findIndex(bin.coords + Eigen::Vector3i(dx, dy, dz));
-          if (k < 0) continue;
-          if (first < 0) first = k;
-          last = k;
-        }
-        if (first < 0) continue;
-        ranges.emplace_back(bin_start[first], bin_start[last + 1]);
-        n += bin_start[last + 1] - bin_start[first];
+        const auto [first, last] = space.column(bin.coords + Eigen::Vector3i(dx, dy, 0));
+        if (first == last) continue;
+        ranges.emplace_back(bin_start[first], bin_start[last]);
+        bin_ranges.emplace_back(first, last);
+        n += bin_start[last] - bin_start[first];
       }
     }
     // small bins are scanned directly; the grouping below pays off only for large ones
-    const bool direct = static_cast<double>(bin.items.size()) * n <= kDirectScanWork;
-    neighbourhood.clear();
-    if (!direct) {
-      for (const auto& [begin, end] : ranges) {
-        for (int s = begin; s < end; ++s) neighbourhood.push_back(s);
-      }
-    }
+    const bool direct = static_cast<double>(bin.end - bin.begin) * n <= kDirectScanWork;
+    std::vector<int>& near = atLeast(scratch.near, n + 1);  // the direct scan's first pass
 
     // The neighbourhood regrouped into runs of one voter's votes: by member, by descending weight,
     // by the voter's first position in scan order, and by scan order within a run. Which vote of
     // a member is best depends only on ratings and scan positions (ties go to the vote scanned
     // first), not on the order of the search, so an origin may search run by run and skip runs
-    // that cannot hold an accepted vote or cannot beat the best found.
-    seen.clear();
-    for (int pos = 0; pos < (direct ? 0 : n); ++pos) {
-      const int v = scan_cands[neighbourhood[pos]].voter;
-      if (first_pos[v] < 0) {
-        first_pos[v] = pos;
-        run_size[v] = 0;
-        seen.push_back(v);
+    // that cannot hold an accepted vote or cannot beat the best found. A run is its voter's
+    // groups in the neighbourhood's bins, in bin order, so its votes stay in scan order.
+    runs.clear();
+    run_chunks.clear();
+    if (!direct) {
+      // only groups and chunks that come within √3/2·b of some origin of this bin (the box of
+      // its votes) can hold an accepted vote; the rest are left out of the runs
+      nb_groups.clear();
+      seen.clear();
+      for (const auto& [first, last] : bin_ranges) {
+        for (int g = bin_group_start[first]; g < bin_group_start[last]; ++g) {
+          if (!groups[g].bounds.mayReach(bin_lo[b], bin_hi[b], r_cull2)) continue;
+          const int v = groups[g].voter;
+          if (first_pos[v] < 0) {
+            first_pos[v] = groups[g].bounds.first_pos;
+            run_size[v] = 0;
+            seen.push_back(v);
+          }
+          ++run_size[v];
+          nb_groups.push_back(g);
+        }
       }
-      ++run_size[v];
-    }
-    std::sort(seen.begin(), seen.end(), [&](int a, int b) {
-      if (voters[a].member != voters[b].member) return voters[a].member < voters[b].member;
-      if (voters[a].weight != voters[b].weight) return voters[a].weight > voters[b].weight;
-      return first_pos[a] < first_pos[b];
-    });
-    {
+      std::sort(seen.begin(), seen.end(), [&](int a, int b) {
+        if (voters[a].member != voters[b].member) return voters[a].member < voters[b].member;
+        if (voters[a].weight != voters[b].weight) return voters[a].weight > voters[b].weight;
+        return first_pos[a] < first_pos[b];
+      });
       int offset = 0;
       for (const int v : seen) {
         run_fill[v] = offset;
         offset += run_size[v];
       }
-    }
-    grouped.resize(direct ? 0 : n);
-    for (int pos = 0; pos < static_cast<int>(grouped.size()); ++pos) {
-      grouped[run_fill[scan_cands[neighbourhood[pos]].voter]++] = pos;
-    }
-    cands.clear();
-    runs.clear();
-    chunks.clear();
-    for (const int pos : grouped) {
-      const Candidate& v = scan_cands[neighbourhood[pos]];
-      const int member = scan[neighbourhood[pos]].member;
-      const double top = v.top;
-      const double rho = v.d_FO.norm();
-      const bool new_run = runs.empty() || cands.back().voter != v.voter;
-      if (new_run) {
-        runs.push_back(VoterRun{static_cast<int>(cands.size()), 0, member, top, pos, v.p, v.p,
-                                v.src_p, rho, rho, 0, v.d_FO, v.d_FO});
+      run_groups.resize(nb_groups.size());
+      for (const int g : nb_groups) run_groups[run_fill[groups[g].voter]++] = g;
+      for (std::size_t i = 0; i < run_groups.size();) {
+        const int v = groups[run_groups[i]].voter;
+        const int chunk_first = static_cast<int>(run_chunks.size());
+        VoterRun run;
+        for (; i < run_groups.size() && groups[run_groups[i]].voter == v; ++i) {
+          const BinGroup& g = groups[run_groups[i]];
+          for (int h = g.chunk_begin; h < g.chunk_end; ++h) {
+            if (!chunks[h].mayReach(bin_lo[b], bin_hi[b], r_cull2)) continue;
+            if (static_cast<int>(run_chunks.size()) == chunk_first) {
+              run = chunks[h];
+            } else {
+              run.merge(chunks[h]);
+            }
+            run_chunks.push_back(h);
+          }
+        }
+        if (static_cast<int>(run_chunks.size()) == chunk_first) continue;
+        run.chunk_end = static_cast<int>(run_chunks.size());
+        runs.push_back(run);
       }
-      if (new_run || chunks.back().end - chunks.back().begin == kChunkLength) {
-        chunks.push_back(VoterRun{static_cast<int>(cands.size()), 0, member, top, pos, v.p, v.p,
-                                  v.src_p, rho, rho, 0, v.d_FO, v.d_FO});
-      }
-      runs.back().chunk_end = static_cast<int>(chunks.size());
-      for (VoterRun* run : {&runs.back(), &chunks.back()}) {
-        run->end = static_cast<int>(cands.size()) + 1;
-        run->lo = run->lo.cwiseMin(v.p);
-        run->hi = run->hi.cwiseMax(v.p);
-        run->rho_min = std::min(run->rho_min, rho);
-        run->rho_max = std::max(run->rho_max, rho);
-        run->d_lo = run->d_lo.cwiseMin(v.d_FO);
-        run->d_hi = run->d_hi.cwiseMax(v.d_FO);
-      }
-      cands.push_back(v);
-      cands.back().pos = pos;
+      for (VoterRun& run : runs) run.finish(r_max);
+      for (const int v : seen) first_pos[v] = -1;
     }
-    for (const int v : seen) first_pos[v] = -1;
     std::fill(run_begin.begin(), run_begin.end(), static_cast<int>(runs.size()));
     for (int r = static_cast<int>(runs.size()) - 1; r >= 0; --r) run_begin[runs[r].member] = r;
     for (int m = n_members - 1; m >= 0; --m) {
@@ -550,12 +713,14 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
 
     // An upper bound of what each other member can add to an origin's weight: its heaviest vote
     // in the neighbourhood (a rating never exceeds (w - 1) + 1), or 0 when it has none or only
-    // negative ones. Floating-point addition and division are monotone, so an origin whose bound
-    // cannot beat the bin's best confidence is skipped without changing the result.
+    // negative ones (the maxima per bin are computed once). Floating-point addition and division
+    // are monotone, so an origin whose bound cannot beat the bin's best confidence is skipped
+    // without changing the result.
     std::fill(cap.begin(), cap.end(), 0.0);
-    for (const auto& [begin, end] : ranges) {
-      for (int s = begin; s < end; ++s) {
-        cap[scan[s].member] = std::max(cap[scan[s].member], scan_cands[s].top);
+    for (const auto& [first, last] : bin_ranges) {
+      for (int k = first; k < last; ++k) {
+        const double* c = &bin_cap[static_cast<std::size_t>(k) * n_members];
+        for (int m = 0; m < n_members; ++m) cap[m] = std::max(cap[m], c[m]);
       }
     }
 
@@ -593,23 +758,41 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
       std::fill(best.begin(), best.end(), -std::numeric_limits<double>::infinity());
       std::fill(best_voter.begin(), best_voter.end(), -1);
       if (direct) {
-        // back-projection of every other voter's vote in the sphere (4.4 step 3, Sec. IV-C)
-        for (const auto& [begin, end] : ranges) {
-          for (int s = begin; s < end; ++s) {
-            const ScanVote& cand = scan[s];
-            const int m = cand.member;
-            if (m == origin.member) continue;
-            // with SimpleRater the rating is the weight: a lighter or equal vote cannot replace
-            if (simple && best_voter[m] >= 0 && cand.weight <= best[m]) continue;
-            if ((cand.p - origin.p).squaredNorm() > r2) continue;
-            const auto accepted =
-                backProjectionRating(scan_cands[s], origin.p, origin_q, R_origin, r2, rater, simple);
-            if (!accepted) continue;
-            const double rating = *accepted;
-            if (rating > best[m]) {
-              best[m] = rating;
-              best_voter[m] = scan_cands[s].voter;
+        // back-projection of every other voter's vote in the sphere (4.4 step 3, Sec. IV-C). A
+        // branch-free pass over the coordinates of the neighbouring bins whose box comes near
+        // enough first collects, in scan order, the votes that may lie in the sphere (the culling
+        // radius covers the rounding by which this sum differs from Eigen's; the exact test
+        // follows), since only a small part of a neighbourhood does.
+        int n_near = 0;
+        for (const auto& [first, last] : bin_ranges) {
+          for (int k = first; k < last; ++k) {
+            const Eigen::Array3d gap =
+                (bin_lo[k] - origin.p).array().max((origin.p - bin_hi[k]).array()).max(0.0);
+            if (gap.matrix().squaredNorm() > r_cull2) continue;
+            for (int s = bin_start[k]; s < bin_start[k + 1]; ++s) {
+              const double dx = scan_x[s] - origin.p.x();
+              const double dy = scan_y[s] - origin.p.y();
+              const double dz = scan_z[s] - origin.p.z();
+              near[n_near] = s;
+              n_near += dx * dx + dy * dy + dz * dz <= r_cull2 ? 1 : 0;
             }
+          }
+        }
+        for (int j = 0; j < n_near; ++j) {
+          const int s = near[j];
+          const ScanVote& cand = scan[s];
+          const int m = cand.member;
+          if (m == origin.member) continue;
+          // with SimpleRater the rating is the weight: a lighter or equal vote cannot replace
+          if (simple && best_voter[m] >= 0 && cand.weight <= best[m]) continue;
+          if ((cand.p - origin.p).squaredNorm() > r2) continue;
+          const auto accepted =
+              backProjectionRating(scan_cands[s], origin.p, origin_q, R_origin, r2, rater, simple);
+          if (!accepted) continue;
+          const double rating = *accepted;
+          if (rating > best[m]) {
+            best[m] = rating;
+            best_voter[m] = scan_cands[s].voter;
           }
         }
       } else {
@@ -634,17 +817,17 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
             // of radius √3/2·b around the origin and, by the triangle inequality, the source's
             // distance from the origin differs from some vote's radius by at most √3/2·b, and its
             // offsets d_FO come that close to the voter seen from the origin.
-            if (!run.mayAccept(origin.p, r_max)) continue;
+            if (!run.mayAccept(origin.p, r_cull2)) continue;
             const Eigen::Vector3d offset = R_origin.transpose() * (run.src_p - origin.p);
-            if (!run.mayMatchOffset(offset, r_max)) continue;
+            if (!run.mayMatchOffset(offset, r_cull2)) continue;
             for (int h = r == 0 ? 0 : runs[r - 1].chunk_end; h < run.chunk_end; ++h) {
-              const VoterRun& chunk = chunks[h];
+              const VoterRun& chunk = chunks[run_chunks[h]];
               if (best_voter[m] >= 0 && chunk.top == best[m] && chunk.first_pos > best_pos[m])
                 break;
-              if (!chunk.mayMatchOffset(offset, r_max) || !chunk.mayAccept(origin.p, r_max))
+              if (!chunk.mayMatchOffset(offset, r_cull2) || !chunk.mayAccept(origin.p, r_cull2))
                 continue;
               for (int i = chunk.begin; i < chunk.end; ++i) {
-                const Candidate& cand = cands[i];
+                const Candidate& cand = grouped_cands[i];
                 if (best_voter[m] >= 0 && cand.top == best[m] && cand.pos > best_pos[m]) break;
                 const auto accepted =
                     backProjectionRating(cand, origin.p, origin_q, R_origin, r2, rater, simple);

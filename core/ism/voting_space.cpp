@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 
@@ -9,16 +10,28 @@ namespace asr::ism {
 namespace {
 
 constexpr double kSnap = 1e-6;
-constexpr std::int64_t kCoordBits = 21;
-constexpr std::int64_t kCoordOffset = std::int64_t{1} << (kCoordBits - 1);
+constexpr int kMaxCoord = 1 << 20;
+constexpr int kRadixBits = 8;
+
+bool lexLess(const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
+  return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+}
+
+int bitsFor(std::uint64_t range) {
+  int bits = 0;
+  while (bits < 64 && (range >> bits) != 0) ++bits;
+  return bits;
+}
 
 }  // namespace
 
 int discretizeToBin(double x, double bin_size) {
-  double q = (x + 0.5 * bin_size) / bin_size;
-  const double nearest = std::round(q);
-  if (std::abs(q - nearest) < kSnap) q = nearest;
-  return static_cast<int>(std::floor(q));
+  const double q = (x + 0.5 * bin_size) / bin_size;
+  // the integer nearest q without std::round (a library call): it may differ from round(q) only
+  // for q near a half-integer, where neither is within the snap distance
+  const double below = std::floor(q);
+  const double nearest = q - below >= 0.5 ? below + 1.0 : below;
+  return static_cast<int>(std::abs(q - nearest) < kSnap ? nearest : below);
 }
 
 VotingSpace::VotingSpace(double bin_size) : bin_size_(bin_size) {
@@ -28,49 +41,79 @@ VotingSpace::VotingSpace(double bin_size) : bin_size_(bin_size) {
   }
 }
 
-void VotingSpace::clear() {
-  bins_.clear();
-  index_.clear();
-}
-
-std::int64_t VotingSpace::pack(const Eigen::Vector3i& c) {
-  // 21 bits per axis cover ±1,048,576 bins (±104 km at b = 0.1 m).
-  std::int64_t key = 0;
-  for (int i = 0; i < 3; ++i) {
-    const std::int64_t v = std::int64_t{c[i]} + kCoordOffset;
-    if (v < 0 || v >= (std::int64_t{1} << kCoordBits)) {
-      throw std::out_of_range("VotingSpace: bin index " + std::to_string(c[i]) +
-                              " is outside the grid (vote too far from the origin)");
+void VotingSpace::assign(const std::vector<Eigen::Vector3d>& positions) {
+  const int n = static_cast<int>(positions.size());
+  std::vector<Eigen::Vector3i>& coords = coords_;
+  coords.resize(n);
+  Eigen::Vector3i lo = Eigen::Vector3i::Constant(kMaxCoord);
+  Eigen::Vector3i hi = Eigen::Vector3i::Constant(-kMaxCoord);
+  for (int i = 0; i < n; ++i) {
+    for (int a = 0; a < 3; ++a) {
+      const double q = (positions[i][a] + 0.5 * bin_size_) / bin_size_;
+      if (!(std::abs(q) < kMaxCoord)) {
+        throw std::out_of_range("VotingSpace: bin index " + std::to_string(q) +
+                                " is outside the grid (vote too far from the origin)");
+      }
+      coords[i][a] = discretizeToBin(positions[i][a], bin_size_);
     }
-    key = (key << kCoordBits) | v;
+    lo = lo.cwiseMin(coords[i]);
+    hi = hi.cwiseMax(coords[i]);
   }
-  return key;
+  // A stable LSD radix sort of the items by their packed bin coordinates (relative to the lowest
+  // occupied bin, so a few passes suffice): the lexicographic (x, y, z) order, items ascending
+  // within a bin.
+  int bits[3] = {0, 0, 0};
+  for (int a = 0; a < 3 && n > 0; ++a) bits[a] = bitsFor(static_cast<std::uint64_t>(hi[a] - lo[a]));
+  std::vector<std::uint64_t>& keys = keys_;
+  keys.resize(n);
+  for (int i = 0; i < n; ++i) {
+    keys[i] = (static_cast<std::uint64_t>(coords[i].x() - lo.x()) << (bits[1] + bits[2])) |
+              (static_cast<std::uint64_t>(coords[i].y() - lo.y()) << bits[2]) |
+              static_cast<std::uint64_t>(coords[i].z() - lo.z());
+  }
+  items_.resize(n);
+  for (int i = 0; i < n; ++i) items_[i] = i;
+  std::vector<int>& buffer = buffer_;
+  buffer.resize(n);
+  const int total_bits = bits[0] + bits[1] + bits[2];
+  int count[1 << kRadixBits];
+  for (int shift = 0; shift < total_bits; shift += kRadixBits) {
+    std::fill(std::begin(count), std::end(count), 0);
+    const std::uint64_t mask = (std::uint64_t{1} << kRadixBits) - 1;
+    for (int i = 0; i < n; ++i) ++count[(keys[i] >> shift) & mask];
+    int sum = 0;
+    for (int& c : count) {
+      const int k = c;
+      c = sum;
+      sum += k;
+    }
+    for (const int item : items_) buffer[count[(keys[item] >> shift) & mask]++] = item;
+    items_.swap(buffer);
+  }
+  bins_.clear();
+  for (int i = 0; i < n; ++i) {
+    if (i == 0 || keys[items_[i]] != keys[items_[i - 1]]) {
+      if (!bins_.empty()) bins_.back().end = i;
+      bins_.push_back(Bin{coords[items_[i]], i, n});
+    }
+  }
 }
 
-void VotingSpace::insert(const Eigen::Vector3d& p, int item) {
-  const Eigen::Vector3i c(discretizeToBin(p.x(), bin_size_), discretizeToBin(p.y(), bin_size_),
-                          discretizeToBin(p.z(), bin_size_));
-  const auto [it, added] = index_.try_emplace(pack(c), static_cast<int>(bins_.size()));
-  if (added) bins_.push_back(Bin{c, {}});
-  bins_[it->second].items.push_back(item);
+int VotingSpace::lowerBound(const Eigen::Vector3i& coords) const {
+  const auto it =
+      std::lower_bound(bins_.begin(), bins_.end(), coords,
+                       [](const Bin& b, const Eigen::Vector3i& c) { return lexLess(b.coords, c); });
+  return static_cast<int>(it - bins_.begin());
 }
 
-void VotingSpace::sortBins() {
-  std::sort(bins_.begin(), bins_.end(), [](const Bin& a, const Bin& b) {
-    return std::lexicographical_compare(a.coords.data(), a.coords.data() + 3, b.coords.data(),
-                                        b.coords.data() + 3);
-  });
-  for (int i = 0; i < static_cast<int>(bins_.size()); ++i) index_[pack(bins_[i].coords)] = i;
-}
-
-int VotingSpace::findIndex(const Eigen::Vector3i& coords) const {
-  const auto it = index_.find(pack(coords));
-  return it == index_.end() ? -1 : it->second;
-}
-
-const std::vector<int>* VotingSpace::find(const Eigen::Vector3i& coords) const {
-  const int k = findIndex(coords);
-  return k < 0 ? nullptr : &bins_[k].items;
+std::pair<int, int> VotingSpace::column(const Eigen::Vector3i& c) const {
+  const int first = lowerBound(Eigen::Vector3i(c.x(), c.y(), c.z() - 1));
+  int last = first;
+  while (last < static_cast<int>(bins_.size()) && bins_[last].coords.x() == c.x() &&
+         bins_[last].coords.y() == c.y() && bins_[last].coords.z() <= c.z() + 1) {
+    ++last;
+  }
+  return {first, last};
 }
 
 }  // namespace asr::ism

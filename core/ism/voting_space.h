@@ -1,10 +1,12 @@
 #pragma once
 // The voxel grid in which reference votes are collected (paper Sec. IV-A; ism-original.md 4.3):
-// cubic bins of edge b centred on integer multiples of b, stored sparsely in a hash map.
+// cubic bins of edge b centred on integer multiples of b. Built in one go from all positions of
+// an ISM's votes and stored sorted, so that a bin's items are one range and the bins of a 3×3×3
+// neighbourhood are nine ranges of bins (the three along z are adjacent in the order).
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace asr::ism {
@@ -13,40 +15,42 @@ namespace asr::ism {
 // within 1e-6 of an integer is snapped to it first (as the original library does).
 int discretizeToBin(double x, double bin_size);
 
-// A sparse grid of bins, each holding item indices in insertion order.
+// A sparse grid of bins over items 0..n-1 placed at given positions.
 class VotingSpace {
  public:
   struct Bin {
     Eigen::Vector3i coords;
-    std::vector<int> items;
+    int begin = 0;  // the bin's items are items()[begin, end)
+    int end = 0;
   };
 
+  // Throws std::invalid_argument unless bin_size is positive and finite.
   explicit VotingSpace(double bin_size);
 
-  // Removes all items (keeps the capacity).
-  void clear();
+  // Places item i at positions[i] for every i, replacing what was there (reusing the memory).
+  // Bins come ascending by (x, y, z), the items of a bin ascending. Throws std::out_of_range for
+  // a bin index beyond ±2^20 (±104 km at b = 0.1 m) or a non-finite position.
+  void assign(const std::vector<Eigen::Vector3d>& positions);
 
-  // Appends `item` to the bin containing position p.
-  void insert(const Eigen::Vector3d& p, int item);
-
-  // All occupied bins, ascending by (x, y, z) after sortBins().
   const std::vector<Bin>& bins() const { return bins_; }
-  void sortBins();
+  const std::vector<int>& items() const { return items_; }
 
-  // The items of the bin at `coords`, or nullptr when it is empty.
-  const std::vector<int>* find(const Eigen::Vector3i& coords) const;
-
-  // The index in bins() of the bin at `coords`, or -1 when it is empty.
-  int findIndex(const Eigen::Vector3i& coords) const;
+  // The occupied bins at (c.x, c.y, z) for z in [c.z - 1, c.z + 1]: bins()[first, last), possibly
+  // empty.
+  std::pair<int, int> column(const Eigen::Vector3i& c) const;
 
   double binSize() const { return bin_size_; }
 
  private:
-  static std::int64_t pack(const Eigen::Vector3i& c);
+  int lowerBound(const Eigen::Vector3i& coords) const;
 
   double bin_size_;
   std::vector<Bin> bins_;
-  std::unordered_map<std::int64_t, int> index_;
+  std::vector<int> items_;
+  // assign()'s working arrays, kept to reuse their memory
+  std::vector<Eigen::Vector3i> coords_;
+  std::vector<std::uint64_t> keys_;
+  std::vector<int> buffer_;
 };
 
 }  // namespace asr::ism

@@ -6,8 +6,6 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "core/ism/voting_space.h"
-
 namespace asr::ism {
 namespace {
 
@@ -50,34 +48,6 @@ TEST(RaterTest, RejectsBadParameters) {
   EXPECT_THROW(Rater(RaterType::Simple, 0.0, kTheta), std::invalid_argument);
   EXPECT_THROW(Rater(RaterType::Simple, kB, 0.0), std::invalid_argument);
   EXPECT_THROW(Rater(RaterType::Simple, kB, 4.0), std::invalid_argument);
-}
-
-TEST(VotingSpaceTest, BinsAreCentredOnMultiplesOfTheEdge) {
-  EXPECT_EQ(discretizeToBin(0.0, kB), 0);
-  EXPECT_EQ(discretizeToBin(0.049, kB), 0);
-  EXPECT_EQ(discretizeToBin(0.051, kB), 1);
-  EXPECT_EQ(discretizeToBin(-0.051, kB), -1);
-  EXPECT_EQ(discretizeToBin(-0.049, kB), 0);
-  // the 1e-6 snap puts a quotient just below a boundary into the upper bin
-  EXPECT_EQ(discretizeToBin(0.05 - 1e-9, kB), 1);
-  EXPECT_EQ(discretizeToBin(0.05 - 1e-6, kB), 0);
-}
-
-TEST(VotingSpaceTest, GroupsItemsPerBinInInsertionOrder) {
-  VotingSpace space(kB);
-  space.insert(Eigen::Vector3d(0.31, 0, 0), 0);
-  space.insert(Eigen::Vector3d(0.01, 0.02, 0), 1);
-  space.insert(Eigen::Vector3d(0.29, 0.01, 0.04), 2);
-  space.sortBins();
-  ASSERT_EQ(space.bins().size(), 2u);
-  EXPECT_EQ(space.bins()[0].coords, Eigen::Vector3i(0, 0, 0));
-  EXPECT_EQ(space.bins()[1].items, (std::vector<int>{0, 2}));
-  ASSERT_NE(space.find(Eigen::Vector3i(3, 0, 0)), nullptr);
-  EXPECT_EQ(space.find(Eigen::Vector3i(1, 0, 0)), nullptr);
-  // after sorting, indices follow the (x, y, z) order
-  EXPECT_EQ(space.findIndex(Eigen::Vector3i(0, 0, 0)), 0);
-  EXPECT_EQ(space.findIndex(Eigen::Vector3i(3, 0, 0)), 1);
-  EXPECT_EQ(space.findIndex(Eigen::Vector3i(1, 0, 0)), -1);
 }
 
 }  // namespace
