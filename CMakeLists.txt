@@ -26,7 +26,9 @@ find_package(yaml-cpp 0.7 REQUIRED)
 if(NOT TARGET yaml-cpp::yaml-cpp)
   add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)   # 0.7 exports only the plain name
 endif()
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+# PNG files through libpng: OpenCV's imgcodecs would load ~120 more shared libraries at start-up.
+find_package(PNG 1.6 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(SQLite3 REQUIRED)                      # original ASR recordings (sim/io)
 find_package(CLI11 2 CONFIG REQUIRED)

@@ -18,7 +18,7 @@ foreach(area core sim app scenarios regression)
     target_link_libraries(${area}_tests PRIVATE asr_core GTest::gtest_main)
   else()
     target_link_libraries(${area}_tests PRIVATE asr_sim GTest::gtest_main
-                          opencv_core opencv_imgcodecs yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json)
+                          PNG::PNG yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json)
   endif()
   target_compile_definitions(${area}_tests PRIVATE
       ASR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,5 +1,5 @@
 #pragma once
-// PNG files for Image (through OpenCV's codecs; OpenCV stays out of this header).
+// PNG files for Image (through libpng; it stays out of this header).
 
 #include <string>
 

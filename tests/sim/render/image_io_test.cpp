@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <png.h>
+
+#include <cstring>
 #include <filesystem>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include <fstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "sim/render/image.h"
 
@@ -77,33 +80,66 @@ TEST_F(ImageIo, LeavesOnlyTheTargetFile) {
   EXPECT_EQ(readPng(path("only.png")).width, 5);
 }
 
-TEST_F(ImageIo, OpaqueImagesAreBgrOnDiskTranslucentOnesBgra) {
+// The colour type in a PNG file's IHDR chunk (byte 25): 2 = RGB, 6 = RGBA.
+int pngColourType(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::vector<char> head(26);
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  return in ? static_cast<unsigned char>(head[25]) : -1;
+}
+
+// A file written by libpng's own simplified API, in `format` (grey, RGB, ...).
+void writeForeignPng(const std::string& file, int width, int height, png_uint_32 format,
+                     const std::vector<std::uint8_t>& pixels) {
+  png_image image;
+  std::memset(&image, 0, sizeof image);
+  image.version = PNG_IMAGE_VERSION;
+  image.width = static_cast<png_uint_32>(width);
+  image.height = static_cast<png_uint_32>(height);
+  image.format = format;
+  ASSERT_TRUE(png_image_write_to_file(&image, file.c_str(), 0, pixels.data(), 0, nullptr))
+      << image.message;
+}
+
+TEST_F(ImageIo, OpaqueImagesAreRgbOnDiskTranslucentOnesRgba) {
   writePng(Image(2, 2, {255, 0, 0, 255}), path("red.png"));
-  const cv::Mat opaque = cv::imread(path("red.png"), cv::IMREAD_UNCHANGED);
-  ASSERT_EQ(opaque.type(), CV_8UC3);
-  EXPECT_EQ(opaque.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 255));
+  EXPECT_EQ(pngColourType(path("red.png")), PNG_COLOR_TYPE_RGB);
   EXPECT_EQ(readPng(path("red.png")).at(1, 1), (Rgba8{255, 0, 0, 255}));
 
   Image half(2, 2, {255, 0, 0, 255});
   half.rgba[3] = 128;  // one translucent pixel keeps the alpha channel
   writePng(half, path("half.png"));
-  const cv::Mat translucent = cv::imread(path("half.png"), cv::IMREAD_UNCHANGED);
-  ASSERT_EQ(translucent.type(), CV_8UC4);
-  EXPECT_EQ(translucent.at<cv::Vec4b>(0, 0), cv::Vec4b(0, 0, 255, 128));
-  EXPECT_EQ(readPng(path("half.png")).at(0, 0), (Rgba8{255, 0, 0, 128}));
+  EXPECT_EQ(pngColourType(path("half.png")), PNG_COLOR_TYPE_RGB_ALPHA);
+  const Image read = readPng(path("half.png"));
+  EXPECT_EQ(read.at(0, 0), (Rgba8{255, 0, 0, 128}));
+  EXPECT_EQ(read.at(1, 0), (Rgba8{255, 0, 0, 255}));
 }
 
 TEST_F(ImageIo, ReadsRgbAndGreyFilesAsOpaqueRgba) {
-  cv::Mat bgr(2, 3, CV_8UC3, cv::Scalar(10, 20, 30));
-  ASSERT_TRUE(cv::imwrite(path("bgr.png"), bgr));
-  const Image rgb = readPng(path("bgr.png"));
-  EXPECT_EQ(rgb.width, 3);
-  EXPECT_EQ(rgb.height, 2);
-  EXPECT_EQ(rgb.at(2, 1), (Rgba8{30, 20, 10, 255}));
+  std::vector<std::uint8_t> rgb;
+  for (int i = 0; i < 6; ++i) rgb.insert(rgb.end(), {30, 20, 10});
+  writeForeignPng(path("rgb.png"), 3, 2, PNG_FORMAT_RGB, rgb);
+  const Image colour = readPng(path("rgb.png"));
+  EXPECT_EQ(colour.width, 3);
+  EXPECT_EQ(colour.height, 2);
+  EXPECT_EQ(colour.at(2, 1), (Rgba8{30, 20, 10, 255}));
 
-  cv::Mat grey(2, 2, CV_8UC1, cv::Scalar(77));
-  ASSERT_TRUE(cv::imwrite(path("grey.png"), grey));
+  writeForeignPng(path("grey.png"), 2, 2, PNG_FORMAT_GRAY, {77, 77, 77, 77});
   EXPECT_EQ(readPng(path("grey.png")).at(1, 1), (Rgba8{77, 77, 77, 255}));
+}
+
+TEST_F(ImageIo, RejectsSixteenBitAndCorruptFiles) {
+  std::vector<std::uint8_t> wide(2 * 2 * 2 * 3, 0x40);  // 16-bit RGB
+  writeForeignPng(path("wide.png"), 2, 2, PNG_FORMAT_RGB | PNG_FORMAT_FLAG_LINEAR, wide);
+  EXPECT_THROW(readPng(path("wide.png")), std::runtime_error);
+
+  std::ofstream(path("junk.png"), std::ios::binary) << "not a png at all";
+  try {
+    readPng(path("junk.png"));
+    FAIL() << "read a file that is not a PNG";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path("junk.png")), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(ImageIo, ErrorsNameThePath) {
