@@ -23,15 +23,27 @@ int bitsFor(std::uint64_t range) {
   return bits;
 }
 
+// The bin of q = (x + b/2) / b, for |q| < kMaxCoord: the integer nearest q when q is within the
+// snap distance of it, else floor(q). Inline and without std::floor or std::round (library calls
+// on baseline x86-64): a truncation corrected by one below zero is floor exactly in that range,
+// and the nearest integer may differ from round(q) only for q near a half-integer, where neither
+// is within the snap distance.
+inline int binOfQuotient(double q) {
+  double below = static_cast<double>(static_cast<int>(q));
+  if (below > q) below -= 1.0;
+  const double nearest = q - below >= 0.5 ? below + 1.0 : below;
+  return static_cast<int>(std::abs(q - nearest) < kSnap ? nearest : below);
+}
+
 }  // namespace
 
 int discretizeToBin(double x, double bin_size) {
   const double q = (x + 0.5 * bin_size) / bin_size;
-  // the integer nearest q without std::round (a library call): it may differ from round(q) only
-  // for q near a half-integer, where neither is within the snap distance
-  const double below = std::floor(q);
-  const double nearest = q - below >= 0.5 ? below + 1.0 : below;
-  return static_cast<int>(std::abs(q - nearest) < kSnap ? nearest : below);
+  if (!(std::abs(q) < kMaxCoord)) {
+    throw std::out_of_range("discretizeToBin: bin index " + std::to_string(q) +
+                            " is outside the grid");
+  }
+  return binOfQuotient(q);
 }
 
 VotingSpace::VotingSpace(double bin_size) : bin_size_(bin_size) {
@@ -54,7 +66,7 @@ void VotingSpace::assign(const std::vector<Eigen::Vector3d>& positions) {
         throw std::out_of_range("VotingSpace: bin index " + std::to_string(q) +
                                 " is outside the grid (vote too far from the origin)");
       }
-      coords[i][a] = discretizeToBin(positions[i][a], bin_size_);
+      coords[i][a] = binOfQuotient(q);
     }
     lo = lo.cwiseMin(coords[i]);
     hi = hi.cwiseMax(coords[i]);

@@ -13,6 +13,7 @@ namespace asr::ism {
 
 // The bin index of coordinate x (metres) for bin edge b: floor((x + b/2) / b), where a quotient
 // within 1e-6 of an integer is snapped to it first (as the original library does).
+// Throws std::out_of_range for an index beyond ±2^20 or a non-finite x.
 int discretizeToBin(double x, double bin_size);
 
 // A sparse grid of bins over items 0..n-1 placed at given positions.
