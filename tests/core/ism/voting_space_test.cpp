@@ -29,6 +29,21 @@ TEST(VotingSpaceTest, BinsAreCentredOnMultiplesOfTheEdge) {
   EXPECT_EQ(discretizeToBin(-0.1, kB), -1);
 }
 
+TEST(VotingSpaceTest, MatchesFloorWithTheSnapAndRejectsIndicesOffTheGrid) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> x(-5000.0, 5000.0);
+  for (int i = 0; i < 100000; ++i) {
+    const double v = x(rng);
+    const double q = (v + 0.5 * kB) / kB;
+    const double nearest = std::round(q);
+    const int expected = static_cast<int>(std::abs(q - nearest) < 1e-6 ? nearest : std::floor(q));
+    ASSERT_EQ(discretizeToBin(v, kB), expected) << v;
+  }
+  EXPECT_THROW(discretizeToBin(std::nan(""), kB), std::out_of_range);
+  EXPECT_THROW(discretizeToBin(1e6, kB), std::out_of_range);
+  EXPECT_THROW(discretizeToBin(-1e6, kB), std::out_of_range);
+}
+
 TEST(VotingSpaceTest, GroupsItemsPerBinInItemOrder) {
   VotingSpace space(kB);
   space.assign({Eigen::Vector3d(0.31, 0, 0), Eigen::Vector3d(0.01, 0.02, 0),
