@@ -34,6 +34,21 @@ double angleBetweenUnit(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
+// The patch [u0, u1] x [v0, v1] of face 0: its centre direction and its angular radius (to the
+// farthest corner). The other faces' patches are images of these under axis permutations.
+struct FacePatch {
+  Eigen::Vector3d centre;
+  double radius = 0;
+};
+
+FacePatch facePatch(double u0, double u1, double v0, double v1) {
+  FacePatch p{faceDirection(0, 0.5 * (u0 + u1), 0.5 * (v0 + v1)), 0.0};
+  for (double u : {u0, u1})
+    for (double v : {v0, v1})
+      p.radius = std::max(p.radius, angleBetweenUnit(p.centre, faceDirection(0, u, v)));
+  return p;
+}
+
 }  // namespace
 
 void PositionRating::clear() {
@@ -193,15 +208,12 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
   const auto cellCentre = [G](int i) { return 0.5 * ((-1 + 2.0 * i / G) + (-1 + 2.0 * (i + 1) / G)); };
   for (int b = 0; b < bands; ++b)
     margin[b] = offset < band_lo_[b] ? std::asin(offset / band_lo_[b]) : kPi;
+  double widest_angle = 0;  // the largest angle bound of any cell and band
   for (int iu = 0; iu < G; ++iu)
     for (int iv = 0; iv < G; ++iv) {
-      const double u0 = -1 + 2.0 * iu / G, u1 = -1 + 2.0 * (iu + 1) / G;
-      const double v0 = -1 + 2.0 * iv / G, v1 = -1 + 2.0 * (iv + 1) / G;
-      const Eigen::Vector3d centre = faceDirection(0, cellCentre(iu), cellCentre(iv));
-      double radius = 0;
-      for (double u : {u0, u1})
-        for (double v : {v0, v1})
-          radius = std::max(radius, angleBetweenUnit(centre, faceDirection(0, u, v)));
+      const double radius = facePatch(-1 + 2.0 * iu / G, -1 + 2.0 * (iu + 1) / G,
+                                      -1 + 2.0 * iv / G, -1 + 2.0 * (iv + 1) / G)
+                                .radius;
       // Compared with one dot product per (cell, orientation); the extra 1e-7 rad keeps the
       // lists a superset of the exact bound (and covers the rounding of the symmetry). The
       // cosines are made non-decreasing from band to band (a no-op in exact arithmetic, and it
@@ -210,6 +222,7 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
       for (int b = 0; b < bands; ++b) {
         const double limit = cone + margin[b] + radius + 1e-7;
         limits[b] = limit >= kPi ? -2.0 : std::cos(limit);
+        widest_angle = std::max(widest_angle, limit);
       }
       for (int b = bands - 2; b >= 0; --b) limits[b] = std::min(limits[b], limits[b + 1]);
       // The frustum is a rectangular pyramid, narrower than its circumscribed cone: a direction
@@ -244,23 +257,12 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
   // within the block's radius of it), so a cell tests a few dozen orientations instead of all.
   constexpr int kBlock = 4;
   const int blocks = G / kBlock;
-  double widest_angle = 0;  // band 0's angle over all cells
-  for (int iu = 0; iu < G; ++iu)
-    for (int iv = 0; iv < G; ++iv) {
-      const double c = cos_limit[(static_cast<std::size_t>(iu) * G + iv) * bands];
-      widest_angle = std::max(widest_angle, c <= -1.0 ? kPi : std::acos(c));
-    }
   std::vector<std::vector<int>> block_candidates(static_cast<std::size_t>(6) * blocks * blocks);
   for (int bu = 0; bu < blocks; ++bu)
     for (int bv = 0; bv < blocks; ++bv) {
       const double u0 = -1 + 2.0 * bu * kBlock / G, u1 = -1 + 2.0 * (bu + 1) * kBlock / G;
       const double v0 = -1 + 2.0 * bv * kBlock / G, v1 = -1 + 2.0 * (bv + 1) * kBlock / G;
-      const Eigen::Vector3d centre0 = faceDirection(0, 0.5 * (u0 + u1), 0.5 * (v0 + v1));
-      double radius = 0;
-      for (double u : {u0, u1})
-        for (double v : {v0, v1})
-          radius = std::max(radius, angleBetweenUnit(centre0, faceDirection(0, u, v)));
-      const double limit = widest_angle + radius + 1e-7;
+      const double limit = widest_angle + facePatch(u0, u1, v0, v1).radius + 1e-7;
       const double cos_block = limit >= kPi ? -2.0 : std::cos(limit);
       for (int face = 0; face < 6; ++face) {
         const Eigen::Vector3d centre = faceDirection(face, 0.5 * (u0 + u1), 0.5 * (v0 + v1));

@@ -25,6 +25,9 @@ inline double clampedAcos(double c) { return std::acos(c < -1.0 ? -1.0 : (c > 1.
 // cos(k acos c) stops being smooth at c = -1), they evaluate the formulas themselves.
 inline constexpr double kShapeTolerance = 4e-16;
 
+// A fitted value clamped to the shape's range [0, 1].
+inline double clampUnit(double f) { return f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f); }
+
 // f(x, max) for x >= 0 (a distance from the ideal). cos(pi x / max) is even and entire in x, so
 // a polynomial in x^2: fitted over x^2 in [0, max^2], it needs half the degree of a fit in x.
 class RaisedCosineShape {
@@ -41,10 +44,8 @@ class RaisedCosineShape {
   int degree() const { return fit_ ? fit_->degree() : -1; }
 
  private:
-  static double clampUnit(double f) { return f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f); }
   double max_;
   std::optional<FittedPolynomial> fit_;
-  friend class RaisedCosineOfCosine;
 };
 
 // f(acos(c), max) as a function of the cosine c of the angle: the rater knows the cosines of
@@ -58,7 +59,7 @@ class RaisedCosineOfCosine {
   double operator()(double c) const {
     if (!fit_) return raisedCosine(clampedAcos(c), max_);
     if (!(c > cos_max_)) return 0.0;
-    return RaisedCosineShape::clampUnit((*fit_)(c > 1.0 ? 1.0 : c));
+    return clampUnit((*fit_)(c > 1.0 ? 1.0 : c));
   }
   double max() const { return max_; }
   bool fitted() const { return fit_.has_value(); }
