@@ -1,7 +1,7 @@
 #pragma once
 // A scene model compiled for recognition: each ISM's votes with their polar encoding expanded
 // into offsets, its members with the rank in which bins try them as origins (the original's
-// order), and the tree's levels. Built once per Recognizer; internal to core/ism/recognizer.cpp.
+// order), and the tree's levels. Built once per Recognizer; internal to the recogniser.
 
 #include <vector>
 

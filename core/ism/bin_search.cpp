@@ -1,0 +1,330 @@
+#include "core/ism/bin_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace asr::ism::detail {
+namespace {
+
+// A bin stops searching once a result reaches this confidence (ism-original.md 4.4, step 5).
+constexpr double kFullConfidence = 1.0 - 1e-6;
+// A bin whose origins times neighbourhood votes stay below this is searched by a direct scan of
+// its neighbourhood; above it, joining the bins' voter groups into runs (VoterRun) pays off. Both
+// give the same result; with the groups built once per ISM, 0-5,000 ran alike on story_1 (the
+// per-neighbourhood regrouping of before needed 100,000).
+constexpr double kDirectScanWork = 5000;
+
+}  // namespace
+
+BinSearch::BinSearch(const CompiledIsm& ism, const std::vector<Voter>& voters,
+                     const CastVotes& votes, const Rater& rater, bool self_vote_check)
+    : ism_(ism),
+      voters_(voters),
+      votes_(votes),
+      rater_(rater),
+      self_vote_check_(self_vote_check),
+      simple_(rater.type() == RaterType::Simple),
+      n_members_(static_cast<int>(ism.members.size())),
+      r2_(rater.maxDistanceSquared()),
+      r_max_(std::sqrt(r2_)),
+      r_cull2_((r_max_ + kCullMargin) * (r_max_ + kCullMargin)),
+      run_begin_(n_members_ + 1),
+      first_pos_(voters.size(), -1),
+      run_size_(voters.size()),
+      run_fill_(voters.size()),
+      cap_(n_members_),
+      best_(n_members_),
+      best_voter_(n_members_),
+      best_pos_(n_members_),
+      searched_(n_members_),
+      member_order_(n_members_) {
+  for (int m = 0; m < n_members_; ++m) member_order_[m] = m;
+}
+
+int BinSearch::gatherNeighbourhood(int b) {
+  // the votes of the 3x3x3 bins around this one hold every vote within √3/2·b of its votes
+  const VotingSpace::Bin& bin = votes_.space.bins()[b];
+  ranges_.clear();
+  bin_ranges_.clear();
+  int n = 0;
+  for (int dx = -1; dx <= 1; ++dx) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      const auto [first, last] = votes_.space.column(bin.coords + Eigen::Vector3i(dx, dy, 0));
+      if (first == last) continue;
+      ranges_.emplace_back(votes_.bin_start[first], votes_.bin_start[last]);
+      bin_ranges_.emplace_back(first, last);
+      n += votes_.bin_start[last] - votes_.bin_start[first];
+    }
+  }
+  return n;
+}
+
+// The neighbourhood regrouped into runs of one voter's votes: by member, by descending weight,
+// by the voter's first position in scan order, and by scan order within a run. Which vote of a
+// member is best depends only on ratings and scan positions (ties go to the vote scanned first),
+// not on the order of the search, so an origin may search run by run and skip runs that cannot
+// hold an accepted vote or cannot beat the best found. A run is its voter's groups in the
+// neighbourhood's bins, in bin order, so its votes stay in scan order.
+void BinSearch::buildRuns(int b) {
+  const auto& groups = votes_.groups;
+  const auto& chunks = votes_.chunks;
+  const Eigen::Vector3d& box_lo = votes_.bin_lo[b];
+  const Eigen::Vector3d& box_hi = votes_.bin_hi[b];
+  // only groups and chunks that come within √3/2·b of some origin of this bin (the box of its
+  // votes) can hold an accepted vote; the rest are left out of the runs
+  nb_groups_.clear();
+  seen_.clear();
+  for (const auto& [first, last] : bin_ranges_) {
+    for (int g = votes_.bin_group_start[first]; g < votes_.bin_group_start[last]; ++g) {
+      if (!groups[g].bounds.mayReach(box_lo, box_hi, r_cull2_)) continue;
+      const int v = groups[g].voter;
+      if (first_pos_[v] < 0) {
+        first_pos_[v] = groups[g].bounds.first_pos;
+        run_size_[v] = 0;
+        seen_.push_back(v);
+      }
+      ++run_size_[v];
+      nb_groups_.push_back(g);
+    }
+  }
+  std::sort(seen_.begin(), seen_.end(), [&](int a, int b) {
+    if (voters_[a].member != voters_[b].member) return voters_[a].member < voters_[b].member;
+    if (voters_[a].weight != voters_[b].weight) return voters_[a].weight > voters_[b].weight;
+    return first_pos_[a] < first_pos_[b];
+  });
+  int offset = 0;
+  for (const int v : seen_) {
+    run_fill_[v] = offset;
+    offset += run_size_[v];
+  }
+  run_groups_.resize(nb_groups_.size());
+  for (const int g : nb_groups_) run_groups_[run_fill_[groups[g].voter]++] = g;
+  for (std::size_t i = 0; i < run_groups_.size();) {
+    const int v = groups[run_groups_[i]].voter;
+    const int chunk_first = static_cast<int>(run_chunks_.size());
+    VoterRun run;
+    for (; i < run_groups_.size() && groups[run_groups_[i]].voter == v; ++i) {
+      const BinGroup& g = groups[run_groups_[i]];
+      for (int h = g.chunk_begin; h < g.chunk_end; ++h) {
+        if (!chunks[h].mayReach(box_lo, box_hi, r_cull2_)) continue;
+        if (static_cast<int>(run_chunks_.size()) == chunk_first) {
+          run = chunks[h];
+        } else {
+          run.merge(chunks[h]);
+        }
+        run_chunks_.push_back(h);
+      }
+    }
+    if (static_cast<int>(run_chunks_.size()) == chunk_first) continue;
+    run.chunk_end = static_cast<int>(run_chunks_.size());
+    runs_.push_back(run);
+  }
+  for (VoterRun& run : runs_) run.finish(r_max_);
+  for (const int v : seen_) first_pos_[v] = -1;
+}
+
+// An upper bound of what each other member can add to an origin's weight: its heaviest vote in
+// the neighbourhood (a rating never exceeds (w - 1) + 1), or 0 when it has none or only negative
+// ones (the maxima per bin are computed once). Floating-point addition and division are
+// monotone, so an origin whose bound cannot beat the bin's best confidence is skipped without
+// changing the result.
+void BinSearch::computeCaps() {
+  std::fill(cap_.begin(), cap_.end(), 0.0);
+  for (const auto& [first, last] : bin_ranges_) {
+    for (int k = first; k < last; ++k) {
+      const double* c = &votes_.bin_cap[static_cast<std::size_t>(k) * n_members_];
+      for (int m = 0; m < n_members_; ++m) cap_[m] = std::max(cap_[m], c[m]);
+    }
+  }
+}
+
+// self-vote check: where the reference votes on itself, only such votes are origins
+bool BinSearch::selfVoteRejects(int o) const {
+  if (votes_.scan_self[o]) return false;
+  const Eigen::Vector3d& origin_p = votes_.scan[o].p;
+  for (const auto& [begin, end] : ranges_) {
+    for (int s = begin; s < end; ++s) {
+      if (votes_.scan_self[s] && (votes_.scan[s].p - origin_p).squaredNorm() <= r2_) return true;
+    }
+  }
+  return false;
+}
+
+// Back-projection of every other voter's vote in the sphere (4.4 step 3, Sec. IV-C). A
+// branch-free pass over the coordinates of the neighbouring bins whose box comes near enough
+// first collects, in scan order, the votes that may lie in the sphere (the culling radius covers
+// the rounding by which this sum differs from Eigen's; the exact test follows), since only a
+// small part of a neighbourhood does.
+void BinSearch::scanDirect(int o, const Eigen::Quaterniond& origin_q,
+                           const Eigen::Matrix3d& R_origin) {
+  const ScanVote& origin = votes_.scan[o];
+  int n_near = 0;
+  for (const auto& [first, last] : bin_ranges_) {
+    for (int k = first; k < last; ++k) {
+      const Eigen::Array3d gap = (votes_.bin_lo[k] - origin.p)
+                                     .array()
+                                     .max((origin.p - votes_.bin_hi[k]).array())
+                                     .max(0.0);
+      if (gap.matrix().squaredNorm() > r_cull2_) continue;
+      for (int s = votes_.bin_start[k]; s < votes_.bin_start[k + 1]; ++s) {
+        const double dx = votes_.scan_x[s] - origin.p.x();
+        const double dy = votes_.scan_y[s] - origin.p.y();
+        const double dz = votes_.scan_z[s] - origin.p.z();
+        near_[n_near] = s;
+        n_near += dx * dx + dy * dy + dz * dz <= r_cull2_ ? 1 : 0;
+      }
+    }
+  }
+  for (int j = 0; j < n_near; ++j) {
+    const int s = near_[j];
+    const ScanVote& cand = votes_.scan[s];
+    const int m = cand.member;
+    if (m == origin.member) continue;
+    // with SimpleRater the rating is the weight: a lighter or equal vote cannot replace
+    if (simple_ && best_voter_[m] >= 0 && cand.weight <= best_[m]) continue;
+    if ((cand.p - origin.p).squaredNorm() > r2_) continue;
+    const auto accepted = backProjectionRating(votes_.scan_cands[s], origin.p, origin_q, R_origin,
+                                               r2_, rater_, simple_);
+    if (!accepted) continue;
+    const double rating = *accepted;
+    if (rating > best_[m]) {
+      best_[m] = rating;
+      best_voter_[m] = votes_.scan_cands[s].voter;
+    }
+  }
+}
+
+// The search run by run, member by member. After a member falls short of its bound the bound is
+// recomputed with the values found so far (cap_ for the members not searched yet), in the same
+// summation order, and the origin is dropped once it cannot win; so a losing origin usually costs
+// the runs of one member only.
+bool BinSearch::searchRuns(int o, const Eigen::Quaterniond& origin_q,
+                           const Eigen::Matrix3d& R_origin, double bin_best) {
+  const ScanVote& origin = votes_.scan[o];
+  std::fill(searched_.begin(), searched_.end(), 0);
+  for (int j = 0; j < n_members_; ++j) {
+    const int m = member_order_[j];
+    if (m == origin.member) continue;
+    searched_[m] = 1;
+    for (int r = run_begin_[m]; r < run_begin_[m + 1]; ++r) {
+      const VoterRun& run = runs_[r];
+      // runs come by descending weight, and a vote rates at most its top rating
+      if (best_voter_[m] >= 0) {
+        if (run.top < best_[m]) break;
+        if (run.top == best_[m] && run.first_pos > best_pos_[m]) continue;
+      }
+      // A run can hold an accepted vote only if its box of voted positions meets the sphere of
+      // radius √3/2·b around the origin and, by the triangle inequality, the source's distance
+      // from the origin differs from some vote's radius by at most √3/2·b, and its offsets d_FO
+      // come that close to the voter seen from the origin.
+      if (!run.mayAccept(origin.p, r_cull2_)) continue;
+      const Eigen::Vector3d offset = R_origin.transpose() * (run.src_p - origin.p);
+      if (!run.mayMatchOffset(offset, r_cull2_)) continue;
+      for (int h = r == 0 ? 0 : runs_[r - 1].chunk_end; h < run.chunk_end; ++h) {
+        const VoterRun& chunk = votes_.chunks[run_chunks_[h]];
+        if (best_voter_[m] >= 0 && chunk.top == best_[m] && chunk.first_pos > best_pos_[m]) break;
+        if (!chunk.mayMatchOffset(offset, r_cull2_) || !chunk.mayAccept(origin.p, r_cull2_))
+          continue;
+        for (int i = chunk.begin; i < chunk.end; ++i) {
+          const Candidate& cand = votes_.grouped_cands[i];
+          if (best_voter_[m] >= 0 && cand.top == best_[m] && cand.pos > best_pos_[m]) break;
+          const auto accepted =
+              backProjectionRating(cand, origin.p, origin_q, R_origin, r2_, rater_, simple_);
+          if (!accepted) continue;
+          const double rating = *accepted;
+          // equal ratings go to the vote scanned first, as in a scan in neighbourhood order
+          if (rating > best_[m] || (rating == best_[m] && cand.pos < best_pos_[m])) {
+            best_[m] = rating;
+            best_voter_[m] = cand.voter;
+            best_pos_[m] = cand.pos;
+          }
+        }
+      }
+    }
+    if (best_voter_[m] >= 0 && best_[m] >= cap_[m]) continue;
+    double partial = origin.weight;
+    for (int k = 0; k < n_members_; ++k) {
+      if (k == origin.member) continue;
+      if (!searched_[k]) {
+        partial += cap_[k];
+      } else if (best_voter_[k] >= 0) {
+        partial += best_[k];
+      }
+    }
+    if (partial / ism_.W <= bin_best) {
+      // the member that sank this origin is searched first for the next ones, which tend to
+      // fail on it too
+      std::rotate(member_order_.begin(), member_order_.begin() + j,
+                  member_order_.begin() + j + 1);
+      return false;
+    }
+  }
+  return true;
+}
+
+bool BinSearch::search(int b, BinBest& out) {
+  const int begin = votes_.bin_start[b], end = votes_.bin_start[b + 1];
+  const int n = gatherNeighbourhood(b);
+  // small bins are scanned directly; the grouping pays off only for large ones
+  const bool direct = static_cast<double>(end - begin) * n <= kDirectScanWork;
+  if (near_.size() < static_cast<std::size_t>(n + 1)) near_.resize(n + 1);
+  runs_.clear();
+  run_chunks_.clear();
+  if (!direct) buildRuns(b);
+  std::fill(run_begin_.begin(), run_begin_.end(), static_cast<int>(runs_.size()));
+  for (int r = static_cast<int>(runs_.size()) - 1; r >= 0; --r) run_begin_[runs_[r].member] = r;
+  for (int m = n_members_ - 1; m >= 0; --m) {
+    run_begin_[m] = std::min(run_begin_[m], run_begin_[m + 1]);
+  }
+  computeCaps();
+
+  double bin_best = -std::numeric_limits<double>::infinity();
+  out.origin = -1;
+  int previous = -1;
+  for (int o = begin; o < end; ++o) {
+    const ScanVote& origin = votes_.scan[o];
+    const Eigen::Quaterniond& origin_q = votes_.scan_q[o];
+    if (previous >= 0 && votes_.scan[previous].member == origin.member &&
+        nearlyEqual(votes_.scan[previous].p, origin.p) &&
+        nearlyEqual(votes_.scan_q[previous], origin_q)) {
+      continue;
+    }
+    previous = o;
+    if (self_vote_check_ && selfVoteRejects(o)) continue;
+
+    double bound = origin.weight;
+    for (int m = 0; m < n_members_; ++m) {
+      if (m != origin.member) bound += cap_[m];
+    }
+    if (bound / ism_.W <= bin_best) continue;
+
+    const Eigen::Matrix3d R_origin = origin_q.toRotationMatrix();
+    std::fill(best_.begin(), best_.end(), -std::numeric_limits<double>::infinity());
+    std::fill(best_voter_.begin(), best_voter_.end(), -1);
+    if (direct) {
+      scanDirect(o, origin_q, R_origin);
+    } else if (!searchRuns(o, origin_q, R_origin, bin_best)) {
+      continue;
+    }
+
+    // confidence (4.5): the origin's full weight plus the best rated vote of every other key
+    double weight = origin.weight;
+    for (int m = 0; m < n_members_; ++m) {
+      if (best_voter_[m] >= 0) weight += best_[m];
+    }
+    const double confidence = weight / ism_.W;
+    if (confidence > bin_best) {
+      bin_best = confidence;
+      out.origin = o;
+      out.confidence = confidence;
+      out.weight = weight;
+      out.voters = best_voter_;
+      out.voters[origin.member] = votes_.scan_cands[o].voter;
+      if (confidence >= kFullConfidence) break;
+    }
+  }
+  return out.origin >= 0;
+}
+
+}  // namespace asr::ism::detail

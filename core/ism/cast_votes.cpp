@@ -1,0 +1,184 @@
+#include "core/ism/cast_votes.h"
+
+#include <algorithm>
+
+namespace asr::ism::detail {
+namespace {
+
+// The most votes in one chunk of a voter's group: consecutive votes of a voter come from
+// neighbouring time steps and one bin, so short chunks have tight bounds.
+constexpr int kChunkLength = 8;
+
+template <class T>
+std::vector<T>& atLeast(std::vector<T>& v, std::size_t n) {
+  if (v.size() < n) v.resize(n);
+  return v;
+}
+
+}  // namespace
+
+CastVotes& threadCastVotes() {
+  static thread_local CastVotes votes;
+  return votes;
+}
+
+void castVotes(const CompiledIsm& ism, const std::vector<Voter>& voters, double sensitivity,
+               bool simple, double r_max, CastVotes& out) {
+  // every voter casts every vote of its member (Sec. IV-A: T_F = T * T_oF), voter by voter
+  int n_voted = 0;
+  for (const Voter& voter : voters) n_voted += ism.members[voter.member].vote_count;
+  out.n_voted = n_voted;
+  CastVotes& scratch = out;
+  std::vector<Eigen::Vector3d>& cast_p = atLeast(scratch.cast_p, n_voted);
+  std::vector<int>& cast_voter = atLeast(scratch.cast_voter, n_voted);
+  std::vector<int>& cast_vote = atLeast(scratch.cast_vote, n_voted);  // index into ism.votes
+  {
+    int i = 0;
+    for (int v = 0; v < static_cast<int>(voters.size()); ++v) {
+      const Voter& voter = voters[v];
+      const CompiledMember& member = ism.members[voter.member];
+      for (int k = member.vote_begin; k < member.vote_begin + member.vote_count; ++k, ++i) {
+        cast_p[i] = voter.p + voter.R * ism.votes[k].d_OF;
+        cast_voter[i] = v;
+        cast_vote[i] = k;
+      }
+    }
+  }
+  // the order in which a bin tries origins: by voter key, within a key by descending weight.
+  // Equal weights keep the order that the original's unstable std::sort by weight leaves
+  // (libstdc++), which decides which of equally good origins becomes a sub-ISM's reference pose
+  // and so the votes of its parent; the golden parity test depends on it.
+  // std::sort's permutation depends only on the outcomes of its comparisons, so sorting compact
+  // (weight, index) pairs by weight yields the one the original's sort of vote records does; the
+  // stable sort by rank that follows is a counting sort.
+  std::vector<ByWeight>& by_weight = scratch.by_weight;
+  by_weight.clear();
+  for (int i = 0; i < n_voted; ++i) by_weight.push_back({voters[cast_voter[i]].weight, i});
+  std::sort(by_weight.begin(), by_weight.end(),
+            [](const ByWeight& a, const ByWeight& b) { return a.weight > b.weight; });
+  std::vector<int>& order = atLeast(scratch.order, n_voted);
+  {
+    std::vector<int> rank_start(ism.members.size() + 1, 0);
+    for (const ByWeight& e : by_weight) {
+      ++rank_start[ism.members[voters[cast_voter[e.cast]].member].rank + 1];
+    }
+    for (std::size_t r = 1; r < rank_start.size(); ++r) rank_start[r] += rank_start[r - 1];
+    for (const ByWeight& e : by_weight) {
+      order[rank_start[ism.members[voters[cast_voter[e.cast]].member].rank]++] = e.cast;
+    }
+  }
+  std::vector<Eigen::Vector3d>& ordered_p = scratch.ordered_p;
+  ordered_p.clear();
+  for (int i = 0; i < n_voted; ++i) ordered_p.push_back(cast_p[order[i]]);
+  VotingSpace& space = scratch.space;
+  if (space.binSize() != sensitivity) space = VotingSpace(sensitivity);
+  space.assign(ordered_p);
+
+  // The votes in scan order (CastVotes).
+  const std::vector<VotingSpace::Bin>& bins = space.bins();
+  const int n_members = static_cast<int>(ism.members.size());
+  std::vector<ScanVote>& scan = atLeast(scratch.scan, n_voted);
+  std::vector<Candidate>& scan_cands = atLeast(scratch.scan_cands, n_voted);
+  std::vector<Eigen::Quaterniond>& scan_q = atLeast(scratch.scan_q, n_voted);
+  std::vector<char>& scan_self = atLeast(scratch.scan_self, n_voted);
+  std::vector<double>& scan_x = atLeast(scratch.scan_x, n_voted);
+  std::vector<double>& scan_y = atLeast(scratch.scan_y, n_voted);
+  std::vector<double>& scan_z = atLeast(scratch.scan_z, n_voted);
+  std::vector<int>& bin_start = scratch.bin_start;
+  bin_start.resize(bins.size() + 1);
+  std::vector<double>& bin_cap = scratch.bin_cap;
+  bin_cap.assign(bins.size() * n_members, 0.0);
+  for (int b = 0; b < static_cast<int>(bins.size()); ++b) {
+    bin_start[b] = bins[b].begin;
+    for (int s = bins[b].begin; s < bins[b].end; ++s) {
+      const int c = order[space.items()[s]];
+      const Voter& voter = voters[cast_voter[c]];
+      const CompiledVote& vote = ism.votes[cast_vote[c]];
+      const double top = topRating(voter.weight, simple);
+      scan[s] = ScanVote{cast_p[c], voter.weight, voter.member};
+      scan_x[s] = cast_p[c].x();
+      scan_y[s] = cast_p[c].y();
+      scan_z[s] = cast_p[c].z();
+      scan_cands[s] = Candidate{cast_p[c], vote.d_FO, voter.p, vote.q_FO, voter.q, voter.weight,
+                                top, cast_voter[c], s};
+      scan_q[s] = voter.q * vote.q_OF;
+      scan_self[s] = vote.self_vote ? 1 : 0;
+      double& cap = bin_cap[static_cast<std::size_t>(b) * n_members + voter.member];
+      cap = std::max(cap, top);
+    }
+  }
+  bin_start[bins.size()] = n_voted;
+  std::vector<Eigen::Vector3d>& bin_lo = scratch.bin_lo;
+  std::vector<Eigen::Vector3d>& bin_hi = scratch.bin_hi;
+  bin_lo.clear();
+  bin_hi.clear();
+  for (int b = 0; b < static_cast<int>(bins.size()); ++b) {
+    bin_lo.push_back(scan[bin_start[b]].p);
+    bin_hi.push_back(scan[bin_start[b]].p);
+    for (int s = bin_start[b] + 1; s < bin_start[b + 1]; ++s) {
+      bin_lo.back() = bin_lo.back().cwiseMin(scan[s].p);
+      bin_hi.back() = bin_hi.back().cwiseMax(scan[s].p);
+    }
+  }
+
+  // Every bin's votes grouped by voter, cut into chunks (CastVotes).
+  std::vector<Candidate>& grouped_cands = atLeast(scratch.grouped_cands, n_voted);
+  std::vector<VoterRun>& chunks = scratch.chunks;
+  std::vector<BinGroup>& groups = scratch.groups;
+  chunks.clear();
+  groups.clear();
+  std::vector<int>& bin_group_start = scratch.bin_group_start;
+  bin_group_start.resize(bins.size() + 1);
+  std::vector<int> first_pos(voters.size(), -1);  // per voter, -1 outside the current bin
+  std::vector<int> run_size(voters.size());
+  std::vector<int> run_fill(voters.size());
+  std::vector<int> seen;
+  {
+    int fill = 0;
+    for (int b = 0; b < static_cast<int>(bins.size()); ++b) {
+      bin_group_start[b] = static_cast<int>(groups.size());
+      seen.clear();
+      for (int s = bin_start[b]; s < bin_start[b + 1]; ++s) {
+        const int v = scan_cands[s].voter;
+        if (first_pos[v] < 0) {
+          first_pos[v] = s;
+          run_size[v] = 0;
+          seen.push_back(v);
+        }
+        ++run_size[v];
+      }
+      for (const int v : seen) {
+        run_fill[v] = fill;
+        fill += run_size[v];
+      }
+      for (int s = bin_start[b]; s < bin_start[b + 1]; ++s) {
+        grouped_cands[run_fill[scan_cands[s].voter]++] = scan_cands[s];
+      }
+      for (const int v : seen) {
+        const int end = run_fill[v];
+        const int begin = end - run_size[v];
+        BinGroup g;
+        g.voter = v;
+        g.chunk_begin = static_cast<int>(chunks.size());
+        for (int i = begin; i < end; ++i) {
+          const Candidate& c = grouped_cands[i];
+          const double rho = c.d_FO.norm();
+          const VoterRun one{i, i + 1, voters[v].member, c.top, c.pos, c.p, c.p, c.src_p, rho, rho,
+                             0, c.d_FO, c.d_FO};
+          if (i == begin) g.bounds = one;
+          if ((i - begin) % kChunkLength == 0) chunks.push_back(one);
+          chunks.back().end = i + 1;
+          chunks.back().extend(c, rho);
+          g.bounds.extend(c, rho);
+        }
+        g.chunk_end = static_cast<int>(chunks.size());
+        for (int h = g.chunk_begin; h < g.chunk_end; ++h) chunks[h].finish(r_max);
+        groups.push_back(g);
+        first_pos[v] = -1;
+      }
+    }
+    bin_group_start[bins.size()] = static_cast<int>(groups.size());
+  }
+}
+
+}  // namespace asr::ism::detail
