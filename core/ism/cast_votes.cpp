@@ -48,23 +48,34 @@ void castVotes(const CompiledIsm& ism, const std::vector<Voter>& voters, double 
   // Equal weights keep the order that the original's unstable std::sort by weight leaves
   // (libstdc++), which decides which of equally good origins becomes a sub-ISM's reference pose
   // and so the votes of its parent; the golden parity test depends on it.
-  // std::sort's permutation depends only on the outcomes of its comparisons, so sorting compact
-  // (weight, index) pairs by weight yields the one the original's sort of vote records does; the
-  // stable sort by rank that follows is a counting sort.
-  std::vector<ByWeight>& by_weight = scratch.by_weight;
-  by_weight.clear();
-  for (int i = 0; i < n_voted; ++i) by_weight.push_back({voters[cast_voter[i]].weight, i});
-  std::sort(by_weight.begin(), by_weight.end(),
-            [](const ByWeight& a, const ByWeight& b) { return a.weight > b.weight; });
+  // std::sort's permutation depends only on the outcomes of its comparisons, so sorting the cast
+  // indices by their votes' weights yields the one the original's sort of vote records does; when
+  // all voters weigh the same (the leaves of a tree) every comparison is false and needs no look-up.
+  // The stable sort by rank that follows is a counting sort.
+  std::vector<int>& by_weight = atLeast(scratch.by_weight, n_voted);
+  std::vector<double>& cast_weight = atLeast(scratch.cast_weight, n_voted);
+  bool equal_weights = true;
+  for (const Voter& voter : voters) equal_weights = equal_weights && voter.weight == voters[0].weight;
+  for (int i = 0; i < n_voted; ++i) {
+    by_weight[i] = i;
+    cast_weight[i] = voters[cast_voter[i]].weight;
+  }
+  if (equal_weights) {
+    std::sort(by_weight.begin(), by_weight.begin() + n_voted, [](int, int) { return false; });
+  } else {
+    std::sort(by_weight.begin(), by_weight.begin() + n_voted,
+              [&](int a, int b) { return cast_weight[a] > cast_weight[b]; });
+  }
   std::vector<int>& order = atLeast(scratch.order, n_voted);
   {
     std::vector<int> rank_start(ism.members.size() + 1, 0);
-    for (const ByWeight& e : by_weight) {
-      ++rank_start[ism.members[voters[cast_voter[e.cast]].member].rank + 1];
+    for (int k = 0; k < n_voted; ++k) {
+      ++rank_start[ism.members[voters[cast_voter[by_weight[k]]].member].rank + 1];
     }
     for (std::size_t r = 1; r < rank_start.size(); ++r) rank_start[r] += rank_start[r - 1];
-    for (const ByWeight& e : by_weight) {
-      order[rank_start[ism.members[voters[cast_voter[e.cast]].member].rank]++] = e.cast;
+    for (int k = 0; k < n_voted; ++k) {
+      const int cast = by_weight[k];
+      order[rank_start[ism.members[voters[cast_voter[cast]].member].rank]++] = cast;
     }
   }
   std::vector<Eigen::Vector3d>& ordered_p = scratch.ordered_p;

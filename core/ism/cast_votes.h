@@ -43,12 +43,6 @@ struct BinGroup {
   VoterRun bounds;  // of all its votes
 };
 
-// A cast vote's source weight and its index in cast order, for the origin-order sort.
-struct ByWeight {
-  double weight;
-  int cast;
-};
-
 // All arrays of one ISM's votes. Kept per thread between calls (threadCastVotes): an ISM of a
 // story_1 tree casts up to ~40,000 votes, and fresh arrays of that size cost more in page faults
 // and construction than in use. Sizes only grow; the first n_voted elements are valid.
@@ -58,7 +52,8 @@ struct CastVotes {
   std::vector<Eigen::Vector3d> cast_p;
   std::vector<int> cast_voter;
   std::vector<int> cast_vote;  // index into the ISM's votes
-  std::vector<ByWeight> by_weight;
+  std::vector<double> cast_weight;  // the voter's weight
+  std::vector<int> by_weight;       // cast indices sorted by descending weight
   std::vector<int> order;  // cast index of the i-th vote in origin order
   std::vector<Eigen::Vector3d> ordered_p;
   VotingSpace space{1.0};
