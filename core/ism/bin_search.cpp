@@ -184,13 +184,14 @@ void BinSearch::scanDirect(int o, const Eigen::Quaterniond& origin_q,
     // with SimpleRater the rating is the weight: a lighter or equal vote cannot replace
     if (simple_ && best_voter_[m] >= 0 && cand.weight <= best_[m]) continue;
     if ((cand.p - origin.p).squaredNorm() > r2_) continue;
-    const auto accepted = backProjectionRating(votes_.scan_cands[s], origin.p, origin_q, R_origin,
-                                               r2_, rater_, simple_);
+    const auto accepted =
+        backProjectionRating(votes_.grouped_cands[votes_.grouped_of[s]], origin.p, origin_q,
+                             R_origin, r2_, rater_, simple_);
     if (!accepted) continue;
     const double rating = *accepted;
     if (rating > best_[m]) {
       best_[m] = rating;
-      best_voter_[m] = votes_.scan_cands[s].voter;
+      best_voter_[m] = votes_.scan_voter[s];
     }
   }
 }
@@ -320,7 +321,7 @@ bool BinSearch::search(int b, BinBest& out) {
       out.confidence = confidence;
       out.weight = weight;
       out.voters = best_voter_;
-      out.voters[origin.member] = votes_.scan_cands[o].voter;
+      out.voters[origin.member] = votes_.scan_voter[o];
       if (confidence >= kFullConfidence) break;
     }
   }

@@ -89,7 +89,8 @@ void castVotes(const CompiledIsm& ism, const std::vector<Voter>& voters, double 
   const std::vector<VotingSpace::Bin>& bins = space.bins();
   const int n_members = static_cast<int>(ism.members.size());
   std::vector<ScanVote>& scan = atLeast(scratch.scan, n_voted);
-  std::vector<Candidate>& scan_cands = atLeast(scratch.scan_cands, n_voted);
+  std::vector<int>& scan_cast = atLeast(scratch.scan_cast, n_voted);
+  std::vector<int>& scan_voter = atLeast(scratch.scan_voter, n_voted);
   std::vector<Eigen::Quaterniond>& scan_q = atLeast(scratch.scan_q, n_voted);
   std::vector<char>& scan_self = atLeast(scratch.scan_self, n_voted);
   std::vector<double>& scan_x = atLeast(scratch.scan_x, n_voted);
@@ -110,8 +111,8 @@ void castVotes(const CompiledIsm& ism, const std::vector<Voter>& voters, double 
       scan_x[s] = cast_p[c].x();
       scan_y[s] = cast_p[c].y();
       scan_z[s] = cast_p[c].z();
-      scan_cands[s] = Candidate{cast_p[c], vote.d_FO, voter.p, vote.q_FO, voter.q, voter.weight,
-                                top, cast_voter[c], s};
+      scan_cast[s] = c;
+      scan_voter[s] = cast_voter[c];
       scan_q[s] = voter.q * vote.q_OF;
       scan_self[s] = vote.self_vote ? 1 : 0;
       double& cap = bin_cap[static_cast<std::size_t>(b) * n_members + voter.member];
@@ -134,6 +135,7 @@ void castVotes(const CompiledIsm& ism, const std::vector<Voter>& voters, double 
 
   // Every bin's votes grouped by voter, cut into chunks (CastVotes).
   std::vector<Candidate>& grouped_cands = atLeast(scratch.grouped_cands, n_voted);
+  std::vector<int>& grouped_of = atLeast(scratch.grouped_of, n_voted);
   std::vector<VoterRun>& chunks = scratch.chunks;
   std::vector<BinGroup>& groups = scratch.groups;
   chunks.clear();
@@ -150,7 +152,7 @@ void castVotes(const CompiledIsm& ism, const std::vector<Voter>& voters, double 
       bin_group_start[b] = static_cast<int>(groups.size());
       seen.clear();
       for (int s = bin_start[b]; s < bin_start[b + 1]; ++s) {
-        const int v = scan_cands[s].voter;
+        const int v = scan_voter[s];
         if (first_pos[v] < 0) {
           first_pos[v] = s;
           run_size[v] = 0;
@@ -163,7 +165,14 @@ void castVotes(const CompiledIsm& ism, const std::vector<Voter>& voters, double 
         fill += run_size[v];
       }
       for (int s = bin_start[b]; s < bin_start[b + 1]; ++s) {
-        grouped_cands[run_fill[scan_cands[s].voter]++] = scan_cands[s];
+        const int c = scan_cast[s];
+        const Voter& voter = voters[cast_voter[c]];
+        const CompiledVote& vote = ism.votes[cast_vote[c]];
+        const int i = run_fill[cast_voter[c]]++;
+        grouped_cands[i] = Candidate{cast_p[c], vote.d_FO, voter.p, vote.q_FO, voter.q,
+                                     voter.weight, topRating(voter.weight, simple), cast_voter[c],
+                                     s};
+        grouped_of[s] = i;
       }
       for (const int v : seen) {
         const int end = run_fill[v];
@@ -171,19 +180,26 @@ void castVotes(const CompiledIsm& ism, const std::vector<Voter>& voters, double 
         BinGroup g;
         g.voter = v;
         g.chunk_begin = static_cast<int>(chunks.size());
-        for (int i = begin; i < end; ++i) {
-          const Candidate& c = grouped_cands[i];
+        for (int first = begin; first < end; first += kChunkLength) {
+          const int last = std::min(end, first + kChunkLength);
+          const Candidate& c = grouped_cands[first];
           const double rho = c.d_FO.norm();
-          const VoterRun one{i, i + 1, voters[v].member, c.top, c.pos, c.p, c.p, c.src_p, rho, rho,
-                             0, c.d_FO, c.d_FO};
-          if (i == begin) g.bounds = one;
-          if ((i - begin) % kChunkLength == 0) chunks.push_back(one);
-          chunks.back().end = i + 1;
-          chunks.back().extend(c, rho);
-          g.bounds.extend(c, rho);
+          VoterRun chunk{first, last, voters[v].member, c.top, c.pos, c.p, c.p, c.src_p, rho, rho,
+                         0, c.d_FO, c.d_FO};
+          for (int i = first + 1; i < last; ++i) {
+            chunk.extend(grouped_cands[i], grouped_cands[i].d_FO.norm());
+          }
+          // the group's bounds: the first chunk's, widened by the others (min and max do not
+          // depend on the order)
+          if (first == begin) {
+            g.bounds = chunk;
+          } else {
+            g.bounds.merge(chunk);
+          }
+          chunk.finish(r_max);
+          chunks.push_back(chunk);
         }
         g.chunk_end = static_cast<int>(chunks.size());
-        for (int h = g.chunk_begin; h < g.chunk_end; ++h) chunks[h].finish(r_max);
         groups.push_back(g);
         first_pos[v] = -1;
       }

@@ -62,7 +62,8 @@ struct CastVotes {
   // bin's votes are one range of these arrays and a neighbourhood is nine ranges (the three
   // bins along z are adjacent in the order). Positions in it decide ties like the original's scan.
   std::vector<ScanVote> scan;            // hot part: read for every neighbourhood vote
-  std::vector<Candidate> scan_cands;     // what the back-projection test reads
+  std::vector<int> scan_cast;            // the vote's cast index
+  std::vector<int> scan_voter;           // its voter
   std::vector<Eigen::Quaterniond> scan_q;  // voted reference orientation (origins)
   std::vector<char> scan_self;           // self-vote flag
   // the voted positions once more, coordinate by coordinate, for the direct scan's first pass
@@ -77,7 +78,8 @@ struct CastVotes {
   // group), each group cut into chunks of at most kChunkLength consecutive votes. Built once and
   // shared by the 27 neighbourhoods a bin belongs to; a neighbourhood joins its voters' groups
   // into runs. The candidates bin by bin, group by group:
-  std::vector<Candidate> grouped_cands;
+  std::vector<Candidate> grouped_cands;  // what the back-projection test reads
+  std::vector<int> grouped_of;           // per scan position its index in grouped_cands
   std::vector<VoterRun> chunks;
   std::vector<BinGroup> groups;
   std::vector<int> bin_group_start;  // bin b's groups: groups[bin_group_start[b], ... [b + 1])
