@@ -24,21 +24,19 @@ CastVotes& threadCastVotes() {
 
 void castVotes(const CompiledIsm& ism, const std::vector<Voter>& voters, double sensitivity,
                bool simple, double r_max, CastVotes& out) {
-  // every voter casts every vote of its member (Sec. IV-A: T_F = T * T_oF), voter by voter
+  // every voter casts every vote of its member, voter by voter (the positions follow below, in
+  // origin order: the order depends on weights and ranks only)
   int n_voted = 0;
   for (const Voter& voter : voters) n_voted += ism.members[voter.member].vote_count;
   out.n_voted = n_voted;
   CastVotes& scratch = out;
-  std::vector<Eigen::Vector3d>& cast_p = atLeast(scratch.cast_p, n_voted);
   std::vector<int>& cast_voter = atLeast(scratch.cast_voter, n_voted);
   std::vector<int>& cast_vote = atLeast(scratch.cast_vote, n_voted);  // index into ism.votes
   {
     int i = 0;
     for (int v = 0; v < static_cast<int>(voters.size()); ++v) {
-      const Voter& voter = voters[v];
-      const CompiledMember& member = ism.members[voter.member];
+      const CompiledMember& member = ism.members[voters[v].member];
       for (int k = member.vote_begin; k < member.vote_begin + member.vote_count; ++k, ++i) {
-        cast_p[i] = voter.p + voter.R * ism.votes[k].d_OF;
         cast_voter[i] = v;
         cast_vote[i] = k;
       }
@@ -78,9 +76,13 @@ void castVotes(const CompiledIsm& ism, const std::vector<Voter>& voters, double 
       order[rank_start[ism.members[voters[cast_voter[cast]].member].rank]++] = cast;
     }
   }
+  // the voted reference positions (Sec. IV-A: T_F = T * T_oF), in origin order
   std::vector<Eigen::Vector3d>& ordered_p = scratch.ordered_p;
-  ordered_p.clear();
-  for (int i = 0; i < n_voted; ++i) ordered_p.push_back(cast_p[order[i]]);
+  ordered_p.resize(n_voted);
+  for (int i = 0; i < n_voted; ++i) {
+    const Voter& voter = voters[cast_voter[order[i]]];
+    ordered_p[i] = voter.p + voter.R * ism.votes[cast_vote[order[i]]].d_OF;
+  }
   VotingSpace& space = scratch.space;
   if (space.binSize() != sensitivity) space = VotingSpace(sensitivity);
   space.assign(ordered_p);
@@ -100,17 +102,25 @@ void castVotes(const CompiledIsm& ism, const std::vector<Voter>& voters, double 
   bin_start.resize(bins.size() + 1);
   std::vector<double>& bin_cap = scratch.bin_cap;
   bin_cap.assign(bins.size() * n_members, 0.0);
+  std::vector<Eigen::Vector3d>& bin_lo = scratch.bin_lo;
+  std::vector<Eigen::Vector3d>& bin_hi = scratch.bin_hi;
+  bin_lo.resize(bins.size());
+  bin_hi.resize(bins.size());
   for (int b = 0; b < static_cast<int>(bins.size()); ++b) {
     bin_start[b] = bins[b].begin;
+    bin_lo[b] = bin_hi[b] = ordered_p[space.items()[bins[b].begin]];
     for (int s = bins[b].begin; s < bins[b].end; ++s) {
+      const Eigen::Vector3d& p = ordered_p[space.items()[s]];
       const int c = order[space.items()[s]];
       const Voter& voter = voters[cast_voter[c]];
       const CompiledVote& vote = ism.votes[cast_vote[c]];
       const double top = topRating(voter.weight, simple);
-      scan[s] = ScanVote{cast_p[c], voter.weight, voter.member};
-      scan_x[s] = cast_p[c].x();
-      scan_y[s] = cast_p[c].y();
-      scan_z[s] = cast_p[c].z();
+      scan[s] = ScanVote{p, voter.weight, voter.member};
+      scan_x[s] = p.x();
+      scan_y[s] = p.y();
+      scan_z[s] = p.z();
+      bin_lo[b] = bin_lo[b].cwiseMin(p);
+      bin_hi[b] = bin_hi[b].cwiseMax(p);
       scan_cast[s] = c;
       scan_voter[s] = cast_voter[c];
       scan_q[s] = voter.q * vote.q_OF;
@@ -120,18 +130,6 @@ void castVotes(const CompiledIsm& ism, const std::vector<Voter>& voters, double 
     }
   }
   bin_start[bins.size()] = n_voted;
-  std::vector<Eigen::Vector3d>& bin_lo = scratch.bin_lo;
-  std::vector<Eigen::Vector3d>& bin_hi = scratch.bin_hi;
-  bin_lo.clear();
-  bin_hi.clear();
-  for (int b = 0; b < static_cast<int>(bins.size()); ++b) {
-    bin_lo.push_back(scan[bin_start[b]].p);
-    bin_hi.push_back(scan[bin_start[b]].p);
-    for (int s = bin_start[b] + 1; s < bin_start[b + 1]; ++s) {
-      bin_lo.back() = bin_lo.back().cwiseMin(scan[s].p);
-      bin_hi.back() = bin_hi.back().cwiseMax(scan[s].p);
-    }
-  }
 
   // Every bin's votes grouped by voter, cut into chunks (CastVotes).
   std::vector<Candidate>& grouped_cands = atLeast(scratch.grouped_cands, n_voted);
@@ -169,7 +167,7 @@ void castVotes(const CompiledIsm& ism, const std::vector<Voter>& voters, double 
         const Voter& voter = voters[cast_voter[c]];
         const CompiledVote& vote = ism.votes[cast_vote[c]];
         const int i = run_fill[cast_voter[c]]++;
-        grouped_cands[i] = Candidate{cast_p[c], vote.d_FO, voter.p, vote.q_FO, voter.q,
+        grouped_cands[i] = Candidate{scan[s].p, vote.d_FO, voter.p, vote.q_FO, voter.q,
                                      voter.weight, topRating(voter.weight, simple), cast_voter[c],
                                      s};
         grouped_of[s] = i;

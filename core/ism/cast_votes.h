@@ -49,13 +49,12 @@ struct BinGroup {
 struct CastVotes {
   int n_voted = 0;
   // in cast order (voter by voter)
-  std::vector<Eigen::Vector3d> cast_p;
   std::vector<int> cast_voter;
   std::vector<int> cast_vote;  // index into the ISM's votes
   std::vector<double> cast_weight;  // the voter's weight
   std::vector<int> by_weight;       // cast indices sorted by descending weight
   std::vector<int> order;  // cast index of the i-th vote in origin order
-  std::vector<Eigen::Vector3d> ordered_p;
+  std::vector<Eigen::Vector3d> ordered_p;  // voted reference positions, in origin order
   VotingSpace space{1.0};
   // In scan order: bins ascending by (x, y, z), within a bin in origin order. A 3x3x3
   // neighbourhood read bin by bin (dx, dy, dz ascending) visits its votes in this order, so a
