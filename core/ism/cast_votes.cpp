@@ -15,21 +15,11 @@ std::vector<T>& atLeast(std::vector<T>& v, std::size_t n) {
   return v;
 }
 
-}  // namespace
-
-CastVotes& threadCastVotes() {
-  static thread_local CastVotes votes;
-  return votes;
-}
-
-void castVotes(const CompiledIsm& ism, const std::vector<Voter>& voters, double sensitivity,
-               bool simple, double r_max, CastVotes& out) {
+// The origin order (cast_voter, cast_vote, order) and the voted positions in it (ordered_p).
+void orderOrigins(const CompiledIsm& ism, const std::vector<Voter>& voters, CastVotes& scratch) {
   // every voter casts every vote of its member, voter by voter (the positions follow below, in
   // origin order: the order depends on weights and ranks only)
-  int n_voted = 0;
-  for (const Voter& voter : voters) n_voted += ism.members[voter.member].vote_count;
-  out.n_voted = n_voted;
-  CastVotes& scratch = out;
+  const int n_voted = scratch.n_voted;
   std::vector<int>& cast_voter = atLeast(scratch.cast_voter, n_voted);
   std::vector<int>& cast_vote = atLeast(scratch.cast_vote, n_voted);  // index into ism.votes
   {
@@ -83,6 +73,17 @@ void castVotes(const CompiledIsm& ism, const std::vector<Voter>& voters, double 
     const Voter& voter = voters[cast_voter[order[i]]];
     ordered_p[i] = voter.p + voter.R * ism.votes[cast_vote[order[i]]].d_OF;
   }
+}
+
+// The grid over the voted positions and the arrays in scan order, with per bin its range, box
+// and rating caps.
+void layOutScanOrder(const CompiledIsm& ism, const std::vector<Voter>& voters, double sensitivity,
+                     bool simple, CastVotes& scratch) {
+  const int n_voted = scratch.n_voted;
+  const std::vector<int>& order = scratch.order;
+  const std::vector<int>& cast_voter = scratch.cast_voter;
+  const std::vector<int>& cast_vote = scratch.cast_vote;
+  const std::vector<Eigen::Vector3d>& ordered_p = scratch.ordered_p;
   VotingSpace& space = scratch.space;
   if (space.binSize() != sensitivity) space = VotingSpace(sensitivity);
   space.assign(ordered_p);
@@ -131,7 +132,19 @@ void castVotes(const CompiledIsm& ism, const std::vector<Voter>& voters, double 
   }
   bin_start[bins.size()] = n_voted;
 
-  // Every bin's votes grouped by voter, cut into chunks (CastVotes).
+}
+
+// Every bin's votes grouped by voter and cut into chunks, with their candidate records.
+void groupByVoter(const CompiledIsm& ism, const std::vector<Voter>& voters, bool simple,
+                  double r_max, CastVotes& scratch) {
+  const int n_voted = scratch.n_voted;
+  const std::vector<int>& cast_voter = scratch.cast_voter;
+  const std::vector<int>& cast_vote = scratch.cast_vote;
+  const std::vector<VotingSpace::Bin>& bins = scratch.space.bins();
+  const std::vector<int>& bin_start = scratch.bin_start;
+  const std::vector<ScanVote>& scan = scratch.scan;
+  const std::vector<int>& scan_cast = scratch.scan_cast;
+  const std::vector<int>& scan_voter = scratch.scan_voter;
   std::vector<Candidate>& grouped_cands = atLeast(scratch.grouped_cands, n_voted);
   std::vector<int>& grouped_of = atLeast(scratch.grouped_of, n_voted);
   std::vector<VoterRun>& chunks = scratch.chunks;
@@ -204,6 +217,22 @@ void castVotes(const CompiledIsm& ism, const std::vector<Voter>& voters, double 
     }
     bin_group_start[bins.size()] = static_cast<int>(groups.size());
   }
+}
+
+}  // namespace
+
+CastVotes& threadCastVotes() {
+  static thread_local CastVotes votes;
+  return votes;
+}
+
+void castVotes(const CompiledIsm& ism, const std::vector<Voter>& voters, double sensitivity,
+               bool simple, double r_max, CastVotes& out) {
+  out.n_voted = 0;
+  for (const Voter& voter : voters) out.n_voted += ism.members[voter.member].vote_count;
+  orderOrigins(ism, voters, out);
+  layOutScanOrder(ism, voters, sensitivity, simple, out);
+  groupByVoter(ism, voters, simple, r_max, out);
 }
 
 }  // namespace asr::ism::detail
