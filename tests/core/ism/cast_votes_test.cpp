@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/ism/compiled_model.h"
+#include "tests/core/ism/three_object_scene.h"
 
 namespace asr::ism::detail {
 namespace {
@@ -30,26 +31,8 @@ Pose3 objectPose(int o, int t) {
   }
 }
 
-CompiledIsm compiledScene(SceneModelSet& models) {
-  models.type_names = {"A", "B", "C"};
-  models.instance_ids = {"0"};
-  IsmTree tree;
-  tree.scene_name = "abc";
-  Ism ism;
-  ism.name = "abc";
-  ism.expected_max_weight = 3;
-  ism.reference_member = 0;
-  for (int o = 0; o < 3; ++o) {
-    IsmMember m;
-    m.object = {o, 0};
-    m.vote_begin = static_cast<int>(ism.votes.size());
-    m.vote_count = kSteps;
-    for (int t = 0; t < kSteps; ++t)
-      ism.votes.push_back(makeVote(objectPose(o, t), objectPose(0, t), t));
-    ism.members.push_back(m);
-  }
-  tree.isms.push_back(ism);
-  models.scenes.push_back(tree);
+CompiledIsm compiledScene() {
+  const SceneModelSet models = threeObjectModel(kSteps, objectPose);
   return compileTree(models, models.scenes[0]).isms[0];
 }
 
@@ -92,25 +75,26 @@ std::vector<int> originalOrder(const CompiledIsm& ism, const std::vector<Voter>&
   return order;
 }
 
-class CastVotesTest : public ::testing::TestWithParam<std::vector<double>> {};
+class CastVotesTest : public ::testing::TestWithParam<std::vector<double>> {
+ protected:
+  // The votes of the scene's ISM for voters of the parameter's weights.
+  void SetUp() override {
+    ism = compiledScene();
+    voters = votersOf(GetParam());
+    castVotes(ism, voters, kBin, true, std::sqrt(3.0) / 2 * kBin, votes);
+  }
+  CompiledIsm ism;
+  std::vector<Voter> voters;
+  CastVotes votes;
+};
 
 TEST_P(CastVotesTest, OriginOrderIsTheOriginalsSortOfVoteRecords) {
-  SceneModelSet models;
-  const CompiledIsm ism = compiledScene(models);
-  const std::vector<Voter> voters = votersOf(GetParam());
-  CastVotes votes;
-  castVotes(ism, voters, kBin, true, std::sqrt(3.0) / 2 * kBin, votes);
   const std::vector<int> expected = originalOrder(ism, voters);
   ASSERT_EQ(votes.n_voted, static_cast<int>(expected.size()));
   EXPECT_TRUE(std::equal(expected.begin(), expected.end(), votes.order.begin()));
 }
 
 TEST_P(CastVotesTest, ScanOrderBinsAndGroupsAreConsistent) {
-  SceneModelSet models;
-  const CompiledIsm ism = compiledScene(models);
-  const std::vector<Voter> voters = votersOf(GetParam());
-  CastVotes votes;
-  castVotes(ism, voters, kBin, true, std::sqrt(3.0) / 2 * kBin, votes);
   const int n = votes.n_voted;
   const auto& bins = votes.space.bins();
   ASSERT_GT(bins.size(), 3u);

@@ -4,6 +4,8 @@
 
 #include <numbers>
 
+#include "tests/core/ism/three_object_scene.h"
+
 namespace asr::ism {
 namespace {
 
@@ -30,26 +32,8 @@ Pose3 objectPose(int object, int t) {
 
 ThreeObjectScene makeScene() {
   ThreeObjectScene s;
-  s.models.type_names = {"A", "B", "C"};
-  s.models.instance_ids = {"0"};
-  IsmTree tree;
-  tree.scene_name = "abc";
-  Ism ism;
-  ism.name = "abc";
-  ism.expected_max_weight = 3;
-  ism.reference_member = 0;
   constexpr int kSteps = 5;
-  for (int object = 0; object < 3; ++object) {
-    IsmMember m;
-    m.object = {object, 0};
-    m.vote_begin = static_cast<int>(ism.votes.size());
-    m.vote_count = kSteps;
-    for (int t = 0; t < kSteps; ++t)
-      ism.votes.push_back(makeVote(objectPose(object, t), objectPose(0, t), t));
-    ism.members.push_back(m);
-  }
-  tree.isms.push_back(ism);
-  s.models.scenes.push_back(tree);
+  s.models = threeObjectModel(kSteps, objectPose);
   for (int object = 0; object < 3; ++object)
     s.input.push_back({object, 0, objectPose(object, 2), 1.0});
   return s;
