@@ -32,7 +32,8 @@ struct NbvOptions {
   std::string output;
 };
 
-void printText(const nbv::NbvProblem& pb, const nbv::NbvResult& r, std::optional<double> median) {
+void printText(const nbv::NbvProblem& pb, const nbv::NbvResult& r,
+               std::optional<sim::NbvTiming> timing) {
   if (!r.found) {
     std::cout << "no view with any utility\n";
     return;
@@ -52,7 +53,9 @@ void printText(const nbv::NbvProblem& pb, const nbv::NbvResult& r, std::optional
             << v.recognition << "\nreward: " << v.reward
             << "\ncandidates rated: " << r.candidates_rated << " in " << r.steps.size()
             << " iteration steps\n";
-  if (median) std::cout << "median time: " << *median << " ms\n";
+  if (timing)
+    std::cout << "median time: " << timing->median_ms << " ms (view index, built once: "
+              << timing->index_ms << " ms)\n";
 }
 
 int run(const NbvOptions& o) {
@@ -75,25 +78,30 @@ int run(const NbvOptions& o) {
   }
   nbv::NbvProblem pb = sim::loadNbvProblem(o.problem);
   pb.params.threads = o.threads;
+  // The view index depends on the sensor set-up alone: built once, like the ASR loop does.
+  const auto t_index = std::chrono::steady_clock::now();
+  const nbv::ViewIndex index(pb.params);
+  const double index_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_index).count();
   nbv::NbvResult result;
   std::vector<double> ms;
   for (int i = 0; i < o.repeat; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     nbv::NbvResult r;
     if (o.exhaustive) {
-      const nbv::NbvResult h = nbv::estimateNbv(pb);
+      const nbv::NbvResult h = nbv::estimateNbv(pb, index);
       const double radius = h.steps.empty() ? pb.params.hex_radius : h.steps.back().hex_radius;
       r = nbv::exhaustiveNbv(pb, radius);
     } else {
-      r = nbv::estimateNbv(pb);
+      r = nbv::estimateNbv(pb, index);
     }
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     result = std::move(r);
   }
-  std::optional<double> median;
-  if (o.timed) median = app::median(ms);
-  if (o.json) std::cout << sim::nbvResultJson(pb, result, median) << "\n";
-  else printText(pb, result, median);
+  std::optional<sim::NbvTiming> timing;
+  if (o.timed) timing = sim::NbvTiming{app::median(ms), index_ms};
+  if (o.json) std::cout << sim::nbvResultJson(pb, result, timing) << "\n";
+  else printText(pb, result, timing);
   return result.found ? kOk : kRuntimeFailure;
 }
 

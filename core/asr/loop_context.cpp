@@ -47,6 +47,7 @@ LoopContext::LoopContext(RobotInterface& robot_, const Scenario& scenario_,
       recognizer(models_, params_.recognition),
       predictors(makePredictors(models_, params_)),
       scene_types(typesOfScenes(predictors, models_)),
+      view_index(params_.nbv),
       rng(seed),
       log(robot_) {
   if (models.scenes.empty()) throw std::invalid_argument("ASR needs at least one scene model");

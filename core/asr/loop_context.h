@@ -32,6 +32,7 @@ struct LoopContext {
   ism::Recognizer recognizer;
   std::vector<ism::ShortestPathPredictor> predictors;  // one per scene, index = scene
   std::vector<std::string> scene_types;  // every type of every scene, sorted: the first search
+  nbv::ViewIndex view_index;             // of params.nbv: built once, used by every NBV estimate
 
   // ---- changing ----
   std::mt19937_64 rng;

@@ -52,7 +52,7 @@ Outcome nbvCalculation(LoopContext& ctx) {
   }
   nbv::NbvProblem problem{ctx.cloud, {}, ctx.robot.configuration(), ctx.robot.occupancyGrid(),
                           ctx.params.nbv};
-  ctx.nbv = nbv::estimateNbv(problem);
+  ctx.nbv = nbv::estimateNbv(problem, ctx.view_index);
   // The first grid of Algorithm 1 is coarse (1 m): a small patch of good positions, e.g. between
   // a table and the inflated obstacles around it, can fall between its points. Before giving up,
   // the estimate is repeated with the start spacing halved, twice at most (1 -> 0.25 m with the
@@ -61,7 +61,7 @@ Outcome nbvCalculation(LoopContext& ctx) {
   while (!ctx.nbv->found && problem.params.spacing_rule == nbv::SpacingRule::Doubling &&
          retries < 2 && problem.params.start_spacing / 2 >= problem.params.min_spacing) {
     problem.params.start_spacing /= 2;
-    ctx.nbv = nbv::estimateNbv(problem);
+    ctx.nbv = nbv::estimateNbv(problem, ctx.view_index);
     ++retries;
   }
   const nbv::RatedView& best = ctx.nbv->best;

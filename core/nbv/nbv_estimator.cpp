@@ -26,11 +26,10 @@ std::vector<int> maskToTypes(const std::vector<TypeScore>& scores, std::uint64_t
 // buffers grow.
 class StepRater {
  public:
-  explicit StepRater(const NbvProblem& pb)
+  StepRater(const NbvProblem& pb, const ViewIndex& index)
       : pb_(pb),
         map_(pb.map.inflated(pb.params.robot_radius)),
-        rater_(pb.poses, pb.target_types,
-               reachableOrientations(pb.params.sphere_samples, pb.params.ptu), pb.params) {
+        rater_(pb.poses, pb.target_types, index, pb.params) {
     // The configuration of orientation q at floor position (0, 0); a candidate at (x, y) only
     // shifts the base by (x, y), so the IK runs once per orientation.
     for (const auto& o : rater_.orientations()) {
@@ -168,8 +167,10 @@ Eigen::Vector2d currentPivotXY(const NbvProblem& pb) {
 
 }  // namespace
 
-NbvResult estimateNbv(const NbvProblem& pb) {
-  StepRater rater(pb);
+NbvResult estimateNbv(const NbvProblem& pb) { return estimateNbv(pb, ViewIndex(pb.params)); }
+
+NbvResult estimateNbv(const NbvProblem& pb, const ViewIndex& index) {
+  StepRater rater(pb, index);
   NbvResult result;
   const auto& p = pb.params;
   const Eigen::Vector2d map_lo = pb.map.origin(), map_hi = pb.map.origin() + pb.map.size();
@@ -220,7 +221,8 @@ NbvResult estimateNbv(const NbvProblem& pb) {
 NbvResult exhaustiveNbv(const NbvProblem& pb, double hex_radius) {
   if (!std::isfinite(hex_radius) || hex_radius <= 0)
     throw std::invalid_argument("exhaustive hexagon radius must be > 0");
-  StepRater rater(pb);
+  const ViewIndex index(pb.params);
+  StepRater rater(pb, index);
   std::vector<Eigen::Vector2d> lattice;
   hexLatticeOver(currentPivotXY(pb), hex_radius, pb.map.origin(), pb.map.origin() + pb.map.size(),
                  lattice);

@@ -14,6 +14,7 @@
 #include "core/nbv/inverse_cost.h"
 #include "core/nbv/nbv_parameters.h"
 #include "core/nbv/predicted_poses.h"
+#include "core/nbv/view_index.h"
 #include "core/robot/kinematics.h"
 
 namespace asr::nbv {
@@ -56,8 +57,12 @@ struct NbvResult {
 // Algorithm 1: hexagon grids of contractor c = 1, 1/2, 1/4, ... centred on the best view so
 // far and shrinking by params.spacing_rule, until params.stop_rule holds, the Doubling rule's
 // min_spacing step ran, or max_iterations steps ran. Throws std::invalid_argument
-// for invalid parameters or target types.
+// for invalid parameters or target types. Builds the ViewIndex of problem.params first.
 NbvResult estimateNbv(const NbvProblem& problem);
+// The same with a ViewIndex built beforehand (the same result bit for bit): what a caller that
+// estimates again and again with one sensor set-up does, like the ASR loop. Throws
+// std::invalid_argument unless index.compatibleWith(problem.params).
+NbvResult estimateNbv(const NbvProblem& problem, const ViewIndex& index);
 
 // The exhaustive reference: the same rating over a hexagon lattice of radius `hex_radius`
 // (anchored at the current pivot) covering the whole occupancy grid, in one step.

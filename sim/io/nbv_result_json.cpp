@@ -8,7 +8,7 @@
 namespace asr::sim {
 
 std::string nbvResultJson(const nbv::NbvProblem& pb, const nbv::NbvResult& r,
-                          std::optional<double> median_ms) {
+                          std::optional<NbvTiming> timing) {
   using nlohmann::json;
   json j;
   j["found"] = r.found;
@@ -53,7 +53,7 @@ std::string nbvResultJson(const nbv::NbvProblem& pb, const nbv::NbvResult& r,
     steps.push_back(step);
   }
   j["iterations"] = steps;
-  if (median_ms) j["timing"] = {{"median_ms", *median_ms}};
+  if (timing) j["timing"] = {{"median_ms", timing->median_ms}, {"index_ms", timing->index_ms}};
   return j.dump(2);
 }
 

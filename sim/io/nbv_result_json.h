@@ -1,7 +1,8 @@
 #pragma once
 // The JSON form of an NBV result for `asr nbv --json` (docs/nbv.md, "Command line"): keys
 // view, objects, configuration, utility, costs, reward, candidates_rated, iterations and, when
-// a median time is given, timing.median_ms. Angles in degrees, lengths in metres.
+// timing is given, timing.median_ms (per estimation) and timing.index_ms (building the ViewIndex,
+// once). Angles in degrees, lengths in metres.
 
 #include <optional>
 #include <string>
@@ -10,7 +11,12 @@
 
 namespace asr::sim {
 
+struct NbvTiming {
+  double median_ms = 0;  // one estimation with the index built
+  double index_ms = 0;   // building the index, once per sensor set-up
+};
+
 std::string nbvResultJson(const nbv::NbvProblem& problem, const nbv::NbvResult& result,
-                          std::optional<double> median_ms);
+                          std::optional<NbvTiming> timing);
 
 }  // namespace asr::sim

@@ -67,6 +67,7 @@ std::vector<StepRecord> sampleSearch(const Scenario& s, const Constellation& c,
                                      std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   const nbv::NbvParameters params = nbv::nbvParametersFrom(s.parameters.nbv, s.robot);
+  const nbv::ViewIndex index(params);  // one sensor set-up for every step
   nbv::PredictedPoses poses;
   for (const PlacedObject& placed : c.objects) {
     if (poses.typeIndex(placed.type) >= 0) continue;
@@ -103,7 +104,7 @@ std::vector<StepRecord> sampleSearch(const Scenario& s, const Constellation& c,
     problem.current = current;
     problem.map = map;
     problem.params = params;
-    nbv::NbvResult result = nbv::estimateNbv(problem);
+    nbv::NbvResult result = nbv::estimateNbv(problem, index);
     if (!result.found) break;
 
     StepRecord r;

@@ -20,6 +20,8 @@ TEST(NbvCommand, GeneratedProblemIsSolvedWithTheDocumentedKeys) {
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_GT(j["candidates_rated"].get<long>(), 0);
   EXPECT_FALSE(j["objects"].empty());
+  EXPECT_GE(j["timing"]["median_ms"].get<double>(), 0.0);
+  EXPECT_GT(j["timing"]["index_ms"].get<double>(), 0.0);
   // Same problem, same answer.
   const auto again = runCli("nbv " + dir + "/p.yaml --json");
   EXPECT_EQ(nlohmann::json::parse(again.out)["view"], j["view"]);

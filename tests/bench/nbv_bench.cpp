@@ -13,11 +13,14 @@ namespace {
 
 using namespace asr::nbv;
 
+// One estimation with the ViewIndex built beforehand, as the ASR loop and `asr nbv --repeat`
+// estimate: the index depends on the sensor set-up alone and is built once per run.
 void BM_NbvC2Like(benchmark::State& state) {
   const NbvProblem pb = randomProblem(c2LikeSpec(), 1);
+  const ViewIndex index(pb.params);
   std::size_t rated = 0;
   for (auto _ : state) {
-    const NbvResult r = estimateNbv(pb);
+    const NbvResult r = estimateNbv(pb, index);
     rated = r.candidates_rated;
     benchmark::DoNotOptimize(r.best.reward);
   }
@@ -25,12 +28,27 @@ void BM_NbvC2Like(benchmark::State& state) {
 }
 BENCHMARK(BM_NbvC2Like)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
+// The same with the index built inside every estimation (a caller's first call).
+void BM_NbvC2LikeCold(benchmark::State& state) {
+  const NbvProblem pb = randomProblem(c2LikeSpec(), 1);
+  for (auto _ : state) benchmark::DoNotOptimize(estimateNbv(pb).best.reward);
+}
+BENCHMARK(BM_NbvC2LikeCold)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// Building the ViewIndex of the default parameters alone.
+void BM_NbvViewIndex(benchmark::State& state) {
+  const NbvProblem pb = randomProblem(c2LikeSpec(), 1);
+  for (auto _ : state) benchmark::DoNotOptimize(ViewIndex(pb.params).listItems());
+}
+BENCHMARK(BM_NbvViewIndex)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+
 // The same problem with positions rated on 2 threads (same result bit for bit); wall time is
 // the figure here, so it is measured in real time.
 void BM_NbvC2LikeThreads(benchmark::State& state) {
   NbvProblem pb = randomProblem(c2LikeSpec(), 1);
   pb.params.threads = static_cast<int>(state.range(0));
-  for (auto _ : state) benchmark::DoNotOptimize(estimateNbv(pb).best.reward);
+  const ViewIndex index(pb.params);
+  for (auto _ : state) benchmark::DoNotOptimize(estimateNbv(pb, index).best.reward);
   state.counters["threads"] = pb.params.threads;
 }
 BENCHMARK(BM_NbvC2LikeThreads)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);

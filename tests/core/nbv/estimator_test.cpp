@@ -9,7 +9,6 @@
 
 #include "core/geometry/angles.h"
 #include "core/geometry/camera_convention.h"
-#include "core/nbv/candidate_sampling.h"
 #include "core/nbv/nbv_estimator.h"
 #include "core/nbv/position_rater.h"
 #include "core/nbv/random_problem.h"
@@ -30,8 +29,9 @@ TEST(PositionRater, AgreesWithThePlainFormulas) {
   for (Aggregation a : {Aggregation::WeightedSum, Aggregation::MeanTimesInverseCost}) {
     NbvProblem pb = smallProblem(3);
     pb.params.aggregation = a;
-    const auto orientations = reachableOrientations(pb.params.sphere_samples, pb.params.ptu);
-    PositionRater rater(pb.poses, {}, orientations, pb.params);
+    const ViewIndex index(pb.params);
+    const auto& orientations = index.orientations();
+    PositionRater rater(pb.poses, {}, index, pb.params);
     PositionRating out;
     int compared = 0;
     const Eigen::Vector3d c = pb.poses.poses()[0].X_WO.translation();

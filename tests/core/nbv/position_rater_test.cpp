@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include "core/geometry/stereo_frustum.h"
-#include "core/nbv/candidate_sampling.h"
 #include "core/nbv/random_problem.h"
 #include "core/nbv/utility.h"
 #include "core/robot/inverse_kinematics.h"
@@ -24,8 +23,9 @@ TEST(PositionRater, CountsAndUtilitiesPerTypeInEveryStereoMode) {
     NbvProblem pb = randomProblem(spec, 5);
     pb.params.aggregation = Aggregation::MeanTimesInverseCost;
     pb.params.stereo_mode = mode;
-    const auto orientations = reachableOrientations(pb.params.sphere_samples, pb.params.ptu);
-    PositionRater rater(pb.poses, {}, orientations, pb.params);
+    const ViewIndex index(pb.params);
+    const auto& orientations = index.orientations();
+    PositionRater rater(pb.poses, {}, index, pb.params);
     const int types = static_cast<int>(pb.poses.types().size());
     PositionRating out;
     int compared = 0;
