@@ -85,16 +85,28 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
     ptype_.resize(n);
     line_begin_.resize(n);
     line_end_.resize(n);
-    lines_.reserve(found_lines.size());
+    lines_x_.reserve(found_lines.size() + n);
+    lines_y_.reserve(found_lines.size() + n);
+    lines_z_.reserve(found_lines.size() + n);
     for (std::size_t k = 0; k < n; ++k) {
       const Searchable& f = found[order[k]];
       px_[k] = f.x.x();
       py_[k] = f.x.y();
       pz_[k] = f.x.z();
       ptype_[k] = f.type;
-      line_begin_[k] = static_cast<int>(lines_.size());
-      lines_.insert(lines_.end(), found_lines.begin() + f.line_begin, found_lines.begin() + f.line_end);
-      line_end_[k] = static_cast<int>(lines_.size());
+      line_begin_[k] = static_cast<int>(lines_x_.size());
+      for (int l = f.line_begin; l < f.line_end; ++l) {
+        lines_x_.push_back(found_lines[l].x());
+        lines_y_.push_back(found_lines[l].y());
+        lines_z_.push_back(found_lines[l].z());
+      }
+      // An even count, for two lines at a time: the last line again (the best is the same).
+      if ((f.line_end - f.line_begin) % 2 == 1) {
+        lines_x_.push_back(lines_x_.back());
+        lines_y_.push_back(lines_y_.back());
+        lines_z_.push_back(lines_z_.back());
+      }
+      line_end_[k] = static_cast<int>(lines_x_.size());
     }
   }
 
@@ -155,19 +167,18 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, Scratch& scratch, PositionRa
         const int band = index.bandOf(dist);
         const int lines_begin = line_begin_[i], lines_end = line_end_[i];
         // un = 0 in every orientation (see ViewIndex::linesPrefilter) unless some active line
-        // comes within the band's limit: the pose adds no utility here and is skipped, unless
-        // the mean needs its count. The first line within the limit decides.
-        bool unseen = false;
-        if (index.linesPrefilter() && lines_begin != lines_end) {
+        // comes within the band's limit (the first such line decides): otherwise the pose adds
+        // no utility here. Without the mean's counts it is skipped at once; with them it is
+        // counted, and the test waits until some frustum holds it (most poses are in none).
+        const bool prefilter = index.linesPrefilter() && lines_begin != lines_end;
+        const auto unseen = [&] {
           const double limit = index.lineSkipCosine(band);
-          unseen = true;
           for (int l = lines_begin; l < lines_end; ++l)
-            if (-lines_[l].dot(dir) >= limit) {
-              unseen = false;
-              break;
-            }
-          if (unseen && !index.countsNeeded()) continue;
-        }
+            if (-((lines_x_[l] * dir.x() + lines_y_[l] * dir.y()) + lines_z_[l] * dir.z()) >= limit)
+              return false;
+          return true;
+        };
+        if (prefilter && !index.countsNeeded() && unseen()) continue;
         const bool use_lines = lines_begin != lines_end && params_.use_orientation_utility;
         const int cell = index.cellOf(dir);
         const int t = ptype_[i];
@@ -214,9 +225,9 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, Scratch& scratch, PositionRa
           scratch.inside_q[in_cone] = q;
           scratch.inside_x[in_cone] = x;
           scratch.inside_norm2[in_cone] = norm2;
-          in_cone += !unseen & !(params_.use_side_utility && x * x <= cos_side_sq_low * norm2);
+          in_cone += !(params_.use_side_utility && x * x <= cos_side_sq_low * norm2);
         }
-        if (in_cone == 0) continue;
+        if (in_cone == 0 || (prefilter && index.countsNeeded() && unseen())) continue;
         for (int k = 0; k < in_cone; ++k) {
           const int q = scratch.inside_q[k];
           const double x = scratch.inside_x[k];
@@ -230,16 +241,15 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, Scratch& scratch, PositionRa
             const Eigen::Vector3d ref = params_.line_reference == LineReference::Ray
                                             ? Eigen::Vector3d(-e / norm)
                                             : Eigen::Vector3d(-f.R_WP.col(0));
-            // The best line's cosine; two independent maxima (the max does not depend on
-            // the order) halve the loop's dependency chain.
-            double best0 = -2.0, best1 = -2.0;
-            int l = lines_begin;
-            for (; l + 1 < lines_end; l += 2) {
-              best0 = std::max(best0, lines_[l].dot(ref));
-              best1 = std::max(best1, lines_[l + 1].dot(ref));
+            // The best line's cosine, two lines at a time (the max does not depend on the
+            // order; each lane is (x rx + y ry) + z rz, as Vector3d::dot rounds it).
+            Eigen::Array2d best2 = Eigen::Array2d::Constant(-2.0);
+            for (int l = lines_begin; l < lines_end; l += 2) {
+              const Eigen::Map<const Eigen::Array2d> lx(&lines_x_[l]), ly(&lines_y_[l]),
+                  lz(&lines_z_[l]);
+              best2 = best2.max(lx * ref.x() + ly * ref.y() + lz * ref.z());
             }
-            if (l < lines_end) best0 = std::max(best0, lines_[l].dot(ref));
-            best = std::max(best0, best1);
+            best = std::max(best2[0], best2[1]);
             if (best < cos_normal_zero) continue;
           }
           double u = params_.use_side_utility ? index.sideShape()(c) : 1.0;

@@ -78,8 +78,9 @@ class PositionRater {
   // Searchable poses, structure of arrays, in the uniform grid's cell order.
   std::vector<double> px_, py_, pz_;
   std::vector<int> ptype_;
-  std::vector<int> line_begin_, line_end_;  // into lines_; begin == end: seen from everywhere
-  std::vector<Eigen::Vector3d> lines_;      // active lines only
+  // Active lines of sight only, structure of arrays, each pose's padded to an even count.
+  std::vector<int> line_begin_, line_end_;  // begin == end: seen from everywhere
+  std::vector<double> lines_x_, lines_y_, lines_z_;
 
   // Uniform xy grid over the poses (cell = reach): the poses above are stored cell by cell,
   // cell c holding poses cell_start_[c] .. cell_start_[c + 1].
