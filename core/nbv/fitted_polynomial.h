@@ -28,13 +28,32 @@ class FittedPolynomial {
 
   // The polynomial at x (meant for x in [lo, hi]); sum_k m_k t^k, t = (x - mid) inv_half,
   // evaluated as E(t^2) + t O(t^2): two independent Horner chains instead of one twice as long.
+  // The Horner steps are written out (the switch falls through from the highest coefficient
+  // down): a loop over them costs more in counting and in its exit branch than in arithmetic.
   double operator()(double x) const {
     const double t = (x - mid_) * inv_half_;
     const double t2 = t * t;
+    const double* e = even_.data();
+    const double* o = odd_.data();
     double even = 0.0, odd = 0.0;
-    for (int i = static_cast<int>(even_.size()) - 1; i >= 0; --i) {
-      even = even * t2 + even_[i];
-      odd = odd * t2 + odd_[i];
+    const auto step = [&](int i) {
+      even = even * t2 + e[i];
+      odd = odd * t2 + o[i];
+    };
+    const int n = static_cast<int>(even_.size());
+    switch (n) {
+      default:
+        for (int i = n - 1; i >= 8; --i) step(i);
+        [[fallthrough]];
+      case 8: step(7); [[fallthrough]];
+      case 7: step(6); [[fallthrough]];
+      case 6: step(5); [[fallthrough]];
+      case 5: step(4); [[fallthrough]];
+      case 4: step(3); [[fallthrough]];
+      case 3: step(2); [[fallthrough]];
+      case 2: step(1); [[fallthrough]];
+      case 1: step(0); [[fallthrough]];
+      case 0: break;
     }
     return even + t * odd;
   }
