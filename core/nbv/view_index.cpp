@@ -211,8 +211,10 @@ void ViewIndex::buildLists() {
             block_candidates[(face * blocks + iu / kBlock) * blocks + iv / kBlock];
         const int cell = face * G * G + iu * G + iv;
         for (auto& list : band_lists) list.clear();
+        const double loosest = *std::min_element(limits, limits + bands);
         for (const int q : candidates) {
           const Eigen::Vector3d c_P = frames_[q].R_WP.transpose() * centre;  // x: dot with axis
+          if (!(c_P.x() >= loosest)) continue;  // outside every band's cone
           const double vertical = (ty * c_P.x() - std::abs(c_P.z())) * inv_ny;
           for (int b = 0; b < bands; ++b) {
             if (!(c_P.x() >= limits[b])) continue;
