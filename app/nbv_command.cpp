@@ -91,7 +91,7 @@ int run(const NbvOptions& o) {
     if (o.exhaustive) {
       const nbv::NbvResult h = nbv::estimateNbv(pb, index);
       const double radius = h.steps.empty() ? pb.params.hex_radius : h.steps.back().hex_radius;
-      r = nbv::exhaustiveNbv(pb, radius);
+      r = nbv::exhaustiveNbv(pb, radius, index);
     } else {
       r = nbv::estimateNbv(pb, index);
     }

@@ -219,9 +219,12 @@ NbvResult estimateNbv(const NbvProblem& pb, const ViewIndex& index) {
 }
 
 NbvResult exhaustiveNbv(const NbvProblem& pb, double hex_radius) {
+  return exhaustiveNbv(pb, hex_radius, ViewIndex(pb.params));
+}
+
+NbvResult exhaustiveNbv(const NbvProblem& pb, double hex_radius, const ViewIndex& index) {
   if (!std::isfinite(hex_radius) || hex_radius <= 0)
     throw std::invalid_argument("exhaustive hexagon radius must be > 0");
-  const ViewIndex index(pb.params);
   StepRater rater(pb, index);
   std::vector<Eigen::Vector2d> lattice;
   hexLatticeOver(currentPivotXY(pb), hex_radius, pb.map.origin(), pb.map.origin() + pb.map.size(),

@@ -67,6 +67,8 @@ NbvResult estimateNbv(const NbvProblem& problem, const ViewIndex& index);
 // The exhaustive reference: the same rating over a hexagon lattice of radius `hex_radius`
 // (anchored at the current pivot) covering the whole occupancy grid, in one step.
 NbvResult exhaustiveNbv(const NbvProblem& problem, double hex_radius);
+// The same with a ViewIndex built beforehand (see estimateNbv).
+NbvResult exhaustiveNbv(const NbvProblem& problem, double hex_radius, const ViewIndex& index);
 
 // The rating of one view by the plain per-pose formulas (no prefilters), normalised by
 // `u_max` (WeightedSum; <= 0 means the view's own U(V, all types)). The view must be

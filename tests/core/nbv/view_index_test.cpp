@@ -70,6 +70,18 @@ TEST(ViewIndex, PrebuiltIndexGivesTheSameEstimateBitForBit) {
   }
 }
 
+TEST(ViewIndex, PrebuiltIndexGivesTheSameExhaustiveResult) {
+  RandomProblemSpec spec;
+  spec.poses = 300;
+  const NbvProblem pb = randomProblem(spec, 6);
+  const ViewIndex index(pb.params);
+  const NbvResult a = exhaustiveNbv(pb, 0.25), b = exhaustiveNbv(pb, 0.25, index);
+  ASSERT_TRUE(a.found);
+  EXPECT_EQ(std::memcmp(a.best.X_WP.data(), b.best.X_WP.data(), sizeof(double) * 16), 0);
+  EXPECT_EQ(std::memcmp(&a.best.reward, &b.best.reward, sizeof(double)), 0);
+  EXPECT_EQ(a.candidates_rated, b.candidates_rated);
+}
+
 TEST(ViewIndex, RefusesParametersItWasNotBuiltFor) {
   NbvProblem pb = randomProblem(c2LikeSpec(), 4);
   const ViewIndex index(pb.params);
@@ -99,6 +111,7 @@ TEST(ViewIndex, RefusesParametersItWasNotBuiltFor) {
   EXPECT_TRUE(changed([](NbvParameters& p) { p.aggregation = Aggregation::WeightedSum; }));
   pb.params.frustum.fcp = 2.0;
   EXPECT_THROW(estimateNbv(pb, index), std::invalid_argument);
+  EXPECT_THROW(exhaustiveNbv(pb, 0.25, index), std::invalid_argument);
 }
 
 }  // namespace
