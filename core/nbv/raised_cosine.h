@@ -59,8 +59,17 @@ class RaisedCosineOfCosine {
   double operator()(double c) const {
     if (!fit_) return raisedCosine(clampedAcos(c), max_);
     if (!(c > cos_max_)) return 0.0;
-    return clampUnit((*fit_)(c > 1.0 ? 1.0 : c));
+    c = c > 1.0 ? 1.0 : c;
+    if (double_angle_square_) {
+      const double w = 2 * c * c - 1;  // cos(2 acos c), in [0, 1] here
+      return w * w;
+    }
+    return clampUnit((*fit_)(c));
   }
+  // For max = pi / 4 (un's default) f is cos^2(2 acos c) = (2 c^2 - 1)^2: three operations
+  // instead of the fit's Horner chain, which sits on the rater's longest dependency chain. Used
+  // only when a dense check finds it within kShapeTolerance of the long-double formula.
+  bool closedForm() const { return double_angle_square_; }
   double max() const { return max_; }
   bool fitted() const { return fit_.has_value(); }
   int degree() const { return fit_ ? fit_->degree() : -1; }
@@ -69,6 +78,7 @@ class RaisedCosineOfCosine {
   double max_;
   double cos_max_;  // at or below it the angle is >= max and f is 0
   std::optional<FittedPolynomial> fit_;
+  bool double_angle_square_ = false;
 };
 
 }  // namespace asr::nbv

@@ -37,6 +37,12 @@ TEST(RaisedCosineOfCosine, AnIntegerRatioGivesALowDegreePolynomial) {
   const RaisedCosineOfCosine f(kPi / 4);
   EXPECT_EQ(f.degree(), 4);
   EXPECT_NEAR(f(0.9), std::pow(2 * 0.81 - 1, 2), 1e-15);
+  // ... which is evaluated in that closed form (45 degrees from the YAML edge too).
+  EXPECT_TRUE(f.closedForm());
+  EXPECT_TRUE(RaisedCosineOfCosine(degToRad(45)).closedForm());
+  EXPECT_FALSE(RaisedCosineOfCosine(degToRad(44)).closedForm());
+  EXPECT_EQ(f(1.0 + 1e-13), 1.0);
+  EXPECT_EQ(f(std::cos(kPi / 4)), 0.0);
 }
 
 TEST(RaisedCosineOfCosine, EndsAndOutside) {
