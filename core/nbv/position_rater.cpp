@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-
+#include <string>
 
 namespace asr::nbv {
 
@@ -114,11 +114,11 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
 }
 
 PositionRater::Scratch::Scratch(const PositionRater& rater) {
-  const std::size_t slots = rater.index_->orientations().size() * rater.type_count_;
+  const std::size_t orientations = rater.index_->orientations().size();
+  const std::size_t slots = orientations * rater.type_count_;
   acc_u.assign(slots, 0.0);
   acc_n.assign(slots, 0);
-  touched_flag.assign(rater.index_->orientations().size(), 0);
-  const std::size_t orientations = rater.index_->orientations().size();
+  touched_flag.assign(orientations, 0);
   touched.assign(orientations, 0);
   inside_q.assign(orientations, 0);
   inside_x.assign(orientations, 0.0);
@@ -134,7 +134,7 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, Scratch& scratch, PositionRa
   if (px_.empty()) return false;
   const ViewIndex& index = *index_;
   const auto& fr = params_.frustum;
-  const double tx = std::tan(0.5 * fr.fovx), ty = std::tan(0.5 * fr.fovy);
+  const double tx = index.tanHalfFovX(), ty = index.tanHalfFovY();
   const double half_b = 0.5 * params_.stereo_baseline;
   const double mid = 0.5 * (fr.fcp + fr.ncp);
   const double side_max = index.sideShape().max();

@@ -74,10 +74,13 @@ ViewIndex::ViewIndex(const NbvParameters& params)
     dz_max_ = std::max(dz_max_, std::abs(f.dz));
   }
   const auto& fr = params_.frustum;
-  const double tx = std::tan(0.5 * fr.fovx), ty = std::tan(0.5 * fr.fovy);
-  const double m = dz_max_ + 0.5 * params_.stereo_baseline;  // camera centres from the reference
-  reach_ = m + fr.fcp * std::sqrt(1 + tx * tx + ty * ty);
-  d0_ = std::max(fr.ncp - m, 1e-9);
+  tan_half_fovx_ = std::tan(0.5 * fr.fovx);
+  tan_half_fovy_ = std::tan(0.5 * fr.fovy);
+  camera_offset_ = dz_max_ + 0.5 * params_.stereo_baseline;
+  reach_ = camera_offset_ + fr.fcp * std::sqrt(1 + tan_half_fovx_ * tan_half_fovx_ +
+                                               tan_half_fovy_ * tan_half_fovy_);
+  d0_ = std::max(fr.ncp - camera_offset_, 1e-9);
+  counts_needed_ = params_.aggregation == Aggregation::MeanTimesInverseCost;
   for (double d = d0_; d <= reach_; d *= kBandGrowth) band_lo_.push_back(d);
   // The pivots of all orientations lie within dz_max of the reference height, so each pivot's
   // ray to a pose at distance >= band_lo is within asin(dz_max / band_lo) of the reference
@@ -111,9 +114,8 @@ bool ViewIndex::compatibleWith(const NbvParameters& p) const {
 
 void ViewIndex::buildLists() {
   const auto& fr = params_.frustum;
-  const double tx = std::tan(0.5 * fr.fovx), ty = std::tan(0.5 * fr.fovy);
+  const double tx = tan_half_fovx_, ty = tan_half_fovy_;
   const double half_baseline = 0.5 * params_.stereo_baseline;
-  const double m = dz_max_ + half_baseline;
   // Cube map lists, one per (direction cell, distance band). Counting the poses of a view (the
   // paper's mean) needs the whole frustum; otherwise only the ua cone can hold utility. Both
   // regions have their apex at the pivot, up to dz_max_ from the reference point, except that a
@@ -122,10 +124,9 @@ void ViewIndex::buildLists() {
   // frame, and in band b its x is at most X_b = min(fcp, band top + dz_max_), so it lies in the
   // pivot's pyramid of horizontal half-width tan t_b = tan(fovx / 2) - b / (2 X_b): much narrower
   // than the single camera's near the robot, where most of the pairs are.
-  counts_needed_ = params_.aggregation == Aggregation::MeanTimesInverseCost;
   const bool need_frustum = counts_needed_ || !params_.use_side_utility;
   const bool narrowed = need_frustum && params_.stereo_mode == StereoMode::Both;
-  const double offset = need_frustum && !narrowed ? m : dz_max_;
+  const double offset = need_frustum && !narrowed ? camera_offset_ : dz_max_;
   const int G = kCubeCells;
   const int bands = static_cast<int>(band_lo_.size());
   const int orientation_count = static_cast<int>(orientations_.size());

@@ -35,6 +35,9 @@ class ViewIndex {
 
   const std::vector<OrientationSample>& orientations() const { return orientations_; }
   const Frame& frame(int q) const { return frames_[q]; }
+  // tan(fovx / 2) and tan(fovy / 2) of each camera's frustum.
+  double tanHalfFovX() const { return tan_half_fovx_; }
+  double tanHalfFovY() const { return tan_half_fovy_; }
   // Every position's poses are measured from its reference point at this height.
   double referenceHeight() const { return z_ref_; }
   // Beyond this distance from the reference point no camera of any orientation sees a pose.
@@ -90,7 +93,9 @@ class ViewIndex {
   // (no acos, cos in the inner loop)
   RaisedCosineOfCosine side_shape_, normal_shape_;
   RaisedCosineShape depth_shape_;
+  double tan_half_fovx_ = 0, tan_half_fovy_ = 0;
   double z_ref_ = 0, dz_max_ = 0, reach_ = 0, d0_ = 0;
+  double camera_offset_ = 0;  // camera centres from the reference point: dz_max + b / 2
   std::vector<double> band_lo_;  // lower distance of each band
   bool counts_needed_ = false;
   bool lines_prefilter_ = false;
