@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace asr::ism::detail {
 namespace {
@@ -283,15 +284,23 @@ bool BinSearch::search(int b, BinBest& out) {
   double bin_best = -std::numeric_limits<double>::infinity();
   out.origin = -1;
   int previous = -1;
+  Eigen::Quaterniond previous_q;
+  bool previous_q_known = false;
   for (int o = begin; o < end; ++o) {
     const ScanVote& origin = votes_.scan[o];
-    const Eigen::Quaterniond& origin_q = votes_.scan_q[o];
+    // a vote equal to the previous origin in pose is the same origin; orientations are computed
+    // only when needed
+    std::optional<Eigen::Quaterniond> known_q;
     if (previous >= 0 && votes_.scan[previous].member == origin.member &&
-        nearlyEqual(votes_.scan[previous].p, origin.p) &&
-        nearlyEqual(votes_.scan_q[previous], origin_q)) {
-      continue;
+        nearlyEqual(votes_.scan[previous].p, origin.p)) {
+      if (!previous_q_known) previous_q = votedOrientation(ism_, voters_, votes_, previous);
+      known_q = votedOrientation(ism_, voters_, votes_, o);
+      previous_q_known = true;
+      if (nearlyEqual(previous_q, *known_q)) continue;
     }
     previous = o;
+    previous_q_known = known_q.has_value();
+    if (previous_q_known) previous_q = *known_q;
     if (self_vote_check_ && selfVoteRejects(o)) continue;
 
     double bound = origin.weight;
@@ -300,6 +309,11 @@ bool BinSearch::search(int b, BinBest& out) {
     }
     if (bound / ism_.W <= bin_best) continue;
 
+    if (!previous_q_known) {
+      previous_q = votedOrientation(ism_, voters_, votes_, o);
+      previous_q_known = true;
+    }
+    const Eigen::Quaterniond& origin_q = previous_q;
     const Eigen::Matrix3d R_origin = origin_q.toRotationMatrix();
     std::fill(best_.begin(), best_.end(), -std::numeric_limits<double>::infinity());
     std::fill(best_voter_.begin(), best_voter_.end(), -1);

@@ -94,7 +94,6 @@ void layOutScanOrder(const CompiledIsm& ism, const std::vector<Voter>& voters, d
   std::vector<ScanVote>& scan = atLeast(scratch.scan, n_voted);
   std::vector<int>& scan_cast = atLeast(scratch.scan_cast, n_voted);
   std::vector<int>& scan_voter = atLeast(scratch.scan_voter, n_voted);
-  std::vector<Eigen::Quaterniond>& scan_q = atLeast(scratch.scan_q, n_voted);
   std::vector<char>& scan_self = atLeast(scratch.scan_self, n_voted);
   std::vector<double>& scan_x = atLeast(scratch.scan_x, n_voted);
   std::vector<double>& scan_y = atLeast(scratch.scan_y, n_voted);
@@ -124,7 +123,6 @@ void layOutScanOrder(const CompiledIsm& ism, const std::vector<Voter>& voters, d
       bin_hi[b] = bin_hi[b].cwiseMax(p);
       scan_cast[s] = c;
       scan_voter[s] = cast_voter[c];
-      scan_q[s] = voter.q * vote.q_OF;
       scan_self[s] = vote.self_vote ? 1 : 0;
       double& cap = bin_cap[static_cast<std::size_t>(b) * n_members + voter.member];
       cap = std::max(cap, top);
@@ -147,6 +145,7 @@ void groupByVoter(const CompiledIsm& ism, const std::vector<Voter>& voters, bool
   const std::vector<int>& scan_voter = scratch.scan_voter;
   std::vector<Candidate>& grouped_cands = atLeast(scratch.grouped_cands, n_voted);
   std::vector<int>& grouped_of = atLeast(scratch.grouped_of, n_voted);
+  std::vector<double>& grouped_rho = atLeast(scratch.grouped_rho, n_voted);
   std::vector<VoterRun>& chunks = scratch.chunks;
   std::vector<BinGroup>& groups = scratch.groups;
   chunks.clear();
@@ -184,6 +183,7 @@ void groupByVoter(const CompiledIsm& ism, const std::vector<Voter>& voters, bool
                                      voter.weight, topRating(voter.weight, simple), cast_voter[c],
                                      s};
         grouped_of[s] = i;
+        grouped_rho[i] = vote.rho_FO;
       }
       for (const int v : seen) {
         const int end = run_fill[v];
@@ -194,11 +194,11 @@ void groupByVoter(const CompiledIsm& ism, const std::vector<Voter>& voters, bool
         for (int first = begin; first < end; first += kChunkLength) {
           const int last = std::min(end, first + kChunkLength);
           const Candidate& c = grouped_cands[first];
-          const double rho = c.d_FO.norm();
+          const double rho = grouped_rho[first];
           VoterRun chunk{first, last, voters[v].member, c.top, c.pos, c.p, c.p, c.src_p, rho, rho,
                          0, c.d_FO, c.d_FO};
           for (int i = first + 1; i < last; ++i) {
-            chunk.extend(grouped_cands[i], grouped_cands[i].d_FO.norm());
+            chunk.extend(grouped_cands[i], grouped_rho[i]);
           }
           // the group's bounds: the first chunk's, widened by the others (min and max do not
           // depend on the order)

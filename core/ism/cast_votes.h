@@ -63,7 +63,6 @@ struct CastVotes {
   std::vector<ScanVote> scan;            // hot part: read for every neighbourhood vote
   std::vector<int> scan_cast;            // the vote's cast index
   std::vector<int> scan_voter;           // its voter
-  std::vector<Eigen::Quaterniond> scan_q;  // voted reference orientation (origins)
   std::vector<char> scan_self;           // self-vote flag
   // the voted positions once more, coordinate by coordinate, for the direct scan's first pass
   std::vector<double> scan_x, scan_y, scan_z;
@@ -79,10 +78,18 @@ struct CastVotes {
   // into runs. The candidates bin by bin, group by group:
   std::vector<Candidate> grouped_cands;  // what the back-projection test reads
   std::vector<int> grouped_of;           // per scan position its index in grouped_cands
+  std::vector<double> grouped_rho;       // per candidate its vote radius |d_FO|
   std::vector<VoterRun> chunks;
   std::vector<BinGroup> groups;
   std::vector<int> bin_group_start;  // bin b's groups: groups[bin_group_start[b], ... [b + 1])
 };
+
+// The reference orientation that the vote at scan position s votes for (Sec. IV-A: q_F = q_o q_oF).
+// Computed when asked: most votes are never tried as origins.
+inline Eigen::Quaterniond votedOrientation(const CompiledIsm& ism, const std::vector<Voter>& voters,
+                                           const CastVotes& votes, int s) {
+  return voters[votes.scan_voter[s]].q * ism.votes[votes.cast_vote[votes.scan_cast[s]]].q_OF;
+}
 
 // The calling thread's arrays.
 CastVotes& threadCastVotes();

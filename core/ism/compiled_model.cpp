@@ -68,6 +68,7 @@ CompiledIsm compileIsm(const SceneModelSet& models, const IsmTree& tree, int ind
     c.q_OF = v.objectToRefPoseQuat.normalized();
     c.d_FO = v.refToObjectQuat.normalized() * Eigen::Vector3d::UnitX() * v.radius;
     c.q_FO = v.refToObjectPoseQuat.normalized();
+    c.rho_FO = c.d_FO.norm();
     c.self_vote = false;
     out.votes.push_back(c);
   }

@@ -30,6 +30,7 @@ struct CompiledVote {
   Eigen::Quaterniond q_OF;  // objectToRefPoseQuat
   Eigen::Vector3d d_FO;     // position of o in the frame of F: R(refToObjectQuat) x̂ radius
   Eigen::Quaterniond q_FO;  // refToObjectPoseQuat
+  double rho_FO = 0;        // |d_FO|, the vote radius as the culling bounds use it
   bool self_vote = false;   // a vote of the reference object on its own pose
 };
 

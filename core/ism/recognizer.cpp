@@ -108,7 +108,7 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
     if (!search.search(b, best)) continue;
     Result res;
     res.p = votes.scan[best.origin].p;
-    res.q = votes.scan_q[best.origin];
+    res.q = detail::votedOrientation(ism, voters, votes, best.origin);
     res.confidence = best.confidence;
     res.weight = best.weight;
     for (const int v : best.voters) {
