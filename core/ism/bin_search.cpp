@@ -284,6 +284,8 @@ bool BinSearch::search(int b, BinBest& out) {
   double bin_best = -std::numeric_limits<double>::infinity();
   out.origin = -1;
   int previous = -1;
+  int bound_member = -1;  // the upper bound of the last origin's member and weight
+  double bound_weight = 0, bound = 0;
   Eigen::Quaterniond previous_q;
   bool previous_q_known = false;
   for (int o = begin; o < end; ++o) {
@@ -303,9 +305,14 @@ bool BinSearch::search(int b, BinBest& out) {
     if (previous_q_known) previous_q = *known_q;
     if (self_vote_check_ && selfVoteRejects(o)) continue;
 
-    double bound = origin.weight;
-    for (int m = 0; m < n_members_; ++m) {
-      if (m != origin.member) bound += cap_[m];
+    // consecutive origins mostly share member and weight, and so the bound
+    if (origin.member != bound_member || origin.weight != bound_weight) {
+      bound_member = origin.member;
+      bound_weight = origin.weight;
+      bound = origin.weight;
+      for (int m = 0; m < n_members_; ++m) {
+        if (m != origin.member) bound += cap_[m];
+      }
     }
     if (bound / ism_.W <= bin_best) continue;
 

@@ -56,14 +56,14 @@ void orderOrigins(const CompiledIsm& ism, const std::vector<Voter>& voters, Cast
   }
   std::vector<int>& order = atLeast(scratch.order, n_voted);
   {
+    std::vector<int> voter_rank(voters.size());
+    for (std::size_t v = 0; v < voters.size(); ++v) voter_rank[v] = ism.members[voters[v].member].rank;
     std::vector<int> rank_start(ism.members.size() + 1, 0);
-    for (int k = 0; k < n_voted; ++k) {
-      ++rank_start[ism.members[voters[cast_voter[by_weight[k]]].member].rank + 1];
-    }
+    for (int k = 0; k < n_voted; ++k) ++rank_start[voter_rank[cast_voter[by_weight[k]]] + 1];
     for (std::size_t r = 1; r < rank_start.size(); ++r) rank_start[r] += rank_start[r - 1];
     for (int k = 0; k < n_voted; ++k) {
       const int cast = by_weight[k];
-      order[rank_start[ism.members[voters[cast_voter[cast]].member].rank]++] = cast;
+      order[rank_start[voter_rank[cast_voter[cast]]]++] = cast;
     }
   }
   // the voted reference positions (Sec. IV-A: T_F = T * T_oF), in origin order
@@ -108,7 +108,10 @@ void layOutScanOrder(const CompiledIsm& ism, const std::vector<Voter>& voters, d
   bin_hi.resize(bins.size());
   for (int b = 0; b < static_cast<int>(bins.size()); ++b) {
     bin_start[b] = bins[b].begin;
-    bin_lo[b] = bin_hi[b] = ordered_p[space.items()[bins[b].begin]];
+    // the box and the caps in locals: the stores into the scan arrays might alias them
+    Eigen::Vector3d lo = ordered_p[space.items()[bins[b].begin]];
+    Eigen::Vector3d hi = lo;
+    double* caps = &bin_cap[static_cast<std::size_t>(b) * n_members];
     for (int s = bins[b].begin; s < bins[b].end; ++s) {
       const Eigen::Vector3d& p = ordered_p[space.items()[s]];
       const int c = order[space.items()[s]];
@@ -119,14 +122,15 @@ void layOutScanOrder(const CompiledIsm& ism, const std::vector<Voter>& voters, d
       scan_x[s] = p.x();
       scan_y[s] = p.y();
       scan_z[s] = p.z();
-      bin_lo[b] = bin_lo[b].cwiseMin(p);
-      bin_hi[b] = bin_hi[b].cwiseMax(p);
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
       scan_cast[s] = c;
       scan_voter[s] = cast_voter[c];
       scan_self[s] = vote.self_vote ? 1 : 0;
-      double& cap = bin_cap[static_cast<std::size_t>(b) * n_members + voter.member];
-      cap = std::max(cap, top);
+      caps[voter.member] = std::max(caps[voter.member], top);
     }
+    bin_lo[b] = lo;
+    bin_hi[b] = hi;
   }
   bin_start[bins.size()] = n_voted;
 

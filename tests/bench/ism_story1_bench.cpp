@@ -1,8 +1,8 @@
 // ISM recognition on the shipped story_1 models (b = 0.1 m, θ_max = 30°, SimpleRater), against
 // the original library's timings (ism-original.md 8, libism-golden/*.csv `wall_ms`):
 // - all four scene trees loaded at once, as ASR runs it (original: 3.4-4.5 s per call);
-// - every golden call, one scene tree loaded, timed one by one and divided into the original's
-//   wall time of the same call.
+// - every golden call, one scene tree loaded, timed one by one (the median of five passes over all
+//   calls) and divided into the original's wall time of the same call.
 
 #include <benchmark/benchmark.h>
 
@@ -180,35 +180,52 @@ void BM_GoldenCallsSpeedUp(benchmark::State& state) {
     }
     scenes.push_back(std::move(scene));
   }
-  std::vector<CallTime> ours;
+  // Every call is timed kPasses times, in passes over all calls (so a call's repetitions do not
+  // run back to back on warm caches); its time is the median of its repetitions, which a
+  // preemption of this VM in one of them does not move. The first pass alone is reported too.
+  constexpr int kPasses = 5;
   std::vector<double> original_ms;
+  for (const Scene& scene : scenes) {
+    original_ms.insert(original_ms.end(), scene.wall_ms.begin(), scene.wall_ms.end());
+  }
+  std::vector<std::vector<CallTime>> ours(original_ms.size());
   for (auto _ : state) {
-    for (const Scene& scene : scenes) {
-      for (std::size_t i = 0; i < scene.inputs.size(); ++i) {
-        ours.push_back(timeCall(
-            [&] { benchmark::DoNotOptimize(scene.recognizer.recognize(scene.inputs[i])); }));
-        original_ms.push_back(scene.wall_ms[i]);
+    for (int pass = 0; pass < kPasses; ++pass) {
+      std::size_t call = 0;
+      for (const Scene& scene : scenes) {
+        for (const auto& input : scene.inputs) {
+          ours[call++].push_back(
+              timeCall([&] { benchmark::DoNotOptimize(scene.recognizer.recognize(input)); }));
+        }
       }
     }
   }
   // speed-ups by wall time (as the original was timed) and by CPU time (what the noisy shared
   // machine leaves of it); the original's wall_ms used 2 voting threads
-  std::vector<double> wall_all, cpu_all, wall_slow, cpu_slow, ms_slow;
+  std::vector<double> wall_all, cpu_all, wall_slow, cpu_slow, ms_slow, cpu_slow_first;
   for (std::size_t i = 0; i < ours.size(); ++i) {
-    const double by_wall = original_ms[i] / std::max(ours[i].wall_ms, 1e-6);
-    const double by_cpu = original_ms[i] / std::max(ours[i].cpu_ms, 1e-6);
+    std::vector<double> wall, cpu;
+    for (const CallTime& t : ours[i]) {
+      wall.push_back(t.wall_ms);
+      cpu.push_back(t.cpu_ms);
+    }
+    const double by_wall = original_ms[i] / std::max(medianOf(wall), 1e-6);
+    const double by_cpu = original_ms[i] / std::max(medianOf(cpu), 1e-6);
     wall_all.push_back(by_wall);
     cpu_all.push_back(by_cpu);
     if (original_ms[i] >= 10.0) {
       wall_slow.push_back(by_wall);
       cpu_slow.push_back(by_cpu);
-      ms_slow.push_back(ours[i].cpu_ms);
+      ms_slow.push_back(medianOf(cpu));
+      cpu_slow_first.push_back(original_ms[i] / std::max(ours[i].front().cpu_ms, 1e-6));
     }
   }
   state.counters["calls"] = static_cast<double>(ours.size());
+  state.counters["passes"] = kPasses;
   state.counters["calls_original_ge_10ms"] = static_cast<double>(wall_slow.size());
   state.counters["ge_10ms_median_speedup_wall"] = medianOf(wall_slow);
   state.counters["ge_10ms_median_speedup_cpu"] = medianOf(cpu_slow);
+  state.counters["ge_10ms_median_speedup_cpu_first_pass"] = medianOf(cpu_slow_first);
   state.counters["ge_10ms_median_cpu_ms"] = medianOf(ms_slow);
   state.counters["all_median_speedup_wall"] = medianOf(wall_all);
   state.counters["all_median_speedup_cpu"] = medianOf(cpu_all);
