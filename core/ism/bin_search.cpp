@@ -10,11 +10,6 @@ namespace {
 
 // A bin stops searching once a result reaches this confidence (ism-original.md 4.4, step 5).
 constexpr double kFullConfidence = 1.0 - 1e-6;
-// A bin whose origins times neighbourhood votes stay below this is searched by a direct scan of
-// its neighbourhood; above it, joining the bins' voter groups into runs (VoterRun) pays off. Both
-// give the same result; with the groups built once per ISM, 0-5,000 ran alike on story_1 (the
-// per-neighbourhood regrouping of before needed 100,000).
-constexpr double kDirectScanWork = 5000;
 
 }  // namespace
 
@@ -43,22 +38,19 @@ BinSearch::BinSearch(const CompiledIsm& ism, const std::vector<Voter>& voters,
   for (int m = 0; m < n_members_; ++m) member_order_[m] = m;
 }
 
-int BinSearch::gatherNeighbourhood(int b) {
+void BinSearch::gatherNeighbourhood(int b) {
   // the votes of the 3x3x3 bins around this one hold every vote within √3/2·b of its votes
   const VotingSpace::Bin& bin = votes_.space.bins()[b];
   ranges_.clear();
   bin_ranges_.clear();
-  int n = 0;
   for (int dx = -1; dx <= 1; ++dx) {
     for (int dy = -1; dy <= 1; ++dy) {
       const auto [first, last] = votes_.space.column(bin.coords + Eigen::Vector3i(dx, dy, 0));
       if (first == last) continue;
       ranges_.emplace_back(votes_.bin_start[first], votes_.bin_start[last]);
       bin_ranges_.emplace_back(first, last);
-      n += votes_.bin_start[last] - votes_.bin_start[first];
     }
   }
-  return n;
 }
 
 // The neighbourhood regrouped into runs of one voter's votes: by member, by descending weight,
@@ -152,51 +144,6 @@ bool BinSearch::selfVoteRejects(int o) const {
   return false;
 }
 
-// Back-projection of every other voter's vote in the sphere (4.4 step 3, Sec. IV-C). A
-// branch-free pass over the coordinates of the neighbouring bins whose box comes near enough
-// first collects, in scan order, the votes that may lie in the sphere (the culling radius covers
-// the rounding by which this sum differs from Eigen's; the exact test follows), since only a
-// small part of a neighbourhood does.
-void BinSearch::scanDirect(int o, const Eigen::Quaterniond& origin_q,
-                           const Eigen::Matrix3d& R_origin) {
-  const ScanVote& origin = votes_.scan[o];
-  int n_near = 0;
-  for (const auto& [first, last] : bin_ranges_) {
-    for (int k = first; k < last; ++k) {
-      const Eigen::Array3d gap = (votes_.bin_lo[k] - origin.p)
-                                     .array()
-                                     .max((origin.p - votes_.bin_hi[k]).array())
-                                     .max(0.0);
-      if (gap.matrix().squaredNorm() > r_cull2_) continue;
-      for (int s = votes_.bin_start[k]; s < votes_.bin_start[k + 1]; ++s) {
-        const double dx = votes_.scan_x[s] - origin.p.x();
-        const double dy = votes_.scan_y[s] - origin.p.y();
-        const double dz = votes_.scan_z[s] - origin.p.z();
-        near_[n_near] = s;
-        n_near += dx * dx + dy * dy + dz * dz <= r_cull2_ ? 1 : 0;
-      }
-    }
-  }
-  for (int j = 0; j < n_near; ++j) {
-    const int s = near_[j];
-    const ScanVote& cand = votes_.scan[s];
-    const int m = cand.member;
-    if (m == origin.member) continue;
-    // with SimpleRater the rating is the weight: a lighter or equal vote cannot replace
-    if (simple_ && best_voter_[m] >= 0 && cand.weight <= best_[m]) continue;
-    if ((cand.p - origin.p).squaredNorm() > r2_) continue;
-    const auto accepted =
-        backProjectionRating(votes_.grouped_cands[votes_.grouped_of[s]], origin.p, origin_q,
-                             R_origin, r2_, rater_, simple_);
-    if (!accepted) continue;
-    const double rating = *accepted;
-    if (rating > best_[m]) {
-      best_[m] = rating;
-      best_voter_[m] = votes_.scan_voter[s];
-    }
-  }
-}
-
 // The search run by run, member by member. After a member falls short of its bound the bound is
 // recomputed with the values found so far (cap_ for the members not searched yet), in the same
 // summation order, and the origin is dropped once it cannot win; so a losing origin usually costs
@@ -267,13 +214,10 @@ bool BinSearch::searchRuns(int o, const Eigen::Quaterniond& origin_q,
 
 bool BinSearch::search(int b, BinBest& out) {
   const int begin = votes_.bin_start[b], end = votes_.bin_start[b + 1];
-  const int n = gatherNeighbourhood(b);
-  // small bins are scanned directly; the grouping pays off only for large ones
-  const bool direct = static_cast<double>(end - begin) * n <= kDirectScanWork;
-  if (near_.size() < static_cast<std::size_t>(n + 1)) near_.resize(n + 1);
+  gatherNeighbourhood(b);
   runs_.clear();
   run_chunks_.clear();
-  if (!direct) buildRuns(b);
+  buildRuns(b);
   std::fill(run_begin_.begin(), run_begin_.end(), static_cast<int>(runs_.size()));
   for (int r = static_cast<int>(runs_.size()) - 1; r >= 0; --r) run_begin_[runs_[r].member] = r;
   for (int m = n_members_ - 1; m >= 0; --m) {
@@ -324,11 +268,7 @@ bool BinSearch::search(int b, BinBest& out) {
     const Eigen::Matrix3d R_origin = origin_q.toRotationMatrix();
     std::fill(best_.begin(), best_.end(), -std::numeric_limits<double>::infinity());
     std::fill(best_voter_.begin(), best_voter_.end(), -1);
-    if (direct) {
-      scanDirect(o, origin_q, R_origin);
-    } else if (!searchRuns(o, origin_q, R_origin, bin_best)) {
-      continue;
-    }
+    if (!searchRuns(o, origin_q, R_origin, bin_best)) continue;
 
     // confidence (4.5): the origin's full weight plus the best rated vote of every other key
     double weight = origin.weight;

@@ -5,8 +5,10 @@
 // and the origin with the highest confidence wins (ties: the first in origin order).
 //
 // Exact shortcuts, none of which changes a result: an origin whose upper bound cannot beat the
-// bin's best is skipped; small neighbourhoods are scanned directly, large ones run by run of one
-// voter's votes (VoterRun), skipping runs whose bounds rule out an accepted or better vote.
+// bin's best is skipped; the neighbourhood is searched run by run of one voter's votes (VoterRun),
+// skipping runs whose bounds rule out an accepted or better vote. (A direct scan of every
+// neighbourhood vote for small bins was dropped: the runs, built from groups made once per ISM,
+// were faster on story_1 for every bin size.)
 // Internal to the recogniser.
 
 #include <utility>
@@ -39,16 +41,14 @@ class BinSearch {
   bool search(int b, BinBest& out);
 
  private:
-  // The 3x3x3 neighbourhood of bin b as ranges of scan positions and of bins; its vote count.
-  int gatherNeighbourhood(int b);
+  // The 3x3x3 neighbourhood of bin b as ranges of scan positions and of bins.
+  void gatherNeighbourhood(int b);
   // Joins the neighbourhood's groups into runs, one per voter (see search()).
   void buildRuns(int b);
   // Per member the highest rating any of its neighbourhood votes can get.
   void computeCaps();
   // Whether the self-vote check rejects origin o (not a self-vote, and one lies in its sphere).
   bool selfVoteRejects(int o) const;
-  // Fills best / best_voter for origin o from every vote of the neighbourhood near it.
-  void scanDirect(int o, const Eigen::Quaterniond& origin_q, const Eigen::Matrix3d& R_origin);
   // The same run by run; false when the origin cannot beat `bin_best` (it is then dropped).
   bool searchRuns(int o, const Eigen::Quaterniond& origin_q, const Eigen::Matrix3d& R_origin,
                   double bin_best);
@@ -66,7 +66,6 @@ class BinSearch {
 
   std::vector<std::pair<int, int>> ranges_;      // the neighbourhood as ranges of scan positions
   std::vector<std::pair<int, int>> bin_ranges_;  // ... and as ranges of bins
-  std::vector<int> near_;                        // the direct scan's first pass
   std::vector<int> nb_groups_;                   // the neighbourhood's groups, in bin order
   std::vector<int> run_groups_;                  // the same, voter by voter in run order
   std::vector<VoterRun> runs_;                   // one per voter in the neighbourhood

@@ -95,9 +95,6 @@ void layOutScanOrder(const CompiledIsm& ism, const std::vector<Voter>& voters, d
   std::vector<int>& scan_cast = atLeast(scratch.scan_cast, n_voted);
   std::vector<int>& scan_voter = atLeast(scratch.scan_voter, n_voted);
   std::vector<char>& scan_self = atLeast(scratch.scan_self, n_voted);
-  std::vector<double>& scan_x = atLeast(scratch.scan_x, n_voted);
-  std::vector<double>& scan_y = atLeast(scratch.scan_y, n_voted);
-  std::vector<double>& scan_z = atLeast(scratch.scan_z, n_voted);
   std::vector<int>& bin_start = scratch.bin_start;
   bin_start.resize(bins.size() + 1);
   std::vector<double>& bin_cap = scratch.bin_cap;
@@ -119,9 +116,6 @@ void layOutScanOrder(const CompiledIsm& ism, const std::vector<Voter>& voters, d
       const CompiledVote& vote = ism.votes[cast_vote[c]];
       const double top = topRating(voter.weight, simple);
       scan[s] = ScanVote{p, voter.weight, voter.member};
-      scan_x[s] = p.x();
-      scan_y[s] = p.y();
-      scan_z[s] = p.z();
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
       scan_cast[s] = c;

@@ -64,8 +64,6 @@ struct CastVotes {
   std::vector<int> scan_cast;            // the vote's cast index
   std::vector<int> scan_voter;           // its voter
   std::vector<char> scan_self;           // self-vote flag
-  // the voted positions once more, coordinate by coordinate, for the direct scan's first pass
-  std::vector<double> scan_x, scan_y, scan_z;
   // per bin: its votes scan[bin_start[b], bin_start[b + 1])
   std::vector<int> bin_start;
   // per bin and member the highest rating one of its votes can get (0 when none)
