@@ -178,8 +178,11 @@ bool BinSearch::searchRuns(int o, const Eigen::Quaterniond& origin_q,
         for (int i = chunk.begin; i < chunk.end; ++i) {
           const Candidate& cand = votes_.grouped_cands[i];
           if (best_voter_[m] >= 0 && cand.top == best_[m] && cand.pos > best_pos_[m]) break;
-          const auto accepted =
-              backProjectionRating(cand, origin.p, origin_q, R_origin, r2_, rater_, simple_);
+          const Voter& voter = voters_[cand.voter];
+          const CompiledVote& vote = ism_.votes[cand.vote];
+          const auto accepted = backProjectionRating(cand, vote.d_FO, vote.q_FO, voter.p, voter.q,
+                                                     origin.p, origin_q, R_origin, r2_, rater_,
+                                                     simple_);
           if (!accepted) continue;
           const double rating = *accepted;
           // equal ratings go to the vote scanned first, as in a scan in neighbourhood order

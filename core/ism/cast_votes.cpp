@@ -143,7 +143,6 @@ void groupByVoter(const CompiledIsm& ism, const std::vector<Voter>& voters, bool
   const std::vector<int>& scan_voter = scratch.scan_voter;
   std::vector<Candidate>& grouped_cands = atLeast(scratch.grouped_cands, n_voted);
   std::vector<int>& grouped_of = atLeast(scratch.grouped_of, n_voted);
-  std::vector<double>& grouped_rho = atLeast(scratch.grouped_rho, n_voted);
   std::vector<VoterRun>& chunks = scratch.chunks;
   std::vector<BinGroup>& groups = scratch.groups;
   chunks.clear();
@@ -175,13 +174,10 @@ void groupByVoter(const CompiledIsm& ism, const std::vector<Voter>& voters, bool
       for (int s = bin_start[b]; s < bin_start[b + 1]; ++s) {
         const int c = scan_cast[s];
         const Voter& voter = voters[cast_voter[c]];
-        const CompiledVote& vote = ism.votes[cast_vote[c]];
         const int i = run_fill[cast_voter[c]]++;
-        grouped_cands[i] = Candidate{scan[s].p, vote.d_FO, voter.p, vote.q_FO, voter.q,
-                                     voter.weight, topRating(voter.weight, simple), cast_voter[c],
-                                     s};
+        grouped_cands[i] = Candidate{scan[s].p, voter.weight, topRating(voter.weight, simple),
+                                     cast_voter[c], s, cast_vote[c]};
         grouped_of[s] = i;
-        grouped_rho[i] = vote.rho_FO;
       }
       for (const int v : seen) {
         const int end = run_fill[v];
@@ -192,11 +188,13 @@ void groupByVoter(const CompiledIsm& ism, const std::vector<Voter>& voters, bool
         for (int first = begin; first < end; first += kChunkLength) {
           const int last = std::min(end, first + kChunkLength);
           const Candidate& c = grouped_cands[first];
-          const double rho = grouped_rho[first];
-          VoterRun chunk{first, last, voters[v].member, c.top, c.pos, c.p, c.p, c.src_p, rho, rho,
-                         0, c.d_FO, c.d_FO};
+          const CompiledVote& vote = ism.votes[c.vote];
+          VoterRun chunk{first,      last,       voters[v].member, c.top,     c.pos,
+                         c.p,        c.p,        voters[v].p,      vote.rho_FO, vote.rho_FO,
+                         0,          vote.d_FO,  vote.d_FO};
           for (int i = first + 1; i < last; ++i) {
-            chunk.extend(grouped_cands[i], grouped_rho[i]);
+            const CompiledVote& other = ism.votes[grouped_cands[i].vote];
+            chunk.extend(grouped_cands[i].p, other.d_FO, other.rho_FO);
           }
           // the group's bounds: the first chunk's, widened by the others (min and max do not
           // depend on the order)

@@ -76,7 +76,6 @@ struct CastVotes {
   // into runs. The candidates bin by bin, group by group:
   std::vector<Candidate> grouped_cands;  // what the back-projection test reads
   std::vector<int> grouped_of;           // per scan position its index in grouped_cands
-  std::vector<double> grouped_rho;       // per candidate its vote radius |d_FO|
   std::vector<VoterRun> chunks;
   std::vector<BinGroup> groups;
   std::vector<int> bin_group_start;  // bin b's groups: groups[bin_group_start[b], ... [b + 1])

@@ -22,34 +22,34 @@ inline constexpr double kCullMargin = 1e-6;
 // APORater (its scores are at most 1; computed as the rater adds, so it holds after rounding).
 inline double topRating(double w, bool simple) { return simple ? w : w - 1.0 + 1.0; }
 
-// A neighbourhood vote with just what the back-projection test reads, for a compact scan.
+// A neighbourhood vote as the bin search scans it: what the first tests read, and where the rest
+// is (its voter's pose, and d_FO and q_FO of its compiled vote, which only the votes that pass
+// the sphere test need).
 struct Candidate {
   Eigen::Vector3d p;  // voted reference position
-  Eigen::Vector3d d_FO;
-  Eigen::Vector3d src_p;
-  Eigen::Quaterniond q_FO;
-  Eigen::Quaterniond src_q;
   double weight = 1.0;
   double top = 1.0;  // the highest rating this vote can get (topRating)
   int voter = -1;
-  int pos = 0;  // position in the neighbourhood's scan order, which decides ties
+  int pos = 0;   // position in the neighbourhood's scan order, which decides ties
+  int vote = -1;  // index into CompiledIsm::votes
 };
 
 // The back-projection test of one vote against an origin: the vote's source, seen from the
 // origin through the vote, must lie within the rater's distance and orientation bounds. Returns
 // the vote's rating, or nothing when it is not accepted (APORater ratings can be negative, so no
 // sentinel value).
-inline std::optional<double> backProjectionRating(const Candidate& cand,
-                                                  const Eigen::Vector3d& origin_p,
-                                                  const Eigen::Quaterniond& origin_q,
-                                                  const Eigen::Matrix3d& R_origin, double r2,
-                                                  const Rater& rater, bool simple) {
+// `src_p`, `src_q` are the pose of the candidate's voter, `d_FO`, `q_FO` from its compiled vote.
+inline std::optional<double> backProjectionRating(
+    const Candidate& cand, const Eigen::Vector3d& d_FO, const Eigen::Quaterniond& q_FO,
+    const Eigen::Vector3d& src_p, const Eigen::Quaterniond& src_q,
+    const Eigen::Vector3d& origin_p, const Eigen::Quaterniond& origin_q,
+    const Eigen::Matrix3d& R_origin, double r2, const Rater& rater, bool simple) {
   if ((cand.p - origin_p).squaredNorm() > r2) return std::nullopt;
-  const double d2 = (origin_p + R_origin * cand.d_FO - cand.src_p).squaredNorm();
+  const double d2 = (origin_p + R_origin * d_FO - src_p).squaredNorm();
   if (!rater.acceptsDistanceSquared(d2)) return std::nullopt;
-  const Eigen::Quaterniond q_expected = origin_q * cand.q_FO;
-  if (!rater.acceptsAbsDot(std::abs(q_expected.dot(cand.src_q)))) return std::nullopt;
-  const double angle = simple ? 0.0 : q_expected.angularDistance(cand.src_q);
+  const Eigen::Quaterniond q_expected = origin_q * q_FO;
+  if (!rater.acceptsAbsDot(std::abs(q_expected.dot(src_q)))) return std::nullopt;
+  const double angle = simple ? 0.0 : q_expected.angularDistance(src_q);
   return rater.rate(cand.weight, d2, angle);
 }
 
@@ -84,14 +84,14 @@ struct VoterRun {
     d_hi = d_hi.cwiseMax(other.d_hi);
   }
 
-  // Widens the bounds to cover candidate c, whose vote radius |d_FO| is rho.
-  void extend(const Candidate& c, double rho) {
-    lo = lo.cwiseMin(c.p);
-    hi = hi.cwiseMax(c.p);
+  // Widens the bounds to cover a candidate voting for p with offset d_FO of radius rho.
+  void extend(const Eigen::Vector3d& p, const Eigen::Vector3d& d_FO, double rho) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
     rho_min = std::min(rho_min, rho);
     rho_max = std::max(rho_max, rho);
-    d_lo = d_lo.cwiseMin(c.d_FO);
-    d_hi = d_hi.cwiseMax(c.d_FO);
+    d_lo = d_lo.cwiseMin(d_FO);
+    d_hi = d_hi.cwiseMax(d_FO);
   }
 
   // Whether some candidate's voted position may lie within r of some point of the box

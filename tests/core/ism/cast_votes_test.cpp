@@ -141,14 +141,15 @@ TEST_P(CastVotesTest, ScanOrderBinsAndGroupsAreConsistent) {
           EXPECT_EQ(cand.voter, group.voter);
           EXPECT_GE(cand.pos, votes.bin_start[b]);
           EXPECT_LT(cand.pos, votes.bin_start[b + 1]);
-          const double rho = cand.d_FO.norm();
+          const Eigen::Vector3d& d_FO = ism.votes[cand.vote].d_FO;
+          const double rho = d_FO.norm();
           EXPECT_LE(chunk.rho_min, rho);
           EXPECT_GE(chunk.rho_max, rho);
           for (int a = 0; a < 3; ++a) {
             EXPECT_LE(chunk.lo[a], cand.p[a]);
             EXPECT_GE(chunk.hi[a], cand.p[a]);
-            EXPECT_LE(chunk.d_lo[a], cand.d_FO[a]);
-            EXPECT_GE(chunk.d_hi[a], cand.d_FO[a]);
+            EXPECT_LE(chunk.d_lo[a], d_FO[a]);
+            EXPECT_GE(chunk.d_hi[a], d_FO[a]);
             EXPECT_LE(group.bounds.lo[a], cand.p[a]);
             EXPECT_GE(group.bounds.hi[a], cand.p[a]);
           }
