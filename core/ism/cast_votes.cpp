@@ -142,7 +142,6 @@ void groupByVoter(const CompiledIsm& ism, const std::vector<Voter>& voters, bool
   const std::vector<int>& scan_cast = scratch.scan_cast;
   const std::vector<int>& scan_voter = scratch.scan_voter;
   std::vector<Candidate>& grouped_cands = atLeast(scratch.grouped_cands, n_voted);
-  std::vector<int>& grouped_of = atLeast(scratch.grouped_of, n_voted);
   std::vector<VoterRun>& chunks = scratch.chunks;
   std::vector<BinGroup>& groups = scratch.groups;
   chunks.clear();
@@ -177,7 +176,6 @@ void groupByVoter(const CompiledIsm& ism, const std::vector<Voter>& voters, bool
         const int i = run_fill[cast_voter[c]]++;
         grouped_cands[i] = Candidate{scan[s].p, voter.weight, topRating(voter.weight, simple),
                                      cast_voter[c], s, cast_vote[c]};
-        grouped_of[s] = i;
       }
       for (const int v : seen) {
         const int end = run_fill[v];

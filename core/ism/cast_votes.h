@@ -75,7 +75,6 @@ struct CastVotes {
   // shared by the 27 neighbourhoods a bin belongs to; a neighbourhood joins its voters' groups
   // into runs. The candidates bin by bin, group by group:
   std::vector<Candidate> grouped_cands;  // what the back-projection test reads
-  std::vector<int> grouped_of;           // per scan position its index in grouped_cands
   std::vector<VoterRun> chunks;
   std::vector<BinGroup> groups;
   std::vector<int> bin_group_start;  // bin b's groups: groups[bin_group_start[b], ... [b + 1])

@@ -101,7 +101,15 @@ TEST_P(CastVotesTest, ScanOrderBinsAndGroupsAreConsistent) {
   ASSERT_EQ(votes.bin_start.size(), bins.size() + 1);
   EXPECT_EQ(votes.bin_start.back(), n);
 
-  std::vector<int> seen_grouped(n, 0);
+  // per scan position the candidate that records it; every position has exactly one
+  std::vector<int> candidate_of(n, -1);
+  for (int i = 0; i < n; ++i) {
+    const int pos = votes.grouped_cands[i].pos;
+    ASSERT_GE(pos, 0);
+    ASSERT_LT(pos, n);
+    EXPECT_EQ(candidate_of[pos], -1) << "two candidates record scan position " << pos;
+    candidate_of[pos] = i;
+  }
   for (std::size_t b = 0; b < bins.size(); ++b) {
     if (b > 0) {
       const Eigen::Vector3i& p = bins[b - 1].coords;
@@ -116,10 +124,8 @@ TEST_P(CastVotesTest, ScanOrderBinsAndGroupsAreConsistent) {
         EXPECT_LE(votes.bin_lo[b][a], p[a]);
         EXPECT_GE(votes.bin_hi[b][a], p[a]);
       }
-      const int i = votes.grouped_of[s];
+      const int i = candidate_of[s];
       ASSERT_GE(i, 0);
-      ASSERT_LT(i, n);
-      ++seen_grouped[i];
       const Candidate& cand = votes.grouped_cands[i];
       EXPECT_EQ(cand.pos, s);
       EXPECT_EQ(cand.voter, votes.scan_voter[s]);
@@ -162,7 +168,6 @@ TEST_P(CastVotesTest, ScanOrderBinsAndGroupsAreConsistent) {
     }
     EXPECT_EQ(covered, votes.bin_start[b + 1] - votes.bin_start[b]);
   }
-  EXPECT_TRUE(std::all_of(seen_grouped.begin(), seen_grouped.end(), [](int k) { return k == 1; }));
 }
 
 // Equal weights (the leaf ISMs: every voter an input object) take the sort without look-ups;
