@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <optional>
 
 namespace asr::ism::detail {
 namespace {
@@ -233,23 +232,25 @@ bool BinSearch::search(int b, BinBest& out) {
   int previous = -1;
   int bound_member = -1;  // the upper bound of the last origin's member and weight
   double bound_weight = 0, bound = 0;
-  Eigen::Quaterniond previous_q;
-  bool previous_q_known = false;
+  // origin orientations are computed only when needed; the last one is kept
+  int oriented = -1;
+  Eigen::Quaterniond oriented_q;
+  const auto orientationOf = [&](int s) -> const Eigen::Quaterniond& {
+    if (s != oriented) {
+      oriented_q = votedOrientation(ism_, voters_, votes_, s);
+      oriented = s;
+    }
+    return oriented_q;
+  };
   for (int o = begin; o < end; ++o) {
     const ScanVote& origin = votes_.scan[o];
-    // a vote equal to the previous origin in pose is the same origin; orientations are computed
-    // only when needed
-    std::optional<Eigen::Quaterniond> known_q;
+    // a vote equal to the previous origin in pose is the same origin
     if (previous >= 0 && votes_.scan[previous].member == origin.member &&
         nearlyEqual(votes_.scan[previous].p, origin.p)) {
-      if (!previous_q_known) previous_q = votedOrientation(ism_, voters_, votes_, previous);
-      known_q = votedOrientation(ism_, voters_, votes_, o);
-      previous_q_known = true;
-      if (nearlyEqual(previous_q, *known_q)) continue;
+      const Eigen::Quaterniond previous_q = orientationOf(previous);
+      if (nearlyEqual(previous_q, orientationOf(o))) continue;
     }
     previous = o;
-    previous_q_known = known_q.has_value();
-    if (previous_q_known) previous_q = *known_q;
     if (self_vote_check_ && selfVoteRejects(o)) continue;
 
     // consecutive origins mostly share member and weight, and so the bound
@@ -263,11 +264,7 @@ bool BinSearch::search(int b, BinBest& out) {
     }
     if (bound / ism_.W <= bin_best) continue;
 
-    if (!previous_q_known) {
-      previous_q = votedOrientation(ism_, voters_, votes_, o);
-      previous_q_known = true;
-    }
-    const Eigen::Quaterniond& origin_q = previous_q;
+    const Eigen::Quaterniond origin_q = orientationOf(o);
     const Eigen::Matrix3d R_origin = origin_q.toRotationMatrix();
     std::fill(best_.begin(), best_.end(), -std::numeric_limits<double>::infinity());
     std::fill(best_voter_.begin(), best_voter_.end(), -1);
