@@ -1,6 +1,6 @@
 // Pose prediction (paper Sec. IV-C): 200 poses per missing object with ShortestPath, and the
-// capped exhaustive predictor, for a learnt story_1 gedeck tree (or a generated 8-object scene
-// when the recording is absent) with one and with two objects missing.
+// capped exhaustive predictor, for the imported story_1 gedeck tree (or a tree learnt on a
+// generated 8-object scene when the recording is absent) with one and with two objects missing.
 // Args: {missing objects}.
 #include <benchmark/benchmark.h>
 
@@ -48,13 +48,15 @@ const Fixture& fixture() {
   static const std::unique_ptr<Fixture> f = [] {
     auto f = std::make_unique<Fixture>();
     if (std::filesystem::exists(kStory1)) {
+      // the original's own gedeck tree, imported, as the prediction target is stated
+      f->models = asr::sim::loadIsmModels(kStory1, "gedeck");
       for (auto& d : asr::sim::loadRecordings(kStory1, f->models.type_names, f->models.instance_ids))
         if (d.scene_name == "gedeck") f->demo = std::move(d);
     } else {
-      std::cerr << "story_1 not found (" << kStory1 << "); using a generated scene\n";
+      std::cerr << "story_1 not found (" << kStory1 << "); using a tree learnt on a generated scene\n";
       f->demo = generatedScene(f->models);
+      ism::addSceneModel(f->models, ism::learnSceneModel(f->demo));
     }
-    ism::addSceneModel(f->models, ism::learnSceneModel(f->demo));
     f->recognizer = std::make_unique<ism::Recognizer>(f->models, ism::RecognitionParams{});
     return f;
   }();

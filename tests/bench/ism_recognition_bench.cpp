@@ -1,6 +1,7 @@
 // ISM scene recognition on the shipped story_1 gedeck model (one scene tree loaded, b = 0.1 m,
 // θ_max = 30°, SimpleRater), the case whose original timings are in ism-original.md 8:
-// one object removed 1,104 ms median, all 336 golden calls 917 ms median per call.
+// the golden calls with one object removed 1,104 ms median, all 336 golden calls 917 ms median
+// per call.
 
 #include <benchmark/benchmark.h>
 
@@ -67,6 +68,64 @@ double medianOf(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
+struct GoldenCall {
+  std::string variant;  // full, minus1 or minus2
+  std::vector<ism::Observation> input;
+};
+
+// The calls of the golden gedeck file: every set whole (full), without one object (minus1) and
+// without two (minus2), the objects the original removed named in its `removed` column.
+std::vector<GoldenCall> goldenCalls(const Gedeck& g) {
+  std::vector<GoldenCall> calls;
+  std::ifstream in(kGolden);
+  std::string line;
+  std::getline(in, line);  // parameters
+  std::getline(in, line);  // column names
+  while (std::getline(in, line)) {
+    if (line.rfind("SUMMARY", 0) == 0 || line.empty()) continue;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    std::vector<std::string> removed;
+    std::stringstream rs(f[3]);
+    for (std::string x; std::getline(rs, x, '+');) {
+      if (x != "-") removed.push_back(x);
+    }
+    calls.push_back({f[0], inputOf(g, std::stoi(f[1]), removed)});
+  }
+  return calls;
+}
+
+double msOf(const ism::Recognizer& recognizer, const std::vector<ism::Observation>& input) {
+  const auto start = std::chrono::steady_clock::now();
+  auto results = recognizer.recognize(input);
+  benchmark::DoNotOptimize(results);
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+// The original's headline case (ism-original.md 8, E10): the 112 golden calls with one object
+// removed (each set without the object the original removed), one call per iteration.
+void BM_GedeckMinusOne(benchmark::State& state) {
+  const Gedeck* g = loadGedeck();
+  if (!g || !std::filesystem::exists(kGolden)) {
+    state.SkipWithError("story_1 recordings or golden gedeck results not found");
+    return;
+  }
+  std::vector<std::vector<ism::Observation>> inputs;
+  for (GoldenCall& c : goldenCalls(*g)) {
+    if (c.variant == "minus1") inputs.push_back(std::move(c.input));
+  }
+  const ism::Recognizer recognizer(g->models, params());
+  std::vector<double> ms;
+  std::size_t i = 0;
+  for (auto _ : state) ms.push_back(msOf(recognizer, inputs[i++ % inputs.size()]));
+  state.counters["calls"] = static_cast<double>(inputs.size());
+  state.counters["median_ms"] = medianOf(ms);
+  state.counters["original_median_ms"] = 1104.0;
+}
+BENCHMARK(BM_GedeckMinusOne)->Unit(benchmark::kMillisecond)->Iterations(112);
+
 // Every gedeck set with the Cup removed, one call per iteration, cycling through the sets.
 void BM_GedeckMinusCup(benchmark::State& state) {
   const Gedeck* g = loadGedeck();
@@ -79,55 +138,25 @@ void BM_GedeckMinusCup(benchmark::State& state) {
   for (int t = 0; t < g->demo.length(); ++t) inputs.push_back(inputOf(*g, t, {"Cup"}));
   std::vector<double> ms;
   std::size_t i = 0;
-  for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
-    auto results = recognizer.recognize(inputs[i++ % inputs.size()]);
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                     .count());
-    benchmark::DoNotOptimize(results);
-  }
+  for (auto _ : state) ms.push_back(msOf(recognizer, inputs[i++ % inputs.size()]));
   state.counters["median_ms"] = medianOf(ms);
-  state.counters["original_median_ms"] = 1104.0;
 }
 BENCHMARK(BM_GedeckMinusCup)->Unit(benchmark::kMillisecond)->Iterations(112);
 
-// All calls of the golden gedeck file (full, minus1, minus2 for each of the 112 sets).
+// All 336 calls of the golden gedeck file.
 void BM_GedeckAllGoldenCalls(benchmark::State& state) {
   const Gedeck* g = loadGedeck();
   if (!g || !std::filesystem::exists(kGolden)) {
     state.SkipWithError("story_1 recordings or golden gedeck results not found");
     return;
   }
-  std::vector<std::vector<ism::Observation>> inputs;
-  std::ifstream in(kGolden);
-  std::string line;
-  std::getline(in, line);
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    if (line.rfind("SUMMARY", 0) == 0 || line.empty()) continue;
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    std::vector<std::string> removed;
-    std::stringstream rs(f[3]);
-    for (std::string x; std::getline(rs, x, '+');) {
-      if (x != "-") removed.push_back(x);
-    }
-    inputs.push_back(inputOf(*g, std::stoi(f[1]), removed));
-  }
+  const std::vector<GoldenCall> calls = goldenCalls(*g);
   const ism::Recognizer recognizer(g->models, params());
   std::vector<double> ms;
   for (auto _ : state) {
-    for (const auto& input : inputs) {
-      const auto start = std::chrono::steady_clock::now();
-      auto results = recognizer.recognize(input);
-      ms.push_back(
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-              .count());
-      benchmark::DoNotOptimize(results);
-    }
+    for (const GoldenCall& c : calls) ms.push_back(msOf(recognizer, c.input));
   }
-  state.counters["calls"] = static_cast<double>(inputs.size());
+  state.counters["calls"] = static_cast<double>(calls.size());
   state.counters["median_ms_per_call"] = medianOf(ms);
   state.counters["original_median_ms_per_call"] = 917.1;
 }
