@@ -3,7 +3,10 @@
 // (ism-original.md 6.3). Such objects are symmetric about their own Y axis, so their spin about Y
 // is not observable; votes stay consistent only if every observation fixes it the same way.
 
+#include <vector>
+
 #include "core/geometry/pose.h"
+#include "core/ism/ism_model.h"
 
 namespace asr::ism {
 
@@ -14,5 +17,10 @@ namespace asr::ism {
 // The recorded story_1 data already holds normalised poses (map frame), so importers do not
 // apply this; simulated observations of symmetric objects must.
 Pose3 normalizeRotationInvariant(const Pose3& X_WO, const Pose3& X_WR = Pose3::Identity());
+
+// The same, in the map frame, for every observation (or every pose of every track) whose type
+// index is in `types`; the others are left as they are. Idempotent up to rounding.
+void normalizeRotationInvariant(std::vector<Observation>& objects, const std::vector<int>& types);
+void normalizeRotationInvariant(Demonstration& demo, const std::vector<int>& types);
 
 }  // namespace asr::ism

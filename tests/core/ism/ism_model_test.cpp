@@ -4,7 +4,9 @@
 
 #include <random>
 
+#include "core/ism/recognizer.h"
 #include "core/ism/rotation_invariance.h"
+#include "core/ism/tree_builder.h"
 
 namespace asr::ism {
 namespace {
@@ -104,6 +106,37 @@ TEST(RotationInvarianceTest, FollowsTheReferenceFrame) {
                               Eigen::Quaterniond(Eigen::AngleAxisd(1.1, Eigen::Vector3d::UnitY())));
   EXPECT_LT((normalizeRotationInvariant(upright, X_WR).linear() - X_WR.linear()).norm(), 1e-9);
   EXPECT_LT((normalizeRotationInvariant(X_WO).linear() - Eigen::Matrix3d::Identity()).norm(), 1e-9);
+}
+
+// A symmetric cup beside a box, demonstrated normalised: observed with another spin about its
+// symmetry axis (what a detector of a symmetric object may report), it matches only once its
+// observation is normalised as the demonstrations were (ism-original.md 6.3).
+TEST(RotationInvarianceTest, NormalisedObservationsOfASymmetricObjectMatchTheirScene) {
+  const Eigen::Quaterniond upright(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));
+  Demonstration demo{"table", {Track{0, 0, {}}, Track{1, 0, {}}}};
+  for (int t = 0; t < 10; ++t) {
+    demo.tracks[0].poses.push_back(makePlanarPose(0.05 * t, 0, 0.3, 0.8));  // box
+    demo.tracks[1].poses.push_back(makePose(Eigen::Vector3d(0.05 * t + 0.4, 0.1, 0.8), upright));
+  }
+  const std::vector<int> cup = {1};
+  normalizeRotationInvariant(demo, cup);
+  SceneModelSet models;
+  models.type_names = {"box", "cup"};
+  models.instance_ids = {"0"};
+  addSceneModel(models, learnSceneModel(demo));
+  const Recognizer recognizer(models, RecognitionParams{});
+
+  const Eigen::Quaterniond spun = upright * Eigen::Quaterniond(Eigen::AngleAxisd(1.2, Eigen::Vector3d::UnitY()));
+  std::vector<Observation> seen = {{0, 0, *demo.tracks[0].poses[4], 1.0},
+                                   {1, 0, makePose(demo.tracks[1].poses[4]->translation(), spun), 1.0}};
+  EXPECT_LT(recognizer.recognize(seen).front().confidence, 0.99);
+  normalizeRotationInvariant(seen, cup);
+  EXPECT_NEAR(recognizer.recognize(seen).front().confidence, 1.0, 1e-9);
+  // normalising again changes nothing, and the box is left alone
+  std::vector<Observation> again = seen;
+  normalizeRotationInvariant(again, cup);
+  expectPoseNear(again[1].X_WO, seen[1].X_WO, 1e-12);
+  EXPECT_TRUE(again[0].X_WO.isApprox(*demo.tracks[0].poses[4]));
 }
 
 }  // namespace

@@ -3,7 +3,11 @@
 // of ISMs detects it (Sec. IV-B).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <string>
+#include <tuple>
 
 #include "core/ism/recognizer.h"
 #include "core/ism/relation_heuristic.h"
@@ -215,6 +219,97 @@ TEST(LearningFigure2Test, ViolatedCupPlateRelationIsAFalsePositiveOnlyForTheFlat
   EXPECT_NEAR(bestConfidence(tree, violated), 2.0 / 3.0, 1e-9);
   EXPECT_NEAR(bestConfidence(tree, demonstrated), 1.0, 1e-9);
   EXPECT_NEAR(bestConfidence(flat, demonstrated), 1.0, 1e-9);
+}
+
+std::vector<ObjectKey> keysOf(const std::vector<Observation>& objects) {
+  std::vector<ObjectKey> keys;
+  for (const Observation& o : objects) keys.push_back({o.type, o.instance});
+  std::sort(keys.begin(), keys.end(),
+            [](const ObjectKey& a, const ObjectKey& b) { return std::tie(a.type, a.instance) < std::tie(b.type, b.instance); });
+  return keys;
+}
+
+// The whole constellation moved by 5 m and turned by 90 degrees about z: the learnt two-level
+// tree finds the same best instance (confidence, matched and missing objects), its reference
+// pose moved with the input.
+TEST(LearningTreeTest, RecognitionWithALearntTreeIsInvariantToMovingAndTurningTheInput) {
+  const Demonstration demo = twoPairs();
+  SceneModelSet models;
+  models.type_names = {"a", "b", "c", "d"};
+  models.instance_ids = {"0"};
+  addSceneModel(models, learnSceneModel(demo));
+  ASSERT_EQ(models.scenes[0].max_height, 1);
+  const Pose3 X_VW = makePlanarPose(5.0, 0.0, std::numbers::pi / 2);
+  for (const RaterType rater : {RaterType::Simple, RaterType::Apo}) {
+    RecognitionParams params;
+    params.rater = rater;
+    const Recognizer recognizer(models, params);
+    for (int t : {0, 7, 13}) {
+      for (int drop = -1; drop < 4; ++drop) {
+        std::vector<Observation> input, moved;
+        for (int i = 0; i < 4; ++i) {
+          if (i == drop) continue;
+          input.push_back({i, 0, *demo.tracks[i].poses[t], 1.0});
+          moved.push_back({i, 0, X_VW * *demo.tracks[i].poses[t], 1.0});
+        }
+        const std::string where = "set " + std::to_string(t) + " drop " + std::to_string(drop);
+        const auto a = recognizer.recognize(input);
+        const auto b = recognizer.recognize(moved);
+        ASSERT_FALSE(a.empty()) << where;
+        ASSERT_FALSE(b.empty()) << where;
+        EXPECT_NEAR(a.front().confidence, drop < 0 ? 1.0 : 0.75, 1e-9) << where;
+        EXPECT_NEAR(a.front().confidence, b.front().confidence, 1e-9) << where;
+        EXPECT_EQ(keysOf(a.front().matched), keysOf(b.front().matched)) << where;
+        EXPECT_EQ(a.front().missing, b.front().missing) << where;
+        const Pose3 expected = X_VW * a.front().X_WF;
+        EXPECT_LT((expected.translation() - b.front().X_WF.translation()).norm(), 1e-6) << where;
+        EXPECT_LT((expected.linear() - b.front().X_WF.linear()).norm(), 1e-6) << where;
+      }
+    }
+  }
+}
+
+// Two scenes loaded at once, both in the input (the breakfast 3 m away): each is found whole,
+// each instance holds only its own scene's objects, and the results are sorted by confidence.
+TEST(LearningTreeTest, SeveralScenesAreRecognisedInOneCall) {
+  SceneModelSet models;
+  models.type_names = {"a", "b", "c", "d", "cup", "plate", "box"};
+  models.instance_ids = {"0"};
+  const int pairs = addSceneModel(models, learnSceneModel(twoPairs()));
+  Demonstration meal = breakfast();
+  for (Track& tr : meal.tracks) tr.type += 4;
+  const int breakfast_scene = addSceneModel(models, learnSceneModel(meal));
+  const Recognizer recognizer(models, RecognitionParams{});
+
+  const Pose3 X_shift = makePlanarPose(3.0, 0.0, 0.0);
+  std::vector<Observation> input;
+  for (const Track& tr : twoPairs().tracks) input.push_back({tr.type, 0, *tr.poses[3], 1.0});
+  for (const Track& tr : meal.tracks) input.push_back({tr.type, 0, X_shift * *tr.poses[5], 1.0});
+  // without the plate, the breakfast scene is partial
+  std::vector<Observation> partial = input;
+  partial.erase(partial.begin() + 5);
+
+  for (const auto* objects : {&input, &partial}) {
+    const auto results = recognizer.recognize(*objects);
+    const SceneInstance* best[2] = {nullptr, nullptr};
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      if (i > 0) EXPECT_GE(results[i - 1].confidence, results[i].confidence);
+      const int scene = results[i].scene;
+      ASSERT_TRUE(scene == pairs || scene == breakfast_scene);
+      for (const Observation& o : results[i].matched)
+        EXPECT_EQ(o.type < 4, scene == pairs) << "type " << o.type << " in scene " << scene;
+      if (!best[scene]) best[scene] = &results[i];
+    }
+    ASSERT_NE(best[pairs], nullptr);
+    ASSERT_NE(best[breakfast_scene], nullptr);
+    EXPECT_NEAR(best[pairs]->confidence, 1.0, 1e-9);
+    if (objects == &input) {
+      EXPECT_NEAR(best[breakfast_scene]->confidence, 1.0, 1e-9);
+    } else {
+      EXPECT_NEAR(best[breakfast_scene]->confidence, 2.0 / 3.0, 1e-9);
+      EXPECT_EQ(best[breakfast_scene]->missing, (std::vector<ObjectKey>{{5, 0}}));
+    }
+  }
 }
 
 }  // namespace

@@ -97,12 +97,25 @@ ism::SceneModelSet only(const ism::SceneModelSet& all, int scene) {
   return set;
 }
 
-std::vector<ism::Observation> setAt(const ism::Demonstration& d, int t, int removed = -1) {
+// Set t of `d` without the tracks whose indices are in `removed`.
+std::vector<ism::Observation> setAt(const ism::Demonstration& d, int t,
+                                    const std::vector<int>& removed = {}) {
   std::vector<ism::Observation> input;
   for (int i = 0; i < static_cast<int>(d.tracks.size()); ++i)
-    if (i != removed && d.tracks[i].poses[t])
+    if (std::find(removed.begin(), removed.end(), i) == removed.end() && d.tracks[i].poses[t])
       input.push_back({d.tracks[i].type, d.tracks[i].instance, *d.tracks[i].poses[t], 1.0});
   return input;
+}
+
+// The best instance lists exactly the removed tracks' objects as missing.
+void expectMissingExactly(const ism::SceneInstance& best, const ism::Demonstration& d,
+                          const std::vector<int>& removed, const std::string& where) {
+  ASSERT_EQ(best.missing.size(), removed.size()) << where;
+  for (int r : removed) {
+    const ism::ObjectKey key{d.tracks[r].type, d.tracks[r].instance};
+    EXPECT_NE(std::find(best.missing.begin(), best.missing.end(), key), best.missing.end())
+        << where << ": track " << r << " not listed as missing";
+  }
 }
 
 ism::RecognitionParams goldenParams() {
@@ -133,7 +146,7 @@ TEST(IsmLearntTreesTest, Story1TreesAreBinaryWithEveryObjectOnce) {
   }
 }
 
-TEST(IsmLearntTreesTest, Story1WholeSetsGiveConfidenceOneAndMissingObjectsCostOneLeafEach) {
+TEST(IsmLearntTreesTest, Story1WholeSetsGiveConfidenceOneAndOneOrTwoMissingObjectsCostOneLeafEach) {
   if (!std::filesystem::exists(kStory1)) GTEST_SKIP() << "recording not found: " << kStory1;
   const Story1& s = story1();
   for (int scene = 0; scene < static_cast<int>(s.demos.size()); ++scene) {
@@ -145,11 +158,19 @@ TEST(IsmLearntTreesTest, Story1WholeSetsGiveConfidenceOneAndMissingObjectsCostOn
       ASSERT_FALSE(full.empty());
       EXPECT_NEAR(full.front().confidence, 1.0, 1e-9) << d.scene_name << " set " << t;
       if (t % 4 != 0) continue;  // removals on every 4th set, cycling through the objects
-      const int removed = (t / 4) % static_cast<int>(d.tracks.size());
-      const auto partial = recognizer.recognize(setAt(d, t, removed));
-      ASSERT_FALSE(partial.empty());
-      EXPECT_NEAR(partial.front().confidence, (n - 1) / n, 1e-9)
-          << d.scene_name << " set " << t << " without track " << removed;
+      const int tracks = static_cast<int>(d.tracks.size());
+      const int first = (t / 4) % tracks;
+      const int second = (first + 1 + (t / 4) % (tracks - 1)) % tracks;  // any other track
+      for (const std::vector<int>& removed :
+           {std::vector<int>{first}, std::vector<int>{first, second}}) {
+        const std::string where = d.scene_name + " set " + std::to_string(t) + " without " +
+                                  std::to_string(removed.size()) + " tracks";
+        const auto partial = recognizer.recognize(setAt(d, t, removed));
+        ASSERT_FALSE(partial.empty()) << where;
+        EXPECT_NEAR(partial.front().confidence, (n - static_cast<double>(removed.size())) / n, 1e-9)
+            << where;
+        expectMissingExactly(partial.front(), d, removed, where);
+      }
     }
   }
 }
@@ -175,7 +196,7 @@ TEST(IsmLearntTreesTest, Story1PredictionsCoverTheRemovedObject) {
     const ism::ExhaustivePredictor exhaustive(models, 0, {10000});
     for (int removed = 0; removed < static_cast<int>(d.tracks.size()); ++removed) {
       const int t = (17 * removed + 5) % d.length();
-      const auto results = recognizer.recognize(setAt(d, t, removed));
+      const auto results = recognizer.recognize(setAt(d, t, {removed}));
       ASSERT_FALSE(results.empty());
       const ism::Track& track = d.tracks[removed];
       ASSERT_EQ(results.front().missing.size(), 1u);
