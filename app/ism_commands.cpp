@@ -9,6 +9,7 @@
 #include "app/commands.h"
 #include "app/median.h"
 #include "core/ism/exhaustive_predictor.h"
+#include "core/ism/rotation_invariance.h"
 #include "core/ism/scene_demonstration.h"
 #include "core/ism/shortest_path_predictor.h"
 #include "core/ism/tree_builder.h"
@@ -72,11 +73,38 @@ std::vector<ism::Observation> loadObservations(const std::string& path,
   return out;
 }
 
+// The type indices of the names given to --rotation-invariant.
+std::vector<int> typesNamed(const std::vector<std::string>& names,
+                            const std::vector<std::string>& type_names, const std::string& source) {
+  std::vector<int> types;
+  for (const std::string& name : names) {
+    const int type = ism::findName(type_names, name);
+    if (type < 0) {
+      std::string known;
+      for (const auto& t : type_names) known += " " + t;
+      throw std::invalid_argument("--rotation-invariant: no object type '" + name + "' in " +
+                                  source + " (its types:" + known + ")");
+    }
+    types.push_back(type);
+  }
+  return types;
+}
+
 struct RecognitionOptions {
   std::string model, objects, scene, rater = "simple";
   double sensitivity = 0.1, max_angle_deg = 30.0;
+  std::vector<std::string> rotation_invariant;  // type names
   bool json = false;
 };
+
+// The objects file's observations, those of rotation-invariant types normalised.
+std::vector<ism::Observation> observationsFor(const RecognitionOptions& o,
+                                              ism::SceneModelSet& models) {
+  const std::vector<int> symmetric = typesNamed(o.rotation_invariant, models.type_names, o.model);
+  std::vector<ism::Observation> input = loadObservations(o.objects, models);
+  ism::normalizeRotationInvariant(input, symmetric);
+  return input;
+}
 
 ism::RecognitionParams recognitionParams(const RecognitionOptions& o) {
   ism::RecognitionParams p;
@@ -98,6 +126,10 @@ void addRecognitionOptions(CLI::App* cmd, RecognitionOptions& o) {
       ->check(CLI::Range(0.0, 180.0));
   cmd->add_option("--rater", o.rater, "Confidence formula")
       ->check(CLI::IsMember({"simple", "apo"}));
+  cmd->add_option("--rotation-invariant", o.rotation_invariant,
+                  "Types symmetric about their Y axis, comma-separated: their spin about Y is "
+                  "normalised before recognition (story_1: Cup,PlateDeep)")
+      ->delimiter(',');
   cmd->add_flag("--json", o.json, "Print JSON");
 }
 
@@ -120,7 +152,7 @@ std::string objectName(const ism::SceneModelSet& m, int type, int instance) {
 
 int recognize(const RecognitionOptions& o, int repeat) {
   ism::SceneModelSet models = loadModels(o.model, o.scene);
-  const auto input = loadObservations(o.objects, models);
+  const auto input = observationsFor(o, models);
   const ism::Recognizer recognizer(models, recognitionParams(o));
   std::vector<ism::SceneInstance> result;
   std::vector<double> ms;
@@ -153,7 +185,7 @@ int recognize(const RecognitionOptions& o, int repeat) {
 int predict(const RecognitionOptions& o, const std::string& predictor, int poses,
             unsigned long long seed) {
   ism::SceneModelSet models = loadModels(o.model, o.scene);
-  const auto input = loadObservations(o.objects, models);
+  const auto input = observationsFor(o, models);
   const ism::Recognizer recognizer(models, recognitionParams(o));
   const auto instances = recognizer.recognize(input);
   std::mt19937_64 rng(seed);
@@ -187,7 +219,15 @@ int predict(const RecognitionOptions& o, const std::string& predictor, int poses
   return kOk;
 }
 
-int learn(const std::string& input, const std::string& scene, bool flat, const std::string& out) {
+struct LearnOptions {
+  std::string input, scene, out;
+  std::vector<std::string> rotation_invariant;  // type names
+  bool flat = false;
+};
+
+int learn(const LearnOptions& o) {
+  const std::string& input = o.input;
+  const std::string& scene = o.scene;
   ism::SceneModelSet models;
   std::vector<ism::Demonstration> demos;
   if (isSqlite(input)) {
@@ -204,8 +244,10 @@ int learn(const std::string& input, const std::string& scene, bool flat, const s
       demos.push_back(ism::demonstrationFromScenario(d, models));
     }
   }
+  const std::vector<int> symmetric = typesNamed(o.rotation_invariant, models.type_names, input);
+  for (auto& d : demos) ism::normalizeRotationInvariant(d, symmetric);
   ism::LearningParams params;
-  params.mode = flat ? ism::LearningParams::Flat : ism::LearningParams::Tree;
+  params.mode = o.flat ? ism::LearningParams::Flat : ism::LearningParams::Tree;
   std::string names;
   for (const auto& d : demos) {
     names += " " + d.scene_name;
@@ -214,11 +256,11 @@ int learn(const std::string& input, const std::string& scene, bool flat, const s
   }
   if (models.scenes.empty())
     throw std::invalid_argument(input + ": no scene '" + scene + "' to learn (it has:" + names + ")");
-  sim::writeSceneModels(models, out);
+  sim::writeSceneModels(models, o.out);
   for (const auto& tree : models.scenes)
     std::cerr << "asr learn: " << tree.scene_name << ": " << tree.isms.size() << " ISMs, height "
               << tree.max_height << "\n";
-  std::cout << out << "\n";
+  std::cout << o.out << "\n";
   return kOk;
 }
 
@@ -226,16 +268,17 @@ int learn(const std::string& input, const std::string& scene, bool flat, const s
 
 void addIsmCommands(CLI::App& cli, int& exit_code) {
   auto* learn_cmd = cli.add_subcommand("learn", "Learn ISM trees from demonstrations");
-  auto l = std::make_shared<std::tuple<std::string, std::string, bool, std::string>>();
-  learn_cmd->add_option("input", std::get<0>(*l), "A scenario file or an original .sqlite recording")
+  auto l = std::make_shared<LearnOptions>();
+  learn_cmd->add_option("input", l->input, "A scenario file or an original .sqlite recording")
       ->required();
-  learn_cmd->add_option("--scene", std::get<1>(*l), "Learn only this scene");
-  learn_cmd->add_flag("--flat", std::get<2>(*l), "One single ISM per scene instead of a tree");
-  learn_cmd->add_option("-o,--out", std::get<3>(*l), "Model file to write (.yaml)")->required();
-  learn_cmd->callback([l, &exit_code] {
-    exit_code = guarded([&] { return learn(std::get<0>(*l), std::get<1>(*l), std::get<2>(*l),
-                                           std::get<3>(*l)); });
-  });
+  learn_cmd->add_option("--scene", l->scene, "Learn only this scene");
+  learn_cmd->add_flag("--flat", l->flat, "One single ISM per scene instead of a tree");
+  learn_cmd->add_option("--rotation-invariant", l->rotation_invariant,
+                        "Types symmetric about their Y axis, comma-separated: their recorded "
+                        "spin about Y is normalised before learning")
+      ->delimiter(',');
+  learn_cmd->add_option("-o,--out", l->out, "Model file to write (.yaml)")->required();
+  learn_cmd->callback([l, &exit_code] { exit_code = guarded([&] { return learn(*l); }); });
 
   auto* rec_cmd = cli.add_subcommand("recognize", "Recognise scenes in a set of objects");
   auto r = std::make_shared<RecognitionOptions>();

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sqlite3.h>
 
 #include "tests/app/cli_runner.h"
 
@@ -94,6 +95,114 @@ TEST(IsmCommandsOnRecordings, LearnsAndRecognisesFromTheOriginalSqlite) {
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("gedeck"), std::string::npos) << missing.err;  // lists the scenes
   std::filesystem::remove_all(dir);
+}
+
+// A sqlite database that is none of the original's: no recorded_* or model_* tables.
+TEST(IsmCommandsOnSqlite, ForeignDatabaseIsInvalidInput) {
+  const std::string dir = makeTempDir();
+  const std::string db = dir + "/foreign.sqlite";
+  sqlite3* h = nullptr;
+  ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(h, "CREATE TABLE inventory (item TEXT, count INTEGER);", nullptr, nullptr,
+                         nullptr),
+            SQLITE_OK);
+  sqlite3_close(h);
+  const auto r = runCli("recognize " + db + " " + kObjects + "story1_cup_plate.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(db), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("missing table"), std::string::npos) << r.err;
+  const auto l = runCli("learn " + db + " -o " + dir + "/m.yaml");
+  EXPECT_EQ(l.exit_code, 2);
+  EXPECT_NE(l.err.find("missing table"), std::string::npos) << l.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/m.yaml"));
+  std::filesystem::remove_all(dir);
+}
+
+class IsmCommandsOnStory1 : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!std::filesystem::exists(kStory1)) GTEST_SKIP() << "story_1.sqlite not found at " << kStory1;
+    dir_ = makeTempDir();
+  }
+  void TearDown() override {
+    if (!dir_.empty()) std::filesystem::remove_all(dir_);
+  }
+  // A copy of story_1.sqlite changed by `sql`.
+  std::string modifiedCopy(const std::string& name, const std::string& sql) {
+    const std::string path = dir_ + "/" + name;
+    std::filesystem::copy_file(kStory1, path);
+    std::filesystem::permissions(path, std::filesystem::perms::owner_read |
+                                           std::filesystem::perms::owner_write);
+    sqlite3* h = nullptr;
+    EXPECT_EQ(sqlite3_open(path.c_str(), &h), SQLITE_OK);
+    EXPECT_EQ(sqlite3_exec(h, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(h);
+    return path;
+  }
+  std::string dir_;
+};
+
+TEST_F(IsmCommandsOnStory1, MissingModelTableIsInvalidInput) {
+  const std::string db = modifiedCopy("no_votes.sqlite", "DROP TABLE model_votes;");
+  const auto r = runCli("recognize " + db + " " + kObjects + "story1_cup_plate.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("missing table model_votes"), std::string::npos) << r.err;
+}
+
+TEST_F(IsmCommandsOnStory1, NanRecordedPoseIsInvalidInputAndWritesNoModel) {
+  const std::string db = modifiedCopy("nan.sqlite", "UPDATE recorded_poses SET px = NULL WHERE id = 1761;");
+  const auto r = runCli("learn " + db + " -o " + dir_ + "/m.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("recorded_poses, row id 1761"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ + "/m.yaml"));
+}
+
+TEST_F(IsmCommandsOnStory1, PredictorsAndSeeds) {
+  const std::string base = "predict " + kStory1 + " " + kObjects + "story1_cup_plate.yaml --scene gedeck --json";
+  const auto first = runCli(base + " --seed 3");
+  const auto again = runCli(base + " --seed 3");
+  const auto other = runCli(base + " --seed 4");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_EQ(first.out, again.out);  // the seed decides every draw
+  EXPECT_NE(first.out, other.out);
+  const auto j = nlohmann::json::parse(first.out);
+  ASSERT_EQ(j["predictions"].size(), 1u);
+  // 6 missing objects of the gedeck, 100 poses each (the --poses default)
+  EXPECT_EQ(j["predictions"][0]["poses"].size(), 600u);
+
+  const auto exhaustive = runCli(base + " --predictor exhaustive --poses 50 --seed 3");
+  ASSERT_EQ(exhaustive.exit_code, 0) << exhaustive.err;
+  const auto e = nlohmann::json::parse(exhaustive.out);
+  ASSERT_EQ(e["predictions"].size(), 1u);
+  EXPECT_GT(e["predictions"][0]["poses"].size(), 0u);
+  EXPECT_LE(e["predictions"][0]["poses"].size(), 6u * 50u);  // the cap per missing object
+  EXPECT_EQ(exhaustive.out, runCli(base + " --predictor exhaustive --poses 50 --seed 3").out);
+}
+
+// The Cup seen with another spin about its symmetry (Y) axis: only with --rotation-invariant does
+// it match as the normalised recording does (ism-original.md 6.3).
+TEST_F(IsmCommandsOnStory1, RotationInvariantTypesAreNormalisedBeforeRecognition) {
+  const std::string spun = dir_ + "/spun.yaml";
+  // the Cup's orientation times 70 degrees about its own Y axis
+  std::ofstream(spun) << "objects:\n"
+      "  - {type: Cup, id: \"011021054100\", position: [-1.3093, 0.7549, 0.7567], "
+      "orientation: [0.634497, -0.511708, 0.444280, -0.371730]}\n"
+      "  - {type: PlateDeep, id: \"018054024100\", position: [-1.5169, 0.5627, 0.7507], "
+      "orientation: [0.7259, -0.6878, 0.0, 0.0031]}\n";
+  auto confidence = [&](const std::string& objects, const std::string& extra) {
+    const auto r = runCli("recognize " + kStory1 + " " + objects + " --scene gedeck --json" + extra);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out)["instances"][0]["confidence"].get<double>();
+  };
+  const std::string recorded = kObjects + "story1_cup_plate.yaml";
+  const double as_recorded = confidence(recorded, "");
+  EXPECT_NEAR(confidence(recorded, " --rotation-invariant Cup,PlateDeep"), as_recorded, 1e-9);
+  EXPECT_LT(confidence(spun, ""), as_recorded - 1e-3);
+  EXPECT_NEAR(confidence(spun, " --rotation-invariant Cup,PlateDeep"), as_recorded, 1e-9);
+
+  const auto unknown = runCli("recognize " + kStory1 + " " + spun + " --rotation-invariant Cupp");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("'Cupp'"), std::string::npos) << unknown.err;
 }
 
 }  // namespace
