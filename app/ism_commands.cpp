@@ -94,6 +94,7 @@ struct RecognitionOptions {
   std::string model, objects, scene, rater = "simple";
   double sensitivity = 0.1, max_angle_deg = 30.0;
   std::vector<std::string> rotation_invariant;  // type names
+  bool self_vote_check = false;
   bool json = false;
 };
 
@@ -111,6 +112,7 @@ ism::RecognitionParams recognitionParams(const RecognitionOptions& o) {
   p.sensitivity = o.sensitivity;
   p.max_angle_deviation = o.max_angle_deg * M_PI / 180.0;
   p.rater = o.rater == "apo" ? ism::RaterType::Apo : ism::RaterType::Simple;
+  p.self_vote_check = o.self_vote_check;
   return p;
 }
 
@@ -130,6 +132,9 @@ void addRecognitionOptions(CLI::App* cmd, RecognitionOptions& o) {
                   "Types symmetric about their Y axis, comma-separated: their spin about Y is "
                   "normalised before recognition (story_1: Cup,PlateDeep)")
       ->delimiter(',');
+  cmd->add_flag("--self-vote-check", o.self_vote_check,
+                "Reject origins near a reference self-vote that are not one "
+                "(the original's selfVoteCheck; off as in the golden runs)");
   cmd->add_flag("--json", o.json, "Print JSON");
 }
 

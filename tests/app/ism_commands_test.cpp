@@ -205,5 +205,19 @@ TEST_F(IsmCommandsOnStory1, RotationInvariantTypesAreNormalisedBeforeRecognition
   EXPECT_NE(unknown.err.find("'Cupp'"), std::string::npos) << unknown.err;
 }
 
+TEST_F(IsmCommandsOnStory1, SelfVoteCheckKeepsTheBestAndDropsInstancesOffTheReference) {
+  const std::string base =
+      "recognize " + kStory1 + " " + kObjects + "story1_cup_plate.yaml --scene gedeck --json";
+  const auto free = runCli(base);
+  const auto checked = runCli(base + " --self-vote-check");
+  ASSERT_EQ(free.exit_code, 0) << free.err;
+  ASSERT_EQ(checked.exit_code, 0) << checked.err;
+  const auto a = nlohmann::json::parse(free.out)["instances"];
+  const auto b = nlohmann::json::parse(checked.out)["instances"];
+  ASSERT_FALSE(b.empty());
+  EXPECT_DOUBLE_EQ(a[0]["confidence"].get<double>(), b[0]["confidence"].get<double>());
+  EXPECT_LT(b.size(), a.size());
+}
+
 }  // namespace
 }  // namespace asr::testing

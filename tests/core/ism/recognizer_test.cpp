@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 
 #include "tests/core/ism/three_object_scene.h"
@@ -51,6 +52,32 @@ TEST(RecognizerTest, CompleteSceneHasConfidenceOne) {
   EXPECT_LT((results.front().X_WF.translation() - s.input[0].X_WO.translation()).norm(), 0.02);
   for (std::size_t i = 1; i < results.size(); ++i)
     EXPECT_LE(results[i].confidence, results[i - 1].confidence);
+}
+
+// The original's selfVoteCheck: an origin near a reference self-vote must be one, so every
+// instance that holds the reference sits exactly on it; the best confidence stays (on the 996
+// golden calls it never changed; docs/scene-models.md section 3).
+TEST(RecognizerTest, SelfVoteCheckPutsInstancesWithTheReferenceOnIt) {
+  const ThreeObjectScene s = makeScene();
+  RecognitionParams params;
+  const auto free = Recognizer(s.models, params).recognize(s.input);
+  params.self_vote_check = true;
+  const auto checked = Recognizer(s.models, params).recognize(s.input);
+  ASSERT_FALSE(free.empty());
+  ASSERT_FALSE(checked.empty());
+  EXPECT_NEAR(checked.front().confidence, free.front().confidence, 1e-12);
+  auto offReference = [&](const std::vector<SceneInstance>& instances) {
+    int off = 0;
+    for (const SceneInstance& r : instances) {
+      const bool holds_reference = std::any_of(r.matched.begin(), r.matched.end(),
+                                               [](const Observation& o) { return o.type == 0; });
+      if (holds_reference && (r.X_WF.translation() - s.input[0].X_WO.translation()).norm() > 1e-12)
+        ++off;
+    }
+    return off;
+  };
+  EXPECT_EQ(offReference(checked), 0);
+  EXPECT_GT(offReference(free), 0);  // without the check, other members' votes are origins too
 }
 
 TEST(RecognizerTest, MissingObjectLowersConfidenceAndIsListed) {
