@@ -1,6 +1,7 @@
 // Algorithm 1 end to end: the fast position rater agrees with the plain formulas, a toy problem
-// with a known optimum is solved, results are bit-for-bit reproducible, and the hierarchical
-// search stays close to the exhaustive reference.
+// with a known optimum is solved, results are bit-for-bit reproducible, the hierarchical
+// search stays close to the exhaustive reference, positions are pruned as Algo. 2 line 2 says
+// and the position threshold ends the search.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -9,6 +10,7 @@
 
 #include "core/geometry/angles.h"
 #include "core/geometry/camera_convention.h"
+#include "core/nbv/candidate_sampling.h"
 #include "core/nbv/nbv_estimator.h"
 #include "core/nbv/position_rater.h"
 #include "core/nbv/random_problem.h"
@@ -194,6 +196,90 @@ TEST(Estimator, DoublingRuleHalvesRadiusAndExtent) {
   // Far fewer candidates than the exhaustive lattice at the final radius.
   const NbvResult e = exhaustiveNbv(pb, r.steps.back().hex_radius);
   EXPECT_LT(r.candidates_rated * 20, e.candidates_rated);
+}
+
+// Algo. 2 line 2 (pruneIsolatedAndOccupiedPositions): a lattice position is rated exactly when
+// its cell in the map inflated by robot_radius is Free and a searchable pose lies within the
+// rater's reach of the position's reference point.
+TEST(Estimator, PrunesOccupiedAndIsolatedPositions) {
+  NbvProblem pb = smallProblem(9);
+  // A box among the poses, so that inflation drops positions that could see something.
+  const Eigen::Vector2d at = pb.poses.poses()[0].X_WO.translation().head<2>();
+  pb.map.fillBox(at - Eigen::Vector2d(0.3, 0.3), at + Eigen::Vector2d(0.3, 0.3), CellState::Occupied);
+  // Poses with every line retired are not searchable: they keep no position alive.
+  for (std::size_t i = 0; i < pb.poses.size(); ++i)
+    if (pb.poses.poses()[i].type == 0)
+      for (std::size_t k = 0; k < pb.poses.poses()[i].active.size(); ++k) pb.poses.setActive(i, k, false);
+  const NbvResult r = estimateNbv(pb);
+  ASSERT_TRUE(r.found);
+  const OccupancyGrid inflated = pb.map.inflated(pb.params.robot_radius);
+  const ViewIndex index(pb.params);
+  const double reach = index.reach(), z_ref = index.referenceHeight();
+  const auto searchableWithinReach = [&](const Eigen::Vector2d& xy) {
+    for (const auto& pose : pb.poses.poses()) {
+      if (!pose.lines_W.empty() && pose.activeCount() == 0) continue;
+      const Eigen::Vector3d x = pose.X_WO.translation();
+      const Eigen::Vector3d d(x.x() - xy.x(), x.y() - xy.y(), x.z() - z_ref);
+      if (d.squaredNorm() <= reach * reach) return true;
+    }
+    return false;
+  };
+  // Step 0: the lattice over the whole map, aligned to the current pivot.
+  std::vector<Eigen::Vector2d> lattice, expected;
+  hexGridInBox(cameraPoses(pb.params.mount, pb.current).X_WP.translation().head<2>(),
+               pb.params.start_spacing, pb.map.origin(), pb.map.origin() + pb.map.size(), lattice);
+  int by_inflation = 0, by_reach = 0, occupied_near = 0;
+  for (const auto& xy : lattice) {
+    const bool free = inflated.stateAt(xy) == CellState::Free, near = searchableWithinReach(xy);
+    if (free && near) expected.push_back(xy);
+    if (!free && near) ++occupied_near;
+    if (!free && near && pb.map.stateAt(xy) == CellState::Free) ++by_inflation;
+    if (free && !near) ++by_reach;
+  }
+  EXPECT_EQ(r.steps[0].positions, expected);
+  EXPECT_GT(occupied_near, 0);
+  EXPECT_GT(by_inflation, 0);  // free in the raw map, within the robot radius of an obstacle
+  EXPECT_GT(by_reach, 0);      // free, but no searchable pose within reach
+  // Every later step's positions pass the same tests.
+  for (std::size_t k = 0; k < r.steps.size(); ++k)
+    for (const auto& xy : r.steps[k].positions) {
+      EXPECT_EQ(inflated.stateAt(xy), CellState::Free) << "step " << k;
+      EXPECT_TRUE(searchableWithinReach(xy)) << "step " << k;
+    }
+}
+
+// The position_change rule (Algo. 1 lines 5-6): from step 1 on, the search stops after the
+// first step whose best lies less than position_threshold from the previous step's best.
+// min_spacing is set so fine that it never ends the search here. On seed 6 the bests of steps
+// 1-4 move 0.25, 0.33, 0.17 and 0 m: 0.2 m stops after step 3, 1e-6 m after step 4.
+TEST(Estimator, PositionThresholdStopsWhenTheBestMovesLittle) {
+  NbvProblem pb = smallProblem(6);
+  pb.params.min_spacing = pb.params.start_spacing / 1024;
+  const auto run = [&](double threshold) {
+    pb.params.position_threshold = threshold;
+    const NbvResult r = estimateNbv(pb);
+    EXPECT_TRUE(r.found);
+    std::vector<double> moves;  // moves[k - 1]: step k's best from step k - 1's
+    for (std::size_t k = 1; k < r.steps.size(); ++k)
+      moves.push_back((r.steps[k].best.X_WP.translation() - r.steps[k - 1].best.X_WP.translation())
+                          .head<2>()
+                          .norm());
+    EXPECT_GE(r.steps.size(), 2u) << threshold;
+    EXPECT_GT(r.steps.back().hex_radius, pb.params.min_spacing) << threshold;
+    EXPECT_LT(static_cast<int>(r.steps.size()), pb.params.max_iterations) << threshold;
+    if (moves.empty()) return r;
+    EXPECT_LT(moves.back(), threshold) << threshold;
+    for (std::size_t k = 0; k + 1 < moves.size(); ++k) EXPECT_GE(moves[k], threshold) << threshold;
+    return r;
+  };
+  const NbvResult coarse = run(0.2);
+  const NbvResult tiny = run(1e-6);
+  EXPECT_EQ(coarse.steps.size(), 4u);
+  EXPECT_EQ(tiny.steps.size(), 5u);
+  EXPECT_GT(tiny.steps.size(), coarse.steps.size());
+  // The threshold only decides when to stop: the steps both ran are the same.
+  for (std::size_t k = 0; k < coarse.steps.size(); ++k)
+    EXPECT_EQ(coarse.steps[k].positions, tiny.steps[k].positions) << "step " << k;
 }
 
 // Rating positions on several threads joins their results in position order: the same result

@@ -53,6 +53,40 @@ TEST(ObjectSet, WeightedSumTakesEveryTypeWithPositiveGain) {
   EXPECT_NEAR(c.reward, (60 * 0.9 + 100 + 10 * (1.0 / 3.0)) / 216.0, 1e-14);
 }
 
+// Paper Algo. 2 line 9: r = (sum U_t / sum n_t) * (wm + w_Rec io) / (N - w_U), with defaults
+// N - w_U = 135 + max(1, 1) + 10 + 10 = 156. Here wm = 6, total runtime 10 (2 s of it for a
+// type not in the view). By hand:
+//   {0}:    mean 1.5/3 = 0.5,   io = 1 - 1/10 = 0.9, r = 0.5 * (6 + 9) / 156 = 7.5 / 156
+//   {1}:    mean 0.8/1 = 0.8,   io = 1 - 7/10 = 0.3, r = 0.8 * (6 + 3) / 156 = 7.2 / 156
+//   {0, 1}: mean 2.3/4 = 0.575, io = 1 - 8/10 = 0.2, r = 0.575 * (6 + 2) / 156 = 4.6 / 156
+// so the lower mean of type 0 wins through its cheaper recognition.
+TEST(ObjectSet, MeanTimesInverseCostMatchesHandValues) {
+  NbvParameters p;
+  ASSERT_EQ(p.aggregation, Aggregation::MeanTimesInverseCost);
+  const std::vector<TypeScore> s{{0, 1.5, 3, 1.0}, {1, 0.8, 1, 7.0}};
+  const double wm = 6, total = 10, u_max = 123;  // u_max is ignored by the mean form
+  struct Expected {
+    std::uint64_t mask;
+    double utility, recognition, reward;
+  };
+  for (const Expected& e : {Expected{1, 0.5, 0.9, 7.5 / 156}, Expected{2, 0.8, 0.3, 7.2 / 156},
+                            Expected{3, 0.575, 0.2, 4.6 / 156}}) {
+    double utility = -1, recognition = -1;
+    EXPECT_NEAR(rewardOf(s, e.mask, wm, total, u_max, p, &utility, &recognition), e.reward, 1e-15)
+        << "mask " << e.mask;
+    EXPECT_NEAR(utility, e.utility, 1e-15) << "mask " << e.mask;
+    EXPECT_NEAR(recognition, e.recognition, 1e-15) << "mask " << e.mask;
+  }
+  for (ObjectSetSearch search : {ObjectSetSearch::PerType, ObjectSetSearch::PowerSet}) {
+    p.object_set_search = search;
+    const ObjectSetChoice c = chooseObjectSet(s, wm, total, u_max, p);
+    EXPECT_EQ(c.types, std::vector<int>{0}) << toString(search);
+    EXPECT_NEAR(c.utility, 0.5, 1e-15);
+    EXPECT_NEAR(c.recognition, 0.9, 1e-15);
+    EXPECT_NEAR(c.reward, 7.5 / 156, 1e-15);
+  }
+}
+
 TEST(ObjectSet, BothSearchesAgreeOnWholeProblems) {
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     RandomProblemSpec spec;
