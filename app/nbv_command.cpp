@@ -83,18 +83,19 @@ int run(const NbvOptions& o) {
   const nbv::ViewIndex index(pb.params);
   const double index_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_index).count();
+  // --exhaustive rates the lattice at the hierarchical search's final radius. That search runs
+  // once here, untimed, so that median_ms is the time of the estimate reported.
+  double exhaustive_radius = 0;
+  if (o.exhaustive) {
+    const nbv::NbvResult h = nbv::estimateNbv(pb, index);
+    exhaustive_radius = h.steps.empty() ? pb.params.hex_radius : h.steps.back().hex_radius;
+  }
   nbv::NbvResult result;
   std::vector<double> ms;
   for (int i = 0; i < o.repeat; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
-    nbv::NbvResult r;
-    if (o.exhaustive) {
-      const nbv::NbvResult h = nbv::estimateNbv(pb, index);
-      const double radius = h.steps.empty() ? pb.params.hex_radius : h.steps.back().hex_radius;
-      r = nbv::exhaustiveNbv(pb, radius, index);
-    } else {
-      r = nbv::estimateNbv(pb, index);
-    }
+    nbv::NbvResult r = o.exhaustive ? nbv::exhaustiveNbv(pb, exhaustive_radius, index)
+                                    : nbv::estimateNbv(pb, index);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     result = std::move(r);
   }
@@ -113,7 +114,9 @@ void addNbvCommand(CLI::App& cli, int& exit_code) {
   cmd->add_option("problem", o->problem, "NBV problem YAML file");
   cmd->add_flag("--exhaustive", o->exhaustive,
                 "Rate a uniform grid at the hierarchical search's final resolution instead");
-  cmd->add_option("--repeat", o->repeat, "Run N times and report the median time")
+  cmd->add_option("--repeat", o->repeat,
+                  "Run N times and report the median time (with --exhaustive: of the exhaustive "
+                  "estimate alone)")
       ->check(CLI::PositiveNumber)
       ->each([o](const std::string&) { o->timed = true; });
   cmd->add_option("--threads", o->threads,

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "tests/app/cli_runner.h"
@@ -25,6 +26,53 @@ TEST(NbvCommand, GeneratedProblemIsSolvedWithTheDocumentedKeys) {
   // Same problem, same answer.
   const auto again = runCli("nbv " + dir + "/p.yaml --json");
   EXPECT_EQ(nlohmann::json::parse(again.out)["view"], j["view"]);
+  std::filesystem::remove_all(dir);
+}
+
+// A 4 m x 4 m room with one table and two objects on it, small enough for the exhaustive
+// lattice (0.0625 m over the whole room) to take well under a second.
+std::string smallProblemYaml() {
+  std::string rows;
+  for (int iy = 0; iy < 40; ++iy) {
+    std::string row(40, '.');
+    if (iy >= 18 && iy < 22) row.replace(18, 4, "####");  // the table, 0.4 m square
+    rows += (iy ? ", \"" : "\"") + row + "\"";
+  }
+  return "nbv_problem: 1\n"
+         "current: {x: 0.8, y: 0.8, heading: 45, pan: 0, tilt: 0}\n"
+         "map: {origin: [0, 0], resolution: 0.1, width: 40, height: 40, rows: [" + rows + "]}\n"
+         "types:\n"
+         "  - {name: cup, lines_of_sight: [[-1, 0, 0], [0, -1, 0]]}\n"
+         "  - {name: plate}\n"
+         "poses:\n"
+         "  - {type: cup, position: [1.9, 2.0, 0.8]}\n"
+         "  - {type: cup, position: [2.0, 1.9, 0.8]}\n"
+         "  - {type: plate, position: [2.1, 2.1, 0.75]}\n";
+}
+
+TEST(NbvCommand, ExhaustiveRatesTheWholeLatticeInOneStep) {
+  const std::string dir = makeTempDir();
+  {
+    std::ofstream f(dir + "/small.yaml");
+    f << smallProblemYaml();
+  }
+  const auto h = runCli("nbv " + dir + "/small.yaml --json");
+  ASSERT_EQ(h.exit_code, 0) << h.err;
+  const auto e = runCli("nbv " + dir + "/small.yaml --exhaustive --json --repeat 2");
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  const auto hj = nlohmann::json::parse(h.out), ej = nlohmann::json::parse(e.out);
+  for (const char* key : {"view", "objects", "configuration", "utility", "costs", "reward",
+                          "candidates_rated", "iterations", "timing"})
+    EXPECT_TRUE(ej.contains(key)) << key;
+  EXPECT_FALSE(ej["objects"].empty());
+  // One step at the hierarchical search's final radius, over far more candidates.
+  ASSERT_EQ(ej["iterations"].size(), 1u);
+  EXPECT_EQ(ej["iterations"][0]["hex_radius"], hj["iterations"].back()["hex_radius"]);
+  EXPECT_GT(hj["iterations"].size(), 1u);
+  EXPECT_GT(ej["candidates_rated"].get<long>(), 5 * hj["candidates_rated"].get<long>());
+  // The timing covers the exhaustive estimate (docs/nbv.md, "Command line").
+  EXPECT_GE(ej["timing"]["median_ms"].get<double>(), 0.0);
+  EXPECT_GT(ej["timing"]["index_ms"].get<double>(), 0.0);
   std::filesystem::remove_all(dir);
 }
 
