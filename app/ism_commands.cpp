@@ -138,16 +138,25 @@ void addRecognitionOptions(CLI::App* cmd, RecognitionOptions& o) {
   cmd->add_flag("--json", o.json, "Print JSON");
 }
 
-// Runs `body`, mapping bad input to exit code 2 and other failures to 1.
+// Runs `body`, mapping bad input (files, arguments) to exit code 2 and other failures to 1.
 int guarded(const std::function<int()>& body) {
   try {
     return body();
   } catch (const sim::ScenarioError& e) {
     for (const auto& d : e.diagnostics()) std::cerr << d.str() << "\n";
     return kInvalidInput;
-  } catch (const std::exception& e) {  // bad arguments, recording and model file errors
+  } catch (const sim::RecordingError& e) {
     std::cerr << e.what() << "\n";
     return kInvalidInput;
+  } catch (const sim::ModelFileError& e) {
+    std::cerr << e.what() << "\n";
+    return kInvalidInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << e.what() << "\n";
+    return kInvalidInput;
+  } catch (const std::exception& e) {
+    std::cerr << "asr: " << e.what() << "\n";
+    return kRuntimeFailure;
   }
 }
 

@@ -84,6 +84,13 @@ TEST_F(IsmCommands, CorruptSqliteIsInvalidInput) {
   EXPECT_NE(r.err.find("corrupt.sqlite"), std::string::npos) << r.err;
 }
 
+TEST_F(IsmCommands, UnwritableModelFileIsARuntimeFailure) {
+  const std::string out = dir_ + "/no/such/folder/m.yaml";
+  const auto r = runCli("learn " + kC1 + " -o " + out);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(out), std::string::npos) << r.err;
+}
+
 TEST(IsmCommandsOnRecordings, LearnsAndRecognisesFromTheOriginalSqlite) {
   if (!std::filesystem::exists(kStory1)) GTEST_SKIP() << "story_1.sqlite not found at " << kStory1;
   const std::string dir = makeTempDir();
