@@ -112,46 +112,49 @@ bool ViewIndex::compatibleWith(const NbvParameters& p) const {
          a.aggregation == p.aggregation;
 }
 
-void ViewIndex::buildLists() {
+// Cube map lists, one per (direction cell, distance band). Counting the poses of a view (the
+// paper's mean) needs the whole frustum; otherwise only the ua cone can hold utility. Both regions
+// have their apex at the pivot, up to dz_max_ from the reference point, except that a single
+// camera's frustum (stereo modes either, left, right) has its apex b/2 to the side. In mode both
+// a pose within both cameras' frustums has |y| <= x tan(fovx / 2) - b/2 in the pivot frame, and
+// in band b its x is at most X_b = min(fcp, band top + dz_max_), so it lies in the pivot's
+// pyramid of horizontal half-width tan t_b = tan(fovx / 2) - b / (2 X_b): much narrower than the
+// single camera's near the robot, where most of the pairs are.
+ViewIndex::BandRegions ViewIndex::bandRegions() const {
   const auto& fr = params_.frustum;
-  const double tx = tan_half_fovx_, ty = tan_half_fovy_;
-  const double half_baseline = 0.5 * params_.stereo_baseline;
-  // Cube map lists, one per (direction cell, distance band). Counting the poses of a view (the
-  // paper's mean) needs the whole frustum; otherwise only the ua cone can hold utility. Both
-  // regions have their apex at the pivot, up to dz_max_ from the reference point, except that a
-  // single camera's frustum (stereo modes either, left, right) has its apex b/2 to the side. In
-  // mode both a pose within both cameras' frustums has |y| <= x tan(fovx / 2) - b/2 in the pivot
-  // frame, and in band b its x is at most X_b = min(fcp, band top + dz_max_), so it lies in the
-  // pivot's pyramid of horizontal half-width tan t_b = tan(fovx / 2) - b / (2 X_b): much narrower
-  // than the single camera's near the robot, where most of the pairs are.
-  const bool need_frustum = counts_needed_ || !params_.use_side_utility;
-  const bool narrowed = need_frustum && params_.stereo_mode == StereoMode::Both;
-  const double offset = need_frustum && !narrowed ? camera_offset_ : dz_max_;
-  const int G = kCubeCells;
-  const int bands = static_cast<int>(band_lo_.size());
-  const int orientation_count = static_cast<int>(orientations_.size());
-  // Per band: the pyramid's horizontal half-width tangent (< 0: nothing of the band is seen),
-  // its circumscribed cone's half-angle and the angular margin of the pivot heights.
-  std::vector<double> band_tx(bands, tx), band_cone(bands), margin(bands);
+  BandRegions r;
+  r.need_frustum = counts_needed_ || !params_.use_side_utility;
+  const bool narrowed = r.need_frustum && params_.stereo_mode == StereoMode::Both;
+  const double offset = r.need_frustum && !narrowed ? camera_offset_ : dz_max_;
+  const int bands = bandCount();
+  r.tx.assign(bands, tan_half_fovx_);
+  r.cone.resize(bands);
+  r.margin.resize(bands);
+  r.inv_nx.resize(bands);
+  const double ty = tan_half_fovy_;
   for (int b = 0; b < bands; ++b) {
     const double top = b + 1 < bands ? band_lo_[b + 1] : reach_;
-    if (narrowed) band_tx[b] = tx - half_baseline / std::min(fr.fcp, top + dz_max_);
-    band_cone[b] = need_frustum ? std::atan(std::sqrt(std::max(band_tx[b], 0.0) * band_tx[b] + ty * ty))
-                                : 0.5 * std::min(fr.fovx, fr.fovy);
-    margin[b] = offset < band_lo_[b] ? std::asin(offset / band_lo_[b]) : kPi;
+    if (narrowed) r.tx[b] = tan_half_fovx_ - 0.5 * params_.stereo_baseline / std::min(fr.fcp, top + dz_max_);
+    r.cone[b] = r.need_frustum ? std::atan(std::sqrt(std::max(r.tx[b], 0.0) * r.tx[b] + ty * ty))
+                               : 0.5 * std::min(fr.fovx, fr.fovy);
+    r.margin[b] = offset < band_lo_[b] ? std::asin(offset / band_lo_[b]) : kPi;
+    // The side planes' inward normals in the pivot frame (x forward, y left, z up): y <= x t has
+    // the unit normal (t, -1, 0) / sqrt(1 + t^2), and so on; a direction p's signed distances to
+    // the four planes are at least (t |p_x| - |p_y|) / sqrt(1 + t^2) and (ty p_x - |p_z|) / ...
+    r.inv_nx[b] = 1 / std::sqrt(1 + r.tx[b] * r.tx[b]);
   }
-  // The side planes' inward normals in the pivot frame (x forward, y left, z up): y <= x t has
-  // the unit normal (t, -1, 0) / sqrt(1 + t^2), and so on; a direction p's signed distances to
-  // the four planes are at least (t |p_x| - |p_y|) / sqrt(1 + t^2) and (ty p_x - |p_z|) / ...
-  std::vector<double> band_inv_nx(bands);
-  for (int b = 0; b < bands; ++b) band_inv_nx[b] = 1 / std::sqrt(1 + band_tx[b] * band_tx[b]);
-  const double inv_ny = 1 / std::sqrt(1 + ty * ty);
-  // A cell's angular radius, and so its limits, depend on (iu, iv) only: the six faces are
-  // images of one another under axis permutations and sign flips.
-  std::vector<double> cos_limit(static_cast<std::size_t>(G) * G * bands),
-      plane_limit(static_cast<std::size_t>(G) * G * bands);
-  const auto cellCentre = [G](int i) { return 0.5 * ((-1 + 2.0 * i / G) + (-1 + 2.0 * (i + 1) / G)); };
-  double widest_angle = 0;  // the largest angle bound of any cell and band
+  r.inv_ny = 1 / std::sqrt(1 + ty * ty);
+  return r;
+}
+
+// A cell's angular radius, and so its bounds, depend on (iu, iv) only: the six faces are images
+// of one another under axis permutations and sign flips.
+ViewIndex::CellBounds ViewIndex::cellBounds(const BandRegions& regions) const {
+  constexpr int G = kCubeCells;
+  const int bands = bandCount();
+  CellBounds c;
+  c.cos_limit.resize(static_cast<std::size_t>(G) * G * bands);
+  c.plane_limit.resize(c.cos_limit.size());
   for (int iu = 0; iu < G; ++iu)
     for (int iv = 0; iv < G; ++iv) {
       const double radius = facePatch(-1 + 2.0 * iu / G, -1 + 2.0 * (iu + 1) / G,
@@ -159,31 +162,29 @@ void ViewIndex::buildLists() {
                                 .radius;
       // Compared with one dot product per (cell, orientation); the extra 1e-7 rad keeps the
       // lists a superset of the exact bound (and covers the rounding of the symmetry).
-      double* limits = &cos_limit[(static_cast<std::size_t>(iu) * G + iv) * bands];
-      double* planes = &plane_limit[(static_cast<std::size_t>(iu) * G + iv) * bands];
+      double* limits = &c.cos_limit[(static_cast<std::size_t>(iu) * G + iv) * bands];
+      double* planes = &c.plane_limit[(static_cast<std::size_t>(iu) * G + iv) * bands];
       for (int b = 0; b < bands; ++b) {
-        const double slack = margin[b] + radius + 1e-7;
-        const double limit = band_cone[b] + slack;
-        limits[b] = band_tx[b] < 0 ? 2.0 : (limit >= kPi ? -2.0 : std::cos(limit));
-        if (band_tx[b] >= 0) widest_angle = std::max(widest_angle, limit);
+        const double slack = regions.margin[b] + radius + 1e-7;
+        const double limit = regions.cone[b] + slack;
+        limits[b] = regions.tx[b] < 0 ? 2.0 : (limit >= kPi ? -2.0 : std::cos(limit));
+        if (regions.tx[b] >= 0) c.widest_angle = std::max(c.widest_angle, limit);
         // The frustum is a rectangular pyramid, narrower than its circumscribed cone: a
         // direction within angle a of it lies within a of each of its four side half-spaces,
         // so its dot product with each inward unit normal is at least -sin(a).
         planes[b] = slack >= 0.5 * kPi ? -2.0 : -std::sin(slack);
       }
     }
-  std::vector<double> ax(orientation_count), ay(orientation_count), az(orientation_count);
-  for (int q = 0; q < orientation_count; ++q) {
-    ax[q] = orientations_[q].axis.x();
-    ay[q] = orientations_[q].axis.y();
-    az[q] = orientations_[q].axis.z();
-  }
-  // Candidates per block of kBlock x kBlock cells: the orientations within the widest angle of
-  // some cell of the block, by one dot product with the block's centre (every cell centre lies
-  // within the block's radius of it), so a cell tests a few dozen orientations instead of all.
-  constexpr int kBlock = 4;
+  return c;
+}
+
+// Candidates per block of kBlock x kBlock cells: the orientations within the widest angle of
+// some cell of the block, by one dot product with the block's centre (every cell centre lies
+// within the block's radius of it), so a cell tests a few dozen orientations instead of all.
+std::vector<std::vector<int>> ViewIndex::blockCandidates(double widest_angle) const {
+  constexpr int G = kCubeCells;
   const int blocks = G / kBlock;
-  std::vector<std::vector<int>> block_candidates(static_cast<std::size_t>(6) * blocks * blocks);
+  std::vector<std::vector<int>> candidates_of(static_cast<std::size_t>(6) * blocks * blocks);
   for (int bu = 0; bu < blocks; ++bu)
     for (int bv = 0; bv < blocks; ++bv) {
       const double u0 = -1 + 2.0 * bu * kBlock / G, u1 = -1 + 2.0 * (bu + 1) * kBlock / G;
@@ -192,36 +193,50 @@ void ViewIndex::buildLists() {
       const double cos_block = limit >= kPi ? -2.0 : std::cos(limit);
       for (int face = 0; face < 6; ++face) {
         const Eigen::Vector3d centre = faceDirection(face, 0.5 * (u0 + u1), 0.5 * (v0 + v1));
-        std::vector<int>& candidates = block_candidates[(face * blocks + bu) * blocks + bv];
-        for (int q = 0; q < orientation_count; ++q)
-          if (ax[q] * centre.x() + ay[q] * centre.y() + az[q] * centre.z() >= cos_block)
+        std::vector<int>& candidates = candidates_of[(face * blocks + bu) * blocks + bv];
+        for (int q = 0; q < static_cast<int>(orientations_.size()); ++q) {
+          const Eigen::Vector3d& a = orientations_[q].axis;
+          if (a.x() * centre.x() + a.y() * centre.y() + a.z() * centre.z() >= cos_block)
             candidates.push_back(q);
+        }
       }
     }
+  return candidates_of;
+}
+
+void ViewIndex::buildLists() {
+  constexpr int G = kCubeCells;
+  const int bands = bandCount();
+  const int blocks = G / kBlock;
+  const double ty = tan_half_fovy_;
+  const BandRegions regions = bandRegions();
+  const CellBounds bounds = cellBounds(regions);
+  const std::vector<std::vector<int>> candidates_of = blockCandidates(bounds.widest_angle);
+  const auto cellCentre = [](int i) { return 0.5 * ((-1 + 2.0 * i / G) + (-1 + 2.0 * (i + 1) / G)); };
   start_.assign(static_cast<std::size_t>(6 * G * G) * bands + 1, 0);
   items_.clear();
-  std::vector<std::vector<int>> band_lists(bands);
   items_.reserve(static_cast<std::size_t>(6 * G * G) * bands * 8);
+  std::vector<std::vector<int>> band_lists(bands);
   for (int face = 0; face < 6; ++face)
     for (int iu = 0; iu < G; ++iu)
       for (int iv = 0; iv < G; ++iv) {
         const Eigen::Vector3d centre = faceDirection(face, cellCentre(iu), cellCentre(iv));
-        const double* limits = &cos_limit[(static_cast<std::size_t>(iu) * G + iv) * bands];
-        const double* planes = &plane_limit[(static_cast<std::size_t>(iu) * G + iv) * bands];
+        const double* limits = &bounds.cos_limit[(static_cast<std::size_t>(iu) * G + iv) * bands];
+        const double* planes = &bounds.plane_limit[(static_cast<std::size_t>(iu) * G + iv) * bands];
         const std::vector<int>& candidates =
-            block_candidates[(face * blocks + iu / kBlock) * blocks + iv / kBlock];
+            candidates_of[(face * blocks + iu / kBlock) * blocks + iv / kBlock];
         const int cell = face * G * G + iu * G + iv;
         for (auto& list : band_lists) list.clear();
         const double loosest = *std::min_element(limits, limits + bands);
         for (const int q : candidates) {
           const Eigen::Vector3d c_P = frames_[q].R_WP.transpose() * centre;  // x: dot with axis
           if (!(c_P.x() >= loosest)) continue;  // outside every band's cone
-          const double vertical = (ty * c_P.x() - std::abs(c_P.z())) * inv_ny;
+          const double vertical = (ty * c_P.x() - std::abs(c_P.z())) * regions.inv_ny;
           for (int b = 0; b < bands; ++b) {
             if (!(c_P.x() >= limits[b])) continue;
-            if (need_frustum &&
-                !(std::min((band_tx[b] * c_P.x() - std::abs(c_P.y())) * band_inv_nx[b], vertical) >=
-                  planes[b]))
+            if (regions.need_frustum &&
+                !(std::min((regions.tx[b] * c_P.x() - std::abs(c_P.y())) * regions.inv_nx[b],
+                           vertical) >= planes[b]))
               continue;
             band_lists[b].push_back(q);
           }
@@ -232,7 +247,6 @@ void ViewIndex::buildLists() {
               static_cast<int>(items_.size());
         }
       }
-
 }
 
 }  // namespace asr::nbv

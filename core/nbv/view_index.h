@@ -84,6 +84,25 @@ class ViewIndex {
   static constexpr int kCubeCells = 32;  // per face side
 
  private:
+  static constexpr int kBlock = 4;  // cells per side of a block sharing one candidate list
+
+  // Per distance band, the region a list must cover: the horizontal half-width tangent of its
+  // pyramid (< 0: nothing of the band is seen), its circumscribed cone's half-angle, the angular
+  // margin of the apex's offset from the reference point, and the side planes' normalisers.
+  struct BandRegions {
+    bool need_frustum = false;  // the whole frustum (counts) rather than ua's cone
+    std::vector<double> tx, cone, margin, inv_nx;
+    double inv_ny = 0;
+  };
+  // Per cube cell (iu, iv) and band: the bound on the cosine to an orientation's axis and on its
+  // side-plane distances; and the widest angle bound of all.
+  struct CellBounds {
+    std::vector<double> cos_limit, plane_limit;
+    double widest_angle = 0;
+  };
+  BandRegions bandRegions() const;
+  CellBounds cellBounds(const BandRegions& regions) const;
+  std::vector<std::vector<int>> blockCandidates(double widest_angle) const;
   void buildLists();
 
   NbvParameters params_;
