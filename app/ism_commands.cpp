@@ -240,14 +240,12 @@ struct LearnOptions {
 };
 
 int learn(const LearnOptions& o) {
-  const std::string& input = o.input;
-  const std::string& scene = o.scene;
   ism::SceneModelSet models;
   std::vector<ism::Demonstration> demos;
-  if (isSqlite(input)) {
-    demos = sim::loadRecordings(input, models.type_names, models.instance_ids);
+  if (isSqlite(o.input)) {
+    demos = sim::loadRecordings(o.input, models.type_names, models.instance_ids);
   } else {
-    const Scenario s = sim::loadScenario(input);
+    const Scenario s = sim::loadScenario(o.input);
     for (const auto& d : s.scenes) {
       if (!d.recording_path.empty()) {
         auto recorded = sim::loadRecordings(d.recording_path, models.type_names, models.instance_ids);
@@ -258,18 +256,18 @@ int learn(const LearnOptions& o) {
       demos.push_back(ism::demonstrationFromScenario(d, models));
     }
   }
-  const std::vector<int> symmetric = typesNamed(o.rotation_invariant, models.type_names, input);
+  const std::vector<int> symmetric = typesNamed(o.rotation_invariant, models.type_names, o.input);
   for (auto& d : demos) ism::normalizeRotationInvariant(d, symmetric);
   ism::LearningParams params;
   params.mode = o.flat ? ism::LearningParams::Flat : ism::LearningParams::Tree;
   std::string names;
   for (const auto& d : demos) {
     names += " " + d.scene_name;
-    if (!scene.empty() && d.scene_name != scene) continue;
+    if (!o.scene.empty() && d.scene_name != o.scene) continue;
     ism::addSceneModel(models, ism::learnSceneModel(d, params));
   }
   if (models.scenes.empty())
-    throw std::invalid_argument(input + ": no scene '" + scene + "' to learn (it has:" + names + ")");
+    throw std::invalid_argument(o.input + ": no scene '" + o.scene + "' to learn (it has:" + names + ")");
   sim::writeSceneModels(models, o.out);
   for (const auto& tree : models.scenes)
     std::cerr << "asr learn: " << tree.scene_name << ": " << tree.isms.size() << " ISMs, height "

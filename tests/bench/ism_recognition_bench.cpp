@@ -8,14 +8,13 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/geometry/angles.h"
 #include "core/ism/recognizer.h"
 #include "sim/io/ism_sqlite.h"
+#include "tests/bench/golden_calls.h"
 
 namespace {
 
@@ -77,22 +76,8 @@ struct GoldenCall {
 // without two (minus2), the objects the original removed named in its `removed` column.
 std::vector<GoldenCall> goldenCalls(const Gedeck& g) {
   std::vector<GoldenCall> calls;
-  std::ifstream in(kGolden);
-  std::string line;
-  std::getline(in, line);  // parameters
-  std::getline(in, line);  // column names
-  while (std::getline(in, line)) {
-    if (line.rfind("SUMMARY", 0) == 0 || line.empty()) continue;
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    std::vector<std::string> removed;
-    std::stringstream rs(f[3]);
-    for (std::string x; std::getline(rs, x, '+');) {
-      if (x != "-") removed.push_back(x);
-    }
-    calls.push_back({f[0], inputOf(g, std::stoi(f[1]), removed)});
-  }
+  for (const bench::GoldenRow& row : bench::readGoldenRows(kGolden))
+    calls.push_back({row.variant, inputOf(g, row.set, row.removed)});
   return calls;
 }
 

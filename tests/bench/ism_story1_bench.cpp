@@ -10,15 +10,13 @@
 #include <chrono>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
-#include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/geometry/angles.h"
 #include "core/ism/recognizer.h"
 #include "sim/io/ism_sqlite.h"
+#include "tests/bench/golden_calls.h"
 
 namespace {
 
@@ -119,35 +117,6 @@ void BM_AllFourTreesLoaded(benchmark::State& state) {
 }
 BENCHMARK(BM_AllFourTreesLoaded)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-struct GoldenCall {
-  int set = 0;
-  std::vector<std::string> removed;
-  double wall_ms = 0;  // the original's time for this call
-};
-
-std::vector<GoldenCall> readGolden(const std::string& path) {
-  std::vector<GoldenCall> calls;
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);  // parameters
-  std::getline(in, line);  // column names
-  while (std::getline(in, line)) {
-    if (line.empty() || line.rfind("SUMMARY", 0) == 0) continue;
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    GoldenCall c;
-    c.set = std::stoi(f[1]);
-    std::stringstream rs(f[3]);
-    for (std::string x; std::getline(rs, x, '+');) {
-      if (x != "-") c.removed.push_back(x);
-    }
-    c.wall_ms = std::stod(f[7]);
-    calls.push_back(c);
-  }
-  return calls;
-}
-
 // Every call of the three golden files, each with only its scene's tree loaded as the original
 // ran it. Speed-up of a call = original wall_ms / our time; medians over the calls the original
 // took >= 10 ms for, and over all calls.
@@ -174,7 +143,7 @@ void BM_GoldenCallsSpeedUp(benchmark::State& state) {
       return;
     }
     Scene scene{ism::Recognizer(models, params()), {}, {}};
-    for (const GoldenCall& call : readGolden(kGoldenDir + "/story_1-" + name + ".csv")) {
+    for (const bench::GoldenRow& call : bench::readGoldenRows(kGoldenDir + "/story_1-" + name + ".csv")) {
       scene.inputs.push_back(inputOf(*demo, models.type_names, call.set, call.removed));
       scene.wall_ms.push_back(call.wall_ms);
     }
