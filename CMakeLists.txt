@@ -12,7 +12,20 @@ endif()
 option(ASR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ASR_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench" ON)
 
+option(ASR_WERROR "Treat compiler warnings as errors (scripts/setup turns it on)" OFF)
+
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(ASR_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# Repeated builds (a second clone, a clean rebuild) compile from ccache when it is installed.
+# Paths are made relative to the source tree, so clones in other folders share the cache.
+find_program(ASR_CCACHE ccache)
+if(ASR_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+      ${ASR_CCACHE})
+endif()
 
 # Dependencies (see docs/architecture.md and the pitfalls in docs/dependencies.md).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -293,7 +293,9 @@ TEST(LearningTreeTest, SeveralScenesAreRecognisedInOneCall) {
     const auto results = recognizer.recognize(*objects);
     const SceneInstance* best[2] = {nullptr, nullptr};
     for (std::size_t i = 0; i < results.size(); ++i) {
-      if (i > 0) EXPECT_GE(results[i - 1].confidence, results[i].confidence);
+      if (i > 0) {
+        EXPECT_GE(results[i - 1].confidence, results[i].confidence);
+      }
       const int scene = results[i].scene;
       ASSERT_TRUE(scene == pairs || scene == breakfast_scene);
       for (const Observation& o : results[i].matched)
