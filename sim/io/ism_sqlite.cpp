@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <queue>
 
@@ -17,18 +18,24 @@ constexpr double kUnitTolerance = 1e-3;
 constexpr double kReferenceRadius = 1e-5;
 constexpr double kIdentityTolerance = 1e-5;
 
-// An open read-only database; closes on destruction.
+// Closes a connection; sqlite3_close accepts null.
+struct ConnectionCloser {
+  void operator()(sqlite3* db) const { sqlite3_close(db); }
+};
+using Connection = std::unique_ptr<sqlite3, ConnectionCloser>;
+
+// An open read-only database. The connection is owned from the moment sqlite3_open_v2 returns,
+// so a constructor that throws (a foreign or corrupt file) still closes it.
 class Database {
  public:
   explicit Database(const std::string& path) : path_(path) {
     if (!std::filesystem::is_regular_file(path))
       fail("file does not exist or is not a regular file");
-    if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-      const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
-      sqlite3_close(db_);
-      db_ = nullptr;
-      fail("cannot open: " + msg);
-    }
+    sqlite3* opened = nullptr;
+    const int status = sqlite3_open_v2(path.c_str(), &opened, SQLITE_OPEN_READONLY, nullptr);
+    db_.reset(opened);
+    if (status != SQLITE_OK)
+      fail("cannot open: " + std::string(db_ ? sqlite3_errmsg(db_.get()) : "out of memory"));
     // a text file opens fine; the first statement reveals it (SQLITE_NOTADB)
     std::string check;
     forEachRow("PRAGMA quick_check", [&](sqlite3_stmt* s) {
@@ -36,7 +43,6 @@ class Database {
     });
     if (check != "ok") fail("database is corrupt (quick_check: " + check + ")");
   }
-  ~Database() { sqlite3_close(db_); }
   Database(const Database&) = delete;
   Database& operator=(const Database&) = delete;
 
@@ -60,8 +66,8 @@ class Database {
   template <typename F>
   void forEachRow(const std::string& sql, F&& row) {
     sqlite3_stmt* stmt = nullptr;
-    if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &stmt, nullptr) != SQLITE_OK) {
-      const std::string msg = sqlite3_errmsg(db_);
+    if (sqlite3_prepare_v2(db_.get(), sql.c_str(), -1, &stmt, nullptr) != SQLITE_OK) {
+      const std::string msg = sqlite3_errmsg(db_.get());
       sqlite3_finalize(stmt);
       fail("query failed (" + msg + "): " + sql);
     }
@@ -72,7 +78,7 @@ class Database {
       sqlite3_finalize(stmt);
       throw;
     }
-    const std::string msg = sqlite3_errmsg(db_);
+    const std::string msg = sqlite3_errmsg(db_.get());
     sqlite3_finalize(stmt);
     if (rc != SQLITE_DONE) fail("query failed (" + msg + "): " + sql);
   }
@@ -90,7 +96,7 @@ class Database {
 
  private:
   std::string path_;
-  sqlite3* db_ = nullptr;
+  Connection db_;
 };
 
 // Columns col..col+3 as a quaternion (w, x, y, z), normalised; RecordingError unless finite and

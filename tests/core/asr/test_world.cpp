@@ -25,9 +25,9 @@ ObjectType boxType(const std::string& name) {
 
 // The box slid around (x, y) on a 4 x 4 grid of 10 cm, starting `phase` steps into it.
 ObjectTrajectory slide(const std::string& type, double x, double y, int phase) {
-  ObjectTrajectory tr;
-  tr.type = type;
-  tr.id = "1";
+  // Built whole: assigning "1" to the id afterwards trips GCC 12's false -Wrestrict on the
+  // inlined string copy.
+  ObjectTrajectory tr{.type = type, .id = "1", .X_WO = {}};
   for (int i = 0; i < 16; ++i) {
     const int k = (i + phase) % 16, row = k / 4, col = row % 2 ? 3 - k % 4 : k % 4;
     tr.X_WO.push_back(makePlanarPose(x - 0.05 + col * 0.1 / 3, y - 0.05 + row * 0.1 / 3, 0, 0.75));

@@ -3,6 +3,7 @@
 // allocation made through new (std::vector and the other standard containers included; none of
 // the NBV code uses Eigen's dynamic-size types, which would call malloc directly).
 #include <atomic>
+#include <cstddef>
 #include <cstdlib>
 #include <new>
 
@@ -15,15 +16,47 @@
 
 namespace {
 std::atomic<long> g_allocations{0};
-}  // namespace
 
-void* operator new(std::size_t size) {
+// Every replaceable form of operator new and delete is replaced, so each allocation is counted
+// and memory from one allocator is never freed by another (a sanitizer checks that pairing, and
+// the standard library uses the nothrow and aligned forms, e.g. std::stable_sort's buffer).
+void* countedAlloc(std::size_t size, std::size_t alignment) noexcept {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  if (size == 0) size = 1;
+  if (alignment <= alignof(std::max_align_t)) return std::malloc(size);
+  return std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment);
+}
+void* countedAllocOrThrow(std::size_t size, std::size_t alignment) {
+  if (void* p = countedAlloc(size, alignment)) return p;
   throw std::bad_alloc();
 }
+std::size_t alignmentOf(std::align_val_t a) { return static_cast<std::size_t>(a); }
+}  // namespace
+
+void* operator new(std::size_t n) { return countedAllocOrThrow(n, 0); }
+void* operator new[](std::size_t n) { return countedAllocOrThrow(n, 0); }
+void* operator new(std::size_t n, std::align_val_t a) { return countedAllocOrThrow(n, alignmentOf(a)); }
+void* operator new[](std::size_t n, std::align_val_t a) { return countedAllocOrThrow(n, alignmentOf(a)); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return countedAlloc(n, 0); }
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return countedAlloc(n, 0); }
+void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+  return countedAlloc(n, alignmentOf(a));
+}
+void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+  return countedAlloc(n, alignmentOf(a));
+}
 void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
 
 namespace asr::nbv {
 namespace {

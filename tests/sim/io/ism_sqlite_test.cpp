@@ -196,5 +196,19 @@ TEST_F(IsmSqliteTest, BadQuaternionsNameTableAndRow) {
   EXPECT_NE(msg.find("norm"), std::string::npos) << msg;
 }
 
+// A file that opens but is no database throws from inside the reader's constructor; the connection
+// it had opened must be closed all the same (sqlite's own allocation counter returns to its level).
+TEST_F(IsmSqliteTest, AFileThatIsNoDatabaseLeaksNoConnection) {
+  const std::string text = (dir_ / "text.sqlite").string();
+  std::ofstream(text)
+      << "this is not a database, just some text that is long enough to have a header\n";
+  std::vector<std::string> types, ids;
+  const auto load = [&] { return errorOf([&] { loadRecordings(text, types, ids); }); };
+  ASSERT_FALSE(load().empty());  // sqlite's one-time set-up happens here
+  const sqlite3_int64 before = sqlite3_memory_used();
+  for (int i = 0; i < 5; ++i) ASSERT_FALSE(load().empty());
+  EXPECT_EQ(sqlite3_memory_used(), before);
+}
+
 }  // namespace
 }  // namespace asr::sim
