@@ -13,7 +13,7 @@ namespace {
 const std::string kC1 = std::string(ASR_SOURCE_DIR) + "/scenarios/C1.yaml";
 const std::string kObjects = std::string(ASR_TEST_DATA_DIR) + "/objects/";
 const std::string kStory1 =
-    std::string(ASR_SOURCE_DIR) + "/../shared/data/asr-recordings/story_1/story_1.sqlite";
+    std::string(ASR_TEST_DATA_DIR) + "/asr-recordings/story_1/story_1.sqlite";
 
 class IsmCommands : public ::testing::Test {
  protected:
@@ -92,7 +92,6 @@ TEST_F(IsmCommands, UnwritableModelFileIsARuntimeFailure) {
 }
 
 TEST(IsmCommandsOnRecordings, LearnsAndRecognisesFromTheOriginalSqlite) {
-  if (!std::filesystem::exists(kStory1)) GTEST_SKIP() << "story_1.sqlite not found at " << kStory1;
   const std::string dir = makeTempDir();
   const auto learnt = runCli("learn " + kStory1 + " --scene gedeck -o " + dir + "/gedeck.yaml");
   ASSERT_EQ(learnt.exit_code, 0) << learnt.err;
@@ -128,7 +127,6 @@ TEST(IsmCommandsOnSqlite, ForeignDatabaseIsInvalidInput) {
 class IsmCommandsOnStory1 : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!std::filesystem::exists(kStory1)) GTEST_SKIP() << "story_1.sqlite not found at " << kStory1;
     dir_ = makeTempDir();
   }
   void TearDown() override {
@@ -187,7 +185,7 @@ TEST_F(IsmCommandsOnStory1, PredictorsAndSeeds) {
 }
 
 // The Cup seen with another spin about its symmetry (Y) axis: only with --rotation-invariant does
-// it match as the normalised recording does (ism-original.md 6.3).
+// it match as the normalised recording does (docs/original-system.md, Rotation-invariant objects).
 TEST_F(IsmCommandsOnStory1, RotationInvariantTypesAreNormalisedBeforeRecognition) {
   const std::string spun = dir_ + "/spun.yaml";
   // the Cup's orientation times 70 degrees about its own Y axis

@@ -5,5 +5,6 @@ foreach(src IN LISTS ASR_BENCH_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE asr_sim benchmark::benchmark_main)
-  target_compile_definitions(${name} PRIVATE ASR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE ASR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             ASR_TEST_DATA_DIR="${ASR_TEST_DATA_DIR}")
 endforeach()

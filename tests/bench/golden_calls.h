@@ -1,9 +1,10 @@
 #pragma once
-// The rows of a libism-golden file (shared/reference/libism-golden/*.csv): one recognition call
+// The rows of a libism-golden file (tests/data/libism-golden/*.csv): one recognition call
 // of the original library each, on a recorded set whole or with objects removed.
 
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@ struct GoldenRow {
 inline std::vector<GoldenRow> readGoldenRows(const std::string& path) {
   std::vector<GoldenRow> rows;
   std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
   std::string line;
   std::getline(in, line);  // parameters
   std::getline(in, line);  // column names

@@ -1,42 +1,21 @@
 // Pose prediction (paper Sec. IV-C): 200 poses per missing object with ShortestPath, and the
-// capped exhaustive predictor, for the imported story_1 gedeck tree (or a tree learnt on a
-// generated 8-object scene when the recording is absent) with one and with two objects missing.
+// capped exhaustive predictor, for the imported story_1 gedeck tree with one and with two objects
+// missing.
 // Args: {missing objects}.
 #include <benchmark/benchmark.h>
 
-#include <cmath>
-#include <filesystem>
-#include <iostream>
 #include <memory>
 
 #include "core/ism/exhaustive_predictor.h"
 #include "core/ism/recognizer.h"
 #include "core/ism/shortest_path_predictor.h"
-#include "core/ism/tree_builder.h"
 #include "sim/io/ism_sqlite.h"
 
 namespace {
 
 using namespace asr;
 
-const std::string kStory1 = ASR_SOURCE_DIR "/../shared/data/asr-recordings/story_1/story_1.sqlite";
-
-ism::Demonstration generatedScene(ism::SceneModelSet& models) {
-  ism::Demonstration demo;
-  demo.scene_name = "generated";
-  models.instance_ids = {"0"};
-  for (int i = 0; i < 8; ++i) {
-    models.type_names.push_back("object_" + std::to_string(i));
-    ism::Track track{i, 0, {}};
-    for (int t = 0; t < 112; ++t) {
-      const double phi = 2 * M_PI * t * (1.0 + 0.1 * i) / 50.0 + i;
-      track.poses.push_back(makePlanarPose(0.3 * (i % 4) + 0.02 * std::cos(phi),
-                                           0.3 * (i / 4) + 0.02 * std::sin(phi), 0.4 * i, 0.75));
-    }
-    demo.tracks.push_back(std::move(track));
-  }
-  return demo;
-}
+const std::string kStory1 = ASR_TEST_DATA_DIR "/asr-recordings/story_1/story_1.sqlite";
 
 struct Fixture {
   ism::SceneModelSet models;
@@ -47,16 +26,10 @@ struct Fixture {
 const Fixture& fixture() {
   static const std::unique_ptr<Fixture> f = [] {
     auto f = std::make_unique<Fixture>();
-    if (std::filesystem::exists(kStory1)) {
-      // the original's own gedeck tree, imported, as the prediction target is stated
-      f->models = asr::sim::loadIsmModels(kStory1, "gedeck");
-      for (auto& d : asr::sim::loadRecordings(kStory1, f->models.type_names, f->models.instance_ids))
-        if (d.scene_name == "gedeck") f->demo = std::move(d);
-    } else {
-      std::cerr << "story_1 not found (" << kStory1 << "); using a tree learnt on a generated scene\n";
-      f->demo = generatedScene(f->models);
-      ism::addSceneModel(f->models, ism::learnSceneModel(f->demo));
-    }
+    // the original's own gedeck tree, imported, so that the figure is on the original's model
+    f->models = asr::sim::loadIsmModels(kStory1, "gedeck");
+    for (auto& d : asr::sim::loadRecordings(kStory1, f->models.type_names, f->models.instance_ids))
+      if (d.scene_name == "gedeck") f->demo = std::move(d);
     f->recognizer = std::make_unique<ism::Recognizer>(f->models, ism::RecognitionParams{});
     return f;
   }();

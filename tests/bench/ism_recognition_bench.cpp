@@ -1,5 +1,5 @@
 // ISM scene recognition on the shipped story_1 gedeck model (one scene tree loaded, b = 0.1 m,
-// θ_max = 30°, SimpleRater), the case whose original timings are in ism-original.md 8:
+// θ_max = 30°, SimpleRater), the case whose original timings are in docs/original-system.md, Original timings:
 // the golden calls with one object removed 1,104 ms median, all 336 golden calls 917 ms median
 // per call.
 
@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -21,8 +20,8 @@ namespace {
 using namespace asr;
 
 const std::string kRecordings =
-    ASR_SOURCE_DIR "/../shared/data/asr-recordings/story_1/story_1.sqlite";
-const std::string kGolden = ASR_SOURCE_DIR "/../shared/reference/libism-golden/story_1-gedeck.csv";
+    ASR_TEST_DATA_DIR "/asr-recordings/story_1/story_1.sqlite";
+const std::string kGolden = ASR_TEST_DATA_DIR "/libism-golden/story_1-gedeck.csv";
 
 struct Gedeck {
   ism::SceneModelSet models;
@@ -31,7 +30,6 @@ struct Gedeck {
 
 const Gedeck* loadGedeck() {
   static const Gedeck* gedeck = []() -> const Gedeck* {
-    if (!std::filesystem::exists(kRecordings)) return nullptr;
     auto* g = new Gedeck;
     g->models = sim::loadIsmModels(kRecordings, "gedeck");
     for (auto& d : sim::loadRecordings(kRecordings, g->models.type_names, g->models.instance_ids)) {
@@ -89,14 +87,10 @@ double msOf(const ism::Recognizer& recognizer, const std::vector<ism::Observatio
       .count();
 }
 
-// The original's headline case (ism-original.md 8, E10): the 112 golden calls with one object
+// The original's headline case (docs/original-system.md, Original timings): the 112 golden calls with one object
 // removed (each set without the object the original removed), one call per iteration.
 void BM_GedeckMinusOne(benchmark::State& state) {
   const Gedeck* g = loadGedeck();
-  if (!g || !std::filesystem::exists(kGolden)) {
-    state.SkipWithError("story_1 recordings or golden gedeck results not found");
-    return;
-  }
   std::vector<std::vector<ism::Observation>> inputs;
   for (GoldenCall& c : goldenCalls(*g)) {
     if (c.variant == "minus1") inputs.push_back(std::move(c.input));
@@ -114,10 +108,6 @@ BENCHMARK(BM_GedeckMinusOne)->Unit(benchmark::kMillisecond)->Iterations(112);
 // Every gedeck set with the Cup removed, one call per iteration, cycling through the sets.
 void BM_GedeckMinusCup(benchmark::State& state) {
   const Gedeck* g = loadGedeck();
-  if (!g) {
-    state.SkipWithError(("story_1 recordings not found at " + kRecordings).c_str());
-    return;
-  }
   const ism::Recognizer recognizer(g->models, params());
   std::vector<std::vector<ism::Observation>> inputs;
   for (int t = 0; t < g->demo.length(); ++t) inputs.push_back(inputOf(*g, t, {"Cup"}));
@@ -131,10 +121,6 @@ BENCHMARK(BM_GedeckMinusCup)->Unit(benchmark::kMillisecond)->Iterations(112);
 // All 336 calls of the golden gedeck file.
 void BM_GedeckAllGoldenCalls(benchmark::State& state) {
   const Gedeck* g = loadGedeck();
-  if (!g || !std::filesystem::exists(kGolden)) {
-    state.SkipWithError("story_1 recordings or golden gedeck results not found");
-    return;
-  }
   const std::vector<GoldenCall> calls = goldenCalls(*g);
   const ism::Recognizer recognizer(g->models, params());
   std::vector<double> ms;

@@ -1,5 +1,5 @@
 // ISM recognition on the shipped story_1 models (b = 0.1 m, θ_max = 30°, SimpleRater), against
-// the original library's timings (ism-original.md 8, libism-golden/*.csv `wall_ms`):
+// the original library's timings (docs/original-system.md, Original timings; libism-golden/*.csv `wall_ms`):
 // - all four scene trees loaded at once, as ASR runs it (original: 3.4-4.5 s per call);
 // - every golden call, one scene tree loaded, timed one by one (the median of five passes over all
 //   calls) and divided into the original's wall time of the same call.
@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -23,8 +22,8 @@ namespace {
 using namespace asr;
 
 const std::string kRecordings =
-    ASR_SOURCE_DIR "/../shared/data/asr-recordings/story_1/story_1.sqlite";
-const std::string kGoldenDir = ASR_SOURCE_DIR "/../shared/reference/libism-golden";
+    ASR_TEST_DATA_DIR "/asr-recordings/story_1/story_1.sqlite";
+const std::string kGoldenDir = ASR_TEST_DATA_DIR "/libism-golden";
 const std::vector<std::string> kGoldenScenes = {"gedeck", "Gedeck_Schrank_2", "Spuelkorb_3"};
 
 ism::RecognitionParams params() {
@@ -81,10 +80,6 @@ std::vector<ism::Observation> inputOf(const ism::Demonstration& demo,
 // All four story_1 trees loaded; the input is every 10th recorded set of each of the four scenes,
 // whole, without its first object and without its first two (171 calls per iteration).
 void BM_AllFourTreesLoaded(benchmark::State& state) {
-  if (!std::filesystem::exists(kRecordings)) {
-    state.SkipWithError(("story_1 recordings not found at " + kRecordings).c_str());
-    return;
-  }
   ism::SceneModelSet models = sim::loadIsmModels(kRecordings);
   const std::vector<ism::Demonstration> demos =
       sim::loadRecordings(kRecordings, models.type_names, models.instance_ids);
@@ -121,10 +116,6 @@ BENCHMARK(BM_AllFourTreesLoaded)->Unit(benchmark::kMillisecond)->Iterations(1);
 // ran it. Speed-up of a call = original wall_ms / our time; medians over the calls the original
 // took >= 10 ms for, and over all calls.
 void BM_GoldenCallsSpeedUp(benchmark::State& state) {
-  if (!std::filesystem::exists(kRecordings) || !std::filesystem::exists(kGoldenDir)) {
-    state.SkipWithError("story_1 recordings or libism-golden results not found");
-    return;
-  }
   struct Scene {
     ism::Recognizer recognizer;
     std::vector<std::vector<ism::Observation>> inputs;

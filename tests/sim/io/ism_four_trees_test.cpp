@@ -18,7 +18,7 @@ namespace asr::sim {
 namespace {
 
 const std::string kRecordings =
-    ASR_SOURCE_DIR "/../shared/data/asr-recordings/story_1/story_1.sqlite";
+    ASR_TEST_DATA_DIR "/asr-recordings/story_1/story_1.sqlite";
 
 struct Loaded {
   ism::SceneModelSet models;
@@ -81,7 +81,6 @@ std::vector<NamedInstance> instancesOf(const ism::SceneModelSet& m,
 }
 
 TEST(IsmFourTreesTest, OtherScenesTreesDoNotChangeAScenesInstances) {
-  if (!std::filesystem::exists(kRecordings)) GTEST_SKIP() << "recording not found: " << kRecordings;
   const Loaded all = load("");
   ASSERT_EQ(all.models.scenes.size(), 4u);
   for (const ism::RaterType rater : {ism::RaterType::Simple, ism::RaterType::Apo}) {

@@ -1,6 +1,6 @@
 // Our own trees learnt from demonstrations: the C1 scene of the paper (scenarios/C1.yaml) and the
 // original story_1 recordings, recognised with the recogniser (bin size 0.1 m, 30 degrees, as
-// the golden runs of ism-original.md 8).
+// the golden runs in tests/data/libism-golden).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,7 +19,7 @@
 namespace asr::sim {
 namespace {
 
-const std::string kStory1 = ASR_SOURCE_DIR "/../shared/data/asr-recordings/story_1/story_1.sqlite";
+const std::string kStory1 = ASR_TEST_DATA_DIR "/asr-recordings/story_1/story_1.sqlite";
 
 std::set<std::string> memberNames(const ism::SceneModelSet& set, const ism::IsmTree& tree,
                                   const ism::Ism& ism) {
@@ -126,7 +126,6 @@ ism::RecognitionParams goldenParams() {
 }
 
 TEST(IsmLearntTreesTest, Story1TreesAreBinaryWithEveryObjectOnce) {
-  if (!std::filesystem::exists(kStory1)) GTEST_SKIP() << "recording not found: " << kStory1;
   const Story1& s = story1();
   ASSERT_EQ(s.models.scenes.size(), 4u);
   for (std::size_t i = 0; i < s.demos.size(); ++i) {
@@ -147,7 +146,6 @@ TEST(IsmLearntTreesTest, Story1TreesAreBinaryWithEveryObjectOnce) {
 }
 
 TEST(IsmLearntTreesTest, Story1WholeSetsGiveConfidenceOneAndOneOrTwoMissingObjectsCostOneLeafEach) {
-  if (!std::filesystem::exists(kStory1)) GTEST_SKIP() << "recording not found: " << kStory1;
   const Story1& s = story1();
   for (int scene = 0; scene < static_cast<int>(s.demos.size()); ++scene) {
     const ism::Demonstration& d = s.demos[scene];
@@ -185,7 +183,6 @@ bool covers(const std::vector<ism::PredictedPose>& cloud, const ism::ObjectKey& 
 }
 
 TEST(IsmLearntTreesTest, Story1PredictionsCoverTheRemovedObject) {
-  if (!std::filesystem::exists(kStory1)) GTEST_SKIP() << "recording not found: " << kStory1;
   const Story1& s = story1();
   const ism::RecognitionParams params = goldenParams();
   for (int scene = 0; scene < static_cast<int>(s.demos.size()); ++scene) {

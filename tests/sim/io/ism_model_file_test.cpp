@@ -111,8 +111,7 @@ TEST(IsmModelFileTest, RoundTripOfLearntTreesIsBitExact) {
 }
 
 TEST(IsmModelFileTest, RoundTripOfImportedStory1IsBitExact) {
-  const std::string db = ASR_SOURCE_DIR "/../shared/data/asr-recordings/story_1/story_1.sqlite";
-  if (!std::filesystem::exists(db)) GTEST_SKIP() << "recording not found: " << db;
+  const std::string db = ASR_TEST_DATA_DIR "/asr-recordings/story_1/story_1.sqlite";
   const ism::SceneModelSet models = loadIsmModels(db);
   const std::string path = tempPath("story_1.yaml");
   writeSceneModels(models, path);

@@ -1,5 +1,5 @@
 // Parity with the original ISM library: every recognition call recorded in
-// shared/reference/libism-golden (story_1 models and recordings, SimpleRater, no self-vote check)
+// tests/data/libism-golden (story_1 models and recordings, SimpleRater, no self-vote check)
 // must give the same best confidence to 4 decimals and the same number of root results.
 
 #include <gtest/gtest.h>
@@ -22,8 +22,8 @@ namespace asr::sim {
 namespace {
 
 const std::string kRecordings =
-    ASR_SOURCE_DIR "/../shared/data/asr-recordings/story_1/story_1.sqlite";
-const std::string kGolden = ASR_SOURCE_DIR "/../shared/reference/libism-golden";
+    ASR_TEST_DATA_DIR "/asr-recordings/story_1/story_1.sqlite";
+const std::string kGolden = ASR_TEST_DATA_DIR "/libism-golden";
 
 struct GoldenCall {
   std::string variant;
@@ -111,10 +111,6 @@ class IsmParityTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(IsmParityTest, BestConfidenceMatchesOriginalLibraryOnEveryCall) {
   const std::string golden_path = kGolden + "/" + GetParam();
-  if (!std::filesystem::exists(kRecordings) || !std::filesystem::exists(golden_path)) {
-    GTEST_SKIP() << "story_1 recordings (" << kRecordings << ") or golden results (" << golden_path
-                 << ") are not available";
-  }
   const GoldenFile golden = readGolden(golden_path);
   const std::string scene = golden.params.at("pattern");
   ASSERT_EQ(golden.params.at("rater"), "Simple");

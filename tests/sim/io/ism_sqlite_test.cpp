@@ -12,10 +12,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kStory1 = ASR_SOURCE_DIR "/../shared/data/asr-recordings/story_1/story_1.sqlite";
-
-#define SKIP_WITHOUT_RECORDINGS() \
-  if (!fs::exists(kStory1)) GTEST_SKIP() << "ASR recordings not available at " << kStory1
+const std::string kStory1 = ASR_TEST_DATA_DIR "/asr-recordings/story_1/story_1.sqlite";
 
 class IsmSqliteTest : public ::testing::Test {
  protected:
@@ -55,7 +52,6 @@ std::string errorOf(F&& f) {
 }
 
 TEST_F(IsmSqliteTest, LoadsTheStory1Trees) {
-  SKIP_WITHOUT_RECORDINGS();
   const ism::SceneModelSet models = loadIsmModels(kStory1);
   ASSERT_EQ(models.scenes.size(), 4u);
   const ism::IsmTree* gedeck = nullptr;
@@ -90,7 +86,6 @@ TEST_F(IsmSqliteTest, LoadsTheStory1Trees) {
 }
 
 TEST_F(IsmSqliteTest, KeepsInstancesOfOneTypeApart) {
-  SKIP_WITHOUT_RECORDINGS();
   const ism::SceneModelSet models = loadIsmModels(kStory1, "Spuelkorb_3");
   ASSERT_EQ(models.scenes.size(), 1u);
   const ism::Ism& root = models.scenes[0].isms[0];
@@ -103,7 +98,6 @@ TEST_F(IsmSqliteTest, KeepsInstancesOfOneTypeApart) {
 }
 
 TEST_F(IsmSqliteTest, UnknownSceneListsTheAvailableOnes) {
-  SKIP_WITHOUT_RECORDINGS();
   const std::string msg = errorOf([] { loadIsmModels(kStory1, "Fruehstueck"); });
   EXPECT_NE(msg.find("Fruehstueck"), std::string::npos) << msg;
   EXPECT_NE(msg.find("Gedeck_Ende, gedeck, Gedeck_Schrank_2, Spuelkorb_3"), std::string::npos)
@@ -113,7 +107,6 @@ TEST_F(IsmSqliteTest, UnknownSceneListsTheAvailableOnes) {
 }
 
 TEST_F(IsmSqliteTest, LoadsRecordingsThatTheVotesReproduce) {
-  SKIP_WITHOUT_RECORDINGS();
   ism::SceneModelSet models = loadIsmModels(kStory1, "gedeck");
   const auto demos = loadRecordings(kStory1, models.type_names, models.instance_ids);
   ASSERT_EQ(demos.size(), 4u);
@@ -160,7 +153,6 @@ TEST_F(IsmSqliteTest, MissingFileAndNonDatabaseAreErrors) {
 }
 
 TEST_F(IsmSqliteTest, CorruptFileIsAnError) {
-  SKIP_WITHOUT_RECORDINGS();
   const std::string path = (dir_ / "corrupt.sqlite").string();
   fs::copy_file(kStory1, path);
   fs::permissions(path, fs::perms::owner_read | fs::perms::owner_write);
@@ -175,14 +167,12 @@ TEST_F(IsmSqliteTest, CorruptFileIsAnError) {
 }
 
 TEST_F(IsmSqliteTest, MissingTableIsNamed) {
-  SKIP_WITHOUT_RECORDINGS();
   const std::string path = modifiedCopy("DROP TABLE model_votes;");
   const std::string msg = errorOf([&] { loadIsmModels(path); });
   EXPECT_NE(msg.find("missing table model_votes"), std::string::npos) << msg;
 }
 
 TEST_F(IsmSqliteTest, BadQuaternionsNameTableAndRow) {
-  SKIP_WITHOUT_RECORDINGS();
   std::string path = modifiedCopy("UPDATE model_votes SET qw2 = NULL WHERE id = 4200;");
   std::string msg = errorOf([&] { loadIsmModels(path); });
   EXPECT_NE(msg.find("model_votes, row id 4200"), std::string::npos) << msg;
