@@ -70,7 +70,7 @@ object_types:
     detection_runtime: 3.0
     lines_of_sight: *front_fan
 
-# The MILD platform of the original system (reference: original-system.md section 2).
+# The MILD platform of the original system (docs/original-system.md, section 2).
 robot:
   radius: 0.33
   wheel_base: 0.45
@@ -128,7 +128,7 @@ constellations:
       - {type: box_big_red, id: "1", position: [5.75, 0.90, 0.75], yaw: -150}
 
 # Sensitivity 0.5 m and 45 deg orientation deviation (paper footnote 7). The NBV and state-machine
-# settings are the original system's (reference sections 1.12 and 3).
+# settings are the original system's (docs/original-system.md, NBV defaults and section 3).
 parameters:
   seed: 1
   recognition: {sensitivity: 0.5, max_orientation_deviation: 45, rater: simple}
