@@ -53,7 +53,7 @@ void printProgress(const TransitionRecord& t) {
 }
 
 // The share of the command's wall time its own thread spends on pictures (docs/benchmarks.md,
-// issue 7: at most half): the renderer's set-up, drawing every picture and the contact sheet, and
+// target: at most half): the renderer's set-up, drawing every picture and the contact sheet, and
 // waiting for the PNG writer; the writer's own time runs beside the loop.
 void printSnapshotTiming(const sim::SnapshotTiming& t, double command_wall_s) {
   char line[320];

@@ -1,6 +1,6 @@
 #pragma once
 // Every setting of one ASR run in the units and types the loop uses: the state machine's
-// thresholds (docs/asr-loop.md, reference original-system.md 3.3-3.5), the recogniser's and the
+// thresholds (docs/asr-loop.md; docs/original-system.md, section 3), the recogniser's and the
 // NBV estimator's parameters, all taken from a scenario.
 
 #include <string>
@@ -14,11 +14,11 @@ namespace asr {
 // How POSE_PREDICTION takes instances from the buffer of incomplete scene instances.
 enum class InstanceSelection {
   Greedy,      // paper Sec. VI-A: the best-rated instance, ties drawn at random
-  Resampling,  // original (reference 3.4): importance_resampled_size draws ~ confidence
+  Resampling,  // original (docs/original-system.md, Scene-instance buffer): draws draws ~ confidence
 };
 
 struct AsrParameters {
-  double min_utility_for_moving = 0.1;      // NBVs with less utility end the cloud (3.3)
+  double min_utility_for_moving = 0.1;      // NBVs with less utility end the cloud
   double too_many_deactivated_ratio = 0.8;  // an object with this share of lines retired is dropped
   double required_scene_confidence = 0.85;  // a complete instance counts from this confidence on
   int max_views = 50;                       // views with a detection, the initial one included

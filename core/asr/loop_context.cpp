@@ -7,7 +7,7 @@
 namespace asr {
 namespace {
 
-// Poses per missing object and prediction (reference 3.4): the original draws
+// Poses per missing object and prediction (docs/original-system.md, Scene-instance buffer): the original draws
 // importance_resampled_size instances and predicts ceil(avg_votes * factor / size) poses from
 // each; greedy selection predicts from one instance, so it takes the whole count.
 int posesPerPrediction(const ism::SceneModelSet& models, const AsrParameters& p) {

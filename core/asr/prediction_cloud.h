@@ -1,8 +1,8 @@
 #pragma once
 // The cloud of predicted poses with lines of sight {(T_P, {n})} that OBJECT_SEARCH works on
 // (paper Sec. VI-B, NBV_SET_POINT_CLOUD): ISM predictions get their type's lines of sight from
-// the scenario, and objects whose lines are nearly all retired leave the cloud (reference
-// original-system.md 3.3, percentageTooManyDeactivatedNormals).
+// the scenario, and objects whose lines are nearly all retired leave the cloud (the original,
+// docs/original-system.md, State thresholds: percentageTooManyDeactivatedNormals).
 
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-// The states of the OBJECT_SEARCH sub-machine (paper Sec. VI-B; reference original-system.md 3.3).
+// The states of the OBJECT_SEARCH sub-machine (paper Sec. VI-B; docs/original-system.md, State thresholds).
 #include <algorithm>
 #include <sstream>
 

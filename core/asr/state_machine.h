@@ -1,6 +1,6 @@
 #pragma once
 // The states, outcomes and transitions of the ASR decision-making system (paper Fig. 1 and
-// Sec. VI-A/B; the original's SMACH machine, reference original-system.md 3.2) as one explicit
+// Sec. VI-A/B; the original's SMACH machine, docs/original-system.md, Indirect search) as one explicit
 // table. The top level runs OBJECT_DETECTION once, then SCENE_RECOGNITION -> POSE_PREDICTION ->
 // OBJECT_SEARCH in a loop; OBJECT_SEARCH is the sub-machine NBV_SET_POINT_CLOUD ->
 // NBV_CALCULATION -> MOVE_TO_VIEW -> OBJECT_DETECTION -> NBV_UPDATE_POINT_CLOUD. Both detection

@@ -1,5 +1,5 @@
 #pragma once
-// Everything a picture of one NBV step needs (issue: snapshots of every NBV step), recorded by
+// Everything a picture of one NBV step needs (docs/rendering.md, Step pictures), recorded by
 // the ASR loop after the detection at the step's view and handed to an observer. Plain data:
 // core fills it, sim/render draws it.
 

@@ -5,8 +5,8 @@
 // predicted at the edge of the chosen view is then not detected. The NBV is therefore turned,
 // from the same position, towards the centroid of the poses of its object set inside its
 // frustum, and the turned view is kept when it rates at least as well (docs/asr-loop.md). The
-// original re-aimed too, at the point 0.95 m ahead of the NBV (PTU_POSE_CORRECTION, reference
-// original-system.md 2.3 and 3.3).
+// original re-aimed too, at the point 0.95 m ahead of the NBV (PTU_POSE_CORRECTION;
+// docs/original-system.md, PTU pose correction and State thresholds).
 
 #include <optional>
 

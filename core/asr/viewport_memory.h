@@ -2,8 +2,8 @@
 // The stored views of a run (paper Sec. VI-A): every view at which detection ran, with the
 // object types searched there. They keep OBJECT_SEARCH from searching a view for the same
 // objects twice, in two ways: NBV_SET_POINT_CLOUD replays them on each new cloud (updateSet per
-// stored view, reference original-system.md 1.11), and NBV_CALCULATION drops the types already
-// searched at a stored view close to the NBV (filter_viewports, reference 3.3 and 3.7).
+// stored view; docs/original-system.md, NBV normal removal), and NBV_CALCULATION drops the types already
+// searched at a stored view close to the NBV (filter_viewports; docs/original-system.md, World model viewports).
 
 #include <string>
 #include <vector>

@@ -7,7 +7,7 @@
 namespace asr::ism::detail {
 namespace {
 
-// A bin stops searching once a result reaches this confidence (ism-original.md 4.4, step 5).
+// A bin stops searching once a result reaches this confidence (docs/original-system.md, ISM bin search, step 5).
 constexpr double kFullConfidence = 1.0 - 1e-6;
 
 }  // namespace
@@ -270,7 +270,7 @@ bool BinSearch::search(int b, BinBest& out) {
     std::fill(best_voter_.begin(), best_voter_.end(), -1);
     if (!searchRuns(o, origin_q, R_origin, bin_best)) continue;
 
-    // confidence (4.5): the origin's full weight plus the best rated vote of every other key
+    // confidence (ISM confidence): the origin's full weight plus the best rated vote of every other key
     double weight = origin.weight;
     for (int m = 0; m < n_members_; ++m) {
       if (best_voter_[m] >= 0) weight += best_[m];

@@ -1,6 +1,6 @@
 #pragma once
 // The search of one bin of an ISM's voting grid for its best origin (paper Sec. IV-C;
-// ism-original.md 4.4-4.5): each vote of the bin is tried as the scene reference's pose, every
+// docs/original-system.md, ISM bin search): each vote of the bin is tried as the scene reference's pose, every
 // other member contributes its best vote in the 3x3x3 neighbourhood whose back-projection agrees,
 // and the origin with the highest confidence wins (ties: the first in origin order).
 //

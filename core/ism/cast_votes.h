@@ -1,5 +1,5 @@
 #pragma once
-// The votes of one ISM for one recognition call (paper Sec. IV-A; ism-original.md 4.3-4.4):
+// The votes of one ISM for one recognition call (paper Sec. IV-A; docs/original-system.md, ISM voting space):
 // every voter casts every vote of its member, the votes are ordered as the original tries them
 // as origins, binned in the voxel grid of edge b, and laid out in scan order with what the bin
 // search (bin_search.h) reads: per vote its candidate record, per bin its range, box and rating
@@ -17,7 +17,7 @@
 
 namespace asr::ism::detail {
 
-// An object voting in one ISM: a real input object or a result of a child ISM (4.6).
+// An object voting in one ISM: a real input object or a result of a child ISM (ISM levels).
 struct Voter {
   Eigen::Vector3d p;
   Eigen::Quaterniond q;

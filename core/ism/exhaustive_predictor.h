@@ -1,6 +1,6 @@
 #pragma once
 // Exhaustive pose prediction after the paper's prediction algorithm ([2], Sec. IV-C;
-// "PaperPredictionNonNormalized" in ism-original.md 5): every combination of votes along every
+// "PaperPredictionNonNormalized", docs/original-system.md, Pose prediction): every combination of votes along every
 // path from the root to a missing object, with a cap on the number of poses per object.
 
 #include "core/ism/pose_predictor.h"

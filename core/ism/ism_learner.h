@@ -1,5 +1,5 @@
 #pragma once
-// Learning one ISM from the tracks of its members (paper Sec. IV-A; ism-original.md 2): the
+// Learning one ISM from the tracks of its members (paper Sec. IV-A; docs/original-system.md, ISM votes): the
 // choice of the reference member, one vote per (member, time step) and the reference track that
 // stands in for the ISM in its parent.
 
@@ -30,7 +30,7 @@ int presentCount(const PoseSequence& poses);
 // Sum of position distances (m) between consecutive present poses.
 double summedMovement(const PoseSequence& poses);
 
-// The reference rule (ism-original.md 2.1): the member with the highest fraction of time steps
+// The reference rule (docs/original-system.md, ISM reference choice): the member with the highest fraction of time steps
 // in which it is present; ties go to the smaller summed movement (equal within 1e-9 m, so that
 // tracks moving in lockstep tie despite rounding), further ties to the first in member order.
 // Throws std::invalid_argument for no members or members of different lengths.

@@ -32,7 +32,7 @@ struct Observation {
 };
 
 // One vote: the relation between a member object o and the ISM's reference F at one time step of
-// the demonstration, in the polar encoding of the original library (ism-original.md 2.2).
+// the demonstration, in the original's polar encoding (docs/original-system.md, ISM votes).
 // x̂ is the unit X axis; FromTwoVectors(a, b) is the shortest-arc rotation taking a to b.
 struct Vote {
   double radius = 0.0;  // |p_F - p_o| (metres)

@@ -1,7 +1,7 @@
 #pragma once
 // Prediction of the poses of missing objects from a recognised scene instance with the same
 // tree of ISMs (paper Sec. IV-C: T_P = T_F * T_Fo, chained over the levels of the tree;
-// ism-original.md 5). The predictors differ in which paths and which votes they combine.
+// docs/original-system.md, Pose prediction). The predictors differ in which paths and which votes they combine.
 
 #include <random>
 #include <vector>
@@ -75,7 +75,7 @@ class PosePredictor {
   std::vector<PredictionEdge> edges_;
 };
 
-// The original's sample count of ShortestPath (ism-original.md 5): ceil(p * average_votes *
+// The original's sample count of ShortestPath (docs/original-system.md, Pose prediction): ceil(p * average_votes *
 // factor), with average_votes the mean over all ISMs of all scenes of the vote count of their
 // lexicographically first (type name, instance id) member (child ISMs: their name and id '').
 // Throws std::invalid_argument for an empty model set or p, factor <= 0.

@@ -1,5 +1,5 @@
 #pragma once
-// Ratings of a vote that supports a reference hypothesis (ism-original.md 4.4, 4.5): whether a
+// Ratings of a vote that supports a reference hypothesis (docs/original-system.md, ISM confidence): whether a
 // back-projected object pose is close enough to the real one, and how much weight it contributes.
 
 #include "core/geometry/pose.h"
@@ -24,7 +24,7 @@ class Rater {
   bool acceptsAbsDot(double abs_dot) const { return abs_dot > min_abs_dot_; }
 
   // The rated weight of a supporting source of weight w with back-projection errors d2
-  // (squared metres) and `angle` (rad): w for Simple; w - 1 + s_pos·s_ori for APO (4.5).
+  // (squared metres) and `angle` (rad): w for Simple; w - 1 + s_pos·s_ori for APO.
   double rate(double weight, double d2, double angle) const;
 
   RaterType type() const { return type_; }

@@ -68,7 +68,7 @@ std::vector<Result> Recognizer::Impl::evaluateIsm(const CompiledIsm& ism,
                                                   const std::vector<std::vector<Result>>& results,
                                                   int& voted_poses) const {
   // the voters in the original's order: input objects as given, then the results of the child
-  // ISMs (4.6), child by child in name order, each in grid order
+  // ISMs (docs/original-system.md, ISM levels), child by child in name order, each in grid order
   std::vector<Voter> voters;
   for (int i = 0; i < static_cast<int>(input.size()); ++i) {
     for (int m = 0; m < static_cast<int>(ism.members.size()); ++m) {

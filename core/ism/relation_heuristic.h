@@ -1,6 +1,6 @@
 #pragma once
-// The direction relation heuristic of the original tree builder (ism-original.md 3.1,
-// DirectionRelationHeuristic): finds the pair of tracks whose direction towards each other,
+// The direction relation heuristic of the original tree builder (docs/original-system.md,
+// ISM tree building, DirectionRelationHeuristic): finds the pair of tracks whose direction towards each other,
 // seen in the frame of one of them, stays the most stable over the demonstration.
 
 #include <optional>

@@ -1,6 +1,6 @@
 #pragma once
 // Normalisation of rotationally symmetric objects (cups, plates) before learning or recognition
-// (ism-original.md 6.3). Such objects are symmetric about their own Y axis, so their spin about Y
+// (docs/original-system.md, Rotation-invariant objects). Such objects are symmetric about their own Y axis, so their spin about Y
 // is not observable; votes stay consistent only if every observation fixes it the same way.
 
 #include <vector>

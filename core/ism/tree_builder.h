@@ -1,6 +1,6 @@
 #pragma once
 // Learning a scene model, a tree of ISMs, from one demonstration (paper Sec. IV-B;
-// ism-original.md 3.1, the heuristic trainer): agglomerative clustering of the tracks with the
+// docs/original-system.md, ISM tree building): the heuristic trainer's agglomerative clustering of the tracks with the
 // direction relation heuristic, one sub-ISM per accepted pair, the rest in the root ISM.
 
 #include "core/ism/ism_model.h"

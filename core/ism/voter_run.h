@@ -1,6 +1,6 @@
 #pragma once
 // A cast vote as the bin search reads it (Candidate), its back-projection test against an origin
-// (ism-original.md 4.4 step 3, paper Sec. IV-C), and bounds over runs of one voter's votes that
+// (docs/original-system.md, ISM bin search, step 3; paper Sec. IV-C), and bounds over runs of one voter's votes that
 // let an origin reject them all at once (VoterRun). Internal to the recogniser.
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 #pragma once
 // Candidate views of the NBV search (paper Sec. VI-C): camera orientations from a golden-angle
-// spiral on the unit sphere (getSpiralApprox, Algo. 1 line 1; reference 1.5) and robot positions
-// from a hexagon grid around the best position so far (getHexGrid, Algo. 2 line 1; reference 1.3).
+// spiral on the unit sphere (getSpiralApprox, Algo. 1 line 1; docs/original-system.md, NBV orientations) and robot positions
+// from a hexagon grid around the best position so far (getHexGrid, Algo. 2 line 1; NBV candidate positions).
 
 #include <vector>
 
@@ -29,7 +29,7 @@ std::vector<OrientationSample> reachableOrientations(int n, const PanTiltUnit& p
 // The hexagon radius of step `contractor` c: r = c^exponent * R.
 double hexRadius(double contractor, double hex_radius, double exponent);
 
-// Hexagon-grid positions around `centre` (reference 1.3): r = hexRadius(c), h = r cos 30,
+// Hexagon-grid positions around `centre` (NBV candidate positions): r = hexRadius(c), h = r cos 30,
 // span = max(ceil(c W / (2h)), ceil(c H / (4r))) for map size (W, H); for x in [-span, span),
 // y in [-span, span] the two vertices (2hx + o, 1.5ry +- 0.5r), o = h for even |y|, else 0.
 // `centre` itself comes first. Appends to `out` (cleared first) so callers can reuse storage.

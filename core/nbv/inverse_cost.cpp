@@ -27,7 +27,7 @@ InverseCosts movementInverseCosts(const RobotConfiguration& from, const RobotCon
   }
   c.pan = axisTerm(to.pan - from.pan, p.ptu.pan_max - p.ptu.pan_min);
   c.tilt = axisTerm(to.tilt - from.tilt, p.ptu.tilt_max - p.ptu.tilt_min);
-  // Both axes move at once, so the slower one decides (reference 1.8).
+  // Both axes move at once, so the slower one decides (docs/original-system.md, NBV inverse costs).
   c.ptu_uses_pan = !(p.omega_pan * c.pan > p.omega_tilt * c.tilt);
   c.ptu = c.ptu_uses_pan ? c.pan : c.tilt;
   const double w_ptu = c.ptu_uses_pan ? p.omega_pan : p.omega_tilt;

@@ -33,7 +33,7 @@ NbvParameters nbvParametersFrom(const NbvParams& nbv, const Robot& robot) {
   p.ptu = robot.ptu;
   p.mount = robot.mount;
   // Views keep a clearance beyond the footprint, as the original's costmap threshold did (about
-  // 9 cm beyond the inscribed radius, reference 1.3.1), so navigation can still reach them.
+  // 9 cm beyond the inscribed radius; docs/original-system.md, NBV occupancy threshold), so navigation can still reach them.
   p.robot_radius = robot.radius + nbv.clearance;
   p.sphere_samples = nbv.sphere_samples;
   p.hex_radius = nbv.hex_radius;

@@ -1,6 +1,6 @@
 #pragma once
 // Every parameter of the next-best-view estimation (paper Sec. VI-B, VI-C; defaults from the
-// original system, reference sections 1.3-1.12 and 2.1-2.2). Metres, radians, seconds.
+// original system, docs/original-system.md, sections 1 and 2). Metres, radians, seconds.
 
 #include <string>
 
@@ -13,7 +13,7 @@ namespace asr::nbv {
 
 // How utility and inverse cost combine into the reward of (object set, view).
 enum class Aggregation {
-  // Original system (reference 1.9): r = (w_U U(V,T)/U_max + C(V,T)) / N, U = sum of per-type
+  // Original system (docs/original-system.md, NBV rating): r = (w_U U(V,T)/U_max + C(V,T)) / N, U = sum of per-type
   // utility sums, U_max = the largest U(V, all types) of the iteration step.
   WeightedSum,
   // Paper, Algo. 2 line 9: r = mean utility over the culled poses x normalised inverse cost.
@@ -35,12 +35,12 @@ enum class StopRule { RatingChange, PositionChange };
 
 // How the hexagon grids of Algorithm 1 shrink from step to step.
 enum class SpacingRule {
-  // Paper / issue: step k has radius start_spacing / 2^k (doubled resolution) over a box of
+  // Paper (Sec. VI-C): step k has radius start_spacing / 2^k (doubled resolution) over a box of
   // half the previous side (halved extent; step 0 covers the whole map), centred on the best
   // view so far. Every step holds about the same number of positions. The step whose radius
   // reaches min_spacing is the last.
   Doubling,
-  // Original system (reference 1.3): r = c^spacing_exponent * hex_radius with c = 1/2^k and a
+  // Original system (docs/original-system.md, NBV candidate positions): r = c^spacing_exponent * hex_radius with c = 1/2^k and a
   // span from the map size times c.
   Original,
 };
@@ -54,7 +54,7 @@ struct NbvParameters {
   CameraMount mount;
   double robot_radius = 0.35;                  // m, inflation of the occupancy grid
 
-  // ---- candidate generation (reference 1.3-1.5) ----
+  // ---- candidate generation (docs/original-system.md, NBV candidate positions, orientations) ----
   int sphere_samples = 384;                    // golden-angle spiral orientations
   SpacingRule spacing_rule = SpacingRule::Doubling;
   double start_spacing = 0.5;                  // m, Doubling: hexagon radius of step 0
@@ -74,7 +74,7 @@ struct NbvParameters {
   double position_threshold = 0;
   int max_iterations = 20;
 
-  // ---- utility (reference 1.7) ----
+  // ---- utility (docs/original-system.md, NBV utility) ----
   double normal_angle_threshold = kPi / 4;     // rad, un's max angle to a line of sight
   double update_angle_threshold = kPi / 4;     // rad, updateSet's deactivation angle
   LineReference line_reference = LineReference::Ray;
@@ -82,7 +82,7 @@ struct NbvParameters {
   bool use_proximity_utility = true;           // ud
   bool use_orientation_utility = true;         // un
 
-  // ---- inverse cost and reward (reference 1.8-1.9) ----
+  // ---- inverse cost and reward (docs/original-system.md, NBV inverse costs, NBV rating) ----
   double omega_utility = 60, omega_pan = 1, omega_tilt = 1, omega_rotation = 10,
          omega_base = 135, omega_recognition = 10;
   double sigma_base = 2.0;                     // m, Gaussian of the base distance term

@@ -1,7 +1,7 @@
 #pragma once
 // The best object set {o} of one view (paper Algo. 2 lines 7-9). The movement part of the
 // inverse cost is the same for every set at one view; utility and recognition cost depend on
-// the set. Two searches give the same answer (reference 1.10):
+// the set. Two searches give the same answer (docs/original-system.md, NBV object-type subsets):
 // - PowerSet: every non-empty subset, as the paper does.
 // - PerType: exact in O(|types|).
 //   WeightedSum: the reward is a constant plus one term per type,

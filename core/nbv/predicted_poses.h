@@ -63,7 +63,7 @@ class PredictedPoses {
   // Sets the active flag of line `line` of pose `pose` (bounds-checked).
   void setActive(std::size_t pose, std::size_t line, bool active);
 
-  // updateSet(V) (Sec. VI-B; reference 1.11): for every pose of a type in `searched_types`
+  // updateSet(V) (Sec. VI-B; docs/original-system.md, NBV normal removal): for every pose of a type in `searched_types`
   // (indices; empty = all types) inside the stereo frustum of pivot X_WP, deactivate each active
   // line within update_angle_threshold of the reference direction (the ray from the pose to the
   // pivot, or -x(V), per params.line_reference).

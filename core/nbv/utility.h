@@ -1,6 +1,6 @@
 #pragma once
 // The utility measures of the paper's Sec. VI-C for one predicted pose in one view, in the exact
-// shape of the original system (reference 1.7). `camera` is the view's position p (the stereo
+// shape of the original system (docs/original-system.md, NBV utility). `camera` is the view's position p (the stereo
 // pivot), `axis` its unit view direction x(V), `x_p` the pose's position.
 
 #include <cstdint>

@@ -100,7 +100,7 @@ struct ObjectTrajectory {
 };
 
 // A scene model's demonstration, either given in the file (trajectories) or read from an
-// original ASR sqlite recording (`recording_path`, importer in the ISM issue).
+// original ASR sqlite recording (`recording_path`, imported by sim/io/ism_sqlite.h).
 struct SceneDemonstration {
   std::string name;
   std::vector<ObjectTrajectory> trajectories;  // all of equal length
@@ -194,7 +194,7 @@ struct StateMachineParams {
   double required_scene_confidence = 0.85;
   int max_views = 50;
   double time_limit_s = 3600;                      // simulated seconds
-  // The ASR loop's remaining settings (docs/asr-loop.md; original-system.md 3.3, 3.4, 3.7).
+  // The ASR loop's remaining settings (docs/asr-loop.md; docs/original-system.md, section 3).
   bool filter_viewports = true;                    // skip types searched at a stored view nearby
   double viewport_distance = 0.225;                // m, stored views closer than this ...
   double viewport_angle = 15.0 * M_PI / 180;       // rad, ... and turned less than this are equal

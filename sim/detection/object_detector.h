@@ -1,6 +1,6 @@
 #pragma once
-// The simulated object detector's visibility rule (docs/simulator.md, "Detection"; reference
-// original-system.md 4, with its inconsistencies resolved). One camera sees an object when
+// The simulated object detector's visibility rule (docs/simulator.md, "Detection";
+// docs/original-system.md, Simulated detection, with its inconsistencies resolved). One camera sees an object when
 //  1. all 8 corners of the object's bounding box are inside that camera's frustum (which
 //     includes ncp <= depth <= fcp),
 //  2. it is seen from a favourable side: the angle between the line of sight from the object's

@@ -1,5 +1,5 @@
 #pragma once
-// Import of the original ASR sqlite files (ism-original.md 6): the learnt ISM trees
+// Import of the original ASR sqlite files (docs/original-system.md, Recording format): the learnt ISM trees
 // (model_patterns, model_objects, model_votes) and the recorded demonstrations (recorded_*).
 // Files are opened read-only and checked (PRAGMA quick_check) before anything is read.
 

@@ -1,5 +1,5 @@
 #pragma once
-// One picture of a whole run (issue 7 part 4): a row per NBV step, in order, each row the step's
+// One picture of a whole run (docs/rendering.md, Step pictures): a row per NBV step, in order, each row the step's
 // pictures scaled to one height, side by side, with the step's label on its first picture.
 
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 // The text of the step pictures: captions (step, state, objects searched, utility, inverse cost
-// terms, simulated time; issue 7 part 2) and the legends that explain their colours.
+// terms, simulated time; docs/rendering.md) and the legends that explain their colours.
 
 #include <string>
 #include <vector>

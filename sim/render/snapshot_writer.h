@@ -1,5 +1,5 @@
 #pragma once
-// Pictures of every NBV step of a run (issue 7 parts 2 and 4): for each StepRecord the ASR loop
+// Pictures of every NBV step of a run (docs/rendering.md, Step pictures): for each StepRecord the ASR loop
 // hands over, DIR/snapshots/step-NN-overview.png, -top.png, -left.png and -right.png and the
 // overview's caption as plain text in step-NN-caption.txt, and at
 // the end one contact sheet DIR/contact-sheet.png with a row per step. One GL context and one

@@ -1,5 +1,5 @@
 #pragma once
-// The overview picture of one NBV step (issue 7 part 2; paper Figs. 6-9): the world and the
+// The overview picture of one NBV step (docs/rendering.md; paper Figs. 6-9): the world and the
 // robot where it estimated the NBV, the current view pair's frustums (red) and the NBV's
 // (blue), the predicted poses as shrunk object models (in their type's colour inside the NBV,
 // greyed outside) with their active lines of sight (yellow), this step's detections (cyan

@@ -1,5 +1,5 @@
 #pragma once
-// The top view of one NBV step (issue 7 part 2; paper Figs. 4 and 5): the occupancy map (free,
+// The top view of one NBV step (docs/rendering.md; paper Figs. 4 and 5): the occupancy map (free,
 // occupied, and free cells too close to an obstacle for the robot's base), the true objects,
 // the predicted poses as dots, the robot's path so far, the hexagon-grid positions of every
 // iteration of Algorithm 1 in its own colour, each iteration's best position with its view

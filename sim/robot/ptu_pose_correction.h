@@ -1,5 +1,5 @@
 #pragma once
-// PTU pose correction (reference original-system.md 2.3, "PTU pose correction"): after the base
+// PTU pose correction (docs/original-system.md, PTU pose correction): after the base
 // has stopped near its goal, pan and tilt are chosen so that the camera pivot's view axis passes
 // through the view centre of the goal configuration, the point (ncp + fcp) / 2 ahead of the
 // goal's pivot along its view axis. Angles are clamped to the PTU limits.

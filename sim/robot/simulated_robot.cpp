@@ -165,7 +165,7 @@ MoveResult SimulatedRobot::moveTo(const RobotConfiguration& goal) {
     }
   }
   // The PTU turns to the goal's angles while the base drives, then corrects for where the base
-  // really stopped (reference 2.3, "PTU pose correction"; 3.2, MOVE_ROBOT_TO_VIEW).
+  // really stopped (docs/original-system.md, PTU pose correction and Indirect search, MOVE_ROBOT_TO_VIEW).
   const double ptu_during = ptu_.moveTo(PanTilt{goal.pan, goal.tilt});
   double ptu_after = 0;
   if (result.status == MoveStatus::Reached) {

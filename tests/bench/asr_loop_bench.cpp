@@ -1,4 +1,4 @@
-// One full ASR run without pictures (issue 6: C1 constellation 1 in at most 2 s wall): learning
+// One full ASR run without pictures (target: C1 constellation 1 in at most 2 s wall): learning
 // the scene models, building the simulated robot and running the loop (sim::runSearch, the wiring
 // of `asr run --snapshots none` after reading the scenario). Counters: views, whether every scene
 // was recognised, and the loop's own wall time.

@@ -1,6 +1,6 @@
 // Recognition time of learnt ISM trees against the number of objects in a generated scene
 // (5 to 40) and against the demonstration length (100 to 2,000 time steps), for complete input
-// and with one object missing (the case that costs, ism-original.md 8.1).
+// and with one object missing (the case that costs, docs/original-system.md, Original timings).
 // Args: {objects, time steps, missing objects (0 or 1)}.
 #include <benchmark/benchmark.h>
 

@@ -2,7 +2,7 @@
 // one NBV step: the C2 overview with 2100 predicted poses, the top view, a camera image, and a
 // whole C1 step written as four PNGs; the C2 overview of the ASR loop's own first step; and a
 // whole C1 run with every step's pictures written, with the share of its wall time that goes to
-// rendering and PNG encoding (issue 7 targets; docs/rendering.md, docs/benchmarks.md).
+// rendering and PNG encoding (targets in docs/benchmarks.md; docs/rendering.md).
 
 #include <benchmark/benchmark.h>
 
@@ -227,7 +227,7 @@ struct RealStepC2 {
   RecordedRun run;
 };
 
-// Issue 7 target: at most 150 ms median for this frame, caption column included.
+// Target: at most 150 ms median for this frame, caption column included.
 void BM_StepOverviewC2RealStep(benchmark::State& state) {
   static RealStepC2 w;
   if (w.run.steps.empty()) {
@@ -243,7 +243,7 @@ BENCHMARK(BM_StepOverviewC2RealStep)->Unit(benchmark::kMillisecond)->UseRealTime
 // as the loop reports it and written by the worker, then overview.png and the contact sheet.
 // pictures_share: the time the calling thread spends on pictures (set-up, drawing, waiting for
 // the worker) over the wall time of all of that; the command's own figure is in
-// docs/benchmarks.md (issue 7 target: at most half). loop_share is the same over the loop's wall
+// docs/benchmarks.md (target: at most half). loop_share is the same over the loop's wall
 // time alone (the simulated loop itself takes a few tens of ms).
 void BM_RunC1WithSnapshots(benchmark::State& state) {
   const std::string dir = (std::filesystem::temp_directory_path() /

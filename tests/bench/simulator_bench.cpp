@@ -1,4 +1,4 @@
-// Speed of the simulated robot (issue 5): simulating 10 s of driving at the scenario's time step
+// Speed of the simulated robot (targets in docs/benchmarks.md): simulating 10 s of driving at the scenario's time step
 // (target <= 5 ms wall) and one detection query for 10 object types with occlusion tests
 // (target <= 1 ms). The "per_10s_driving" counters are wall seconds per 10 simulated seconds.
 

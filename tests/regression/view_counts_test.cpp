@@ -1,4 +1,4 @@
-// View-count regression (issue: "Regression tests that compare view counts"): every row of the
+// View-count regression (README.md, docs/asr-loop.md): every row of the
 // golden table tests/regression/view_counts.csv re-run in-process with the simulated robot and
 // compared exactly; beside it, bounds that encode the paper's claims (Sec. VII-B/C/D, Table I).
 // scripts/update-golden rewrites the table (ASR_UPDATE_GOLDEN=1, test GoldenTable.Update).

@@ -31,7 +31,7 @@ TEST(VoteTest, RoundTripOnRandomPoses) {
     const Vote vote = makeVote(X_WO, X_WF, i);
     EXPECT_EQ(vote.trackIndex, i);
     EXPECT_NEAR(vote.radius, (X_WF.translation() - X_WO.translation()).norm(), 1e-12);
-    // the direction quaternions turn +X, so their axis is perpendicular to X (ism-original 2.2)
+    // the direction quaternions turn +X, so their axis is perpendicular to X (original-system.md, ISM votes)
     EXPECT_NEAR(vote.objectToRefQuat.x(), 0.0, 1e-12);
     EXPECT_NEAR(vote.refToObjectQuat.x(), 0.0, 1e-12);
     expectPoseNear(voteReference(X_WO, vote), X_WF, 1e-9);
@@ -110,7 +110,7 @@ TEST(RotationInvarianceTest, FollowsTheReferenceFrame) {
 
 // A symmetric cup beside a box, demonstrated normalised: observed with another spin about its
 // symmetry axis (what a detector of a symmetric object may report), it matches only once its
-// observation is normalised as the demonstrations were (ism-original.md 6.3).
+// observation is normalised as the demonstrations were (docs/original-system.md, Rotation-invariant objects).
 TEST(RotationInvarianceTest, NormalisedObservationsOfASymmetricObjectMatchTheirScene) {
   const Eigen::Quaterniond upright(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));
   Demonstration demo{"table", {Track{0, 0, {}}, Track{1, 0, {}}}};

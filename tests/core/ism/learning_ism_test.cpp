@@ -1,4 +1,4 @@
-// Learning one ISM: the reference rule, the votes and the reference track (ism-original.md 2).
+// Learning one ISM: the reference rule, the votes and the reference track (docs/original-system.md, ISM votes, ISM reference choice).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Tree building with the direction relation heuristic (ism-original.md 3.1) and the paper's
+// Tree building with the direction relation heuristic (docs/original-system.md, ISM tree building) and the paper's
 // Fig. 2 case: a flat ISM misses a violated relation between two non-reference objects, a tree
 // of ISMs detects it (Sec. IV-B).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Pose prediction with a tree of ISMs (paper Sec. IV-C; ism-original.md 5): ShortestPath and the
+// Pose prediction with a tree of ISMs (paper Sec. IV-C; docs/original-system.md, Pose prediction): ShortestPath and the
 // exhaustive predictor on a learnt two-pair scene.
 #include <gtest/gtest.h>
 

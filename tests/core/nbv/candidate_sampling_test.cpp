@@ -1,4 +1,4 @@
-// Spiral orientations and hexagon grids (reference 1.3, 1.5).
+// Spiral orientations and hexagon grids (docs/original-system.md, NBV orientations, NBV candidate positions).
 #include <cmath>
 
 #include <gtest/gtest.h>

@@ -113,9 +113,9 @@ TEST(Estimator, BitForBitDeterministic) {
   EXPECT_EQ(a.steps.size(), b.steps.size());
 }
 
-// The quality goal is a median over problems: the coarse 0.5 m start can settle in a
+// The quality target is a median over problems: the coarse 0.5 m start can settle in a
 // lesser basin on single problems (74% on seed 4), so the median and a floor are checked. The
-// issue's 95% is checked on its 50 C2-like problems by BM_NbvQuality (docs/benchmarks.md); on
+// target of 95% is checked on 50 C2-like problems by BM_NbvQuality (docs/benchmarks.md); on
 // these 7 small ones the default mean reaches 0.94 in the median (min 0.53), the weighted sum
 // 0.99 (min 0.74).
 TEST(Estimator, CloseToTheExhaustiveOptimum) {

@@ -1,4 +1,4 @@
-// Each NBV formula against hand-computed values (paper Sec. VI-C, Algo. 3; reference 1.7-1.9).
+// Each NBV formula against hand-computed values (paper Sec. VI-C, Algo. 3; docs/original-system.md, NBV utility to NBV rating).
 #include <cmath>
 
 #include <gtest/gtest.h>

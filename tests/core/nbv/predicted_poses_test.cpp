@@ -1,4 +1,4 @@
-// updateSet(V) (paper Sec. VI-B; reference 1.11): only lines of poses in the view's frustum that
+// updateSet(V) (paper Sec. VI-B; docs/original-system.md, NBV normal removal): only lines of poses in the view's frustum that
 // point back into the view are retired; other directions stay searchable.
 #include <gtest/gtest.h>
 
