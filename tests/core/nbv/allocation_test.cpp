@@ -1,4 +1,4 @@
-// #4 asks for no heap allocation per rated candidate. This file replaces the global operator
+// Rating allocates nothing per candidate (docs/nbv.md). This file replaces the global operator
 // new of the core test program with one that counts, so the tests below can see every
 // allocation made through new (std::vector and the other standard containers included; none of
 // the NBV code uses Eigen's dynamic-size types, which would call malloc directly).
