@@ -32,7 +32,7 @@ TEST(StateMachine, EveryStateIsReachableAndHasAWayOut) {
   }
 }
 
-TEST(StateMachine, TerminalOutcomesAreThoseOfTheIssue) {
+TEST(StateMachine, TerminalOutcomesAreTheDocumentedOnes) {
   std::set<RunOutcome> results;
   for (const auto& t : kTransitions)
     if (t.to.terminal) results.insert(t.to.result);

@@ -60,7 +60,7 @@ TEST(NbvProblemFile, ErrorsNameFileLineAndKey) {
   }
 }
 
-TEST(NbvResultJson, HasTheIssueKeys) {
+TEST(NbvResultJson, HasTheDocumentedKeys) {
   nbv::RandomProblemSpec spec;
   spec.poses = 200;
   nbv::NbvProblem pb = nbv::randomProblem(spec, 2);
