@@ -22,9 +22,8 @@
 #include "sim/io/run_report_json.h"
 #include "sim/io/scenario_scene_models.h"
 #include "sim/io/world_summary.h"
-#include "sim/physics/collision_world.h"
-#include "sim/render/floor_map.h"
 #include "sim/render/snapshot_writer.h"
+#include "sim/robot/run_world.h"
 #include "sim/scenario_checks.h"
 #include "sim/search_run.h"
 
@@ -96,13 +95,15 @@ int run(const RunOptions& opt) {
 
   const ism::SceneModelSet models = sim::learnScenarioSceneModels(s);
   const std::filesystem::path dir = opt.out_dir.empty() ? "out/" + s.name : opt.out_dir;
+  // One Bullet world for the run: the robot's, the pictures' floor map, summary.json's.
+  const std::shared_ptr<const sim::RunWorld> world = sim::buildRunWorld(s, *c, meshes);
   // Step pictures are written as the loop reports each step (US reports none).
   const sim::SnapshotMode mode = sim::parseSnapshotMode(opt.snapshots);
   std::unique_ptr<sim::SnapshotWriter> snapshots;
   if (mode != sim::SnapshotMode::None) {
-    snapshots = std::make_unique<sim::SnapshotWriter>(s, *c, meshes,
-                                                      sim::robotFloorMap(s, *c, meshes),
-                                                      dir.string());
+    snapshots = std::make_unique<sim::SnapshotWriter>(
+        s, *c, meshes, world->floor, sim::searchParameters(s, opt.search.overrides()).nbv,
+        dir.string());
   }
   std::optional<StepRecord> last_step;
   AsrCallbacks callbacks;
@@ -112,7 +113,7 @@ int run(const RunOptions& opt) {
     if (mode == sim::SnapshotMode::Final) last_step = step;
   };
   const RunReport report = sim::runSearch(s, *c, models, sim::parseStrategy(opt.strategy),
-                                          s.parameters.seed, meshes, callbacks, {},
+                                          s.parameters.seed, world, meshes, callbacks, {},
                                           opt.search.overrides());
 
   std::filesystem::create_directories(dir);
@@ -132,9 +133,8 @@ int run(const RunOptions& opt) {
   outputs.push_back({"summary", "summary.json"});
   sim::writeFileAtomically((dir / "log.jsonl").string(), sim::transitionLogJsonl(report));
   sim::writeFileAtomically((dir / "run.json").string(), sim::runReportJson(report, info));
-  const sim::CollisionWorld world(s, *c, meshes);
   sim::writeFileAtomically((dir / "summary.json").string(),
-                           sim::worldSummaryJson(s, *c, world, render, outputs));
+                           sim::worldSummaryJson(s, *c, *world->collision, render, outputs));
 
   if (snapshots) printSnapshotTiming(snapshots->timing(), msSince(t_start) / 1e3);
   int complete = 0;

@@ -1,6 +1,7 @@
 #include "sim/search_run.h"
 
 #include <stdexcept>
+#include <utility>
 
 #include "core/asr/asr_parameters.h"
 #include "core/asr/uninformed_search.h"
@@ -18,13 +19,26 @@ const char* toString(Strategy strategy) { return strategy == Strategy::Asr ? "as
 
 std::uint64_t robotSeed(std::uint64_t seed) { return seed * 0x9E3779B97F4A7C15ULL + 1; }
 
+AsrParameters searchParameters(const Scenario& s, const SearchOverrides& overrides) {
+  AsrParameters params = asrParametersFrom(s);
+  if (overrides.aggregation) params.nbv.aggregation = *overrides.aggregation;
+  return params;
+}
+
 RunReport runSearch(const Scenario& s, const Constellation& c, const ism::SceneModelSet& models,
                     Strategy strategy, std::uint64_t seed, MeshLibrary& meshes,
                     const AsrCallbacks& callbacks, const UninformedSearchParams& us_params,
                     const SearchOverrides& overrides) {
-  AsrParameters params = asrParametersFrom(s);
-  if (overrides.aggregation) params.nbv.aggregation = *overrides.aggregation;
-  SimulatedRobot robot(s, c, meshes, robotSeed(seed));
+  return runSearch(s, c, models, strategy, seed, buildRunWorld(s, c, meshes), meshes, callbacks,
+                   us_params, overrides);
+}
+
+RunReport runSearch(const Scenario& s, const Constellation& c, const ism::SceneModelSet& models,
+                    Strategy strategy, std::uint64_t seed, std::shared_ptr<const RunWorld> world,
+                    MeshLibrary& meshes, const AsrCallbacks& callbacks,
+                    const UninformedSearchParams& us_params, const SearchOverrides& overrides) {
+  const AsrParameters params = searchParameters(s, overrides);
+  SimulatedRobot robot(s, c, std::move(world), meshes, robotSeed(seed));
   if (strategy == Strategy::Asr) return runAsr(robot, s, models, params, seed, callbacks);
   return runUninformedSearch(robot, s, models, params, us_params, callbacks.on_transition);
 }

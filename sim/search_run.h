@@ -4,16 +4,19 @@
 // (core/asr/asr_loop.h) or the uninformed search (core/asr/uninformed_search.h).
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "core/asr/asr_loop.h"
+#include "core/asr/asr_parameters.h"
 #include "core/asr/run_report.h"
 #include "core/asr/uninformed_tour.h"
 #include "core/ism/ism_model.h"
 #include "core/nbv/nbv_parameters.h"
 #include "core/scenario/scenario.h"
 #include "sim/assets/mesh_loader.h"
+#include "sim/robot/run_world.h"
 
 namespace asr::sim {
 
@@ -32,10 +35,19 @@ struct SearchOverrides {
 // The simulated robot's noise draws come from their own generator, seeded apart from the loop's.
 std::uint64_t robotSeed(std::uint64_t seed);
 
-// Runs `strategy` in constellation `c` of `s` with scene models `models` (learnt from s) and the
-// parameters of s (asrParametersFrom) changed by `overrides`, every random draw from `seed` (the
-// loop's generator and, through robotSeed, the robot's). US uses `us_params`.
-// `callbacks.on_step` is ASR only.
+// The parameters a run uses: those of s (asrParametersFrom) changed by `overrides`.
+AsrParameters searchParameters(const Scenario& s, const SearchOverrides& overrides);
+
+// Runs `strategy` in constellation `c` of `s` with scene models `models` (learnt from s) and
+// searchParameters(s, overrides), every random draw from `seed` (the loop's generator and,
+// through robotSeed, the robot's), in `world` (buildRunWorld(s, c, meshes)). US uses
+// `us_params`. `callbacks.on_step` is ASR only.
+RunReport runSearch(const Scenario& s, const Constellation& c, const ism::SceneModelSet& models,
+                    Strategy strategy, std::uint64_t seed,
+                    std::shared_ptr<const RunWorld> world, MeshLibrary& meshes,
+                    const AsrCallbacks& callbacks = {}, const UninformedSearchParams& us_params = {},
+                    const SearchOverrides& overrides = {});
+// The same in a world built for the run alone.
 RunReport runSearch(const Scenario& s, const Constellation& c, const ism::SceneModelSet& models,
                     Strategy strategy, std::uint64_t seed, MeshLibrary& meshes,
                     const AsrCallbacks& callbacks = {}, const UninformedSearchParams& us_params = {},

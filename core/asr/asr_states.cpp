@@ -110,12 +110,13 @@ Outcome posePrediction(LoopContext& ctx) {
         }
       note << drawn.size() << " resampled instances";
     }
-    ctx.cloud = makePredictionCloud(predictions, ctx.models, ctx.scenario, ctx.report.found);
-    if (ctx.cloud.size() == 0) {
+    ctx.search.start(makePredictionCloud(predictions, ctx.models, ctx.scenario, ctx.report.found));
+    const nbv::PredictedPoses& cloud = ctx.search.cloud();
+    if (cloud.size() == 0) {
       ++skipped;
       continue;
     }
-    note << ": " << ctx.cloud.size() << " poses of " << ctx.cloud.lineCounts().objects.size()
+    note << ": " << cloud.size() << " poses of " << cloud.lineCounts().objects.size()
          << " objects; " << ctx.buffer.size() << " instances left";
     if (skipped > 0) note << " (" << skipped << " skipped: nothing left to predict)";
     ctx.detail = note.str();

@@ -48,6 +48,7 @@ LoopContext::LoopContext(RobotInterface& robot_, const Scenario& scenario_,
       predictors(makePredictors(models_, params_)),
       scene_types(typesOfScenes(predictors, models_)),
       view_index(params_.nbv),
+      nbv_parameters(std::make_shared<const nbv::NbvParameters>(params_.nbv)),
       rng(seed),
       log(robot_) {
   if (models.scenes.empty()) throw std::invalid_argument("ASR needs at least one scene model");

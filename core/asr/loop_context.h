@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/asr/asr_loop.h"
+#include "core/asr/object_search.h"
 #include "core/asr/scene_instance_buffer.h"
 #include "core/asr/transition_log.h"
 #include "core/asr/viewport_memory.h"
@@ -33,6 +34,7 @@ struct LoopContext {
   std::vector<ism::ShortestPathPredictor> predictors;  // one per scene, index = scene
   std::vector<std::string> scene_types;  // every type of every scene, sorted: the first search
   nbv::ViewIndex view_index;             // of params.nbv: built once, used by every NBV estimate
+  std::shared_ptr<const nbv::NbvParameters> nbv_parameters;  // params.nbv, shared by step records
 
   // ---- changing ----
   std::mt19937_64 rng;
@@ -41,13 +43,11 @@ struct LoopContext {
   std::vector<SceneSnapshot> scenes;   // best instance per scene, after the last recognition
   SceneInstanceBuffer buffer;
   ViewportMemory memory;
-  nbv::PredictedPoses cloud;           // OBJECT_SEARCH's poses with lines
-  int attempts_left = 0;
-  std::optional<nbv::NbvResult> nbv;   // the last NBV estimate
-  std::vector<std::string> nbv_types;  // its object set after filtering stored views
-  bool update_at_nbv = false;          // NBV_UPDATE_POINT_CLOUD retires lines at the NBV itself
+  ObjectSearch search;                 // the OBJECT_SEARCH sub-machine's own state
   std::vector<Eigen::Vector2d> path_W; // base positions: the start, then every reached one
-  std::optional<StepRecord> pending_step;  // recorded at a detection, sent after recognition
+  // Begun at NBV_CALCULATION, completed at SEARCH_DETECTION, sent after the recognition that
+  // follows it (flushStep), dropped when the move fails.
+  std::optional<StepRecord> pending_step;
   int steps = 0;
   std::string detail;                  // the current state's note for the log
 

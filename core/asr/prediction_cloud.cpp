@@ -47,7 +47,7 @@ std::vector<std::string> dropExhaustedObjects(nbv::PredictedPoses& cloud, double
   for (const auto& t : cloud.types()) kept.addType(t);
   for (const auto& p : cloud.poses()) {
     if (exhausted.count({cloud.types()[p.type].name, p.instance_id})) continue;
-    const std::size_t i = kept.addPose(p.type, p.instance_id, p.X_WO);
+    const std::size_t i = kept.addPose(p.type, p.instance_id, p.X_WB);
     for (std::size_t l = 0; l < p.active.size(); ++l)
       if (!p.active[l]) kept.setActive(i, l, false);
   }

@@ -34,12 +34,12 @@ int retireLinesSeenFrom(nbv::PredictedPoses& cloud, const Pose3& X_WP, const std
     const Eigen::Vector3d half = 0.5 * sizes.at(p.type);
     bool inside = true;
     for (int c = 0; c < 8 && inside; ++c) {
-      const Eigen::Vector3d corner_O((c & 1) ? half.x() : -half.x(), (c & 2) ? half.y() : -half.y(),
+      const Eigen::Vector3d corner_B((c & 1) ? half.x() : -half.x(), (c & 2) ? half.y() : -half.y(),
                                      (c & 4) ? half.z() : -half.z());
-      inside = frustum.contains(p.X_WO * corner_O, params.stereo_mode);
+      inside = frustum.contains(p.X_WB * corner_B, params.stereo_mode);
     }
     if (!inside) continue;
-    const Eigen::Vector3d x_p = p.X_WO.translation();
+    const Eigen::Vector3d x_p = p.X_WB.translation();
     const Eigen::Vector3d ref = params.line_reference == nbv::LineReference::Ray
                                     ? Eigen::Vector3d((camera - x_p).normalized())
                                     : minus_axis;

@@ -1,10 +1,12 @@
 #pragma once
-// Everything a picture of one NBV step needs (issue: snapshots of every NBV step), recorded by
-// the ASR loop after the detection at the step's view and handed to an observer. Plain data:
-// core fills it, sim/render draws it.
+// Everything a picture of one NBV step needs, recorded by the ASR loop after the detection at the
+// step's view and handed to an observer: core fills it, sim/render draws it and recomputes
+// nothing the loop knew. What does not change after recording (the run's NBV parameters, the
+// estimate, the cloud) is shared, so copying a record copies no cloud.
 
+#include <cstdint>
 #include <functional>
-#include <optional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,10 +35,17 @@ struct StepRecord {
   double wall_time_s = 0;
   RobotConfiguration before;           // configuration when the NBV was estimated
   CameraPoses cameras_before;          // the current view pair (drawn red)
-  std::optional<nbv::NbvResult> nbv;   // the estimate: best view (blue), iteration samples
-  std::vector<std::string> searched_types;  // the NBV's object set, by name
-  nbv::PredictedPoses predictions;     // the cloud (with active flags) the NBV was rated on;
-                                       // poses are bounding-box centres, X_WO * (0, 0, size.z/2)
+  // The run's NBV parameters: the sensor model "inside the NBV" is judged with, the map
+  // inflation the search used. One object per run.
+  std::shared_ptr<const nbv::NbvParameters> nbv_parameters;
+  std::shared_ptr<const nbv::NbvResult> nbv;  // the estimate: best view (blue), iteration samples
+  std::vector<std::string> searched_types;    // the NBV's object set, by name
+  // The cloud (with active flags) the NBV was rated on; its poses are bounding-box centres
+  // (nbv::PredictedPose::X_WB).
+  std::shared_ptr<const nbv::PredictedPoses> predictions;
+  // Per pose of `predictions`: 1 when its box centre lies inside the stereo frustum of the NBV's
+  // best view (nbv_parameters' stereo mode), as updateSet(V_N) would see it (Sec. VI-B).
+  std::vector<std::uint8_t> seen_from_nbv;
   RobotConfiguration reached;          // after moving
   CameraPoses cameras_reached;         // where the camera images are taken
   std::vector<Eigen::Vector2d> path_W; // base positions driven so far (x, y), m
@@ -46,5 +55,10 @@ struct StepRecord {
 };
 
 using StepObserver = std::function<void(const StepRecord&)>;
+
+// StepRecord::seen_from_nbv for `poses` and `nbv` (all 0 when the estimate found no view).
+std::vector<std::uint8_t> posesSeenFromNbv(const nbv::PredictedPoses& poses,
+                                           const nbv::NbvResult& nbv,
+                                           const nbv::NbvParameters& params);
 
 }  // namespace asr

@@ -19,7 +19,7 @@ std::optional<nbv::RatedView> aimAtPredictions(const nbv::NbvProblem& problem,
   for (const auto& pose : problem.poses.poses()) {
     if (std::find(best.types.begin(), best.types.end(), pose.type) == best.types.end()) continue;
     if (!pose.lines_W.empty() && pose.activeCount() == 0) continue;
-    const Eigen::Vector3d x = pose.X_WO.translation();
+    const Eigen::Vector3d x = pose.X_WB.translation();
     if (!view.contains(x, p.stereo_mode)) continue;
     sum += x;
     ++count;

@@ -255,7 +255,7 @@ RatedView rateView(const NbvProblem& pb, const Pose3& X_WP, double u_max) {
     if (!target[pose.type]) continue;
     if (!pose.lines_W.empty() && pose.activeCount() == 0) continue;
     has_pose[pose.type] = 1;
-    const Eigen::Vector3d x_p = pose.X_WO.translation();
+    const Eigen::Vector3d x_p = pose.X_WB.translation();
     if (!frustum.contains(x_p, p.stereo_mode)) continue;
     ++n[pose.type];
     u[pose.type] += poseUtility(camera, axis, x_p, pose.lines_W, pose.active, p);

@@ -44,7 +44,7 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
     if (!is_target[p.type]) continue;
     const bool seen_anywhere = p.lines_W.empty();
     if (!seen_anywhere && p.activeCount() == 0) continue;
-    Searchable f{p.X_WO.translation(), p.type, static_cast<int>(found_lines.size()), 0};
+    Searchable f{p.X_WB.translation(), p.type, static_cast<int>(found_lines.size()), 0};
     for (std::size_t k = 0; k < p.lines_W.size(); ++k)
       if (p.active[k]) found_lines.push_back(p.lines_W[k]);
     f.line_end = static_cast<int>(found_lines.size());

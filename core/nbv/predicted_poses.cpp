@@ -37,15 +37,15 @@ int PredictedPoses::typeIndex(const std::string& name) const {
   return -1;
 }
 
-std::size_t PredictedPoses::addPose(int type, const std::string& instance_id, const Pose3& X_WO) {
+std::size_t PredictedPoses::addPose(int type, const std::string& instance_id, const Pose3& X_WB) {
   if (type < 0 || type >= static_cast<int>(types_.size()))
     throw std::invalid_argument("unknown object type index " + std::to_string(type));
-  if (!isFinite(X_WO)) throw std::invalid_argument("predicted pose must be finite");
+  if (!isFinite(X_WB)) throw std::invalid_argument("predicted pose must be finite");
   PredictedPose p;
   p.type = type;
   p.instance_id = instance_id;
-  p.X_WO = X_WO;
-  for (const auto& n : types_[type].lines_O) p.lines_W.push_back(X_WO.linear() * n);
+  p.X_WB = X_WB;
+  for (const auto& n : types_[type].lines_O) p.lines_W.push_back(X_WB.linear() * n);
   p.active.assign(p.lines_W.size(), 1);
   poses_.push_back(std::move(p));
   return poses_.size() - 1;
@@ -97,7 +97,7 @@ UpdateReport PredictedPoses::updateSet(const Pose3& X_WP, const std::vector<int>
     if (!searched_types.empty() &&
         std::find(searched_types.begin(), searched_types.end(), p.type) == searched_types.end())
       continue;
-    const Eigen::Vector3d x_p = p.X_WO.translation();
+    const Eigen::Vector3d x_p = p.X_WB.translation();
     if (!frustum.contains(x_p, params.stereo_mode)) continue;
     const Eigen::Vector3d ref = params.line_reference == LineReference::Ray
                                     ? Eigen::Vector3d((camera - x_p).normalized())

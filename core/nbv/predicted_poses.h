@@ -23,8 +23,11 @@ struct PoseType {
 struct PredictedPose {
   int type = 0;                          // index into PredictedPoses::types()
   std::string instance_id;
-  Pose3 X_WO = Pose3::Identity();
-  std::vector<Eigen::Vector3d> lines_W;  // the type's lines rotated by X_WO
+  // The point the NBV rates and its frame B: the centre of the object's bounding box, turned as
+  // the object (so lines in the object frame are lines in B). Not the object's own pose, whose
+  // origin is at the bottom of the box (core/asr/prediction_cloud.h).
+  Pose3 X_WB = Pose3::Identity();
+  std::vector<Eigen::Vector3d> lines_W;  // the type's lines rotated by X_WB
   std::vector<std::uint8_t> active;      // 1 = still searchable along lines_W[i]
 
   int activeCount() const;
@@ -53,7 +56,7 @@ class PredictedPoses {
   // Adds a pose of type `type` (an index from addType) with all lines active. A type without
   // lines is seen from everywhere (docs/scenario-format.md): un = 1 and updateSet never retires
   // it. Throws std::invalid_argument for an unknown type or a non-finite pose.
-  std::size_t addPose(int type, const std::string& instance_id, const Pose3& X_WO);
+  std::size_t addPose(int type, const std::string& instance_id, const Pose3& X_WB);
 
   const std::vector<PoseType>& types() const { return types_; }
   // Index of a type by name, or -1.

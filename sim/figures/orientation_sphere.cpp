@@ -45,16 +45,15 @@ Vertices greatCircle(const Eigen::Vector3d& c, const Eigen::Vector3d& u, const E
 
 }  // namespace
 
-nbv::NbvProblem stepProblem(const StepScene& scene, const StepRecord& step,
-                            const OccupancyGrid& map) {
+nbv::NbvProblem stepProblem(const StepRecord& step, const OccupancyGrid& map) {
   nbv::NbvProblem problem;
   // Every type of the cloud is a target, as in NBV_CALCULATION: the object set the NBV chose
   // (step.searched_types) is the estimate's outcome, and an early iteration's best view may
   // hold other types.
-  problem.poses = step.predictions;
+  problem.poses = *step.predictions;
   problem.current = step.before;
   problem.map = map;
-  problem.params = scene.nbv;
+  problem.params = *step.nbv_parameters;
   return problem;
 }
 
@@ -91,9 +90,9 @@ Image renderOrientationSphere(Renderer& r, SceneMeshes& m, const StepScene& scen
   drawRobot(r, m, s, first.best.configuration, std::nullopt);
 
   std::vector<MeshInstance> predictions;
-  for (const nbv::PredictedPose& pose : step.predictions.poses()) {
-    const ObjectType* type = s.findType(step.predictions.types()[pose.type].name);
-    predictions.push_back({pose.X_WO, type != nullptr ? type->color : style::kPath,
+  for (const nbv::PredictedPose& pose : step.predictions->poses()) {
+    const ObjectType* type = s.findType(step.predictions->types()[pose.type].name);
+    predictions.push_back({pose.X_WB, type != nullptr ? type->color : style::kPath,
                            Eigen::Vector3d::Constant(kPredictionSize)});
   }
   if (!predictions.empty()) r.drawMeshInstances(m.unitBox(), predictions);

@@ -20,9 +20,8 @@
 namespace asr::sim {
 
 // The NBV problem the step was estimated on, rebuilt from its record: its predicted poses (all
-// of their types targets), the configuration before and `map`.
-nbv::NbvProblem stepProblem(const StepScene& scene, const StepRecord& step,
-                            const OccupancyGrid& map);
+// of their types targets), the configuration before, the run's NBV parameters and `map`.
+nbv::NbvProblem stepProblem(const StepRecord& step, const OccupancyGrid& map);
 
 struct RatedOrientation {
   Eigen::Vector3d axis;  // unit view direction

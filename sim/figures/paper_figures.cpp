@@ -43,17 +43,15 @@ struct ScenarioFigures {
       : scenario(loadCheckedScenario(path, library)),
         models(learnScenarioSceneModels(scenario)),
         renderer(width, height),
-        meshes(renderer, library),
-        nbv(nbv::nbvParametersFrom(scenario.parameters.nbv, scenario.robot)) {}
+        meshes(renderer, library) {}
 
-  StepScene scene(const Constellation& c) const { return StepScene{scenario, c, nbv}; }
+  StepScene scene(const Constellation& c) const { return StepScene{scenario, c}; }
 
   MeshLibrary library;
   Scenario scenario;
   ism::SceneModelSet models;
   Renderer renderer;
   SceneMeshes meshes;
-  nbv::NbvParameters nbv;
 };
 
 struct Context {
@@ -110,7 +108,8 @@ StepRecord resultRecord(const RecordedRun& run) {
   r.before = r.reached;
   r.cameras_before = r.cameras_reached;
   r.nbv.reset();
-  r.predictions = nbv::PredictedPoses();
+  r.predictions = std::make_shared<const nbv::PredictedPoses>();
+  r.seen_from_nbv.clear();
   r.detected = r.found;
   return r;
 }
@@ -162,31 +161,31 @@ Figure fig4(Context& ctx) {
     throw std::runtime_error("C2 constellation 3: the first NBV estimation found no view");
   }
   const OccupancyGrid map = robotFloorMap(f.scenario, *run.constellation, f.library);
-  const TopView top(f.renderer, map, scene.nbv.robot_radius);
+  const nbv::NbvParameters& params = *step.nbv_parameters;  // the run's
+  const TopView top(f.renderer, map, params.robot_radius);
   const OverviewView base = defaultOverviewView(f.scenario);
 
   const nbv::IterationStep& first = step.nbv->steps.front();
   const std::vector<RatedOrientation> rated = rateOrientations(
-      stepProblem(scene, step, map), first.best.X_WP.translation().head<2>(), first.u_max);
+      stepProblem(step, map), first.best.X_WP.translation().head<2>(), first.u_max);
   int useful = 0;
   for (const RatedOrientation& o : rated) useful += o.utility > 0 ? 1 : 0;
 
   // Panel 3 looks closely at the NBV: its view pair, the robot there and the predictions inside.
   std::vector<Eigen::Vector3d> detail;
   const auto addFrustum = [&](const Pose3& X_WC) {
-    for (const Eigen::Vector3d& c : Frustum(X_WC, scene.nbv.frustum).corners()) detail.push_back(c);
+    for (const Eigen::Vector3d& c : Frustum(X_WC, params.frustum).corners()) detail.push_back(c);
   };
   const RobotConfiguration& at = step.nbv->best.configuration;
   detail.emplace_back(at.x, at.y, 0.0);
-  const std::optional<StereoFrustum> nbv = nbvStereoFrustum(scene, step);
+  const std::optional<StereoFrustum> nbv = nbvStereoFrustum(step);
   addFrustum(nbv->left().pose());
   addFrustum(nbv->right().pose());
   int inside = 0;
-  for (const nbv::PredictedPose& p : step.predictions.poses()) {
-    if (nbv->contains(p.X_WO.translation(), scene.nbv.stereo_mode)) {
-      detail.push_back(p.X_WO.translation());
-      ++inside;
-    }
+  for (std::size_t k = 0; k < step.predictions->size(); ++k) {
+    if (step.seen_from_nbv[k] == 0) continue;
+    detail.push_back(step.predictions->poses()[k].X_WB.translation());
+    ++inside;
   }
 
   Figure fig{"fig4", {}, {}};
@@ -215,12 +214,12 @@ Figure fig4(Context& ctx) {
             "the camera pivot, coloured by the reward of that view (pale yellow low, dark red "
             "the best; grey: no utility, %zu of them), the chosen orientation as a blue arrow; "
             "predicted poses as small cubes in their object's colour.\n",
-            rated.size(), scene.nbv.sphere_samples, rated.size() - useful) +
+            rated.size(), params.sphere_samples, rated.size() - useful) +
       textf("3: the NBV in detail: current view pair in red, the NBV's in blue (translucent "
             "frustums), predicted poses as half-size models, in their colour inside the NBV "
             "(%d of %zu) and grey outside, active lines of sight in yellow. Searched: %s; "
             "utility %.3f, reward %.3f.\n",
-            inside, step.predictions.size(), joined(step.searched_types).c_str(), v.utility,
+            inside, step.predictions->size(), joined(step.searched_types).c_str(), v.utility,
             v.reward) +
       "Run: " + runSummary(run) + ".\n";
   return fig;
@@ -255,7 +254,7 @@ Figure fig5(Context& ctx) {
     throw std::runtime_error("C2 constellation 3: no NBV estimation ran an iteration");
   }
   const OccupancyGrid map = robotFloorMap(f.scenario, *run.constellation, f.library);
-  const TopView top(f.renderer, map, scene.nbv.robot_radius);
+  const TopView top(f.renderer, map, step.nbv_parameters->robot_radius);
 
   std::vector<FigurePanel> panels;
   std::string lines;
@@ -264,9 +263,11 @@ Figure fig5(Context& ctx) {
     const nbv::IterationStep& it = iterations[k];
     // The record with iterations 0..k only, the earlier ones without their positions (their
     // best views stay), zoomed to iteration k's positions.
+    auto first_iterations = std::make_shared<nbv::NbvResult>(*step.nbv);
+    first_iterations->steps.resize(k + 1);
+    for (std::size_t j = 0; j < k; ++j) first_iterations->steps[j].positions.clear();
     StepRecord upto = step;
-    upto.nbv->steps.resize(k + 1);
-    for (std::size_t j = 0; j < k; ++j) upto.nbv->steps[j].positions.clear();
+    upto.nbv = std::move(first_iterations);
     std::optional<Eigen::AlignedBox2d> region;  // iteration 0 covers the whole map
     if (k > 0) region = zoomRegion(it);
     panels.push_back({top.render(f.renderer, f.meshes, scene, upto, ctx.width, ctx.height, region,

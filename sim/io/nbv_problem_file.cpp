@@ -381,8 +381,8 @@ std::string nbvProblemYaml(const NbvProblem& pb) {
   }
   out << YAML::Key << "poses" << YAML::Value << YAML::BeginSeq;
   for (const auto& pose : pb.poses.poses()) {
-    const Eigen::Vector3d x = pose.X_WO.translation();
-    const Eigen::Quaterniond q(pose.X_WO.linear());
+    const Eigen::Vector3d x = pose.X_WB.translation();
+    const Eigen::Quaterniond q(pose.X_WB.linear());
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value
         << pb.poses.types()[pose.type].name << YAML::Key << "id" << YAML::Value
         << YAML::DoubleQuoted << pose.instance_id << YAML::Key << "position" << YAML::Value;

@@ -17,7 +17,7 @@ int cameraImageHeight(const FrustumParams& f, int width) {
 Image renderCameraView(Renderer& r, SceneMeshes& m, const StepScene& scene, const Pose3& X_WC,
                        const std::vector<Detection>& detections, int frame_width,
                        int frame_height) {
-  const FrustumParams& f = scene.nbv.frustum;
+  const FrustumParams& f = scene.scenario.robot.frustum;
   // The frame's own aspect, so a frame that does not match the frustum is not distorted. One
   // sample per pixel, as a camera's sensor takes: MSAA would cost 2.4x the frame.
   const double aspect = static_cast<double>(frame_width) / frame_height;

@@ -1,7 +1,7 @@
 #pragma once
-// The floor map of a constellation as the simulated robot rasterises it (sim/robot/
-// simulated_robot.cpp: the band from 2 cm to the PTU's height, the scenario's grid resolution),
-// for the top views of runs whose robot lives inside sim::runSearch.
+// The floor map of a constellation as the simulated robot rasterises it (sim/robot/run_world.h),
+// for pictures of runs whose world is not at hand (paper figures, benchmarks). A run that has
+// its RunWorld uses RunWorld::floor instead of building the collision world again.
 
 #include "core/geometry/occupancy_grid.h"
 #include "core/scenario/scenario.h"

@@ -30,7 +30,7 @@ nbv::PredictedPoses withoutFound(const nbv::PredictedPoses& poses,
       return d.type == type && d.id == p.instance_id;
     });
     if (is_found) continue;
-    const std::size_t i = kept.addPose(p.type, p.instance_id, p.X_WO);
+    const std::size_t i = kept.addPose(p.type, p.instance_id, p.X_WB);
     for (std::size_t l = 0; l < p.active.size(); ++l) kept.setActive(i, l, p.active[l] != 0);
   }
   return kept;
@@ -66,7 +66,9 @@ std::vector<StepRecord> sampleSearch(const Scenario& s, const Constellation& c,
                                      const OccupancyGrid& map, const SampleSearchSpec& spec,
                                      std::uint64_t seed) {
   std::mt19937_64 rng(seed);
-  const nbv::NbvParameters params = nbv::nbvParametersFrom(s.parameters.nbv, s.robot);
+  const auto shared_params =
+      std::make_shared<const nbv::NbvParameters>(nbv::nbvParametersFrom(s.parameters.nbv, s.robot));
+  const nbv::NbvParameters& params = *shared_params;
   const nbv::ViewIndex index(params);  // one sensor set-up for every step
   nbv::PredictedPoses poses;
   for (const PlacedObject& placed : c.objects) {
@@ -82,9 +84,11 @@ std::vector<StepRecord> sampleSearch(const Scenario& s, const Constellation& c,
       const Eigen::Vector3d offset(uniform(rng, -spec.position_jitter, spec.position_jitter),
                                    uniform(rng, -spec.position_jitter, spec.position_jitter), 0);
       const Pose3 jitter = makePlanarPose(0, 0, uniform(rng, -spec.yaw_jitter, spec.yaw_jitter));
-      Pose3 X_WO = placed.X_WO * jitter;
-      X_WO.translation() += offset;
-      poses.addPose(type, placed.id, X_WO);
+      // Made-up box centres: the jittered object origins (pictures only, nothing rates them
+      // against the true boxes).
+      Pose3 X_WB = placed.X_WO * jitter;
+      X_WB.translation() += offset;
+      poses.addPose(type, placed.id, X_WB);
     }
   }
 
@@ -112,7 +116,9 @@ std::vector<StepRecord> sampleSearch(const Scenario& s, const Constellation& c,
     r.state = "NEXT_BEST_VIEW";
     r.before = current;
     r.cameras_before = cameraPoses(s.robot.mount, current);
-    r.predictions = poses;
+    r.nbv_parameters = shared_params;
+    r.predictions = std::make_shared<const nbv::PredictedPoses>(poses);
+    r.seen_from_nbv = posesSeenFromNbv(poses, result, params);
     for (int t : result.best.types) r.searched_types.push_back(poses.types()[t].name);
     r.reached = result.best.configuration;
     r.cameras_reached = cameraPoses(s.robot.mount, r.reached);
@@ -135,7 +141,7 @@ std::vector<StepRecord> sampleSearch(const Scenario& s, const Constellation& c,
     for (int t : result.best.types) time += poses.types()[t].detection_runtime_s;
     r.sim_time_s = time;
     r.scenes = sceneSnapshots(s, c, found);
-    r.nbv = std::move(result);
+    r.nbv = std::make_shared<const nbv::NbvResult>(std::move(result));
 
     poses.updateSet(r.cameras_reached.X_WP, r.nbv->best.types, params);
     poses = withoutFound(poses, found);

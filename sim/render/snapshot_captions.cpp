@@ -1,10 +1,11 @@
 #include "sim/render/printf_format.h"
 #include "sim/render/snapshot_captions.h"
 
+#include <algorithm>
+#include <cstdint>
 
 #include "core/geometry/angles.h"
 #include "sim/render/snapshot_style.h"
-#include "sim/render/step_overview.h"
 
 namespace asr::sim {
 namespace {
@@ -62,7 +63,7 @@ Rgba8 swatch(const Rgba& c) { return toRgba8(c); }
 
 }  // namespace
 
-std::vector<TextLine> overviewCaption(const StepScene& scene, const StepRecord& step) {
+std::vector<TextLine> overviewCaption(const StepRecord& step) {
   std::vector<TextLine> lines = header(step, "overview");
   append(lines, wrapped("searched", step.searched_types, "-"));
   if (step.nbv && step.nbv->found) {
@@ -77,15 +78,11 @@ std::vector<TextLine> overviewCaption(const StepScene& scene, const StepRecord& 
   } else {
     lines.emplace_back(step.nbv ? "NBV: no view with any utility" : "NBV: not estimated");
   }
-  int inside = 0;
-  if (const auto nbv = nbvStereoFrustum(scene, step)) {
-    for (const auto& p : step.predictions.poses()) {
-      inside += nbv->contains(p.X_WO.translation(), scene.nbv.stereo_mode) ? 1 : 0;
-    }
-  }
-  lines.emplace_back(textf("predicted poses %zu, %d in the NBV", step.predictions.size(),
+  const int inside = static_cast<int>(
+      std::count(step.seen_from_nbv.begin(), step.seen_from_nbv.end(), std::uint8_t{1}));
+  lines.emplace_back(textf("predicted poses %zu, %d in the NBV", step.predictions->size(),
                            inside));
-  lines.emplace_back(textf("active lines of sight %d", step.predictions.lineCounts().active));
+  lines.emplace_back(textf("active lines of sight %d", step.predictions->lineCounts().active));
   append(lines, wrapped("detected", names(step.detected), "nothing"));
   lines.emplace_back(textf("found so far %zu", step.found.size()));
   for (const SceneSnapshot& s : step.scenes) {

@@ -6,12 +6,11 @@
 #include <vector>
 
 #include "core/asr/step_record.h"
-#include "sim/render/step_scene.h"
 #include "sim/render/text_overlay.h"
 
 namespace asr::sim {
 
-std::vector<TextLine> overviewCaption(const StepScene& scene, const StepRecord& step);
+std::vector<TextLine> overviewCaption(const StepRecord& step);
 std::vector<TextLine> overviewLegend();
 
 std::vector<TextLine> topViewCaption(const StepRecord& step);

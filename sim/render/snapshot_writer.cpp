@@ -61,14 +61,15 @@ std::string captionText(const std::vector<TextLine>& lines) {
 }
 
 SnapshotWriter::SnapshotWriter(const Scenario& scenario, const Constellation& constellation,
-                               MeshLibrary& meshes, const OccupancyGrid& map, std::string out_dir)
-    : scene_{scenario, constellation, nbv::nbvParametersFrom(scenario.parameters.nbv, scenario.robot)},
+                               MeshLibrary& meshes, const OccupancyGrid& map,
+                               const nbv::NbvParameters& run_nbv, std::string out_dir)
+    : scene_{scenario, constellation},
       renderer_(std::max(scenario.parameters.render.width, scenario.parameters.render.camera_width),
                 std::max(scenario.parameters.render.height,
                          cameraImageHeight(scenario.robot.frustum,
                                            scenario.parameters.render.camera_width))),
       meshes_(renderer_, meshes),
-      top_(renderer_, map, scene_.nbv.robot_radius),
+      top_(renderer_, map, run_nbv.robot_radius),
       view_(defaultOverviewView(scenario)),
       camera_width_(scenario.parameters.render.camera_width),
       camera_height_(cameraImageHeight(scenario.robot.frustum, camera_width_)),
@@ -95,7 +96,7 @@ StepImages SnapshotWriter::renderPictures(const StepRecord& step) {
 
 void SnapshotWriter::addCaptions(StepImages& images, const StepRecord& step) const {
   const int column = captionColumnWidth(scene_.scenario.parameters.render.width);
-  images.overview = withCaptionColumn(images.overview, column, overviewCaption(scene_, step),
+  images.overview = withCaptionColumn(images.overview, column, overviewCaption(step),
                                       overviewLegend());
   images.top = withCaptionColumn(images.top, column, topViewCaption(step), topViewLegend(step));
   images.left = withCaptionStrip(images.left, cameraCaption(step, "left"));
@@ -155,7 +156,7 @@ std::vector<std::string> SnapshotWriter::writeStep(const StepRecord& step) {
     std::filesystem::create_directories(dir);
     const Image* files[] = {&images->overview, &images->top, &images->left, &images->right};
     for (int i = 0; i < 4; ++i) writePng(*files[i], paths[i]);
-    writeFileAtomically(paths[4], captionText(overviewCaption(scene_, step)));
+    writeFileAtomically(paths[4], captionText(overviewCaption(step)));
   });
   return paths;
 }

@@ -58,9 +58,12 @@ class SnapshotWriter {
  public:
   // Sizes and the overview camera come from scenario.parameters.render. The scenario, the
   // constellation and the mesh library must outlive the writer; the map is copied into GPU
-  // buffers here. Throws std::runtime_error if no GL context can be made.
+  // buffers here, inflated by the run's NBV robot_radius as the NBV search inflates it
+  // (`run_nbv`, the parameters every step record of the run carries). Throws
+  // std::runtime_error if no GL context can be made.
   SnapshotWriter(const Scenario& scenario, const Constellation& constellation,
-                 MeshLibrary& meshes, const OccupancyGrid& map, std::string out_dir);
+                 MeshLibrary& meshes, const OccupancyGrid& map,
+                 const nbv::NbvParameters& run_nbv, std::string out_dir);
 
   // The four captioned pictures of a step, without writing anything. Overviews are framed by
   // render.overview_framing ("step": stepOverviewView; "room": overviewView() as it is).

@@ -25,24 +25,26 @@ Rgba greyed(const Rgba& c) {
 }
 
 void drawPredictions(Renderer& r, SceneMeshes& m, const StepScene& scene,
-                     const StepRecord& step, const std::optional<StereoFrustum>& nbv) {
-  const auto& types = step.predictions.types();
+                     const StepRecord& step) {
+  const auto& types = step.predictions->types();
   std::map<MeshId, std::vector<MeshInstance>> batches;
   Vertices lines;
-  for (const nbv::PredictedPose& pose : step.predictions.poses()) {
+  for (std::size_t k = 0; k < step.predictions->size(); ++k) {
+    const nbv::PredictedPose& pose = step.predictions->poses()[k];
     const ObjectType* type = scene.scenario.findType(types[pose.type].name);
-    const Eigen::Vector3d p = pose.X_WO.translation();
+    const Eigen::Vector3d p = pose.X_WB.translation();
     for (std::size_t i = 0; i < pose.lines_W.size(); ++i) {
       if (pose.active[i]) lines.insert(lines.end(), {p, p + kLineOfSightLength * pose.lines_W[i]});
     }
     if (type == nullptr) continue;
     const SceneMeshes::Drawable d = m.objectType(*type);
-    // Scaling about the object origin: X_WO * S * X_OM = X_WO * (R_OM, s t_OM) * S.
+    // The model is drawn with its origin at the box centre, shrunk about it:
+    // X_WB * S * X_OM = X_WB * (R_OM, s t_OM) * S.
     Pose3 X_OM = d.X_OM;
     X_OM.translation() *= kPredictionScale;
-    const bool inside = nbv && nbv->contains(p, scene.nbv.stereo_mode);
+    const bool inside = step.seen_from_nbv.at(k) != 0;
     batches[d.mesh].push_back(
-        {pose.X_WO * X_OM, inside ? type->color : greyed(type->color), kPredictionScale * d.scale});
+        {pose.X_WB * X_OM, inside ? type->color : greyed(type->color), kPredictionScale * d.scale});
   }
   for (const auto& [mesh, instances] : batches) r.drawMeshInstances(mesh, instances);
   r.drawLines(lines, style::kLineOfSight, 1.0f);
@@ -83,9 +85,10 @@ Vertices detectionBoxes(SceneMeshes& m, const Scenario& s, const std::vector<Det
   return edges;
 }
 
-std::optional<StereoFrustum> nbvStereoFrustum(const StepScene& scene, const StepRecord& step) {
+std::optional<StereoFrustum> nbvStereoFrustum(const StepRecord& step) {
   if (!step.nbv || !step.nbv->found) return std::nullopt;
-  return StereoFrustum(step.nbv->best.X_WP, scene.nbv.stereo_baseline, scene.nbv.frustum);
+  return StereoFrustum(step.nbv->best.X_WP, step.nbv_parameters->stereo_baseline,
+                       step.nbv_parameters->frustum);
 }
 
 void drawViewPair(Renderer& r, const Pose3& X_WL, const Pose3& X_WR, const FrustumParams& frustum,
@@ -106,18 +109,18 @@ OverviewView stepOverviewView(const StepScene& scene, const StepRecord& step,
     content.extend(Eigen::Vector3d(c.x, c.y, robot_height));
   };
   const auto addFrustum = [&](const Pose3& X_WC) {
-    for (const Eigen::Vector3d& corner : Frustum(X_WC, scene.nbv.frustum).corners())
+    for (const Eigen::Vector3d& corner : Frustum(X_WC, step.nbv_parameters->frustum).corners())
       content.extend(corner);
   };
   addRobot(step.before);
   addFrustum(step.cameras_before.X_WL);
   addFrustum(step.cameras_before.X_WRc);
-  if (const auto nbv = nbvStereoFrustum(scene, step)) {
+  if (const auto nbv = nbvStereoFrustum(step)) {
     addRobot(step.nbv->best.configuration);
     addFrustum(nbv->left().pose());
     addFrustum(nbv->right().pose());
   }
-  for (const auto& p : step.predictions.poses()) content.extend(p.X_WO.translation());
+  for (const auto& p : step.predictions->poses()) content.extend(p.X_WB.translation());
   for (const Detection& d : step.detected) content.extend(d.X_WO.translation());
 
   // The bounding sphere of the content fits the narrower of the two fields of view.
@@ -152,14 +155,15 @@ Image renderStepOverview(Renderer& r, SceneMeshes& m, const StepScene& scene,
   drawWorld(r, m, s, scene.constellation);
   if (reference != nullptr) drawGhostObjects(r, m, s, *reference, style::kGhost);
   drawRobot(r, m, s, step.before, std::nullopt);
-  const std::optional<StereoFrustum> nbv = nbvStereoFrustum(scene, step);
-  drawPredictions(r, m, scene, step, nbv);
+  const std::optional<StereoFrustum> nbv = nbvStereoFrustum(step);
+  drawPredictions(r, m, scene, step);
   r.drawLines(detectionBoxes(m, s, step.detected, kDetectionMargin), style::kDetected, 2.5f);
   drawSceneRelations(r, m, step.scenes);
-  drawViewPair(r, step.cameras_before.X_WL, step.cameras_before.X_WRc, scene.nbv.frustum,
+  const FrustumParams& frustum = step.nbv_parameters->frustum;
+  drawViewPair(r, step.cameras_before.X_WL, step.cameras_before.X_WRc, frustum,
                style::kCurrentView);
   if (nbv) {
-    drawViewPair(r, nbv->left().pose(), nbv->right().pose(), scene.nbv.frustum,
+    drawViewPair(r, nbv->left().pose(), nbv->right().pose(), frustum,
                  style::kNextBestView);
     Vertices footprint;
     const RobotConfiguration& goal = step.nbv->best.configuration;

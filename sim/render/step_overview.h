@@ -50,7 +50,8 @@ std::vector<Eigen::Vector3d> detectionBoxes(SceneMeshes& meshes, const Scenario&
                                             const std::vector<Detection>& detections,
                                             double margin);
 
-// The NBV's stereo frustum, or nothing when the step has no NBV or it found no view.
-std::optional<StereoFrustum> nbvStereoFrustum(const StepScene& scene, const StepRecord& step);
+// The NBV's stereo frustum (the step's NBV parameters), or nothing when the step has no NBV or it
+// found no view.
+std::optional<StereoFrustum> nbvStereoFrustum(const StepRecord& step);
 
 }  // namespace asr::sim

@@ -1,9 +1,8 @@
 #pragma once
 // What every picture of an NBV step shares and what does not change during a run: the
-// scenario, the constellation's true objects, and the NBV's sensor model (stereo baseline,
-// frustum, stereo mode), so "inside the NBV" means what it means to the NBV search.
+// scenario and the constellation's true objects. What the NBV search used (its parameters,
+// which predictions its view sees) comes with each step (core/asr/step_record.h).
 
-#include "core/nbv/nbv_parameters.h"
 #include "core/scenario/scenario.h"
 
 namespace asr::sim {
@@ -11,7 +10,6 @@ namespace asr::sim {
 struct StepScene {
   const Scenario& scenario;
   const Constellation& constellation;
-  nbv::NbvParameters nbv;  // nbvParametersFrom(scenario.parameters.nbv, scenario.robot)
 };
 
 }  // namespace asr::sim

@@ -94,15 +94,15 @@ void drawRobotFootprint(Renderer& r, const RobotConfiguration& c, double radius,
 }
 
 void drawPredictionDots(Renderer& r, const StepScene& scene, const StepRecord& step) {
-  const std::optional<StereoFrustum> nbv = nbvStereoFrustum(scene, step);
   std::map<std::pair<int, bool>, Vertices> dots;  // (type, inside the NBV)
-  for (const nbv::PredictedPose& pose : step.predictions.poses()) {
-    const Eigen::Vector3d p = pose.X_WO.translation();
-    const bool inside = nbv && nbv->contains(p, scene.nbv.stereo_mode);
+  for (std::size_t k = 0; k < step.predictions->size(); ++k) {
+    const nbv::PredictedPose& pose = step.predictions->poses()[k];
+    const Eigen::Vector3d p = pose.X_WB.translation();
+    const bool inside = step.seen_from_nbv.at(k) != 0;
     appendDisc(dots[{pose.type, inside}], p.head<2>(), kPredictionDot, kLayerPredictions, 6);
   }
   for (const auto& [key, triangles] : dots) {
-    const ObjectType* type = scene.scenario.findType(step.predictions.types()[key.first].name);
+    const ObjectType* type = scene.scenario.findType(step.predictions->types()[key.first].name);
     Rgba color = type != nullptr ? type->color : style::kPath;
     if (!key.second) color = style::withAlpha(color, 0.45f);
     r.drawTriangles(triangles, color);
@@ -181,10 +181,11 @@ Image TopView::render(Renderer& r, SceneMeshes& m, const StepScene& scene,
     r.drawMesh(d.mesh, placed.X_WO * d.X_OM, type->color, d.scale);
   }
   drawPredictionDots(r, scene, step);
-  drawPairFootprint(r, step.cameras_before.X_WL, step.cameras_before.X_WRc, scene.nbv.frustum,
+  const FrustumParams& frustum = step.nbv_parameters->frustum;
+  drawPairFootprint(r, step.cameras_before.X_WL, step.cameras_before.X_WRc, frustum,
                     style::kCurrentView);
-  if (const auto nbv = nbvStereoFrustum(scene, step)) {
-    drawPairFootprint(r, nbv->left().pose(), nbv->right().pose(), scene.nbv.frustum,
+  if (const auto nbv = nbvStereoFrustum(step)) {
+    drawPairFootprint(r, nbv->left().pose(), nbv->right().pose(), frustum,
                       style::kNextBestView);
   }
   Vertices path;

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "core/geometry/angles.h"
 #include "sim/detection/detection_noise.h"
-#include "sim/navigation/occupancy_rasterizer.h"
 #include "sim/navigation/path_follower.h"
 #include "sim/robot/ptu_pose_correction.h"
 
@@ -53,16 +53,19 @@ std::string formatXY(double x, double y) {
 
 SimulatedRobot::SimulatedRobot(const Scenario& scenario, const Constellation& constellation,
                                MeshLibrary& meshes, std::uint64_t seed)
+    : SimulatedRobot(scenario, constellation, buildRunWorld(scenario, constellation, meshes),
+                     meshes, seed) {}
+
+SimulatedRobot::SimulatedRobot(const Scenario& scenario, const Constellation& constellation,
+                               std::shared_ptr<const RunWorld> world, MeshLibrary& meshes,
+                               std::uint64_t seed)
     : scenario_(scenario),
       constellation_(constellation),
       rng_(seed),
-      world_(scenario_, constellation_, meshes),
+      world_(std::move(world)),
       body_height_(scenario_.robot.mount.ptu_position_R.z()),
-      grid_(rasterizeFloor(world_, scenario_.world.room_size.head<2>(),
-                           scenario_.simulation.navigation.grid_resolution_m,
-                           FloorBand{0.02, body_height_})),
-      planner_(grid_, plannerOptions(scenario_)),
-      detector_(scenario_, constellation_, world_, meshes),
+      planner_(world_->floor, plannerOptions(scenario_)),
+      detector_(scenario_, constellation_, *world_->collision, meshes),
       base_(scenario_.robot, BaseState{constellation_.robot_start.x, constellation_.robot_start.y,
                                        constellation_.robot_start.heading}),
       ptu_(scenario_.robot.ptu,
@@ -86,12 +89,12 @@ CameraPoses SimulatedRobot::cameraPoses() const {
 }
 
 bool SimulatedRobot::bodyCollides(double x, double y) const {
-  return world_.cylinderCollides(x, y, robot().radius, body_height_);
+  return world_->collision->cylinderCollides(x, y, robot().radius, body_height_);
 }
 
 LaserScan SimulatedRobot::laserScan() const {
   const BaseState& b = base_.state();
-  return simulateLaserScan(world_, b.x, b.y, b.heading, scenario_.simulation.laser);
+  return simulateLaserScan(*world_->collision, b.x, b.y, b.heading, scenario_.simulation.laser);
 }
 
 void SimulatedRobot::applyPositioningNoise() {

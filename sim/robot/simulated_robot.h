@@ -7,6 +7,7 @@
 // scenario, constellation and seed give the same trajectory and detections.
 
 #include <cstdint>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -23,20 +24,25 @@
 #include "sim/physics/collision_world.h"
 #include "sim/robot/diff_drive_base.h"
 #include "sim/robot/pan_tilt_unit.h"
+#include "sim/robot/run_world.h"
 
 namespace asr::sim {
 
 class SimulatedRobot : public RobotInterface {
  public:
-  // Copies the scenario and the constellation (a temporary is fine). Starts at the
-  // constellation's robot_start. Throws std::invalid_argument when the start pose collides or a
-  // parameter is invalid, MeshLoadError when a mesh cannot be loaded.
+  // Copies the scenario and the constellation (a temporary is fine) and works in `world`, the
+  // constellation's (buildRunWorld), which it shares. Starts at the constellation's robot_start.
+  // Throws std::invalid_argument when the start pose collides or a parameter is invalid,
+  // MeshLoadError when a mesh cannot be loaded.
+  SimulatedRobot(const Scenario& scenario, const Constellation& constellation,
+                 std::shared_ptr<const RunWorld> world, MeshLibrary& meshes, std::uint64_t seed);
+  // The same in a world of its own (buildRunWorld(scenario, constellation, meshes)).
   SimulatedRobot(const Scenario& scenario, const Constellation& constellation,
                  MeshLibrary& meshes, std::uint64_t seed);
 
   RobotConfiguration configuration() const override;
   CameraPoses cameraPoses() const override;
-  const OccupancyGrid& occupancyGrid() const override { return grid_; }
+  const OccupancyGrid& occupancyGrid() const override { return world_->floor; }
   double time() const override { return clock_.now(); }
   MoveResult moveTo(const RobotConfiguration& goal) override;
   // Throws std::invalid_argument for a type the scenario does not declare.
@@ -47,7 +53,7 @@ class SimulatedRobot : public RobotInterface {
   const std::vector<Eigen::Vector2d>& lastPlannedPath() const { return last_plan_; }
   LaserScan laserScan() const;
   const std::vector<PlacedObject>& trueObjects() const { return constellation_.objects; }
-  const CollisionWorld& collisionWorld() const { return world_; }
+  const CollisionWorld& collisionWorld() const { return *world_->collision; }
   const ObjectDetector& detector() const { return detector_; }
   const AStarPlanner& planner() const { return planner_; }
   const SimClock& clock() const { return clock_; }
@@ -65,9 +71,8 @@ class SimulatedRobot : public RobotInterface {
   Scenario scenario_;
   Constellation constellation_;
   std::mt19937_64 rng_;
-  CollisionWorld world_;
+  std::shared_ptr<const RunWorld> world_;
   double body_height_;
-  OccupancyGrid grid_;
   AStarPlanner planner_;
   ObjectDetector detector_;
   DiffDriveBase base_;

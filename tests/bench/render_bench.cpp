@@ -144,17 +144,16 @@ void renderStepOverviewLoop(benchmark::State& state, const Scenario& scenario,
   const int column = captionColumnWidth(kWidth);
   Renderer renderer(kWidth, kHeight);
   SceneMeshes meshes(renderer, mesh_library);
-  const StepScene scene{scenario, constellation,
-                        nbv::nbvParametersFrom(scenario.parameters.nbv, scenario.robot)};
+  const StepScene scene{scenario, constellation};
   const OverviewView view = stepOverviewView(scene, step, defaultOverviewView(scenario),
                                              static_cast<double>(kWidth - column) / kHeight);
   for (auto _ : state) {
     const Image picture =
         renderStepOverview(renderer, meshes, scene, step, view, kWidth - column, kHeight);
     benchmark::DoNotOptimize(
-        withCaptionColumn(picture, column, overviewCaption(scene, step), overviewLegend()));
+        withCaptionColumn(picture, column, overviewCaption(step), overviewLegend()));
   }
-  state.counters["poses"] = static_cast<double>(step.predictions.size());
+  state.counters["poses"] = static_cast<double>(step.predictions->size());
 }
 
 void BM_StepOverviewC2(benchmark::State& state) {
@@ -168,10 +167,9 @@ void BM_TopViewC2(benchmark::State& state) {
   const int column = captionColumnWidth(kWidth);
   Renderer renderer(kWidth, kHeight);
   SceneMeshes meshes(renderer, w.meshes);
-  const StepScene scene{w.scenario, w.constellation,
-                        nbv::nbvParametersFrom(w.scenario.parameters.nbv, w.scenario.robot)};
-  const TopView top(renderer, w.map, scene.nbv.robot_radius);
+  const StepScene scene{w.scenario, w.constellation};
   const StepRecord& step = w.steps.front();
+  const TopView top(renderer, w.map, step.nbv_parameters->robot_radius);
   for (auto _ : state) {
     const Image picture = top.render(renderer, meshes, scene, step, kWidth - column, kHeight);
     benchmark::DoNotOptimize(
@@ -186,8 +184,7 @@ void BM_CameraImageC2(benchmark::State& state) {
   const int height = cameraImageHeight(w.scenario.robot.frustum, width);
   Renderer renderer(width, height);
   SceneMeshes meshes(renderer, w.meshes);
-  const StepScene scene{w.scenario, w.constellation,
-                        nbv::nbvParametersFrom(w.scenario.parameters.nbv, w.scenario.robot)};
+  const StepScene scene{w.scenario, w.constellation};
   const StepRecord& step = w.steps.front();
   for (auto _ : state) {
     benchmark::DoNotOptimize(renderCameraView(renderer, meshes, scene, step.cameras_reached.X_WL,
@@ -257,10 +254,12 @@ void BM_RunC1WithSnapshots(benchmark::State& state) {
         loadCheckedScenario(std::string(ASR_SOURCE_DIR) + "/scenarios/C1.yaml", library);
     const ism::SceneModelSet models = learnScenarioSceneModels(scenario);
     const Constellation& c = *scenario.findConstellation(1);
-    SnapshotWriter writer(scenario, c, library, robotFloorMap(scenario, c, library), dir);
+    const auto world = buildRunWorld(scenario, c, library);
+    SnapshotWriter writer(scenario, c, library, world->floor, searchParameters(scenario, {}).nbv,
+                          dir);
     AsrCallbacks callbacks;
     callbacks.on_step = [&writer](const StepRecord& step) { writer.writeStep(step); };
-    loop_s = runSearch(scenario, c, models, Strategy::Asr, 1, library, callbacks).wall_time_s;
+    loop_s = runSearch(scenario, c, models, Strategy::Asr, 1, world, library, callbacks).wall_time_s;
     writer.writeOverview();
     writer.writeContactSheet();
     wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

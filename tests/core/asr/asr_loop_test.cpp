@@ -2,6 +2,7 @@
 // every terminal outcome reached from its cause, transitions and stored views, determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/asr/asr_loop.h"
@@ -194,10 +195,18 @@ TEST(AsrLoop, SendsOneStepRecordPerNbvView) {
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const StepRecord& s = steps[i];
     EXPECT_EQ(s.step, static_cast<int>(i) + 1);
-    ASSERT_TRUE(s.nbv.has_value());
+    ASSERT_NE(s.nbv, nullptr);
     EXPECT_TRUE(s.nbv->found);
     EXPECT_FALSE(s.searched_types.empty());
-    EXPECT_GT(s.predictions.size(), 0u);
+    ASSERT_NE(s.predictions, nullptr);
+    EXPECT_GT(s.predictions->size(), 0u);
+    // The run's NBV parameters, one object shared by every step, and which poses its view sees.
+    ASSERT_NE(s.nbv_parameters, nullptr);
+    EXPECT_EQ(s.nbv_parameters, steps.front().nbv_parameters);
+    EXPECT_EQ(s.nbv_parameters->robot_radius, r.params.nbv.robot_radius);
+    EXPECT_EQ(s.nbv_parameters->aggregation, r.params.nbv.aggregation);
+    EXPECT_EQ(s.seen_from_nbv, posesSeenFromNbv(*s.predictions, *s.nbv, *s.nbv_parameters));
+    EXPECT_GT(std::count(s.seen_from_nbv.begin(), s.seen_from_nbv.end(), 1), 0);
     EXPECT_EQ(s.path_W.size(), i + 2);
     ASSERT_EQ(s.scenes.size(), 1u);
     EXPECT_EQ(s.searched_types, report.views[i + 1].searched_types);

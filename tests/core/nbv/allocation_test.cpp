@@ -42,7 +42,7 @@ TEST(NbvAllocation, RatingAPositionAgainAllocatesNothing) {
   PositionRating out;
   std::vector<Eigen::Vector2d> positions;
   for (const PredictedPose& p : pb.poses.poses())
-    positions.emplace_back(p.X_WO.translation().x() + 0.8, p.X_WO.translation().y() - 0.5);
+    positions.emplace_back(p.X_WB.translation().x() + 0.8, p.X_WB.translation().y() - 0.5);
   // The first pass grows the buffers to the largest position's needs.
   int rated = 0;
   for (const auto& xy : positions) rated += rater.rate(xy, scratch, out) ? 1 : 0;

@@ -36,7 +36,7 @@ TEST(PositionRater, AgreesWithThePlainFormulas) {
     PositionRater rater(pb.poses, {}, index, pb.params);
     PositionRating out;
     int compared = 0;
-    const Eigen::Vector3d c = pb.poses.poses()[0].X_WO.translation();
+    const Eigen::Vector3d c = pb.poses.poses()[0].X_WB.translation();
     for (double dx = -1.5; dx <= 1.5; dx += 0.5)
       for (double dy = -1.5; dy <= 1.5; dy += 0.5) {
         const Eigen::Vector2d xy(c.x() + dx, c.y() + dy);
@@ -204,7 +204,7 @@ TEST(Estimator, DoublingRuleHalvesRadiusAndExtent) {
 TEST(Estimator, PrunesOccupiedAndIsolatedPositions) {
   NbvProblem pb = smallProblem(9);
   // A box among the poses, so that inflation drops positions that could see something.
-  const Eigen::Vector2d at = pb.poses.poses()[0].X_WO.translation().head<2>();
+  const Eigen::Vector2d at = pb.poses.poses()[0].X_WB.translation().head<2>();
   pb.map.fillBox(at - Eigen::Vector2d(0.3, 0.3), at + Eigen::Vector2d(0.3, 0.3), CellState::Occupied);
   // Poses with every line retired are not searchable: they keep no position alive.
   for (std::size_t i = 0; i < pb.poses.size(); ++i)
@@ -218,7 +218,7 @@ TEST(Estimator, PrunesOccupiedAndIsolatedPositions) {
   const auto searchableWithinReach = [&](const Eigen::Vector2d& xy) {
     for (const auto& pose : pb.poses.poses()) {
       if (!pose.lines_W.empty() && pose.activeCount() == 0) continue;
-      const Eigen::Vector3d x = pose.X_WO.translation();
+      const Eigen::Vector3d x = pose.X_WB.translation();
       const Eigen::Vector3d d(x.x() - xy.x(), x.y() - xy.y(), x.z() - z_ref);
       if (d.squaredNorm() <= reach * reach) return true;
     }

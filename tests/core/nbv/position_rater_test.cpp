@@ -29,7 +29,7 @@ TEST(PositionRater, CountsAndUtilitiesPerTypeInEveryStereoMode) {
     const int types = static_cast<int>(pb.poses.types().size());
     PositionRating out;
     int compared = 0;
-    const Eigen::Vector3d c = pb.poses.poses()[0].X_WO.translation();
+    const Eigen::Vector3d c = pb.poses.poses()[0].X_WB.translation();
     for (double dx = -1.5; dx <= 1.5; dx += 0.75)
       for (double dy = -1.5; dy <= 1.5; dy += 0.75) {
         const Eigen::Vector2d xy(c.x() + dx, c.y() + dy);
@@ -49,7 +49,7 @@ TEST(PositionRater, CountsAndUtilitiesPerTypeInEveryStereoMode) {
           std::vector<double> u(types, 0.0);
           std::vector<int> n(types, 0);
           for (const PredictedPose& p : pb.poses.poses()) {
-            const Eigen::Vector3d x_p = p.X_WO.translation();
+            const Eigen::Vector3d x_p = p.X_WB.translation();
             if (!frustum.contains(x_p, mode)) continue;
             ++n[p.type];
             u[p.type] += poseUtility(X.translation(), X.linear().col(0), x_p, p.lines_W,

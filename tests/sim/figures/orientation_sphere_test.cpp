@@ -15,15 +15,14 @@ namespace {
 
 TEST(OrientationSphere, TheChosenOrientationHasTheEstimatorsUtility) {
   auto& f = testing::stepFixture();
-  const StepScene scene{f.scenario, *f.constellation,
-                        nbv::nbvParametersFrom(f.scenario.parameters.nbv, f.scenario.robot)};
   const StepRecord& step = f.steps.front();
   ASSERT_TRUE(step.nbv && !step.nbv->steps.empty() && step.nbv->steps.front().found);
   const nbv::IterationStep& first = step.nbv->steps.front();
-  const auto rated = rateOrientations(stepProblem(scene, step, f.map),
+  const auto rated = rateOrientations(stepProblem(step, f.map),
                                       first.best.X_WP.translation().head<2>(), first.u_max);
   EXPECT_EQ(rated.size(),
-            nbv::reachableOrientations(scene.nbv.sphere_samples, scene.nbv.ptu).size());
+            nbv::reachableOrientations(step.nbv_parameters->sphere_samples,
+                                       step.nbv_parameters->ptu).size());
   // The estimator's chosen orientation is on the sphere, rated close to the estimator's reward
   // (not equal: rateView splits the azimuth into heading and pan its own way, which changes the
   // inverse costs and with them the object set chosen).
@@ -39,11 +38,10 @@ TEST(OrientationSphere, TheChosenOrientationHasTheEstimatorsUtility) {
 
 TEST(OrientationSphere, DrawsTheSamplesAndTheChosenArrow) {
   auto& f = testing::stepFixture();
-  const StepScene scene{f.scenario, *f.constellation,
-                        nbv::nbvParametersFrom(f.scenario.parameters.nbv, f.scenario.robot)};
+  const StepScene scene{f.scenario, *f.constellation};
   const StepRecord& step = f.steps.front();
   const nbv::IterationStep& first = step.nbv->steps.front();
-  const auto rated = rateOrientations(stepProblem(scene, step, f.map),
+  const auto rated = rateOrientations(stepProblem(step, f.map),
                                       first.best.X_WP.translation().head<2>(), first.u_max);
   Renderer renderer(320, 200);
   SceneMeshes meshes(renderer, f.meshes);

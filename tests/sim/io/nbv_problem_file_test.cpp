@@ -25,7 +25,7 @@ TEST(NbvProblemFile, RoundTripKeepsEverything) {
   EXPECT_EQ(back.map, pb.map);
   ASSERT_EQ(back.poses.size(), pb.poses.size());
   for (std::size_t i = 0; i < pb.poses.size(); ++i) {
-    EXPECT_TRUE(back.poses.poses()[i].X_WO.isApprox(pb.poses.poses()[i].X_WO, 1e-14));
+    EXPECT_TRUE(back.poses.poses()[i].X_WB.isApprox(pb.poses.poses()[i].X_WB, 1e-14));
     EXPECT_EQ(back.poses.poses()[i].active, pb.poses.poses()[i].active);
   }
   EXPECT_EQ(back.target_types, pb.target_types);

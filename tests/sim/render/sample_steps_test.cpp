@@ -29,15 +29,21 @@ TEST(SampleSearch, FindsObjectsStepByStep) {
     }
     if (i > 0) {  // nothing found earlier is still predicted
       for (const Detection& e : f.steps[i - 1].found)
-        for (const auto& p : s.predictions.poses())
-          EXPECT_FALSE(s.predictions.types()[p.type].name == e.type && p.instance_id == e.id);
+        for (const auto& p : s.predictions->poses())
+          EXPECT_FALSE(s.predictions->types()[p.type].name == e.type && p.instance_id == e.id);
     }
     found += s.detected.size();
     EXPECT_EQ(s.found.size(), found);
     if (i > 0) {
       EXPECT_GT(s.sim_time_s, f.steps[i - 1].sim_time_s);
-      EXPECT_LT(s.predictions.size(), f.steps[i - 1].predictions.size() + 1);
+      EXPECT_LT(s.predictions->size(), f.steps[i - 1].predictions->size() + 1);
     }
+    // Which poses the NBV sees is recorded with the step, pose by pose.
+    ASSERT_EQ(s.seen_from_nbv.size(), s.predictions->size());
+    const StereoFrustum nbv_view(s.nbv->best.X_WP, params.stereo_baseline, params.frustum);
+    for (std::size_t k = 0; k < s.predictions->size(); ++k)
+      EXPECT_EQ(s.seen_from_nbv[k] != 0,
+                nbv_view.contains(s.predictions->poses()[k].X_WB.translation(), params.stereo_mode));
     ASSERT_EQ(s.scenes.size(), 1u);
     EXPECT_EQ(s.scenes[0].matched.size(), found);
     EXPECT_EQ(s.scenes[0].missing, static_cast<int>(f.constellation->objects.size() - found));
@@ -54,12 +60,12 @@ TEST(SampleSearch, SameSeedSameSteps) {
   const auto c = sampleSearch(f.scenario, *f.constellation, f.map, spec, 12);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].predictions.poses().front().X_WO.matrix(),
-              b[i].predictions.poses().front().X_WO.matrix());
+    EXPECT_EQ(a[i].predictions->poses().front().X_WB.matrix(),
+              b[i].predictions->poses().front().X_WB.matrix());
     EXPECT_EQ(a[i].reached.x, b[i].reached.x);
   }
-  EXPECT_NE(a[0].predictions.poses().front().X_WO.matrix(),
-            c[0].predictions.poses().front().X_WO.matrix());
+  EXPECT_NE(a[0].predictions->poses().front().X_WB.matrix(),
+            c[0].predictions->poses().front().X_WB.matrix());
 }
 
 }  // namespace

@@ -10,10 +10,7 @@
 namespace asr::sim {
 namespace {
 
-StepScene sceneOf(const testing::StepFixture& f) {
-  return {f.scenario, *f.constellation,
-          nbv::nbvParametersFrom(f.scenario.parameters.nbv, f.scenario.robot)};
-}
+StepScene sceneOf(const testing::StepFixture& f) { return {f.scenario, *f.constellation}; }
 
 TEST(StepOverview, StepFramingKeepsTheDirectionAndShowsTheContent) {
   const auto& f = testing::stepFixture();
@@ -32,7 +29,7 @@ TEST(StepOverview, StepFramingKeepsTheDirectionAndShowsTheContent) {
         cam.projectionMatrix() * cam.viewMatrix() * Eigen::Vector4f(p.x(), p.y(), p.z(), 1);
     return clip.w() > 0 && std::abs(clip.x()) <= clip.w() && std::abs(clip.y()) <= clip.w();
   };
-  for (const auto& p : step.predictions.poses()) EXPECT_TRUE(inFrame(p.X_WO.translation()));
+  for (const auto& p : step.predictions->poses()) EXPECT_TRUE(inFrame(p.X_WB.translation()));
   EXPECT_TRUE(inFrame(step.cameras_before.X_WP.translation()));
   EXPECT_TRUE(inFrame(Eigen::Vector3d(step.before.x, step.before.y, 0)));
 }
@@ -44,12 +41,13 @@ TEST(StepOverview, PredictionsInsideTheNbvKeepTheirColour) {
   StepRecord step = f.steps.front();
   ASSERT_TRUE(step.nbv && step.nbv->found);
   // Twelve purple predictions at the centre of the NBV's frustums, or 1 m beside them.
-  const auto frustum = nbvStereoFrustum(scene, step);
+  const auto frustum = nbvStereoFrustum(step);
   ASSERT_TRUE(frustum.has_value());
-  const FrustumParams& fp = scene.nbv.frustum;
+  const nbv::NbvParameters& params = *step.nbv_parameters;
+  const FrustumParams& fp = params.frustum;
   const Eigen::Vector3d centre =
       step.nbv->best.X_WP * Eigen::Vector3d(0.5 * (fp.ncp + fp.fcp), 0, 0);
-  ASSERT_TRUE(frustum->contains(centre, scene.nbv.stereo_mode));
+  ASSERT_TRUE(frustum->contains(centre, params.stereo_mode));
   const auto purpleRich = [&](const Eigen::Vector3d& at) {
     nbv::PredictedPoses poses;
     const ObjectType* purple = f.scenario.findType("box_purple");
@@ -58,7 +56,8 @@ TEST(StepOverview, PredictionsInsideTheNbvKeepTheirColour) {
       poses.addPose(t, "1", makePlanarPose(at.x() + 0.01 * i, at.y(), 0.3 * i, at.z()));
     }
     StepRecord s = step;
-    s.predictions = poses;
+    s.seen_from_nbv = posesSeenFromNbv(poses, *step.nbv, params);
+    s.predictions = std::make_shared<const nbv::PredictedPoses>(std::move(poses));
     s.scenes.clear();
     s.detected.clear();
     Renderer renderer(480, 360);
@@ -74,7 +73,7 @@ TEST(StepOverview, PredictionsInsideTheNbvKeepTheirColour) {
     return n;
   };
   const Eigen::Vector3d beside = centre + Eigen::Vector3d(0, 0, 1.0);
-  ASSERT_FALSE(frustum->contains(beside, scene.nbv.stereo_mode));
+  ASSERT_FALSE(frustum->contains(beside, params.stereo_mode));
   EXPECT_GT(purpleRich(centre), purpleRich(beside) + 20);
 }
 

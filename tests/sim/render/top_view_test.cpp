@@ -17,8 +17,10 @@ TEST(TopView, MapCellsShowTheirStateWherePlaced) {
   OccupancyGrid map({0, 0}, 0.1, 40, 20, CellState::Free);
   map.fillBox({3.0, 0.2}, {3.8, 0.8}, CellState::Occupied);  // bottom right
   map.fillBox({0.0, 1.5}, {0.5, 2.0}, CellState::Unknown);   // top left
-  const StepScene scene{s, c, nbv::NbvParameters{}};
+  const StepScene scene{s, c};
   StepRecord step;
+  step.nbv_parameters = std::make_shared<const nbv::NbvParameters>();
+  step.predictions = std::make_shared<const nbv::PredictedPoses>();
   step.before = step.reached = RobotConfiguration{2.0, 1.0, 0, 0, 0};
   step.cameras_before = step.cameras_reached = cameraPoses(s.robot.mount, step.before);
 
