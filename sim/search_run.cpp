@@ -38,9 +38,13 @@ RunReport runSearch(const Scenario& s, const Constellation& c, const ism::SceneM
                     MeshLibrary& meshes, const AsrCallbacks& callbacks,
                     const UninformedSearchParams& us_params, const SearchOverrides& overrides) {
   const AsrParameters params = searchParameters(s, overrides);
-  SimulatedRobot robot(s, c, std::move(world), meshes, robotSeed(seed));
-  if (strategy == Strategy::Asr) return runAsr(robot, s, models, params, seed, callbacks);
-  return runUninformedSearch(robot, s, models, params, us_params, callbacks.on_transition);
+  // The run's identities, from the scenario and its models: the robot's detections, the loop's
+  // ids and the report's names all come from this one catalogue.
+  const auto catalogue = std::make_shared<const IdentityCatalogue>(s, models, c);
+  SimulatedRobot robot(s, c, std::move(world), catalogue, meshes, robotSeed(seed));
+  if (strategy == Strategy::Asr) return runAsr(robot, catalogue, models, params, seed, callbacks);
+  return runUninformedSearch(robot, catalogue, s, models, params, us_params,
+                             callbacks.on_transition);
 }
 
 }  // namespace asr::sim

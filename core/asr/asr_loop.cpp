@@ -1,15 +1,17 @@
 #include "core/asr/asr_loop.h"
 
 #include <stdexcept>
+#include <utility>
 
 #include "core/asr/asr_states.h"
 #include "core/asr/loop_context.h"
 
 namespace asr {
 
-RunReport runAsr(RobotInterface& robot, const Scenario& scenario, const ism::SceneModelSet& models,
-                 const AsrParameters& params, std::uint64_t seed, const AsrCallbacks& callbacks) {
-  LoopContext ctx(robot, scenario, models, params, seed, callbacks);
+RunReport runAsr(RobotInterface& robot, std::shared_ptr<const IdentityCatalogue> catalogue,
+                 const ism::SceneModelSet& models, const AsrParameters& params, std::uint64_t seed,
+                 const AsrCallbacks& callbacks) {
+  LoopContext ctx(robot, std::move(catalogue), models, params, seed, callbacks);
   State state = State::ObjectDetection;
   while (true) {
     ctx.log.enter();

@@ -1,6 +1,7 @@
 #include "core/asr/asr_states.h"
 
 #include <algorithm>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -9,32 +10,26 @@
 namespace asr {
 namespace {
 
-std::string names(const std::vector<Detection>& detections) {
-  std::string s;
-  for (const auto& d : detections) s += (s.empty() ? "" : ", ") + d.type + "/" + d.id;
-  return s;
-}
-
 std::vector<ism::Observation> observationsOf(const std::vector<Detection>& found,
-                                             const ism::SceneModelSet& models) {
+                                             const IdentityCatalogue& catalogue) {
   std::vector<ism::Observation> input;
   for (const auto& d : found) {
-    const int type = ism::findName(models.type_names, d.type);
-    const int instance = ism::findName(models.instance_ids, d.id);
-    if (type < 0 || instance < 0) continue;  // an object no scene contains
-    input.push_back({type, instance, d.X_WO, 1.0});
+    const std::optional<ism::ObjectKey> key = catalogue.modelKeyOf(d.object);
+    if (!key) continue;  // an object no scene contains
+    input.push_back({key->type, key->instance, d.X_WO, 1.0});
   }
   return input;
 }
 
-SceneSnapshot snapshotOf(const ism::SceneInstance& instance, const ism::SceneModelSet& models) {
+SceneSnapshot snapshotOf(const ism::SceneInstance& instance, const ism::SceneModelSet& models,
+                         const IdentityCatalogue& catalogue) {
   SceneSnapshot s;
   s.name = models.scenes.at(instance.scene).scene_name;
   s.confidence = instance.confidence;
   s.complete = instance.missing.empty();
   s.X_WF = instance.X_WF;
   for (const auto& o : instance.matched)
-    s.matched.push_back({models.type_names.at(o.type), models.instance_ids.at(o.instance), o.X_WO});
+    s.matched.push_back({catalogue.objectOfModel(o.type, o.instance), o.X_WO});
   s.missing = static_cast<int>(instance.missing.size());
   return s;
 }
@@ -53,7 +48,7 @@ Outcome initialObjectDetection(LoopContext& ctx) {
   const DetectionResult r = ctx.robot.detect(ctx.scene_types);
   ctx.recordView(ctx.robot.configuration(), ctx.scene_types, r);
   const std::vector<Detection> added = ctx.addFound(r.detections);
-  ctx.detail = added.empty() ? "nothing detected" : "found " + names(added);
+  ctx.detail = added.empty() ? "nothing detected" : "found " + ctx.names(added);
   return added.empty() ? Outcome::NoObjectsFound : Outcome::FoundObjects;
 }
 
@@ -61,11 +56,11 @@ Outcome initialObjectDetection(LoopContext& ctx) {
 // complete are done, the incomplete instances of the other scenes fill the buffer.
 Outcome sceneRecognition(LoopContext& ctx) {
   const std::vector<ism::SceneInstance> results =
-      ctx.recognizer.recognize(observationsOf(ctx.report.found, ctx.models));
+      ctx.recognizer.recognize(observationsOf(ctx.report.found, ctx.catalogue));
   std::vector<bool> seen(ctx.models.scenes.size(), false);
   std::vector<bool> recognised(ctx.models.scenes.size(), false);
   for (const auto& r : results) {  // by descending confidence: the first per scene is its best
-    if (!seen[r.scene]) ctx.scenes[r.scene] = snapshotOf(r, ctx.models);
+    if (!seen[r.scene]) ctx.scenes[r.scene] = snapshotOf(r, ctx.models, ctx.catalogue);
     seen[r.scene] = true;
     if (r.missing.empty() && r.confidence >= ctx.params.required_scene_confidence)
       recognised[r.scene] = true;
@@ -110,7 +105,7 @@ Outcome posePrediction(LoopContext& ctx) {
         }
       note << drawn.size() << " resampled instances";
     }
-    ctx.search.start(makePredictionCloud(predictions, ctx.models, ctx.scenario, ctx.report.found));
+    ctx.search.start(makePredictionCloud(predictions, ctx.catalogue, ctx.report.found));
     const nbv::PredictedPoses& cloud = ctx.search.cloud();
     if (cloud.size() == 0) {
       ++skipped;

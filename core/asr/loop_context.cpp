@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 namespace asr {
 namespace {
@@ -26,36 +27,35 @@ std::vector<ism::ShortestPathPredictor> makePredictors(const ism::SceneModelSet&
   return predictors;
 }
 
-std::vector<std::string> typesOfScenes(const std::vector<ism::ShortestPathPredictor>& predictors,
-                                       const ism::SceneModelSet& models) {
-  std::set<std::string> types;
+std::vector<TypeId> typesOfScenes(const std::vector<ism::ShortestPathPredictor>& predictors,
+                                  const IdentityCatalogue& catalogue) {
+  std::set<TypeId> types;  // ids in name order
   for (const auto& p : predictors)
-    for (const auto& leaf : p.leafObjects()) types.insert(models.type_names.at(leaf.type));
+    for (const auto& leaf : p.leafObjects())
+      types.insert(catalogue.typeOf(catalogue.objectOfModel(leaf.type, leaf.instance)));
   return {types.begin(), types.end()};
 }
 
 }  // namespace
 
-LoopContext::LoopContext(RobotInterface& robot_, const Scenario& scenario_,
+LoopContext::LoopContext(RobotInterface& robot_, std::shared_ptr<const IdentityCatalogue> catalogue_,
                          const ism::SceneModelSet& models_, const AsrParameters& params_,
                          std::uint64_t seed, const AsrCallbacks& callbacks_)
     : robot(robot_),
-      scenario(scenario_),
+      shared_catalogue(std::move(catalogue_)),
+      catalogue(*shared_catalogue),
       models(models_),
       params(params_),
       callbacks(callbacks_),
       recognizer(models_, params_.recognition),
       predictors(makePredictors(models_, params_)),
-      scene_types(typesOfScenes(predictors, models_)),
+      scene_types(typesOfScenes(predictors, catalogue)),
       view_index(params_.nbv),
       nbv_parameters(std::make_shared<const nbv::NbvParameters>(params_.nbv)),
       rng(seed),
       log(robot_) {
   if (models.scenes.empty()) throw std::invalid_argument("ASR needs at least one scene model");
-  for (const auto& t : scene_types)
-    if (scenario.findType(t) == nullptr)
-      throw std::invalid_argument("scene models use object type '" + t +
-                                  "', which the scenario does not declare");
+  report.catalogue = shared_catalogue;
   const RobotConfiguration start = robot.configuration();
   path_W.emplace_back(start.x, start.y);
   for (const auto& tree : models.scenes) {
@@ -70,7 +70,7 @@ LoopContext::LoopContext(RobotInterface& robot_, const Scenario& scenario_,
 std::vector<Detection> LoopContext::addFound(const std::vector<Detection>& detections) {
   std::vector<Detection> added;
   for (const auto& d : detections) {
-    const auto same = [&](const Detection& f) { return f.type == d.type && f.id == d.id; };
+    const auto same = [&](const Detection& f) { return f.object == d.object; };
     if (std::any_of(report.found.begin(), report.found.end(), same)) continue;
     if (std::any_of(added.begin(), added.end(), same)) continue;
     added.push_back(d);
@@ -79,7 +79,7 @@ std::vector<Detection> LoopContext::addFound(const std::vector<Detection>& detec
   return added;
 }
 
-void LoopContext::recordView(const RobotConfiguration& goal, const std::vector<std::string>& types,
+void LoopContext::recordView(const RobotConfiguration& goal, const std::vector<TypeId>& types,
                              const DetectionResult& result) {
   ViewRecord v;
   v.goal = goal;
@@ -94,14 +94,24 @@ void LoopContext::recordView(const RobotConfiguration& goal, const std::vector<s
 bool LoopContext::allObjectsFound() const {
   for (const auto& p : predictors)
     for (const auto& leaf : p.leafObjects()) {
-      const std::string& type = models.type_names.at(leaf.type);
-      const std::string& id = models.instance_ids.at(leaf.instance);
-      const bool found = std::any_of(report.found.begin(), report.found.end(), [&](const auto& f) {
-        return f.type == type && f.id == id;
-      });
+      const ObjectId object = catalogue.objectOfModel(leaf.type, leaf.instance);
+      const bool found = std::any_of(report.found.begin(), report.found.end(),
+                                     [&](const auto& f) { return f.object == object; });
       if (!found) return false;
     }
   return true;
+}
+
+std::string LoopContext::names(const std::vector<Detection>& detections) const {
+  std::string s;
+  for (const auto& d : detections) s += (s.empty() ? "" : ", ") + catalogue.objectName(d.object);
+  return s;
+}
+
+std::string LoopContext::names(const std::vector<TypeId>& types) const {
+  std::string s;
+  for (const TypeId t : types) s += (s.empty() ? "" : ", ") + catalogue.typeName(t);
+  return s;
 }
 
 void LoopContext::flushStep() {

@@ -1,5 +1,5 @@
 #pragma once
-// What the states of one ASR run share (the run's state, apart from the immutable scenario,
+// What the states of one ASR run share (the run's state, apart from the immutable catalogue,
 // models and parameters): found objects, the instance buffer, the current cloud and NBV, the
 // stored views, the report being filled and the transition log.
 
@@ -21,18 +21,20 @@
 namespace asr {
 
 struct LoopContext {
-  LoopContext(RobotInterface& robot, const Scenario& scenario, const ism::SceneModelSet& models,
-              const AsrParameters& params, std::uint64_t seed, const AsrCallbacks& callbacks);
+  LoopContext(RobotInterface& robot, std::shared_ptr<const IdentityCatalogue> catalogue,
+              const ism::SceneModelSet& models, const AsrParameters& params, std::uint64_t seed,
+              const AsrCallbacks& callbacks);
 
   // ---- fixed for the run ----
   RobotInterface& robot;
-  const Scenario& scenario;
+  std::shared_ptr<const IdentityCatalogue> shared_catalogue;  // shared with records and report
+  const IdentityCatalogue& catalogue;
   const ism::SceneModelSet& models;
   const AsrParameters& params;
   const AsrCallbacks& callbacks;
   ism::Recognizer recognizer;
   std::vector<ism::ShortestPathPredictor> predictors;  // one per scene, index = scene
-  std::vector<std::string> scene_types;  // every type of every scene, sorted: the first search
+  std::vector<TypeId> scene_types;       // every type of every scene, sorted: the first search
   nbv::ViewIndex view_index;             // of params.nbv: built once, used by every NBV estimate
   std::shared_ptr<const nbv::NbvParameters> nbv_parameters;  // params.nbv, shared by step records
 
@@ -55,8 +57,12 @@ struct LoopContext {
   // returns them.
   std::vector<Detection> addFound(const std::vector<Detection>& detections);
   // Records a view at which detection ran and stores it (viewport memory).
-  void recordView(const RobotConfiguration& goal, const std::vector<std::string>& types,
+  void recordView(const RobotConfiguration& goal, const std::vector<TypeId>& types,
                   const DetectionResult& result);
+  // "type/id, type/id" of `detections`, for the log.
+  std::string names(const std::vector<Detection>& detections) const;
+  // "type, type" of `types`, for the log.
+  std::string names(const std::vector<TypeId>& types) const;
   // True when every object of every scene has been found.
   bool allObjectsFound() const;
   // Sends the pending step record, if any, with the current scene snapshots.

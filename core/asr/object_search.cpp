@@ -13,7 +13,7 @@ void ObjectSearch::start(nbv::PredictedPoses cloud) {
 }
 
 void ObjectSearch::chooseView(std::shared_ptr<const nbv::NbvResult> nbv,
-                              std::vector<std::string> types) {
+                              std::vector<TypeId> types) {
   view_ = std::move(nbv);
   view_types_ = std::move(types);
 }

@@ -8,9 +8,9 @@
 // update that follows it.
 
 #include <memory>
-#include <string>
 #include <vector>
 
+#include "core/asr/identity_catalogue.h"
 #include "core/nbv/nbv_estimator.h"
 #include "core/nbv/predicted_poses.h"
 
@@ -31,11 +31,11 @@ class ObjectSearch {
 
   // NBV_CALCULATION: the view to search next and the object types to search there. Shared with
   // the step record of the view (core/asr/step_record.h), never changed afterwards.
-  void chooseView(std::shared_ptr<const nbv::NbvResult> nbv, std::vector<std::string> types);
+  void chooseView(std::shared_ptr<const nbv::NbvResult> nbv, std::vector<TypeId> types);
   // The chosen view; throws std::logic_error before chooseView.
   const nbv::NbvResult& view() const;
   const std::shared_ptr<const nbv::NbvResult>& sharedView() const { return view_; }
-  const std::vector<std::string>& viewTypes() const { return view_types_; }
+  const std::vector<TypeId>& viewTypes() const { return view_types_; }
 
   // The chosen view was not searched (searched before, or unreachable): the next update retires
   // lines at the NBV itself (updateSet(V_N)).
@@ -46,7 +46,7 @@ class ObjectSearch {
  private:
   nbv::PredictedPoses cloud_;
   std::shared_ptr<const nbv::NbvResult> view_;
-  std::vector<std::string> view_types_;  // the view's object set after filtering stored views
+  std::vector<TypeId> view_types_;       // the view's object set after filtering stored views
   bool retire_at_nbv_ = false;
   int attempts_left_ = 0;
 };

@@ -1,58 +1,89 @@
 #include "core/asr/prediction_cloud.h"
 
+#include <map>
 #include <set>
-#include <stdexcept>
 #include <utility>
 
 namespace asr {
+namespace {
+
+int cloudIndexOf(const nbv::PredictedPoses& cloud, TypeId type) {
+  for (std::size_t i = 0; i < cloud.types().size(); ++i)
+    if (cloud.types()[i].id == type.value) return static_cast<int>(i);
+  return -1;
+}
+
+}  // namespace
 
 nbv::PredictedPoses makePredictionCloud(const std::vector<ism::PredictedPose>& predictions,
-                                        const ism::SceneModelSet& models,
-                                        const Scenario& scenario,
+                                        const IdentityCatalogue& catalogue,
                                         const std::vector<Detection>& found) {
-  std::set<std::pair<std::string, std::string>> found_keys;
-  for (const auto& d : found) found_keys.insert({d.type, d.id});
+  std::set<ObjectId> found_objects;
+  for (const auto& d : found) found_objects.insert(d.object);
   nbv::PredictedPoses cloud;
   for (const auto& p : predictions) {
-    const std::string& type = models.type_names.at(p.type);
-    const std::string& id = models.instance_ids.at(p.instance);
-    if (found_keys.count({type, id})) continue;
-    int index = cloud.typeIndex(type);
-    if (index < 0) {
-      const ObjectType* t = scenario.findType(type);
-      if (t == nullptr)
-        throw std::invalid_argument("scene models use object type '" + type +
-                                    "', which the scenario does not declare");
-      index = cloud.addType({t->name, t->lines_of_sight, t->detection_runtime_s});
-    }
+    const ObjectId object = catalogue.objectOfModel(p.type, p.instance);
+    if (found_objects.count(object)) continue;
+    const TypeId type_id = catalogue.typeOf(object);
+    const ObjectType& type = catalogue.type(type_id);
+    int index = cloudIndexOf(cloud, type_id);
+    if (index < 0)
+      index = cloud.addType({type.name, type.lines_of_sight, type.detection_runtime_s, type_id.value});
     // The NBV rates points: the centre of the type's bounding box, which sits on the object
     // frame's z axis at half the height (objects have their origin at the bottom centre,
     // docs/assets.md), so that views are centred on the whole object and not on its foot.
-    const double half_height = scenario.findType(type)->size.z() / 2;
-    cloud.addPose(index, id, p.X_WO * Eigen::Translation3d(0, 0, half_height));
+    const Pose3 X_WB = p.X_WO * Eigen::Translation3d(0, 0, type.size.z() / 2);
+    cloud.addPose(index, catalogue.instanceName(object), X_WB, object.value);
   }
   return cloud;
 }
 
-std::vector<std::string> dropExhaustedObjects(nbv::PredictedPoses& cloud, double ratio) {
-  std::set<std::pair<std::string, std::string>> exhausted;
-  std::vector<std::string> removed;
-  for (const auto& o : cloud.lineCounts().objects) {
-    if (o.total == 0 || o.total - o.active < ratio * o.total) continue;
-    exhausted.insert({o.type, o.instance_id});
-    removed.push_back(o.type + "/" + o.instance_id);
+std::vector<ObjectId> dropExhaustedObjects(nbv::PredictedPoses& cloud, double ratio) {
+  struct Lines {
+    int active = 0;
+    int total = 0;
+  };
+  std::map<ObjectId, Lines> lines;  // by id: in name order, as the log lists them
+  for (const auto& p : cloud.poses()) {
+    Lines& l = lines[ObjectId{p.object}];
+    l.active += p.activeCount();
+    l.total += static_cast<int>(p.active.size());
+  }
+  std::set<ObjectId> exhausted;
+  std::vector<ObjectId> removed;
+  for (const auto& [object, l] : lines) {
+    if (l.total == 0 || l.total - l.active < ratio * l.total) continue;
+    exhausted.insert(object);
+    removed.push_back(object);
   }
   if (exhausted.empty()) return removed;
   nbv::PredictedPoses kept;
   for (const auto& t : cloud.types()) kept.addType(t);
   for (const auto& p : cloud.poses()) {
-    if (exhausted.count({cloud.types()[p.type].name, p.instance_id})) continue;
-    const std::size_t i = kept.addPose(p.type, p.instance_id, p.X_WB);
+    if (exhausted.count(ObjectId{p.object})) continue;
+    const std::size_t i = kept.addPose(p.type, p.instance_id, p.X_WB, p.object);
     for (std::size_t l = 0; l < p.active.size(); ++l)
       if (!p.active[l]) kept.setActive(i, l, false);
   }
   cloud = std::move(kept);
   return removed;
+}
+
+TypeId typeIdOf(const nbv::PredictedPoses& cloud, int index) {
+  return TypeId{cloud.types().at(index).id};
+}
+
+std::vector<TypeId> typeIdsOf(const nbv::PredictedPoses& cloud, const std::vector<int>& indices) {
+  std::vector<TypeId> ids;
+  for (const int i : indices) ids.push_back(typeIdOf(cloud, i));
+  return ids;
+}
+
+std::vector<int> typeIndices(const nbv::PredictedPoses& cloud, const std::vector<TypeId>& types) {
+  std::vector<int> indices;
+  for (const TypeId t : types)
+    if (const int i = cloudIndexOf(cloud, t); i >= 0) indices.push_back(i);
+  return indices;
 }
 
 }  // namespace asr

@@ -7,16 +7,17 @@
 #include <string>
 #include <vector>
 
+#include "core/asr/identity_catalogue.h"
 #include "core/geometry/occupancy_grid.h"
 #include "core/geometry/pose.h"
 #include "core/robot/kinematics.h"
 
 namespace asr {
 
-// One detected object: its type and instance id (as in the scenario) and its measured pose.
+// One detected object: which object of the run's catalogue (its type and instance id) and its
+// measured pose.
 struct Detection {
-  std::string type;
-  std::string id;
+  ObjectId object;
   Pose3 X_WO = Pose3::Identity();
 };
 
@@ -53,8 +54,9 @@ class RobotInterface {
   // Drive the base to (goal.x, goal.y, goal.heading), then turn the PTU so the camera looks at
   // the view the goal configuration defines, as well as the reached base pose allows.
   virtual MoveResult moveTo(const RobotConfiguration& goal) = 0;
-  // Run the object detectors for these types at the current camera poses.
-  virtual DetectionResult detect(const std::vector<std::string>& types) = 0;
+  // Run the object detectors for these types (of the run's catalogue) at the current camera
+  // poses; detections name objects of the same catalogue.
+  virtual DetectionResult detect(const std::vector<TypeId>& types) = 0;
 };
 
 }  // namespace asr

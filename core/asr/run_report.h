@@ -4,6 +4,7 @@
 // transition. Filled by core/asr; written as run.json / log.jsonl by sim/io.
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -54,12 +55,13 @@ struct SceneResult {
 struct ViewRecord {
   RobotConfiguration goal;      // what the strategy asked for
   RobotConfiguration reached;   // where the robot ended up
-  std::vector<std::string> searched_types;
+  std::vector<TypeId> searched_types;
   std::vector<Detection> detections;
   double sim_time_s = 0;        // when the detection finished
 };
 
 struct RunReport {
+  std::shared_ptr<const IdentityCatalogue> catalogue;  // names every type and object below
   RunOutcome outcome = RunOutcome::PredictionsExhausted;
   std::vector<ViewRecord> views;         // views.size() is "views" of run.json
   std::vector<Detection> found;          // every object found, first detection of each

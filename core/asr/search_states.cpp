@@ -12,16 +12,11 @@
 namespace asr {
 namespace {
 
-std::string joined(const std::vector<std::string>& items) {
+// "type/id, type/id" of `objects`, for the log.
+std::string joined(const IdentityCatalogue& catalogue, const std::vector<ObjectId>& objects) {
   std::string s;
-  for (const auto& i : items) s += (s.empty() ? "" : ", ") + i;
+  for (const ObjectId o : objects) s += (s.empty() ? "" : ", ") + catalogue.objectName(o);
   return s;
-}
-
-std::vector<std::string> typeNames(const nbv::PredictedPoses& cloud, const std::vector<int>& types) {
-  std::vector<std::string> names;
-  for (int t : types) names.push_back(cloud.types().at(t).name);
-  return names;
 }
 
 }  // namespace
@@ -30,12 +25,12 @@ std::vector<std::string> typeNames(const nbv::PredictedPoses& cloud, const std::
 // is replayed on it (updateSet per view), and objects with nearly all lines retired leave it.
 Outcome nbvSetPointCloud(LoopContext& ctx) {
   nbv::PredictedPoses& cloud = ctx.search.cloud();
-  const int retired = ctx.memory.replayOn(cloud, boxSizesOf(cloud, ctx.scenario), ctx.params.nbv);
+  const int retired = ctx.memory.replayOn(cloud, boxSizesOf(cloud, ctx.catalogue), ctx.params.nbv);
   const auto removed = dropExhaustedObjects(cloud, ctx.params.too_many_deactivated_ratio);
   ctx.search.resetAttempts(ctx.params.remaining_attempts);
   std::ostringstream note;
   note << ctx.memory.views().size() << " stored views retired " << retired << " lines";
-  if (!removed.empty()) note << "; dropped " << joined(removed);
+  if (!removed.empty()) note << "; dropped " << joined(ctx.catalogue, removed);
   note << "; " << cloud.lineCounts().active << " lines active";
   ctx.detail = note.str();
   return cloud.size() == 0 ? Outcome::TooManyDeactivatedLines : Outcome::PointCloudSet;
@@ -80,15 +75,15 @@ Outcome nbvCalculation(LoopContext& ctx) {
       aimed = true;
     }
   }
-  const std::vector<std::string> chosen = typeNames(cloud, best.types);
-  std::vector<std::string> types =
+  const std::vector<TypeId> chosen = typeIdsOf(cloud, best.types);
+  std::vector<TypeId> types =
       ctx.params.filter_viewports
           ? ctx.memory.unsearchedTypes(best.X_WP, chosen, ctx.params.viewport_distance,
                                        ctx.params.viewport_angle)
           : chosen;
   const Eigen::Vector3d p = best.X_WP.translation();
   std::ostringstream note;
-  note << "view (" << p.x() << ", " << p.y() << ", " << p.z() << ") for " << joined(chosen)
+  note << "view (" << p.x() << ", " << p.y() << ", " << p.z() << ") for " << ctx.names(chosen)
        << ", utility " << best.utility << ", reward " << best.reward << ", "
        << estimate.candidates_rated << " candidates" << (aimed ? ", aimed" : "");
   if (retries > 0) note << ", start spacing " << problem.params.start_spacing << " m";
@@ -100,6 +95,7 @@ Outcome nbvCalculation(LoopContext& ctx) {
     return Outcome::ViewAlreadySearched;
   }
   StepRecord step;
+  step.catalogue = ctx.shared_catalogue;
   step.before = ctx.robot.configuration();
   step.cameras_before = ctx.robot.cameraPoses();
   step.nbv_parameters = ctx.nbv_parameters;
@@ -131,12 +127,12 @@ Outcome moveToView(LoopContext& ctx) {
 
 // Detection of the NBV's object set at the reached view. A new object ends OBJECT_SEARCH.
 Outcome searchDetection(LoopContext& ctx) {
-  const std::vector<std::string>& types = ctx.search.viewTypes();
+  const std::vector<TypeId>& types = ctx.search.viewTypes();
   const DetectionResult r = ctx.robot.detect(types);
   ctx.recordView(ctx.search.view().best.configuration, types, r);
   std::vector<Detection> searched;
   for (const auto& d : r.detections)
-    if (std::find(types.begin(), types.end(), d.type) != types.end())
+    if (std::find(types.begin(), types.end(), ctx.catalogue.typeOf(d.object)) != types.end())
       searched.push_back(d);
   const std::vector<Detection> added = ctx.addFound(searched);
 
@@ -152,9 +148,8 @@ Outcome searchDetection(LoopContext& ctx) {
     step.detected = r.detections;
     step.found = ctx.report.found;
   }
-  std::string found;
-  for (const auto& d : added) found += (found.empty() ? "" : ", ") + d.type + "/" + d.id;
-  ctx.detail = "searched " + joined(types) + (added.empty() ? ": nothing new" : ": found " + found);
+  ctx.detail = "searched " + ctx.names(types) +
+               (added.empty() ? ": nothing new" : ": found " + ctx.names(added));
   if (!added.empty()) return Outcome::FoundObjects;  // the step is sent after recognition
   ctx.flushStep();
   return Outcome::NoObjectsFound;
@@ -175,7 +170,7 @@ Outcome nbvUpdatePointCloud(LoopContext& ctx) {
   std::string where = "the NBV";
   if (!at_nbv) {
     retired = retireLinesSeenFrom(cloud, ctx.robot.cameraPoses().X_WP, types,
-                                  boxSizesOf(cloud, ctx.scenario), ctx.params.nbv);
+                                  boxSizesOf(cloud, ctx.catalogue), ctx.params.nbv);
     where = "the current view";
   }
   if (retired == 0) {
@@ -189,7 +184,7 @@ Outcome nbvUpdatePointCloud(LoopContext& ctx) {
     return Outcome::LinesExhausted;
   }
   const auto removed = dropExhaustedObjects(cloud, ctx.params.too_many_deactivated_ratio);
-  if (!removed.empty()) note << "; dropped " << joined(removed);
+  if (!removed.empty()) note << "; dropped " << joined(ctx.catalogue, removed);
   note << "; " << cloud.lineCounts().active << " lines active";
   ctx.detail = note.str();
   return cloud.size() == 0 ? Outcome::LinesExhausted : Outcome::Updated;

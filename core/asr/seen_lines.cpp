@@ -9,14 +9,10 @@
 
 namespace asr {
 
-std::vector<Eigen::Vector3d> boxSizesOf(const nbv::PredictedPoses& cloud, const Scenario& scenario) {
+std::vector<Eigen::Vector3d> boxSizesOf(const nbv::PredictedPoses& cloud,
+                                        const IdentityCatalogue& catalogue) {
   std::vector<Eigen::Vector3d> sizes;
-  for (const auto& t : cloud.types()) {
-    const ObjectType* type = scenario.findType(t.name);
-    if (type == nullptr)
-      throw std::invalid_argument("object type '" + t.name + "' is not in the scenario");
-    sizes.push_back(type->size);
-  }
+  for (const auto& t : cloud.types()) sizes.push_back(catalogue.type(TypeId{t.id}).size);
   return sizes;
 }
 

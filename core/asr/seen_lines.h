@@ -10,15 +10,16 @@
 
 #include <Eigen/Core>
 
+#include "core/asr/identity_catalogue.h"
 #include "core/nbv/nbv_parameters.h"
 #include "core/nbv/predicted_poses.h"
-#include "core/scenario/scenario.h"
 
 namespace asr {
 
-// The box size of every type of `cloud`, by type index, from the scenario's object types.
-// Throws std::invalid_argument for a type the scenario does not declare.
-std::vector<Eigen::Vector3d> boxSizesOf(const nbv::PredictedPoses& cloud, const Scenario& scenario);
+// The box size of every type of `cloud`, by type index, from the catalogue's object types.
+// Throws std::out_of_range for a cloud type without a catalogue id.
+std::vector<Eigen::Vector3d> boxSizesOf(const nbv::PredictedPoses& cloud,
+                                        const IdentityCatalogue& catalogue);
 
 // For every pose of a type in `types` (indices; empty = all) whose box of `sizes[type]`, centred
 // on the pose, lies inside the stereo frustum of pivot X_WP (params.stereo_mode), retires each

@@ -29,6 +29,7 @@ struct SceneSnapshot {
 };
 
 struct StepRecord {
+  std::shared_ptr<const IdentityCatalogue> catalogue;  // the run's: names its types and objects
   int step = 0;                        // 1-based, one per NBV estimate that led to a view
   std::string state;                   // the state that recorded it
   double sim_time_s = 0;               // when recorded, since the run's start
@@ -39,7 +40,7 @@ struct StepRecord {
   // inflation the search used. One object per run.
   std::shared_ptr<const nbv::NbvParameters> nbv_parameters;
   std::shared_ptr<const nbv::NbvResult> nbv;  // the estimate: best view (blue), iteration samples
-  std::vector<std::string> searched_types;    // the NBV's object set, by name
+  std::vector<TypeId> searched_types;         // the NBV's object set
   // The cloud (with active flags) the NBV was rated on; its poses are bounding-box centres
   // (nbv::PredictedPose::X_WB).
   std::shared_ptr<const nbv::PredictedPoses> predictions;

@@ -13,36 +13,33 @@
 namespace asr {
 namespace {
 
-using ObjectName = std::pair<std::string, std::string>;  // (type, instance id)
-
 // Every leaf object of every scene model.
-std::set<ObjectName> searchedObjects(const ism::SceneModelSet& models) {
-  std::set<ObjectName> out;
+std::set<ObjectId> searchedObjects(const ism::SceneModelSet& models,
+                                   const IdentityCatalogue& catalogue) {
+  std::set<ObjectId> out;
   for (const ism::IsmTree& tree : models.scenes)
     for (const ism::Ism& ism : tree.isms)
       for (const ism::IsmMember& m : ism.members)
-        if (!m.isChildIsm())
-          out.insert({models.type_names.at(m.object.type),
-                      models.instance_ids.at(m.object.instance)});
+        if (!m.isChildIsm()) out.insert(catalogue.objectOfModel(m.object));
   return out;
 }
 
-std::vector<std::string> typesOf(const std::set<ObjectName>& objects) {
-  std::set<std::string> types;
-  for (const auto& o : objects) types.insert(o.first);
+// The types of `objects`, in id (= name) order.
+std::vector<TypeId> typesOf(const std::set<ObjectId>& objects, const IdentityCatalogue& catalogue) {
+  std::set<TypeId> types;
+  for (const ObjectId o : objects) types.insert(catalogue.typeOf(o));
   return {types.begin(), types.end()};
 }
 
 // The best instance of every scene model (in model order) recognised from `found`.
 std::vector<SceneResult> bestScenes(const ism::SceneModelSet& models,
+                                    const IdentityCatalogue& catalogue,
                                     const ism::Recognizer& recognizer,
                                     const std::vector<Detection>& found) {
   std::vector<ism::Observation> input;
-  for (const Detection& d : found) {
-    const int type = ism::findName(models.type_names, d.type);
-    const int instance = ism::findName(models.instance_ids, d.id);
-    if (type >= 0 && instance >= 0) input.push_back({type, instance, d.X_WO, 1.0});
-  }
+  for (const Detection& d : found)
+    if (const auto key = catalogue.modelKeyOf(d.object))
+      input.push_back({key->type, key->instance, d.X_WO, 1.0});
   const std::vector<ism::SceneInstance> instances = recognizer.recognize(input);
   std::vector<SceneResult> out;
   for (std::size_t s = 0; s < models.scenes.size(); ++s) {
@@ -104,15 +101,19 @@ std::string join(const std::vector<std::string>& items) {
 
 }  // namespace
 
-RunReport runUninformedSearch(RobotInterface& robot, const Scenario& scenario,
-                              const ism::SceneModelSet& models, const AsrParameters& asr_params,
+RunReport runUninformedSearch(RobotInterface& robot,
+                              std::shared_ptr<const IdentityCatalogue> catalogue,
+                              const Scenario& scenario, const ism::SceneModelSet& models,
+                              const AsrParameters& asr_params,
                               const UninformedSearchParams& us_params,
                               const std::function<void(const TransitionRecord&)>& on_transition) {
   us_params.validate();
   const ism::Recognizer recognizer(models, asr_params.recognition);
   RunReport report;
+  report.catalogue = catalogue;
+  const IdentityCatalogue& ids = *catalogue;
   UsLog log(robot, on_transition);
-  std::set<ObjectName> missing = searchedObjects(models);
+  std::set<ObjectId> missing = searchedObjects(models, ids);
 
   log.enter();
   const RobotConfiguration start = robot.configuration();
@@ -160,15 +161,15 @@ RunReport runUninformedSearch(RobotInterface& robot, const Scenario& scenario,
               "stop " + std::to_string(stop + 1) + " view " + std::to_string(view + 1), report);
 
     log.enter();
-    ViewRecord record{goal, move.reached, typesOf(missing), {}, 0.0};
+    ViewRecord record{goal, move.reached, typesOf(missing, ids), {}, 0.0};
     const DetectionResult detected = robot.detect(record.searched_types);
     record.detections = detected.detections;
     record.sim_time_s = log.simNow();
     std::vector<std::string> new_names;
     for (const Detection& d : detected.detections) {
-      if (missing.erase({d.type, d.id}) == 0) continue;  // not searched, or found before
+      if (missing.erase(d.object) == 0) continue;  // not searched, or found before
       report.found.push_back(d);
-      new_names.push_back(d.type);
+      new_names.push_back(ids.typeName(ids.typeOf(d.object)));
     }
     report.views.push_back(std::move(record));
     if (++view == s.views.size()) ++stop, view = 0;
@@ -177,7 +178,7 @@ RunReport runUninformedSearch(RobotInterface& robot, const Scenario& scenario,
   }
 
   log.enter();
-  report.scenes = bestScenes(models, recognizer, report.found);
+  report.scenes = bestScenes(models, ids, recognizer, report.found);
   report.outcome = *end;
   log.leave("SCENE_RECOGNITION", "recognized_scenes", outcomeName(*end),
             std::to_string(report.found.size()) + " objects found", report);

@@ -2,19 +2,20 @@
 
 #include <algorithm>
 
+#include "core/asr/prediction_cloud.h"
 #include "core/asr/seen_lines.h"
 
 namespace asr {
 
-void ViewportMemory::add(const Pose3& X_WP, std::vector<std::string> types) {
+void ViewportMemory::add(const Pose3& X_WP, std::vector<TypeId> types) {
   views_.push_back({X_WP, std::move(types)});
 }
 
-std::vector<std::string> ViewportMemory::unsearchedTypes(const Pose3& X_WP,
-                                                         const std::vector<std::string>& types,
-                                                         double distance, double angle) const {
+std::vector<TypeId> ViewportMemory::unsearchedTypes(const Pose3& X_WP,
+                                                    const std::vector<TypeId>& types,
+                                                    double distance, double angle) const {
   const Eigen::Quaterniond q = orientationOf(X_WP);
-  std::vector<std::string> left;
+  std::vector<TypeId> left;
   for (const auto& t : types) {
     bool searched = false;
     for (const auto& v : views_) {
@@ -39,14 +40,6 @@ int ViewportMemory::replayOn(nbv::PredictedPoses& cloud, const std::vector<Eigen
     retired += retireLinesSeenFrom(cloud, v.X_WP, types, sizes, params);
   }
   return retired;
-}
-
-std::vector<int> typeIndices(const nbv::PredictedPoses& cloud,
-                             const std::vector<std::string>& names) {
-  std::vector<int> indices;
-  for (const auto& n : names)
-    if (const int i = cloud.typeIndex(n); i >= 0) indices.push_back(i);
-  return indices;
 }
 
 }  // namespace asr

@@ -5,9 +5,9 @@
 // stored view, reference original-system.md 1.11), and NBV_CALCULATION drops the types already
 // searched at a stored view close to the NBV (filter_viewports, reference 3.3 and 3.7).
 
-#include <string>
 #include <vector>
 
+#include "core/asr/identity_catalogue.h"
 #include "core/geometry/pose.h"
 #include "core/nbv/nbv_parameters.h"
 #include "core/nbv/predicted_poses.h"
@@ -16,18 +16,18 @@ namespace asr {
 
 struct StoredView {
   Pose3 X_WP = Pose3::Identity();  // camera pivot where the detection ran
-  std::vector<std::string> types;  // object types searched there
+  std::vector<TypeId> types;       // object types searched there
 };
 
 class ViewportMemory {
  public:
-  void add(const Pose3& X_WP, std::vector<std::string> types);
+  void add(const Pose3& X_WP, std::vector<TypeId> types);
   const std::vector<StoredView>& views() const { return views_; }
 
   // The types of `types` (in their order) that no stored view within `distance` (m) of X_WP's
   // position and `angle` (rad, between the orientations) has searched.
-  std::vector<std::string> unsearchedTypes(const Pose3& X_WP, const std::vector<std::string>& types,
-                                           double distance, double angle) const;
+  std::vector<TypeId> unsearchedTypes(const Pose3& X_WP, const std::vector<TypeId>& types,
+                                      double distance, double angle) const;
 
   // Retires on `cloud` the lines every stored view V has looked along for its searched types
   // (retireLinesSeenFrom with the box `sizes` per cloud type). Returns the number retired.
@@ -37,8 +37,5 @@ class ViewportMemory {
  private:
   std::vector<StoredView> views_;
 };
-
-// Indices in `cloud` of the named types it has (names it lacks are skipped).
-std::vector<int> typeIndices(const nbv::PredictedPoses& cloud, const std::vector<std::string>& names);
 
 }  // namespace asr

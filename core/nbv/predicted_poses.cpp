@@ -37,13 +37,15 @@ int PredictedPoses::typeIndex(const std::string& name) const {
   return -1;
 }
 
-std::size_t PredictedPoses::addPose(int type, const std::string& instance_id, const Pose3& X_WB) {
+std::size_t PredictedPoses::addPose(int type, const std::string& instance_id, const Pose3& X_WB,
+                                    int object) {
   if (type < 0 || type >= static_cast<int>(types_.size()))
     throw std::invalid_argument("unknown object type index " + std::to_string(type));
   if (!isFinite(X_WB)) throw std::invalid_argument("predicted pose must be finite");
   PredictedPose p;
   p.type = type;
   p.instance_id = instance_id;
+  p.object = object;
   p.X_WB = X_WB;
   for (const auto& n : types_[type].lines_O) p.lines_W.push_back(X_WB.linear() * n);
   p.active.assign(p.lines_W.size(), 1);

@@ -18,6 +18,7 @@ struct PoseType {
   std::string name;
   std::vector<Eigen::Vector3d> lines_O;  // unit, object frame, pointing from the object outward
   double detection_runtime_s = 3.0;      // t(o) of Algo. 3
+  int id = -1;  // the caller's id of the type (the ASR loop's TypeId), -1 for none; not used here
 };
 
 struct PredictedPose {
@@ -29,6 +30,7 @@ struct PredictedPose {
   Pose3 X_WB = Pose3::Identity();
   std::vector<Eigen::Vector3d> lines_W;  // the type's lines rotated by X_WB
   std::vector<std::uint8_t> active;      // 1 = still searchable along lines_W[i]
+  int object = -1;  // the caller's id of the object (the ASR loop's ObjectId), -1 for none
 
   int activeCount() const;
 };
@@ -56,7 +58,9 @@ class PredictedPoses {
   // Adds a pose of type `type` (an index from addType) with all lines active. A type without
   // lines is seen from everywhere (docs/scenario-format.md): un = 1 and updateSet never retires
   // it. Throws std::invalid_argument for an unknown type or a non-finite pose.
-  std::size_t addPose(int type, const std::string& instance_id, const Pose3& X_WB);
+  // `object` is kept as the pose's caller id.
+  std::size_t addPose(int type, const std::string& instance_id, const Pose3& X_WB,
+                      int object = -1);
 
   const std::vector<PoseType>& types() const { return types_; }
   // Index of a type by name, or -1.

@@ -18,7 +18,6 @@
 #include "sim/figures/views_overview.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/scenario_scene_models.h"
-#include "sim/render/floor_map.h"
 #include "sim/render/image_io.h"
 #include "sim/render/printf_format.h"
 #include "sim/render/shape_vertices.h"
@@ -115,7 +114,7 @@ StepRecord resultRecord(const RecordedRun& run) {
 }
 
 std::string stepTitle(const StepRecord& step) {
-  return textf("step %d, searching %s", step.step, joined(step.searched_types).c_str());
+  return textf("step %d, searching %s", step.step, joined(typeNames(*step.catalogue, step.searched_types)).c_str());
 }
 
 std::string scenesSummary(const RecordedRun& run) {
@@ -160,7 +159,7 @@ Figure fig4(Context& ctx) {
   if (!step.nbv || step.nbv->steps.empty() || !step.nbv->steps.front().found) {
     throw std::runtime_error("C2 constellation 3: the first NBV estimation found no view");
   }
-  const OccupancyGrid map = robotFloorMap(f.scenario, *run.constellation, f.library);
+  const OccupancyGrid& map = run.world->floor;
   const nbv::NbvParameters& params = *step.nbv_parameters;  // the run's
   const TopView top(f.renderer, map, params.robot_radius);
   const OverviewView base = defaultOverviewView(f.scenario);
@@ -219,7 +218,7 @@ Figure fig4(Context& ctx) {
             "frustums), predicted poses as half-size models, in their colour inside the NBV "
             "(%d of %zu) and grey outside, active lines of sight in yellow. Searched: %s; "
             "utility %.3f, reward %.3f.\n",
-            inside, step.predictions->size(), joined(step.searched_types).c_str(), v.utility,
+            inside, step.predictions->size(), joined(typeNames(*step.catalogue, step.searched_types)).c_str(), v.utility,
             v.reward) +
       "Run: " + runSummary(run) + ".\n";
   return fig;
@@ -253,7 +252,7 @@ Figure fig5(Context& ctx) {
   if (!step.nbv || step.nbv->steps.empty()) {
     throw std::runtime_error("C2 constellation 3: no NBV estimation ran an iteration");
   }
-  const OccupancyGrid map = robotFloorMap(f.scenario, *run.constellation, f.library);
+  const OccupancyGrid& map = run.world->floor;
   const TopView top(f.renderer, map, step.nbv_parameters->robot_radius);
 
   std::vector<FigurePanel> panels;
@@ -312,7 +311,7 @@ Figure stepsFigure(Context& ctx, const std::string& name, int constellation,
     lines += textf("%zu: step %d of %zu (%s, %.0f s simulated): current view pair red, NBV blue; "
                    "searched %s; detected there: %zu object(s).\n",
                    panels.size(), step.step, run.steps.size(), step.state.c_str(),
-                   step.sim_time_s, joined(step.searched_types).c_str(), step.detected.size());
+                   step.sim_time_s, joined(typeNames(*step.catalogue, step.searched_types)).c_str(), step.detected.size());
   }
   panels.push_back({stepOverview(ctx, constellation, resultRecord(run)), "result"});
   lines += textf("%zu: the scene recognition result after the search: objects found in cyan "

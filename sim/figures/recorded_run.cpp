@@ -17,7 +17,8 @@ RecordedRun recordRun(const Scenario& s, int number, const ism::SceneModelSet& m
   run.strategy = strategy;
   AsrCallbacks callbacks;
   callbacks.on_step = [&run](const StepRecord& step) { run.steps.push_back(step); };
-  run.report = runSearch(s, *c, models, strategy, seed, meshes, callbacks);
+  run.world = buildRunWorld(s, *c, meshes);
+  run.report = runSearch(s, *c, models, strategy, seed, run.world, meshes, callbacks);
   return run;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
-// One search run kept for the figures (asr figures, docs/rendering.md): the report and every
-// NBV step record the ASR loop handed to its observer. The uninformed search reports no steps;
-// its views are in the report.
+// One search run kept for the figures (asr figures, docs/rendering.md): the report, every NBV
+// step record the ASR loop handed to its observer and the run's world (its floor map for the top
+// views). The uninformed search reports no steps; its views are in the report.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/asr/run_report.h"
@@ -11,6 +12,7 @@
 #include "core/ism/ism_model.h"
 #include "core/scenario/scenario.h"
 #include "sim/assets/mesh_loader.h"
+#include "sim/robot/run_world.h"
 #include "sim/search_run.h"
 
 namespace asr::sim {
@@ -21,6 +23,7 @@ struct RecordedRun {
   Strategy strategy = Strategy::Asr;
   RunReport report;
   std::vector<StepRecord> steps;
+  std::shared_ptr<const RunWorld> world;  // the one the robot searched in
 };
 
 // Runs `strategy` in constellation `number` of `scenario` (sim::runSearch, every draw from

@@ -1,5 +1,7 @@
 #include "sim/io/run_report_json.h"
 
+#include <stdexcept>
+
 #include <nlohmann/json.hpp>
 
 #include "core/geometry/angles.h"
@@ -9,11 +11,12 @@ namespace {
 
 using nlohmann::json;
 
-json detectionJson(const Detection& d) {
+// Names only here, at the output: the report holds the catalogue's ids.
+json detectionJson(const Detection& d, const IdentityCatalogue& catalogue) {
   const Eigen::Vector3d p = d.X_WO.translation();
   const Eigen::Quaterniond q = orientationOf(d.X_WO);
-  return {{"type", d.type},
-          {"id", d.id},
+  return {{"type", catalogue.typeName(catalogue.typeOf(d.object))},
+          {"id", catalogue.instanceName(d.object)},
           {"position", {p.x(), p.y(), p.z()}},
           {"orientation", {q.w(), q.x(), q.y(), q.z()}}};
 }
@@ -29,6 +32,8 @@ json configurationJson(const RobotConfiguration& c) {
 }  // namespace
 
 std::string runReportJson(const RunReport& r, const RunInfo& info) {
+  if (!r.catalogue) throw std::invalid_argument("runReportJson: the report has no catalogue");
+  const IdentityCatalogue& catalogue = *r.catalogue;
   json j;
   j["scenario"] = info.scenario;
   j["constellation"] = info.constellation;
@@ -37,7 +42,7 @@ std::string runReportJson(const RunReport& r, const RunInfo& info) {
   j["outcome"] = outcomeName(r.outcome);
   j["views"] = r.views.size();
   json found = json::array();
-  for (const auto& d : r.found) found.push_back(detectionJson(d));
+  for (const auto& d : r.found) found.push_back(detectionJson(d, catalogue));
   j["found"] = found;
   json scenes = json::array();
   for (const auto& s : r.scenes)
@@ -56,10 +61,10 @@ std::string runReportJson(const RunReport& r, const RunInfo& info) {
   json views = json::array();
   for (const auto& v : r.views) {
     json detected = json::array();
-    for (const auto& d : v.detections) detected.push_back(detectionJson(d));
+    for (const auto& d : v.detections) detected.push_back(detectionJson(d, catalogue));
     views.push_back({{"goal", configurationJson(v.goal)},
                      {"reached", configurationJson(v.reached)},
-                     {"searched_types", v.searched_types},
+                     {"searched_types", typeNames(catalogue, v.searched_types)},
                      {"detected", detected},
                      {"sim_time_s", v.sim_time_s}});
   }

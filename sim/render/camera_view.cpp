@@ -15,6 +15,7 @@ int cameraImageHeight(const FrustumParams& f, int width) {
 }
 
 Image renderCameraView(Renderer& r, SceneMeshes& m, const StepScene& scene, const Pose3& X_WC,
+                       const IdentityCatalogue& catalogue,
                        const std::vector<Detection>& detections, int frame_width,
                        int frame_height) {
   const FrustumParams& f = scene.scenario.robot.frustum;
@@ -24,7 +25,7 @@ Image renderCameraView(Renderer& r, SceneMeshes& m, const StepScene& scene, cons
   r.beginFrame(RenderCamera::perspective(X_WC, f.fovy, aspect, f.ncp, f.fcp),
                style::kCameraBackground, frame_width, frame_height, Antialiasing::None);
   drawWorld(r, m, scene.scenario, scene.constellation, Walls::Full);
-  r.drawLines(detectionBoxes(m, scene.scenario, detections, 0.02), style::kDetected, 2.0f);
+  r.drawLines(detectionBoxes(m, catalogue, detections, 0.02), style::kDetected, 2.0f);
   return r.endFrame();
 }
 

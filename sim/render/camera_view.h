@@ -19,9 +19,11 @@ namespace asr::sim {
 int cameraImageHeight(const FrustumParams& frustum, int width);
 
 // Renders the view of the camera at X_WC (project convention: x view axis, y left, z up) at
-// frame_width x frame_height (at most the renderer's size).
+// frame_width x frame_height (at most the renderer's size), `detections` (objects of
+// `catalogue`) boxed.
 Image renderCameraView(Renderer& renderer, SceneMeshes& meshes, const StepScene& scene,
-                       const Pose3& X_WC, const std::vector<Detection>& detections,
-                       int frame_width, int frame_height);
+                       const Pose3& X_WC, const IdentityCatalogue& catalogue,
+                       const std::vector<Detection>& detections, int frame_width,
+                       int frame_height);
 
 }  // namespace asr::sim

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <optional>
 #include <random>
 
 #include "core/geometry/stereo_frustum.h"
@@ -17,6 +19,7 @@ double uniform(std::mt19937_64& rng, double lo, double hi) {
 
 struct Missing {
   const PlacedObject* object;
+  ObjectId id;
   int type;  // index in the predicted poses
 };
 
@@ -25,18 +28,18 @@ nbv::PredictedPoses withoutFound(const nbv::PredictedPoses& poses,
   nbv::PredictedPoses kept;
   for (const nbv::PoseType& t : poses.types()) kept.addType(t);
   for (const nbv::PredictedPose& p : poses.poses()) {
-    const std::string& type = poses.types()[p.type].name;
     const bool is_found = std::any_of(found.begin(), found.end(), [&](const Detection& d) {
-      return d.type == type && d.id == p.instance_id;
+      return d.object.value == p.object;
     });
     if (is_found) continue;
-    const std::size_t i = kept.addPose(p.type, p.instance_id, p.X_WB);
+    const std::size_t i = kept.addPose(p.type, p.instance_id, p.X_WB, p.object);
     for (std::size_t l = 0; l < p.active.size(); ++l) kept.setActive(i, l, p.active[l] != 0);
   }
   return kept;
 }
 
 std::vector<SceneSnapshot> sceneSnapshots(const Scenario& s, const Constellation& c,
+                                          const IdentityCatalogue& catalogue,
                                           const std::vector<Detection>& found) {
   std::vector<SceneSnapshot> scenes;
   for (const SceneDemonstration& demo : s.scenes) {
@@ -45,8 +48,9 @@ std::vector<SceneSnapshot> sceneSnapshots(const Scenario& s, const Constellation
     int total = 0;
     for (const ObjectTrajectory& t : demo.trajectories) {
       ++total;
+      const std::optional<ObjectId> object = catalogue.findObject(t.type, t.id);
       for (const Detection& d : found) {
-        if (d.type == t.type && d.id == t.id) snap.matched.push_back(d);
+        if (object && d.object == *object) snap.matched.push_back(d);
       }
     }
     if (total == 0) continue;  // a recorded demonstration: its objects are not listed here
@@ -70,16 +74,19 @@ std::vector<StepRecord> sampleSearch(const Scenario& s, const Constellation& c,
       std::make_shared<const nbv::NbvParameters>(nbv::nbvParametersFrom(s.parameters.nbv, s.robot));
   const nbv::NbvParameters& params = *shared_params;
   const nbv::ViewIndex index(params);  // one sensor set-up for every step
+  const auto catalogue = std::make_shared<const IdentityCatalogue>(s, c);
   nbv::PredictedPoses poses;
   for (const PlacedObject& placed : c.objects) {
     if (poses.typeIndex(placed.type) >= 0) continue;
     const ObjectType* type = s.findType(placed.type);
-    poses.addType({type->name, type->lines_of_sight, type->detection_runtime_s});
+    poses.addType({type->name, type->lines_of_sight, type->detection_runtime_s,
+                   catalogue->findType(type->name)->value});
   }
   std::vector<Missing> missing;
   for (const PlacedObject& placed : c.objects) {
     const int type = poses.typeIndex(placed.type);
-    missing.push_back({&placed, type});
+    const ObjectId id = *catalogue->findObject(placed.type, placed.id);
+    missing.push_back({&placed, id, type});
     for (int i = 0; i < spec.poses_per_object; ++i) {
       const Eigen::Vector3d offset(uniform(rng, -spec.position_jitter, spec.position_jitter),
                                    uniform(rng, -spec.position_jitter, spec.position_jitter), 0);
@@ -88,7 +95,7 @@ std::vector<StepRecord> sampleSearch(const Scenario& s, const Constellation& c,
       // against the true boxes).
       Pose3 X_WB = placed.X_WO * jitter;
       X_WB.translation() += offset;
-      poses.addPose(type, placed.id, X_WB);
+      poses.addPose(type, placed.id, X_WB, id.value);
     }
   }
 
@@ -112,6 +119,7 @@ std::vector<StepRecord> sampleSearch(const Scenario& s, const Constellation& c,
     if (!result.found) break;
 
     StepRecord r;
+    r.catalogue = catalogue;
     r.step = step;
     r.state = "NEXT_BEST_VIEW";
     r.before = current;
@@ -119,7 +127,7 @@ std::vector<StepRecord> sampleSearch(const Scenario& s, const Constellation& c,
     r.nbv_parameters = shared_params;
     r.predictions = std::make_shared<const nbv::PredictedPoses>(poses);
     r.seen_from_nbv = posesSeenFromNbv(poses, result, params);
-    for (int t : result.best.types) r.searched_types.push_back(poses.types()[t].name);
+    for (int t : result.best.types) r.searched_types.push_back(TypeId{poses.types()[t].id});
     r.reached = result.best.configuration;
     r.cameras_reached = cameraPoses(s.robot.mount, r.reached);
     const StereoFrustum seen(r.cameras_reached.X_WP, params.stereo_baseline, params.frustum);
@@ -127,7 +135,7 @@ std::vector<StepRecord> sampleSearch(const Scenario& s, const Constellation& c,
       const bool searched = std::binary_search(result.best.types.begin(),
                                                result.best.types.end(), it->type);
       if (searched && seen.contains(it->object->X_WO.translation(), params.stereo_mode)) {
-        r.detected.push_back({it->object->type, it->object->id, it->object->X_WO});
+        r.detected.push_back({it->id, it->object->X_WO});
         it = missing.erase(it);
       } else {
         ++it;
@@ -140,7 +148,7 @@ std::vector<StepRecord> sampleSearch(const Scenario& s, const Constellation& c,
     time += std::hypot(r.reached.x - current.x, r.reached.y - current.y) / s.robot.max_linear_speed;
     for (int t : result.best.types) time += poses.types()[t].detection_runtime_s;
     r.sim_time_s = time;
-    r.scenes = sceneSnapshots(s, c, found);
+    r.scenes = sceneSnapshots(s, c, *catalogue, found);
     r.nbv = std::make_shared<const nbv::NbvResult>(std::move(result));
 
     poses.updateSet(r.cameras_reached.X_WP, r.nbv->best.types, params);

@@ -17,9 +17,12 @@ std::string joined(const std::vector<std::string>& items, const std::string& non
   return out;
 }
 
-std::vector<std::string> names(const std::vector<Detection>& detections) {
+std::vector<std::string> names(const IdentityCatalogue& catalogue,
+                               const std::vector<Detection>& detections) {
   std::vector<std::string> out;
-  for (const Detection& d : detections) out.push_back(d.type + " #" + d.id);
+  for (const Detection& d : detections)
+    out.push_back(catalogue.typeName(catalogue.typeOf(d.object)) + " #" +
+                  catalogue.instanceName(d.object));
   return out;
 }
 
@@ -65,7 +68,7 @@ Rgba8 swatch(const Rgba& c) { return toRgba8(c); }
 
 std::vector<TextLine> overviewCaption(const StepRecord& step) {
   std::vector<TextLine> lines = header(step, "overview");
-  append(lines, wrapped("searched", step.searched_types, "-"));
+  append(lines, wrapped("searched", typeNames(*step.catalogue, step.searched_types), "-"));
   if (step.nbv && step.nbv->found) {
     const nbv::RatedView& v = step.nbv->best;
     lines.emplace_back(textf("NBV utility %.3f, reward %.3f", v.utility, v.reward),
@@ -83,7 +86,7 @@ std::vector<TextLine> overviewCaption(const StepRecord& step) {
   lines.emplace_back(textf("predicted poses %zu, %d in the NBV", step.predictions->size(),
                            inside));
   lines.emplace_back(textf("active lines of sight %d", step.predictions->lineCounts().active));
-  append(lines, wrapped("detected", names(step.detected), "nothing"));
+  append(lines, wrapped("detected", names(*step.catalogue, step.detected), "nothing"));
   lines.emplace_back(textf("found so far %zu", step.found.size()));
   for (const SceneSnapshot& s : step.scenes) {
     lines.emplace_back(textf("scene %s: confidence %.2f%s", s.name.c_str(), s.confidence,
@@ -138,14 +141,14 @@ std::vector<TextLine> topViewLegend(const StepRecord& step) {
 
 std::vector<TextLine> cameraCaption(const StepRecord& step, const std::string& which) {
   return {TextLine(textf("Step %d  |  %s camera at the reached view", step.step, which.c_str())),
-          TextLine("detected: " + joined(names(step.detected), "nothing"))};
+          TextLine("detected: " + joined(names(*step.catalogue, step.detected), "nothing"))};
 }
 
 std::string contactSheetLabel(const StepRecord& step) {
   std::string label = textf("Step %d  %s  t = %.0f s", step.step, step.state.c_str(),
                             step.sim_time_s);
   if (step.nbv && step.nbv->found) label += textf("  U = %.2f", step.nbv->best.utility);
-  return label + "  detected: " + joined(names(step.detected), "-");
+  return label + "  detected: " + joined(names(*step.catalogue, step.detected), "-");
 }
 
 }  // namespace asr::sim

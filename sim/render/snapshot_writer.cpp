@@ -88,9 +88,9 @@ StepImages SnapshotWriter::renderPictures(const StepRecord& step) {
       renderStepOverview(renderer_, meshes_, scene_, step, view, picture_width, rp.height);
   images.top = top_.render(renderer_, meshes_, scene_, step, picture_width, rp.height);
   images.left = renderCameraView(renderer_, meshes_, scene_, step.cameras_reached.X_WL,
-                                 step.detected, camera_width_, camera_height_);
+                                 *step.catalogue, step.detected, camera_width_, camera_height_);
   images.right = renderCameraView(renderer_, meshes_, scene_, step.cameras_reached.X_WRc,
-                                  step.detected, camera_width_, camera_height_);
+                                  *step.catalogue, step.detected, camera_width_, camera_height_);
   return images;
 }
 

@@ -71,13 +71,12 @@ void drawSceneRelations(Renderer& r, SceneMeshes& m, const std::vector<SceneSnap
   }
 }
 
-Vertices detectionBoxes(SceneMeshes& m, const Scenario& s, const std::vector<Detection>& dets,
-                        double margin) {
+Vertices detectionBoxes(SceneMeshes& m, const IdentityCatalogue& catalogue,
+                        const std::vector<Detection>& dets, double margin) {
   Vertices edges;
   for (const Detection& det : dets) {
-    const ObjectType* type = s.findType(det.type);
-    if (type == nullptr) continue;
-    const Eigen::AlignedBox3d b = m.objectType(*type).bounds_O;
+    const ObjectType& type = catalogue.type(catalogue.typeOf(det.object));
+    const Eigen::AlignedBox3d b = m.objectType(type).bounds_O;
     const Vertices e = boxEdges({det.X_WO * Eigen::Translation3d(b.center()),
                                  b.sizes() + Eigen::Vector3d::Constant(margin)});
     edges.insert(edges.end(), e.begin(), e.end());
@@ -157,7 +156,7 @@ Image renderStepOverview(Renderer& r, SceneMeshes& m, const StepScene& scene,
   drawRobot(r, m, s, step.before, std::nullopt);
   const std::optional<StereoFrustum> nbv = nbvStereoFrustum(step);
   drawPredictions(r, m, scene, step);
-  r.drawLines(detectionBoxes(m, s, step.detected, kDetectionMargin), style::kDetected, 2.5f);
+  r.drawLines(detectionBoxes(m, *step.catalogue, step.detected, kDetectionMargin), style::kDetected, 2.5f);
   drawSceneRelations(r, m, step.scenes);
   const FrustumParams& frustum = step.nbv_parameters->frustum;
   drawViewPair(r, step.cameras_before.X_WL, step.cameras_before.X_WRc, frustum,

@@ -46,7 +46,7 @@ void drawViewPair(Renderer& renderer, const Pose3& X_WL, const Pose3& X_WR,
                   const FrustumParams& frustum, const Rgba& color);
 
 // Wire boxes around detected objects (their drawn bounds grown by `margin` m), as segments.
-std::vector<Eigen::Vector3d> detectionBoxes(SceneMeshes& meshes, const Scenario& scenario,
+std::vector<Eigen::Vector3d> detectionBoxes(SceneMeshes& meshes, const IdentityCatalogue& catalogue,
                                             const std::vector<Detection>& detections,
                                             double margin);
 

@@ -54,15 +54,17 @@ std::string formatXY(double x, double y) {
 SimulatedRobot::SimulatedRobot(const Scenario& scenario, const Constellation& constellation,
                                MeshLibrary& meshes, std::uint64_t seed)
     : SimulatedRobot(scenario, constellation, buildRunWorld(scenario, constellation, meshes),
-                     meshes, seed) {}
+                     std::make_shared<const IdentityCatalogue>(scenario, constellation), meshes, seed) {}
 
 SimulatedRobot::SimulatedRobot(const Scenario& scenario, const Constellation& constellation,
-                               std::shared_ptr<const RunWorld> world, MeshLibrary& meshes,
-                               std::uint64_t seed)
+                               std::shared_ptr<const RunWorld> world,
+                               std::shared_ptr<const IdentityCatalogue> catalogue,
+                               MeshLibrary& meshes, std::uint64_t seed)
     : scenario_(scenario),
       constellation_(constellation),
       rng_(seed),
       world_(std::move(world)),
+      catalogue_(std::move(catalogue)),
       body_height_(scenario_.robot.mount.ptu_position_R.z()),
       planner_(world_->floor, plannerOptions(scenario_)),
       detector_(scenario_, constellation_, *world_->collision, meshes),
@@ -77,6 +79,14 @@ SimulatedRobot::SimulatedRobot(const Scenario& scenario, const Constellation& co
                                 " of constellation " + std::to_string(constellation_.number) +
                                 " collides with the world");
   path_driven_.emplace_back(base_.state().x, base_.state().y);
+  for (const DetectableObject& o : detector_.objects()) {
+    const auto id = catalogue_->findObject(o.placed->type, o.placed->id);
+    if (!id)
+      throw std::invalid_argument("object " + o.owner + " of constellation " +
+                                  std::to_string(constellation_.number) +
+                                  " is not in the run's catalogue");
+    object_ids_.push_back(*id);
+  }
 }
 
 RobotConfiguration SimulatedRobot::configuration() const {
@@ -182,37 +192,40 @@ MoveResult SimulatedRobot::moveTo(const RobotConfiguration& goal) {
   return result;
 }
 
-DetectionResult SimulatedRobot::detect(const std::vector<std::string>& types) {
+DetectionResult SimulatedRobot::detect(const std::vector<TypeId>& types) {
   const DetectionSimParams& p = scenario_.simulation.detection;
-  std::vector<std::string> searched;
+  std::vector<TypeId> searched;
+  std::vector<std::string> searched_names;  // the detector's (the world's) names of them
   double duration = p.startup_s;
-  for (const auto& t : types) {
-    const ObjectType* type = scenario_.findType(t);
-    if (type == nullptr) throw std::invalid_argument("detect: unknown object type '" + t + "'");
+  for (const TypeId t : types) {
+    const ObjectType& type = catalogue_->type(t);
     if (std::find(searched.begin(), searched.end(), t) != searched.end()) continue;
     searched.push_back(t);
-    duration += type->detection_runtime_s;
+    searched_names.push_back(type.name);
+    duration += type.detection_runtime_s;
   }
   DetectionResult result;
   const CameraPoses cameras = cameraPoses();
   std::bernoulli_distribution missed(p.false_negative_rate);
-  for (const std::size_t i : detector_.visibleObjects(cameras, searched)) {
+  for (const std::size_t i : detector_.visibleObjects(cameras, searched_names)) {
     const PlacedObject& o = *detector_.objects()[i].placed;
     if (missed(rng_)) continue;
-    result.detections.push_back(
-        Detection{o.type, o.id, perturbPose(o.X_WO, p.position_noise_m, p.orientation_noise_rad, rng_)});
+    result.detections.push_back(Detection{
+        object_ids_[i], perturbPose(o.X_WO, p.position_noise_m, p.orientation_noise_rad, rng_)});
   }
   std::bernoulli_distribution spurious(p.false_positive_rate);
-  for (const auto& t : searched) {
+  for (const TypeId t : searched) {
     if (!spurious(rng_)) continue;
-    // A wrong pose claiming to be an instance of the type (one of the constellation's, else "1").
-    std::vector<std::string> ids;
-    for (const auto& o : constellation_.objects)
-      if (o.type == t) ids.push_back(o.id);
-    std::string id = "1";
-    if (!ids.empty()) id = ids[std::uniform_int_distribution<std::size_t>(0, ids.size() - 1)(rng_)];
+    // A wrong pose claiming to be an object of the type: one of the constellation's, else one
+    // the catalogue knows (a scene model's); a type without any object cannot be claimed.
+    std::vector<ObjectId> ids;
+    for (std::size_t i = 0; i < object_ids_.size(); ++i)
+      if (catalogue_->typeOf(object_ids_[i]) == t) ids.push_back(object_ids_[i]);
+    if (ids.empty()) ids = catalogue_->objectsOf(t);
+    if (ids.empty()) continue;
+    const ObjectId id = ids[std::uniform_int_distribution<std::size_t>(0, ids.size() - 1)(rng_)];
     result.detections.push_back(
-        Detection{t, id, falsePositivePose(cameras.X_WP, robot().frustum, rng_)});
+        Detection{id, falsePositivePose(cameras.X_WP, robot().frustum, rng_)});
   }
   clock_.advance(Activity::Detection, duration);
   result.duration_s = duration;

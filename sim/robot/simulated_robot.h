@@ -31,12 +31,16 @@ namespace asr::sim {
 class SimulatedRobot : public RobotInterface {
  public:
   // Copies the scenario and the constellation (a temporary is fine) and works in `world`, the
-  // constellation's (buildRunWorld), which it shares. Starts at the constellation's robot_start.
+  // constellation's (buildRunWorld), which it shares; detections name objects of `catalogue`
+  // (the run's, made from the same scenario). Starts at the constellation's robot_start.
   // Throws std::invalid_argument when the start pose collides or a parameter is invalid,
   // MeshLoadError when a mesh cannot be loaded.
   SimulatedRobot(const Scenario& scenario, const Constellation& constellation,
-                 std::shared_ptr<const RunWorld> world, MeshLibrary& meshes, std::uint64_t seed);
-  // The same in a world of its own (buildRunWorld(scenario, constellation, meshes)).
+                 std::shared_ptr<const RunWorld> world,
+                 std::shared_ptr<const IdentityCatalogue> catalogue, MeshLibrary& meshes,
+                 std::uint64_t seed);
+  // The same in a world of its own (buildRunWorld(scenario, constellation, meshes)) with a
+  // catalogue of its own (IdentityCatalogue(scenario, constellation)).
   SimulatedRobot(const Scenario& scenario, const Constellation& constellation,
                  MeshLibrary& meshes, std::uint64_t seed);
 
@@ -45,8 +49,8 @@ class SimulatedRobot : public RobotInterface {
   const OccupancyGrid& occupancyGrid() const override { return world_->floor; }
   double time() const override { return clock_.now(); }
   MoveResult moveTo(const RobotConfiguration& goal) override;
-  // Throws std::invalid_argument for a type the scenario does not declare.
-  DetectionResult detect(const std::vector<std::string>& types) override;
+  // Throws std::out_of_range for a type id not of its catalogue.
+  DetectionResult detect(const std::vector<TypeId>& types) override;
 
   // ---- sim-only accessors (rendering, tests, reports) ----
   const std::vector<Eigen::Vector2d>& pathDriven() const { return path_driven_; }  // x, y, m
@@ -54,6 +58,7 @@ class SimulatedRobot : public RobotInterface {
   LaserScan laserScan() const;
   const std::vector<PlacedObject>& trueObjects() const { return constellation_.objects; }
   const CollisionWorld& collisionWorld() const { return *world_->collision; }
+  const IdentityCatalogue& catalogue() const { return *catalogue_; }
   const ObjectDetector& detector() const { return detector_; }
   const AStarPlanner& planner() const { return planner_; }
   const SimClock& clock() const { return clock_; }
@@ -72,6 +77,8 @@ class SimulatedRobot : public RobotInterface {
   Constellation constellation_;
   std::mt19937_64 rng_;
   std::shared_ptr<const RunWorld> world_;
+  std::shared_ptr<const IdentityCatalogue> catalogue_;
+  std::vector<ObjectId> object_ids_;  // of the detector's objects, by index
   double body_height_;
   AStarPlanner planner_;
   ObjectDetector detector_;

@@ -17,7 +17,7 @@
 #include "sim/assets/mesh.h"
 #include "sim/figures/recorded_run.h"
 #include "sim/io/scenario_scene_models.h"
-#include "sim/render/floor_map.h"
+#include "sim/robot/run_world.h"
 #include "sim/navigation/occupancy_rasterizer.h"
 #include "sim/physics/collision_world.h"
 #include "sim/render/camera_view.h"
@@ -188,7 +188,7 @@ void BM_CameraImageC2(benchmark::State& state) {
   const StepRecord& step = w.steps.front();
   for (auto _ : state) {
     benchmark::DoNotOptimize(renderCameraView(renderer, meshes, scene, step.cameras_reached.X_WL,
-                                              step.detected, width, height));
+                                              *step.catalogue, step.detected, width, height));
   }
 }
 BENCHMARK(BM_CameraImageC2)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -201,7 +201,7 @@ void BM_WriteStepC1(benchmark::State& state) {
                            ("asr_render_bench_step_" + std::to_string(::getpid())))
                               .string();
   SnapshotWriter writer(w.scenario, w.constellation, w.meshes, w.map,
-                        dir);
+                        *w.steps.front().nbv_parameters, dir);
   for (auto _ : state) {
     benchmark::DoNotOptimize(writer.writeStep(w.steps.front()));
     writer.finish();

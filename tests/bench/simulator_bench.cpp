@@ -108,8 +108,8 @@ void detectTen(benchmark::State& state, bool occluded, std::size_t expected) {
   const Scenario s = tenTypes(occluded);
   sim::MeshLibrary meshes;
   sim::SimulatedRobot robot(s, tenObjects(s), meshes, 1);
-  std::vector<std::string> types;
-  for (const auto& t : s.object_types) types.push_back(t.name);
+  std::vector<TypeId> types;
+  for (const auto& t : s.object_types) types.push_back(*robot.catalogue().findType(t.name));
   for (auto _ : state) {
     const DetectionResult d = robot.detect(types);
     if (d.detections.size() != expected) state.SkipWithError("unexpected number of detections");

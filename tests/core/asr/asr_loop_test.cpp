@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "core/asr/asr_loop.h"
 #include "core/geometry/angles.h"
@@ -19,15 +20,21 @@ struct LoopSetup {
   ism::SceneModelSet models = learnModels(scenario);
   AsrParameters params = asrParametersFrom(scenario);
 
-  RunReport run(FakeRobot& robot, std::uint64_t seed = 1, const AsrCallbacks& cb = {}) {
-    return runAsr(robot, scenario, models, params, seed, cb);
+  // The run's catalogue, made at its first use (after a test has changed the scenario).
+  std::shared_ptr<const IdentityCatalogue> ids() {
+    if (!catalogue) catalogue = std::make_shared<const IdentityCatalogue>(scenario, models);
+    return catalogue;
   }
+  RunReport run(FakeRobot& robot, std::uint64_t seed = 1, const AsrCallbacks& cb = {}) {
+    return runAsr(robot, ids(), models, params, seed, cb);
+  }
+  std::shared_ptr<const IdentityCatalogue> catalogue;
   const Constellation& constellation() const { return scenario.constellations.front(); }
 };
 
 TEST(AsrLoop, RecognisesTheSceneCompletely) {
   LoopSetup r;
-  FakeRobot robot(r.scenario, r.constellation());
+  FakeRobot robot(r.scenario, r.constellation(), r.ids());
   const RunReport report = r.run(robot);
   EXPECT_EQ(report.outcome, RunOutcome::AllScenesRecognized);
   ASSERT_EQ(report.scenes.size(), 1u);
@@ -38,15 +45,16 @@ TEST(AsrLoop, RecognisesTheSceneCompletely) {
   EXPECT_GE(report.views.size(), 2u);
   EXPECT_LE(report.views.size(), 6u);
   // The first view searched every type, at the start.
-  EXPECT_EQ(report.views[0].searched_types, (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_EQ(typeNames(*report.catalogue, report.views[0].searched_types),
+            (std::vector<std::string>{"a", "b", "c"}));
   ASSERT_EQ(report.views[0].detections.size(), 1u);
-  EXPECT_EQ(report.views[0].detections[0].type, "a");
+  EXPECT_EQ(report.catalogue->objectName(report.views[0].detections[0].object), "a/1");
   EXPECT_GT(report.distance_m, 0.5);
 }
 
 TEST(AsrLoop, LogsEveryTransitionInOrderWithTimes) {
   LoopSetup r;
-  FakeRobot robot(r.scenario, r.constellation());
+  FakeRobot robot(r.scenario, r.constellation(), r.ids());
   std::vector<TransitionRecord> streamed;
   AsrCallbacks cb;
   cb.on_transition = [&](const TransitionRecord& t) { streamed.push_back(t); };
@@ -79,7 +87,7 @@ TEST(AsrLoop, LogsEveryTransitionInOrderWithTimes) {
 
 TEST(AsrLoop, SameSeedSameRun) {
   LoopSetup r;
-  FakeRobot a(r.scenario, r.constellation()), b(r.scenario, r.constellation());
+  FakeRobot a(r.scenario, r.constellation(), r.ids()), b(r.scenario, r.constellation(), r.ids());
   const RunReport x = r.run(a, 7), y = r.run(b, 7);
   ASSERT_EQ(x.transitions.size(), y.transitions.size());
   for (std::size_t i = 0; i < x.transitions.size(); ++i) {
@@ -97,7 +105,7 @@ TEST(AsrLoop, SameSeedSameRun) {
 TEST(AsrLoop, NeverSearchesAStoredViewForTheSameTypeTwice) {
   LoopSetup r;
   r.scenario.constellations.front().objects.pop_back();  // c is not there: search until exhausted
-  FakeRobot robot(r.scenario, r.constellation());
+  FakeRobot robot(r.scenario, r.constellation(), r.ids());
   const RunReport report = r.run(robot);
   EXPECT_EQ(report.outcome, RunOutcome::PredictionsExhausted);
   ASSERT_GE(report.views.size(), 3u);
@@ -113,7 +121,7 @@ TEST(AsrLoop, NeverSearchesAStoredViewForTheSameTypeTwice) {
         EXPECT_EQ(std::count(report.views[i].searched_types.begin(),
                              report.views[i].searched_types.end(), t),
                   0)
-            << "views " << i << " and " << j << " both searched " << t;
+            << "views " << i << " and " << j << " both searched " << r.ids()->typeName(t);
     }
   EXPECT_FALSE(report.scenes[0].complete);
   EXPECT_EQ(report.found.size(), 2u);
@@ -122,7 +130,7 @@ TEST(AsrLoop, NeverSearchesAStoredViewForTheSameTypeTwice) {
 TEST(AsrLoop, DiscardsTheInstanceWhenLinesRunOut) {
   LoopSetup r;
   r.scenario.constellations.front().objects.pop_back();
-  FakeRobot robot(r.scenario, r.constellation());
+  FakeRobot robot(r.scenario, r.constellation(), r.ids());
   const RunReport report = r.run(robot);
   int discarded = 0;
   for (const auto& t : report.transitions)
@@ -136,7 +144,7 @@ TEST(AsrLoop, DiscardsTheInstanceWhenLinesRunOut) {
 TEST(AsrLoop, NothingDetectedAtTheStart) {
   LoopSetup r;
   r.scenario.constellations.front().robot_start.heading = degToRad(-90);  // facing the wall
-  FakeRobot robot(r.scenario, r.constellation());
+  FakeRobot robot(r.scenario, r.constellation(), r.ids());
   const RunReport report = r.run(robot);
   EXPECT_EQ(report.outcome, RunOutcome::NothingDetected);
   EXPECT_EQ(report.views.size(), 1u);
@@ -149,14 +157,14 @@ TEST(AsrLoop, NothingDetectedAtTheStart) {
 TEST(AsrLoop, StopsAtTheViewLimit) {
   LoopSetup r;
   r.params.max_views = 2;
-  FakeRobot robot(r.scenario, r.constellation());
+  FakeRobot robot(r.scenario, r.constellation(), r.ids());
   const RunReport report = r.run(robot);
   if (report.outcome != RunOutcome::AllScenesRecognized) {
     EXPECT_EQ(report.outcome, RunOutcome::ViewLimit);
     EXPECT_EQ(report.views.size(), 2u);
   }
   r.params.max_views = 1;
-  FakeRobot again(r.scenario, r.constellation());
+  FakeRobot again(r.scenario, r.constellation(), r.ids());
   const RunReport one = r.run(again);
   EXPECT_EQ(one.outcome, RunOutcome::ViewLimit);
   EXPECT_EQ(one.views.size(), 1u);
@@ -166,7 +174,7 @@ TEST(AsrLoop, StopsAtTheViewLimit) {
 TEST(AsrLoop, StopsAtTheTimeLimit) {
   LoopSetup r;
   r.params.time_limit_s = 5;  // the first detection of three types alone takes 9 s
-  FakeRobot robot(r.scenario, r.constellation());
+  FakeRobot robot(r.scenario, r.constellation(), r.ids());
   const RunReport report = r.run(robot);
   EXPECT_EQ(report.outcome, RunOutcome::TimeLimit);
   EXPECT_EQ(report.views.size(), 1u);
@@ -174,7 +182,7 @@ TEST(AsrLoop, StopsAtTheTimeLimit) {
 
 TEST(AsrLoop, RetiresViewsTheRobotCannotReach) {
   LoopSetup r;
-  FakeRobot robot(r.scenario, r.constellation());
+  FakeRobot robot(r.scenario, r.constellation(), r.ids());
   robot.refuse_moves = true;
   const RunReport report = r.run(robot);
   EXPECT_EQ(report.outcome, RunOutcome::PredictionsExhausted);
@@ -186,7 +194,7 @@ TEST(AsrLoop, RetiresViewsTheRobotCannotReach) {
 
 TEST(AsrLoop, SendsOneStepRecordPerNbvView) {
   LoopSetup r;
-  FakeRobot robot(r.scenario, r.constellation());
+  FakeRobot robot(r.scenario, r.constellation(), r.ids());
   std::vector<StepRecord> steps;
   AsrCallbacks cb;
   cb.on_step = [&](const StepRecord& s) { steps.push_back(s); };

@@ -25,9 +25,11 @@ OccupancyGrid floorMap(const Scenario& s) {
 
 }  // namespace
 
-FakeRobot::FakeRobot(const Scenario& scenario, const Constellation& constellation)
+FakeRobot::FakeRobot(const Scenario& scenario, const Constellation& constellation,
+                     std::shared_ptr<const IdentityCatalogue> catalogue)
     : scenario_(scenario),
       constellation_(constellation),
+      catalogue_(std::move(catalogue)),
       grid_(floorMap(scenario)),
       config_(configurationOf(constellation.robot_start)) {}
 
@@ -51,16 +53,18 @@ MoveResult FakeRobot::moveTo(const RobotConfiguration& goal) {
   return m;
 }
 
-DetectionResult FakeRobot::detect(const std::vector<std::string>& types) {
-  searches.push_back(types);
+DetectionResult FakeRobot::detect(const std::vector<TypeId>& types) {
+  searches.push_back(typeNames(*catalogue_, types));
+  const std::vector<std::string>& names = searches.back();
   DetectionResult r;
   const StereoFrustum view(cameraPoses().X_WP, scenario_.robot.mount.stereo_baseline,
                            scenario_.robot.frustum);
   for (const auto& o : constellation_.objects) {
-    if (std::find(types.begin(), types.end(), o.type) == types.end()) continue;
-    if (view.contains(o.X_WO.translation(), StereoMode::Both)) r.detections.push_back({o.type, o.id, o.X_WO});
+    if (std::find(names.begin(), names.end(), o.type) == names.end()) continue;
+    if (view.contains(o.X_WO.translation(), StereoMode::Both))
+      r.detections.push_back({*catalogue_->findObject(o.type, o.id), o.X_WO});
   }
-  for (const auto& t : types) r.duration_s += scenario_.findType(t)->detection_runtime_s;
+  for (const TypeId t : types) r.duration_s += catalogue_->type(t).detection_runtime_s;
   time_ += r.duration_s;
   return r;
 }

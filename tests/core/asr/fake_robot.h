@@ -3,6 +3,7 @@
 // detection reports every placed object of a searched type whose position lies in both frustums
 // of the current stereo pair (core's StereoFrustum), each type costing its runtime.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,21 +14,24 @@ namespace asr::testing {
 
 class FakeRobot : public RobotInterface {
  public:
-  FakeRobot(const Scenario& scenario, const Constellation& constellation);
+  // Detections name objects of `catalogue` (the run's, made from `scenario`).
+  FakeRobot(const Scenario& scenario, const Constellation& constellation,
+            std::shared_ptr<const IdentityCatalogue> catalogue);
 
   RobotConfiguration configuration() const override { return config_; }
   CameraPoses cameraPoses() const override;
   const OccupancyGrid& occupancyGrid() const override { return grid_; }
   double time() const override { return time_; }
   MoveResult moveTo(const RobotConfiguration& goal) override;
-  DetectionResult detect(const std::vector<std::string>& types) override;
+  DetectionResult detect(const std::vector<TypeId>& types) override;
 
   bool refuse_moves = false;                        // every move is Unreachable
-  std::vector<std::vector<std::string>> searches;  // the types of every detect call
+  std::vector<std::vector<std::string>> searches;  // the types of every detect call, by name
 
  private:
   const Scenario& scenario_;
   const Constellation& constellation_;
+  std::shared_ptr<const IdentityCatalogue> catalogue_;
   OccupancyGrid grid_;
   RobotConfiguration config_;
   double time_ = 0;

@@ -70,10 +70,11 @@ nbv::PredictedPoses twoObjectCloud() {
   std::vector<Eigen::Vector3d> lines;
   for (int i = 0; i < 10; ++i)
     lines.emplace_back(std::cos(i * 0.6), std::sin(i * 0.6), 0.0);
-  const int a = c.addType({"a", lines, 3.0});
-  const int b = c.addType({"b", lines, 3.0});
-  c.addPose(a, "1", makePlanarPose(1, 1, 0, 0.75));
-  c.addPose(b, "1", makePlanarPose(2, 1, 0, 0.75));
+  // Catalogue ids as makePredictionCloud gives them: types a = 0, b = 1; objects a/1 = 0, b/1 = 1.
+  const int a = c.addType({"a", lines, 3.0, 0});
+  const int b = c.addType({"b", lines, 3.0, 1});
+  c.addPose(a, "1", makePlanarPose(1, 1, 0, 0.75), 0);
+  c.addPose(b, "1", makePlanarPose(2, 1, 0, 0.75), 1);
   return c;
 }
 
@@ -82,41 +83,52 @@ TEST(PredictionCloud, DropsObjectsAtTheDeactivationRatio) {
   for (int l = 0; l < 8; ++l) c.setActive(0, l, false);  // a: 8 of 10 retired
   for (int l = 0; l < 7; ++l) c.setActive(1, l, false);  // b: 7 of 10 retired
   const auto removed = dropExhaustedObjects(c, 0.8);
-  ASSERT_EQ(removed, std::vector<std::string>{"a/1"});
+  ASSERT_EQ(removed, std::vector<ObjectId>{ObjectId{0}});
   ASSERT_EQ(c.size(), 1u);
   EXPECT_EQ(c.types()[c.poses()[0].type].name, "b");
   EXPECT_EQ(c.poses()[0].activeCount(), 3);  // flags survive the rebuild
   EXPECT_TRUE(dropExhaustedObjects(c, 0.8).empty());
 }
 
-TEST(PredictionCloud, LeavesOutFoundObjectsAndNeedsDeclaredTypes) {
+TEST(PredictionCloud, LeavesOutFoundObjectsAndCarriesTheCatalogueIds) {
   Scenario s;
   ObjectType a;
   a.name = "a";
   a.lines_of_sight = {{1, 0, 0}};
+  a.size = Eigen::Vector3d(0.1, 0.1, 0.4);
   s.object_types = {a};
+  Constellation c;
+  c.objects = {{"a", "1", Pose3::Identity()}, {"a", "2", Pose3::Identity()}};
+  s.constellations = {c};
   ism::SceneModelSet models;
   models.type_names = {"a", "ghost"};
   models.instance_ids = {"1", "2"};
+  const IdentityCatalogue catalogue(s, models);
+  const ObjectId a1 = *catalogue.findObject("a", "1"), a2 = *catalogue.findObject("a", "2");
   const std::vector<ism::PredictedPose> preds{{0, 0, makePlanarPose(1, 0, 0)},
                                               {0, 1, makePlanarPose(2, 0, 0)}};
-  const auto cloud = makePredictionCloud(preds, models, s, {{"a", "1", Pose3::Identity()}});
+  const auto cloud = makePredictionCloud(preds, catalogue, {{a1, Pose3::Identity()}});
   ASSERT_EQ(cloud.size(), 1u);
   EXPECT_EQ(cloud.poses()[0].instance_id, "2");
+  EXPECT_EQ(cloud.poses()[0].object, a2.value);
+  EXPECT_EQ(typeIdOf(cloud, cloud.poses()[0].type), *catalogue.findType("a"));
   EXPECT_EQ(cloud.poses()[0].lines_W.size(), 1u);
-  EXPECT_THROW(makePredictionCloud({{1, 0, Pose3::Identity()}}, models, s, {}),
-               std::invalid_argument);
+  // Placed at the centre of the box, half its height above the object's origin.
+  EXPECT_DOUBLE_EQ(cloud.poses()[0].X_WB.translation().z(), 0.2);
+  // An object the catalogue was not made with (the models' "ghost" type).
+  EXPECT_THROW(makePredictionCloud({{1, 0, Pose3::Identity()}}, catalogue, {}), std::out_of_range);
 }
 
 TEST(ViewportMemory, FiltersTypesSearchedAtAnEqualView) {
   ViewportMemory m;
+  const TypeId a{0}, b{1}, c{2};
   const Pose3 v = lookAt({1, 1, 1.4}, {2, 1, 0.8});
-  m.add(v, {"a", "b"});
-  const std::vector<std::string> ab{"a", "b", "c"};
-  EXPECT_EQ(m.unsearchedTypes(v, ab, 0.225, degToRad(15)), std::vector<std::string>{"c"});
+  m.add(v, {a, b});
+  const std::vector<TypeId> ab{a, b, c};
+  EXPECT_EQ(m.unsearchedTypes(v, ab, 0.225, degToRad(15)), std::vector<TypeId>{c});
   // 0.2 m away and 10 deg turned: still the same view.
   const Pose3 near = lookAt({1, 1.2, 1.4}, {2, 1.3, 0.8});
-  EXPECT_EQ(m.unsearchedTypes(near, ab, 0.225, degToRad(15)), std::vector<std::string>{"c"});
+  EXPECT_EQ(m.unsearchedTypes(near, ab, 0.225, degToRad(15)), std::vector<TypeId>{c});
   // 0.3 m away or 30 deg turned: another view.
   EXPECT_EQ(m.unsearchedTypes(lookAt({1, 1.3, 1.4}, {2, 1.3, 0.8}), ab, 0.225, degToRad(15)), ab);
   EXPECT_EQ(m.unsearchedTypes(lookAt({1, 1, 1.4}, {2, 1.6, 0.8}), ab, 0.225, degToRad(15)), ab);
@@ -127,13 +139,13 @@ TEST(ViewportMemory, ReplaysStoredViewsOnANewCloud) {
   nbv::NbvParameters p;
   ViewportMemory m;
   // A view of pose a from 1 m in front (-y), searching a only.
-  m.add(lookAt({1, 0.0, 1.3}, {1, 1, 0.75}), {"a"});
+  m.add(lookAt({1, 0.0, 1.3}, {1, 1, 0.75}), {TypeId{0}});
   const std::vector<Eigen::Vector3d> sizes(2, Eigen::Vector3d::Constant(0.1));
   const int retired = m.replayOn(c, sizes, p);
   EXPECT_GT(retired, 0);
   EXPECT_EQ(c.poses()[0].activeCount(), 10 - retired);
   EXPECT_EQ(c.poses()[1].activeCount(), 10);
-  EXPECT_EQ(typeIndices(c, {"b", "zzz"}), std::vector<int>{1});
+  EXPECT_EQ(typeIndices(c, {TypeId{1}, TypeId{7}}), std::vector<int>{1});
 }
 
 TEST(SeenLines, RetireOnlyWhereTheWholeBoxWasInView) {

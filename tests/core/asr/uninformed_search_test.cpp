@@ -3,7 +3,9 @@
 // missing types, every terminal outcome from its cause, failed moves skipped, determinism.
 #include "core/asr/uninformed_search.h"
 
+#include <memory>
 #include <set>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -26,9 +28,16 @@ struct UsSetup {
     for (auto& o : constellation().objects)
       if (o.type == "c") o.X_WO = makePlanarPose(0.3, 4.7, 0, 0.0);
   }
-  RunReport run(RobotInterface& robot) {
-    return runUninformedSearch(robot, scenario, models, asr_params, params);
+  // The run's catalogue, made at its first use (after a test has changed the scenario).
+  std::shared_ptr<const IdentityCatalogue> ids() {
+    if (!catalogue) catalogue = std::make_shared<const IdentityCatalogue>(scenario, models);
+    return catalogue;
   }
+  std::string typeOf(const Detection& d) { return ids()->typeName(ids()->typeOf(d.object)); }
+  RunReport run(RobotInterface& robot) {
+    return runUninformedSearch(robot, ids(), scenario, models, asr_params, params);
+  }
+  std::shared_ptr<const IdentityCatalogue> catalogue;
   UninformedTour tour(const RobotInterface& robot) const {
     const RobotConfiguration c = robot.configuration();
     return planUninformedTour(scenario, robot.occupancyGrid(), {c.x, c.y}, params);
@@ -59,7 +68,7 @@ class RefusingRobot : public RobotInterface {
     }
     return inner_.moveTo(goal);
   }
-  DetectionResult detect(const std::vector<std::string>& types) override {
+  DetectionResult detect(const std::vector<TypeId>& types) override {
     return inner_.detect(types);
   }
 
@@ -70,13 +79,13 @@ class RefusingRobot : public RobotInterface {
 
 TEST(UninformedSearch, FindsEveryObjectAndRecognisesTheScene) {
   UsSetup u;
-  FakeRobot robot(u.scenario, u.constellation());
+  FakeRobot robot(u.scenario, u.constellation(), u.ids());
   const UninformedTour tour = u.tour(robot);
   const RunReport report = u.run(robot);
   EXPECT_EQ(report.outcome, RunOutcome::AllScenesRecognized);
   ASSERT_EQ(report.found.size(), 3u);
   std::set<std::string> types;
-  for (const auto& d : report.found) types.insert(d.type);
+  for (const auto& d : report.found) types.insert(u.typeOf(d));
   EXPECT_EQ(types, (std::set<std::string>{"a", "b", "c"}));
   ASSERT_EQ(report.scenes.size(), 1u);
   EXPECT_EQ(report.scenes[0].name, "breakfast");
@@ -90,7 +99,7 @@ TEST(UninformedSearch, FindsEveryObjectAndRecognisesTheScene) {
 
 TEST(UninformedSearch, VisitsTheTourInOrderSearchingWhatIsStillMissing) {
   UsSetup u;
-  FakeRobot robot(u.scenario, u.constellation());
+  FakeRobot robot(u.scenario, u.constellation(), u.ids());
   const UninformedTour tour = u.tour(robot);
   const RunReport report = u.run(robot);
   std::set<std::string> missing{"a", "b", "c"};
@@ -103,8 +112,9 @@ TEST(UninformedSearch, VisitsTheTourInOrderSearchingWhatIsStillMissing) {
     EXPECT_DOUBLE_EQ(v.goal.heading, s.heading);
     EXPECT_DOUBLE_EQ(v.goal.pan, s.views[view].pan);
     EXPECT_DOUBLE_EQ(v.goal.tilt, s.views[view].tilt);
-    EXPECT_EQ(std::set<std::string>(v.searched_types.begin(), v.searched_types.end()), missing);
-    for (const auto& d : v.detections) missing.erase(d.type);
+    const std::vector<std::string> searched = typeNames(*u.ids(), v.searched_types);
+    EXPECT_EQ(std::set<std::string>(searched.begin(), searched.end()), missing);
+    for (const auto& d : v.detections) missing.erase(u.typeOf(d));
     if (++view == s.views.size()) ++stop, view = 0;
   }
   EXPECT_TRUE(missing.empty());
@@ -112,9 +122,10 @@ TEST(UninformedSearch, VisitsTheTourInOrderSearchingWhatIsStillMissing) {
 
 TEST(UninformedSearch, LogsItsStatesWithTimes) {
   UsSetup u;
-  FakeRobot robot(u.scenario, u.constellation());
+  FakeRobot robot(u.scenario, u.constellation(), u.ids());
   std::vector<TransitionRecord> streamed;
-  const RunReport report = runUninformedSearch(robot, u.scenario, u.models, u.asr_params, u.params,
+  const RunReport report = runUninformedSearch(robot, u.ids(), u.scenario, u.models, u.asr_params,
+                                               u.params,
                                                [&](const TransitionRecord& t) { streamed.push_back(t); });
   const auto& log = report.transitions;
   ASSERT_EQ(streamed.size(), log.size());
@@ -142,7 +153,7 @@ TEST(UninformedSearch, LogsItsStatesWithTimes) {
 TEST(UninformedSearch, RunsOutOfViewsWhenAnObjectIsNowhereItLooks) {
   UsSetup u;
   u.hideC();
-  FakeRobot robot(u.scenario, u.constellation());
+  FakeRobot robot(u.scenario, u.constellation(), u.ids());
   const UninformedTour tour = u.tour(robot);
   const RunReport report = u.run(robot);
   EXPECT_EQ(report.outcome, RunOutcome::ViewsExhausted);
@@ -150,7 +161,8 @@ TEST(UninformedSearch, RunsOutOfViewsWhenAnObjectIsNowhereItLooks) {
   EXPECT_EQ(report.found.size(), 2u);
   ASSERT_EQ(report.scenes.size(), 1u);
   EXPECT_FALSE(report.scenes[0].complete);
-  EXPECT_EQ(report.views.back().searched_types, (std::vector<std::string>{"c"}));
+  EXPECT_EQ(typeNames(*u.ids(), report.views.back().searched_types),
+            (std::vector<std::string>{"c"}));
 }
 
 TEST(UninformedSearch, StopsAtTheViewLimitAndTheTimeLimit) {
@@ -158,7 +170,7 @@ TEST(UninformedSearch, StopsAtTheViewLimitAndTheTimeLimit) {
   u.hideC();
   u.params.max_views = 3;
   {
-    FakeRobot robot(u.scenario, u.constellation());
+    FakeRobot robot(u.scenario, u.constellation(), u.ids());
     const RunReport report = u.run(robot);
     EXPECT_EQ(report.outcome, RunOutcome::ViewLimit);
     EXPECT_EQ(report.views.size(), 3u);
@@ -166,7 +178,7 @@ TEST(UninformedSearch, StopsAtTheViewLimitAndTheTimeLimit) {
   u.params = {};
   u.asr_params.time_limit_s = 1.0;  // the first detection alone takes 9 s
   {
-    FakeRobot robot(u.scenario, u.constellation());
+    FakeRobot robot(u.scenario, u.constellation(), u.ids());
     const RunReport report = u.run(robot);
     EXPECT_EQ(report.outcome, RunOutcome::TimeLimit);
     EXPECT_EQ(report.views.size(), 1u);
@@ -175,7 +187,7 @@ TEST(UninformedSearch, StopsAtTheViewLimitAndTheTimeLimit) {
 
 TEST(UninformedSearch, SkipsAStopItCannotReach) {
   UsSetup u;
-  FakeRobot inner(u.scenario, u.constellation());
+  FakeRobot inner(u.scenario, u.constellation(), u.ids());
   const UninformedTour tour = u.tour(inner);
   ASSERT_GE(tour.stops.size(), 2u);
   RefusingRobot robot(inner, {tour.stops[0].x, tour.stops[0].y});
@@ -188,7 +200,7 @@ TEST(UninformedSearch, SkipsAStopItCannotReach) {
   EXPECT_DOUBLE_EQ(report.views[0].goal.x, tour.stops[1].x);
   EXPECT_DOUBLE_EQ(report.views[0].goal.y, tour.stops[1].y);
 
-  FakeRobot stuck(u.scenario, u.constellation());
+  FakeRobot stuck(u.scenario, u.constellation(), u.ids());
   stuck.refuse_moves = true;
   const RunReport none = u.run(stuck);
   EXPECT_EQ(none.outcome, RunOutcome::ViewsExhausted);
@@ -198,12 +210,12 @@ TEST(UninformedSearch, SkipsAStopItCannotReach) {
 
 TEST(UninformedSearch, IsDeterministicAndItsViewsDoNotDependOnTheObjects) {
   UsSetup u;
-  FakeRobot r1(u.scenario, u.constellation()), r2(u.scenario, u.constellation());
+  FakeRobot r1(u.scenario, u.constellation(), u.ids()), r2(u.scenario, u.constellation(), u.ids());
   const RunReport a = u.run(r1), b = u.run(r2);
   ASSERT_EQ(a.views.size(), b.views.size());
   UsSetup hidden;
   hidden.hideC();
-  FakeRobot r3(hidden.scenario, hidden.constellation());
+  FakeRobot r3(hidden.scenario, hidden.constellation(), hidden.ids());
   const RunReport c = hidden.run(r3);
   ASSERT_GE(c.views.size(), a.views.size());
   for (std::size_t i = 0; i < a.views.size(); ++i) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -20,7 +21,8 @@ namespace {
 
 struct TourSetup {
   Scenario scenario = tableScenario();
-  FakeRobot robot{scenario, scenario.constellations.front()};
+  FakeRobot robot{scenario, scenario.constellations.front(),
+                  std::make_shared<const IdentityCatalogue>(scenario)};
   UninformedSearchParams params;
   Eigen::Vector2d start() const { return {robot.configuration().x, robot.configuration().y}; }
   UninformedTour plan(const OccupancyGrid& floor) const {

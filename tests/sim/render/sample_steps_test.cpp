@@ -25,12 +25,13 @@ TEST(SampleSearch, FindsObjectsStepByStep) {
     EXPECT_TRUE(s.cameras_reached.X_WP.isApprox(s.nbv->best.X_WP, 1e-9));
     const StereoFrustum seen(s.cameras_reached.X_WP, params.stereo_baseline, params.frustum);
     for (const Detection& d : s.detected) {
-      EXPECT_TRUE(seen.contains(d.X_WO.translation(), params.stereo_mode)) << d.type;
+      EXPECT_TRUE(seen.contains(d.X_WO.translation(), params.stereo_mode))
+          << s.catalogue->objectName(d.object);
     }
     if (i > 0) {  // nothing found earlier is still predicted
       for (const Detection& e : f.steps[i - 1].found)
         for (const auto& p : s.predictions->poses())
-          EXPECT_FALSE(s.predictions->types()[p.type].name == e.type && p.instance_id == e.id);
+          EXPECT_NE(p.object, e.object.value);
     }
     found += s.detected.size();
     EXPECT_EQ(s.found.size(), found);

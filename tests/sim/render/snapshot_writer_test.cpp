@@ -19,6 +19,11 @@
 namespace asr::sim {
 namespace {
 
+// The NBV parameters of the fixture's steps (sampleSearch's: the scenario's).
+nbv::NbvParameters runNbv(const testing::StepFixture& f) {
+  return nbv::nbvParametersFrom(f.scenario.parameters.nbv, f.scenario.robot);
+}
+
 namespace fs = std::filesystem;
 using testing::countNear;
 using testing::stepFixture;
@@ -41,7 +46,7 @@ TEST(SnapshotWriter, WritesFourPicturesAndACaptionPerStepAndAContactSheet) {
   auto& f = stepFixture();
   ASSERT_GE(f.steps.size(), 2u);
   const std::string dir = freshDir("files");
-  SnapshotWriter writer(f.scenario, *f.constellation, f.meshes, f.map, dir);
+  SnapshotWriter writer(f.scenario, *f.constellation, f.meshes, f.map, runNbv(f), dir);
   std::vector<std::vector<std::string>> written;
   for (const StepRecord& step : f.steps) written.push_back(writer.writeStep(step));
   writer.finish();
@@ -85,7 +90,7 @@ TEST(SnapshotWriter, SameStepsGiveIdenticalFiles) {
   std::vector<std::string> first, second;
   const std::string a = freshDir("a"), b = freshDir("b");
   for (const auto& [dir, paths] : {std::pair{a, &first}, std::pair{b, &second}}) {
-    SnapshotWriter writer(f.scenario, *f.constellation, f.meshes, f.map, dir);
+    SnapshotWriter writer(f.scenario, *f.constellation, f.meshes, f.map, runNbv(f), dir);
     for (const StepRecord& step : f.steps) {
       for (const std::string& p : writer.writeStep(step)) paths->push_back(p);
     }
@@ -102,7 +107,7 @@ TEST(SnapshotWriter, SameStepsGiveIdenticalFiles) {
 TEST(SnapshotWriter, WritesTheOverviewAtTheRenderSize) {
   auto& f = stepFixture();
   const std::string dir = freshDir("overview");
-  SnapshotWriter writer(f.scenario, *f.constellation, f.meshes, f.map, dir);
+  SnapshotWriter writer(f.scenario, *f.constellation, f.meshes, f.map, runNbv(f), dir);
   EXPECT_GT(writer.writeOverview(), 0.0);
   writer.finish();
   const Image overview = readPng((fs::path(dir) / "overview.png").string());
@@ -118,7 +123,7 @@ TEST(SnapshotWriter, AFileTheWorkerCannotWriteIsReportedByFinish) {
   const std::string dir = freshDir("blocked");
   fs::create_directories(dir);
   std::ofstream(fs::path(dir) / "snapshots") << "not a folder";
-  SnapshotWriter writer(f.scenario, *f.constellation, f.meshes, f.map, dir);
+  SnapshotWriter writer(f.scenario, *f.constellation, f.meshes, f.map, runNbv(f), dir);
   writer.writeStep(f.steps.front());
   EXPECT_THROW(writer.finish(), std::runtime_error);
   writer.writeStep(f.steps.front());
@@ -128,13 +133,15 @@ TEST(SnapshotWriter, AFileTheWorkerCannotWriteIsReportedByFinish) {
 
 TEST(SnapshotWriter, ContactSheetNeedsAStep) {
   auto& f = stepFixture();
-  SnapshotWriter writer(f.scenario, *f.constellation, f.meshes, f.map, freshDir("empty"));
+  SnapshotWriter writer(f.scenario, *f.constellation, f.meshes, f.map, runNbv(f),
+                        freshDir("empty"));
   EXPECT_THROW(writer.writeContactSheet(), std::logic_error);
 }
 
 TEST(SnapshotWriter, PicturesMatchGoldenImages) {
   auto& f = stepFixture();
-  SnapshotWriter writer(f.scenario, *f.constellation, f.meshes, f.map, freshDir("golden"));
+  SnapshotWriter writer(f.scenario, *f.constellation, f.meshes, f.map, runNbv(f),
+                        freshDir("golden"));
   const StepImages images = writer.renderStep(f.steps.front());
   testing::expectMatchesGolden(images.overview, "step_overview.png");
   testing::expectMatchesGolden(images.top, "step_top.png");
@@ -145,7 +152,8 @@ TEST(SnapshotWriter, PicturesMatchGoldenImages) {
 // top view, and the detection boxes in the camera image of a step that detected something.
 TEST(SnapshotWriter, ColoursMarkWhatTheyMean) {
   auto& f = stepFixture("C1", 1, 960, 540, 480);
-  SnapshotWriter writer(f.scenario, *f.constellation, f.meshes, f.map, freshDir("colours"));
+  SnapshotWriter writer(f.scenario, *f.constellation, f.meshes, f.map, runNbv(f),
+                        freshDir("colours"));
   const StepRecord& step = f.steps.front();
   ASSERT_TRUE(step.nbv && step.nbv->found);
   ASSERT_FALSE(step.detected.empty());

@@ -2,12 +2,17 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "core/geometry/angles.h"
 #include "sim/robot/ptu_pose_correction.h"
 #include "tests/sim/robot/sim_test_world.h"
 
 namespace asr::sim {
 namespace {
+
+// The id of type "box" in the robot's catalogue.
+TypeId boxOf(const SimulatedRobot& robot) { return *robot.catalogue().findType("box"); }
 
 Scenario noiseFree() {
   Scenario s = testing::tableRoom();
@@ -134,28 +139,46 @@ TEST(SimulatedRobot, TheClockCountsDrivingPtuAndDetection) {
   ASSERT_EQ(m.status, MoveStatus::Reached) << m.message;
   EXPECT_NEAR(robot.time(), m.duration_s, 1e-12);
   EXPECT_GT(robot.clock().total(Activity::Driving), 2.0 / s.robot.max_linear_speed);
-  const DetectionResult d = robot.detect({"box", "box"});  // a type is searched once
+  const DetectionResult d = robot.detect({boxOf(robot), boxOf(robot)});  // a type is searched once
   EXPECT_DOUBLE_EQ(d.duration_s, 3.5);
   EXPECT_NEAR(robot.time(), m.duration_s + 3.5, 1e-12);
   EXPECT_DOUBLE_EQ(robot.clock().total(Activity::Detection), 3.5);
   EXPECT_NEAR(robot.clock().total(Activity::Driving) + robot.clock().total(Activity::Ptu) +
                   robot.clock().total(Activity::Detection),
               robot.time(), 1e-9);
-  EXPECT_THROW(robot.detect({"no_such_type"}), std::invalid_argument);
+  EXPECT_THROW(robot.detect({TypeId{99}}), std::out_of_range);  // not of the robot's catalogue
+}
+
+TEST(SimulatedRobot, WorksInTheRunsWorldAndNamesObjectsOfTheRunsCatalogue) {
+  MeshLibrary meshes;
+  const Scenario s = testing::tableRoom();
+  const Constellation c = lookingAtTheBox(s);
+  const auto world = buildRunWorld(s, c, meshes);
+  const auto catalogue = std::make_shared<const IdentityCatalogue>(s, c);
+  SimulatedRobot robot(s, c, world, catalogue, meshes, 7);
+  // One Bullet world and one floor map for the run: the robot's are the shared ones.
+  EXPECT_EQ(&robot.collisionWorld(), world->collision.get());
+  EXPECT_EQ(&robot.occupancyGrid(), &world->floor);
+  EXPECT_EQ(&robot.catalogue(), catalogue.get());
+  // The same map a robot in a world of its own rasterises.
+  SimulatedRobot alone(s, c, meshes, 7);
+  EXPECT_TRUE(alone.occupancyGrid() == world->floor);
+  const DetectionResult d = robot.detect({*catalogue->findType("box")});
+  ASSERT_EQ(d.detections.size(), 1u);
+  EXPECT_EQ(d.detections[0].object, *catalogue->findObject("box", "1"));
 }
 
 TEST(SimulatedRobot, DetectsTheBoxItLooksAtWithTheTruePoseWithoutNoise) {
   MeshLibrary meshes;
   const Scenario s = testing::tableRoom();
   SimulatedRobot robot(s, lookingAtTheBox(s), meshes, 7);
-  const DetectionResult d = robot.detect({"box"});
+  const DetectionResult d = robot.detect({boxOf(robot)});
   ASSERT_EQ(d.detections.size(), 1u);
-  EXPECT_EQ(d.detections[0].type, "box");
-  EXPECT_EQ(d.detections[0].id, "1");
+  EXPECT_EQ(robot.catalogue().objectName(d.detections[0].object), "box/1");
   EXPECT_TRUE(d.detections[0].X_WO.isApprox(robot.trueObjects()[0].X_WO));
   // Turned away, it sees nothing.
   robot.moveTo(RobotConfiguration{3.0, 0.8, -M_PI / 2, 0, 0});
-  EXPECT_TRUE(robot.detect({"box"}).detections.empty());
+  EXPECT_TRUE(robot.detect({boxOf(robot)}).detections.empty());
 }
 
 TEST(SimulatedRobot, DetectionNoiseAndErrorRatesMatchTheirParameters) {
@@ -172,7 +195,7 @@ TEST(SimulatedRobot, DetectionNoiseAndErrorRatesMatchTheirParameters) {
   int found = 0, spurious = 0;
   double sq = 0, sum = 0;
   for (int i = 0; i < n; ++i) {
-    for (const Detection& d : robot.detect({"box"}).detections) {
+    for (const Detection& d : robot.detect({boxOf(robot)}).detections) {
       const Eigen::Vector3d e = d.X_WO.translation() - truth.translation();
       if (e.norm() > 0.1) {  // 10 sigma: a false positive
         ++spurious;
@@ -240,7 +263,7 @@ TEST(SimulatedRobot, TheSameSeedGivesTheSameTrajectoryAndDetections) {
       const MoveResult m = robot.moveTo(g);
       record.insert(record.end(), {m.reached.x, m.reached.y, m.reached.heading, m.reached.pan,
                                    m.reached.tilt, m.duration_s});
-      for (const Detection& d : robot.detect({"box"}).detections)
+      for (const Detection& d : robot.detect({boxOf(robot)}).detections)
         record.insert(record.end(), d.X_WO.data(), d.X_WO.data() + 16);
     }
     for (const auto& p : robot.pathDriven()) record.insert(record.end(), {p.x(), p.y()});
