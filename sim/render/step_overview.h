@@ -46,11 +46,12 @@ void drawViewPair(Renderer& renderer, const Pose3& X_WL, const Pose3& X_WR,
                   const FrustumParams& frustum, const Rgba& color);
 
 // Wire boxes around detected objects (their drawn bounds grown by `margin` m), as segments.
-std::vector<Eigen::Vector3d> detectionBoxes(SceneMeshes& meshes, const Scenario& scenario,
+std::vector<Eigen::Vector3d> detectionBoxes(SceneMeshes& meshes, const IdentityCatalogue& catalogue,
                                             const std::vector<Detection>& detections,
                                             double margin);
 
-// The NBV's stereo frustum, or nothing when the step has no NBV or it found no view.
-std::optional<StereoFrustum> nbvStereoFrustum(const StepScene& scene, const StepRecord& step);
+// The NBV's stereo frustum (the step's NBV parameters), or nothing when the step has no NBV or it
+// found no view.
+std::optional<StereoFrustum> nbvStereoFrustum(const StepRecord& step);
 
 }  // namespace asr::sim
