@@ -111,7 +111,7 @@ ism::RecognitionParams recognitionParams(const RecognitionOptions& o) {
   ism::RecognitionParams p;
   p.sensitivity = o.sensitivity;
   p.max_angle_deviation = o.max_angle_deg * M_PI / 180.0;
-  p.rater = o.rater == "apo" ? ism::RaterType::Apo : ism::RaterType::Simple;
+  p.rater = ism::parseRaterType(o.rater);
   p.self_vote_check = o.self_vote_check;
   return p;
 }

@@ -22,7 +22,7 @@ RunReport runSearch(const Scenario& s, const Constellation& c, const ism::SceneM
                     Strategy strategy, std::uint64_t seed, MeshLibrary& meshes,
                     const AsrCallbacks& callbacks, const UninformedSearchParams& us_params,
                     const SearchOverrides& overrides) {
-  AsrParameters params = asrParametersFrom(s);
+  AsrParameters params(s);
   if (overrides.aggregation) params.nbv.aggregation = *overrides.aggregation;
   SimulatedRobot robot(s, c, meshes, robotSeed(seed));
   if (strategy == Strategy::Asr) return runAsr(robot, s, models, params, seed, callbacks);

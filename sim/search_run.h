@@ -33,7 +33,7 @@ struct SearchOverrides {
 std::uint64_t robotSeed(std::uint64_t seed);
 
 // Runs `strategy` in constellation `c` of `s` with scene models `models` (learnt from s) and the
-// parameters of s (asrParametersFrom) changed by `overrides`, every random draw from `seed` (the
+// parameters of s (AsrParameters(s)) changed by `overrides`, every random draw from `seed` (the
 // loop's generator and, through robotSeed, the robot's). US uses `us_params`.
 // `callbacks.on_step` is ASR only.
 RunReport runSearch(const Scenario& s, const Constellation& c, const ism::SceneModelSet& models,

@@ -13,7 +13,7 @@ std::optional<nbv::RatedView> aimAtPredictions(const nbv::NbvProblem& problem,
   if (!result.found || result.steps.empty()) return std::nullopt;
   const nbv::RatedView& best = result.best;
   const nbv::NbvParameters& p = problem.params;
-  const StereoFrustum view(best.X_WP, p.stereo_baseline, p.frustum);
+  const StereoFrustum view(best.X_WP, p.mount.stereo_baseline, p.frustum);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   int count = 0;
   for (const auto& pose : problem.poses.poses()) {

@@ -3,13 +3,9 @@
 // back-projected object pose is close enough to the real one, and how much weight it contributes.
 
 #include "core/geometry/pose.h"
+#include "core/ism/recognition_parameters.h"
 
 namespace asr::ism {
-
-enum class RaterType {
-  Simple,  // every supporting object contributes its full weight
-  Apo,     // the weight is reduced by the back-projection error (position and orientation)
-};
 
 // Acceptance and rating of back-projections for one bin size b (metres) and angle θ_max (rad).
 class Rater {

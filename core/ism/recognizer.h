@@ -11,15 +11,9 @@
 #include "core/geometry/pose.h"
 #include "core/ism/ism_model.h"
 #include "core/ism/rater.h"
+#include "core/ism/recognition_parameters.h"
 
 namespace asr::ism {
-
-struct RecognitionParams {
-  double sensitivity = 0.1;  // bin edge b (m); also the back-projection tolerance √3/2·b
-  double max_angle_deviation = 0.5235987755982988;  // θ_max (rad), 30°: back-projection tolerance
-  RaterType rater = RaterType::Simple;
-  bool self_vote_check = false;  // only reference self-votes may be origins where present
-};
 
 // One recognised scene instance (a root result).
 struct SceneInstance {

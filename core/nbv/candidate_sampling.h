@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "core/scenario/scenario.h"
+#include "core/robot/robot_description.h"
 
 namespace asr::nbv {
 

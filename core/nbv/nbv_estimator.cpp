@@ -239,10 +239,10 @@ NbvResult exhaustiveNbv(const NbvProblem& pb, double hex_radius, const ViewIndex
 
 RatedView rateView(const NbvProblem& pb, const Pose3& X_WP, double u_max) {
   const auto& p = pb.params;
-  validate(p);
+  requireValid(p);
   const auto config = configurationForView(p.mount, p.ptu, X_WP, pb.current.heading);
   if (!config) throw std::invalid_argument("the view cannot be realised by the robot");
-  const StereoFrustum frustum(X_WP, p.stereo_baseline, p.frustum);
+  const StereoFrustum frustum(X_WP, p.mount.stereo_baseline, p.frustum);
   const Eigen::Vector3d camera = X_WP.translation();
   const Eigen::Vector3d axis = X_WP.linear().col(0);
   const int types = static_cast<int>(pb.poses.types().size());

@@ -7,12 +7,6 @@
 namespace asr::nbv {
 namespace {
 
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("invalid NBV parameter: " + what);
-}
-
-bool finite(double v) { return std::isfinite(v); }
-
 template <typename E>
 E parseEnum(const std::string& s, std::initializer_list<E> values, const char* what) {
   std::string names;
@@ -26,72 +20,65 @@ E parseEnum(const std::string& s, std::initializer_list<E> values, const char* w
 
 }  // namespace
 
-NbvParameters nbvParametersFrom(const NbvParams& nbv, const Robot& robot) {
-  NbvParameters p;
-  p.frustum = robot.frustum;
-  p.stereo_baseline = robot.mount.stereo_baseline;
-  p.ptu = robot.ptu;
-  p.mount = robot.mount;
-  // Views keep a clearance beyond the footprint, as the original's costmap threshold did (about
-  // 9 cm beyond the inscribed radius, reference 1.3.1), so navigation can still reach them.
-  p.robot_radius = robot.radius + nbv.clearance;
-  p.sphere_samples = nbv.sphere_samples;
-  p.hex_radius = nbv.hex_radius;
-  p.epsilon = nbv.epsilon;
-  p.max_iterations = nbv.max_iterations;
-  p.normal_angle_threshold = nbv.normal_angle_threshold;
-  p.update_angle_threshold = nbv.update_angle_threshold;
-  p.omega_utility = nbv.omega_utility;
-  p.omega_pan = nbv.omega_pan;
-  p.omega_tilt = nbv.omega_tilt;
-  p.omega_rotation = nbv.omega_rotation;
-  p.omega_base = nbv.omega_base;
-  p.omega_recognition = nbv.omega_recognition;
-  p.sigma_base = nbv.sigma_base;
-  validate(p);
-  return p;
+NbvParameters::NbvParameters(const NbvSettings& settings, const Robot& robot)
+    : NbvSettings(settings),
+      frustum(robot.frustum),
+      ptu(robot.ptu),
+      mount(robot.mount),
+      robot_radius(robot.radius + settings.clearance) {}
+
+ParameterErrors NbvSettings::validate() const {
+  ParameterCheck c;
+  c.positiveCount("sphere_samples", sphere_samples);
+  c.positive("start_spacing", start_spacing);
+  if (!(std::isfinite(min_spacing) && min_spacing > 0 && min_spacing <= start_spacing))
+    c.fail("min_spacing", "must be in (0, start_spacing]");
+  c.positive("hex_radius", hex_radius);
+  c.inRange("spacing_exponent", spacing_exponent, 0, 2, false, false);
+  c.nonNegative("box_radii", box_radii);
+  c.nonNegative("epsilon", epsilon);
+  c.nonNegative("position_threshold", position_threshold);
+  c.positiveCount("max_iterations", max_iterations);
+  c.degreesInRange("normal_angle_threshold", normal_angle_threshold, 0, 180, true, false);
+  c.degreesInRange("update_angle_threshold", update_angle_threshold, 0, 180, true, false);
+  // w_U divides the utility term of both rewards: 0 would leave a reward without utility.
+  c.positive("omega_utility", omega_utility);
+  c.nonNegative("omega_pan", omega_pan);
+  c.nonNegative("omega_tilt", omega_tilt);
+  c.nonNegative("omega_rotation", omega_rotation);
+  c.nonNegative("omega_base", omega_base);
+  c.nonNegative("omega_recognition", omega_recognition);
+  c.positive("sigma_base", sigma_base);
+  c.nonNegative("clearance", clearance);
+  if (threads < 1 || threads > 256) c.fail("threads", "must be in [1, 256]");
+  return std::move(c).errors();
 }
 
-void validate(const NbvParameters& p) {
-  validate(p.frustum);
-  require(finite(p.stereo_baseline) && p.stereo_baseline >= 0, "stereo_baseline must be >= 0");
-  require(finite(p.ptu.pan_min) && finite(p.ptu.pan_max) && p.ptu.pan_min <= p.ptu.pan_max,
-          "ptu pan_min must be <= pan_max");
-  require(finite(p.ptu.tilt_min) && finite(p.ptu.tilt_max) && p.ptu.tilt_min <= p.ptu.tilt_max &&
-              p.ptu.tilt_min >= -kPi / 2 && p.ptu.tilt_max <= kPi / 2,
-          "ptu tilt limits must satisfy -90 deg <= tilt_min <= tilt_max <= 90 deg");
-  require(p.mount.ptu_position_R.allFinite() && p.mount.pivot_offset_T.allFinite(),
-          "mount offsets must be finite");
-  require(finite(p.robot_radius) && p.robot_radius >= 0, "robot_radius must be >= 0");
-  require(p.sphere_samples >= 1, "sphere_samples must be >= 1");
-  require(finite(p.hex_radius) && p.hex_radius > 0, "hex_radius must be > 0");
-  require(finite(p.start_spacing) && p.start_spacing > 0, "start_spacing must be > 0");
-  require(finite(p.min_spacing) && p.min_spacing > 0 && p.min_spacing <= p.start_spacing,
-          "min_spacing must be in (0, start_spacing]");
-  require(finite(p.spacing_exponent) && p.spacing_exponent >= 0 && p.spacing_exponent <= 2,
-          "spacing_exponent must be in [0, 2]");
-  require(finite(p.box_radii) && p.box_radii >= 0, "box_radii must be >= 0");
-  require(p.threads >= 1 && p.threads <= 256, "threads must be in [1, 256]");
-  require(finite(p.epsilon) && p.epsilon >= 0, "epsilon must be >= 0");
-  require(finite(p.position_threshold) && p.position_threshold >= 0,
-          "position_threshold must be >= 0");
-  require(p.max_iterations >= 1, "max_iterations must be >= 1");
-  require(finite(p.normal_angle_threshold) && p.normal_angle_threshold > 0 &&
-              p.normal_angle_threshold <= kPi,
-          "normal_angle_threshold must be in (0, pi]");
-  require(finite(p.update_angle_threshold) && p.update_angle_threshold > 0 &&
-              p.update_angle_threshold <= kPi,
-          "update_angle_threshold must be in (0, pi]");
-  for (const auto& [w, name] : {std::pair{p.omega_utility, "omega_utility"},
-                                {p.omega_pan, "omega_pan"},
-                                {p.omega_tilt, "omega_tilt"},
-                                {p.omega_rotation, "omega_rotation"},
-                                {p.omega_base, "omega_base"},
-                                {p.omega_recognition, "omega_recognition"}})
-    require(finite(w) && w >= 0, std::string(name) + " must be >= 0");
-  require(p.omega_utility > 0, "omega_utility must be > 0");
-  require(finite(p.sigma_base) && p.sigma_base > 0, "sigma_base must be > 0");
+ParameterErrors NbvParameters::validate() const {
+  ParameterErrors errors = prefixed("nbv", NbvSettings::validate());
+  ParameterCheck c;
+  c.degreesInRange("robot.frustum.fovx", frustum.fovx, 0, 180, true, true);
+  c.degreesInRange("robot.frustum.fovy", frustum.fovy, 0, 180, true, true);
+  c.positive("robot.frustum.ncp", frustum.ncp);
+  if (!(std::isfinite(frustum.fcp) && frustum.fcp > frustum.ncp))
+    c.fail("robot.frustum.fcp", "must be greater than ncp");
+  c.degreesInRange("robot.ptu.pan_min", ptu.pan_min, -180, 180, false, false);
+  c.degreesInRange("robot.ptu.pan_max", ptu.pan_max, -180, 180, false, false);
+  if (ptu.pan_min > ptu.pan_max) c.fail("robot.ptu.pan_min", "must be <= pan_max");
+  c.degreesInRange("robot.ptu.tilt_min", ptu.tilt_min, -90, 90, false, false);
+  c.degreesInRange("robot.ptu.tilt_max", ptu.tilt_max, -90, 90, false, false);
+  if (ptu.tilt_min > ptu.tilt_max) c.fail("robot.ptu.tilt_min", "must be <= tilt_max");
+  c.positive("robot.ptu.pan_speed", ptu.pan_speed);
+  c.positive("robot.ptu.tilt_speed", ptu.tilt_speed);
+  if (!mount.ptu_position_R.allFinite()) c.fail("robot.mount.ptu_position", "must be finite");
+  if (!mount.pivot_offset_T.allFinite()) c.fail("robot.mount.pivot_offset", "must be finite");
+  c.nonNegative("robot.mount.stereo_baseline", mount.stereo_baseline);
+  c.nonNegative("robot.radius", robot_radius);
+  for (ParameterError& e : std::move(c).errors()) errors.push_back(std::move(e));
+  return errors;
 }
+
+void requireValid(const NbvParameters& p) { throwIfInvalid(p.validate(), "NBV"); }
 
 double inverseCostNormalization(const NbvParameters& p) {
   return p.omega_base + std::max(p.omega_pan, p.omega_tilt) + p.omega_rotation +

@@ -7,7 +7,8 @@
 #include "core/geometry/angles.h"
 #include "core/geometry/frustum.h"
 #include "core/geometry/stereo_frustum.h"
-#include "core/scenario/scenario.h"
+#include "core/common/parameter_check.h"
+#include "core/robot/robot_description.h"
 
 namespace asr::nbv {
 
@@ -45,15 +46,9 @@ enum class SpacingRule {
   Original,
 };
 
-struct NbvParameters {
-  // ---- sensor and robot (from the scenario's robot) ----
-  FrustumParams frustum;                       // per camera: 30 x 20 deg, 0.4 .. 1.5 m
-  double stereo_baseline = 0.153;              // m
-  StereoMode stereo_mode = StereoMode::Both;   // a pose counts when both cameras see it
-  PanTiltUnit ptu;                             // pan +-20 deg, tilt -45 .. 25 deg
-  CameraMount mount;
-  double robot_radius = 0.35;                  // m, inflation of the occupancy grid
-
+// The estimator's settings: the `nbv:` section of a scenario (parameters.nbv) and of an NBV
+// problem file, read and written by sim/io/nbv_parameters_yaml. The scenario holds this struct.
+struct NbvSettings {
   // ---- candidate generation (reference 1.3-1.5) ----
   int sphere_samples = 384;                    // golden-angle spiral orientations
   SpacingRule spacing_rule = SpacingRule::Doubling;
@@ -81,6 +76,7 @@ struct NbvParameters {
   bool use_side_utility = true;                // ua
   bool use_proximity_utility = true;           // ud
   bool use_orientation_utility = true;         // un
+  StereoMode stereo_mode = StereoMode::Both;   // a pose counts when both cameras see it
 
   // ---- inverse cost and reward (reference 1.8-1.9) ----
   double omega_utility = 60, omega_pan = 1, omega_tilt = 1, omega_rotation = 10,
@@ -91,17 +87,41 @@ struct NbvParameters {
   Aggregation aggregation = Aggregation::MeanTimesInverseCost;
   ObjectSetSearch object_set_search = ObjectSetSearch::PerType;
 
+  // ---- where the robot may stand ----
+  // m, views keep this beyond the robot's footprint radius, as the original's costmap threshold
+  // did (about 9 cm beyond the inscribed radius), so navigation can still reach
+  // them. Scenario only: a problem file gives the inflated radius (robot.radius) directly.
+  double clearance = 0.1;
+
   // ---- execution ----
   // Threads rating one step's positions; the result is the same bit for bit for any count.
   int threads = 1;
+
+  // Every bad field, keyed by its name in the `nbv:` section; empty when valid.
+  ParameterErrors validate() const;
 };
 
-// Defaults above overridden by the scenario's NBV parameters and robot (frustum, PTU, mount,
-// baseline, radius). Throws std::invalid_argument if the result is invalid.
-NbvParameters nbvParametersFrom(const NbvParams& nbv, const Robot& robot);
+// What one NBV estimation runs with: the settings and the parts of the robot it needs. The
+// hardware fields are not a second description of the robot: they are taken from the robot
+// (NbvParameters(settings, robot)) when a run starts, or read from a problem file's `robot:`.
+struct NbvParameters : NbvSettings {
+  FrustumParams frustum;                       // per camera: 30 x 20 deg, 0.4 .. 1.5 m
+  PanTiltUnit ptu;                             // pan +-20 deg, tilt -45 .. 25 deg
+  CameraMount mount;                           // with the stereo baseline
+  double robot_radius = 0.35;                  // m, inflation of the occupancy grid
 
-// Throws std::invalid_argument naming the first bad field.
-void validate(const NbvParameters& p);
+  NbvParameters() = default;
+  // The robot's frustum, PTU and mount; robot_radius = robot.radius + settings.clearance.
+  NbvParameters(const NbvSettings& settings, const Robot& robot);
+
+  // The settings' errors under "nbv." and the hardware's under "robot." (the keys of an NBV
+  // problem file, docs/nbv.md); empty when valid.
+  ParameterErrors validate() const;
+};
+
+// Throws std::invalid_argument listing every bad field: the estimator's guard for parameters
+// that did not come through a loader.
+void requireValid(const NbvParameters& p);
 
 // The normalisation N of the weighted-sum reward: the largest value its numerator can take,
 // w_U + w_B + max(w_pan, w_tilt) + w_R + w_Rec (216 with the defaults; the original's

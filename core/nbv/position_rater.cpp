@@ -16,7 +16,7 @@ void PositionRating::clear() {
 PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>& target_types,
                              const ViewIndex& index, const NbvParameters& params)
     : index_(&index), params_(params) {
-  validate(params_);
+  requireValid(params_);
   if (!index.compatibleWith(params_))
     throw std::invalid_argument("the view index was built for other sensor or utility parameters");
   type_count_ = static_cast<int>(poses.types().size());
@@ -135,7 +135,7 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, Scratch& scratch, PositionRa
   const ViewIndex& index = *index_;
   const auto& fr = params_.frustum;
   const double tx = index.tanHalfFovX(), ty = index.tanHalfFovY();
-  const double half_b = 0.5 * params_.stereo_baseline;
+  const double half_b = 0.5 * params_.mount.stereo_baseline;
   const double mid = 0.5 * (fr.fcp + fr.ncp);
   const double side_max = index.sideShape().max();
   const double cos_side = std::cos(side_max);

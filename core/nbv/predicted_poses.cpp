@@ -87,7 +87,7 @@ UpdateReport PredictedPoses::lineCounts() const { return countLines(types_, pose
 
 UpdateReport PredictedPoses::updateSet(const Pose3& X_WP, const std::vector<int>& searched_types,
                                        const NbvParameters& params) {
-  const StereoFrustum frustum(X_WP, params.stereo_baseline, params.frustum);
+  const StereoFrustum frustum(X_WP, params.mount.stereo_baseline, params.frustum);
   const Eigen::Vector3d camera = X_WP.translation();
   const Eigen::Vector3d minus_axis = -viewDirection(X_WP);
   const double cos_threshold = std::cos(params.update_angle_threshold);

@@ -25,7 +25,7 @@ Eigen::Vector3d faceDirection(int face, double u, double v) {
 
 // The parameters, validated before any member is built from them.
 const NbvParameters& validated(const NbvParameters& p) {
-  validate(p);
+  requireValid(p);
   return p;
 }
 
@@ -76,7 +76,7 @@ ViewIndex::ViewIndex(const NbvParameters& params)
   const auto& fr = params_.frustum;
   tan_half_fovx_ = std::tan(0.5 * fr.fovx);
   tan_half_fovy_ = std::tan(0.5 * fr.fovy);
-  camera_offset_ = dz_max_ + 0.5 * params_.stereo_baseline;
+  camera_offset_ = dz_max_ + 0.5 * params_.mount.stereo_baseline;
   reach_ = camera_offset_ + fr.fcp * std::sqrt(1 + tan_half_fovx_ * tan_half_fovx_ +
                                                tan_half_fovy_ * tan_half_fovy_);
   d0_ = std::max(fr.ncp - camera_offset_, 1e-9);
@@ -100,7 +100,7 @@ bool ViewIndex::compatibleWith(const NbvParameters& p) const {
   const NbvParameters& a = params_;
   return a.frustum.fovx == p.frustum.fovx && a.frustum.fovy == p.frustum.fovy &&
          a.frustum.ncp == p.frustum.ncp && a.frustum.fcp == p.frustum.fcp &&
-         a.stereo_baseline == p.stereo_baseline && a.stereo_mode == p.stereo_mode &&
+         a.mount.stereo_baseline == p.mount.stereo_baseline && a.stereo_mode == p.stereo_mode &&
          a.ptu.pan_min == p.ptu.pan_min && a.ptu.pan_max == p.ptu.pan_max &&
          a.ptu.tilt_min == p.ptu.tilt_min && a.ptu.tilt_max == p.ptu.tilt_max &&
          a.mount.ptu_position_R == p.mount.ptu_position_R &&
@@ -134,7 +134,7 @@ ViewIndex::BandRegions ViewIndex::bandRegions() const {
   const double ty = tan_half_fovy_;
   for (int b = 0; b < bands; ++b) {
     const double top = b + 1 < bands ? band_lo_[b + 1] : reach_;
-    if (narrowed) r.tx[b] = tan_half_fovx_ - 0.5 * params_.stereo_baseline / std::min(fr.fcp, top + dz_max_);
+    if (narrowed) r.tx[b] = tan_half_fovx_ - 0.5 * params_.mount.stereo_baseline / std::min(fr.fcp, top + dz_max_);
     r.cone[b] = r.need_frustum ? std::atan(std::sqrt(std::max(r.tx[b], 0.0) * r.tx[b] + ty * ty))
                                : 0.5 * std::min(fr.fovx, fr.fovy);
     r.margin[b] = offset < band_lo_[b] ? std::asin(offset / band_lo_[b]) : kPi;

@@ -10,7 +10,7 @@
 
 #include "core/geometry/pose.h"
 #include "core/robot/kinematics.h"
-#include "core/scenario/scenario.h"
+#include "core/robot/robot_description.h"
 
 namespace asr {
 

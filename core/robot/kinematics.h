@@ -5,7 +5,7 @@
 // All camera frames use the project's convention: x along the view axis, y left, z up.
 
 #include "core/geometry/pose.h"
-#include "core/scenario/scenario.h"
+#include "core/robot/robot_description.h"
 
 namespace asr {
 

@@ -1,6 +1,32 @@
 #include "core/scenario/scenario.h"
 
+#include <stdexcept>
+
 namespace asr {
+
+const char* toString(OverviewFraming framing) {
+  return framing == OverviewFraming::Step ? "step" : "room";
+}
+
+OverviewFraming parseOverviewFraming(const std::string& name) {
+  if (name == "step") return OverviewFraming::Step;
+  if (name == "room") return OverviewFraming::Room;
+  throw std::invalid_argument("unknown framing '" + name + "' (expected step or room)");
+}
+
+ParameterErrors RenderParams::validate() const {
+  ParameterCheck c;
+  c.positiveCount("width", width);
+  c.positiveCount("height", height);
+  c.positiveCount("camera_width", camera_width);
+  if (overview_eye && !overview_eye->allFinite()) c.fail("overview_eye", "must be finite");
+  if (overview_target && !overview_target->allFinite())
+    c.fail("overview_target", "must be finite");
+  if (overview_eye && overview_target && *overview_eye == *overview_target)
+    c.fail("overview_target", "must differ from overview_eye");
+  c.degreesInRange("overview_fovy", overview_fovy, 0, 180, true, true);
+  return std::move(c).errors();
+}
 
 const ObjectType* Scenario::findType(const std::string& type_name) const {
   for (const auto& t : object_types)

@@ -44,7 +44,7 @@ struct ScenarioFigures {
         models(learnScenarioSceneModels(scenario)),
         renderer(width, height),
         meshes(renderer, library),
-        nbv(nbv::nbvParametersFrom(scenario.parameters.nbv, scenario.robot)) {}
+        nbv(nbv::NbvParameters(scenario.parameters.nbv, scenario.robot)) {}
 
   StepScene scene(const Constellation& c) const { return StepScene{scenario, c, nbv}; }
 

@@ -8,111 +8,16 @@
 
 #include "core/geometry/angles.h"
 #include "sim/io/atomic_file.h"
+#include "sim/io/parameter_yaml.h"
 #include "sim/io/yaml_document.h"
 #include "sim/io/yaml_reader.h"
 
 namespace asr::sim {
 namespace {
 
-using nbv::NbvParameters;
 using nbv::NbvProblem;
 
 constexpr int kFormatVersion = 1;
-
-Eigen::Vector3d vec3(MapReader& m, const std::string& key, const Eigen::Vector3d& fallback) {
-  const auto f = m.get(key);
-  if (!f) return fallback;
-  const auto v = m.reader().numbers(*f, {3});
-  return v ? Eigen::Vector3d(*v) : fallback;
-}
-
-template <typename E>
-E enumValue(MapReader& m, const std::string& key, E fallback, E (*parse)(const std::string&)) {
-  const auto f = m.get(key);
-  if (!f) return fallback;
-  const auto s = m.reader().string(*f);
-  if (!s) return fallback;
-  try {
-    return parse(*s);
-  } catch (const std::invalid_argument& e) {
-    m.reader().error(*f, e.what());
-    return fallback;
-  }
-}
-
-void readRobot(YamlReader& r, const YamlField& field, NbvParameters& p) {
-  MapReader m(r, field, {"radius", "frustum", "ptu", "mount"});
-  p.robot_radius = m.number("radius", p.robot_radius, NumberRange::nonNegative());
-  if (const auto f = m.get("frustum")) {
-    MapReader fr(r, *f, {"fovx", "fovy", "ncp", "fcp"});
-    p.frustum.fovx = fr.degrees("fovx", p.frustum.fovx, NumberRange::open(0, 180));
-    p.frustum.fovy = fr.degrees("fovy", p.frustum.fovy, NumberRange::open(0, 180));
-    p.frustum.ncp = fr.number("ncp", p.frustum.ncp, NumberRange::positive());
-    p.frustum.fcp = fr.number("fcp", p.frustum.fcp, NumberRange::positive());
-    if (p.frustum.fcp <= p.frustum.ncp) r.error(*f, "fcp must be greater than ncp");
-  }
-  if (const auto f = m.get("ptu")) {
-    MapReader t(r, *f, {"pan_min", "pan_max", "tilt_min", "tilt_max", "pan_speed", "tilt_speed"});
-    p.ptu.pan_min = t.degrees("pan_min", p.ptu.pan_min, NumberRange::closed(-180, 180));
-    p.ptu.pan_max = t.degrees("pan_max", p.ptu.pan_max, NumberRange::closed(-180, 180));
-    p.ptu.tilt_min = t.degrees("tilt_min", p.ptu.tilt_min, NumberRange::closed(-90, 90));
-    p.ptu.tilt_max = t.degrees("tilt_max", p.ptu.tilt_max, NumberRange::closed(-90, 90));
-    p.ptu.pan_speed = t.degrees("pan_speed", p.ptu.pan_speed, NumberRange::positive());
-    p.ptu.tilt_speed = t.degrees("tilt_speed", p.ptu.tilt_speed, NumberRange::positive());
-    if (p.ptu.pan_min > p.ptu.pan_max) r.error(*f, "pan_min must be <= pan_max");
-    if (p.ptu.tilt_min > p.ptu.tilt_max) r.error(*f, "tilt_min must be <= tilt_max");
-  }
-  if (const auto f = m.get("mount")) {
-    MapReader t(r, *f, {"ptu_position", "pivot_offset", "stereo_baseline"});
-    p.mount.ptu_position_R = vec3(t, "ptu_position", p.mount.ptu_position_R);
-    p.mount.pivot_offset_T = vec3(t, "pivot_offset", p.mount.pivot_offset_T);
-    p.stereo_baseline = t.number("stereo_baseline", p.stereo_baseline, NumberRange::nonNegative());
-    p.mount.stereo_baseline = p.stereo_baseline;
-  }
-}
-
-void readNbv(YamlReader& r, const YamlField& field, NbvParameters& p) {
-  MapReader m(r, field,
-              {"sphere_samples", "spacing_rule", "start_spacing", "min_spacing", "box_radii", "hex_radius",
-               "spacing_exponent", "stop_rule", "epsilon",
-               "position_threshold", "max_iterations", "normal_angle_threshold",
-               "update_angle_threshold", "line_reference", "use_side_utility",
-               "use_proximity_utility", "use_orientation_utility", "omega_utility", "omega_pan",
-               "omega_tilt", "omega_rotation", "omega_base", "omega_recognition", "sigma_base",
-               "aggregation", "object_set_search", "stereo_mode"});
-  p.sphere_samples = m.integer("sphere_samples", p.sphere_samples, 1, "a positive integer");
-  p.spacing_rule = enumValue(m, "spacing_rule", p.spacing_rule, &nbv::parseSpacingRule);
-  p.start_spacing = m.number("start_spacing", p.start_spacing, NumberRange::positive());
-  p.min_spacing = m.number("min_spacing", p.min_spacing, NumberRange::positive());
-  p.box_radii = m.number("box_radii", p.box_radii, NumberRange::nonNegative());
-  p.hex_radius = m.number("hex_radius", p.hex_radius, NumberRange::positive());
-  p.spacing_exponent = m.number("spacing_exponent", p.spacing_exponent, NumberRange::closed(0, 2));
-  p.stop_rule = enumValue(m, "stop_rule", p.stop_rule, &nbv::parseStopRule);
-  p.epsilon = m.number("epsilon", p.epsilon, NumberRange::nonNegative());
-  p.position_threshold =
-      m.number("position_threshold", p.position_threshold, NumberRange::nonNegative());
-  p.max_iterations = m.integer("max_iterations", p.max_iterations, 1, "a positive integer");
-  p.normal_angle_threshold = m.degrees("normal_angle_threshold", p.normal_angle_threshold,
-                                       NumberRange::leftOpen(0, 180));
-  p.update_angle_threshold = m.degrees("update_angle_threshold", p.update_angle_threshold,
-                                       NumberRange::leftOpen(0, 180));
-  p.line_reference = enumValue(m, "line_reference", p.line_reference, &nbv::parseLineReference);
-  p.use_side_utility = m.boolean("use_side_utility", p.use_side_utility);
-  p.use_proximity_utility = m.boolean("use_proximity_utility", p.use_proximity_utility);
-  p.use_orientation_utility = m.boolean("use_orientation_utility", p.use_orientation_utility);
-  p.omega_utility = m.number("omega_utility", p.omega_utility, NumberRange::positive());
-  p.omega_pan = m.number("omega_pan", p.omega_pan, NumberRange::nonNegative());
-  p.omega_tilt = m.number("omega_tilt", p.omega_tilt, NumberRange::nonNegative());
-  p.omega_rotation = m.number("omega_rotation", p.omega_rotation, NumberRange::nonNegative());
-  p.omega_base = m.number("omega_base", p.omega_base, NumberRange::nonNegative());
-  p.omega_recognition =
-      m.number("omega_recognition", p.omega_recognition, NumberRange::nonNegative());
-  p.sigma_base = m.number("sigma_base", p.sigma_base, NumberRange::positive());
-  p.aggregation = enumValue(m, "aggregation", p.aggregation, &nbv::parseAggregation);
-  p.object_set_search =
-      enumValue(m, "object_set_search", p.object_set_search, &nbv::parseObjectSetSearch);
-  p.stereo_mode = enumValue(m, "stereo_mode", p.stereo_mode, &parseStereoMode);
-}
 
 void readCurrent(YamlReader& r, const YamlField& field, RobotConfiguration& c) {
   MapReader m(r, field, {"x", "y", "heading", "pan", "tilt"});
@@ -240,8 +145,10 @@ NbvProblem parseNbvProblem(const std::string& text, const std::string& file_name
     if (m.valid()) {
       if (const auto f = m.require("nbv_problem"))
         (void)r.integer(*f, kFormatVersion, kFormatVersion, "format version 1");
-      if (const auto f = m.get("robot")) readRobot(r, *f, pb.params);
-      if (const auto f = m.get("nbv")) readNbv(r, *f, pb.params);
+      const auto robot = m.get("robot");
+      const auto nbv = m.get("nbv");
+      if (robot) readNbvHardware(r, *robot, pb.params);
+      if (nbv) readNbvSettings(r, *nbv, NbvKeys::ProblemFile, pb.params);
       if (const auto f = m.get("current")) readCurrent(r, *f, pb.current);
       if (const auto f = m.require("map")) readMap(r, *f, pb.map);
       if (const auto f = m.require("types")) readTypes(r, *f, pb.poses);
@@ -254,13 +161,8 @@ NbvProblem parseNbvProblem(const std::string& text, const std::string& file_name
               else pb.target_types.push_back(t);
             }
       if (const auto f = m.require("poses")) readPoses(r, *f, pb.poses);
-      if (sink.empty()) {
-        try {
-          nbv::validate(pb.params);
-        } catch (const std::invalid_argument& e) {
-          sink.error(doc->Mark(), "", e.what());
-        }
-      }
+      // The keys of NbvParameters::validate() are those of the file, from its root.
+      reportParameterErrors(r, root, pb.params.validate());
     }
   }
   sink.throwIfAny();
@@ -290,56 +192,10 @@ std::string nbvProblemYaml(const NbvProblem& pb) {
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   out << YAML::BeginMap << YAML::Key << "nbv_problem" << YAML::Value << kFormatVersion;
-  out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "radius" << YAML::Value << p.robot_radius;
-  out << YAML::Key << "frustum" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
-      << "fovx" << YAML::Value << radToDeg(p.frustum.fovx) << YAML::Key << "fovy" << YAML::Value
-      << radToDeg(p.frustum.fovy) << YAML::Key << "ncp" << YAML::Value << p.frustum.ncp
-      << YAML::Key << "fcp" << YAML::Value << p.frustum.fcp << YAML::EndMap;
-  out << YAML::Key << "ptu" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  for (const auto& [k, v] : {std::pair{"pan_min", p.ptu.pan_min}, {"pan_max", p.ptu.pan_max},
-                             {"tilt_min", p.ptu.tilt_min}, {"tilt_max", p.ptu.tilt_max},
-                             {"pan_speed", p.ptu.pan_speed}, {"tilt_speed", p.ptu.tilt_speed}})
-    out << YAML::Key << k << YAML::Value << radToDeg(v);
-  out << YAML::EndMap;
-  out << YAML::Key << "mount" << YAML::Value << YAML::BeginMap;
-  const auto& a = p.mount.ptu_position_R;
-  const auto& b = p.mount.pivot_offset_T;
-  out << YAML::Key << "ptu_position" << YAML::Value;
-  flowVector(out, {a.x(), a.y(), a.z()});
-  out << YAML::Key << "pivot_offset" << YAML::Value;
-  flowVector(out, {b.x(), b.y(), b.z()});
-  out << YAML::Key << "stereo_baseline" << YAML::Value << p.stereo_baseline << YAML::EndMap;
-  out << YAML::EndMap;
-
-  out << YAML::Key << "nbv" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "sphere_samples" << YAML::Value << p.sphere_samples;
-  out << YAML::Key << "spacing_rule" << YAML::Value << nbv::toString(p.spacing_rule);
-  out << YAML::Key << "start_spacing" << YAML::Value << p.start_spacing;
-  out << YAML::Key << "min_spacing" << YAML::Value << p.min_spacing;
-  out << YAML::Key << "box_radii" << YAML::Value << p.box_radii;
-  out << YAML::Key << "hex_radius" << YAML::Value << p.hex_radius;
-  out << YAML::Key << "spacing_exponent" << YAML::Value << p.spacing_exponent;
-  out << YAML::Key << "stop_rule" << YAML::Value << nbv::toString(p.stop_rule);
-  out << YAML::Key << "epsilon" << YAML::Value << p.epsilon;
-  out << YAML::Key << "position_threshold" << YAML::Value << p.position_threshold;
-  out << YAML::Key << "max_iterations" << YAML::Value << p.max_iterations;
-  out << YAML::Key << "normal_angle_threshold" << YAML::Value << radToDeg(p.normal_angle_threshold);
-  out << YAML::Key << "update_angle_threshold" << YAML::Value << radToDeg(p.update_angle_threshold);
-  out << YAML::Key << "line_reference" << YAML::Value << nbv::toString(p.line_reference);
-  out << YAML::Key << "use_side_utility" << YAML::Value << p.use_side_utility;
-  out << YAML::Key << "use_proximity_utility" << YAML::Value << p.use_proximity_utility;
-  out << YAML::Key << "use_orientation_utility" << YAML::Value << p.use_orientation_utility;
-  for (const auto& [k, v] :
-       {std::pair{"omega_utility", p.omega_utility}, {"omega_pan", p.omega_pan},
-        {"omega_tilt", p.omega_tilt}, {"omega_rotation", p.omega_rotation},
-        {"omega_base", p.omega_base}, {"omega_recognition", p.omega_recognition},
-        {"sigma_base", p.sigma_base}})
-    out << YAML::Key << k << YAML::Value << v;
-  out << YAML::Key << "aggregation" << YAML::Value << nbv::toString(p.aggregation);
-  out << YAML::Key << "object_set_search" << YAML::Value << nbv::toString(p.object_set_search);
-  out << YAML::Key << "stereo_mode" << YAML::Value << toString(p.stereo_mode);
-  out << YAML::EndMap;
+  out << YAML::Key << "robot" << YAML::Value;
+  writeNbvHardware(out, p);
+  out << YAML::Key << "nbv" << YAML::Value;
+  writeNbvSettings(out, p);
 
   const auto& c = pb.current;
   out << YAML::Key << "current" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "x"

@@ -18,6 +18,11 @@ void DiagnosticSink::errorAtLine(int line, int column, const std::string& key_pa
   diagnostics_.push_back(Diagnostic{file_, line, column, key_path, message});
 }
 
+bool DiagnosticSink::reported(const std::string& key_path) const {
+  return std::any_of(diagnostics_.begin(), diagnostics_.end(),
+                     [&](const Diagnostic& d) { return d.key_path == key_path; });
+}
+
 void DiagnosticSink::throwIfAny() const {
   if (diagnostics_.empty()) return;
   std::vector<Diagnostic> sorted = diagnostics_;

@@ -25,6 +25,8 @@ class DiagnosticSink {
   void errorAtLine(int line, int column, const std::string& key_path, const std::string& message);
 
   bool empty() const { return diagnostics_.empty(); }
+  // Whether a diagnostic was given for exactly this key path.
+  bool reported(const std::string& key_path) const;
   std::size_t size() const { return diagnostics_.size(); }
   // Throws ScenarioError with the diagnostics sorted by position, if there are any.
   void throwIfAny() const;

@@ -66,7 +66,7 @@ std::vector<StepRecord> sampleSearch(const Scenario& s, const Constellation& c,
                                      const OccupancyGrid& map, const SampleSearchSpec& spec,
                                      std::uint64_t seed) {
   std::mt19937_64 rng(seed);
-  const nbv::NbvParameters params = nbv::nbvParametersFrom(s.parameters.nbv, s.robot);
+  const nbv::NbvParameters params(s.parameters.nbv, s.robot);
   const nbv::ViewIndex index(params);  // one sensor set-up for every step
   nbv::PredictedPoses poses;
   for (const PlacedObject& placed : c.objects) {
@@ -116,7 +116,7 @@ std::vector<StepRecord> sampleSearch(const Scenario& s, const Constellation& c,
     for (int t : result.best.types) r.searched_types.push_back(poses.types()[t].name);
     r.reached = result.best.configuration;
     r.cameras_reached = cameraPoses(s.robot.mount, r.reached);
-    const StereoFrustum seen(r.cameras_reached.X_WP, params.stereo_baseline, params.frustum);
+    const StereoFrustum seen(r.cameras_reached.X_WP, params.mount.stereo_baseline, params.frustum);
     for (auto it = missing.begin(); it != missing.end();) {
       const bool searched = std::binary_search(result.best.types.begin(),
                                                result.best.types.end(), it->type);

@@ -62,7 +62,7 @@ std::string captionText(const std::vector<TextLine>& lines) {
 
 SnapshotWriter::SnapshotWriter(const Scenario& scenario, const Constellation& constellation,
                                MeshLibrary& meshes, const OccupancyGrid& map, std::string out_dir)
-    : scene_{scenario, constellation, nbv::nbvParametersFrom(scenario.parameters.nbv, scenario.robot)},
+    : scene_{scenario, constellation, nbv::NbvParameters(scenario.parameters.nbv, scenario.robot)},
       renderer_(std::max(scenario.parameters.render.width, scenario.parameters.render.camera_width),
                 std::max(scenario.parameters.render.height,
                          cameraImageHeight(scenario.robot.frustum,
@@ -81,7 +81,7 @@ StepImages SnapshotWriter::renderPictures(const StepRecord& step) {
   const int picture_width = rp.width - captionColumnWidth(rp.width);
   const double aspect = static_cast<double>(picture_width) / rp.height;
   const OverviewView view =
-      rp.overview_framing == "room" ? view_ : stepOverviewView(scene_, step, view_, aspect);
+      rp.overview_framing == OverviewFraming::Room ? view_ : stepOverviewView(scene_, step, view_, aspect);
   StepImages images;
   images.overview =
       renderStepOverview(renderer_, meshes_, scene_, step, view, picture_width, rp.height);

@@ -85,7 +85,7 @@ Vertices detectionBoxes(SceneMeshes& m, const Scenario& s, const std::vector<Det
 
 std::optional<StereoFrustum> nbvStereoFrustum(const StepScene& scene, const StepRecord& step) {
   if (!step.nbv || !step.nbv->found) return std::nullopt;
-  return StereoFrustum(step.nbv->best.X_WP, scene.nbv.stereo_baseline, scene.nbv.frustum);
+  return StereoFrustum(step.nbv->best.X_WP, scene.nbv.mount.stereo_baseline, scene.nbv.frustum);
 }
 
 void drawViewPair(Renderer& r, const Pose3& X_WL, const Pose3& X_WR, const FrustumParams& frustum,

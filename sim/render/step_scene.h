@@ -11,7 +11,7 @@ namespace asr::sim {
 struct StepScene {
   const Scenario& scenario;
   const Constellation& constellation;
-  nbv::NbvParameters nbv;  // nbvParametersFrom(scenario.parameters.nbv, scenario.robot)
+  nbv::NbvParameters nbv;  // NbvParameters(scenario.parameters.nbv, scenario.robot)
 };
 
 }  // namespace asr::sim

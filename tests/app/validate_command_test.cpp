@@ -57,6 +57,19 @@ TEST(ValidateCommand, RejectsGeometryProblemsWithTheKeyAndLine) {
   EXPECT_NE(mesh.err.find("object_types[0].mesh"), std::string::npos) << mesh.err;
 }
 
+// `asr validate` runs every check `asr run` would: an NBV weight the estimator rejects is
+// reported with file, line, column and key, exit 2 (not a failure of the run, exit 1).
+TEST(ValidateCommand, RejectsTheNbvParametersTheEstimatorWouldReject) {
+  const std::string file = std::string(ASR_TEST_DATA_DIR) + "/scenarios/bad/nbv_parameters.yaml";
+  for (const char* command : {"validate ", "run "}) {
+    const auto r = runCli(command + file);
+    EXPECT_EQ(r.exit_code, 2) << command << r.err;
+    EXPECT_NE(r.err.find(file + ":14:20: parameters.nbv.omega_utility: must be > 0, got 0"),
+              std::string::npos)
+        << command << r.err;
+  }
+}
+
 TEST(ValidateCommand, UnknownOptionIsAUsageErrorWithExitCode2) {
   EXPECT_EQ(runCli("validate --frobnicate x.yaml").exit_code, 2);
   EXPECT_EQ(runCli("").exit_code, 2);

@@ -145,7 +145,7 @@ void renderStepOverviewLoop(benchmark::State& state, const Scenario& scenario,
   Renderer renderer(kWidth, kHeight);
   SceneMeshes meshes(renderer, mesh_library);
   const StepScene scene{scenario, constellation,
-                        nbv::nbvParametersFrom(scenario.parameters.nbv, scenario.robot)};
+                        nbv::NbvParameters(scenario.parameters.nbv, scenario.robot)};
   const OverviewView view = stepOverviewView(scene, step, defaultOverviewView(scenario),
                                              static_cast<double>(kWidth - column) / kHeight);
   for (auto _ : state) {
@@ -169,7 +169,7 @@ void BM_TopViewC2(benchmark::State& state) {
   Renderer renderer(kWidth, kHeight);
   SceneMeshes meshes(renderer, w.meshes);
   const StepScene scene{w.scenario, w.constellation,
-                        nbv::nbvParametersFrom(w.scenario.parameters.nbv, w.scenario.robot)};
+                        nbv::NbvParameters(w.scenario.parameters.nbv, w.scenario.robot)};
   const TopView top(renderer, w.map, scene.nbv.robot_radius);
   const StepRecord& step = w.steps.front();
   for (auto _ : state) {
@@ -187,7 +187,7 @@ void BM_CameraImageC2(benchmark::State& state) {
   Renderer renderer(width, height);
   SceneMeshes meshes(renderer, w.meshes);
   const StepScene scene{w.scenario, w.constellation,
-                        nbv::nbvParametersFrom(w.scenario.parameters.nbv, w.scenario.robot)};
+                        nbv::NbvParameters(w.scenario.parameters.nbv, w.scenario.robot)};
   const StepRecord& step = w.steps.front();
   for (auto _ : state) {
     benchmark::DoNotOptimize(renderCameraView(renderer, meshes, scene, step.cameras_reached.X_WL,

@@ -39,7 +39,7 @@ TEST(ShippedScenarios, C1HasSceneS1WithFourBoxesAndTwoConstellations) {
   ASSERT_NE(s.findConstellation(1), nullptr);
   ASSERT_NE(s.findConstellation(2), nullptr);
   EXPECT_NEAR(s.parameters.recognition.sensitivity, 0.5, 1e-12);
-  EXPECT_NEAR(s.parameters.recognition.max_orientation_deviation, M_PI / 4, 1e-12);
+  EXPECT_NEAR(s.parameters.recognition.max_angle_deviation, M_PI / 4, 1e-12);
 }
 
 TEST(ShippedScenarios, C1RobotStartsInFrontOfThePurpleBoxOnly) {
@@ -80,7 +80,7 @@ TEST(ShippedScenarios, C2HasScenesS2AndS3SharingTheBoxPair) {
   EXPECT_NEAR(tea.X_WO.front().translation().z(), 0.75, 1e-9);
   EXPECT_NEAR(tea.X_WO.back().translation().z(), 1.25, 1e-9);
   EXPECT_NEAR(s.parameters.recognition.sensitivity, 1.0, 1e-12);
-  EXPECT_NEAR(s.parameters.recognition.max_orientation_deviation, M_PI / 3, 1e-12);
+  EXPECT_NEAR(s.parameters.recognition.max_angle_deviation, M_PI / 3, 1e-12);
 }
 
 TEST(ShippedScenarios, C2RobotStartsInFrontOfItsStartingPair) {

@@ -16,7 +16,7 @@ namespace {
 struct LoopSetup {
   Scenario scenario = tableScenario();
   ism::SceneModelSet models = learnModels(scenario);
-  AsrParameters params = asrParametersFrom(scenario);
+  AsrParameters params{scenario};
 
   RunReport run(FakeRobot& robot, std::uint64_t seed = 1, const AsrCallbacks& cb = {}) {
     return runAsr(robot, scenario, models, params, seed, cb);

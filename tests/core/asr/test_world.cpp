@@ -64,7 +64,7 @@ Scenario tableScenario() {
   s.constellations.push_back(c);
 
   s.parameters.recognition.sensitivity = 0.3;
-  s.parameters.recognition.max_orientation_deviation = degToRad(45);
+  s.parameters.recognition.max_angle_deviation = degToRad(45);
   return s;
 }
 

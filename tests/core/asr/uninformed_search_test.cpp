@@ -17,7 +17,7 @@ namespace {
 struct UsSetup {
   Scenario scenario = tableScenario();
   ism::SceneModelSet models = learnModels(scenario);
-  AsrParameters asr_params = asrParametersFrom(scenario);
+  AsrParameters asr_params{scenario};
   UninformedSearchParams params;
 
   Constellation& constellation() { return scenario.constellations.front(); }

@@ -310,7 +310,7 @@ TEST(Estimator, SameResultBitForBitOnAnyThreadCount) {
   }
   NbvParameters bad;
   bad.threads = 0;
-  EXPECT_THROW(validate(bad), std::invalid_argument);
+  EXPECT_THROW(requireValid(bad), std::invalid_argument);
 }
 
 TEST(Estimator, OriginalSpacingRuleIsSelectable) {

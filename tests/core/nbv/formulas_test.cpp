@@ -100,25 +100,54 @@ TEST(Normalization, CountsEveryWeightOnce) {
   EXPECT_NEAR(recognitionInverseCost(3, 12), 0.75, 1e-15);
 }
 
-TEST(Parameters, FromScenarioAndValidation) {
-  NbvParams nbv;
-  nbv.sphere_samples = 100;
+TEST(Parameters, TakeTheHardwareFromTheRobot) {
+  NbvSettings settings;
+  settings.sphere_samples = 100;
   Robot robot;
   robot.ptu.pan_min = -1;
-  const NbvParameters p = nbvParametersFrom(nbv, robot);
+  robot.mount.stereo_baseline = 0.2;
+  const NbvParameters p(settings, robot);
   EXPECT_EQ(p.sphere_samples, 100);
   EXPECT_EQ(p.ptu.pan_min, -1);
-  EXPECT_DOUBLE_EQ(p.robot_radius, robot.radius + nbv.clearance);
-  nbv.hex_radius = -1;
-  EXPECT_THROW(nbvParametersFrom(nbv, robot), std::invalid_argument);
+  EXPECT_EQ(p.mount.stereo_baseline, 0.2);
+  EXPECT_DOUBLE_EQ(p.robot_radius, robot.radius + settings.clearance);
   EXPECT_EQ(parseAggregation("mean_times_inverse_cost"), Aggregation::MeanTimesInverseCost);
   EXPECT_THROW(parseStopRule("never"), std::invalid_argument);
+}
+
+// The keys of the errors, in order.
+std::vector<std::string> keys(const ParameterErrors& errors) {
+  std::vector<std::string> k;
+  for (const ParameterError& e : errors) k.push_back(e.key);
+  return k;
+}
+
+TEST(Parameters, ValidateNamesEveryBadSettingByItsKey) {
+  EXPECT_TRUE(NbvSettings{}.validate().empty());
+  NbvSettings s;
+  s.omega_utility = 0;  // no utility term: the reward could not prefer any view
+  s.hex_radius = -1;
+  s.min_spacing = 2 * s.start_spacing;  // the finest step cannot be coarser than the first
+  s.normal_angle_threshold = 0;
+  s.threads = 0;
+  const ParameterErrors errors = s.validate();
+  EXPECT_EQ(keys(errors), (std::vector<std::string>{"min_spacing", "hex_radius",
+                                                    "normal_angle_threshold", "omega_utility",
+                                                    "threads"}));
+  EXPECT_EQ(errors[3].message, "must be > 0");
+  EXPECT_EQ(errors[2].message, "must be in (0, 180] degrees");
+}
+
+TEST(Parameters, ValidateNamesBadHardwareByItsProblemFileKey) {
   NbvParameters q;
-  EXPECT_NO_THROW(validate(q));
-  q.min_spacing = 2 * q.start_spacing;  // the finest step cannot be coarser than the first
-  EXPECT_THROW(validate(q), std::invalid_argument);
-  q.min_spacing = 0;
-  EXPECT_THROW(validate(q), std::invalid_argument);
+  EXPECT_TRUE(q.validate().empty());
+  EXPECT_NO_THROW(requireValid(q));
+  q.frustum.fcp = q.frustum.ncp;
+  q.ptu.tilt_max = 2.0;  // beyond straight up
+  q.epsilon = -1;
+  EXPECT_EQ(keys(q.validate()), (std::vector<std::string>{"nbv.epsilon", "robot.frustum.fcp",
+                                                          "robot.ptu.tilt_max"}));
+  EXPECT_THROW(requireValid(q), std::invalid_argument);
 }
 
 }  // namespace

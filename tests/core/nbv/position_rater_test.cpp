@@ -45,7 +45,7 @@ TEST(PositionRater, CountsAndUtilitiesPerTypeInEveryStereoMode) {
         for (std::size_t q = 0; q < orientations.size(); ++q) {
           const Pose3 X = reachablePivotPose(pb.params.mount, xy.x(), xy.y(),
                                              orientations[q].azimuth, orientations[q].tilt);
-          const StereoFrustum frustum(X, pb.params.stereo_baseline, pb.params.frustum);
+          const StereoFrustum frustum(X, pb.params.mount.stereo_baseline, pb.params.frustum);
           std::vector<double> u(types, 0.0);
           std::vector<int> n(types, 0);
           for (const PredictedPose& p : pb.poses.poses()) {

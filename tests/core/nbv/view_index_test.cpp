@@ -40,7 +40,7 @@ TEST(ViewIndex, ListsHoldEveryOrientationWhoseFrustumHoldsThePose) {
         for (int q = 0; q < static_cast<int>(index.orientations().size()); ++q) {
           const OrientationSample& o = index.orientations()[q];
           const Pose3 X_WP = reachablePivotPose(params.mount, 0, 0, o.azimuth, o.tilt);
-          const StereoFrustum frustum(X_WP, params.stereo_baseline, params.frustum);
+          const StereoFrustum frustum(X_WP, params.mount.stereo_baseline, params.frustum);
           if (!frustum.contains(p_W, mode)) continue;
           // Without the mean's counts only the ua cone matters: poses outside it may be left out.
           const Eigen::Vector3d e = p_W - X_WP.translation();
@@ -100,7 +100,7 @@ TEST(ViewIndex, RefusesParametersItWasNotBuiltFor) {
   };
   EXPECT_TRUE(changed([](NbvParameters& p) { p.frustum.fcp = 2.0; }));
   EXPECT_TRUE(changed([](NbvParameters& p) { p.frustum.fovx *= 1.1; }));
-  EXPECT_TRUE(changed([](NbvParameters& p) { p.stereo_baseline = 0.2; }));
+  EXPECT_TRUE(changed([](NbvParameters& p) { p.mount.stereo_baseline = 0.2; }));
   EXPECT_TRUE(changed([](NbvParameters& p) { p.stereo_mode = StereoMode::Either; }));
   EXPECT_TRUE(changed([](NbvParameters& p) { p.ptu.tilt_min = -0.5; }));
   EXPECT_TRUE(changed([](NbvParameters& p) { p.mount.pivot_offset_T.z() = 0.1; }));

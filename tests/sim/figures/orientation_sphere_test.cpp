@@ -16,7 +16,7 @@ namespace {
 TEST(OrientationSphere, TheChosenOrientationHasTheEstimatorsUtility) {
   auto& f = testing::stepFixture();
   const StepScene scene{f.scenario, *f.constellation,
-                        nbv::nbvParametersFrom(f.scenario.parameters.nbv, f.scenario.robot)};
+                        nbv::NbvParameters(f.scenario.parameters.nbv, f.scenario.robot)};
   const StepRecord& step = f.steps.front();
   ASSERT_TRUE(step.nbv && !step.nbv->steps.empty() && step.nbv->steps.front().found);
   const nbv::IterationStep& first = step.nbv->steps.front();
@@ -40,7 +40,7 @@ TEST(OrientationSphere, TheChosenOrientationHasTheEstimatorsUtility) {
 TEST(OrientationSphere, DrawsTheSamplesAndTheChosenArrow) {
   auto& f = testing::stepFixture();
   const StepScene scene{f.scenario, *f.constellation,
-                        nbv::nbvParametersFrom(f.scenario.parameters.nbv, f.scenario.robot)};
+                        nbv::NbvParameters(f.scenario.parameters.nbv, f.scenario.robot)};
   const StepRecord& step = f.steps.front();
   const nbv::IterationStep& first = step.nbv->steps.front();
   const auto rated = rateOrientations(stepProblem(scene, step, f.map),

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "core/nbv/random_problem.h"
 #include "sim/io/nbv_result_json.h"
 #include "sim/io/yaml_diagnostics.h"
@@ -57,6 +60,32 @@ TEST(NbvProblemFile, ErrorsNameFileLineAndKey) {
     EXPECT_NE(all.find("unknown cell 'x'"), std::string::npos) << all;
     EXPECT_NE(all.find("p.yaml:6:"), std::string::npos) << all;
     EXPECT_NE(all.find("unknown object type 'mug'"), std::string::npos) << all;
+  }
+}
+
+// The values are checked by NbvParameters::validate(), reported at their keys: the settings under
+// nbv., the hardware under robot.; a default that conflicts with a given value at its mapping.
+TEST(NbvProblemFile, InvalidValuesAreReportedAtTheirKeys) {
+  const std::string text =
+      "nbv_problem: 1\n"
+      "robot: {radius: 0.4, frustum: {ncp: 2}}\n"
+      "nbv: {omega_utility: 0, start_spacing: 0.01, clearance: 0.2}\n"
+      "map: {origin: [0, 0], resolution: 1, width: 1, height: 1, rows: [\".\"]}\n"
+      "types: [{name: cup}]\n"
+      "poses: []\n";
+  try {
+    parseNbvProblem(text, "p.yaml");
+    FAIL() << "expected an error";
+  } catch (const ScenarioError& e) {
+    std::vector<std::string> got;
+    for (const Diagnostic& d : e.diagnostics()) got.push_back(d.str());
+    EXPECT_EQ(got, (std::vector<std::string>{
+                       "p.yaml:2:18: robot.frustum.fcp: must be greater than ncp",
+                       "p.yaml:3:6: nbv.min_spacing: must be in (0, start_spacing]",
+                       "p.yaml:3:22: nbv.omega_utility: must be > 0, got 0",
+                       // clearance belongs to scenarios: a problem gives the inflated radius
+                       "p.yaml:3:55: nbv.clearance: unknown key 'clearance'"}))
+        << e.what();
   }
 }
 

@@ -107,18 +107,33 @@ TEST(ScenarioInlineErrors, ManyIndependentErrorsAreCollectedInFileOrder) {
                               "robot: {radius: -1, wheel_base: x, speed: 3}");
   text = replaced(text, "{x: 1, y: 1}", "{x: 1, y: 1, pan: 90}");
   text = replaced(text, "type: cup, position", "type: mug, position");
-  text += "parameters: {seed: -3, nbv: {epsilon: 0}}\n";
+  text += "parameters: {seed: -3, nbv: {omega_utility: 0}}\n";
   const auto d = errorsOf(text);
   ASSERT_EQ(d.size(), 7u);
   for (std::size_t i = 1; i < d.size(); ++i) EXPECT_LE(d[i - 1].line, d[i].line);
   EXPECT_EQ(d[0].key_path, "robot.radius");
-  EXPECT_EQ(d.back().key_path, "parameters.nbv.epsilon");
+  EXPECT_EQ(d.back().key_path, "parameters.nbv.omega_utility");
   try {
     loadScenarioFromString(text, "t.yaml");
   } catch (const ScenarioError& e) {
     const std::string what = e.what();
     EXPECT_EQ(std::count(what.begin(), what.end(), '\n'), 6);  // one line per diagnostic
   }
+}
+
+// parameters.nbv is read by the NBV problem file's reader: it takes the same keys (and clearance)
+// and its values are checked by the one NbvSettings::validate().
+TEST(ScenarioInlineErrors, NbvSectionSharesTheProblemFilesReaderAndCheck) {
+  const Scenario s = loadScenarioFromString(
+      kValid + "parameters: {nbv: {aggregation: weighted_sum, clearance: 0.2}}\n",
+      kScenarios + "/t.yaml");
+  EXPECT_EQ(s.parameters.nbv.aggregation, nbv::Aggregation::WeightedSum);
+  EXPECT_EQ(s.parameters.nbv.clearance, 0.2);
+  const auto d = errorsOf(kValid + "parameters:\n  nbv: {omega_utility: 0, max_iterations: x}\n");
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d[0].str(), kScenarios + "/t.yaml:12:22: parameters.nbv.omega_utility: must be > 0, got 0");
+  EXPECT_EQ(d[1].key_path, "parameters.nbv.max_iterations");  // its form: reported once
+  EXPECT_NE(d[1].message.find("integer"), std::string::npos) << d[1].message;
 }
 
 TEST(ScenarioInlineErrors, DuplicateKeyNamesTheFirstLine) {

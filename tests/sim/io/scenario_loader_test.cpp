@@ -67,7 +67,7 @@ TEST(ScenarioLoader, MinimalFileLoadsWithItsValues) {
               0.0, 1e-6);
 
   EXPECT_EQ(s.parameters.seed, Parameters{}.seed);
-  EXPECT_EQ(s.parameters.recognition.rater, "simple");
+  EXPECT_EQ(s.parameters.recognition.rater, ism::RaterType::Simple);
   EXPECT_TRUE(s.world.boundary_walls);
   EXPECT_DOUBLE_EQ(s.world.wall_thickness, 0.1);
 }
@@ -140,8 +140,8 @@ TEST(ScenarioLoader, FullExampleLoadsEveryKey) {
   const Parameters& p = s.parameters;
   EXPECT_EQ(p.seed, 7u);
   EXPECT_DOUBLE_EQ(p.recognition.sensitivity, 0.5);
-  EXPECT_NEAR(p.recognition.max_orientation_deviation, M_PI / 4, 1e-12);
-  EXPECT_EQ(p.recognition.rater, "apo");
+  EXPECT_NEAR(p.recognition.max_angle_deviation, M_PI / 4, 1e-12);
+  EXPECT_EQ(p.recognition.rater, ism::RaterType::Apo);
   EXPECT_EQ(p.nbv.sphere_samples, 384);
   EXPECT_NEAR(p.nbv.normal_angle_threshold, M_PI / 4, 1e-12);
   EXPECT_DOUBLE_EQ(p.nbv.omega_base, 135);
@@ -151,14 +151,14 @@ TEST(ScenarioLoader, FullExampleLoadsEveryKey) {
   EXPECT_DOUBLE_EQ(p.state_machine.viewport_distance, 0.2);
   EXPECT_NEAR(p.state_machine.viewport_angle, degToRad(20), 1e-12);
   EXPECT_EQ(p.state_machine.remaining_attempts, 2);
-  EXPECT_EQ(p.state_machine.instance_selection, "resampling");
+  EXPECT_EQ(p.state_machine.instance_selection, InstanceSelection::Resampling);
   EXPECT_EQ(p.state_machine.importance_resampled_size, 10);
   EXPECT_DOUBLE_EQ(p.state_machine.prediction_generation_factor, 1.5);
   EXPECT_EQ(p.render.width, 640);
   ASSERT_TRUE(p.render.overview_eye.has_value());
   EXPECT_TRUE(p.render.overview_eye->isApprox(Eigen::Vector3d(4, -2, 5)));
   EXPECT_NEAR(p.render.overview_fovy, degToRad(50), 1e-12);
-  EXPECT_EQ(p.render.overview_framing, "room");
+  EXPECT_EQ(p.render.overview_framing, OverviewFraming::Room);
   EXPECT_EQ(p.render.camera_width, 320);
   EXPECT_NEAR(s.robot.frustum.fovy, degToRad(20), 1e-12);
   EXPECT_NEAR(s.robot.max_angular_accel, degToRad(90), 1e-12);

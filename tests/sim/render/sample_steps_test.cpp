@@ -13,7 +13,7 @@ namespace {
 TEST(SampleSearch, FindsObjectsStepByStep) {
   const auto& f = testing::stepFixture();
   ASSERT_GE(f.steps.size(), 2u);
-  const auto params = nbv::nbvParametersFrom(f.scenario.parameters.nbv, f.scenario.robot);
+  const auto params = nbv::NbvParameters(f.scenario.parameters.nbv, f.scenario.robot);
   std::size_t found = 0;
   for (std::size_t i = 0; i < f.steps.size(); ++i) {
     const StepRecord& s = f.steps[i];
@@ -23,7 +23,7 @@ TEST(SampleSearch, FindsObjectsStepByStep) {
     EXPECT_FALSE(s.searched_types.empty());
     EXPECT_EQ(s.path_W.size(), i + 2);  // the start, then one position per step
     EXPECT_TRUE(s.cameras_reached.X_WP.isApprox(s.nbv->best.X_WP, 1e-9));
-    const StereoFrustum seen(s.cameras_reached.X_WP, params.stereo_baseline, params.frustum);
+    const StereoFrustum seen(s.cameras_reached.X_WP, params.mount.stereo_baseline, params.frustum);
     for (const Detection& d : s.detected) {
       EXPECT_TRUE(seen.contains(d.X_WO.translation(), params.stereo_mode)) << d.type;
     }

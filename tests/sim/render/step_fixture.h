@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/asr/step_record.h"
+#include "core/scenario/scenario.h"
 #include "sim/assets/mesh_loader.h"
 
 namespace asr::sim::testing {

@@ -12,7 +12,7 @@ namespace {
 
 StepScene sceneOf(const testing::StepFixture& f) {
   return {f.scenario, *f.constellation,
-          nbv::nbvParametersFrom(f.scenario.parameters.nbv, f.scenario.robot)};
+          nbv::NbvParameters(f.scenario.parameters.nbv, f.scenario.robot)};
 }
 
 TEST(StepOverview, StepFramingKeepsTheDirectionAndShowsTheContent) {

@@ -1,0 +1,48 @@
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "core/asr/asr_parameters.h"
+#include "core/scenario/scenario.h"
+
+namespace asr {
+namespace {
+
+std::vector<std::string> keys(const ParameterErrors& errors) {
+  std::vector<std::string> k;
+  for (const ParameterError& e : errors) k.push_back(e.key);
+  return k;
+}
+
+TEST(StateMachineParameters, ValidateNamesEveryBadFieldByItsKey) {
+  EXPECT_TRUE(StateMachineParameters{}.validate().empty());
+  StateMachineParameters p;
+  p.required_scene_confidence = 1.2;
+  p.time_limit_s = 0;  // its key is time_limit
+  p.viewport_angle = -0.1;
+  p.importance_resampled_size = 0;
+  EXPECT_EQ(keys(p.validate()),
+            (std::vector<std::string>{"required_scene_confidence", "time_limit", "viewport_angle",
+                                      "importance_resampled_size"}));
+  EXPECT_EQ(parseInstanceSelection("resampling"), InstanceSelection::Resampling);
+  EXPECT_STREQ(toString(InstanceSelection::Greedy), "greedy");
+  EXPECT_THROW(parseInstanceSelection("greddy"), std::invalid_argument);
+}
+
+TEST(AsrParameters, ComposeTheScenarioPartsAndRejectInvalidOnes) {
+  Scenario s;
+  s.parameters.state_machine.max_views = 7;
+  s.parameters.recognition.sensitivity = 0.2;
+  s.parameters.nbv.omega_base = 3;
+  s.robot.radius = 0.4;
+  const AsrParameters p(s);
+  EXPECT_EQ(p.max_views, 7);
+  EXPECT_EQ(p.recognition.sensitivity, 0.2);
+  EXPECT_EQ(p.nbv.omega_base, 3);
+  EXPECT_DOUBLE_EQ(p.nbv.robot_radius, 0.4 + s.parameters.nbv.clearance);
+  s.parameters.nbv.omega_utility = 0;
+  EXPECT_THROW(AsrParameters{s}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace asr
