@@ -36,7 +36,9 @@ YAML::Emitter& flowVector(YAML::Emitter& out, const Eigen::Vector3d& v) {
 // The node at a dotted key below `node`, as far as the file has it; `complete` tells whether
 // every part was there.
 YAML::Node nodeAt(const YAML::Node& node, const std::string& key, bool& complete) {
-  YAML::Node at = node;
+  // reset(), not operator=: assigning to a yaml-cpp Node would rewrite the document.
+  YAML::Node at;
+  at.reset(node);
   complete = true;
   std::size_t begin = 0;
   while (begin <= key.size()) {
@@ -47,7 +49,7 @@ YAML::Node nodeAt(const YAML::Node& node, const std::string& key, bool& complete
       complete = false;
       return at;
     }
-    at = const_at[part];
+    at.reset(const_at[part]);
     begin = end + 1;
   }
   return at;
