@@ -20,7 +20,7 @@ const char* toString(Strategy strategy) { return strategy == Strategy::Asr ? "as
 std::uint64_t robotSeed(std::uint64_t seed) { return seed * 0x9E3779B97F4A7C15ULL + 1; }
 
 AsrParameters searchParameters(const Scenario& s, const SearchOverrides& overrides) {
-  AsrParameters params = asrParametersFrom(s);
+  AsrParameters params(s);
   if (overrides.aggregation) params.nbv.aggregation = *overrides.aggregation;
   return params;
 }

@@ -35,7 +35,7 @@ struct SearchOverrides {
 // The simulated robot's noise draws come from their own generator, seeded apart from the loop's.
 std::uint64_t robotSeed(std::uint64_t seed);
 
-// The parameters a run uses: those of s (asrParametersFrom) changed by `overrides`.
+// The parameters a run uses: those of s (AsrParameters(s)) changed by `overrides`.
 AsrParameters searchParameters(const Scenario& s, const SearchOverrides& overrides);
 
 // Runs `strategy` in constellation `c` of `s` with scene models `models` (learnt from s) and

@@ -9,7 +9,7 @@ std::vector<std::uint8_t> posesSeenFromNbv(const nbv::PredictedPoses& poses,
                                            const nbv::NbvParameters& params) {
   std::vector<std::uint8_t> seen(poses.size(), 0);
   if (!nbv.found) return seen;
-  const StereoFrustum frustum(nbv.best.X_WP, params.stereo_baseline, params.frustum);
+  const StereoFrustum frustum(nbv.best.X_WP, params.mount.stereo_baseline, params.frustum);
   for (std::size_t i = 0; i < poses.size(); ++i)
     seen[i] = frustum.contains(poses.poses()[i].X_WB.translation(), params.stereo_mode) ? 1 : 0;
   return seen;

@@ -70,8 +70,7 @@ std::vector<StepRecord> sampleSearch(const Scenario& s, const Constellation& c,
                                      const OccupancyGrid& map, const SampleSearchSpec& spec,
                                      std::uint64_t seed) {
   std::mt19937_64 rng(seed);
-  const auto shared_params =
-      std::make_shared<const nbv::NbvParameters>(nbv::nbvParametersFrom(s.parameters.nbv, s.robot));
+  const auto shared_params = std::make_shared<const nbv::NbvParameters>(s.parameters.nbv, s.robot);
   const nbv::NbvParameters& params = *shared_params;
   const nbv::ViewIndex index(params);  // one sensor set-up for every step
   const auto catalogue = std::make_shared<const IdentityCatalogue>(s, c);
@@ -130,7 +129,7 @@ std::vector<StepRecord> sampleSearch(const Scenario& s, const Constellation& c,
     for (int t : result.best.types) r.searched_types.push_back(TypeId{poses.types()[t].id});
     r.reached = result.best.configuration;
     r.cameras_reached = cameraPoses(s.robot.mount, r.reached);
-    const StereoFrustum seen(r.cameras_reached.X_WP, params.stereo_baseline, params.frustum);
+    const StereoFrustum seen(r.cameras_reached.X_WP, params.mount.stereo_baseline, params.frustum);
     for (auto it = missing.begin(); it != missing.end();) {
       const bool searched = std::binary_search(result.best.types.begin(),
                                                result.best.types.end(), it->type);

@@ -82,7 +82,7 @@ StepImages SnapshotWriter::renderPictures(const StepRecord& step) {
   const int picture_width = rp.width - captionColumnWidth(rp.width);
   const double aspect = static_cast<double>(picture_width) / rp.height;
   const OverviewView view =
-      rp.overview_framing == "room" ? view_ : stepOverviewView(scene_, step, view_, aspect);
+      rp.overview_framing == OverviewFraming::Room ? view_ : stepOverviewView(scene_, step, view_, aspect);
   StepImages images;
   images.overview =
       renderStepOverview(renderer_, meshes_, scene_, step, view, picture_width, rp.height);

@@ -86,7 +86,7 @@ Vertices detectionBoxes(SceneMeshes& m, const IdentityCatalogue& catalogue,
 
 std::optional<StereoFrustum> nbvStereoFrustum(const StepRecord& step) {
   if (!step.nbv || !step.nbv->found) return std::nullopt;
-  return StereoFrustum(step.nbv->best.X_WP, step.nbv_parameters->stereo_baseline,
+  return StereoFrustum(step.nbv->best.X_WP, step.nbv_parameters->mount.stereo_baseline,
                        step.nbv_parameters->frustum);
 }
 

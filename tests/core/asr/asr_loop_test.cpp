@@ -18,7 +18,7 @@ namespace {
 struct LoopSetup {
   Scenario scenario = tableScenario();
   ism::SceneModelSet models = learnModels(scenario);
-  AsrParameters params = asrParametersFrom(scenario);
+  AsrParameters params{scenario};
 
   // The run's catalogue, made at its first use (after a test has changed the scenario).
   std::shared_ptr<const IdentityCatalogue> ids() {

@@ -21,7 +21,7 @@ namespace {
 
 // The NBV parameters of the fixture's steps (sampleSearch's: the scenario's).
 nbv::NbvParameters runNbv(const testing::StepFixture& f) {
-  return nbv::nbvParametersFrom(f.scenario.parameters.nbv, f.scenario.robot);
+  return nbv::NbvParameters(f.scenario.parameters.nbv, f.scenario.robot);
 }
 
 namespace fs = std::filesystem;
