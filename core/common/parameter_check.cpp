@@ -66,7 +66,8 @@ ParameterErrors prefixed(const std::string& prefix, ParameterErrors errors) {
 
 std::string describe(const ParameterErrors& errors) {
   std::string text;
-  for (const ParameterError& e : errors) text += (text.empty() ? "" : "; ") + e.key + ": " + e.message;
+  for (const ParameterError& e : errors)
+    text += (text.empty() ? "" : "; ") + e.key + ": " + e.message;
   return text;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Every parameter of the next-best-view estimation (paper Sec. VI-B, VI-C; defaults from the
-// original system, reference sections 1.3-1.12 and 2.1-2.2). Metres, radians, seconds.
+// original system, asr-ros/asr_next_best_view: its space and unit-sphere samplers, rating module
+// and robot model). Metres, radians, seconds.
 
 #include <string>
 
@@ -14,8 +15,9 @@ namespace asr::nbv {
 
 // How utility and inverse cost combine into the reward of (object set, view).
 enum class Aggregation {
-  // Original system (reference 1.9): r = (w_U U(V,T)/U_max + C(V,T)) / N, U = sum of per-type
-  // utility sums, U_max = the largest U(V, all types) of the iteration step.
+  // Original system (asr_next_best_view, rating/impl/DefaultRatingModule.cpp):
+  // r = (w_U U(V,T)/U_max + C(V,T)) / N, U = sum of per-type utility sums, U_max = the largest
+  // U(V, all types) of the iteration step.
   WeightedSum,
   // Paper, Algo. 2 line 9: r = mean utility over the culled poses x normalised inverse cost.
   MeanTimesInverseCost,
@@ -41,15 +43,15 @@ enum class SpacingRule {
   // view so far. Every step holds about the same number of positions. The step whose radius
   // reaches min_spacing is the last.
   Doubling,
-  // Original system (reference 1.3): r = c^spacing_exponent * hex_radius with c = 1/2^k and a
-  // span from the map size times c.
+  // Original system (asr_next_best_view, NextBestViewCalculator.cpp):
+  // r = c^spacing_exponent * hex_radius with c = 1/2^k and a span from the map size times c.
   Original,
 };
 
 // The estimator's settings: the `nbv:` section of a scenario (parameters.nbv) and of an NBV
 // problem file, read and written by sim/io/nbv_parameters_yaml. The scenario holds this struct.
 struct NbvSettings {
-  // ---- candidate generation (reference 1.3-1.5) ----
+  // ---- candidate generation (Algo. 1 line 1, Algo. 2 line 1) ----
   int sphere_samples = 384;                    // golden-angle spiral orientations
   SpacingRule spacing_rule = SpacingRule::Doubling;
   double start_spacing = 0.5;                  // m, Doubling: hexagon radius of step 0
@@ -69,7 +71,7 @@ struct NbvSettings {
   double position_threshold = 0;
   int max_iterations = 20;
 
-  // ---- utility (reference 1.7) ----
+  // ---- utility (Sec. VI-C) ----
   double normal_angle_threshold = kPi / 4;     // rad, un's max angle to a line of sight
   double update_angle_threshold = kPi / 4;     // rad, updateSet's deactivation angle
   LineReference line_reference = LineReference::Ray;
@@ -78,7 +80,7 @@ struct NbvSettings {
   bool use_orientation_utility = true;         // un
   StereoMode stereo_mode = StereoMode::Both;   // a pose counts when both cameras see it
 
-  // ---- inverse cost and reward (reference 1.8-1.9) ----
+  // ---- inverse cost and reward (Algo. 2 line 9, Algo. 3) ----
   double omega_utility = 60, omega_pan = 1, omega_tilt = 1, omega_rotation = 10,
          omega_base = 135, omega_recognition = 10;
   double sigma_base = 2.0;                     // m, Gaussian of the base distance term

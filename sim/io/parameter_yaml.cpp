@@ -106,7 +106,9 @@ void readNbvSettings(YamlReader& r, const YamlField& field, NbvKeys keys, nbv::N
 }
 
 void writeNbvSettings(YAML::Emitter& out, const nbv::NbvSettings& p) {
-  auto key = [&out](const char* k) -> YAML::Emitter& { return out << YAML::Key << k << YAML::Value; };
+  auto key = [&out](const char* k) -> YAML::Emitter& {
+    return out << YAML::Key << k << YAML::Value;
+  };
   out << YAML::BeginMap;
   key("sphere_samples") << p.sphere_samples;
   key("spacing_rule") << nbv::toString(p.spacing_rule);

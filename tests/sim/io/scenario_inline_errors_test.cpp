@@ -131,7 +131,8 @@ TEST(ScenarioInlineErrors, NbvSectionSharesTheProblemFilesReaderAndCheck) {
   EXPECT_EQ(s.parameters.nbv.clearance, 0.2);
   const auto d = errorsOf(kValid + "parameters:\n  nbv: {omega_utility: 0, max_iterations: x}\n");
   ASSERT_EQ(d.size(), 2u);
-  EXPECT_EQ(d[0].str(), kScenarios + "/t.yaml:12:24: parameters.nbv.omega_utility: must be > 0, got 0");
+  EXPECT_EQ(d[0].str(),
+            kScenarios + "/t.yaml:12:24: parameters.nbv.omega_utility: must be > 0, got 0");
   EXPECT_EQ(d[1].key_path, "parameters.nbv.max_iterations");  // its form: reported once
   EXPECT_NE(d[1].message.find("integer"), std::string::npos) << d[1].message;
 }
