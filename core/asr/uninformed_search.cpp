@@ -108,7 +108,7 @@ RunReport runUninformedSearch(RobotInterface& robot, const Scenario& scenario,
                               const ism::SceneModelSet& models, const AsrParameters& asr_params,
                               const UninformedSearchParams& us_params,
                               const std::function<void(const TransitionRecord&)>& on_transition) {
-  us_params.validate();
+  throwIfInvalid(us_params.validate(), "uninformed search");
   const ism::Recognizer recognizer(models, asr_params.recognition);
   RunReport report;
   UsLog log(robot, on_transition);

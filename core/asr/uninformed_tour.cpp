@@ -19,12 +19,6 @@
 namespace asr {
 namespace {
 
-void requirePositive(double value, const char* field) {
-  if (!(value > 0) || !std::isfinite(value))
-    throw std::invalid_argument(std::string("uninformed search: ") + field +
-                                " must be > 0 and finite");
-}
-
 // Cells of `grid` that are free and 4-connected to the free cell nearest to start_W.
 std::vector<bool> reachableCells(const OccupancyGrid& grid, const Eigen::Vector2d& start_W) {
   const int w = grid.width(), h = grid.height();
@@ -192,20 +186,18 @@ std::vector<TourStop> nearestNeighbourOrder(std::vector<TourStop> stops, Eigen::
 
 }  // namespace
 
-void UninformedSearchParams::validate() const {
-  requirePositive(grid_spacing, "grid_spacing");
-  if (!(clearance >= 0) || !std::isfinite(clearance))
-    throw std::invalid_argument("uninformed search: clearance must be >= 0 and finite");
-  requirePositive(heading_step, "heading_step");
-  if (view_spacing) requirePositive(*view_spacing, "view_spacing");
-  requirePositive(surface_sample_spacing, "surface_sample_spacing");
-  if (!(sample_height >= 0) || !std::isfinite(sample_height))
-    throw std::invalid_argument("uninformed search: sample_height must be >= 0 and finite");
-  if (!(object_radius >= 0) || !std::isfinite(object_radius))
-    throw std::invalid_argument("uninformed search: object_radius must be >= 0 and finite");
-  if (min_new_targets < 1)
-    throw std::invalid_argument("uninformed search: min_new_targets must be >= 1");
-  if (max_views < 1) throw std::invalid_argument("uninformed search: max_views must be >= 1");
+ParameterErrors UninformedSearchParams::validate() const {
+  ParameterCheck c;
+  c.positive("grid_spacing", grid_spacing);
+  c.nonNegative("clearance", clearance);
+  c.positive("heading_step", heading_step);
+  if (view_spacing) c.positive("view_spacing", *view_spacing);
+  c.positive("surface_sample_spacing", surface_sample_spacing);
+  c.nonNegative("sample_height", sample_height);
+  c.nonNegative("object_radius", object_radius);
+  c.positiveCount("min_new_targets", min_new_targets);
+  c.positiveCount("max_views", max_views);
+  return std::move(c).errors();
 }
 
 std::vector<PanTilt> tessellatedViews(const PanTiltUnit& ptu, double spacing) {
@@ -238,7 +230,7 @@ std::vector<PanTilt> tessellatedViews(const PanTiltUnit& ptu, double spacing) {
 UninformedTour planUninformedTour(const Scenario& scenario, const OccupancyGrid& floor,
                                   const Eigen::Vector2d& start_W,
                                   const UninformedSearchParams& params) {
-  params.validate();
+  throwIfInvalid(params.validate(), "uninformed search");
   const Robot& robot = scenario.robot;
   UninformedTour tour;
   const std::vector<PanTilt> views = tessellatedViews(

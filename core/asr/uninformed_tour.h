@@ -27,6 +27,7 @@
 
 #include <Eigen/Core>
 
+#include "core/common/parameter_check.h"
 #include "core/geometry/occupancy_grid.h"
 #include "core/scenario/scenario.h"
 
@@ -43,8 +44,8 @@ struct UninformedSearchParams {
   int min_new_targets = 3;                        // a stop must add this many targets
   int max_views = 1000;                           // detections before the run stops (ViewLimit)
 
-  // Throws std::invalid_argument naming the field for a non-positive or non-finite value.
-  void validate() const;
+  // Every bad field (non-positive or non-finite) under its name; empty when valid.
+  ParameterErrors validate() const;
 };
 
 struct PanTilt {

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "core/asr/asr_parameters.h"
+#include "core/asr/uninformed_tour.h"
 #include "core/scenario/scenario.h"
 
 namespace asr {
@@ -42,6 +43,16 @@ TEST(AsrParameters, ComposeTheScenarioPartsAndRejectInvalidOnes) {
   EXPECT_DOUBLE_EQ(p.nbv.robot_radius, 0.4 + s.parameters.nbv.clearance);
   s.parameters.nbv.omega_utility = 0;
   EXPECT_THROW(AsrParameters{s}, std::invalid_argument);
+}
+
+TEST(UninformedSearchParams, ValidateNamesEveryBadField) {
+  EXPECT_TRUE(UninformedSearchParams{}.validate().empty());
+  UninformedSearchParams p;
+  p.grid_spacing = 0;
+  p.view_spacing = -1.0;
+  p.max_views = 0;
+  EXPECT_EQ(keys(p.validate()),
+            (std::vector<std::string>{"grid_spacing", "view_spacing", "max_views"}));
 }
 
 }  // namespace
