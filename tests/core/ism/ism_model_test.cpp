@@ -31,7 +31,7 @@ TEST(VoteTest, RoundTripOnRandomPoses) {
     const Vote vote = makeVote(X_WO, X_WF, i);
     EXPECT_EQ(vote.trackIndex, i);
     EXPECT_NEAR(vote.radius, (X_WF.translation() - X_WO.translation()).norm(), 1e-12);
-    // the direction quaternions turn +X, so their axis is perpendicular to X (original-system.md, ISM votes)
+    // the direction quaternions turn +X, so their axis is perpendicular to X (docs/original-system.md, ISM votes)
     EXPECT_NEAR(vote.objectToRefQuat.x(), 0.0, 1e-12);
     EXPECT_NEAR(vote.refToObjectQuat.x(), 0.0, 1e-12);
     expectPoseNear(voteReference(X_WO, vote), X_WF, 1e-9);
