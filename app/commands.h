@@ -11,7 +11,7 @@ enum ExitCode : int { kOk = 0, kRuntimeFailure = 1, kInvalidInput = 2 };
 void addValidateCommand(CLI::App& cli, int& exit_code);
 void addRunCommand(CLI::App& cli, int& exit_code);
 void addNbvCommand(CLI::App& cli, int& exit_code);
-void addIsmCommands(CLI::App& cli, int& exit_code);  // learn, recognize, predict
+void addIsmCommands(CLI::App& cli, int& exit_code);         // learn, recognize, predict
 void addExperimentsCommand(CLI::App& cli, int& exit_code);  // the paper's Tables I-III
 void addFiguresCommand(CLI::App& cli, int& exit_code);      // the paper's Figs. 4-9
 

@@ -1,8 +1,9 @@
-// `asr experiments [--scenarios DIR] [--seed S] [--aggregation weighted_sum|mean_times_inverse_cost]
+// `asr experiments [--scenarios DIR] [--seed S] [--aggregation
+// weighted_sum|mean_times_inverse_cost]
 // [--out DIR]`: runs ASR (with the NBV reward form --aggregation, docs/nbv.md) and the uninformed
 // search in every constellation of DIR/C1.yaml (1, 2) and DIR/C2.yaml (3, 4, 5) with the simulated
-// robot and writes the paper's Tables I-III beside its own numbers, plus every run, as Markdown and CSV
-// (docs/asr-loop.md, "Experiments"). Progress on stderr, the paths written on stdout.
+// robot and writes the paper's Tables I-III beside its own numbers, plus every run, as Markdown and
+// CSV (docs/asr-loop.md, "Experiments"). Progress on stderr, the paths written on stdout.
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -36,7 +37,8 @@ int run(const ExperimentsOptions& opt) {
   const sim::SearchOverrides overrides = opt.search.overrides();
   std::vector<sim::ExperimentRun> runs;
   for (const Plan& plan : kPlan) {
-    const std::string path = (std::filesystem::path(opt.scenarios) / plan.scenario).string() + ".yaml";
+    const std::string path =
+        (std::filesystem::path(opt.scenarios) / plan.scenario).string() + ".yaml";
     sim::MeshLibrary meshes;
     Scenario s;
     try {
@@ -53,10 +55,13 @@ int run(const ExperimentsOptions& opt) {
         return kInvalidInput;
       }
       for (sim::Strategy strategy : {sim::Strategy::Asr, sim::Strategy::Us}) {
-        sim::ExperimentRun r{plan.scenario, number, sim::toString(strategy), opt.seed,
-                             static_cast<int>(c->objects.size()),
-                             sim::runSearch(s, *c, models, strategy, opt.seed, meshes, {}, {},
-                                            overrides)};
+        sim::ExperimentRun r{
+            plan.scenario,
+            number,
+            sim::toString(strategy),
+            opt.seed,
+            static_cast<int>(c->objects.size()),
+            sim::runSearch(s, *c, models, strategy, opt.seed, meshes, {}, {}, overrides)};
         std::cerr << "asr experiments: " << r.scenario << " constellation " << number << " "
                   << r.strategy << ": " << outcomeName(r.report.outcome) << ", "
                   << r.report.views.size() << " views, " << r.report.found.size() << "/"
@@ -84,9 +89,11 @@ int run(const ExperimentsOptions& opt) {
 
 void addExperimentsCommand(CLI::App& cli, int& exit_code) {
   auto* cmd = cli.add_subcommand(
-      "experiments", "Run ASR and the uninformed search in constellations 1-5 and write the paper's Tables I-III");
+      "experiments",
+      "Run ASR and the uninformed search in constellations 1-5 and write the paper's Tables I-III");
   auto opt = std::make_shared<ExperimentsOptions>();
-  cmd->add_option("--scenarios", opt->scenarios, "Folder with C1.yaml and C2.yaml (default: scenarios)");
+  cmd->add_option("--scenarios", opt->scenarios,
+                  "Folder with C1.yaml and C2.yaml (default: scenarios)");
   cmd->add_option("--seed", opt->seed, "Seed of every run (default: 1)");
   addSearchOptions(cmd, opt->search);
   cmd->add_option("--out,-o", opt->out_dir, "Output folder (default: out/experiments)");

@@ -42,7 +42,8 @@ int run(const FiguresOptions& opt) {
 }  // namespace
 
 void addFiguresCommand(CLI::App& cli, int& exit_code) {
-  auto* cmd = cli.add_subcommand("figures", "Regenerate analogues of the paper's Figs. 4-9 from C1 and C2");
+  auto* cmd =
+      cli.add_subcommand("figures", "Regenerate analogues of the paper's Figs. 4-9 from C1 and C2");
   auto opt = std::make_shared<FiguresOptions>();
   cmd->add_option("--scenarios", opt->figures.scenarios_dir,
                   "Folder with C1.yaml and C2.yaml (default: scenarios)");

@@ -62,7 +62,8 @@ std::vector<ism::Observation> loadObservations(const std::string& path,
           for (const auto& m : ism.members)
             if (!m.isChildIsm() && m.object.type == type) {
               if (instance >= 0 && instance != m.object.instance)
-                throw sim::ScenarioError({sim::Diagnostic{path, e.line, 0, "objects",
+                throw sim::ScenarioError({sim::Diagnostic{
+                    path, e.line, 0, "objects",
                     "type '" + e.type + "' has several instances in the model: give its id"}});
               instance = m.object.instance;
             }
@@ -119,7 +120,8 @@ ism::RecognitionParams recognitionParams(const RecognitionOptions& o) {
 void addRecognitionOptions(CLI::App* cmd, RecognitionOptions& o) {
   cmd->add_option("model", o.model, "Model: our .yaml model file or an original .sqlite")
       ->required();
-  cmd->add_option("objects", o.objects, "Objects file (objects: [{type, id, position, orientation}])")
+  cmd->add_option("objects", o.objects,
+                  "Objects file (objects: [{type, id, position, orientation}])")
       ->required();
   cmd->add_option("--scene", o.scene, "Load only this scene's tree");
   cmd->add_option("--sensitivity", o.sensitivity, "Voxel edge length b, metres")
@@ -173,8 +175,8 @@ int recognize(const RecognitionOptions& o, int repeat) {
   for (int i = 0; i < std::max(repeat, 1); ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     result = recognizer.recognize(input);
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                     .count());
+    ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   std::optional<sim::CallTiming> timing;
   if (repeat > 0) timing = sim::CallTiming{median(ms), int(ms.size())};
@@ -192,7 +194,8 @@ int recognize(const RecognitionOptions& o, int repeat) {
     for (const auto& k : s.missing) std::cout << " " << objectName(models, k.type, k.instance);
     std::cout << "\n";
   }
-  if (timing) std::cout << "median " << timing->median_ms << " ms over " << timing->calls << " calls\n";
+  if (timing)
+    std::cout << "median " << timing->median_ms << " ms over " << timing->calls << " calls\n";
   return kOk;
 }
 
@@ -226,8 +229,8 @@ int predict(const RecognitionOptions& o, const std::string& predictor, int poses
               << " predicted poses\n";
     for (const auto& pose : sp.poses) {
       const Eigen::Vector3d p = pose.X_WO.translation();
-      std::cout << "  " << objectName(models, pose.type, pose.instance) << " (" << std::setprecision(3)
-                << p.x() << ", " << p.y() << ", " << p.z() << ")\n";
+      std::cout << "  " << objectName(models, pose.type, pose.instance) << " ("
+                << std::setprecision(3) << p.x() << ", " << p.y() << ", " << p.z() << ")\n";
     }
   }
   return kOk;
@@ -248,7 +251,8 @@ int learn(const LearnOptions& o) {
     const Scenario s = sim::loadScenario(o.input);
     for (const auto& d : s.scenes) {
       if (!d.recording_path.empty()) {
-        auto recorded = sim::loadRecordings(d.recording_path, models.type_names, models.instance_ids);
+        auto recorded =
+            sim::loadRecordings(d.recording_path, models.type_names, models.instance_ids);
         for (auto& r : recorded)
           if (r.scene_name == d.recording_pattern) demos.push_back(std::move(r));
         continue;
@@ -267,7 +271,8 @@ int learn(const LearnOptions& o) {
     ism::addSceneModel(models, ism::learnSceneModel(d, params));
   }
   if (models.scenes.empty())
-    throw std::invalid_argument(o.input + ": no scene '" + o.scene + "' to learn (it has:" + names + ")");
+    throw std::invalid_argument(o.input + ": no scene '" + o.scene + "' to learn (it has:" + names +
+                                ")");
   sim::writeSceneModels(models, o.out);
   for (const auto& tree : models.scenes)
     std::cerr << "asr learn: " << tree.scene_name << ": " << tree.isms.size() << " ISMs, height "
@@ -285,9 +290,10 @@ void addIsmCommands(CLI::App& cli, int& exit_code) {
       ->required();
   learn_cmd->add_option("--scene", l->scene, "Learn only this scene");
   learn_cmd->add_flag("--flat", l->flat, "One single ISM per scene instead of a tree");
-  learn_cmd->add_option("--rotation-invariant", l->rotation_invariant,
-                        "Types symmetric about their Y axis, comma-separated: their recorded "
-                        "spin about Y is normalised before learning")
+  learn_cmd
+      ->add_option("--rotation-invariant", l->rotation_invariant,
+                   "Types symmetric about their Y axis, comma-separated: their recorded "
+                   "spin about Y is normalised before learning")
       ->delimiter(',');
   learn_cmd->add_option("-o,--out", l->out, "Model file to write (.yaml)")->required();
   learn_cmd->callback([l, &exit_code] { exit_code = guarded([&] { return learn(*l); }); });
@@ -298,9 +304,8 @@ void addIsmCommands(CLI::App& cli, int& exit_code) {
   addRecognitionOptions(rec_cmd, *r);
   rec_cmd->add_option("--repeat", *repeat, "Recognise N times and report the median time")
       ->check(CLI::PositiveNumber);
-  rec_cmd->callback([r, repeat, &exit_code] {
-    exit_code = guarded([&] { return recognize(*r, *repeat); });
-  });
+  rec_cmd->callback(
+      [r, repeat, &exit_code] { exit_code = guarded([&] { return recognize(*r, *repeat); }); });
 
   auto* pred_cmd = cli.add_subcommand("predict", "Predict poses of the missing objects");
   auto p = std::make_shared<RecognitionOptions>();

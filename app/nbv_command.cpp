@@ -13,9 +13,9 @@
 #include "core/geometry/angles.h"
 #include "core/nbv/nbv_estimator.h"
 #include "core/nbv/random_problem.h"
+#include "sim/io/diagnostic.h"
 #include "sim/io/nbv_problem_file.h"
 #include "sim/io/nbv_result_json.h"
-#include "sim/io/diagnostic.h"
 
 namespace asr::app {
 namespace {
@@ -54,8 +54,8 @@ void printText(const nbv::NbvProblem& pb, const nbv::NbvResult& r,
             << "\ncandidates rated: " << r.candidates_rated << " in " << r.steps.size()
             << " iteration steps\n";
   if (timing)
-    std::cout << "median time: " << timing->median_ms << " ms (view index, built once: "
-              << timing->index_ms << " ms)\n";
+    std::cout << "median time: " << timing->median_ms
+              << " ms (view index, built once: " << timing->index_ms << " ms)\n";
 }
 
 int run(const NbvOptions& o) {
@@ -96,13 +96,16 @@ int run(const NbvOptions& o) {
     const auto t0 = std::chrono::steady_clock::now();
     nbv::NbvResult r = o.exhaustive ? nbv::exhaustiveNbv(pb, exhaustive_radius, index)
                                     : nbv::estimateNbv(pb, index);
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     result = std::move(r);
   }
   std::optional<sim::NbvTiming> timing;
   if (o.timed) timing = sim::NbvTiming{app::median(ms), index_ms};
-  if (o.json) std::cout << sim::nbvResultJson(pb, result, timing) << "\n";
-  else printText(pb, result, timing);
+  if (o.json)
+    std::cout << sim::nbvResultJson(pb, result, timing) << "\n";
+  else
+    printText(pb, result, timing);
   return result.found ? kOk : kRuntimeFailure;
 }
 

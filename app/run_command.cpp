@@ -68,8 +68,12 @@ void printSnapshotTiming(const sim::SnapshotTiming& t, double command_wall_s) {
 sim::RenderInfo writeOverview(const Scenario& s, sim::SnapshotWriter& snapshots) {
   const double drawing_s = snapshots.writeOverview();
   const sim::Renderer& r = snapshots.renderer();
-  return {r.context().versionString(), r.context().rendererString(), s.parameters.render.width,
-          s.parameters.render.height, r.msaaSamples(), 1e3 * drawing_s};
+  return {r.context().versionString(),
+          r.context().rendererString(),
+          s.parameters.render.width,
+          s.parameters.render.height,
+          r.msaaSamples(),
+          1e3 * drawing_s};
 }
 
 int run(const RunOptions& opt) {
@@ -112,9 +116,9 @@ int run(const RunOptions& opt) {
     if (mode == sim::SnapshotMode::All) snapshots->writeStep(step);
     if (mode == sim::SnapshotMode::Final) last_step = step;
   };
-  const RunReport report = sim::runSearch(s, *c, models, sim::parseStrategy(opt.strategy),
-                                          s.parameters.seed, world, meshes, callbacks, {},
-                                          opt.search.overrides());
+  const RunReport report =
+      sim::runSearch(s, *c, models, sim::parseStrategy(opt.strategy), s.parameters.seed, world,
+                     meshes, callbacks, {}, opt.search.overrides());
 
   std::filesystem::create_directories(dir);
   const sim::RunInfo info{s.name, c->number, opt.strategy, s.parameters.seed};
@@ -151,7 +155,8 @@ int run(const RunOptions& opt) {
 }  // namespace
 
 void addRunCommand(CLI::App& cli, int& exit_code) {
-  auto* cmd = cli.add_subcommand("run", "Run active scene recognition in a scenario and write its outputs");
+  auto* cmd =
+      cli.add_subcommand("run", "Run active scene recognition in a scenario and write its outputs");
   auto opt = std::make_shared<RunOptions>();
   cmd->add_option("scenario", opt->scenario, "Scenario YAML file")->required();
   cmd->add_option("--constellation,-c", opt->constellation,

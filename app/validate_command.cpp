@@ -18,8 +18,8 @@ void addValidateCommand(CLI::App& cli, int& exit_code) {
         sim::MeshLibrary meshes;
         const Scenario s = sim::loadCheckedScenario(file, meshes);
         std::cout << file << ": valid (scenario " << s.name << ", " << s.object_types.size()
-                  << " object types, " << s.scenes.size() << " scenes, "
-                  << s.constellations.size() << " constellations)\n";
+                  << " object types, " << s.scenes.size() << " scenes, " << s.constellations.size()
+                  << " constellations)\n";
       } catch (const sim::ScenarioError& e) {
         for (const auto& d : e.diagnostics()) std::cerr << d.str() << "\n";
         exit_code = kInvalidInput;

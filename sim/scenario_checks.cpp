@@ -68,9 +68,9 @@ void checkConstellation(const Scenario& s, std::size_t index, MeshLibrary& meshe
       const std::string name = c.objects[j].type + "/" + c.objects[j].id;
       if ((p.a != name && p.b != name) || !reported.insert(name).second) continue;
       const std::string other = p.a == name ? p.b : p.a;
-      out.push_back(at(s, key + ".objects[" + std::to_string(j) + "]",
-                       "object " + name + " is " + formatMetres(p.depth) + " deep inside " +
-                           other));
+      out.push_back(
+          at(s, key + ".objects[" + std::to_string(j) + "]",
+             "object " + name + " is " + formatMetres(p.depth) + " deep inside " + other));
     }
   }
 }

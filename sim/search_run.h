@@ -43,14 +43,15 @@ AsrParameters searchParameters(const Scenario& s, const SearchOverrides& overrid
 // through robotSeed, the robot's), in `world` (buildRunWorld(s, c, meshes)). US uses
 // `us_params`. `callbacks.on_step` is ASR only.
 RunReport runSearch(const Scenario& s, const Constellation& c, const ism::SceneModelSet& models,
-                    Strategy strategy, std::uint64_t seed,
-                    std::shared_ptr<const RunWorld> world, MeshLibrary& meshes,
-                    const AsrCallbacks& callbacks = {}, const UninformedSearchParams& us_params = {},
+                    Strategy strategy, std::uint64_t seed, std::shared_ptr<const RunWorld> world,
+                    MeshLibrary& meshes, const AsrCallbacks& callbacks = {},
+                    const UninformedSearchParams& us_params = {},
                     const SearchOverrides& overrides = {});
 // The same in a world built for the run alone.
 RunReport runSearch(const Scenario& s, const Constellation& c, const ism::SceneModelSet& models,
                     Strategy strategy, std::uint64_t seed, MeshLibrary& meshes,
-                    const AsrCallbacks& callbacks = {}, const UninformedSearchParams& us_params = {},
+                    const AsrCallbacks& callbacks = {},
+                    const UninformedSearchParams& us_params = {},
                     const SearchOverrides& overrides = {});
 
 }  // namespace asr::sim

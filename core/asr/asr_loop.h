@@ -17,7 +17,7 @@
 namespace asr {
 
 struct AsrCallbacks {
-  StepObserver on_step;                                      // one per NBV step (pictures)
+  StepObserver on_step;                                        // one per NBV step (pictures)
   std::function<void(const TransitionRecord&)> on_transition;  // progress, as it happens
 };
 

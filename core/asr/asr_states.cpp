@@ -91,8 +91,8 @@ Outcome posePrediction(LoopContext& ctx) {
     std::ostringstream note;
     if (ctx.params.instance_selection == InstanceSelection::Greedy) {
       const ism::SceneInstance instance = ctx.buffer.takeBest(ctx.rng);
-      predictions = ctx.predictors[instance.scene].predict(instance.X_WF, keysOf(instance.matched),
-                                                           ctx.rng);
+      predictions =
+          ctx.predictors[instance.scene].predict(instance.X_WF, keysOf(instance.matched), ctx.rng);
       note << ctx.models.scenes[instance.scene].scene_name << " instance (confidence "
            << instance.confidence << ", " << instance.missing.size() << " missing)";
     } else {
@@ -123,14 +123,22 @@ Outcome posePrediction(LoopContext& ctx) {
 
 Outcome runState(State state, LoopContext& ctx) {
   switch (state) {
-    case State::ObjectDetection: return initialObjectDetection(ctx);
-    case State::SceneRecognition: return sceneRecognition(ctx);
-    case State::PosePrediction: return posePrediction(ctx);
-    case State::NbvSetPointCloud: return nbvSetPointCloud(ctx);
-    case State::NbvCalculation: return nbvCalculation(ctx);
-    case State::MoveToView: return moveToView(ctx);
-    case State::SearchDetection: return searchDetection(ctx);
-    case State::NbvUpdatePointCloud: return nbvUpdatePointCloud(ctx);
+    case State::ObjectDetection:
+      return initialObjectDetection(ctx);
+    case State::SceneRecognition:
+      return sceneRecognition(ctx);
+    case State::PosePrediction:
+      return posePrediction(ctx);
+    case State::NbvSetPointCloud:
+      return nbvSetPointCloud(ctx);
+    case State::NbvCalculation:
+      return nbvCalculation(ctx);
+    case State::MoveToView:
+      return moveToView(ctx);
+    case State::SearchDetection:
+      return searchDetection(ctx);
+    case State::NbvUpdatePointCloud:
+      return nbvUpdatePointCloud(ctx);
   }
   throw std::logic_error("unknown state");
 }

@@ -23,8 +23,8 @@ void addModelObjects(const ism::SceneModelSet& models, std::set<Name>& names) {
     for (const ism::Ism& ism : tree.isms)
       for (const ism::IsmMember& m : ism.members)
         if (!m.isChildIsm())
-          names.insert({models.type_names.at(m.object.type),
-                        models.instance_ids.at(m.object.instance)});
+          names.insert(
+              {models.type_names.at(m.object.type), models.instance_ids.at(m.object.instance)});
 }
 
 }  // namespace
@@ -92,8 +92,9 @@ std::vector<ObjectId> IdentityCatalogue::objectsOf(TypeId type) const {
 }
 
 std::optional<TypeId> IdentityCatalogue::findType(const std::string& name) const {
-  const auto it = std::lower_bound(types_.begin(), types_.end(), name,
-                                   [](const ObjectType& t, const std::string& n) { return t.name < n; });
+  const auto it =
+      std::lower_bound(types_.begin(), types_.end(), name,
+                       [](const ObjectType& t, const std::string& n) { return t.name < n; });
   if (it == types_.end() || it->name != name) return std::nullopt;
   return TypeId{static_cast<int>(it - types_.begin())};
 }
@@ -102,10 +103,11 @@ std::optional<ObjectId> IdentityCatalogue::findObject(const std::string& type,
                                                       const std::string& instance) const {
   const std::optional<TypeId> t = findType(type);
   if (!t) return std::nullopt;
-  const auto it = std::lower_bound(objects_.begin(), objects_.end(), std::make_pair(*t, instance),
-                                   [](const Object& o, const std::pair<TypeId, std::string>& k) {
-                                     return std::tie(o.type, o.instance) < std::tie(k.first, k.second);
-                                   });
+  const auto it =
+      std::lower_bound(objects_.begin(), objects_.end(), std::make_pair(*t, instance),
+                       [](const Object& o, const std::pair<TypeId, std::string>& k) {
+                         return std::tie(o.type, o.instance) < std::tie(k.first, k.second);
+                       });
   if (it == objects_.end() || it->type != *t || it->instance != instance) return std::nullopt;
   return ObjectId{static_cast<int>(it - objects_.begin())};
 }

@@ -95,6 +95,7 @@ class IdentityCatalogue {
 };
 
 // Names of `ids`, in their order.
-std::vector<std::string> typeNames(const IdentityCatalogue& catalogue, const std::vector<TypeId>& ids);
+std::vector<std::string> typeNames(const IdentityCatalogue& catalogue,
+                                   const std::vector<TypeId>& ids);
 
 }  // namespace asr

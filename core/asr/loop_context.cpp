@@ -8,13 +8,12 @@
 namespace asr {
 namespace {
 
-// Poses per missing object and prediction (docs/original-system.md, Scene-instance buffer): the original draws
-// importance_resampled_size instances and predicts ceil(avg_votes * factor / size) poses from
-// each; greedy selection predicts from one instance, so it takes the whole count.
+// Poses per missing object and prediction (docs/original-system.md, Scene-instance buffer): the
+// original draws importance_resampled_size instances and predicts ceil(avg_votes * factor / size)
+// poses from each; greedy selection predicts from one instance, so it takes the whole count.
 int posesPerPrediction(const ism::SceneModelSet& models, const AsrParameters& p) {
-  const double share = p.instance_selection == InstanceSelection::Greedy
-                           ? 1.0
-                           : 1.0 / p.importance_resampled_size;
+  const double share =
+      p.instance_selection == InstanceSelection::Greedy ? 1.0 : 1.0 / p.importance_resampled_size;
   return ism::originalPoseCount(models, share, p.prediction_generation_factor);
 }
 
@@ -38,7 +37,8 @@ std::vector<TypeId> typesOfScenes(const std::vector<ism::ShortestPathPredictor>&
 
 }  // namespace
 
-LoopContext::LoopContext(RobotInterface& robot_, std::shared_ptr<const IdentityCatalogue> catalogue_,
+LoopContext::LoopContext(RobotInterface& robot_,
+                         std::shared_ptr<const IdentityCatalogue> catalogue_,
                          const ism::SceneModelSet& models_, const AsrParameters& params_,
                          std::uint64_t seed, const AsrCallbacks& callbacks_)
     : robot(robot_),

@@ -34,24 +34,24 @@ struct LoopContext {
   const AsrCallbacks& callbacks;
   ism::Recognizer recognizer;
   std::vector<ism::ShortestPathPredictor> predictors;  // one per scene, index = scene
-  std::vector<TypeId> scene_types;       // every type of every scene, sorted: the first search
-  nbv::ViewIndex view_index;             // of params.nbv: built once, used by every NBV estimate
+  std::vector<TypeId> scene_types;  // every type of every scene, sorted: the first search
+  nbv::ViewIndex view_index;        // of params.nbv: built once, used by every NBV estimate
   std::shared_ptr<const nbv::NbvParameters> nbv_parameters;  // params.nbv, shared by step records
 
   // ---- changing ----
   std::mt19937_64 rng;
   TransitionLog log;
-  RunReport report;                    // views, found, distance filled as the run goes
-  std::vector<SceneSnapshot> scenes;   // best instance per scene, after the last recognition
+  RunReport report;                   // views, found, distance filled as the run goes
+  std::vector<SceneSnapshot> scenes;  // best instance per scene, after the last recognition
   SceneInstanceBuffer buffer;
   ViewportMemory memory;
-  ObjectSearch search;                 // the OBJECT_SEARCH sub-machine's own state
-  std::vector<Eigen::Vector2d> path_W; // base positions: the start, then every reached one
+  ObjectSearch search;                  // the OBJECT_SEARCH sub-machine's own state
+  std::vector<Eigen::Vector2d> path_W;  // base positions: the start, then every reached one
   // Begun at NBV_CALCULATION, completed at SEARCH_DETECTION, sent after the recognition that
   // follows it (flushStep), dropped when the move fails.
   std::optional<StepRecord> pending_step;
   int steps = 0;
-  std::string detail;                  // the current state's note for the log
+  std::string detail;  // the current state's note for the log
 
   // Adds detections of objects not found before (first detection counts) to report.found and
   // returns them.

@@ -46,7 +46,7 @@ class ObjectSearch {
  private:
   nbv::PredictedPoses cloud_;
   std::shared_ptr<const nbv::NbvResult> view_;
-  std::vector<TypeId> view_types_;       // the view's object set after filtering stored views
+  std::vector<TypeId> view_types_;  // the view's object set after filtering stored views
   bool retire_at_nbv_ = false;
   int attempts_left_ = 0;
 };

@@ -28,7 +28,8 @@ nbv::PredictedPoses makePredictionCloud(const std::vector<ism::PredictedPose>& p
     const ObjectType& type = catalogue.type(type_id);
     int index = cloudIndexOf(cloud, type_id);
     if (index < 0)
-      index = cloud.addType({type.name, type.lines_of_sight, type.detection_runtime_s, type_id.value});
+      index =
+          cloud.addType({type.name, type.lines_of_sight, type.detection_runtime_s, type_id.value});
     // The NBV rates points: the centre of the type's bounding box, which sits on the object
     // frame's z axis at half the height (objects have their origin at the bottom centre,
     // docs/assets.md), so that views are centred on the whole object and not on its foot.

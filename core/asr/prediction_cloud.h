@@ -3,8 +3,8 @@
 // (paper Sec. VI-B, NBV_SET_POINT_CLOUD): ISM predictions get their type's lines of sight from
 // the run's catalogue, and objects whose lines are nearly all retired leave the cloud (the
 // original, docs/original-system.md, State thresholds: percentageTooManyDeactivatedNormals). The
-// cloud's types and poses carry the catalogue's ids (nbv::PoseType::id, nbv::PredictedPose::object),
-// so the loop never looks a type up by name.
+// cloud's types and poses carry the catalogue's ids (nbv::PoseType::id,
+// nbv::PredictedPose::object), so the loop never looks a type up by name.
 
 #include <vector>
 

@@ -29,10 +29,10 @@ enum class MoveStatus {
 
 struct MoveResult {
   MoveStatus status = MoveStatus::Reached;
-  RobotConfiguration reached;   // where the robot actually is afterwards (noise included)
-  double distance_m = 0;        // travelled by the base
-  double duration_s = 0;        // simulated time the move took
-  std::string message;          // why it failed, for logs; empty on success
+  RobotConfiguration reached;  // where the robot actually is afterwards (noise included)
+  double distance_m = 0;       // travelled by the base
+  double duration_s = 0;       // simulated time the move took
+  std::string message;         // why it failed, for logs; empty on success
 };
 
 struct DetectionResult {

@@ -27,15 +27,15 @@ const char* outcomeName(RunOutcome outcome);
 
 // One transition of the state machine, as logged to log.jsonl.
 struct TransitionRecord {
-  std::string state;    // e.g. "NBV_CALCULATION"
-  std::string machine;  // "ASR" (top level) or "OBJECT_SEARCH" (the sub-machine)
-  std::string outcome;  // e.g. "found_next_best_view"
-  std::string next;     // the next state, or the terminal outcome
-  double sim_time_s = 0;   // simulated time when the state finished, since the run's start
-  double wall_time_s = 0;  // wall time when the state finished, since the run's start
+  std::string state;           // e.g. "NBV_CALCULATION"
+  std::string machine;         // "ASR" (top level) or "OBJECT_SEARCH" (the sub-machine)
+  std::string outcome;         // e.g. "found_next_best_view"
+  std::string next;            // the next state, or the terminal outcome
+  double sim_time_s = 0;       // simulated time when the state finished, since the run's start
+  double wall_time_s = 0;      // wall time when the state finished, since the run's start
   double sim_duration_s = 0;   // simulated time spent in the state
   double wall_duration_s = 0;  // wall time spent in the state
-  std::string detail;   // a short human-readable note (objects searched, utility, ...)
+  std::string detail;          // a short human-readable note (objects searched, utility, ...)
 };
 
 struct StateStats {
@@ -53,22 +53,22 @@ struct SceneResult {
 
 // One view at which detection ran.
 struct ViewRecord {
-  RobotConfiguration goal;      // what the strategy asked for
-  RobotConfiguration reached;   // where the robot ended up
+  RobotConfiguration goal;     // what the strategy asked for
+  RobotConfiguration reached;  // where the robot ended up
   std::vector<TypeId> searched_types;
   std::vector<Detection> detections;
-  double sim_time_s = 0;        // when the detection finished
+  double sim_time_s = 0;  // when the detection finished
 };
 
 struct RunReport {
   std::shared_ptr<const IdentityCatalogue> catalogue;  // names every type and object below
   RunOutcome outcome = RunOutcome::PredictionsExhausted;
-  std::vector<ViewRecord> views;         // views.size() is "views" of run.json
-  std::vector<Detection> found;          // every object found, first detection of each
-  std::vector<SceneResult> scenes;       // one per scene model, by name
+  std::vector<ViewRecord> views;    // views.size() is "views" of run.json
+  std::vector<Detection> found;     // every object found, first detection of each
+  std::vector<SceneResult> scenes;  // one per scene model, by name
   double sim_time_s = 0;
   double wall_time_s = 0;
-  double distance_m = 0;                 // travelled by the base
+  double distance_m = 0;                     // travelled by the base
   std::map<std::string, StateStats> states;  // by state name
   std::vector<TransitionRecord> transitions;
 };

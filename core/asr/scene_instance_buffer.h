@@ -3,7 +3,8 @@
 // content with every instance that misses objects, POSE_PREDICTION takes instances out of it to
 // predict from. Taking is either greedy (the paper: the best-rated instance first, ties drawn at
 // random, so only the order of processing is set) or by importance resampling (the original
-// system, docs/original-system.md, Scene-instance buffer). Randomness only from the generator passed in.
+// system, docs/original-system.md, Scene-instance buffer). Randomness only from the generator
+// passed in.
 
 #include <random>
 #include <vector>

@@ -48,8 +48,8 @@ Outcome nbvCalculation(LoopContext& ctx) {
     return Outcome::TimeLimit;
   }
   const nbv::PredictedPoses& cloud = ctx.search.cloud();
-  nbv::NbvProblem problem{cloud, {}, ctx.robot.configuration(), ctx.robot.occupancyGrid(),
-                          ctx.params.nbv};
+  nbv::NbvProblem problem{
+      cloud, {}, ctx.robot.configuration(), ctx.robot.occupancyGrid(), ctx.params.nbv};
   nbv::NbvResult estimate = nbv::estimateNbv(problem, ctx.view_index);
   // The first grid of Algorithm 1 is coarse (1 m): a small patch of good positions, e.g. between
   // a table and the inflated obstacles around it, can fall between its points. Before giving up,
@@ -65,7 +65,7 @@ Outcome nbvCalculation(LoopContext& ctx) {
   const nbv::RatedView& best = estimate.best;
   if (!estimate.found || best.utility < ctx.params.min_utility_for_moving) {
     ctx.detail = estimate.found ? "utility " + std::to_string(best.utility) + " below the minimum"
-                                 : "no view sees any active line";
+                                : "no view sees any active line";
     return Outcome::NoNbvFound;
   }
   bool aimed = false;

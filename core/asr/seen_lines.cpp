@@ -16,8 +16,9 @@ std::vector<Eigen::Vector3d> boxSizesOf(const nbv::PredictedPoses& cloud,
   return sizes;
 }
 
-int retireLinesSeenFrom(nbv::PredictedPoses& cloud, const Pose3& X_WP, const std::vector<int>& types,
-                        const std::vector<Eigen::Vector3d>& sizes, const nbv::NbvParameters& params) {
+int retireLinesSeenFrom(nbv::PredictedPoses& cloud, const Pose3& X_WP,
+                        const std::vector<int>& types, const std::vector<Eigen::Vector3d>& sizes,
+                        const nbv::NbvParameters& params) {
   const StereoFrustum frustum(X_WP, params.mount.stereo_baseline, params.frustum);
   const Eigen::Vector3d camera = X_WP.translation();
   const Eigen::Vector3d minus_axis = -viewDirection(X_WP);

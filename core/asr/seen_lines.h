@@ -25,7 +25,8 @@ std::vector<Eigen::Vector3d> boxSizesOf(const nbv::PredictedPoses& cloud,
 // on the pose, lies inside the stereo frustum of pivot X_WP (params.stereo_mode), retires each
 // active line within params.update_angle_threshold of the reference direction
 // (params.line_reference). Returns the number of lines retired.
-int retireLinesSeenFrom(nbv::PredictedPoses& cloud, const Pose3& X_WP, const std::vector<int>& types,
-                        const std::vector<Eigen::Vector3d>& sizes, const nbv::NbvParameters& params);
+int retireLinesSeenFrom(nbv::PredictedPoses& cloud, const Pose3& X_WP,
+                        const std::vector<int>& types, const std::vector<Eigen::Vector3d>& sizes,
+                        const nbv::NbvParameters& params);
 
 }  // namespace asr

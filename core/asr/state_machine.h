@@ -1,9 +1,9 @@
 #pragma once
 // The states, outcomes and transitions of the ASR decision-making system (paper Fig. 1 and
-// Sec. VI-A/B; the original's SMACH machine, docs/original-system.md, Indirect search) as one explicit
-// table. The top level runs OBJECT_DETECTION once, then SCENE_RECOGNITION -> POSE_PREDICTION ->
-// OBJECT_SEARCH in a loop; OBJECT_SEARCH is the sub-machine NBV_SET_POINT_CLOUD ->
-// NBV_CALCULATION -> MOVE_TO_VIEW -> OBJECT_DETECTION -> NBV_UPDATE_POINT_CLOUD. Both detection
+// Sec. VI-A/B; the original's SMACH machine, docs/original-system.md, Indirect search) as one
+// explicit table. The top level runs OBJECT_DETECTION once, then SCENE_RECOGNITION ->
+// POSE_PREDICTION -> OBJECT_SEARCH in a loop; OBJECT_SEARCH is the sub-machine NBV_SET_POINT_CLOUD
+// -> NBV_CALCULATION -> MOVE_TO_VIEW -> OBJECT_DETECTION -> NBV_UPDATE_POINT_CLOUD. Both detection
 // states are called OBJECT_DETECTION, as in the paper (and counted together in run reports);
 // their machine tells them apart. The diagram is in docs/asr-loop.md.
 
@@ -15,18 +15,18 @@
 namespace asr {
 
 enum class State {
-  ObjectDetection,      // top level: detect every type at the start view
+  ObjectDetection,  // top level: detect every type at the start view
   SceneRecognition,
   PosePrediction,
-  NbvSetPointCloud,     // OBJECT_SEARCH from here on
+  NbvSetPointCloud,  // OBJECT_SEARCH from here on
   NbvCalculation,
   MoveToView,
-  SearchDetection,      // OBJECT_SEARCH's OBJECT_DETECTION: the NBV's object set at its view
+  SearchDetection,  // OBJECT_SEARCH's OBJECT_DETECTION: the NBV's object set at its view
   NbvUpdatePointCloud,
 };
 
 enum class Outcome {
-  FoundObjects,            // detection found at least one object not found before
+  FoundObjects,  // detection found at least one object not found before
   NoObjectsFound,
   FoundScenes,             // some scene is still incomplete
   FoundAllObjects,         // every object of every scene is found
@@ -34,16 +34,16 @@ enum class Outcome {
   Predicted,               // a scene instance gave a non-empty cloud of predicted poses
   NoPredictionsLeft,       // the buffer of incomplete instances is empty
   PointCloudSet,
-  TooManyDeactivatedLines, // stored views already looked along nearly every line of the cloud
+  TooManyDeactivatedLines,  // stored views already looked along nearly every line of the cloud
   FoundNextBestView,
-  ViewAlreadySearched,     // every type of the NBV was searched at a stored view close to it
-  NoNbvFound,              // no view with utility >= min_utility_for_moving
+  ViewAlreadySearched,  // every type of the NBV was searched at a stored view close to it
+  NoNbvFound,           // no view with utility >= min_utility_for_moving
   ViewLimit,
   TimeLimit,
-  Reached,                 // the robot stopped at (or near) the view
-  MoveFailed,              // unreachable or aborted: the view is retired without a detection
+  Reached,     // the robot stopped at (or near) the view
+  MoveFailed,  // unreachable or aborted: the view is retired without a detection
   Updated,
-  LinesExhausted,          // the current instance is discarded (lines or attempts used up)
+  LinesExhausted,  // the current instance is discarded (lines or attempts used up)
 };
 
 inline constexpr int kStateCount = 8;
@@ -52,7 +52,7 @@ inline constexpr int kOutcomeCount = 18;
 // Where a transition leads: another state, or the end of the run with a RunOutcome.
 struct Target {
   bool terminal = false;
-  State state = State::ObjectDetection;     // when !terminal
+  State state = State::ObjectDetection;                  // when !terminal
   RunOutcome result = RunOutcome::PredictionsExhausted;  // when terminal
 };
 

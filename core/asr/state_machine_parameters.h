@@ -23,11 +23,11 @@ struct StateMachineParameters {
   bool filter_viewports = true;             // stored views prevent searching a view twice (VI-A)
   double viewport_distance = 0.225;         // m, stored views closer than this ...
   double viewport_angle = 0.2617993877991494;  // rad (15 deg), ... and turned less are equal
-  int remaining_attempts = 1;               // views that retire no line before the cloud is dropped
+  int remaining_attempts = 1;  // views that retire no line before the cloud is dropped
   InstanceSelection instance_selection = InstanceSelection::Greedy;
-  int importance_resampled_size = 20;       // resampling: instances drawn per cloud
+  int importance_resampled_size = 20;         // resampling: instances drawn per cloud
   double prediction_generation_factor = 1.0;  // scales the poses predicted per object
-  bool aim_views = true;                    // turn each NBV to the centre of its predictions
+  bool aim_views = true;                      // turn each NBV to the centre of its predictions
 
   // Every bad field under its key in the `state_machine:` section; empty when valid.
   ParameterErrors validate() const;

@@ -24,19 +24,19 @@ struct SceneSnapshot {
   std::string name;
   double confidence = 0;
   bool complete = false;
-  Pose3 X_WF = Pose3::Identity();   // the scene reference
-  std::vector<Detection> matched;   // objects in the instance
-  int missing = 0;                  // objects of the scene not matched
+  Pose3 X_WF = Pose3::Identity();  // the scene reference
+  std::vector<Detection> matched;  // objects in the instance
+  int missing = 0;                 // objects of the scene not matched
 };
 
 struct StepRecord {
   std::shared_ptr<const IdentityCatalogue> catalogue;  // the run's: names its types and objects
-  int step = 0;                        // 1-based, one per NBV estimate that led to a view
-  std::string state;                   // the state that recorded it
-  double sim_time_s = 0;               // when recorded, since the run's start
+  int step = 0;           // 1-based, one per NBV estimate that led to a view
+  std::string state;      // the state that recorded it
+  double sim_time_s = 0;  // when recorded, since the run's start
   double wall_time_s = 0;
-  RobotConfiguration before;           // configuration when the NBV was estimated
-  CameraPoses cameras_before;          // the current view pair (drawn red)
+  RobotConfiguration before;   // configuration when the NBV was estimated
+  CameraPoses cameras_before;  // the current view pair (drawn red)
   // The run's NBV parameters: the sensor model "inside the NBV" is judged with, the map
   // inflation the search used. One object per run.
   std::shared_ptr<const nbv::NbvParameters> nbv_parameters;
@@ -48,12 +48,12 @@ struct StepRecord {
   // Per pose of `predictions`: 1 when its box centre lies inside the stereo frustum of the NBV's
   // best view (nbv_parameters' stereo mode), as updateSet(V_N) would see it (Sec. VI-B).
   std::vector<std::uint8_t> seen_from_nbv;
-  RobotConfiguration reached;          // after moving
-  CameraPoses cameras_reached;         // where the camera images are taken
-  std::vector<Eigen::Vector2d> path_W; // base positions driven so far (x, y), m
-  std::vector<Detection> detected;     // found at this step's view
-  std::vector<Detection> found;        // found so far, this step included
-  std::vector<SceneSnapshot> scenes;   // best instance per scene after this step
+  RobotConfiguration reached;           // after moving
+  CameraPoses cameras_reached;          // where the camera images are taken
+  std::vector<Eigen::Vector2d> path_W;  // base positions driven so far (x, y), m
+  std::vector<Detection> detected;      // found at this step's view
+  std::vector<Detection> found;         // found so far, this step included
+  std::vector<SceneSnapshot> scenes;    // best instance per scene after this step
 };
 
 using StepObserver = std::function<void(const StepRecord&)>;

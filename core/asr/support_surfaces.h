@@ -15,9 +15,9 @@
 namespace asr {
 
 struct SupportSurface {
-  std::string furniture;                             // owner name
-  Pose3 X_WS = Pose3::Identity();                    // centre of the surface, furniture axes
-  Eigen::Vector2d size = Eigen::Vector2d::Zero();    // extents along S's x and y, m
+  std::string furniture;                           // owner name
+  Pose3 X_WS = Pose3::Identity();                  // centre of the surface, furniture axes
+  Eigen::Vector2d size = Eigen::Vector2d::Zero();  // extents along S's x and y, m
 };
 
 // Every support surface of the world's box, table and shelf furniture, in furniture order (a

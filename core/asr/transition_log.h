@@ -24,8 +24,7 @@ class TransitionLog {
   // Marks the start of the next state.
   void enter();
   // Records the end of `state` with `outcome`, leading to `to`; returns the record.
-  const TransitionRecord& leave(State state, Outcome outcome, const Target& to,
-                                std::string detail);
+  const TransitionRecord& leave(State state, Outcome outcome, const Target& to, std::string detail);
 
   const std::vector<TransitionRecord>& records() const { return records_; }
   const std::map<std::string, StateStats>& stats() const { return stats_; }

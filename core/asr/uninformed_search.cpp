@@ -44,9 +44,8 @@ std::vector<SceneResult> bestScenes(const ism::SceneModelSet& models,
   std::vector<SceneResult> out;
   for (std::size_t s = 0; s < models.scenes.size(); ++s) {
     SceneResult r{models.scenes[s].scene_name, 0.0, false};
-    const auto best = std::find_if(instances.begin(), instances.end(), [&](const auto& i) {
-      return i.scene == static_cast<int>(s);
-    });
+    const auto best = std::find_if(instances.begin(), instances.end(),
+                                   [&](const auto& i) { return i.scene == static_cast<int>(s); });
     if (best != instances.end()) r = {r.name, best->confidence, best->missing.empty()};
     out.push_back(r);
   }
@@ -57,7 +56,9 @@ std::vector<SceneResult> bestScenes(const ism::SceneModelSet& models,
 class UsLog {
  public:
   UsLog(const RobotInterface& robot, const std::function<void(const TransitionRecord&)>& observer)
-      : robot_(robot), observer_(observer), sim_start_(robot.time()),
+      : robot_(robot),
+        observer_(observer),
+        sim_start_(robot.time()),
         wall_start_(std::chrono::steady_clock::now()) {}
 
   double simNow() const { return robot_.time() - sim_start_; }
@@ -123,20 +124,23 @@ RunReport runUninformedSearch(RobotInterface& robot,
   std::optional<RunOutcome> end;
   // Decides what follows the current state: the next view, or the final recognition.
   const auto next = [&]() -> std::string {
-    if (missing.empty()) end = RunOutcome::AllScenesRecognized;
-    else if (stop >= tour.stops.size()) end = RunOutcome::ViewsExhausted;
+    if (missing.empty())
+      end = RunOutcome::AllScenesRecognized;
+    else if (stop >= tour.stops.size())
+      end = RunOutcome::ViewsExhausted;
     else if (static_cast<int>(report.views.size()) >= us_params.max_views)
       end = RunOutcome::ViewLimit;
-    else if (log.simNow() >= asr_params.time_limit_s) end = RunOutcome::TimeLimit;
+    else if (log.simNow() >= asr_params.time_limit_s)
+      end = RunOutcome::TimeLimit;
     return end ? "SCENE_RECOGNITION" : "MOVE_TO_VIEW";
   };
   {
     std::ostringstream d;
     std::size_t views = 0;
     for (const TourStop& s : tour.stops) views += s.views.size();
-    d << tour.stops.size() << " stops, " << views << " views; "
-      << tour.covered_samples << " of " << tour.surface_samples << " surface samples seen, "
-      << tour.covered_targets << " (sample, side) targets";
+    d << tour.stops.size() << " stops, " << views << " views; " << tour.covered_samples << " of "
+      << tour.surface_samples << " surface samples seen, " << tour.covered_targets
+      << " (sample, side) targets";
     log.leave("US_TOUR_PLANNING", "planned_tour", next(), d.str(), report);
   }
 
@@ -145,9 +149,9 @@ RunReport runUninformedSearch(RobotInterface& robot,
     const TourStop& s = tour.stops[stop];
     const PanTilt& v = s.views[view];
     // The first view of a stop drives there; the others only turn the PTU at the reached base.
-    RobotConfiguration goal = view == 0 ? RobotConfiguration{s.x, s.y, s.heading, v.pan, v.tilt}
-                                        : RobotConfiguration{base.x, base.y, base.heading,
-                                                             v.pan, v.tilt};
+    RobotConfiguration goal = view == 0
+                                  ? RobotConfiguration{s.x, s.y, s.heading, v.pan, v.tilt}
+                                  : RobotConfiguration{base.x, base.y, base.heading, v.pan, v.tilt};
     log.enter();
     const MoveResult move = robot.moveTo(goal);
     report.distance_m += move.distance_m;

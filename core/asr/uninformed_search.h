@@ -21,16 +21,16 @@
 namespace asr {
 
 // Runs US from the robot's current configuration. The searched objects are the leaf objects of
-// `models`, ids of `catalogue` (the run's, the robot's too); the tour is planned in `scenario`; scene recognition uses `asr_params.recognition`, the
-// time limit is `asr_params.time_limit_s` (simulated s), the view limit `us_params.max_views`.
-// Outcomes: AllScenesRecognized (every searched object found), ViewsExhausted (after the tour's
-// last view), ViewLimit, TimeLimit. No random draw: a deterministic robot gives the same report
-// (wall times aside). Throws std::invalid_argument for invalid parameters.
-RunReport runUninformedSearch(RobotInterface& robot,
-                              std::shared_ptr<const IdentityCatalogue> catalogue,
-                              const Scenario& scenario, const ism::SceneModelSet& models,
-                              const AsrParameters& asr_params,
-                              const UninformedSearchParams& us_params = {},
-                              const std::function<void(const TransitionRecord&)>& on_transition = {});
+// `models`, ids of `catalogue` (the run's, the robot's too); the tour is planned in `scenario`;
+// scene recognition uses `asr_params.recognition`, the time limit is `asr_params.time_limit_s`
+// (simulated s), the view limit `us_params.max_views`. Outcomes: AllScenesRecognized (every
+// searched object found), ViewsExhausted (after the tour's last view), ViewLimit, TimeLimit. No
+// random draw: a deterministic robot gives the same report (wall times aside). Throws
+// std::invalid_argument for invalid parameters.
+RunReport runUninformedSearch(
+    RobotInterface& robot, std::shared_ptr<const IdentityCatalogue> catalogue,
+    const Scenario& scenario, const ism::SceneModelSet& models, const AsrParameters& asr_params,
+    const UninformedSearchParams& us_params = {},
+    const std::function<void(const TransitionRecord&)>& on_transition = {});
 
 }  // namespace asr

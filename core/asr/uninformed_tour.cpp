@@ -38,7 +38,7 @@ std::vector<bool> reachableCells(const OccupancyGrid& grid, const Eigen::Vector2
     const Eigen::Vector2i c = open.front();
     open.pop_front();
     for (const Eigen::Vector2i& d : {Eigen::Vector2i(1, 0), Eigen::Vector2i(-1, 0),
-                                    Eigen::Vector2i(0, 1), Eigen::Vector2i(0, -1)}) {
+                                     Eigen::Vector2i(0, 1), Eigen::Vector2i(0, -1)}) {
       const Eigen::Vector2i n = c + d;
       if (!grid.inBounds(n.x(), n.y()) || grid.state(n.x(), n.y()) != CellState::Free) continue;
       const std::size_t i = static_cast<std::size_t>(n.y()) * w + n.x();
@@ -108,8 +108,7 @@ Coverage coverageOf(const Robot& robot, const Eigen::Vector2d& position, double 
   Coverage out;
   std::vector<bool> seen(visible.size(), false);
   for (const PanTilt& v : views) {
-    const auto planes =
-        viewPlanes(robot, {position.x(), position.y(), heading, v.pan, v.tilt});
+    const auto planes = viewPlanes(robot, {position.x(), position.y(), heading, v.pan, v.tilt});
     bool useful = false;
     for (std::size_t k = 0; k < visible.size(); ++k) {
       if (!ballInside(planes, samples[visible[k]], object_radius)) continue;
@@ -249,8 +248,7 @@ UninformedTour planUninformedTour(const Scenario& scenario, const OccupancyGrid&
   tour.surface_samples = static_cast<int>(samples.size());
 
   const OccupancyGrid inflated = floor.inflated(robot.radius + params.clearance);
-  const auto positions =
-      candidatePositions(scenario.world, inflated, start_W, params.grid_spacing);
+  const auto positions = candidatePositions(scenario.world, inflated, start_W, params.grid_spacing);
   tour.candidates = static_cast<int>(positions.size());
   const std::vector<SolidPart> solids = staticSolidParts(scenario.world);
   const int headings = std::max(1, static_cast<int>(std::lround(2 * M_PI / params.heading_step)));

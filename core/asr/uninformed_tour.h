@@ -34,15 +34,15 @@
 namespace asr {
 
 struct UninformedSearchParams {
-  double grid_spacing = 0.25;                     // m, spacing of candidate base positions
-  double clearance = 0.1;                         // m, kept free beyond the robot radius
-  double heading_step = 15.0 * M_PI / 180;        // rad, candidate base headings
-  std::optional<double> view_spacing;             // rad; default min(fovx, fovy) / 2
-  double surface_sample_spacing = 0.25;           // m, grid of points on every support surface
-  double sample_height = 0.05;                    // m, the points' height above the surface
-  double object_radius = 0.1;                     // m, ball around a sample a view must hold
-  int min_new_targets = 3;                        // a stop must add this many targets
-  int max_views = 1000;                           // detections before the run stops (ViewLimit)
+  double grid_spacing = 0.25;               // m, spacing of candidate base positions
+  double clearance = 0.1;                   // m, kept free beyond the robot radius
+  double heading_step = 15.0 * M_PI / 180;  // rad, candidate base headings
+  std::optional<double> view_spacing;       // rad; default min(fovx, fovy) / 2
+  double surface_sample_spacing = 0.25;     // m, grid of points on every support surface
+  double sample_height = 0.05;              // m, the points' height above the surface
+  double object_radius = 0.1;               // m, ball around a sample a view must hold
+  int min_new_targets = 3;                  // a stop must add this many targets
+  int max_views = 1000;                     // detections before the run stops (ViewLimit)
 
   // Every bad field (non-positive or non-finite) under its name; empty when valid.
   ParameterErrors validate() const;
@@ -59,12 +59,12 @@ struct TourStop {
 };
 
 struct UninformedTour {
-  int sphere_views = 0;             // views of the tessellated sphere within the PTU limits
-  std::vector<TourStop> stops;      // in visiting order
-  int surface_samples = 0;          // samples on all support surfaces
-  int covered_samples = 0;          // of those, seen from some stop
-  int covered_targets = 0;          // (sample, side) pairs seen from some stop
-  int candidates = 0;               // free, connected grid positions considered
+  int sphere_views = 0;         // views of the tessellated sphere within the PTU limits
+  std::vector<TourStop> stops;  // in visiting order
+  int surface_samples = 0;      // samples on all support surfaces
+  int covered_samples = 0;      // of those, seen from some stop
+  int covered_targets = 0;      // (sample, side) pairs seen from some stop
+  int candidates = 0;           // free, connected grid positions considered
 };
 
 // The PTU views of step 1, chained by nearest neighbour in (pan, tilt) from the one with the

@@ -2,8 +2,9 @@
 // The stored views of a run (paper Sec. VI-A): every view at which detection ran, with the
 // object types searched there. They keep OBJECT_SEARCH from searching a view for the same
 // objects twice, in two ways: NBV_SET_POINT_CLOUD replays them on each new cloud (updateSet per
-// stored view; docs/original-system.md, NBV normal removal), and NBV_CALCULATION drops the types already
-// searched at a stored view close to the NBV (filter_viewports; docs/original-system.md, World model viewports).
+// stored view; docs/original-system.md, NBV normal removal), and NBV_CALCULATION drops the types
+// already searched at a stored view close to the NBV (filter_viewports; docs/original-system.md,
+// World model viewports).
 
 #include <vector>
 

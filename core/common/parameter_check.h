@@ -18,9 +18,9 @@ using ParameterErrors = std::vector<ParameterError>;
 // Collects the errors of one validate(): each check adds one error when the value fails.
 class ParameterCheck {
  public:
-  void positive(const char* key, double v);         // finite, > 0
-  void nonNegative(const char* key, double v);      // finite, >= 0
-  void unitInterval(const char* key, double v);     // finite, in [0, 1]
+  void positive(const char* key, double v);      // finite, > 0
+  void nonNegative(const char* key, double v);   // finite, >= 0
+  void unitInterval(const char* key, double v);  // finite, in [0, 1]
   // Finite and in the interval, ends open or closed; the message shows it as "(lo, hi]".
   void inRange(const char* key, double v, double lo, double hi, bool lo_open, bool hi_open);
   // An angle (rad) in an interval given in degrees, reported in degrees.

@@ -45,8 +45,8 @@ Pose3 lookAt(const Eigen::Vector3d& eye_W, const Eigen::Vector3d& target_W,
 
 Eigen::Matrix3d R_CO_optical() {
   Eigen::Matrix3d R_CO;
-  R_CO << 0, 0, 1,   //
-      -1, 0, 0,      //
+  R_CO << 0, 0, 1,  //
+      -1, 0, 0,     //
       0, -1, 0;
   return R_CO;
 }

@@ -33,8 +33,7 @@ void validate(const FrustumParams& params) {
   }
 }
 
-Frustum::Frustum(const Pose3& X_WC, const FrustumParams& params)
-    : X_WC_(X_WC), params_(params) {
+Frustum::Frustum(const Pose3& X_WC, const FrustumParams& params) : X_WC_(X_WC), params_(params) {
   validate(params);
   if (!isFinite(X_WC)) throw std::invalid_argument("Frustum: camera pose X_WC is not finite");
   const Pose3 X_CW = X_WC.inverse();

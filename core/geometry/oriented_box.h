@@ -12,7 +12,7 @@
 namespace asr {
 
 struct OrientedBox {
-  Pose3 X_WB = Pose3::Identity();                   // box centre and axes in the world
+  Pose3 X_WB = Pose3::Identity();                  // box centre and axes in the world
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  // full extents along B's x, y, z, m (>= 0)
 
   // World-frame corners; corner i has +size/2 along B's axis k if bit k of i is set, else -size/2

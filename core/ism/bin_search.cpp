@@ -7,7 +7,8 @@
 namespace asr::ism::detail {
 namespace {
 
-// A bin stops searching once a result reaches this confidence (docs/original-system.md, ISM bin search, step 5).
+// A bin stops searching once a result reaches this confidence (docs/original-system.md, ISM bin
+// search, step 5).
 constexpr double kFullConfidence = 1.0 - 1e-6;
 
 }  // namespace
@@ -179,9 +180,9 @@ bool BinSearch::searchRuns(int o, const Eigen::Quaterniond& origin_q,
           if (best_voter_[m] >= 0 && cand.top == best_[m] && cand.pos > best_pos_[m]) break;
           const Voter& voter = voters_[cand.voter];
           const CompiledVote& vote = ism_.votes[cand.vote];
-          const auto accepted = backProjectionRating(cand, vote.d_FO, vote.q_FO, voter.p, voter.q,
-                                                     origin.p, origin_q, R_origin, r2_, rater_,
-                                                     simple_);
+          const auto accepted =
+              backProjectionRating(cand, vote.d_FO, vote.q_FO, voter.p, voter.q, origin.p, origin_q,
+                                   R_origin, r2_, rater_, simple_);
           if (!accepted) continue;
           const double rating = *accepted;
           // equal ratings go to the vote scanned first, as in a scan in neighbourhood order
@@ -206,8 +207,7 @@ bool BinSearch::searchRuns(int o, const Eigen::Quaterniond& origin_q,
     if (partial / ism_.W <= bin_best) {
       // the member that sank this origin is searched first for the next ones, which tend to
       // fail on it too
-      std::rotate(member_order_.begin(), member_order_.begin() + j,
-                  member_order_.begin() + j + 1);
+      std::rotate(member_order_.begin(), member_order_.begin() + j, member_order_.begin() + j + 1);
       return false;
     }
   }
@@ -270,7 +270,8 @@ bool BinSearch::search(int b, BinBest& out) {
     std::fill(best_voter_.begin(), best_voter_.end(), -1);
     if (!searchRuns(o, origin_q, R_origin, bin_best)) continue;
 
-    // confidence (ISM confidence): the origin's full weight plus the best rated vote of every other key
+    // confidence (ISM confidence): the origin's full weight plus the best rated vote of every other
+    // key
     double weight = origin.weight;
     for (int m = 0; m < n_members_; ++m) {
       if (best_voter_[m] >= 0) weight += best_[m];

@@ -1,8 +1,9 @@
 #pragma once
 // The search of one bin of an ISM's voting grid for its best origin (paper Sec. IV-C;
-// docs/original-system.md, ISM bin search): each vote of the bin is tried as the scene reference's pose, every
-// other member contributes its best vote in the 3x3x3 neighbourhood whose back-projection agrees,
-// and the origin with the highest confidence wins (ties: the first in origin order).
+// docs/original-system.md, ISM bin search): each vote of the bin is tried as the scene reference's
+// pose, every other member contributes its best vote in the 3x3x3 neighbourhood whose
+// back-projection agrees, and the origin with the highest confidence wins (ties: the first in
+// origin order).
 //
 // Exact shortcuts, none of which changes a result: an origin whose upper bound cannot beat the
 // bin's best is skipped; the neighbourhood is searched run by run of one voter's votes (VoterRun),

@@ -38,12 +38,13 @@ void orderOrigins(const CompiledIsm& ism, const std::vector<Voter>& voters, Cast
   // and so the votes of its parent; the golden parity test depends on it.
   // std::sort's permutation depends only on the outcomes of its comparisons, so sorting the cast
   // indices by their votes' weights yields the one the original's sort of vote records does; when
-  // all voters weigh the same (the leaves of a tree) every comparison is false and needs no look-up.
-  // The stable sort by rank that follows is a counting sort.
+  // all voters weigh the same (the leaves of a tree) every comparison is false and needs no
+  // look-up. The stable sort by rank that follows is a counting sort.
   std::vector<int>& by_weight = atLeast(scratch.by_weight, n_voted);
   std::vector<double>& cast_weight = atLeast(scratch.cast_weight, n_voted);
   bool equal_weights = true;
-  for (const Voter& voter : voters) equal_weights = equal_weights && voter.weight == voters[0].weight;
+  for (const Voter& voter : voters)
+    equal_weights = equal_weights && voter.weight == voters[0].weight;
   for (int i = 0; i < n_voted; ++i) {
     by_weight[i] = i;
     cast_weight[i] = voters[cast_voter[i]].weight;
@@ -57,7 +58,8 @@ void orderOrigins(const CompiledIsm& ism, const std::vector<Voter>& voters, Cast
   std::vector<int>& order = atLeast(scratch.order, n_voted);
   {
     std::vector<int> voter_rank(voters.size());
-    for (std::size_t v = 0; v < voters.size(); ++v) voter_rank[v] = ism.members[voters[v].member].rank;
+    for (std::size_t v = 0; v < voters.size(); ++v)
+      voter_rank[v] = ism.members[voters[v].member].rank;
     std::vector<int> rank_start(ism.members.size() + 1, 0);
     for (int k = 0; k < n_voted; ++k) ++rank_start[voter_rank[cast_voter[by_weight[k]]] + 1];
     for (std::size_t r = 1; r < rank_start.size(); ++r) rank_start[r] += rank_start[r - 1];
@@ -127,7 +129,6 @@ void layOutScanOrder(const CompiledIsm& ism, const std::vector<Voter>& voters, d
     bin_hi[b] = hi;
   }
   bin_start[bins.size()] = n_voted;
-
 }
 
 // Every bin's votes grouped by voter and cut into chunks, with their candidate records.
@@ -174,8 +175,9 @@ void groupByVoter(const CompiledIsm& ism, const std::vector<Voter>& voters, bool
         const int c = scan_cast[s];
         const Voter& voter = voters[cast_voter[c]];
         const int i = run_fill[cast_voter[c]]++;
-        grouped_cands[i] = Candidate{scan[s].p, voter.weight, topRating(voter.weight, simple),
-                                     cast_voter[c], s, cast_vote[c]};
+        grouped_cands[i] =
+            Candidate{scan[s].p, voter.weight, topRating(voter.weight, simple), cast_voter[c],
+                      s,         cast_vote[c]};
       }
       for (const int v : seen) {
         const int end = run_fill[v];
@@ -187,9 +189,9 @@ void groupByVoter(const CompiledIsm& ism, const std::vector<Voter>& voters, bool
           const int last = std::min(end, first + kChunkLength);
           const Candidate& c = grouped_cands[first];
           const CompiledVote& vote = ism.votes[c.vote];
-          VoterRun chunk{first,      last,       voters[v].member, c.top,     c.pos,
-                         c.p,        c.p,        voters[v].p,      vote.rho_FO, vote.rho_FO,
-                         0,          vote.d_FO,  vote.d_FO};
+          VoterRun chunk{first, last,      voters[v].member, c.top,       c.pos,
+                         c.p,   c.p,       voters[v].p,      vote.rho_FO, vote.rho_FO,
+                         0,     vote.d_FO, vote.d_FO};
           for (int i = first + 1; i < last; ++i) {
             const CompiledVote& other = ism.votes[grouped_cands[i].vote];
             chunk.extend(grouped_cands[i].p, other.d_FO, other.rho_FO);

@@ -1,9 +1,9 @@
 #pragma once
-// The votes of one ISM for one recognition call (paper Sec. IV-A; docs/original-system.md, ISM voting space):
-// every voter casts every vote of its member, the votes are ordered as the original tries them
-// as origins, binned in the voxel grid of edge b, and laid out in scan order with what the bin
-// search (bin_search.h) reads: per vote its candidate record, per bin its range, box and rating
-// caps, and per bin its votes grouped by voter and cut into chunks with bounds (VoterRun).
+// The votes of one ISM for one recognition call (paper Sec. IV-A; docs/original-system.md, ISM
+// voting space): every voter casts every vote of its member, the votes are ordered as the original
+// tries them as origins, binned in the voxel grid of edge b, and laid out in scan order with what
+// the bin search (bin_search.h) reads: per vote its candidate record, per bin its range, box and
+// rating caps, and per bin its votes grouped by voter and cut into chunks with bounds (VoterRun).
 // Internal to the recogniser.
 
 #include <vector>
@@ -50,20 +50,20 @@ struct CastVotes {
   int n_voted = 0;
   // in cast order (voter by voter)
   std::vector<int> cast_voter;
-  std::vector<int> cast_vote;  // index into the ISM's votes
-  std::vector<double> cast_weight;  // the voter's weight
-  std::vector<int> by_weight;       // cast indices sorted by descending weight
-  std::vector<int> order;  // cast index of the i-th vote in origin order
+  std::vector<int> cast_vote;              // index into the ISM's votes
+  std::vector<double> cast_weight;         // the voter's weight
+  std::vector<int> by_weight;              // cast indices sorted by descending weight
+  std::vector<int> order;                  // cast index of the i-th vote in origin order
   std::vector<Eigen::Vector3d> ordered_p;  // voted reference positions, in origin order
   VotingSpace space{1.0};
   // In scan order: bins ascending by (x, y, z), within a bin in origin order. A 3x3x3
   // neighbourhood read bin by bin (dx, dy, dz ascending) visits its votes in this order, so a
   // bin's votes are one range of these arrays and a neighbourhood is nine ranges (the three
   // bins along z are adjacent in the order). Positions in it decide ties like the original's scan.
-  std::vector<ScanVote> scan;            // hot part: read for every neighbourhood vote
-  std::vector<int> scan_cast;            // the vote's cast index
-  std::vector<int> scan_voter;           // its voter
-  std::vector<char> scan_self;           // self-vote flag
+  std::vector<ScanVote> scan;   // hot part: read for every neighbourhood vote
+  std::vector<int> scan_cast;   // the vote's cast index
+  std::vector<int> scan_voter;  // its voter
+  std::vector<char> scan_self;  // self-vote flag
   // per bin: its votes scan[bin_start[b], bin_start[b + 1])
   std::vector<int> bin_start;
   // per bin and member the highest rating one of its votes can get (0 when none)

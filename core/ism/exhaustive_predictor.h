@@ -1,7 +1,8 @@
 #pragma once
 // Exhaustive pose prediction after the paper's prediction algorithm ([2], Sec. IV-C;
-// "PaperPredictionNonNormalized", docs/original-system.md, Pose prediction): every combination of votes along every
-// path from the root to a missing object, with a cap on the number of poses per object.
+// "PaperPredictionNonNormalized", docs/original-system.md, Pose prediction): every combination of
+// votes along every path from the root to a missing object, with a cap on the number of poses per
+// object.
 
 #include "core/ism/pose_predictor.h"
 
@@ -37,7 +38,7 @@ class ExhaustivePredictor : public PosePredictor {
     std::vector<PredictionPath> paths;
     std::vector<double> counts;  // combinations per path
   };
-  int votesOn(int edge) const;   // votes used on an edge (1 for a reference edge)
+  int votesOn(int edge) const;  // votes used on an edge (1 for a reference edge)
   void collectPaths(int ism, std::vector<int>& above);
 
   ExhaustiveParams params_;

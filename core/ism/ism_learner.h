@@ -1,7 +1,7 @@
 #pragma once
-// Learning one ISM from the tracks of its members (paper Sec. IV-A; docs/original-system.md, ISM votes): the
-// choice of the reference member, one vote per (member, time step) and the reference track that
-// stands in for the ISM in its parent.
+// Learning one ISM from the tracks of its members (paper Sec. IV-A; docs/original-system.md, ISM
+// votes): the choice of the reference member, one vote per (member, time step) and the reference
+// track that stands in for the ISM in its parent.
 
 #include <optional>
 #include <string>
@@ -18,10 +18,10 @@ using PoseSequence = std::vector<std::optional<Pose3>>;
 // A track that can become a member of an ISM: a real object's trajectory or the reference track
 // of an already learnt child ISM.
 struct MemberTrack {
-  ObjectKey object;      // the object; {-1, -1} for a child ISM
-  int child_ism = -1;    // the child ISM (an index chosen by the caller); -1 for an object
-  PoseSequence poses;    // X_WO per time step
-  int leaf_count = 1;    // leaf objects this track stands for: 1 for an object, W of a child ISM
+  ObjectKey object;    // the object; {-1, -1} for a child ISM
+  int child_ism = -1;  // the child ISM (an index chosen by the caller); -1 for an object
+  PoseSequence poses;  // X_WO per time step
+  int leaf_count = 1;  // leaf objects this track stands for: 1 for an object, W of a child ISM
 };
 
 // Number of time steps in which the track is present.
@@ -30,14 +30,14 @@ int presentCount(const PoseSequence& poses);
 // Sum of position distances (m) between consecutive present poses.
 double summedMovement(const PoseSequence& poses);
 
-// The reference rule (docs/original-system.md, ISM reference choice): the member with the highest fraction of time steps
-// in which it is present; ties go to the smaller summed movement (equal within 1e-9 m, so that
-// tracks moving in lockstep tie despite rounding), further ties to the first in member order.
-// Throws std::invalid_argument for no members or members of different lengths.
+// The reference rule (docs/original-system.md, ISM reference choice): the member with the highest
+// fraction of time steps in which it is present; ties go to the smaller summed movement (equal
+// within 1e-9 m, so that tracks moving in lockstep tie despite rounding), further ties to the first
+// in member order. Throws std::invalid_argument for no members or members of different lengths.
 int chooseReference(const std::vector<MemberTrack>& members);
 
 struct LearntIsm {
-  Ism ism;                    // members in the given order; parent, children, height unset
+  Ism ism;                       // members in the given order; parent, children, height unset
   PoseSequence reference_track;  // the reference pose per time step, as the parent sees it
 };
 

@@ -1,7 +1,8 @@
 #pragma once
 // Prediction of the poses of missing objects from a recognised scene instance with the same
 // tree of ISMs (paper Sec. IV-C: T_P = T_F * T_Fo, chained over the levels of the tree;
-// docs/original-system.md, Pose prediction). The predictors differ in which paths and which votes they combine.
+// docs/original-system.md, Pose prediction). The predictors differ in which paths and which votes
+// they combine.
 
 #include <random>
 #include <vector>
@@ -25,8 +26,8 @@ struct PredictedPose {
 struct PredictionEdge {
   int ism = -1;
   int member = -1;
-  bool reference = false;      // the member is the ISM's reference: its votes are self-votes
-  std::vector<Pose3> T_Fo;     // one per vote, in vote order
+  bool reference = false;   // the member is the ISM's reference: its votes are self-votes
+  std::vector<Pose3> T_Fo;  // one per vote, in vote order
 };
 
 // A path root -> ... -> leaf object: indices into the predictor's edges, root edge first.
@@ -39,8 +40,8 @@ struct PredictionPath {
 class PosePredictor {
  public:
   // Precomputes the edges of scene `scene` of `models`; `models` is only read during the
-  // construction (of the derived predictor), nothing refers to it afterwards. Throws std::invalid_argument for a bad
-  // scene index or a tree whose members have no votes.
+  // construction (of the derived predictor), nothing refers to it afterwards. Throws
+  // std::invalid_argument for a bad scene index or a tree whose members have no votes.
   PosePredictor(const SceneModelSet& models, int scene);
   virtual ~PosePredictor() = default;
 
@@ -75,10 +76,10 @@ class PosePredictor {
   std::vector<PredictionEdge> edges_;
 };
 
-// The original's sample count of ShortestPath (docs/original-system.md, Pose prediction): ceil(p * average_votes *
-// factor), with average_votes the mean over all ISMs of all scenes of the vote count of their
-// lexicographically first (type name, instance id) member (child ISMs: their name and id '').
-// Throws std::invalid_argument for an empty model set or p, factor <= 0.
+// The original's sample count of ShortestPath (docs/original-system.md, Pose prediction): ceil(p *
+// average_votes * factor), with average_votes the mean over all ISMs of all scenes of the vote
+// count of their lexicographically first (type name, instance id) member (child ISMs: their name
+// and id ''). Throws std::invalid_argument for an empty model set or p, factor <= 0.
 int originalPoseCount(const SceneModelSet& models, double percentage, double factor);
 
 }  // namespace asr::ism

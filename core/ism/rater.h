@@ -1,6 +1,7 @@
 #pragma once
-// Ratings of a vote that supports a reference hypothesis (docs/original-system.md, ISM confidence): whether a
-// back-projected object pose is close enough to the real one, and how much weight it contributes.
+// Ratings of a vote that supports a reference hypothesis (docs/original-system.md, ISM confidence):
+// whether a back-projected object pose is close enough to the real one, and how much weight it
+// contributes.
 
 #include "core/geometry/pose.h"
 #include "core/ism/recognition_parameters.h"

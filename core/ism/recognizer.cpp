@@ -20,9 +20,9 @@ using detail::CastVotes;
 using detail::CompiledIsm;
 using detail::CompiledMember;
 using detail::CompiledTree;
-using detail::Voter;
 using detail::compileTree;
 using detail::nearlyEqual;
+using detail::Voter;
 
 struct Result {
   Eigen::Vector3d p;

@@ -1,9 +1,9 @@
 #pragma once
 // Scene recognition with trees of ISMs (paper Sec. IV-A, IV-B), reproducing the original
-// library's algorithm (docs/original-system.md, section 5): level by level from the deepest ISMs up, every object
-// votes for reference poses in a voxel grid, each occupied bin yields the best mutually consistent
-// set of votes, and every result of an ISM is an input object of its parent. Single-threaded and
-// deterministic.
+// library's algorithm (docs/original-system.md, section 5): level by level from the deepest ISMs
+// up, every object votes for reference poses in a voxel grid, each occupied bin yields the best
+// mutually consistent set of votes, and every result of an ISM is an input object of its parent.
+// Single-threaded and deterministic.
 
 #include <memory>
 #include <vector>

@@ -55,8 +55,9 @@ std::optional<RelationCluster> findDirectionRelation(const std::vector<MemberTra
                                1.0 - static_cast<double>(r.breaks) / r.common, r.mean_distance};
     }
     if (!winner) continue;
-    const bool better = !best || winner->confidence > best->confidence ||
-                        (winner->confidence == best->confidence && winner->distance < best->distance);
+    const bool better =
+        !best || winner->confidence > best->confidence ||
+        (winner->confidence == best->confidence && winner->distance < best->distance);
     if (better) best = winner;
   }
   return best;

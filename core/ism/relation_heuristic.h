@@ -1,7 +1,7 @@
 #pragma once
 // The direction relation heuristic of the original tree builder (docs/original-system.md,
-// ISM tree building, DirectionRelationHeuristic): finds the pair of tracks whose direction towards each other,
-// seen in the frame of one of them, stays the most stable over the demonstration.
+// ISM tree building, DirectionRelationHeuristic): finds the pair of tracks whose direction towards
+// each other, seen in the frame of one of them, stays the most stable over the demonstration.
 
 #include <optional>
 #include <vector>
@@ -17,7 +17,7 @@ struct DirectionRelationParams {
 };
 
 struct RelationCluster {
-  int first = -1;           // track indices, first < second
+  int first = -1;  // track indices, first < second
   int second = -1;
   double confidence = 0.0;  // 1 - breaks / common
   double distance = 0.0;    // mean distance (m) over the common time steps

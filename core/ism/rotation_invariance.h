@@ -1,7 +1,8 @@
 #pragma once
 // Normalisation of rotationally symmetric objects (cups, plates) before learning or recognition
-// (docs/original-system.md, Rotation-invariant objects). Such objects are symmetric about their own Y axis, so their spin about Y
-// is not observable; votes stay consistent only if every observation fixes it the same way.
+// (docs/original-system.md, Rotation-invariant objects). Such objects are symmetric about their own
+// Y axis, so their spin about Y is not observable; votes stay consistent only if every observation
+// fixes it the same way.
 
 #include <vector>
 

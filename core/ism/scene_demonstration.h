@@ -11,7 +11,6 @@ namespace asr::ism {
 // and instance ids are interned into `names`' tables. Throws std::invalid_argument when the
 // scene has no trajectories (e.g. it refers to a recording, which sim/io/ism_sqlite loads), when
 // the trajectories differ in length or are empty, or when an object appears twice.
-Demonstration demonstrationFromScenario(const asr::SceneDemonstration& scene,
-                                        SceneModelSet& names);
+Demonstration demonstrationFromScenario(const asr::SceneDemonstration& scene, SceneModelSet& names);
 
 }  // namespace asr::ism

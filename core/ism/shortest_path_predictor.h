@@ -1,6 +1,7 @@
 #pragma once
-// ShortestPath pose prediction, the original system's default (docs/original-system.md, Pose prediction): each missing
-// object is predicted along one path from the root down to it, drawing one vote per edge.
+// ShortestPath pose prediction, the original system's default (docs/original-system.md, Pose
+// prediction): each missing object is predicted along one path from the root down to it, drawing
+// one vote per edge.
 
 #include "core/ism/pose_predictor.h"
 

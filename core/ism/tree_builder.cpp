@@ -94,7 +94,9 @@ IsmTree learnSceneModel(const Demonstration& demo, const LearningParams& params)
       if (!cluster || !(cluster->confidence > kClusterAcceptanceConfidence)) break;
       const std::string name = demo.scene_name + "_sub" + std::to_string(isms.size());
       LearntIsm sub = learnIsm(name, {tracks[cluster->first], tracks[cluster->second]});
-      MemberTrack replacement{{}, static_cast<int>(isms.size()), std::move(sub.reference_track),
+      MemberTrack replacement{{},
+                              static_cast<int>(isms.size()),
+                              std::move(sub.reference_track),
                               static_cast<int>(std::lround(sub.ism.expected_max_weight))};
       isms.push_back(std::move(sub.ism));
       tracks[cluster->first] = std::move(replacement);

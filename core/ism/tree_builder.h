@@ -1,7 +1,8 @@
 #pragma once
 // Learning a scene model, a tree of ISMs, from one demonstration (paper Sec. IV-B;
-// docs/original-system.md, ISM tree building): the heuristic trainer's agglomerative clustering of the tracks with the
-// direction relation heuristic, one sub-ISM per accepted pair, the rest in the root ISM.
+// docs/original-system.md, ISM tree building): the heuristic trainer's agglomerative clustering of
+// the tracks with the direction relation heuristic, one sub-ISM per accepted pair, the rest in the
+// root ISM.
 
 #include "core/ism/ism_model.h"
 

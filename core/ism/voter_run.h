@@ -1,7 +1,7 @@
 #pragma once
 // A cast vote as the bin search reads it (Candidate), its back-projection test against an origin
-// (docs/original-system.md, ISM bin search, step 3; paper Sec. IV-C), and bounds over runs of one voter's votes that
-// let an origin reject them all at once (VoterRun). Internal to the recogniser.
+// (docs/original-system.md, ISM bin search, step 3; paper Sec. IV-C), and bounds over runs of one
+// voter's votes that let an origin reject them all at once (VoterRun). Internal to the recogniser.
 
 #include <algorithm>
 #include <optional>
@@ -30,7 +30,7 @@ struct Candidate {
   double weight = 1.0;
   double top = 1.0;  // the highest rating this vote can get (topRating)
   int voter = -1;
-  int pos = 0;   // position in the neighbourhood's scan order, which decides ties
+  int pos = 0;    // position in the neighbourhood's scan order, which decides ties
   int vote = -1;  // index into CompiledIsm::votes
 };
 
@@ -41,9 +41,9 @@ struct Candidate {
 // `src_p`, `src_q` are the pose of the candidate's voter, `d_FO`, `q_FO` from its compiled vote.
 inline std::optional<double> backProjectionRating(
     const Candidate& cand, const Eigen::Vector3d& d_FO, const Eigen::Quaterniond& q_FO,
-    const Eigen::Vector3d& src_p, const Eigen::Quaterniond& src_q,
-    const Eigen::Vector3d& origin_p, const Eigen::Quaterniond& origin_q,
-    const Eigen::Matrix3d& R_origin, double r2, const Rater& rater, bool simple) {
+    const Eigen::Vector3d& src_p, const Eigen::Quaterniond& src_q, const Eigen::Vector3d& origin_p,
+    const Eigen::Quaterniond& origin_q, const Eigen::Matrix3d& R_origin, double r2,
+    const Rater& rater, bool simple) {
   if ((cand.p - origin_p).squaredNorm() > r2) return std::nullopt;
   const double d2 = (origin_p + R_origin * d_FO - src_p).squaredNorm();
   if (!rater.acceptsDistanceSquared(d2)) return std::nullopt;
@@ -60,8 +60,8 @@ struct VoterRun {
   int begin = 0;
   int end = 0;
   int member = -1;
-  double top = 0;     // topRating of the voter's weight
-  int first_pos = 0;  // the smallest scan position among them
+  double top = 0;      // topRating of the voter's weight
+  int first_pos = 0;   // the smallest scan position among them
   Eigen::Vector3d lo;  // bounding box of their voted reference positions
   Eigen::Vector3d hi;
   Eigen::Vector3d src_p;  // the voter's position

@@ -1,8 +1,9 @@
 #pragma once
-// The voxel grid in which reference votes are collected (paper Sec. IV-A; docs/original-system.md, ISM voting space):
-// cubic bins of edge b centred on integer multiples of b. Built in one go from all positions of
-// an ISM's votes and stored sorted, so that a bin's items are one range and the bins of a 3×3×3
-// neighbourhood are nine ranges of bins (the three along z are adjacent in the order).
+// The voxel grid in which reference votes are collected (paper Sec. IV-A; docs/original-system.md,
+// ISM voting space): cubic bins of edge b centred on integer multiples of b. Built in one go from
+// all positions of an ISM's votes and stored sorted, so that a bin's items are one range and the
+// bins of a 3×3×3 neighbourhood are nine ranges of bins (the three along z are adjacent in the
+// order).
 
 #include <Eigen/Core>
 #include <cstdint>

@@ -1,7 +1,8 @@
 #pragma once
 // Candidate views of the NBV search (paper Sec. VI-C): camera orientations from a golden-angle
-// spiral on the unit sphere (getSpiralApprox, Algo. 1 line 1; docs/original-system.md, NBV orientations) and robot positions
-// from a hexagon grid around the best position so far (getHexGrid, Algo. 2 line 1; NBV candidate positions).
+// spiral on the unit sphere (getSpiralApprox, Algo. 1 line 1; docs/original-system.md, NBV
+// orientations) and robot positions from a hexagon grid around the best position so far
+// (getHexGrid, Algo. 2 line 1; NBV candidate positions).
 
 #include <vector>
 

@@ -45,15 +45,32 @@ class FittedPolynomial {
       default:
         for (int i = n - 1; i >= 8; --i) step(i);
         [[fallthrough]];
-      case 8: step(7); [[fallthrough]];
-      case 7: step(6); [[fallthrough]];
-      case 6: step(5); [[fallthrough]];
-      case 5: step(4); [[fallthrough]];
-      case 4: step(3); [[fallthrough]];
-      case 3: step(2); [[fallthrough]];
-      case 2: step(1); [[fallthrough]];
-      case 1: step(0); [[fallthrough]];
-      case 0: break;
+      case 8:
+        step(7);
+        [[fallthrough]];
+      case 7:
+        step(6);
+        [[fallthrough]];
+      case 6:
+        step(5);
+        [[fallthrough]];
+      case 5:
+        step(4);
+        [[fallthrough]];
+      case 4:
+        step(3);
+        [[fallthrough]];
+      case 3:
+        step(2);
+        [[fallthrough]];
+      case 2:
+        step(1);
+        [[fallthrough]];
+      case 1:
+        step(0);
+        [[fallthrough]];
+      case 0:
+        break;
     }
     return even + t * odd;
   }

@@ -31,8 +31,8 @@ InverseCosts movementInverseCosts(const RobotConfiguration& from, const RobotCon
   c.ptu_uses_pan = !(p.omega_pan * c.pan > p.omega_tilt * c.tilt);
   c.ptu = c.ptu_uses_pan ? c.pan : c.tilt;
   const double w_ptu = c.ptu_uses_pan ? p.omega_pan : p.omega_tilt;
-  c.weighted_movement = p.omega_base * c.base_distance + w_ptu * c.ptu +
-                        p.omega_rotation * c.base_rotation;
+  c.weighted_movement =
+      p.omega_base * c.base_distance + w_ptu * c.ptu + p.omega_rotation * c.base_rotation;
   return c;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The inverse costs of moving from the current configuration to a view's configuration (paper
-// Algo. 3, in the exact shape of the original system, docs/original-system.md, NBV inverse costs). Every term is in [0, 1],
-// 1 meaning free.
+// Algo. 3, in the exact shape of the original system, docs/original-system.md, NBV inverse costs).
+// Every term is in [0, 1], 1 meaning free.
 
 #include "core/nbv/nbv_parameters.h"
 #include "core/robot/kinematics.h"

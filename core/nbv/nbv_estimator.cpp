@@ -33,9 +33,9 @@ class StepRater {
     // The configuration of orientation q at floor position (0, 0); a candidate at (x, y) only
     // shifts the base by (x, y), so the IK runs once per orientation.
     for (const auto& o : rater_.orientations()) {
-      const auto c = configurationForView(pb.params.mount, pb.params.ptu,
-                                          reachablePivotPose(pb.params.mount, 0, 0, o.azimuth, o.tilt),
-                                          pb.current.heading);
+      const auto c = configurationForView(
+          pb.params.mount, pb.params.ptu,
+          reachablePivotPose(pb.params.mount, 0, 0, o.azimuth, o.tilt), pb.current.heading);
       if (!c) throw std::logic_error("a sampled orientation is not reachable");
       config_at_origin_.push_back(*c);
     }
@@ -52,8 +52,8 @@ class StepRater {
     // Pass 1: utilities per (position, orientation, type). Contiguous chunks of positions go to
     // the threads and are joined in position order, so the result does not depend on the
     // thread count.
-    const std::size_t threads = std::min<std::size_t>(
-        static_cast<std::size_t>(pb_.params.threads), std::max<std::size_t>(1, positions.size()));
+    const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(pb_.params.threads),
+                                                      std::max<std::size_t>(1, positions.size()));
     if (chunks_.size() < threads) chunks_.resize(threads);
     auto work = [&](std::size_t c) {
       Chunk& ch = chunks_[c];
@@ -72,8 +72,8 @@ class StepRater {
         const PositionRating& r = ch.rating;
         for (std::size_t i = 0; i < r.orientations.size(); ++i) {
           const int b = r.offsets[i], e = r.offsets[i + 1];
-          ch.stored.push_back(Stored{position, r.orientations[i], static_cast<int>(ch.flat.size()),
-                                     e - b});
+          ch.stored.push_back(
+              Stored{position, r.orientations[i], static_cast<int>(ch.flat.size()), e - b});
           ch.flat.insert(ch.flat.end(), r.scores.begin() + b, r.scores.begin() + e);
         }
       }
@@ -98,7 +98,8 @@ class StepRater {
         double u = 0;
         for (int k = s.offset; k < s.offset + s.count; ++k) u += ch.flat[k].utility_sum;
         u_max = std::max(u_max, u);
-        stored_.push_back(Stored{position0 + s.position, s.orientation, offset0 + s.offset, s.count});
+        stored_.push_back(
+            Stored{position0 + s.position, s.orientation, offset0 + s.offset, s.count});
       }
       flat_.insert(flat_.end(), ch.flat.begin(), ch.flat.end());
     }
@@ -135,8 +136,8 @@ class StepRater {
     v.configuration.y += xy.y();
     v.costs = movementInverseCosts(pb_.current, v.configuration, pb_.params);
     v.types = maskToTypes(scores_, best_mask);
-    v.reward = rewardOf(scores_, best_mask, v.costs.weighted_movement, rater_.totalRuntime(),
-                        u_max, pb_.params, &v.utility, &v.recognition);
+    v.reward = rewardOf(scores_, best_mask, v.costs.weighted_movement, rater_.totalRuntime(), u_max,
+                        pb_.params, &v.utility, &v.recognition);
     return step;
   }
 

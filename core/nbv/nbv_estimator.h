@@ -21,28 +21,28 @@ namespace asr::nbv {
 
 struct NbvProblem {
   PredictedPoses poses;
-  std::vector<int> target_types;   // type indices to search; empty = every type
-  RobotConfiguration current;      // C_C
-  OccupancyGrid map;               // raw; inflated by params.robot_radius for the search
+  std::vector<int> target_types;  // type indices to search; empty = every type
+  RobotConfiguration current;     // C_C
+  OccupancyGrid map;              // raw; inflated by params.robot_radius for the search
   NbvParameters params;
 };
 
 struct RatedView {
-  Pose3 X_WP = Pose3::Identity();   // camera pivot pose (the view V)
-  RobotConfiguration configuration; // realises X_WP (core/robot/inverse_kinematics.h)
-  std::vector<int> types;           // the object set {o} to search, ascending type indices
-  double utility = 0;               // WeightedSum: sum of U_t; Mean: the paper's mean
-  InverseCosts costs;               // movement terms, unweighted
-  double recognition = 0;           // io of the set, unweighted
+  Pose3 X_WP = Pose3::Identity();    // camera pivot pose (the view V)
+  RobotConfiguration configuration;  // realises X_WP (core/robot/inverse_kinematics.h)
+  std::vector<int> types;            // the object set {o} to search, ascending type indices
+  double utility = 0;                // WeightedSum: sum of U_t; Mean: the paper's mean
+  InverseCosts costs;                // movement terms, unweighted
+  double recognition = 0;            // io of the set, unweighted
   double reward = 0;
 };
 
 struct IterationStep {
-  double contractor = 1;                    // c = 1 / 2^k
-  double hex_radius = 0;                    // m, this step's hexagon radius (spacing_rule)
-  std::vector<Eigen::Vector2d> positions;   // positions rated (after pruning)
-  std::size_t candidates_rated = 0;         // positions x orientations
-  double u_max = 0;                         // the step's utility normaliser (WeightedSum)
+  double contractor = 1;                   // c = 1 / 2^k
+  double hex_radius = 0;                   // m, this step's hexagon radius (spacing_rule)
+  std::vector<Eigen::Vector2d> positions;  // positions rated (after pruning)
+  std::size_t candidates_rated = 0;        // positions x orientations
+  double u_max = 0;                        // the step's utility normaliser (WeightedSum)
   bool found = false;
   RatedView best;
 };

@@ -100,13 +100,10 @@ const char* toString(StopRule r) {
   return r == StopRule::RatingChange ? "rating_change" : "position_change";
 }
 
-const char* toString(SpacingRule r) {
-  return r == SpacingRule::Doubling ? "doubling" : "original";
-}
+const char* toString(SpacingRule r) { return r == SpacingRule::Doubling ? "doubling" : "original"; }
 
 Aggregation parseAggregation(const std::string& s) {
-  return parseEnum(s, {Aggregation::WeightedSum, Aggregation::MeanTimesInverseCost},
-                   "aggregation");
+  return parseEnum(s, {Aggregation::WeightedSum, Aggregation::MeanTimesInverseCost}, "aggregation");
 }
 ObjectSetSearch parseObjectSetSearch(const std::string& s) {
   return parseEnum(s, {ObjectSetSearch::PerType, ObjectSetSearch::PowerSet}, "object set search");

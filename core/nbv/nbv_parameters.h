@@ -5,10 +5,10 @@
 
 #include <string>
 
+#include "core/common/parameter_check.h"
 #include "core/geometry/angles.h"
 #include "core/geometry/frustum.h"
 #include "core/geometry/stereo_frustum.h"
-#include "core/common/parameter_check.h"
 #include "core/robot/robot_description.h"
 
 namespace asr::nbv {
@@ -52,19 +52,19 @@ enum class SpacingRule {
 // problem file, read and written by sim/io/nbv_parameters_yaml. The scenario holds this struct.
 struct NbvSettings {
   // ---- candidate generation (Algo. 1 line 1, Algo. 2 line 1) ----
-  int sphere_samples = 384;                    // golden-angle spiral orientations
+  int sphere_samples = 384;  // golden-angle spiral orientations
   SpacingRule spacing_rule = SpacingRule::Doubling;
-  double start_spacing = 0.5;                  // m, Doubling: hexagon radius of step 0
-  double min_spacing = 0.0625;                 // m, Doubling: the finest radius (last step)
-  double hex_radius = 0.15;                    // m, Original: hexagon radius R at c = 1
-  double spacing_exponent = 0.382;             // Original: hexagon radius r = c^exponent * R
+  double start_spacing = 0.5;       // m, Doubling: hexagon radius of step 0
+  double min_spacing = 0.0625;      // m, Doubling: the finest radius (last step)
+  double hex_radius = 0.15;         // m, Original: hexagon radius R at c = 1
+  double spacing_exponent = 0.382;  // Original: hexagon radius r = c^exponent * R
   // Doubling, steps k >= 1: the side of the square box around the previous best, in multiples
   // of the step's radius r_k (6: +-3 r_k = +-1.5 r_{k-1}, about 28 positions per step). 0 uses
   // (map size) / 2^k, which makes the step's size grow with the map.
   double box_radii = 6;
   // ---- iteration (Algo. 1) ----
   StopRule stop_rule = StopRule::PositionChange;
-  double epsilon = 0.01;                       // reward change that stops the iteration
+  double epsilon = 0.01;  // reward change that stops the iteration
   // m, best-position move that stops it. 0 (never) by default: on a Doubling grid the best
   // either stays at the centre or moves >= r_k / 2, so a small threshold stops at the first
   // step whose centre stays best, however coarse (docs/nbv.md).
@@ -72,18 +72,18 @@ struct NbvSettings {
   int max_iterations = 20;
 
   // ---- utility (Sec. VI-C) ----
-  double normal_angle_threshold = kPi / 4;     // rad, un's max angle to a line of sight
-  double update_angle_threshold = kPi / 4;     // rad, updateSet's deactivation angle
+  double normal_angle_threshold = kPi / 4;  // rad, un's max angle to a line of sight
+  double update_angle_threshold = kPi / 4;  // rad, updateSet's deactivation angle
   LineReference line_reference = LineReference::Ray;
-  bool use_side_utility = true;                // ua
-  bool use_proximity_utility = true;           // ud
-  bool use_orientation_utility = true;         // un
-  StereoMode stereo_mode = StereoMode::Both;   // a pose counts when both cameras see it
+  bool use_side_utility = true;               // ua
+  bool use_proximity_utility = true;          // ud
+  bool use_orientation_utility = true;        // un
+  StereoMode stereo_mode = StereoMode::Both;  // a pose counts when both cameras see it
 
   // ---- inverse cost and reward (Algo. 2 line 9, Algo. 3) ----
-  double omega_utility = 60, omega_pan = 1, omega_tilt = 1, omega_rotation = 10,
-         omega_base = 135, omega_recognition = 10;
-  double sigma_base = 2.0;                     // m, Gaussian of the base distance term
+  double omega_utility = 60, omega_pan = 1, omega_tilt = 1, omega_rotation = 10, omega_base = 135,
+         omega_recognition = 10;
+  double sigma_base = 2.0;  // m, Gaussian of the base distance term
   // The paper's form: with the ASR loop on C1 1-2 and C2 3-5, seeds 1-10, it completed 40 scenes
   // in 385 views against the weighted sum's 38 in 396 (docs/nbv.md, "Choosing the aggregation").
   Aggregation aggregation = Aggregation::MeanTimesInverseCost;
@@ -107,10 +107,10 @@ struct NbvSettings {
 // hardware fields are not a second description of the robot: they are taken from the robot
 // (NbvParameters(settings, robot)) when a run starts, or read from a problem file's `robot:`.
 struct NbvParameters : NbvSettings {
-  FrustumParams frustum;                       // per camera: 30 x 20 deg, 0.4 .. 1.5 m
-  PanTiltUnit ptu;                             // pan +-20 deg, tilt -45 .. 25 deg
-  CameraMount mount;                           // with the stereo baseline
-  double robot_radius = 0.35;                  // m, inflation of the occupancy grid
+  FrustumParams frustum;       // per camera: 30 x 20 deg, 0.4 .. 1.5 m
+  PanTiltUnit ptu;             // pan +-20 deg, tilt -45 .. 25 deg
+  CameraMount mount;           // with the stereo baseline
+  double robot_radius = 0.35;  // m, inflation of the occupancy grid
 
   NbvParameters() = default;
   // The robot's frustum, PTU and mount; robot_radius = robot.radius + settings.clearance.

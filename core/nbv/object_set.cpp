@@ -6,8 +6,8 @@
 namespace asr::nbv {
 
 double rewardOf(const std::vector<TypeScore>& scores, std::uint64_t mask, double weighted_movement,
-                double total_runtime_s, double u_max, const NbvParameters& p,
-                double* utility_out, double* recognition_out) {
+                double total_runtime_s, double u_max, const NbvParameters& p, double* utility_out,
+                double* recognition_out) {
   double u = 0, runtime = 0;
   int count = 0;
   for (std::size_t i = 0; i < scores.size(); ++i)
@@ -100,8 +100,8 @@ std::uint64_t bestObjectSet(const std::vector<TypeScore>& scores, double weighte
       }
     }
   }
-  reward = rewardOf(scores, best_mask, weighted_movement, total_runtime_s, u_max, p, nullptr,
-                    nullptr);
+  reward =
+      rewardOf(scores, best_mask, weighted_movement, total_runtime_s, u_max, p, nullptr, nullptr);
   return best_mask;
 }
 

@@ -28,9 +28,9 @@ struct TypeScore {
 };
 
 struct ObjectSetChoice {
-  std::vector<int> types;    // ascending type indices; empty when no type takes part
-  double utility = 0;        // WeightedSum: sum of U_t; Mean: sum U_t / sum n_t
-  double recognition = 0;    // io of the set, unweighted
+  std::vector<int> types;  // ascending type indices; empty when no type takes part
+  double utility = 0;      // WeightedSum: sum of U_t; Mean: sum U_t / sum n_t
+  double recognition = 0;  // io of the set, unweighted
   double reward = 0;
 };
 

@@ -198,7 +198,7 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, Scratch& scratch, PositionRa
           const double half_width = x * tx;
           const bool in_left = std::abs(y - half_b) <= half_width;
           const bool in_right = std::abs(y + half_b) <= half_width;
-          const bool in_stereo = stereo_both   ? in_left & in_right
+          const bool in_stereo = stereo_both     ? in_left & in_right
                                  : stereo_either ? in_left | in_right
                                  : stereo_left   ? in_left
                                                  : in_right;
@@ -267,7 +267,8 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, Scratch& scratch, PositionRa
     const int begin = static_cast<int>(out.scores.size());
     for (int t = 0; t < type_count_; ++t) {
       if (scratch.acc_u[base + t] > 0)
-        out.scores.push_back(TypeScore{t, scratch.acc_u[base + t], scratch.acc_n[base + t], runtime_[t]});
+        out.scores.push_back(
+            TypeScore{t, scratch.acc_u[base + t], scratch.acc_n[base + t], runtime_[t]});
       scratch.acc_u[base + t] = 0;
       scratch.acc_n[base + t] = 0;
     }

@@ -22,7 +22,7 @@ struct PoseType {
 };
 
 struct PredictedPose {
-  int type = 0;                          // index into PredictedPoses::types()
+  int type = 0;  // index into PredictedPoses::types()
   std::string instance_id;
   // The point the NBV rates and its frame B: the centre of the object's bounding box, turned as
   // the object (so lines in the object frame are lines in B). Not the object's own pose, whose
@@ -45,8 +45,8 @@ struct ObjectLineCount {
 };
 
 struct UpdateReport {
-  int deactivated = 0;  // over all poses
-  int active = 0;       // remaining over all poses
+  int deactivated = 0;                   // over all poses
+  int active = 0;                        // remaining over all poses
   std::vector<ObjectLineCount> objects;  // sorted by (type, instance id)
 };
 
@@ -59,8 +59,7 @@ class PredictedPoses {
   // lines is seen from everywhere (docs/scenario-format.md): un = 1 and updateSet never retires
   // it. Throws std::invalid_argument for an unknown type or a non-finite pose.
   // `object` is kept as the pose's caller id.
-  std::size_t addPose(int type, const std::string& instance_id, const Pose3& X_WB,
-                      int object = -1);
+  std::size_t addPose(int type, const std::string& instance_id, const Pose3& X_WB, int object = -1);
 
   const std::vector<PoseType>& types() const { return types_; }
   // Index of a type by name, or -1.
@@ -70,10 +69,10 @@ class PredictedPoses {
   // Sets the active flag of line `line` of pose `pose` (bounds-checked).
   void setActive(std::size_t pose, std::size_t line, bool active);
 
-  // updateSet(V) (Sec. VI-B; docs/original-system.md, NBV normal removal): for every pose of a type in `searched_types`
-  // (indices; empty = all types) inside the stereo frustum of pivot X_WP, deactivate each active
-  // line within update_angle_threshold of the reference direction (the ray from the pose to the
-  // pivot, or -x(V), per params.line_reference).
+  // updateSet(V) (Sec. VI-B; docs/original-system.md, NBV normal removal): for every pose of a type
+  // in `searched_types` (indices; empty = all types) inside the stereo frustum of pivot X_WP,
+  // deactivate each active line within update_angle_threshold of the reference direction (the ray
+  // from the pose to the pivot, or -x(V), per params.line_reference).
   UpdateReport updateSet(const Pose3& X_WP, const std::vector<int>& searched_types,
                          const NbvParameters& params);
 

@@ -14,7 +14,8 @@ constexpr Real kPiL = 3.141592653589793238462643383279502884L;
 
 RaisedCosineShape::RaisedCosineShape(double max) : max_(max) {
   if (!(max > 0.0 && std::isfinite(max)))
-    throw std::invalid_argument("raised cosine: max " + std::to_string(max) + " must be finite and > 0");
+    throw std::invalid_argument("raised cosine: max " + std::to_string(max) +
+                                " must be finite and > 0");
   const Real m = max;
   fit_ = FittedPolynomial::fit(
       [m](Real x2) {

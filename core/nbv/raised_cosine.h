@@ -1,7 +1,7 @@
 #pragma once
 // The rating shape of the paper's Sec. VI-C (footnote 6) in the form the original system uses
-// (docs/original-system.md, NBV utility): f(x, max) = 1/2 + 1/2 cos(pi x / max) for 0 <= x < max, else 0.
-// Monotonically decreasing, f(0, max) = 1 and f(max, max) = 0.
+// (docs/original-system.md, NBV utility): f(x, max) = 1/2 + 1/2 cos(pi x / max) for 0 <= x < max,
+// else 0. Monotonically decreasing, f(0, max) = 1 and f(max, max) = 0.
 
 #include <cmath>
 #include <optional>

@@ -11,10 +11,10 @@
 namespace asr::nbv {
 
 struct RandomProblemSpec {
-  int objects = 6;               // missing objects (one type each)
-  int poses = 2000;              // predicted poses over all objects
+  int objects = 6;   // missing objects (one type each)
+  int poses = 2000;  // predicted poses over all objects
   int min_lines = 8, max_lines = 18;
-  double room = 10.0;            // m, square room
+  double room = 10.0;  // m, square room
   int tables = 3;
   double cluster_spread = 0.25;  // m, half-width of a pose cluster
   double map_resolution = 0.05;  // m

@@ -12,7 +12,8 @@ double sideUtility(const Eigen::Vector3d& camera, const Eigen::Vector3d& axis,
   const Eigen::Vector3d ray = x_p - camera;
   const double norm = ray.norm();
   if (norm == 0) return 0.0;
-  return raisedCosine(clampedAcos(axis.dot(ray) / norm), 0.5 * std::min(frustum.fovx, frustum.fovy));
+  return raisedCosine(clampedAcos(axis.dot(ray) / norm),
+                      0.5 * std::min(frustum.fovx, frustum.fovy));
 }
 
 double proximityUtility(const Eigen::Vector3d& camera, const Eigen::Vector3d& axis,

@@ -1,7 +1,7 @@
 #pragma once
 // The utility measures of the paper's Sec. VI-C for one predicted pose in one view, in the exact
-// shape of the original system (docs/original-system.md, NBV utility). `camera` is the view's position p (the stereo
-// pivot), `axis` its unit view direction x(V), `x_p` the pose's position.
+// shape of the original system (docs/original-system.md, NBV utility). `camera` is the view's
+// position p (the stereo pivot), `axis` its unit view direction x(V), `x_p` the pose's position.
 
 #include <cstdint>
 #include <vector>

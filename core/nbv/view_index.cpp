@@ -86,8 +86,8 @@ ViewIndex::ViewIndex(const NbvParameters& params)
   // ray to a pose at distance >= band_lo is within asin(dz_max / band_lo) of the reference
   // point's ray: a pose whose every line is further than threshold + that angle from the
   // reference ray has un = 0 in every orientation of the position.
-  lines_prefilter_ = params_.line_reference == LineReference::Ray &&
-                     params_.use_orientation_utility;
+  lines_prefilter_ =
+      params_.line_reference == LineReference::Ray && params_.use_orientation_utility;
   for (double lo : band_lo_) {
     const double slack = dz_max_ < lo ? std::asin(dz_max_ / lo) : kPi;
     const double limit = params_.normal_angle_threshold + slack + 1e-9;
@@ -104,12 +104,10 @@ bool ViewIndex::compatibleWith(const NbvParameters& p) const {
          a.ptu.pan_min == p.ptu.pan_min && a.ptu.pan_max == p.ptu.pan_max &&
          a.ptu.tilt_min == p.ptu.tilt_min && a.ptu.tilt_max == p.ptu.tilt_max &&
          a.mount.ptu_position_R == p.mount.ptu_position_R &&
-         a.mount.pivot_offset_T == p.mount.pivot_offset_T &&
-         a.sphere_samples == p.sphere_samples &&
+         a.mount.pivot_offset_T == p.mount.pivot_offset_T && a.sphere_samples == p.sphere_samples &&
          a.normal_angle_threshold == p.normal_angle_threshold &&
          a.line_reference == p.line_reference && a.use_side_utility == p.use_side_utility &&
-         a.use_orientation_utility == p.use_orientation_utility &&
-         a.aggregation == p.aggregation;
+         a.use_orientation_utility == p.use_orientation_utility && a.aggregation == p.aggregation;
 }
 
 // Cube map lists, one per (direction cell, distance band). Counting the poses of a view (the
@@ -134,7 +132,9 @@ ViewIndex::BandRegions ViewIndex::bandRegions() const {
   const double ty = tan_half_fovy_;
   for (int b = 0; b < bands; ++b) {
     const double top = b + 1 < bands ? band_lo_[b + 1] : reach_;
-    if (narrowed) r.tx[b] = tan_half_fovx_ - 0.5 * params_.mount.stereo_baseline / std::min(fr.fcp, top + dz_max_);
+    if (narrowed)
+      r.tx[b] =
+          tan_half_fovx_ - 0.5 * params_.mount.stereo_baseline / std::min(fr.fcp, top + dz_max_);
     r.cone[b] = r.need_frustum ? std::atan(std::sqrt(std::max(r.tx[b], 0.0) * r.tx[b] + ty * ty))
                                : 0.5 * std::min(fr.fovx, fr.fovy);
     r.margin[b] = offset < band_lo_[b] ? std::asin(offset / band_lo_[b]) : kPi;
@@ -157,8 +157,8 @@ ViewIndex::CellBounds ViewIndex::cellBounds(const BandRegions& regions) const {
   c.plane_limit.resize(c.cos_limit.size());
   for (int iu = 0; iu < G; ++iu)
     for (int iv = 0; iv < G; ++iv) {
-      const double radius = facePatch(-1 + 2.0 * iu / G, -1 + 2.0 * (iu + 1) / G,
-                                      -1 + 2.0 * iv / G, -1 + 2.0 * (iv + 1) / G)
+      const double radius = facePatch(-1 + 2.0 * iu / G, -1 + 2.0 * (iu + 1) / G, -1 + 2.0 * iv / G,
+                                      -1 + 2.0 * (iv + 1) / G)
                                 .radius;
       // Compared with one dot product per (cell, orientation); the extra 1e-7 rad keeps the
       // lists a superset of the exact bound (and covers the rounding of the symmetry).
@@ -212,7 +212,9 @@ void ViewIndex::buildLists() {
   const BandRegions regions = bandRegions();
   const CellBounds bounds = cellBounds(regions);
   const std::vector<std::vector<int>> candidates_of = blockCandidates(bounds.widest_angle);
-  const auto cellCentre = [](int i) { return 0.5 * ((-1 + 2.0 * i / G) + (-1 + 2.0 * (i + 1) / G)); };
+  const auto cellCentre = [](int i) {
+    return 0.5 * ((-1 + 2.0 * i / G) + (-1 + 2.0 * (i + 1) / G));
+  };
   start_.assign(static_cast<std::size_t>(6 * G * G) * bands + 1, 0);
   items_.clear();
   items_.reserve(static_cast<std::size_t>(6 * G * G) * bands * 8);
@@ -243,8 +245,7 @@ void ViewIndex::buildLists() {
         }
         for (int b = 0; b < bands; ++b) {
           items_.insert(items_.end(), band_lists[b].begin(), band_lists[b].end());
-          start_[static_cast<std::size_t>(cell) * bands + b + 1] =
-              static_cast<int>(items_.size());
+          start_[static_cast<std::size_t>(cell) * bands + b + 1] = static_cast<int>(items_.size());
         }
       }
 }

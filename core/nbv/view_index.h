@@ -114,7 +114,7 @@ class ViewIndex {
   RaisedCosineShape depth_shape_;
   double tan_half_fovx_ = 0, tan_half_fovy_ = 0;
   double z_ref_ = 0, dz_max_ = 0, reach_ = 0, d0_ = 0;
-  double camera_offset_ = 0;  // camera centres from the reference point: dz_max + b / 2
+  double camera_offset_ = 0;     // camera centres from the reference point: dz_max + b / 2
   std::vector<double> band_lo_;  // lower distance of each band
   bool counts_needed_ = false;
   bool lines_prefilter_ = false;

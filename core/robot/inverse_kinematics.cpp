@@ -48,8 +48,8 @@ std::optional<RobotConfiguration> configurationForView(const CameraMount& mount,
   c.tilt = clamped_tilt;
   c.pan = std::clamp(angleDifference(azimuth, current_heading), ptu.pan_min, ptu.pan_max);
   c.heading = wrapToPi(azimuth - c.pan);
-  const Eigen::Vector3d ptu_W = Eigen::AngleAxisd(c.heading, Eigen::Vector3d::UnitZ()) *
-                                mount.ptu_position_R;
+  const Eigen::Vector3d ptu_W =
+      Eigen::AngleAxisd(c.heading, Eigen::Vector3d::UnitZ()) * mount.ptu_position_R;
   const Eigen::Vector3d offset_W =
       Eigen::AngleAxisd(azimuth, Eigen::Vector3d::UnitZ()) * pivotInPanFrame(mount, c.tilt);
   const Eigen::Vector3d base = X_WP.translation() - ptu_W - offset_W;

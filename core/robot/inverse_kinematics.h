@@ -1,10 +1,11 @@
 #pragma once
 // View -> robot configuration for the mount chain of core/robot/kinematics.h (paper Sec. V:
 // C = (x, y, heading, pan, tilt)). Exact and closed-form, unlike the original's numeric pan
-// search (docs/original-system.md, Inverse kinematics): the camera pivot position and view direction are kept, tilt is the
-// view's latitude, heading + pan its azimuth; pan is chosen as close as the PTU allows to the
-// azimuth relative to the current heading (so the base turns as little as possible), and the
-// base position follows from the mount geometry. Roll cannot be realised and is rejected.
+// search (docs/original-system.md, Inverse kinematics): the camera pivot position and view
+// direction are kept, tilt is the view's latitude, heading + pan its azimuth; pan is chosen as
+// close as the PTU allows to the azimuth relative to the current heading (so the base turns as
+// little as possible), and the base position follows from the mount geometry. Roll cannot be
+// realised and is rejected.
 
 #include <optional>
 

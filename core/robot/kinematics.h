@@ -16,9 +16,9 @@ struct RobotConfiguration {
 };
 
 struct CameraPoses {
-  Pose3 X_WP;  // pivot: the midpoint of the stereo pair, the "view" pose of the NBV code
-  Pose3 X_WL;  // left camera
-  Pose3 X_WRc; // right camera
+  Pose3 X_WP;   // pivot: the midpoint of the stereo pair, the "view" pose of the NBV code
+  Pose3 X_WL;   // left camera
+  Pose3 X_WRc;  // right camera
 };
 
 Pose3 basePose(const RobotConfiguration& c);  // X_WR

@@ -14,8 +14,8 @@
 namespace asr {
 
 struct PanTiltUnit {
-  double pan_min = -20.0 * M_PI / 180, pan_max = 20.0 * M_PI / 180;    // rad
-  double tilt_min = -45.0 * M_PI / 180, tilt_max = 25.0 * M_PI / 180;  // rad
+  double pan_min = -20.0 * M_PI / 180, pan_max = 20.0 * M_PI / 180;      // rad
+  double tilt_min = -45.0 * M_PI / 180, tilt_max = 25.0 * M_PI / 180;    // rad
   double pan_speed = 50.0 * M_PI / 180, tilt_speed = 50.0 * M_PI / 180;  // rad/s
 };
 
@@ -29,15 +29,15 @@ struct CameraMount {
 
 // The mobile base, its pan-tilt unit and its cameras.
 struct Robot {
-  double radius = 0.35;                 // footprint radius, m
-  double wheel_base = 0.5;              // distance between the drive wheels, m
-  double max_linear_speed = 0.5;        // m/s
-  double max_angular_speed = 1.0;       // rad/s
-  double max_linear_accel = 0.5;        // m/s^2
-  double max_angular_accel = 1.5;       // rad/s^2
+  double radius = 0.35;            // footprint radius, m
+  double wheel_base = 0.5;         // distance between the drive wheels, m
+  double max_linear_speed = 0.5;   // m/s
+  double max_angular_speed = 1.0;  // rad/s
+  double max_linear_accel = 0.5;   // m/s^2
+  double max_angular_accel = 1.5;  // rad/s^2
   PanTiltUnit ptu;
   CameraMount mount;
-  FrustumParams frustum;                // per camera; paper: 30 x 20 deg, 0.4 .. 1.5 m
+  FrustumParams frustum;  // per camera; paper: 30 x 20 deg, 0.4 .. 1.5 m
 };
 
 // Where a constellation puts the robot at the start of a run.

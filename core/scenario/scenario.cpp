@@ -20,8 +20,7 @@ ParameterErrors RenderParams::validate() const {
   c.positiveCount("height", height);
   c.positiveCount("camera_width", camera_width);
   if (overview_eye && !overview_eye->allFinite()) c.fail("overview_eye", "must be finite");
-  if (overview_target && !overview_target->allFinite())
-    c.fail("overview_target", "must be finite");
+  if (overview_target && !overview_target->allFinite()) c.fail("overview_target", "must be finite");
   if (overview_eye && overview_target && *overview_eye == *overview_target)
     c.fail("overview_target", "must differ from overview_eye");
   c.degreesInRange("overview_fovy", overview_fovy, 0, 180, true, true);

@@ -1,7 +1,8 @@
 #pragma once
 // The scenario: everything a run needs, as plain data (metres, radians, seconds inside).
 // Filled by sim/io/scenario_loader from YAML (where angles are degrees); documented field by
-// field in docs/scenario-format.md. Immutable once loaded (model/state split, docs/architecture.md).
+// field in docs/scenario-format.md. Immutable once loaded (model/state split,
+// docs/architecture.md).
 
 #include <Eigen/Core>
 #include <map>
@@ -50,9 +51,9 @@ struct Furniture {
 
 struct World {
   Eigen::Vector3d room_size = Eigen::Vector3d(10, 10, 2.5);  // room spans [0, x] x [0, y] x [0, z]
-  bool boundary_walls = true;        // walls along the room's four sides
+  bool boundary_walls = true;                                // walls along the room's four sides
   double wall_thickness = 0.1;
-  std::vector<WallSegment> walls;    // extra walls inside the room
+  std::vector<WallSegment> walls;  // extra walls inside the room
   std::vector<Furniture> furniture;
 };
 
@@ -60,11 +61,11 @@ struct World {
 
 struct ObjectType {
   std::string name;
-  std::string mesh_path;                         // absolute path; empty: a box of `size`
+  std::string mesh_path;  // absolute path; empty: a box of `size`
   Rgba color;
   Eigen::Vector3d size = Eigen::Vector3d::Constant(0.1);  // bounding box in the object frame, m
-  std::vector<Eigen::Vector3d> lines_of_sight;   // unit vectors in the object frame (Sec. VI-B)
-  double detection_runtime_s = 3.0;              // recogniser runtime per search of this type
+  std::vector<Eigen::Vector3d> lines_of_sight;  // unit vectors in the object frame (Sec. VI-B)
+  double detection_runtime_s = 3.0;             // recogniser runtime per search of this type
 };
 
 // ---- constellations -------------------------------------------------------------------------
@@ -98,11 +99,11 @@ const char* toString(OverviewFraming framing);  // "step" | "room"
 OverviewFraming parseOverviewFraming(const std::string& name);
 
 struct RenderParams {
-  int width = 1280, height = 720;                  // pixels
-  std::optional<Eigen::Vector3d> overview_eye;     // world, m; default: derived from the room
+  int width = 1280, height = 720;               // pixels
+  std::optional<Eigen::Vector3d> overview_eye;  // world, m; default: derived from the room
   std::optional<Eigen::Vector3d> overview_target;
-  double overview_fovy = 50.0 * M_PI / 180;        // rad
-  int camera_width = 640;                          // pixels, step camera images (height: fov)
+  double overview_fovy = 50.0 * M_PI / 180;  // rad
+  int camera_width = 640;                    // pixels, step camera images (height: fov)
   OverviewFraming overview_framing = OverviewFraming::Step;  // of the step overviews
 
   // Every bad field under its key in the `render:` section; empty when valid.
@@ -124,11 +125,11 @@ struct SourceLocation {
 };
 
 struct Scenario {
-  std::string name;        // from the file (`name:`) or the file's stem
-  std::string source_path; // the YAML file it was read from
+  std::string name;         // from the file (`name:`) or the file's stem
+  std::string source_path;  // the YAML file it was read from
   World world;
   std::vector<ObjectType> object_types;
-  Robot robot;             // the hardware: base, pan-tilt unit, camera mount and cameras
+  Robot robot;  // the hardware: base, pan-tilt unit, camera mount and cameras
   std::vector<SceneDemonstration> scenes;
   std::vector<Constellation> constellations;
   Parameters parameters;

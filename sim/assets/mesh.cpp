@@ -30,9 +30,9 @@ TriangleMesh makeBoxMesh(const Eigen::Vector3f& size) {
       normal[axis] = side;
       // (u, v, axis) is a right-handed cyclic order, so walking u then v is counter-clockwise
       // seen from +axis; on the -axis face the same walk is reversed.
-      const std::array<Eigen::Vector2f, 4> corners = {
-          Eigen::Vector2f(-1, -1), Eigen::Vector2f(1, -1), Eigen::Vector2f(1, 1),
-          Eigen::Vector2f(-1, 1)};
+      const std::array<Eigen::Vector2f, 4> corners = {Eigen::Vector2f(-1, -1),
+                                                      Eigen::Vector2f(1, -1), Eigen::Vector2f(1, 1),
+                                                      Eigen::Vector2f(-1, 1)};
       const auto first = static_cast<std::uint32_t>(mesh.positions.size());
       for (int i = 0; i < 4; ++i) {
         const Eigen::Vector2f& c = corners[side > 0 ? i : 3 - i];

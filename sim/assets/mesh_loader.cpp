@@ -1,9 +1,9 @@
 #include "sim/assets/mesh_loader.h"
 
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -32,9 +32,7 @@ bool isCollada(const std::string& path) {
 // Y up -> Z up, (x, y, z) -> (x, -z, y): a proper rotation (+90 deg about x).
 Eigen::Matrix3d yUpToZUp() {
   Eigen::Matrix3d R;
-  R << 1, 0, 0,
-       0, 0, -1,
-       0, 1, 0;
+  R << 1, 0, 0, 0, 0, -1, 0, 1, 0;
   return R;
 }
 
@@ -46,8 +44,8 @@ Eigen::Affine3d fileToObject(const std::string& path, const MeshUnits& units) {
     T.linear() = yUpToZUp();
     return T;
   }
-  T.linear() = (units.up == UpAxis::Y ? yUpToZUp() : Eigen::Matrix3d::Identity()) *
-               units.metres_per_unit;
+  T.linear() =
+      (units.up == UpAxis::Y ? yUpToZUp() : Eigen::Matrix3d::Identity()) * units.metres_per_unit;
   return T;
 }
 

@@ -16,7 +16,8 @@ Pose3 perturbPose(const Pose3& X_WO, double position_sigma_m, double orientation
     std::normal_distribution<double> n(0.0, orientation_sigma_rad);
     const double rx = n(rng), ry = n(rng), rz = n(rng);
     const Eigen::Vector3d r(rx, ry, rz);
-    if (r.norm() > 0) out.linear() = X_WO.linear() * Eigen::AngleAxisd(r.norm(), r.normalized()).toRotationMatrix();
+    if (r.norm() > 0)
+      out.linear() = X_WO.linear() * Eigen::AngleAxisd(r.norm(), r.normalized()).toRotationMatrix();
   }
   return out;
 }

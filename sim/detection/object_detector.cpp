@@ -61,21 +61,25 @@ DetectableObject describe(const PlacedObject& placed, const ObjectType& type, Me
 
 const char* toString(Visibility v) {
   switch (v) {
-    case Visibility::Visible: return "visible";
-    case Visibility::OutsideFrustum: return "outside the frustum";
-    case Visibility::TooNear: return "nearer than ncp";
-    case Visibility::TooFar: return "farther than fcp";
-    case Visibility::Unfavourable: return "seen from an unfavourable side";
-    case Visibility::Occluded: return "occluded";
+    case Visibility::Visible:
+      return "visible";
+    case Visibility::OutsideFrustum:
+      return "outside the frustum";
+    case Visibility::TooNear:
+      return "nearer than ncp";
+    case Visibility::TooFar:
+      return "farther than fcp";
+    case Visibility::Unfavourable:
+      return "seen from an unfavourable side";
+    case Visibility::Occluded:
+      return "occluded";
   }
   return "?";
 }
 
 ObjectDetector::ObjectDetector(const Scenario& scenario, const Constellation& constellation,
                                const CollisionWorld& world, MeshLibrary& meshes)
-    : world_(world),
-      frustum_(scenario.robot.frustum),
-      params_(scenario.simulation.detection) {
+    : world_(world), frustum_(scenario.robot.frustum), params_(scenario.simulation.detection) {
   validate(frustum_);
   if (params_.occlusion_points < 1)
     throw std::invalid_argument("detection: occlusion_points must be >= 1");
@@ -115,9 +119,11 @@ Visibility ObjectDetector::visibilityFrom(const Pose3& X_WC, const DetectableObj
   if (!o.type->lines_of_sight.empty()) {
     const Eigen::Vector3d to_camera = (camera_W - X_WO * o.centre_O).normalized();
     const double min_cos = std::cos(params_.favourable_angle_rad);
-    const bool favourable = std::any_of(
-        o.type->lines_of_sight.begin(), o.type->lines_of_sight.end(),
-        [&](const Eigen::Vector3d& l_O) { return (X_WO.linear() * l_O).dot(to_camera) >= min_cos; });
+    const bool favourable =
+        std::any_of(o.type->lines_of_sight.begin(), o.type->lines_of_sight.end(),
+                    [&](const Eigen::Vector3d& l_O) {
+                      return (X_WO.linear() * l_O).dot(to_camera) >= min_cos;
+                    });
     if (!favourable) return Visibility::Unfavourable;
   }
 
@@ -140,9 +146,9 @@ Visibility ObjectDetector::visibility(const CameraPoses& cameras, const Detectab
     }
     case StereoMode::Either: {
       const Visibility l = visibilityFrom(cameras.X_WL, o);
-      return l == Visibility::Visible ? l
+      return l == Visibility::Visible                                  ? l
              : visibilityFrom(cameras.X_WRc, o) == Visibility::Visible ? Visibility::Visible
-                                                                        : l;
+                                                                       : l;
     }
     case StereoMode::Left:
       return visibilityFrom(cameras.X_WL, o);

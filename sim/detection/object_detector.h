@@ -1,6 +1,7 @@
 #pragma once
 // The simulated object detector's visibility rule (docs/simulator.md, "Detection";
-// docs/original-system.md, Simulated detection, with its inconsistencies resolved). One camera sees an object when
+// docs/original-system.md, Simulated detection, with its inconsistencies resolved). One camera sees
+// an object when
 //  1. all 8 corners of the object's bounding box are inside that camera's frustum (which
 //     includes ncp <= depth <= fcp),
 //  2. it is seen from a favourable side: the angle between the line of sight from the object's
@@ -34,8 +35,8 @@ const char* toString(Visibility v);
 struct DetectableObject {
   const PlacedObject* placed = nullptr;
   const ObjectType* type = nullptr;
-  std::string owner;                    // "type/id", the collision world's name of the body
-  int body = -1;                        // its CollisionWorld::objectIndex
+  std::string owner;  // "type/id", the collision world's name of the body
+  int body = -1;      // its CollisionWorld::objectIndex
   std::array<Eigen::Vector3d, 8> corners_O;
   Eigen::Vector3d centre_O = Eigen::Vector3d::Zero();  // of the bounding box
   std::vector<Eigen::Vector3d> samples_O;              // occlusion test points

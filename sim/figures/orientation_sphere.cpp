@@ -14,16 +14,17 @@
 namespace asr::sim {
 namespace {
 
-constexpr double kSphereRadius = 0.45;   // m
-constexpr double kSampleSize = 0.05;     // m, cube per orientation with utility
-constexpr double kUselessSize = 0.025;   // m, cube per orientation without
-constexpr double kPredictionSize = 0.04; // m, cube per predicted pose
-constexpr double kViewDistance = 1.4;    // m, camera to pivot
+constexpr double kSphereRadius = 0.45;    // m
+constexpr double kSampleSize = 0.05;      // m, cube per orientation with utility
+constexpr double kUselessSize = 0.025;    // m, cube per orientation without
+constexpr double kPredictionSize = 0.04;  // m, cube per predicted pose
+constexpr double kViewDistance = 1.4;     // m, camera to pivot
 const Rgba kNoUtility{0.72f, 0.74f, 0.8f, 1.0f};
 
 // Pale yellow (low reward) over orange to dark red (the best).
 Rgba rewardColor(double t) {
-  const Rgba lo{1.0f, 0.93f, 0.45f, 1.0f}, mid{0.98f, 0.5f, 0.05f, 1.0f}, hi{0.55f, 0.0f, 0.05f, 1.0f};
+  const Rgba lo{1.0f, 0.93f, 0.45f, 1.0f}, mid{0.98f, 0.5f, 0.05f, 1.0f},
+      hi{0.55f, 0.0f, 0.05f, 1.0f};
   const auto mix = [](const Rgba& a, const Rgba& b, float u) {
     return Rgba{a.r + u * (b.r - a.r), a.g + u * (b.g - a.g), a.b + u * (b.b - a.b), 1.0f};
   };
@@ -83,8 +84,8 @@ Image renderOrientationSphere(Renderer& r, SceneMeshes& m, const StepScene& scen
   // Look at the pivot from the overview camera's side and a little above it.
   Eigen::Vector3d dir = (base.eye_W - base.target_W).normalized();
   const double aspect = static_cast<double>(width) / height;
-  r.beginFrame(RenderCamera::lookAt(centre + kViewDistance * dir, centre - 0.25 * dir,
-                                    base.fovy, aspect, 0.05, 4 * s.world.room_size.norm()),
+  r.beginFrame(RenderCamera::lookAt(centre + kViewDistance * dir, centre - 0.25 * dir, base.fovy,
+                                    aspect, 0.05, 4 * s.world.room_size.norm()),
                style::kBackground, width, height);
   drawWorld(r, m, s, scene.constellation);
   drawRobot(r, m, s, first.best.configuration, std::nullopt);
@@ -109,8 +110,8 @@ Image renderOrientationSphere(Renderer& r, SceneMeshes& m, const StepScene& scen
   }
   if (!samples.empty()) r.drawMeshInstances(m.unitBox(), samples);
 
-  Vertices sphere = greatCircle(centre, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
-                                kSphereRadius);
+  Vertices sphere =
+      greatCircle(centre, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), kSphereRadius);
   const Eigen::Vector3d meridian_axes[] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()};
   for (const Eigen::Vector3d& u : meridian_axes) {
     const Vertices meridian = greatCircle(centre, u, Eigen::Vector3d::UnitZ(), kSphereRadius);

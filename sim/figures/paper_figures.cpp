@@ -114,7 +114,8 @@ StepRecord resultRecord(const RecordedRun& run) {
 }
 
 std::string stepTitle(const StepRecord& step) {
-  return textf("step %d, searching %s", step.step, joined(typeNames(*step.catalogue, step.searched_types)).c_str());
+  return textf("step %d, searching %s", step.step,
+               joined(typeNames(*step.catalogue, step.searched_types)).c_str());
 }
 
 std::string scenesSummary(const RecordedRun& run) {
@@ -127,12 +128,13 @@ std::string scenesSummary(const RecordedRun& run) {
 }
 
 std::string runSummary(const RecordedRun& run) {
-  return textf("%s constellation %d, %s: %s after %zu views, %zu objects found, %.0f s "
-               "simulated; %s",
-               run.scenario->name.c_str(), run.constellation->number,
-               run.strategy == Strategy::Asr ? "ASR" : "uninformed search",
-               outcomeName(run.report.outcome), run.report.views.size(), run.report.found.size(),
-               run.report.sim_time_s, scenesSummary(run).c_str());
+  return textf(
+      "%s constellation %d, %s: %s after %zu views, %zu objects found, %.0f s "
+      "simulated; %s",
+      run.scenario->name.c_str(), run.constellation->number,
+      run.strategy == Strategy::Asr ? "ASR" : "uninformed search", outcomeName(run.report.outcome),
+      run.report.views.size(), run.report.found.size(), run.report.sim_time_s,
+      scenesSummary(run).c_str());
 }
 
 Image legendPanel(const Context& ctx, const std::vector<TextLine>& lines) {
@@ -190,7 +192,7 @@ Figure fig4(Context& ctx) {
   Figure fig{"fig4", {}, {}};
   fig.image = composeFigure(
       {{top.render(f.renderer, f.meshes, scene, step, ctx.width, ctx.height, std::nullopt,
-                  Antialiasing::Msaa),
+                   Antialiasing::Msaa),
         textf("position samples, %zu iterations", step.nbv->steps.size())},
        {renderOrientationSphere(f.renderer, f.meshes, scene, step, rated, base, ctx.width,
                                 ctx.height),
@@ -203,23 +205,26 @@ Figure fig4(Context& ctx) {
   fig.caption =
       "Fig. 4 analogue: the first NBV estimation in scenario C2 (constellation 3, seed " +
       std::to_string(ctx.seed) + ").\n" +
-      textf("1: top view of the floor map with the robot position samples of all %zu "
-            "iterations of Algorithm 1, one colour per iteration (large outlined dots: each "
-            "iteration's best position and view direction); robot before in red, at the NBV in "
-            "blue; predicted poses as dots.\n",
-            step.nbv->steps.size()) +
-      textf("2: the camera orientation set at the best robot position of the first iteration: "
-            "%zu reachable orientations of the %d-point golden-angle spiral on a sphere around "
-            "the camera pivot, coloured by the reward of that view (pale yellow low, dark red "
-            "the best; grey: no utility, %zu of them), the chosen orientation as a blue arrow; "
-            "predicted poses as small cubes in their object's colour.\n",
-            rated.size(), params.sphere_samples, rated.size() - useful) +
-      textf("3: the NBV in detail: current view pair in red, the NBV's in blue (translucent "
-            "frustums), predicted poses as half-size models, in their colour inside the NBV "
-            "(%d of %zu) and grey outside, active lines of sight in yellow. Searched: %s; "
-            "utility %.3f, reward %.3f.\n",
-            inside, step.predictions->size(), joined(typeNames(*step.catalogue, step.searched_types)).c_str(), v.utility,
-            v.reward) +
+      textf(
+          "1: top view of the floor map with the robot position samples of all %zu "
+          "iterations of Algorithm 1, one colour per iteration (large outlined dots: each "
+          "iteration's best position and view direction); robot before in red, at the NBV in "
+          "blue; predicted poses as dots.\n",
+          step.nbv->steps.size()) +
+      textf(
+          "2: the camera orientation set at the best robot position of the first iteration: "
+          "%zu reachable orientations of the %d-point golden-angle spiral on a sphere around "
+          "the camera pivot, coloured by the reward of that view (pale yellow low, dark red "
+          "the best; grey: no utility, %zu of them), the chosen orientation as a blue arrow; "
+          "predicted poses as small cubes in their object's colour.\n",
+          rated.size(), params.sphere_samples, rated.size() - useful) +
+      textf(
+          "3: the NBV in detail: current view pair in red, the NBV's in blue (translucent "
+          "frustums), predicted poses as half-size models, in their colour inside the NBV "
+          "(%d of %zu) and grey outside, active lines of sight in yellow. Searched: %s; "
+          "utility %.3f, reward %.3f.\n",
+          inside, step.predictions->size(),
+          joined(typeNames(*step.catalogue, step.searched_types)).c_str(), v.utility, v.reward) +
       "Run: " + runSummary(run) + ".\n";
   return fig;
 }
@@ -269,29 +274,30 @@ Figure fig5(Context& ctx) {
     upto.nbv = std::move(first_iterations);
     std::optional<Eigen::AlignedBox2d> region;  // iteration 0 covers the whole map
     if (k > 0) region = zoomRegion(it);
-    panels.push_back({top.render(f.renderer, f.meshes, scene, upto, ctx.width, ctx.height, region,
-                               Antialiasing::Msaa),
-                      textf("iteration %zu, r = %.3f m, %zu positions", k, it.hex_radius,
-                            it.positions.size())});
-    lines += textf("%zu: iteration %zu, hexagon radius %.3f m, %zu positions, %zu views rated, "
-                   "best at (%.2f, %.2f) m, view azimuth %.0f deg, reward %.3f.\n",
-                   k + 1, k, it.hex_radius, it.positions.size(), it.candidates_rated,
-                   it.best.configuration.x, it.best.configuration.y,
-                   radToDeg(std::atan2(viewDirection(it.best.X_WP).y(),
-                                        viewDirection(it.best.X_WP).x())),
-                   it.best.reward);
+    panels.push_back(
+        {top.render(f.renderer, f.meshes, scene, upto, ctx.width, ctx.height, region,
+                    Antialiasing::Msaa),
+         textf("iteration %zu, r = %.3f m, %zu positions", k, it.hex_radius, it.positions.size())});
+    lines += textf(
+        "%zu: iteration %zu, hexagon radius %.3f m, %zu positions, %zu views rated, "
+        "best at (%.2f, %.2f) m, view azimuth %.0f deg, reward %.3f.\n",
+        k + 1, k, it.hex_radius, it.positions.size(), it.candidates_rated, it.best.configuration.x,
+        it.best.configuration.y,
+        radToDeg(std::atan2(viewDirection(it.best.X_WP).y(), viewDirection(it.best.X_WP).x())),
+        it.best.reward);
   }
   std::vector<TextLine> legend = topViewLegend(step);
   legend.insert(legend.begin(), TextLine("Legend"));
   panels.push_back({legendPanel(ctx, legend), "", false});
   Figure fig{"fig5", composeFigure(panels, 3), {}};
   fig.caption =
-      textf("Fig. 5 analogue: the iteration steps of Algorithm 1 for NBV step %d in C2 "
-            "(constellation 3; the first step whose estimation ran the most iterations, %zu), "
-            "each a top view of that iteration's hexagon grid (its positions as dots), zoomed "
-            "from iteration 1 on; large outlined dots with arrows are the best position and "
-            "view direction of this and every earlier iteration, each in its colour;",
-            step.step, iterations.size()) +
+      textf(
+          "Fig. 5 analogue: the iteration steps of Algorithm 1 for NBV step %d in C2 "
+          "(constellation 3; the first step whose estimation ran the most iterations, %zu), "
+          "each a top view of that iteration's hexagon grid (its positions as dots), zoomed "
+          "from iteration 1 on; large outlined dots with arrows are the best position and "
+          "view direction of this and every earlier iteration, each in its colour;",
+          step.step, iterations.size()) +
       " robot before as red circle, where it arrived as blue; free "
       "space light, obstacles dark, cells too close to an obstacle for the base beige. The grid "
       "halves its spacing and its extent every step, centred on the best view so far.\n" +
@@ -308,22 +314,24 @@ Figure stepsFigure(Context& ctx, const std::string& name, int constellation,
   for (std::size_t i : picks) {
     const StepRecord& step = run.steps[i];
     panels.push_back({stepOverview(ctx, constellation, step), stepTitle(step)});
-    lines += textf("%zu: step %d of %zu (%s, %.0f s simulated): current view pair red, NBV blue; "
-                   "searched %s; detected there: %zu object(s).\n",
-                   panels.size(), step.step, run.steps.size(), step.state.c_str(),
-                   step.sim_time_s, joined(typeNames(*step.catalogue, step.searched_types)).c_str(), step.detected.size());
+    lines += textf(
+        "%zu: step %d of %zu (%s, %.0f s simulated): current view pair red, NBV blue; "
+        "searched %s; detected there: %zu object(s).\n",
+        panels.size(), step.step, run.steps.size(), step.state.c_str(), step.sim_time_s,
+        joined(typeNames(*step.catalogue, step.searched_types)).c_str(), step.detected.size());
   }
   panels.push_back({stepOverview(ctx, constellation, resultRecord(run)), "result"});
-  lines += textf("%zu: the scene recognition result after the search: objects found in cyan "
-                 "boxes, each scene's best instance as relation lines (green: every object "
-                 "matched, redder the more are missing).\n",
-                 panels.size());
+  lines += textf(
+      "%zu: the scene recognition result after the search: objects found in cyan "
+      "boxes, each scene's best instance as relation lines (green: every object "
+      "matched, redder the more are missing).\n",
+      panels.size());
   std::vector<TextLine> legend = overviewLegend();
   legend.insert(legend.begin(), TextLine("Legend"));
   panels.push_back({legendPanel(ctx, legend), "", false});
   Figure fig{name, composeFigure(panels, 3), {}};
-  fig.caption = intro + lines + "The last panel is the legend.\n" + "Run: " + runSummary(run) +
-                ".\n";
+  fig.caption =
+      intro + lines + "The last panel is the legend.\n" + "Run: " + runSummary(run) + ".\n";
   return fig;
 }
 
@@ -362,9 +370,8 @@ constexpr Rgba kUsViews{0.45f, 0.2f, 0.7f, 1.0f};
 
 Image viewsPanel(Context& ctx, const RecordedRun& run, const Rgba& color) {
   ScenarioFigures& f = ctx.of(run.constellation->number);
-  return renderViewsOverview(f.renderer, f.meshes, f.scene(*run.constellation),
-                             viewsOf(run, color), defaultOverviewView(f.scenario), ctx.width,
-                             ctx.height);
+  return renderViewsOverview(f.renderer, f.meshes, f.scene(*run.constellation), viewsOf(run, color),
+                             defaultOverviewView(f.scenario), ctx.width, ctx.height);
 }
 
 int basePositions(const RecordedRun& run) {
@@ -392,9 +399,11 @@ Figure fig8(Context& ctx) {
       "amber arrow from the camera along its view direction with the left camera's frustum, on a "
       "thin pillar over its base position (a dot on the floor), the "
       "scene's best instance as relation lines (green when complete).\n"
-      "1 (top): constellation 1, S1 as demonstrated on table_1. " + runSummary(a) + ".\n" +
+      "1 (top): constellation 1, S1 as demonstrated on table_1. " +
+      runSummary(a) + ".\n" +
       "2 (bottom): constellation 2, the same objects moved to table_2 with their relative poses "
-      "kept; the same scene models. " + runSummary(b) + ".\n";
+      "kept; the same scene models. " +
+      runSummary(b) + ".\n";
   return fig;
 }
 
@@ -407,28 +416,31 @@ Figure fig9(Context& ctx) {
   const Constellation* original = ctx.c2->scenario.findConstellation(3);
   const StepRecord& last = shifted.steps.back();
   const StepRecord& first = rotated.steps.front();
-  Figure fig{"fig9",
-             composeFigure(
-                 {{stepOverview(ctx, 4, last, original),
-                   textf("constellation 4 (shifted), step %d", last.step)},
-                  {stepOverview(ctx, 5, first, original),
-                   textf("constellation 5 (rotated), step %d", first.step)},
-                  {viewsPanel(ctx, us1, kUsViews),
-                   textf("US in C1: %zu views", us1.report.views.size())},
-                  {viewsPanel(ctx, us3, kUsViews),
-                   textf("US in C2: %zu views", us3.report.views.size())}},
-                 2),
-             {}};
+  Figure fig{
+      "fig9",
+      composeFigure(
+          {{stepOverview(ctx, 4, last, original),
+            textf("constellation 4 (shifted), step %d", last.step)},
+           {stepOverview(ctx, 5, first, original),
+            textf("constellation 5 (rotated), step %d", first.step)},
+           {viewsPanel(ctx, us1, kUsViews), textf("US in C1: %zu views", us1.report.views.size())},
+           {viewsPanel(ctx, us3, kUsViews), textf("US in C2: %zu views", us3.report.views.size())}},
+          2),
+      {}};
   fig.caption =
       "Fig. 9 analogue: ASR on constellations derived from C2's constellation 3 (whose objects "
       "are drawn as translucent blue ghosts), and the views of the uninformed search (US).\n" +
       textf("1: constellation 4 (objects shifted by 30 cm), the last NBV step (%s). ",
-            stepTitle(last).c_str()) + runSummary(shifted) + ".\n" +
+            stepTitle(last).c_str()) +
+      runSummary(shifted) + ".\n" +
       textf("2: constellation 5 (the two boxes rotated by 10 deg), the first NBV step (%s). ",
-            stepTitle(first).c_str()) + runSummary(rotated) + ".\n" +
-      textf("3: every view of US in C1 (constellation 1) as a purple arrow from the camera; "
-            "views from one base position form a cluster (%d positions). ",
-            basePositions(us1)) + runSummary(us1) + ".\n" +
+            stepTitle(first).c_str()) +
+      runSummary(rotated) + ".\n" +
+      textf(
+          "3: every view of US in C1 (constellation 1) as a purple arrow from the camera; "
+          "views from one base position form a cluster (%d positions). ",
+          basePositions(us1)) +
+      runSummary(us1) + ".\n" +
       textf("4: the same for C2 (constellation 3, %d positions). ", basePositions(us3)) +
       runSummary(us3) + ".\n";
   return fig;

@@ -20,7 +20,7 @@ struct FigureOptions {
 };
 
 struct Figure {
-  std::string name;     // "fig4" .. "fig9"
+  std::string name;  // "fig4" .. "fig9"
   Image image;
   std::string caption;  // several lines of text
 };

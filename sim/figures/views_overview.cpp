@@ -15,9 +15,9 @@
 namespace asr::sim {
 namespace {
 
-constexpr double kViewArrow = 0.4;    // m, from the pivot along the view direction
-constexpr double kBaseDot = 0.06;     // m, radius of a view's base position on the floor
-constexpr double kFloorLayer = 0.012; // m, floor marks above the floor grid
+constexpr double kViewArrow = 0.4;     // m, from the pivot along the view direction
+constexpr double kBaseDot = 0.06;      // m, radius of a view's base position on the floor
+constexpr double kFloorLayer = 0.012;  // m, floor marks above the floor grid
 
 // A 3D arrow of `length` from `from` along unit `dir` with a two-stroke head in the vertical
 // plane through it (or the xz plane when it points straight up or down).
@@ -28,8 +28,8 @@ void append3dArrow(Vertices& out, const Eigen::Vector3d& from, const Eigen::Vect
   if (side.norm() < 1e-6) side = Eigen::Vector3d::UnitX();
   side.normalize();
   const Eigen::Vector3d back = tip - 0.3 * length * dir;
-  out.insert(out.end(), {from, tip, tip, back + 0.15 * length * side, tip,
-                         back - 0.15 * length * side});
+  out.insert(out.end(),
+             {from, tip, tip, back + 0.15 * length * side, tip, back - 0.15 * length * side});
 }
 
 }  // namespace

@@ -2,8 +2,9 @@
 // The views of a whole run in one picture (paper Figs. 8 and 9.3-4): the world, the recognised
 // scenes as relation lines, the robot's start as a red arrow on the floor, and every view the
 // robot reached as an arrow from its camera pivot along the view direction, standing on a thin
-// pillar over its base position (a dot on the floor), optionally with its camera's frustum. Views taken from one base position form a cluster (the
-// uninformed search's sphere of views at each of its positions).
+// pillar over its base position (a dot on the floor), optionally with its camera's frustum. Views
+// taken from one base position form a cluster (the uninformed search's sphere of views at each of
+// its positions).
 
 #include <vector>
 
@@ -22,8 +23,8 @@ struct ViewsPicture {
   RobotConfiguration start;
   std::vector<RobotConfiguration> views;  // reached
   Rgba view_color;
-  bool frustums = false;                  // also each view's left camera frustum (few views)
-  std::vector<SceneSnapshot> scenes;      // drawn as relation lines
+  bool frustums = false;              // also each view's left camera frustum (few views)
+  std::vector<SceneSnapshot> scenes;  // drawn as relation lines
 };
 
 // `base` gives the viewing direction and field of view; the camera moves as close as fits the

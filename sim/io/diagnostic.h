@@ -11,8 +11,8 @@ namespace asr::sim {
 
 struct Diagnostic {
   std::string file;
-  int line = 0;    // 1-based; 0 when the problem has no position (e.g. an unreadable file)
-  int column = 0;  // 1-based; 0 with line 0
+  int line = 0;          // 1-based; 0 when the problem has no position (e.g. an unreadable file)
+  int column = 0;        // 1-based; 0 with line 0
   std::string key_path;  // empty for the document as a whole
   std::string message;
 

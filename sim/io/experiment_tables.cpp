@@ -42,9 +42,15 @@ struct PaperSteps {
   std::array<double, 5> avg_s;
 };
 constexpr PaperSteps kTable2{"Table II: executions and average runtime of ASR's steps in C1",
-                             "C1", 1, {4, 3, 6, 6, 7}, {0.05, 0.03, 1.15, 37.38, 3.40}};
+                             "C1",
+                             1,
+                             {4, 3, 6, 6, 7},
+                             {0.05, 0.03, 1.15, 37.38, 3.40}};
 constexpr PaperSteps kTable3{"Table III: executions and average runtime of ASR's steps in C2",
-                             "C2", 3, {4, 3, 5, 5, 6}, {0.27, 0.09, 1.45, 33.89, 2.77}};
+                             "C2",
+                             3,
+                             {4, 3, 5, 5, 6},
+                             {0.27, 0.09, 1.45, 33.89, 2.77}};
 
 std::string fixed(double v, int decimals) {
   char buf[64];
@@ -87,7 +93,8 @@ std::string header(const std::string& head, const std::vector<std::string>& colu
   return row(head, columns) + rule + "|\n";
 }
 
-void table1(const std::vector<ExperimentRun>& runs, std::ostringstream& md, std::ostringstream& csv) {
+void table1(const std::vector<ExperimentRun>& runs, std::ostringstream& md,
+            std::ostringstream& csv) {
   std::vector<std::string> labels, views, views_paper, dur, dur_paper, outcome;
   csv << "column,scenario,constellation,strategy,views,views_paper,duration_min,"
          "duration_min_paper,outcome,found,objects\n";
@@ -102,8 +109,8 @@ void table1(const std::vector<ExperimentRun>& runs, std::ostringstream& md, std:
     outcome.push_back(outcomeName(r.outcome));
     csv << c.label << "," << c.scenario << "," << c.constellation << "," << c.strategy << ","
         << r.views.size() << "," << c.views << "," << fixed(durationMin(r), 4) << ","
-        << fixed(c.duration_min, 2) << "," << outcomeName(r.outcome) << "," << r.found.size()
-        << "," << run.objects << "\n";
+        << fixed(c.duration_min, 2) << "," << outcomeName(r.outcome) << "," << r.found.size() << ","
+        << run.objects << "\n";
   }
   md << "## Table I: views and object search duration, US and ASR\n\n"
      << "C1 is constellation 1, C2 constellation 3. Duration: simulated time plus wall time.\n\n"
@@ -137,7 +144,8 @@ void stepTable(const std::vector<ExperimentRun>& runs, const PaperSteps& paper,
         << fixed(avgWall(s), 4) << "," << fixed(paper.avg_s[i], 2) << "\n";
   }
   md << "## " << paper.title << "\n\n"
-     << "Constellation " << paper.constellation << ". Avg: simulated plus wall time per execution.\n\n"
+     << "Constellation " << paper.constellation
+     << ". Avg: simulated plus wall time per execution.\n\n"
      << header("", labels) << row("Number (ours)", number) << row("Number (paper)", number_paper)
      << row("Avg [s] (ours)", avg) << row("of which wall [s] (ours)", wall)
      << row("Avg [s] (paper)", avg_paper) << "\n";
@@ -159,8 +167,8 @@ void allRuns(const std::vector<ExperimentRun>& runs, std::ostringstream& md,
                std::to_string(r.found.size()) + " / " + std::to_string(run.objects),
                std::to_string(completeScenes(r)) + " / " + std::to_string(r.scenes.size()),
                fixed(durationMin(r), 2), fixed(r.wall_time_s, 2), fixed(r.distance_m, 1)});
-    csv << run.scenario << "," << run.constellation << "," << run.strategy << "," << run.seed
-        << "," << outcomeName(r.outcome) << "," << r.views.size() << "," << r.found.size() << ","
+    csv << run.scenario << "," << run.constellation << "," << run.strategy << "," << run.seed << ","
+        << outcomeName(r.outcome) << "," << r.views.size() << "," << r.found.size() << ","
         << run.objects << "," << completeScenes(r) << "," << r.scenes.size() << ","
         << fixed(r.sim_time_s, 4) << "," << fixed(r.wall_time_s, 4) << ","
         << fixed(durationMin(r), 4) << "," << fixed(r.distance_m, 4) << "\n";

@@ -17,21 +17,21 @@
 namespace asr::sim {
 
 struct ExperimentRun {
-  std::string scenario;      // e.g. "C1"
+  std::string scenario;  // e.g. "C1"
   int constellation = 0;
-  std::string strategy;      // "asr" or "us"
+  std::string strategy;  // "asr" or "us"
   std::uint64_t seed = 0;
-  int objects = 0;           // objects the scene models search
+  int objects = 0;  // objects the scene models search
   RunReport report;
 };
 
 struct ExperimentTables {
-  std::string markdown;      // every table, with the paper's numbers beside ours
-  std::string table1_csv;    // one row per column of Table I
-  std::string table2_csv;    // one row per step of Table II (C1, constellation 1)
-  std::string table3_csv;    // one row per step of Table III (C2, constellation 3)
-  std::string runs_csv;      // one row per run
-  std::string steps_csv;     // one row per (run, state)
+  std::string markdown;    // every table, with the paper's numbers beside ours
+  std::string table1_csv;  // one row per column of Table I
+  std::string table2_csv;  // one row per step of Table II (C1, constellation 1)
+  std::string table3_csv;  // one row per step of Table III (C2, constellation 3)
+  std::string runs_csv;    // one row per run
+  std::string steps_csv;   // one row per (run, state)
 };
 
 // Throws std::invalid_argument when a run the paper's tables need (C1 constellation 1 and C2

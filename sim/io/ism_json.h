@@ -21,8 +21,8 @@ std::string recognitionJson(const ism::SceneModelSet& models,
                             const std::optional<CallTiming>& timing);
 
 struct ScenePrediction {
-  ism::SceneInstance instance;                // the best instance of the scene
-  std::vector<ism::PredictedPose> poses;      // predicted poses of its missing objects
+  ism::SceneInstance instance;            // the best instance of the scene
+  std::vector<ism::PredictedPose> poses;  // predicted poses of its missing objects
 };
 
 // {"predictions": [{"scene", "confidence", "reference_pose", "missing", "poses": [...]}]}

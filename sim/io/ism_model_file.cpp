@@ -98,7 +98,8 @@ class Reader {
       bool known = false;
       for (const std::string& a : allowed) known = known || a == key;
       if (!known)
-        fail(kv.first, childKeyPath(path, key), "unknown key '" + key + "'" + didYouMean(key, allowed));
+        fail(kv.first, childKeyPath(path, key),
+             "unknown key '" + key + "'" + didYouMean(key, allowed));
     }
   }
 
@@ -154,9 +155,10 @@ std::vector<std::string> readNameTable(const Reader& r, const YAML::Node& root,
 ism::Vote readVote(const Reader& r, const YAML::Node& node, const std::string& path) {
   r.sequence(node, path);
   if (node.size() != kVoteFields)
-    r.fail(node, path, "a vote has " + std::to_string(kVoteFields) +
-                           " entries (radius, 4 quaternions w x y z, track index), this one " +
-                           std::to_string(node.size()));
+    r.fail(node, path,
+           "a vote has " + std::to_string(kVoteFields) +
+               " entries (radius, 4 quaternions w x y z, track index), this one " +
+               std::to_string(node.size()));
   double v[kVoteFields - 1];
   for (std::size_t i = 0; i + 1 < kVoteFields; ++i) v[i] = r.number(node[i], indexKeyPath(path, i));
   if (v[0] < 0.0) r.fail(node[0], indexKeyPath(path, 0), "the radius must be >= 0");
@@ -167,13 +169,15 @@ ism::Vote readVote(const Reader& r, const YAML::Node& node, const std::string& p
   vote.refToObjectQuat = Eigen::Quaterniond(v[9], v[10], v[11], v[12]);
   vote.refToObjectPoseQuat = Eigen::Quaterniond(v[13], v[14], v[15], v[16]);
   for (int q = 0; q < 4; ++q) {
-    const double norm = Eigen::Vector4d(v[1 + 4 * q], v[2 + 4 * q], v[3 + 4 * q], v[4 + 4 * q]).norm();
+    const double norm =
+        Eigen::Vector4d(v[1 + 4 * q], v[2 + 4 * q], v[3 + 4 * q], v[4 + 4 * q]).norm();
     if (std::abs(norm - 1.0) > 1e-6)
       r.fail(node[1 + 4 * q], indexKeyPath(path, 1 + 4 * q),
              "quaternion " + std::to_string(q + 1) + " is not of unit norm (" +
                  std::to_string(norm) + ")");
   }
-  vote.trackIndex = static_cast<int>(r.integer(node[kVoteFields - 1], indexKeyPath(path, kVoteFields - 1)));
+  vote.trackIndex =
+      static_cast<int>(r.integer(node[kVoteFields - 1], indexKeyPath(path, kVoteFields - 1)));
   return vote;
 }
 
@@ -299,7 +303,8 @@ ism::IsmTree readTree(const Reader& r, const YAML::Node& node, const std::string
 std::string sceneModelsToYaml(const ism::SceneModelSet& models) {
   std::string out;
   out += "# asr-sim scene models (docs/scene-models.md). A vote is [radius (m), objectToRefQuat,\n";
-  out += "# objectToRefPoseQuat, refToObjectQuat, refToObjectPoseQuat (each w x y z), trackIndex].\n";
+  out +=
+      "# objectToRefPoseQuat, refToObjectQuat, refToObjectPoseQuat (each w x y z), trackIndex].\n";
   out += std::string("format: ") + kFormat + "\n";
   appendNameList(out, "type_names", models.type_names);
   appendNameList(out, "instance_ids", models.instance_ids);
@@ -326,7 +331,9 @@ std::string sceneModelsToYaml(const ism::SceneModelSet& models) {
                                         "' has a child index out of range");
           out += "          - child: " + quoted(tree.isms[m.child_ism].name) + "\n";
         } else {
-          out += "          - type: " + quoted(nameAt(models.type_names, m.object.type, "type", ism)) + "\n";
+          out +=
+              "          - type: " + quoted(nameAt(models.type_names, m.object.type, "type", ism)) +
+              "\n";
           out += "            instance: " +
                  quoted(nameAt(models.instance_ids, m.object.instance, "instance", ism)) + "\n";
         }
@@ -367,11 +374,13 @@ ism::SceneModelSet sceneModelsFromYaml(const std::string& yaml_text,
     Diagnostic d{path_for_messages, e.mark.line + 1, e.mark.column + 1, "", e.msg};
     throw ModelFileError(d.str());
   }
-  if (!doc.IsMap()) r.fail(doc, "", "expected a mapping with the keys format, type_names, instance_ids, scenes");
+  if (!doc.IsMap())
+    r.fail(doc, "", "expected a mapping with the keys format, type_names, instance_ids, scenes");
   r.checkKeys(doc, "", {"format", "type_names", "instance_ids", "scenes"});
   const YAML::Node format = r.child(doc, "", "format");
   if (r.string(format, "format") != kFormat)
-    r.fail(format, "format", "unsupported format '" + format.Scalar() + "', expected '" + kFormat + "'");
+    r.fail(format, "format",
+           "unsupported format '" + format.Scalar() + "', expected '" + kFormat + "'");
 
   ism::SceneModelSet set;
   set.type_names = readNameTable(r, doc, "type_names");

@@ -1,7 +1,8 @@
 #pragma once
-// Import of the original ASR sqlite files (docs/original-system.md, Recording format): the learnt ISM trees
-// (model_patterns, model_objects, model_votes) and the recorded demonstrations (recorded_*).
-// Files are opened read-only and checked (PRAGMA quick_check) before anything is read.
+// Import of the original ASR sqlite files (docs/original-system.md, Recording format): the learnt
+// ISM trees (model_patterns, model_objects, model_votes) and the recorded demonstrations
+// (recorded_*). Files are opened read-only and checked (PRAGMA quick_check) before anything is
+// read.
 
 #include <stdexcept>
 #include <string>

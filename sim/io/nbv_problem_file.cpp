@@ -43,23 +43,26 @@ void readMap(YamlReader& r, const YamlField& field, OccupancyGrid& grid) {
   const auto rows = r.list(*rows_field);
   if (!rows) return;
   if (static_cast<int>(rows->size()) != height) {
-    r.error(*rows_field, "expected " + std::to_string(height) + " rows, got " +
-                             std::to_string(rows->size()));
+    r.error(*rows_field,
+            "expected " + std::to_string(height) + " rows, got " + std::to_string(rows->size()));
     return;
   }
   for (int iy = 0; iy < height; ++iy) {
     const auto text = r.string((*rows)[iy]);
     if (!text) continue;
     if (static_cast<int>(text->size()) != width) {
-      r.error((*rows)[iy], "expected " + std::to_string(width) + " cells, got " +
-                               std::to_string(text->size()));
+      r.error((*rows)[iy],
+              "expected " + std::to_string(width) + " cells, got " + std::to_string(text->size()));
       continue;
     }
     for (int ix = 0; ix < width; ++ix) {
       const char ch = (*text)[ix];
-      if (ch == '.') grid.setState(ix, iy, CellState::Free);
-      else if (ch == '#') grid.setState(ix, iy, CellState::Occupied);
-      else if (ch == '?') grid.setState(ix, iy, CellState::Unknown);
+      if (ch == '.')
+        grid.setState(ix, iy, CellState::Free);
+      else if (ch == '#')
+        grid.setState(ix, iy, CellState::Occupied);
+      else if (ch == '?')
+        grid.setState(ix, iy, CellState::Unknown);
       else {
         r.error((*rows)[iy], std::string("unknown cell '") + ch + "' (use '.', '#' or '?')");
         break;
@@ -81,8 +84,10 @@ void readTypes(YamlReader& r, const YamlField& field, nbv::PredictedPoses& poses
       if (const auto lines = r.list(*lf))
         for (const auto& l : *lines)
           if (const auto v = r.numbers(l, {3})) {
-            if (v->norm() == 0) r.error(l, "a line of sight must not be the zero vector");
-            else t.lines_O.emplace_back(*v);
+            if (v->norm() == 0)
+              r.error(l, "a line of sight must not be the zero vector");
+            else
+              t.lines_O.emplace_back(*v);
           }
     if (!name) continue;
     t.name = *name;
@@ -104,8 +109,10 @@ void readPoses(YamlReader& r, const YamlField& field, nbv::PredictedPoses& poses
     const std::string id = m.string("id", "");
     std::optional<Eigen::VectorXd> pos, q;
     if (const auto f = m.require("position")) pos = r.numbers(*f, {3});
-    if (const auto f = m.get("orientation")) q = r.numbers(*f, {4});
-    else q = Eigen::Vector4d(1, 0, 0, 0);
+    if (const auto f = m.get("orientation"))
+      q = r.numbers(*f, {4});
+    else
+      q = Eigen::Vector4d(1, 0, 0, 0);
     if (!type || !pos || !q) continue;
     const int t = poses.typeIndex(*type);
     if (t < 0) {
@@ -140,8 +147,9 @@ NbvProblem parseNbvProblem(const std::string& text, const std::string& file_name
   const auto doc = parseYamlDocument(text, sink);
   if (doc) {
     const YamlField root{*doc, "", doc->Mark()};
-    MapReader m(r, root,
-                {"nbv_problem", "robot", "current", "nbv", "map", "types", "target_types", "poses"});
+    MapReader m(
+        r, root,
+        {"nbv_problem", "robot", "current", "nbv", "map", "types", "target_types", "poses"});
     if (m.valid()) {
       if (const auto f = m.require("nbv_problem"))
         (void)r.integer(*f, kFormatVersion, kFormatVersion, "format version 1");
@@ -157,8 +165,10 @@ NbvProblem parseNbvProblem(const std::string& text, const std::string& file_name
           for (const auto& e : *list)
             if (const auto name = r.string(e)) {
               const int t = pb.poses.typeIndex(*name);
-              if (t < 0) r.error(e, "unknown object type '" + *name + "'");
-              else pb.target_types.push_back(t);
+              if (t < 0)
+                r.error(e, "unknown object type '" + *name + "'");
+              else
+                pb.target_types.push_back(t);
             }
       if (const auto f = m.require("poses")) readPoses(r, *f, pb.poses);
       // The keys of NbvParameters::validate() are those of the file, from its root.
@@ -200,8 +210,8 @@ std::string nbvProblemYaml(const NbvProblem& pb) {
   const auto& c = pb.current;
   out << YAML::Key << "current" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "x"
       << YAML::Value << c.x << YAML::Key << "y" << YAML::Value << c.y << YAML::Key << "heading"
-      << YAML::Value << radToDeg(c.heading) << YAML::Key << "pan" << YAML::Value
-      << radToDeg(c.pan) << YAML::Key << "tilt" << YAML::Value << radToDeg(c.tilt) << YAML::EndMap;
+      << YAML::Value << radToDeg(c.heading) << YAML::Key << "pan" << YAML::Value << radToDeg(c.pan)
+      << YAML::Key << "tilt" << YAML::Value << radToDeg(c.tilt) << YAML::EndMap;
 
   const auto& g = pb.map;
   out << YAML::Key << "map" << YAML::Value << YAML::BeginMap;

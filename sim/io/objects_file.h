@@ -16,7 +16,7 @@ struct ObjectEntry {
   std::string type;
   std::string id;  // empty when the file gave none
   Pose3 X_WO = Pose3::Identity();
-  int line = 0;    // 1-based line of the entry, for messages
+  int line = 0;  // 1-based line of the entry, for messages
 };
 
 // Throws ScenarioError (file, line, column, key) for bad YAML, unknown keys, missing type or

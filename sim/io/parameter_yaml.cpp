@@ -10,13 +10,33 @@ namespace {
 constexpr int kAnyInt = std::numeric_limits<int>::min();
 
 // The keys of an `nbv:` mapping, in the order the writer emits them.
-const std::vector<std::string> kNbvKeys = {
-    "sphere_samples", "spacing_rule", "start_spacing", "min_spacing", "box_radii", "hex_radius",
-    "spacing_exponent", "stop_rule", "epsilon", "position_threshold", "max_iterations",
-    "normal_angle_threshold", "update_angle_threshold", "line_reference", "use_side_utility",
-    "use_proximity_utility", "use_orientation_utility", "omega_utility", "omega_pan",
-    "omega_tilt", "omega_rotation", "omega_base", "omega_recognition", "sigma_base",
-    "aggregation", "object_set_search", "stereo_mode"};
+const std::vector<std::string> kNbvKeys = {"sphere_samples",
+                                           "spacing_rule",
+                                           "start_spacing",
+                                           "min_spacing",
+                                           "box_radii",
+                                           "hex_radius",
+                                           "spacing_exponent",
+                                           "stop_rule",
+                                           "epsilon",
+                                           "position_threshold",
+                                           "max_iterations",
+                                           "normal_angle_threshold",
+                                           "update_angle_threshold",
+                                           "line_reference",
+                                           "use_side_utility",
+                                           "use_proximity_utility",
+                                           "use_orientation_utility",
+                                           "omega_utility",
+                                           "omega_pan",
+                                           "omega_tilt",
+                                           "omega_rotation",
+                                           "omega_base",
+                                           "omega_recognition",
+                                           "sigma_base",
+                                           "aggregation",
+                                           "object_set_search",
+                                           "stereo_mode"};
 
 template <typename E>
 void enumKey(MapReader& m, const std::string& key, E (*parse)(const std::string&), E& value) {
@@ -172,12 +192,15 @@ void writeNbvHardware(YAML::Emitter& out, const nbv::NbvParameters& p) {
   out << YAML::Key << "radius" << YAML::Value << p.robot_radius;
   out << YAML::Key << "frustum" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
       << "fovx" << YAML::Value << radToDeg(p.frustum.fovx) << YAML::Key << "fovy" << YAML::Value
-      << radToDeg(p.frustum.fovy) << YAML::Key << "ncp" << YAML::Value << p.frustum.ncp
-      << YAML::Key << "fcp" << YAML::Value << p.frustum.fcp << YAML::EndMap;
+      << radToDeg(p.frustum.fovy) << YAML::Key << "ncp" << YAML::Value << p.frustum.ncp << YAML::Key
+      << "fcp" << YAML::Value << p.frustum.fcp << YAML::EndMap;
   out << YAML::Key << "ptu" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  for (const auto& [k, v] : {std::pair{"pan_min", p.ptu.pan_min}, {"pan_max", p.ptu.pan_max},
-                             {"tilt_min", p.ptu.tilt_min}, {"tilt_max", p.ptu.tilt_max},
-                             {"pan_speed", p.ptu.pan_speed}, {"tilt_speed", p.ptu.tilt_speed}})
+  for (const auto& [k, v] : {std::pair{"pan_min", p.ptu.pan_min},
+                             {"pan_max", p.ptu.pan_max},
+                             {"tilt_min", p.ptu.tilt_min},
+                             {"tilt_max", p.ptu.tilt_max},
+                             {"pan_speed", p.ptu.pan_speed},
+                             {"tilt_speed", p.ptu.tilt_speed}})
     out << YAML::Key << k << YAML::Value << radToDeg(v);
   out << YAML::EndMap;
   out << YAML::Key << "mount" << YAML::Value << YAML::BeginMap;

@@ -39,8 +39,9 @@ std::optional<Eigen::Quaterniond> readOrientation(Context& ctx, MapReader& map) 
     std::sort(given.begin(), given.end(),
               [](const YamlField& a, const YamlField& b) { return markBefore(a.mark, b.mark); });
     for (std::size_t i = 1; i < given.size(); ++i)
-      ctx.reader.error(given[i], "more than one orientation given; use only one of yaw, rpy, "
-                                 "orientation");
+      ctx.reader.error(given[i],
+                       "more than one orientation given; use only one of yaw, rpy, "
+                       "orientation");
     return std::nullopt;
   }
   const YamlField& f = given.front();
@@ -58,8 +59,10 @@ std::optional<Eigen::Quaterniond> readOrientation(Context& ctx, MapReader& map) 
   const auto wxyz = ctx.reader.numbers(f, {4});
   if (!wxyz) return std::nullopt;
   if (!isUnitQuaternion(*wxyz, kUnitTolerance)) {
-    ctx.reader.error(f, "must be a unit quaternion [w, x, y, z] (norm within 1e-3 of 1), "
-                        "got norm " + formatNumber(wxyz->norm()));
+    ctx.reader.error(f,
+                     "must be a unit quaternion [w, x, y, z] (norm within 1e-3 of 1), "
+                     "got norm " +
+                         formatNumber(wxyz->norm()));
     return std::nullopt;
   }
   // Accepted within the tolerance; made exactly unit so that rotations stay orthonormal.

@@ -50,8 +50,7 @@ std::optional<PlacedObject> readPlacedObject(Context& ctx, const YamlField& fiel
     object.type = *type;
     checkObjectType(ctx, *m.get("type"), *type);
     checkUnique(ctx, field, object.type + "\n" + object.id,
-                "object (type '" + object.type + "', id '" + object.id +
-                    "') in this constellation",
+                "object (type '" + object.type + "', id '" + object.id + "') in this constellation",
                 seen);
   }
   const auto pose = readPose(ctx, m, false);
@@ -69,8 +68,8 @@ std::optional<Constellation> readConstellation(Context& ctx, const YamlField& fi
   const std::size_t errors_before = ctx.reader.sink().size();
   Constellation c;
   if (const auto f = m.require("number")) {
-    if (const auto n = ctx.reader.integer(*f, 1, std::numeric_limits<int>::max(),
-                                          "a positive integer")) {
+    if (const auto n =
+            ctx.reader.integer(*f, 1, std::numeric_limits<int>::max(), "a positive integer")) {
       c.number = static_cast<int>(*n);
       checkUnique(ctx, *f, std::to_string(c.number),
                   "constellation number " + std::to_string(c.number), numbers);

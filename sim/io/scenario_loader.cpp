@@ -61,8 +61,8 @@ asr::Scenario loadScenarioFromString(const std::string& yaml_text,
   YamlReader reader(sink);
   scenario_io::Context ctx{reader, file.parent_path(), std::nullopt, std::nullopt, true};
   MapReader top(reader, YamlField{*document, "", document->Mark()},
-                {"name", "world", "object_types", "robot", "scenes", "constellations",
-                 "parameters", "simulation"});
+                {"name", "world", "object_types", "robot", "scenes", "constellations", "parameters",
+                 "simulation"});
   if (!top.valid()) sink.throwIfAny();
 
   scenario.name = top.string("name", scenario.name);

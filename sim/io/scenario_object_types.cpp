@@ -26,8 +26,8 @@ std::vector<Eigen::Vector3d> readLinesOfSight(Context& ctx, const YamlField& fie
       ctx.reader.error(item, "a line of sight must not be the zero vector");
       ok = false;
     } else if (std::abs(norm - 1.0) > kUnitTolerance) {
-      ctx.reader.error(item, "must be a unit vector (norm within 1e-3 of 1), got norm " +
-                                 formatNumber(norm));
+      ctx.reader.error(
+          item, "must be a unit vector (norm within 1e-3 of 1), got norm " + formatNumber(norm));
       ok = false;
     } else {
       lines.push_back(Eigen::Vector3d(*v).normalized());

@@ -42,14 +42,13 @@ void readNbv(Context& ctx, const YamlField& field, nbv::NbvSettings& p) {
 void readStateMachine(Context& ctx, const YamlField& field, StateMachineParameters& p) {
   MapReader m(ctx.reader, field,
               {"min_utility_for_moving", "too_many_deactivated_ratio", "required_scene_confidence",
-               "max_views", "time_limit", "filter_viewports", "viewport_distance",
-               "viewport_angle", "remaining_attempts", "instance_selection",
-               "importance_resampled_size", "prediction_generation_factor", "aim_views"});
+               "max_views", "time_limit", "filter_viewports", "viewport_distance", "viewport_angle",
+               "remaining_attempts", "instance_selection", "importance_resampled_size",
+               "prediction_generation_factor", "aim_views"});
   p.min_utility_for_moving = m.number("min_utility_for_moving", p.min_utility_for_moving);
   p.too_many_deactivated_ratio =
       m.number("too_many_deactivated_ratio", p.too_many_deactivated_ratio);
-  p.required_scene_confidence =
-      m.number("required_scene_confidence", p.required_scene_confidence);
+  p.required_scene_confidence = m.number("required_scene_confidence", p.required_scene_confidence);
   p.max_views = m.integer("max_views", p.max_views, kAnyInt, "an integer");
   p.time_limit_s = m.number("time_limit", p.time_limit_s);
   p.filter_viewports = m.boolean("filter_viewports", p.filter_viewports);

@@ -24,8 +24,7 @@ void readPtu(Context& ctx, const YamlField& field, PanTiltUnit& ptu) {
     if (const auto limits = readLimits(ctx, *pan)) std::tie(ptu.pan_min, ptu.pan_max) = *limits;
   }
   if (const auto tilt = m.get("tilt")) {
-    if (const auto limits = readLimits(ctx, *tilt))
-      std::tie(ptu.tilt_min, ptu.tilt_max) = *limits;
+    if (const auto limits = readLimits(ctx, *tilt)) std::tie(ptu.tilt_min, ptu.tilt_max) = *limits;
   }
   ptu.pan_speed = m.degrees("pan_speed", ptu.pan_speed, NumberRange::positive());
   ptu.tilt_speed = m.degrees("tilt_speed", ptu.tilt_speed, NumberRange::positive());
@@ -53,8 +52,8 @@ void readCamera(Context& ctx, const YamlField& field, Robot& robot) {
   if (!ncp || !fcp) return;
   if (*ncp >= *fcp) {  // the defaults are ordered, so at least one of the two was given
     const YamlField& at = fcp_field ? *fcp_field : *ncp_field;
-    ctx.reader.error(at, "ncp must be < fcp, got ncp " + formatNumber(*ncp) + " >= fcp " +
-                             formatNumber(*fcp));
+    ctx.reader.error(
+        at, "ncp must be < fcp, got ncp " + formatNumber(*ncp) + " >= fcp " + formatNumber(*fcp));
     return;
   }
   robot.frustum.ncp = *ncp;

@@ -42,8 +42,8 @@ std::optional<std::vector<Pose3>> readSlideSquare(Context& ctx, const YamlField&
     samples = ctx.reader.integer(*f, 1, 1000000, "a positive integer (at most 1000000)");
   bool ok = centre && side && samples;
   if (const auto f = m.get("phase")) {
-    const auto phase = ctx.reader.integer(*f, 0, samples ? *samples - 1 : 999999,
-                                          "an integer in [0, samples)");
+    const auto phase =
+        ctx.reader.integer(*f, 0, samples ? *samples - 1 : 999999, "an integer in [0, samples)");
     ok = ok && phase.has_value();
     if (phase) rule.phase = static_cast<int>(*phase);
   }

@@ -18,10 +18,10 @@ namespace asr::sim::scenario_io {
 
 struct Context {
   YamlReader& reader;
-  std::filesystem::path base_dir;         // directory of the scenario file, absolute
-  std::optional<Eigen::Vector3d> room;    // room size once read and valid
+  std::filesystem::path base_dir;                      // directory of the scenario file, absolute
+  std::optional<Eigen::Vector3d> room;                 // room size once read and valid
   std::optional<std::vector<std::string>> type_names;  // declared object types, once readable
-  bool ptu_valid = true;                  // the robot's PTU limits were read without error
+  bool ptu_valid = true;  // the robot's PTU limits were read without error
 };
 
 // ---- shared helpers (scenario_common.cpp) ----

@@ -32,15 +32,15 @@ void readNavigation(Context& ctx, const YamlField& field, NavigationParams& p) {
 void readDetection(Context& ctx, const YamlField& field, DetectionSimParams& p) {
   MapReader m(ctx.reader, field,
               {"frustum_mode", "startup_time", "favourable_angle", "occlusion_points",
-               "min_visible_fraction", "position_noise", "orientation_noise",
-               "false_negative_rate", "false_positive_rate"});
+               "min_visible_fraction", "position_noise", "orientation_noise", "false_negative_rate",
+               "false_positive_rate"});
   if (const auto f = m.get("frustum_mode")) {
     if (const auto mode = ctx.reader.string(*f)) {
       if (std::find(kFrustumModes.begin(), kFrustumModes.end(), *mode) != kFrustumModes.end())
         p.frustum_mode = parseStereoMode(*mode);
       else
-        ctx.reader.error(*f, "unknown frustum mode '" + *mode + "'" +
-                                 didYouMean(*mode, kFrustumModes, true));
+        ctx.reader.error(
+            *f, "unknown frustum mode '" + *mode + "'" + didYouMean(*mode, kFrustumModes, true));
     }
   }
   p.startup_s = m.number("startup_time", p.startup_s);

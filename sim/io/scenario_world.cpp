@@ -12,8 +12,8 @@ std::optional<FurnitureKind> parseKind(Context& ctx, const YamlField& field) {
   if (*name == "table") return FurnitureKind::Table;
   if (*name == "shelf") return FurnitureKind::Shelf;
   if (*name == "mesh") return FurnitureKind::Mesh;
-  ctx.reader.error(field, "unknown furniture kind '" + *name + "'" +
-                              didYouMean(*name, kFurnitureKinds, true));
+  ctx.reader.error(
+      field, "unknown furniture kind '" + *name + "'" + didYouMean(*name, kFurnitureKinds, true));
   return std::nullopt;
 }
 
@@ -32,8 +32,7 @@ std::optional<WallSegment> readWall(Context& ctx, const YamlField& field, const 
   wall.to = *to;
   checkInsideRoom(ctx, *from_field, Eigen::Vector3d(wall.from.x(), wall.from.y(), 0), false,
                   "wall end");
-  checkInsideRoom(ctx, *to_field, Eigen::Vector3d(wall.to.x(), wall.to.y(), 0), false,
-                  "wall end");
+  checkInsideRoom(ctx, *to_field, Eigen::Vector3d(wall.to.x(), wall.to.y(), 0), false, "wall end");
   if (wall.from == wall.to) {
     ctx.reader.error(*to_field, "wall has zero length ('to' equals 'from')");
     return std::nullopt;
@@ -43,8 +42,7 @@ std::optional<WallSegment> readWall(Context& ctx, const YamlField& field, const 
 
 std::optional<Furniture> readFurniture(Context& ctx, const YamlField& field,
                                        std::vector<std::pair<std::string, int>>& names) {
-  MapReader m(ctx.reader, field,
-              withPoseKeys({"name", "kind", "size", "levels", "mesh", "color"}));
+  MapReader m(ctx.reader, field, withPoseKeys({"name", "kind", "size", "levels", "mesh", "color"}));
   if (!m.valid()) return std::nullopt;
   Furniture f;
   bool ok = true;
@@ -108,8 +106,8 @@ std::optional<Furniture> readFurniture(Context& ctx, const YamlField& field,
     const auto items = ctx.reader.list(*levels);
     if (!items) return std::nullopt;
     // Without a valid size the height is unknown; the size error is reported already.
-    const NumberRange range = size_valid ? NumberRange::leftOpen(0.0, f.size.z())
-                                         : NumberRange::positive();
+    const NumberRange range =
+        size_valid ? NumberRange::leftOpen(0.0, f.size.z()) : NumberRange::positive();
     for (const auto& item : *items) {
       const auto level = ctx.reader.number(item, range);
       ok = ok && level.has_value();

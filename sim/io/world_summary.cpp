@@ -60,16 +60,19 @@ std::string worldSummaryJson(const Scenario& s, const Constellation& c, const Co
   ordered_json scenes = ordered_json::array();
   for (const auto& scene : s.scenes) {
     const std::size_t steps = scene.trajectories.empty() ? 0 : scene.trajectories[0].X_WO.size();
-    ordered_json e = {{"name", scene.name}, {"objects", scene.trajectories.size()},
-                      {"time_steps", steps}};
+    ordered_json e = {
+        {"name", scene.name}, {"objects", scene.trajectories.size()}, {"time_steps", steps}};
     if (!scene.recording_path.empty()) e["recording"] = scene.recording_path;
     scenes.push_back(e);
   }
   j["scenes"] = scenes;
 
-  j["renderer"] = {{"gl_version", render.gl_version}, {"gl_renderer", render.gl_renderer},
-                   {"width", render.width},           {"height", render.height},
-                   {"msaa_samples", render.msaa_samples}, {"render_ms", render.render_ms}};
+  j["renderer"] = {{"gl_version", render.gl_version},
+                   {"gl_renderer", render.gl_renderer},
+                   {"width", render.width},
+                   {"height", render.height},
+                   {"msaa_samples", render.msaa_samples},
+                   {"render_ms", render.render_ms}};
   ordered_json files = ordered_json::object();
   for (const auto& f : outputs) files[f.role] = f.file;
   j["outputs"] = files;

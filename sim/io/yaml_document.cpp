@@ -49,8 +49,7 @@ class DocumentChecker : public YAML::EventHandler {
       if ((c == '"' || c == '\'') &&
           !quotedScalarIsTerminated(text_, static_cast<std::size_t>(mark.pos))) {
         unterminated_string_ = true;
-        sink_.error(mark, current_path_,
-                    "unterminated quoted string (the file may be cut short)");
+        sink_.error(mark, current_path_, "unterminated quoted string (the file may be cut short)");
       }
     }
   }
@@ -73,8 +72,8 @@ class DocumentChecker : public YAML::EventHandler {
     std::string path;
     bool expect_key = true;
     std::size_t index = 0;
-    std::string key;                          // the current key of a mapping
-    std::map<std::string, YAML::Mark> keys;   // scalar keys seen, with their first marks
+    std::string key;                         // the current key of a mapping
+    std::map<std::string, YAML::Mark> keys;  // scalar keys seen, with their first marks
   };
 
   // Called for every node (scalar, null, alias, collection) before its content.

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <sstream>
 
-
 #include "core/geometry/angles.h"
 
 namespace asr::sim {
@@ -34,8 +33,8 @@ bool NumberRange::contains(double v) const {
 std::string NumberRange::describe() const {
   const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
   if (has_lo && has_hi)
-    return std::string("in ") + (lo_open ? "(" : "[") + formatNumber(lo) + ", " +
-           formatNumber(hi) + (hi_open ? ")" : "]");
+    return std::string("in ") + (lo_open ? "(" : "[") + formatNumber(lo) + ", " + formatNumber(hi) +
+           (hi_open ? ")" : "]");
   if (has_lo) return (lo_open ? "> " : ">= ") + formatNumber(lo);
   if (has_hi) return (hi_open ? "< " : "<= ") + formatNumber(hi);
   return "any number";
@@ -133,8 +132,8 @@ std::optional<std::vector<YamlField>> YamlReader::list(const YamlField& field) {
   std::vector<YamlField> items;
   for (std::size_t i = 0; i < field.node.size(); ++i) {
     const YAML::Node item = field.node[i];
-    items.push_back(YamlField{item, indexKeyPath(field.path, i),
-                              item.IsNull() ? field.mark : item.Mark()});
+    items.push_back(
+        YamlField{item, indexKeyPath(field.path, i), item.IsNull() ? field.mark : item.Mark()});
   }
   return items;
 }

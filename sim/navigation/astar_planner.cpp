@@ -10,11 +10,16 @@ namespace asr::sim {
 
 const char* toString(PlanStatus status) {
   switch (status) {
-    case PlanStatus::Found: return "found";
-    case PlanStatus::StartOutside: return "start outside the map";
-    case PlanStatus::GoalBlocked: return "goal blocked";
-    case PlanStatus::NoPath: return "no path";
-    case PlanStatus::ExpansionLimit: return "planner expansion limit reached";
+    case PlanStatus::Found:
+      return "found";
+    case PlanStatus::StartOutside:
+      return "start outside the map";
+    case PlanStatus::GoalBlocked:
+      return "goal blocked";
+    case PlanStatus::NoPath:
+      return "no path";
+    case PlanStatus::ExpansionLimit:
+      return "planner expansion limit reached";
   }
   return "?";
 }
@@ -120,7 +125,8 @@ double AStarPlanner::segmentClearance(const Eigen::Vector2d& a, const Eigen::Vec
   const double step = grid_.resolution() / 4;
   const int samples = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
   double lowest = std::numeric_limits<double>::infinity();
-  for (int k = 0; k <= samples; ++k) lowest = std::min(lowest, clearanceAt(a + (b - a) * (double(k) / samples)));
+  for (int k = 0; k <= samples; ++k)
+    lowest = std::min(lowest, clearanceAt(a + (b - a) * (double(k) / samples)));
   return lowest;
 }
 

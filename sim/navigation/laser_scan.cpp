@@ -12,9 +12,8 @@ LaserScan simulateLaserScan(const CollisionWorld& world, double x, double y, dou
   LaserScan scan;
   const Eigen::Vector3d origin(x, y, params.height_m);
   for (int i = 0; i < params.beams; ++i) {
-    const double a = params.beams == 1
-                         ? 0.0
-                         : -params.fov_rad / 2 + params.fov_rad * i / (params.beams - 1);
+    const double a =
+        params.beams == 1 ? 0.0 : -params.fov_rad / 2 + params.fov_rad * i / (params.beams - 1);
     const Eigen::Vector3d dir(std::cos(heading + a), std::sin(heading + a), 0.0);
     const auto hit = world.castRay(origin, origin + params.max_range_m * dir);
     scan.angles_rad.push_back(a);

@@ -20,9 +20,8 @@ double bearingOf(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
 // A turn rate towards a heading error that still lets the base stop at it.
 double turnRate(double err, const DiffDriveBase& base) {
   const double stoppable = std::sqrt(2 * base.angularAccel() * std::abs(err));
-  return std::copysign(std::min({base.maxAngularSpeed(), 0.9 * stoppable,
-                                 kSteerGain * std::abs(err)}),
-                       err);
+  return std::copysign(
+      std::min({base.maxAngularSpeed(), 0.9 * stoppable, kSteerGain * std::abs(err)}), err);
 }
 
 }  // namespace
@@ -100,8 +99,7 @@ FollowResult PathFollower::follow(DiffDriveBase& base, const std::vector<Eigen::
       if (std::abs(err) <= kAligned) aligning = false;
       if (!at_goal_line) w_cmd = turnRate(err, base);  // at the goal line: brake to a stop
       if (!at_goal_line && !aligning)
-        v_cmd = std::sqrt(2 * base.linearAccel() * std::max(0.0, stop_distance)) *
-                std::cos(err);
+        v_cmd = std::sqrt(2 * base.linearAccel() * std::max(0.0, stop_distance)) * std::cos(err);
     }
     if (turning) {
       const double err = angleDifference(goal_heading, s.heading);

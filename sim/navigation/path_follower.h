@@ -23,9 +23,9 @@ struct FollowerOptions {
   double goal_tolerance_m = 0.05;
   double goal_tolerance_rad = 3.0 * M_PI / 180;
   double max_time_s = 300;
-  double lookahead_m = 0.3;               // steering target ahead of the robot on the path
+  double lookahead_m = 0.3;                      // steering target ahead of the robot on the path
   double turn_in_place_rad = 20.0 * M_PI / 180;  // larger heading errors stop and turn first
-  double record_spacing_m = 0.05;         // spacing of the recorded trace
+  double record_spacing_m = 0.05;                // spacing of the recorded trace
 };
 
 enum class FollowStatus { Reached, Blocked, TimedOut, Missed };

@@ -10,14 +10,13 @@
 namespace asr::sim {
 
 int cameraImageHeight(const FrustumParams& f, int width) {
-  return std::max(1, static_cast<int>(std::lround(width * std::tan(f.fovy / 2) /
-                                                  std::tan(f.fovx / 2))));
+  return std::max(
+      1, static_cast<int>(std::lround(width * std::tan(f.fovy / 2) / std::tan(f.fovx / 2))));
 }
 
 Image renderCameraView(Renderer& r, SceneMeshes& m, const StepScene& scene, const Pose3& X_WC,
-                       const IdentityCatalogue& catalogue,
-                       const std::vector<Detection>& detections, int frame_width,
-                       int frame_height) {
+                       const IdentityCatalogue& catalogue, const std::vector<Detection>& detections,
+                       int frame_width, int frame_height) {
   const FrustumParams& f = scene.scenario.robot.frustum;
   // The frame's own aspect, so a frame that does not match the frustum is not distorted. One
   // sample per pixel, as a camera's sensor takes: MSAA would cost 2.4x the frame.

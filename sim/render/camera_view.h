@@ -23,7 +23,6 @@ int cameraImageHeight(const FrustumParams& frustum, int width);
 // `catalogue`) boxed.
 Image renderCameraView(Renderer& renderer, SceneMeshes& meshes, const StepScene& scene,
                        const Pose3& X_WC, const IdentityCatalogue& catalogue,
-                       const std::vector<Detection>& detections, int frame_width,
-                       int frame_height);
+                       const std::vector<Detection>& detections, int frame_width, int frame_height);
 
 }  // namespace asr::sim

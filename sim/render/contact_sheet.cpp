@@ -15,7 +15,8 @@ Image scaledToHeight(const Image& image, int height) {
   const int width = std::max(
       1, static_cast<int>(std::lround(static_cast<double>(image.width) * height / image.height)));
   Image out(width, height);
-  const cv::Mat src(image.height, image.width, CV_8UC4, const_cast<std::uint8_t*>(image.rgba.data()));
+  const cv::Mat src(image.height, image.width, CV_8UC4,
+                    const_cast<std::uint8_t*>(image.rgba.data()));
   cv::Mat dst(height, width, CV_8UC4, out.rgba.data());
   cv::resize(src, dst, dst.size(), 0, 0, cv::INTER_AREA);
   return out;

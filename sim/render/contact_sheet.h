@@ -1,6 +1,7 @@
 #pragma once
-// One picture of a whole run (docs/rendering.md, Step pictures): a row per NBV step, in order, each row the step's
-// pictures scaled to one height, side by side, with the step's label on its first picture.
+// One picture of a whole run (docs/rendering.md, Step pictures): a row per NBV step, in order, each
+// row the step's pictures scaled to one height, side by side, with the step's label on its first
+// picture.
 
 #include <string>
 #include <vector>

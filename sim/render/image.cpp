@@ -39,7 +39,8 @@ std::size_t offsetOf(const Image& image, int x, int y) {
                             std::to_string(image.height));
   }
   return (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
-          static_cast<std::size_t>(x)) * 4;
+          static_cast<std::size_t>(x)) *
+         4;
 }
 
 }  // namespace

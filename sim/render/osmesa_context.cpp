@@ -20,13 +20,20 @@ class OsMesaContext final : public GlContext {
       throw std::invalid_argument("makeOsMesaContext: invalid size " + std::to_string(width) +
                                   " x " + std::to_string(height));
     }
-    const int attributes[] = {OSMESA_FORMAT,       OSMESA_RGBA,
-                              OSMESA_DEPTH_BITS,   24,
-                              OSMESA_STENCIL_BITS, 8,
-                              OSMESA_ACCUM_BITS,   0,
-                              OSMESA_PROFILE,      OSMESA_CORE_PROFILE,
-                              OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                              OSMESA_CONTEXT_MINOR_VERSION, 3,
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              24,
+                              OSMESA_STENCIL_BITS,
+                              8,
+                              OSMESA_ACCUM_BITS,
+                              0,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              3,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              3,
                               0};
     context_ = OSMesaCreateContextAttribs(attributes, nullptr);
     if (context_ == nullptr) {
@@ -41,8 +48,7 @@ class OsMesaContext final : public GlContext {
       renderer_ = glString(GL_RENDERER, "GL_RENDERER");
       int major = 0;
       int minor = 0;
-      if (std::sscanf(version_.c_str(), "%d.%d", &major, &minor) != 2 ||
-          major * 10 + minor < 33) {
+      if (std::sscanf(version_.c_str(), "%d.%d", &major, &minor) != 2 || major * 10 + minor < 33) {
         throw std::runtime_error("makeOsMesaContext: need OpenGL 3.3 core, the driver reports \"" +
                                  version_ + "\" (renderer \"" + renderer_ + "\")");
       }
@@ -64,8 +70,8 @@ class OsMesaContext final : public GlContext {
       return;
     }
     if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
-      throw std::runtime_error("OSMesaMakeCurrent failed for a " + std::to_string(width_) +
-                               " x " + std::to_string(height_) + " buffer");
+      throw std::runtime_error("OSMesaMakeCurrent failed for a " + std::to_string(width_) + " x " +
+                               std::to_string(height_) + " buffer");
     }
   }
 

@@ -80,7 +80,8 @@ void drawRobot(Renderer& r, SceneMeshes& m, const Scenario& s, const RobotConfig
   const Pose3 X_WR = basePose(config);
   r.drawMesh(m.robotPart(RobotPart::Base), X_WR, kRobotColor);
   const Pose3 X_WT = X_WR * Eigen::Translation3d(s.robot.mount.ptu_position_R);
-  r.drawMesh(m.robotPart(RobotPart::Ptu), X_WT * panTiltRotation(config.pan, config.tilt), kPtuColor);
+  r.drawMesh(m.robotPart(RobotPart::Ptu), X_WT * panTiltRotation(config.pan, config.tilt),
+             kPtuColor);
   const CameraPoses cams = cameraPoses(s.robot.mount, config);
   r.drawMesh(m.robotPart(RobotPart::StereoCamera), cams.X_WP, kPtuColor);
   if (!frustum_color) return;

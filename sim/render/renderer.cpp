@@ -106,8 +106,7 @@ void Renderer::createFramebuffer(int requested_samples) {
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                             renderbuffers_[0]);
   glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[1]);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width_,
-                                   height_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width_, height_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
                             renderbuffers_[1]);
   GLint actual = 0;
@@ -197,7 +196,8 @@ MeshId Renderer::upload(const TriangleMesh& mesh) {
 
 void Renderer::requireFrame(const char* what) const {
   if (!in_frame_) {
-    throw std::logic_error(std::string("Renderer::") + what + " called outside beginFrame/endFrame");
+    throw std::logic_error(std::string("Renderer::") + what +
+                           " called outside beginFrame/endFrame");
   }
 }
 
@@ -272,14 +272,19 @@ void Renderer::drawMeshInstances(MeshId mesh, const std::vector<MeshInstance>& i
     appendInstance(instance, instance.color.a < 1.0f ? translucent : opaque);
   }
   if (!translucent.empty()) {
-    deferred_.push_back({Primitive::kMeshInstances, mesh, Eigen::Matrix4f::Identity(), Rgba{},
-                         {}, 0.0f, std::move(translucent)});
+    deferred_.push_back({Primitive::kMeshInstances,
+                         mesh,
+                         Eigen::Matrix4f::Identity(),
+                         Rgba{},
+                         {},
+                         0.0f,
+                         std::move(translucent)});
   }
   submitInstances(mesh, opaque);
 }
 
-void Renderer::drawLines(const std::vector<Eigen::Vector3d>& segment_endpoints_W,
-                         const Rgba& color, float width_px) {
+void Renderer::drawLines(const std::vector<Eigen::Vector3d>& segment_endpoints_W, const Rgba& color,
+                         float width_px) {
   requireFrame("drawLines");
   if (segment_endpoints_W.size() % 2 != 0) {
     throw std::invalid_argument("Renderer::drawLines: odd number of endpoints (" +
@@ -289,8 +294,13 @@ void Renderer::drawLines(const std::vector<Eigen::Vector3d>& segment_endpoints_W
     throw std::invalid_argument("Renderer::drawLines: width must be positive");
   }
   if (color.a < 1.0f) {
-    deferred_.push_back({Primitive::kLines, 0, Eigen::Matrix4f::Identity(), color,
-                         toFloat(segment_endpoints_W), width_px, {}});
+    deferred_.push_back({Primitive::kLines,
+                         0,
+                         Eigen::Matrix4f::Identity(),
+                         color,
+                         toFloat(segment_endpoints_W),
+                         width_px,
+                         {}});
     return;
   }
   submitDynamic(Primitive::kLines, toFloat(segment_endpoints_W), color, width_px);
@@ -300,13 +310,18 @@ void Renderer::drawTriangles(const std::vector<Eigen::Vector3d>& tri_vertices_W,
                              const Rgba& color) {
   requireFrame("drawTriangles");
   if (tri_vertices_W.size() % 3 != 0) {
-    throw std::invalid_argument("Renderer::drawTriangles: " +
-                                std::to_string(tri_vertices_W.size()) +
-                                " vertices is not a multiple of 3");
+    throw std::invalid_argument(
+        "Renderer::drawTriangles: " + std::to_string(tri_vertices_W.size()) +
+        " vertices is not a multiple of 3");
   }
   if (color.a < 1.0f) {
-    deferred_.push_back({Primitive::kTriangles, 0, Eigen::Matrix4f::Identity(), color,
-                         toFloat(tri_vertices_W), 0.0f, {}});
+    deferred_.push_back({Primitive::kTriangles,
+                         0,
+                         Eigen::Matrix4f::Identity(),
+                         color,
+                         toFloat(tri_vertices_W),
+                         0.0f,
+                         {}});
     return;
   }
   submitDynamic(Primitive::kTriangles, toFloat(tri_vertices_W), color, 0.0f);

@@ -97,8 +97,7 @@ class Renderer {
 
   void createFramebuffer(int requested_samples);
   void requireFrame(const char* what) const;
-  void submitMesh(MeshId mesh, const Eigen::Matrix4f& model, const Rgba& color,
-                  Shading shading);
+  void submitMesh(MeshId mesh, const Eigen::Matrix4f& model, const Rgba& color, Shading shading);
   void submitInstances(MeshId mesh, const std::vector<float>& instance_data);
   void requireMesh(MeshId mesh, const char* what) const;
   void submitDynamic(Primitive primitive, const std::vector<Eigen::Vector3f>& vertices_W,
@@ -109,8 +108,8 @@ class Renderer {
   int height_;
   std::unique_ptr<GlContext> context_;
   int msaa_samples_ = 1;
-  unsigned int framebuffer_ = 0;  // multisampled target, 0 = the context's own buffer
-  unsigned int frame_target_ = 0;  // the current frame's: framebuffer_ or 0
+  unsigned int framebuffer_ = 0;            // multisampled target, 0 = the context's own buffer
+  unsigned int frame_target_ = 0;           // the current frame's: framebuffer_ or 0
   unsigned int renderbuffers_[2] = {0, 0};  // colour, depth
   unsigned int mesh_program_ = 0;
   unsigned int flat_program_ = 0;

@@ -28,9 +28,8 @@ nbv::PredictedPoses withoutFound(const nbv::PredictedPoses& poses,
   nbv::PredictedPoses kept;
   for (const nbv::PoseType& t : poses.types()) kept.addType(t);
   for (const nbv::PredictedPose& p : poses.poses()) {
-    const bool is_found = std::any_of(found.begin(), found.end(), [&](const Detection& d) {
-      return d.object.value == p.object;
-    });
+    const bool is_found = std::any_of(
+        found.begin(), found.end(), [&](const Detection& d) { return d.object.value == p.object; });
     if (is_found) continue;
     const std::size_t i = kept.addPose(p.type, p.instance_id, p.X_WB, p.object);
     for (std::size_t l = 0; l < p.active.size(); ++l) kept.setActive(i, l, p.active[l] != 0);
@@ -131,8 +130,8 @@ std::vector<StepRecord> sampleSearch(const Scenario& s, const Constellation& c,
     r.cameras_reached = cameraPoses(s.robot.mount, r.reached);
     const StereoFrustum seen(r.cameras_reached.X_WP, params.mount.stereo_baseline, params.frustum);
     for (auto it = missing.begin(); it != missing.end();) {
-      const bool searched = std::binary_search(result.best.types.begin(),
-                                               result.best.types.end(), it->type);
+      const bool searched =
+          std::binary_search(result.best.types.begin(), result.best.types.end(), it->type);
       if (searched && seen.contains(it->object->X_WO.translation(), params.stereo_mode)) {
         r.detected.push_back({it->id, it->object->X_WO});
         it = missing.erase(it);

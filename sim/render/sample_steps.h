@@ -18,8 +18,8 @@ namespace asr::sim {
 struct SampleSearchSpec {
   int max_steps = 3;
   int poses_per_object = 40;
-  double position_jitter = 0.25;   // m, half-width of the uniform jitter in x and y
-  double yaw_jitter = 0.5;         // rad, half-width
+  double position_jitter = 0.25;  // m, half-width of the uniform jitter in x and y
+  double yaw_jitter = 0.5;        // rad, half-width
 };
 
 // Up to spec.max_steps records, fewer when every object is found or no view has utility.

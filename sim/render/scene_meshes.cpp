@@ -27,17 +27,17 @@ SceneMeshes::Drawable SceneMeshes::objectType(const ObjectType& type) {
     const TriangleMesh& loaded = library_.get(type.mesh_path);
     Drawable d;
     d.mesh = mesh(type.mesh_path);
-    d.bounds_O = Eigen::AlignedBox3d(loaded.minCorner().cast<double>(),
-                                     loaded.maxCorner().cast<double>());
+    d.bounds_O =
+        Eigen::AlignedBox3d(loaded.minCorner().cast<double>(), loaded.maxCorner().cast<double>());
     return d;
   }
   Drawable d;
   d.mesh = unitBox();
   d.scale = type.size;
   d.X_OM = Eigen::Translation3d(0, 0, type.size.z() / 2);
-  d.bounds_O = Eigen::AlignedBox3d(Eigen::Vector3d(-type.size.x() / 2, -type.size.y() / 2, 0),
-                                   Eigen::Vector3d(type.size.x() / 2, type.size.y() / 2,
-                                                   type.size.z()));
+  d.bounds_O =
+      Eigen::AlignedBox3d(Eigen::Vector3d(-type.size.x() / 2, -type.size.y() / 2, 0),
+                          Eigen::Vector3d(type.size.x() / 2, type.size.y() / 2, type.size.z()));
   return d;
 }
 

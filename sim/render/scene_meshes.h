@@ -24,8 +24,8 @@ class SceneMeshes {
   // of a run pays for reading their files.
   SceneMeshes(Renderer& renderer, MeshLibrary& library);
 
-  MeshId unitBox();                            // 1 x 1 x 1 m, centred on its origin
-  MeshId mesh(const std::string& path);        // any mesh file, uploaded on first use
+  MeshId unitBox();                      // 1 x 1 x 1 m, centred on its origin
+  MeshId mesh(const std::string& path);  // any mesh file, uploaded on first use
   MeshId robotPart(RobotPart part) const { return robot_parts_[static_cast<int>(part)]; }
   // The object type's mesh; a type without one is a box of its size (origin at its bottom face),
   // returned as the unit box plus the scale and offset to draw it with.

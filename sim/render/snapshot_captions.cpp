@@ -1,5 +1,5 @@
-#include "sim/render/printf_format.h"
 #include "sim/render/snapshot_captions.h"
+#include "sim/render/printf_format.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -74,17 +74,16 @@ std::vector<TextLine> overviewCaption(const StepRecord& step) {
     lines.emplace_back(textf("NBV utility %.3f, reward %.3f", v.utility, v.reward),
                        swatch(style::kNextBestView));
     lines.emplace_back("inverse costs:");
-    lines.emplace_back(textf("  base %.2f, rotation %.2f", v.costs.base_distance,
-                             v.costs.base_rotation));
-    lines.emplace_back(textf("  pan %.2f, tilt %.2f, recognition %.2f", v.costs.pan,
-                             v.costs.tilt, v.recognition));
+    lines.emplace_back(
+        textf("  base %.2f, rotation %.2f", v.costs.base_distance, v.costs.base_rotation));
+    lines.emplace_back(
+        textf("  pan %.2f, tilt %.2f, recognition %.2f", v.costs.pan, v.costs.tilt, v.recognition));
   } else {
     lines.emplace_back(step.nbv ? "NBV: no view with any utility" : "NBV: not estimated");
   }
   const int inside = static_cast<int>(
       std::count(step.seen_from_nbv.begin(), step.seen_from_nbv.end(), std::uint8_t{1}));
-  lines.emplace_back(textf("predicted poses %zu, %d in the NBV", step.predictions->size(),
-                           inside));
+  lines.emplace_back(textf("predicted poses %zu, %d in the NBV", step.predictions->size(), inside));
   lines.emplace_back(textf("active lines of sight %d", step.predictions->lineCounts().active));
   append(lines, wrapped("detected", names(*step.catalogue, step.detected), "nothing"));
   lines.emplace_back(textf("found so far %zu", step.found.size()));
@@ -125,9 +124,9 @@ std::vector<TextLine> topViewLegend(const StepRecord& step) {
   if (step.nbv) {
     for (std::size_t k = 0; k < step.nbv->steps.size(); ++k) {
       const nbv::IterationStep& it = step.nbv->steps[k];
-      lines.emplace_back(textf("iteration %zu: r %.3f m, %zu positions", k, it.hex_radius,
-                               it.positions.size()),
-                         swatch(style::iterationColor(k)));
+      lines.emplace_back(
+          textf("iteration %zu: r %.3f m, %zu positions", k, it.hex_radius, it.positions.size()),
+          swatch(style::iterationColor(k)));
     }
     lines.emplace_back("  large dot: its best position and view");
   }
@@ -145,8 +144,8 @@ std::vector<TextLine> cameraCaption(const StepRecord& step, const std::string& w
 }
 
 std::string contactSheetLabel(const StepRecord& step) {
-  std::string label = textf("Step %d  %s  t = %.0f s", step.step, step.state.c_str(),
-                            step.sim_time_s);
+  std::string label =
+      textf("Step %d  %s  t = %.0f s", step.step, step.state.c_str(), step.sim_time_s);
   if (step.nbv && step.nbv->found) label += textf("  U = %.2f", step.nbv->best.utility);
   return label + "  detected: " + joined(names(*step.catalogue, step.detected), "-");
 }

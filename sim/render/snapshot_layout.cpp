@@ -36,8 +36,7 @@ int stripFontPx(int image_width) { return std::max(kMinFontPx, image_width / 45)
 int captionColumnWidth(int image_width) { return image_width * 3 / 10; }
 
 Image withCaptionColumn(const Image& picture, int column_width,
-                        const std::vector<TextLine>& caption,
-                        const std::vector<TextLine>& legend) {
+                        const std::vector<TextLine>& caption, const std::vector<TextLine>& legend) {
   Image out(picture.width + column_width, picture.height, kColumnBackground);
   paste(out, picture, 0, 0);
   const int font = captionFontPx(picture.height);

@@ -17,8 +17,7 @@ int captionColumnWidth(int image_width);
 // and `legend` at the bottom. Text is drawn at the font size for the picture's height, smaller
 // if a line would not fit the column (never below 7 px; longer lines are cut off).
 Image withCaptionColumn(const Image& picture, int column_width,
-                        const std::vector<TextLine>& caption,
-                        const std::vector<TextLine>& legend);
+                        const std::vector<TextLine>& caption, const std::vector<TextLine>& legend);
 
 // Height of the strip withCaptionStrip adds for `lines` lines under a picture this wide.
 int captionStripHeight(int image_width, int lines);

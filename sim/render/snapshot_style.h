@@ -13,12 +13,12 @@ inline constexpr Rgba kCameraBackground{0.62f, 0.66f, 0.72f, 1.0f};  // beyond t
 inline constexpr Rgba kCurrentView{0.9f, 0.1f, 0.1f, 1.0f};          // the view pair before
 inline constexpr Rgba kNextBestView{0.1f, 0.3f, 0.95f, 1.0f};        // the NBV's view pair
 inline constexpr float kFrustumFaceAlpha = 0.1f;
-inline constexpr Rgba kLineOfSight{0.85f, 0.65f, 0.0f, 1.0f};        // yellow, dark enough on grey
-inline constexpr Rgba kDetected{0.0f, 0.75f, 0.85f, 1.0f};        // cyan, unlike relations
+inline constexpr Rgba kLineOfSight{0.85f, 0.65f, 0.0f, 1.0f};  // yellow, dark enough on grey
+inline constexpr Rgba kDetected{0.0f, 0.75f, 0.85f, 1.0f};     // cyan, unlike relations
 inline constexpr Rgba kPath{0.15f, 0.15f, 0.15f, 1.0f};
 inline constexpr Rgba kOutline{0.0f, 0.0f, 0.0f, 1.0f};
-inline constexpr Rgba kRelationComplete{0.1f, 0.8f, 0.1f, 1.0f};     // every object matched
-inline constexpr Rgba kRelationEmpty{0.9f, 0.1f, 0.1f, 1.0f};        // none matched
+inline constexpr Rgba kRelationComplete{0.1f, 0.8f, 0.1f, 1.0f};  // every object matched
+inline constexpr Rgba kRelationEmpty{0.9f, 0.1f, 0.1f, 1.0f};     // none matched
 inline constexpr Rgba kGhost{0.2f, 0.45f, 1.0f, 0.4f};  // a reference constellation (Fig. 9)
 // Predicted poses outside the NBV keep this much of their type colour (the rest is grey).
 inline constexpr float kOutsideSaturation = 0.25f;
@@ -41,7 +41,9 @@ inline constexpr std::array<Rgba, 8> kIterationColors{{
     {0.09f, 0.75f, 0.81f, 1.0f},  // cyan
 }};
 
-inline const Rgba& iterationColor(std::size_t k) { return kIterationColors[k % kIterationColors.size()]; }
+inline const Rgba& iterationColor(std::size_t k) {
+  return kIterationColors[k % kIterationColors.size()];
+}
 
 // Colour of a scene's relation lines: green when every object matched, red when none did
 // (paper Sec. IV, footnote 2).

@@ -33,9 +33,12 @@ SnapshotMode parseSnapshotMode(const std::string& name) {
 
 const char* toString(SnapshotMode mode) {
   switch (mode) {
-    case SnapshotMode::All: return "all";
-    case SnapshotMode::Final: return "final";
-    case SnapshotMode::None: return "none";
+    case SnapshotMode::All:
+      return "all";
+    case SnapshotMode::Final:
+      return "final";
+    case SnapshotMode::None:
+      return "none";
   }
   return "?";
 }
@@ -81,8 +84,9 @@ StepImages SnapshotWriter::renderPictures(const StepRecord& step) {
   const auto& rp = scene_.scenario.parameters.render;
   const int picture_width = rp.width - captionColumnWidth(rp.width);
   const double aspect = static_cast<double>(picture_width) / rp.height;
-  const OverviewView view =
-      rp.overview_framing == OverviewFraming::Room ? view_ : stepOverviewView(scene_, step, view_, aspect);
+  const OverviewView view = rp.overview_framing == OverviewFraming::Room
+                                ? view_
+                                : stepOverviewView(scene_, step, view_, aspect);
   StepImages images;
   images.overview =
       renderStepOverview(renderer_, meshes_, scene_, step, view, picture_width, rp.height);
@@ -96,8 +100,8 @@ StepImages SnapshotWriter::renderPictures(const StepRecord& step) {
 
 void SnapshotWriter::addCaptions(StepImages& images, const StepRecord& step) const {
   const int column = captionColumnWidth(scene_.scenario.parameters.render.width);
-  images.overview = withCaptionColumn(images.overview, column, overviewCaption(step),
-                                      overviewLegend());
+  images.overview =
+      withCaptionColumn(images.overview, column, overviewCaption(step), overviewLegend());
   images.top = withCaptionColumn(images.top, column, topViewCaption(step), topViewLegend(step));
   images.left = withCaptionStrip(images.left, cameraCaption(step, "left"));
   images.right = withCaptionStrip(images.right, cameraCaption(step, "right"));

@@ -1,12 +1,12 @@
 #pragma once
-// Pictures of every NBV step of a run (docs/rendering.md, Step pictures): for each StepRecord the ASR loop
-// hands over, DIR/snapshots/step-NN-overview.png, -top.png, -left.png and -right.png and the
-// overview's caption as plain text in step-NN-caption.txt, and at
-// the end one contact sheet DIR/contact-sheet.png with a row per step. One GL context and one
-// upload of every mesh (and of the occupancy map) serve the whole run. Drawing happens on the
-// calling thread (the GL context's); captions, contact-sheet rows, PNG encoding and file writes
-// of each step run on a worker thread, one step after another, so the loop goes on while a
-// step's pictures are compressed. docs/rendering.md.
+// Pictures of every NBV step of a run (docs/rendering.md, Step pictures): for each StepRecord the
+// ASR loop hands over, DIR/snapshots/step-NN-overview.png, -top.png, -left.png and -right.png and
+// the overview's caption as plain text in step-NN-caption.txt, and at the end one contact sheet
+// DIR/contact-sheet.png with a row per step. One GL context and one upload of every mesh (and of
+// the occupancy map) serve the whole run. Drawing happens on the calling thread (the GL context's);
+// captions, contact-sheet rows, PNG encoding and file writes of each step run on a worker thread,
+// one step after another, so the loop goes on while a step's pictures are compressed.
+// docs/rendering.md.
 
 #include <chrono>
 #include <functional>
@@ -39,11 +39,11 @@ const char* toString(SnapshotMode mode);
 // The calling thread is busy with pictures for setup_s + render_s +
 // wait_s; encode_s is the worker's time, mostly overlapping the loop's own work.
 struct SnapshotTiming {
-  int steps = 0;          // steps written
-  double setup_s = 0;     // the GL context, its shaders and the mesh and map uploads
-  double render_s = 0;    // drawing and read-back; the contact sheet, composed and written at the end
-  double encode_s = 0;    // worker: captions, contact-sheet rows, PNG encoding, file writes
-  double wait_s = 0;      // the calling thread waiting for the worker (finish())
+  int steps = 0;        // steps written
+  double setup_s = 0;   // the GL context, its shaders and the mesh and map uploads
+  double render_s = 0;  // drawing and read-back; the contact sheet, composed and written at the end
+  double encode_s = 0;  // worker: captions, contact-sheet rows, PNG encoding, file writes
+  double wait_s = 0;    // the calling thread waiting for the worker (finish())
   double callerSeconds() const { return setup_s + render_s + wait_s; }
 };
 
@@ -61,9 +61,8 @@ class SnapshotWriter {
   // buffers here, inflated by the run's NBV robot_radius as the NBV search inflates it
   // (`run_nbv`, the parameters every step record of the run carries). Throws
   // std::runtime_error if no GL context can be made.
-  SnapshotWriter(const Scenario& scenario, const Constellation& constellation,
-                 MeshLibrary& meshes, const OccupancyGrid& map,
-                 const nbv::NbvParameters& run_nbv, std::string out_dir);
+  SnapshotWriter(const Scenario& scenario, const Constellation& constellation, MeshLibrary& meshes,
+                 const OccupancyGrid& map, const nbv::NbvParameters& run_nbv, std::string out_dir);
 
   // The four captioned pictures of a step, without writing anything. Overviews are framed by
   // render.overview_framing ("step": stepOverviewView; "room": overviewView() as it is).
@@ -111,7 +110,7 @@ class SnapshotWriter {
   int camera_width_;
   int camera_height_;
   std::string out_dir_;
-  ContactSheet sheet_;      // touched by worker jobs only, until finish()
+  ContactSheet sheet_;  // touched by worker jobs only, until finish()
   SnapshotTiming timing_;
   std::shared_future<void> last_job_;  // the newest worker job; each waits for the one before
 };

@@ -11,12 +11,12 @@
 namespace asr::sim {
 namespace {
 
-constexpr double kPredictionScale = 0.5;     // predicted poses drawn at half size
-constexpr double kLineOfSightLength = 0.1;   // m
-constexpr double kDetectionMargin = 0.03;    // m, detection boxes around the object
-constexpr double kReferenceMarker = 0.05;    // m, cube at a scene's reference
-constexpr double kReferenceLift = 0.3;       // m, the marker above the reference
-constexpr double kObjectLift = 0.15;         // m, relation lines end above each object
+constexpr double kPredictionScale = 0.5;    // predicted poses drawn at half size
+constexpr double kLineOfSightLength = 0.1;  // m
+constexpr double kDetectionMargin = 0.03;   // m, detection boxes around the object
+constexpr double kReferenceMarker = 0.05;   // m, cube at a scene's reference
+constexpr double kReferenceLift = 0.3;      // m, the marker above the reference
+constexpr double kObjectLift = 0.15;        // m, relation lines end above each object
 
 Rgba greyed(const Rgba& c) {
   const float grey = 0.55f;
@@ -24,8 +24,7 @@ Rgba greyed(const Rgba& c) {
   return {grey + k * (c.r - grey), grey + k * (c.g - grey), grey + k * (c.b - grey), 1.0f};
 }
 
-void drawPredictions(Renderer& r, SceneMeshes& m, const StepScene& scene,
-                     const StepRecord& step) {
+void drawPredictions(Renderer& r, SceneMeshes& m, const StepScene& scene, const StepRecord& step) {
   const auto& types = step.predictions->types();
   std::map<MeshId, std::vector<MeshInstance>> batches;
   Vertices lines;
@@ -56,8 +55,7 @@ void drawPredictions(Renderer& r, SceneMeshes& m, const StepScene& scene,
 // and their predictions do not hide them.
 void drawSceneRelations(Renderer& r, SceneMeshes& m, const std::vector<SceneSnapshot>& scenes) {
   for (const SceneSnapshot& scene : scenes) {
-    const Rgba color =
-        style::relationColor(static_cast<int>(scene.matched.size()), scene.missing);
+    const Rgba color = style::relationColor(static_cast<int>(scene.matched.size()), scene.missing);
     const Eigen::Vector3d ref = scene.X_WF.translation() + Eigen::Vector3d(0, 0, kReferenceLift);
     Vertices lines;
     for (const Detection& d : scene.matched) {
@@ -156,14 +154,14 @@ Image renderStepOverview(Renderer& r, SceneMeshes& m, const StepScene& scene,
   drawRobot(r, m, s, step.before, std::nullopt);
   const std::optional<StereoFrustum> nbv = nbvStereoFrustum(step);
   drawPredictions(r, m, scene, step);
-  r.drawLines(detectionBoxes(m, *step.catalogue, step.detected, kDetectionMargin), style::kDetected, 2.5f);
+  r.drawLines(detectionBoxes(m, *step.catalogue, step.detected, kDetectionMargin), style::kDetected,
+              2.5f);
   drawSceneRelations(r, m, step.scenes);
   const FrustumParams& frustum = step.nbv_parameters->frustum;
   drawViewPair(r, step.cameras_before.X_WL, step.cameras_before.X_WRc, frustum,
                style::kCurrentView);
   if (nbv) {
-    drawViewPair(r, nbv->left().pose(), nbv->right().pose(), frustum,
-                 style::kNextBestView);
+    drawViewPair(r, nbv->left().pose(), nbv->right().pose(), frustum, style::kNextBestView);
     Vertices footprint;
     const RobotConfiguration& goal = step.nbv->best.configuration;
     appendCircle(footprint, {goal.x, goal.y}, s.robot.radius, 0.01);

@@ -49,13 +49,13 @@ Layout layoutOf(const std::vector<TextLine>& lines, const TextPanelStyle& style)
   }
   l.width = text_w + 2 * style.padding_px;
   // The last line needs the font height plus room for descenders, not a full line pitch.
-  l.height = static_cast<int>(lines.size() - 1) * l.line_px + style.font_px * 4 / 3 +
-             2 * style.padding_px;
+  l.height =
+      static_cast<int>(lines.size() - 1) * l.line_px + style.font_px * 4 / 3 + 2 * style.padding_px;
   return l;
 }
 
-void drawLines(cv::Mat& rgba, const std::vector<TextLine>& lines, int x0, int y0,
-               const Layout& l, const TextPanelStyle& style) {
+void drawLines(cv::Mat& rgba, const std::vector<TextLine>& lines, int x0, int y0, const Layout& l,
+               const TextPanelStyle& style) {
   blendRect(rgba, cv::Rect(x0, y0, l.width, l.height), style.panel, style.panel_opacity);
   int y = y0 + style.padding_px + style.font_px;  // baseline of the first line
   for (const TextLine& line : lines) {
@@ -66,8 +66,8 @@ void drawLines(cv::Mat& rgba, const std::vector<TextLine>& lines, int x0, int y0
       cv::rectangle(rgba, box, toScalar(style.text), 1);
       x += style.font_px + style.padding_px;
     }
-    cv::putText(rgba, line.text, cv::Point(x, y), kFont, l.scale, toScalar(style.text),
-                l.thickness, cv::LINE_AA);
+    cv::putText(rgba, line.text, cv::Point(x, y), kFont, l.scale, toScalar(style.text), l.thickness,
+                cv::LINE_AA);
     y += l.line_px;
   }
 }

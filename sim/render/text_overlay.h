@@ -21,10 +21,10 @@ struct TextLine {
 };
 
 struct TextPanelStyle {
-  int font_px = 16;                          // cap height of the font, pixels (>= 4)
+  int font_px = 16;  // cap height of the font, pixels (>= 4)
   Rgba8 text{255, 255, 255, 255};
   Rgba8 panel{20, 24, 32, 255};
-  double panel_opacity = 0.72;               // in [0, 1]
+  double panel_opacity = 0.72;  // in [0, 1]
   int padding_px = 6;
 };
 

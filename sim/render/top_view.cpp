@@ -28,10 +28,14 @@ enum class MapClass { Free, TooClose, Occupied, Unknown };
 
 Rgba classColor(MapClass c) {
   switch (c) {
-    case MapClass::Free: return style::kMapFree;
-    case MapClass::TooClose: return style::kMapInflated;
-    case MapClass::Occupied: return style::kMapOccupied;
-    case MapClass::Unknown: return style::kMapUnknown;
+    case MapClass::Free:
+      return style::kMapFree;
+    case MapClass::TooClose:
+      return style::kMapInflated;
+    case MapClass::Occupied:
+      return style::kMapOccupied;
+    case MapClass::Unknown:
+      return style::kMapUnknown;
   }
   return style::kMapUnknown;
 }
@@ -42,9 +46,12 @@ TriangleMesh mapMesh(const OccupancyGrid& map, const OccupancyGrid& inflated) {
   TriangleMesh mesh;
   const auto classOf = [&](int ix, int iy) {
     switch (map.state(ix, iy)) {
-      case CellState::Occupied: return MapClass::Occupied;
-      case CellState::Unknown: return MapClass::Unknown;
-      case CellState::Free: break;
+      case CellState::Occupied:
+        return MapClass::Occupied;
+      case CellState::Unknown:
+        return MapClass::Unknown;
+      case CellState::Free:
+        break;
     }
     return inflated.state(ix, iy) == CellState::Occupied ? MapClass::TooClose : MapClass::Free;
   };
@@ -60,8 +67,8 @@ TriangleMesh mapMesh(const OccupancyGrid& map, const OccupancyGrid& inflated) {
       const Rgba rgba = classColor(c);
       for (const Eigen::Vector2d& corner :
            {lo, Eigen::Vector2d(hi.x(), lo.y()), hi, Eigen::Vector2d(lo.x(), hi.y())}) {
-        mesh.positions.emplace_back(static_cast<float>(corner.x()),
-                                    static_cast<float>(corner.y()), 0.0f);
+        mesh.positions.emplace_back(static_cast<float>(corner.x()), static_cast<float>(corner.y()),
+                                    0.0f);
         mesh.normals.push_back(Eigen::Vector3f::UnitZ());
         mesh.colors.emplace_back(rgba.r, rgba.g, rgba.b, 1.0f);
       }
@@ -85,8 +92,8 @@ void drawPairFootprint(Renderer& r, const Pose3& X_WL, const Pose3& X_WR,
   }
 }
 
-void drawRobotFootprint(Renderer& r, const RobotConfiguration& c, double radius,
-                        const Rgba& color, float width_px) {
+void drawRobotFootprint(Renderer& r, const RobotConfiguration& c, double radius, const Rgba& color,
+                        float width_px) {
   Vertices v;
   appendCircle(v, {c.x, c.y}, radius, kLayerRobot);
   appendArrow(v, {c.x, c.y}, {std::cos(c.heading), std::sin(c.heading)}, radius, kLayerRobot);
@@ -152,8 +159,8 @@ double TopView::widthShown(const Scenario& s, double aspect) const {
   return 1.04 * std::max(size.x(), size.y() * aspect);  // a small margin around the room
 }
 
-Image TopView::render(Renderer& r, SceneMeshes& m, const StepScene& scene,
-                      const StepRecord& step, int frame_width, int frame_height,
+Image TopView::render(Renderer& r, SceneMeshes& m, const StepScene& scene, const StepRecord& step,
+                      int frame_width, int frame_height,
                       const std::optional<Eigen::AlignedBox2d>& region,
                       Antialiasing antialiasing) const {
   const Scenario& s = scene.scenario;
@@ -185,8 +192,7 @@ Image TopView::render(Renderer& r, SceneMeshes& m, const StepScene& scene,
   drawPairFootprint(r, step.cameras_before.X_WL, step.cameras_before.X_WRc, frustum,
                     style::kCurrentView);
   if (const auto nbv = nbvStereoFrustum(step)) {
-    drawPairFootprint(r, nbv->left().pose(), nbv->right().pose(), frustum,
-                      style::kNextBestView);
+    drawPairFootprint(r, nbv->left().pose(), nbv->right().pose(), frustum, style::kNextBestView);
   }
   Vertices path;
   for (std::size_t i = 1; i < step.path_W.size(); ++i) {

@@ -35,10 +35,14 @@ FollowerOptions followerOptions(const SimulationParams& p) {
 
 const char* describe(FollowStatus s) {
   switch (s) {
-    case FollowStatus::Reached: return "reached";
-    case FollowStatus::Blocked: return "the body would collide on the way";
-    case FollowStatus::TimedOut: return "the maximum drive time ran out";
-    case FollowStatus::Missed: return "the base stopped outside the goal tolerance";
+    case FollowStatus::Reached:
+      return "reached";
+    case FollowStatus::Blocked:
+      return "the body would collide on the way";
+    case FollowStatus::TimedOut:
+      return "the maximum drive time ran out";
+    case FollowStatus::Missed:
+      return "the base stopped outside the goal tolerance";
   }
   return "?";
 }
@@ -54,7 +58,8 @@ std::string formatXY(double x, double y) {
 SimulatedRobot::SimulatedRobot(const Scenario& scenario, const Constellation& constellation,
                                MeshLibrary& meshes, std::uint64_t seed)
     : SimulatedRobot(scenario, constellation, buildRunWorld(scenario, constellation, meshes),
-                     std::make_shared<const IdentityCatalogue>(scenario, constellation), meshes, seed) {}
+                     std::make_shared<const IdentityCatalogue>(scenario, constellation), meshes,
+                     seed) {}
 
 SimulatedRobot::SimulatedRobot(const Scenario& scenario, const Constellation& constellation,
                                std::shared_ptr<const RunWorld> world,
@@ -139,9 +144,9 @@ MoveResult SimulatedRobot::moveTo(const RobotConfiguration& goal) {
   }
   const BaseState start = base_.state();
   const Eigen::Vector2d from(start.x, start.y), to(goal.x, goal.y);
-  const bool there = (to - from).norm() <= nav.goal_tolerance_m &&
-                     std::abs(angleDifference(goal.heading, start.heading)) <=
-                         nav.goal_tolerance_rad;
+  const bool there =
+      (to - from).norm() <= nav.goal_tolerance_m &&
+      std::abs(angleDifference(goal.heading, start.heading)) <= nav.goal_tolerance_rad;
   double drive_s = 0;
   if (!there) {
     std::string blocked;
@@ -173,12 +178,13 @@ MoveResult SimulatedRobot::moveTo(const RobotConfiguration& goal) {
       applyPositioningNoise();
     } else {
       result.status = MoveStatus::Aborted;
-      result.message = std::string("stopped at ") +
-                       formatXY(base_.state().x, base_.state().y) + ": " + describe(f.status);
+      result.message = std::string("stopped at ") + formatXY(base_.state().x, base_.state().y) +
+                       ": " + describe(f.status);
     }
   }
   // The PTU turns to the goal's angles while the base drives, then corrects for where the base
-  // really stopped (docs/original-system.md, PTU pose correction and Indirect search, MOVE_ROBOT_TO_VIEW).
+  // really stopped (docs/original-system.md, PTU pose correction and Indirect search,
+  // MOVE_ROBOT_TO_VIEW).
   const double ptu_during = ptu_.moveTo(PanTilt{goal.pan, goal.tilt});
   double ptu_after = 0;
   if (result.status == MoveStatus::Reached) {

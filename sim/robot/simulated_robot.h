@@ -41,8 +41,8 @@ class SimulatedRobot : public RobotInterface {
                  std::uint64_t seed);
   // The same in a world of its own (buildRunWorld(scenario, constellation, meshes)) with a
   // catalogue of its own (IdentityCatalogue(scenario, constellation)).
-  SimulatedRobot(const Scenario& scenario, const Constellation& constellation,
-                 MeshLibrary& meshes, std::uint64_t seed);
+  SimulatedRobot(const Scenario& scenario, const Constellation& constellation, MeshLibrary& meshes,
+                 std::uint64_t seed);
 
   RobotConfiguration configuration() const override;
   CameraPoses cameraPoses() const override;

@@ -26,8 +26,8 @@ std::string readTextFile(const std::string& path) {
 
 CliResult runCli(const std::string& args) {
   const std::string dir = makeTempDir();
-  const std::string cmd = std::string(ASR_CLI_PATH) + " " + args + " >" + dir + "/out 2>" + dir +
-                          "/err </dev/null";
+  const std::string cmd =
+      std::string(ASR_CLI_PATH) + " " + args + " >" + dir + "/out 2>" + dir + "/err </dev/null";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -16,11 +16,11 @@ int lineCount(const std::string& text) {
 
 TEST(ExperimentsCommand, WritesTablesOneToThreeAndEveryRun) {
   const std::string out = makeTempDir();
-  const auto r = runCli("experiments --scenarios " + std::string(ASR_SOURCE_DIR) +
-                        "/scenarios --out " + out);
+  const auto r =
+      runCli("experiments --scenarios " + std::string(ASR_SOURCE_DIR) + "/scenarios --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* f : {"experiments.md", "table1.csv", "table2.csv", "table3.csv", "runs.csv",
-                        "steps.csv"}) {
+  for (const char* f :
+       {"experiments.md", "table1.csv", "table2.csv", "table3.csv", "runs.csv", "steps.csv"}) {
     EXPECT_NE(r.out.find(out + "/" + f), std::string::npos) << f;
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
   }

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <sqlite3.h>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sqlite3.h>
 
 #include "tests/app/cli_runner.h"
 
@@ -79,7 +79,8 @@ TEST_F(IsmCommands, UnknownSceneIsInvalidInput) {
 }
 
 TEST_F(IsmCommands, CorruptSqliteIsInvalidInput) {
-  const auto r = runCli("recognize " + kObjects + "corrupt.sqlite " + kObjects + "c1_two_boxes.yaml");
+  const auto r =
+      runCli("recognize " + kObjects + "corrupt.sqlite " + kObjects + "c1_two_boxes.yaml");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("corrupt.sqlite"), std::string::npos) << r.err;
 }
@@ -96,8 +97,8 @@ TEST(IsmCommandsOnRecordings, LearnsAndRecognisesFromTheOriginalSqlite) {
   const auto learnt = runCli("learn " + kStory1 + " --scene gedeck -o " + dir + "/gedeck.yaml");
   ASSERT_EQ(learnt.exit_code, 0) << learnt.err;
   EXPECT_NE(learnt.err.find("gedeck"), std::string::npos);
-  const auto missing = runCli("recognize " + kStory1 + " " + kObjects +
-                              "c1_two_boxes.yaml --scene NoSuchScene");
+  const auto missing =
+      runCli("recognize " + kStory1 + " " + kObjects + "c1_two_boxes.yaml --scene NoSuchScene");
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("gedeck"), std::string::npos) << missing.err;  // lists the scenes
   std::filesystem::remove_all(dir);
@@ -126,9 +127,7 @@ TEST(IsmCommandsOnSqlite, ForeignDatabaseIsInvalidInput) {
 
 class IsmCommandsOnStory1 : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = makeTempDir();
-  }
+  void SetUp() override { dir_ = makeTempDir(); }
   void TearDown() override {
     if (!dir_.empty()) std::filesystem::remove_all(dir_);
   }
@@ -136,8 +135,8 @@ class IsmCommandsOnStory1 : public ::testing::Test {
   std::string modifiedCopy(const std::string& name, const std::string& sql) {
     const std::string path = dir_ + "/" + name;
     std::filesystem::copy_file(kStory1, path);
-    std::filesystem::permissions(path, std::filesystem::perms::owner_read |
-                                           std::filesystem::perms::owner_write);
+    std::filesystem::permissions(
+        path, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
     sqlite3* h = nullptr;
     EXPECT_EQ(sqlite3_open(path.c_str(), &h), SQLITE_OK);
     EXPECT_EQ(sqlite3_exec(h, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
@@ -155,7 +154,8 @@ TEST_F(IsmCommandsOnStory1, MissingModelTableIsInvalidInput) {
 }
 
 TEST_F(IsmCommandsOnStory1, NanRecordedPoseIsInvalidInputAndWritesNoModel) {
-  const std::string db = modifiedCopy("nan.sqlite", "UPDATE recorded_poses SET px = NULL WHERE id = 1761;");
+  const std::string db =
+      modifiedCopy("nan.sqlite", "UPDATE recorded_poses SET px = NULL WHERE id = 1761;");
   const auto r = runCli("learn " + db + " -o " + dir_ + "/m.yaml");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("recorded_poses, row id 1761"), std::string::npos) << r.err;
@@ -163,7 +163,8 @@ TEST_F(IsmCommandsOnStory1, NanRecordedPoseIsInvalidInputAndWritesNoModel) {
 }
 
 TEST_F(IsmCommandsOnStory1, PredictorsAndSeeds) {
-  const std::string base = "predict " + kStory1 + " " + kObjects + "story1_cup_plate.yaml --scene gedeck --json";
+  const std::string base =
+      "predict " + kStory1 + " " + kObjects + "story1_cup_plate.yaml --scene gedeck --json";
   const auto first = runCli(base + " --seed 3");
   const auto again = runCli(base + " --seed 3");
   const auto other = runCli(base + " --seed 4");
@@ -189,13 +190,15 @@ TEST_F(IsmCommandsOnStory1, PredictorsAndSeeds) {
 TEST_F(IsmCommandsOnStory1, RotationInvariantTypesAreNormalisedBeforeRecognition) {
   const std::string spun = dir_ + "/spun.yaml";
   // the Cup's orientation times 70 degrees about its own Y axis
-  std::ofstream(spun) << "objects:\n"
-      "  - {type: Cup, id: \"011021054100\", position: [-1.3093, 0.7549, 0.7567], "
-      "orientation: [0.634497, -0.511708, 0.444280, -0.371730]}\n"
-      "  - {type: PlateDeep, id: \"018054024100\", position: [-1.5169, 0.5627, 0.7507], "
-      "orientation: [0.7259, -0.6878, 0.0, 0.0031]}\n";
+  std::ofstream(spun)
+      << "objects:\n"
+         "  - {type: Cup, id: \"011021054100\", position: [-1.3093, 0.7549, 0.7567], "
+         "orientation: [0.634497, -0.511708, 0.444280, -0.371730]}\n"
+         "  - {type: PlateDeep, id: \"018054024100\", position: [-1.5169, 0.5627, 0.7507], "
+         "orientation: [0.7259, -0.6878, 0.0, 0.0031]}\n";
   auto confidence = [&](const std::string& objects, const std::string& extra) {
-    const auto r = runCli("recognize " + kStory1 + " " + objects + " --scene gedeck --json" + extra);
+    const auto r =
+        runCli("recognize " + kStory1 + " " + objects + " --scene gedeck --json" + extra);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return nlohmann::json::parse(r.out)["instances"][0]["confidence"].get<double>();
   };

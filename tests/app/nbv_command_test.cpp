@@ -40,7 +40,9 @@ std::string smallProblemYaml() {
   }
   return "nbv_problem: 1\n"
          "current: {x: 0.8, y: 0.8, heading: 45, pan: 0, tilt: 0}\n"
-         "map: {origin: [0, 0], resolution: 0.1, width: 40, height: 40, rows: [" + rows + "]}\n"
+         "map: {origin: [0, 0], resolution: 0.1, width: 40, height: 40, rows: [" +
+         rows +
+         "]}\n"
          "types:\n"
          "  - {name: cup, lines_of_sight: [[-1, 0, 0], [0, -1, 0]]}\n"
          "  - {name: plate}\n"

@@ -134,7 +134,8 @@ TEST(RunAsr, SameSeedSameViews) {
 TEST(RunAsr, AggregationOptionReachesTheNbvEstimation) {
   const auto viewLog = [](const std::string& option) {
     const std::string out = makeTempDir();
-    const auto r = runCli("run " + kC2 + " -c 3 --seed 1 --snapshots none " + option + " --out " + out);
+    const auto r =
+        runCli("run " + kC2 + " -c 3 --seed 1 --snapshots none " + option + " --out " + out);
     EXPECT_EQ(r.exit_code, 0) << option << "\n" << r.err;
     const auto log = readJson(out + "/run.json")["view_log"];
     std::filesystem::remove_all(out);

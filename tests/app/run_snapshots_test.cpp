@@ -53,8 +53,8 @@ TEST(RunSnapshots, AllWritesEveryStepAndAContactSheet) {
   const sim::Image sheet = sim::readPng(out + "/contact-sheet.png");
   EXPECT_GT(sheet.height, steps * 200);  // a row per step
   EXPECT_NE(r.out.find(out + "/contact-sheet.png"), std::string::npos) << r.out;
-  EXPECT_NE(r.err.find("asr run: pictures: " + std::to_string(steps) + " steps"),
-            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("asr run: pictures: " + std::to_string(steps) + " steps"), std::string::npos)
+      << r.err;
 
   // The same seed gives the same pictures.
   const std::string again = makeTempDir();

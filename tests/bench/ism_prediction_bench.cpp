@@ -40,7 +40,8 @@ ism::SceneInstance instanceWithout(int missing) {
   const Fixture& f = fixture();
   std::vector<ism::Observation> input;
   for (std::size_t i = missing; i < f.demo.tracks.size(); ++i)
-    input.push_back({f.demo.tracks[i].type, f.demo.tracks[i].instance, *f.demo.tracks[i].poses[0], 1.0});
+    input.push_back(
+        {f.demo.tracks[i].type, f.demo.tracks[i].instance, *f.demo.tracks[i].poses[0], 1.0});
   return f.recognizer->recognize(input).front();
 }
 
@@ -57,8 +58,8 @@ void BM_ShortestPath200(benchmark::State& state) {
   }
   state.counters["poses"] = static_cast<double>(poses);
   state.counters["per_missing_object_us"] = benchmark::Counter(
-      static_cast<double>(missing) * 1e-6, benchmark::Counter::kIsIterationInvariantRate |
-                                               benchmark::Counter::kInvert);
+      static_cast<double>(missing) * 1e-6,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ShortestPath200)->ArgName("missing")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 

@@ -1,7 +1,7 @@
 // ISM scene recognition on the shipped story_1 gedeck model (one scene tree loaded, b = 0.1 m,
-// θ_max = 30°, SimpleRater), the case whose original timings are in docs/original-system.md, Original timings:
-// the golden calls with one object removed 1,104 ms median, all 336 golden calls 917 ms median
-// per call.
+// θ_max = 30°, SimpleRater), the case whose original timings are in docs/original-system.md,
+// Original timings: the golden calls with one object removed 1,104 ms median, all 336 golden calls
+// 917 ms median per call.
 
 #include <benchmark/benchmark.h>
 
@@ -19,8 +19,7 @@ namespace {
 
 using namespace asr;
 
-const std::string kRecordings =
-    ASR_TEST_DATA_DIR "/asr-recordings/story_1/story_1.sqlite";
+const std::string kRecordings = ASR_TEST_DATA_DIR "/asr-recordings/story_1/story_1.sqlite";
 const std::string kGolden = ASR_TEST_DATA_DIR "/libism-golden/story_1-gedeck.csv";
 
 struct Gedeck {
@@ -87,8 +86,9 @@ double msOf(const ism::Recognizer& recognizer, const std::vector<ism::Observatio
       .count();
 }
 
-// The original's headline case (docs/original-system.md, Original timings): the 112 golden calls with one object
-// removed (each set without the object the original removed), one call per iteration.
+// The original's headline case (docs/original-system.md, Original timings): the 112 golden calls
+// with one object removed (each set without the object the original removed), one call per
+// iteration.
 void BM_GedeckMinusOne(benchmark::State& state) {
   const Gedeck* g = loadGedeck();
   std::vector<std::vector<ism::Observation>> inputs;

@@ -47,7 +47,8 @@ const Fixture& fixture(int objects, int steps) {
   if (!slot) {
     slot = std::make_unique<Fixture>();
     slot->demo = generatedScene(objects, steps);
-    for (int i = 0; i < objects; ++i) slot->models.type_names.push_back("object_" + std::to_string(i));
+    for (int i = 0; i < objects; ++i)
+      slot->models.type_names.push_back("object_" + std::to_string(i));
     slot->models.instance_ids = {"0"};
     ism::addSceneModel(slot->models, ism::learnSceneModel(slot->demo));
     slot->recognizer = std::make_unique<ism::Recognizer>(slot->models, ism::RecognitionParams{});

@@ -1,5 +1,6 @@
 // ISM recognition on the shipped story_1 models (b = 0.1 m, θ_max = 30°, SimpleRater), against
-// the original library's timings (docs/original-system.md, Original timings; libism-golden/*.csv `wall_ms`):
+// the original library's timings (docs/original-system.md, Original timings; libism-golden/*.csv
+// `wall_ms`):
 // - all four scene trees loaded at once, as ASR runs it (original: 3.4-4.5 s per call);
 // - every golden call, one scene tree loaded, timed one by one (the median of five passes over all
 //   calls) and divided into the original's wall time of the same call.
@@ -21,8 +22,7 @@ namespace {
 
 using namespace asr;
 
-const std::string kRecordings =
-    ASR_TEST_DATA_DIR "/asr-recordings/story_1/story_1.sqlite";
+const std::string kRecordings = ASR_TEST_DATA_DIR "/asr-recordings/story_1/story_1.sqlite";
 const std::string kGoldenDir = ASR_TEST_DATA_DIR "/libism-golden";
 const std::vector<std::string> kGoldenScenes = {"gedeck", "Gedeck_Schrank_2", "Spuelkorb_3"};
 
@@ -134,7 +134,8 @@ void BM_GoldenCallsSpeedUp(benchmark::State& state) {
       return;
     }
     Scene scene{ism::Recognizer(models, params()), {}, {}};
-    for (const bench::GoldenRow& call : bench::readGoldenRows(kGoldenDir + "/story_1-" + name + ".csv")) {
+    for (const bench::GoldenRow& call :
+         bench::readGoldenRows(kGoldenDir + "/story_1-" + name + ".csv")) {
       scene.inputs.push_back(inputOf(*demo, models.type_names, call.set, call.removed));
       scene.wall_ms.push_back(call.wall_ms);
     }

@@ -1,6 +1,6 @@
-// NBV estimation speed and quality (targets in docs/benchmarks.md): a C2-sized problem, scaling in predicted poses and
-// target objects, and hierarchical vs exhaustive reward on random problems. Quality figures are
-// benchmark counters (reward_ratio_median, candidate_ratio_median).
+// NBV estimation speed and quality (targets in docs/benchmarks.md): a C2-sized problem, scaling in
+// predicted poses and target objects, and hierarchical vs exhaustive reward on random problems.
+// Quality figures are benchmark counters (reward_ratio_median, candidate_ratio_median).
 #include <algorithm>
 #include <vector>
 

@@ -6,18 +6,17 @@
 
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
 #include <string>
-#include <unistd.h>
 
 #include "sim/assets/mesh.h"
 #include "sim/figures/recorded_run.h"
 #include "sim/io/scenario_scene_models.h"
-#include "sim/robot/run_world.h"
 #include "sim/navigation/occupancy_rasterizer.h"
 #include "sim/physics/collision_world.h"
 #include "sim/render/camera_view.h"
@@ -28,6 +27,7 @@
 #include "sim/render/snapshot_layout.h"
 #include "sim/render/snapshot_writer.h"
 #include "sim/render/step_overview.h"
+#include "sim/robot/run_world.h"
 #include "sim/scenario_checks.h"
 
 namespace asr::sim {
@@ -62,9 +62,9 @@ struct Scene {
         floor(r.upload(makeGrid(40, 40, 0.1f))) {}  // 3200 triangles
 
   Image render(Renderer& r) const {
-    const RenderCamera camera = RenderCamera::lookAt({-1.0, -1.5, 2.5}, {2.0, 2.0, 0.0},
-                                                     50.0 * std::numbers::pi / 180.0, r.aspect(),
-                                                     0.05, 30.0);
+    const RenderCamera camera =
+        RenderCamera::lookAt({-1.0, -1.5, 2.5}, {2.0, 2.0, 0.0}, 50.0 * std::numbers::pi / 180.0,
+                             r.aspect(), 0.05, 30.0);
     r.beginFrame(camera, {0.95f, 0.95f, 0.95f, 1.0f});
     r.drawMesh(floor, Pose3::Identity(), {0.8f, 0.8f, 0.75f, 1.0f});
     for (int i = 0; i < 50; ++i) {
@@ -75,8 +75,7 @@ struct Scene {
     }
     r.drawLines({{0.0, 0.0, 0.01}, {4.0, 0.0, 0.01}, {0.0, 0.0, 0.01}, {0.0, 4.0, 0.01}},
                 {0.1f, 0.1f, 0.1f, 1.0f}, 2.0f);
-    r.drawTriangles({{1.0, 1.0, 0.3}, {3.0, 1.5, 1.0}, {3.0, 0.5, 1.0}},
-                    {1.0f, 0.2f, 0.2f, 0.3f});
+    r.drawTriangles({{1.0, 1.0, 0.3}, {3.0, 1.5, 1.0}, {3.0, 0.5, 1.0}}, {1.0f, 0.2f, 0.2f, 0.3f});
     return r.endFrame();
   }
 
@@ -259,7 +258,8 @@ void BM_RunC1WithSnapshots(benchmark::State& state) {
                           dir);
     AsrCallbacks callbacks;
     callbacks.on_step = [&writer](const StepRecord& step) { writer.writeStep(step); };
-    loop_s = runSearch(scenario, c, models, Strategy::Asr, 1, world, library, callbacks).wall_time_s;
+    loop_s =
+        runSearch(scenario, c, models, Strategy::Asr, 1, world, library, callbacks).wall_time_s;
     writer.writeOverview();
     writer.writeContactSheet();
     wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -273,7 +273,11 @@ void BM_RunC1WithSnapshots(benchmark::State& state) {
   state.counters["steps"] = steps;
   std::filesystem::remove_all(dir);
 }
-BENCHMARK(BM_RunC1WithSnapshots)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1)->Repetitions(3);
+BENCHMARK(BM_RunC1WithSnapshots)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1)
+    ->Repetitions(3);
 
 }  // namespace
 }  // namespace asr::sim

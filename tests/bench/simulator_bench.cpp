@@ -1,6 +1,7 @@
-// Speed of the simulated robot (targets in docs/benchmarks.md): simulating 10 s of driving at the scenario's time step
-// (target <= 5 ms wall) and one detection query for 10 object types with occlusion tests
-// (target <= 1 ms). The "per_10s_driving" counters are wall seconds per 10 simulated seconds.
+// Speed of the simulated robot (targets in docs/benchmarks.md): simulating 10 s of driving at the
+// scenario's time step (target <= 5 ms wall) and one detection query for 10 object types with
+// occlusion tests (target <= 1 ms). The "per_10s_driving" counters are wall seconds per 10
+// simulated seconds.
 
 #include <string>
 #include <vector>
@@ -31,7 +32,8 @@ void BM_FollowPathC1(benchmark::State& state) {
   sim::FollowerOptions o;
   o.time_step_s = s.simulation.time_step_s;
   const sim::PathFollower follower(o);
-  const std::vector<Eigen::Vector2d> path{{3.0, 1.9}, {1.4, 1.9}, {1.4, 4.0}, {4.6, 4.0}, {4.6, 1.9}};
+  const std::vector<Eigen::Vector2d> path{
+      {3.0, 1.9}, {1.4, 1.9}, {1.4, 4.0}, {4.6, 4.0}, {4.6, 1.9}};
   double simulated = 0;
   for (auto _ : state) {
     sim::DiffDriveBase base(s.robot, sim::BaseState{3.0, 1.9, M_PI / 2});
@@ -41,7 +43,8 @@ void BM_FollowPathC1(benchmark::State& state) {
     if (r.status != sim::FollowStatus::Reached) state.SkipWithError("the path was not followed");
     simulated += r.duration_s;
   }
-  state.counters["sim_s_per_follow"] = benchmark::Counter(simulated, benchmark::Counter::kAvgIterations);
+  state.counters["sim_s_per_follow"] =
+      benchmark::Counter(simulated, benchmark::Counter::kAvgIterations);
   state.counters["per_10s_driving"] =
       benchmark::Counter(simulated / 10, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }

@@ -19,7 +19,9 @@ std::vector<std::string> split(const std::string& line) {
 
 }  // namespace
 
-std::string goldenTablePath() { return std::string(ASR_SOURCE_DIR) + "/tests/regression/view_counts.csv"; }
+std::string goldenTablePath() {
+  return std::string(ASR_SOURCE_DIR) + "/tests/regression/view_counts.csv";
+}
 
 std::vector<GoldenRow> readGoldenTable(const std::string& path) {
   std::ifstream in(path);
@@ -38,8 +40,8 @@ std::vector<GoldenRow> readGoldenTable(const std::string& path) {
     const auto f = split(line);
     if (f.size() != 7) throw std::runtime_error(where + "expected 7 fields");
     try {
-      rows.push_back({f[0], std::stoi(f[1]), f[2], std::stoull(f[3]), std::stoi(f[4]),
-                      std::stoi(f[5]), f[6]});
+      rows.push_back(
+          {f[0], std::stoi(f[1]), f[2], std::stoull(f[3]), std::stoi(f[4]), std::stoi(f[5]), f[6]});
     } catch (const std::logic_error&) {
       throw std::runtime_error(where + "constellation, seed, views and found must be integers");
     }

@@ -9,13 +9,13 @@
 namespace asr::regression {
 
 struct GoldenRow {
-  std::string scenario;   // the stem of scenarios/<scenario>.yaml, e.g. "C1"
+  std::string scenario;  // the stem of scenarios/<scenario>.yaml, e.g. "C1"
   int constellation = 0;
-  std::string strategy;   // "asr" or "us"
+  std::string strategy;  // "asr" or "us"
   std::uint64_t seed = 0;
-  int views = 0;          // views at which detection ran
-  int found = 0;          // objects found
-  std::string outcome;    // outcomeName of the run
+  int views = 0;        // views at which detection ran
+  int found = 0;        // objects found
+  std::string outcome;  // outcomeName of the run
 };
 
 // The table's path in the source tree.

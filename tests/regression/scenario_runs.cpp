@@ -36,7 +36,8 @@ RunReport runScenario(const std::string& scenario, int constellation, const std:
   LoadedScenario& l = loaded(scenario);
   const Constellation* c = l.scenario.findConstellation(constellation);
   if (c == nullptr)
-    throw std::invalid_argument(scenario + " has no constellation " + std::to_string(constellation));
+    throw std::invalid_argument(scenario + " has no constellation " +
+                                std::to_string(constellation));
   return sim::runSearch(l.scenario, *c, l.models, sim::parseStrategy(strategy), seed, l.meshes);
 }
 

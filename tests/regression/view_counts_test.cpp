@@ -32,8 +32,8 @@ std::string rowName(const ::testing::TestParamInfo<GoldenRow>& info) {
          std::to_string(g.seed);
 }
 
-INSTANTIATE_TEST_SUITE_P(Golden, ViewCounts, ::testing::ValuesIn(readGoldenTable(goldenTablePath())),
-                         rowName);
+INSTANTIATE_TEST_SUITE_P(Golden, ViewCounts,
+                         ::testing::ValuesIn(readGoldenTable(goldenTablePath())), rowName);
 
 // Rewrites the table's numbers from fresh runs, keeping its rows (scripts/update-golden).
 TEST(GoldenTable, Update) {

@@ -100,14 +100,18 @@ TEST(ShippedScenarios, C2Constellations4And5ShiftAndTurnConstellation3) {
   const Constellation& c4 = *s.findConstellation(4);
   const Constellation& c5 = *s.findConstellation(5);
   for (const char* shifted : {"cup", "plate", "salt_shaker", "pepper_mill", "tea_box"})
-    EXPECT_NEAR((find(c4, shifted).X_WO.translation() - find(c3, shifted).X_WO.translation()).norm(),
-                0.30, 1e-9) << shifted;
+    EXPECT_NEAR(
+        (find(c4, shifted).X_WO.translation() - find(c3, shifted).X_WO.translation()).norm(), 0.30,
+        1e-9)
+        << shifted;
   for (const char* kept : {"cereal_box", "milk_carton"})
     EXPECT_NEAR((find(c4, kept).X_WO.translation() - find(c3, kept).X_WO.translation()).norm(), 0.0,
                 1e-9);
   for (const char* turned : {"cereal_box", "milk_carton"})
-    EXPECT_NEAR(angleBetween(orientationOf(find(c5, turned).X_WO), orientationOf(find(c3, turned).X_WO)),
-                10.0 * M_PI / 180, 1e-9) << turned;
+    EXPECT_NEAR(
+        angleBetween(orientationOf(find(c5, turned).X_WO), orientationOf(find(c3, turned).X_WO)),
+        10.0 * M_PI / 180, 1e-9)
+        << turned;
 }
 
 }  // namespace

@@ -114,8 +114,9 @@ TEST(AsrLoop, NeverSearchesAStoredViewForTheSameTypeTwice) {
     for (std::size_t j = i + 1; j < report.views.size(); ++j) {
       const Pose3 a = cameraPoses(mount, report.views[i].reached).X_WP;
       const Pose3 b = cameraPoses(mount, report.views[j].reached).X_WP;
-      const bool equal = (a.translation() - b.translation()).norm() <= r.params.viewport_distance &&
-                         orientationOf(a).angularDistance(orientationOf(b)) <= r.params.viewport_angle;
+      const bool equal =
+          (a.translation() - b.translation()).norm() <= r.params.viewport_distance &&
+          orientationOf(a).angularDistance(orientationOf(b)) <= r.params.viewport_angle;
       if (!equal) continue;
       for (const auto& t : report.views[j].searched_types)
         EXPECT_EQ(std::count(report.views[i].searched_types.begin(),

@@ -33,7 +33,9 @@ FakeRobot::FakeRobot(const Scenario& scenario, const Constellation& constellatio
       grid_(floorMap(scenario)),
       config_(configurationOf(constellation.robot_start)) {}
 
-CameraPoses FakeRobot::cameraPoses() const { return asr::cameraPoses(scenario_.robot.mount, config_); }
+CameraPoses FakeRobot::cameraPoses() const {
+  return asr::cameraPoses(scenario_.robot.mount, config_);
+}
 
 MoveResult FakeRobot::moveTo(const RobotConfiguration& goal) {
   MoveResult m;
@@ -44,9 +46,9 @@ MoveResult FakeRobot::moveTo(const RobotConfiguration& goal) {
     return m;
   }
   m.distance_m = std::hypot(goal.x - config_.x, goal.y - config_.y);
-  m.duration_s = m.distance_m / scenario_.robot.max_linear_speed +
-                 std::abs(angleDifference(goal.heading, config_.heading)) /
-                     scenario_.robot.max_angular_speed;
+  m.duration_s =
+      m.distance_m / scenario_.robot.max_linear_speed +
+      std::abs(angleDifference(goal.heading, config_.heading)) / scenario_.robot.max_angular_speed;
   config_ = goal;
   m.reached = goal;
   time_ += m.duration_s;

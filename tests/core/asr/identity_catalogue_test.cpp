@@ -22,7 +22,8 @@ Scenario twoTypes() {
   Scenario s;
   s.object_types = {typeNamed("plate"), typeNamed("cup")};  // not in name order
   Constellation c;
-  c.objects = {{"plate", "7", Pose3::Identity()}, {"cup", "2", Pose3::Identity()},
+  c.objects = {{"plate", "7", Pose3::Identity()},
+               {"cup", "2", Pose3::Identity()},
                {"cup", "1", Pose3::Identity()}};
   s.constellations = {c};
   return s;

@@ -68,8 +68,7 @@ TEST(SceneInstanceBuffer, ResamplesEqualNumbersPerScene) {
 nbv::PredictedPoses twoObjectCloud() {
   nbv::PredictedPoses c;
   std::vector<Eigen::Vector3d> lines;
-  for (int i = 0; i < 10; ++i)
-    lines.emplace_back(std::cos(i * 0.6), std::sin(i * 0.6), 0.0);
+  for (int i = 0; i < 10; ++i) lines.emplace_back(std::cos(i * 0.6), std::sin(i * 0.6), 0.0);
   // Catalogue ids as makePredictionCloud gives them: types a = 0, b = 1; objects a/1 = 0, b/1 = 1.
   const int a = c.addType({"a", lines, 3.0, 0});
   const int b = c.addType({"b", lines, 3.0, 1});
@@ -160,11 +159,14 @@ TEST(SeenLines, RetireOnlyWhereTheWholeBoxWasInView) {
   // A box 0.5 m high does not fit into the 20 deg high frustum at 1.14 m: nothing is retired,
   // although nbv's updateSet, testing the centre only, retires lines.
   nbv::PredictedPoses tall = twoObjectCloud();
-  EXPECT_EQ(retireLinesSeenFrom(tall, view, {}, std::vector<Eigen::Vector3d>(2, {0.1, 0.1, 0.5}), p), 0);
+  EXPECT_EQ(
+      retireLinesSeenFrom(tall, view, {}, std::vector<Eigen::Vector3d>(2, {0.1, 0.1, 0.5}), p), 0);
   EXPECT_GT(tall.updateSet(view, {}, p).deactivated, 0);
   // Only the searched types.
   nbv::PredictedPoses other = twoObjectCloud();
-  EXPECT_EQ(retireLinesSeenFrom(other, view, {1}, std::vector<Eigen::Vector3d>(2, {0.1, 0.1, 0.1}), p), 0);
+  EXPECT_EQ(
+      retireLinesSeenFrom(other, view, {1}, std::vector<Eigen::Vector3d>(2, {0.1, 0.1, 0.1}), p),
+      0);
 }
 
 }  // namespace

@@ -37,8 +37,8 @@ TEST(StateMachine, TerminalOutcomesAreTheDocumentedOnes) {
   for (const auto& t : kTransitions)
     if (t.to.terminal) results.insert(t.to.result);
   EXPECT_EQ(results, (std::set<RunOutcome>{RunOutcome::AllScenesRecognized,
-                                            RunOutcome::PredictionsExhausted, RunOutcome::ViewLimit,
-                                            RunOutcome::TimeLimit, RunOutcome::NothingDetected}));
+                                           RunOutcome::PredictionsExhausted, RunOutcome::ViewLimit,
+                                           RunOutcome::TimeLimit, RunOutcome::NothingDetected}));
 }
 
 TEST(StateMachine, LooksUpTransitions) {

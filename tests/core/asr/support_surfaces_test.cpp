@@ -54,7 +54,7 @@ TEST(SurfaceSamples, CellCentresOverTheTurnedSurfaceAtTheGivenHeight) {
     EXPECT_LE(std::abs(p.y() - 2.0), 1.0);
   }
   EXPECT_NEAR(pts.front().y(), 2.0 - 1.0 + 0.125, 1e-12);  // half a cell in from the edge
-  EXPECT_EQ(surfaceSamples(s, 5.0, 0.0).size(), 1u);      // at least one cell: the centre
+  EXPECT_EQ(surfaceSamples(s, 5.0, 0.0).size(), 1u);       // at least one cell: the centre
   EXPECT_TRUE(surfaceSamples(s, 5.0, 0.0).front().isApprox(Eigen::Vector3d(3, 2, 0.75)));
   EXPECT_THROW(surfaceSamples(s, 0.0, 0.05), std::invalid_argument);
   EXPECT_THROW(surfaceSamples(s, 0.25, -0.1), std::invalid_argument);

@@ -54,7 +54,8 @@ Scenario tableScenario() {
 
   SceneDemonstration demo;
   demo.name = "breakfast";
-  demo.trajectories = {slide("a", 2.2, 2.95, 0), slide("b", 2.8, 3.05, 5), slide("c", 3.8, 2.9, 10)};
+  demo.trajectories = {slide("a", 2.2, 2.95, 0), slide("b", 2.8, 3.05, 5),
+                       slide("c", 3.8, 2.9, 10)};
   s.scenes.push_back(demo);
 
   Constellation c;

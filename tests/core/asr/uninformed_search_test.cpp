@@ -68,9 +68,7 @@ class RefusingRobot : public RobotInterface {
     }
     return inner_.moveTo(goal);
   }
-  DetectionResult detect(const std::vector<TypeId>& types) override {
-    return inner_.detect(types);
-  }
+  DetectionResult detect(const std::vector<TypeId>& types) override { return inner_.detect(types); }
 
  private:
   FakeRobot& inner_;
@@ -124,9 +122,9 @@ TEST(UninformedSearch, LogsItsStatesWithTimes) {
   UsSetup u;
   FakeRobot robot(u.scenario, u.constellation(), u.ids());
   std::vector<TransitionRecord> streamed;
-  const RunReport report = runUninformedSearch(robot, u.ids(), u.scenario, u.models, u.asr_params,
-                                               u.params,
-                                               [&](const TransitionRecord& t) { streamed.push_back(t); });
+  const RunReport report =
+      runUninformedSearch(robot, u.ids(), u.scenario, u.models, u.asr_params, u.params,
+                          [&](const TransitionRecord& t) { streamed.push_back(t); });
   const auto& log = report.transitions;
   ASSERT_EQ(streamed.size(), log.size());
   EXPECT_EQ(log.front().state, "US_TOUR_PLANNING");

@@ -38,7 +38,8 @@ TEST(TessellatedViews, GeodesicDirectionsWithinThePtuLimitsChained) {
   int inside = 0;
   for (const auto& d : geodesicSphere(geodesicFrequencyFor(spacing))) {
     const double pan = std::atan2(d.y(), d.x()), tilt = std::asin(d.z());
-    inside += pan >= ptu.pan_min && pan <= ptu.pan_max && tilt >= ptu.tilt_min && tilt <= ptu.tilt_max;
+    inside +=
+        pan >= ptu.pan_min && pan <= ptu.pan_max && tilt >= ptu.tilt_min && tilt <= ptu.tilt_max;
   }
   ASSERT_EQ(static_cast<int>(views.size()), inside);
   EXPECT_GE(views.size(), 6u);
@@ -81,7 +82,8 @@ TEST(UninformedTour, StopsAreFreeConnectedAndSeeTheTableFromEverySide) {
     double closest = kPi;
     for (double x = 1.9; x <= 4.1; x += 0.05)
       for (double y = 2.6; y <= 3.4; y += 0.05)
-        closest = std::min(closest, std::abs(angleDifference(std::atan2(y - s.y, x - s.x), s.heading)));
+        closest =
+            std::min(closest, std::abs(angleDifference(std::atan2(y - s.y, x - s.x), s.heading)));
     EXPECT_LE(closest, reach);
     // Its views are views of the sphere, in the sphere's order, none looking up.
     ASSERT_FALSE(s.views.empty());

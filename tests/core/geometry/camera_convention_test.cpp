@@ -28,7 +28,7 @@ TEST(LookAt, LooksTowardTheTargetWithZUp) {
   EXPECT_TRUE(X_WC.translation().isApprox(eye));
   EXPECT_TRUE(viewDirection(X_WC).isApprox((target - eye).normalized(), 1e-12));
   const Eigen::Vector3d z = X_WC.linear().col(2);
-  EXPECT_GT(z.z(), 0.8);                    // roughly up
+  EXPECT_GT(z.z(), 0.8);                              // roughly up
   EXPECT_NEAR(X_WC.linear().col(1).z(), 0.0, 1e-12);  // no roll: y stays horizontal
   // The target is straight ahead in C.
   const Eigen::Vector3d p_C = X_WC.inverse() * target;
@@ -101,8 +101,8 @@ TEST(PanTilt, TiltIsAboutThePannedAxisAndKeepsNoRoll) {
   const Pose3 X = panTiltRotation(pan, tilt);
   expectRotation(X.linear());
   EXPECT_TRUE(X.translation().isZero());
-  EXPECT_TRUE(viewDirection(X).isApprox(
-      Eigen::Vector3d(0.0, std::cos(tilt), std::sin(tilt)), 1e-12));
+  EXPECT_TRUE(
+      viewDirection(X).isApprox(Eigen::Vector3d(0.0, std::cos(tilt), std::sin(tilt)), 1e-12));
   EXPECT_NEAR(X.linear().col(1).z(), 0.0, 1e-12);  // y (left) stays horizontal
   EXPECT_GT(X.linear().col(2).z(), 0.0);           // z still points up-ish
 }

@@ -120,9 +120,9 @@ TEST(Frustum, RotatedCameraAgreesWithHandComputation) {
   // Camera at (2, 3, 1.2) turned 90 deg about +z: it looks along world +y, its left is world -x.
   const Pose3 X_WC = makePlanarPose(2.0, 3.0, kPi / 2, 1.2);
   const Frustum f(X_WC, kDefault);
-  EXPECT_TRUE(f.contains(Eigen::Vector3d(2.0, 4.0, 1.2)));     // 1 m ahead
-  EXPECT_FALSE(f.contains(Eigen::Vector3d(3.0, 3.0, 1.2)));    // world +x is to the right side
-  EXPECT_FALSE(f.contains(Eigen::Vector3d(2.0, 2.0, 1.2)));    // behind
+  EXPECT_TRUE(f.contains(Eigen::Vector3d(2.0, 4.0, 1.2)));          // 1 m ahead
+  EXPECT_FALSE(f.contains(Eigen::Vector3d(3.0, 3.0, 1.2)));         // world +x is to the right side
+  EXPECT_FALSE(f.contains(Eigen::Vector3d(2.0, 2.0, 1.2)));         // behind
   EXPECT_TRUE(f.contains(Eigen::Vector3d(2.0 - 0.25, 4.0, 1.2)));   // 14 deg left
   EXPECT_FALSE(f.contains(Eigen::Vector3d(2.0 - 0.28, 4.0, 1.2)));  // 15.6 deg left
   EXPECT_TRUE(f.contains(Eigen::Vector3d(2.0, 4.0, 1.2 + 0.17)));   // 9.6 deg up

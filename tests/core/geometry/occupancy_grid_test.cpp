@@ -25,12 +25,12 @@ TEST(OccupancyGrid, InflationByRadius) {
   g.setState(5, 5, CellState::Occupied);
   g.setState(0, 10, CellState::Unknown);
   const OccupancyGrid i = g.inflated(0.2);
-  EXPECT_EQ(i.state(7, 5), CellState::Occupied);   // 0.2 away
-  EXPECT_EQ(i.state(6, 6), CellState::Occupied);   // 0.141 away
-  EXPECT_EQ(i.state(7, 6), CellState::Free);       // 0.224 away
+  EXPECT_EQ(i.state(7, 5), CellState::Occupied);  // 0.2 away
+  EXPECT_EQ(i.state(6, 6), CellState::Occupied);  // 0.141 away
+  EXPECT_EQ(i.state(7, 6), CellState::Free);      // 0.224 away
   EXPECT_EQ(i.state(8, 5), CellState::Free);
   EXPECT_EQ(i.state(0, 10), CellState::Unknown);
-  EXPECT_EQ(g.state(7, 5), CellState::Free);       // the original is unchanged
+  EXPECT_EQ(g.state(7, 5), CellState::Free);  // the original is unchanged
   EXPECT_EQ(g.inflated(0.0), g);
   EXPECT_THROW(g.inflated(-1), std::invalid_argument);
 }

@@ -139,11 +139,10 @@ TEST(QuaternionFromRpy, SingleAxesAndOrder) {
   // Roll first, yaw last: y -> (roll 90) z -> (pitch 90) x -> (yaw 90) y.
   EXPECT_TRUE((quaternionFromRpy(kPi / 2, kPi / 2, kPi / 2) * Eigen::Vector3d::UnitY())
                   .isApprox(Eigen::Vector3d(0, 1, 0), 1e-12));
-  const Eigen::Matrix3d expected =
-      (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
-       Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()) *
-       Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()))
-          .toRotationMatrix();
+  const Eigen::Matrix3d expected = (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
+                                    Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()) *
+                                    Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()))
+                                       .toRotationMatrix();
   EXPECT_TRUE(quaternionFromRpy(0.1, 0.2, 0.3).toRotationMatrix().isApprox(expected, 1e-12));
 }
 

@@ -22,7 +22,7 @@ TEST(SegmentIntersectsBox, PassingBesideAboveOrShortOfItMisses) {
   EXPECT_FALSE(segmentIntersectsBox({0, 0.6, 0.5}, {4, 0.6, 0.5}, turnedBox()));  // beside
   EXPECT_FALSE(segmentIntersectsBox({0, 0, 0.7}, {4, 0, 0.7}, turnedBox()));      // above
   EXPECT_FALSE(segmentIntersectsBox({0, 0, 0.5}, {1.7, 0, 0.5}, turnedBox()));    // stops short
-  EXPECT_FALSE(segmentIntersectsBox({0, 0, 1.5}, {4, 0, 0.605}, turnedBox()));    // descends too late
+  EXPECT_FALSE(segmentIntersectsBox({0, 0, 1.5}, {4, 0, 0.605}, turnedBox()));  // descends too late
 }
 
 TEST(SegmentIntersectsBox, EndpointsInsideOrOnTheSurfaceHit) {

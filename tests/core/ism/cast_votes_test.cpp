@@ -51,8 +51,8 @@ std::vector<Voter> votersOf(const std::vector<double>& weights) {
   return voters;
 }
 
-// The original's origin order (docs/original-system.md, ISM voting space): vote records sorted by descending weight
-// with std::sort, then stably by the member's rank.
+// The original's origin order (docs/original-system.md, ISM voting space): vote records sorted by
+// descending weight with std::sort, then stably by the member's rank.
 std::vector<int> originalOrder(const CompiledIsm& ism, const std::vector<Voter>& voters) {
   struct Record {
     double weight;

@@ -31,7 +31,8 @@ TEST(VoteTest, RoundTripOnRandomPoses) {
     const Vote vote = makeVote(X_WO, X_WF, i);
     EXPECT_EQ(vote.trackIndex, i);
     EXPECT_NEAR(vote.radius, (X_WF.translation() - X_WO.translation()).norm(), 1e-12);
-    // the direction quaternions turn +X, so their axis is perpendicular to X (docs/original-system.md, ISM votes)
+    // the direction quaternions turn +X, so their axis is perpendicular to X
+    // (docs/original-system.md, ISM votes)
     EXPECT_NEAR(vote.objectToRefQuat.x(), 0.0, 1e-12);
     EXPECT_NEAR(vote.refToObjectQuat.x(), 0.0, 1e-12);
     expectPoseNear(voteReference(X_WO, vote), X_WF, 1e-9);
@@ -110,7 +111,8 @@ TEST(RotationInvarianceTest, FollowsTheReferenceFrame) {
 
 // A symmetric cup beside a box, demonstrated normalised: observed with another spin about its
 // symmetry axis (what a detector of a symmetric object may report), it matches only once its
-// observation is normalised as the demonstrations were (docs/original-system.md, Rotation-invariant objects).
+// observation is normalised as the demonstrations were (docs/original-system.md, Rotation-invariant
+// objects).
 TEST(RotationInvarianceTest, NormalisedObservationsOfASymmetricObjectMatchTheirScene) {
   const Eigen::Quaterniond upright(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));
   Demonstration demo{"table", {Track{0, 0, {}}, Track{1, 0, {}}}};
@@ -126,9 +128,11 @@ TEST(RotationInvarianceTest, NormalisedObservationsOfASymmetricObjectMatchTheirS
   addSceneModel(models, learnSceneModel(demo));
   const Recognizer recognizer(models, RecognitionParams{});
 
-  const Eigen::Quaterniond spun = upright * Eigen::Quaterniond(Eigen::AngleAxisd(1.2, Eigen::Vector3d::UnitY()));
-  std::vector<Observation> seen = {{0, 0, *demo.tracks[0].poses[4], 1.0},
-                                   {1, 0, makePose(demo.tracks[1].poses[4]->translation(), spun), 1.0}};
+  const Eigen::Quaterniond spun =
+      upright * Eigen::Quaterniond(Eigen::AngleAxisd(1.2, Eigen::Vector3d::UnitY()));
+  std::vector<Observation> seen = {
+      {0, 0, *demo.tracks[0].poses[4], 1.0},
+      {1, 0, makePose(demo.tracks[1].poses[4]->translation(), spun), 1.0}};
   EXPECT_LT(recognizer.recognize(seen).front().confidence, 0.99);
   normalizeRotationInvariant(seen, cup);
   EXPECT_NEAR(recognizer.recognize(seen).front().confidence, 1.0, 1e-9);

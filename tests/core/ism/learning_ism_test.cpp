@@ -1,4 +1,5 @@
-// Learning one ISM: the reference rule, the votes and the reference track (docs/original-system.md, ISM votes, ISM reference choice).
+// Learning one ISM: the reference rule, the votes and the reference track (docs/original-system.md,
+// ISM votes, ISM reference choice).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,6 +1,6 @@
-// Tree building with the direction relation heuristic (docs/original-system.md, ISM tree building) and the paper's
-// Fig. 2 case: a flat ISM misses a violated relation between two non-reference objects, a tree
-// of ISMs detects it (Sec. IV-B).
+// Tree building with the direction relation heuristic (docs/original-system.md, ISM tree building)
+// and the paper's Fig. 2 case: a flat ISM misses a violated relation between two non-reference
+// objects, a tree of ISMs detects it (Sec. IV-B).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -224,8 +224,9 @@ TEST(LearningFigure2Test, ViolatedCupPlateRelationIsAFalsePositiveOnlyForTheFlat
 std::vector<ObjectKey> keysOf(const std::vector<Observation>& objects) {
   std::vector<ObjectKey> keys;
   for (const Observation& o : objects) keys.push_back({o.type, o.instance});
-  std::sort(keys.begin(), keys.end(),
-            [](const ObjectKey& a, const ObjectKey& b) { return std::tie(a.type, a.instance) < std::tie(b.type, b.instance); });
+  std::sort(keys.begin(), keys.end(), [](const ObjectKey& a, const ObjectKey& b) {
+    return std::tie(a.type, a.instance) < std::tie(b.type, b.instance);
+  });
   return keys;
 }
 

@@ -1,5 +1,5 @@
-// Pose prediction with a tree of ISMs (paper Sec. IV-C; docs/original-system.md, Pose prediction): ShortestPath and the
-// exhaustive predictor on a learnt two-pair scene.
+// Pose prediction with a tree of ISMs (paper Sec. IV-C; docs/original-system.md, Pose prediction):
+// ShortestPath and the exhaustive predictor on a learnt two-pair scene.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -71,8 +71,7 @@ class PredictionTest : public ::testing::Test {
     for (const PredictedPose& p : cloud) {
       if (p.type != type) continue;
       const double d = (p.X_WO.translation() - X_true.translation()).norm();
-      const double angle =
-          Eigen::AngleAxisd(p.X_WO.linear().transpose() * X_true.linear()).angle();
+      const double angle = Eigen::AngleAxisd(p.X_WO.linear().transpose() * X_true.linear()).angle();
       if (d <= params_.sensitivity && angle <= params_.max_angle_deviation) return true;
     }
     return false;
@@ -83,7 +82,7 @@ class PredictionTest : public ::testing::Test {
   RecognitionParams params_;
   const Ism* sub1_ = nullptr;
   int moving_member_ = -1;
-  int moving_ = -1;               // type of sub1's non-reference object (2 or 3)
+  int moving_ = -1;                // type of sub1's non-reference object (2 or 3)
   std::vector<ObjectKey> others_;  // every object but that one
 };
 
@@ -125,9 +124,11 @@ TEST_F(PredictionTest, TrueMissingPoseIsCoveredByBothPredictors) {
       std::mt19937_64 rng(42 + t);
       const auto shortest = ShortestPathPredictor(models_, 0, {200}).predict(instance, rng);
       EXPECT_EQ(shortest.size(), 200u);
-      EXPECT_TRUE(covers(shortest, removed, X_true)) << "shortest path, object " << removed << ", t " << t;
+      EXPECT_TRUE(covers(shortest, removed, X_true))
+          << "shortest path, object " << removed << ", t " << t;
       const auto exhaustive = ExhaustivePredictor(models_, 0, {}).predict(instance, rng);
-      EXPECT_TRUE(covers(exhaustive, removed, X_true)) << "exhaustive, object " << removed << ", t " << t;
+      EXPECT_TRUE(covers(exhaustive, removed, X_true))
+          << "exhaustive, object " << removed << ", t " << t;
     }
 }
 

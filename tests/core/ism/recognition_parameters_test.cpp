@@ -23,8 +23,7 @@ TEST(RecognitionParams, ValidateNamesTheYamlKeys) {
 }
 
 TEST(RecognitionParams, RaterNamesRoundTrip) {
-  for (RaterType r : {RaterType::Simple, RaterType::Apo})
-    EXPECT_EQ(parseRaterType(toString(r)), r);
+  for (RaterType r : {RaterType::Simple, RaterType::Apo}) EXPECT_EQ(parseRaterType(toString(r)), r);
   EXPECT_THROW(parseRaterType("simpel"), std::invalid_argument);
 }
 

@@ -35,8 +35,12 @@ std::size_t alignmentOf(std::align_val_t a) { return static_cast<std::size_t>(a)
 
 void* operator new(std::size_t n) { return countedAllocOrThrow(n, 0); }
 void* operator new[](std::size_t n) { return countedAllocOrThrow(n, 0); }
-void* operator new(std::size_t n, std::align_val_t a) { return countedAllocOrThrow(n, alignmentOf(a)); }
-void* operator new[](std::size_t n, std::align_val_t a) { return countedAllocOrThrow(n, alignmentOf(a)); }
+void* operator new(std::size_t n, std::align_val_t a) {
+  return countedAllocOrThrow(n, alignmentOf(a));
+}
+void* operator new[](std::size_t n, std::align_val_t a) {
+  return countedAllocOrThrow(n, alignmentOf(a));
+}
 void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return countedAlloc(n, 0); }
 void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return countedAlloc(n, 0); }
 void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {

@@ -1,4 +1,5 @@
-// Spiral orientations and hexagon grids (docs/original-system.md, NBV orientations, NBV candidate positions).
+// Spiral orientations and hexagon grids (docs/original-system.md, NBV orientations, NBV candidate
+// positions).
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -34,7 +35,8 @@ TEST(HexGrid, NeighboursAreOneHexagonRadiusApart) {
   std::vector<Eigen::Vector2d> grid;
   hexGrid({0, 0}, 1.0, 0.2, 0.382, {2, 2}, grid);
   double nearest = 1e9;
-  for (std::size_t i = 2; i < grid.size(); ++i) nearest = std::min(nearest, (grid[i] - grid[1]).norm());
+  for (std::size_t i = 2; i < grid.size(); ++i)
+    nearest = std::min(nearest, (grid[i] - grid[1]).norm());
   EXPECT_NEAR(nearest, 0.2, 1e-12);
   EXPECT_NEAR(hexRadius(0.25, 0.2, 0.5), 0.1, 1e-15);
 }

@@ -73,7 +73,8 @@ TEST(Estimator, RingAroundAPillar) {
   const double z = pivotHeight(pb.params.mount, 0.0);
   for (int i = 0; i < 12; ++i) {
     const double a = kTwoPi * i / 12;
-    pb.poses.addPose(ring, "r", makePlanarPose(5 + 0.25 * std::cos(a), 5 + 0.25 * std::sin(a), a, z));
+    pb.poses.addPose(ring, "r",
+                     makePlanarPose(5 + 0.25 * std::cos(a), 5 + 0.25 * std::sin(a), a, z));
   }
   pb.current = RobotConfiguration{5, 2.5, kPi / 2, 0, 0};  // south of the pillar, facing it
   const NbvResult r = estimateNbv(pb);
@@ -149,7 +150,8 @@ TEST(Estimator, CloseToTheExhaustiveOptimum) {
 TEST(Estimator, NothingToSeeIsNotFound) {
   NbvProblem pb = smallProblem(2);
   for (std::size_t i = 0; i < pb.poses.size(); ++i)
-    for (std::size_t k = 0; k < pb.poses.poses()[i].active.size(); ++k) pb.poses.setActive(i, k, false);
+    for (std::size_t k = 0; k < pb.poses.poses()[i].active.size(); ++k)
+      pb.poses.setActive(i, k, false);
   const NbvResult r = estimateNbv(pb);
   EXPECT_FALSE(r.found);
   EXPECT_EQ(r.steps.size(), 1u);
@@ -205,11 +207,13 @@ TEST(Estimator, PrunesOccupiedAndIsolatedPositions) {
   NbvProblem pb = smallProblem(9);
   // A box among the poses, so that inflation drops positions that could see something.
   const Eigen::Vector2d at = pb.poses.poses()[0].X_WB.translation().head<2>();
-  pb.map.fillBox(at - Eigen::Vector2d(0.3, 0.3), at + Eigen::Vector2d(0.3, 0.3), CellState::Occupied);
+  pb.map.fillBox(at - Eigen::Vector2d(0.3, 0.3), at + Eigen::Vector2d(0.3, 0.3),
+                 CellState::Occupied);
   // Poses with every line retired are not searchable: they keep no position alive.
   for (std::size_t i = 0; i < pb.poses.size(); ++i)
     if (pb.poses.poses()[i].type == 0)
-      for (std::size_t k = 0; k < pb.poses.poses()[i].active.size(); ++k) pb.poses.setActive(i, k, false);
+      for (std::size_t k = 0; k < pb.poses.poses()[i].active.size(); ++k)
+        pb.poses.setActive(i, k, false);
   const NbvResult r = estimateNbv(pb);
   ASSERT_TRUE(r.found);
   const OccupancyGrid inflated = pb.map.inflated(pb.params.robot_radius);

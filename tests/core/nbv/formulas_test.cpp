@@ -1,4 +1,5 @@
-// Each NBV formula against hand-computed values (paper Sec. VI-C, Algo. 3; docs/original-system.md, NBV utility to NBV rating).
+// Each NBV formula against hand-computed values (paper Sec. VI-C, Algo. 3; docs/original-system.md,
+// NBV utility to NBV rating).
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -53,8 +54,8 @@ TEST(Utility, OrientationUtilityTakesTheBestActiveLine) {
   const Eigen::Vector3d off(1, 0.1, 0);
   const std::vector<Eigen::Vector3d> back{{-1, 0, 0}};
   const double ray_angle = std::atan2(0.1, 1.0);
-  EXPECT_NEAR(orientationUtility(cam, axis, off, back, {1}, p),
-              raisedCosine(ray_angle, kPi / 4), 1e-12);
+  EXPECT_NEAR(orientationUtility(cam, axis, off, back, {1}, p), raisedCosine(ray_angle, kPi / 4),
+              1e-12);
   p.line_reference = LineReference::OpticalAxis;
   EXPECT_DOUBLE_EQ(orientationUtility(cam, axis, off, back, {1}, p), 1.0);
 }
@@ -131,9 +132,9 @@ TEST(Parameters, ValidateNamesEveryBadSettingByItsKey) {
   s.normal_angle_threshold = 0;
   s.threads = 0;
   const ParameterErrors errors = s.validate();
-  EXPECT_EQ(keys(errors), (std::vector<std::string>{"min_spacing", "hex_radius",
-                                                    "normal_angle_threshold", "omega_utility",
-                                                    "threads"}));
+  EXPECT_EQ(keys(errors),
+            (std::vector<std::string>{"min_spacing", "hex_radius", "normal_angle_threshold",
+                                      "omega_utility", "threads"}));
   EXPECT_EQ(errors[3].message, "must be > 0");
   EXPECT_EQ(errors[2].message, "must be in (0, 180] degrees");
 }
@@ -145,8 +146,8 @@ TEST(Parameters, ValidateNamesBadHardwareByItsProblemFileKey) {
   q.frustum.fcp = q.frustum.ncp;
   q.ptu.tilt_max = 2.0;  // beyond straight up
   q.epsilon = -1;
-  EXPECT_EQ(keys(q.validate()), (std::vector<std::string>{"nbv.epsilon", "robot.frustum.fcp",
-                                                          "robot.ptu.tilt_max"}));
+  EXPECT_EQ(keys(q.validate()),
+            (std::vector<std::string>{"nbv.epsilon", "robot.frustum.fcp", "robot.ptu.tilt_max"}));
   EXPECT_THROW(requireValid(q), std::invalid_argument);
 }
 

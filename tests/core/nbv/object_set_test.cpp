@@ -1,5 +1,6 @@
 // The power-set search and the exact per-type shortcut choose the same object set with the same
-// reward (docs/original-system.md, NBV object-type subsets), on random scores and on whole random problems.
+// reward (docs/original-system.md, NBV object-type subsets), on random scores and on whole random
+// problems.
 #include <random>
 
 #include <gtest/gtest.h>

@@ -52,8 +52,8 @@ TEST(PositionRater, CountsAndUtilitiesPerTypeInEveryStereoMode) {
             const Eigen::Vector3d x_p = p.X_WB.translation();
             if (!frustum.contains(x_p, mode)) continue;
             ++n[p.type];
-            u[p.type] += poseUtility(X.translation(), X.linear().col(0), x_p, p.lines_W,
-                                     p.active, pb.params);
+            u[p.type] += poseUtility(X.translation(), X.linear().col(0), x_p, p.lines_W, p.active,
+                                     pb.params);
           }
           for (int t = 0; t < types; ++t) {
             const std::size_t slot = q * types + t;

@@ -1,5 +1,6 @@
-// updateSet(V) (paper Sec. VI-B; docs/original-system.md, NBV normal removal): only lines of poses in the view's frustum that
-// point back into the view are retired; other directions stay searchable.
+// updateSet(V) (paper Sec. VI-B; docs/original-system.md, NBV normal removal): only lines of poses
+// in the view's frustum that point back into the view are retired; other directions stay
+// searchable.
 #include <gtest/gtest.h>
 
 #include "core/geometry/angles.h"

@@ -31,7 +31,8 @@ TEST(ViewIndex, ListsHoldEveryOrientationWhoseFrustumHoldsThePose) {
       std::uniform_real_distribution<double> unit(-1.0, 1.0), radius(0.3, 1.7);
       int inside = 0;
       for (int sample = 0; sample < 4000; ++sample) {
-        const Eigen::Vector3d dir = Eigen::Vector3d(unit(rng), unit(rng), 0.6 * unit(rng)).normalized();
+        const Eigen::Vector3d dir =
+            Eigen::Vector3d(unit(rng), unit(rng), 0.6 * unit(rng)).normalized();
         const double dist = radius(rng);
         const Eigen::Vector3d d = dist * dir;  // from the reference point at (0, 0, z_ref)
         if (dist > index.reach() || dist < index.nearest()) continue;

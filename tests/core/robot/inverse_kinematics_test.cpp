@@ -51,12 +51,14 @@ TEST(InverseKinematics, PanAbsorbsAsMuchAsThePtuAllows) {
 TEST(InverseKinematics, RejectsUnreachableViews) {
   CameraMount mount;
   PanTiltUnit ptu;  // tilt -45 .. 25 deg
-  EXPECT_FALSE(configurationForView(mount, ptu, reachablePivotPose(mount, 0, 0, 0, degToRad(40)), 0));
+  EXPECT_FALSE(
+      configurationForView(mount, ptu, reachablePivotPose(mount, 0, 0, 0, degToRad(40)), 0));
   Pose3 high = reachablePivotPose(mount, 0, 0, 0, 0);
   high.translation().z() += 0.1;
   EXPECT_FALSE(configurationForView(mount, ptu, high, 0));
   Pose3 rolled = reachablePivotPose(mount, 0, 0, 0, 0);
-  rolled.linear() = rolled.linear() * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  rolled.linear() =
+      rolled.linear() * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix();
   EXPECT_FALSE(configurationForView(mount, ptu, rolled, 0));
   EXPECT_NEAR(pivotHeight(mount, 0.0), 1.485, 1e-12);
 }

@@ -1,7 +1,7 @@
 // The shipped meshes in assets/: every one loads, has the documented size and frame, and is
 // wound counter-clockwise from outside (docs/assets.md).
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <filesystem>
 #include <set>

@@ -1,7 +1,7 @@
 #include "sim/assets/mesh_loader.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <filesystem>
 #include <string>

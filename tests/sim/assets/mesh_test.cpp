@@ -1,7 +1,7 @@
 #include "sim/assets/mesh.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 namespace asr::sim {
 namespace {

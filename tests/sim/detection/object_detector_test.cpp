@@ -61,7 +61,8 @@ Visibility see(const Scenario& s, const Constellation& c, StereoMode mode = Ster
 }
 
 TEST(ObjectDetector, SeesAFacingCubeInTheMiddleOfBothFrustums) {
-  for (const StereoMode m : {StereoMode::Both, StereoMode::Either, StereoMode::Left, StereoMode::Right})
+  for (const StereoMode m :
+       {StereoMode::Both, StereoMode::Either, StereoMode::Left, StereoMode::Right})
     EXPECT_EQ(see(room(), cubeAt("front", 2.0, 2.0), m), Visibility::Visible) << toString(m);
 }
 
@@ -93,8 +94,8 @@ TEST(ObjectDetector, TooNearAndTooFar) {
   EXPECT_EQ(see(room(), cubeAt("front", 1.6, 2.0)), Visibility::Visible);   // 0.55 .. 0.65 m
   // At 0.45 m the frustum is only 0.24 m wide: the cube's outer corners stick out sideways.
   EXPECT_EQ(see(room(), cubeAt("front", 1.5, 2.0)), Visibility::OutsideFrustum);
-  EXPECT_EQ(see(room(), cubeAt("front", 2.4, 2.0)), Visibility::Visible);   // 1.35 .. 1.45 m
-  EXPECT_EQ(see(room(), cubeAt("front", 2.5, 2.0)), Visibility::TooFar);    // straddles fcp
+  EXPECT_EQ(see(room(), cubeAt("front", 2.4, 2.0)), Visibility::Visible);  // 1.35 .. 1.45 m
+  EXPECT_EQ(see(room(), cubeAt("front", 2.5, 2.0)), Visibility::TooFar);   // straddles fcp
   EXPECT_EQ(see(room(), cubeAt("front", 2.7, 2.0)), Visibility::TooFar);
 }
 
@@ -120,7 +121,7 @@ TEST(ObjectDetector, SeenFromTheBackOrTheSideIsUnfavourable) {
   EXPECT_EQ(see(room(), cubeAt("front", 2.0, 2.0, M_PI)), Visibility::Unfavourable);
   EXPECT_EQ(see(room(), cubeAt("front", 2.0, 2.0, M_PI / 2)), Visibility::Unfavourable);
   // Within the favourable angle (63.43 deg by default) and beyond it.
-  EXPECT_EQ(see(room(), cubeAt("front", 2.0, 2.0, 1.0)), Visibility::Visible);  // 57 deg
+  EXPECT_EQ(see(room(), cubeAt("front", 2.0, 2.0, 1.0)), Visibility::Visible);       // 57 deg
   EXPECT_EQ(see(room(), cubeAt("front", 2.0, 2.0, 1.2)), Visibility::Unfavourable);  // 69 deg
   Scenario strict = room();
   strict.simulation.detection.favourable_angle_rad = 0.5;

@@ -14,10 +14,10 @@ TEST(FigureLayout, PanelsFillRowsWithGaps) {
   const Image fig = composeFigure({{panel, "a"}, {panel, "b"}, {panel, "c"}}, 2, 8);
   EXPECT_EQ(fig.width, 2 * 100 + 3 * 8);
   EXPECT_EQ(fig.height, 2 * 60 + 3 * 8);
-  EXPECT_EQ(fig.at(4, 4), kWhite);               // the gap
-  EXPECT_EQ(fig.at(8 + 99, 8 + 59), kRed);       // panel 1, bottom-right corner
-  EXPECT_EQ(fig.at(2 * 8 + 100 + 50, 8 + 50), kRed);  // panel 2
-  EXPECT_EQ(fig.at(8 + 50, 2 * 8 + 60 + 50), kRed);   // panel 3, second row
+  EXPECT_EQ(fig.at(4, 4), kWhite);                               // the gap
+  EXPECT_EQ(fig.at(8 + 99, 8 + 59), kRed);                       // panel 1, bottom-right corner
+  EXPECT_EQ(fig.at(2 * 8 + 100 + 50, 8 + 50), kRed);             // panel 2
+  EXPECT_EQ(fig.at(8 + 50, 2 * 8 + 60 + 50), kRed);              // panel 3, second row
   EXPECT_EQ(fig.at(2 * 8 + 100 + 50, 2 * 8 + 60 + 30), kWhite);  // no fourth panel
 }
 

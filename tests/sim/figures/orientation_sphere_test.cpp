@@ -20,9 +20,9 @@ TEST(OrientationSphere, TheChosenOrientationHasTheEstimatorsUtility) {
   const nbv::IterationStep& first = step.nbv->steps.front();
   const auto rated = rateOrientations(stepProblem(step, f.map),
                                       first.best.X_WP.translation().head<2>(), first.u_max);
-  EXPECT_EQ(rated.size(),
-            nbv::reachableOrientations(step.nbv_parameters->sphere_samples,
-                                       step.nbv_parameters->ptu).size());
+  EXPECT_EQ(rated.size(), nbv::reachableOrientations(step.nbv_parameters->sphere_samples,
+                                                     step.nbv_parameters->ptu)
+                              .size());
   // The estimator's chosen orientation is on the sphere, rated close to the estimator's reward
   // (not equal: rateView splits the azimuth into heading and pan its own way, which changes the
   // inverse costs and with them the object set chosen).

@@ -69,8 +69,8 @@ TEST(SlideSquare, PhaseStartsFurtherAlongTheSerpentine) {
   const std::vector<Pose3> shifted = slideSquare(r);
   ASSERT_EQ(shifted.size(), 9u);
   for (std::size_t i = 0; i < 9; ++i) {
-    EXPECT_TRUE(shifted[i].translation().head<2>().isApprox(
-        plain[(i + 3) % 9].translation().head<2>()))
+    EXPECT_TRUE(
+        shifted[i].translation().head<2>().isApprox(plain[(i + 3) % 9].translation().head<2>()))
         << i;
     EXPECT_DOUBLE_EQ(shifted[i].translation().z(), i * 2 < 9 ? 0.5 : 0.9);  // heights follow i
   }

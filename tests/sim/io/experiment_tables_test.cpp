@@ -19,7 +19,7 @@ ExperimentRun made(const std::string& scenario, int constellation, const std::st
   r.report.scenes = {{"S1", 1.0, true}, {"S2", 0.5, false}};
   r.report.sim_time_s = sim_s;
   r.report.wall_time_s = wall_s;
-  r.report.states["MOVE_TO_VIEW"] = {4, 0.4, 120.0};      // 4 moves: 30.1 s each on average
+  r.report.states["MOVE_TO_VIEW"] = {4, 0.4, 120.0};  // 4 moves: 30.1 s each on average
   r.report.states["NBV_CALCULATION"] = {2, 0.1, 0.0};
   return r;
 }
@@ -39,7 +39,8 @@ std::vector<std::string> lines(const std::string& text) {
 
 TEST(ExperimentTables, TableOneHasOursBesideThePapers) {
   const ExperimentTables t = experimentTables(paperRuns());
-  EXPECT_NE(t.markdown.find("| Views (ours) | 40 | 5 | 200 | 7 |"), std::string::npos) << t.markdown;
+  EXPECT_NE(t.markdown.find("| Views (ours) | 40 | 5 | 200 | 7 |"), std::string::npos)
+      << t.markdown;
   EXPECT_NE(t.markdown.find("| Views (paper) | 69 | 7 | 117 | 6 |"), std::string::npos);
   // 246 s = 4.10 min for ASR in C1; 1200 s = 20.00 min for US.
   EXPECT_NE(t.markdown.find("| Duration [min] (ours) | 20.00 | 4.10 | 50.00 | 5.00 |"),
@@ -49,8 +50,9 @@ TEST(ExperimentTables, TableOneHasOursBesideThePapers) {
   EXPECT_NE(t.markdown.find("C1 4.88 (paper 3.73), C2 10.00 (paper 11.97)"), std::string::npos);
   const auto csv = lines(t.table1_csv);
   ASSERT_EQ(csv.size(), 5u);
-  EXPECT_EQ(csv[0], "column,scenario,constellation,strategy,views,views_paper,duration_min,"
-                    "duration_min_paper,outcome,found,objects");
+  EXPECT_EQ(csv[0],
+            "column,scenario,constellation,strategy,views,views_paper,duration_min,"
+            "duration_min_paper,outcome,found,objects");
   EXPECT_EQ(csv[1], "US - C1,C1,1,us,40,69,20.0000,17.00,all_scenes_recognized,3,4");
 }
 

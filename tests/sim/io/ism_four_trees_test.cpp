@@ -17,8 +17,7 @@
 namespace asr::sim {
 namespace {
 
-const std::string kRecordings =
-    ASR_TEST_DATA_DIR "/asr-recordings/story_1/story_1.sqlite";
+const std::string kRecordings = ASR_TEST_DATA_DIR "/asr-recordings/story_1/story_1.sqlite";
 
 struct Loaded {
   ism::SceneModelSet models;
@@ -100,8 +99,10 @@ TEST(IsmFourTreesTest, OtherScenesTreesDoNotChangeAScenesInstances) {
                          })->length();
       for (int t = 0; t < length; t += every) {
         for (int drop = 0; drop <= 2; ++drop) {
-          const auto a = instancesOf(all.models, four.recognize(inputOf(all, scene, t, drop)), scene);
-          const auto b = instancesOf(one.models, alone.recognize(inputOf(one, scene, t, drop)), scene);
+          const auto a =
+              instancesOf(all.models, four.recognize(inputOf(all, scene, t, drop)), scene);
+          const auto b =
+              instancesOf(one.models, alone.recognize(inputOf(one, scene, t, drop)), scene);
           ASSERT_FALSE(b.empty()) << scene << " set " << t << " drop " << drop;
           ASSERT_EQ(a.size(), b.size()) << scene << " set " << t << " drop " << drop;
           for (std::size_t i = 0; i < a.size(); ++i)

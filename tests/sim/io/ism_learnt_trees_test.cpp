@@ -40,9 +40,10 @@ TEST(IsmLearntTreesTest, C1GivesThePapersTree) {
   EXPECT_EQ(tree.isms[0].name, "S1");
   EXPECT_EQ(memberNames(set, tree, tree.isms[0]), (std::set<std::string>{"S1_sub0", "S1_sub1"}));
   std::set<std::set<std::string>> pairs;
-  for (std::size_t i = 1; i < tree.isms.size(); ++i) pairs.insert(memberNames(set, tree, tree.isms[i]));
+  for (std::size_t i = 1; i < tree.isms.size(); ++i)
+    pairs.insert(memberNames(set, tree, tree.isms[i]));
   EXPECT_EQ(pairs, (std::set<std::set<std::string>>{{"box_big_red", "box_purple"},
-                                                     {"box_small_red", "box_yellow"}}));
+                                                    {"box_small_red", "box_yellow"}}));
   EXPECT_DOUBLE_EQ(tree.isms[0].expected_max_weight, 4.0);
 
   // The demonstrated constellation is recognised completely.
@@ -65,8 +66,8 @@ TEST(IsmLearntTreesTest, C2GivesThePapersTrees) {
   std::set<std::set<std::string>> s2, s3;
   for (const auto& ism : set.scenes[0].isms) s2.insert(memberNames(set, set.scenes[0], ism));
   for (const auto& ism : set.scenes[1].isms) s3.insert(memberNames(set, set.scenes[1], ism));
-  EXPECT_EQ(s2, (std::set<std::set<std::string>>{{"cereal_box", "milk_carton"},
-                                                 {"S2_sub0", "tea_box"}}));
+  EXPECT_EQ(
+      s2, (std::set<std::set<std::string>>{{"cereal_box", "milk_carton"}, {"S2_sub0", "tea_box"}}));
   ASSERT_EQ(set.scenes[1].isms.size(), 5u);
   EXPECT_TRUE(s3.count({"cup", "plate"}));
   EXPECT_TRUE(s3.count({"cereal_box", "milk_carton"}));

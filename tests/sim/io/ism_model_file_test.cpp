@@ -54,7 +54,8 @@ void expectIdentical(const ism::SceneModelSet& a, const ism::SceneModelSet& b) {
       for (std::size_t v = 0; v < ia.votes.size(); ++v) {
         const ism::Vote& va = ia.votes[v];
         const ism::Vote& vb = ib.votes[v];
-        ASSERT_TRUE(sameBits(va.radius, vb.radius) && sameQuat(va.objectToRefQuat, vb.objectToRefQuat) &&
+        ASSERT_TRUE(sameBits(va.radius, vb.radius) &&
+                    sameQuat(va.objectToRefQuat, vb.objectToRefQuat) &&
                     sameQuat(va.objectToRefPoseQuat, vb.objectToRefPoseQuat) &&
                     sameQuat(va.refToObjectQuat, vb.refToObjectQuat) &&
                     sameQuat(va.refToObjectPoseQuat, vb.refToObjectPoseQuat) &&
@@ -74,15 +75,18 @@ ism::SceneModelSet learntModels() {
   for (int i = 0; i < 4; ++i) demo.tracks.push_back({i, i % 2, {}});
   for (int t = 0; t < 30; ++t) {
     const double phi = 2 * M_PI * t / 30;
-    const Pose3 p0 = makePose({u(rng) * 1e-3, 0.1 * u(rng) * 1e-2, 0.75},
-                              Eigen::Quaterniond(Eigen::AngleAxisd(0.3 + 1e-3 * u(rng),
-                                                                   Eigen::Vector3d(u(rng), u(rng), 1).normalized())));
+    const Pose3 p0 =
+        makePose({u(rng) * 1e-3, 0.1 * u(rng) * 1e-2, 0.75},
+                 Eigen::Quaterniond(Eigen::AngleAxisd(
+                     0.3 + 1e-3 * u(rng), Eigen::Vector3d(u(rng), u(rng), 1).normalized())));
     const Pose3 p2 = makePose({2 * std::cos(phi), 2 * std::sin(phi), 0.8 + 0.01 * u(rng)},
                               Eigen::Quaterniond(Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitZ())));
     demo.tracks[0].poses.push_back(p0);
-    demo.tracks[1].poses.push_back(p0 * makePose({0.2, 0.01 * u(rng), 0}, Eigen::Quaterniond::Identity()));
+    demo.tracks[1].poses.push_back(
+        p0 * makePose({0.2, 0.01 * u(rng), 0}, Eigen::Quaterniond::Identity()));
     demo.tracks[2].poses.push_back(p2);
-    demo.tracks[3].poses.push_back(p2 * makePose({0.1, 0.3, 0.01 * u(rng)}, Eigen::Quaterniond::Identity()));
+    demo.tracks[3].poses.push_back(
+        p2 * makePose({0.1, 0.3, 0.01 * u(rng)}, Eigen::Quaterniond::Identity()));
   }
   ism::SceneModelSet set;
   set.type_names = {"Cup", "Plate Deep", "marker_1", "ü"};
@@ -192,16 +196,26 @@ TEST(IsmModelFileTest, BadFilesGiveFileLineAndKey) {
   const std::vector<Case> cases = {
       {replaced("asr-sim/scene-models/1", "asr-sim/scene-models/2"),
        "bad.yaml:1:9: format: unsupported format"},
-      {replaced("type: Box", "type: Bx"), "bad.yaml:16:19: scenes[0].isms[0].members[1].type: type 'Bx' is not in type_names"},
-      {replaced("reference: 1", "reference: 2"), "bad.yaml:10:20: scenes[0].isms[0].reference: member index 2 out of range"},
-      {replaced("[0.5, 1, 0, 0, 0,", "[0.5, 1, 0, 0,"), "bad.yaml:15:17: scenes[0].isms[0].members[0].votes[0]: a vote has 18 entries"},
-      {replaced("[0.5,", "[abc,"), "bad.yaml:15:18: scenes[0].isms[0].members[0].votes[0][0]: 'abc' is not a finite number"},
-      {replaced("[0.5, 1, 0, 0, 0, 1", "[0.5, 1, 0, 0, 0, 2"), "bad.yaml:15:35: scenes[0].isms[0].members[0].votes[0][5]: quaternion 2 is not of unit norm"},
+      {replaced("type: Box", "type: Bx"),
+       "bad.yaml:16:19: scenes[0].isms[0].members[1].type: type 'Bx' is not in type_names"},
+      {replaced("reference: 1", "reference: 2"),
+       "bad.yaml:10:20: scenes[0].isms[0].reference: member index 2 out of range"},
+      {replaced("[0.5, 1, 0, 0, 0,", "[0.5, 1, 0, 0,"),
+       "bad.yaml:15:17: scenes[0].isms[0].members[0].votes[0]: a vote has 18 entries"},
+      {replaced("[0.5,", "[abc,"),
+       "bad.yaml:15:18: scenes[0].isms[0].members[0].votes[0][0]: 'abc' is not a finite number"},
+      {replaced("[0.5, 1, 0, 0, 0, 1", "[0.5, 1, 0, 0, 0, 2"),
+       "bad.yaml:15:35: scenes[0].isms[0].members[0].votes[0][5]: quaternion 2 is not of unit "
+       "norm"},
       {replaced("root: s", "root: t"), "bad.yaml:6:11: scenes[0].root: no ISM named 't'"},
-      {replaced("expected_max_weight: 2", "expected_max_wieght: 2"), "bad.yaml:9:9: scenes[0].isms[0].expected_max_wieght: unknown key 'expected_max_wieght'; did you mean 'expected_max_weight'?"},
-      {replaced("          - type: Cup\n            instance: \"0\"\n", "          - child: s\n"), "bad.yaml:12:20: scenes[0].isms[0].members[0].child: the root ISM cannot be a child"},
+      {replaced("expected_max_weight: 2", "expected_max_wieght: 2"),
+       "bad.yaml:9:9: scenes[0].isms[0].expected_max_wieght: unknown key 'expected_max_wieght'; "
+       "did you mean 'expected_max_weight'?"},
+      {replaced("          - type: Cup\n            instance: \"0\"\n", "          - child: s\n"),
+       "bad.yaml:12:20: scenes[0].isms[0].members[0].child: the root ISM cannot be a child"},
       {replaced("votes:\n              - [0, 1", "votes: []\n              - [0, 1"), "bad.yaml:"},
-      {replaced("\"Cup\", \"Box\"", "\"Cup\", \"Cup\""), "bad.yaml:2:21: type_names[1]: duplicate name 'Cup'"},
+      {replaced("\"Cup\", \"Box\"", "\"Cup\", \"Cup\""),
+       "bad.yaml:2:21: type_names[1]: duplicate name 'Cup'"},
   };
   for (const Case& c : cases) {
     const std::string error = errorOf(c.text);

@@ -21,8 +21,7 @@
 namespace asr::sim {
 namespace {
 
-const std::string kRecordings =
-    ASR_TEST_DATA_DIR "/asr-recordings/story_1/story_1.sqlite";
+const std::string kRecordings = ASR_TEST_DATA_DIR "/asr-recordings/story_1/story_1.sqlite";
 const std::string kGolden = ASR_TEST_DATA_DIR "/libism-golden";
 
 struct GoldenCall {
@@ -172,9 +171,9 @@ TEST_P(IsmParityTest, BestConfidenceMatchesOriginalLibraryOnEveryCall) {
     }
     if (!count_matched) {
       ++count_mismatches;
-      ADD_FAILURE() << label << ": root results" << counts.str() << ", original " << call.n_results_scene
-                    << " (voters " << call.n_voters << ", voted poses " << call.n_voted_poses
-                    << ")";
+      ADD_FAILURE() << label << ": root results" << counts.str() << ", original "
+                    << call.n_results_scene << " (voters " << call.n_voters << ", voted poses "
+                    << call.n_voted_poses << ")";
     }
   }
   std::printf("[ parity ] %s: %zu calls, best_conf mismatches %d, n_results_scene mismatches %d\n",

@@ -97,9 +97,9 @@ TEST(NbvResultJson, HasTheDocumentedKeys) {
   pb.params.hex_radius = 0.4;
   pb.params.max_iterations = 2;
   const std::string j = nbvResultJson(pb, nbv::estimateNbv(pb), NbvTiming{1.5, 4.0});
-  for (const char* key : {"\"view\"", "\"objects\"", "\"configuration\"", "\"utility\"",
-                          "\"costs\"", "\"reward\"", "\"candidates_rated\"", "\"median_ms\"",
-                          "\"index_ms\""})
+  for (const char* key :
+       {"\"view\"", "\"objects\"", "\"configuration\"", "\"utility\"", "\"costs\"", "\"reward\"",
+        "\"candidates_rated\"", "\"median_ms\"", "\"index_ms\""})
     EXPECT_NE(j.find(key), std::string::npos) << key;
 }
 

@@ -92,8 +92,9 @@ TEST(ScenarioInlineErrors, MessageFormatIsFileLineColumnKeyPathMessage) {
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(d[0].line, 5);
   EXPECT_EQ(d[0].column, 18);
-  EXPECT_EQ(d[0].str(), kScenarios + "/t.yaml:5:18: robot.camera.fovxx: unknown key 'fovxx'; "
-                                     "did you mean 'fovx'?");
+  EXPECT_EQ(d[0].str(), kScenarios +
+                            "/t.yaml:5:18: robot.camera.fovxx: unknown key 'fovxx'; "
+                            "did you mean 'fovx'?");
 }
 
 TEST(ScenarioInlineErrors, UnknownKeyWithoutCloseMatchListsTheKeys) {
@@ -103,8 +104,7 @@ TEST(ScenarioInlineErrors, UnknownKeyWithoutCloseMatchListsTheKeys) {
 }
 
 TEST(ScenarioInlineErrors, ManyIndependentErrorsAreCollectedInFileOrder) {
-  std::string text = replaced(kValid, "robot: {}",
-                              "robot: {radius: -1, wheel_base: x, speed: 3}");
+  std::string text = replaced(kValid, "robot: {}", "robot: {radius: -1, wheel_base: x, speed: 3}");
   text = replaced(text, "{x: 1, y: 1}", "{x: 1, y: 1, pan: 90}");
   text = replaced(text, "type: cup, position", "type: mug, position");
   text += "parameters: {seed: -3, nbv: {omega_utility: 0}}\n";
@@ -154,11 +154,11 @@ TEST(ScenarioInlineErrors, DuplicateKeysInNestedFlowAndBlockMappings) {
 }
 
 TEST(ScenarioInlineErrors, SameKeyInSiblingMappingsIsFine) {
-  EXPECT_NO_THROW(loadScenarioFromString(
-      replaced(kValid, "      - {type: cup, position: [2, 2, 0.8]}",
-               "      - {type: cup, position: [2, 2, 0.8]}\n"
-               "      - {type: cup, id: 2, position: [3, 2, 0.8]}"),
-      "t.yaml"));
+  EXPECT_NO_THROW(
+      loadScenarioFromString(replaced(kValid, "      - {type: cup, position: [2, 2, 0.8]}",
+                                      "      - {type: cup, position: [2, 2, 0.8]}\n"
+                                      "      - {type: cup, id: 2, position: [3, 2, 0.8]}"),
+                             "t.yaml"));
 }
 
 TEST(ScenarioInlineErrors, UnterminatedQuoteInTheMiddleIsCaught) {
@@ -183,11 +183,11 @@ TEST(ScenarioInlineErrors, PlanarPositionOnlyForFurniture) {
 }
 
 TEST(ScenarioInlineErrors, FurnitureAndWallsOutsideTheRoomOrDegenerate) {
-  const auto d = errorsOf(replaced(
-      kValid, "  room: {size: [8, 6, 2.6]}\n",
-      "  room: {size: [8, 6, 2.6]}\n"
-      "  walls: [{from: [1, 1], to: [1, 1]}, {from: [1, 1], to: [1, 7]}]\n"
-      "  furniture: [{name: t, position: [-1, 1], size: [1, 1, 1]}]\n"));
+  const auto d =
+      errorsOf(replaced(kValid, "  room: {size: [8, 6, 2.6]}\n",
+                        "  room: {size: [8, 6, 2.6]}\n"
+                        "  walls: [{from: [1, 1], to: [1, 1]}, {from: [1, 1], to: [1, 7]}]\n"
+                        "  furniture: [{name: t, position: [-1, 1], size: [1, 1, 1]}]\n"));
   ASSERT_EQ(d.size(), 3u);
   EXPECT_EQ(d[0].key_path, "world.walls[0].to");
   EXPECT_NE(d[0].message.find("zero length"), std::string::npos);

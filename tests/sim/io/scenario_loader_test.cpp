@@ -62,8 +62,9 @@ TEST(ScenarioLoader, MinimalFileLoadsWithItsValues) {
                   .isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
   EXPECT_TRUE(c.objects[0].X_WO.translation().isApprox(Eigen::Vector3d(2.0, 3.0, 0.8)));
   // orientation [w, x, y, z] = 90 deg about z, within 1e-3 of unit and normalised.
-  EXPECT_NEAR(quat(c.objects[1].X_WO).angularDistance(
-                  Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()))),
+  EXPECT_NEAR(quat(c.objects[1].X_WO)
+                  .angularDistance(
+                      Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()))),
               0.0, 1e-6);
 
   EXPECT_EQ(s.parameters.seed, Parameters{}.seed);
@@ -87,8 +88,9 @@ TEST(ScenarioLoader, SlideSquareIsExpandedWithHeightsSplit) {
     EXPECT_LE(std::abs(p.x() - 2.0), 0.05 + 1e-12) << i;
     EXPECT_LE(std::abs(p.y() - 3.0), 0.05 + 1e-12) << i;
     EXPECT_DOUBLE_EQ(p.z(), i < 5 ? 0.8 : 1.2) << i;  // two blocks of five
-    EXPECT_NEAR(quat(cup.X_WO[i]).angularDistance(Eigen::Quaterniond(
-                    Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()))),
+    EXPECT_NEAR(quat(cup.X_WO[i])
+                    .angularDistance(
+                        Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()))),
                 0.0, 1e-12);
   }
   const ObjectTrajectory& plate = breakfast.trajectories[1];
@@ -116,8 +118,8 @@ TEST(ScenarioLoader, FullExampleLoadsEveryKey) {
   const Furniture& table = s.world.furniture[0];
   EXPECT_EQ(table.kind, FurnitureKind::Table);
   EXPECT_TRUE(table.X_WF.translation().isApprox(Eigen::Vector3d(2.0, 3.0, 0.0)));
-  EXPECT_TRUE((table.X_WF.rotation() * Eigen::Vector3d::UnitX())
-                  .isApprox(Eigen::Vector3d::UnitY(), 1e-12));
+  EXPECT_TRUE(
+      (table.X_WF.rotation() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), 1e-12));
   const Furniture& shelf = s.world.furniture[1];
   EXPECT_EQ(shelf.kind, FurnitureKind::Shelf);
   EXPECT_EQ(shelf.shelf_levels, (std::vector<double>{0.4, 0.8, 1.2}));

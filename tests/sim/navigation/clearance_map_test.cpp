@@ -19,8 +19,7 @@ TEST(ClearanceMap, IsTheDistanceToTheNearestOccupiedCellCentre) {
   // Brute force over every cell.
   for (int y = 0; y < 20; ++y)
     for (int x = 0; x < 30; ++x) {
-      const double expected =
-          0.1 * std::min(std::hypot(x - 5, y - 5), std::hypot(x - 25, y - 15));
+      const double expected = 0.1 * std::min(std::hypot(x - 5, y - 5), std::hypot(x - 25, y - 15));
       EXPECT_NEAR(map.at(x, y), expected, 1e-9) << x << ", " << y;
     }
 }

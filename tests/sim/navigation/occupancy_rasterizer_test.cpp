@@ -11,12 +11,13 @@ TEST(OccupancyRasterizer, MarksFurnitureWallsAndTheRingOutsideTheRoom) {
   MeshLibrary meshes;
   const Scenario s = testing::tableRoom();  // table x 2..4, y 1.6..2.4; walls on the boundary
   const CollisionWorld world(s, testing::southOfTable(), meshes);
-  const OccupancyGrid grid = rasterizeFloor(world, Eigen::Vector2d(6, 4), 0.05, FloorBand{0.02, 1.4});
+  const OccupancyGrid grid =
+      rasterizeFloor(world, Eigen::Vector2d(6, 4), 0.05, FloorBand{0.02, 1.4});
   EXPECT_EQ(grid.width(), 122);
   EXPECT_EQ(grid.height(), 82);
   EXPECT_DOUBLE_EQ(grid.origin().x(), -0.05);
   auto at = [&](double x, double y) { return grid.stateAt(Eigen::Vector2d(x, y)); };
-  EXPECT_EQ(at(3.0, 2.0), CellState::Occupied);   // under the table top
+  EXPECT_EQ(at(3.0, 2.0), CellState::Occupied);    // under the table top
   EXPECT_EQ(at(2.02, 1.62), CellState::Occupied);  // the table's corner
   EXPECT_EQ(at(1.9, 2.0), CellState::Free);
   EXPECT_EQ(at(3.0, 1.0), CellState::Free);
@@ -31,7 +32,8 @@ TEST(OccupancyRasterizer, OnlyTheHeightBandCounts) {
   s.world.boundary_walls = false;
   const CollisionWorld world(s, testing::southOfTable(), meshes);
   // Above the table top (0.75 m) only the object on it (up to 0.95 m) remains.
-  const OccupancyGrid high = rasterizeFloor(world, Eigen::Vector2d(6, 4), 0.05, FloorBand{0.8, 1.4});
+  const OccupancyGrid high =
+      rasterizeFloor(world, Eigen::Vector2d(6, 4), 0.05, FloorBand{0.8, 1.4});
   EXPECT_EQ(high.stateAt({2.5, 2.0}), CellState::Free);
   EXPECT_EQ(high.stateAt({3.0, 1.8}), CellState::Occupied);
   EXPECT_EQ(high.stateAt({-0.02, 2.0}), CellState::Occupied);  // the ring, even without walls

@@ -47,7 +47,8 @@ TEST(PathFollower, StopsBeforeACollisionAndReportsBlocked) {
   DiffDriveBase base(testRobot(), BaseState{0, 0, 0});
   std::vector<Eigen::Vector2d> trace;
   const BodyCheck wall_at_1 = [](double x, double) { return x > 1.0; };
-  const FollowResult r = PathFollower(FollowerOptions{}).follow(base, {{0, 0}, {3, 0}}, 0, wall_at_1, trace);
+  const FollowResult r =
+      PathFollower(FollowerOptions{}).follow(base, {{0, 0}, {3, 0}}, 0, wall_at_1, trace);
   EXPECT_EQ(r.status, FollowStatus::Blocked);
   EXPECT_LE(base.state().x, 1.0);
   EXPECT_GT(base.state().x, 0.9);

@@ -61,7 +61,8 @@ TEST(CollisionWorld, CylinderCollidesWithFurnitureAndWallsOnly) {
 
 TEST(CollisionWorld, ObjectRestingOnTheTableDoesNotPenetrate) {
   MeshLibrary meshes;
-  EXPECT_TRUE(CollisionWorld(tableScenario(), withBoxAt(0.75), meshes).objectPenetrations().empty());
+  EXPECT_TRUE(
+      CollisionWorld(tableScenario(), withBoxAt(0.75), meshes).objectPenetrations().empty());
 }
 
 TEST(CollisionWorld, ObjectSunkIntoTheTableIsReported) {

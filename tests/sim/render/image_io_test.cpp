@@ -38,8 +38,9 @@ Image pattern(int width, int height) {
   Image image(width, height);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
-      image.set(x, y, {static_cast<std::uint8_t>(x * 7), static_cast<std::uint8_t>(y * 11),
-                       static_cast<std::uint8_t>(x * y), static_cast<std::uint8_t>(255 - x - y)});
+      image.set(x, y,
+                {static_cast<std::uint8_t>(x * 7), static_cast<std::uint8_t>(y * 11),
+                 static_cast<std::uint8_t>(x * y), static_cast<std::uint8_t>(255 - x - y)});
     }
   }
   return image;

@@ -35,7 +35,8 @@ TEST(Renderer, InstancesLookLikeSingleDraws) {
     Renderer renderer(64, 48);
     const MeshId box = renderer.upload(makeBoxMesh(Eigen::Vector3f(0.3f, 0.3f, 0.3f)));
     renderer.beginFrame(camera(renderer.aspect()), kBackground);
-    for (const MeshInstance& i : threeBoxes(alpha)) renderer.drawMesh(box, i.X_WO, i.color, i.scale);
+    for (const MeshInstance& i : threeBoxes(alpha))
+      renderer.drawMesh(box, i.X_WO, i.color, i.scale);
     const Image single = renderer.endFrame();
     renderer.beginFrame(camera(renderer.aspect()), kBackground);
     renderer.drawMeshInstances(box, threeBoxes(alpha));

@@ -36,8 +36,7 @@ Image renderBoxAt(Renderer& renderer, const Eigen::Vector3d& position_W,
                   const RenderCamera& camera) {
   const MeshId box = renderer.upload(makeBoxMesh(Eigen::Vector3f(0.3f, 0.3f, 0.3f)));
   renderer.beginFrame(camera, kBackground);
-  renderer.drawMesh(box, makePlanarPose(position_W.x(), position_W.y(), 0.3, position_W.z()),
-                    kRed);
+  renderer.drawMesh(box, makePlanarPose(position_W.x(), position_W.y(), 0.3, position_W.z()), kRed);
   return renderer.endFrame();
 }
 
@@ -76,8 +75,7 @@ TEST(OsMesaContext, ReportsCoreProfileAtLeast33) {
   ASSERT_EQ(std::sscanf(context->versionString().c_str(), "%d.%d", &major, &minor), 2)
       << context->versionString();
   EXPECT_GE(major * 10 + minor, 33) << context->versionString();
-  EXPECT_NE(context->versionString().find("Core"), std::string::npos)
-      << context->versionString();
+  EXPECT_NE(context->versionString().find("Core"), std::string::npos) << context->versionString();
   EXPECT_FALSE(context->rendererString().empty());
   EXPECT_EQ(context->width(), 8);
   EXPECT_EQ(context->height(), 8);
@@ -134,8 +132,8 @@ TEST(Renderer, LookAtMatchesEquivalentPose) {
   Renderer renderer(kWidth, kHeight);
   const double aspect = renderer.aspect();
   // Looking from +y towards the origin: the camera's left is world +x.
-  const RenderCamera look = RenderCamera::lookAt({0.0, 3.0, 0.0}, {0.0, 0.0, 0.0}, kFovy, aspect,
-                                                 0.05, 20.0);
+  const RenderCamera look =
+      RenderCamera::lookAt({0.0, 3.0, 0.0}, {0.0, 0.0, 0.0}, kFovy, aspect, 0.05, 20.0);
   const RenderCamera pose = RenderCamera::perspective(
       makePlanarPose(0.0, 3.0, -std::numbers::pi / 2.0), kFovy, aspect, 0.05, 20.0);
   EXPECT_TRUE(look.viewMatrix().isApprox(pose.viewMatrix(), 1e-6f));
@@ -196,9 +194,8 @@ TEST(Renderer, VertexColoursMultiplyTheDrawColour) {
 TEST(Renderer, TransparentTrianglesBlendOverOpaqueGeometryDrawnLater) {
   Renderer renderer(kWidth, kHeight);
   const MeshId box = renderer.upload(makeBoxMesh(Eigen::Vector3f(0.3f, 0.3f, 0.3f)));
-  const std::vector<Eigen::Vector3d> quad = {{0.5, 1.0, -1.0}, {0.5, -1.0, -1.0},
-                                             {0.5, -1.0, 1.0}, {0.5, 1.0, -1.0},
-                                             {0.5, -1.0, 1.0}, {0.5, 1.0, 1.0}};
+  const std::vector<Eigen::Vector3d> quad = {{0.5, 1.0, -1.0}, {0.5, -1.0, -1.0}, {0.5, -1.0, 1.0},
+                                             {0.5, 1.0, -1.0}, {0.5, -1.0, 1.0},  {0.5, 1.0, 1.0}};
   renderer.beginFrame(originCamera(), {0.0f, 0.0f, 0.0f, 1.0f});
   // Called first, drawn last: the box behind the white veil still shows through it.
   renderer.drawTriangles(quad, {1.0f, 1.0f, 1.0f, 0.5f});
@@ -219,9 +216,8 @@ TEST(Renderer, TransparentTrianglesBlendOverOpaqueGeometryDrawnLater) {
 TEST(Renderer, TransparentTriangleBehindOpaqueBoxIsHidden) {
   Renderer renderer(kWidth, kHeight);
   const MeshId box = renderer.upload(makeBoxMesh(Eigen::Vector3f(0.3f, 0.3f, 0.3f)));
-  const std::vector<Eigen::Vector3d> quad = {{3.0, 3.0, -3.0}, {3.0, -3.0, -3.0},
-                                             {3.0, -3.0, 3.0}, {3.0, 3.0, -3.0},
-                                             {3.0, -3.0, 3.0}, {3.0, 3.0, 3.0}};
+  const std::vector<Eigen::Vector3d> quad = {{3.0, 3.0, -3.0}, {3.0, -3.0, -3.0}, {3.0, -3.0, 3.0},
+                                             {3.0, 3.0, -3.0}, {3.0, -3.0, 3.0},  {3.0, 3.0, 3.0}};
   renderer.beginFrame(originCamera(), kBackground);
   renderer.drawMesh(box, makePlanarPose(1.0, 0.0, 0.0), kRed);
   renderer.drawTriangles(quad, {0.0f, 1.0f, 0.0f, 0.5f});
@@ -262,8 +258,8 @@ TEST(Renderer, LineThroughTheCameraIsClippedNotLost) {
 
 TEST(Renderer, MultisamplingSmoothsEdges) {
   // A white triangle on black: without MSAA every pixel is one or the other.
-  const std::vector<Eigen::Vector3d> triangle = {{2.0, 0.7, -0.5}, {2.0, -0.6, -0.4},
-                                                 {2.0, 0.1, 0.6}};
+  const std::vector<Eigen::Vector3d> triangle = {
+      {2.0, 0.7, -0.5}, {2.0, -0.6, -0.4}, {2.0, 0.1, 0.6}};
   const auto intermediatePixels = [&](int samples, Antialiasing aa = Antialiasing::Msaa) {
     Renderer renderer(kWidth, kHeight, samples);
     renderer.beginFrame(originCamera(), {0.0f, 0.0f, 0.0f, 1.0f}, kWidth, kHeight, aa);
@@ -282,8 +278,8 @@ TEST(Renderer, MultisamplingSmoothsEdges) {
 
 TEST(Renderer, FramesWithAndWithoutMsaaShareOneContext) {
   Renderer renderer(kWidth, kHeight, 4);
-  const std::vector<Eigen::Vector3d> triangle = {{2.0, 0.7, -0.5}, {2.0, -0.6, -0.4},
-                                                 {2.0, 0.1, 0.6}};
+  const std::vector<Eigen::Vector3d> triangle = {
+      {2.0, 0.7, -0.5}, {2.0, -0.6, -0.4}, {2.0, 0.1, 0.6}};
   const auto frame = [&](Antialiasing aa) {
     renderer.beginFrame(originCamera(), kBackground, kWidth, kHeight, aa);
     renderer.drawTriangles(triangle, {1.0f, 1.0f, 1.0f, 1.0f});

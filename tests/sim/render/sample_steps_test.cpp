@@ -30,8 +30,7 @@ TEST(SampleSearch, FindsObjectsStepByStep) {
     }
     if (i > 0) {  // nothing found earlier is still predicted
       for (const Detection& e : f.steps[i - 1].found)
-        for (const auto& p : s.predictions->poses())
-          EXPECT_NE(p.object, e.object.value);
+        for (const auto& p : s.predictions->poses()) EXPECT_NE(p.object, e.object.value);
     }
     found += s.detected.size();
     EXPECT_EQ(s.found.size(), found);
@@ -43,8 +42,9 @@ TEST(SampleSearch, FindsObjectsStepByStep) {
     ASSERT_EQ(s.seen_from_nbv.size(), s.predictions->size());
     const StereoFrustum nbv_view(s.nbv->best.X_WP, params.mount.stereo_baseline, params.frustum);
     for (std::size_t k = 0; k < s.predictions->size(); ++k)
-      EXPECT_EQ(s.seen_from_nbv[k] != 0,
-                nbv_view.contains(s.predictions->poses()[k].X_WB.translation(), params.stereo_mode));
+      EXPECT_EQ(
+          s.seen_from_nbv[k] != 0,
+          nbv_view.contains(s.predictions->poses()[k].X_WB.translation(), params.stereo_mode));
     ASSERT_EQ(s.scenes.size(), 1u);
     EXPECT_EQ(s.scenes[0].matched.size(), found);
     EXPECT_EQ(s.scenes[0].missing, static_cast<int>(f.constellation->objects.size() - found));

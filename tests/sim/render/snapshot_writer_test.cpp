@@ -1,14 +1,14 @@
-// The step pictures end to end: four pictures and a caption file per step and a contact sheet, identical bytes for
-// identical input, golden images of the overview, the top view and a camera image, and the
-// colours that carry meaning where they belong.
+// The step pictures end to end: four pictures and a caption file per step and a contact sheet,
+// identical bytes for identical input, golden images of the overview, the top view and a camera
+// image, and the colours that carry meaning where they belong.
 #include "sim/render/snapshot_writer.h"
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "sim/render/camera_view.h"
 #include "sim/render/image_io.h"
@@ -29,8 +29,8 @@ using testing::countNear;
 using testing::stepFixture;
 
 std::string freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("asr_snapshots_" + name + "_" +
-                                                    std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("asr_snapshots_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir.string();
 }
@@ -56,10 +56,12 @@ TEST(SnapshotWriter, WritesFourPicturesAndACaptionPerStepAndAContactSheet) {
     ASSERT_EQ(paths.size(), 5u);
     const char* kinds[] = {"overview", "top", "left", "right"};
     for (int i = 0; i < 4; ++i) {
-      EXPECT_EQ(paths[i], (fs::path(dir) / "snapshots" / snapshotFileName(step.step, kinds[i])).string());
+      EXPECT_EQ(paths[i],
+                (fs::path(dir) / "snapshots" / snapshotFileName(step.step, kinds[i])).string());
       EXPECT_TRUE(fs::is_regular_file(paths[i])) << paths[i];
     }
-    EXPECT_EQ(paths[4], (fs::path(dir) / "snapshots" / snapshotCaptionFileName(step.step)).string());
+    EXPECT_EQ(paths[4],
+              (fs::path(dir) / "snapshots" / snapshotCaptionFileName(step.step)).string());
     const std::string caption = bytesOf(paths[4]);
     EXPECT_EQ(caption.rfind("Step " + std::to_string(step.step), 0), 0u) << caption;
     EXPECT_NE(caption.find("simulated time"), std::string::npos) << caption;

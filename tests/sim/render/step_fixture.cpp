@@ -11,15 +11,15 @@
 namespace asr::sim::testing {
 
 StepFixture& stepFixture(const std::string& name, int number, int width, int height,
-                               int camera_width, int max_steps) {
+                         int camera_width, int max_steps) {
   using Key = std::tuple<std::string, int, int, int, int, int>;
   static std::map<Key, std::unique_ptr<StepFixture>> cache;
   const Key key{name, number, width, height, camera_width, max_steps};
   if (auto it = cache.find(key); it != cache.end()) return *it->second;
 
   auto f = std::make_unique<StepFixture>();
-  f->scenario = loadCheckedScenario(std::string(ASR_SOURCE_DIR) + "/scenarios/" + name + ".yaml",
-                                    f->meshes);
+  f->scenario =
+      loadCheckedScenario(std::string(ASR_SOURCE_DIR) + "/scenarios/" + name + ".yaml", f->meshes);
   f->scenario.parameters.render.width = width;
   f->scenario.parameters.render.height = height;
   f->scenario.parameters.render.camera_width = camera_width;

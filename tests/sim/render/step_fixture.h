@@ -24,6 +24,6 @@ struct StepFixture {
 // camera_width wide), `max_steps` steps of the sample search with seed 7. Loaded once per
 // argument set and kept for the test program's lifetime.
 StepFixture& stepFixture(const std::string& name = "C1", int number = 1, int width = 320,
-                               int height = 180, int camera_width = 160, int max_steps = 3);
+                         int height = 180, int camera_width = 160, int max_steps = 3);
 
 }  // namespace asr::sim::testing

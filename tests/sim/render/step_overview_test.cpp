@@ -62,9 +62,9 @@ TEST(StepOverview, PredictionsInsideTheNbvKeepTheirColour) {
     s.detected.clear();
     Renderer renderer(480, 360);
     SceneMeshes meshes(renderer, f.meshes);
-    const Image image = renderStepOverview(renderer, meshes, scene, s,
-                                           stepOverviewView(scene, s, defaultOverviewView(f.scenario), 480.0 / 360),
-                                           480, 360);
+    const Image image = renderStepOverview(
+        renderer, meshes, scene, s,
+        stepOverviewView(scene, s, defaultOverviewView(f.scenario), 480.0 / 360), 480, 360);
     int n = 0;
     for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
       const int r = image.rgba[i], g = image.rgba[i + 1], b = image.rgba[i + 2];

@@ -69,8 +69,8 @@ TEST(TextOverlay, RejectsBadStyles) {
 
 TEST(SnapshotLayout, ColumnAndStripKeepThePicture) {
   Image picture(224, 180, Rgba8{10, 200, 30, 255});
-  const Image column = withCaptionColumn(picture, captionColumnWidth(320), {{"caption"}},
-                                         {{"legend", kWhite}});
+  const Image column =
+      withCaptionColumn(picture, captionColumnWidth(320), {{"caption"}}, {{"legend", kWhite}});
   EXPECT_EQ(column.width, 320);
   EXPECT_EQ(column.height, 180);
   for (int y = 0; y < 180; y += 7)

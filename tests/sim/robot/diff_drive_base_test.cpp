@@ -60,8 +60,7 @@ TEST(DiffDriveBase, NeitherWheelExceedsTheTopSpeedWhileTurning) {
   EXPECT_NEAR(base.state().v + base.state().w * half, r.max_linear_speed, 1e-12);
   base.step(0.5, -5.0, 0.05);  // turn rate clamped to its own limit first
   EXPECT_NEAR(base.state().w, -1.0, 1e-12);
-  EXPECT_LE(std::abs(base.state().v) + std::abs(base.state().w) * half,
-            r.max_linear_speed + 1e-12);
+  EXPECT_LE(std::abs(base.state().v) + std::abs(base.state().w) * half, r.max_linear_speed + 1e-12);
 }
 
 TEST(DiffDriveBase, TurnsInPlaceAtTheAngularAccelerationLimit) {

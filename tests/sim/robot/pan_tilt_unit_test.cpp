@@ -33,8 +33,8 @@ TEST(PanTiltDrive, AStartBeyondTheLimitsIsClamped) {
 
 TEST(PanTiltDrive, BothAxesTurnAtOnceSoTheSlowerOneDecides) {
   PanTiltDrive ptu(limits(), PanTilt{});
-  EXPECT_DOUBLE_EQ(ptu.moveTo(PanTilt{0.3, 0.2}), 0.6);     // pan 0.3 / 0.5 > tilt 0.2 / 1.0
-  EXPECT_DOUBLE_EQ(ptu.moveTo(PanTilt{0.3, -0.6}), 0.8);    // tilt 0.8 / 1.0
+  EXPECT_DOUBLE_EQ(ptu.moveTo(PanTilt{0.3, 0.2}), 0.6);       // pan 0.3 / 0.5 > tilt 0.2 / 1.0
+  EXPECT_DOUBLE_EQ(ptu.moveTo(PanTilt{0.3, -0.6}), 0.8);      // tilt 0.8 / 1.0
   EXPECT_DOUBLE_EQ(ptu.durationTo(PanTilt{5.0, -0.6}), 0.1);  // only to the limit 0.35
   EXPECT_DOUBLE_EQ(ptu.moveTo(ptu.current()), 0.0);
 }

@@ -48,7 +48,8 @@ TEST(SimulatedRobot, DrivesAroundTheTableToTheGoalWithoutCollision) {
   EXPECT_GT(r.duration_s, r.distance_m / s.robot.max_linear_speed);
   EXPECT_DOUBLE_EQ(robot.time(), r.duration_s);
   ASSERT_GE(robot.pathDriven().size(), 10u);
-  for (const auto& p : robot.pathDriven()) EXPECT_FALSE(robot.bodyCollides(p.x(), p.y())) << p.transpose();
+  for (const auto& p : robot.pathDriven())
+    EXPECT_FALSE(robot.bodyCollides(p.x(), p.y())) << p.transpose();
 }
 
 TEST(SimulatedRobot, AGoalInsideTheTableIsUnreachableAndNothingMoves) {
@@ -80,9 +81,11 @@ Constellation lookingAtTheBox(const Scenario& s) {
 TEST(SimulatedRobot, AnEnclosedGoalIsUnreachableAfterBoundedEffort) {
   Scenario s = testing::tableRoom();
   // A closed 1 m square of walls around (5, 3).
-  for (const auto& [a, b] : std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>{
-           {{4.5, 2.5}, {5.5, 2.5}}, {{5.5, 2.5}, {5.5, 3.5}}, {{5.5, 3.5}, {4.5, 3.5}},
-           {{4.5, 3.5}, {4.5, 2.5}}})
+  for (const auto& [a, b] :
+       std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>{{{4.5, 2.5}, {5.5, 2.5}},
+                                                                {{5.5, 2.5}, {5.5, 3.5}},
+                                                                {{5.5, 3.5}, {4.5, 3.5}},
+                                                                {{4.5, 3.5}, {4.5, 2.5}}})
     s.world.walls.push_back(WallSegment{a, b, 0.05, 1.0});
   MeshLibrary meshes;
   SimulatedRobot robot(s, testing::southOfTable(), meshes, 7);
@@ -125,8 +128,8 @@ TEST(SimulatedRobot, ThePtuIsClampedAtItsLimits) {
   EXPECT_DOUBLE_EQ(back.reached.tilt, s.robot.ptu.tilt_max);
   // Only the PTU moved: pan 40 deg at 50 deg/s (tilt 70 deg at 50 deg/s is the slower axis).
   EXPECT_EQ(back.distance_m, 0.0);
-  EXPECT_NEAR(back.duration_s, (s.robot.ptu.tilt_max - s.robot.ptu.tilt_min) / s.robot.ptu.tilt_speed,
-              1e-9);
+  EXPECT_NEAR(back.duration_s,
+              (s.robot.ptu.tilt_max - s.robot.ptu.tilt_min) / s.robot.ptu.tilt_speed, 1e-9);
 }
 
 TEST(SimulatedRobot, TheClockCountsDrivingPtuAndDetection) {
