@@ -5,15 +5,12 @@
 #include "core/asr/asr_parameters.h"
 #include "core/asr/uninformed_tour.h"
 #include "core/scenario/scenario.h"
+#include "tests/core/common/error_keys.h"
 
 namespace asr {
 namespace {
 
-std::vector<std::string> keys(const ParameterErrors& errors) {
-  std::vector<std::string> k;
-  for (const ParameterError& e : errors) k.push_back(e.key);
-  return k;
-}
+using testing::errorKeys;
 
 TEST(StateMachineParameters, ValidateNamesEveryBadFieldByItsKey) {
   EXPECT_TRUE(StateMachineParameters{}.validate().empty());
@@ -22,7 +19,7 @@ TEST(StateMachineParameters, ValidateNamesEveryBadFieldByItsKey) {
   p.time_limit_s = 0;  // its key is time_limit
   p.viewport_angle = -0.1;
   p.importance_resampled_size = 0;
-  EXPECT_EQ(keys(p.validate()),
+  EXPECT_EQ(errorKeys(p.validate()),
             (std::vector<std::string>{"required_scene_confidence", "time_limit", "viewport_angle",
                                       "importance_resampled_size"}));
   EXPECT_EQ(parseInstanceSelection("resampling"), InstanceSelection::Resampling);
@@ -51,7 +48,7 @@ TEST(UninformedSearchParams, ValidateNamesEveryBadField) {
   p.grid_spacing = 0;
   p.view_spacing = -1.0;
   p.max_views = 0;
-  EXPECT_EQ(keys(p.validate()),
+  EXPECT_EQ(errorKeys(p.validate()),
             (std::vector<std::string>{"grid_spacing", "view_spacing", "max_views"}));
 }
 

@@ -9,6 +9,7 @@
 #include "core/nbv/nbv_parameters.h"
 #include "core/nbv/raised_cosine.h"
 #include "core/nbv/utility.h"
+#include "tests/core/common/error_keys.h"
 
 namespace asr::nbv {
 namespace {
@@ -116,12 +117,7 @@ TEST(Parameters, TakeTheHardwareFromTheRobot) {
   EXPECT_THROW(parseStopRule("never"), std::invalid_argument);
 }
 
-// The keys of the errors, in order.
-std::vector<std::string> keys(const ParameterErrors& errors) {
-  std::vector<std::string> k;
-  for (const ParameterError& e : errors) k.push_back(e.key);
-  return k;
-}
+using testing::errorKeys;
 
 TEST(Parameters, ValidateNamesEveryBadSettingByItsKey) {
   EXPECT_TRUE(NbvSettings{}.validate().empty());
@@ -132,7 +128,7 @@ TEST(Parameters, ValidateNamesEveryBadSettingByItsKey) {
   s.normal_angle_threshold = 0;
   s.threads = 0;
   const ParameterErrors errors = s.validate();
-  EXPECT_EQ(keys(errors),
+  EXPECT_EQ(errorKeys(errors),
             (std::vector<std::string>{"min_spacing", "hex_radius", "normal_angle_threshold",
                                       "omega_utility", "threads"}));
   EXPECT_EQ(errors[3].message, "must be > 0");
@@ -146,7 +142,7 @@ TEST(Parameters, ValidateNamesBadHardwareByItsProblemFileKey) {
   q.frustum.fcp = q.frustum.ncp;
   q.ptu.tilt_max = 2.0;  // beyond straight up
   q.epsilon = -1;
-  EXPECT_EQ(keys(q.validate()),
+  EXPECT_EQ(errorKeys(q.validate()),
             (std::vector<std::string>{"nbv.epsilon", "robot.frustum.fcp", "robot.ptu.tilt_max"}));
   EXPECT_THROW(requireValid(q), std::invalid_argument);
 }

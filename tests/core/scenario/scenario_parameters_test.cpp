@@ -5,15 +5,12 @@
 
 #include "core/geometry/angles.h"
 #include "core/scenario/scenario.h"
+#include "tests/core/common/error_keys.h"
 
 namespace asr {
 namespace {
 
-std::vector<std::string> keys(const ParameterErrors& errors) {
-  std::vector<std::string> k;
-  for (const ParameterError& e : errors) k.push_back(e.key);
-  return k;
-}
+using testing::errorKeys;
 
 TEST(SimulationParams, ValidateNamesNestedKeys) {
   EXPECT_TRUE(SimulationParams{}.validate().empty());
@@ -23,7 +20,7 @@ TEST(SimulationParams, ValidateNamesNestedKeys) {
   p.detection.false_positive_rate = 1.5;
   p.laser.fov_rad = degToRad(360);  // the full circle is allowed
   p.laser.beams = 0;
-  EXPECT_EQ(keys(p.validate()),
+  EXPECT_EQ(errorKeys(p.validate()),
             (std::vector<std::string>{"time_step", "navigation.grid_resolution",
                                       "detection.false_positive_rate", "laser.beams"}));
 }
@@ -35,7 +32,7 @@ TEST(RenderParams, ValidateChecksSizesAndTheOverviewCamera) {
   p.overview_eye = Eigen::Vector3d(1, 2, 3);
   p.overview_target = Eigen::Vector3d(1, 2, 3);
   p.overview_fovy = degToRad(180);
-  EXPECT_EQ(keys(p.validate()),
+  EXPECT_EQ(errorKeys(p.validate()),
             (std::vector<std::string>{"width", "overview_target", "overview_fovy"}));
   EXPECT_EQ(parseOverviewFraming("room"), OverviewFraming::Room);
   EXPECT_STREQ(toString(OverviewFraming::Step), "step");
