@@ -10,12 +10,18 @@ ParameterErrors StateMachineParameters::validate() const {
   c.unitInterval("too_many_deactivated_ratio", too_many_deactivated_ratio);
   c.unitInterval("required_scene_confidence", required_scene_confidence);
   c.positiveCount("max_views", max_views);
+  c.atMost("max_views", max_views, 1000, "every view keeps a step record and its pictures");
   c.positive("time_limit", time_limit_s);
+  c.atMost("time_limit", time_limit_s, 604800, "one simulated week");
   c.nonNegative("viewport_distance", viewport_distance);
   c.degreesInRange("viewport_angle", viewport_angle, 0, 180, false, false);
   c.positiveCount("remaining_attempts", remaining_attempts);
   c.positiveCount("importance_resampled_size", importance_resampled_size);
+  c.atMost("importance_resampled_size", importance_resampled_size, 10000,
+           "each draw predicts a cloud of poses");
   c.positive("prediction_generation_factor", prediction_generation_factor);
+  c.atMost("prediction_generation_factor", prediction_generation_factor, 100,
+           "the predicted poses grow with it");
   return std::move(c).errors();
 }
 

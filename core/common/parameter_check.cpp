@@ -9,14 +9,11 @@
 namespace asr {
 namespace {
 
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
+// Written through a stream: GCC 12 reports a false -Wrestrict on chains of string + here.
 std::string interval(double lo, double hi, bool lo_open, bool hi_open) {
-  return std::string(lo_open ? "(" : "[") + number(lo) + ", " + number(hi) + (hi_open ? ")" : "]");
+  std::ostringstream s;
+  s << (lo_open ? "(" : "[") << lo << ", " << hi << (hi_open ? ")" : "]");
+  return s.str();
 }
 
 bool inside(double v, double lo, double hi, bool lo_open, bool hi_open) {
@@ -53,6 +50,20 @@ void ParameterCheck::degreesInRange(const char* key, double rad, double lo_deg, 
 
 void ParameterCheck::positiveCount(const char* key, long long v) {
   if (v < 1) fail(key, "must be a positive integer");
+}
+
+void ParameterCheck::atMost(const char* key, double v, double hi, const char* why) {
+  if (!(std::isfinite(v) && v > hi)) return;
+  std::ostringstream message;
+  message << "must be <= " << hi << " (" << why << ")";
+  fail(key, message.str());
+}
+
+void ParameterCheck::atLeast(const char* key, double v, double lo, const char* why) {
+  if (!(std::isfinite(v) && v > 0 && v < lo)) return;
+  std::ostringstream message;
+  message << "must be >= " << lo << " (" << why << ")";
+  fail(key, message.str());
 }
 
 void ParameterCheck::fail(const std::string& key, const std::string& message) {

@@ -27,6 +27,10 @@ class ParameterCheck {
   void degreesInRange(const char* key, double rad, double lo_deg, double hi_deg, bool lo_open,
                       bool hi_open);
   void positiveCount(const char* key, long long v);  // >= 1: "must be a positive integer"
+  // Resource bounds (docs/scenario-format.md, "Resource bounds"): a value past them would take
+  // more memory or time than a run on a 24 GiB, 2-core machine can give. `why` ends the message.
+  void atMost(const char* key, double v, double hi, const char* why);
+  void atLeast(const char* key, double v, double lo, const char* why);
   void fail(const std::string& key, const std::string& message);
 
   ParameterErrors errors() && { return std::move(errors_); }

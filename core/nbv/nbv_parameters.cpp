@@ -29,16 +29,23 @@ NbvParameters::NbvParameters(const NbvSettings& settings, const Robot& robot)
 
 ParameterErrors NbvSettings::validate() const {
   ParameterCheck c;
+  // Rating time and the view index grow linearly with the orientations, the positions of the
+  // first grid as 1 / spacing^2; later grids of the doubling rule hold about as many each, so
+  // min_spacing only sets how many steps there may be (max_iterations bounds them).
   c.positiveCount("sphere_samples", sphere_samples);
+  c.atMost("sphere_samples", sphere_samples, 10000, "the view index and every rating grow with it");
   c.positive("start_spacing", start_spacing);
+  c.atLeast("start_spacing", start_spacing, 0.01, "the first grid grows as 1 / spacing^2");
   if (!(std::isfinite(min_spacing) && min_spacing > 0 && min_spacing <= start_spacing))
     c.fail("min_spacing", "must be in (0, start_spacing]");
   c.positive("hex_radius", hex_radius);
+  c.atLeast("hex_radius", hex_radius, 0.01, "positions per step grow as 1 / radius^2");
   c.inRange("spacing_exponent", spacing_exponent, 0, 2, false, false);
   c.nonNegative("box_radii", box_radii);
   c.nonNegative("epsilon", epsilon);
   c.nonNegative("position_threshold", position_threshold);
   c.positiveCount("max_iterations", max_iterations);
+  c.atMost("max_iterations", max_iterations, 100, "each iteration rates a whole grid");
   c.degreesInRange("normal_angle_threshold", normal_angle_threshold, 0, 180, true, false);
   c.degreesInRange("update_angle_threshold", update_angle_threshold, 0, 180, true, false);
   // w_U divides the utility term of both rewards: 0 would leave a reward without utility.

@@ -19,6 +19,10 @@ ParameterErrors RenderParams::validate() const {
   c.positiveCount("width", width);
   c.positiveCount("height", height);
   c.positiveCount("camera_width", camera_width);
+  // 4096 x 4096 with 4x multisampling takes about 0.5 GB of OSMesa buffers.
+  for (const auto& [key, pixels] :
+       {std::pair{"width", width}, {"height", height}, {"camera_width", camera_width}})
+    c.atMost(key, pixels, 4096, "pixels per side of a picture");
   if (overview_eye && !overview_eye->allFinite()) c.fail("overview_eye", "must be finite");
   if (overview_target && !overview_target->allFinite()) c.fail("overview_target", "must be finite");
   if (overview_eye && overview_target && *overview_eye == *overview_target)

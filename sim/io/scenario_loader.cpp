@@ -1,5 +1,6 @@
 #include "sim/io/scenario_loader.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -24,6 +25,27 @@ void recordSourceMap(const YAML::Node& node, const std::string& path,
     for (std::size_t i = 0; i < node.size(); ++i)
       recordSourceMap(node[i], indexKeyPath(path, i), map);
   }
+}
+
+// The floor map, with the clearance map and the planner's arrays beside it (about 40 bytes a
+// cell), is the largest allocation a room makes: at most 25 million cells, about 1 GB
+// (docs/scenario-format.md, "Resource bounds").
+constexpr double kMaxFloorMapCells = 25e6;
+
+void checkFloorMapSize(const asr::Scenario& s, DiagnosticSink& sink) {
+  const double resolution = s.simulation.navigation.grid_resolution_m;
+  if (!(resolution > 0)) return;  // SimulationParams::validate reports it
+  const double cells =
+      std::ceil(s.world.room_size.x() / resolution) * std::ceil(s.world.room_size.y() / resolution);
+  if (cells <= kMaxFloorMapCells) return;
+  const auto at = s.source_map.find("world.room.size");
+  std::ostringstream message;
+  message << "the floor map would have " << cells << " cells at simulation.navigation."
+          << "grid_resolution " << resolution << " m (at most 2.5e+07, about 1 GB): make the room "
+          << "smaller or the cells larger";
+  sink.errorAtLine(at == s.source_map.end() ? 0 : at->second.line,
+                   at == s.source_map.end() ? 0 : at->second.column, "world.room.size",
+                   message.str());
 }
 
 }  // namespace
@@ -79,8 +101,9 @@ asr::Scenario loadScenarioFromString(const std::string& yaml_text,
     scenario.parameters = scenario_io::readParameters(ctx, *f);
   if (const auto f = top.get("simulation"))
     scenario.simulation = scenario_io::readSimulation(ctx, *f);
-  sink.throwIfAny();
   recordSourceMap(*document, "", scenario.source_map);
+  checkFloorMapSize(scenario, sink);
+  sink.throwIfAny();
   return scenario;
 }
 

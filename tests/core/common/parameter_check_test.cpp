@@ -31,6 +31,24 @@ TEST(ParameterCheck, EachCheckReportsItsKeyWithTheFilesWords) {
   EXPECT_EQ(e[6].key, "g");
 }
 
+// Resource bounds hold at the bound itself; below zero, NaN and other lower-bound failures are
+// the other checks' to report, so atLeast and atMost add nothing for them.
+TEST(ParameterCheck, ResourceBoundsIncludeTheBound) {
+  ParameterCheck c;
+  c.atMost("at_the_bound", 100, 100, "why");
+  c.atMost("above", 100.5, 100, "grows");
+  c.atLeast("at_the_bound", 0.01, 0.01, "why");
+  c.atLeast("below", 0.009, 0.01, "shrinks");
+  c.atLeast("not_positive", -1, 0.01, "why");
+  c.atMost("nan", std::numeric_limits<double>::quiet_NaN(), 100, "why");
+  const ParameterErrors e = std::move(c).errors();
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_EQ(e[0].key, "above");
+  EXPECT_EQ(e[0].message, "must be <= 100 (grows)");
+  EXPECT_EQ(e[1].key, "below");
+  EXPECT_EQ(e[1].message, "must be >= 0.01 (shrinks)");
+}
+
 TEST(ParameterCheck, PrefixDescribeAndThrow) {
   const ParameterErrors e = prefixed("nbv", {{"epsilon", "must be >= 0"}, {"threads", "x"}});
   EXPECT_EQ(describe(e), "nbv.epsilon: must be >= 0; nbv.threads: x");

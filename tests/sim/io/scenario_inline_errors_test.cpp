@@ -267,5 +267,21 @@ TEST(ScenarioInlineErrors, EveryTruncationOfTheFullExampleFailsCleanly) {
   EXPECT_GT(failures, full.size() / 3 / 2);
 }
 
+// The floor map's cells are bounded (docs/scenario-format.md, "Resource bounds"): 250 m x 250 m
+// at 5 cm is 25 million cells and loads; a metre more does not, and neither does a finer grid.
+TEST(ScenarioInlineErrors, FloorMapCellsAreBounded) {
+  const std::string at_the_bound = replaced(kValid, "[8, 6, 2.6]", "[250, 250, 2.6]");
+  EXPECT_NO_THROW(loadScenarioFromString(at_the_bound, kScenarios + "/t.yaml"));
+  for (const std::string& text :
+       {replaced(kValid, "[8, 6, 2.6]", "[251, 250, 2.6]"),
+        at_the_bound + "simulation: {navigation: {grid_resolution: 0.04}}\n"}) {
+    const std::vector<Diagnostic> d = errorsOf(text);
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(d[0].line, 2);
+    EXPECT_EQ(d[0].key_path, "world.room.size");
+    EXPECT_NE(d[0].message.find("floor map would have"), std::string::npos) << d[0].message;
+  }
+}
+
 }  // namespace
 }  // namespace asr::sim
