@@ -14,5 +14,6 @@ void addNbvCommand(CLI::App& cli, int& exit_code);
 void addIsmCommands(CLI::App& cli, int& exit_code);         // learn, recognize, predict
 void addExperimentsCommand(CLI::App& cli, int& exit_code);  // the paper's Tables I-III
 void addFiguresCommand(CLI::App& cli, int& exit_code);      // the paper's Figs. 4-9
+void addEvaluateCommand(CLI::App& cli, int& exit_code);     // batches of seeded variants
 
 }  // namespace asr::app

@@ -19,37 +19,6 @@
 namespace asr {
 namespace {
 
-// Cells of `grid` that are free and 4-connected to the free cell nearest to start_W.
-std::vector<bool> reachableCells(const OccupancyGrid& grid, const Eigen::Vector2d& start_W) {
-  const int w = grid.width(), h = grid.height();
-  std::vector<bool> reached(static_cast<std::size_t>(w) * h, false);
-  std::optional<Eigen::Vector2i> seed;
-  double best = std::numeric_limits<double>::infinity();
-  for (int iy = 0; iy < h; ++iy)
-    for (int ix = 0; ix < w; ++ix) {
-      if (grid.state(ix, iy) != CellState::Free) continue;
-      const double d = (grid.cellCenter(ix, iy) - start_W).squaredNorm();
-      if (d < best) best = d, seed = Eigen::Vector2i(ix, iy);
-    }
-  if (!seed) return reached;
-  std::deque<Eigen::Vector2i> open{*seed};
-  reached[static_cast<std::size_t>(seed->y()) * w + seed->x()] = true;
-  while (!open.empty()) {
-    const Eigen::Vector2i c = open.front();
-    open.pop_front();
-    for (const Eigen::Vector2i& d : {Eigen::Vector2i(1, 0), Eigen::Vector2i(-1, 0),
-                                     Eigen::Vector2i(0, 1), Eigen::Vector2i(0, -1)}) {
-      const Eigen::Vector2i n = c + d;
-      if (!grid.inBounds(n.x(), n.y()) || grid.state(n.x(), n.y()) != CellState::Free) continue;
-      const std::size_t i = static_cast<std::size_t>(n.y()) * w + n.x();
-      if (reached[i]) continue;
-      reached[i] = true;
-      open.push_back(n);
-    }
-  }
-  return reached;
-}
-
 // Grid centres over the room that are free and connected to the start on `inflated`.
 std::vector<Eigen::Vector2d> candidatePositions(const World& world, const OccupancyGrid& inflated,
                                                 const Eigen::Vector2d& start_W, double spacing) {

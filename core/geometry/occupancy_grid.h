@@ -57,4 +57,8 @@ class OccupancyGrid {
   std::vector<CellState> cells_;  // row-major, iy * width + ix
 };
 
+// Which cells of `grid` (row-major, index iy * width + ix) are free and 4-connected to the free
+// cell nearest to start_W; none when the grid has no free cell.
+std::vector<bool> reachableCells(const OccupancyGrid& grid, const Eigen::Vector2d& start_W);
+
 }  // namespace asr

@@ -1,0 +1,292 @@
+// `asr evaluate SCENARIO [--constellation K] --family start|shift|group|rotate [--magnitude M...]
+// --runs N [--seed S] [--strategy asr|us|asr,us] [--jobs J] [--shard I/N] [--out DIR]
+// [--write-scenarios DIR]` runs N seeded variants of one constellation per magnitude with every
+// strategy and writes runs.jsonl, summary.json, report.md and two plots into DIR;
+// `asr evaluate merge DIR... --out DIR` merges the folders of shards (docs/evaluation.md).
+// Progress on stderr, the paths written on stdout.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "app/commands.h"
+#include "core/evaluation/emplacement_family.h"
+#include "sim/evaluation/batch_executor.h"
+#include "sim/evaluation/batch_output.h"
+#include "sim/io/atomic_file.h"
+#include "sim/io/scenario_scene_models.h"
+#include "sim/io/variant_scenario.h"
+#include "sim/scenario_checks.h"
+
+namespace asr::app {
+namespace {
+
+// At most this many variants per magnitude: 100 000 variants of C2 with both strategies take
+// about a day on one core and 40 MB of records (docs/evaluation.md, "Bounds").
+constexpr int kMaxRuns = 100000;
+constexpr int kMaxJobs = 256;
+
+struct EvaluateOptions {
+  std::string scenario;
+  std::optional<int> constellation;
+  std::string family;
+  std::vector<double> magnitudes;
+  int runs = 0;
+  std::optional<unsigned long long> seed;
+  std::string strategy = "asr,us";
+  int jobs = 1;
+  std::string shard = "0/1";
+  std::string out_dir;
+  std::string write_scenarios;
+};
+
+struct MergeOptions {
+  std::vector<std::string> dirs;
+  std::string out_dir;
+};
+
+class InvalidInput : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+std::vector<sim::Strategy> parseStrategies(const std::string& list) {
+  std::vector<sim::Strategy> out;
+  std::stringstream items(list);
+  for (std::string item; std::getline(items, item, ',');) {
+    try {
+      const sim::Strategy s = sim::parseStrategy(item);
+      if (std::find(out.begin(), out.end(), s) != out.end())
+        throw InvalidInput("--strategy: '" + item + "' is given twice");
+      out.push_back(s);
+    } catch (const std::invalid_argument& e) {
+      throw InvalidInput(std::string("--strategy: ") + e.what());
+    }
+  }
+  if (out.empty()) throw InvalidInput("--strategy: give asr, us or asr,us");
+  return out;
+}
+
+sim::BatchSpec batchSpec(const EvaluateOptions& opt, unsigned long long scenario_seed) {
+  sim::BatchSpec spec;
+  const auto family = evaluation::parseFamily(opt.family);
+  if (!family)
+    throw InvalidInput("--family: unknown family '" + opt.family +
+                       "' (expected start, shift, group or rotate)");
+  spec.family = *family;
+  spec.magnitudes = opt.magnitudes;
+  if (spec.magnitudes.empty()) spec.magnitudes = {evaluation::defaultMagnitude(*family)};
+  for (std::size_t i = 0; i < spec.magnitudes.size(); ++i) {
+    if (const auto why = evaluation::magnitudeError(*family, spec.magnitudes[i]))
+      throw InvalidInput("--magnitude " + std::to_string(spec.magnitudes[i]) + ": " + *why);
+    for (std::size_t j = 0; j < i; ++j)
+      if (spec.magnitudes[j] == spec.magnitudes[i])
+        throw InvalidInput("--magnitude: " + std::to_string(spec.magnitudes[i]) +
+                           " is given twice");
+  }
+  if (opt.runs < 1 || opt.runs > kMaxRuns)
+    throw InvalidInput("--runs must be within [1, " + std::to_string(kMaxRuns) + "], got " +
+                       std::to_string(opt.runs));
+  if (opt.jobs < 1 || opt.jobs > kMaxJobs)
+    throw InvalidInput("--jobs must be within [1, " + std::to_string(kMaxJobs) + "], got " +
+                       std::to_string(opt.jobs));
+  spec.runs = opt.runs;
+  spec.seed = opt.seed.value_or(scenario_seed);
+  spec.strategies = parseStrategies(opt.strategy);
+  try {
+    spec.shard = evaluation::parseShard(opt.shard);
+  } catch (const std::invalid_argument& e) {
+    throw InvalidInput(std::string("--shard: ") + e.what());
+  }
+  return spec;
+}
+
+std::string clock(double seconds) {
+  const long s = std::lround(std::max(0.0, seconds));
+  char text[32];
+  std::snprintf(text, sizeof text, "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
+  return text;
+}
+
+// Runs done / total, successes and the time left: one updating line on a terminal, otherwise a
+// line every few seconds.
+class Progress {
+ public:
+  Progress(int total, int done, int successes)
+      : total_(total),
+        done_(done),
+        successes_(successes),
+        start_done_(done),
+        tty_(isatty(STDERR_FILENO) == 1),
+        t0_(std::chrono::steady_clock::now()),
+        last_(t0_) {}
+
+  void add(int runs, int successes) {
+    done_ += runs;
+    successes_ += successes;
+    const auto now = std::chrono::steady_clock::now();
+    if (!tty_ && now - last_ < std::chrono::seconds(5) && done_ < total_) return;
+    last_ = now;
+    const double elapsed = std::chrono::duration<double>(now - t0_).count();
+    const int new_runs = done_ - start_done_;
+    const double left = new_runs > 0 ? elapsed / new_runs * (total_ - done_) : 0.0;
+    char line[160];
+    std::snprintf(line, sizeof line,
+                  "asr evaluate: %d/%d runs, %d found every object, %s elapsed, %s left", done_,
+                  total_, successes_, clock(elapsed).c_str(), clock(left).c_str());
+    std::cerr << (tty_ ? "\r" : "") << line << (tty_ ? "\033[K" : "\n") << std::flush;
+  }
+  void end() const {
+    if (tty_) std::cerr << "\n";
+  }
+
+ private:
+  int total_, done_, successes_, start_done_;
+  bool tty_;
+  std::chrono::steady_clock::time_point t0_, last_;
+};
+
+int evaluate(const EvaluateOptions& opt) {
+  sim::MeshLibrary meshes;
+  Scenario s;
+  try {
+    s = sim::loadCheckedScenario(opt.scenario, meshes);
+  } catch (const sim::ScenarioError& e) {
+    for (const auto& d : e.diagnostics()) std::cerr << d.str() << "\n";
+    return kInvalidInput;
+  }
+  const sim::BatchSpec spec = batchSpec(opt, s.parameters.seed);
+  const int number = opt.constellation.value_or(s.constellations.front().number);
+  const Constellation* base = s.findConstellation(number);
+  if (base == nullptr)
+    throw InvalidInput(opt.scenario + ": no constellation " + std::to_string(number));
+  if (base->objects.empty())
+    throw InvalidInput(opt.scenario + ": constellation " + std::to_string(number) +
+                       " has no object to start in front of");
+
+  std::ifstream in(opt.scenario, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  sim::BatchIdentity id{opt.scenario,
+                        s.name,
+                        sim::contentHash(bytes.str()),
+                        number,
+                        evaluation::toString(spec.family),
+                        spec.magnitudes,
+                        spec.runs,
+                        spec.seed,
+                        sim::strategyNames(spec),
+                        spec.shard};
+  const std::filesystem::path dir =
+      opt.out_dir.empty() ? "out/eval/" + s.name + "-" + id.family : opt.out_dir;
+  sim::BatchOutput output(dir, id);  // throws BatchOutputError, writing nothing, on a mismatch
+  if (!opt.write_scenarios.empty()) std::filesystem::create_directories(opt.write_scenarios);
+
+  std::vector<sim::VariantSpec> todo;
+  const auto all = sim::batchVariants(spec);
+  for (const auto& v : all)
+    if (!output.done().count(v.number)) todo.push_back(v);
+  int successes = 0;
+  for (const auto& r : output.records()) successes += r.allObjectsFound();
+  const int per_variant = static_cast<int>(spec.strategies.size());
+  if (todo.size() < all.size())
+    std::cerr << "asr evaluate: resuming " << dir.string() << ": " << all.size() - todo.size()
+              << " of " << all.size() << " variants already done\n";
+
+  const ism::SceneModelSet models = sim::learnScenarioSceneModels(s);
+  const sim::BatchContext ctx{s, *base, models, meshes};
+  Progress progress(static_cast<int>(all.size()) * per_variant,
+                    static_cast<int>(output.records().size()), successes);
+  sim::runVariants(ctx, spec, todo, opt.jobs, [&](const sim::VariantRuns& v) {
+    output.append(v.spec.number, v.records);
+    if (!opt.write_scenarios.empty() && v.placed) {
+      const std::string name = sim::variantName(s, spec, v.spec);
+      const std::filesystem::path path =
+          std::filesystem::path(opt.write_scenarios) / (name + ".yaml");
+      sim::writeFileAtomically(path.string(),
+                               sim::variantScenarioYaml(s, v.constellation_yaml, name, v.spec.seed,
+                                                        opt.write_scenarios));
+    }
+    int found = 0;
+    for (const auto& r : v.records) found += r.allObjectsFound();
+    progress.add(static_cast<int>(v.records.size()), found);
+  });
+  progress.end();
+  for (const auto& path : output.finish()) std::cout << path << "\n";
+  return kOk;
+}
+
+int merge(const MergeOptions& opt) {
+  std::vector<std::filesystem::path> dirs(opt.dirs.begin(), opt.dirs.end());
+  for (const auto& path : sim::mergeShards(dirs, opt.out_dir)) std::cout << path << "\n";
+  return kOk;
+}
+
+// Runs `body`, mapping bad input to exit 2 and everything else to exit 1.
+template <typename Body>
+int guarded(const char* name, Body&& body) {
+  try {
+    return body();
+  } catch (const InvalidInput& e) {
+    std::cerr << name << ": " << e.what() << "\n";
+    return kInvalidInput;
+  } catch (const sim::BatchOutputError& e) {
+    std::cerr << name << ": " << e.what() << "\n";
+    return kInvalidInput;
+  } catch (const std::exception& e) {
+    std::cerr << name << ": " << e.what() << "\n";
+    return kRuntimeFailure;
+  }
+}
+
+}  // namespace
+
+void addEvaluateCommand(CLI::App& cli, int& exit_code) {
+  auto* cmd = cli.add_subcommand(
+      "evaluate",
+      "Run seeded variants of a constellation with ASR and/or the uninformed search and report "
+      "success rates (docs/evaluation.md)");
+  auto opt = std::make_shared<EvaluateOptions>();
+  cmd->add_option("scenario", opt->scenario, "Scenario YAML file");
+  cmd->add_option("--constellation,-c", opt->constellation,
+                  "Constellation to vary (default: the first in the file)");
+  cmd->add_option("--family", opt->family,
+                  "Emplacement family: start, shift, group or rotate (docs/evaluation.md)");
+  cmd->add_option("--magnitude", opt->magnitudes,
+                  "Scale factors on the family's default amplitudes, one or more (default 1; 0 "
+                  "for start)");
+  cmd->add_option("--runs", opt->runs, "Variants per magnitude, in [1, 100000]");
+  cmd->add_option("--seed", opt->seed, "Seed of the batch (default: the scenario's)");
+  cmd->add_option("--strategy", opt->strategy, "asr, us or asr,us (default asr,us)");
+  cmd->add_option("--jobs,-j", opt->jobs, "Variants run at once (default 1; same results)");
+  cmd->add_option("--shard", opt->shard, "Run only shard I of N: every N-th variant from I");
+  cmd->add_option("--out,-o", opt->out_dir, "Output folder (default out/eval/<scenario>-<family>)");
+  cmd->add_option("--write-scenarios", opt->write_scenarios,
+                  "Also write every variant as a scenario file into this folder");
+
+  auto* merge_cmd = cmd->add_subcommand("merge", "Merge the output folders of a batch's shards");
+  auto merge_opt = std::make_shared<MergeOptions>();
+  merge_cmd->add_option("dirs", merge_opt->dirs, "Shard output folders")->required();
+  merge_cmd->add_option("--out,-o", merge_opt->out_dir, "Output folder")->required();
+  merge_cmd->callback([merge_opt, &exit_code] {
+    exit_code = guarded("asr evaluate merge", [&] { return merge(*merge_opt); });
+  });
+
+  cmd->callback([cmd, merge_cmd, opt, &exit_code] {
+    if (merge_cmd->parsed()) return;
+    exit_code = guarded("asr evaluate", [&] {
+      if (opt->scenario.empty()) throw InvalidInput("give a scenario file (or merge DIR...)");
+      if (opt->family.empty()) throw InvalidInput("--family is required");
+      if (opt->runs == 0 && cmd->count("--runs") == 0) throw InvalidInput("--runs is required");
+      return evaluate(*opt);
+    });
+  });
+}
+
+}  // namespace asr::app

@@ -1,0 +1,60 @@
+#include "core/evaluation/emplacement_family.h"
+
+#include <cmath>
+
+#include "core/geometry/angles.h"
+
+namespace asr::evaluation {
+
+const char* toString(Family family) {
+  switch (family) {
+    case Family::Start:
+      return "start";
+    case Family::Shift:
+      return "shift";
+    case Family::Group:
+      return "group";
+    case Family::Rotate:
+      return "rotate";
+  }
+  return "start";  // unreachable for valid enumerators
+}
+
+std::optional<Family> parseFamily(const std::string& name) {
+  for (Family f : {Family::Start, Family::Shift, Family::Group, Family::Rotate})
+    if (name == toString(f)) return f;
+  return std::nullopt;
+}
+
+FamilyAmplitude defaultAmplitude(Family family) {
+  switch (family) {
+    case Family::Start:
+      return {};
+    case Family::Shift:
+      return {0.04, 0.0, degToRad(10.0)};
+    case Family::Group:
+      return {0.15, 0.0, degToRad(25.0)};
+    case Family::Rotate:
+      return {0.0, degToRad(10.0), degToRad(20.0)};
+  }
+  return {};
+}
+
+FamilyAmplitude amplitudeAt(Family family, double factor) {
+  const FamilyAmplitude a = defaultAmplitude(family);
+  return {a.shift_m * factor, a.turn_min_rad * factor, a.turn_max_rad * factor};
+}
+
+std::optional<std::string> magnitudeError(Family family, double factor) {
+  if (!std::isfinite(factor)) return "must be a finite number";
+  if (family == Family::Start) {
+    if (factor != 0.0) return "must be 0 for the start family (it moves no object)";
+    return std::nullopt;
+  }
+  if (factor < 0.0 || factor > kMaxMagnitude) return "must be within [0, 4] (a scale factor)";
+  return std::nullopt;
+}
+
+double defaultMagnitude(Family family) { return family == Family::Start ? 0.0 : 1.0; }
+
+}  // namespace asr::evaluation

@@ -1,0 +1,48 @@
+#pragma once
+// Moving the objects of a constellation as an emplacement family prescribes (docs/evaluation.md,
+// "Families"). Objects stay on the support surface they stand on (core/asr/support_surfaces.h)
+// and keep their height; turns are about the world's vertical. A draw that puts an object off its
+// surface or onto another object is drawn again, at most `max_tries` times.
+
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/asr/support_surfaces.h"
+#include "core/evaluation/emplacement_family.h"
+#include "core/scenario/scenario.h"
+
+namespace asr::evaluation {
+
+// The support surface object `object` stands on: its base within kStandingTolerance of the
+// surface's height and its origin over the surface (within the same tolerance); the lowest such
+// surface; nothing for an object standing on none (the floor, mesh furniture).
+constexpr double kStandingTolerance = 0.02;  // m
+std::optional<int> standingSurface(const std::vector<SupportSurface>& surfaces,
+                                   const PlacedObject& object);
+
+// Whether `object` of `type` has every corner of its footprint (the xy extent of type.size about
+// its origin) on `surface`.
+bool footprintOnSurface(const SupportSurface& surface, const ObjectType& type,
+                        const PlacedObject& object);
+
+// Whether the footprints of two objects overlap while their heights do (boxes of their types'
+// sizes, origin at the base; a separating-axis test in the plane).
+bool objectsOverlap(const ObjectType& type_a, const PlacedObject& a, const ObjectType& type_b,
+                    const PlacedObject& b);
+
+struct MovedObjects {
+  std::vector<PlacedObject> objects;  // in the constellation's order; empty when `failure` is set
+  std::string failure;                // why no placement was found
+  std::string moved_group;            // rotate only: the surface (or object) that was turned
+};
+
+// The objects of `c` moved by `family` at `amplitude`, every draw from `rng`. Start returns the
+// objects as they are. Objects on no surface are moved within the room and kept at their height.
+// Throws std::invalid_argument for an object of an unknown type.
+MovedObjects moveObjects(const Scenario& s, const Constellation& c, Family family,
+                         const FamilyAmplitude& amplitude, std::mt19937_64& rng,
+                         int max_tries = 200);
+
+}  // namespace asr::evaluation

@@ -1,0 +1,35 @@
+#pragma once
+// One run of a batch evaluation (docs/evaluation.md, "runs.jsonl"): a variant searched by one
+// strategy, and what came of it.
+
+#include <cstdint>
+#include <string>
+
+namespace asr::evaluation {
+
+// The outcome of a variant that could not be placed (no free start, no placement of its objects).
+inline constexpr const char* kUnplaceable = "unplaceable";
+
+struct RunRecord {
+  std::string family;      // emplacement_family.h names
+  double magnitude = 0.0;  // the scale factor on the family's defaults
+  int variant = 0;         // 0-based index within (family, magnitude)
+  std::uint64_t seed = 0;  // of the variant's draws and of the run (variantSeed)
+  std::string strategy;    // "asr" | "us"
+  std::string outcome;     // a RunOutcome name (core/asr/run_report.h) or kUnplaceable
+  int views = 0;           // detections run
+  int objects_found = 0;
+  int objects_total = 0;
+  int scenes_complete = 0;
+  int scenes_total = 0;
+  double sim_time_s = 0.0;   // simulated duration of the search
+  double wall_time_s = 0.0;  // wall time of the search alone (not the variant's set-up)
+  std::string start_object;  // "type/id" the start was drawn in front of; empty if unplaced
+  std::string note;          // why a variant is unplaceable; the rotated group for rotate
+
+  bool placed() const { return outcome != kUnplaceable; }
+  bool allObjectsFound() const { return placed() && objects_found == objects_total; }
+  bool allScenesRecognised() const { return placed() && scenes_complete == scenes_total; }
+};
+
+}  // namespace asr::evaluation

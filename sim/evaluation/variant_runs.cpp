@@ -1,0 +1,106 @@
+#include "sim/evaluation/variant_runs.h"
+
+#include <cstdio>
+#include <random>
+
+#include "core/evaluation/object_moves.h"
+#include "sim/evaluation/start_pose.h"
+#include "sim/io/variant_scenario.h"
+#include "sim/robot/run_world.h"
+
+namespace asr::sim {
+namespace {
+
+// Redraws of the whole object placement when Bullet finds an object inside furniture or a wall
+// (the footprint tests of object_moves.h do not see furniture).
+constexpr int kPlacementTries = 20;
+constexpr double kPenetrationTolerance = 0.01;  // m, as the scenario checks (scenario_checks.h)
+
+evaluation::RunRecord recordFor(const BatchSpec& spec, const VariantSpec& v, Strategy strategy,
+                                int objects_total) {
+  evaluation::RunRecord r;
+  r.family = evaluation::toString(spec.family);
+  r.magnitude = v.magnitude;
+  r.variant = v.variant;
+  r.seed = v.seed;
+  r.strategy = toString(strategy);
+  r.objects_total = objects_total;
+  return r;
+}
+
+VariantRuns unplaceable(const BatchContext& ctx, const BatchSpec& spec, const VariantSpec& v,
+                        const std::string& why) {
+  VariantRuns out{v, {}, false, {}};
+  for (Strategy strategy : spec.strategies) {
+    auto r = recordFor(spec, v, strategy, static_cast<int>(ctx.base.objects.size()));
+    r.outcome = evaluation::kUnplaceable;
+    r.scenes_total = static_cast<int>(ctx.models.scenes.size());
+    r.note = why;
+    out.records.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string variantName(const Scenario& s, const BatchSpec& spec, const VariantSpec& v) {
+  char text[64];
+  std::snprintf(text, sizeof text, "-%s-m%g-v%04d", evaluation::toString(spec.family), v.magnitude,
+                v.variant);
+  return s.name + text;
+}
+
+VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const VariantSpec& v) {
+  const Scenario& s = ctx.scenario;
+  std::mt19937_64 rng(v.seed);
+  const auto amplitude = evaluation::amplitudeAt(spec.family, v.magnitude);
+
+  // Objects: drawn, read back as the scenario file will hold them, checked in Bullet.
+  Constellation c = ctx.base;
+  c.description = variantName(s, spec, v) + ": constellation " + std::to_string(ctx.base.number) +
+                  " varied by `asr evaluate --family " + evaluation::toString(spec.family) + "`";
+  Constellation placed;
+  std::shared_ptr<const RunWorld> world;
+  std::string note;
+  for (int attempt = 0; attempt < kPlacementTries && !world; ++attempt) {
+    const auto moved = evaluation::moveObjects(s, ctx.base, spec.family, amplitude, rng);
+    if (!moved.failure.empty()) return unplaceable(ctx, spec, v, moved.failure);
+    c.objects = moved.objects;
+    note = moved.moved_group.empty() ? "" : "turned: " + moved.moved_group;
+    placed = readConstellationYaml(s, constellationYaml(c));
+    auto candidate = buildRunWorld(s, placed, ctx.meshes);
+    if (candidate->collision->objectPenetrations(kPenetrationTolerance).empty())
+      world = std::move(candidate);
+  }
+  if (!world) {
+    return unplaceable(ctx, spec, v,
+                       "every one of " + std::to_string(kPlacementTries) +
+                           " placements put an object inside furniture or a wall");
+  }
+
+  std::string failure;
+  const auto start = drawStart(s, placed, *world, ctx.meshes, rng, failure);
+  if (!start) return unplaceable(ctx, spec, v, failure);
+  c.robot_start = start->start;
+  VariantRuns out{v, {}, true, constellationYaml(c)};
+  // The same object lines as `placed`, so the same world; the start as the file holds it.
+  const Constellation variant = readConstellationYaml(s, out.constellation_yaml);
+
+  for (Strategy strategy : spec.strategies) {
+    const RunReport report = runSearch(s, variant, ctx.models, strategy, v.seed, world, ctx.meshes);
+    auto r = recordFor(spec, v, strategy, static_cast<int>(variant.objects.size()));
+    r.outcome = outcomeName(report.outcome);
+    r.views = static_cast<int>(report.views.size());
+    r.objects_found = static_cast<int>(report.found.size());
+    r.scenes_total = static_cast<int>(report.scenes.size());
+    for (const auto& scene : report.scenes) r.scenes_complete += scene.complete;
+    r.sim_time_s = report.sim_time_s;
+    r.wall_time_s = report.wall_time_s;
+    r.start_object = start->object;
+    r.note = note;
+    out.records.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace asr::sim

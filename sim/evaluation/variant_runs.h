@@ -1,0 +1,39 @@
+#pragma once
+// One variant of a batch, placed and searched (docs/evaluation.md): its objects moved by the
+// family, checked in its own Bullet world, a start drawn, then every strategy run in it with the
+// variant's seed. Scene models are the scenario's, learnt once per batch.
+
+#include <string>
+#include <vector>
+
+#include "core/evaluation/run_record.h"
+#include "core/ism/ism_model.h"
+#include "core/scenario/scenario.h"
+#include "sim/assets/mesh_loader.h"
+#include "sim/evaluation/batch_plan.h"
+
+namespace asr::sim {
+
+// What every variant of a batch shares; read-only while variants run (MeshLibrary locks itself).
+struct BatchContext {
+  const Scenario& scenario;
+  const Constellation& base;  // the constellation the variants vary
+  const ism::SceneModelSet& models;
+  MeshLibrary& meshes;
+};
+
+struct VariantRuns {
+  VariantSpec spec;
+  std::vector<evaluation::RunRecord> records;  // one per strategy, in the spec's order
+  bool placed = false;
+  std::string constellation_yaml;  // placed only: the variant's constellation (variant_scenario.h)
+};
+
+// Places the variant and runs it. Throws only for internal errors (an unplaceable variant is a
+// result: its records say kUnplaceable and why).
+VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const VariantSpec& variant);
+
+// The variant's scenario name: "<scenario>-<family>-m<magnitude>-v<variant, 4 digits>".
+std::string variantName(const Scenario& s, const BatchSpec& spec, const VariantSpec& variant);
+
+}  // namespace asr::sim

@@ -1,0 +1,33 @@
+#pragma once
+// A variant of a scenario as YAML (docs/evaluation.md, "Replaying a variant"): its constellation
+// in the scenario format, read back through the scenario loader so that a batch runs exactly the
+// constellation that the written file holds, and the whole variant scenario file.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "core/scenario/scenario.h"
+
+namespace asr::sim {
+
+// `c` as one YAML mapping of the `constellations` list: positions and quaternions with 17
+// significant digits, angles of the start in degrees.
+std::string constellationYaml(const Constellation& c);
+
+// The constellation of `constellationYaml` text as the loader of scenario `s` reads it (so
+// degrees, quaternions and wrapping are the loader's). Throws ScenarioError, naming
+// s.source_path, when `s` would not accept it.
+Constellation readConstellationYaml(const Scenario& s, const std::string& yaml_text);
+
+// The scenario file of a variant: the file `s` was read from with its name set to `name`, its
+// seed to `seed`, its only constellation the text `constellation_yaml` (constellationYaml's, the
+// same text the batch read, so that the file gives the same bits), and every mesh and recording
+// path rewritten
+// relative to `out_dir` (the folder the file will be written to), so that `asr run` of the file
+// runs the variant exactly. Throws std::runtime_error when the original file cannot be read.
+std::string variantScenarioYaml(const Scenario& s, const std::string& constellation_yaml,
+                                const std::string& name, std::uint64_t seed,
+                                const std::filesystem::path& out_dir);
+
+}  // namespace asr::sim

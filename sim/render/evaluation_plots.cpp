@@ -1,0 +1,190 @@
+#include "sim/render/evaluation_plots.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/evaluation/batch_statistics.h"
+
+namespace asr::sim {
+namespace {
+
+constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+const cv::Scalar kInk(30, 30, 30, 255), kGrid(215, 215, 215, 255), kPaper(255, 255, 255, 255);
+
+// Strategy colours (RGBA): ASR blue, US orange, anything else grey.
+cv::Scalar strategyColour(const std::string& strategy) {
+  if (strategy == "asr") return {31, 119, 180, 255};
+  if (strategy == "us") return {230, 120, 20, 255};
+  return {120, 120, 120, 255};
+}
+
+std::string format(const char* f, double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, f, v);
+  return text;
+}
+
+void text(cv::Mat& m, const std::string& s, cv::Point at, double scale = 0.5,
+          const cv::Scalar& colour = kInk) {
+  cv::putText(m, s, at, kFont, scale, colour, 1, cv::LINE_AA);
+}
+
+// A plot area inside `frame` mapping data (x in [x0, x1], y in [y0, y1]) to pixels.
+struct Axes {
+  cv::Rect frame;
+  double x0, x1, y0, y1;
+
+  cv::Point at(double x, double y) const {
+    const double u = x1 > x0 ? (x - x0) / (x1 - x0) : 0.5;
+    const double v = y1 > y0 ? (y - y0) / (y1 - y0) : 0.5;
+    return {frame.x + static_cast<int>(std::lround(u * frame.width)),
+            frame.y + frame.height - static_cast<int>(std::lround(v * frame.height))};
+  }
+};
+
+// Frame, horizontal grid lines with labels at `y_ticks` and x labels at `x_ticks`.
+void drawAxes(cv::Mat& m, const Axes& a, const std::vector<double>& x_ticks,
+              const std::vector<double>& y_ticks, const char* y_format, const std::string& title,
+              const std::string& x_label) {
+  for (double y : y_ticks) {
+    cv::line(m, a.at(a.x0, y) - cv::Point(0, 0), {a.frame.x + a.frame.width, a.at(a.x0, y).y},
+             kGrid, 1);
+    text(m, format(y_format, y), a.at(a.x0, y) + cv::Point(-52, 5), 0.45);
+  }
+  for (double x : x_ticks) text(m, format("%g", x), a.at(x, a.y0) + cv::Point(-10, 22), 0.45);
+  cv::rectangle(m, a.frame, kInk, 1);
+  text(m, title, {a.frame.x, a.frame.y - 12}, 0.6);
+  text(m, x_label, {a.frame.x + a.frame.width / 2 - 40, a.frame.y + a.frame.height + 44}, 0.5);
+}
+
+void legend(cv::Mat& m, const std::vector<std::string>& strategies, cv::Point at) {
+  for (std::size_t i = 0; i < strategies.size(); ++i) {
+    const cv::Point p = at + cv::Point(static_cast<int>(i) * 90, 0);
+    cv::rectangle(m, cv::Rect(p.x, p.y - 10, 14, 10), strategyColour(strategies[i]), cv::FILLED);
+    text(m,
+         strategies[i] == "asr"  ? "ASR"
+         : strategies[i] == "us" ? "US"
+                                 : strategies[i],
+         p + cv::Point(20, 0));
+  }
+}
+
+std::vector<double> magnitudesOf(const evaluation::BatchSummary& s) {
+  std::vector<double> out;
+  for (const auto& c : s.cells)
+    if (std::find(out.begin(), out.end(), c.magnitude) == out.end()) out.push_back(c.magnitude);
+  return out;
+}
+
+std::vector<std::string> strategiesOf(const evaluation::BatchSummary& s) {
+  std::vector<std::string> out;
+  for (const auto& c : s.cells)
+    if (std::find(out.begin(), out.end(), c.strategy) == out.end()) out.push_back(c.strategy);
+  return out;
+}
+
+// The x range: the magnitudes with a margin; one magnitude sits in the middle.
+std::pair<double, double> xRange(const std::vector<double>& magnitudes) {
+  const auto [lo, hi] = std::minmax_element(magnitudes.begin(), magnitudes.end());
+  const double pad = *hi > *lo ? 0.15 * (*hi - *lo) : 0.5;
+  return {*lo - pad, *hi + pad};
+}
+
+Image toImage(const cv::Mat& m) {
+  Image image(m.cols, m.rows);
+  std::copy(m.datastart, m.dataend, image.rgba.begin());
+  return image;
+}
+
+}  // namespace
+
+Image successRatePlot(const evaluation::BatchSummary& summary, const std::string& title) {
+  cv::Mat m(480, 1000, CV_8UC4, kPaper);
+  const auto magnitudes = magnitudesOf(summary);
+  const auto strategies = strategiesOf(summary);
+  text(m, title, {20, 28}, 0.65);
+  legend(m, strategies, {760, 28});
+  if (magnitudes.empty()) return toImage(m);
+  const auto [x0, x1] = xRange(magnitudes);
+  const std::vector<double> y_ticks{0.0, 0.25, 0.5, 0.75, 1.0};
+  for (int panel = 0; panel < 2; ++panel) {
+    const Axes a{cv::Rect(80 + panel * 470, 80, 400, 320), x0, x1, 0.0, 1.0};
+    drawAxes(m, a, magnitudes, y_ticks, "%.2f",
+             panel == 0 ? "all objects found" : "all scenes recognised", "magnitude (factor)");
+    for (std::size_t k = 0; k < strategies.size(); ++k) {
+      const cv::Scalar colour = strategyColour(strategies[k]);
+      const int nudge = static_cast<int>(k) * 6 - 3 * static_cast<int>(strategies.size() - 1);
+      std::optional<cv::Point> previous;
+      for (const auto& c : summary.cells) {
+        if (c.strategy != strategies[k] || c.runs == 0) continue;
+        const double rate = panel == 0 ? c.allObjectsRate() : c.allScenesRate();
+        const auto ci = panel == 0 ? c.all_objects_ci : c.all_scenes_ci;
+        const cv::Point p = a.at(c.magnitude, rate) + cv::Point(nudge, 0);
+        const cv::Point lo = a.at(c.magnitude, ci.lo) + cv::Point(nudge, 0);
+        const cv::Point hi = a.at(c.magnitude, ci.hi) + cv::Point(nudge, 0);
+        cv::line(m, lo, hi, colour, 2, cv::LINE_AA);
+        cv::line(m, lo - cv::Point(5, 0), lo + cv::Point(5, 0), colour, 2);
+        cv::line(m, hi - cv::Point(5, 0), hi + cv::Point(5, 0), colour, 2);
+        if (previous) cv::line(m, *previous, p, colour, 2, cv::LINE_AA);
+        cv::circle(m, p, 5, colour, cv::FILLED, cv::LINE_AA);
+        previous = p;
+      }
+    }
+  }
+  return toImage(m);
+}
+
+Image viewsPlot(const std::vector<evaluation::RunRecord>& records,
+                const evaluation::BatchSummary& summary, const std::string& title) {
+  const auto magnitudes = magnitudesOf(summary);
+  const auto strategies = strategiesOf(summary);
+  const int panel_w = 420;
+  cv::Mat m(480, std::max(1, static_cast<int>(strategies.size())) * (panel_w + 80) + 60, CV_8UC4,
+            kPaper);
+  text(m, title, {20, 28}, 0.65);
+  if (magnitudes.empty()) return toImage(m);
+  const auto [x0, x1] = xRange(magnitudes);
+  for (std::size_t k = 0; k < strategies.size(); ++k) {
+    std::map<double, std::vector<double>> views;  // by magnitude, placed runs only
+    double top = 1.0;
+    for (const auto& r : records) {
+      if (r.strategy != strategies[k] || !r.placed()) continue;
+      views[r.magnitude].push_back(r.views);
+      top = std::max(top, static_cast<double>(r.views));
+    }
+    const double step = std::pow(10.0, std::floor(std::log10(top)));
+    const double y1 = std::ceil(top / step) * step;
+    std::vector<double> y_ticks;
+    for (double y = 0; y <= y1 + 1e-9; y += y1 / 4) y_ticks.push_back(y);
+    const Axes a{cv::Rect(100 + static_cast<int>(k) * (panel_w + 80), 80, panel_w, 320), x0, x1,
+                 0.0, y1};
+    const std::string name = strategies[k] == "asr" ? "ASR" : strategies[k] == "us" ? "US" : "";
+    drawAxes(m, a, magnitudes, y_ticks, "%.0f", "views per run, " + name, "magnitude (factor)");
+    const cv::Scalar colour = strategyColour(strategies[k]);
+    const int half = std::max(6, a.frame.width / (6 * static_cast<int>(magnitudes.size()) + 2));
+    for (const auto& [magnitude, values] : views) {
+      using evaluation::quantile;
+      const int x = a.at(magnitude, 0).x;
+      const int p10 = a.at(magnitude, quantile(values, 0.1)).y;
+      const int p25 = a.at(magnitude, quantile(values, 0.25)).y;
+      const int p50 = a.at(magnitude, quantile(values, 0.5)).y;
+      const int p75 = a.at(magnitude, quantile(values, 0.75)).y;
+      const int p90 = a.at(magnitude, quantile(values, 0.9)).y;
+      cv::line(m, {x, p10}, {x, p25}, colour, 2);
+      cv::line(m, {x, p75}, {x, p90}, colour, 2);
+      cv::line(m, {x - half / 2, p10}, {x + half / 2, p10}, colour, 2);
+      cv::line(m, {x - half / 2, p90}, {x + half / 2, p90}, colour, 2);
+      cv::rectangle(m, cv::Rect(x - half, p75, 2 * half, std::max(1, p25 - p75)), colour, 2);
+      cv::line(m, {x - half, p50}, {x + half, p50}, kInk, 2);
+      text(m, "n=" + std::to_string(values.size()), {x - 14, a.frame.y + a.frame.height - 6}, 0.4);
+    }
+  }
+  return toImage(m);
+}
+
+}  // namespace asr::sim

@@ -1,0 +1,20 @@
+#pragma once
+// The plots of `asr evaluate` (docs/evaluation.md, "Plots"), drawn with OpenCV into Images:
+//  - success rate against magnitude, one line per strategy, with Wilson 95 % interval bars, in
+//    two panels (all objects found, all scenes recognised);
+//  - the distribution of views per strategy: at each magnitude a box from the 25th to the 75th
+//    percentile, the median across it and whiskers to the 10th and 90th percentiles.
+
+#include <vector>
+
+#include "core/evaluation/batch_summary.h"
+#include "core/evaluation/run_record.h"
+#include "sim/render/image.h"
+
+namespace asr::sim {
+
+Image successRatePlot(const evaluation::BatchSummary& summary, const std::string& title);
+Image viewsPlot(const std::vector<evaluation::RunRecord>& records,
+                const evaluation::BatchSummary& summary, const std::string& title);
+
+}  // namespace asr::sim
