@@ -1,0 +1,55 @@
+#include "core/evaluation/batch_summary.h"
+
+#include <gtest/gtest.h>
+
+namespace asr::evaluation {
+namespace {
+
+RunRecord run(double magnitude, const std::string& strategy, int found, int views, double time,
+              bool placed = true) {
+  RunRecord r;
+  r.family = "shift";
+  r.magnitude = magnitude;
+  r.strategy = strategy;
+  r.outcome = placed ? "predictions_exhausted" : kUnplaceable;
+  r.objects_total = 3;
+  r.objects_found = found;
+  r.scenes_total = 1;
+  r.scenes_complete = found == 3;
+  r.views = views;
+  r.sim_time_s = time;
+  return r;
+}
+
+TEST(BatchSummary, CountsRatesOverPlacedRunsAndKeepsTheOrderGiven) {
+  const std::vector<RunRecord> records{run(1, "asr", 3, 4, 40),       run(1, "us", 3, 40, 400),
+                                       run(1, "asr", 2, 6, 60),       run(1, "us", 3, 60, 800),
+                                       run(1, "asr", 0, 0, 0, false), run(1, "us", 0, 0, 0, false),
+                                       run(2, "asr", 1, 8, 90),       run(2, "us", 3, 50, 500)};
+  const BatchSummary s = summarise(records, "shift", {2, 1}, {"asr", "us"});
+  ASSERT_EQ(s.cells.size(), 4u);
+  EXPECT_EQ(s.cells[0].magnitude, 2);
+  EXPECT_EQ(s.cells[0].strategy, "asr");
+  const CellSummary& asr1 = s.cells[2];
+  EXPECT_EQ(asr1.magnitude, 1);
+  EXPECT_EQ(asr1.runs, 2);
+  EXPECT_EQ(asr1.unplaceable, 1);
+  EXPECT_EQ(asr1.all_objects, 1);
+  EXPECT_DOUBLE_EQ(asr1.allObjectsRate(), 0.5);
+  EXPECT_DOUBLE_EQ(asr1.views.median, 5.0);
+  EXPECT_DOUBLE_EQ(asr1.sim_time_s.median, 50.0);
+  EXPECT_NEAR(asr1.views.p90, 5.8, 1e-12);
+  EXPECT_EQ(asr1.outcomes.size(), 2u);  // predictions_exhausted and unplaceable
+  ASSERT_EQ(s.ratios.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.ratios[1].views, 50.0 / 5.0);
+  EXPECT_DOUBLE_EQ(s.ratios[1].sim_time, 600.0 / 50.0);
+}
+
+TEST(BatchSummary, NoRatioWithOneStrategy) {
+  const BatchSummary s = summarise({run(1, "asr", 3, 4, 40)}, "shift", {1}, {"asr"});
+  EXPECT_TRUE(s.ratios.empty());
+  EXPECT_DOUBLE_EQ(s.cells[0].allObjectsRate(), 1.0);
+}
+
+}  // namespace
+}  // namespace asr::evaluation
