@@ -1,0 +1,156 @@
+// Variants of the shipped scenarios: they stay valid scenarios, their starts see an object, and the
+// same seed gives the same variant and runs.
+#include "sim/evaluation/variant_runs.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/evaluation/object_moves.h"
+#include "sim/evaluation/batch_executor.h"
+#include "sim/io/atomic_file.h"
+#include "sim/io/scenario_scene_models.h"
+#include "sim/io/variant_scenario.h"
+#include "sim/robot/simulated_robot.h"
+#include "sim/scenario_checks.h"
+
+namespace asr::sim {
+namespace {
+
+struct Loaded {
+  MeshLibrary meshes;
+  Scenario s;
+  ism::SceneModelSet models;
+  explicit Loaded(const std::string& file)
+      : s(loadCheckedScenario(std::string(ASR_SOURCE_DIR) + "/scenarios/" + file, meshes)),
+        models(learnScenarioSceneModels(s)) {}
+};
+
+Loaded& c1() {
+  static Loaded l("C1.yaml");
+  return l;
+}
+Loaded& c2() {
+  static Loaded l("C2.yaml");
+  return l;
+}
+
+BatchSpec spec(evaluation::Family family, double magnitude, int runs) {
+  BatchSpec b;
+  b.family = family;
+  b.magnitudes = {magnitude};
+  b.runs = runs;
+  b.seed = 1;
+  b.strategies = {Strategy::Asr};
+  return b;
+}
+
+// Every variant of every family, written as a scenario file, passes the checks `asr validate`
+// runs (no object inside furniture or another object, a free start), keeps every object on its
+// support surface, and its start's first detection finds the object it was drawn for.
+void checkFamily(Loaded& l, int constellation, evaluation::Family family, double magnitude) {
+  const Constellation& base = *l.s.findConstellation(constellation);
+  const BatchContext ctx{l.s, base, l.models, l.meshes};
+  const BatchSpec b = spec(family, magnitude, 4);
+  const auto surfaces = supportSurfaces(l.s.world);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "asr-variant-test";
+  std::filesystem::create_directories(dir);
+  for (const VariantSpec& v : batchVariants(b)) {
+    const VariantRuns r = runVariant(ctx, b, v);
+    ASSERT_TRUE(r.placed) << r.records.front().note;
+    const Constellation c = readConstellationYaml(l.s, r.constellation_yaml);
+    for (std::size_t i = 0; i < c.objects.size(); ++i) {
+      const auto before = evaluation::standingSurface(surfaces, base.objects[i]);
+      const auto after = evaluation::standingSurface(surfaces, c.objects[i]);
+      ASSERT_TRUE(after) << c.objects[i].type;
+      EXPECT_EQ(before, after) << c.objects[i].type;
+    }
+    const std::string name = variantName(l.s, b, v);
+    const auto file = dir / (name + ".yaml");
+    writeFileAtomically(file.string(),
+                        variantScenarioYaml(l.s, r.constellation_yaml, name, v.seed, dir));
+    MeshLibrary meshes;
+    EXPECT_NO_THROW(loadCheckedScenario(file.string(), meshes)) << file;
+
+    SimulatedRobot robot(l.s, c, l.meshes, 1);
+    std::vector<TypeId> all;
+    for (int t = 0; t < robot.catalogue().typeCount(); ++t) all.push_back(TypeId{t});
+    bool seen = false;
+    for (const Detection& d : robot.detect(all).detections)
+      seen = seen || robot.catalogue().objectName(d.object) == r.records.front().start_object;
+    EXPECT_TRUE(seen) << name << " starts in front of " << r.records.front().start_object;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(VariantRuns, StartVariantsOfC1AreValidAndSeeTheirObject) {
+  checkFamily(c1(), 1, evaluation::Family::Start, 0.0);
+}
+TEST(VariantRuns, ShiftVariantsOfC2AreValidAndSeeTheirObject) {
+  checkFamily(c2(), 3, evaluation::Family::Shift, 1.0);
+}
+TEST(VariantRuns, GroupVariantsOfC2AreValidAndSeeTheirObject) {
+  checkFamily(c2(), 3, evaluation::Family::Group, 1.0);
+}
+TEST(VariantRuns, RotateVariantsOfC1AreValidAndSeeTheirObject) {
+  checkFamily(c1(), 1, evaluation::Family::Rotate, 2.0);
+}
+
+TEST(VariantRuns, SameSeedSameVariantAndRuns) {
+  Loaded& l = c2();
+  const BatchContext ctx{l.s, *l.s.findConstellation(3), l.models, l.meshes};
+  BatchSpec b = spec(evaluation::Family::Shift, 1.0, 2);
+  b.strategies = {Strategy::Asr, Strategy::Us};
+  const VariantSpec v = batchVariants(b)[1];
+  const VariantRuns first = runVariant(ctx, b, v), second = runVariant(ctx, b, v);
+  EXPECT_EQ(first.constellation_yaml, second.constellation_yaml);
+  ASSERT_EQ(first.records.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(first.records[i].outcome, second.records[i].outcome);
+    EXPECT_EQ(first.records[i].views, second.records[i].views);
+    EXPECT_EQ(first.records[i].sim_time_s, second.records[i].sim_time_s);
+  }
+  EXPECT_EQ(first.records[1].strategy, "us");
+  // Another seed, another variant.
+  EXPECT_NE(runVariant(ctx, b, batchVariants(b)[0]).constellation_yaml, first.constellation_yaml);
+}
+
+TEST(VariantRuns, AVariantThatCannotBePlacedIsReported) {
+  Loaded& l = c1();
+  // A camera that can only look up at the ceiling sees no object from anywhere.
+  Scenario s = l.s;
+  s.robot.ptu.tilt_min = 0.6;
+  s.robot.ptu.tilt_max = 0.7;
+  Constellation base = *s.findConstellation(1);
+  base.robot_start.tilt = 0.65;
+  const BatchContext ctx{s, base, l.models, l.meshes};
+  const BatchSpec b = spec(evaluation::Family::Start, 0.0, 1);
+  const VariantRuns r = runVariant(ctx, b, batchVariants(b)[0]);
+  EXPECT_FALSE(r.placed);
+  ASSERT_EQ(r.records.size(), 1u);
+  EXPECT_EQ(r.records[0].outcome, evaluation::kUnplaceable);
+  EXPECT_NE(r.records[0].note.find("no free start"), std::string::npos) << r.records[0].note;
+}
+
+TEST(BatchExecutor, ThreadsGiveTheSameResultsInTheSameOrder) {
+  Loaded& l = c1();
+  const BatchContext ctx{l.s, *l.s.findConstellation(1), l.models, l.meshes};
+  BatchSpec b = spec(evaluation::Family::Shift, 1.0, 6);
+  b.strategies = {Strategy::Asr, Strategy::Us};
+  const auto variants = batchVariants(b);
+  auto collect = [&](int jobs) {
+    std::vector<std::string> lines;
+    runVariants(ctx, b, variants, jobs, [&](const VariantRuns& r) {
+      for (const auto& rec : r.records)
+        lines.push_back(std::to_string(r.spec.number) + " " + rec.strategy + " " + rec.outcome +
+                        " " + std::to_string(rec.views) + " " + std::to_string(rec.sim_time_s));
+    });
+    return lines;
+  };
+  const auto one = collect(1);
+  EXPECT_EQ(one.size(), 12u);
+  EXPECT_EQ(collect(3), one);
+}
+
+}  // namespace
+}  // namespace asr::sim
