@@ -1,0 +1,225 @@
+// `asr evaluate` end to end: outputs, exact replay of a written variant, --jobs, resume after a
+// kill, shards run by GNU parallel and merged, and every class of bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "sim/render/image_io.h"
+#include "tests/app/cli_runner.h"
+
+namespace asr::testing {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kC1 = std::string(ASR_SOURCE_DIR) + "/scenarios/C1.yaml";
+const std::string kC2 = std::string(ASR_SOURCE_DIR) + "/scenarios/C2.yaml";
+
+std::vector<nlohmann::json> runLines(const std::string& path) {
+  std::vector<nlohmann::json> out;
+  std::istringstream in(readTextFile(path));
+  for (std::string line; std::getline(in, line);) out.push_back(nlohmann::json::parse(line));
+  return out;
+}
+
+// runs.jsonl without the wall times, which are the only field allowed to differ between runs.
+std::string withoutWallTimes(const std::string& path) {
+  std::string out;
+  for (auto j : runLines(path)) {
+    j.erase("wall_time_s");
+    out += j.dump() + "\n";
+  }
+  return out;
+}
+
+class EvaluateCommand : public ::testing::Test {
+ protected:
+  std::string dir = makeTempDir();
+  void TearDown() override { fs::remove_all(dir); }
+};
+
+TEST_F(EvaluateCommand, WritesRunsSummaryReportAndPlots) {
+  const auto r =
+      runCli("evaluate " + kC1 + " --family shift --magnitude 0.5 1 --runs 3 --out " + dir + "/b");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f :
+       {"batch.json", "runs.jsonl", "summary.json", "report.md", "success-rate.png", "views.png"}) {
+    EXPECT_TRUE(fs::exists(dir + "/b/" + f)) << f;
+    EXPECT_NE(r.out.find(dir + "/b/" + f), std::string::npos) << f;
+  }
+  const auto lines = runLines(dir + "/b/runs.jsonl");
+  ASSERT_EQ(lines.size(), 12u);  // 2 magnitudes x 3 variants x 2 strategies
+  EXPECT_EQ(lines[0]["strategy"], "asr");
+  EXPECT_EQ(lines[1]["strategy"], "us");
+  EXPECT_EQ(lines[0]["magnitude"], 0.5);
+  EXPECT_EQ(lines[11]["magnitude"], 1.0);
+  EXPECT_EQ(lines[0]["seed"], lines[6]["seed"]);  // variant 0 at both magnitudes
+  for (const auto& l : lines) EXPECT_EQ(l["objects_total"], 4);
+  const auto summary = nlohmann::json::parse(readTextFile(dir + "/b/summary.json"));
+  ASSERT_EQ(summary["cells"].size(), 4u);
+  EXPECT_EQ(summary["cells"][0]["runs"], 3);
+  EXPECT_EQ(summary["us_over_asr"].size(), 2u);
+  EXPECT_NE(readTextFile(dir + "/b/report.md").find("| 0.50 | asr | 3 |"), std::string::npos);
+  const sim::Image plot = sim::readPng(dir + "/b/success-rate.png");
+  int blue = 0;  // the ASR series is drawn
+  for (int y = 0; y < plot.height; ++y)
+    for (int x = 0; x < plot.width; ++x) {
+      const auto p = plot.at(x, y);
+      blue += p.b > 150 && p.r < 60;
+    }
+  EXPECT_GT(blue, 50);
+  EXPECT_NE(r.err.find("12/12 runs"), std::string::npos) << r.err;
+}
+
+TEST_F(EvaluateCommand, AWrittenVariantReplaysExactlyWithAsrRun) {
+  const auto r = runCli("evaluate " + kC2 + " -c 3 --family group --runs 2 --strategy asr --out " +
+                        dir + "/b --write-scenarios " + dir + "/variants");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = runLines(dir + "/b/runs.jsonl");
+  ASSERT_EQ(lines.size(), 2u);
+  for (int v = 0; v < 2; ++v) {
+    const std::string file = dir + "/variants/C2-group-m1-v000" + std::to_string(v) + ".yaml";
+    ASSERT_EQ(runCli("validate " + file).exit_code, 0) << file;
+    const auto run = runCli("run " + file + " --snapshots none --out " + dir + "/replay");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto report = nlohmann::json::parse(readTextFile(dir + "/replay/run.json"));
+    EXPECT_EQ(report["views"], lines[v]["views"]);
+    EXPECT_EQ(report["sim_time_s"], lines[v]["sim_time_s"]);
+    EXPECT_EQ(report["outcome"], lines[v]["outcome"]);
+    EXPECT_EQ(report["seed"], lines[v]["seed"]);
+  }
+}
+
+TEST_F(EvaluateCommand, JobsGiveTheSameResults) {
+  const std::string args = "evaluate " + kC2 + " -c 3 --family shift --runs 4 --out ";
+  ASSERT_EQ(runCli(args + dir + "/one --jobs 1").exit_code, 0);
+  ASSERT_EQ(runCli(args + dir + "/three --jobs 3").exit_code, 0);
+  EXPECT_EQ(withoutWallTimes(dir + "/three/runs.jsonl"), withoutWallTimes(dir + "/one/runs.jsonl"));
+  EXPECT_EQ(readTextFile(dir + "/three/summary.json"), readTextFile(dir + "/one/summary.json"));
+}
+
+TEST_F(EvaluateCommand, AKilledBatchResumesWhereItStopped) {
+  const std::string args =
+      "evaluate " + kC2 + " -c 3 --family rotate --runs 30 --strategy us --out ";
+  ASSERT_EQ(runCli(args + dir + "/whole").exit_code, 0);
+  // Kill the same batch (SIGKILL: nothing is cleaned up) once a few runs are in.
+  const std::string killed = dir + "/killed";
+  const std::string script = "( " + std::string(ASR_CLI_PATH) + " " + args + killed +
+                             " >/dev/null 2>&1 & pid=$!; "
+                             "for i in $(seq 1 600); do "
+                             "[ -f " +
+                             killed +
+                             "/runs.jsonl ] && "
+                             "[ $(wc -l < " +
+                             killed +
+                             "/runs.jsonl) -ge 3 ] && break; "
+                             "sleep 0.02; done; kill -9 $pid; wait $pid 2>/dev/null; true )";
+  ASSERT_EQ(std::system(script.c_str()), 0);
+  const auto partial = runLines(killed + "/runs.jsonl");
+  ASSERT_GE(partial.size(), 3u);
+  ASSERT_LT(partial.size(), 30u) << "the batch finished before it was killed";
+  EXPECT_FALSE(fs::exists(killed + "/summary.json"));
+  const auto again = runCli(args + killed);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("resuming"), std::string::npos) << again.err;
+  EXPECT_EQ(withoutWallTimes(killed + "/runs.jsonl"), withoutWallTimes(dir + "/whole/runs.jsonl"));
+  EXPECT_EQ(readTextFile(killed + "/summary.json"), readTextFile(dir + "/whole/summary.json"));
+  // Run once more: nothing left to do, the same files.
+  ASSERT_EQ(runCli(args + killed).exit_code, 0);
+  EXPECT_EQ(runLines(killed + "/runs.jsonl").size(), 30u);
+}
+
+TEST_F(EvaluateCommand, FourShardsUnderGnuParallelMergeIntoTheUnshardedRun) {
+  const std::string args = "evaluate " + kC1 + " --family rotate --magnitude 0.5 1 --runs 5 ";
+  ASSERT_EQ(runCli(args + "--out " + dir + "/whole").exit_code, 0);
+  const std::string cmd = "parallel --will-cite --halt now,fail=1 " + std::string(ASR_CLI_PATH) +
+                          " " + args + "--shard {}/4 --out " + dir +
+                          "/shard{} '>/dev/null' '2>&1' ::: 0 1 2 3";
+  ASSERT_EQ(std::system(cmd.c_str()), 0)
+      << "GNU parallel (Debian package parallel) must run: " << cmd;
+  for (int k = 0; k < 4; ++k) EXPECT_TRUE(fs::exists(dir + "/shard" + std::to_string(k)));
+  const auto merged = runCli("evaluate merge " + dir + "/shard3 " + dir + "/shard1 " + dir +
+                             "/shard0 " + dir + "/shard2 --out " + dir + "/merged");
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  EXPECT_EQ(withoutWallTimes(dir + "/merged/runs.jsonl"),
+            withoutWallTimes(dir + "/whole/runs.jsonl"));
+  for (const char* f : {"batch.json", "summary.json", "report.md", "success-rate.png", "views.png"})
+    EXPECT_EQ(readTextFile(dir + "/merged/" + f), readTextFile(dir + "/whole/" + f)) << f;
+}
+
+// Bad input: exit 2, a message, and no output folder.
+void expectRejected(const std::string& args, const std::string& message, const std::string& out) {
+  const auto r = runCli(args + " --out " + out);
+  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
+  EXPECT_FALSE(fs::exists(out)) << args;
+}
+
+TEST_F(EvaluateCommand, BadInputIsRejectedAndWritesNothing) {
+  const std::string c1 = "evaluate " + kC1 + " ";
+  const std::string out = dir + "/never";
+  expectRejected(c1 + "--family shuffle --runs 2", "unknown family 'shuffle'", out);
+  expectRejected(c1 + "--family shift --magnitude 5 --runs 2", "within [0, 4]", out);
+  expectRejected(c1 + "--family shift --magnitude -1 --runs 2", "within [0, 4]", out);
+  expectRejected(c1 + "--family start --magnitude 1 --runs 2", "must be 0 for the start", out);
+  expectRejected(c1 + "--family shift --magnitude 1 1 --runs 2", "given twice", out);
+  expectRejected(c1 + "--family shift --runs 0", "--runs must be within [1, 100000]", out);
+  expectRejected(c1 + "--family shift", "--runs is required", out);
+  expectRejected(c1 + "--runs 2", "--family is required", out);
+  expectRejected(c1 + "--family shift --runs 2 --jobs 0", "--jobs must be", out);
+  expectRejected(c1 + "--family shift --runs 2 --strategy asr,xs", "unknown strategy 'xs'", out);
+  for (const char* shard : {"8/8", "3/0", "a/b"})
+    expectRejected(c1 + "--family shift --runs 2 --shard " + shard, "--shard", out);
+  expectRejected(c1 + "--family shift --runs 2 -c 9", "no constellation 9", out);
+  expectRejected("evaluate " + std::string(ASR_TEST_DATA_DIR) +
+                     "/scenarios/no_objects_constellation.yaml -c 3 --family start --runs 2",
+                 "has no object to start in front of", out);
+  expectRejected("evaluate " + std::string(ASR_TEST_DATA_DIR) +
+                     "/scenarios/bad/non_positive.yaml --family start --runs 2",
+                 "non_positive.yaml:", out);
+}
+
+TEST_F(EvaluateCommand, AFolderOfAnotherBatchIsRefused) {
+  const std::string b = dir + "/b";
+  ASSERT_EQ(runCli("evaluate " + kC1 + " --family shift --runs 2 --out " + b).exit_code, 0);
+  const std::string before = readTextFile(b + "/runs.jsonl");
+  const auto r = runCli("evaluate " + kC1 + " --family shift --runs 2 --seed 5 --out " + b);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("holds another batch (the seeds differ)"), std::string::npos) << r.err;
+  EXPECT_EQ(readTextFile(b + "/runs.jsonl"), before);
+}
+
+TEST_F(EvaluateCommand, MergingShardsOfDifferentCommandsIsRefused) {
+  const std::string base = "evaluate " + kC1 + " --family shift --runs 2 --shard ";
+  ASSERT_EQ(runCli(base + "0/2 --out " + dir + "/a").exit_code, 0);
+  ASSERT_EQ(runCli(base + "1/2 --seed 9 --out " + dir + "/b").exit_code, 0);
+  ASSERT_EQ(runCli("evaluate " + kC1 + " --family shift --magnitude 2 --runs 2 --shard 1/2 --out " +
+                   dir + "/c")
+                .exit_code,
+            0);
+  ASSERT_EQ(
+      runCli("evaluate " + kC2 + " -c 3 --family shift --runs 2 --shard 1/2 --out " + dir + "/d")
+          .exit_code,
+      0);
+  const std::string out = dir + "/merged";
+  for (const auto& [other, why] :
+       std::vector<std::pair<std::string, std::string>>{{"b", "the seeds differ"},
+                                                        {"c", "the magnitudes differ"},
+                                                        {"d", "the scenario names differ"}}) {
+    const auto r = runCli("evaluate merge " + dir + "/a " + dir + "/" + other + " --out " + out);
+    EXPECT_EQ(r.exit_code, 2) << other;
+    EXPECT_NE(r.err.find(why), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  const auto missing = runCli("evaluate merge " + dir + "/a --out " + out);
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("shard 1/2 is missing"), std::string::npos) << missing.err;
+  const auto not_batch = runCli("evaluate merge " + dir + " --out " + out);
+  EXPECT_EQ(not_batch.exit_code, 2);
+  EXPECT_NE(not_batch.err.find("no batch.json"), std::string::npos) << not_batch.err;
+}
+
+}  // namespace
+}  // namespace asr::testing
