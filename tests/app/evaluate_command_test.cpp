@@ -149,6 +149,34 @@ TEST_F(EvaluateCommand, FourShardsUnderGnuParallelMergeIntoTheUnshardedRun) {
     EXPECT_EQ(readTextFile(dir + "/merged/" + f), readTextFile(dir + "/whole/" + f)) << f;
 }
 
+// scripts/evaluate-slurm.sh as a job array of three tasks would run it (Slurm's variables set by
+// hand), merged, equals the unsharded batch.
+TEST_F(EvaluateCommand, TheSlurmExampleRunsShardsThatMerge) {
+  const std::string batch =
+      "EVAL_SCENARIO=scenarios/C1.yaml EVAL_CONSTELLATION=1 "
+      "EVAL_FAMILY=start EVAL_MAGNITUDES=0 EVAL_RUNS=4 EVAL_SEED=3 "
+      "EVAL_OUT=" +
+      dir + "/slurm ";
+  for (int task = 0; task < 3; ++task) {
+    const std::string cmd =
+        "cd " + std::string(ASR_SOURCE_DIR) + " && SLURM_ARRAY_TASK_ID=" + std::to_string(task) +
+        " SLURM_ARRAY_TASK_COUNT=3 " + batch + "bash scripts/evaluate-slurm.sh >/dev/null 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  }
+  const auto merged = runCli("evaluate merge " + dir + "/slurm/shard-0 " + dir + "/slurm/shard-1 " +
+                             dir + "/slurm/shard-2 --out " + dir + "/merged");
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  // The same path as the tasks were given (the tests run in the source folder), as summary.json
+  // names it.
+  ASSERT_EQ(
+      runCli("evaluate scenarios/C1.yaml --family start --runs 4 --seed 3 --out " + dir + "/whole")
+          .exit_code,
+      0);
+  EXPECT_EQ(withoutWallTimes(dir + "/merged/runs.jsonl"),
+            withoutWallTimes(dir + "/whole/runs.jsonl"));
+  EXPECT_EQ(readTextFile(dir + "/merged/summary.json"), readTextFile(dir + "/whole/summary.json"));
+}
+
 // Bad input: exit 2, a message, and no output folder.
 void expectRejected(const std::string& args, const std::string& message, const std::string& out) {
   const auto r = runCli(args + " --out " + out);

@@ -6,5 +6,8 @@ foreach(src IN LISTS ASR_BENCH_SOURCES)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE asr_sim benchmark::benchmark_main)
   target_compile_definitions(${name} PRIVATE ASR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                             ASR_TEST_DATA_DIR="${ASR_TEST_DATA_DIR}")
+                             ASR_TEST_DATA_DIR="${ASR_TEST_DATA_DIR}"
+                             ASR_CLI_PATH="$<TARGET_FILE:asr>")
 endforeach()
+# evaluation_bench times `asr run` processes beside the in-process batch.
+add_dependencies(evaluation_bench asr)
