@@ -213,6 +213,10 @@ int evaluate(const EvaluateOptions& opt) {
                                sim::variantScenarioYaml(s, v.constellation_yaml, name, v.spec.seed,
                                                         opt.write_scenarios));
     }
+    if (!v.placed)
+      std::cerr << (isatty(STDERR_FILENO) == 1 ? "\r\033[K" : "") << "asr evaluate: variant "
+                << v.spec.variant << " at magnitude " << v.spec.magnitude
+                << " is unplaceable: " << v.records.front().note << "\n";
     int found = 0;
     for (const auto& r : v.records) found += r.allObjectsFound();
     progress.add(static_cast<int>(v.records.size()), found);
