@@ -179,6 +179,7 @@ const TriangleMesh& MeshLibrary::get(const std::string& path) {
   std::error_code ec;
   fs::path key = fs::weakly_canonical(fs::absolute(path), ec);
   if (ec) key = fs::absolute(path).lexically_normal();
+  const std::lock_guard<std::mutex> lock(mutex_);
   if (const auto it = meshes_.find(key.string()); it != meshes_.end()) return *it->second;
   auto mesh = std::make_shared<const TriangleMesh>(loadMesh(key.string()));
   return *meshes_.emplace(key.string(), std::move(mesh)).first->second;

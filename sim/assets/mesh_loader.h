@@ -7,6 +7,7 @@
 
 #include <map>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -33,12 +34,20 @@ TriangleMesh loadMesh(const std::string& path, const MeshUnits& units);
 // no manifest lists it). Throws MeshLoadError for a missing, unreadable or empty file.
 TriangleMesh loadMesh(const std::string& path);
 
-// Caches loaded meshes by absolute path; one per run, shared by the world and the renderer.
+// Caches loaded meshes by absolute path; shared by the world and the renderer, and by every run
+// of a batch. Safe to call from several threads at once: a mutex guards the cache (a mesh not yet
+// cached is loaded under it, so each file is loaded once). A returned reference stays valid as
+// long as the library: meshes are never dropped nor moved.
 class MeshLibrary {
  public:
+  MeshLibrary() = default;
+  MeshLibrary(const MeshLibrary&) = delete;
+  MeshLibrary& operator=(const MeshLibrary&) = delete;
+
   const TriangleMesh& get(const std::string& path);
 
  private:
+  std::mutex mutex_;
   std::map<std::string, std::shared_ptr<const TriangleMesh>> meshes_;
 };
 

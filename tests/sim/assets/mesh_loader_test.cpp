@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
 
+#include <array>
 #include <filesystem>
 #include <string>
+#include <thread>
+#include <vector>
 
 namespace asr::sim {
 namespace {
@@ -201,6 +204,38 @@ TEST(MeshLibrary, UsesTheManifestAndReportsErrors) {
   MeshLibrary library;
   EXPECT_NEAR(library.get(kData + "units/box_mm.obj").extents().x(), 0.1f, 1e-6f);
   EXPECT_THROW(library.get(kData + "no_such_mesh.obj"), MeshLoadError);
+}
+
+// Four threads ask for the same meshes at once, in different orders and spellings, while the
+// library is still loading them: each file is loaded once, every thread gets the same mesh, and
+// the references stay valid while more meshes are added.
+TEST(MeshLibrary, ServesSeveralThreadsAtOnce) {
+  const std::array<std::string, 6> files{"objects/cup.obj",         "objects/plate.obj",
+                                         "objects/tea_box_cm.dae",  "objects/../objects/cup.obj",
+                                         "furniture/sideboard.obj", "objects/vase.obj"};
+  MeshLibrary library;
+  constexpr int kThreads = 4, kRounds = 200;
+  std::vector<std::array<const TriangleMesh*, 6>> seen(kThreads);
+  std::vector<int> changed(kThreads, 0);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t)
+    threads.emplace_back([&, t] {
+      for (int round = 0; round < kRounds; ++round)
+        for (std::size_t k = 0; k < files.size(); ++k) {
+          const std::size_t i = (k + t) % files.size();
+          const TriangleMesh* mesh = &library.get(kAssets + files[i]);
+          if (round > 0 && mesh != seen[t][i]) ++changed[t];
+          seen[t][i] = mesh;
+        }
+    });
+  for (auto& thread : threads) thread.join();
+  for (int t = 0; t < kThreads; ++t) {
+    EXPECT_EQ(changed[t], 0) << "thread " << t;
+    EXPECT_EQ(seen[t], seen[0]) << "thread " << t;
+    EXPECT_EQ(seen[t][0], seen[t][3]);  // two spellings of the cup
+    for (const TriangleMesh* mesh : seen[t]) EXPECT_GT(mesh->triangleCount(), 0u);
+  }
+  EXPECT_EQ(seen[0][1], &library.get(kAssets + "objects/plate.obj"));
 }
 
 }  // namespace
