@@ -6,24 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 
-#include "core/scenario/furniture_geometry.h"
+#include "sim/physics/bullet_convert.h"
+#include "sim/physics/bullet_shapes.h"
 
 namespace asr::sim {
 namespace {
-
-btVector3 toBt(const Eigen::Vector3d& v) {
-  return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z()));
-}
-Eigen::Vector3d fromBt(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
-
-btTransform toBt(const Pose3& X) {
-  const Eigen::Quaterniond q(X.rotation());
-  btTransform t;
-  t.setOrigin(toBt(X.translation()));
-  t.setRotation(btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w())));
-  return t;
-}
 
 enum class BodyKind { Static, Object, Probe };
 
@@ -129,17 +118,16 @@ struct SegmentTester : btBroadphaseRayCallback {
 }  // namespace
 
 struct CollisionWorld::Impl {
+  // Declared first, so destroyed last: the bodies below reference its shapes.
+  std::shared_ptr<const WorldShapes> shapes;
+
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   btCollisionWorld world{&dispatcher, &broadphase, &config};
 
-  std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btCollisionObject>> objects;
   std::vector<std::unique_ptr<Body>> bodies;
-  std::vector<std::unique_ptr<btTriangleIndexVertexArray>> triangle_arrays;
-  std::vector<std::vector<float>> vertex_storage;
-  std::vector<std::vector<int>> index_storage;
   int static_count = 0, object_count = 0;
   std::vector<const btCollisionObject*> object_bodies;  // the objects, in constellation order
 
@@ -147,40 +135,18 @@ struct CollisionWorld::Impl {
     for (auto& o : objects) world.removeCollisionObject(o.get());
   }
 
-  void add(std::unique_ptr<btCollisionShape> shape, const btTransform& X, std::string owner,
-           BodyKind kind) {
+  // Bullet's API takes shapes as non-const; its queries only read them.
+  void add(btCollisionShape* shape, const btTransform& X, std::string owner, BodyKind kind) {
     auto object = std::make_unique<btCollisionObject>();
-    object->setCollisionShape(shape.get());
+    object->setCollisionShape(shape);
     object->setWorldTransform(X);
     auto body = std::make_unique<Body>(Body{std::move(owner), kind});
     object->setUserPointer(body.get());
     world.addCollisionObject(object.get());
-    shapes.push_back(std::move(shape));
     objects.push_back(std::move(object));
     bodies.push_back(std::move(body));
     (kind == BodyKind::Object ? object_count : static_count)++;
     if (kind == BodyKind::Object) object_bodies.push_back(objects.back().get());
-  }
-
-  std::unique_ptr<btCollisionShape> triangleMeshShape(const TriangleMesh& mesh) {
-    auto& v = vertex_storage.emplace_back();
-    for (const auto& p : mesh.positions) v.insert(v.end(), {p.x(), p.y(), p.z()});
-    auto& i = index_storage.emplace_back(mesh.indices.begin(), mesh.indices.end());
-    auto array = std::make_unique<btTriangleIndexVertexArray>(
-        int(mesh.triangleCount()), i.data(), 3 * int(sizeof(int)), int(mesh.positions.size()),
-        v.data(), 3 * int(sizeof(float)));
-    auto shape = std::make_unique<btBvhTriangleMeshShape>(array.get(), true);
-    triangle_arrays.push_back(std::move(array));
-    return shape;
-  }
-
-  static std::unique_ptr<btCollisionShape> convexHull(const TriangleMesh& mesh) {
-    auto hull = std::make_unique<btConvexHullShape>();
-    for (const auto& p : mesh.positions) hull->addPoint(btVector3(p.x(), p.y(), p.z()), false);
-    hull->recalcLocalAabb();
-    hull->optimizeConvexHull();
-    hull->setMargin(0.001f);
-    return hull;
   }
 
   const Body& body(const btCollisionObject* o) const {
@@ -190,36 +156,25 @@ struct CollisionWorld::Impl {
 
 CollisionWorld::CollisionWorld(const Scenario& scenario, const Constellation& constellation,
                                MeshLibrary& meshes)
+    : CollisionWorld(std::make_shared<const WorldShapes>(scenario, constellation, meshes),
+                     constellation) {}
+
+CollisionWorld::CollisionWorld(std::shared_ptr<const WorldShapes> shapes,
+                               const Constellation& constellation)
     : impl_(std::make_unique<Impl>()) {
   auto& I = *impl_;
-  // The floor: a half space z <= 0.
-  I.add(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), btTransform::getIdentity(),
-        "floor", BodyKind::Static);
-
-  for (const auto& part : staticSolidParts(scenario.world)) {
-    auto box = std::make_unique<btBoxShape>(toBt(part.box.size / 2));
-    box->setMargin(0.001f);  // GJK ray casts need a non-zero margin; it lies inside the box
-    I.add(std::move(box), toBt(part.box.X_WB), part.owner, BodyKind::Static);
-  }
-  for (const auto& f : scenario.world.furniture) {
-    if (f.kind != FurnitureKind::Mesh) continue;
-    I.add(I.triangleMeshShape(meshes.get(f.mesh_path)), toBt(f.X_WF), f.name, BodyKind::Static);
-  }
-
+  if (!shapes) throw std::invalid_argument("CollisionWorld: no shapes");
+  I.shapes = std::move(shapes);
+  const BulletShapes& S = I.shapes->bullet();
+  for (const auto& body : S.statics)
+    I.add(body.shape.get(), body.X_WS, body.owner, BodyKind::Static);
   for (const auto& placed : constellation.objects) {
-    const ObjectType* type = scenario.findType(placed.type);
-    if (type == nullptr) throw std::invalid_argument("unknown object type '" + placed.type + "'");
-    std::unique_ptr<btCollisionShape> shape;
-    Pose3 X_WS = placed.X_WO;  // shape frame
-    if (!type->mesh_path.empty()) {
-      shape = Impl::convexHull(meshes.get(type->mesh_path));
-    } else {
-      auto box = std::make_unique<btBoxShape>(toBt(type->size / 2));
-      box->setMargin(0.001f);  // a small margin inside the box keeps it exactly its size
-      shape = std::move(box);
-      X_WS = placed.X_WO * Eigen::Translation3d(0, 0, type->size.z() / 2);
-    }
-    I.add(std::move(shape), toBt(X_WS), placed.type + "/" + placed.id, BodyKind::Object);
+    const auto type = S.types.find(placed.type);
+    if (type == S.types.end())
+      throw std::invalid_argument("unknown object type '" + placed.type + "'");
+    const double lift = type->second.lift;
+    const Pose3 X_WS = lift == 0 ? placed.X_WO : placed.X_WO * Eigen::Translation3d(0, 0, lift);
+    I.add(type->second.shape.get(), toBt(X_WS), placed.type + "/" + placed.id, BodyKind::Object);
   }
   I.world.updateAabbs();
 }
@@ -288,6 +243,13 @@ bool CollisionWorld::boxCollides(const Eigen::Vector3d& lo, const Eigen::Vector3
   for (const auto& [pair, depth] : contacts.depth)
     if (depth > tolerance) return true;
   return false;
+}
+
+Eigen::AlignedBox3d CollisionWorld::objectReach(int index) const {
+  const auto* proxy =
+      static_cast<const btDbvtProxy*>(impl_->object_bodies.at(index)->getBroadphaseHandle());
+  const btDbvtVolume& v = proxy->leaf->volume;
+  return Eigen::AlignedBox3d(fromBt(v.Mins()), fromBt(v.Maxs()));
 }
 
 std::vector<Penetration> CollisionWorld::objectPenetrations(double tolerance) const {

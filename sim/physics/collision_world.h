@@ -1,8 +1,12 @@
 #pragma once
 // The Bullet collision world of one constellation: floor, walls, furniture and the true objects
-// (paper Sec. VII: the objects that are really in the world). Bullet stays behind this interface.
+// (paper Sec. VII: the objects that are really in the world). Its bodies reference the shapes of
+// a WorldShapes (sim/physics/world_shapes.h), which may be shared with the worlds of other
+// constellations. Queries are const but not thread-safe (Bullet keeps per-world scratch state):
+// one world serves one thread. Bullet stays behind this interface.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 #include <optional>
 #include <string>
@@ -10,6 +14,7 @@
 
 #include "core/scenario/scenario.h"
 #include "sim/assets/mesh_loader.h"
+#include "sim/physics/world_shapes.h"
 
 namespace asr::sim {
 
@@ -29,8 +34,14 @@ struct Penetration {
 class CollisionWorld {
  public:
   // Objects are convex hulls of their meshes (or boxes of their type's size, origin at the centre
-  // of the bottom face); mesh furniture is a static triangle mesh.
+  // of the bottom face); mesh furniture is a static triangle mesh. Builds shapes of its own
+  // (WorldShapes(scenario, constellation, meshes)).
   CollisionWorld(const Scenario& scenario, const Constellation& constellation, MeshLibrary& meshes);
+  // The static bodies of `shapes` and the objects of `constellation` (of the scenario `shapes`
+  // was built from), with the same bodies in the same order and so the same answers as the
+  // constructor above; keeps `shapes` alive. Throws std::invalid_argument for null shapes or
+  // an object type `shapes` does not have.
+  CollisionWorld(std::shared_ptr<const WorldShapes> shapes, const Constellation& constellation);
   ~CollisionWorld();
   CollisionWorld(const CollisionWorld&) = delete;
   CollisionWorld& operator=(const CollisionWorld&) = delete;
@@ -58,6 +69,12 @@ class CollisionWorld {
   // more than `tolerance` (the floor map's cells, sim/navigation/occupancy_rasterizer.h).
   bool boxCollides(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                    double tolerance = 0.001) const;
+
+  // The box outside which object `index` (in constellation order) cannot change the answer of any
+  // box or cylinder test: the bounds Bullet's broadphase keeps for it (its AABB grown by Bullet's
+  // contact and tree margins); a test whose bounds miss it never reaches the object. Throws
+  // std::out_of_range for an index that is not an object's.
+  Eigen::AlignedBox3d objectReach(int index) const;
 
   // Objects that overlap furniture, walls or each other by more than `tolerance`: a scenario
   // placing an object inside a table top is almost always a typo.
