@@ -46,5 +46,30 @@ TEST(OccupancyRasterizer, RejectsABadBand) {
   EXPECT_THROW(rasterizeFloor(world, {6, 4}, 0.0, FloorBand{}), std::invalid_argument);
 }
 
+TEST(OccupancyRasterizer, PatchFloorTestsTheFreeCellsOfTheChangedBoxesOnly) {
+  MeshLibrary meshes;
+  const Scenario s = testing::tableRoom();
+  const CollisionWorld statics(s, Constellation{}, meshes);
+  Constellation c = testing::southOfTable();
+  c.objects.push_back({"box", "2", makePlanarPose(1.0, 1.0, 0.3)});  // on the floor
+  const CollisionWorld world(s, c, meshes);
+  const FloorBand band{0.02, 1.4};
+  const OccupancyGrid base = rasterizeFloor(statics, {6, 4}, 0.05, band);
+  const OccupancyGrid full = rasterizeFloor(world, {6, 4}, 0.05, band);
+  ASSERT_FALSE(base == full);
+  const std::vector<Eigen::AlignedBox3d> reach{world.objectReach(0), world.objectReach(1)};
+  EXPECT_TRUE(patchFloor(base, world, {6, 4}, 0.05, band, reach) == full);
+  // Nothing changed, or only above the band: nothing is tested again.
+  EXPECT_TRUE(patchFloor(base, world, {6, 4}, 0.05, band, {}) == base);
+  const Eigen::AlignedBox3d high(Eigen::Vector3d(0, 0, 1.5), Eigen::Vector3d(6, 4, 2));
+  EXPECT_TRUE(patchFloor(base, world, {6, 4}, 0.05, band, {high}) == base);
+  // Only the box on the table, whose top covers every cell of the box: the map stays the same.
+  EXPECT_TRUE(patchFloor(base, world, {6, 4}, 0.05, band, {reach[0]}) == base);
+  EXPECT_EQ(base.stateAt({1.0, 1.0}), CellState::Free);
+  EXPECT_EQ(full.stateAt({1.0, 1.0}), CellState::Occupied);
+  EXPECT_THROW(patchFloor(base, world, {6, 3}, 0.05, band, {}), std::invalid_argument);
+  EXPECT_THROW(patchFloor(base, world, {6, 4}, 0.04, band, {}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace asr::sim
