@@ -1,7 +1,8 @@
 // Speed of the simulated robot (targets in docs/benchmarks.md): simulating 10 s of driving at the
 // scenario's time step (target <= 5 ms wall) and one detection query for 10 object types with
 // occlusion tests (target <= 1 ms). The "per_10s_driving" counters are wall seconds per 10
-// simulated seconds.
+// simulated seconds. Then what one run of a batch costs before its loop starts: its world built
+// from scratch or from the scenario's StaticWorld, and the robot built in a prebuilt world.
 
 #include <string>
 #include <vector>
@@ -10,9 +11,12 @@
 
 #include "core/geometry/angles.h"
 #include "sim/io/scenario_loader.h"
+#include "sim/io/scenario_scene_models.h"
 #include "sim/navigation/path_follower.h"
 #include "sim/robot/ptu_pose_correction.h"
 #include "sim/robot/simulated_robot.h"
+#include "sim/robot/static_world.h"
+#include "sim/search_run.h"
 
 namespace {
 
@@ -20,6 +24,11 @@ using namespace asr;
 
 const Scenario& c1() {
   static const Scenario s = sim::loadScenario(std::string(ASR_SOURCE_DIR) + "/scenarios/C1.yaml");
+  return s;
+}
+
+const Scenario& c2() {
+  static const Scenario s = sim::loadScenario(std::string(ASR_SOURCE_DIR) + "/scenarios/C2.yaml");
   return s;
 }
 
@@ -136,5 +145,109 @@ void BM_ConstructRobotC1(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ConstructRobotC1)->Unit(benchmark::kMillisecond);
+
+// The world of C2 constellation 3 (10 m x 8 m, 33,000 cells of 5 cm) from scratch: Bullet shapes
+// and world, every cell of the floor map tested.
+void BM_RunWorldC2FromScratch(benchmark::State& state) {
+  const Scenario& s = c2();
+  sim::MeshLibrary meshes;
+  for (auto _ : state) benchmark::DoNotOptimize(sim::buildRunWorld(s, s.constellations[0], meshes));
+}
+BENCHMARK(BM_RunWorldC2FromScratch)->Unit(benchmark::kMillisecond);
+
+// What a batch builds once per scenario instead.
+void BM_StaticWorldC2(benchmark::State& state) {
+  const Scenario& s = c2();
+  sim::MeshLibrary meshes;
+  for (auto _ : state) benchmark::DoNotOptimize(sim::StaticWorld(s, meshes));
+}
+BENCHMARK(BM_StaticWorldC2)->Unit(benchmark::kMillisecond);
+
+// The same world from the StaticWorld: shared shapes, only the objects' cells tested again.
+void BM_RunWorldC2FromStaticWorld(benchmark::State& state) {
+  const Scenario& s = c2();
+  sim::MeshLibrary meshes;
+  const sim::StaticWorld statics(s, meshes);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(sim::buildRunWorld(statics, s, s.constellations[0]));
+}
+BENCHMARK(BM_RunWorldC2FromStaticWorld)->Unit(benchmark::kMicrosecond);
+
+// Its Bullet world alone (the rest is the floor cells near the objects).
+void BM_CollisionWorldC2FromShapes(benchmark::State& state) {
+  const Scenario& s = c2();
+  sim::MeshLibrary meshes;
+  const sim::StaticWorld statics(s, meshes);
+  double area = 0;
+  for (auto _ : state) {
+    const sim::CollisionWorld world(statics.shapes(), s.constellations[0]);
+    area = 0;
+    for (int i = 0; i < world.objectCount(); ++i)
+      area += world.objectReach(i).sizes().head<2>().prod();
+  }
+  state.counters["reach_cells"] = area / 0.0025;
+}
+BENCHMARK(BM_CollisionWorldC2FromShapes)->Unit(benchmark::kMicrosecond);
+
+// The robot in a prebuilt world of C2 constellation 3, and its parts: the planner (a copy of the
+// floor map and its clearance map) and the detector (the objects' test points).
+void BM_RobotC2InPrebuiltWorld(benchmark::State& state) {
+  const Scenario& s = c2();
+  const Constellation& c = s.constellations[0];
+  sim::MeshLibrary meshes;
+  const auto world = sim::buildRunWorld(s, c, meshes);
+  const auto catalogue = std::make_shared<const IdentityCatalogue>(s, c);
+  for (auto _ : state) {
+    sim::SimulatedRobot robot(s, c, world, catalogue, meshes, 1);
+    benchmark::DoNotOptimize(robot.occupancyGrid());
+  }
+}
+BENCHMARK(BM_RobotC2InPrebuiltWorld)->Unit(benchmark::kMicrosecond);
+
+void BM_PlannerC2(benchmark::State& state) {
+  const Scenario& s = c2();
+  sim::MeshLibrary meshes;
+  const auto world = sim::buildRunWorld(s, s.constellations[0], meshes);
+  sim::PlannerOptions o;
+  o.robot_radius = s.robot.radius;
+  o.clearance = s.simulation.navigation.clearance_m;
+  for (auto _ : state) benchmark::DoNotOptimize(sim::AStarPlanner(world->floor, o));
+}
+BENCHMARK(BM_PlannerC2)->Unit(benchmark::kMicrosecond);
+
+void BM_DetectorC2(benchmark::State& state) {
+  const Scenario& s = c2();
+  sim::MeshLibrary meshes;
+  const auto world = sim::buildRunWorld(s, s.constellations[0], meshes);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        sim::ObjectDetector(s, s.constellations[0], *world->collision, meshes));
+}
+BENCHMARK(BM_DetectorC2)->Unit(benchmark::kMicrosecond);
+
+void BM_ScenarioCopyC2(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(Scenario(c2()));
+}
+BENCHMARK(BM_ScenarioCopyC2)->Unit(benchmark::kMicrosecond);
+
+// One variant of a batch, ASR in C2 constellation 3 with the models learnt beforehand: the world
+// from scratch or from the StaticWorld, then the robot and the loop (sim::runSearch).
+void searchRunC2(benchmark::State& state, bool from_static) {
+  const Scenario& s = c2();
+  const Constellation& c = s.constellations[0];
+  sim::MeshLibrary meshes;
+  const ism::SceneModelSet models = sim::learnScenarioSceneModels(s);
+  const sim::StaticWorld statics(s, meshes);
+  for (auto _ : state) {
+    auto world = from_static ? sim::buildRunWorld(statics, s, c) : sim::buildRunWorld(s, c, meshes);
+    const RunReport r =
+        sim::runSearch(s, c, models, sim::Strategy::Asr, 1, std::move(world), meshes);
+    state.counters["views"] = static_cast<double>(r.views.size());
+  }
+}
+void BM_SearchRunC2FromScratch(benchmark::State& state) { searchRunC2(state, false); }
+void BM_SearchRunC2FromStaticWorld(benchmark::State& state) { searchRunC2(state, true); }
+BENCHMARK(BM_SearchRunC2FromScratch)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SearchRunC2FromStaticWorld)->Unit(benchmark::kMillisecond);
 
 }  // namespace
