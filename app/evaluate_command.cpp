@@ -200,7 +200,8 @@ int evaluate(const EvaluateOptions& opt) {
               << " of " << all.size() << " variants already done\n";
 
   const ism::SceneModelSet models = sim::learnScenarioSceneModels(s);
-  const sim::BatchContext ctx{s, *base, models, meshes};
+  const sim::StaticWorld statics(s, meshes);
+  const sim::BatchContext ctx{s, *base, models, meshes, statics};
   Progress progress(static_cast<int>(all.size()) * per_variant,
                     static_cast<int>(output.records().size()), successes);
   sim::runVariants(ctx, spec, todo, opt.jobs, [&](const sim::VariantRuns& v) {

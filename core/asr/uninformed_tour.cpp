@@ -63,28 +63,40 @@ bool ballInside(const std::array<Eigen::Vector4d, 12>& planes, const Eigen::Vect
   });
 }
 
+// The planes of a view with the base at the origin, moved to world position (x, y): a half-space
+// n . p + d >= 0 moved by t keeps n and becomes d - n . t. Computing the planes once per heading
+// and view, not once per candidate position, is what makes the tour fast enough for batches of
+// runs (docs/benchmarks.md).
+std::array<Eigen::Vector4d, 12> movedPlanes(const std::array<Eigen::Vector4d, 12>& at_origin,
+                                            const Eigen::Vector2d& position) {
+  std::array<Eigen::Vector4d, 12> out = at_origin;
+  for (Eigen::Vector4d& h : out) h.w() -= h.head<2>().dot(position);
+  return out;
+}
+
 // The targets (sample, side) some view of (position, heading) sees, and those views (in the
-// given order). `visible` lists the samples within reach and in line of sight of the position,
-// `sides` the side each is seen from.
+// given order). `view_planes` holds each view's planes for the heading with the base at the
+// origin; `visible` lists the samples within reach and in line of sight of the position, `sides`
+// the side each is seen from.
 struct Coverage {
   std::vector<int> targets;
   std::vector<PanTilt> views;
 };
-Coverage coverageOf(const Robot& robot, const Eigen::Vector2d& position, double heading,
-                    const std::vector<PanTilt>& views, const std::vector<Eigen::Vector3d>& samples,
-                    const std::vector<int>& visible, const std::vector<int>& sides,
-                    double object_radius) {
+Coverage coverageOf(const Eigen::Vector2d& position, const std::vector<PanTilt>& views,
+                    const std::vector<std::array<Eigen::Vector4d, 12>>& view_planes,
+                    const std::vector<Eigen::Vector3d>& samples, const std::vector<int>& visible,
+                    const std::vector<int>& sides, double object_radius) {
   Coverage out;
   std::vector<bool> seen(visible.size(), false);
-  for (const PanTilt& v : views) {
-    const auto planes = viewPlanes(robot, {position.x(), position.y(), heading, v.pan, v.tilt});
+  for (std::size_t v = 0; v < views.size(); ++v) {
+    const auto planes = movedPlanes(view_planes[v], position);
     bool useful = false;
     for (std::size_t k = 0; k < visible.size(); ++k) {
       if (!ballInside(planes, samples[visible[k]], object_radius)) continue;
       seen[k] = true;
       useful = true;
     }
-    if (useful) out.views.push_back(v);
+    if (useful) out.views.push_back(views[v]);
   }
   for (std::size_t k = 0; k < visible.size(); ++k)
     if (seen[k]) out.targets.push_back(visible[k] * 4 + sides[k]);
@@ -222,6 +234,13 @@ UninformedTour planUninformedTour(const Scenario& scenario, const OccupancyGrid&
   const std::vector<SolidPart> solids = staticSolidParts(scenario.world);
   const int headings = std::max(1, static_cast<int>(std::lround(2 * M_PI / params.heading_step)));
 
+  // view_planes[k][v]: view v at heading k with the base at the origin.
+  std::vector<std::vector<std::array<Eigen::Vector4d, 12>>> view_planes(headings);
+  for (int k = 0; k < headings; ++k)
+    for (const PanTilt& v : views)
+      view_planes[k].push_back(
+          viewPlanes(robot, {0.0, 0.0, wrapToPi(k * 2 * M_PI / headings), v.pan, v.tilt}));
+
   std::vector<Candidate> candidates;
   for (const Eigen::Vector2d& p : positions) {
     const Eigen::Vector3d eye = eyeAt(robot, p);
@@ -232,7 +251,7 @@ UninformedTour planUninformedTour(const Scenario& scenario, const OccupancyGrid&
     for (int k = 0; k < headings; ++k) {
       const double heading = wrapToPi(k * 2 * M_PI / headings);
       Coverage c =
-          coverageOf(robot, p, heading, views, samples, visible, sides, params.object_radius);
+          coverageOf(p, views, view_planes[k], samples, visible, sides, params.object_radius);
       if (!c.targets.empty()) candidates.push_back({p, heading, std::move(c)});
     }
   }

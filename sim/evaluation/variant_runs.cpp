@@ -68,7 +68,7 @@ VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const Var
     c.objects = moved.objects;
     note = moved.moved_group.empty() ? "" : "turned: " + moved.moved_group;
     placed = readConstellationYaml(s, constellationYaml(c));
-    auto candidate = buildRunWorld(s, placed, ctx.meshes);
+    auto candidate = buildRunWorld(ctx.statics, s, placed);
     if (candidate->collision->objectPenetrations(kPenetrationTolerance).empty())
       world = std::move(candidate);
   }

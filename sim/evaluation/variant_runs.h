@@ -11,15 +11,18 @@
 #include "core/scenario/scenario.h"
 #include "sim/assets/mesh_loader.h"
 #include "sim/evaluation/batch_plan.h"
+#include "sim/robot/static_world.h"
 
 namespace asr::sim {
 
-// What every variant of a batch shares; read-only while variants run (MeshLibrary locks itself).
+// What every variant of a batch shares, built once per batch; read-only while variants run
+// (MeshLibrary locks itself).
 struct BatchContext {
   const Scenario& scenario;
   const Constellation& base;  // the constellation the variants vary
   const ism::SceneModelSet& models;
   MeshLibrary& meshes;
+  const StaticWorld& statics;  // of `scenario`: each variant's world adds only its objects
 };
 
 struct VariantRuns {

@@ -43,7 +43,8 @@ const std::vector<std::string>& variantFiles() {
     const fs::path dir = fs::temp_directory_path() / "asr-evaluation-bench";
     fs::create_directories(dir);
     const sim::BatchSpec b = batch(false);
-    const sim::BatchContext ctx{s, *s.findConstellation(3), models, meshes};
+    const sim::StaticWorld statics(s, meshes);
+    const sim::BatchContext ctx{s, *s.findConstellation(3), models, meshes, statics};
     std::vector<std::string> out;
     for (const auto& v : sim::batchVariants(b)) {
       const auto r = sim::runVariant(ctx, b, v);
@@ -64,7 +65,8 @@ void BM_EvaluateBatchC2Shift10(benchmark::State& state) {
     sim::MeshLibrary meshes;
     const Scenario s = sim::loadCheckedScenario(kC2, meshes);
     const ism::SceneModelSet models = sim::learnScenarioSceneModels(s);
-    const sim::BatchContext ctx{s, *s.findConstellation(3), models, meshes};
+    const sim::StaticWorld statics(s, meshes);
+    const sim::BatchContext ctx{s, *s.findConstellation(3), models, meshes, statics};
     runs = 0;
     sim::runVariants(ctx, b, sim::batchVariants(b), 1, [&](const sim::VariantRuns& r) {
       runs += static_cast<int>(r.records.size());

@@ -21,9 +21,11 @@ struct Loaded {
   MeshLibrary meshes;
   Scenario s;
   ism::SceneModelSet models;
+  StaticWorld statics;
   explicit Loaded(const std::string& file)
       : s(loadCheckedScenario(std::string(ASR_SOURCE_DIR) + "/scenarios/" + file, meshes)),
-        models(learnScenarioSceneModels(s)) {}
+        models(learnScenarioSceneModels(s)),
+        statics(s, meshes) {}
 };
 
 Loaded& c1() {
@@ -50,7 +52,7 @@ BatchSpec spec(evaluation::Family family, double magnitude, int runs) {
 // support surface, and its start's first detection finds the object it was drawn for.
 void checkFamily(Loaded& l, int constellation, evaluation::Family family, double magnitude) {
   const Constellation& base = *l.s.findConstellation(constellation);
-  const BatchContext ctx{l.s, base, l.models, l.meshes};
+  const BatchContext ctx{l.s, base, l.models, l.meshes, l.statics};
   const BatchSpec b = spec(family, magnitude, 4);
   const auto surfaces = supportSurfaces(l.s.world);
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "asr-variant-test";
@@ -98,7 +100,7 @@ TEST(VariantRuns, RotateVariantsOfC1AreValidAndSeeTheirObject) {
 
 TEST(VariantRuns, SameSeedSameVariantAndRuns) {
   Loaded& l = c2();
-  const BatchContext ctx{l.s, *l.s.findConstellation(3), l.models, l.meshes};
+  const BatchContext ctx{l.s, *l.s.findConstellation(3), l.models, l.meshes, l.statics};
   BatchSpec b = spec(evaluation::Family::Shift, 1.0, 2);
   b.strategies = {Strategy::Asr, Strategy::Us};
   const VariantSpec v = batchVariants(b)[1];
@@ -123,7 +125,8 @@ TEST(VariantRuns, AVariantThatCannotBePlacedIsReported) {
   s.robot.ptu.tilt_max = 0.7;
   Constellation base = *s.findConstellation(1);
   base.robot_start.tilt = 0.65;
-  const BatchContext ctx{s, base, l.models, l.meshes};
+  const StaticWorld statics(s, l.meshes);
+  const BatchContext ctx{s, base, l.models, l.meshes, statics};
   const BatchSpec b = spec(evaluation::Family::Start, 0.0, 1);
   const VariantRuns r = runVariant(ctx, b, batchVariants(b)[0]);
   EXPECT_FALSE(r.placed);
@@ -134,7 +137,7 @@ TEST(VariantRuns, AVariantThatCannotBePlacedIsReported) {
 
 TEST(BatchExecutor, ThreadsGiveTheSameResultsInTheSameOrder) {
   Loaded& l = c1();
-  const BatchContext ctx{l.s, *l.s.findConstellation(1), l.models, l.meshes};
+  const BatchContext ctx{l.s, *l.s.findConstellation(1), l.models, l.meshes, l.statics};
   BatchSpec b = spec(evaluation::Family::Shift, 1.0, 6);
   b.strategies = {Strategy::Asr, Strategy::Us};
   const auto variants = batchVariants(b);
