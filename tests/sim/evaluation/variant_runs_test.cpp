@@ -55,7 +55,11 @@ void checkFamily(Loaded& l, int constellation, evaluation::Family family, double
   const BatchContext ctx{l.s, base, l.models, l.meshes, l.statics};
   const BatchSpec b = spec(family, magnitude, 4);
   const auto surfaces = supportSurfaces(l.s.world);
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "asr-variant-test";
+  // One folder per test: CTest runs the tests of this file in parallel processes.
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("asr-variant-test-" +
+       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   std::filesystem::create_directories(dir);
   for (const VariantSpec& v : batchVariants(b)) {
     const VariantRuns r = runVariant(ctx, b, v);
