@@ -57,6 +57,11 @@ class OccupancyGrid {
   std::vector<CellState> cells_;  // row-major, iy * width + ix
 };
 
+// The most cells a grid read from a file may have: the floor map, the clearance map and the
+// planner's arrays take about 40 bytes a cell, so about 1 GB (docs/scenario-format.md, "Resource
+// bounds"; checked by the scenario and NBV-problem readers before they allocate).
+inline constexpr double kMaxGridCells = 25e6;
+
 // Which cells of `grid` (row-major, index iy * width + ix) are free and 4-connected to the free
 // cell nearest to start_W; none when the grid has no free cell.
 std::vector<bool> reachableCells(const OccupancyGrid& grid, const Eigen::Vector2d& start_W);

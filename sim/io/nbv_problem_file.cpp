@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/geometry/angles.h"
+#include "core/geometry/occupancy_grid.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/parameter_yaml.h"
 #include "sim/io/yaml_document.h"
@@ -37,6 +38,12 @@ void readMap(YamlReader& r, const YamlField& field, OccupancyGrid& grid) {
   const int width = m.integer("width", 0, 0, "a non-negative integer");
   const int height = m.integer("height", 0, 0, "a non-negative integer");
   if (!res) return;
+  if (static_cast<double>(width) * height > kMaxGridCells) {
+    r.error(*m.get("width"), "the map would have " + std::to_string(1LL * width * height) +
+                                 " cells (at most 2.5e+07, about 1 GB): make it smaller or its "
+                                 "cells larger");
+    return;
+  }
   grid = OccupancyGrid(origin, *res, width, height, CellState::Unknown);
   const auto rows_field = m.require("rows");
   if (!rows_field) return;

@@ -1,5 +1,7 @@
 #include "sim/io/scenario_loader.h"
 
+#include "core/geometry/occupancy_grid.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -27,17 +29,14 @@ void recordSourceMap(const YAML::Node& node, const std::string& path,
   }
 }
 
-// The floor map, with the clearance map and the planner's arrays beside it (about 40 bytes a
-// cell), is the largest allocation a room makes: at most 25 million cells, about 1 GB
-// (docs/scenario-format.md, "Resource bounds").
-constexpr double kMaxFloorMapCells = 25e6;
-
+// The floor map, with the clearance map and the planner's arrays beside it, is the largest
+// allocation a room makes (kMaxGridCells).
 void checkFloorMapSize(const asr::Scenario& s, DiagnosticSink& sink) {
   const double resolution = s.simulation.navigation.grid_resolution_m;
   if (!(resolution > 0)) return;  // SimulationParams::validate reports it
   const double cells =
       std::ceil(s.world.room_size.x() / resolution) * std::ceil(s.world.room_size.y() / resolution);
-  if (cells <= kMaxFloorMapCells) return;
+  if (cells <= kMaxGridCells) return;
   const auto at = s.source_map.find("world.room.size");
   std::ostringstream message;
   message << "the floor map would have " << cells << " cells at simulation.navigation."

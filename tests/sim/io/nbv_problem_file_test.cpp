@@ -90,6 +90,27 @@ TEST(NbvProblemFile, InvalidValuesAreReportedAtTheirKeys) {
   }
 }
 
+// A map larger than the bound is refused before anything is allocated for it (without the check,
+// 60,000 x 60,000 cells would ask for 3.6 GB).
+TEST(NbvProblemFile, AMapBeyondTheCellBoundIsRejectedAtItsWidth) {
+  const std::string text =
+      "nbv_problem: 1\n"
+      "map: {origin: [0, 0], resolution: 0.05, width: 60000, height: 60000, rows: []}\n"
+      "types: [{name: cup}]\n"
+      "poses: []\n";
+  try {
+    parseNbvProblem(text, "p.yaml");
+    FAIL() << "expected an error";
+  } catch (const ScenarioError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
+    EXPECT_EQ(e.diagnostics()[0].str().rfind("p.yaml:2:48: map.width: the map would have "
+                                             "3600000000 cells",
+                                             0),
+              0u)
+        << e.what();
+  }
+}
+
 TEST(NbvResultJson, HasTheDocumentedKeys) {
   nbv::RandomProblemSpec spec;
   spec.poses = 200;
