@@ -121,7 +121,7 @@ int run(const RunOptions& opt) {
                      meshes, callbacks, {}, opt.search.overrides());
 
   std::filesystem::create_directories(dir);
-  const sim::RunInfo info{s.name, c->number, opt.strategy, s.parameters.seed};
+  sim::RunInfo info{s.name, c->number, opt.strategy, s.parameters.seed, {}};
   std::vector<sim::OutputFile> outputs{{"run", "run.json"}, {"log", "log.jsonl"}};
   sim::RenderInfo render;
   if (mode != sim::SnapshotMode::None) {
@@ -133,6 +133,10 @@ int run(const RunOptions& opt) {
       snapshots->writeContactSheet();
       outputs.push_back({"contact_sheet", "contact-sheet.png"});
     }
+  }
+  if (snapshots) {
+    const sim::SnapshotTiming& t = snapshots->timing();
+    info.pictures = {t.steps, t.setup_s, t.render_s, t.encode_s, t.wait_s};
   }
   outputs.push_back({"summary", "summary.json"});
   sim::writeFileAtomically((dir / "log.jsonl").string(), sim::transitionLogJsonl(report));

@@ -22,7 +22,7 @@ RunReport runAsr(RobotInterface& robot, std::shared_ptr<const IdentityCatalogue>
       throw std::logic_error(std::string("no transition from ") + stateName(state) + " on " +
                              outcomeName(outcome));
     const TransitionRecord& record = ctx.log.leave(state, outcome, *to, ctx.detail);
-    if (callbacks.on_transition) callbacks.on_transition(record);
+    if (callbacks.on_transition) ctx.log.offClock([&] { callbacks.on_transition(record); });
     if (to->terminal) {
       ctx.report.outcome = to->result;
       break;
@@ -35,6 +35,7 @@ RunReport runAsr(RobotInterface& robot, std::shared_ptr<const IdentityCatalogue>
   for (const auto& s : ctx.scenes) report.scenes.push_back({s.name, s.confidence, s.complete});
   report.sim_time_s = ctx.log.simNow();
   report.wall_time_s = ctx.log.wallNow();
+  report.observer_wall_s = ctx.log.observerWall();
   report.states = ctx.log.stats();
   report.transitions = ctx.log.records();
   return report;

@@ -117,7 +117,7 @@ std::string LoopContext::names(const std::vector<TypeId>& types) const {
 void LoopContext::flushStep() {
   if (!pending_step) return;
   pending_step->scenes = scenes;
-  if (callbacks.on_step) callbacks.on_step(*pending_step);
+  if (callbacks.on_step) log.offClock([&] { callbacks.on_step(*pending_step); });
   pending_step.reset();
 }
 

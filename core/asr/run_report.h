@@ -32,7 +32,8 @@ struct TransitionRecord {
   std::string outcome;         // e.g. "found_next_best_view"
   std::string next;            // the next state, or the terminal outcome
   double sim_time_s = 0;       // simulated time when the state finished, since the run's start
-  double wall_time_s = 0;      // wall time when the state finished, since the run's start
+  double wall_time_s = 0;      // wall time when the state finished, since the run's start,
+                               // without the observers' (RunReport::observer_wall_s)
   double sim_duration_s = 0;   // simulated time spent in the state
   double wall_duration_s = 0;  // wall time spent in the state
   std::string detail;          // a short human-readable note (objects searched, utility, ...)
@@ -67,8 +68,9 @@ struct RunReport {
   std::vector<Detection> found;     // every object found, first detection of each
   std::vector<SceneResult> scenes;  // one per scene model, by name
   double sim_time_s = 0;
-  double wall_time_s = 0;
-  double distance_m = 0;                     // travelled by the base
+  double wall_time_s = 0;      // the algorithm's: without observer_wall_s
+  double observer_wall_s = 0;  // in the observers (pictures, progress): in no state's wall time
+  double distance_m = 0;       // travelled by the base
   std::map<std::string, StateStats> states;  // by state name
   std::vector<TransitionRecord> transitions;
 };

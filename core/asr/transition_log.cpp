@@ -8,7 +8,8 @@ TransitionLog::TransitionLog(const RobotInterface& robot)
 double TransitionLog::simNow() const { return robot_.time() - sim_start_; }
 
 double TransitionLog::wallNow() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count() -
+         observer_wall_s_;
 }
 
 void TransitionLog::enter() {

@@ -1,6 +1,8 @@
 #pragma once
 // Logs every transition of the state machine with simulated time (the robot's clock) and wall
 // time (std::chrono::steady_clock), both since the run's start, and sums the time per state.
+// Observers (pictures, progress) run off the wall clock, so that the states' wall times are the
+// algorithm's alone, with or without pictures (docs/asr-loop.md).
 
 #include <chrono>
 #include <map>
@@ -19,7 +21,18 @@ class TransitionLog {
   explicit TransitionLog(const RobotInterface& robot);
 
   double simNow() const;   // s since the start, robot clock
-  double wallNow() const;  // s since the start, steady clock
+  double wallNow() const;  // s since the start, steady clock, without the observers' time
+
+  // Runs `observer` off the wall clock: its time counts in no state and not in wallNow(), only
+  // in observerWall().
+  template <class F>
+  void offClock(F&& observer) {
+    const auto t0 = std::chrono::steady_clock::now();
+    observer();
+    observer_wall_s_ +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  double observerWall() const { return observer_wall_s_; }  // s, every offClock() call summed
 
   // Marks the start of the next state.
   void enter();
@@ -34,6 +47,7 @@ class TransitionLog {
   double sim_start_ = 0;
   std::chrono::steady_clock::time_point wall_start_;
   double sim_entered_ = 0, wall_entered_ = 0;
+  double observer_wall_s_ = 0;
   std::vector<TransitionRecord> records_;
   std::map<std::string, StateStats> stats_;
 };

@@ -52,7 +52,8 @@ std::vector<SceneResult> bestScenes(const ism::SceneModelSet& models,
   return out;
 }
 
-// Transitions with simulated (robot clock) and wall time since the run's start, and per-state sums.
+// Transitions with simulated (robot clock) and wall time since the run's start, and per-state sums;
+// the observer runs off the wall clock, as in the ASR loop (TransitionLog::offClock).
 class UsLog {
  public:
   UsLog(const RobotInterface& robot, const std::function<void(const TransitionRecord&)>& observer)
@@ -62,9 +63,8 @@ class UsLog {
         wall_start_(std::chrono::steady_clock::now()) {}
 
   double simNow() const { return robot_.time() - sim_start_; }
-  double wallNow() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
-  }
+  double wallNow() const { return secondsSince(wall_start_) - observer_wall_s_; }
+  double observerWall() const { return observer_wall_s_; }
   void enter() { sim_entered_ = simNow(), wall_entered_ = wallNow(); }
   void leave(const char* state, const char* outcome, std::string next, std::string detail,
              RunReport& report) {
@@ -83,7 +83,10 @@ class UsLog {
     s.total_sim_s += r.sim_duration_s;
     s.total_wall_s += r.wall_duration_s;
     report.transitions.push_back(std::move(r));
-    if (observer_) observer_(report.transitions.back());
+    if (!observer_) return;
+    const auto t0 = std::chrono::steady_clock::now();
+    observer_(report.transitions.back());
+    observer_wall_s_ += secondsSince(t0);
   }
 
  private:
@@ -92,6 +95,11 @@ class UsLog {
   double sim_start_;
   std::chrono::steady_clock::time_point wall_start_;
   double sim_entered_ = 0, wall_entered_ = 0;
+  double observer_wall_s_ = 0;
+
+  static double secondsSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
 };
 
 std::string join(const std::vector<std::string>& items) {
@@ -188,6 +196,7 @@ RunReport runUninformedSearch(RobotInterface& robot,
             std::to_string(report.found.size()) + " objects found", report);
   report.sim_time_s = log.simNow();
   report.wall_time_s = log.wallNow();
+  report.observer_wall_s = log.observerWall();
   return report;
 }
 

@@ -57,6 +57,13 @@ std::string runReportJson(const RunReport& r, const RunInfo& info) {
                     {"avg_wall_s", s.count ? s.total_wall_s / s.count : 0.0},
                     {"avg_sim_s", s.count ? s.total_sim_s / s.count : 0.0}};
   j["states"] = states;
+  const PictureTiming& p = info.pictures;
+  j["pictures"] = {{"observers_wall_s", r.observer_wall_s},
+                   {"steps", p.steps},
+                   {"setup_s", p.setup_s},
+                   {"render_s", p.render_s},
+                   {"encode_s", p.encode_s},
+                   {"wait_s", p.wait_s}};
   j["transitions"] = r.transitions.size();
   json views = json::array();
   for (const auto& v : r.views) {

@@ -10,16 +10,29 @@
 
 namespace asr::sim {
 
+// The step pictures' time (sim::SnapshotTiming's figures; all zero without pictures).
+struct PictureTiming {
+  int steps = 0;
+  double setup_s = 0;   // the renderer's set-up
+  double render_s = 0;  // drawing and read-back, in the loop's observer and at the end
+  double encode_s = 0;  // the PNG writer thread, beside the loop
+  double wait_s = 0;    // waiting for that thread at the end
+};
+
 struct RunInfo {
   std::string scenario;
   int constellation = 0;
   std::string strategy;  // "asr" or "us"
   std::uint64_t seed = 0;
+  PictureTiming pictures;
 };
 
 // Keys: scenario, constellation, strategy, seed, outcome, views (count), found, scenes,
 // sim_time_s, wall_time_s, distance_m, states {name: {count, avg_wall_s, avg_sim_s}},
-// transitions (count) and view_log (one entry per view). Pretty-printed.
+// pictures {observers_wall_s, steps, setup_s, render_s, encode_s, wait_s}, transitions (count)
+// and view_log (one entry per view). Pretty-printed. wall_time_s and the states' wall times are
+// the algorithm's; observers_wall_s is the loop's time in its observers (drawing the steps,
+// printing progress), counted in none of them.
 std::string runReportJson(const RunReport& report, const RunInfo& info);
 
 // One line per transition: index, state, machine, outcome, next, sim_time_s, wall_time_s,

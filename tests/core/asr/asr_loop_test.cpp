@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
+#include <thread>
 
 #include "core/asr/asr_loop.h"
 #include "core/geometry/angles.h"
+#include "core/geometry/stereo_frustum.h"
 #include "core/robot/kinematics.h"
 #include "tests/core/asr/fake_robot.h"
 #include "tests/core/asr/test_world.h"
@@ -105,11 +108,15 @@ TEST(AsrLoop, SameSeedSameRun) {
 TEST(AsrLoop, NeverSearchesAStoredViewForTheSameTypeTwice) {
   LoopSetup r;
   r.scenario.constellations.front().objects.pop_back();  // c is not there: search until exhausted
+  // Views up to 0.6 m and 45 deg apart count as equal, so that later NBVs come near stored ones.
+  r.params.viewport_distance = 0.6;
+  r.params.viewport_angle = degToRad(45);
   FakeRobot robot(r.scenario, r.constellation(), r.ids());
   const RunReport report = r.run(robot);
   EXPECT_EQ(report.outcome, RunOutcome::PredictionsExhausted);
   ASSERT_GE(report.views.size(), 3u);
   const auto& mount = r.scenario.robot.mount;
+  int equal_pairs = 0;
   for (std::size_t i = 0; i < report.views.size(); ++i)
     for (std::size_t j = i + 1; j < report.views.size(); ++j) {
       const Pose3 a = cameraPoses(mount, report.views[i].reached).X_WP;
@@ -118,14 +125,30 @@ TEST(AsrLoop, NeverSearchesAStoredViewForTheSameTypeTwice) {
           (a.translation() - b.translation()).norm() <= r.params.viewport_distance &&
           orientationOf(a).angularDistance(orientationOf(b)) <= r.params.viewport_angle;
       if (!equal) continue;
+      ++equal_pairs;
       for (const auto& t : report.views[j].searched_types)
         EXPECT_EQ(std::count(report.views[i].searched_types.begin(),
                              report.views[i].searched_types.end(), t),
                   0)
             << "views " << i << " and " << j << " both searched " << r.ids()->typeName(t);
     }
+  EXPECT_GE(equal_pairs, 1);  // the check above ran
   EXPECT_FALSE(report.scenes[0].complete);
   EXPECT_EQ(report.found.size(), 2u);
+}
+
+// With every view equal to every other, the start view (all types searched) filters every NBV.
+TEST(AsrLoop, StoredViewsFilterEveryTypeTheySearched) {
+  LoopSetup r;
+  r.params.viewport_distance = 100;
+  r.params.viewport_angle = kPi;
+  FakeRobot robot(r.scenario, r.constellation(), r.ids());
+  const RunReport report = r.run(robot);
+  EXPECT_EQ(report.outcome, RunOutcome::PredictionsExhausted);
+  EXPECT_EQ(report.views.size(), 1u);
+  int filtered = 0;
+  for (const auto& t : report.transitions) filtered += t.outcome == "view_already_searched";
+  EXPECT_GE(filtered, 1);
 }
 
 TEST(AsrLoop, DiscardsTheInstanceWhenLinesRunOut) {
@@ -135,9 +158,8 @@ TEST(AsrLoop, DiscardsTheInstanceWhenLinesRunOut) {
   const RunReport report = r.run(robot);
   int discarded = 0;
   for (const auto& t : report.transitions)
-    if (t.outcome == "lines_exhausted" || t.outcome == "too_many_deactivated_lines" ||
-        t.outcome == "no_nbv_found")
-      ++discarded;
+    if (t.outcome == "lines_exhausted" || t.outcome == "too_many_deactivated_lines") ++discarded;
+
   EXPECT_GE(discarded, 1);
   EXPECT_EQ(report.transitions.back().outcome, "no_predictions_left");
 }
@@ -157,13 +179,14 @@ TEST(AsrLoop, NothingDetectedAtTheStart) {
 
 TEST(AsrLoop, StopsAtTheViewLimit) {
   LoopSetup r;
+  r.scenario.constellations.front().objects.pop_back();  // c is not there: the scene stays open
   r.params.max_views = 2;
   FakeRobot robot(r.scenario, r.constellation(), r.ids());
-  const RunReport report = r.run(robot);
-  if (report.outcome != RunOutcome::AllScenesRecognized) {
-    EXPECT_EQ(report.outcome, RunOutcome::ViewLimit);
-    EXPECT_EQ(report.views.size(), 2u);
-  }
+  const RunReport two = r.run(robot);
+  EXPECT_EQ(two.outcome, RunOutcome::ViewLimit);
+  EXPECT_EQ(two.views.size(), 2u);
+  EXPECT_EQ(two.transitions.back().state, "NBV_CALCULATION");
+  EXPECT_EQ(two.transitions.back().outcome, "view_limit");
   r.params.max_views = 1;
   FakeRobot again(r.scenario, r.constellation(), r.ids());
   const RunReport one = r.run(again);
@@ -224,6 +247,80 @@ TEST(AsrLoop, SendsOneStepRecordPerNbvView) {
   EXPECT_EQ(steps.back().found.size(), 3u);
   EXPECT_EQ(steps.back().scenes[0].matched.size(), 3u);
 }
+
+// Pictures are drawn in the step observer, inside SCENE_RECOGNITION or SEARCH_DETECTION: their
+// time must count in no state's wall time, only in observer_wall_s.
+TEST(AsrLoop, ObserversRunOffTheStatesWallClock) {
+  LoopSetup r;
+  FakeRobot robot(r.scenario, r.constellation(), r.ids());
+  constexpr auto kPicture = std::chrono::milliseconds(100);
+  constexpr auto kProgress = std::chrono::milliseconds(5);
+  int steps = 0;
+  AsrCallbacks cb;
+  cb.on_step = [&](const StepRecord&) {
+    ++steps;
+    std::this_thread::sleep_for(kPicture);
+  };
+  cb.on_transition = [&](const TransitionRecord&) { std::this_thread::sleep_for(kProgress); };
+  const RunReport report = r.run(robot, 1, cb);
+  ASSERT_GE(steps, 1);
+  const double slept = steps * 0.1 + static_cast<double>(report.transitions.size()) * 0.005;
+  EXPECT_GE(report.observer_wall_s, slept);
+  // Generous margins: recognition and the fake detection take well under a millisecond, one
+  // picture 100.
+  double states_s = 0;
+  for (const auto& t : report.transitions) {
+    states_s += t.wall_duration_s;
+    if (t.state == "SCENE_RECOGNITION" || t.state == "OBJECT_DETECTION") {
+      EXPECT_LT(t.wall_duration_s, 0.05) << t.state;
+    }
+  }
+  // The run's wall time is its states' alone, without the 5 ms between any two of them.
+  EXPECT_NEAR(report.wall_time_s, states_s, 0.05);
+  EXPECT_LE(report.transitions.back().wall_time_s, report.wall_time_s);
+}
+
+// The detector's rules (whole box in view, a favourable line of sight) decide what a view finds,
+// as they decide C2's constellations 4 and 5: c is predicted where it stands, so the NBVs aimed at
+// it hold its position in both frustums, which a point detector would count as found.
+struct UndetectableC : ::testing::TestWithParam<const char*> {};
+
+TEST_P(UndetectableC, IsSearchedButNeverFound) {
+  LoopSetup r;
+  PlacedObject& c = r.scenario.constellations.front().objects.back();
+  ASSERT_EQ(c.type, "c");
+  if (std::string(GetParam()) == "turned away") {
+    // Upside down in the same space: every line of sight points below the horizon, +y.
+    const double height = r.scenario.findType("c")->size.z();
+    c.X_WO = c.X_WO * Eigen::Translation3d(0, 0, height) *
+             Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX());
+  } else {  // 0.6 m cubed: more than the 20 deg high frustum holds at fcp = 1.5 m (0.53 m)
+    for (auto& t : r.scenario.object_types)
+      if (t.name == "c") t.size = Eigen::Vector3d::Constant(0.6);
+  }
+  FakeRobot robot(r.scenario, r.constellation(), r.ids());
+  const RunReport report = r.run(robot);
+  EXPECT_EQ(report.outcome, RunOutcome::PredictionsExhausted);
+  EXPECT_EQ(report.found.size(), 2u);
+  EXPECT_FALSE(report.scenes[0].complete);
+  const TypeId type_c = *r.ids()->findType("c");
+  const double height = r.scenario.findType("c")->size.z();
+  const Eigen::Vector3d centre_W = c.X_WO * Eigen::Vector3d(0, 0, height / 2);
+  int views_holding_c = 0;
+  for (const ViewRecord& v : report.views) {
+    const bool searched = std::count(v.searched_types.begin(), v.searched_types.end(), type_c) > 0;
+    const StereoFrustum view(cameraPoses(r.scenario.robot.mount, v.reached).X_WP,
+                             r.scenario.robot.mount.stereo_baseline, r.scenario.robot.frustum);
+    views_holding_c += searched && view.contains(centre_W, StereoMode::Both);
+  }
+  EXPECT_GE(views_holding_c, 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(AsrLoop, UndetectableC, ::testing::Values("turned away", "too large"),
+                         [](const auto& info) {
+                           return std::string(info.param) == "turned away" ? "TurnedAway"
+                                                                           : "TooLarge";
+                         });
 
 }  // namespace
 }  // namespace asr::testing

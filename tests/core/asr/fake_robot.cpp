@@ -23,6 +23,32 @@ OccupancyGrid floorMap(const Scenario& s) {
   return g;
 }
 
+// The simulated detector's rules without occlusion (sim/detection/object_detector.cpp): the whole
+// box of the type's size (origin at its bottom centre) in both frustums, and a line of sight
+// within favourable_angle_rad of the direction from the box centre to each camera.
+bool detectable(const PlacedObject& o, const ObjectType& type, const CameraPoses& cameras,
+                const Scenario& s) {
+  const StereoFrustum view(cameras.X_WP, s.robot.mount.stereo_baseline, s.robot.frustum);
+  const Eigen::Vector3d half = 0.5 * type.size;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d corner_O((i & 1 ? 1 : -1) * half.x(), (i & 2 ? 1 : -1) * half.y(),
+                                   i & 4 ? type.size.z() : 0.0);
+    if (!view.contains(o.X_WO * corner_O, StereoMode::Both)) return false;
+  }
+  if (type.lines_of_sight.empty()) return true;
+  const Eigen::Vector3d centre_W = o.X_WO * Eigen::Vector3d(0, 0, half.z());
+  const double min_cos = std::cos(s.simulation.detection.favourable_angle_rad);
+  for (const Pose3* X_WC : {&cameras.X_WL, &cameras.X_WRc}) {
+    const Eigen::Vector3d to_camera = (X_WC->translation() - centre_W).normalized();
+    const bool favourable = std::any_of(type.lines_of_sight.begin(), type.lines_of_sight.end(),
+                                        [&](const Eigen::Vector3d& l_O) {
+                                          return (o.X_WO.linear() * l_O).dot(to_camera) >= min_cos;
+                                        });
+    if (!favourable) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 FakeRobot::FakeRobot(const Scenario& scenario, const Constellation& constellation,
@@ -59,11 +85,10 @@ DetectionResult FakeRobot::detect(const std::vector<TypeId>& types) {
   searches.push_back(typeNames(*catalogue_, types));
   const std::vector<std::string>& names = searches.back();
   DetectionResult r;
-  const StereoFrustum view(cameraPoses().X_WP, scenario_.robot.mount.stereo_baseline,
-                           scenario_.robot.frustum);
+  const CameraPoses cameras = cameraPoses();
   for (const auto& o : constellation_.objects) {
     if (std::find(names.begin(), names.end(), o.type) == names.end()) continue;
-    if (view.contains(o.X_WO.translation(), StereoMode::Both))
+    if (detectable(o, *scenario_.findType(o.type), cameras, scenario_))
       r.detections.push_back({*catalogue_->findObject(o.type, o.id), o.X_WO});
   }
   for (const TypeId t : types) r.duration_s += catalogue_->type(t).detection_runtime_s;

@@ -1,7 +1,9 @@
 #pragma once
 // A robot for the ASR loop's tests: moves are perfect and take distance / speed plus the turns,
-// detection reports every placed object of a searched type whose position lies in both frustums
-// of the current stereo pair (core's StereoFrustum), each type costing its runtime.
+// detection reports every placed object of a searched type whose whole box lies in both frustums
+// of the current stereo pair (core's StereoFrustum) and which both cameras see along one of its
+// lines of sight (the simulated detector's rules, without occlusion), each type costing its
+// runtime.
 
 #include <memory>
 #include <string>

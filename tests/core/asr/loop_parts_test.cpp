@@ -77,6 +77,20 @@ nbv::PredictedPoses twoObjectCloud() {
   return c;
 }
 
+// The indices of the retired lines of pose `i`.
+std::vector<int> retiredLines(const nbv::PredictedPoses& c, std::size_t i) {
+  std::vector<int> out;
+  for (std::size_t k = 0; k < c.poses()[i].active.size(); ++k)
+    if (!c.poses()[i].active[k]) out.push_back(static_cast<int>(k));
+  return out;
+}
+
+// Seen from (1, 0, 1.3), pose a at (1, 1, 0.75) lies on the view axis, so both the ray and the
+// axis reference are -(0, 1, -0.55) / |..| = (0, -0.876, 0.482); line k = (cos 0.6k, sin 0.6k, 0)
+// has the dot product -0.876 sin(0.6k) with it, above cos 45 deg = 0.707 only for k = 7 (0.764)
+// and k = 8 (0.873); k = 9 gives 0.677.
+const std::vector<int> kLinesSeenFromFront{7, 8};
+
 TEST(PredictionCloud, DropsObjectsAtTheDeactivationRatio) {
   nbv::PredictedPoses c = twoObjectCloud();
   for (int l = 0; l < 8; ++l) c.setActive(0, l, false);  // a: 8 of 10 retired
@@ -140,9 +154,8 @@ TEST(ViewportMemory, ReplaysStoredViewsOnANewCloud) {
   // A view of pose a from 1 m in front (-y), searching a only.
   m.add(lookAt({1, 0.0, 1.3}, {1, 1, 0.75}), {TypeId{0}});
   const std::vector<Eigen::Vector3d> sizes(2, Eigen::Vector3d::Constant(0.1));
-  const int retired = m.replayOn(c, sizes, p);
-  EXPECT_GT(retired, 0);
-  EXPECT_EQ(c.poses()[0].activeCount(), 10 - retired);
+  EXPECT_EQ(m.replayOn(c, sizes, p), 2);
+  EXPECT_EQ(retiredLines(c, 0), kLinesSeenFromFront);
   EXPECT_EQ(c.poses()[1].activeCount(), 10);
   EXPECT_EQ(typeIndices(c, {TypeId{1}, TypeId{7}}), std::vector<int>{1});
 }
@@ -151,10 +164,9 @@ TEST(SeenLines, RetireOnlyWhereTheWholeBoxWasInView) {
   nbv::NbvParameters p;
   const Pose3 view = lookAt({1, 0.0, 1.3}, {1, 1, 0.75});  // pose a in the middle, 1.14 m away
   nbv::PredictedPoses small = twoObjectCloud();
-  const int retired =
-      retireLinesSeenFrom(small, view, {}, std::vector<Eigen::Vector3d>(2, {0.1, 0.1, 0.1}), p);
-  EXPECT_EQ(retired, 10 - small.poses()[0].activeCount());
-  EXPECT_GT(retired, 0);
+  EXPECT_EQ(
+      retireLinesSeenFrom(small, view, {}, std::vector<Eigen::Vector3d>(2, {0.1, 0.1, 0.1}), p), 2);
+  EXPECT_EQ(retiredLines(small, 0), kLinesSeenFromFront);
   EXPECT_EQ(small.poses()[1].activeCount(), 10);  // pose b is 1 m to the side
   // A box 0.5 m high does not fit into the 20 deg high frustum at 1.14 m: nothing is retired,
   // although nbv's updateSet, testing the centre only, retires lines.

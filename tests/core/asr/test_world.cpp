@@ -60,7 +60,7 @@ Scenario tableScenario() {
 
   Constellation c;
   c.number = 1;
-  c.robot_start = {2.2, 1.95, degToRad(90), 0, degToRad(-30)};
+  c.robot_start = {2.2, 1.95, degToRad(90), 0, degToRad(-35)};
   for (const auto& t : demo.trajectories) c.objects.push_back({t.type, t.id, t.X_WO.front()});
   s.constellations.push_back(c);
 
