@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -9,11 +10,34 @@
 namespace asr::testing {
 namespace {
 
+struct TimedCli {
+  CliResult result;
+  double elapsed_ms = 0;  // the whole command, process start included
+};
+
+TimedCli runTimed(const std::string& args) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CliResult r = runCli(args);
+  return {r,
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()};
+}
+
+// `timing` of `--repeat 3`: a median of three estimates is positive, and at least two of them
+// took that long inside the command, so twice it cannot exceed the command's own time (a total
+// or a sum would); the view index is timed apart.
+void expectMedianOfThree(const nlohmann::json& timing, double elapsed_ms) {
+  const double median = timing["median_ms"].get<double>();
+  EXPECT_GT(median, 0.0);
+  EXPECT_LE(2 * median + timing["index_ms"].get<double>(), elapsed_ms);
+  EXPECT_GT(timing["index_ms"].get<double>(), 0.0);
+}
+
 TEST(NbvCommand, GeneratedProblemIsSolvedWithTheDocumentedKeys) {
   const std::string dir = makeTempDir();
   const auto gen = runCli("nbv --generate c2-like --seed 3 -o " + dir + "/p.yaml");
   ASSERT_EQ(gen.exit_code, 0) << gen.err;
-  const auto r = runCli("nbv " + dir + "/p.yaml --json --repeat 1");
+  const TimedCli timed = runTimed("nbv " + dir + "/p.yaml --json --repeat 3");
+  const CliResult& r = timed.result;
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key : {"view", "objects", "configuration", "utility", "costs", "reward",
@@ -21,11 +45,11 @@ TEST(NbvCommand, GeneratedProblemIsSolvedWithTheDocumentedKeys) {
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_GT(j["candidates_rated"].get<long>(), 0);
   EXPECT_FALSE(j["objects"].empty());
-  EXPECT_GE(j["timing"]["median_ms"].get<double>(), 0.0);
-  EXPECT_GT(j["timing"]["index_ms"].get<double>(), 0.0);
-  // Same problem, same answer.
-  const auto again = runCli("nbv " + dir + "/p.yaml --json");
-  EXPECT_EQ(nlohmann::json::parse(again.out)["view"], j["view"]);
+  expectMedianOfThree(j["timing"], timed.elapsed_ms);
+  // Same problem, same answer; without --repeat, no timing.
+  const auto again = nlohmann::json::parse(runCli("nbv " + dir + "/p.yaml --json").out);
+  EXPECT_EQ(again["view"], j["view"]);
+  EXPECT_FALSE(again.contains("timing"));
   std::filesystem::remove_all(dir);
 }
 
@@ -60,7 +84,8 @@ TEST(NbvCommand, ExhaustiveRatesTheWholeLatticeInOneStep) {
   }
   const auto h = runCli("nbv " + dir + "/small.yaml --json");
   ASSERT_EQ(h.exit_code, 0) << h.err;
-  const auto e = runCli("nbv " + dir + "/small.yaml --exhaustive --json --repeat 2");
+  const TimedCli timed = runTimed("nbv " + dir + "/small.yaml --exhaustive --json --repeat 3");
+  const CliResult& e = timed.result;
   ASSERT_EQ(e.exit_code, 0) << e.err;
   const auto hj = nlohmann::json::parse(h.out), ej = nlohmann::json::parse(e.out);
   for (const char* key : {"view", "objects", "configuration", "utility", "costs", "reward",
@@ -73,8 +98,7 @@ TEST(NbvCommand, ExhaustiveRatesTheWholeLatticeInOneStep) {
   EXPECT_GT(hj["iterations"].size(), 1u);
   EXPECT_GT(ej["candidates_rated"].get<long>(), 5 * hj["candidates_rated"].get<long>());
   // The timing covers the exhaustive estimate (docs/nbv.md, "Command line").
-  EXPECT_GE(ej["timing"]["median_ms"].get<double>(), 0.0);
-  EXPECT_GT(ej["timing"]["index_ms"].get<double>(), 0.0);
+  expectMedianOfThree(ej["timing"], timed.elapsed_ms);
   std::filesystem::remove_all(dir);
 }
 

@@ -31,25 +31,53 @@ struct TourSetup {
   UninformedTour plan() const { return plan(robot.occupancyGrid()); }
 };
 
+Eigen::Vector3d directionOf(const PanTilt& v) {
+  return {std::cos(v.tilt) * std::cos(v.pan), std::cos(v.tilt) * std::sin(v.pan), std::sin(v.tilt)};
+}
+
+double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::acos(std::clamp(a.dot(b), -1.0, 1.0));
+}
+
 TEST(TessellatedViews, GeodesicDirectionsWithinThePtuLimitsChained) {
   const PanTiltUnit ptu;  // pan +-20 deg, tilt -45 .. 25 deg
   const double spacing = degToRad(20);
   const auto views = tessellatedViews(ptu, spacing);
-  int inside = 0;
-  for (const auto& d : geodesicSphere(geodesicFrequencyFor(spacing))) {
-    const double pan = std::atan2(d.y(), d.x()), tilt = std::asin(d.z());
-    inside +=
-        pan >= ptu.pan_min && pan <= ptu.pan_max && tilt >= ptu.tilt_min && tilt <= ptu.tilt_max;
-  }
-  ASSERT_EQ(static_cast<int>(views.size()), inside);
-  EXPECT_GE(views.size(), 6u);
+  ASSERT_GE(views.size(), 6u);
+  // Frequency 4: 63.43 deg / 4 = 15.9 deg <= 20 < 63.43 / 3.
+  const auto sphere = geodesicSphere(4);
   for (std::size_t i = 0; i < views.size(); ++i) {
     EXPECT_GE(views[i].pan, ptu.pan_min);
     EXPECT_LE(views[i].pan, ptu.pan_max);
     EXPECT_GE(views[i].tilt, ptu.tilt_min);
     EXPECT_LE(views[i].tilt, ptu.tilt_max);
-    EXPECT_GE(views[i].pan, views[0].pan);  // the chain starts at the smallest pan
+    const Eigen::Vector3d d = directionOf(views[i]);
+    const bool vertex = std::any_of(sphere.begin(), sphere.end(), [&](const Eigen::Vector3d& v) {
+      return (v - d).norm() < 1e-9;
+    });
+    EXPECT_TRUE(vertex) << "view " << i << " is no direction of the sphere";
+    for (std::size_t j = i + 1; j < views.size(); ++j)
+      EXPECT_GT(angleBetween(d, directionOf(views[j])), degToRad(10)) << i << " " << j;
+    // The chain: from the smallest pan on, each next view is the nearest one left in (pan, tilt).
+    EXPECT_GE(views[i].pan, views[0].pan);
+    if (i + 1 < views.size()) {
+      const auto dist = [&](const PanTilt& a) {
+        return std::hypot(a.pan - views[i].pan, a.tilt - views[i].tilt);
+      };
+      for (std::size_t j = i + 2; j < views.size(); ++j)
+        EXPECT_LE(dist(views[i + 1]), dist(views[j]) + 1e-12) << i;
+    }
   }
+  // No gap: every direction the PTU can take is within the spacing of a view.
+  for (double pan = ptu.pan_min; pan <= ptu.pan_max + 1e-9; pan += degToRad(2))
+    for (double tilt = ptu.tilt_min; tilt <= ptu.tilt_max + 1e-9; tilt += degToRad(2)) {
+      double nearest = kPi;
+      for (const auto& v : views)
+        nearest = std::min(nearest, angleBetween(directionOf({pan, tilt}), directionOf(v)));
+      EXPECT_LE(nearest, spacing) << radToDeg(pan) << " " << radToDeg(tilt);
+    }
+  // The MILD's sphere at half the 20 deg field of view (docs/asr-loop.md): 35 views.
+  EXPECT_EQ(tessellatedViews(ptu, degToRad(10)).size(), 35u);
   // A coarser sphere gives fewer views; a spacing must be positive.
   EXPECT_LT(tessellatedViews(ptu, degToRad(40)).size(), views.size());
   EXPECT_THROW(tessellatedViews(ptu, 0.0), std::invalid_argument);

@@ -1,5 +1,6 @@
 // Spiral orientations and hexagon grids (docs/original-system.md, NBV orientations, NBV candidate
 // positions).
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -43,11 +44,28 @@ TEST(HexGrid, NeighboursAreOneHexagonRadiusApart) {
 
 TEST(HexGrid, LatticeCoversTheBox) {
   std::vector<Eigen::Vector2d> grid;
-  hexLatticeOver({0.3, 0.3}, 0.1, {0, 0}, {2, 1}, grid);
+  const Eigen::Vector2d lo(0, 0), hi(2, 1);
+  const double r = 0.1;
+  hexLatticeOver({0.3, 0.3}, r, lo, hi, grid);
   for (const auto& p : grid) {
-    EXPECT_GE(p.x(), 0);
-    EXPECT_LE(p.y(), 1);
+    EXPECT_GE(p.x(), lo.x());
+    EXPECT_LE(p.x(), hi.x());
+    EXPECT_GE(p.y(), lo.y());
+    EXPECT_LE(p.y(), hi.y());
   }
+  // Hexagon vertices: neighbours r apart, none repeated, and every point of the plane within r of
+  // one (the hexagons' centres are farthest); r inside the box the nearest one is in the box.
+  double closest = 1e9;
+  for (std::size_t i = 0; i < grid.size(); ++i)
+    for (std::size_t j = i + 1; j < grid.size(); ++j)
+      closest = std::min(closest, (grid[i] - grid[j]).norm());
+  EXPECT_NEAR(closest, r, 1e-9);
+  for (double x = lo.x() + r; x <= hi.x() - r; x += 0.013)
+    for (double y = lo.y() + r; y <= hi.y() - r; y += 0.013) {
+      double nearest = 1e9;
+      for (const auto& p : grid) nearest = std::min(nearest, (p - Eigen::Vector2d(x, y)).norm());
+      EXPECT_LE(nearest, r + 1e-9) << x << " " << y;
+    }
   // 2 vertices per 2h x 1.5r cell: 2 / (2 * 0.0866 * 0.15) per square metre.
   EXPECT_NEAR(static_cast<double>(grid.size()) / 2.0, 2.0 / (2 * 0.1 * std::cos(kPi / 6) * 0.15),
               8.0);

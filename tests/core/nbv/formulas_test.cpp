@@ -62,18 +62,22 @@ TEST(Utility, OrientationUtilityTakesTheBestActiveLine) {
 }
 
 TEST(Utility, PoseUtilityIsTheProductAndSwitchesReplaceFactorsByOne) {
-  NbvParameters p;
-  const double a = degToRad(5.0);
-  const Eigen::Vector3d x_p(1.225 * std::cos(a), 1.225 * std::sin(a), 0);
+  NbvParameters p;  // cone half-angle 10 deg, clipping planes 0.4 .. 1.5, line threshold 45 deg
+  // 5 deg off the axis at depth 1.225: ua = f(5, 10) = 0.5; ud = f(|1.225 - 0.95|, 0.55) = 0.5;
+  // the ray to the camera is 5 deg off the line: un = f(5, 45) = (1 + cos 20 deg) / 2 = 0.96985.
+  const Eigen::Vector3d x_p(1.225, 1.225 * std::tan(degToRad(5.0)), 0);
   const std::vector<Eigen::Vector3d> lines{{-1, 0, 0}};
   const Eigen::Vector3d cam(0, 0, 0), axis(1, 0, 0);
-  const double ua = sideUtility(cam, axis, x_p, p.frustum);
-  const double ud = proximityUtility(cam, axis, x_p, p.frustum);
-  const double un = orientationUtility(cam, axis, x_p, lines, {1}, p);
-  EXPECT_NEAR(ua, 0.5, 1e-12);
-  EXPECT_NEAR(poseUtility(cam, axis, x_p, lines, {1}, p), ua * ud * un, 1e-15);
+  EXPECT_NEAR(poseUtility(cam, axis, x_p, lines, {1}, p), 0.242462, 1e-6);
   p.use_side_utility = false;
-  EXPECT_NEAR(poseUtility(cam, axis, x_p, lines, {1}, p), ud * un, 1e-15);
+  EXPECT_NEAR(poseUtility(cam, axis, x_p, lines, {1}, p), 0.484923, 1e-6);
+  p.use_proximity_utility = false;
+  EXPECT_NEAR(poseUtility(cam, axis, x_p, lines, {1}, p), 0.969846, 1e-6);
+  p.use_orientation_utility = false;
+  EXPECT_EQ(poseUtility(cam, axis, x_p, lines, {1}, p), 1.0);
+  EXPECT_EQ(poseUtility(cam, axis, x_p, lines, {0}, p), 0.0);  // retired lines: never searched
+  p.use_side_utility = true;
+  EXPECT_NEAR(poseUtility(cam, axis, x_p, lines, {1}, p), 0.5, 1e-12);
 }
 
 TEST(InverseCost, HandComputedTerms) {
