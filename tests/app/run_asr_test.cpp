@@ -37,7 +37,7 @@ TEST(RunAsr, WritesRunJsonAndTheTransitionLog) {
 
   const auto j = readJson(out + "/run.json");
   for (const char* key : {"scenario", "constellation", "strategy", "seed", "outcome", "views",
-                          "found", "scenes", "sim_time_s", "wall_time_s", "states"})
+                          "found", "scenes", "sim_time_s", "wall_time_s", "states", "pictures"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["scenario"], "C1");
   EXPECT_EQ(j["constellation"], 1);

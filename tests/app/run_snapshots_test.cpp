@@ -2,10 +2,13 @@
 // last) in DIR/snapshots/ and the contact sheet, written by the ASR loop's step observer.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "sim/render/image_io.h"
 #include "tests/app/cli_runner.h"
@@ -26,6 +29,21 @@ std::set<std::string> snapshotFiles(const std::string& dir) {
   return names;
 }
 
+// The number of distinct colours of `image`: a drawn picture has many, a blank one one.
+std::size_t colourCount(const sim::Image& image) {
+  std::set<std::uint32_t> colours;
+  for (std::size_t i = 0; i + 3 < image.rgba.size(); i += 4)
+    colours.insert(image.rgba[i] | image.rgba[i + 1] << 8 | image.rgba[i + 2] << 16);
+  return colours.size();
+}
+
+// C1.yaml's render section: 1280 x 720 overview and top view; camera images 640 wide (the
+// default) and 640 tan(10 deg) / tan(15 deg) = 421 high for the 30 x 20 deg frustum, plus the
+// caption strip below.
+constexpr int kWidth = 1280, kHeight = 720, kCameraWidth = 640;
+const int kCameraHeight = static_cast<int>(
+    std::lround(kCameraWidth * std::tan(10 * M_PI / 180) / std::tan(15 * M_PI / 180)));
+
 std::string bytesOf(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream s;
@@ -42,19 +60,49 @@ TEST(RunSnapshots, AllWritesEveryStepAndAContactSheet) {
   int steps = 0;
   for (int step = 1; files.count("step-0" + std::to_string(step) + "-overview.png"); ++step) {
     const std::string prefix = out + "/snapshots/step-0" + std::to_string(step) + "-";
-    for (const char* kind : {"overview", "top", "left", "right"}) {
-      EXPECT_GT(sim::readPng(prefix + kind + ".png").width, 0) << prefix << kind;
+    for (const char* kind : {"overview", "top"}) {
+      const sim::Image image = sim::readPng(prefix + kind + ".png");
+      EXPECT_EQ(image.width, kWidth) << prefix << kind;
+      EXPECT_EQ(image.height, kHeight) << prefix << kind;
+      EXPECT_GT(colourCount(image), 64u) << prefix << kind;
     }
+    const sim::Image left = sim::readPng(prefix + "left.png");
+    const sim::Image right = sim::readPng(prefix + "right.png");
+    for (const sim::Image* camera : {&left, &right}) {
+      EXPECT_EQ(camera->width, kCameraWidth) << prefix;
+      EXPECT_GT(camera->height, kCameraHeight) << prefix;      // the strip below the image
+      EXPECT_LT(camera->height, 2 * kCameraHeight) << prefix;  // a strip, not a second image
+      EXPECT_GT(colourCount(*camera), 16u) << prefix;
+    }
+    EXPECT_EQ(left.height, right.height);
+    EXPECT_NE(left.rgba, right.rgba) << prefix << ": the cameras stand apart";
     EXPECT_EQ(bytesOf(prefix + "caption.txt").rfind("Step " + std::to_string(step), 0), 0u);
     ++steps;
   }
   EXPECT_GE(steps, 2);
   EXPECT_EQ(files.size(), static_cast<std::size_t>(5 * steps));  // nothing else
+  EXPECT_NE(bytesOf(out + "/snapshots/step-01-overview.png"),
+            bytesOf(out + "/snapshots/step-02-overview.png"));
   const sim::Image sheet = sim::readPng(out + "/contact-sheet.png");
   EXPECT_GT(sheet.height, steps * 200);  // a row per step
   EXPECT_NE(r.out.find(out + "/contact-sheet.png"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("asr run: pictures: " + std::to_string(steps) + " steps"), std::string::npos)
       << r.err;
+  // The pictures' time is reported apart and counted in no state (docs/asr-loop.md).
+  const auto run = nlohmann::json::parse(readTextFile(out + "/run.json"));
+  const auto& pictures = run["pictures"];
+  EXPECT_EQ(pictures["steps"], steps);
+  EXPECT_GT(pictures["render_s"].get<double>(), 0.0);
+  EXPECT_GT(pictures["encode_s"].get<double>(), 0.0);
+  const double in_loop_s = pictures["observers_wall_s"].get<double>();
+  double states_s = 0;
+  for (const auto& [name, state] : run["states"].items())
+    states_s += state["count"].get<int>() * state["avg_wall_s"].get<double>();
+  EXPECT_NEAR(run["wall_time_s"].get<double>(), states_s, 0.05);
+  // Drawing a step's four pictures takes far longer than recognising C1's four boxes: with the
+  // pictures inside SCENE_RECOGNITION its average would exceed the drawing time per step.
+  EXPECT_LT(run["states"]["SCENE_RECOGNITION"]["avg_wall_s"].get<double>(),
+            0.1 * in_loop_s / steps);
 
   // The same seed gives the same pictures.
   const std::string again = makeTempDir();
@@ -90,7 +138,10 @@ TEST(RunSnapshots, NoneWritesNoPictures) {
   EXPECT_FALSE(fs::exists(out + "/snapshots"));
   EXPECT_FALSE(fs::exists(out + "/contact-sheet.png"));
   EXPECT_FALSE(fs::exists(out + "/overview.png"));
-  EXPECT_TRUE(fs::exists(out + "/run.json"));
+  const auto run = nlohmann::json::parse(readTextFile(out + "/run.json"));
+  EXPECT_EQ(run["pictures"]["steps"], 0);
+  EXPECT_EQ(run["pictures"]["render_s"], 0.0);
+  EXPECT_EQ(run["pictures"]["setup_s"], 0.0);
   fs::remove_all(out);
 }
 
