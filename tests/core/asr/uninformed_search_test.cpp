@@ -3,9 +3,11 @@
 // missing types, every terminal outcome from its cause, failed moves skipped, determinism.
 #include "core/asr/uninformed_search.h"
 
+#include <chrono>
 #include <memory>
 #include <set>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -224,6 +226,23 @@ TEST(UninformedSearch, IsDeterministicAndItsViewsDoNotDependOnTheObjects) {
     EXPECT_EQ(a.views[i].goal.tilt, c.views[i].goal.tilt);
   }
   EXPECT_EQ(a.sim_time_s, b.sim_time_s);
+}
+
+// The progress observer runs off the wall clock, as in the ASR loop.
+TEST(UninformedSearch, ProgressObserverCountsInNoStateWallTime) {
+  UsSetup u;
+  FakeRobot robot(u.scenario, u.constellation(), u.ids());
+  const auto progress = [](const TransitionRecord&) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  };
+  const RunReport report =
+      runUninformedSearch(robot, u.ids(), u.scenario, u.models, u.asr_params, u.params, progress);
+  ASSERT_GE(report.transitions.size(), 3u);
+  EXPECT_GE(report.observer_wall_s, 0.01 * static_cast<double>(report.transitions.size()));
+  double states_s = 0;
+  for (const auto& t : report.transitions) states_s += t.wall_duration_s;
+  // The observer took at least 30 ms in all.
+  EXPECT_NEAR(report.wall_time_s, states_s, 0.015);
 }
 
 }  // namespace
