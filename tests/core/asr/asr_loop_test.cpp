@@ -156,10 +156,14 @@ TEST(AsrLoop, DiscardsTheInstanceWhenLinesRunOut) {
   r.scenario.constellations.front().objects.pop_back();
   FakeRobot robot(r.scenario, r.constellation(), r.ids());
   const RunReport report = r.run(robot);
+  // c is searched until its lines are used up: discarded at an update, not for want of an NBV.
   int discarded = 0;
-  for (const auto& t : report.transitions)
-    if (t.outcome == "lines_exhausted" || t.outcome == "too_many_deactivated_lines") ++discarded;
-
+  for (const auto& t : report.transitions) {
+    if (t.outcome != "lines_exhausted" && t.outcome != "too_many_deactivated_lines") continue;
+    ++discarded;
+    EXPECT_EQ(t.next, "POSE_PREDICTION");
+    EXPECT_NE(t.detail.find("dropped c/1"), std::string::npos) << t.detail;
+  }
   EXPECT_GE(discarded, 1);
   EXPECT_EQ(report.transitions.back().outcome, "no_predictions_left");
 }
