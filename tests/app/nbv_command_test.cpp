@@ -23,8 +23,8 @@ TimedCli runTimed(const std::string& args) {
 }
 
 // `timing` of `--repeat 3`: a median of three estimates is positive, and at least two of them
-// took that long inside the command, so twice it cannot exceed the command's own time (a total
-// or a sum would); the view index is timed apart.
+// took that long inside the command, so twice it plus the view index's time cannot exceed the
+// command's own time (a wrong unit would). The median itself: median_test.cpp.
 void expectMedianOfThree(const nlohmann::json& timing, double elapsed_ms) {
   const double median = timing["median_ms"].get<double>();
   EXPECT_GT(median, 0.0);
