@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+
+#include <unistd.h>
 
 #include "core/evaluation/object_moves.h"
 #include "sim/evaluation/batch_executor.h"
@@ -53,7 +56,9 @@ void checkFamily(Loaded& l, int constellation, evaluation::Family family, double
   const BatchContext ctx{l.s, base, l.models, l.meshes};
   const BatchSpec b = spec(family, magnitude, 4);
   const auto surfaces = supportSurfaces(l.s.world);
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "asr-variant-test";
+  // One folder per process: ctest runs these tests (and other checkouts theirs) side by side.
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("asr-variant-test-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   for (const VariantSpec& v : batchVariants(b)) {
     const VariantRuns r = runVariant(ctx, b, v);
