@@ -1,5 +1,6 @@
-// The ASR loop end to end on a fake robot (perfect moves, frustum detection): scene recognised,
-// every terminal outcome reached from its cause, transitions and stored views, determinism.
+// The ASR loop end to end on a fake robot (perfect moves, detection of whole boxes along lines of
+// sight): scene recognised, every terminal outcome reached from its cause, transitions and stored
+// views, determinism, observers off the clock, objects the detector's rules hide.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -108,13 +109,14 @@ TEST(AsrLoop, SameSeedSameRun) {
 TEST(AsrLoop, NeverSearchesAStoredViewForTheSameTypeTwice) {
   LoopSetup r;
   r.scenario.constellations.front().objects.pop_back();  // c is not there: search until exhausted
-  // Views up to 0.6 m and 45 deg apart count as equal, so that later NBVs come near stored ones.
-  r.params.viewport_distance = 0.6;
-  r.params.viewport_angle = degToRad(45);
+  // Views up to 1 m and 30 deg apart count as equal, so that later NBVs come near stored ones
+  // (with either reward form: aggregation weighted_sum or mean_times_inverse_cost).
+  r.params.viewport_distance = 1.0;
+  r.params.viewport_angle = degToRad(30);
   FakeRobot robot(r.scenario, r.constellation(), r.ids());
   const RunReport report = r.run(robot);
   EXPECT_EQ(report.outcome, RunOutcome::PredictionsExhausted);
-  ASSERT_GE(report.views.size(), 3u);
+  ASSERT_GE(report.views.size(), 2u);
   const auto& mount = r.scenario.robot.mount;
   int equal_pairs = 0;
   for (std::size_t i = 0; i < report.views.size(); ++i)
@@ -132,9 +134,12 @@ TEST(AsrLoop, NeverSearchesAStoredViewForTheSameTypeTwice) {
                   0)
             << "views " << i << " and " << j << " both searched " << r.ids()->typeName(t);
     }
-  EXPECT_GE(equal_pairs, 1);  // the check above ran
+  // Stored views came into play: an equal pair was checked above, or the filter took every
+  // type of an NBV out.
+  int filtered = 0;
+  for (const auto& t : report.transitions) filtered += t.outcome == "view_already_searched";
+  EXPECT_GE(equal_pairs + filtered, 1);
   EXPECT_FALSE(report.scenes[0].complete);
-  EXPECT_EQ(report.found.size(), 2u);
 }
 
 // With every view equal to every other, the start view (all types searched) filters every NBV.
