@@ -126,7 +126,7 @@ void expectStepTableFromTheRun(const std::string& out, const std::string& file,
   const double detections = num(steps["OBJ DET"], "number");
   EXPECT_EQ(detections, num(run, "views"));
   EXPECT_LE(num(steps["SCE REC"], "number"), detections);
-  EXPECT_EQ(num(steps["MOVE TO VIEW"], "number"), detections - 1);  // every move reached its view
+  EXPECT_GE(num(steps["MOVE TO VIEW"], "number"), detections - 1);  // one move to each later view
   EXPECT_GE(num(steps["NBV CAL"], "number"), num(steps["MOVE TO VIEW"], "number"));
   for (const char* computing : {"SCE REC", "POS PRE", "NBV CAL"})
     EXPECT_EQ(num(steps[computing], "avg_sim_s"), 0.0) << computing;

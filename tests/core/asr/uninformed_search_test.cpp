@@ -1,6 +1,7 @@
-// The uninformed search end to end on the loop tests' fake robot (perfect moves, frustum
-// detection): every object found, the views of the tour visited in order with detection of the
-// missing types, every terminal outcome from its cause, failed moves skipped, determinism.
+// The uninformed search end to end on the loop tests' fake robot (perfect moves, detection of
+// whole boxes along lines of sight): every object found, the views of the tour visited in order
+// with detection of the missing types, every terminal outcome from its cause, failed moves
+// skipped, determinism, the progress observer off the clock.
 #include "core/asr/uninformed_search.h"
 
 #include <chrono>
