@@ -1,5 +1,5 @@
 // `asr experiments [--scenarios DIR] [--seed S] [--aggregation
-// weighted_sum|mean_times_inverse_cost]
+// weighted_sum|mean_times_inverse_cost|sum_times_inverse_cost]
 // [--out DIR]`: runs ASR (with the NBV reward form --aggregation, docs/nbv.md) and the uninformed
 // search in every constellation of DIR/C1.yaml (1, 2) and DIR/C2.yaml (3, 4, 5) with the simulated
 // robot and writes the paper's Tables I-III beside its own numbers, plus every run, as Markdown and

@@ -49,7 +49,7 @@ void printText(const nbv::NbvProblem& pb, const nbv::NbvResult& r,
             << radToDeg(c.tilt) << " deg\n";
   std::cout << "utility: " << v.utility << "\ncosts: base distance " << v.costs.base_distance
             << ", base rotation " << v.costs.base_rotation << ", ptu ("
-            << (v.costs.ptu_uses_pan ? "pan" : "tilt") << ") " << v.costs.ptu << ", recognition "
+            << nbv::toString(v.costs.ptu_axis) << ") " << v.costs.ptu << ", recognition "
             << v.recognition << "\nreward: " << v.reward
             << "\ncandidates rated: " << r.candidates_rated << " in " << r.steps.size()
             << " iteration steps\n";

@@ -1,12 +1,12 @@
 // `asr run SCENARIO [--constellation N] [--strategy asr|us] [--seed S] [--snapshots all|final|none]
-// [--aggregation weighted_sum|mean_times_inverse_cost] [--out DIR]`: validates the scenario, learns
-// its scene models, runs the search with the simulated robot in one constellation (with the NBV
-// reward form --aggregation, docs/nbv.md) and writes DIR/run.json and DIR/log.jsonl (every
-// transition), plus DIR/overview.png and DIR/summary.json (DIR defaults to out/<scenario-name>).
-// With --snapshots all (default) the pictures of every NBV step go to DIR/snapshots/ as the loop
-// reaches it and DIR/contact-sheet.png shows them in order; with final, only the last step's
-// (docs/rendering.md). Progress goes to stderr, one line per transition; the paths written to
-// stdout.
+// [--aggregation weighted_sum|mean_times_inverse_cost|sum_times_inverse_cost] [--out DIR]`:
+// validates the scenario, learns its scene models, runs the search with the simulated robot in one
+// constellation (with the NBV reward form --aggregation, docs/nbv.md) and writes DIR/run.json and
+// DIR/log.jsonl (every transition), plus DIR/overview.png and DIR/summary.json (DIR defaults to
+// out/<scenario-name>). With --snapshots all (default) the pictures of every NBV step go to
+// DIR/snapshots/ as the loop reaches it and DIR/contact-sheet.png shows them in order; with final,
+// only the last step's (docs/rendering.md). Progress goes to stderr, one line per transition; the
+// paths written to stdout.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

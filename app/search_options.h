@@ -1,6 +1,7 @@
 #pragma once
 // The options `asr run` and `asr experiments` share that change a run's parameters
-// (sim::SearchOverrides): --aggregation weighted_sum|mean_times_inverse_cost.
+// (sim::SearchOverrides): --aggregation
+// weighted_sum|mean_times_inverse_cost|sum_times_inverse_cost.
 
 #include <memory>
 #include <string>
@@ -24,11 +25,14 @@ struct SearchOptions {
 inline void addSearchOptions(CLI::App* cmd, SearchOptions& opt) {
   const nbv::Aggregation defaults = nbv::NbvParameters{}.aggregation;
   cmd->add_option("--aggregation", opt.aggregation,
-                  std::string("NBV reward form: weighted_sum (the original system's) or "
-                              "mean_times_inverse_cost (the paper's); default ") +
+                  std::string("NBV reward form: weighted_sum (the original system's), "
+                              "mean_times_inverse_cost (the paper's mean) or "
+                              "sum_times_inverse_cost (the paper's product with the original's "
+                              "normalised sum); default ") +
                       nbv::toString(defaults) + " (docs/nbv.md)")
       ->check(CLI::IsMember({nbv::toString(nbv::Aggregation::WeightedSum),
-                             nbv::toString(nbv::Aggregation::MeanTimesInverseCost)}));
+                             nbv::toString(nbv::Aggregation::MeanTimesInverseCost),
+                             nbv::toString(nbv::Aggregation::SumTimesInverseCost)}));
 }
 
 }  // namespace asr::app

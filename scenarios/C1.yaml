@@ -99,7 +99,7 @@ scenes:
         slide_square: {position: [2.25, 3.05, 0.75], yaw: -70, side: 0.10, samples: 25}
       - type: box_small_red
         id: "1"
-        slide_square: {position: [2.50, 2.90, 0.75], yaw: -105, side: 0.10, samples: 25, phase: 1}
+        slide_square: {position: [2.40, 3.00, 0.75], yaw: -105, side: 0.10, samples: 25, phase: 1}
       - type: box_purple
         id: "1"
         slide_square: {position: [3.00, 3.00, 0.75], yaw: -90, side: 0.10, samples: 25}
@@ -113,7 +113,7 @@ constellations:
     robot_start: {x: 3.0, y: 1.9, heading: 90, pan: 0, tilt: -30}
     objects:
       - {type: box_yellow, id: "1", position: [2.25, 3.05, 0.75], yaw: -70}
-      - {type: box_small_red, id: "1", position: [2.50, 2.90, 0.75], yaw: -105}
+      - {type: box_small_red, id: "1", position: [2.40, 3.00, 0.75], yaw: -105}
       - {type: box_purple, id: "1", position: [3.00, 3.00, 0.75], yaw: -90}
       - {type: box_big_red, id: "1", position: [3.70, 2.95, 0.75], yaw: -60}
   - number: 2
@@ -123,7 +123,7 @@ constellations:
     robot_start: {x: 4.7, y: 1.6, heading: 0, pan: 0, tilt: -30}
     objects:
       - {type: box_yellow, id: "1", position: [5.85, 2.35, 0.75], yaw: -160}
-      - {type: box_small_red, id: "1", position: [5.70, 2.10, 0.75], yaw: 165}
+      - {type: box_small_red, id: "1", position: [5.80, 2.20, 0.75], yaw: 165}
       - {type: box_purple, id: "1", position: [5.80, 1.60, 0.75], yaw: 180}
       - {type: box_big_red, id: "1", position: [5.75, 0.90, 0.75], yaw: -150}
 

@@ -145,7 +145,7 @@ scenes:
         slide_square: {position: [7.30, 1.90, 0.75], yaw: -90, side: 0.10, samples: 32}
       - type: milk_carton
         id: "1"
-        slide_square: {position: [7.70, 1.80, 0.75], yaw: -80, side: 0.10, samples: 32, phase: 1}
+        slide_square: {position: [7.45, 1.85, 0.75], yaw: -80, side: 0.10, samples: 32, phase: 1}
       - type: tea_box
         id: "1"
         slide_square: {position: [9.70, 4.50, 1.25], yaw: 180, side: 0.10, samples: 32,
@@ -163,13 +163,13 @@ scenes:
         slide_square: {position: [7.30, 1.90, 0.75], yaw: -90, side: 0.10, samples: 25}
       - type: milk_carton
         id: "1"
-        slide_square: {position: [7.70, 1.80, 0.75], yaw: -80, side: 0.10, samples: 25, phase: 1}
+        slide_square: {position: [7.45, 1.85, 0.75], yaw: -80, side: 0.10, samples: 25, phase: 1}
       - type: salt_shaker
         id: "1"
         slide_square: {position: [2.85, 6.35, 0.75], yaw: 0, side: 0.10, samples: 25}
       - type: pepper_mill
         id: "1"
-        slide_square: {position: [3.15, 6.40, 0.75], yaw: 0, side: 0.10, samples: 25, phase: 1}
+        slide_square: {position: [3.00, 6.40, 0.75], yaw: 0, side: 0.10, samples: 25, phase: 1}
 
 constellations:
   - number: 3
@@ -179,10 +179,10 @@ constellations:
       - {type: cup, id: "1", position: [2.35, 1.80, 0.75], yaw: -90}
       - {type: plate, id: "1", position: [2.65, 1.85, 0.75], yaw: 0}
       - {type: cereal_box, id: "1", position: [7.30, 1.90, 0.75], yaw: -90}
-      - {type: milk_carton, id: "1", position: [7.70, 1.80, 0.75], yaw: -80}
+      - {type: milk_carton, id: "1", position: [7.45, 1.85, 0.75], yaw: -80}
       - {type: tea_box, id: "1", position: [9.70, 4.50, 1.25], yaw: 180}
       - {type: salt_shaker, id: "1", position: [2.85, 6.35, 0.75], yaw: 0}
-      - {type: pepper_mill, id: "1", position: [3.15, 6.40, 0.75], yaw: 0}
+      - {type: pepper_mill, id: "1", position: [3.00, 6.40, 0.75], yaw: 0}
   - number: 4
     description: >-
       constellation 3 with shifted objects (paper footnote 11): cup, plate, salt and pepper 30 cm
@@ -193,10 +193,10 @@ constellations:
       - {type: cup, id: "1", position: [2.05, 1.80, 0.75], yaw: -90}
       - {type: plate, id: "1", position: [2.35, 1.85, 0.75], yaw: 0}
       - {type: cereal_box, id: "1", position: [7.30, 1.90, 0.75], yaw: -90}
-      - {type: milk_carton, id: "1", position: [7.70, 1.80, 0.75], yaw: -80}
+      - {type: milk_carton, id: "1", position: [7.45, 1.85, 0.75], yaw: -80}
       - {type: tea_box, id: "1", position: [9.70, 4.80, 1.25], yaw: 180}
       - {type: salt_shaker, id: "1", position: [2.55, 6.35, 0.75], yaw: 0}
-      - {type: pepper_mill, id: "1", position: [2.85, 6.40, 0.75], yaw: 0}
+      - {type: pepper_mill, id: "1", position: [2.70, 6.40, 0.75], yaw: 0}
   - number: 5
     description: >-
       constellation 3 with the two boxes turned clockwise by 10 deg (paper footnote 12); the
@@ -206,10 +206,10 @@ constellations:
       - {type: cup, id: "1", position: [2.35, 1.80, 0.75], yaw: -90}
       - {type: plate, id: "1", position: [2.65, 1.85, 0.75], yaw: 0}
       - {type: cereal_box, id: "1", position: [7.30, 1.90, 0.75], yaw: -100}
-      - {type: milk_carton, id: "1", position: [7.70, 1.80, 0.75], yaw: -90}
+      - {type: milk_carton, id: "1", position: [7.45, 1.85, 0.75], yaw: -90}
       - {type: tea_box, id: "1", position: [9.70, 4.50, 1.25], yaw: 180}
       - {type: salt_shaker, id: "1", position: [2.85, 6.35, 0.75], yaw: 0}
-      - {type: pepper_mill, id: "1", position: [3.15, 6.40, 0.75], yaw: 0}
+      - {type: pepper_mill, id: "1", position: [3.00, 6.40, 0.75], yaw: 0}
 
 # Sensitivity 1 m and 60 deg orientation deviation (paper footnote 7).
 parameters:

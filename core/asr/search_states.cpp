@@ -63,9 +63,12 @@ Outcome nbvCalculation(LoopContext& ctx) {
     ++retries;
   }
   const nbv::RatedView& best = estimate.best;
-  if (!estimate.found || best.utility < ctx.params.min_utility_for_moving) {
-    ctx.detail = estimate.found ? "utility " + std::to_string(best.utility) + " below the minimum"
-                                : "no view sees any active line";
+  // The original's threshold is on the unnormalised utility sum its NBV service reports
+  // (docs/original-system.md, NBV utility), whatever the reward's normalisation.
+  if (!estimate.found || best.utility_sum < ctx.params.min_utility_for_moving) {
+    ctx.detail = estimate.found
+                     ? "utility sum " + std::to_string(best.utility_sum) + " below the minimum"
+                     : "no view sees any active line";
     return Outcome::NoNbvFound;
   }
   bool aimed = false;

@@ -37,7 +37,7 @@ enum class Outcome {
   TooManyDeactivatedLines,  // stored views already looked along nearly every line of the cloud
   FoundNextBestView,
   ViewAlreadySearched,  // every type of the NBV was searched at a stored view close to it
-  NoNbvFound,           // no view with utility >= min_utility_for_moving
+  NoNbvFound,           // no view with utility sum >= min_utility_for_moving
   ViewLimit,
   TimeLimit,
   Reached,     // the robot stopped at (or near) the view

@@ -6,7 +6,7 @@ namespace asr {
 
 ParameterErrors StateMachineParameters::validate() const {
   ParameterCheck c;
-  c.unitInterval("min_utility_for_moving", min_utility_for_moving);
+  c.nonNegative("min_utility_for_moving", min_utility_for_moving);  // a sum of pose utilities
   c.unitInterval("too_many_deactivated_ratio", too_many_deactivated_ratio);
   c.unitInterval("required_scene_confidence", required_scene_confidence);
   c.positiveCount("max_views", max_views);

@@ -15,7 +15,7 @@ enum class InstanceSelection {
 };
 
 struct StateMachineParameters {
-  double min_utility_for_moving = 0.1;      // NBVs with less utility end the cloud
+  double min_utility_for_moving = 0.1;      // NBVs whose unnormalised U(V, T) is less end the cloud
   double too_many_deactivated_ratio = 0.8;  // an object with this share of lines retired is dropped
   double required_scene_confidence = 0.85;  // a complete instance counts from this confidence on
   int max_views = 50;                       // views with a detection, the initial one included

@@ -39,7 +39,11 @@ std::optional<nbv::RatedView> aimAtPredictions(const nbv::NbvProblem& problem,
   if (tilt < p.ptu.tilt_min || tilt > p.ptu.tilt_max) return std::nullopt;
   const Pose3 X_WP = reachablePivotPose(p.mount, xy.x(), xy.y(), azimuth, tilt);
   nbv::RatedView aimed = nbv::rateView(problem, X_WP, result.steps.back().u_max);
-  if (aimed.types.empty() || aimed.utility < best.utility) return std::nullopt;
+  // The sum forms' normalised utilities may have different U_max (rateView), their sums not.
+  const bool mean = p.aggregation == nbv::Aggregation::MeanTimesInverseCost;
+  if (aimed.types.empty() ||
+      (mean ? aimed.utility < best.utility : aimed.utility_sum < best.utility_sum))
+    return std::nullopt;
   return aimed;
 }
 

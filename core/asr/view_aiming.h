@@ -16,7 +16,8 @@ namespace asr {
 
 // The aimed view (rated with rateView and the last iteration step's U_max), or nothing when no
 // pose of the set is in the view, the tilt would leave the PTU range, or the aimed view's
-// utility is lower than `result.best`'s.
+// utility (the mean for MeanTimesInverseCost, else the unnormalised sum) is lower than
+// `result.best`'s.
 std::optional<nbv::RatedView> aimAtPredictions(const nbv::NbvProblem& problem,
                                                const nbv::NbvResult& result);
 

@@ -43,8 +43,9 @@ class StepRater {
 
   const PositionRater& rater() const { return rater_; }
 
+  // with_other: also find the best view of another object set than the best's.
   IterationStep rate(const std::vector<Eigen::Vector2d>& positions, double contractor,
-                     double hex_radius) {
+                     double hex_radius, bool with_other = false) {
     IterationStep step;
     step.contractor = contractor;
     step.hex_radius = hex_radius;
@@ -109,6 +110,8 @@ class StepRater {
     double best_reward = 0;
     const Stored* best = nullptr;
     std::uint64_t best_mask = 0;
+    // The best candidate per chosen object set, for the other set's view.
+    per_set_.clear();
     for (const auto& s : stored_) {
       scores_.assign(flat_.begin() + s.offset, flat_.begin() + s.offset + s.count);
       RobotConfiguration c = config_at_origin_[s.orientation];
@@ -123,21 +126,28 @@ class StepRater {
         best_reward = reward;
         best_mask = mask;
       }
+      if (with_other) {
+        const std::uint64_t set = typeMask(mask);
+        auto it = std::find_if(per_set_.begin(), per_set_.end(),
+                               [set](const SetBest& b) { return b.set == set; });
+        if (it == per_set_.end()) {
+          per_set_.push_back(SetBest{set, reward, &s, mask});
+        } else if (reward > it->reward) {
+          *it = SetBest{set, reward, &s, mask};
+        }
+      }
     }
     if (!best) return step;
     step.found = true;
-    scores_.assign(flat_.begin() + best->offset, flat_.begin() + best->offset + best->count);
-    const auto& o = rater_.orientations()[best->orientation];
-    const Eigen::Vector2d xy = step.positions[best->position];
-    RatedView& v = step.best;
-    v.X_WP = reachablePivotPose(pb_.params.mount, xy.x(), xy.y(), o.azimuth, o.tilt);
-    v.configuration = config_at_origin_[best->orientation];
-    v.configuration.x += xy.x();
-    v.configuration.y += xy.y();
-    v.costs = movementInverseCosts(pb_.current, v.configuration, pb_.params);
-    v.types = maskToTypes(scores_, best_mask);
-    v.reward = rewardOf(scores_, best_mask, v.costs.weighted_movement, rater_.totalRuntime(), u_max,
-                        pb_.params, &v.utility, &v.recognition);
+    step.best = realise(*best, best_mask, step.positions, u_max);
+    const std::uint64_t best_set = typeMask(best_mask);
+    const SetBest* other = nullptr;
+    for (const SetBest& b : per_set_)
+      if (b.set != best_set && (!other || b.reward > other->reward)) other = &b;
+    if (other) {
+      step.other_found = true;
+      step.other = realise(*other->stored, other->mask, step.positions, u_max);
+    }
     return step;
   }
 
@@ -145,6 +155,39 @@ class StepRater {
   struct Stored {
     int position, orientation, offset, count;
   };
+  struct SetBest {
+    std::uint64_t set;  // type indices as bits
+    double reward;
+    const Stored* stored;
+    std::uint64_t mask;  // over the candidate's scores
+  };
+
+  // A mask over scores_ as a mask over type indices (types above 63 share the last bit, which
+  // only merges their sets for the other-set search).
+  std::uint64_t typeMask(std::uint64_t mask) const {
+    std::uint64_t set = 0;
+    for (std::size_t i = 0; i < scores_.size(); ++i)
+      if (mask >> i & 1u) set |= std::uint64_t{1} << std::min(scores_[i].type, 63);
+    return set;
+  }
+
+  RatedView realise(const Stored& s, std::uint64_t mask,
+                    const std::vector<Eigen::Vector2d>& positions, double u_max) {
+    scores_.assign(flat_.begin() + s.offset, flat_.begin() + s.offset + s.count);
+    const auto& o = rater_.orientations()[s.orientation];
+    const Eigen::Vector2d xy = positions[s.position];
+    RatedView v;
+    v.X_WP = reachablePivotPose(pb_.params.mount, xy.x(), xy.y(), o.azimuth, o.tilt);
+    v.configuration = config_at_origin_[s.orientation];
+    v.configuration.x += xy.x();
+    v.configuration.y += xy.y();
+    v.costs = movementInverseCosts(pb_.current, v.configuration, pb_.params);
+    v.types = maskToTypes(scores_, mask);
+    v.reward = rewardOf(scores_, mask, v.costs.weighted_movement, rater_.totalRuntime(), u_max,
+                        pb_.params, &v.utility, &v.recognition, &v.utility_sum);
+    return v;
+  }
+
   // One thread's share of pass 1.
   struct Chunk {
     PositionRater::Scratch scratch;
@@ -160,6 +203,7 @@ class StepRater {
   std::vector<Chunk> chunks_;
   std::vector<Stored> stored_;
   std::vector<TypeScore> flat_, scores_;
+  std::vector<SetBest> per_set_;
 };
 
 Eigen::Vector2d currentPivotXY(const NbvProblem& pb) {
@@ -172,20 +216,15 @@ NbvResult estimateNbv(const NbvProblem& pb) { return estimateNbv(pb, ViewIndex(p
 
 NbvResult estimateNbv(const NbvProblem& pb, const ViewIndex& index) {
   StepRater rater(pb, index);
-  NbvResult result;
   const auto& p = pb.params;
   const Eigen::Vector2d map_lo = pb.map.origin(), map_hi = pb.map.origin() + pb.map.size();
-  Eigen::Vector2d centre = currentPivotXY(pb);
-  double c = 1.0, previous_reward = 0.0;
   std::vector<Eigen::Vector2d> grid;
-  for (int k = 0; k < p.max_iterations; ++k, c *= 0.5) {
-    double r = 0;
-    bool finest = false;
+  // Step k's radius and grid around `centre`, as params.spacing_rule says; true for the last.
+  const auto makeGrid = [&](int k, double c, const Eigen::Vector2d& centre, double& r) {
     if (p.spacing_rule == SpacingRule::Doubling) {
       // Radius start/2^k; step 0 covers the map, step k a box of side box_radii * r around the
       // previous best (or (map size)/2^k when box_radii is 0).
       r = std::max(p.start_spacing * c, p.min_spacing);
-      finest = r <= p.min_spacing;
       Eigen::Vector2d lo = map_lo, hi = map_hi;
       if (k > 0) {
         const Eigen::Vector2d half = p.box_radii > 0
@@ -195,28 +234,69 @@ NbvResult estimateNbv(const NbvProblem& pb, const ViewIndex& index) {
         hi = (centre + half).cwiseMin(map_hi);
       }
       hexGridInBox(centre, r, lo, hi, grid);
-    } else {
-      r = hexRadius(c, p.hex_radius, p.spacing_exponent);
-      hexGrid(centre, c, p.hex_radius, p.spacing_exponent, pb.map.size(), grid);
+      return r <= p.min_spacing;
     }
-    IterationStep step = rater.rate(grid, c, r);
-    result.candidates_rated += step.candidates_rated;
-    const bool found = step.found;
-    result.steps.push_back(std::move(step));
-    if (!found) break;
-    const RatedView& best = result.steps.back().best;
-    const Eigen::Vector2d position = best.X_WP.translation().head<2>();
-    // The position rule compares consecutive steps' bests; step 0 has no predecessor.
-    const bool converged = p.stop_rule == StopRule::RatingChange
-                               ? std::abs(best.reward - previous_reward) <= p.epsilon
-                               : k > 0 && (position - centre).norm() < p.position_threshold;
-    result.found = true;
-    result.best = best;
-    previous_reward = best.reward;
-    centre = position;
-    if (converged || finest) break;
+    r = hexRadius(c, p.hex_radius, p.spacing_exponent);
+    hexGrid(centre, c, p.hex_radius, p.spacing_exponent, pb.map.size(), grid);
+    return false;
+  };
+  // Steps 1.. of Algorithm 1 after a step 0 whose best is `first.best`.
+  const auto refine = [&](IterationStep first) {
+    NbvResult result;
+    result.candidates_rated = first.candidates_rated;
+    result.found = first.found;
+    result.best = first.best;
+    double previous_reward = first.best.reward, c = 0.5;
+    Eigen::Vector2d centre = first.best.X_WP.translation().head<2>();
+    // Step 0 ends the search when it is the finest, or (rating rule, r_{-1} = 0) rates <= epsilon.
+    const bool last =
+        (p.spacing_rule == SpacingRule::Doubling && first.hex_radius <= p.min_spacing) ||
+        (p.stop_rule == StopRule::RatingChange && std::abs(first.best.reward) <= p.epsilon);
+    result.steps.push_back(std::move(first));
+    if (!result.found || last) return result;
+    for (int k = 1; k < p.max_iterations; ++k, c *= 0.5) {
+      double r = 0;
+      const bool finest = makeGrid(k, c, centre, r);
+      IterationStep step = rater.rate(grid, c, r);
+      result.candidates_rated += step.candidates_rated;
+      const bool found = step.found;
+      result.steps.push_back(std::move(step));
+      if (!found) break;
+      const RatedView& best = result.steps.back().best;
+      const Eigen::Vector2d position = best.X_WP.translation().head<2>();
+      // The position rule compares consecutive steps' bests.
+      const bool converged = p.stop_rule == StopRule::RatingChange
+                                 ? std::abs(best.reward - previous_reward) <= p.epsilon
+                                 : (position - centre).norm() < p.position_threshold;
+      result.best = best;
+      previous_reward = best.reward;
+      centre = position;
+      if (converged || finest) break;
+    }
+    return result;
+  };
+  double r0 = 0;
+  makeGrid(0, 1.0, currentPivotXY(pb), r0);
+  IterationStep step0 = rater.rate(grid, 1.0, r0, p.refine_other_set);
+  if (!step0.found) {
+    NbvResult none;
+    none.candidates_rated = step0.candidates_rated;
+    none.steps.push_back(std::move(step0));
+    return none;
   }
-  return result;
+  if (!(p.refine_other_set && step0.other_found)) return refine(std::move(step0));
+  IterationStep other0 = step0;
+  other0.best = step0.other;
+  other0.candidates_rated = 0;  // step 0 is counted once
+  NbvResult a = refine(std::move(step0));
+  NbvResult b = refine(std::move(other0));
+  // The two searches' rewards have their own steps' U_max: compare under the larger.
+  const double u_max = std::max(a.steps.back().u_max, b.steps.back().u_max);
+  const bool b_wins =
+      rateView(pb, b.best.X_WP, u_max).reward > rateView(pb, a.best.X_WP, u_max).reward;
+  NbvResult& winner = b_wins ? b : a;
+  winner.candidates_rated = a.candidates_rated + b.candidates_rated;
+  return std::move(winner);
 }
 
 NbvResult exhaustiveNbv(const NbvProblem& pb, double hex_radius) {
@@ -274,12 +354,15 @@ RatedView rateView(const NbvProblem& pb, const Pose3& X_WP, double u_max) {
   v.X_WP = X_WP;
   v.configuration = *config;
   v.costs = movementInverseCosts(pb.current, *config, p);
-  const double norm = u_max > 0 ? u_max : u_all;
+  // A view outside the step that set u_max (an aimed view) may hold more utility than any of
+  // its candidates; it joins the comparison, so U / U_max <= 1 and r <= 1 stay true.
+  const double norm = std::max(u_max, u_all);
   if (scores.empty()) return v;
   const ObjectSetChoice choice =
       chooseObjectSet(scores, v.costs.weighted_movement, total_runtime, norm, p);
   v.types = choice.types;
   v.utility = choice.utility;
+  v.utility_sum = choice.utility_sum;
   v.recognition = choice.recognition;
   v.reward = choice.reward;
   return v;

@@ -31,9 +31,10 @@ struct RatedView {
   Pose3 X_WP = Pose3::Identity();    // camera pivot pose (the view V)
   RobotConfiguration configuration;  // realises X_WP (core/robot/inverse_kinematics.h)
   std::vector<int> types;            // the object set {o} to search, ascending type indices
-  double utility = 0;                // WeightedSum: sum of U_t; Mean: the paper's mean
-  InverseCosts costs;                // movement terms, unweighted
-  double recognition = 0;            // io of the set, unweighted
+  double utility = 0;      // WeightedSum: sum of U_t; Mean: the paper's mean; Sum: sum U_t / U_max
+  double utility_sum = 0;  // sum of U_t over the set, unnormalised (any aggregation)
+  InverseCosts costs;      // movement terms, unweighted
+  double recognition = 0;  // io of the set, unweighted
   double reward = 0;
 };
 
@@ -42,16 +43,19 @@ struct IterationStep {
   double hex_radius = 0;                   // m, this step's hexagon radius (spacing_rule)
   std::vector<Eigen::Vector2d> positions;  // positions rated (after pruning)
   std::size_t candidates_rated = 0;        // positions x orientations
-  double u_max = 0;                        // the step's utility normaliser (WeightedSum)
+  double u_max = 0;  // the step's utility normaliser (WeightedSum, SumTimesInverseCost)
   bool found = false;
   RatedView best;
+  // The best view whose object set differs from best's (step 0 of refine_other_set).
+  bool other_found = false;
+  RatedView other;
 };
 
 struct NbvResult {
   bool found = false;  // false when no candidate has any utility
   RatedView best;
-  std::size_t candidates_rated = 0;
-  std::vector<IterationStep> steps;
+  std::size_t candidates_rated = 0;  // over both searches with refine_other_set
+  std::vector<IterationStep> steps;  // the returned search's steps
 };
 
 // Algorithm 1: hexagon grids of contractor c = 1, 1/2, 1/4, ... centred on the best view so
@@ -70,8 +74,9 @@ NbvResult exhaustiveNbv(const NbvProblem& problem, double hex_radius);
 // The same with a ViewIndex built beforehand (see estimateNbv).
 NbvResult exhaustiveNbv(const NbvProblem& problem, double hex_radius, const ViewIndex& index);
 
-// The rating of one view by the plain per-pose formulas (no prefilters), normalised by
-// `u_max` (WeightedSum; <= 0 means the view's own U(V, all types)). The view must be
+// The rating of one view by the plain per-pose formulas (no prefilters), normalised
+// (WeightedSum, SumTimesInverseCost) by the larger of `u_max` and the view's own U(V, all
+// types), so that the view counts among the candidates U_max is taken over. The view must be
 // realisable (reachablePivotPose); throws std::invalid_argument otherwise.
 RatedView rateView(const NbvProblem& problem, const Pose3& X_WP, double u_max);
 

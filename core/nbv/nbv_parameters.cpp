@@ -88,8 +88,9 @@ ParameterErrors NbvParameters::validate() const {
 void requireValid(const NbvParameters& p) { throwIfInvalid(p.validate(), "NBV"); }
 
 double inverseCostNormalization(const NbvParameters& p) {
-  return p.omega_base + std::max(p.omega_pan, p.omega_tilt) + p.omega_rotation +
-         p.omega_recognition;
+  const double w_ptu = p.cost_terms == CostTerms::Original ? std::max(p.omega_pan, p.omega_tilt)
+                                                           : p.omega_pan + p.omega_tilt;
+  return p.omega_base + w_ptu + p.omega_rotation + p.omega_recognition;
 }
 
 double ratingNormalization(const NbvParameters& p) {
@@ -97,8 +98,17 @@ double ratingNormalization(const NbvParameters& p) {
 }
 
 const char* toString(Aggregation a) {
-  return a == Aggregation::WeightedSum ? "weighted_sum" : "mean_times_inverse_cost";
+  switch (a) {
+    case Aggregation::WeightedSum:
+      return "weighted_sum";
+    case Aggregation::MeanTimesInverseCost:
+      return "mean_times_inverse_cost";
+    case Aggregation::SumTimesInverseCost:
+      break;
+  }
+  return "sum_times_inverse_cost";
 }
+const char* toString(CostTerms c) { return c == CostTerms::Original ? "original" : "paper"; }
 const char* toString(ObjectSetSearch s) {
   return s == ObjectSetSearch::PerType ? "per_type" : "power_set";
 }
@@ -110,7 +120,13 @@ const char* toString(StopRule r) {
 const char* toString(SpacingRule r) { return r == SpacingRule::Doubling ? "doubling" : "original"; }
 
 Aggregation parseAggregation(const std::string& s) {
-  return parseEnum(s, {Aggregation::WeightedSum, Aggregation::MeanTimesInverseCost}, "aggregation");
+  return parseEnum(s,
+                   {Aggregation::WeightedSum, Aggregation::MeanTimesInverseCost,
+                    Aggregation::SumTimesInverseCost},
+                   "aggregation");
+}
+CostTerms parseCostTerms(const std::string& s) {
+  return parseEnum(s, {CostTerms::Original, CostTerms::Paper}, "cost terms");
 }
 ObjectSetSearch parseObjectSetSearch(const std::string& s) {
   return parseEnum(s, {ObjectSetSearch::PerType, ObjectSetSearch::PowerSet}, "object set search");

@@ -20,7 +20,22 @@ enum class Aggregation {
   // U(V, all types) of the iteration step.
   WeightedSum,
   // Paper, Algo. 2 line 9: r = mean utility over the culled poses x normalised inverse cost.
+  // The mean of a union never exceeds its best type's mean, so one type always wins.
   MeanTimesInverseCost,
+  // Paper, Algo. 2 line 9, with the original's utility normalisation: r = (U(V,T) / U_max) x
+  // normalised inverse cost, U_max as for WeightedSum. Searching two types in one view adds
+  // their utilities, so it can win (Sec. VII-B; docs/nbv.md, "Choosing the aggregation").
+  SumTimesInverseCost,
+};
+
+// The movement terms of the inverse cost (Algo. 3 lines 2-3).
+enum class CostTerms {
+  // Original system (docs/original-system.md, NBV inverse costs): the PTU term is the slower
+  // axis's; the rotation term adds the turn to the driving direction and the turn to the goal.
+  Original,
+  // Paper, Algo. 3: i_p = w_pan (1 - |dpan|/span) + w_tilt (1 - |dtilt|/span);
+  // i_n = w_R (1 - |dheading| / 2pi), the heading change alone.
+  Paper,
 };
 
 // How the best object set of one view is found (Algo. 2 line 7).
@@ -70,6 +85,10 @@ struct NbvSettings {
   // step whose centre stays best, however coarse (docs/nbv.md).
   double position_threshold = 0;
   int max_iterations = 20;
+  // Also refine, from step 1 on, step 0's best view of another object set than its best's, and
+  // return the better of the two searches (a departure from Algo. 1, docs/nbv.md): step 0's
+  // coarse grid can rate a basin low whose refined view is the better one (C1's pair).
+  bool refine_other_set = true;
 
   // ---- utility (Sec. VI-C) ----
   double normal_angle_threshold = kPi / 4;  // rad, un's max angle to a line of sight
@@ -84,9 +103,13 @@ struct NbvSettings {
   double omega_utility = 60, omega_pan = 1, omega_tilt = 1, omega_rotation = 10, omega_base = 135,
          omega_recognition = 10;
   double sigma_base = 2.0;  // m, Gaussian of the base distance term
-  // The paper's form: with the ASR loop on C1 1-2 and C2 3-5, seeds 1-10, it completed 40 scenes
-  // in 385 views against the weighted sum's 38 in 396 (docs/nbv.md, "Choosing the aggregation").
-  Aggregation aggregation = Aggregation::MeanTimesInverseCost;
+  // The paper's product with the original's normalised sum: the only form under which one view
+  // can search several objects and the reward stays the paper's (docs/nbv.md, "Choosing the
+  // aggregation").
+  Aggregation aggregation = Aggregation::SumTimesInverseCost;
+  // The original's terms: they price the turn to the driving direction, which the simulated
+  // (and the real) robot makes (docs/nbv.md, "Cost terms").
+  CostTerms cost_terms = CostTerms::Original;
   ObjectSetSearch object_set_search = ObjectSetSearch::PerType;
 
   // ---- where the robot may stand ----
@@ -126,21 +149,24 @@ struct NbvParameters : NbvSettings {
 void requireValid(const NbvParameters& p);
 
 // The normalisation N of the weighted-sum reward: the largest value its numerator can take,
-// w_U + w_B + max(w_pan, w_tilt) + w_R + w_Rec (216 with the defaults; the original's
-// uninitialised w_PTU made it 214).
+// w_U + inverseCostNormalization (216 with the defaults; the original's uninitialised w_PTU
+// made it 214).
 double ratingNormalization(const NbvParameters& p);
 
-// Sum of the inverse-cost weights, w_B + max(w_pan, w_tilt) + w_R + w_Rec: divides Algo. 3's
-// inverse cost into [0, 1] for the paper's reward.
+// The largest inverse cost, w_B + w_PTU + w_R + w_Rec with w_PTU = max(w_pan, w_tilt) for the
+// original's terms and w_pan + w_tilt for the paper's: divides Algo. 3's inverse cost into
+// [0, 1] for the product rewards.
 double inverseCostNormalization(const NbvParameters& p);
 
 const char* toString(Aggregation a);
+const char* toString(CostTerms c);
 const char* toString(ObjectSetSearch s);
 const char* toString(LineReference r);
 const char* toString(StopRule r);
 const char* toString(SpacingRule r);
 // Inverses of toString; throw std::invalid_argument listing the accepted names.
 Aggregation parseAggregation(const std::string& s);
+CostTerms parseCostTerms(const std::string& s);
 ObjectSetSearch parseObjectSetSearch(const std::string& s);
 LineReference parseLineReference(const std::string& s);
 StopRule parseStopRule(const std::string& s);

@@ -10,6 +10,12 @@
 //   MeanTimesInverseCost: the mean over a union never exceeds the best of its types' means
 //   (mediant inequality) and the recognition term only falls with more types, so the best set
 //   is the single type maximising mean_t * i({t}).
+//   SumTimesInverseCost: r is proportional to (sum of U_t) (K - sum of c_t), a product of two
+//   sums over the set, which no ordering decides in general (with U_t = c_t it is a partition
+//   problem). A branch and bound over the types by falling U_t is exact: a branch is cut only
+//   when (U so far + every remaining U_t) (K - c so far) cannot beat the best, since adding a
+//   type never raises the second factor. Exponential in the worst case; BM_NbvObjects measures
+//   it up to 20 types (docs/nbv.md).
 
 #include <cstdint>
 #include <vector>
@@ -29,16 +35,19 @@ struct TypeScore {
 
 struct ObjectSetChoice {
   std::vector<int> types;  // ascending type indices; empty when no type takes part
-  double utility = 0;      // WeightedSum: sum of U_t; Mean: sum U_t / sum n_t
+  double utility = 0;      // WeightedSum: sum of U_t; Mean: sum U_t / sum n_t; Sum: sum U_t / U_max
+  double utility_sum = 0;  // sum of U_t, unnormalised
   double recognition = 0;  // io of the set, unweighted
   double reward = 0;
 };
 
 // The reward of one set given the view's weighted movement inverse cost, the runtime sum of all
-// target types and (WeightedSum only) the normaliser U_max > 0. `set` indexes into `scores`.
+// target types and (WeightedSum, SumTimesInverseCost) the normaliser U_max > 0. `set` indexes
+// into `scores`.
 double rewardOf(const std::vector<TypeScore>& scores, std::uint64_t set_mask,
                 double weighted_movement, double total_runtime_s, double u_max,
-                const NbvParameters& params, double* utility_out, double* recognition_out);
+                const NbvParameters& params, double* utility_out, double* recognition_out,
+                double* utility_sum_out = nullptr);
 
 // The best set as a bit mask over `scores` (bit i = scores[i]) with its reward, allocating
 // nothing: the inner loop of the search. Empty `scores` gives mask 0 and reward 0.

@@ -34,7 +34,7 @@ std::string nbvResultJson(const nbv::NbvProblem& pb, const nbv::NbvResult& r,
                 {"pan", v.costs.pan},
                 {"tilt", v.costs.tilt},
                 {"ptu", v.costs.ptu},
-                {"ptu_axis", v.costs.ptu_uses_pan ? "pan" : "tilt"},
+                {"ptu_axis", nbv::toString(v.costs.ptu_axis)},
                 {"recognition", v.recognition}};
   j["reward"] = v.reward;
   j["candidates_rated"] = r.candidates_rated;

@@ -21,6 +21,7 @@ const std::vector<std::string> kNbvKeys = {"sphere_samples",
                                            "epsilon",
                                            "position_threshold",
                                            "max_iterations",
+                                           "refine_other_set",
                                            "normal_angle_threshold",
                                            "update_angle_threshold",
                                            "line_reference",
@@ -35,6 +36,7 @@ const std::vector<std::string> kNbvKeys = {"sphere_samples",
                                            "omega_recognition",
                                            "sigma_base",
                                            "aggregation",
+                                           "cost_terms",
                                            "object_set_search",
                                            "stereo_mode"};
 
@@ -106,6 +108,7 @@ void readNbvSettings(YamlReader& r, const YamlField& field, NbvKeys keys, nbv::N
   p.epsilon = m.number("epsilon", p.epsilon);
   p.position_threshold = m.number("position_threshold", p.position_threshold);
   p.max_iterations = m.integer("max_iterations", p.max_iterations, kAnyInt, "an integer");
+  p.refine_other_set = m.boolean("refine_other_set", p.refine_other_set);
   p.normal_angle_threshold = m.degrees("normal_angle_threshold", p.normal_angle_threshold);
   p.update_angle_threshold = m.degrees("update_angle_threshold", p.update_angle_threshold);
   enumKey(m, "line_reference", &nbv::parseLineReference, p.line_reference);
@@ -120,6 +123,7 @@ void readNbvSettings(YamlReader& r, const YamlField& field, NbvKeys keys, nbv::N
   p.omega_recognition = m.number("omega_recognition", p.omega_recognition);
   p.sigma_base = m.number("sigma_base", p.sigma_base);
   enumKey(m, "aggregation", &nbv::parseAggregation, p.aggregation);
+  enumKey(m, "cost_terms", &nbv::parseCostTerms, p.cost_terms);
   enumKey(m, "object_set_search", &nbv::parseObjectSetSearch, p.object_set_search);
   enumKey(m, "stereo_mode", &parseStereoMode, p.stereo_mode);
   if (keys == NbvKeys::Scenario) p.clearance = m.number("clearance", p.clearance);
@@ -141,6 +145,7 @@ void writeNbvSettings(YAML::Emitter& out, const nbv::NbvSettings& p) {
   key("epsilon") << p.epsilon;
   key("position_threshold") << p.position_threshold;
   key("max_iterations") << p.max_iterations;
+  key("refine_other_set") << p.refine_other_set;
   key("normal_angle_threshold") << radToDeg(p.normal_angle_threshold);
   key("update_angle_threshold") << radToDeg(p.update_angle_threshold);
   key("line_reference") << nbv::toString(p.line_reference);
@@ -155,6 +160,7 @@ void writeNbvSettings(YAML::Emitter& out, const nbv::NbvSettings& p) {
   key("omega_recognition") << p.omega_recognition;
   key("sigma_base") << p.sigma_base;
   key("aggregation") << nbv::toString(p.aggregation);
+  key("cost_terms") << nbv::toString(p.cost_terms);
   key("object_set_search") << nbv::toString(p.object_set_search);
   key("stereo_mode") << toString(p.stereo_mode);
   out << YAML::EndMap;

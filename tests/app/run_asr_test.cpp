@@ -146,8 +146,11 @@ TEST(RunAsr, AggregationOptionReachesTheNbvEstimation) {
   ASSERT_FALSE(sum.empty());
   ASSERT_FALSE(mean.empty());
   EXPECT_NE(sum, mean);
-  const bool sum_is_default = nbv::NbvParameters{}.aggregation == nbv::Aggregation::WeightedSum;
-  EXPECT_EQ(viewLog(""), sum_is_default ? sum : mean);
+  const auto product = viewLog("--aggregation sum_times_inverse_cost");
+  ASSERT_FALSE(product.empty());
+  EXPECT_NE(product, mean);
+  EXPECT_EQ(viewLog(""), viewLog(std::string("--aggregation ") +
+                                 nbv::toString(nbv::NbvParameters{}.aggregation)));
 }
 
 TEST(RunAsr, BadOptionValuesAreInvalidInput) {

@@ -28,7 +28,8 @@ NbvProblem smallProblem(std::uint64_t seed) {
 }
 
 TEST(PositionRater, AgreesWithThePlainFormulas) {
-  for (Aggregation a : {Aggregation::WeightedSum, Aggregation::MeanTimesInverseCost}) {
+  for (Aggregation a : {Aggregation::WeightedSum, Aggregation::MeanTimesInverseCost,
+                        Aggregation::SumTimesInverseCost}) {
     NbvProblem pb = smallProblem(3);
     pb.params.aggregation = a;
     const ViewIndex index(pb.params);
@@ -117,15 +118,16 @@ TEST(Estimator, BitForBitDeterministic) {
 // The quality target is a median over problems: the coarse 0.5 m start can settle in a
 // lesser basin on single problems (74% on seed 4), so the median and a floor are checked. The
 // target of 95% is checked on 50 C2-like problems by BM_NbvQuality (docs/benchmarks.md); on
-// these 7 small ones the default mean reaches 0.94 in the median (min 0.53), the weighted sum
-// 0.99 (min 0.74).
+// these 7 small ones (with refine_other_set) the default sum form reaches 1.00 in the median
+// (min 0.89), the mean 1.00 (min 0.94), the weighted sum 0.99 (min 0.77).
 TEST(Estimator, CloseToTheExhaustiveOptimum) {
   struct Floor {
     Aggregation aggregation;
     double median, min;
   };
   for (const Floor& floor : {Floor{Aggregation::WeightedSum, 0.95, 0.7},
-                             Floor{Aggregation::MeanTimesInverseCost, 0.9, 0.5}}) {
+                             Floor{Aggregation::MeanTimesInverseCost, 0.9, 0.5},
+                             Floor{Aggregation::SumTimesInverseCost, 0.95, 0.7}}) {
     std::vector<double> ratios;
     for (std::uint64_t seed = 1; seed <= 7; ++seed) {
       NbvProblem pb = smallProblem(seed);
@@ -141,9 +143,30 @@ TEST(Estimator, CloseToTheExhaustiveOptimum) {
       EXPECT_NEAR(optimum, e.best.reward, 1e-9);
       ratios.push_back(hierarchical / optimum);
     }
+
     std::sort(ratios.begin(), ratios.end());
     EXPECT_GE(ratios[ratios.size() / 2], floor.median) << toString(floor.aggregation);
     EXPECT_GT(ratios.front(), floor.min) << toString(floor.aggregation);
+  }
+}
+
+// A view rated against a smaller U_max than its own utility (an aimed view against the last
+// step's U_max, core/asr/view_aiming.h) is normalised by its own U(V, all types), so the sum
+// forms keep U / U_max <= 1 and r <= 1 (docs/nbv.md). Before, such views reached r = 1.012.
+TEST(Estimator, RateViewKeepsUtilityAndRewardAtMostOne) {
+  for (Aggregation a : {Aggregation::WeightedSum, Aggregation::SumTimesInverseCost}) {
+    NbvProblem pb = smallProblem(3);
+    pb.params.aggregation = a;
+    pb.params.omega_recognition = 0;  // every type with utility is taken
+    const NbvResult h = estimateNbv(pb);
+    ASSERT_TRUE(h.found);
+    const RatedView own = rateView(pb, h.best.X_WP, 0);
+    const RatedView tiny = rateView(pb, h.best.X_WP, 1e-3 * own.utility_sum);
+    EXPECT_EQ(tiny.reward, own.reward) << toString(a);
+    if (a == Aggregation::SumTimesInverseCost) {
+      EXPECT_NEAR(tiny.utility, 1.0, 1e-15);
+    }
+    EXPECT_LE(tiny.reward, 1.0) << toString(a);
   }
 }
 
@@ -255,9 +278,11 @@ TEST(Estimator, PrunesOccupiedAndIsolatedPositions) {
 // The position_change rule (Algo. 1 lines 5-6): from step 1 on, the search stops after the
 // first step whose best lies less than position_threshold from the previous step's best.
 // min_spacing is set so fine that it never ends the search here. On seed 6 the bests of steps
-// 1-4 move 0.25, 0.33, 0.17 and 0 m: 0.2 m stops after step 3, 1e-6 m after step 4.
+// 1-4 move 0.25, 0.33, 0.17 and 0 m under the mean aggregation: 0.2 m stops after step 3, 1e-6 m
+// after step 4.
 TEST(Estimator, PositionThresholdStopsWhenTheBestMovesLittle) {
   NbvProblem pb = smallProblem(6);
+  pb.params.aggregation = Aggregation::MeanTimesInverseCost;
   pb.params.min_spacing = pb.params.start_spacing / 1024;
   const auto run = [&](double threshold) {
     pb.params.position_threshold = threshold;
@@ -287,9 +312,10 @@ TEST(Estimator, PositionThresholdStopsWhenTheBestMovesLittle) {
 }
 
 // Rating positions on several threads joins their results in position order: the same result
-// bit for bit as one thread, for both aggregations.
+// bit for bit as one thread, for every aggregation.
 TEST(Estimator, SameResultBitForBitOnAnyThreadCount) {
-  for (Aggregation a : {Aggregation::WeightedSum, Aggregation::MeanTimesInverseCost}) {
+  for (Aggregation a : {Aggregation::WeightedSum, Aggregation::MeanTimesInverseCost,
+                        Aggregation::SumTimesInverseCost}) {
     NbvProblem pb = smallProblem(6);
     pb.params.aggregation = a;
     const NbvResult one = estimateNbv(pb);

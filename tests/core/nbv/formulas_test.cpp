@@ -86,7 +86,7 @@ TEST(InverseCost, HandComputedTerms) {
   EXPECT_NEAR(c.base_rotation, 0.75, 1e-15);
   EXPECT_NEAR(c.pan, 0.75, 1e-12);
   EXPECT_NEAR(c.tilt, 0.5, 1e-12);
-  EXPECT_FALSE(c.ptu_uses_pan);  // tilt moves relatively more: it is the slower axis
+  EXPECT_EQ(c.ptu_axis, PtuAxis::Tilt);  // tilt moves relatively more: it is the slower axis
   EXPECT_NEAR(c.ptu, 0.5, 1e-12);
   EXPECT_NEAR(c.weighted_movement, 135 * c.base_distance + 1 * 0.5 + 10 * 0.75, 1e-12);
   // Pure rotation.

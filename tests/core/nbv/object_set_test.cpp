@@ -1,6 +1,6 @@
-// The power-set search and the exact per-type shortcut choose the same object set with the same
+// The power-set search and the exact per-type search choose the same object set with the same
 // reward (docs/original-system.md, NBV object-type subsets), on random scores and on whole random
-// problems.
+// problems; hand values of the three reward forms.
 #include <random>
 
 #include <gtest/gtest.h>
@@ -12,16 +12,23 @@
 namespace asr::nbv {
 namespace {
 
+// Every third trial draws utilities and runtimes from two values each, so that sets tie and
+// the sum form's branch and bound must still return the power set's choice.
 TEST(ObjectSet, PerTypeEqualsPowerSetOnRandomScores) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0.0, 5.0), run(1.0, 6.0), move(0.0, 156.0);
-  for (Aggregation a : {Aggregation::WeightedSum, Aggregation::MeanTimesInverseCost}) {
+  for (Aggregation a : {Aggregation::WeightedSum, Aggregation::MeanTimesInverseCost,
+                        Aggregation::SumTimesInverseCost}) {
+    int multi = 0;
     for (int trial = 0; trial < 2000; ++trial) {
       std::vector<TypeScore> scores;
       const int n = 1 + static_cast<int>(rng() % 8);
+      const bool discrete = trial % 3 == 0;
       double total = 0, u_all = 0;
       for (int t = 0; t < n; ++t) {
-        scores.push_back(TypeScore{t, u(rng), 1 + static_cast<int>(rng() % 20), run(rng)});
+        const double ut = discrete ? 1.0 + static_cast<double>(rng() % 2) : u(rng);
+        const double rt = discrete ? 3.0 * (1.0 + static_cast<double>(rng() % 2)) : run(rng);
+        scores.push_back(TypeScore{t, ut, 1 + static_cast<int>(rng() % 20), rt});
         total += scores.back().runtime_s;
         u_all += scores.back().utility_sum;
       }
@@ -33,11 +40,17 @@ TEST(ObjectSet, PerTypeEqualsPowerSetOnRandomScores) {
       const ObjectSetChoice full = chooseObjectSet(scores, wm, total, u_max, p);
       p.object_set_search = ObjectSetSearch::PerType;
       const ObjectSetChoice fast = chooseObjectSet(scores, wm, total, u_max, p);
-      ASSERT_EQ(full.types, fast.types) << "trial " << trial;
+      ASSERT_EQ(full.types, fast.types) << toString(a) << " trial " << trial;
       ASSERT_EQ(full.reward, fast.reward);
+      // The mean of a union never exceeds its best member's mean: one type always wins.
       if (a == Aggregation::MeanTimesInverseCost) {
         ASSERT_EQ(fast.types.size(), 1u);
       }
+      multi += fast.types.size() > 1;
+    }
+    // Under the two sum forms several types win in many views.
+    if (a != Aggregation::MeanTimesInverseCost) {
+      EXPECT_GT(multi, 200) << toString(a);
     }
   }
 }
@@ -63,7 +76,7 @@ TEST(ObjectSet, WeightedSumTakesEveryTypeWithPositiveGain) {
 // so the lower mean of type 0 wins through its cheaper recognition.
 TEST(ObjectSet, MeanTimesInverseCostMatchesHandValues) {
   NbvParameters p;
-  ASSERT_EQ(p.aggregation, Aggregation::MeanTimesInverseCost);
+  p.aggregation = Aggregation::MeanTimesInverseCost;
   const std::vector<TypeScore> s{{0, 1.5, 3, 1.0}, {1, 0.8, 1, 7.0}};
   const double wm = 6, total = 10, u_max = 123;  // u_max is ignored by the mean form
   struct Expected {
@@ -86,6 +99,56 @@ TEST(ObjectSet, MeanTimesInverseCostMatchesHandValues) {
     EXPECT_NEAR(c.recognition, 0.9, 1e-15);
     EXPECT_NEAR(c.reward, 7.5 / 156, 1e-15);
   }
+}
+
+// The default SumTimesInverseCost, r = (sum U_t / U_max) (wm + w_Rec io) / 156 (135 + max(1, 1)
+// + 10 + 10). Two target types in the view with 3 s runtimes and a third not in it, so the total
+// runtime is 9 s and io = 1 - 3/9 = 2/3 for one type, 1 - 6/9 = 1/3 for both; U_max = 10.
+// Near view (wm = 100), type 0 with U = 3 over 4 poses, type 1 with U = 2 over 2 poses:
+//   {0}:    0.3 * (100 + 20/3) / 156 = 32 / 156
+//   {1}:    0.2 * (100 + 20/3) / 156 = 21.33 / 156
+//   {0, 1}: 0.5 * (100 + 10/3) / 156 = 51.67 / 156  <- the pair wins
+// while the mean picks type 1 alone: means 0.75, 1.0 and 5/6, rewards 80, 106.67 and 86.11 / 156.
+TEST(ObjectSet, SumTimesInverseCostSearchesTwoTypesWhenBothAddUtility) {
+  NbvParameters p;
+  ASSERT_EQ(p.aggregation, Aggregation::SumTimesInverseCost);
+  const std::vector<TypeScore> s{{0, 3.0, 4, 3.0}, {1, 2.0, 2, 3.0}};
+  const double wm = 100, total = 9, u_max = 10;
+  EXPECT_NEAR(rewardOf(s, 1, wm, total, u_max, p, nullptr, nullptr), 32.0 / 156, 1e-15);
+  EXPECT_NEAR(rewardOf(s, 2, wm, total, u_max, p, nullptr, nullptr), (0.2 * 320 / 3) / 156, 1e-15);
+  double utility = -1, recognition = -1, sum = -1;
+  EXPECT_NEAR(rewardOf(s, 3, wm, total, u_max, p, &utility, &recognition, &sum),
+              (0.5 * 310 / 3) / 156, 1e-15);
+  EXPECT_NEAR(utility, 0.5, 1e-15);
+  EXPECT_NEAR(recognition, 1.0 / 3, 1e-15);
+  EXPECT_NEAR(sum, 5.0, 1e-15);
+  for (ObjectSetSearch search : {ObjectSetSearch::PerType, ObjectSetSearch::PowerSet}) {
+    p.object_set_search = search;
+    const ObjectSetChoice c = chooseObjectSet(s, wm, total, u_max, p);
+    EXPECT_EQ(c.types, (std::vector<int>{0, 1})) << toString(search);
+    EXPECT_NEAR(c.reward, (0.5 * 310 / 3) / 156, 1e-15);
+    EXPECT_NEAR(c.utility_sum, 5.0, 1e-15);
+  }
+  p.aggregation = Aggregation::MeanTimesInverseCost;
+  const ObjectSetChoice mean = chooseObjectSet(s, wm, total, u_max, p);
+  EXPECT_EQ(mean.types, std::vector<int>{1});
+  EXPECT_NEAR(mean.reward, (1.0 * 320 / 3) / 156, 1e-14);
+}
+
+// The same types but the second adds little (U = 0.1) and the view is far (wm = 6): its
+// recognition costs more than its utility brings, so the single type wins.
+//   {0}:    0.3 * (6 + 20/3) / 156 = 3.8 / 156
+//   {0, 1}: 0.31 * (6 + 10/3) / 156 = 2.893 / 156
+TEST(ObjectSet, SumTimesInverseCostLeavesOutATypeThatAddsTooLittle) {
+  NbvParameters p;
+  const std::vector<TypeScore> s{{0, 3.0, 4, 3.0}, {1, 0.1, 1, 3.0}};
+  for (ObjectSetSearch search : {ObjectSetSearch::PerType, ObjectSetSearch::PowerSet}) {
+    p.object_set_search = search;
+    const ObjectSetChoice c = chooseObjectSet(s, 6, 9, 10, p);
+    EXPECT_EQ(c.types, std::vector<int>{0}) << toString(search);
+    EXPECT_NEAR(c.reward, 3.8 / 156, 1e-15);
+  }
+  EXPECT_NEAR(rewardOf(s, 3, 6, 9, 10, p, nullptr, nullptr), 0.31 * (28.0 / 3) / 156, 1e-15);
 }
 
 TEST(ObjectSet, BothSearchesAgreeOnWholeProblems) {

@@ -20,7 +20,8 @@ namespace {
 
 // Random points around a position, denser near the robot where the stereo overlap is narrow.
 TEST(ViewIndex, ListsHoldEveryOrientationWhoseFrustumHoldsThePose) {
-  for (Aggregation aggregation : {Aggregation::MeanTimesInverseCost, Aggregation::WeightedSum})
+  for (Aggregation aggregation : {Aggregation::MeanTimesInverseCost, Aggregation::WeightedSum,
+                                  Aggregation::SumTimesInverseCost})
     for (StereoMode mode :
          {StereoMode::Both, StereoMode::Either, StereoMode::Left, StereoMode::Right}) {
       NbvParameters params;
@@ -45,7 +46,7 @@ TEST(ViewIndex, ListsHoldEveryOrientationWhoseFrustumHoldsThePose) {
           if (!frustum.contains(p_W, mode)) continue;
           // Without the mean's counts only the ua cone matters: poses outside it may be left out.
           const Eigen::Vector3d e = p_W - X_WP.translation();
-          if (aggregation == Aggregation::WeightedSum &&
+          if (aggregation != Aggregation::MeanTimesInverseCost &&
               e.normalized().dot(o.axis) <= std::cos(0.5 * params.frustum.fovy))
             continue;
           ++inside;
