@@ -89,6 +89,9 @@ robot:
     fcp: 1.5
 
 # S1: every box slid by hand in a 10 cm square around its pose on table_1 (paper Sec. VII-A).
+# Small red stands 16 cm from yellow (0.29 m before): the paper's first NBV holds this pair at
+# once (Sec. VII-B), which its utility's 10 deg cone allows only below about 17 cm at 0.95 m
+# depth (docs/asr-loop.md, "The scenarios").
 # The phases (serpentine start steps) let the boxes move slightly out of step, so relative poses
 # vary by up to about 5 cm over the demonstration (docs/asr-loop.md, "The scenarios").
 scenes:

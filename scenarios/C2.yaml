@@ -136,7 +136,9 @@ robot:
 
 # Objects slid by hand in 10 cm squares around their poses; the tea box on two shelf levels
 # (paper Sec. VII-A, footnote 8). The phases (serpentine start steps) let paired objects move
-# slightly out of step, so relative poses vary (docs/asr-loop.md, "The scenarios").
+# slightly out of step, so relative poses vary (docs/asr-loop.md, "The scenarios"). The pairs
+# salt + pepper and cereal + milk stand about 16 cm apart (0.30 and 0.41 m before), so that one
+# view can hold both, as the paper's Table III implies (docs/asr-loop.md, "The scenarios").
 scenes:
   - name: S2
     objects:
