@@ -91,9 +91,8 @@ TEST(Estimator, RingAroundAPillar) {
   const double depth = (Eigen::Vector2d(5, 5) - p.head<2>()).norm() - 0.25;
   EXPECT_NEAR(depth, 0.95, 0.15);
   EXPECT_EQ(r.best.types, std::vector<int>{ring});
-  // ... well: the view's utility sum (the weighted sum's U) is above 0.7. The default mean also
-  // divides by the other culled ring poses, which pulls its view a little off the ideal (0.74
-  // here, against more than 0.8 for the weighted sum's view).
+  // ... well: the view's utility sum (the weighted sum's U) is above 0.7 (the mean, which also
+  // divides by the other culled ring poses, pulled its view a little off the ideal: 0.74).
   NbvProblem sum = pb;
   sum.params.aggregation = Aggregation::WeightedSum;
   EXPECT_GT(rateView(sum, r.best.X_WP, 0).utility, 0.7);
