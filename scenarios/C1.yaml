@@ -91,7 +91,9 @@ robot:
 # S1: every box slid by hand in a 10 cm square around its pose on table_1 (paper Sec. VII-A).
 # Small red stands 16 cm from yellow (0.29 m before): the paper's first NBV holds this pair at
 # once (Sec. VII-B), which its utility's 10 deg cone allows only below about 17 cm at 0.95 m
-# depth (docs/asr-loop.md, "The scenarios").
+# depth. The two slide in step (same phase): at 16 cm an offset phase turns their relative
+# direction enough for the tree builder to pair small red with purple instead (docs/asr-loop.md,
+# "The scenarios").
 # The phases (serpentine start steps) let the boxes move slightly out of step, so relative poses
 # vary by up to about 5 cm over the demonstration (docs/asr-loop.md, "The scenarios").
 scenes:
@@ -102,7 +104,7 @@ scenes:
         slide_square: {position: [2.25, 3.05, 0.75], yaw: -70, side: 0.10, samples: 25}
       - type: box_small_red
         id: "1"
-        slide_square: {position: [2.40, 3.00, 0.75], yaw: -105, side: 0.10, samples: 25, phase: 1}
+        slide_square: {position: [2.40, 3.00, 0.75], yaw: -105, side: 0.10, samples: 25}
       - type: box_purple
         id: "1"
         slide_square: {position: [3.00, 3.00, 0.75], yaw: -90, side: 0.10, samples: 25}

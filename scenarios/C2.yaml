@@ -138,7 +138,8 @@ robot:
 # (paper Sec. VII-A, footnote 8). The phases (serpentine start steps) let paired objects move
 # slightly out of step, so relative poses vary (docs/asr-loop.md, "The scenarios"). The pairs
 # salt + pepper and cereal + milk stand about 16 cm apart (0.30 and 0.41 m before), so that one
-# view can hold both, as the paper's Table III implies (docs/asr-loop.md, "The scenarios").
+# view can hold both, as the paper's Table III implies, and slide in step (same phase), so that
+# the learnt trees stay the paper's (docs/asr-loop.md, "The scenarios").
 scenes:
   - name: S2
     objects:
@@ -147,7 +148,7 @@ scenes:
         slide_square: {position: [7.30, 1.90, 0.75], yaw: -90, side: 0.10, samples: 32}
       - type: milk_carton
         id: "1"
-        slide_square: {position: [7.45, 1.85, 0.75], yaw: -80, side: 0.10, samples: 32, phase: 1}
+        slide_square: {position: [7.45, 1.85, 0.75], yaw: -80, side: 0.10, samples: 32}
       - type: tea_box
         id: "1"
         slide_square: {position: [9.70, 4.50, 1.25], yaw: 180, side: 0.10, samples: 32,
@@ -165,13 +166,13 @@ scenes:
         slide_square: {position: [7.30, 1.90, 0.75], yaw: -90, side: 0.10, samples: 25}
       - type: milk_carton
         id: "1"
-        slide_square: {position: [7.45, 1.85, 0.75], yaw: -80, side: 0.10, samples: 25, phase: 1}
+        slide_square: {position: [7.45, 1.85, 0.75], yaw: -80, side: 0.10, samples: 25}
       - type: salt_shaker
         id: "1"
         slide_square: {position: [2.85, 6.35, 0.75], yaw: 0, side: 0.10, samples: 25}
       - type: pepper_mill
         id: "1"
-        slide_square: {position: [3.00, 6.40, 0.75], yaw: 0, side: 0.10, samples: 25, phase: 1}
+        slide_square: {position: [3.00, 6.40, 0.75], yaw: 0, side: 0.10, samples: 25}
 
 constellations:
   - number: 3
