@@ -136,7 +136,10 @@ robot:
 
 # Objects slid by hand in 10 cm squares around their poses; the tea box on two shelf levels
 # (paper Sec. VII-A, footnote 8). The phases (serpentine start steps) let paired objects move
-# slightly out of step, so relative poses vary (docs/asr-loop.md, "The scenarios").
+# slightly out of step, so relative poses vary (docs/asr-loop.md, "The scenarios"). The pairs
+# salt + pepper and cereal + milk stand about 16 cm apart (0.30 and 0.41 m before), so that one
+# view can hold both, as the paper's Table III implies, and slide in step (same phase), so that
+# the learnt trees stay the paper's (docs/asr-loop.md, "The scenarios").
 scenes:
   - name: S2
     objects:
@@ -145,7 +148,7 @@ scenes:
         slide_square: {position: [7.30, 1.90, 0.75], yaw: -90, side: 0.10, samples: 32}
       - type: milk_carton
         id: "1"
-        slide_square: {position: [7.70, 1.80, 0.75], yaw: -80, side: 0.10, samples: 32, phase: 1}
+        slide_square: {position: [7.45, 1.85, 0.75], yaw: -80, side: 0.10, samples: 32}
       - type: tea_box
         id: "1"
         slide_square: {position: [9.70, 4.50, 1.25], yaw: 180, side: 0.10, samples: 32,
@@ -163,13 +166,13 @@ scenes:
         slide_square: {position: [7.30, 1.90, 0.75], yaw: -90, side: 0.10, samples: 25}
       - type: milk_carton
         id: "1"
-        slide_square: {position: [7.70, 1.80, 0.75], yaw: -80, side: 0.10, samples: 25, phase: 1}
+        slide_square: {position: [7.45, 1.85, 0.75], yaw: -80, side: 0.10, samples: 25}
       - type: salt_shaker
         id: "1"
         slide_square: {position: [2.85, 6.35, 0.75], yaw: 0, side: 0.10, samples: 25}
       - type: pepper_mill
         id: "1"
-        slide_square: {position: [3.15, 6.40, 0.75], yaw: 0, side: 0.10, samples: 25, phase: 1}
+        slide_square: {position: [3.00, 6.40, 0.75], yaw: 0, side: 0.10, samples: 25}
 
 constellations:
   - number: 3
@@ -179,10 +182,10 @@ constellations:
       - {type: cup, id: "1", position: [2.35, 1.80, 0.75], yaw: -90}
       - {type: plate, id: "1", position: [2.65, 1.85, 0.75], yaw: 0}
       - {type: cereal_box, id: "1", position: [7.30, 1.90, 0.75], yaw: -90}
-      - {type: milk_carton, id: "1", position: [7.70, 1.80, 0.75], yaw: -80}
+      - {type: milk_carton, id: "1", position: [7.45, 1.85, 0.75], yaw: -80}
       - {type: tea_box, id: "1", position: [9.70, 4.50, 1.25], yaw: 180}
       - {type: salt_shaker, id: "1", position: [2.85, 6.35, 0.75], yaw: 0}
-      - {type: pepper_mill, id: "1", position: [3.15, 6.40, 0.75], yaw: 0}
+      - {type: pepper_mill, id: "1", position: [3.00, 6.40, 0.75], yaw: 0}
   - number: 4
     description: >-
       constellation 3 with shifted objects (paper footnote 11): cup, plate, salt and pepper 30 cm
@@ -193,10 +196,10 @@ constellations:
       - {type: cup, id: "1", position: [2.05, 1.80, 0.75], yaw: -90}
       - {type: plate, id: "1", position: [2.35, 1.85, 0.75], yaw: 0}
       - {type: cereal_box, id: "1", position: [7.30, 1.90, 0.75], yaw: -90}
-      - {type: milk_carton, id: "1", position: [7.70, 1.80, 0.75], yaw: -80}
+      - {type: milk_carton, id: "1", position: [7.45, 1.85, 0.75], yaw: -80}
       - {type: tea_box, id: "1", position: [9.70, 4.80, 1.25], yaw: 180}
       - {type: salt_shaker, id: "1", position: [2.55, 6.35, 0.75], yaw: 0}
-      - {type: pepper_mill, id: "1", position: [2.85, 6.40, 0.75], yaw: 0}
+      - {type: pepper_mill, id: "1", position: [2.70, 6.40, 0.75], yaw: 0}
   - number: 5
     description: >-
       constellation 3 with the two boxes turned clockwise by 10 deg (paper footnote 12); the
@@ -206,10 +209,10 @@ constellations:
       - {type: cup, id: "1", position: [2.35, 1.80, 0.75], yaw: -90}
       - {type: plate, id: "1", position: [2.65, 1.85, 0.75], yaw: 0}
       - {type: cereal_box, id: "1", position: [7.30, 1.90, 0.75], yaw: -100}
-      - {type: milk_carton, id: "1", position: [7.70, 1.80, 0.75], yaw: -90}
+      - {type: milk_carton, id: "1", position: [7.45, 1.85, 0.75], yaw: -90}
       - {type: tea_box, id: "1", position: [9.70, 4.50, 1.25], yaw: 180}
       - {type: salt_shaker, id: "1", position: [2.85, 6.35, 0.75], yaw: 0}
-      - {type: pepper_mill, id: "1", position: [3.15, 6.40, 0.75], yaw: 0}
+      - {type: pepper_mill, id: "1", position: [3.00, 6.40, 0.75], yaw: 0}
 
 # Sensitivity 1 m and 60 deg orientation deviation (paper footnote 7).
 parameters:
