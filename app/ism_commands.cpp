@@ -302,8 +302,11 @@ void addIsmCommands(CLI::App& cli, int& exit_code) {
   auto r = std::make_shared<RecognitionOptions>();
   auto repeat = std::make_shared<int>(0);
   addRecognitionOptions(rec_cmd, *r);
-  rec_cmd->add_option("--repeat", *repeat, "Recognise N times and report the median time")
-      ->check(CLI::PositiveNumber);
+  // Bounds: docs/scenario-format.md, "Resource bounds" (command-line options).
+  rec_cmd
+      ->add_option("--repeat", *repeat,
+                   "Recognise N times and report the median time (N in [1, 10000])")
+      ->check(CLI::Range(1, 10000));
   rec_cmd->callback(
       [r, repeat, &exit_code] { exit_code = guarded([&] { return recognize(*r, *repeat); }); });
 
@@ -315,8 +318,10 @@ void addIsmCommands(CLI::App& cli, int& exit_code) {
   addRecognitionOptions(pred_cmd, *p);
   pred_cmd->add_option("--predictor", *predictor, "shortest (the original's default) or exhaustive")
       ->check(CLI::IsMember({"shortest", "exhaustive"}));
-  pred_cmd->add_option("--poses", *poses, "Poses per missing object (exhaustive: at most)")
-      ->check(CLI::PositiveNumber);
+  pred_cmd
+      ->add_option("--poses", *poses,
+                   "Poses per missing object (exhaustive: at most), in [1, 100000]")
+      ->check(CLI::Range(1, 100000));
   pred_cmd->add_option("--seed", *seed, "Seed of the vote draws");
   pred_cmd->callback([p, predictor, poses, seed, &exit_code] {
     exit_code = guarded([&] { return predict(*p, *predictor, *poses, *seed); });

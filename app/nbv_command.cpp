@@ -119,8 +119,8 @@ void addNbvCommand(CLI::App& cli, int& exit_code) {
                 "Rate a uniform grid at the hierarchical search's final resolution instead");
   cmd->add_option("--repeat", o->repeat,
                   "Run N times and report the median time (with --exhaustive: of the exhaustive "
-                  "estimate alone)")
-      ->check(CLI::PositiveNumber)
+                  "estimate alone), N in [1, 10000]")
+      ->check(CLI::Range(1, 10000))
       ->each([o](const std::string&) { o->timed = true; });
   cmd->add_option("--threads", o->threads,
                   "Threads rating candidates (the result is the same for any count)")

@@ -45,7 +45,25 @@ TEST_F(IsmCommands, RecognizeReportsThePartialSceneAsJson) {
   EXPECT_EQ(best["matched"].size(), 2u);
   EXPECT_EQ(best["missing"].size(), 2u);
   EXPECT_EQ(j["timing"]["calls"], 3);
-  EXPECT_GE(j["timing"]["median_ms"].get<double>(), 0.0);
+  EXPECT_GT(j["timing"]["median_ms"].get<double>(), 0.0);
+}
+
+// Sizes on the command line are bounded (docs/scenario-format.md, "Resource bounds"): exit 2
+// naming the option, before anything runs.
+TEST_F(IsmCommands, OversizedRepeatsAndPoseCountsAreInvalidInput) {
+  const std::string objects = kObjects + "c1_two_boxes.yaml";
+  for (const std::string& args : {"recognize " + model_ + " " + objects + " --repeat 10001",
+                                  "recognize " + model_ + " " + objects + " --repeat 0",
+                                  "predict " + model_ + " " + objects + " --poses 100001",
+                                  "predict " + model_ + " " + objects + " --poses 2000000000"}) {
+    const auto r = runCli(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_NE(r.err.find(args.find("--repeat") != std::string::npos ? "--repeat" : "--poses"),
+              std::string::npos)
+        << args << "\n"
+        << r.err;
+  }
+  EXPECT_EQ(runCli("predict " + model_ + " " + objects + " --poses 100000 --json").exit_code, 0);
 }
 
 TEST_F(IsmCommands, PredictGivesPosesForEveryMissingObject) {

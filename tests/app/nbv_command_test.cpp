@@ -102,6 +102,17 @@ TEST(NbvCommand, ExhaustiveRatesTheWholeLatticeInOneStep) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(NbvCommand, RepeatsAndThreadsBeyondTheirBoundsAreInvalidInput) {
+  const std::string problem = makeTempDir() + "/p.yaml";
+  ASSERT_EQ(runCli("nbv --generate c2-like --seed 1 -o " + problem).exit_code, 0);
+  for (const char* option : {"--repeat 10001", "--repeat 0", "--threads 257", "--threads 0"}) {
+    const auto r = runCli("nbv " + problem + " " + option);
+    EXPECT_EQ(r.exit_code, 2) << option;
+    EXPECT_NE(r.err.find(std::string(option).substr(0, 8)), std::string::npos) << r.err;
+  }
+  std::filesystem::remove_all(std::filesystem::path(problem).parent_path());
+}
+
 TEST(NbvCommand, MalformedProblemIsInvalidInput) {
   const auto r = runCli("nbv " + std::string(ASR_TEST_DATA_DIR) + "/objects/nan_quaternion.yaml");
   EXPECT_EQ(r.exit_code, 2);
