@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/interrupt.h"
 #include "core/evaluation/emplacement_family.h"
 #include "sim/evaluation/batch_executor.h"
 #include "sim/evaluation/batch_output.h"
@@ -201,28 +202,38 @@ int evaluate(const EvaluateOptions& opt) {
 
   const ism::SceneModelSet models = sim::learnScenarioSceneModels(s);
   const sim::StaticWorld statics(s, meshes);
+  installInterruptHandlers();  // from here on, Ctrl-C stops after whole variants
   const sim::BatchContext ctx{s, *base, models, meshes, statics};
   Progress progress(static_cast<int>(all.size()) * per_variant,
                     static_cast<int>(output.records().size()), successes);
-  sim::runVariants(ctx, spec, todo, opt.jobs, [&](const sim::VariantRuns& v) {
-    output.append(v.spec.number, v.records);
-    if (!opt.write_scenarios.empty() && v.placed) {
-      const std::string name = sim::variantName(s, spec, v.spec);
-      const std::filesystem::path path =
-          std::filesystem::path(opt.write_scenarios) / (name + ".yaml");
-      sim::writeFileAtomically(path.string(),
-                               sim::variantScenarioYaml(s, v.constellation_yaml, name, v.spec.seed,
-                                                        opt.write_scenarios));
-    }
-    if (!v.placed)
-      std::cerr << (isatty(STDERR_FILENO) == 1 ? "\r\033[K" : "") << "asr evaluate: variant "
-                << v.spec.variant << " at magnitude " << v.spec.magnitude
-                << " is unplaceable: " << v.records.front().note << "\n";
-    int found = 0;
-    for (const auto& r : v.records) found += r.allObjectsFound();
-    progress.add(static_cast<int>(v.records.size()), found);
-  });
+  sim::runVariants(
+      ctx, spec, todo, opt.jobs,
+      [&](const sim::VariantRuns& v) {
+        output.append(v.spec.number, v.records);
+        if (!opt.write_scenarios.empty() && v.placed) {
+          const std::string name = sim::variantName(s, spec, v.spec);
+          const std::filesystem::path path =
+              std::filesystem::path(opt.write_scenarios) / (name + ".yaml");
+          sim::writeFileAtomically(
+              path.string(), sim::variantScenarioYaml(s, v.constellation_yaml, name, v.spec.seed,
+                                                      opt.write_scenarios));
+        }
+        if (!v.placed)
+          std::cerr << (isatty(STDERR_FILENO) == 1 ? "\r\033[K" : "") << "asr evaluate: variant "
+                    << v.spec.variant << " at magnitude " << v.spec.magnitude
+                    << " is unplaceable: " << v.records.front().note << "\n";
+        int found = 0;
+        for (const auto& r : v.records) found += r.allObjectsFound();
+        progress.add(static_cast<int>(v.records.size()), found);
+      },
+      interrupted);
   progress.end();
+  if (interrupted()) {
+    std::cerr << "asr evaluate: interrupted with " << output.done().size() << " of " << all.size()
+              << " variants in " << (dir / "runs.jsonl").string()
+              << "; the same command resumes the batch\n";
+    return kInterrupted;
+  }
   for (const auto& path : output.finish()) std::cout << path << "\n";
   return kOk;
 }

@@ -11,7 +11,8 @@ namespace asr::sim {
 
 void runVariants(const BatchContext& ctx, const BatchSpec& spec,
                  const std::vector<VariantSpec>& todo, int jobs,
-                 const std::function<void(const VariantRuns&)>& on_done) {
+                 const std::function<void(const VariantRuns&)>& on_done,
+                 const std::function<bool()>& stop_requested) {
   std::vector<std::optional<VariantRuns>> results(todo.size());
   std::atomic<std::size_t> next_to_run{0};
   std::atomic<bool> stop{false};
@@ -22,8 +23,9 @@ void runVariants(const BatchContext& ctx, const BatchSpec& spec,
 
   auto worker = [&] {
     for (;;) {
+      if (stop || (stop_requested && stop_requested())) return;
       const std::size_t i = next_to_run++;
-      if (i >= todo.size() || stop) return;
+      if (i >= todo.size()) return;
       try {
         VariantRuns r = runVariant(ctx, spec, todo[i]);
         std::lock_guard lock(mutex);

@@ -131,6 +131,40 @@ TEST_F(EvaluateCommand, AKilledBatchResumesWhereItStopped) {
   EXPECT_EQ(runLines(killed + "/runs.jsonl").size(), 30u);
 }
 
+// Ctrl-C (SIGINT) stops the batch after the variants running: exit 130, whole lines only, no
+// summary; the same command then finishes it as if nothing had happened.
+TEST_F(EvaluateCommand, AnInterruptedBatchStopsCleanlyAndResumes) {
+  const std::string args =
+      "evaluate " + kC2 + " -c 3 --family shift --runs 30 --strategy us --out ";
+  ASSERT_EQ(runCli(args + dir + "/whole").exit_code, 0);
+  const std::string stopped = dir + "/stopped";
+  const std::string script = "( " + std::string(ASR_CLI_PATH) + " " + args + stopped +
+                             " >/dev/null 2>" + dir +
+                             "/err & pid=$!; "
+                             "for i in $(seq 1 600); do "
+                             "[ -f " +
+                             stopped +
+                             "/runs.jsonl ] && "
+                             "[ $(wc -l < " +
+                             stopped +
+                             "/runs.jsonl) -ge 3 ] && break; "
+                             "sleep 0.02; done; kill -INT $pid; wait $pid; echo $? > " +
+                             dir + "/rc )";
+  ASSERT_EQ(std::system(script.c_str()), 0);
+  EXPECT_EQ(readTextFile(dir + "/rc"), "130\n") << readTextFile(dir + "/err");
+  EXPECT_NE(readTextFile(dir + "/err").find("interrupted with"), std::string::npos);
+  const std::string text = readTextFile(stopped + "/runs.jsonl");
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');  // whole lines only
+  const auto partial = runLines(stopped + "/runs.jsonl");
+  EXPECT_GE(partial.size(), 3u);
+  EXPECT_LT(partial.size(), 30u) << "the batch finished before it was interrupted";
+  EXPECT_FALSE(fs::exists(stopped + "/summary.json"));
+  ASSERT_EQ(runCli(args + stopped).exit_code, 0);
+  EXPECT_EQ(withoutWallTimes(stopped + "/runs.jsonl"), withoutWallTimes(dir + "/whole/runs.jsonl"));
+  EXPECT_EQ(readTextFile(stopped + "/summary.json"), readTextFile(dir + "/whole/summary.json"));
+}
+
 TEST_F(EvaluateCommand, FourShardsUnderGnuParallelMergeIntoTheUnshardedRun) {
   const std::string args = "evaluate " + kC1 + " --family rotate --magnitude 0.5 1 --runs 5 ";
   ASSERT_EQ(runCli(args + "--out " + dir + "/whole").exit_code, 0);
