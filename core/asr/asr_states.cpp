@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/asr/detection_filter.h"
 #include "core/asr/prediction_cloud.h"
 
 namespace asr {
@@ -47,8 +48,11 @@ std::vector<ism::ObjectKey> keysOf(const std::vector<ism::Observation>& matched)
 Outcome initialObjectDetection(LoopContext& ctx) {
   const DetectionResult r = ctx.robot.detect(ctx.scene_types);
   ctx.recordView(ctx.robot.configuration(), ctx.scene_types, r);
-  const std::vector<Detection> added = ctx.addFound(r.detections);
-  ctx.detail = added.empty() ? "nothing detected" : "found " + ctx.names(added);
+  const FilteredDetections in_view =
+      keepInViewPair(r.detections, ctx.robot.cameraPoses(), ctx.params.nbv.frustum, ctx.catalogue);
+  const std::vector<Detection> added = ctx.addFound(in_view.kept);
+  ctx.detail = (added.empty() ? "nothing detected" : "found " + ctx.names(added)) +
+               rejectionNote(in_view, ctx.catalogue);
   return added.empty() ? Outcome::NoObjectsFound : Outcome::FoundObjects;
 }
 

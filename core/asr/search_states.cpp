@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/asr/asr_states.h"
+#include "core/asr/detection_filter.h"
 #include "core/asr/prediction_cloud.h"
 #include "core/asr/seen_lines.h"
 #include "core/asr/step_record.h"
@@ -133,8 +134,10 @@ Outcome searchDetection(LoopContext& ctx) {
   const std::vector<TypeId>& types = ctx.search.viewTypes();
   const DetectionResult r = ctx.robot.detect(types);
   ctx.recordView(ctx.search.view().best.configuration, types, r);
+  const FilteredDetections in_view =
+      keepInViewPair(r.detections, ctx.robot.cameraPoses(), ctx.params.nbv.frustum, ctx.catalogue);
   std::vector<Detection> searched;
-  for (const auto& d : r.detections)
+  for (const auto& d : in_view.kept)
     if (std::find(types.begin(), types.end(), ctx.catalogue.typeOf(d.object)) != types.end())
       searched.push_back(d);
   const std::vector<Detection> added = ctx.addFound(searched);
@@ -152,7 +155,8 @@ Outcome searchDetection(LoopContext& ctx) {
     step.found = ctx.report.found;
   }
   ctx.detail = "searched " + ctx.names(types) +
-               (added.empty() ? ": nothing new" : ": found " + ctx.names(added));
+               (added.empty() ? ": nothing new" : ": found " + ctx.names(added)) +
+               rejectionNote(in_view, ctx.catalogue);
   if (!added.empty()) return Outcome::FoundObjects;  // the step is sent after recognition
   ctx.flushStep();
   return Outcome::NoObjectsFound;

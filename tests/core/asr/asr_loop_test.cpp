@@ -56,6 +56,29 @@ TEST(AsrLoop, RecognisesTheSceneCompletely) {
   EXPECT_GT(report.distance_m, 0.5);
 }
 
+// Paper Fig. 7 (4): a false detection outside the view pair is discarded. A phantom of box c
+// far behind the robot is reported by every detection and never taken; the real c is found where
+// it stands.
+TEST(AsrLoop, RejectsDetectionsOutsideTheViewPair) {
+  LoopSetup r;
+  FakeRobot robot(r.scenario, r.constellation(), r.ids());
+  const ObjectId c = *r.ids()->findObject("c", "1");
+  robot.phantoms.push_back({c, makePlanarPose(0.5, 0.5, 0, 0.75)});
+  const RunReport report = r.run(robot);
+  EXPECT_EQ(report.outcome, RunOutcome::AllScenesRecognized);
+  bool found_c = false;
+  for (const Detection& d : report.found) {
+    if (d.object != c) continue;
+    found_c = true;
+    EXPECT_GT((d.X_WO.translation() - Eigen::Vector3d(0.5, 0.5, 0.75)).norm(), 1.0);
+  }
+  EXPECT_TRUE(found_c);
+  bool noted = false;
+  for (const auto& t : report.transitions)
+    noted = noted || t.detail.find("rejected c/1 outside the view pair") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
 TEST(AsrLoop, LogsEveryTransitionInOrderWithTimes) {
   LoopSetup r;
   FakeRobot robot(r.scenario, r.constellation(), r.ids());

@@ -91,6 +91,7 @@ DetectionResult FakeRobot::detect(const std::vector<TypeId>& types) {
     if (detectable(o, *scenario_.findType(o.type), cameras, scenario_))
       r.detections.push_back({*catalogue_->findObject(o.type, o.id), o.X_WO});
   }
+  r.detections.insert(r.detections.end(), phantoms.begin(), phantoms.end());
   for (const TypeId t : types) r.duration_s += catalogue_->type(t).detection_runtime_s;
   time_ += r.duration_s;
   return r;

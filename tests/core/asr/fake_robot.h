@@ -27,7 +27,8 @@ class FakeRobot : public RobotInterface {
   MoveResult moveTo(const RobotConfiguration& goal) override;
   DetectionResult detect(const std::vector<TypeId>& types) override;
 
-  bool refuse_moves = false;                       // every move is Unreachable
+  bool refuse_moves = false;        // every move is Unreachable
+  std::vector<Detection> phantoms;  // reported by every detect call as well: false positives
   std::vector<std::vector<std::string>> searches;  // the types of every detect call, by name
 
  private:
