@@ -19,6 +19,7 @@ ParameterErrors SimulationParams::validate() const {
   const DetectionSimParams& d = detection;
   c.nonNegative("detection.startup_time", d.startup_s);
   c.degreesInRange("detection.favourable_angle", d.favourable_angle_rad, 0, 180, true, false);
+  c.inRange("detection.min_inside_fraction", d.min_inside_fraction, 0, 1, true, false);
   c.positiveCount("detection.occlusion_points", d.occlusion_points);
   c.unitInterval("detection.min_visible_fraction", d.min_visible_fraction);
   c.nonNegative("detection.position_noise", d.position_noise_m);

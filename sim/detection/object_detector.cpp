@@ -98,14 +98,21 @@ Visibility ObjectDetector::frustumTest(const Pose3& X_WC, const Pose3& X_WO,
   const Frustum frustum(X_WC, frustum_);
   const Pose3 X_CW = X_WC.inverse();
   bool near = false, far = false, aside = false;
+  int inside = 0;
   for (const auto& c_O : o.corners_O) {
     const Eigen::Vector3d c_W = X_WO * c_O;
-    if (frustum.contains(c_W)) continue;
+    if (frustum.contains(c_W)) {
+      ++inside;
+      continue;
+    }
     const double depth = (X_CW * c_W).x();
     near = near || depth < frustum_.ncp;
     far = far || depth > frustum_.fcp;
     aside = true;
   }
+  // Partial visibility: enough corners inside is seen (min_inside_fraction 1: every corner).
+  const double needed = params_.min_inside_fraction * static_cast<double>(o.corners_O.size());
+  if (inside >= needed - 1e-9) return Visibility::Visible;
   if (near) return Visibility::TooNear;
   if (far) return Visibility::TooFar;
   return aside ? Visibility::OutsideFrustum : Visibility::Visible;

@@ -3,7 +3,7 @@
 // docs/original-system.md, Simulated detection, with its inconsistencies resolved). One camera sees
 // an object when
 //  1. all 8 corners of the object's bounding box are inside that camera's frustum (which
-//     includes ncp <= depth <= fcp),
+//     includes ncp <= depth <= fcp), or the share detection.min_inside_fraction of them,
 //  2. it is seen from a favourable side: the angle between the line of sight from the object's
 //     centre to the camera and one of its type's lines of sight (rotated into the world) is at
 //     most the favourable angle (types without lines of sight are seen from everywhere), and

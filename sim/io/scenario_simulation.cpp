@@ -31,9 +31,9 @@ void readNavigation(Context& ctx, const YamlField& field, NavigationParams& p) {
 
 void readDetection(Context& ctx, const YamlField& field, DetectionSimParams& p) {
   MapReader m(ctx.reader, field,
-              {"frustum_mode", "startup_time", "favourable_angle", "occlusion_points",
-               "min_visible_fraction", "position_noise", "orientation_noise", "false_negative_rate",
-               "false_positive_rate"});
+              {"frustum_mode", "startup_time", "favourable_angle", "min_inside_fraction",
+               "occlusion_points", "min_visible_fraction", "position_noise", "orientation_noise",
+               "false_negative_rate", "false_positive_rate"});
   if (const auto f = m.get("frustum_mode")) {
     if (const auto mode = ctx.reader.string(*f)) {
       if (std::find(kFrustumModes.begin(), kFrustumModes.end(), *mode) != kFrustumModes.end())
@@ -45,6 +45,7 @@ void readDetection(Context& ctx, const YamlField& field, DetectionSimParams& p) 
   }
   p.startup_s = m.number("startup_time", p.startup_s);
   p.favourable_angle_rad = m.degrees("favourable_angle", p.favourable_angle_rad);
+  p.min_inside_fraction = m.number("min_inside_fraction", p.min_inside_fraction);
   p.occlusion_points = m.integer("occlusion_points", p.occlusion_points, kAnyInt, "an integer");
   p.min_visible_fraction = m.number("min_visible_fraction", p.min_visible_fraction);
   p.position_noise_m = m.number("position_noise", p.position_noise_m);

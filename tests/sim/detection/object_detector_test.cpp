@@ -88,6 +88,20 @@ TEST(ObjectDetector, OutsideBothFrustumsIsNotSeenInAnyMode) {
   EXPECT_EQ(see(room(), cubeAt("front", 2.0, 2.33)), Visibility::OutsideFrustum);
 }
 
+// The partial-visibility option: a cube straddling the right camera's edge (y - 2 in [0.14, 0.24]
+// against the edge at 0.19) has 4 of its 8 corners in that frustum and all in the left one.
+TEST(ObjectDetector, MinInsideFractionLetsAPartlyVisibleObjectBeSeen) {
+  const Constellation straddling = cubeAt("front", 2.0, 2.19);
+  Scenario s = room();
+  EXPECT_EQ(see(s, straddling), Visibility::OutsideFrustum);  // default 1: every corner
+  s.simulation.detection.min_inside_fraction = 0.5;
+  EXPECT_EQ(see(s, straddling), Visibility::Visible);
+  s.simulation.detection.min_inside_fraction = 0.6;  // 4.8 corners: 5 needed
+  EXPECT_EQ(see(s, straddling), Visibility::OutsideFrustum);
+  s.simulation.detection.min_inside_fraction = 0.5;  // wholly outside stays unseen
+  EXPECT_EQ(see(s, cubeAt("front", 2.0, 2.6)), Visibility::OutsideFrustum);
+}
+
 TEST(ObjectDetector, TooNearAndTooFar) {
   EXPECT_EQ(see(room(), cubeAt("front", 1.3, 2.0)), Visibility::TooNear);   // 0.25 .. 0.35 m
   EXPECT_EQ(see(room(), cubeAt("front", 1.43, 2.0)), Visibility::TooNear);  // straddles ncp

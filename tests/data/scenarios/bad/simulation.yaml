@@ -22,6 +22,7 @@ simulation:
     false_negative_rate: -0.2  # expect: simulation.detection.false_negative_rate | [0, 1]
     false_positive_rate: 1.5  # expect: simulation.detection.false_positive_rate | [0, 1]
     occlusion_points: 0  # expect: simulation.detection.occlusion_points | positive integer
+    min_inside_fraction: 0  # expect: simulation.detection.min_inside_fraction | (0, 1]
     favourable_angle: 0  # expect: simulation.detection.favourable_angle | (0, 180]
   laser:
     beams: 0  # expect: simulation.laser.beams | positive integer
