@@ -17,13 +17,13 @@
 
 #include "app/commands.h"
 #include "app/interrupt.h"
+#include "app/scenario_input.h"
 #include "core/evaluation/emplacement_family.h"
 #include "sim/evaluation/batch_executor.h"
 #include "sim/evaluation/batch_output.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/scenario_scene_models.h"
 #include "sim/io/variant_scenario.h"
-#include "sim/scenario_checks.h"
 
 namespace asr::app {
 namespace {
@@ -146,6 +146,10 @@ class Progress {
   void end() const {
     if (tty_) std::cerr << "\n";
   }
+  // A line of its own, above the updating one on a terminal.
+  void note(const std::string& line) const {
+    std::cerr << (tty_ ? "\r\033[K" : "") << line << "\n";
+  }
 
  private:
   int total_, done_, successes_, start_done_;
@@ -155,13 +159,9 @@ class Progress {
 
 int evaluate(const EvaluateOptions& opt) {
   sim::MeshLibrary meshes;
-  Scenario s;
-  try {
-    s = sim::loadCheckedScenario(opt.scenario, meshes);
-  } catch (const sim::ScenarioError& e) {
-    for (const auto& d : e.diagnostics()) std::cerr << d.str() << "\n";
-    return kInvalidInput;
-  }
+  const std::optional<Scenario> loaded = loadScenarioOrReport(opt.scenario, meshes);
+  if (!loaded) return kInvalidInput;
+  const Scenario& s = *loaded;
   const sim::BatchSpec spec = batchSpec(opt, s.parameters.seed);
   const int number = opt.constellation.value_or(s.constellations.front().number);
   const Constellation* base = s.findConstellation(number);
@@ -218,10 +218,12 @@ int evaluate(const EvaluateOptions& opt) {
               path.string(), sim::variantScenarioYaml(s, v.constellation_yaml, name, v.spec.seed,
                                                       opt.write_scenarios));
         }
-        if (!v.placed)
-          std::cerr << (isatty(STDERR_FILENO) == 1 ? "\r\033[K" : "") << "asr evaluate: variant "
-                    << v.spec.variant << " at magnitude " << v.spec.magnitude
-                    << " is unplaceable: " << v.records.front().note << "\n";
+        if (!v.placed) {
+          std::ostringstream line;
+          line << "asr evaluate: variant " << v.spec.variant << " at magnitude " << v.spec.magnitude
+               << " is unplaceable: " << v.records.front().note;
+          progress.note(line.str());
+        }
         int found = 0;
         for (const auto& r : v.records) found += r.allObjectsFound();
         progress.add(static_cast<int>(v.records.size()), found);

@@ -9,11 +9,11 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/scenario_input.h"
 #include "app/search_options.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/experiment_tables.h"
 #include "sim/io/scenario_scene_models.h"
-#include "sim/scenario_checks.h"
 #include "sim/search_run.h"
 
 namespace asr::app {
@@ -40,13 +40,9 @@ int run(const ExperimentsOptions& opt) {
     const std::string path =
         (std::filesystem::path(opt.scenarios) / plan.scenario).string() + ".yaml";
     sim::MeshLibrary meshes;
-    Scenario s;
-    try {
-      s = sim::loadCheckedScenario(path, meshes);
-    } catch (const sim::ScenarioError& e) {
-      for (const auto& d : e.diagnostics()) std::cerr << d.str() << "\n";
-      return kInvalidInput;
-    }
+    const std::optional<Scenario> loaded = loadScenarioOrReport(path, meshes);
+    if (!loaded) return kInvalidInput;
+    const Scenario& s = *loaded;
     const ism::SceneModelSet models = sim::learnScenarioSceneModels(s);
     for (int number : plan.constellations) {
       const Constellation* c = s.findConstellation(number);

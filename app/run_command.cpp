@@ -16,6 +16,7 @@
 #include <optional>
 
 #include "app/commands.h"
+#include "app/scenario_input.h"
 #include "app/search_options.h"
 #include "core/asr/asr_loop.h"
 #include "sim/io/atomic_file.h"
@@ -24,7 +25,6 @@
 #include "sim/io/world_summary.h"
 #include "sim/render/snapshot_writer.h"
 #include "sim/robot/run_world.h"
-#include "sim/scenario_checks.h"
 #include "sim/search_run.h"
 
 namespace asr::app {
@@ -79,13 +79,9 @@ sim::RenderInfo writeOverview(const Scenario& s, sim::SnapshotWriter& snapshots)
 int run(const RunOptions& opt) {
   const auto t_start = std::chrono::steady_clock::now();
   sim::MeshLibrary meshes;
-  Scenario s;
-  try {
-    s = sim::loadCheckedScenario(opt.scenario, meshes);
-  } catch (const sim::ScenarioError& e) {
-    for (const auto& d : e.diagnostics()) std::cerr << d.str() << "\n";
-    return kInvalidInput;
-  }
+  std::optional<Scenario> loaded = loadScenarioOrReport(opt.scenario, meshes);
+  if (!loaded) return kInvalidInput;
+  Scenario& s = *loaded;
   if (opt.seed) s.parameters.seed = *opt.seed;
 
   const int number = opt.constellation.value_or(s.constellations.front().number);
