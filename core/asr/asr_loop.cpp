@@ -9,9 +9,9 @@
 namespace asr {
 
 RunReport runAsr(RobotInterface& robot, std::shared_ptr<const IdentityCatalogue> catalogue,
-                 const ism::SceneModelSet& models, const AsrParameters& params, std::uint64_t seed,
-                 const AsrCallbacks& callbacks) {
-  LoopContext ctx(robot, std::move(catalogue), models, params, seed, callbacks);
+                 const Scenario& scenario, const ism::SceneModelSet& models,
+                 const AsrParameters& params, std::uint64_t seed, const AsrCallbacks& callbacks) {
+  LoopContext ctx(robot, std::move(catalogue), scenario, models, params, seed, callbacks);
   State state = State::ObjectDetection;
   while (true) {
     ctx.log.enter();

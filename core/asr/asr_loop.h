@@ -13,6 +13,7 @@
 #include "core/asr/run_report.h"
 #include "core/asr/step_record.h"
 #include "core/ism/ism_model.h"
+#include "core/scenario/scenario.h"
 
 namespace asr {
 
@@ -24,12 +25,14 @@ struct AsrCallbacks {
 // Runs ASR from the robot's current configuration. `models` are the learnt scene models (one
 // tree per scene); `catalogue` is the run's, made from the scenario and `models`, the robot's
 // too: object types (lines of sight, detection runtimes, box sizes) and every id come from it.
+// `scenario` gives the map the direct search plans on (its world and robot; no object pose).
 // Every random draw comes from one std::mt19937_64 seeded with `seed`, so a deterministic robot
 // gives the same report (wall times aside). Throws std::invalid_argument for models without a
 // scene, std::out_of_range for models the catalogue was not made with, std::logic_error if a
 // state returns an outcome the table lacks.
 RunReport runAsr(RobotInterface& robot, std::shared_ptr<const IdentityCatalogue> catalogue,
-                 const ism::SceneModelSet& models, const AsrParameters& params, std::uint64_t seed,
+                 const Scenario& scenario, const ism::SceneModelSet& models,
+                 const AsrParameters& params, std::uint64_t seed,
                  const AsrCallbacks& callbacks = {});
 
 }  // namespace asr

@@ -1,12 +1,15 @@
 #include "core/asr/asr_states.h"
 
 #include <algorithm>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/asr/detection_filter.h"
 #include "core/asr/prediction_cloud.h"
+#include "core/asr/prediction_uncertainty.h"
+#include "core/asr/support_placement.h"
 
 namespace asr {
 namespace {
@@ -41,6 +44,42 @@ std::vector<ism::ObjectKey> keysOf(const std::vector<ism::Observation>& matched)
   return keys;
 }
 
+// "S3 instance (confidence 0.5, 3 missing)", for the log.
+std::string describe(const LoopContext& ctx, const ism::SceneInstance& instance) {
+  std::ostringstream note;
+  note << ctx.models.scenes[instance.scene].scene_name << " instance (confidence "
+       << instance.confidence << ", " << instance.missing.size() << " missing)";
+  return note.str();
+}
+
+// The instance's predictions at widening step `step` (Sec. VII-C; core/asr/
+// prediction_uncertainty.h): turned about the centroid of its found objects by step times the
+// assumed orientation error. An instance still has a wider step ahead is queued for it, to be
+// searched when every instance was searched at its narrower cloud.
+std::vector<ism::PredictedPose> predictFrom(LoopContext& ctx, const ism::SceneInstance& instance,
+                                            int step) {
+  std::vector<ism::PredictedPose> predictions =
+      ctx.predictors[instance.scene].predict(instance.X_WF, keysOf(instance.matched), ctx.rng);
+  if (step > 0 && !instance.matched.empty()) {
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (const auto& o : instance.matched) centroid += o.X_WO.translation();
+    centroid /= static_cast<double>(instance.matched.size());
+    widenPredictions(predictions, centroid, step * ctx.params.prediction_orientation_error,
+                     ctx.rng);
+  }
+  if (step < ctx.params.widening_steps && ctx.params.prediction_orientation_error > 0)
+    ctx.widening.push_back({instance, step + 1});
+  return predictions;
+}
+
+// Every predicted object's positions go to the direct search (its promising surfaces).
+void addPredictionsTo(DirectSearch& direct, const nbv::PredictedPoses& cloud) {
+  std::map<ObjectId, std::vector<Eigen::Vector3d>> by_object;
+  for (const nbv::PredictedPose& p : cloud.poses())
+    by_object[ObjectId{p.object}].push_back(p.X_WB.translation());
+  for (const auto& [object, positions] : by_object) direct.addPredictions(object, positions);
+}
+
 }  // namespace
 
 // Sec. VI-A: ASR begins once an initial set of objects is detected; at the start every type of
@@ -73,6 +112,7 @@ Outcome sceneRecognition(LoopContext& ctx) {
   for (const auto& r : results)
     if (!r.missing.empty() && !recognised[r.scene]) incomplete.push_back(r);
   ctx.buffer.replace(std::move(incomplete));
+  ctx.widening.clear();  // the new instances start at their narrowest clouds
   ctx.flushStep();
 
   std::ostringstream note;
@@ -90,15 +130,20 @@ Outcome sceneRecognition(LoopContext& ctx) {
 // Instances whose predictions are all of objects found already are skipped.
 Outcome posePrediction(LoopContext& ctx) {
   int skipped = 0;
-  while (!ctx.buffer.empty()) {
+  while (!ctx.buffer.empty() || !ctx.widening.empty()) {
     std::vector<ism::PredictedPose> predictions;
     std::ostringstream note;
-    if (ctx.params.instance_selection == InstanceSelection::Greedy) {
+    if (ctx.buffer.empty()) {
+      // Every instance was searched at its narrower cloud: the next wider one (Sec. VII-C).
+      const WideningInstance next = ctx.widening.front();
+      ctx.widening.pop_front();
+      predictions = predictFrom(ctx, next.instance, next.step);
+      note << describe(ctx, next.instance) << ", widened to "
+           << next.step * ctx.params.prediction_orientation_error * 180 / M_PI << " deg";
+    } else if (ctx.params.instance_selection == InstanceSelection::Greedy) {
       const ism::SceneInstance instance = ctx.buffer.takeBest(ctx.rng);
-      predictions =
-          ctx.predictors[instance.scene].predict(instance.X_WF, keysOf(instance.matched), ctx.rng);
-      note << ctx.models.scenes[instance.scene].scene_name << " instance (confidence "
-           << instance.confidence << ", " << instance.missing.size() << " missing)";
+      predictions = predictFrom(ctx, instance, 0);
+      note << describe(ctx, instance);
     } else {
       const auto drawn = ctx.buffer.takeResampled(ctx.params.importance_resampled_size, ctx.rng);
       for (const auto& d : drawn)
@@ -109,19 +154,33 @@ Outcome posePrediction(LoopContext& ctx) {
         }
       note << drawn.size() << " resampled instances";
     }
+    SupportPlacement placed;
+    if (ctx.params.place_on_support)
+      placed = placeOnSupport(predictions, ctx.surfaces, ctx.robot.occupancyGrid(),
+                              ctx.params.support_distance);
     ctx.search.start(makePredictionCloud(predictions, ctx.catalogue, ctx.report.found));
     const nbv::PredictedPoses& cloud = ctx.search.cloud();
     if (cloud.size() == 0) {
       ++skipped;
       continue;
     }
+    if (ctx.direct) addPredictionsTo(*ctx.direct, cloud);
     note << ": " << cloud.size() << " poses of " << cloud.lineCounts().objects.size()
-         << " objects; " << ctx.buffer.size() << " instances left";
+         << " objects";
+    if (ctx.params.place_on_support)
+      note << " (on support: " << placed.lifted << " lifted, " << placed.shifted << " shifted, "
+           << placed.dropped << " dropped)";
+    note << "; " << ctx.buffer.size() << " instances left";
+    if (!ctx.widening.empty()) note << ", " << ctx.widening.size() << " to widen";
     if (skipped > 0) note << " (" << skipped << " skipped: nothing left to predict)";
     ctx.detail = note.str();
     return Outcome::Predicted;
   }
   ctx.detail = "the buffer of incomplete instances is empty";
+  if (ctx.direct) {
+    ctx.detail += "; searching the uncovered support surfaces";
+    return Outcome::SearchDirectly;
+  }
   return Outcome::NoPredictionsLeft;
 }
 
@@ -143,6 +202,12 @@ Outcome runState(State state, LoopContext& ctx) {
       return searchDetection(ctx);
     case State::NbvUpdatePointCloud:
       return nbvUpdatePointCloud(ctx);
+    case State::DirectSearch:
+      return directSearch(ctx);
+    case State::DirectMove:
+      return directMove(ctx);
+    case State::DirectDetection:
+      return directDetection(ctx);
   }
   throw std::logic_error("unknown state");
 }

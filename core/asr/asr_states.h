@@ -20,6 +20,11 @@ Outcome moveToView(LoopContext& ctx);
 Outcome searchDetection(LoopContext& ctx);
 Outcome nbvUpdatePointCloud(LoopContext& ctx);
 
+// DIRECT_SEARCH (direct_search_states.cpp).
+Outcome directSearch(LoopContext& ctx);
+Outcome directMove(LoopContext& ctx);
+Outcome directDetection(LoopContext& ctx);
+
 // The handler of `state`.
 Outcome runState(State state, LoopContext& ctx);
 

@@ -1,10 +1,10 @@
 #pragma once
 // Detections a robot can trust (paper Fig. 7, 4: a "false detection ... discarded as not in
-// frustum"): a detected object must lie in the view pair that looked for it, its box centre (the
-// same point the prediction cloud uses, core/asr/prediction_cloud.h) inside the left or the right
-// camera's frustum. A true detection always passes, since the detector sees every corner of its
-// box in a camera (docs/simulator.md, "Detection"); a false positive or a pose thrown out of the
-// view by noise does not.
+// frustum"): a detected object must lie in the view pair that looked for it, the centre or a
+// corner of its box inside the left or the right camera's frustum. A true detection always
+// passes, since the detector sees at least half the corners of its box in a camera
+// (docs/simulator.md, "Detection"); a false positive or a pose thrown out of the view by noise
+// does not.
 
 #include <string>
 #include <vector>

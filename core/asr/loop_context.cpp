@@ -39,8 +39,9 @@ std::vector<TypeId> typesOfScenes(const std::vector<ism::ShortestPathPredictor>&
 
 LoopContext::LoopContext(RobotInterface& robot_,
                          std::shared_ptr<const IdentityCatalogue> catalogue_,
-                         const ism::SceneModelSet& models_, const AsrParameters& params_,
-                         std::uint64_t seed, const AsrCallbacks& callbacks_)
+                         const Scenario& scenario, const ism::SceneModelSet& models_,
+                         const AsrParameters& params_, std::uint64_t seed,
+                         const AsrCallbacks& callbacks_)
     : robot(robot_),
       shared_catalogue(std::move(catalogue_)),
       catalogue(*shared_catalogue),
@@ -51,10 +52,12 @@ LoopContext::LoopContext(RobotInterface& robot_,
       predictors(makePredictors(models_, params_)),
       scene_types(typesOfScenes(predictors, catalogue)),
       view_index(params_.nbv),
+      surfaces(supportSurfaces(scenario.world)),
       nbv_parameters(std::make_shared<const nbv::NbvParameters>(params_.nbv)),
       rng(seed),
       log(robot_) {
   if (models.scenes.empty()) throw std::invalid_argument("ASR needs at least one scene model");
+  if (params.direct_search) direct.emplace(scenario, UninformedSearchParams{}, params.direct_search_radius);
   report.catalogue = shared_catalogue;
   const RobotConfiguration start = robot.configuration();
   path_W.emplace_back(start.x, start.y);
@@ -89,17 +92,21 @@ void LoopContext::recordView(const RobotConfiguration& goal, const std::vector<T
   v.sim_time_s = log.simNow();
   report.views.push_back(std::move(v));
   memory.add(robot.cameraPoses().X_WP, types);
+  if (direct) direct->markSeen(robot.cameraPoses());
 }
 
-bool LoopContext::allObjectsFound() const {
+bool LoopContext::allObjectsFound() const { return missingObjects().empty(); }
+
+std::vector<ObjectId> LoopContext::missingObjects() const {
+  std::set<ObjectId> missing;
   for (const auto& p : predictors)
     for (const auto& leaf : p.leafObjects()) {
       const ObjectId object = catalogue.objectOfModel(leaf.type, leaf.instance);
       const bool found = std::any_of(report.found.begin(), report.found.end(),
                                      [&](const auto& f) { return f.object == object; });
-      if (!found) return false;
+      if (!found) missing.insert(object);
     }
-  return true;
+  return {missing.begin(), missing.end()};
 }
 
 std::string LoopContext::names(const std::vector<Detection>& detections) const {

@@ -3,6 +3,7 @@
 // models and parameters): found objects, the instance buffer, the current cloud and NBV, the
 // stored views, the report being filled and the transition log.
 
+#include <deque>
 #include <memory>
 #include <optional>
 #include <random>
@@ -10,8 +11,10 @@
 #include <vector>
 
 #include "core/asr/asr_loop.h"
+#include "core/asr/direct_search.h"
 #include "core/asr/object_search.h"
 #include "core/asr/scene_instance_buffer.h"
+#include "core/asr/support_surfaces.h"
 #include "core/asr/transition_log.h"
 #include "core/asr/viewport_memory.h"
 #include "core/ism/recognizer.h"
@@ -20,10 +23,15 @@
 
 namespace asr {
 
+struct WideningInstance {
+  ism::SceneInstance instance;
+  int step = 1;  // predicted with step * state_machine.prediction_orientation_error
+};
+
 struct LoopContext {
   LoopContext(RobotInterface& robot, std::shared_ptr<const IdentityCatalogue> catalogue,
-              const ism::SceneModelSet& models, const AsrParameters& params, std::uint64_t seed,
-              const AsrCallbacks& callbacks);
+              const Scenario& scenario, const ism::SceneModelSet& models,
+              const AsrParameters& params, std::uint64_t seed, const AsrCallbacks& callbacks);
 
   // ---- fixed for the run ----
   RobotInterface& robot;
@@ -36,6 +44,7 @@ struct LoopContext {
   std::vector<ism::ShortestPathPredictor> predictors;  // one per scene, index = scene
   std::vector<TypeId> scene_types;  // every type of every scene, sorted: the first search
   nbv::ViewIndex view_index;        // of params.nbv: built once, used by every NBV estimate
+  std::vector<SupportSurface> surfaces;  // of the scenario's world: where predictions are placed
   std::shared_ptr<const nbv::NbvParameters> nbv_parameters;  // params.nbv, shared by step records
 
   // ---- changing ----
@@ -44,12 +53,19 @@ struct LoopContext {
   RunReport report;                   // views, found, distance filled as the run goes
   std::vector<SceneSnapshot> scenes;  // best instance per scene, after the last recognition
   SceneInstanceBuffer buffer;
+  // Instances searched at their narrower clouds, with the widening step to predict them at next
+  // (FIFO, so every instance is searched at one step before any at the next).
+  std::deque<WideningInstance> widening;
   ViewportMemory memory;
   ObjectSearch search;                  // the OBJECT_SEARCH sub-machine's own state
   std::vector<Eigen::Vector2d> path_W;  // base positions: the start, then every reached one
   // Begun at NBV_CALCULATION, completed at SEARCH_DETECTION, sent after the recognition that
   // follows it (flushStep), dropped when the move fails.
   std::optional<StepRecord> pending_step;
+  // The direct search's coverage of the support surfaces (when state_machine.direct_search is
+  // on) and the view it chose last.
+  std::optional<DirectSearch> direct;
+  std::optional<DirectView> direct_view;
   int steps = 0;
   std::string detail;  // the current state's note for the log
 
@@ -65,6 +81,8 @@ struct LoopContext {
   std::string names(const std::vector<TypeId>& types) const;
   // True when every object of every scene has been found.
   bool allObjectsFound() const;
+  // Every object of every scene not found yet, by id.
+  std::vector<ObjectId> missingObjects() const;
   // Sends the pending step record, if any, with the current scene snapshots.
   void flushStep();
 };

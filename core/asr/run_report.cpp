@@ -16,6 +16,8 @@ const char* outcomeName(RunOutcome outcome) {
       return "nothing_detected";
     case RunOutcome::ViewsExhausted:
       return "views_exhausted";
+    case RunOutcome::SurfacesCovered:
+      return "surfaces_covered";
   }
   return "unknown";
 }

@@ -20,6 +20,7 @@ enum class RunOutcome {
   TimeLimit,             // state_machine.time_limit_s of simulated time reached
   NothingDetected,       // the first detection at the start found nothing
   ViewsExhausted,        // uninformed search: every view of its tour was visited
+  SurfacesCovered,       // ASR's direct search: no view adds enough uncovered surface targets
 };
 
 // "all_scenes_recognized", "predictions_exhausted", ... (snake case, stable: used in files).

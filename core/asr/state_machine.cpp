@@ -26,6 +26,12 @@ const char* stateName(State state) {
       return "OBJECT_DETECTION";
     case State::NbvUpdatePointCloud:
       return "NBV_UPDATE_POINT_CLOUD";
+    case State::DirectSearch:
+      return "DIRECT_SEARCH";
+    case State::DirectMove:
+      return "MOVE_TO_VIEW";
+    case State::DirectDetection:
+      return "OBJECT_DETECTION";
   }
   return "UNKNOWN";
 }
@@ -42,6 +48,10 @@ const char* machineOf(State state) {
     case State::SearchDetection:
     case State::NbvUpdatePointCloud:
       return "OBJECT_SEARCH";
+    case State::DirectSearch:
+    case State::DirectMove:
+    case State::DirectDetection:
+      return "DIRECT_SEARCH";
   }
   return "UNKNOWN";
 }
@@ -84,6 +94,12 @@ const char* outcomeName(Outcome outcome) {
       return "updated";
     case Outcome::LinesExhausted:
       return "lines_exhausted";
+    case Outcome::SearchDirectly:
+      return "search_directly";
+    case Outcome::FoundView:
+      return "found_view";
+    case Outcome::SurfacesCovered:
+      return "surfaces_covered";
   }
   return "unknown";
 }

@@ -3,9 +3,12 @@
 // Sec. VI-A/B; the original's SMACH machine, docs/original-system.md, Indirect search) as one
 // explicit table. The top level runs OBJECT_DETECTION once, then SCENE_RECOGNITION ->
 // POSE_PREDICTION -> OBJECT_SEARCH in a loop; OBJECT_SEARCH is the sub-machine NBV_SET_POINT_CLOUD
-// -> NBV_CALCULATION -> MOVE_TO_VIEW -> OBJECT_DETECTION -> NBV_UPDATE_POINT_CLOUD. Both detection
-// states are called OBJECT_DETECTION, as in the paper (and counted together in run reports);
-// their machine tells them apart. The diagram is in docs/asr-loop.md.
+// -> NBV_CALCULATION -> MOVE_TO_VIEW -> OBJECT_DETECTION -> NBV_UPDATE_POINT_CLOUD. Past the paper,
+// DIRECT_SEARCH -> MOVE_TO_VIEW -> OBJECT_DETECTION searches uncovered support surfaces when no
+// prediction is left (core/asr/direct_search.h; off with state_machine.direct_search: false).
+// The detection and move states of all machines share their names, as in the paper (and are
+// counted together in run reports); their machine tells them apart. The diagram is in
+// docs/asr-loop.md.
 
 #include <array>
 #include <optional>
@@ -23,6 +26,9 @@ enum class State {
   MoveToView,
   SearchDetection,  // OBJECT_SEARCH's OBJECT_DETECTION: the NBV's object set at its view
   NbvUpdatePointCloud,
+  DirectSearch,  // DIRECT_SEARCH from here on: the next view at surfaces no view has covered
+  DirectMove,
+  DirectDetection,  // DIRECT_SEARCH's OBJECT_DETECTION: every missing type
 };
 
 enum class Outcome {
@@ -44,10 +50,13 @@ enum class Outcome {
   MoveFailed,  // unreachable or aborted: the view is retired without a detection
   Updated,
   LinesExhausted,  // the current instance is discarded (lines or attempts used up)
+  SearchDirectly,  // the buffer is empty, objects are missing and direct search is on
+  FoundView,       // direct search chose a view at uncovered surfaces
+  SurfacesCovered,  // no candidate view adds enough uncovered targets
 };
 
-inline constexpr int kStateCount = 8;
-inline constexpr int kOutcomeCount = 18;
+inline constexpr int kStateCount = 11;
+inline constexpr int kOutcomeCount = 21;
 
 // Where a transition leads: another state, or the end of the run with a RunOutcome.
 struct Target {
@@ -66,7 +75,7 @@ constexpr Target toState(State s) { return {false, s, RunOutcome::PredictionsExh
 constexpr Target stop(RunOutcome r) { return {true, State::ObjectDetection, r}; }
 
 // Every (state, outcome) pair a state handler may return, and where it leads.
-inline constexpr std::array<Transition, 20> kTransitions{{
+inline constexpr std::array<Transition, 29> kTransitions{{
     {State::ObjectDetection, Outcome::FoundObjects, toState(State::SceneRecognition)},
     {State::ObjectDetection, Outcome::NoObjectsFound, stop(RunOutcome::NothingDetected)},
 
@@ -77,6 +86,7 @@ inline constexpr std::array<Transition, 20> kTransitions{{
 
     {State::PosePrediction, Outcome::Predicted, toState(State::NbvSetPointCloud)},
     {State::PosePrediction, Outcome::NoPredictionsLeft, stop(RunOutcome::PredictionsExhausted)},
+    {State::PosePrediction, Outcome::SearchDirectly, toState(State::DirectSearch)},
 
     {State::NbvSetPointCloud, Outcome::PointCloudSet, toState(State::NbvCalculation)},
     {State::NbvSetPointCloud, Outcome::TooManyDeactivatedLines, toState(State::PosePrediction)},
@@ -95,6 +105,17 @@ inline constexpr std::array<Transition, 20> kTransitions{{
 
     {State::NbvUpdatePointCloud, Outcome::Updated, toState(State::NbvCalculation)},
     {State::NbvUpdatePointCloud, Outcome::LinesExhausted, toState(State::PosePrediction)},
+
+    {State::DirectSearch, Outcome::FoundView, toState(State::DirectMove)},
+    {State::DirectSearch, Outcome::SurfacesCovered, stop(RunOutcome::SurfacesCovered)},
+    {State::DirectSearch, Outcome::ViewLimit, stop(RunOutcome::ViewLimit)},
+    {State::DirectSearch, Outcome::TimeLimit, stop(RunOutcome::TimeLimit)},
+
+    {State::DirectMove, Outcome::Reached, toState(State::DirectDetection)},
+    {State::DirectMove, Outcome::MoveFailed, toState(State::DirectSearch)},
+
+    {State::DirectDetection, Outcome::FoundObjects, toState(State::SceneRecognition)},
+    {State::DirectDetection, Outcome::NoObjectsFound, toState(State::DirectSearch)},
 }};
 
 // The target of (state, outcome), or nothing when the table has no such row.

@@ -22,6 +22,14 @@ ParameterErrors StateMachineParameters::validate() const {
   c.positive("prediction_generation_factor", prediction_generation_factor);
   c.atMost("prediction_generation_factor", prediction_generation_factor, 100,
            "the predicted poses grow with it");
+  c.positive("direct_search_radius", direct_search_radius);
+  c.degreesInRange("prediction_orientation_error", prediction_orientation_error, 0, 90, false,
+                   false);
+  c.nonNegative("widening_steps", widening_steps);
+  c.atMost("widening_steps", widening_steps, 10, "each step searches every instance again");
+  c.nonNegative("support_distance", support_distance);
+  c.atMost("support_distance", support_distance, 100, "larger than any room");
+  c.atMost("direct_search_radius", direct_search_radius, 100, "larger than any room");
   return std::move(c).errors();
 }
 

@@ -2,6 +2,7 @@
 // The ASR state machine's settings (paper Sec. VI-A; docs/asr-loop.md): a scenario's
 // `parameters.state_machine` section (docs/scenario-format.md). Metres, radians, seconds.
 
+#include <cmath>
 #include <string>
 
 #include "core/common/parameter_check.h"
@@ -28,6 +29,19 @@ struct StateMachineParameters {
   int importance_resampled_size = 20;         // resampling: instances drawn per cloud
   double prediction_generation_factor = 1.0;  // scales the poses predicted per object
   bool aim_views = true;                      // turn each NBV to the centre of its predictions
+  // Search uncovered support surfaces when no prediction is left (core/asr/direct_search.h);
+  // false is the paper's behaviour: the run ends with predictions_exhausted.
+  bool direct_search = true;
+  // Sec. VII-C: when every instance's cloud was searched in vain, each is predicted again with
+  // its poses turned about its found objects by N(0, (k * error)^2), k = 1 .. widening_steps
+  // (core/asr/prediction_uncertainty.h); error in rad. 0 steps (or error) is the paper's.
+  double prediction_orientation_error = 5.0 * M_PI / 180;
+  int widening_steps = 2;
+  // Predicted poses are placed on the support surfaces under or near them (at most this far,
+  // m) or dropped (core/asr/support_placement.h); false keeps them where predicted.
+  bool place_on_support = true;
+  double support_distance = 0.3;
+  double direct_search_radius = 0.5;  // m: surface points this close to a prediction count more
 
   // Every bad field under its key in the `state_machine:` section; empty when valid.
   ParameterErrors validate() const;

@@ -54,6 +54,11 @@ struct StepRecord {
   std::vector<Detection> detected;      // found at this step's view
   std::vector<Detection> found;         // found so far, this step included
   std::vector<SceneSnapshot> scenes;    // best instance per scene after this step
+  // Direct search steps (state DIRECT_SEARCH; `nbv` holds the chosen view, `predictions` is
+  // empty): the surface points no view had covered from any side, and those near predictions of
+  // missing objects (core/asr/direct_search.h).
+  std::vector<Eigen::Vector3d> uncovered_W;
+  std::vector<Eigen::Vector3d> promising_W;
 };
 
 using StepObserver = std::function<void(const StepRecord&)>;

@@ -22,35 +22,16 @@
 //     `min_new_targets`.
 //  5. Order: nearest neighbour (Euclidean, as the original's RecordingManager) from the start.
 
-#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "core/common/parameter_check.h"
+#include "core/asr/surface_coverage.h"
+#include "core/asr/uninformed_search_params.h"
 #include "core/geometry/occupancy_grid.h"
 #include "core/scenario/scenario.h"
 
 namespace asr {
-
-struct UninformedSearchParams {
-  double grid_spacing = 0.25;               // m, spacing of candidate base positions
-  double clearance = 0.1;                   // m, kept free beyond the robot radius
-  double heading_step = 15.0 * M_PI / 180;  // rad, candidate base headings
-  std::optional<double> view_spacing;       // rad; default min(fovx, fovy) / 2
-  double surface_sample_spacing = 0.25;     // m, grid of points on every support surface
-  double sample_height = 0.05;              // m, the points' height above the surface
-  double object_radius = 0.1;               // m, ball around a sample a view must hold
-  int min_new_targets = 3;                  // a stop must add this many targets
-  int max_views = 1000;                     // detections before the run stops (ViewLimit)
-
-  // Every bad field (non-positive or non-finite) under its name; empty when valid.
-  ParameterErrors validate() const;
-};
-
-struct PanTilt {
-  double pan = 0, tilt = 0;  // rad
-};
 
 struct TourStop {
   double x = 0, y = 0, heading = 0;  // m, m, rad (wrapped into (-pi, pi])
@@ -66,10 +47,6 @@ struct UninformedTour {
   int covered_targets = 0;      // (sample, side) pairs seen from some stop
   int candidates = 0;           // free, connected grid positions considered
 };
-
-// The PTU views of step 1, chained by nearest neighbour in (pan, tilt) from the one with the
-// smallest pan (ties: smallest tilt). Throws std::invalid_argument for a non-positive spacing.
-std::vector<PanTilt> tessellatedViews(const PanTiltUnit& ptu, double spacing);
 
 // The whole tour for the scenario's world and robot on `floor` (the map the robot reports, not
 // inflated), starting from start_W (m). Throws std::invalid_argument for invalid parameters.

@@ -27,9 +27,10 @@ struct DetectionSimParams {
   StereoMode frustum_mode = StereoMode::Both;        // which cameras must see an object
   double startup_s = 2.0;                            // fixed cost of one detection request, s
   double favourable_angle_rad = 63.43 * M_PI / 180;  // max angle to a line of sight, rad
-  // Share of the 8 corners of an object's box that must lie in a camera's frustum: 1, every
-  // corner (the original's rule); lower, the partial-visibility option (docs/simulator.md).
-  double min_inside_fraction = 1.0;
+  // Share of the 8 corners of an object's box that must lie in a camera's frustum: 0.5, half of
+  // them (the paper's "still in the view", measured in docs/simulator.md); 1, every corner (the
+  // original's fake recogniser).
+  double min_inside_fraction = 0.5;
   int occlusion_points = 9;            // points of an object tested by rays per camera
   double min_visible_fraction = 0.5;   // share of those points that must be unoccluded
   double position_noise_m = 0.0;       // std. dev. of the detected position per axis, m

@@ -44,7 +44,9 @@ void readStateMachine(Context& ctx, const YamlField& field, StateMachineParamete
               {"min_utility_for_moving", "too_many_deactivated_ratio", "required_scene_confidence",
                "max_views", "time_limit", "filter_viewports", "viewport_distance", "viewport_angle",
                "remaining_attempts", "instance_selection", "importance_resampled_size",
-               "prediction_generation_factor", "aim_views"});
+               "prediction_generation_factor", "aim_views", "direct_search",
+               "direct_search_radius", "prediction_orientation_error", "widening_steps", "place_on_support",
+               "support_distance"});
   p.min_utility_for_moving = m.number("min_utility_for_moving", p.min_utility_for_moving);
   p.too_many_deactivated_ratio =
       m.number("too_many_deactivated_ratio", p.too_many_deactivated_ratio);
@@ -63,6 +65,13 @@ void readStateMachine(Context& ctx, const YamlField& field, StateMachineParamete
   p.prediction_generation_factor =
       m.number("prediction_generation_factor", p.prediction_generation_factor);
   p.aim_views = m.boolean("aim_views", p.aim_views);
+  p.direct_search = m.boolean("direct_search", p.direct_search);
+  p.direct_search_radius = m.number("direct_search_radius", p.direct_search_radius);
+  p.prediction_orientation_error =
+      m.degrees("prediction_orientation_error", p.prediction_orientation_error);
+  p.widening_steps = m.integer("widening_steps", p.widening_steps, kAnyInt, "an integer");
+  p.place_on_support = m.boolean("place_on_support", p.place_on_support);
+  p.support_distance = m.number("support_distance", p.support_distance);
   reportParameterErrors(ctx.reader, field, p.validate());
 }
 

@@ -30,7 +30,7 @@ struct LoopSetup {
     return catalogue;
   }
   RunReport run(FakeRobot& robot, std::uint64_t seed = 1, const AsrCallbacks& cb = {}) {
-    return runAsr(robot, ids(), models, params, seed, cb);
+    return runAsr(robot, ids(), scenario, models, params, seed, cb);
   }
   std::shared_ptr<const IdentityCatalogue> catalogue;
   const Constellation& constellation() const { return scenario.constellations.front(); }

@@ -93,7 +93,9 @@ TEST(ObjectDetector, OutsideBothFrustumsIsNotSeenInAnyMode) {
 TEST(ObjectDetector, MinInsideFractionLetsAPartlyVisibleObjectBeSeen) {
   const Constellation straddling = cubeAt("front", 2.0, 2.19);
   Scenario s = room();
-  EXPECT_EQ(see(s, straddling), Visibility::OutsideFrustum);  // default 1: every corner
+  EXPECT_EQ(see(s, straddling), Visibility::Visible);  // the default, 0.5: four corners
+  s.simulation.detection.min_inside_fraction = 1;      // the original's rule: every corner
+  EXPECT_EQ(see(s, straddling), Visibility::OutsideFrustum);
   s.simulation.detection.min_inside_fraction = 0.5;
   EXPECT_EQ(see(s, straddling), Visibility::Visible);
   s.simulation.detection.min_inside_fraction = 0.6;  // 4.8 corners: 5 needed

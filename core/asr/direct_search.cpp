@@ -1,0 +1,118 @@
+#include "core/asr/direct_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "core/geometry/angles.h"
+
+namespace asr {
+
+DirectSearch::DirectSearch(const Scenario& scenario, UninformedSearchParams params,
+                           double promising_radius)
+    : scenario_(scenario),
+      params_(std::move(params)),
+      promising_radius_(promising_radius),
+      targets_(surfaceTargets(scenario.world, params_)),
+      covered_(static_cast<std::size_t>(targets_.count()), false),
+      promising_(targets_.samples_W.size()) {
+  if (!(promising_radius > 0) || !std::isfinite(promising_radius))
+    throw std::invalid_argument("direct search: promising radius must be > 0");
+}
+
+int DirectSearch::markSeen(const CameraPoses& cameras) {
+  int added = 0;
+  for (const int t : targetsSeenBy(targets_, cameras, scenario_.robot.frustum)) {
+    added += covered_[t] ? 0 : 1;
+    covered_[t] = true;
+  }
+  return added;
+}
+
+void DirectSearch::addPredictions(ObjectId object, const std::vector<Eigen::Vector3d>& positions_W) {
+  const double r2 = promising_radius_ * promising_radius_;
+  for (std::size_t s = 0; s < targets_.samples_W.size(); ++s) {
+    std::vector<ObjectId>& near = promising_[s];
+    if (std::find(near.begin(), near.end(), object) != near.end()) continue;
+    const bool close = std::any_of(positions_W.begin(), positions_W.end(), [&](const auto& p) {
+      return (p - targets_.samples_W[s]).squaredNorm() <= r2;
+    });
+    if (close) near.push_back(object);
+  }
+}
+
+double DirectSearch::weightOf(int target, const std::vector<ObjectId>& missing) const {
+  double w = 1;
+  for (const ObjectId o : promising_[target / 4])
+    w += std::find(missing.begin(), missing.end(), o) != missing.end() ? 1 : 0;
+  return w;
+}
+
+std::optional<DirectView> DirectSearch::next(const OccupancyGrid& floor,
+                                             const RobotConfiguration& from,
+                                             const std::vector<ObjectId>& missing,
+                                             double detection_s) {
+  if (!views_) {
+    views_ = candidateViews(scenario_, floor, {from.x, from.y}, targets_, params_);
+    retired_.assign(views_->views.size(), false);
+  }
+  const Robot& robot = scenario_.robot;
+  std::optional<DirectView> best;
+  double best_rate = 0;
+  for (std::size_t i = 0; i < views_->views.size(); ++i) {
+    if (retired_[i]) continue;
+    const CandidateView& v = views_->views[i];
+    int fresh = 0;
+    double gain = 0;
+    for (const int t : v.targets) {
+      if (covered_[t]) continue;
+      ++fresh;
+      gain += weightOf(t, missing);
+    }
+    if (fresh < params_.min_new_targets) continue;
+    const double travel = (v.position_W - Eigen::Vector2d(from.x, from.y)).norm() /
+                              robot.max_linear_speed +
+                          std::abs(wrapToPi(v.heading - from.heading)) / robot.max_angular_speed;
+    const double cost = travel + detection_s;
+    const double rate = gain / cost;
+    if (best && rate <= best_rate) continue;
+    best_rate = rate;
+    best = DirectView{static_cast<int>(i),
+                      {v.position_W.x(), v.position_W.y(), v.heading, v.view.pan, v.view.tilt},
+                      fresh,
+                      gain,
+                      cost};
+  }
+  return best;
+}
+
+void DirectSearch::retireUnreachable(int index) {
+  if (!views_ || index < 0 || index >= static_cast<int>(views_->views.size()))
+    throw std::out_of_range("direct search: no candidate view " + std::to_string(index));
+  const Eigen::Vector2d at = views_->views[index].position_W;
+  for (std::size_t i = 0; i < views_->views.size(); ++i)
+    if (views_->views[i].position_W == at) retired_[i] = true;
+}
+
+int DirectSearch::coveredTargets() const {
+  return static_cast<int>(std::count(covered_.begin(), covered_.end(), true));
+}
+
+std::vector<Eigen::Vector3d> DirectSearch::uncoveredSamples() const {
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t s = 0; s < targets_.samples_W.size(); ++s)
+    if (!covered_[4 * s] && !covered_[4 * s + 1] && !covered_[4 * s + 2] && !covered_[4 * s + 3])
+      out.push_back(targets_.samples_W[s]);
+  return out;
+}
+
+std::vector<Eigen::Vector3d> DirectSearch::promisingSamples(
+    const std::vector<ObjectId>& missing) const {
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t s = 0; s < targets_.samples_W.size(); ++s)
+    if (weightOf(4 * static_cast<int>(s), missing) > 1) out.push_back(targets_.samples_W[s]);
+  return out;
+}
+
+}  // namespace asr

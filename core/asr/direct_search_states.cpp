@@ -1,0 +1,117 @@
+// The states of the DIRECT_SEARCH sub-machine (core/asr/direct_search.h; docs/asr-loop.md,
+// "Direct search"): the next view at uncovered support surfaces, the move there and a detection
+// of every missing type. A new object goes back to SCENE_RECOGNITION, and so to indirect search.
+#include <algorithm>
+#include <sstream>
+
+#include "core/asr/asr_states.h"
+#include "core/asr/detection_filter.h"
+
+namespace asr {
+namespace {
+
+// The time one detection of every missing object's type takes, s.
+double detectionSeconds(const LoopContext& ctx, const std::vector<TypeId>& types) {
+  double s = 0;
+  for (const TypeId t : types) s += ctx.catalogue.type(t).detection_runtime_s;
+  return s;
+}
+
+// The types of `objects`, ascending, each once.
+std::vector<TypeId> typesOfObjects(const LoopContext& ctx, const std::vector<ObjectId>& objects) {
+  std::vector<TypeId> types;
+  for (const ObjectId o : objects) types.push_back(ctx.catalogue.typeOf(o));
+  std::sort(types.begin(), types.end());
+  types.erase(std::unique(types.begin(), types.end()), types.end());
+  return types;
+}
+
+}  // namespace
+
+Outcome directSearch(LoopContext& ctx) {
+  if (static_cast<int>(ctx.report.views.size()) >= ctx.params.max_views) {
+    ctx.detail = std::to_string(ctx.report.views.size()) + " views reached";
+    return Outcome::ViewLimit;
+  }
+  if (ctx.log.simNow() >= ctx.params.time_limit_s) {
+    ctx.detail = std::to_string(ctx.log.simNow()) + " s of simulated time reached";
+    return Outcome::TimeLimit;
+  }
+  DirectSearch& direct = *ctx.direct;
+  const std::vector<ObjectId> missing = ctx.missingObjects();
+  const std::vector<TypeId> types = typesOfObjects(ctx, missing);
+  ctx.direct_view = direct.next(ctx.robot.occupancyGrid(), ctx.robot.configuration(), missing,
+                                detectionSeconds(ctx, types));
+  std::ostringstream note;
+  note << direct.coveredTargets() << " of " << direct.targetCount() << " surface targets covered";
+  if (!ctx.direct_view) {
+    ctx.detail = note.str() + "; no view adds enough";
+    return Outcome::SurfacesCovered;
+  }
+  const DirectView& v = *ctx.direct_view;
+  note << "; view (" << v.goal.x << ", " << v.goal.y << ") adds " << v.new_targets
+       << " (weight " << v.weighted_gain << ") in " << v.cost_s << " s for " << ctx.names(types);
+
+  StepRecord step;
+  step.catalogue = ctx.shared_catalogue;
+  step.before = ctx.robot.configuration();
+  step.cameras_before = ctx.robot.cameraPoses();
+  step.nbv_parameters = ctx.nbv_parameters;
+  nbv::NbvResult view;
+  view.found = true;
+  view.best.configuration = v.goal;
+  view.best.X_WP = cameraPoses(ctx.params.nbv.mount, v.goal).X_WP;
+  step.nbv = std::make_shared<const nbv::NbvResult>(std::move(view));
+  step.searched_types = types;
+  step.predictions = std::make_shared<const nbv::PredictedPoses>();
+  step.promising_W = direct.promisingSamples(missing);
+  step.uncovered_W = direct.uncoveredSamples();
+  ctx.pending_step = std::move(step);
+  ctx.detail = note.str();
+  return Outcome::FoundView;
+}
+
+Outcome directMove(LoopContext& ctx) {
+  const MoveResult m = ctx.robot.moveTo(ctx.direct_view->goal);
+  ctx.report.distance_m += m.distance_m;
+  ctx.path_W.emplace_back(m.reached.x, m.reached.y);
+  std::ostringstream note;
+  note << "drove " << m.distance_m << " m in " << m.duration_s << " s";
+  if (m.status != MoveStatus::Reached) {
+    ctx.direct->retireUnreachable(ctx.direct_view->index);
+    ctx.pending_step.reset();
+    ctx.detail = note.str() + "; failed: " + m.message;
+    return Outcome::MoveFailed;
+  }
+  ctx.detail = note.str();
+  return Outcome::Reached;
+}
+
+Outcome directDetection(LoopContext& ctx) {
+  const std::vector<TypeId> types = typesOfObjects(ctx, ctx.missingObjects());
+  const DetectionResult r = ctx.robot.detect(types);
+  ctx.recordView(ctx.direct_view->goal, types, r);
+  const FilteredDetections in_view =
+      keepInViewPair(r.detections, ctx.robot.cameraPoses(), ctx.params.nbv.frustum, ctx.catalogue);
+  const std::vector<Detection> added = ctx.addFound(in_view.kept);
+  if (ctx.pending_step) {
+    StepRecord& step = *ctx.pending_step;
+    step.step = ++ctx.steps;
+    step.state = stateName(State::DirectSearch);
+    step.sim_time_s = ctx.log.simNow();
+    step.wall_time_s = ctx.log.wallNow();
+    step.reached = ctx.robot.configuration();
+    step.cameras_reached = ctx.robot.cameraPoses();
+    step.path_W = ctx.path_W;
+    step.detected = r.detections;
+    step.found = ctx.report.found;
+  }
+  ctx.detail = "searched " + ctx.names(types) +
+               (added.empty() ? ": nothing new" : ": found " + ctx.names(added)) +
+               rejectionNote(in_view, ctx.catalogue);
+  if (!added.empty()) return Outcome::FoundObjects;  // the step is sent after recognition
+  ctx.flushStep();
+  return Outcome::NoObjectsFound;
+}
+
+}  // namespace asr

@@ -1,0 +1,30 @@
+#include "core/asr/prediction_uncertainty.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+
+namespace asr {
+
+double standardNormal(std::mt19937_64& rng) {
+  const auto uniform = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  const double u1 = 1.0 - uniform();  // in (0, 1]: the logarithm stays finite
+  const double u2 = uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+}
+
+void widenPredictions(std::vector<ism::PredictedPose>& predictions, const Eigen::Vector3d& pivot_W,
+                      double sigma, std::mt19937_64& rng) {
+  if (!(sigma >= 0) || !std::isfinite(sigma))
+    throw std::invalid_argument("widenPredictions: sigma must be finite and >= 0");
+  if (sigma == 0) return;
+  for (ism::PredictedPose& p : predictions) {
+    const Eigen::AngleAxisd turn(sigma * standardNormal(rng), Eigen::Vector3d::UnitZ());
+    // X_WO' = T(pivot) R T(-pivot) X_WO: the pose turned about the vertical through the pivot.
+    const Pose3 X_WP = Eigen::Translation3d(pivot_W) * turn * Eigen::Translation3d(-pivot_W);
+    p.X_WO = X_WP * p.X_WO;
+  }
+}
+
+}  // namespace asr
