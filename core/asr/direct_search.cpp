@@ -30,7 +30,8 @@ int DirectSearch::markSeen(const CameraPoses& cameras) {
   return added;
 }
 
-void DirectSearch::addPredictions(ObjectId object, const std::vector<Eigen::Vector3d>& positions_W) {
+void DirectSearch::addPredictions(ObjectId object,
+                                  const std::vector<Eigen::Vector3d>& positions_W) {
   const double r2 = promising_radius_ * promising_radius_;
   for (std::size_t s = 0; s < targets_.samples_W.size(); ++s) {
     std::vector<ObjectId>& near = promising_[s];
@@ -71,9 +72,9 @@ std::optional<DirectView> DirectSearch::next(const OccupancyGrid& floor,
       gain += weightOf(t, missing);
     }
     if (fresh < params_.min_new_targets) continue;
-    const double travel = (v.position_W - Eigen::Vector2d(from.x, from.y)).norm() /
-                              robot.max_linear_speed +
-                          std::abs(wrapToPi(v.heading - from.heading)) / robot.max_angular_speed;
+    const double travel =
+        (v.position_W - Eigen::Vector2d(from.x, from.y)).norm() / robot.max_linear_speed +
+        std::abs(wrapToPi(v.heading - from.heading)) / robot.max_angular_speed;
     const double cost = travel + detection_s;
     const double rate = gain / cost;
     if (best && rate <= best_rate) continue;
@@ -85,6 +86,12 @@ std::optional<DirectView> DirectSearch::next(const OccupancyGrid& floor,
                       cost};
   }
   return best;
+}
+
+void DirectSearch::markSearched(int index) {
+  if (!views_ || index < 0 || index >= static_cast<int>(views_->views.size()))
+    throw std::out_of_range("direct search: no candidate view " + std::to_string(index));
+  for (const int t : views_->views[index].targets) covered_[t] = true;
 }
 
 void DirectSearch::retireUnreachable(int index) {

@@ -24,11 +24,11 @@
 namespace asr {
 
 struct DirectView {
-  int index = -1;              // into the candidate views
-  RobotConfiguration goal;     // base pose and PTU angles
-  int new_targets = 0;         // targets not covered before
-  double weighted_gain = 0;    // their weights' sum
-  double cost_s = 0;           // travel and detection time the rate divides by, s
+  int index = -1;            // into the candidate views
+  RobotConfiguration goal;   // base pose and PTU angles
+  int new_targets = 0;       // targets not covered before
+  double weighted_gain = 0;  // their weights' sum
+  double cost_s = 0;         // travel and detection time the rate divides by, s
 };
 
 class DirectSearch {
@@ -48,6 +48,9 @@ class DirectSearch {
   // enough targets.
   std::optional<DirectView> next(const OccupancyGrid& floor, const RobotConfiguration& from,
                                  const std::vector<ObjectId>& missing, double detection_s);
+  // A detection ran at view `index`: its own targets count as covered as well, whatever the
+  // reached cameras saw, so that the search always moves on.
+  void markSearched(int index);
   // The robot could not reach view `index`: no view at its base position is chosen again.
   void retireUnreachable(int index);
 

@@ -49,8 +49,8 @@ Outcome directSearch(LoopContext& ctx) {
     return Outcome::SurfacesCovered;
   }
   const DirectView& v = *ctx.direct_view;
-  note << "; view (" << v.goal.x << ", " << v.goal.y << ") adds " << v.new_targets
-       << " (weight " << v.weighted_gain << ") in " << v.cost_s << " s for " << ctx.names(types);
+  note << "; view (" << v.goal.x << ", " << v.goal.y << ") adds " << v.new_targets << " (weight "
+       << v.weighted_gain << ") in " << v.cost_s << " s for " << ctx.names(types);
 
   StepRecord step;
   step.catalogue = ctx.shared_catalogue;
@@ -64,6 +64,7 @@ Outcome directSearch(LoopContext& ctx) {
   step.nbv = std::make_shared<const nbv::NbvResult>(std::move(view));
   step.searched_types = types;
   step.predictions = std::make_shared<const nbv::PredictedPoses>();
+  step.direct_search = true;
   step.promising_W = direct.promisingSamples(missing);
   step.uncovered_W = direct.uncoveredSamples();
   ctx.pending_step = std::move(step);
@@ -91,6 +92,7 @@ Outcome directDetection(LoopContext& ctx) {
   const std::vector<TypeId> types = typesOfObjects(ctx, ctx.missingObjects());
   const DetectionResult r = ctx.robot.detect(types);
   ctx.recordView(ctx.direct_view->goal, types, r);
+  ctx.direct->markSearched(ctx.direct_view->index);
   const FilteredDetections in_view =
       keepInViewPair(r.detections, ctx.robot.cameraPoses(), ctx.params.nbv.frustum, ctx.catalogue);
   const std::vector<Detection> added = ctx.addFound(in_view.kept);

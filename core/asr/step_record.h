@@ -57,6 +57,7 @@ struct StepRecord {
   // Direct search steps (state DIRECT_SEARCH; `nbv` holds the chosen view, `predictions` is
   // empty): the surface points no view had covered from any side, and those near predictions of
   // missing objects (core/asr/direct_search.h).
+  bool direct_search = false;
   std::vector<Eigen::Vector3d> uncovered_W;
   std::vector<Eigen::Vector3d> promising_W;
 };

@@ -69,7 +69,11 @@ Rgba8 swatch(const Rgba& c) { return toRgba8(c); }
 std::vector<TextLine> overviewCaption(const StepRecord& step) {
   std::vector<TextLine> lines = header(step, "overview");
   append(lines, wrapped("searched", typeNames(*step.catalogue, step.searched_types), "-"));
-  if (step.nbv && step.nbv->found) {
+  if (step.direct_search) {
+    lines.emplace_back("direct search view", swatch(style::kNextBestView));
+    lines.emplace_back(textf("uncovered surface points %zu,", step.uncovered_W.size()));
+    lines.emplace_back(textf("  %zu near predictions (circled)", step.promising_W.size()));
+  } else if (step.nbv && step.nbv->found) {
     const nbv::RatedView& v = step.nbv->best;
     lines.emplace_back(textf("NBV utility %.3f, reward %.3f", v.utility, v.reward),
                        swatch(style::kNextBestView));
@@ -146,7 +150,8 @@ std::vector<TextLine> cameraCaption(const StepRecord& step, const std::string& w
 std::string contactSheetLabel(const StepRecord& step) {
   std::string label =
       textf("Step %d  %s  t = %.0f s", step.step, step.state.c_str(), step.sim_time_s);
-  if (step.nbv && step.nbv->found) label += textf("  U = %.2f", step.nbv->best.utility);
+  if (step.nbv && step.nbv->found && !step.direct_search)
+    label += textf("  U = %.2f", step.nbv->best.utility);
   return label + "  detected: " + joined(names(*step.catalogue, step.detected), "-");
 }
 

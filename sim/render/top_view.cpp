@@ -116,6 +116,18 @@ void drawPredictionDots(Renderer& r, const StepScene& scene, const StepRecord& s
   }
 }
 
+// A direct-search step: the surface points no view had covered (grey) and those near
+// predictions of missing objects (the next-best-view colour), docs/asr-loop.md.
+void drawSurfaceTargets(Renderer& r, const StepRecord& step) {
+  Vertices uncovered, promising;
+  for (const Eigen::Vector3d& p : step.uncovered_W)
+    appendDisc(uncovered, p.head<2>(), kPredictionDot, kLayerPredictions, 6);
+  for (const Eigen::Vector3d& p : step.promising_W)
+    appendCircle(promising, p.head<2>(), 1.6 * kPredictionDot, kLayerPredictions + 0.001, 10);
+  if (!uncovered.empty()) r.drawTriangles(uncovered, style::withAlpha(style::kPath, 0.6f));
+  if (!promising.empty()) r.drawLines(promising, style::kNextBestView, 1.5f);
+}
+
 void drawIterations(Renderer& r, const nbv::NbvResult& result) {
   for (std::size_t k = 0; k < result.steps.size(); ++k) {
     const nbv::IterationStep& it = result.steps[k];
@@ -188,6 +200,7 @@ Image TopView::render(Renderer& r, SceneMeshes& m, const StepScene& scene, const
     r.drawMesh(d.mesh, placed.X_WO * d.X_OM, type->color, d.scale);
   }
   drawPredictionDots(r, scene, step);
+  drawSurfaceTargets(r, step);
   const FrustumParams& frustum = step.nbv_parameters->frustum;
   drawPairFootprint(r, step.cameras_before.X_WL, step.cameras_before.X_WRc, frustum,
                     style::kCurrentView);

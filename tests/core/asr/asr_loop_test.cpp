@@ -34,6 +34,12 @@ struct LoopSetup {
   }
   std::shared_ptr<const IdentityCatalogue> catalogue;
   const Constellation& constellation() const { return scenario.constellations.front(); }
+  // The paper's loop: no direct search, no widened predictions, poses kept where predicted.
+  void paperLoop() {
+    params.direct_search = false;
+    params.widening_steps = 0;
+    params.place_on_support = false;
+  }
 };
 
 TEST(AsrLoop, RecognisesTheSceneCompletely) {
@@ -131,6 +137,7 @@ TEST(AsrLoop, SameSeedSameRun) {
 
 TEST(AsrLoop, NeverSearchesAStoredViewForTheSameTypeTwice) {
   LoopSetup r;
+  r.paperLoop();
   r.scenario.constellations.front().objects.pop_back();  // c is not there: search until exhausted
   // Views up to 1 m and 30 deg apart count as equal, so that later NBVs come near stored ones
   // (with either reward form: aggregation weighted_sum or mean_times_inverse_cost).
@@ -168,6 +175,7 @@ TEST(AsrLoop, NeverSearchesAStoredViewForTheSameTypeTwice) {
 // With every view equal to every other, the start view (all types searched) filters every NBV.
 TEST(AsrLoop, StoredViewsFilterEveryTypeTheySearched) {
   LoopSetup r;
+  r.paperLoop();
   r.params.viewport_distance = 100;
   r.params.viewport_angle = kPi;
   FakeRobot robot(r.scenario, r.constellation(), r.ids());
@@ -181,6 +189,7 @@ TEST(AsrLoop, StoredViewsFilterEveryTypeTheySearched) {
 
 TEST(AsrLoop, DiscardsTheInstanceWhenLinesRunOut) {
   LoopSetup r;
+  r.paperLoop();
   r.scenario.constellations.front().objects.pop_back();
   FakeRobot robot(r.scenario, r.constellation(), r.ids());
   const RunReport report = r.run(robot);
@@ -238,6 +247,7 @@ TEST(AsrLoop, StopsAtTheTimeLimit) {
 
 TEST(AsrLoop, RetiresViewsTheRobotCannotReach) {
   LoopSetup r;
+  r.paperLoop();
   FakeRobot robot(r.scenario, r.constellation(), r.ids());
   robot.refuse_moves = true;
   const RunReport report = r.run(robot);
@@ -319,6 +329,7 @@ struct UndetectableC : ::testing::TestWithParam<const char*> {};
 
 TEST_P(UndetectableC, IsSearchedButNeverFound) {
   LoopSetup r;
+  r.paperLoop();
   PlacedObject& c = r.scenario.constellations.front().objects.back();
   ASSERT_EQ(c.type, "c");
   if (std::string(GetParam()) == "turned away") {
@@ -346,6 +357,89 @@ TEST_P(UndetectableC, IsSearchedButNeverFound) {
     views_holding_c += searched && view.contains(centre_W, StereoMode::Both);
   }
   EXPECT_GE(views_holding_c, 1);
+}
+
+// c turned by `degrees` about the centroid of a and b (the objects it is predicted from), with
+// its own orientation: the error Sec. VII-C describes, 1.3 m from them.
+void turnC(LoopSetup& r, double degrees) {
+  PlacedObject& c = r.scenario.constellations.front().objects.back();
+  const Eigen::Vector3d pivot(2.5, 3.0, 0.75);
+  c.X_WO = Eigen::Translation3d(pivot) *
+           Eigen::AngleAxisd(degToRad(degrees), Eigen::Vector3d::UnitZ()) *
+           Eigen::Translation3d(-pivot) * c.X_WO;
+}
+
+int count(const RunReport& report, const std::string& outcome) {
+  int n = 0;
+  for (const auto& t : report.transitions) n += t.outcome == outcome;
+  return n;
+}
+
+// Sec. VII-C: turned by 20 degrees, c stands 0.45 m from where the paper's clouds put it. The
+// paper's loop gives it up; clouds widened by an assumed error of 10 degrees find it without a
+// direct search.
+TEST(AsrLoop, WidenedPredictionsFindAnObjectTurnedAboutTheOthers) {
+  LoopSetup paper, widened;
+  paper.paperLoop();
+  widened.params.direct_search = false;
+  widened.params.prediction_orientation_error = degToRad(10);
+  for (LoopSetup* r : {&paper, &widened}) turnC(*r, 20);
+  FakeRobot paper_robot(paper.scenario, paper.constellation(), paper.ids());
+  const RunReport lost = paper.run(paper_robot);
+  EXPECT_EQ(lost.outcome, RunOutcome::PredictionsExhausted);
+  EXPECT_EQ(lost.found.size(), 2u);
+  FakeRobot robot(widened.scenario, widened.constellation(), widened.ids());
+  const RunReport found = widened.run(robot);
+  EXPECT_EQ(found.outcome, RunOutcome::AllScenesRecognized);
+  EXPECT_EQ(found.found.size(), 3u);
+  bool widened_note = false;
+  for (const auto& t : found.transitions)
+    widened_note = widened_note || (t.state == "POSE_PREDICTION" &&
+                                    t.detail.find("widened to 10 deg") != std::string::npos);
+  EXPECT_TRUE(widened_note);
+  EXPECT_EQ(count(found, "search_directly"), 0);
+}
+
+// Moved to the table's far end, c is nowhere near any prediction, widened or not: the direct
+// search looks at the table's uncovered parts and finds it, and the run ends with every object.
+TEST(AsrLoop, DirectSearchFindsWhatNoPredictionReaches) {
+  LoopSetup r;
+  r.params.widening_steps = 0;
+  PlacedObject& c = r.scenario.constellations.front().objects.back();
+  c.X_WO = makePlanarPose(2.05, 3.25, 0, 0.75);
+  FakeRobot robot(r.scenario, r.constellation(), r.ids());
+  const RunReport report = r.run(robot);
+  EXPECT_EQ(report.outcome, RunOutcome::AllScenesRecognized);
+  EXPECT_EQ(report.found.size(), 3u);
+  EXPECT_EQ(count(report, "search_directly"), 1);
+  EXPECT_GE(count(report, "found_view"), 1);
+  ASSERT_FALSE(report.transitions.empty());
+  // The detection that found c was the direct search's, of every missing type.
+  bool found_directly = false;
+  for (const auto& t : report.transitions)
+    found_directly =
+        found_directly || (t.machine == "DIRECT_SEARCH" && t.state == "OBJECT_DETECTION" &&
+                           t.outcome == "found_objects");
+  EXPECT_TRUE(found_directly);
+  r.paperLoop();
+  r.catalogue.reset();
+  FakeRobot paper_robot(r.scenario, r.constellation(), r.ids());
+  EXPECT_EQ(r.run(paper_robot).outcome, RunOutcome::PredictionsExhausted);
+}
+
+// A c that no view can detect: the direct search covers what it can reach and ends, within the
+// view limit, with surfaces_covered.
+TEST(AsrLoop, DirectSearchEndsWhenTheSurfacesAreCovered) {
+  LoopSetup r;
+  for (auto& t : r.scenario.object_types)
+    if (t.name == "c") t.size = Eigen::Vector3d::Constant(0.6);  // never wholly in a frustum
+  r.params.max_views = 1000;
+  FakeRobot robot(r.scenario, r.constellation(), r.ids());
+  const RunReport report = r.run(robot);
+  EXPECT_EQ(report.outcome, RunOutcome::SurfacesCovered);
+  EXPECT_EQ(report.found.size(), 2u);
+  EXPECT_LT(report.views.size(), 200u);
+  EXPECT_GE(count(report, "found_view"), 3);
 }
 
 INSTANTIATE_TEST_SUITE_P(AsrLoop, UndetectableC, ::testing::Values("turned away", "too large"),

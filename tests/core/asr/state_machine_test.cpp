@@ -39,9 +39,10 @@ TEST(StateMachine, TerminalOutcomesAreTheDocumentedOnes) {
   std::set<RunOutcome> results;
   for (const auto& t : kTransitions)
     if (t.to.terminal) results.insert(t.to.result);
-  EXPECT_EQ(results, (std::set<RunOutcome>{RunOutcome::AllScenesRecognized,
-                                           RunOutcome::PredictionsExhausted, RunOutcome::ViewLimit,
-                                           RunOutcome::TimeLimit, RunOutcome::NothingDetected}));
+  EXPECT_EQ(results,
+            (std::set<RunOutcome>{RunOutcome::AllScenesRecognized, RunOutcome::PredictionsExhausted,
+                                  RunOutcome::ViewLimit, RunOutcome::TimeLimit,
+                                  RunOutcome::NothingDetected, RunOutcome::SurfacesCovered}));
 }
 
 TEST(StateMachine, LooksUpTransitions) {
@@ -111,6 +112,16 @@ const std::vector<Edge> kAdded{
     {"NBV_CALCULATION", "OBJECT_SEARCH", "view_limit", "view_limit"},
     {"NBV_CALCULATION", "OBJECT_SEARCH", "time_limit", "time_limit"},
     {"MOVE_TO_VIEW", "OBJECT_SEARCH", "move_failed", "NBV_UPDATE_POINT_CLOUD"},
+    // The direct search when no prediction is left (state_machine.direct_search).
+    {"POSE_PREDICTION", "ASR", "search_directly", "DIRECT_SEARCH"},
+    {"DIRECT_SEARCH", "DIRECT_SEARCH", "found_view", "MOVE_TO_VIEW"},
+    {"DIRECT_SEARCH", "DIRECT_SEARCH", "surfaces_covered", "surfaces_covered"},
+    {"DIRECT_SEARCH", "DIRECT_SEARCH", "view_limit", "view_limit"},
+    {"DIRECT_SEARCH", "DIRECT_SEARCH", "time_limit", "time_limit"},
+    {"MOVE_TO_VIEW", "DIRECT_SEARCH", "reached", "OBJECT_DETECTION"},
+    {"MOVE_TO_VIEW", "DIRECT_SEARCH", "move_failed", "DIRECT_SEARCH"},
+    {"OBJECT_DETECTION", "DIRECT_SEARCH", "found_objects", "SCENE_RECOGNITION"},
+    {"OBJECT_DETECTION", "DIRECT_SEARCH", "no_objects_found", "DIRECT_SEARCH"},
 };
 
 TEST(StateMachine, HoldsEveryStateAndTransitionOfThePapersFigureOne) {
@@ -133,7 +144,12 @@ TEST(StateMachine, HoldsEveryStateAndTransitionOfThePapersFigureOne) {
       {"MOVE_TO_VIEW", "OBJECT_SEARCH"},
       {"OBJECT_DETECTION", "OBJECT_SEARCH"},
       {"NBV_UPDATE_POINT_CLOUD", "OBJECT_SEARCH"}};
-  EXPECT_EQ(states, figure_states);
+  // Beyond the figure, the direct search's three.
+  std::set<std::pair<std::string, std::string>> all_states = figure_states;
+  all_states.insert({{"DIRECT_SEARCH", "DIRECT_SEARCH"},
+                     {"MOVE_TO_VIEW", "DIRECT_SEARCH"},
+                     {"OBJECT_DETECTION", "DIRECT_SEARCH"}});
+  EXPECT_EQ(states, all_states);
   // Every other row is one of the documented additions.
   std::set<Edge> expected(kFigureOne.begin(), kFigureOne.end());
   expected.insert(kAdded.begin(), kAdded.end());

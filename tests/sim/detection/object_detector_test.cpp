@@ -104,15 +104,22 @@ TEST(ObjectDetector, MinInsideFractionLetsAPartlyVisibleObjectBeSeen) {
   EXPECT_EQ(see(s, cubeAt("front", 2.0, 2.6)), Visibility::OutsideFrustum);
 }
 
+// The original's whole-box rule (min_inside_fraction 1) tells near, far and aside apart; the
+// default (half the corners) sees a cube that straddles a clipping plane.
 TEST(ObjectDetector, TooNearAndTooFar) {
-  EXPECT_EQ(see(room(), cubeAt("front", 1.3, 2.0)), Visibility::TooNear);   // 0.25 .. 0.35 m
-  EXPECT_EQ(see(room(), cubeAt("front", 1.43, 2.0)), Visibility::TooNear);  // straddles ncp
-  EXPECT_EQ(see(room(), cubeAt("front", 1.6, 2.0)), Visibility::Visible);   // 0.55 .. 0.65 m
+  Scenario whole = room();
+  whole.simulation.detection.min_inside_fraction = 1;
+  EXPECT_EQ(see(whole, cubeAt("front", 1.3, 2.0)), Visibility::TooNear);   // 0.25 .. 0.35 m
+  EXPECT_EQ(see(whole, cubeAt("front", 1.43, 2.0)), Visibility::TooNear);  // straddles ncp
+  EXPECT_EQ(see(whole, cubeAt("front", 1.6, 2.0)), Visibility::Visible);   // 0.55 .. 0.65 m
   // At 0.45 m the frustum is only 0.24 m wide: the cube's outer corners stick out sideways.
-  EXPECT_EQ(see(room(), cubeAt("front", 1.5, 2.0)), Visibility::OutsideFrustum);
-  EXPECT_EQ(see(room(), cubeAt("front", 2.4, 2.0)), Visibility::Visible);  // 1.35 .. 1.45 m
-  EXPECT_EQ(see(room(), cubeAt("front", 2.5, 2.0)), Visibility::TooFar);   // straddles fcp
-  EXPECT_EQ(see(room(), cubeAt("front", 2.7, 2.0)), Visibility::TooFar);
+  EXPECT_EQ(see(whole, cubeAt("front", 1.5, 2.0)), Visibility::OutsideFrustum);
+  EXPECT_EQ(see(whole, cubeAt("front", 2.4, 2.0)), Visibility::Visible);  // 1.35 .. 1.45 m
+  EXPECT_EQ(see(whole, cubeAt("front", 2.5, 2.0)), Visibility::TooFar);   // straddles fcp
+  EXPECT_EQ(see(whole, cubeAt("front", 2.7, 2.0)), Visibility::TooFar);
+  EXPECT_EQ(see(room(), cubeAt("front", 1.3, 2.0)), Visibility::TooNear);  // wholly too near
+  EXPECT_EQ(see(room(), cubeAt("front", 2.5, 2.0)), Visibility::Visible);  // half before fcp
+  EXPECT_EQ(see(room(), cubeAt("front", 2.7, 2.0)), Visibility::TooFar);   // wholly too far
 }
 
 TEST(ObjectDetector, ABoxInTheLineOfSightOccludes) {

@@ -1,0 +1,117 @@
+// ASR's direct search on the test world: views mark what they saw, the next view adds at least
+// min_new_targets uncovered targets, predictions of missing objects draw it, unreachable places
+// are not chosen again, and the search ends when the table is covered.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <stdexcept>
+
+#include "core/asr/direct_search.h"
+#include "tests/core/asr/fake_robot.h"
+#include "tests/core/asr/test_world.h"
+
+namespace asr::testing {
+namespace {
+
+struct DirectSetup {
+  Scenario scenario = tableScenario();
+  std::shared_ptr<const IdentityCatalogue> ids =
+      std::make_shared<const IdentityCatalogue>(scenario);
+  FakeRobot robot{scenario, scenario.constellations.front(), ids};
+  DirectSearch search{scenario, UninformedSearchParams{}, 0.5};
+  ObjectId c = *ids->findObject("c", "1");
+  RobotConfiguration start() const {
+    return configurationOf(scenario.constellations.front().robot_start);
+  }
+  CameraPoses camerasAt(const RobotConfiguration& q) const {
+    return cameraPoses(scenario.robot.mount, q);
+  }
+};
+
+TEST(DirectSearch, AViewCoversWhatItSawOnce) {
+  DirectSetup d;
+  EXPECT_EQ(d.search.coveredTargets(), 0);
+  EXPECT_EQ(d.search.targetCount(), 144);
+  const int seen = static_cast<int>(
+      targetsSeenBy(d.search.targets(), d.camerasAt(d.start()), d.scenario.robot.frustum).size());
+  ASSERT_GT(seen, 0);
+  EXPECT_EQ(d.search.markSeen(d.camerasAt(d.start())), seen);
+  EXPECT_EQ(d.search.coveredTargets(), seen);
+  EXPECT_EQ(d.search.markSeen(d.camerasAt(d.start())), 0);
+}
+
+// Every chosen view adds at least min_new_targets targets; looking there covers them; the search
+// ends with nothing left that adds enough, long before the candidates run out.
+TEST(DirectSearch, CoversTheTableViewByViewAndEnds) {
+  DirectSetup d;
+  RobotConfiguration at = d.start();
+  d.search.markSeen(d.camerasAt(at));
+  int views = 0, covered = d.search.coveredTargets();
+  while (auto v = d.search.next(d.robot.occupancyGrid(), at, {d.c}, 3.0)) {
+    ASSERT_LT(++views, 200);
+    EXPECT_GE(v->new_targets, UninformedSearchParams{}.min_new_targets);
+    EXPECT_DOUBLE_EQ(v->weighted_gain, v->new_targets) << "no predictions: every target weighs 1";
+    EXPECT_GE(v->cost_s, 3.0);  // travel (none for a PTU turn) plus detection
+    at = v->goal;
+    d.search.markSeen(d.camerasAt(at));
+    d.search.markSearched(v->index);
+    EXPECT_GE(d.search.coveredTargets(), covered + v->new_targets) << "view " << views;
+    covered = d.search.coveredTargets();
+  }
+  EXPECT_GT(views, 3);
+  EXPECT_GT(covered, d.search.targetCount() / 2);
+}
+
+// Predictions of a missing object near the table's +x end make the targets there weigh 2: the
+// first view looks there, not at the nearer -x end it looks at without them.
+TEST(DirectSearch, PredictionsOfMissingObjectsDrawTheSearch) {
+  DirectSetup plain, drawn;
+  const Eigen::Vector3d hint(3.9, 2.8, 0.8);
+  drawn.search.addPredictions(drawn.c, {hint});
+  const auto first = [](DirectSetup& d) {
+    d.search.markSeen(d.camerasAt(d.start()));
+    return d.search.next(d.robot.occupancyGrid(), d.start(), {d.c}, 3.0);
+  };
+  const auto without = first(plain), with = first(drawn);
+  ASSERT_TRUE(without && with);
+  EXPECT_GT(with->weighted_gain, with->new_targets);
+  const auto nearHint = [&](const DirectSetup& d, const DirectView& v) {
+    bool near = false;
+    const auto targets =
+        targetsSeenBy(d.search.targets(), d.camerasAt(v.goal), d.scenario.robot.frustum);
+    for (const int t : targets)
+      near = near || (d.search.targets().samples_W[t / 4] - hint).norm() <= 0.5;
+    return near;
+  };
+  EXPECT_TRUE(nearHint(drawn, *with));
+  EXPECT_FALSE(nearHint(plain, *without));
+  // Once the object is found (no longer missing), its predictions weigh nothing.
+  const auto found = drawn.search.next(drawn.robot.occupancyGrid(), drawn.start(), {}, 3.0);
+  ASSERT_TRUE(found);
+  EXPECT_DOUBLE_EQ(found->weighted_gain, found->new_targets);
+  EXPECT_FALSE(drawn.search.promisingSamples({drawn.c}).empty());
+  EXPECT_TRUE(drawn.search.promisingSamples({}).empty());
+}
+
+TEST(DirectSearch, AnUnreachablePlaceIsNotChosenAgain) {
+  DirectSetup d;
+  const auto v = d.search.next(d.robot.occupancyGrid(), d.start(), {d.c}, 3.0);
+  ASSERT_TRUE(v);
+  d.search.retireUnreachable(v->index);
+  for (int k = 0; k < 5; ++k) {
+    const auto w = d.search.next(d.robot.occupancyGrid(), d.start(), {d.c}, 3.0);
+    ASSERT_TRUE(w);
+    EXPECT_FALSE(w->goal.x == v->goal.x && w->goal.y == v->goal.y);
+    d.search.markSeen(d.camerasAt(w->goal));
+  }
+  EXPECT_THROW(d.search.retireUnreachable(-1), std::out_of_range);
+  EXPECT_THROW(d.search.markSearched(1 << 30), std::out_of_range);
+}
+
+TEST(DirectSearch, BadRadiusThrows) {
+  const Scenario s = tableScenario();
+  EXPECT_THROW(DirectSearch(s, UninformedSearchParams{}, 0.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace asr::testing
