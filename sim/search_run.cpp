@@ -42,7 +42,8 @@ RunReport runSearch(const Scenario& s, const Constellation& c, const ism::SceneM
   // ids and the report's names all come from this one catalogue.
   const auto catalogue = std::make_shared<const IdentityCatalogue>(s, models, c);
   SimulatedRobot robot(s, c, std::move(world), catalogue, meshes, robotSeed(seed));
-  if (strategy == Strategy::Asr) return runAsr(robot, catalogue, s, models, params, seed, callbacks);
+  if (strategy == Strategy::Asr)
+    return runAsr(robot, catalogue, s, models, params, seed, callbacks);
   return runUninformedSearch(robot, catalogue, s, models, params, us_params,
                              callbacks.on_transition);
 }

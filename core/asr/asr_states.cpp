@@ -165,8 +165,7 @@ Outcome posePrediction(LoopContext& ctx) {
       continue;
     }
     if (ctx.direct) addPredictionsTo(*ctx.direct, cloud);
-    note << ": " << cloud.size() << " poses of " << cloud.lineCounts().objects.size()
-         << " objects";
+    note << ": " << cloud.size() << " poses of " << cloud.lineCounts().objects.size() << " objects";
     if (ctx.params.place_on_support)
       note << " (on support: " << placed.lifted << " lifted, " << placed.shifted << " shifted, "
            << placed.dropped << " dropped)";

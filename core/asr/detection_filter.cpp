@@ -17,7 +17,8 @@ FilteredDetections keepInViewPair(const std::vector<Detection>& detections,
     std::vector<Eigen::Vector3d> points_O{Eigen::Vector3d(0, 0, size.z() / 2)};
     for (const double x : {-0.5, 0.5})
       for (const double y : {-0.5, 0.5})
-        for (const double z : {0.0, 1.0}) points_O.emplace_back(x * size.x(), y * size.y(), z * size.z());
+        for (const double z : {0.0, 1.0})
+          points_O.emplace_back(x * size.x(), y * size.y(), z * size.z());
     const bool inside = std::any_of(points_O.begin(), points_O.end(), [&](const auto& p_O) {
       const Eigen::Vector3d p_W = d.X_WO * p_O;
       return left.contains(p_W) || right.contains(p_W);

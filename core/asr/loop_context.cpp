@@ -57,7 +57,8 @@ LoopContext::LoopContext(RobotInterface& robot_,
       rng(seed),
       log(robot_) {
   if (models.scenes.empty()) throw std::invalid_argument("ASR needs at least one scene model");
-  if (params.direct_search) direct.emplace(scenario, UninformedSearchParams{}, params.direct_search_radius);
+  if (params.direct_search)
+    direct.emplace(scenario, UninformedSearchParams{}, params.direct_search_radius);
   report.catalogue = shared_catalogue;
   const RobotConfiguration start = robot.configuration();
   path_W.emplace_back(start.x, start.y);

@@ -49,9 +49,9 @@ enum class Outcome {
   Reached,     // the robot stopped at (or near) the view
   MoveFailed,  // unreachable or aborted: the view is retired without a detection
   Updated,
-  LinesExhausted,  // the current instance is discarded (lines or attempts used up)
-  SearchDirectly,  // the buffer is empty, objects are missing and direct search is on
-  FoundView,       // direct search chose a view at uncovered surfaces
+  LinesExhausted,   // the current instance is discarded (lines or attempts used up)
+  SearchDirectly,   // the buffer is empty, objects are missing and direct search is on
+  FoundView,        // direct search chose a view at uncovered surfaces
   SurfacesCovered,  // no candidate view adds enough uncovered targets
 };
 

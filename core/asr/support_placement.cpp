@@ -22,7 +22,8 @@ bool over(const SupportSurface& s, const Eigen::Vector3d& p_W) {
 // The surface point nearest to p_W, kept `inset` inside the edges where the surface allows.
 Eigen::Vector3d nearestOn(const SupportSurface& s, const Eigen::Vector3d& p_W, double inset) {
   const Eigen::Vector3d p = inSurface(s, p_W);
-  const double hx = std::max(0.0, s.size.x() / 2 - inset), hy = std::max(0.0, s.size.y() / 2 - inset);
+  const double hx = std::max(0.0, s.size.x() / 2 - inset),
+               hy = std::max(0.0, s.size.y() / 2 - inset);
   return s.X_WS * Eigen::Vector3d(std::clamp(p.x(), -hx, hx), std::clamp(p.y(), -hy, hy), 0.0);
 }
 
@@ -40,8 +41,8 @@ SupportPlacement placeOnSupport(std::vector<ism::PredictedPose>& predictions,
     const Eigen::Vector3d base = pose.X_WO.translation();
     const SupportSurface* under = nullptr;
     for (const SupportSurface& s : surfaces)
-      if (over(s, base) && (!under || std::abs(inSurface(s, base).z()) <
-                                          std::abs(inSurface(*under, base).z())))
+      if (over(s, base) &&
+          (!under || std::abs(inSurface(s, base).z()) < std::abs(inSurface(*under, base).z())))
         under = &s;
     if (under) {
       const Eigen::Vector3d onto = nearestOn(*under, base, 0.0);

@@ -174,7 +174,8 @@ CandidateViews candidateViews(const Scenario& scenario, const OccupancyGrid& flo
     const std::vector<int> visible = visibleSamples(targets, eye, robot.frustum.fcp);
     if (visible.empty()) continue;
     std::vector<int> sides;
-    for (int i : visible) sides.push_back(sideOf(targets.samples_W[i], targets.surface_yaw[i], eye));
+    for (int i : visible)
+      sides.push_back(sideOf(targets.samples_W[i], targets.surface_yaw[i], eye));
     for (int k = 0; k < headings; ++k) {
       const double heading = wrapToPi(k * 2 * M_PI / headings);
       for (std::size_t v = 0; v < views.size(); ++v) {
