@@ -1,6 +1,7 @@
 // `asr experiments [--scenarios DIR] [--seed S] [--aggregation
 // weighted_sum|mean_times_inverse_cost|sum_times_inverse_cost]
-// [--out DIR]`: runs ASR (with the NBV reward form --aggregation, docs/nbv.md) and the uninformed
+// [--out DIR]`: runs ASR (with the NBV reward form --aggregation, docs/nbv.md), ASR as the paper's
+// loop (strategy asr-paper: no direct search, no widened predictions) and the uninformed
 // search in every constellation of DIR/C1.yaml (1, 2) and DIR/C2.yaml (3, 4, 5) with the simulated
 // robot and writes the paper's Tables I-III beside its own numbers, plus every run, as Markdown and
 // CSV (docs/asr-loop.md, "Experiments"). Progress on stderr, the paths written on stdout.
@@ -50,14 +51,19 @@ int run(const ExperimentsOptions& opt) {
         std::cerr << path << ": no constellation " << number << "\n";
         return kInvalidInput;
       }
-      for (sim::Strategy strategy : {sim::Strategy::Asr, sim::Strategy::Us}) {
+      // ASR as asr-sim runs it, ASR as the paper's loop, and US.
+      for (const char* name : {"asr", "asr-paper", "us"}) {
+        const std::string label = name;
+        const sim::Strategy strategy = label == "us" ? sim::Strategy::Us : sim::Strategy::Asr;
+        sim::SearchOverrides run_overrides = overrides;
+        run_overrides.paper_loop = label == "asr-paper";
         sim::ExperimentRun r{
             plan.scenario,
             number,
-            sim::toString(strategy),
+            label,
             opt.seed,
             static_cast<int>(c->objects.size()),
-            sim::runSearch(s, *c, models, strategy, opt.seed, meshes, {}, {}, overrides)};
+            sim::runSearch(s, *c, models, strategy, opt.seed, meshes, {}, {}, run_overrides)};
         std::cerr << "asr experiments: " << r.scenario << " constellation " << number << " "
                   << r.strategy << ": " << outcomeName(r.report.outcome) << ", "
                   << r.report.views.size() << " views, " << r.report.found.size() << "/"
@@ -91,7 +97,7 @@ void addExperimentsCommand(CLI::App& cli, int& exit_code) {
   cmd->add_option("--scenarios", opt->scenarios,
                   "Folder with C1.yaml and C2.yaml (default: scenarios)");
   cmd->add_option("--seed", opt->seed, "Seed of every run (default: 1)");
-  addSearchOptions(cmd, opt->search);
+  addSearchOptions(cmd, opt->search, false);
   cmd->add_option("--out,-o", opt->out_dir, "Output folder (default: out/experiments)");
   cmd->callback([opt, &exit_code] {
     try {

@@ -1,7 +1,7 @@
 #pragma once
 // The options `asr run` and `asr experiments` share that change a run's parameters
 // (sim::SearchOverrides): --aggregation
-// weighted_sum|mean_times_inverse_cost|sum_times_inverse_cost.
+// weighted_sum|mean_times_inverse_cost|sum_times_inverse_cost and --paper-loop.
 
 #include <memory>
 #include <string>
@@ -15,14 +15,21 @@ namespace asr::app {
 
 struct SearchOptions {
   std::string aggregation;  // empty: the default of core/nbv/nbv_parameters.h
+  bool paper_loop = false;
   sim::SearchOverrides overrides() const {
     sim::SearchOverrides o;
     if (!aggregation.empty()) o.aggregation = nbv::parseAggregation(aggregation);
+    o.paper_loop = paper_loop;
     return o;
   }
 };
 
-inline void addSearchOptions(CLI::App* cmd, SearchOptions& opt) {
+// --aggregation, and --paper-loop unless `with_paper_loop` is false (experiments runs both loops).
+inline void addSearchOptions(CLI::App* cmd, SearchOptions& opt, bool with_paper_loop = true) {
+  if (with_paper_loop)
+    cmd->add_flag("--paper-loop", opt.paper_loop,
+                  "ASR as the paper's loop: no direct search, no widened predictions, predicted "
+                  "poses kept where predicted (docs/asr-loop.md)");
   const nbv::Aggregation defaults = nbv::NbvParameters{}.aggregation;
   cmd->add_option("--aggregation", opt.aggregation,
                   std::string("NBV reward form: weighted_sum (the original system's), "

@@ -30,6 +30,9 @@ const char* toString(Strategy strategy);
 struct SearchOverrides {
   // The NBV reward form (docs/nbv.md, "Choosing the aggregation"); unset: NbvParameters' default.
   std::optional<nbv::Aggregation> aggregation;
+  // The paper's loop (docs/asr-loop.md, "A search that does not give up"): no direct search, no
+  // widened predictions, poses kept where predicted.
+  bool paper_loop = false;
 };
 
 // The simulated robot's noise draws come from their own generator, seeded apart from the loop's.

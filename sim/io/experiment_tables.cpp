@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 namespace asr::sim {
 namespace {
@@ -151,6 +152,46 @@ void stepTable(const std::vector<ExperimentRun>& runs, const PaperSteps& paper,
      << row("Avg [s] (paper)", avg_paper) << "\n";
 }
 
+// Objects found and views of asr-sim's ASR against the paper's loop, per constellation with both
+// runs, beside the paper's count of objects found (Sec. VII-C: all in 1-3, 6 of 7 in 4, 3 of 7
+// in 5). Nothing without an asr-paper run.
+void loopComparison(const std::vector<ExperimentRun>& runs, std::ostringstream& md) {
+  const auto has = [&](const char* scenario, int constellation, const char* strategy) {
+    return std::any_of(runs.begin(), runs.end(), [&](const ExperimentRun& r) {
+      return r.scenario == scenario && r.constellation == constellation && r.strategy == strategy;
+    });
+  };
+  const std::vector<std::tuple<const char*, int, const char*>> plan{{"C1", 1, "4 / 4"},
+                                                                    {"C1", 2, "4 / 4"},
+                                                                    {"C2", 3, "7 / 7"},
+                                                                    {"C2", 4, "6 / 7"},
+                                                                    {"C2", 5, "3 / 7"}};
+  const auto compared = [&](const auto& p) {
+    return has(std::get<0>(p), std::get<1>(p), "asr") &&
+           has(std::get<0>(p), std::get<1>(p), "asr-paper");
+  };
+  if (std::none_of(plan.begin(), plan.end(), compared)) return;
+  md << "## ASR against the paper's loop\n\n"
+     << "`asr` searches on past the paper (direct search, widened predictions, predictions on "
+        "support surfaces); `asr-paper` is the paper's loop (docs/asr-loop.md, \"A search that "
+        "does not give up\").\n\n"
+     << header("Scenario", {"Constellation", "Found (asr)", "Views (asr)", "Found (asr-paper)",
+                            "Views (asr-paper)", "Found (paper)"});
+  const auto found = [](const ExperimentRun& r) {
+    return std::to_string(r.report.found.size()) + " / " + std::to_string(r.objects);
+  };
+  for (const auto& p : plan) {
+    if (!compared(p)) continue;
+    const auto& [scenario, constellation, paper] = p;
+    const ExperimentRun& ours = find(runs, scenario, constellation, "asr");
+    const ExperimentRun& loop = find(runs, scenario, constellation, "asr-paper");
+    md << row(scenario,
+              {std::to_string(constellation), found(ours), std::to_string(ours.report.views.size()),
+               found(loop), std::to_string(loop.report.views.size()), paper});
+  }
+  md << "\n";
+}
+
 void allRuns(const std::vector<ExperimentRun>& runs, std::ostringstream& md,
              std::ostringstream& csv, std::ostringstream& steps) {
   md << "## Every run\n\n"
@@ -190,6 +231,7 @@ ExperimentTables experimentTables(const std::vector<ExperimentRun>& runs) {
   table1(runs, md, t1);
   stepTable(runs, kTable2, md, t2);
   stepTable(runs, kTable3, md, t3);
+  loopComparison(runs, md);
   allRuns(runs, md, all, steps);
   return {md.str(), t1.str(), t2.str(), t3.str(), all.str(), steps.str()};
 }

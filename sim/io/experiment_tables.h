@@ -19,7 +19,7 @@ namespace asr::sim {
 struct ExperimentRun {
   std::string scenario;  // e.g. "C1"
   int constellation = 0;
-  std::string strategy;  // "asr" or "us"
+  std::string strategy;  // "asr", "asr-paper" (the paper's loop) or "us"
   std::uint64_t seed = 0;
   int objects = 0;  // objects the scene models search
   RunReport report;

@@ -152,10 +152,16 @@ TEST(ExperimentsCommand, WritesTablesOneToThreeAndEveryRun) {
   EXPECT_NE(md.find("## Table III"), std::string::npos);
   EXPECT_EQ(lineCount(readTextFile(out + "/table1.csv")), 1 + 4);
   EXPECT_EQ(lineCount(readTextFile(out + "/table2.csv")), 1 + 5);
-  EXPECT_EQ(lineCount(readTextFile(out + "/runs.csv")), 1 + 5 * 2);  // 5 constellations x 2
+  EXPECT_EQ(lineCount(readTextFile(out + "/runs.csv")), 1 + 5 * 3);  // 5 constellations x 3
   const std::string runs = readTextFile(out + "/runs.csv");
-  for (const char* run : {"C1,1,asr,", "C1,1,us,", "C1,2,us,", "C2,3,asr,", "C2,5,us,"})
+  for (const char* run :
+       {"C1,1,asr,", "C1,1,asr-paper,", "C1,1,us,", "C1,2,us,", "C2,3,asr,", "C2,5,us,"})
     EXPECT_NE(runs.find(run), std::string::npos) << run;
+  // The paper's loop gives C2 constellation 5 up; ours finds every object.
+  EXPECT_NE(runs.find("C2,5,asr-paper,1,predictions_exhausted,"), std::string::npos) << runs;
+  EXPECT_NE(runs.find("C2,5,asr,1,all_scenes_recognized,"), std::string::npos) << runs;
+  EXPECT_NE(md.find("## ASR against the paper's loop"), std::string::npos);
+  EXPECT_NE(md.find("| C2 | 5 | 7 / 7 |"), std::string::npos) << md;
   EXPECT_NE(r.err.find("asr experiments: C2 constellation 5 us: "), std::string::npos) << r.err;
   expectTableOneFromTheRuns(out);
   expectStepTableFromTheRun(out, "table2.csv", "C1", "1", 4);  // S1's four boxes

@@ -153,6 +153,35 @@ TEST(RunAsr, AggregationOptionReachesTheNbvEstimation) {
                                  nbv::toString(nbv::NbvParameters{}.aggregation)));
 }
 
+// --paper-loop: C2 constellation 5 as the paper's loop ends with predictions_exhausted; ASR as
+// asr-sim runs it goes on with widened predictions and finds all seven objects.
+TEST(RunAsr, PaperLoopOptionGivesUpWhereTheDirectSearchGoesOn) {
+  const auto outcome = [](const std::string& option, std::vector<nlohmann::json>& log) {
+    const std::string out = makeTempDir();
+    const auto r = runCli("run " + kC2 + " -c 5 --snapshots none " + option + " --out " + out);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    log = readJsonLines(out + "/log.jsonl");
+    return readJson(out + "/run.json");
+  };
+  std::vector<nlohmann::json> paper_log, log;
+  const auto paper = outcome("--paper-loop", paper_log);
+  const auto ours = outcome("", log);
+  EXPECT_EQ(paper["outcome"], "predictions_exhausted");
+  EXPECT_EQ(ours["outcome"], "all_scenes_recognized");
+  EXPECT_EQ(ours["found"].size(), 7u);
+  EXPECT_LT(paper["found"].size(), 7u);
+  // The parts past the paper: widened clouds and the direct search.
+  const auto pastThePaper = [](const std::vector<nlohmann::json>& lines) {
+    int n = 0;
+    for (const auto& l : lines)
+      n += l["machine"] == "DIRECT_SEARCH" ||
+           l["detail"].get<std::string>().find("widened to") != std::string::npos;
+    return n;
+  };
+  EXPECT_EQ(pastThePaper(paper_log), 0);
+  EXPECT_GE(pastThePaper(log), 1);
+}
+
 TEST(RunAsr, BadOptionValuesAreInvalidInput) {
   const std::string out = makeTempDir() + "/never";
   for (const std::string opt : {"--strategy greedy", "--snapshots some", "--seed -1",

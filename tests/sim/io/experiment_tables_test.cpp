@@ -79,6 +79,20 @@ TEST(ExperimentTables, ListsEveryRunWithItsSteps) {
   EXPECT_EQ(lines(t.steps_csv).size(), 1u + 5u * 2u);
 }
 
+// asr against asr-paper per constellation with both runs, beside the paper's objects found.
+TEST(ExperimentTables, ComparesOurLoopWithThePapers) {
+  auto runs = paperRuns();
+  EXPECT_EQ(experimentTables(runs).markdown.find("ASR against the paper's loop"),
+            std::string::npos);
+  ExperimentRun paper_loop = made("C2", 4, "asr-paper", 2, 50.0, 0.0);
+  paper_loop.report.found.resize(1);
+  runs.push_back(paper_loop);
+  const std::string md = experimentTables(runs).markdown;
+  EXPECT_NE(md.find("## ASR against the paper's loop"), std::string::npos);
+  EXPECT_NE(md.find("| C2 | 4 | 3 / 4 | 3 | 1 / 4 | 2 | 6 / 7 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("| C1 | 1 | 3 / 4"), std::string::npos);  // no asr-paper run of C1
+}
+
 TEST(ExperimentTables, RejectsAMissingRunOfThePapersTables) {
   auto runs = paperRuns();
   runs.erase(runs.begin() + 3);  // US in C2 constellation 3
