@@ -75,11 +75,19 @@ std::vector<Detection> LoopContext::addFound(const std::vector<Detection>& detec
   std::vector<Detection> added;
   for (const auto& d : detections) {
     const auto same = [&](const Detection& f) { return f.object == d.object; };
-    if (std::any_of(report.found.begin(), report.found.end(), same)) continue;
+    const auto found = std::find_if(report.found.begin(), report.found.end(), same);
+    if (found != report.found.end()) {
+      ObjectEstimate& e = estimates[static_cast<std::size_t>(found - report.found.begin())];
+      if (mergeDetection(e, d)) *found = e.estimate;
+      continue;
+    }
     if (std::any_of(added.begin(), added.end(), same)) continue;
     added.push_back(d);
   }
-  report.found.insert(report.found.end(), added.begin(), added.end());
+  for (const Detection& d : added) {
+    report.found.push_back(d);
+    estimates.push_back({d, 1});
+  }
   return added;
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/asr/asr_loop.h"
+#include "core/asr/detection_merge.h"
 #include "core/asr/direct_search.h"
 #include "core/asr/object_search.h"
 #include "core/asr/scene_instance_buffer.h"
@@ -50,8 +51,9 @@ struct LoopContext {
   // ---- changing ----
   std::mt19937_64 rng;
   TransitionLog log;
-  RunReport report;                   // views, found, distance filled as the run goes
-  std::vector<SceneSnapshot> scenes;  // best instance per scene, after the last recognition
+  RunReport report;                       // views, found, distance filled as the run goes
+  std::vector<ObjectEstimate> estimates;  // per report.found entry: its merged detections
+  std::vector<SceneSnapshot> scenes;      // best instance per scene, after the last recognition
   SceneInstanceBuffer buffer;
   // Instances searched at their narrower clouds, with the widening step to predict them at next
   // (FIFO, so every instance is searched at one step before any at the next).
@@ -69,8 +71,9 @@ struct LoopContext {
   int steps = 0;
   std::string detail;  // the current state's note for the log
 
-  // Adds detections of objects not found before (first detection counts) to report.found and
-  // returns them.
+  // Adds detections of objects not found before to report.found and returns them; a detection
+  // of an object found before is merged into its estimate when close to it
+  // (core/asr/detection_merge.h).
   std::vector<Detection> addFound(const std::vector<Detection>& detections);
   // Records a view at which detection ran and stores it (viewport memory).
   void recordView(const RobotConfiguration& goal, const std::vector<TypeId>& types,

@@ -66,7 +66,7 @@ struct RunReport {
   std::shared_ptr<const IdentityCatalogue> catalogue;  // names every type and object below
   RunOutcome outcome = RunOutcome::PredictionsExhausted;
   std::vector<ViewRecord> views;    // views.size() is "views" of run.json
-  std::vector<Detection> found;     // every object found, first detection of each
+  std::vector<Detection> found;     // every object found: its estimate, repeated detections merged
   std::vector<SceneResult> scenes;  // one per scene model, by name
   double sim_time_s = 0;
   double wall_time_s = 0;      // the algorithm's: without observer_wall_s
