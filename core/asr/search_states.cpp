@@ -175,14 +175,17 @@ Outcome nbvUpdatePointCloud(LoopContext& ctx) {
   const std::vector<int> types = at_nbv ? best.types : typeIndices(cloud, ctx.search.viewTypes());
   int retired = 0;
   std::string where = "the NBV";
-  if (!at_nbv) {
-    retired = retireLinesSeenFrom(cloud, ctx.robot.cameraPoses().X_WP, types,
-                                  boxSizesOf(cloud, ctx.catalogue), ctx.params.nbv);
-    where = "the current view";
-  }
-  if (retired == 0) {
+  if (at_nbv) {
     retired = cloud.updateSet(best.X_WP, types, ctx.params.nbv).deactivated;
-    if (!at_nbv) where = "the NBV (none at the current view)";
+  } else {
+    const Pose3& X_WP = ctx.robot.cameraPoses().X_WP;
+    retired = retireLinesSeenFrom(cloud, X_WP, types, boxSizesOf(cloud, ctx.catalogue),
+                                  ctx.params.nbv);
+    where = "the current view";
+    if (retired == 0) {
+      retired = cloud.updateSet(X_WP, types, ctx.params.nbv).deactivated;
+      where = "the current view (box centres)";
+    }
   }
   std::ostringstream note;
   note << "retired " << retired << " lines at " << where;
