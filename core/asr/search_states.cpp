@@ -179,8 +179,8 @@ Outcome nbvUpdatePointCloud(LoopContext& ctx) {
     retired = cloud.updateSet(best.X_WP, types, ctx.params.nbv).deactivated;
   } else {
     const Pose3& X_WP = ctx.robot.cameraPoses().X_WP;
-    retired = retireLinesSeenFrom(cloud, X_WP, types, boxSizesOf(cloud, ctx.catalogue),
-                                  ctx.params.nbv);
+    retired =
+        retireLinesSeenFrom(cloud, X_WP, types, boxSizesOf(cloud, ctx.catalogue), ctx.params.nbv);
     where = "the current view";
     if (retired == 0) {
       retired = cloud.updateSet(X_WP, types, ctx.params.nbv).deactivated;
