@@ -72,11 +72,14 @@ std::vector<ism::PredictedPose> predictFrom(LoopContext& ctx, const ism::SceneIn
   return predictions;
 }
 
-// Every predicted object's positions go to the direct search (its promising surfaces).
-void addPredictionsTo(DirectSearch& direct, const nbv::PredictedPoses& cloud) {
+// Every predicted object's positions go to the direct search (its promising surfaces), as
+// predicted: also those that placement drops for hanging in the air, which still say roughly
+// where the object is.
+void addPredictionsTo(DirectSearch& direct, const std::vector<ism::PredictedPose>& predictions,
+                      const IdentityCatalogue& catalogue) {
   std::map<ObjectId, std::vector<Eigen::Vector3d>> by_object;
-  for (const nbv::PredictedPose& p : cloud.poses())
-    by_object[ObjectId{p.object}].push_back(p.X_WB.translation());
+  for (const ism::PredictedPose& p : predictions)
+    by_object[catalogue.objectOfModel(p.type, p.instance)].push_back(p.X_WO.translation());
   for (const auto& [object, positions] : by_object) direct.addPredictions(object, positions);
 }
 
@@ -138,11 +141,13 @@ Outcome posePrediction(LoopContext& ctx) {
       const WideningInstance next = ctx.widening.front();
       ctx.widening.pop_front();
       predictions = predictFrom(ctx, next.instance, next.step);
+      ctx.cloud_widened_by = next.step * ctx.params.prediction_orientation_error;
       note << describe(ctx, next.instance) << ", widened to "
            << next.step * ctx.params.prediction_orientation_error * 180 / M_PI << " deg";
     } else if (ctx.params.instance_selection == InstanceSelection::Greedy) {
       const ism::SceneInstance instance = ctx.buffer.takeBest(ctx.rng);
       predictions = predictFrom(ctx, instance, 0);
+      ctx.cloud_widened_by = 0;
       note << describe(ctx, instance);
     } else {
       const auto drawn = ctx.buffer.takeResampled(ctx.params.importance_resampled_size, ctx.rng);
@@ -153,7 +158,9 @@ Outcome posePrediction(LoopContext& ctx) {
           predictions.insert(predictions.end(), p.begin(), p.end());
         }
       note << drawn.size() << " resampled instances";
+      ctx.cloud_widened_by = 0;
     }
+    if (ctx.direct) addPredictionsTo(*ctx.direct, predictions, ctx.catalogue);
     SupportPlacement placed;
     if (ctx.params.place_on_support)
       placed = placeOnSupport(predictions, ctx.surfaces, ctx.robot.occupancyGrid(),
@@ -164,7 +171,6 @@ Outcome posePrediction(LoopContext& ctx) {
       ++skipped;
       continue;
     }
-    if (ctx.direct) addPredictionsTo(*ctx.direct, cloud);
     note << ": " << cloud.size() << " poses of " << cloud.lineCounts().objects.size() << " objects";
     if (ctx.params.place_on_support)
       note << " (on support: " << placed.lifted << " lifted, " << placed.shifted << " shifted, "

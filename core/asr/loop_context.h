@@ -58,6 +58,7 @@ struct LoopContext {
   // Instances searched at their narrower clouds, with the widening step to predict them at next
   // (FIFO, so every instance is searched at one step before any at the next).
   std::deque<WideningInstance> widening;
+  double cloud_widened_by = 0;  // rad: the current cloud's widening (for the step pictures)
   ViewportMemory memory;
   ObjectSearch search;                  // the OBJECT_SEARCH sub-machine's own state
   std::vector<Eigen::Vector2d> path_W;  // base positions: the start, then every reached one

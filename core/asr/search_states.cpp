@@ -106,6 +106,7 @@ Outcome nbvCalculation(LoopContext& ctx) {
   step.nbv = std::move(shared);
   step.searched_types = ctx.search.viewTypes();
   step.predictions = std::make_shared<const nbv::PredictedPoses>(cloud);
+  step.widened_by = ctx.cloud_widened_by;
   step.seen_from_nbv = posesSeenFromNbv(cloud, *step.nbv, ctx.params.nbv);
   ctx.pending_step = std::move(step);
   ctx.detail = note.str();

@@ -45,6 +45,8 @@ struct StepRecord {
   // The cloud (with active flags) the NBV was rated on; its poses are bounding-box centres
   // (nbv::PredictedPose::X_WB).
   std::shared_ptr<const nbv::PredictedPoses> predictions;
+  // The orientation error the cloud was widened by (rad; 0: the paper's narrow cloud).
+  double widened_by = 0;
   // Per pose of `predictions`: 1 when its box centre lies inside the stereo frustum of the NBV's
   // best view (nbv_parameters' stereo mode), as updateSet(V_N) would see it (Sec. VI-B).
   std::vector<std::uint8_t> seen_from_nbv;

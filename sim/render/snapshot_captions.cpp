@@ -88,6 +88,8 @@ std::vector<TextLine> overviewCaption(const StepRecord& step) {
   const int inside = static_cast<int>(
       std::count(step.seen_from_nbv.begin(), step.seen_from_nbv.end(), std::uint8_t{1}));
   lines.emplace_back(textf("predicted poses %zu, %d in the NBV", step.predictions->size(), inside));
+  if (step.widened_by > 0)
+    lines.emplace_back(textf("  widened by %.0f deg (Sec. VII-C)", radToDeg(step.widened_by)));
   lines.emplace_back(textf("active lines of sight %d", step.predictions->lineCounts().active));
   append(lines, wrapped("detected", names(*step.catalogue, step.detected), "nothing"));
   lines.emplace_back(textf("found so far %zu", step.found.size()));
