@@ -6,7 +6,8 @@
 // out/<scenario-name>). With --snapshots all (default) the pictures of every NBV step go to
 // DIR/snapshots/ as the loop reaches it and DIR/contact-sheet.png shows them in order; with final,
 // only the last step's (docs/rendering.md). Progress goes to stderr, one line per transition; the
-// paths written to stdout.
+// paths written to stdout. SIGINT or SIGTERM stops the run after its current state with exit 130,
+// writing none of the three files (pictures already drawn are whole).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include <optional>
 
 #include "app/commands.h"
+#include "app/interrupt.h"
 #include "app/scenario_input.h"
 #include "app/search_options.h"
 #include "core/asr/asr_loop.h"
@@ -39,6 +41,10 @@ struct RunOptions {
   SearchOptions search;
   std::string out_dir;
 };
+
+// Thrown by the progress observer when SIGINT or SIGTERM arrived: leaves the loop between two
+// states.
+struct RunInterrupted {};
 
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -107,14 +113,27 @@ int run(const RunOptions& opt) {
   }
   std::optional<StepRecord> last_step;
   AsrCallbacks callbacks;
-  callbacks.on_transition = printProgress;
+  installInterruptHandlers();  // Ctrl-C ends the run after the state it is in
+  callbacks.on_transition = [](const TransitionRecord& t) {
+    printProgress(t);
+    if (interrupted()) throw RunInterrupted{};
+  };
   callbacks.on_step = [&](const StepRecord& step) {
     if (mode == sim::SnapshotMode::All) snapshots->writeStep(step);
     if (mode == sim::SnapshotMode::Final) last_step = step;
   };
-  const RunReport report =
-      sim::runSearch(s, *c, models, sim::parseStrategy(opt.strategy), s.parameters.seed, world,
-                     meshes, callbacks, {}, opt.search.overrides());
+  std::optional<RunReport> searched;
+  try {
+    searched = sim::runSearch(s, *c, models, sim::parseStrategy(opt.strategy), s.parameters.seed,
+                              world, meshes, callbacks, {}, opt.search.overrides());
+  } catch (const RunInterrupted&) {
+    if (snapshots) snapshots->finish();  // the step pictures in flight are written whole
+    std::cerr << "asr run: interrupted; run.json, log.jsonl and summary.json not written (those "
+                 "of an earlier run in "
+              << dir.string() << " are left as they were)\n";
+    return kInterrupted;
+  }
+  const RunReport& report = *searched;
 
   std::filesystem::create_directories(dir);
   sim::RunInfo info{s.name, c->number, opt.strategy, s.parameters.seed, {}};

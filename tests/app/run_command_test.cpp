@@ -59,6 +59,40 @@ TEST(RunCommand, SameScenarioGivesTheSameImage) {
   std::filesystem::remove_all(b);
 }
 
+// Ctrl-C (SIGINT) to a real `asr run` process: it stops after the state it is in, exit 130 with
+// a message, writes no run.json, log.jsonl or summary.json and leaves an earlier run's as they
+// were; the step pictures it wrote are whole PNGs.
+TEST(RunCommand, AnInterruptedRunStopsCleanlyAndKeepsEarlierOutputs) {
+  const std::string dir = makeTempDir();
+  std::filesystem::create_directories(dir + "/out");
+  for (const char* f : {"run.json", "log.jsonl", "summary.json"}) {
+    std::ofstream(dir + "/out/" + f) << "an earlier run's " << f << "\n";
+  }
+  const std::string c2 = std::string(ASR_SOURCE_DIR) + "/scenarios/C2.yaml";
+  const std::string script = "( " + std::string(ASR_CLI_PATH) + " run " + c2 + " -c 5 --out " +
+                             dir + "/out >/dev/null 2>" + dir +
+                             "/err & pid=$!; "
+                             "for i in $(seq 1 1500); do [ -f " +
+                             dir +
+                             "/out/snapshots/step-03-caption.txt ] && break; sleep 0.02; done; "
+                             "kill -INT $pid; wait $pid; echo $? > " +
+                             dir + "/rc )";
+  ASSERT_EQ(std::system(script.c_str()), 0);
+  const std::string err = readBytes(dir + "/err");
+  EXPECT_EQ(readBytes(dir + "/rc"), "130\n") << err;
+  EXPECT_NE(err.find("asr run: interrupted"), std::string::npos) << err;
+  for (const char* f : {"run.json", "log.jsonl", "summary.json"})
+    EXPECT_EQ(readBytes(dir + "/out/" + f), std::string("an earlier run's ") + f + "\n") << f;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/contact-sheet.png"));
+  int pictures = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/out/snapshots")) {
+    if (e.path().extension() != ".png") continue;
+    ++pictures;
+    EXPECT_GT(sim::readPng(e.path().string()).width, 0) << e.path();  // whole, decodable
+  }
+  EXPECT_GE(pictures, 3);
+}
+
 TEST(RunCommand, InvalidScenarioWritesNothing) {
   const std::string out = makeTempDir() + "/never";
   const auto bad = std::string(ASR_TEST_DATA_DIR) + "/scenarios/geometry/robot_start_in_table.yaml";
