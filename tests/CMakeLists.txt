@@ -25,7 +25,9 @@ foreach(area core sim app scenarios regression)
       ASR_TEST_DATA_DIR="${ASR_TEST_DATA_DIR}"
       ASR_BINARY_DIR="${PROJECT_BINARY_DIR}"
       ASR_CLI_PATH="$<TARGET_FILE:asr>")
-  gtest_discover_tests(${area}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  # Labelled by area, so that `ctest -L core` (and scripts/test --sanitize -L ...) picks programs.
+  gtest_discover_tests(${area}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 120
+                       PROPERTIES LABELS ${area})
 endforeach()
 if(TARGET app_tests)
   add_dependencies(app_tests asr)

@@ -73,6 +73,8 @@ parameters:
                   required_scene_confidence: 0.85, max_views: 50, time_limit: 3600,
                   filter_viewports: false, viewport_distance: 0.2, viewport_angle: 20,
                   remaining_attempts: 2, instance_selection: resampling,
-                  importance_resampled_size: 10, prediction_generation_factor: 1.5}
+                  importance_resampled_size: 10, prediction_generation_factor: 1.5,
+                  prediction_orientation_error: 4, widening_steps: 3, place_on_support: false,
+                  support_distance: 0.25, direct_search: false, direct_search_radius: 0.4}
   render: {width: 640, height: 480, overview_eye: [4, -2, 5], overview_target: [4, 3, 0],
            overview_fovy: 50, overview_framing: room, camera_width: 320}

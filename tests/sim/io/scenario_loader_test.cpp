@@ -156,6 +156,12 @@ TEST(ScenarioLoader, FullExampleLoadsEveryKey) {
   EXPECT_EQ(p.state_machine.instance_selection, InstanceSelection::Resampling);
   EXPECT_EQ(p.state_machine.importance_resampled_size, 10);
   EXPECT_DOUBLE_EQ(p.state_machine.prediction_generation_factor, 1.5);
+  EXPECT_NEAR(p.state_machine.prediction_orientation_error, degToRad(4), 1e-12);
+  EXPECT_EQ(p.state_machine.widening_steps, 3);
+  EXPECT_FALSE(p.state_machine.place_on_support);
+  EXPECT_DOUBLE_EQ(p.state_machine.support_distance, 0.25);
+  EXPECT_FALSE(p.state_machine.direct_search);
+  EXPECT_DOUBLE_EQ(p.state_machine.direct_search_radius, 0.4);
   EXPECT_EQ(p.render.width, 640);
   ASSERT_TRUE(p.render.overview_eye.has_value());
   EXPECT_TRUE(p.render.overview_eye->isApprox(Eigen::Vector3d(4, -2, 5)));

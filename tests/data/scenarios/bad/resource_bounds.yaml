@@ -22,6 +22,7 @@ parameters:
     time_limit: 1e9  # expect: parameters.state_machine.time_limit | <= 604800
     importance_resampled_size: 100000  # expect: parameters.state_machine.importance_resampled_size | <= 10000
     prediction_generation_factor: 1000  # expect: parameters.state_machine.prediction_generation_factor | <= 100
+    widening_steps: 11  # expect: parameters.state_machine.widening_steps | <= 10
   render:
     width: 100000  # expect: parameters.render.width | <= 4096
     height: 5000  # expect: parameters.render.height | <= 4096
