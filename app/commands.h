@@ -15,5 +15,6 @@ void addIsmCommands(CLI::App& cli, int& exit_code);         // learn, recognize,
 void addExperimentsCommand(CLI::App& cli, int& exit_code);  // the paper's Tables I-III
 void addFiguresCommand(CLI::App& cli, int& exit_code);      // the paper's Figs. 4-9
 void addEvaluateCommand(CLI::App& cli, int& exit_code);     // batches of seeded variants
+void addScenarioCommand(CLI::App& cli, int& exit_code);     // scenario from-recording
 
 }  // namespace asr::app

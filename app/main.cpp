@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   asr::app::addExperimentsCommand(cli, exit_code);
   asr::app::addFiguresCommand(cli, exit_code);
   asr::app::addEvaluateCommand(cli, exit_code);
+  asr::app::addScenarioCommand(cli, exit_code);
 
   try {
     cli.parse(argc, argv);

@@ -63,7 +63,7 @@ void checkConstellation(const Scenario& s, std::size_t index, MeshLibrary& meshe
                          ") at the start pose overlaps furniture, a wall or an object"));
 
   std::set<std::string> reported;
-  for (const auto& p : world.objectPenetrations()) {
+  for (const auto& p : world.objectPenetrations(0.01, !s.world.objects_may_overlap)) {
     for (std::size_t j = 0; j < c.objects.size(); ++j) {
       const std::string name = c.objects[j].type + "/" + c.objects[j].id;
       if ((p.a != name && p.b != name) || !reported.insert(name).second) continue;

@@ -17,8 +17,9 @@ foreach(area core sim app scenarios regression)
   if(area STREQUAL "core")
     target_link_libraries(${area}_tests PRIVATE asr_core GTest::gtest_main)
   else()
+    # sqlite3: tests write the small recordings they read (tests/sim/recording)
     target_link_libraries(${area}_tests PRIVATE asr_sim GTest::gtest_main
-                          PNG::PNG yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json)
+                          PNG::PNG yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json SQLite::SQLite3)
   endif()
   target_compile_definitions(${area}_tests PRIVATE
       ASR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

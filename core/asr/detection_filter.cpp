@@ -10,8 +10,8 @@ FilteredDetections keepInViewPair(const std::vector<Detection>& detections,
   const Frustum left(cameras.X_WL, frustum), right(cameras.X_WRc, frustum);
   FilteredDetections out;
   for (const Detection& d : detections) {
-    const double half_height = catalogue.type(catalogue.typeOf(d.object)).size.z() / 2;
-    const Eigen::Vector3d centre_W = d.X_WO * Eigen::Vector3d(0, 0, half_height);
+    const Eigen::Vector3d centre_W =
+        d.X_WO * catalogue.type(catalogue.typeOf(d.object)).boxO().center();
     (left.contains(centre_W) || right.contains(centre_W) ? out.kept : out.rejected).push_back(d);
   }
   return out;

@@ -30,10 +30,10 @@ nbv::PredictedPoses makePredictionCloud(const std::vector<ism::PredictedPose>& p
     if (index < 0)
       index =
           cloud.addType({type.name, type.lines_of_sight, type.detection_runtime_s, type_id.value});
-    // The NBV rates points: the centre of the type's bounding box, which sits on the object
-    // frame's z axis at half the height (objects have their origin at the bottom centre,
-    // docs/assets.md), so that views are centred on the whole object and not on its foot.
-    const Pose3 X_WB = p.X_WO * Eigen::Translation3d(0, 0, type.size.z() / 2);
+    // The NBV rates points: the centre of the type's bounding box (for a `size` type on the
+    // object frame's z axis at half the height, docs/assets.md; a `box` type's wherever its box
+    // is), so that views are centred on the whole object and not on its origin.
+    const Pose3 X_WB = p.X_WO * Eigen::Translation3d(type.boxO().center());
     cloud.addPose(index, catalogue.instanceName(object), X_WB, object.value);
   }
   return cloud;

@@ -5,6 +5,7 @@
 // docs/architecture.md).
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <map>
 #include <optional>
 #include <string>
@@ -55,17 +56,28 @@ struct World {
   double wall_thickness = 0.1;
   std::vector<WallSegment> walls;  // extra walls inside the room
   std::vector<Furniture> furniture;
+  // Objects may overlap each other (not furniture or walls) in the geometry checks: recorded
+  // objects' bounding boxes overlap where the real shapes do not (docs/recordings.md).
+  bool objects_may_overlap = false;
 };
 
 // ---- object types ---------------------------------------------------------------------------
 
 struct ObjectType {
   std::string name;
-  std::string mesh_path;  // absolute path; empty: a box of `size`
+  std::string mesh_path;  // absolute path; empty: a box of `size` or `box`
   Rgba color;
-  Eigen::Vector3d size = Eigen::Vector3d::Constant(0.1);  // bounding box in the object frame, m
+  // Extents of the bounding box in the object frame, m. Without `box`, the box stands on the
+  // origin (origin at the centre of its bottom face); with `box`, these are box->sizes().
+  Eigen::Vector3d size = Eigen::Vector3d::Constant(0.1);
+  // The bounding box given by its corners in the object frame, m: for objects whose origin is
+  // not at their base (the original's objects have it inside them, docs/recordings.md).
+  std::optional<Eigen::AlignedBox3d> box;
   std::vector<Eigen::Vector3d> lines_of_sight;  // unit vectors in the object frame (Sec. VI-B)
   double detection_runtime_s = 3.0;             // recogniser runtime per search of this type
+
+  // The bounding box in the object frame: `box`, or `size` standing on the origin.
+  Eigen::AlignedBox3d boxO() const;
 };
 
 // ---- constellations -------------------------------------------------------------------------

@@ -44,9 +44,9 @@ DetectableObject describe(const PlacedObject& placed, const ObjectType& type, Me
     lo = mesh.minCorner().cast<double>();
     hi = mesh.maxCorner().cast<double>();
     for (const auto& p : mesh.positions) candidates.push_back(p.cast<double>());
-  } else {  // a box of the type's size, origin at the centre of its bottom face
-    lo = Eigen::Vector3d(-type.size.x() / 2, -type.size.y() / 2, 0);
-    hi = Eigen::Vector3d(type.size.x() / 2, type.size.y() / 2, type.size.z());
+  } else {  // the type's box: `size` standing on the origin, or `box` as given
+    lo = type.boxO().min();
+    hi = type.boxO().max();
   }
   for (int i = 0; i < 8; ++i)
     o.corners_O[i] = Eigen::Vector3d((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(),

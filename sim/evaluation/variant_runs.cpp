@@ -69,7 +69,9 @@ VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const Var
     note = moved.moved_group.empty() ? "" : "turned: " + moved.moved_group;
     placed = readConstellationYaml(s, constellationYaml(c));
     auto candidate = buildRunWorld(ctx.statics, s, placed);
-    if (candidate->collision->objectPenetrations(kPenetrationTolerance).empty())
+    if (candidate->collision
+            ->objectPenetrations(kPenetrationTolerance, !s.world.objects_may_overlap)
+            .empty())
       world = std::move(candidate);
   }
   if (!world) {

@@ -36,10 +36,31 @@ std::vector<Eigen::Vector3d> readLinesOfSight(Context& ctx, const YamlField& fie
   return lines;
 }
 
+// `box: {min: [x, y, z], max: [x, y, z]}`, m in the object frame, min < max on every axis.
+std::optional<Eigen::AlignedBox3d> readBox(Context& ctx, const YamlField& field) {
+  MapReader m(ctx.reader, field, {"min", "max"});
+  if (!m.valid()) return std::nullopt;
+  const auto min_field = m.require("min"), max_field = m.require("max");
+  std::optional<Eigen::VectorXd> lo, hi;
+  if (min_field) lo = ctx.reader.numbers(*min_field, {3});
+  if (max_field) hi = ctx.reader.numbers(*max_field, {3});
+  if (!lo || !hi) return std::nullopt;
+  bool ok = true;
+  for (int i = 0; i < 3; ++i) {
+    if ((*lo)[i] < (*hi)[i]) continue;
+    ctx.reader.error(*max_field, std::string("max ") + "xyz"[i] + " must be > min " + "xyz"[i] +
+                                     " (" + formatNumber((*lo)[i]) + "), got " +
+                                     formatNumber((*hi)[i]));
+    ok = false;
+  }
+  if (!ok) return std::nullopt;
+  return Eigen::AlignedBox3d(Eigen::Vector3d(*lo), Eigen::Vector3d(*hi));
+}
+
 std::optional<ObjectType> readObjectType(Context& ctx, const YamlField& field,
                                          std::vector<std::pair<std::string, int>>& names) {
   MapReader m(ctx.reader, field,
-              {"name", "mesh", "size", "color", "lines_of_sight", "detection_runtime"});
+              {"name", "mesh", "size", "box", "color", "lines_of_sight", "detection_runtime"});
   if (!m.valid()) return std::nullopt;
   ObjectType t;
   bool ok = true;
@@ -54,14 +75,23 @@ std::optional<ObjectType> readObjectType(Context& ctx, const YamlField& field,
     ok = ok && path.has_value();
     t.mesh_path = path.value_or("");
   }
-  // Without a mesh the type is drawn and collided as a box of `size`.
-  if (const auto size = m.get("size")) {
+  // Without a mesh the type is drawn and collided as its box: `size` standing on the origin, or
+  // `box` with its corners in the object frame; one of them, never both.
+  if (m.has("size") && m.has("box")) {
+    ctx.reader.error(*m.get("box"), "give 'size' or 'box', not both");
+    ok = false;
+  } else if (const auto size = m.get("size")) {
     const auto s = ctx.reader.numbers(*size, {3}, NumberRange::positive());
     ok = ok && s.has_value();
     if (s) t.size = *s;
+  } else if (const auto box = m.get("box")) {
+    t.box = readBox(ctx, *box);
+    ok = ok && t.box.has_value();
+    if (t.box) t.size = t.box->sizes();
   } else if (!m.has("mesh")) {
-    ctx.reader.sink().error(field.mark, childKeyPath(field.path, "size"),
-                            "missing required key 'size' (required when there is no mesh)");
+    ctx.reader.sink().error(
+        field.mark, childKeyPath(field.path, "size"),
+        "missing required key 'size' or 'box' (one is required when there is no mesh)");
     ok = false;
   }
   if (const auto color = m.get("color")) {

@@ -122,8 +122,9 @@ std::optional<Furniture> readFurniture(Context& ctx, const YamlField& field,
 
 World readWorld(Context& ctx, const YamlField& field) {
   World world;
-  MapReader m(ctx.reader, field,
-              {"room", "boundary_walls", "wall_thickness", "walls", "furniture"});
+  MapReader m(
+      ctx.reader, field,
+      {"room", "boundary_walls", "wall_thickness", "walls", "furniture", "objects_may_overlap"});
   if (!m.valid()) return world;
   if (const auto room_field = m.require("room")) {
     MapReader room(ctx.reader, *room_field, {"size"});
@@ -136,6 +137,7 @@ World readWorld(Context& ctx, const YamlField& field) {
   }
   world.boundary_walls = m.boolean("boundary_walls", world.boundary_walls);
   world.wall_thickness = m.number("wall_thickness", world.wall_thickness, NumberRange::positive());
+  world.objects_may_overlap = m.boolean("objects_may_overlap", world.objects_may_overlap);
 
   if (const auto walls = m.get("walls")) {
     if (const auto items = ctx.reader.list(*walls))

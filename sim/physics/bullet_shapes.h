@@ -29,7 +29,8 @@ struct BulletShapes {
 
   struct TypeShape {
     std::unique_ptr<btCollisionShape> shape;
-    double lift = 0;  // m, the shape's origin above the object's (a box type: half its height)
+    // m, the shape's origin in the object frame (a box type: its box's centre)
+    Eigen::Vector3d centre_O = Eigen::Vector3d::Zero();
   };
   std::map<std::string, TypeShape> types;  // by type name
 };

@@ -172,8 +172,8 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const WorldShapes> shapes,
     const auto type = S.types.find(placed.type);
     if (type == S.types.end())
       throw std::invalid_argument("unknown object type '" + placed.type + "'");
-    const double lift = type->second.lift;
-    const Pose3 X_WS = lift == 0 ? placed.X_WO : placed.X_WO * Eigen::Translation3d(0, 0, lift);
+    const Eigen::Vector3d& c = type->second.centre_O;
+    const Pose3 X_WS = c.isZero(0) ? placed.X_WO : placed.X_WO * Eigen::Translation3d(c);
     I.add(type->second.shape.get(), toBt(X_WS), placed.type + "/" + placed.id, BodyKind::Object);
   }
   I.world.updateAabbs();
@@ -252,7 +252,8 @@ Eigen::AlignedBox3d CollisionWorld::objectReach(int index) const {
   return Eigen::AlignedBox3d(fromBt(v.Mins()), fromBt(v.Maxs()));
 }
 
-std::vector<Penetration> CollisionWorld::objectPenetrations(double tolerance) const {
+std::vector<Penetration> CollisionWorld::objectPenetrations(double tolerance,
+                                                            bool object_pairs) const {
   auto& I = *impl_;
   DeepestContacts contacts;
   for (const auto& o : I.objects)
@@ -262,6 +263,7 @@ std::vector<Penetration> CollisionWorld::objectPenetrations(double tolerance) co
     if (depth <= tolerance) continue;
     const Body* a = &I.body(pair.first);
     const Body* b = &I.body(pair.second);
+    if (!object_pairs && a->kind == BodyKind::Object && b->kind == BodyKind::Object) continue;
     if (b->owner < a->owner) std::swap(a, b);  // name order, not address order
     if (a->owner == "floor" || b->owner == "floor") {
       // Resting on the floor is fine; sinking into it is not.

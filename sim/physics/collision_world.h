@@ -76,9 +76,10 @@ class CollisionWorld {
   // std::out_of_range for an index that is not an object's.
   Eigen::AlignedBox3d objectReach(int index) const;
 
-  // Objects that overlap furniture, walls or each other by more than `tolerance`: a scenario
-  // placing an object inside a table top is almost always a typo.
-  std::vector<Penetration> objectPenetrations(double tolerance = 0.01) const;
+  // Objects that overlap furniture, walls or (with `object_pairs`) each other by more than
+  // `tolerance`: a scenario placing an object inside a table top is almost always a typo.
+  std::vector<Penetration> objectPenetrations(double tolerance = 0.01,
+                                              bool object_pairs = true) const;
 
  private:
   struct Impl;

@@ -50,16 +50,15 @@ void addStatics(const Scenario& scenario, MeshLibrary& meshes, BulletShapes& I) 
   }
 }
 
-// Objects are convex hulls of their meshes, or boxes of their type's size with the origin at the
-// centre of the bottom face.
+// Objects are convex hulls of their meshes, or boxes of their type's box (ObjectType::boxO).
 void addType(const ObjectType& type, MeshLibrary& meshes, BulletShapes& I) {
   if (I.types.count(type.name)) return;
   BulletShapes::TypeShape shape;
   if (!type.mesh_path.empty()) {
     shape.shape = convexHull(meshes.get(type.mesh_path));
   } else {
-    shape.shape = boxShape(type.size);
-    shape.lift = type.size.z() / 2;
+    shape.shape = boxShape(type.boxO().sizes());
+    shape.centre_O = type.boxO().center();
   }
   I.types.emplace(type.name, std::move(shape));
 }

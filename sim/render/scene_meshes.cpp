@@ -31,13 +31,12 @@ SceneMeshes::Drawable SceneMeshes::objectType(const ObjectType& type) {
         Eigen::AlignedBox3d(loaded.minCorner().cast<double>(), loaded.maxCorner().cast<double>());
     return d;
   }
+  // The unit box (centred on its origin) scaled to the type's box and moved to its centre.
   Drawable d;
   d.mesh = unitBox();
-  d.scale = type.size;
-  d.X_OM = Eigen::Translation3d(0, 0, type.size.z() / 2);
-  d.bounds_O =
-      Eigen::AlignedBox3d(Eigen::Vector3d(-type.size.x() / 2, -type.size.y() / 2, 0),
-                          Eigen::Vector3d(type.size.x() / 2, type.size.y() / 2, type.size.z()));
+  d.bounds_O = type.boxO();
+  d.scale = d.bounds_O.sizes();
+  d.X_OM = Eigen::Translation3d(d.bounds_O.center());
   return d;
 }
 

@@ -27,8 +27,9 @@ class SceneMeshes {
   MeshId unitBox();                      // 1 x 1 x 1 m, centred on its origin
   MeshId mesh(const std::string& path);  // any mesh file, uploaded on first use
   MeshId robotPart(RobotPart part) const { return robot_parts_[static_cast<int>(part)]; }
-  // The object type's mesh; a type without one is a box of its size (origin at its bottom face),
-  // returned as the unit box plus the scale and offset to draw it with.
+  // The object type's mesh; a type without one is its box (ObjectType::boxO: `size` standing on
+  // the origin, or `box` as given), returned as the unit box plus the scale and offset to draw
+  // it with.
   struct Drawable {
     MeshId mesh = 0;
     Eigen::Vector3d scale = Eigen::Vector3d::Ones();

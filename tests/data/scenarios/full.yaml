@@ -23,6 +23,7 @@ object_types:
     lines_of_sight: [[1, 0, 0], [0.7071068, 0.7071068, 0]]
     detection_runtime: 3.0
   - {name: tea_box, size: [0.15, 0.07, 0.2], color: [0.4, 0.2, 0.6, 1.0]}
+  - {name: plate, box: {min: [-0.11, -0.01, -0.11], max: [0.11, 0.02, 0.11]}}
 robot:
   radius: 0.35
   wheel_base: 0.5

@@ -186,6 +186,9 @@ TEST(ScenarioLoader, DocumentationExampleLoads) {
   EXPECT_EQ(example.scenes.size(), full.scenes.size());
   EXPECT_EQ(example.scenes[1].trajectories[0].X_WO.size(), 16u);
   EXPECT_EQ(example.constellations.size(), full.constellations.size());
+  ASSERT_NE(full.findType("plate"), nullptr);
+  ASSERT_TRUE(full.findType("plate")->box.has_value());
+  EXPECT_TRUE(example.findType("plate")->box->isApprox(*full.findType("plate")->box));
   EXPECT_EQ(example.parameters.recognition.rater, full.parameters.recognition.rater);
   EXPECT_EQ(example.parameters.render.overview_framing, full.parameters.render.overview_framing);
   EXPECT_EQ(example.parameters.state_machine.instance_selection,

@@ -1,0 +1,247 @@
+#include "sim/recording/scenario_from_recording.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+#include "core/geometry/angles.h"
+#include "core/scenario/furniture_geometry.h"
+#include "core/scenario/support_inference.h"
+#include "sim/evaluation/start_pose.h"
+#include "sim/io/ism_sqlite.h"
+#include "sim/io/object_types_file.h"
+#include "sim/io/scenario_loader.h"
+#include "sim/io/scenario_yaml_writer.h"
+#include "sim/robot/run_world.h"
+#include "sim/scenario_checks.h"
+
+namespace asr::sim {
+namespace {
+
+// Free floor around everything: the robot (0.33 m) stands up to fcp (1.5 m) from what it looks
+// at, and must pass around the furniture.
+constexpr double kRoomMargin = 1.5;
+constexpr double kMinRoomHeight = 2.6;
+// Draws of drawStart (each a random object of the constellation and up to 2000 poses about it).
+constexpr int kStartDraws = 20;
+
+// The MILD as the shipped scenarios give it (scenarios/C1.yaml, C2.yaml; paper Sec. VII).
+Robot mildRobot() {
+  Robot r;
+  r.radius = 0.33;
+  r.wheel_base = 0.45;
+  r.max_linear_speed = 0.5;
+  r.max_angular_speed = degToRad(60);
+  r.max_linear_accel = 0.5;
+  r.max_angular_accel = degToRad(90);
+  r.mount.ptu_position_R = Eigen::Vector3d(0, 0, 1.45);
+  r.mount.pivot_offset_T = Eigen::Vector3d(0, 0, 0.04);
+  return r;
+}
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+// The recording's patterns that `wanted` names (all when empty), in the recording's order.
+std::vector<const ism::Demonstration*> chooseScenes(const std::vector<ism::Demonstration>& demos,
+                                                    const std::vector<std::string>& wanted,
+                                                    const std::string& path) {
+  std::vector<std::string> available;
+  for (const auto& d : demos) available.push_back(d.scene_name);
+  for (std::size_t i = 0; i < wanted.size(); ++i) {
+    if (std::find(available.begin(), available.end(), wanted[i]) == available.end())
+      throw FromRecordingError("ASR recording '" + path + "': no pattern '" + wanted[i] +
+                               "' (available: " + join(available) + ")");
+    if (std::find(wanted.begin(), wanted.begin() + i, wanted[i]) != wanted.begin() + i)
+      throw FromRecordingError("--scenes: '" + wanted[i] + "' is given twice");
+  }
+  std::vector<const ism::Demonstration*> out;
+  for (const auto& d : demos)
+    if (wanted.empty() || std::find(wanted.begin(), wanted.end(), d.scene_name) != wanted.end())
+      out.push_back(&d);
+  return out;
+}
+
+// The objects of `demo` at set `set` (default the last), in track order.
+std::vector<PlacedObject> objectsAtSet(const ism::Demonstration& demo, std::optional<int> set,
+                                       const std::vector<std::string>& type_names,
+                                       const std::vector<std::string>& instance_ids,
+                                       const std::string& path, int& chosen) {
+  const int sets = demo.tracks.empty() ? 0 : static_cast<int>(demo.tracks[0].poses.size());
+  if (sets == 0)
+    throw FromRecordingError("ASR recording '" + path + "': pattern '" + demo.scene_name +
+                             "' has no recorded poses");
+  chosen = set.value_or(sets - 1);
+  if (chosen < 0 || chosen >= sets)
+    throw FromRecordingError("--set " + std::to_string(chosen) + ": pattern '" + demo.scene_name +
+                             "' of '" + path + "' has " + std::to_string(sets) + " sets (0 .. " +
+                             std::to_string(sets - 1) + ")");
+  std::vector<PlacedObject> out;
+  for (const auto& track : demo.tracks) {
+    const auto& pose = track.poses[chosen];
+    if (pose) out.push_back({type_names[track.type], instance_ids[track.instance], *pose});
+  }
+  return out;
+}
+
+// The types the scenes use, from the file or, missing there, a default box (warned).
+std::vector<ObjectType> typesFor(const std::vector<Constellation>& constellations,
+                                 const std::vector<ObjectType>& from_file,
+                                 const std::string& types_path,
+                                 std::vector<std::string>& warnings) {
+  std::vector<ObjectType> out;
+  for (const Constellation& c : constellations) {
+    for (const PlacedObject& o : c.objects) {
+      if (std::any_of(out.begin(), out.end(),
+                      [&](const ObjectType& t) { return t.name == o.type; }))
+        continue;
+      const auto it = std::find_if(from_file.begin(), from_file.end(),
+                                   [&](const ObjectType& t) { return t.name == o.type; });
+      if (it != from_file.end()) {
+        out.push_back(*it);
+        continue;
+      }
+      ObjectType t;
+      t.name = o.type;
+      const Eigen::Vector3d half = Eigen::Vector3d::Constant(kDefaultBoxHalfEdge);
+      t.box = Eigen::AlignedBox3d(-half, half);
+      t.size = t.box->sizes();
+      warnings.push_back("types file '" + types_path + "' has no type '" + o.type +
+                         "': using a 0.1 m box centred on its origin, seen from everywhere");
+      out.push_back(t);
+    }
+  }
+  return out;
+}
+
+// The furniture under the objects and the room around everything; moves furniture and objects
+// by the same xy shift so that the room spans [0, x] x [0, y].
+void inferWorld(Scenario& s) {
+  std::vector<Eigen::AlignedBox3d> boxes;
+  for (const Constellation& c : s.constellations)
+    for (const PlacedObject& o : c.objects)
+      boxes.push_back(worldBox(s.findType(o.type)->boxO(), o.X_WO));
+  s.world.furniture = inferSupports(boxes);
+  Eigen::AlignedBox3d all;
+  for (const auto& b : boxes) all.extend(b);
+  for (const Furniture& f : s.world.furniture) {
+    for (const auto& part : furnitureParts(f)) {
+      const Eigen::Vector3d half = part.box.size / 2;
+      all.extend(worldBox(Eigen::AlignedBox3d(-half, half), part.box.X_WB));
+    }
+  }
+  // Shifted by whole centimetres, so the file's numbers stay readable.
+  Eigen::Vector2d shift = Eigen::Vector2d::Constant(kRoomMargin) - all.min().head<2>();
+  shift = (shift * 100).array().ceil() / 100;
+  const Eigen::Vector3d shift3(shift.x(), shift.y(), 0);
+  for (Furniture& f : s.world.furniture) f.X_WF.translation() += shift3;
+  for (Constellation& c : s.constellations)
+    for (PlacedObject& o : c.objects) o.X_WO.translation() += shift3;
+  const Eigen::Vector2d extent =
+      all.max().head<2>() + shift + Eigen::Vector2d::Constant(kRoomMargin);
+  s.world.room_size =
+      Eigen::Vector3d(std::ceil(extent.x() * 10) / 10, std::ceil(extent.y() * 10) / 10,
+                      std::max(kMinRoomHeight, std::ceil((all.max().z() + 0.3) * 10) / 10));
+}
+
+// A start in front of one object of constellation `index` of `s` (loaded from the generated
+// text, so that it is what the file gives), from which the simulator's detector finds it.
+RobotStart findStart(const Scenario& s, std::size_t index, MeshLibrary& meshes,
+                     std::string& faced) {
+  const Constellation& c = s.constellations[index];
+  const auto world = buildRunWorld(s, c, meshes);
+  std::mt19937_64 rng(s.parameters.seed + 1000 * static_cast<unsigned long long>(c.number));
+  std::string failure;
+  for (int draw = 0; draw < kStartDraws; ++draw) {
+    if (const auto start = drawStart(s, c, *world, meshes, rng, failure)) {
+      faced = start->object;
+      return start->start;
+    }
+  }
+  throw std::runtime_error("constellation " + std::to_string(c.number) +
+                           ": no robot start found (" + failure + ")");
+}
+
+std::string header(const FromRecordingOptions& o) {
+  return "Generated from a recording of the original ASR system by\n  " + o.command +
+         "\nDo not edit: regenerate it. The world (tables, shelves, room) is inferred from where\n"
+         "the recorded objects stand; constellation k holds pattern k's objects at one recorded\n"
+         "set (docs/recordings.md).\n";
+}
+
+}  // namespace
+
+std::string defaultObjectTypesFile() { return std::string(ASR_ASSET_DIR) + "/asr-objects.yaml"; }
+
+FromRecordingResult scenarioFromRecording(const FromRecordingOptions& options,
+                                          MeshLibrary& meshes) {
+  std::vector<std::string> type_names, instance_ids;
+  std::vector<ism::Demonstration> demos;
+  try {
+    demos = loadRecordings(options.recording, type_names, instance_ids);
+  } catch (const RecordingError& e) {
+    throw FromRecordingError(e.what());
+  }
+  if (demos.empty())
+    throw FromRecordingError("ASR recording '" + options.recording +
+                             "': no recorded patterns (table recorded_patterns is empty)");
+  const auto chosen = chooseScenes(demos, options.scenes, options.recording);
+  std::vector<ObjectType> file_types;
+  try {
+    file_types = loadObjectTypesFile(options.types_file);
+  } catch (const ScenarioError& e) {
+    throw FromRecordingError(e.what());
+  }
+
+  const std::filesystem::path out = std::filesystem::absolute(options.output).lexically_normal();
+  const std::filesystem::path recording =
+      std::filesystem::absolute(options.recording).lexically_normal();
+  FromRecordingResult result;
+  Scenario s;
+  s.name = out.stem().string();
+  s.robot = mildRobot();
+  // The recorded objects' boxes (of L-shaped marker mounts, of plates under cutlery) overlap
+  // where the real objects do not; furniture and walls stay checked.
+  s.world.objects_may_overlap = true;
+  for (std::size_t k = 0; k < chosen.size(); ++k) {
+    const ism::Demonstration& demo = *chosen[k];
+    SceneDemonstration scene;
+    scene.name = demo.scene_name;
+    scene.recording_path = recording.string();
+    scene.recording_pattern = demo.scene_name;
+    s.scenes.push_back(scene);
+    Constellation c;
+    c.number = static_cast<int>(k) + 1;
+    int set = 0;
+    c.objects = objectsAtSet(demo, options.set, type_names, instance_ids, options.recording, set);
+    c.description = demo.scene_name + " at recorded set " + std::to_string(set);
+    s.constellations.push_back(c);
+  }
+  s.object_types = typesFor(s.constellations, file_types, options.types_file, result.warnings);
+  inferWorld(s);
+  // A provisional start in the free margin; the loaded scenario then places the real ones.
+  for (Constellation& c : s.constellations) c.robot_start = {kRoomMargin / 2, kRoomMargin / 2, 0};
+
+  const Scenario provisional =
+      loadScenarioFromString(scenarioYaml(s, header(options), out.parent_path()), out.string());
+  for (std::size_t k = 0; k < s.constellations.size(); ++k) {
+    std::string faced;
+    s.constellations[k].robot_start = findStart(provisional, k, meshes, faced);
+    s.constellations[k].description += "; the robot starts in front of " + faced;
+  }
+  result.yaml = scenarioYaml(s, header(options), out.parent_path());
+  const Scenario final_scenario = loadScenarioFromString(result.yaml, out.string());
+  const auto problems = checkScenarioGeometry(final_scenario, meshes);
+  if (!problems.empty()) {
+    std::string what = "the scenario made from '" + options.recording + "' is not valid:";
+    for (const auto& d : problems) what += "\n  " + d.key_path + ": " + d.message;
+    throw std::runtime_error(what);
+  }
+  return result;
+}
+
+}  // namespace asr::sim
