@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace asr::evaluation {
 
@@ -26,6 +27,9 @@ struct RunRecord {
   double wall_time_s = 0.0;  // wall time of the search alone (not the variant's set-up)
   std::string start_object;  // "type/id" the start was drawn in front of; empty if unplaced
   std::string note;          // why a variant is unplaceable; the rotated group for rotate
+  // The scenes recognised completely with at least the required confidence, in model order: a
+  // constellation that holds one scene of several (one made from a recording) succeeds by its own.
+  std::vector<std::string> recognised_scenes;
 
   bool placed() const { return outcome != kUnplaceable; }
   bool allObjectsFound() const { return placed() && objects_found == objects_total; }

@@ -91,6 +91,15 @@ ObjectDetector::ObjectDetector(const Scenario& scenario, const Constellation& co
     objects_.push_back(describe(placed, *type, meshes, params_.occlusion_points));
     objects_.back().body = world.objectIndex(objects_.back().owner);
   }
+  if (!scenario.world.objects_may_overlap) return;
+  for (const Penetration& p : world.objectPenetrations(0.0)) {
+    const int a = world.objectIndex(p.a), b = world.objectIndex(p.b);
+    if (a < 0 || b < 0) continue;  // furniture, walls, the floor
+    for (DetectableObject& o : objects_) {
+      if (o.body == a) o.overlapping.push_back(b);
+      if (o.body == b) o.overlapping.push_back(a);
+    }
+  }
 }
 
 Visibility ObjectDetector::frustumTest(const Pose3& X_WC, const Pose3& X_WO,
@@ -137,7 +146,7 @@ Visibility ObjectDetector::visibilityFrom(const Pose3& X_WC, const DetectableObj
   const double needed = params_.min_visible_fraction * static_cast<double>(o.samples_O.size());
   int reached = 0, left = static_cast<int>(o.samples_O.size());
   for (const auto& s_O : o.samples_O) {
-    if (!world_.segmentBlocked(camera_W, X_WO * s_O, o.body)) ++reached;
+    if (!world_.segmentBlocked(camera_W, X_WO * s_O, o.body, o.overlapping)) ++reached;
     --left;
     if (reached >= needed) return Visibility::Visible;
     if (reached + left < needed) break;  // cannot reach the share any more

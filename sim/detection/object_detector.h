@@ -40,6 +40,9 @@ struct DetectableObject {
   std::array<Eigen::Vector3d, 8> corners_O;
   Eigen::Vector3d centre_O = Eigen::Vector3d::Zero();  // of the bounding box
   std::vector<Eigen::Vector3d> samples_O;              // occlusion test points
+  // With world.objects_may_overlap: the objects (objectIndex) whose boxes overlap this one's.
+  // They do not occlude it: where boxes overlap they are not the objects' shapes.
+  std::vector<int> overlapping;
 };
 
 class ObjectDetector {

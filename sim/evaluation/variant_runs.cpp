@@ -95,7 +95,12 @@ VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const Var
     r.views = static_cast<int>(report.views.size());
     r.objects_found = static_cast<int>(report.found.size());
     r.scenes_total = static_cast<int>(report.scenes.size());
-    for (const auto& scene : report.scenes) r.scenes_complete += scene.complete;
+    for (const auto& scene : report.scenes) {
+      r.scenes_complete += scene.complete;
+      if (scene.complete &&
+          scene.confidence >= s.parameters.state_machine.required_scene_confidence)
+        r.recognised_scenes.push_back(scene.name);
+    }
     r.sim_time_s = report.sim_time_s;
     r.wall_time_s = report.wall_time_s;
     r.start_object = start->object;

@@ -122,7 +122,8 @@ std::string runRecordLine(const evaluation::RunRecord& r) {
                {"sim_time_s", r.sim_time_s},
                {"wall_time_s", r.wall_time_s},
                {"start_object", r.start_object},
-               {"note", r.note}};
+               {"note", r.note},
+               {"recognised_scenes", r.recognised_scenes}};
   return j.dump() + "\n";
 }
 
@@ -145,6 +146,9 @@ evaluation::RunRecord parseRunRecordLine(const std::string& line) {
     r.wall_time_s = required<double>(j, "wall_time_s");
     r.start_object = required<std::string>(j, "start_object");
     r.note = required<std::string>(j, "note");
+    // optional: runs.jsonl files written before the field keep resuming
+    if (j.contains("recognised_scenes"))
+      r.recognised_scenes = j.at("recognised_scenes").get<std::vector<std::string>>();
     return r;
   } catch (const std::exception& e) {
     throw std::invalid_argument(std::string("not a run record: ") + e.what());

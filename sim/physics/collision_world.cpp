@@ -68,6 +68,7 @@ struct SegmentTester : btBroadphaseRayCallback {
   btVector3 from, to;
   btTransform from_t, to_t;
   const btCollisionObject* ignored = nullptr;
+  std::vector<const btCollisionObject*> also_ignored;
   bool hit = false;
 
   SegmentTester(const btVector3& a, const btVector3& b) : from(a), to(b) {
@@ -88,6 +89,8 @@ struct SegmentTester : btBroadphaseRayCallback {
     if (hit) return false;
     auto* object = static_cast<btCollisionObject*>(proxy->m_clientObject);
     if (object == ignored) return true;
+    for (const btCollisionObject* o : also_ignored)
+      if (object == o) return true;
     const btCollisionShape* shape = object->getCollisionShape();
     const btTransform& X = object->getWorldTransform();
     switch (shape->getShapeType()) {
@@ -208,10 +211,12 @@ int CollisionWorld::objectIndex(const std::string& owner) const {
 }
 
 bool CollisionWorld::segmentBlocked(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W,
-                                    int except_object) const {
+                                    int except_object, const std::vector<int>& also_except) const {
   SegmentTester tester(toBt(from_W), toBt(to_W));
-  if (except_object >= 0 && except_object < static_cast<int>(impl_->object_bodies.size()))
-    tester.ignored = impl_->object_bodies[except_object];
+  const int n = static_cast<int>(impl_->object_bodies.size());
+  if (except_object >= 0 && except_object < n) tester.ignored = impl_->object_bodies[except_object];
+  for (const int i : also_except)
+    if (i >= 0 && i < n) tester.also_ignored.push_back(impl_->object_bodies[i]);
   impl_->broadphase.rayTest(tester.from, tester.to, tester);
   return tester.hit;
 }

@@ -55,10 +55,11 @@ class CollisionWorld {
   // The index of the object body named `owner` ("type/id"), or -1 when there is none.
   int objectIndex(const std::string& owner) const;
   // Whether the segment from `from_W` to `to_W` hits any body but the object `except_object`
-  // (an objectIndex, or -1 for none). Cheaper than castRay: it stops at the first hit found and
-  // never tests the excepted object (occlusion tests, sim/detection/object_detector.h).
+  // (an objectIndex, or -1 for none) and the objects `also_except`. Cheaper than castRay: it
+  // stops at the first hit found and never tests the excepted objects (occlusion tests,
+  // sim/detection/object_detector.h).
   bool segmentBlocked(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W,
-                      int except_object = -1) const;
+                      int except_object = -1, const std::vector<int>& also_except = {}) const;
 
   // Whether a vertical cylinder of `radius` standing on the floor at (x, y) (from 2 cm above the
   // floor up to `height`) overlaps anything static or any object by more than `tolerance`.

@@ -1,6 +1,7 @@
 #include "sim/recording/scenario_from_recording.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -118,6 +119,33 @@ std::vector<ObjectType> typesFor(const std::vector<Constellation>& constellation
   return out;
 }
 
+// The margin of free floor on each side of the room's content (-x, +x, -y, +y): kRoomMargin,
+// but none behind a shelf that is the outermost thing on that side: a cupboard stands against
+// a wall, and the robot cannot look into it from behind (the NBV does not model its panels).
+std::array<double, 4> roomMargins(const std::vector<Furniture>& furniture,
+                                  const Eigen::AlignedBox3d& all) {
+  std::array<double, 4> margin;
+  margin.fill(kRoomMargin);
+  const Eigen::Vector2d normals[4] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
+  for (const Furniture& f : furniture) {
+    if (f.kind != FurnitureKind::Shelf) continue;
+    const Eigen::Vector2d back = -(f.X_WF.linear() * Eigen::Vector3d::UnitX()).head<2>();
+    Eigen::AlignedBox3d reach;
+    for (const auto& part : furnitureParts(f)) {
+      const Eigen::Vector3d half = part.box.size / 2;
+      reach.extend(worldBox(Eigen::AlignedBox3d(-half, half), part.box.X_WB));
+    }
+    for (int side = 0; side < 4; ++side) {
+      if (back.dot(normals[side]) < 0.99) continue;
+      const int axis = side / 2;
+      const double outer = side % 2 ? reach.max()[axis] : reach.min()[axis];
+      const double extreme = side % 2 ? all.max()[axis] : all.min()[axis];
+      if (std::abs(outer - extreme) < 1e-6) margin[side] = 0.0;
+    }
+  }
+  return margin;
+}
+
 // The furniture under the objects and the room around everything; moves furniture and objects
 // by the same xy shift so that the room spans [0, x] x [0, y].
 void inferWorld(Scenario& s) {
@@ -134,17 +162,18 @@ void inferWorld(Scenario& s) {
       all.extend(worldBox(Eigen::AlignedBox3d(-half, half), part.box.X_WB));
     }
   }
+  const std::array<double, 4> margin = roomMargins(s.world.furniture, all);
   // Shifted by whole centimetres, so the file's numbers stay readable.
-  Eigen::Vector2d shift = Eigen::Vector2d::Constant(kRoomMargin) - all.min().head<2>();
+  Eigen::Vector2d shift = Eigen::Vector2d(margin[0], margin[2]) - all.min().head<2>();
   shift = (shift * 100).array().ceil() / 100;
   const Eigen::Vector3d shift3(shift.x(), shift.y(), 0);
   for (Furniture& f : s.world.furniture) f.X_WF.translation() += shift3;
   for (Constellation& c : s.constellations)
     for (PlacedObject& o : c.objects) o.X_WO.translation() += shift3;
   const Eigen::Vector2d extent =
-      all.max().head<2>() + shift + Eigen::Vector2d::Constant(kRoomMargin);
+      all.max().head<2>() + shift + Eigen::Vector2d(margin[1], margin[3]);
   s.world.room_size =
-      Eigen::Vector3d(std::ceil(extent.x() * 10) / 10, std::ceil(extent.y() * 10) / 10,
+      Eigen::Vector3d(std::ceil(extent.x() * 100) / 100, std::ceil(extent.y() * 100) / 100,
                       std::max(kMinRoomHeight, std::ceil((all.max().z() + 0.3) * 10) / 10));
 }
 

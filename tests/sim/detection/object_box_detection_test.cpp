@@ -1,5 +1,6 @@
 // Detection of a `box` type: the frustum test takes the corners of its box and the occlusion
-// rays its centre, wherever the box lies relative to the object's origin.
+// rays its centre, wherever the box lies relative to the object's origin; and objects whose
+// boxes overlap (world.objects_may_overlap) do not occlude each other.
 #include <gtest/gtest.h>
 
 #include "core/geometry/camera_convention.h"
@@ -57,6 +58,32 @@ TEST(ObjectBoxDetection, CornersAndCentreAreTheBoxs) {
 TEST(ObjectBoxDetection, TheBoxNotTheOriginMustBeInTheFrustum) {
   EXPECT_EQ(seeWithOriginAt(1.3), Visibility::Visible);         // box at 0.95 .. 1.05
   EXPECT_EQ(seeWithOriginAt(1.0), Visibility::OutsideFrustum);  // origin centred, box below
+}
+
+// A cube whose front half is inside a block standing in front of it (boxes that overlap, as
+// recorded objects' boxes do): with world.objects_may_overlap the block does not occlude it.
+Visibility seeCubeInsideBlock(bool objects_may_overlap) {
+  Scenario s = room();
+  s.world.objects_may_overlap = objects_may_overlap;
+  ObjectType cube;
+  cube.name = "cube";
+  cube.size = Eigen::Vector3d::Constant(0.1);
+  ObjectType block;
+  block.name = "block";
+  block.size = Eigen::Vector3d(0.36, 0.3, 0.2);
+  s.object_types = {cube, block};
+  Constellation c;
+  c.objects.push_back({"cube", "1", makePlanarPose(2.0, 2, 0, 0.95)});   // x 1.95 .. 2.05
+  c.objects.push_back({"block", "1", makePlanarPose(1.82, 2, 0, 0.9)});  // x 1.64 .. 2.00
+  MeshLibrary meshes;
+  const CollisionWorld world(s, c, meshes);
+  const ObjectDetector detector(s, c, world, meshes);
+  return detector.visibility(cameras(s), detector.objects().front());
+}
+
+TEST(ObjectBoxDetection, OverlappingObjectsDoNotOccludeEachOtherWhenAllowed) {
+  EXPECT_EQ(seeCubeInsideBlock(false), Visibility::Occluded);
+  EXPECT_EQ(seeCubeInsideBlock(true), Visibility::Visible);
 }
 
 }  // namespace

@@ -24,13 +24,14 @@ TEST(EvaluationFiles, RunRecordLinesRoundTrip) {
   r.wall_time_s = 0.125;
   r.start_object = "cup/1";
   r.note = "turned: table_b";
+  r.recognised_scenes = {"breakfast"};
   const std::string line = runRecordLine(r);
   EXPECT_EQ(line.back(), '\n');
   EXPECT_EQ(line.find('\n'), line.size() - 1);
   const auto j = nlohmann::json::parse(line);
-  for (const char* key :
-       {"family", "magnitude", "variant", "seed", "strategy", "outcome", "views", "objects_found",
-        "objects_total", "scenes_complete", "scenes_total", "sim_time_s", "wall_time_s"})
+  for (const char* key : {"family", "magnitude", "variant", "seed", "strategy", "outcome", "views",
+                          "objects_found", "objects_total", "scenes_complete", "scenes_total",
+                          "sim_time_s", "wall_time_s", "recognised_scenes"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(runRecordLine(parseRunRecordLine(line.substr(0, line.size() - 1))), line);
 }

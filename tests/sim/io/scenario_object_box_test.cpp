@@ -87,9 +87,9 @@ TEST(ScenarioObjectBox, BadCornersAreReportedAtTheirKeys) {
       "  - {name: cup, box: {min: [0, 0, .nan], max: [1, 1], centre: [0, 0, 0]}}"));
   std::vector<std::string> keys;
   for (const auto& x : d) keys.push_back(x.key_path);
-  EXPECT_EQ(keys, (std::vector<std::string>{"object_types[0].box.centre", "object_types[0].box.min",
-                                            "object_types[0].box.max"}))
-      << d.size();
+  // in the order of the line: the NaN, the short list, the unknown key
+  EXPECT_EQ(keys, (std::vector<std::string>{"object_types[0].box.min[2]", "object_types[0].box.max",
+                                            "object_types[0].box.centre"}));
   const auto missing = errorsOf(scenarioWithType("  - {name: cup, box: {min: [0, 0, 0]}}"));
   ASSERT_EQ(missing.size(), 1u);
   EXPECT_NE(missing[0].message.find("'max'"), std::string::npos) << missing[0].message;

@@ -141,6 +141,10 @@ TEST_F(FromRecording, StackedGroupsMakeAShelfWithABoardPerLevel) {
   EXPECT_NEAR(shelf.shelf_levels[0], 0.498, 1e-9);
   EXPECT_NEAR(shelf.shelf_levels[1], 0.898, 1e-9);
   EXPECT_GT(shelf.size.z(), 0.98);  // above the upper mug's top (0.92 + 0.08)
+  // Alone, it opens towards world -y and stands with its back against the +y wall.
+  const Eigen::Vector3d opening = shelf.X_WF.linear() * Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(opening.y(), -1.0, 1e-9);
+  EXPECT_NEAR(s.world.room_size.y(), shelf.X_WF.translation().y() + shelf.size.x() / 2, 0.011);
   EXPECT_TRUE(startSeesAnObject(s, s.constellations[0]));
 }
 
@@ -157,6 +161,11 @@ TEST_F(FromRecording, EveryPatternIsAConstellationOnItsOwnFurniture) {
   // The shelf opens towards the table (world -x from the shelf at (3, 2) to the table near 0).
   const Eigen::Vector3d opening = s.world.furniture[1].X_WF.linear() * Eigen::Vector3d::UnitX();
   EXPECT_NEAR(opening.x(), -1.0, 1e-9);
+  // ... with its back against the +x wall, the table 1.5 m from the others
+  const Furniture& shelf = s.world.furniture[1];
+  EXPECT_NEAR(s.world.room_size.x(), shelf.X_WF.translation().x() + shelf.size.x() / 2, 0.011);
+  const Furniture& table = s.world.furniture[0];
+  EXPECT_NEAR(table.X_WF.translation().x() - table.size.x() / 2, 1.5, 0.011);
   for (const auto& c : s.constellations) EXPECT_TRUE(startSeesAnObject(s, c)) << c.number;
 
   // --scenes picks patterns by name, in the recording's order

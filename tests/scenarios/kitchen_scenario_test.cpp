@@ -1,0 +1,43 @@
+// scenarios/kitchen.yaml is what its header's command makes of the in-repository story_1
+// recording (docs/recordings.md): regenerating it gives the committed file byte for byte, and it
+// passes every check `asr validate` makes.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "sim/recording/scenario_from_recording.h"
+#include "sim/scenario_checks.h"
+
+namespace asr::sim {
+namespace {
+
+const std::string kSource = ASR_SOURCE_DIR;
+
+TEST(KitchenScenario, IsWhatTheCommandInItsHeaderWrites) {
+  std::ifstream in(kSource + "/scenarios/kitchen.yaml");
+  std::stringstream committed;
+  committed << in.rdbuf();
+  const std::string command =
+      "asr scenario from-recording tests/data/asr-recordings/story_1/story_1.sqlite -o "
+      "scenarios/kitchen.yaml";
+  ASSERT_NE(committed.str().find("#   " + command + "\n"), std::string::npos);
+  FromRecordingOptions o;
+  o.recording = kSource + "/tests/data/asr-recordings/story_1/story_1.sqlite";
+  o.types_file = defaultObjectTypesFile();
+  o.output = kSource + "/scenarios/kitchen.yaml";
+  o.command = command;
+  MeshLibrary meshes;
+  EXPECT_EQ(scenarioFromRecording(o, meshes).yaml, committed.str());
+}
+
+TEST(KitchenScenario, PassesTheChecksWithFourScenesAndConstellations) {
+  MeshLibrary meshes;
+  const Scenario s = loadCheckedScenario(kSource + "/scenarios/kitchen.yaml", meshes);
+  EXPECT_EQ(s.scenes.size(), 4u);
+  EXPECT_EQ(s.constellations.size(), 4u);
+  EXPECT_TRUE(s.world.objects_may_overlap);
+}
+
+}  // namespace
+}  // namespace asr::sim
