@@ -5,7 +5,7 @@
 # set (docs/recordings.md).
 name: "kitchen"
 world:
-  room: {size: [7.2, 7.3, 2.6]}
+  room: {size: [7.11, 5.71, 2.6]}
   boundary_walls: true
   wall_thickness: 0.1
   objects_may_overlap: true
