@@ -8,18 +8,46 @@
 #include <Eigen/Geometry>
 
 #include "core/evaluation/seeded_draws.h"
+#include "core/scenario/support_inference.h"
 
 namespace asr::evaluation {
 namespace {
 
-// The four corners of an object's footprint in world xy.
+// The four corners of an object's footprint in world xy: a `size` type's xy extent about its
+// origin; a `box` type's box face across its axis nearest to the world's vertical (the
+// original's objects have -y up), through the box's centre.
 std::array<Eigen::Vector2d, 4> footprint(const ObjectType& type, const PlacedObject& o) {
   std::array<Eigen::Vector2d, 4> corners;
-  const Eigen::Vector2d h = type.size.head<2>() / 2;
   const double sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
-  for (int i = 0; i < 4; ++i)
-    corners[i] = (o.X_WO * Eigen::Vector3d(sx[i] * h.x(), sy[i] * h.y(), 0.0)).head<2>();
+  if (!type.box) {
+    const Eigen::Vector2d h = type.size.head<2>() / 2;
+    for (int i = 0; i < 4; ++i)
+      corners[i] = (o.X_WO * Eigen::Vector3d(sx[i] * h.x(), sy[i] * h.y(), 0.0)).head<2>();
+    return corners;
+  }
+  const Eigen::Vector3d up_O = o.X_WO.linear().transpose() * Eigen::Vector3d::UnitZ();
+  int up = 0;
+  up_O.cwiseAbs().maxCoeff(&up);
+  const int u = (up + 1) % 3, v = (up + 2) % 3;
+  const Eigen::Vector3d c = type.box->center(), h = type.box->sizes() / 2;
+  for (int i = 0; i < 4; ++i) {
+    Eigen::Vector3d p_O = c;
+    p_O[u] += sx[i] * h[u];
+    p_O[v] += sy[i] * h[v];
+    corners[i] = (o.X_WO * p_O).head<2>();
+  }
   return corners;
+}
+
+// The heights an object spans in the world: a `size` type from its origin up, a `box` type its
+// box's.
+std::pair<double, double> heights(const ObjectType& type, const PlacedObject& o) {
+  if (!type.box) {
+    const double z = o.X_WO.translation().z();
+    return {z, z + type.size.z()};
+  }
+  const Eigen::AlignedBox3d b = worldBox(*type.box, o.X_WO);
+  return {b.min().z(), b.max().z()};
 }
 
 // The point p of world xy in the surface's frame S.
@@ -61,7 +89,7 @@ struct Placement {
       const ObjectType* t = s.findType(o.type);
       if (t == nullptr) throw std::invalid_argument("unknown object type '" + o.type + "'");
       types.push_back(t);
-      surface_of.push_back(standingSurface(surfaces, o));
+      surface_of.push_back(standingSurface(surfaces, *t, o));
       starts_on_surface.push_back(surface_of.back() &&
                                   footprintOnSurface(surfaces[*surface_of.back()], *t, o));
     }
@@ -78,7 +106,10 @@ struct Placement {
     }
     const SupportSurface& surface = surfaces[*surface_of[i]];
     if (starts_on_surface[i]) return footprintOnSurface(surface, *types[i], o);
-    return insideRect(inSurface(surface, o.X_WO.translation().head<2>()), surface.size, 0.0);
+    const Eigen::Vector3d c_O =
+        types[i]->box ? Eigen::Vector3d(types[i]->box->center()) : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d over = o.X_WO * c_O;
+    return insideRect(inSurface(surface, over.head<2>()), surface.size, 0.0);
   }
 
   bool overlapsAnother(const std::vector<PlacedObject>& objects, std::size_t i) const {
@@ -153,6 +184,16 @@ std::optional<int> standingSurface(const std::vector<SupportSurface>& surfaces,
   return best;
 }
 
+std::optional<int> standingSurface(const std::vector<SupportSurface>& surfaces,
+                                   const ObjectType& type, const PlacedObject& object) {
+  if (!type.box) return standingSurface(surfaces, object);
+  // the box's lowest point stands on the surface, its centre is over it
+  const Eigen::AlignedBox3d b = worldBox(*type.box, object.X_WO);
+  PlacedObject base = object;
+  base.X_WO.translation() = Eigen::Vector3d(b.center().x(), b.center().y(), b.min().z());
+  return standingSurface(surfaces, base);
+}
+
 bool footprintOnSurface(const SupportSurface& surface, const ObjectType& type,
                         const PlacedObject& object) {
   for (const Eigen::Vector2d& corner : footprint(type, object))
@@ -162,8 +203,9 @@ bool footprintOnSurface(const SupportSurface& surface, const ObjectType& type,
 
 bool objectsOverlap(const ObjectType& type_a, const PlacedObject& a, const ObjectType& type_b,
                     const PlacedObject& b) {
-  const double za = a.X_WO.translation().z(), zb = b.X_WO.translation().z();
-  if (za + type_a.size.z() <= zb || zb + type_b.size.z() <= za) return false;
+  const auto [za, ta] = heights(type_a, a);
+  const auto [zb, tb] = heights(type_b, b);
+  if (ta <= zb || tb <= za) return false;
   const auto ca = footprint(type_a, a), cb = footprint(type_b, b);
   // Separating axes: the edge normals of both rectangles.
   for (const auto* poly : {&ca, &cb}) {

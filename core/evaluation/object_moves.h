@@ -21,14 +21,20 @@ namespace asr::evaluation {
 constexpr double kStandingTolerance = 0.02;  // m
 std::optional<int> standingSurface(const std::vector<SupportSurface>& surfaces,
                                    const PlacedObject& object);
+// The same for an object of `type`: a `size` type as above; a `box` type (ObjectType::box) by its
+// box's lowest point in the world and its box's centre.
+std::optional<int> standingSurface(const std::vector<SupportSurface>& surfaces,
+                                   const ObjectType& type, const PlacedObject& object);
 
 // Whether `object` of `type` has every corner of its footprint (the xy extent of type.size about
-// its origin) on `surface`.
+// its origin; for a `box` type the box's face across the object axis nearest to the world's
+// vertical, in world xy) on `surface`.
 bool footprintOnSurface(const SupportSurface& surface, const ObjectType& type,
                         const PlacedObject& object);
 
 // Whether the footprints of two objects overlap while their heights do (boxes of their types'
-// sizes, origin at the base; a separating-axis test in the plane).
+// sizes, origin at the base; a `box` type's heights are its box's in the world; a
+// separating-axis test in the plane).
 bool objectsOverlap(const ObjectType& type_a, const PlacedObject& a, const ObjectType& type_b,
                     const PlacedObject& b);
 
