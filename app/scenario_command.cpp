@@ -2,6 +2,7 @@
 // [-o SCENARIO.yaml]`: a runnable scenario from a recording of the original system
 // (docs/recordings.md). Warnings (types the types file lacks) go to stderr; the file is written
 // atomically, and nothing is written on bad input (exit 2) or failure (exit 1).
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -28,7 +29,6 @@ void addScenarioCommand(CLI::App& cli, int& exit_code) {
                                     "Write a scenario from a recording of the original ASR system");
   auto args = std::make_shared<FromRecordingArgs>();
   args->options.types_file = sim::defaultObjectTypesFile();
-  args->options.output = "scenario.yaml";
   cmd->add_option("recording", args->options.recording, "The original's .sqlite recording")
       ->required();
   cmd->add_option("--scenes", args->scenes, "Patterns to use (default: all)")->delimiter(',');
@@ -36,9 +36,11 @@ void addScenarioCommand(CLI::App& cli, int& exit_code) {
                   "Object types file (top level object_types:; default assets/asr-objects.yaml)");
   cmd->add_option("--set", args->set, "Index of the recorded set of every pattern (default: last)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("-o,--output", args->options.output, "Scenario file to write");
+  cmd->add_option("-o,--output", args->options.output,
+                  "Scenario file to write (default: the recording's name with .yaml, here)");
   cmd->callback([cmd, args, &exit_code] {
     sim::FromRecordingOptions o = args->options;
+    if (o.output.empty()) o.output = std::filesystem::path(o.recording).stem().string() + ".yaml";
     o.scenes = args->scenes;
     if (args->set >= 0) o.set = args->set;
     o.command = "asr scenario from-recording " + o.recording;
