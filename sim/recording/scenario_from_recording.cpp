@@ -147,8 +147,9 @@ std::array<double, 4> roomMargins(const std::vector<Furniture>& furniture,
 }
 
 // The furniture under the objects and the room around everything; moves furniture and objects
-// by the same xy shift so that the room spans [0, x] x [0, y].
-void inferWorld(Scenario& s) {
+// by the same xy shift so that the room spans [0, x] x [0, y]. Returns a point in the free
+// margin, in a corner whose two sides have one (drawn starts must connect to it).
+Eigen::Vector2d inferWorld(Scenario& s) {
   std::vector<Eigen::AlignedBox3d> boxes;
   for (const Constellation& c : s.constellations)
     for (const PlacedObject& o : c.objects)
@@ -175,6 +176,9 @@ void inferWorld(Scenario& s) {
   s.world.room_size =
       Eigen::Vector3d(std::ceil(extent.x() * 100) / 100, std::ceil(extent.y() * 100) / 100,
                       std::max(kMinRoomHeight, std::ceil((all.max().z() + 0.3) * 10) / 10));
+  const double in = kRoomMargin / 2;
+  return Eigen::Vector2d(margin[0] > 0 ? in : s.world.room_size.x() - in,
+                         margin[2] > 0 ? in : s.world.room_size.y() - in);
 }
 
 // A start in front of one object of constellation `index` of `s` (loaded from the generated
@@ -251,9 +255,9 @@ FromRecordingResult scenarioFromRecording(const FromRecordingOptions& options,
     s.constellations.push_back(c);
   }
   s.object_types = typesFor(s.constellations, file_types, options.types_file, result.warnings);
-  inferWorld(s);
+  const Eigen::Vector2d corner = inferWorld(s);
   // A provisional start in the free margin; the loaded scenario then places the real ones.
-  for (Constellation& c : s.constellations) c.robot_start = {kRoomMargin / 2, kRoomMargin / 2, 0};
+  for (Constellation& c : s.constellations) c.robot_start = {corner.x(), corner.y(), 0};
 
   const Scenario provisional =
       loadScenarioFromString(scenarioYaml(s, header(options), out.parent_path()), out.string());
