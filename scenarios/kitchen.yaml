@@ -149,7 +149,7 @@ constellations:
          orientation: [0.224935, -0.319083, -0.647296, 0.654675]}
   - number: 4
     description: "Spuelkorb_3 at recorded set 116; the robot starts in front of PlateDeep/054042013100"
-    robot_start: {x: 4.165979, y: 1.955717, heading: -0.9732, pan: 4.4309, tilt: -34.3057}
+    robot_start: {x: 3.831487, y: 2.549128, heading: -28.2243, pan: 4.9914, tilt: -24.5693}
     objects:
       - {type: "Cup", id: "011021054100", position: [5.171677, 1.78392, 0.796918],
          orientation: [0.677976, -0.670449, 0.213127, 0.213127]}
