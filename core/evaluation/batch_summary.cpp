@@ -28,7 +28,7 @@ BatchSummary summarise(const std::vector<RunRecord>& records, const std::string&
       cell.magnitude = magnitude;
       cell.strategy = strategy;
       std::vector<double> views, durations;
-      std::map<std::string, int> outcomes;
+      std::map<std::string, int> outcomes, recognised;
       for (const RunRecord& r : records) {
         if (r.family != family || r.magnitude != magnitude || r.strategy != strategy) continue;
         ++outcomes[r.outcome];
@@ -39,6 +39,7 @@ BatchSummary summarise(const std::vector<RunRecord>& records, const std::string&
         ++cell.runs;
         cell.all_objects += r.allObjectsFound();
         cell.all_scenes += r.allScenesRecognised();
+        for (const std::string& scene : r.recognised_scenes) ++recognised[scene];
         views.push_back(r.views);
         durations.push_back(r.sim_time_s);
       }
@@ -47,6 +48,7 @@ BatchSummary summarise(const std::vector<RunRecord>& records, const std::string&
       cell.views = spreadOf(views);
       cell.sim_time_s = spreadOf(durations);
       cell.outcomes.assign(outcomes.begin(), outcomes.end());
+      cell.recognised_scenes.assign(recognised.begin(), recognised.end());
       out.cells.push_back(std::move(cell));
     }
     const CellSummary* asr = findCell(out, magnitude, "asr");

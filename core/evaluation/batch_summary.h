@@ -29,6 +29,9 @@ struct CellSummary {
   Interval all_objects_ci, all_scenes_ci;
   Spread views, sim_time_s;                           // over the placed runs
   std::vector<std::pair<std::string, int>> outcomes;  // outcome name -> runs, by name
+  // scene name -> placed runs that recognised it (RunRecord::recognised_scenes), by name: a
+  // constellation holding one scene of several succeeds by its own
+  std::vector<std::pair<std::string, int>> recognised_scenes;
 
   double allObjectsRate() const { return runs ? double(all_objects) / runs : 0.0; }
   double allScenesRate() const { return runs ? double(all_scenes) / runs : 0.0; }

@@ -20,8 +20,9 @@ std::string fixed(double v, int digits) {
 std::string percent(double rate) { return fixed(100.0 * rate, 0) + " %"; }
 
 Json cellJson(const evaluation::CellSummary& c) {
-  Json outcomes = Json::object();
+  Json outcomes = Json::object(), recognised = Json::object();
   for (const auto& [name, n] : c.outcomes) outcomes[name] = n;
+  for (const auto& [name, n] : c.recognised_scenes) recognised[name] = n;
   return Json{{"family", c.family},
               {"magnitude", c.magnitude},
               {"strategy", c.strategy},
@@ -37,7 +38,8 @@ Json cellJson(const evaluation::CellSummary& c) {
                 {"wilson95", {c.all_scenes_ci.lo, c.all_scenes_ci.hi}}}},
               {"views", {{"median", c.views.median}, {"p90", c.views.p90}}},
               {"sim_time_s", {{"median", c.sim_time_s.median}, {"p90", c.sim_time_s.p90}}},
-              {"outcomes", outcomes}};
+              {"outcomes", outcomes},
+              {"recognised_scenes", recognised}};
 }
 
 template <typename T>
@@ -202,6 +204,15 @@ std::string reportMarkdown(const BatchIdentity& id, const evaluation::BatchSumma
     md << "| " << fixed(c.magnitude, 2) << " | " << c.strategy << " | ";
     for (std::size_t i = 0; i < c.outcomes.size(); ++i)
       md << (i ? ", " : "") << c.outcomes[i].first << " " << c.outcomes[i].second;
+    md << " |\n";
+  }
+  md << "\nScenes recognised (complete, at the required confidence; runs):\n\n"
+     << "| magnitude | strategy | scenes |\n|---|---|---|\n";
+  for (const auto& c : summary.cells) {
+    md << "| " << fixed(c.magnitude, 2) << " | " << c.strategy << " | ";
+    for (std::size_t i = 0; i < c.recognised_scenes.size(); ++i)
+      md << (i ? ", " : "") << c.recognised_scenes[i].first << " " << c.recognised_scenes[i].second
+         << " / " << c.runs;
     md << " |\n";
   }
   return md.str();

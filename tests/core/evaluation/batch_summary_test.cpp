@@ -18,7 +18,19 @@ RunRecord run(double magnitude, const std::string& strategy, int found, int view
   r.scenes_complete = found == 3;
   r.views = views;
   r.sim_time_s = time;
+  if (found == 3) r.recognised_scenes = {"s"};
   return r;
+}
+
+TEST(BatchSummary, CountsTheRunsThatRecognisedEachScene) {
+  RunRecord other = run(1, "asr", 1, 5, 50);
+  other.recognised_scenes = {"t", "s"};
+  const std::vector<RunRecord> records{run(1, "asr", 3, 4, 40), run(1, "asr", 2, 6, 60), other,
+                                       run(1, "asr", 3, 0, 0, false)};
+  const BatchSummary s = summarise(records, "shift", {1}, {"asr"});
+  ASSERT_EQ(s.cells.size(), 1u);
+  EXPECT_EQ(s.cells[0].recognised_scenes,
+            (std::vector<std::pair<std::string, int>>{{"s", 2}, {"t", 1}}));
 }
 
 TEST(BatchSummary, CountsRatesOverPlacedRunsAndKeepsTheOrderGiven) {
