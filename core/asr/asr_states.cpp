@@ -164,7 +164,11 @@ Outcome posePrediction(LoopContext& ctx) {
     SupportPlacement placed;
     if (ctx.params.place_on_support)
       placed = placeOnSupport(predictions, ctx.surfaces, ctx.robot.occupancyGrid(),
-                              ctx.params.support_distance);
+                              ctx.params.support_distance, /*inset=*/0.05,
+                              [&](const ism::PredictedPose& p) {
+                                const ObjectId o = ctx.catalogue.objectOfModel(p.type, p.instance);
+                                return ctx.catalogue.type(ctx.catalogue.typeOf(o)).box;
+                              });
     ctx.search.start(makePredictionCloud(predictions, ctx.catalogue, ctx.report.found));
     const nbv::PredictedPoses& cloud = ctx.search.cloud();
     if (cloud.size() == 0) {

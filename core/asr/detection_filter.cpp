@@ -12,13 +12,12 @@ FilteredDetections keepInViewPair(const std::vector<Detection>& detections,
   const Frustum left(cameras.X_WL, frustum), right(cameras.X_WRc, frustum);
   FilteredDetections out;
   for (const Detection& d : detections) {
-    const Eigen::Vector3d size = catalogue.type(catalogue.typeOf(d.object)).size;
-    // The box stands on the object's origin (docs/assets.md): its centre, then its corners.
-    std::vector<Eigen::Vector3d> points_O{Eigen::Vector3d(0, 0, size.z() / 2)};
-    for (const double x : {-0.5, 0.5})
-      for (const double y : {-0.5, 0.5})
-        for (const double z : {0.0, 1.0})
-          points_O.emplace_back(x * size.x(), y * size.y(), z * size.z());
+    // The type's box (ObjectType::boxO: `size` standing on the origin, or `box`): its centre,
+    // then its corners.
+    const Eigen::AlignedBox3d box_O = catalogue.type(catalogue.typeOf(d.object)).boxO();
+    std::vector<Eigen::Vector3d> points_O{box_O.center()};
+    for (int c = 0; c < 8; ++c)
+      points_O.push_back(box_O.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
     const bool inside = std::any_of(points_O.begin(), points_O.end(), [&](const auto& p_O) {
       const Eigen::Vector3d p_W = d.X_WO * p_O;
       return left.contains(p_W) || right.contains(p_W);

@@ -6,6 +6,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "core/scenario/support_inference.h"
+
 namespace asr {
 namespace {
 
@@ -31,14 +33,21 @@ Eigen::Vector3d nearestOn(const SupportSurface& s, const Eigen::Vector3d& p_W, d
 
 SupportPlacement placeOnSupport(std::vector<ism::PredictedPose>& predictions,
                                 const std::vector<SupportSurface>& surfaces,
-                                const OccupancyGrid& floor, double max_shift, double inset) {
+                                const OccupancyGrid& floor, double max_shift, double inset,
+                                const PredictionBox& box_of) {
   if (!(max_shift >= 0) || !std::isfinite(max_shift) || !(inset >= 0) || !std::isfinite(inset))
     throw std::invalid_argument("placeOnSupport: max_shift and inset must be finite and >= 0");
   SupportPlacement count;
   std::vector<ism::PredictedPose> kept;
   kept.reserve(predictions.size());
   for (ism::PredictedPose& pose : predictions) {
-    const Eigen::Vector3d base = pose.X_WO.translation();
+    // The point that stands on a surface: the origin, or a `box` type's lowest point.
+    Eigen::Vector3d base = pose.X_WO.translation();
+    if (const auto box_O = box_of ? box_of(pose) : std::nullopt) {
+      const Eigen::AlignedBox3d b_W = worldBox(*box_O, pose.X_WO);
+      base = Eigen::Vector3d(b_W.center().x(), b_W.center().y(), b_W.min().z());
+    }
+    const Eigen::Vector3d offset = pose.X_WO.translation() - base;
     const SupportSurface* under = nullptr;
     for (const SupportSurface& s : surfaces)
       if (over(s, base) &&
@@ -47,7 +56,7 @@ SupportPlacement placeOnSupport(std::vector<ism::PredictedPose>& predictions,
     if (under) {
       const Eigen::Vector3d onto = nearestOn(*under, base, 0.0);
       if ((onto - base).norm() > 1e-9) ++count.lifted;
-      pose.X_WO.translation() = Eigen::Vector3d(base.x(), base.y(), onto.z());
+      pose.X_WO.translation() = Eigen::Vector3d(base.x(), base.y(), onto.z()) + offset;
       kept.push_back(pose);
       continue;
     }
@@ -71,7 +80,7 @@ SupportPlacement placeOnSupport(std::vector<ism::PredictedPose>& predictions,
       continue;
     }
     ++count.shifted;
-    pose.X_WO.translation() = *best;
+    pose.X_WO.translation() = *best + offset;
     kept.push_back(pose);
   }
   predictions = std::move(kept);

@@ -12,7 +12,11 @@
 //  - over anything else (mesh furniture, walls, whose tops core does not know): unchanged.
 // Turned poses keep their orientation.
 
+#include <functional>
+#include <optional>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "core/asr/support_surfaces.h"
 #include "core/geometry/occupancy_grid.h"
@@ -26,10 +30,17 @@ struct SupportPlacement {
   int dropped = 0;  // over free floor with no surface near, or outside the map
 };
 
-// Places `predictions` as above, removing the dropped ones (the order of the rest is kept).
-// Throws std::invalid_argument for a negative or non-finite max_shift or inset.
+// The box of a prediction's type when it is given as `box` (ObjectType::box), else nothing.
+using PredictionBox =
+    std::function<std::optional<Eigen::AlignedBox3d>(const ism::PredictedPose& prediction)>;
+
+// Places `predictions` as above, removing the dropped ones (the order of the rest is kept). With
+// `box_of`, a prediction of a `box` type stands by its box's lowest point in the world (under
+// its box's centre) instead of its origin, and moves by the same offset. Throws
+// std::invalid_argument for a negative or non-finite max_shift or inset.
 SupportPlacement placeOnSupport(std::vector<ism::PredictedPose>& predictions,
                                 const std::vector<SupportSurface>& surfaces,
-                                const OccupancyGrid& floor, double max_shift, double inset = 0.05);
+                                const OccupancyGrid& floor, double max_shift, double inset = 0.05,
+                                const PredictionBox& box_of = nullptr);
 
 }  // namespace asr

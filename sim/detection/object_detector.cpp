@@ -44,9 +44,9 @@ DetectableObject describe(const PlacedObject& placed, const ObjectType& type, Me
     lo = mesh.minCorner().cast<double>();
     hi = mesh.maxCorner().cast<double>();
     for (const auto& p : mesh.positions) candidates.push_back(p.cast<double>());
-  } else {  // a box of the type's size, origin at the centre of its bottom face
-    lo = Eigen::Vector3d(-type.size.x() / 2, -type.size.y() / 2, 0);
-    hi = Eigen::Vector3d(type.size.x() / 2, type.size.y() / 2, type.size.z());
+  } else {  // the type's box: `size` standing on the origin, or `box` as given
+    lo = type.boxO().min();
+    hi = type.boxO().max();
   }
   for (int i = 0; i < 8; ++i)
     o.corners_O[i] = Eigen::Vector3d((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(),
@@ -90,6 +90,15 @@ ObjectDetector::ObjectDetector(const Scenario& scenario, const Constellation& co
     if (type == nullptr) throw std::invalid_argument("unknown object type '" + placed.type + "'");
     objects_.push_back(describe(placed, *type, meshes, params_.occlusion_points));
     objects_.back().body = world.objectIndex(objects_.back().owner);
+  }
+  if (!scenario.world.objects_may_overlap) return;
+  for (const Penetration& p : world.objectPenetrations(0.0)) {
+    const int a = world.objectIndex(p.a), b = world.objectIndex(p.b);
+    if (a < 0 || b < 0) continue;  // furniture, walls, the floor
+    for (DetectableObject& o : objects_) {
+      if (o.body == a) o.overlapping.push_back(b);
+      if (o.body == b) o.overlapping.push_back(a);
+    }
   }
 }
 
@@ -137,7 +146,7 @@ Visibility ObjectDetector::visibilityFrom(const Pose3& X_WC, const DetectableObj
   const double needed = params_.min_visible_fraction * static_cast<double>(o.samples_O.size());
   int reached = 0, left = static_cast<int>(o.samples_O.size());
   for (const auto& s_O : o.samples_O) {
-    if (!world_.segmentBlocked(camera_W, X_WO * s_O, o.body)) ++reached;
+    if (!world_.segmentBlocked(camera_W, X_WO * s_O, o.body, o.overlapping)) ++reached;
     --left;
     if (reached >= needed) return Visibility::Visible;
     if (reached + left < needed) break;  // cannot reach the share any more

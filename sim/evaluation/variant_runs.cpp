@@ -69,7 +69,9 @@ VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const Var
     note = moved.moved_group.empty() ? "" : "turned: " + moved.moved_group;
     placed = readConstellationYaml(s, constellationYaml(c));
     auto candidate = buildRunWorld(ctx.statics, s, placed);
-    if (candidate->collision->objectPenetrations(kPenetrationTolerance).empty())
+    if (candidate->collision
+            ->objectPenetrations(kPenetrationTolerance, !s.world.objects_may_overlap)
+            .empty())
       world = std::move(candidate);
   }
   if (!world) {
@@ -93,7 +95,12 @@ VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const Var
     r.views = static_cast<int>(report.views.size());
     r.objects_found = static_cast<int>(report.found.size());
     r.scenes_total = static_cast<int>(report.scenes.size());
-    for (const auto& scene : report.scenes) r.scenes_complete += scene.complete;
+    for (const auto& scene : report.scenes) {
+      r.scenes_complete += scene.complete;
+      if (scene.complete &&
+          scene.confidence >= s.parameters.state_machine.required_scene_confidence)
+        r.recognised_scenes.push_back(scene.name);
+    }
     r.sim_time_s = report.sim_time_s;
     r.wall_time_s = report.wall_time_s;
     r.start_object = start->object;

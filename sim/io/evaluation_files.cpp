@@ -20,8 +20,9 @@ std::string fixed(double v, int digits) {
 std::string percent(double rate) { return fixed(100.0 * rate, 0) + " %"; }
 
 Json cellJson(const evaluation::CellSummary& c) {
-  Json outcomes = Json::object();
+  Json outcomes = Json::object(), recognised = Json::object();
   for (const auto& [name, n] : c.outcomes) outcomes[name] = n;
+  for (const auto& [name, n] : c.recognised_scenes) recognised[name] = n;
   return Json{{"family", c.family},
               {"magnitude", c.magnitude},
               {"strategy", c.strategy},
@@ -37,7 +38,8 @@ Json cellJson(const evaluation::CellSummary& c) {
                 {"wilson95", {c.all_scenes_ci.lo, c.all_scenes_ci.hi}}}},
               {"views", {{"median", c.views.median}, {"p90", c.views.p90}}},
               {"sim_time_s", {{"median", c.sim_time_s.median}, {"p90", c.sim_time_s.p90}}},
-              {"outcomes", outcomes}};
+              {"outcomes", outcomes},
+              {"recognised_scenes", recognised}};
 }
 
 template <typename T>
@@ -122,7 +124,8 @@ std::string runRecordLine(const evaluation::RunRecord& r) {
                {"sim_time_s", r.sim_time_s},
                {"wall_time_s", r.wall_time_s},
                {"start_object", r.start_object},
-               {"note", r.note}};
+               {"note", r.note},
+               {"recognised_scenes", r.recognised_scenes}};
   return j.dump() + "\n";
 }
 
@@ -145,6 +148,9 @@ evaluation::RunRecord parseRunRecordLine(const std::string& line) {
     r.wall_time_s = required<double>(j, "wall_time_s");
     r.start_object = required<std::string>(j, "start_object");
     r.note = required<std::string>(j, "note");
+    // optional: runs.jsonl files written before the field keep resuming
+    if (j.contains("recognised_scenes"))
+      r.recognised_scenes = j.at("recognised_scenes").get<std::vector<std::string>>();
     return r;
   } catch (const std::exception& e) {
     throw std::invalid_argument(std::string("not a run record: ") + e.what());
@@ -198,6 +204,15 @@ std::string reportMarkdown(const BatchIdentity& id, const evaluation::BatchSumma
     md << "| " << fixed(c.magnitude, 2) << " | " << c.strategy << " | ";
     for (std::size_t i = 0; i < c.outcomes.size(); ++i)
       md << (i ? ", " : "") << c.outcomes[i].first << " " << c.outcomes[i].second;
+    md << " |\n";
+  }
+  md << "\nScenes recognised (complete, at the required confidence; runs):\n\n"
+     << "| magnitude | strategy | scenes |\n|---|---|---|\n";
+  for (const auto& c : summary.cells) {
+    md << "| " << fixed(c.magnitude, 2) << " | " << c.strategy << " | ";
+    for (std::size_t i = 0; i < c.recognised_scenes.size(); ++i)
+      md << (i ? ", " : "") << c.recognised_scenes[i].first << " " << c.recognised_scenes[i].second
+         << " / " << c.runs;
     md << " |\n";
   }
   return md.str();

@@ -68,6 +68,7 @@ struct SegmentTester : btBroadphaseRayCallback {
   btVector3 from, to;
   btTransform from_t, to_t;
   const btCollisionObject* ignored = nullptr;
+  std::vector<const btCollisionObject*> also_ignored;
   bool hit = false;
 
   SegmentTester(const btVector3& a, const btVector3& b) : from(a), to(b) {
@@ -88,6 +89,8 @@ struct SegmentTester : btBroadphaseRayCallback {
     if (hit) return false;
     auto* object = static_cast<btCollisionObject*>(proxy->m_clientObject);
     if (object == ignored) return true;
+    for (const btCollisionObject* o : also_ignored)
+      if (object == o) return true;
     const btCollisionShape* shape = object->getCollisionShape();
     const btTransform& X = object->getWorldTransform();
     switch (shape->getShapeType()) {
@@ -172,8 +175,8 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const WorldShapes> shapes,
     const auto type = S.types.find(placed.type);
     if (type == S.types.end())
       throw std::invalid_argument("unknown object type '" + placed.type + "'");
-    const double lift = type->second.lift;
-    const Pose3 X_WS = lift == 0 ? placed.X_WO : placed.X_WO * Eigen::Translation3d(0, 0, lift);
+    const Eigen::Vector3d& c = type->second.centre_O;
+    const Pose3 X_WS = c.isZero(0) ? placed.X_WO : placed.X_WO * Eigen::Translation3d(c);
     I.add(type->second.shape.get(), toBt(X_WS), placed.type + "/" + placed.id, BodyKind::Object);
   }
   I.world.updateAabbs();
@@ -208,10 +211,12 @@ int CollisionWorld::objectIndex(const std::string& owner) const {
 }
 
 bool CollisionWorld::segmentBlocked(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W,
-                                    int except_object) const {
+                                    int except_object, const std::vector<int>& also_except) const {
   SegmentTester tester(toBt(from_W), toBt(to_W));
-  if (except_object >= 0 && except_object < static_cast<int>(impl_->object_bodies.size()))
-    tester.ignored = impl_->object_bodies[except_object];
+  const int n = static_cast<int>(impl_->object_bodies.size());
+  if (except_object >= 0 && except_object < n) tester.ignored = impl_->object_bodies[except_object];
+  for (const int i : also_except)
+    if (i >= 0 && i < n) tester.also_ignored.push_back(impl_->object_bodies[i]);
   impl_->broadphase.rayTest(tester.from, tester.to, tester);
   return tester.hit;
 }
@@ -252,7 +257,8 @@ Eigen::AlignedBox3d CollisionWorld::objectReach(int index) const {
   return Eigen::AlignedBox3d(fromBt(v.Mins()), fromBt(v.Maxs()));
 }
 
-std::vector<Penetration> CollisionWorld::objectPenetrations(double tolerance) const {
+std::vector<Penetration> CollisionWorld::objectPenetrations(double tolerance,
+                                                            bool object_pairs) const {
   auto& I = *impl_;
   DeepestContacts contacts;
   for (const auto& o : I.objects)
@@ -262,6 +268,7 @@ std::vector<Penetration> CollisionWorld::objectPenetrations(double tolerance) co
     if (depth <= tolerance) continue;
     const Body* a = &I.body(pair.first);
     const Body* b = &I.body(pair.second);
+    if (!object_pairs && a->kind == BodyKind::Object && b->kind == BodyKind::Object) continue;
     if (b->owner < a->owner) std::swap(a, b);  // name order, not address order
     if (a->owner == "floor" || b->owner == "floor") {
       // Resting on the floor is fine; sinking into it is not.
