@@ -22,11 +22,7 @@ std::uint64_t robotSeed(std::uint64_t seed) { return seed * 0x9E3779B97F4A7C15UL
 AsrParameters searchParameters(const Scenario& s, const SearchOverrides& overrides) {
   AsrParameters params(s);
   if (overrides.aggregation) params.nbv.aggregation = *overrides.aggregation;
-  if (overrides.paper_loop) {
-    params.direct_search = false;
-    params.widening_steps = 0;
-    params.place_on_support = false;
-  }
+  if (overrides.paper_loop) params.usePapersLoop();
   return params;
 }
 

@@ -96,24 +96,7 @@ Outcome directDetection(LoopContext& ctx) {
   const FilteredDetections in_view =
       keepInViewPair(r.detections, ctx.robot.cameraPoses(), ctx.params.nbv.frustum, ctx.catalogue);
   const std::vector<Detection> added = ctx.addFound(in_view.kept);
-  if (ctx.pending_step) {
-    StepRecord& step = *ctx.pending_step;
-    step.step = ++ctx.steps;
-    step.state = stateName(State::DirectSearch);
-    step.sim_time_s = ctx.log.simNow();
-    step.wall_time_s = ctx.log.wallNow();
-    step.reached = ctx.robot.configuration();
-    step.cameras_reached = ctx.robot.cameraPoses();
-    step.path_W = ctx.path_W;
-    step.detected = r.detections;
-    step.found = ctx.report.found;
-  }
-  ctx.detail = "searched " + ctx.names(types) +
-               (added.empty() ? ": nothing new" : ": found " + ctx.names(added)) +
-               rejectionNote(in_view, ctx.catalogue);
-  if (!added.empty()) return Outcome::FoundObjects;  // the step is sent after recognition
-  ctx.flushStep();
-  return Outcome::NoObjectsFound;
+  return ctx.finishDetection(State::DirectSearch, types, r, in_view, added);
 }
 
 }  // namespace asr

@@ -104,6 +104,29 @@ void LoopContext::recordView(const RobotConfiguration& goal, const std::vector<T
   if (direct) direct->markSeen(robot.cameraPoses());
 }
 
+Outcome LoopContext::finishDetection(State state, const std::vector<TypeId>& types,
+                                     const DetectionResult& r, const FilteredDetections& in_view,
+                                     const std::vector<Detection>& added) {
+  if (pending_step) {
+    StepRecord& step = *pending_step;
+    step.step = ++steps;
+    step.state = stateName(state);
+    step.sim_time_s = log.simNow();
+    step.wall_time_s = log.wallNow();
+    step.reached = robot.configuration();
+    step.cameras_reached = robot.cameraPoses();
+    step.path_W = path_W;
+    step.detected = r.detections;
+    step.found = report.found;
+  }
+  detail = "searched " + names(types) +
+           (added.empty() ? ": nothing new" : ": found " + names(added)) +
+           rejectionNote(in_view, catalogue);
+  if (!added.empty()) return Outcome::FoundObjects;  // the step is sent after recognition
+  flushStep();
+  return Outcome::NoObjectsFound;
+}
+
 bool LoopContext::allObjectsFound() const { return missingObjects().empty(); }
 
 std::vector<ObjectId> LoopContext::missingObjects() const {

@@ -11,10 +11,12 @@
 #include <vector>
 
 #include "core/asr/asr_loop.h"
+#include "core/asr/detection_filter.h"
 #include "core/asr/detection_merge.h"
 #include "core/asr/direct_search.h"
 #include "core/asr/object_search.h"
 #include "core/asr/scene_instance_buffer.h"
+#include "core/asr/state_machine.h"
 #include "core/asr/support_surfaces.h"
 #include "core/asr/transition_log.h"
 #include "core/asr/viewport_memory.h"
@@ -89,6 +91,12 @@ struct LoopContext {
   std::vector<ObjectId> missingObjects() const;
   // Sends the pending step record, if any, with the current scene snapshots.
   void flushStep();
+  // The end of a search detection (OBJECT_SEARCH's or DIRECT_SEARCH's): completes the pending
+  // step record as recorded by `state`, notes what was searched, found and rejected, and sends
+  // the step unless something new was found (then it goes after the recognition). Returns
+  // FoundObjects or NoObjectsFound.
+  Outcome finishDetection(State state, const std::vector<TypeId>& types, const DetectionResult& r,
+                          const FilteredDetections& in_view, const std::vector<Detection>& added);
 };
 
 }  // namespace asr

@@ -143,30 +143,13 @@ Outcome searchDetection(LoopContext& ctx) {
       searched.push_back(d);
   const std::vector<Detection> added = ctx.addFound(searched);
 
-  if (ctx.pending_step) {
-    StepRecord& step = *ctx.pending_step;
-    step.step = ++ctx.steps;
-    step.state = stateName(State::SearchDetection);
-    step.sim_time_s = ctx.log.simNow();
-    step.wall_time_s = ctx.log.wallNow();
-    step.reached = ctx.robot.configuration();
-    step.cameras_reached = ctx.robot.cameraPoses();
-    step.path_W = ctx.path_W;
-    step.detected = r.detections;
-    step.found = ctx.report.found;
-  }
-  ctx.detail = "searched " + ctx.names(types) +
-               (added.empty() ? ": nothing new" : ": found " + ctx.names(added)) +
-               rejectionNote(in_view, ctx.catalogue);
-  if (!added.empty()) return Outcome::FoundObjects;  // the step is sent after recognition
-  ctx.flushStep();
-  return Outcome::NoObjectsFound;
+  return ctx.finishDetection(State::SearchDetection, types, r, in_view, added);
 }
 
 // Sec. VI-B: updateSet(V_C) retires the lines the current view looked along (for poses whose
-// whole box it saw, seen_lines.h); if lines exist but none could be retired, updateSet(V_N) at
-// the NBV instead (nbv's rule on the poses' centres, so the search moves on). Views that were
-// not searched (unreachable, or searched before) retire at V_N directly. A view retiring nothing
+// whole box it saw, seen_lines.h); if that retires none, updateSet(V_C) on the poses' centres
+// (nbv's rule). Views that were not searched (unreachable, or searched before) retire at the
+// NBV, updateSet(V_N). A view retiring nothing
 // uses up an attempt (remaining_attempts); objects with too many retired lines leave the cloud,
 // and an empty cloud or no attempts left discards the instance.
 Outcome nbvUpdatePointCloud(LoopContext& ctx) {

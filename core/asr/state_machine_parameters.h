@@ -43,6 +43,14 @@ struct StateMachineParameters {
   double support_distance = 0.3;
   double direct_search_radius = 0.5;  // m: surface points this close to a prediction count more
 
+  // The paper's loop (docs/asr-loop.md, "A search that does not give up"): no direct search, no
+  // widened predictions, predicted poses kept where predicted.
+  void usePapersLoop() {
+    direct_search = false;
+    widening_steps = 0;
+    place_on_support = false;
+  }
+
   // Every bad field under its key in the `state_machine:` section; empty when valid.
   ParameterErrors validate() const;
 };

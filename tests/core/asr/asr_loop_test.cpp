@@ -35,11 +35,7 @@ struct LoopSetup {
   std::shared_ptr<const IdentityCatalogue> catalogue;
   const Constellation& constellation() const { return scenario.constellations.front(); }
   // The paper's loop: no direct search, no widened predictions, poses kept where predicted.
-  void paperLoop() {
-    params.direct_search = false;
-    params.widening_steps = 0;
-    params.place_on_support = false;
-  }
+  void paperLoop() { params.usePapersLoop(); }
 };
 
 TEST(AsrLoop, RecognisesTheSceneCompletely) {
