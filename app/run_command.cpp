@@ -22,6 +22,7 @@
 #include "app/search_options.h"
 #include "core/asr/asr_loop.h"
 #include "sim/io/atomic_file.h"
+#include "sim/io/nbv_problem_file.h"
 #include "sim/io/run_report_json.h"
 #include "sim/io/scenario_scene_models.h"
 #include "sim/io/world_summary.h"
@@ -38,6 +39,7 @@ struct RunOptions {
   std::optional<unsigned long long> seed;
   std::string strategy = "asr";
   std::string snapshots = "all";
+  bool nbv_problems = false;
   SearchOptions search;
   std::string out_dir;
 };
@@ -122,6 +124,15 @@ int run(const RunOptions& opt) {
     if (mode == sim::SnapshotMode::All) snapshots->writeStep(step);
     if (mode == sim::SnapshotMode::Final) last_step = step;
   };
+  // NBV problems are written as they are posed (atomically, one file each), like the pictures.
+  if (opt.nbv_problems) {
+    std::filesystem::create_directories(dir / "nbv-problems");
+    callbacks.on_nbv_problem = [&](int estimate, const nbv::NbvProblem& problem) {
+      char name[32];
+      std::snprintf(name, sizeof name, "estimate-%02d.yaml", estimate);
+      sim::saveNbvProblem(problem, (dir / "nbv-problems" / name).string());
+    };
+  }
   std::optional<RunReport> searched;
   try {
     searched = sim::runSearch(s, *c, models, sim::parseStrategy(opt.strategy), s.parameters.seed,
@@ -188,6 +199,9 @@ void addRunCommand(CLI::App& cli, int& exit_code) {
   cmd->add_option("--snapshots", opt->snapshots,
                   "Pictures: all (default), final or none (run.json and log.jsonl only)")
       ->check(CLI::IsMember({"all", "final", "none"}));
+  cmd->add_flag("--nbv-problems", opt->nbv_problems,
+                "Also write every NBV estimation's problem to DIR/nbv-problems/estimate-NN.yaml, "
+                "to replay a step with asr nbv (docs/nbv.md)");
   addSearchOptions(cmd, opt->search);
   cmd->add_option("--out,-o", opt->out_dir, "Output folder (default: out/<scenario-name>)");
   cmd->callback([opt, &exit_code] {

@@ -20,6 +20,9 @@ namespace asr {
 struct AsrCallbacks {
   StepObserver on_step;                                        // one per NBV step (pictures)
   std::function<void(const TransitionRecord&)> on_transition;  // progress, as it happens
+  // Every NBV estimation's problem as NBV_CALCULATION posed it (before any start-spacing retry),
+  // with its 1-based count in the run: `asr run --nbv-problems` writes them for `asr nbv`.
+  std::function<void(int estimate, const nbv::NbvProblem&)> on_nbv_problem;
 };
 
 // Runs ASR from the robot's current configuration. `models` are the learnt scene models (one

@@ -72,7 +72,8 @@ struct LoopContext {
   std::optional<DirectSearch> direct;
   std::optional<DirectView> direct_view;
   int steps = 0;
-  std::string detail;  // the current state's note for the log
+  int nbv_estimates = 0;  // NBV_CALCULATION entries so far (AsrCallbacks::on_nbv_problem)
+  std::string detail;     // the current state's note for the log
 
   // Adds detections of objects not found before to report.found and returns them; a detection
   // of an object found before is merged into its estimate when close to it

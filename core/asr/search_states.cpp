@@ -51,6 +51,9 @@ Outcome nbvCalculation(LoopContext& ctx) {
   const nbv::PredictedPoses& cloud = ctx.search.cloud();
   nbv::NbvProblem problem{
       cloud, {}, ctx.robot.configuration(), ctx.robot.occupancyGrid(), ctx.params.nbv};
+  ++ctx.nbv_estimates;
+  if (ctx.callbacks.on_nbv_problem)
+    ctx.log.offClock([&] { ctx.callbacks.on_nbv_problem(ctx.nbv_estimates, problem); });
   nbv::NbvResult estimate = nbv::estimateNbv(problem, ctx.view_index);
   // The first grid of Algorithm 1 is coarse (1 m): a small patch of good positions, e.g. between
   // a table and the inflated obstacles around it, can fall between its points. Before giving up,

@@ -102,7 +102,10 @@ struct NbvSettings {
   // ---- inverse cost and reward (Algo. 2 line 9, Algo. 3) ----
   double omega_utility = 60, omega_pan = 1, omega_tilt = 1, omega_rotation = 10, omega_base = 135,
          omega_recognition = 10;
-  double sigma_base = 2.0;  // m, Gaussian of the base distance term
+  // m, Gaussian of the base distance term. Not the original's 2 m: that term is flat beyond
+  // about 4 m, so across a C2-sized room the weight-10 rotation and recognition terms decide
+  // and searching two objects loses (docs/nbv.md, "The distance term's width").
+  double sigma_base = 4.0;
   // The paper's product with the original's normalised sum: the only form under which one view
   // can search several objects and the reward stays the paper's (docs/nbv.md, "Choosing the
   // aggregation").

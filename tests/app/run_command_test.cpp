@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <vector>
 
 #include "sim/render/image_io.h"
 #include "tests/app/cli_runner.h"
@@ -91,6 +95,45 @@ TEST(RunCommand, AnInterruptedRunStopsCleanlyAndKeepsEarlierOutputs) {
     EXPECT_GT(sim::readPng(e.path().string()).width, 0) << e.path();  // whole, decodable
   }
   EXPECT_GE(pictures, 3);
+}
+
+// Every NBV estimation's problem is written, one per NBV_CALCULATION of the log, and `asr nbv`
+// replays it: the same object set as the run's NBV chose.
+TEST(RunCommand, NbvProblemsReplayEveryEstimate) {
+  const std::string out = makeTempDir() + "/c1";
+  const auto r = runCli("run " + kC1 + " --snapshots none --nbv-problems --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<std::string> chosen;  // the "for A, B" of each NBV_CALCULATION note
+  std::ifstream log(out + "/log.jsonl");
+  for (std::string line; std::getline(log, line);) {
+    const auto t = nlohmann::json::parse(line);
+    if (t["state"] != "NBV_CALCULATION") continue;
+    const std::string detail = t["detail"];
+    const auto from = detail.find(" for ") + 5;
+    chosen.push_back(detail.substr(from, detail.find(", utility") - from));
+  }
+  ASSERT_GE(chosen.size(), 2u);
+  const auto problemFile = [&](std::size_t estimate) {
+    char name[48];
+    std::snprintf(name, sizeof name, "/estimate-%02zu.yaml", estimate);
+    return out + "/nbv-problems" + name;
+  };
+  for (std::size_t k = 0; k < chosen.size(); ++k) {
+    const std::string problem = problemFile(k + 1);
+    ASSERT_TRUE(std::filesystem::exists(problem)) << problem;
+    const auto replay = runCli("nbv " + problem + " --json");
+    ASSERT_EQ(replay.exit_code, 0) << replay.err;
+    const auto objects = nlohmann::json::parse(replay.out)["objects"];
+    std::vector<std::string> replayed = objects.get<std::vector<std::string>>();
+    std::sort(replayed.begin(), replayed.end());
+    std::vector<std::string> logged;
+    std::stringstream names(chosen[k]);
+    for (std::string n; std::getline(names, n, ',');) logged.push_back(n.substr(n[0] == ' '));
+    std::sort(logged.begin(), logged.end());
+    EXPECT_EQ(replayed, logged) << problem;
+  }
+  EXPECT_FALSE(std::filesystem::exists(problemFile(chosen.size() + 1)));
+  std::filesystem::remove_all(std::filesystem::path(out).parent_path());
 }
 
 TEST(RunCommand, InvalidScenarioWritesNothing) {

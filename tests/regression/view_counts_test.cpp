@@ -2,8 +2,10 @@
 // golden table tests/regression/view_counts.csv re-run in-process with the simulated robot and
 // compared exactly; beside it, bounds that encode the paper's claims (Sec. VII-B/C/D, Table I).
 // scripts/update-golden rewrites the table (ASR_UPDATE_GOLDEN=1, test GoldenTable.Update).
+#include <algorithm>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -65,6 +67,42 @@ TEST(PaperClaims, AsrRecognisesC1Constellation2InAtMost10Views) {
 }
 TEST(PaperClaims, AsrRecognisesC2Constellation3InAtMost10Views) {
   expectAsrRecognisesEverySceneInAtMost10Views("C2", 3);
+}
+
+// The types of `view` (searched, or those of its detections), by name, sorted.
+std::vector<std::string> searchedNames(const RunReport& r, const ViewRecord& view) {
+  std::vector<std::string> names;
+  for (TypeId t : view.searched_types) names.push_back(r.catalogue->typeName(t));
+  std::sort(names.begin(), names.end());
+  return names;
+}
+std::vector<std::string> detectedNames(const RunReport& r, const ViewRecord& view) {
+  std::vector<std::string> names;
+  for (const Detection& d : view.detections)
+    names.push_back(r.catalogue->typeName(r.catalogue->typeOf(d.object)));
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// Paper Sec. VII-B: after the purple box, the NBV searches the small-red/yellow pair in one view
+// and finds both there (the view after the start's).
+TEST(PaperClaims, C1Constellation1SearchesAndFindsThePairInOneView) {
+  const RunReport r = runScenario("C1", 1, "asr", 1);
+  ASSERT_GE(r.views.size(), 2u);
+  const std::vector<std::string> pair{"box_small_red", "box_yellow"};
+  EXPECT_EQ(searchedNames(r, r.views[1]), pair);
+  EXPECT_EQ(detectedNames(r, r.views[1]), pair);
+}
+
+// Paper Table III: C2 constellation 3 needs 4 scene recognitions and 3 pose predictions (both
+// pairs found in one view each) in 6 views.
+TEST(PaperClaims, C2Constellation3RunsTheStatesAsOftenAsTableIII) {
+  const RunReport r = runScenario("C2", 3, "asr", 1);
+  ASSERT_TRUE(r.states.count("SCENE_RECOGNITION") && r.states.count("POSE_PREDICTION"));
+  EXPECT_LE(r.states.at("SCENE_RECOGNITION").count, 4);
+  EXPECT_LE(r.states.at("POSE_PREDICTION").count, 3);
+  EXPECT_LE(r.views.size(), 6u);
+  for (const SceneResult& s : r.scenes) EXPECT_TRUE(s.complete) << s.name;
 }
 
 // Paper Sec. VII-D, Table I: US needs 69 vs 7 views in C1 and 117 vs 6 in C2; we require at

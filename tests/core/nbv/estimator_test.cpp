@@ -278,10 +278,11 @@ TEST(Estimator, PrunesOccupiedAndIsolatedPositions) {
 // first step whose best lies less than position_threshold from the previous step's best.
 // min_spacing is set so fine that it never ends the search here. On seed 6 the bests of steps
 // 1-4 move 0.25, 0.33, 0.17 and 0 m under the mean aggregation: 0.2 m stops after step 3, 1e-6 m
-// after step 4.
+// after step 4 (sigma_base 2 m, for which these moves were measured).
 TEST(Estimator, PositionThresholdStopsWhenTheBestMovesLittle) {
   NbvProblem pb = smallProblem(6);
   pb.params.aggregation = Aggregation::MeanTimesInverseCost;
+  pb.params.sigma_base = 2;
   pb.params.min_spacing = pb.params.start_spacing / 1024;
   const auto run = [&](double threshold) {
     pb.params.position_threshold = threshold;

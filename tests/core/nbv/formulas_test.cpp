@@ -81,7 +81,8 @@ TEST(Utility, PoseUtilityIsTheProductAndSwitchesReplaceFactorsByOne) {
 }
 
 TEST(InverseCost, HandComputedTerms) {
-  NbvParameters p;  // sigma 2, pan span 40 deg, tilt span 70 deg
+  NbvParameters p;  // pan span 40 deg, tilt span 70 deg
+  p.sigma_base = 2;
   RobotConfiguration from{0, 0, 0, 0, 0};
   RobotConfiguration to{2, 0, kPi / 2, degToRad(10), degToRad(-35)};
   const InverseCosts c = movementInverseCosts(from, to, p);

@@ -1,5 +1,6 @@
 // The movement terms of the inverse cost (paper Algo. 3 lines 2-4) under both `cost_terms`, by
-// hand. Defaults: sigma 2 m, pan span 40 deg, tilt span 70 deg, w_B 135, w_pan = w_tilt 1, w_R 10.
+// hand. Defaults but sigma 2 m (set below): pan span 40 deg, tilt span 70 deg, w_B 135, w_pan =
+// w_tilt 1, w_R 10.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@ namespace {
 NbvParameters withTerms(CostTerms terms) {
   NbvParameters p;
   p.cost_terms = terms;
+  p.sigma_base = 2;  // the hand values below
   return p;
 }
 
