@@ -129,7 +129,7 @@ int run(const RunOptions& opt) {
     std::filesystem::create_directories(dir / "nbv-problems");
     callbacks.on_nbv_problem = [&](int estimate, const nbv::NbvProblem& problem) {
       char name[32];
-      std::snprintf(name, sizeof name, "estimate-%02d.yaml", estimate);
+      std::snprintf(name, sizeof name, "estimate-%03d.yaml", estimate);
       sim::saveNbvProblem(problem, (dir / "nbv-problems" / name).string());
     };
   }
@@ -200,7 +200,7 @@ void addRunCommand(CLI::App& cli, int& exit_code) {
                   "Pictures: all (default), final or none (run.json and log.jsonl only)")
       ->check(CLI::IsMember({"all", "final", "none"}));
   cmd->add_flag("--nbv-problems", opt->nbv_problems,
-                "Also write every NBV estimation's problem to DIR/nbv-problems/estimate-NN.yaml, "
+                "Also write every NBV estimation's problem to DIR/nbv-problems/estimate-NNN.yaml, "
                 "to replay a step with asr nbv (docs/nbv.md)");
   addSearchOptions(cmd, opt->search);
   cmd->add_option("--out,-o", opt->out_dir, "Output folder (default: out/<scenario-name>)");

@@ -29,7 +29,7 @@ inline void addSearchOptions(CLI::App* cmd, SearchOptions& opt, bool with_paper_
   if (with_paper_loop)
     cmd->add_flag("--paper-loop", opt.paper_loop,
                   "ASR as the paper's loop: no direct search, no widened predictions, predicted "
-                  "poses kept where predicted (docs/asr-loop.md)");
+                  "poses kept where predicted, no occlusion by found objects (docs/asr-loop.md)");
   const nbv::Aggregation defaults = nbv::NbvParameters{}.aggregation;
   cmd->add_option("--aggregation", opt.aggregation,
                   std::string("NBV reward form: weighted_sum (the original system's), "

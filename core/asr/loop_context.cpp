@@ -127,6 +127,19 @@ Outcome LoopContext::finishDetection(State state, const std::vector<TypeId>& typ
   return Outcome::NoObjectsFound;
 }
 
+std::vector<OrientedBox> LoopContext::occluders() const {
+  std::vector<OrientedBox> boxes;
+  if (!params.occlusion_by_found_objects) return boxes;
+  for (const Detection& d : report.found) {
+    const Eigen::AlignedBox3d box_O = catalogue.type(catalogue.typeOf(d.object)).boxO();
+    OrientedBox b;
+    b.X_WB = d.X_WO * Eigen::Translation3d(box_O.center());
+    b.size = box_O.sizes();
+    boxes.push_back(b);
+  }
+  return boxes;
+}
+
 bool LoopContext::allObjectsFound() const { return missingObjects().empty(); }
 
 std::vector<ObjectId> LoopContext::missingObjects() const {

@@ -86,6 +86,9 @@ struct LoopContext {
   std::string names(const std::vector<Detection>& detections) const;
   // "type, type" of `types`, for the log.
   std::string names(const std::vector<TypeId>& types) const;
+  // The boxes of the objects found so far, which hide predictions behind them (empty unless
+  // params.occlusion_by_found_objects).
+  std::vector<OrientedBox> occluders() const;
   // True when every object of every scene has been found.
   bool allObjectsFound() const;
   // Every object of every scene not found yet, by id.

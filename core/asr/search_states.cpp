@@ -26,7 +26,8 @@ std::string joined(const IdentityCatalogue& catalogue, const std::vector<ObjectI
 // is replayed on it (updateSet per view), and objects with nearly all lines retired leave it.
 Outcome nbvSetPointCloud(LoopContext& ctx) {
   nbv::PredictedPoses& cloud = ctx.search.cloud();
-  const int retired = ctx.memory.replayOn(cloud, boxSizesOf(cloud, ctx.catalogue), ctx.params.nbv);
+  const int retired =
+      ctx.memory.replayOn(cloud, boxSizesOf(cloud, ctx.catalogue), ctx.params.nbv, ctx.occluders());
   const auto removed = dropExhaustedObjects(cloud, ctx.params.too_many_deactivated_ratio);
   ctx.search.resetAttempts(ctx.params.remaining_attempts);
   std::ostringstream note;
@@ -50,7 +51,8 @@ Outcome nbvCalculation(LoopContext& ctx) {
   }
   const nbv::PredictedPoses& cloud = ctx.search.cloud();
   nbv::NbvProblem problem{
-      cloud, {}, ctx.robot.configuration(), ctx.robot.occupancyGrid(), ctx.params.nbv};
+      cloud,          {}, ctx.robot.configuration(), ctx.robot.occupancyGrid(), ctx.params.nbv,
+      ctx.occluders()};
   ++ctx.nbv_estimates;
   if (ctx.callbacks.on_nbv_problem)
     ctx.log.offClock([&] { ctx.callbacks.on_nbv_problem(ctx.nbv_estimates, problem); });
@@ -162,15 +164,16 @@ Outcome nbvUpdatePointCloud(LoopContext& ctx) {
   const std::vector<int> types = at_nbv ? best.types : typeIndices(cloud, ctx.search.viewTypes());
   int retired = 0;
   std::string where = "the NBV";
+  const std::vector<OrientedBox> occluders = ctx.occluders();
   if (at_nbv) {
-    retired = cloud.updateSet(best.X_WP, types, ctx.params.nbv).deactivated;
+    retired = cloud.updateSet(best.X_WP, types, ctx.params.nbv, occluders).deactivated;
   } else {
     const Pose3& X_WP = ctx.robot.cameraPoses().X_WP;
-    retired =
-        retireLinesSeenFrom(cloud, X_WP, types, boxSizesOf(cloud, ctx.catalogue), ctx.params.nbv);
+    retired = retireLinesSeenFrom(cloud, X_WP, types, boxSizesOf(cloud, ctx.catalogue),
+                                  ctx.params.nbv, occluders);
     where = "the current view";
     if (retired == 0) {
-      retired = cloud.updateSet(X_WP, types, ctx.params.nbv).deactivated;
+      retired = cloud.updateSet(X_WP, types, ctx.params.nbv, occluders).deactivated;
       where = "the current view (box centres)";
     }
   }

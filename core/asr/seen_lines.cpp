@@ -6,6 +6,7 @@
 
 #include "core/geometry/camera_convention.h"
 #include "core/geometry/stereo_frustum.h"
+#include "core/nbv/occlusion.h"
 
 namespace asr {
 
@@ -18,7 +19,8 @@ std::vector<Eigen::Vector3d> boxSizesOf(const nbv::PredictedPoses& cloud,
 
 int retireLinesSeenFrom(nbv::PredictedPoses& cloud, const Pose3& X_WP,
                         const std::vector<int>& types, const std::vector<Eigen::Vector3d>& sizes,
-                        const nbv::NbvParameters& params) {
+                        const nbv::NbvParameters& params,
+                        const std::vector<OrientedBox>& occluders) {
   const StereoFrustum frustum(X_WP, params.mount.stereo_baseline, params.frustum);
   const Eigen::Vector3d camera = X_WP.translation();
   const Eigen::Vector3d minus_axis = -viewDirection(X_WP);
@@ -37,6 +39,7 @@ int retireLinesSeenFrom(nbv::PredictedPoses& cloud, const Pose3& X_WP,
     }
     if (!inside) continue;
     const Eigen::Vector3d x_p = p.X_WB.translation();
+    if (nbv::hiddenBy(occluders, camera, x_p)) continue;
     const Eigen::Vector3d ref = params.line_reference == nbv::LineReference::Ray
                                     ? Eigen::Vector3d((camera - x_p).normalized())
                                     : minus_axis;

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "core/asr/identity_catalogue.h"
+#include "core/geometry/oriented_box.h"
 #include "core/nbv/nbv_parameters.h"
 #include "core/nbv/predicted_poses.h"
 
@@ -24,9 +25,11 @@ std::vector<Eigen::Vector3d> boxSizesOf(const nbv::PredictedPoses& cloud,
 // For every pose of a type in `types` (indices; empty = all) whose box of `sizes[type]`, centred
 // on the pose, lies inside the stereo frustum of pivot X_WP (params.stereo_mode), retires each
 // active line within params.update_angle_threshold of the reference direction
-// (params.line_reference). Returns the number of lines retired.
+// (params.line_reference), unless the pose's centre is hidden from the pivot behind one of
+// `occluders` (core/nbv/occlusion.h). Returns the number of lines retired.
 int retireLinesSeenFrom(nbv::PredictedPoses& cloud, const Pose3& X_WP,
                         const std::vector<int>& types, const std::vector<Eigen::Vector3d>& sizes,
-                        const nbv::NbvParameters& params);
+                        const nbv::NbvParameters& params,
+                        const std::vector<OrientedBox>& occluders);
 
 }  // namespace asr

@@ -42,13 +42,18 @@ struct StateMachineParameters {
   bool place_on_support = true;
   double support_distance = 0.3;
   double direct_search_radius = 0.5;  // m: surface points this close to a prediction count more
+  // Objects already found hide the predictions behind them: such poses add no utility to an NBV
+  // and keep their lines at the views they were hidden from (core/nbv/occlusion.h); false
+  // rates and retires them as if nothing stood in between, as the paper does.
+  bool occlusion_by_found_objects = true;
 
   // The paper's loop (docs/asr-loop.md, "A search that does not give up"): no direct search, no
-  // widened predictions, predicted poses kept where predicted.
+  // widened predictions, predicted poses kept where predicted, no occlusion by found objects.
   void usePapersLoop() {
     direct_search = false;
     widening_steps = 0;
     place_on_support = false;
+    occlusion_by_found_objects = false;
   }
 
   // Every bad field under its key in the `state_machine:` section; empty when valid.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/asr/identity_catalogue.h"
+#include "core/geometry/oriented_box.h"
 #include "core/geometry/pose.h"
 #include "core/nbv/nbv_parameters.h"
 #include "core/nbv/predicted_poses.h"
@@ -31,9 +32,10 @@ class ViewportMemory {
                                       double distance, double angle) const;
 
   // Retires on `cloud` the lines every stored view V has looked along for its searched types
-  // (retireLinesSeenFrom with the box `sizes` per cloud type). Returns the number retired.
+  // (retireLinesSeenFrom with the box `sizes` per cloud type; poses hidden behind `occluders`
+  // from V keep theirs). Returns the number retired.
   int replayOn(nbv::PredictedPoses& cloud, const std::vector<Eigen::Vector3d>& sizes,
-               const nbv::NbvParameters& params) const;
+               const nbv::NbvParameters& params, const std::vector<OrientedBox>& occluders) const;
 
  private:
   std::vector<StoredView> views_;

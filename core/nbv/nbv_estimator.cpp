@@ -8,6 +8,7 @@
 #include "core/geometry/stereo_frustum.h"
 #include "core/nbv/candidate_sampling.h"
 #include "core/nbv/object_set.h"
+#include "core/nbv/occlusion.h"
 #include "core/nbv/position_rater.h"
 #include "core/nbv/utility.h"
 #include "core/robot/inverse_kinematics.h"
@@ -29,7 +30,7 @@ class StepRater {
   StepRater(const NbvProblem& pb, const ViewIndex& index)
       : pb_(pb),
         map_(pb.map.inflated(pb.params.robot_radius)),
-        rater_(pb.poses, pb.target_types, index, pb.params) {
+        rater_(pb.poses, pb.target_types, index, pb.params, pb.occluders) {
     // The configuration of orientation q at floor position (0, 0); a candidate at (x, y) only
     // shifts the base by (x, y), so the IK runs once per orientation.
     for (const auto& o : rater_.orientations()) {
@@ -339,6 +340,7 @@ RatedView rateView(const NbvProblem& pb, const Pose3& X_WP, double u_max) {
     const Eigen::Vector3d x_p = pose.X_WB.translation();
     if (!frustum.contains(x_p, p.stereo_mode)) continue;
     ++n[pose.type];
+    if (hiddenBy(pb.occluders, camera, x_p)) continue;
     u[pose.type] += poseUtility(camera, axis, x_p, pose.lines_W, pose.active, p);
   }
   double total_runtime = 0, u_all = 0;

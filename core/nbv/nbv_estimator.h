@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "core/geometry/occupancy_grid.h"
+#include "core/geometry/oriented_box.h"
 #include "core/geometry/pose.h"
 #include "core/nbv/inverse_cost.h"
 #include "core/nbv/nbv_parameters.h"
@@ -25,6 +26,8 @@ struct NbvProblem {
   RobotConfiguration current;     // C_C
   OccupancyGrid map;              // raw; inflated by params.robot_radius for the search
   NbvParameters params;
+  // The boxes of objects already found: poses behind them add no utility (core/nbv/occlusion.h).
+  std::vector<OrientedBox> occluders;
 };
 
 struct RatedView {

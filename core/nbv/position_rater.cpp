@@ -14,7 +14,8 @@ void PositionRating::clear() {
 }
 
 PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>& target_types,
-                             const ViewIndex& index, const NbvParameters& params)
+                             const ViewIndex& index, const NbvParameters& params,
+                             const std::vector<OrientedBox>& occluders)
     : index_(&index), params_(params) {
   requireValid(params_);
   if (!index.compatibleWith(params_))
@@ -107,6 +108,12 @@ PositionRater::PositionRater(const PredictedPoses& poses, const std::vector<int>
         lines_z_.push_back(lines_z_.back());
       }
       line_end_[k] = static_cast<int>(lines_x_.size());
+    }
+    if (!occluders.empty()) {
+      occluder_boxes_ = std::make_shared<const std::vector<OrientedBox>>(occluders);
+      occluders_.reserve(n);
+      for (std::size_t k = 0; k < n; ++k)
+        occluders_.emplace_back(*occluder_boxes_, Eigen::Vector3d(px_[k], py_[k], pz_[k]), reach);
     }
   }
 
@@ -236,6 +243,10 @@ bool PositionRater::rate(const Eigen::Vector2d& xy, Scratch& scratch, PositionRa
           if (params_.use_side_utility && !(c > cos_side)) continue;
           const ViewIndex::Frame& f = index.frame(q);
           double best = 1.0;
+          // Hidden behind a found object from this orientation's pivot: no utility.
+          if (!occluders_.empty() && !occluders_[i].empty() &&
+              occluders_[i].hides(Eigen::Vector3d(xy.x(), xy.y(), z_ref + f.dz)))
+            continue;
           if (use_lines) {
             const Eigen::Vector3d e(d.x(), d.y(), d.z() - f.dz);  // pivot -> pose
             const Eigen::Vector3d ref = params_.line_reference == LineReference::Ray

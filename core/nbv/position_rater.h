@@ -14,12 +14,15 @@
 //   position's rays (un = 0 in every orientation) adds no utility there and is skipped.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "core/geometry/oriented_box.h"
 #include "core/nbv/nbv_parameters.h"
 #include "core/nbv/object_set.h"
+#include "core/nbv/occlusion.h"
 #include "core/nbv/predicted_poses.h"
 #include "core/nbv/view_index.h"
 
@@ -37,10 +40,12 @@ struct PositionRating {
 class PositionRater {
  public:
   // `target_types`: type indices to search (empty = all). `index` must outlive the rater and be
-  // compatibleWith(params). Throws std::invalid_argument for invalid parameters, an
-  // incompatible index or an unknown target type.
+  // compatibleWith(params). A pose hidden behind one of `occluders` from an orientation's pivot
+  // adds nothing there (core/nbv/occlusion.h). Throws std::invalid_argument for invalid
+  // parameters, an incompatible index or an unknown target type.
   PositionRater(const PredictedPoses& poses, const std::vector<int>& target_types,
-                const ViewIndex& index, const NbvParameters& params);
+                const ViewIndex& index, const NbvParameters& params,
+                const std::vector<OrientedBox>& occluders = {});
 
   // The per-position buffers of rate(); one per thread rating positions at once.
   struct Scratch {
@@ -81,6 +86,10 @@ class PositionRater {
   // Active lines of sight only, structure of arrays, each pose's padded to an even count.
   std::vector<int> line_begin_, line_end_;  // begin == end: seen from everywhere
   std::vector<double> lines_x_, lines_y_, lines_z_;
+  // The found objects' boxes (shared by copies of the rater) and, per searchable pose, those
+  // that may hide it; empty without occluders.
+  std::shared_ptr<const std::vector<OrientedBox>> occluder_boxes_;
+  std::vector<PointOccluders> occluders_;
 
   // Uniform xy grid over the poses (cell = reach): the poses above are stored cell by cell,
   // cell c holding poses cell_start_[c] .. cell_start_[c + 1].

@@ -7,6 +7,7 @@
 
 #include "core/geometry/camera_convention.h"
 #include "core/geometry/stereo_frustum.h"
+#include "core/nbv/occlusion.h"
 
 namespace asr::nbv {
 
@@ -88,7 +89,8 @@ UpdateReport countLines(const std::vector<PoseType>& types, const std::vector<Pr
 UpdateReport PredictedPoses::lineCounts() const { return countLines(types_, poses_, nullptr); }
 
 UpdateReport PredictedPoses::updateSet(const Pose3& X_WP, const std::vector<int>& searched_types,
-                                       const NbvParameters& params) {
+                                       const NbvParameters& params,
+                                       const std::vector<OrientedBox>& occluders) {
   const StereoFrustum frustum(X_WP, params.mount.stereo_baseline, params.frustum);
   const Eigen::Vector3d camera = X_WP.translation();
   const Eigen::Vector3d minus_axis = -viewDirection(X_WP);
@@ -101,6 +103,7 @@ UpdateReport PredictedPoses::updateSet(const Pose3& X_WP, const std::vector<int>
       continue;
     const Eigen::Vector3d x_p = p.X_WB.translation();
     if (!frustum.contains(x_p, params.stereo_mode)) continue;
+    if (hiddenBy(occluders, camera, x_p)) continue;
     const Eigen::Vector3d ref = params.line_reference == LineReference::Ray
                                     ? Eigen::Vector3d((camera - x_p).normalized())
                                     : minus_axis;

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "core/geometry/oriented_box.h"
 #include "core/geometry/pose.h"
 #include "core/nbv/nbv_parameters.h"
 
@@ -72,9 +73,11 @@ class PredictedPoses {
   // updateSet(V) (Sec. VI-B; docs/original-system.md, NBV normal removal): for every pose of a type
   // in `searched_types` (indices; empty = all types) inside the stereo frustum of pivot X_WP,
   // deactivate each active line within update_angle_threshold of the reference direction (the ray
-  // from the pose to the pivot, or -x(V), per params.line_reference).
+  // from the pose to the pivot, or -x(V), per params.line_reference). A pose hidden behind one of
+  // `occluders` from the pivot keeps its lines (core/nbv/occlusion.h).
   UpdateReport updateSet(const Pose3& X_WP, const std::vector<int>& searched_types,
-                         const NbvParameters& params);
+                         const NbvParameters& params,
+                         const std::vector<OrientedBox>& occluders = {});
 
   // Active and total lines per object without changing anything.
   UpdateReport lineCounts() const;

@@ -145,6 +145,42 @@ void readPoses(YamlReader& r, const YamlField& field, nbv::PredictedPoses& poses
   }
 }
 
+// Found objects' boxes: [{position, orientation [w, x, y, z] (default identity), size}], m.
+void readOccluders(YamlReader& r, const YamlField& field, std::vector<OrientedBox>& occluders) {
+  const auto items = r.list(field);
+  if (!items) return;
+  // Each pose keeps a cone per occluder within reach: bounded so that 10^4 poses stay < 0.5 GB.
+  constexpr std::size_t kMaxOccluders = 1000;
+  if (items->size() > kMaxOccluders) {
+    r.error(field, std::to_string(items->size()) + " occluders (at most " +
+                       std::to_string(kMaxOccluders) + ")");
+    return;
+  }
+  for (const auto& item : *items) {
+    MapReader m(r, item, {"position", "orientation", "size"});
+    if (!m.valid()) continue;
+    std::optional<Eigen::VectorXd> pos, q, size;
+    if (const auto f = m.require("position")) pos = r.numbers(*f, {3});
+    if (const auto f = m.require("size")) size = r.numbers(*f, {3});
+    if (const auto f = m.get("orientation"))
+      q = r.numbers(*f, {4});
+    else
+      q = Eigen::Vector4d(1, 0, 0, 0);
+    if (!pos || !q || !size) continue;
+    if (q->norm() < 1e-9) {
+      r.error(*m.get("orientation"), "orientation must not be the zero quaternion");
+      continue;
+    }
+    if (!(size->minCoeff() > 0) || !(size->maxCoeff() <= 100)) {
+      r.error(*m.get("size"), "every extent must be in (0, 100] m");
+      continue;
+    }
+    const Eigen::Quaterniond quat((*q)[0], (*q)[1], (*q)[2], (*q)[3]);
+    occluders.push_back(
+        OrientedBox{makePose(Eigen::Vector3d(*pos), quat.normalized()), Eigen::Vector3d(*size)});
+  }
+}
+
 }  // namespace
 
 NbvProblem parseNbvProblem(const std::string& text, const std::string& file_name) {
@@ -154,9 +190,9 @@ NbvProblem parseNbvProblem(const std::string& text, const std::string& file_name
   const auto doc = parseYamlDocument(text, sink);
   if (doc) {
     const YamlField root{*doc, "", doc->Mark()};
-    MapReader m(
-        r, root,
-        {"nbv_problem", "robot", "current", "nbv", "map", "types", "target_types", "poses"});
+    MapReader m(r, root,
+                {"nbv_problem", "robot", "current", "nbv", "map", "types", "target_types", "poses",
+                 "occluders"});
     if (m.valid()) {
       if (const auto f = m.require("nbv_problem"))
         (void)r.integer(*f, kFormatVersion, kFormatVersion, "format version 1");
@@ -178,6 +214,7 @@ NbvProblem parseNbvProblem(const std::string& text, const std::string& file_name
                 pb.target_types.push_back(t);
             }
       if (const auto f = m.require("poses")) readPoses(r, *f, pb.poses);
+      if (const auto f = m.get("occluders")) readOccluders(r, *f, pb.occluders);
       // The keys of NbvParameters::validate() are those of the file, from its root.
       reportParameterErrors(r, root, pb.params.validate());
     }
@@ -272,7 +309,23 @@ std::string nbvProblemYaml(const NbvProblem& pb) {
     }
     out << YAML::EndMap;
   }
-  out << YAML::EndSeq << YAML::EndMap;
+  out << YAML::EndSeq;
+  if (!pb.occluders.empty()) {
+    out << YAML::Key << "occluders" << YAML::Value << YAML::BeginSeq;
+    for (const OrientedBox& b : pb.occluders) {
+      const Eigen::Vector3d x = b.X_WB.translation();
+      const Eigen::Quaterniond q(b.X_WB.linear());
+      out << YAML::Flow << YAML::BeginMap << YAML::Key << "position" << YAML::Value;
+      flowVector(out, {x.x(), x.y(), x.z()});
+      out << YAML::Key << "orientation" << YAML::Value;
+      flowVector(out, {q.w(), q.x(), q.y(), q.z()});
+      out << YAML::Key << "size" << YAML::Value;
+      flowVector(out, {b.size.x(), b.size.y(), b.size.z()});
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
+  out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
 

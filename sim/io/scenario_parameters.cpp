@@ -40,13 +40,27 @@ void readNbv(Context& ctx, const YamlField& field, nbv::NbvSettings& p) {
 }
 
 void readStateMachine(Context& ctx, const YamlField& field, StateMachineParameters& p) {
-  MapReader m(
-      ctx.reader, field,
-      {"min_utility_for_moving", "too_many_deactivated_ratio", "required_scene_confidence",
-       "max_views", "time_limit", "filter_viewports", "viewport_distance", "viewport_angle",
-       "remaining_attempts", "instance_selection", "importance_resampled_size",
-       "prediction_generation_factor", "aim_views", "direct_search", "direct_search_radius",
-       "prediction_orientation_error", "widening_steps", "place_on_support", "support_distance"});
+  MapReader m(ctx.reader, field,
+              {"min_utility_for_moving",
+               "too_many_deactivated_ratio",
+               "required_scene_confidence",
+               "max_views",
+               "time_limit",
+               "filter_viewports",
+               "viewport_distance",
+               "viewport_angle",
+               "remaining_attempts",
+               "instance_selection",
+               "importance_resampled_size",
+               "prediction_generation_factor",
+               "aim_views",
+               "direct_search",
+               "direct_search_radius",
+               "prediction_orientation_error",
+               "widening_steps",
+               "place_on_support",
+               "support_distance",
+               "occlusion_by_found_objects"});
   p.min_utility_for_moving = m.number("min_utility_for_moving", p.min_utility_for_moving);
   p.too_many_deactivated_ratio =
       m.number("too_many_deactivated_ratio", p.too_many_deactivated_ratio);
@@ -72,6 +86,8 @@ void readStateMachine(Context& ctx, const YamlField& field, StateMachineParamete
   p.widening_steps = m.integer("widening_steps", p.widening_steps, kAnyInt, "an integer");
   p.place_on_support = m.boolean("place_on_support", p.place_on_support);
   p.support_distance = m.number("support_distance", p.support_distance);
+  p.occlusion_by_found_objects =
+      m.boolean("occlusion_by_found_objects", p.occlusion_by_found_objects);
   reportParameterErrors(ctx.reader, field, p.validate());
 }
 

@@ -115,7 +115,7 @@ TEST(RunCommand, NbvProblemsReplayEveryEstimate) {
   ASSERT_GE(chosen.size(), 2u);
   const auto problemFile = [&](std::size_t estimate) {
     char name[48];
-    std::snprintf(name, sizeof name, "/estimate-%02zu.yaml", estimate);
+    std::snprintf(name, sizeof name, "/estimate-%03zu.yaml", estimate);
     return out + "/nbv-problems" + name;
   };
   for (std::size_t k = 0; k < chosen.size(); ++k) {

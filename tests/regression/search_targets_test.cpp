@@ -5,6 +5,7 @@
 // variants. Bounds, not exact counts: the figures move when the search does, the targets stay.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,45 @@ INSTANTIATE_TEST_SUITE_P(
                       TargetCase{"C2", 3, "start", 0.90}, TargetCase{"C2", 3, "shift", 0.90},
                       TargetCase{"C2", 3, "group", 0.90}, TargetCase{"C2", 3, "rotate", 0.90}),
     caseName);
+
+// The kitchen made from story_1 (docs/evaluation.md, "The kitchen"): constellation k holds scene
+// k alone; from 20 starts in front of its objects ASR recognises that scene (complete, confidence
+// >= 0.85) in at least 90 % of the runs.
+class KitchenTargets : public ::testing::TestWithParam<int> {};
+
+TEST_P(KitchenTargets, EachSceneIsRecognisedFromItsStarts) {
+  const int k = GetParam();
+  sim::MeshLibrary meshes;
+  const Scenario s =
+      sim::loadCheckedScenario(std::string(ASR_SOURCE_DIR) + "/scenarios/kitchen.yaml", meshes);
+  ASSERT_GE(static_cast<int>(s.scenes.size()), k);
+  const std::string scene = s.scenes[k - 1].name;
+  const ism::SceneModelSet models = sim::learnScenarioSceneModels(s);
+  const sim::StaticWorld statics(s, meshes);
+  const Constellation* base = s.findConstellation(k);
+  ASSERT_NE(base, nullptr);
+  ASSERT_EQ(base->description.rfind(scene + " ", 0), 0u) << base->description;
+  const sim::BatchContext ctx{s, *base, models, meshes, statics};
+
+  sim::BatchSpec spec;
+  spec.family = evaluation::Family::Start;
+  spec.magnitudes = {0.0};
+  spec.runs = 20;
+  spec.seed = 1;
+  spec.strategies = {sim::Strategy::Asr};
+  int placed = 0, recognised = 0;
+  for (const sim::VariantSpec& v : sim::batchVariants(spec))
+    for (const evaluation::RunRecord& r : sim::runVariant(ctx, spec, v).records) {
+      if (!r.placed()) continue;
+      ++placed;
+      recognised += std::find(r.recognised_scenes.begin(), r.recognised_scenes.end(), scene) !=
+                    r.recognised_scenes.end();
+    }
+  EXPECT_EQ(placed, 20);
+  EXPECT_GE(recognised, 18) << scene << ": " << recognised << " of " << placed;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, KitchenTargets, ::testing::Values(1, 2, 3, 4));
 
 }  // namespace
 }  // namespace asr::regression

@@ -154,10 +154,36 @@ TEST(ViewportMemory, ReplaysStoredViewsOnANewCloud) {
   // A view of pose a from 1 m in front (-y), searching a only.
   m.add(lookAt({1, 0.0, 1.3}, {1, 1, 0.75}), {TypeId{0}});
   const std::vector<Eigen::Vector3d> sizes(2, Eigen::Vector3d::Constant(0.1));
-  EXPECT_EQ(m.replayOn(c, sizes, p), 2);
+  EXPECT_EQ(m.replayOn(c, sizes, p, {}), 2);
   EXPECT_EQ(retiredLines(c, 0), kLinesSeenFromFront);
   EXPECT_EQ(c.poses()[1].activeCount(), 10);
   EXPECT_EQ(typeIndices(c, {TypeId{1}, TypeId{7}}), std::vector<int>{1});
+}
+
+// A plate found between the camera and pose a (core/nbv/occlusion.h): the replayed view, the
+// current view (whole boxes) and updateSet on centres all keep a's lines; a plate beside the
+// line of sight changes nothing.
+TEST(SeenLines, PosesHiddenBehindAFoundObjectKeepTheirLines) {
+  nbv::NbvParameters p;
+  const Pose3 view = lookAt({1, 0.0, 1.3}, {1, 1, 0.75});
+  const std::vector<Eigen::Vector3d> sizes(2, Eigen::Vector3d::Constant(0.1));
+  OrientedBox plate;
+  plate.X_WB = Pose3(Eigen::Translation3d(1, 0.7, 0.85));  // on the segment to pose a
+  plate.size = Eigen::Vector3d(0.3, 0.02, 0.3);
+  OrientedBox beside = plate;
+  beside.X_WB = Pose3(Eigen::Translation3d(1.6, 0.7, 0.85));
+
+  nbv::PredictedPoses replayed = twoObjectCloud();
+  ViewportMemory m;
+  m.add(view, {TypeId{0}});
+  EXPECT_EQ(m.replayOn(replayed, sizes, p, {plate}), 0);
+  EXPECT_EQ(replayed.poses()[0].activeCount(), 10);
+  EXPECT_EQ(m.replayOn(replayed, sizes, p, {beside}), 2);
+
+  nbv::PredictedPoses current = twoObjectCloud();
+  EXPECT_EQ(retireLinesSeenFrom(current, view, {}, sizes, p, {plate}), 0);
+  EXPECT_EQ(current.updateSet(view, {}, p, {plate}).deactivated, 0);
+  EXPECT_GT(current.updateSet(view, {}, p, {}).deactivated, 0);
 }
 
 TEST(SeenLines, RetireOnlyWhereTheWholeBoxWasInView) {
@@ -165,20 +191,22 @@ TEST(SeenLines, RetireOnlyWhereTheWholeBoxWasInView) {
   const Pose3 view = lookAt({1, 0.0, 1.3}, {1, 1, 0.75});  // pose a in the middle, 1.14 m away
   nbv::PredictedPoses small = twoObjectCloud();
   EXPECT_EQ(
-      retireLinesSeenFrom(small, view, {}, std::vector<Eigen::Vector3d>(2, {0.1, 0.1, 0.1}), p), 2);
+      retireLinesSeenFrom(small, view, {}, std::vector<Eigen::Vector3d>(2, {0.1, 0.1, 0.1}), p, {}),
+      2);
   EXPECT_EQ(retiredLines(small, 0), kLinesSeenFromFront);
   EXPECT_EQ(small.poses()[1].activeCount(), 10);  // pose b is 1 m to the side
   // A box 0.5 m high does not fit into the 20 deg high frustum at 1.14 m: nothing is retired,
   // although nbv's updateSet, testing the centre only, retires lines.
   nbv::PredictedPoses tall = twoObjectCloud();
   EXPECT_EQ(
-      retireLinesSeenFrom(tall, view, {}, std::vector<Eigen::Vector3d>(2, {0.1, 0.1, 0.5}), p), 0);
+      retireLinesSeenFrom(tall, view, {}, std::vector<Eigen::Vector3d>(2, {0.1, 0.1, 0.5}), p, {}),
+      0);
   EXPECT_GT(tall.updateSet(view, {}, p).deactivated, 0);
   // Only the searched types.
   nbv::PredictedPoses other = twoObjectCloud();
-  EXPECT_EQ(
-      retireLinesSeenFrom(other, view, {1}, std::vector<Eigen::Vector3d>(2, {0.1, 0.1, 0.1}), p),
-      0);
+  EXPECT_EQ(retireLinesSeenFrom(other, view, {1}, std::vector<Eigen::Vector3d>(2, {0.1, 0.1, 0.1}),
+                                p, {}),
+            0);
 }
 
 }  // namespace

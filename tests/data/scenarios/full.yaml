@@ -76,6 +76,7 @@ parameters:
                   remaining_attempts: 2, instance_selection: resampling,
                   importance_resampled_size: 10, prediction_generation_factor: 1.5,
                   prediction_orientation_error: 4, widening_steps: 3, place_on_support: false,
-                  support_distance: 0.25, direct_search: false, direct_search_radius: 0.4}
+                  support_distance: 0.25, direct_search: false, direct_search_radius: 0.4,
+                  occlusion_by_found_objects: false}
   render: {width: 640, height: 480, overview_eye: [4, -2, 5], overview_target: [4, 3, 0],
            overview_fovy: 50, overview_framing: room, camera_width: 320}

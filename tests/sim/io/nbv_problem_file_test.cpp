@@ -24,7 +24,15 @@ TEST(NbvProblemFile, RoundTripKeepsEverything) {
   pb.params.start_spacing = 0.7;
   pb.params.min_spacing = 0.05;
   pb.target_types = {0, 2};
+  OrientedBox plate;
+  plate.X_WB =
+      Pose3(Eigen::Translation3d(1.0, 2.0, 0.8) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()));
+  plate.size = Eigen::Vector3d(0.24, 0.02, 0.24);
+  pb.occluders = {plate};
   const nbv::NbvProblem back = parseNbvProblem(nbvProblemYaml(pb), "mem.yaml");
+  ASSERT_EQ(back.occluders.size(), 1u);
+  EXPECT_TRUE(back.occluders[0].X_WB.isApprox(plate.X_WB, 1e-14));
+  EXPECT_TRUE(back.occluders[0].size.isApprox(plate.size, 1e-15));
   EXPECT_EQ(back.map, pb.map);
   ASSERT_EQ(back.poses.size(), pb.poses.size());
   for (std::size_t i = 0; i < pb.poses.size(); ++i) {
@@ -87,6 +95,47 @@ TEST(NbvProblemFile, InvalidValuesAreReportedAtTheirKeys) {
     ASSERT_EQ(d.size(), expected.size()) << e.what();
     for (std::size_t i = 0; i < d.size(); ++i)
       EXPECT_EQ(d[i].str().rfind(expected[i], 0), 0u) << d[i].str();
+  }
+}
+
+// Occluders (found objects' boxes): a size of 0 and the zero quaternion at their keys, and more
+// than 1,000 refused at the list.
+TEST(NbvProblemFile, BadOccludersAreReportedAtTheirKeys) {
+  std::string text =
+      "nbv_problem: 1\n"
+      "map: {origin: [0, 0], resolution: 1, width: 1, height: 1, rows: [\".\"]}\n"
+      "types: [{name: cup}]\n"
+      "poses: []\n"
+      "occluders:\n"
+      "  - {position: [1, 1, 1], size: [0.1, 0, 0.1]}\n"
+      "  - {position: [1, 1, 1], orientation: [0, 0, 0, 0], size: [0.1, 0.1, 0.1]}\n";
+  try {
+    parseNbvProblem(text, "p.yaml");
+    FAIL() << "expected an error";
+  } catch (const ScenarioError& e) {
+    const auto& d = e.diagnostics();
+    ASSERT_EQ(d.size(), 2u) << e.what();
+    EXPECT_EQ(d[0].str().rfind("p.yaml:6:", 0), 0u) << d[0].str();
+    EXPECT_NE(d[0].str().find("occluders[0].size: every extent must be in (0, 100] m"),
+              std::string::npos)
+        << d[0].str();
+    EXPECT_EQ(d[1].str().rfind("p.yaml:7:", 0), 0u) << d[1].str();
+    EXPECT_NE(d[1].str().find("occluders[1].orientation"), std::string::npos) << d[1].str();
+  }
+  std::string many =
+      "nbv_problem: 1\n"
+      "map: {origin: [0, 0], resolution: 1, width: 1, height: 1, rows: [\".\"]}\n"
+      "types: [{name: cup}]\n"
+      "poses: []\n"
+      "occluders:\n";
+  for (int i = 0; i < 1001; ++i) many += "  - {position: [1, 1, 1], size: [0.1, 0.1, 0.1]}\n";
+  try {
+    parseNbvProblem(many, "p.yaml");
+    FAIL() << "expected an error";
+  } catch (const ScenarioError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
+    EXPECT_NE(e.diagnostics()[0].str().find("1001 occluders (at most 1000)"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -162,6 +162,7 @@ TEST(ScenarioLoader, FullExampleLoadsEveryKey) {
   EXPECT_DOUBLE_EQ(p.state_machine.support_distance, 0.25);
   EXPECT_FALSE(p.state_machine.direct_search);
   EXPECT_DOUBLE_EQ(p.state_machine.direct_search_radius, 0.4);
+  EXPECT_FALSE(p.state_machine.occlusion_by_found_objects);
   EXPECT_EQ(p.render.width, 640);
   ASSERT_TRUE(p.render.overview_eye.has_value());
   EXPECT_TRUE(p.render.overview_eye->isApprox(Eigen::Vector3d(4, -2, 5)));

@@ -18,3 +18,4 @@ parameters:
     support_distance: -0.3  # expect: parameters.state_machine.support_distance | >= 0
     direct_search: 1  # expect: parameters.state_machine.direct_search | true or false
     direct_search_radius: 0  # expect: parameters.state_machine.direct_search_radius | > 0
+    occlusion_by_found_objects: sometimes  # expect: parameters.state_machine.occlusion_by_found_objects | true or false
