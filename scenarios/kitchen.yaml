@@ -1,8 +1,8 @@
 # Generated from a recording of the original ASR system by
 #   asr scenario from-recording tests/data/asr-recordings/story_1/story_1.sqlite -o scenarios/kitchen.yaml
-# Do not edit: regenerate it. The world (tables, shelves, room) is inferred from where
-# the recorded objects stand; constellation k holds pattern k's objects at one recorded
-# set (docs/recordings.md).
+# Do not edit: regenerate it. The world (tables, shelves, racks, room) is inferred from
+# where the recorded objects stand; constellation k holds pattern k's objects at one
+# recorded set (docs/recordings.md).
 name: "kitchen"
 world:
   room: {size: [7.11, 5.71, 2.6]}
@@ -14,6 +14,7 @@ world:
     - {name: "shelf_1", kind: shelf, position: [3.202042, 5.485952, 0], yaw: -90, size: [0.44, 0.734627, 1.648829],
        levels: [0.577484, 0.846737, 1.178298, 1.484264], color: [0.8, 0.8, 0.78]}
     - {name: "table_2", kind: table, position: [5.257808, 1.843285, 0], yaw: 0, size: [0.692675, 0.676316, 0.742955], color: [0.62, 0.47, 0.33]}
+    - {name: "rack_1", kind: rack, position: [5.257808, 1.843285, 0.742955], yaw: 0, size: [0.632675, 0.616316, 0.388654], color: [0.72, 0.74, 0.78]}
 object_types:
   - name: "Cup"
     box: {min: [-0.0389, -0.0545, -0.0387], max: [0.0389, 0.0357, 0.0387]}

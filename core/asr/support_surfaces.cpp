@@ -28,6 +28,7 @@ std::vector<SupportSurface> supportSurfaces(const World& world) {
         out.push_back(surfaceAt(f, f.size.z()));
         break;
       }
+      case FurnitureKind::Rack:  // holds its objects by their sides: no surface
       case FurnitureKind::Mesh:
         break;
     }

@@ -9,6 +9,7 @@ constexpr double kTableTop = 0.04;
 constexpr double kLeg = 0.05;
 constexpr double kLegInset = 0.05;
 constexpr double kPanel = 0.02;
+constexpr double kBar = 0.01;
 
 // A part whose centre `c_F` and size are given in the furniture frame F.
 SolidPart part(const Furniture& f, const Eigen::Vector3d& c_F, const Eigen::Vector3d& size) {
@@ -45,6 +46,20 @@ void addShelf(const Furniture& f, std::vector<SolidPart>& out) {
   out.push_back(part(f, {0, 0, s.z() - kPanel / 2}, board));
 }
 
+// A rack's twelve edges: bars of 1 cm inside its bounding box, the bottom ones on its frame's
+// floor (the surface it stands on).
+void addRack(const Furniture& f, std::vector<SolidPart>& out) {
+  const Eigen::Vector3d s = f.size;
+  const Eigen::Vector3d h = (s - Eigen::Vector3d::Constant(kBar)) / 2;  // bar centres' offsets
+  for (double a : {-1.0, 1.0})
+    for (double b : {-1.0, 1.0}) {
+      out.push_back(part(f, {a * h.x(), b * h.y(), s.z() / 2}, {kBar, kBar, s.z()}));
+      const double z = b < 0 ? kBar / 2 : s.z() - kBar / 2;
+      out.push_back(part(f, {a * h.x(), 0, z}, {kBar, s.y(), kBar}));
+      out.push_back(part(f, {0, a * h.y(), z}, {s.x(), kBar, kBar}));
+    }
+}
+
 }  // namespace
 
 std::vector<SolidPart> furnitureParts(const Furniture& f) {
@@ -58,6 +73,9 @@ std::vector<SolidPart> furnitureParts(const Furniture& f) {
       break;
     case FurnitureKind::Shelf:
       addShelf(f, out);
+      break;
+    case FurnitureKind::Rack:
+      addRack(f, out);
       break;
     case FurnitureKind::Mesh:
       break;

@@ -18,7 +18,8 @@ struct SolidPart {
 };
 
 // Table: a top slab of 4 cm and four legs of 5 cm square, inset by 5 cm. Shelf: two side walls and
-// a back of 2 cm, a board of 2 cm at every level and a top. Box: the box itself.
+// a back of 2 cm, a board of 2 cm at every level and a top. Rack: its twelve edges as bars of
+// 1 cm square inside its box. Box: the box itself.
 std::vector<SolidPart> furnitureParts(const Furniture& furniture);
 
 // The room's boundary walls (if enabled) and its extra wall segments.

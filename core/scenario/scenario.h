@@ -36,10 +36,13 @@ struct WallSegment {
   double height = 2.5;
 };
 
-enum class FurnitureKind { Box, Table, Shelf, Mesh };
+// Rack: an open frame of thin bars (a dish rack) holding objects above the surface it stands on;
+// it supports nothing itself.
+enum class FurnitureKind { Box, Table, Shelf, Rack, Mesh };
 
 // One piece of furniture. X_WF places its frame: origin at the centre of its footprint on the
-// floor, z up. `size` is its bounding box (x, y, z), metres.
+// floor (a rack's: on the surface it stands on), z up. `size` is its bounding box (x, y, z),
+// metres.
 struct Furniture {
   std::string name;
   FurnitureKind kind = FurnitureKind::Box;

@@ -90,7 +90,7 @@ std::vector<Furniture> inferSupports(const std::vector<Eigen::AlignedBox3d>& box
     centre += e.center().head<2>() / static_cast<double>(groups.size());
   }
   std::vector<Furniture> out;
-  int tables = 0, shelves = 0, blocks = 0;
+  int tables = 0, shelves = 0, blocks = 0, racks = 0;
   for (std::size_t k = 0; k < groups.size(); ++k) {
     std::vector<double> heights = levels(boxes_W, groups[k], params.stack_tolerance);
     heights.erase(std::remove_if(heights.begin(), heights.end(),
@@ -125,6 +125,22 @@ std::vector<Furniture> inferSupports(const std::vector<Eigen::AlignedBox3d>& box
       f.color = Rgba{0.8f, 0.8f, 0.78f, 1.0f};
     }
     out.push_back(f);
+    if (f.kind != FurnitureKind::Table) continue;
+    // Objects held above the table (a dish rack): a rack around the place's objects.
+    const double top = heights[0];
+    double held_top = -INFINITY;
+    for (const int i : groups[k])
+      if (boxes_W[i].min().z() > top + params.clearance + params.held_height)
+        held_top = std::max(held_top, boxes_W[i].max().z());
+    if (!std::isfinite(held_top)) continue;
+    Furniture rack;
+    rack.kind = FurnitureKind::Rack;
+    rack.name = "rack_" + std::to_string(++racks);
+    rack.X_WF = makePlanarPose(e.center().x(), e.center().y(), 0, top);
+    const double grow = 2 * (params.rack_margin + 0.01);  // the margin and the 1 cm bars
+    rack.size = Eigen::Vector3d(e.sizes().x() + grow, e.sizes().y() + grow, held_top - top);
+    rack.color = Rgba{0.72f, 0.74f, 0.78f, 1.0f};
+    out.push_back(rack);
   }
   return out;
 }

@@ -3,7 +3,7 @@
 namespace asr::sim::scenario_io {
 namespace {
 
-const std::vector<std::string> kFurnitureKinds = {"box", "table", "shelf", "mesh"};
+const std::vector<std::string> kFurnitureKinds = {"box", "table", "shelf", "rack", "mesh"};
 
 std::optional<FurnitureKind> parseKind(Context& ctx, const YamlField& field) {
   const auto name = ctx.reader.string(field);
@@ -11,6 +11,7 @@ std::optional<FurnitureKind> parseKind(Context& ctx, const YamlField& field) {
   if (*name == "box") return FurnitureKind::Box;
   if (*name == "table") return FurnitureKind::Table;
   if (*name == "shelf") return FurnitureKind::Shelf;
+  if (*name == "rack") return FurnitureKind::Rack;
   if (*name == "mesh") return FurnitureKind::Mesh;
   ctx.reader.error(
       field, "unknown furniture kind '" + *name + "'" + didYouMean(*name, kFurnitureKinds, true));

@@ -74,6 +74,8 @@ const char* kindName(FurnitureKind k) {
       return "table";
     case FurnitureKind::Shelf:
       return "shelf";
+    case FurnitureKind::Rack:
+      return "rack";
     case FurnitureKind::Mesh:
       return "mesh";
   }

@@ -201,9 +201,9 @@ RobotStart findStart(const Scenario& s, std::size_t index, MeshLibrary& meshes,
 
 std::string header(const FromRecordingOptions& o) {
   return "Generated from a recording of the original ASR system by\n  " + o.command +
-         "\nDo not edit: regenerate it. The world (tables, shelves, room) is inferred from where\n"
-         "the recorded objects stand; constellation k holds pattern k's objects at one recorded\n"
-         "set (docs/recordings.md).\n";
+         "\nDo not edit: regenerate it. The world (tables, shelves, racks, room) is inferred from\n"
+         "where the recorded objects stand; constellation k holds pattern k's objects at one\n"
+         "recorded set (docs/recordings.md).\n";
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ Furniture furniture(const std::string& name, FurnitureKind kind, double yaw_deg 
   return f;
 }
 
-TEST(SupportSurfaces, TablesAndBoxesByTheirTopShelvesByEveryBoardAndTopMeshesNot) {
+TEST(SupportSurfaces, TablesAndBoxesByTheirTopShelvesByEveryBoardAndTopMeshesAndRacksNot) {
   World w;
   w.furniture.push_back(furniture("table", FurnitureKind::Table));
   Furniture shelf = furniture("shelf", FurnitureKind::Shelf);
@@ -27,6 +27,7 @@ TEST(SupportSurfaces, TablesAndBoxesByTheirTopShelvesByEveryBoardAndTopMeshesNot
   w.furniture.push_back(shelf);
   w.furniture.push_back(furniture("sideboard", FurnitureKind::Mesh));
   w.furniture.push_back(furniture("crate", FurnitureKind::Box));
+  w.furniture.push_back(furniture("dish rack", FurnitureKind::Rack));
 
   const auto s = supportSurfaces(w);
   ASSERT_EQ(s.size(), 5u);

@@ -32,6 +32,29 @@ TEST(FurnitureGeometry, TableHasTopAndFourLegsInsideItsFootprint) {
   }
 }
 
+// A rack on a table (its frame at the table top): twelve bars of 1 cm inside its box, none
+// below the surface it stands on; it offers no support surface (core/asr/support_surfaces.h).
+TEST(FurnitureGeometry, RackIsTwelveBarsInsideItsBox) {
+  Furniture f;
+  f.name = "rack";
+  f.kind = FurnitureKind::Rack;
+  f.X_WF = makePlanarPose(1.0, 2.0, 0.0, 0.75);
+  f.size = Eigen::Vector3d(0.4, 0.3, 0.2);
+  const auto parts = furnitureParts(f);
+  ASSERT_EQ(parts.size(), 12u);
+  const Eigen::AlignedBox3d outer(
+      Eigen::Vector3d(0.8, 1.85, 0.75) - Eigen::Vector3d::Constant(1e-9),
+      Eigen::Vector3d(1.2, 2.15, 0.95) + Eigen::Vector3d::Constant(1e-9));
+  int vertical = 0;
+  for (const auto& p : parts) {
+    const auto b = p.box.worldBounds();
+    EXPECT_TRUE(outer.contains(b)) << b.min().transpose() << " / " << b.max().transpose();
+    EXPECT_NEAR(b.sizes().minCoeff(), 0.01, 1e-9);
+    vertical += std::abs(b.sizes().z() - 0.2) < 1e-9;
+  }
+  EXPECT_EQ(vertical, 4);
+}
+
 TEST(FurnitureGeometry, ShelfBoardsTopsAreAtTheirLevels) {
   Furniture f;
   f.name = "shelf";

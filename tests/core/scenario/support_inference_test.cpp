@@ -55,10 +55,28 @@ TEST(SupportInference, StackedGroupsMakeAShelfOpeningTowardsTheOtherPlaces) {
 TEST(SupportInference, ObjectsBesideEachOtherAtDifferentHeightsShareALevel) {
   // a plate standing in a rack reaches above the cup beside it: one level, a table under both
   const Eigen::AlignedBox3d plate(Eigen::Vector3d(0, 0, 0.76), Eigen::Vector3d(0.02, 0.2, 0.98));
-  const auto f = inferSupports({box(0.1, 0.1, 0.74), plate, box(0.05, 0.15, 0.85)});
+  const auto f = inferSupports({box(0.1, 0.1, 0.74), plate, box(0.05, 0.15, 0.78)});
   ASSERT_EQ(f.size(), 1u);
   EXPECT_EQ(f[0].kind, FurnitureKind::Table);
   EXPECT_NEAR(f[0].size.z(), 0.738, 1e-12);
+}
+
+// A marker held 11 cm above the table (a dish rack's side): a rack stands on the table around
+// the place's objects, up to the held marker's top; 3 cm above (recording noise) needs none.
+TEST(SupportInference, ObjectsHeldAboveTheTableGetARackAroundThePlace) {
+  const Eigen::AlignedBox3d plate(Eigen::Vector3d(0, 0, 0.76), Eigen::Vector3d(0.02, 0.2, 0.98));
+  const auto f = inferSupports({box(0.1, 0.1, 0.74), plate, box(0.05, 0.15, 0.85)});
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[0].kind, FurnitureKind::Table);
+  EXPECT_EQ(f[1].kind, FurnitureKind::Rack);
+  EXPECT_EQ(f[1].name, "rack_1");
+  // on the table top, around x 0 .. 0.15 and y 0 .. 0.2 with 1 cm margin and 1 cm bars
+  EXPECT_NEAR(f[1].X_WF.translation().z(), 0.738, 1e-12);
+  EXPECT_NEAR(f[1].size.x(), 0.15 + 0.04, 1e-12);
+  EXPECT_NEAR(f[1].size.y(), 0.2 + 0.04, 1e-12);
+  EXPECT_NEAR(f[1].size.z(), 0.95 - 0.738, 1e-12);
+  EXPECT_TRUE(f[1].X_WF.translation().head<2>().isApprox(Eigen::Vector2d(0.075, 0.1), 1e-12));
+  EXPECT_EQ(inferSupports({box(0.1, 0.1, 0.74), box(0.05, 0.15, 0.77)}).size(), 1u);
 }
 
 TEST(SupportInference, LowLevelsAreBlocksAndTheFloorNeedsNothing) {

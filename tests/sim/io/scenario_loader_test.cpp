@@ -215,4 +215,19 @@ constellations: [{number: 1, robot_start: {x: 1, y: 1}, objects: []}]
 }
 
 }  // namespace
+// `kind: rack` with a three-number position: the kitchen's dish rack stands on its table.
+TEST(ScenarioLoader, RackStandsOnTheTableItsPositionNames) {
+  const Scenario s = loadScenario(std::string(ASR_SOURCE_DIR) + "/scenarios/kitchen.yaml");
+  const Furniture* rack = nullptr;
+  const Furniture* table = nullptr;
+  for (const Furniture& f : s.world.furniture) {
+    if (f.name == "rack_1") rack = &f;
+    if (f.name == "table_2") table = &f;
+  }
+  ASSERT_NE(rack, nullptr);
+  ASSERT_NE(table, nullptr);
+  EXPECT_EQ(rack->kind, FurnitureKind::Rack);
+  EXPECT_NEAR(rack->X_WF.translation().z(), table->size.z(), 1e-9);
+}
+
 }  // namespace asr::sim
