@@ -15,6 +15,11 @@
 
 namespace asr::nbv {
 
+// Lines of sight of one type, at most (scenario and problem files are checked against it): every
+// predicted pose carries its own copy of its type's lines, so a cloud of 10^5 poses stays under
+// 2.5 GB.
+constexpr std::size_t kMaxLinesOfSight = 1000;
+
 struct PoseType {
   std::string name;
   std::vector<Eigen::Vector3d> lines_O;  // unit, object frame, pointing from the object outward

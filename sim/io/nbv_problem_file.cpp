@@ -88,7 +88,12 @@ void readTypes(YamlReader& r, const YamlField& field, nbv::PredictedPoses& poses
     const auto name = m.requiredString("name");
     t.detection_runtime_s = m.number("detection_runtime", 3.0, NumberRange::positive());
     if (const auto lf = m.get("lines_of_sight"))
-      if (const auto lines = r.list(*lf))
+      if (const auto lines = r.list(*lf)) {
+        if (lines->size() > nbv::kMaxLinesOfSight) {
+          r.error(*lf, std::to_string(lines->size()) + " lines of sight (at most " +
+                           std::to_string(nbv::kMaxLinesOfSight) + ")");
+          continue;
+        }
         for (const auto& l : *lines)
           if (const auto v = r.numbers(l, {3})) {
             if (v->norm() == 0)
@@ -96,6 +101,7 @@ void readTypes(YamlReader& r, const YamlField& field, nbv::PredictedPoses& poses
             else
               t.lines_O.emplace_back(*v);
           }
+      }
     if (!name) continue;
     t.name = *name;
     try {
@@ -109,6 +115,14 @@ void readTypes(YamlReader& r, const YamlField& field, nbv::PredictedPoses& poses
 void readPoses(YamlReader& r, const YamlField& field, nbv::PredictedPoses& poses) {
   const auto items = r.list(field);
   if (!items) return;
+  // The largest cloud the NBV benchmarks measure (BM_NbvPoses/100000, 0.7 s an estimate); the
+  // parsed YAML takes about 1 KB a pose.
+  constexpr std::size_t kMaxPoses = 100000;
+  if (items->size() > kMaxPoses) {
+    r.error(field,
+            std::to_string(items->size()) + " poses (at most " + std::to_string(kMaxPoses) + ")");
+    return;
+  }
   for (const auto& item : *items) {
     MapReader m(r, item, {"type", "id", "position", "orientation", "inactive"});
     if (!m.valid()) continue;

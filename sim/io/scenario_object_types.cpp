@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "core/nbv/predicted_poses.h"
 #include "sim/io/scenario_sections.h"
 
 namespace asr::sim::scenario_io {
@@ -12,6 +13,12 @@ std::vector<Eigen::Vector3d> readLinesOfSight(Context& ctx, const YamlField& fie
   std::vector<Eigen::Vector3d> lines;
   const auto items = ctx.reader.list(field);
   if (!items) {
+    ok = false;
+    return lines;
+  }
+  if (items->size() > nbv::kMaxLinesOfSight) {
+    ctx.reader.error(field, std::to_string(items->size()) + " lines of sight (at most " +
+                                std::to_string(nbv::kMaxLinesOfSight) + ")");
     ok = false;
     return lines;
   }

@@ -139,6 +139,34 @@ TEST(NbvProblemFile, BadOccludersAreReportedAtTheirKeys) {
   }
 }
 
+// More poses than the bound are refused at the list, more lines of sight than
+// nbv::kMaxLinesOfSight at the type's key.
+TEST(NbvProblemFile, PosesAndLinesBeyondTheirBoundsAreRefused) {
+  std::string text =
+      "nbv_problem: 1\n"
+      "map: {origin: [0, 0], resolution: 1, width: 1, height: 1, rows: [\".\"]}\n"
+      "types:\n"
+      "  - {name: c}\n"
+      "  - name: d\n"
+      "    lines_of_sight:\n";
+  for (std::size_t i = 0; i <= nbv::kMaxLinesOfSight; ++i) text += "      - [0, 0, 1]\n";
+  text += "poses:\n";
+  for (int i = 0; i <= 100000; ++i) text += "- {type: c, position: [0, 0, 0]}\n";
+  try {
+    parseNbvProblem(text, "p.yaml");
+    FAIL() << "expected an error";
+  } catch (const ScenarioError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 2u) << e.diagnostics()[0].str();
+    EXPECT_NE(e.diagnostics()[0].str().find("types[1].lines_of_sight: 1001 lines of sight (at "
+                                            "most 1000)"),
+              std::string::npos)
+        << e.diagnostics()[0].str();
+    EXPECT_NE(e.diagnostics()[1].str().find("poses: 100001 poses (at most 100000)"),
+              std::string::npos)
+        << e.diagnostics()[1].str();
+  }
+}
+
 // A map larger than the bound is refused before anything is allocated for it (without the check,
 // 60,000 x 60,000 cells would ask for 3.6 GB).
 TEST(NbvProblemFile, AMapBeyondTheCellBoundIsRejectedAtItsWidth) {

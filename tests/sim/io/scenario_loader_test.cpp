@@ -5,9 +5,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
+#include <string>
 
 #include "core/geometry/angles.h"
+#include "core/nbv/predicted_poses.h"
 
 namespace asr::sim {
 namespace {
@@ -228,6 +231,31 @@ TEST(ScenarioLoader, RackStandsOnTheTableItsPositionNames) {
   ASSERT_NE(table, nullptr);
   EXPECT_EQ(rack->kind, FurnitureKind::Rack);
   EXPECT_NEAR(rack->X_WF.translation().z(), table->size.z(), 1e-9);
+}
+
+// More lines of sight for a type than nbv::kMaxLinesOfSight: refused at the type's key, exit 2
+// for every command that reads the file.
+TEST(ScenarioLoader, MoreLinesOfSightThanTheBoundAreRefused) {
+  std::ifstream in(kScenarios + "/minimal.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  std::string many = "[";
+  for (std::size_t i = 0; i <= nbv::kMaxLinesOfSight; ++i)
+    many += (i ? ", " : "") + std::string("[0, 0, 1]");
+  many += "]";
+  const std::string old_lines = "[[0, 0, 1], [0.7071068, 0.7071068, 0]]";
+  ASSERT_NE(text.find(old_lines), std::string::npos);
+  text.replace(text.find(old_lines), old_lines.size(), many);
+  try {
+    loadScenarioFromString(text, kScenarios + "/many-lines.yaml");
+    FAIL() << "expected an error";
+  } catch (const ScenarioError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
+    EXPECT_NE(
+        e.diagnostics()[0].str().find("many-lines.yaml:11:21: object_types[1].lines_of_sight: 1001 "
+                                      "lines of sight (at most 1000)"),
+        std::string::npos)
+        << e.diagnostics()[0].str();
+  }
 }
 
 }  // namespace asr::sim
