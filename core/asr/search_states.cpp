@@ -50,9 +50,12 @@ Outcome nbvCalculation(LoopContext& ctx) {
     return Outcome::TimeLimit;
   }
   const nbv::PredictedPoses& cloud = ctx.search.cloud();
-  nbv::NbvProblem problem{
-      cloud,          {}, ctx.robot.configuration(), ctx.robot.occupancyGrid(), ctx.params.nbv,
-      ctx.occluders()};
+  nbv::NbvProblem problem;
+  problem.poses = cloud;
+  problem.current = ctx.robot.configuration();
+  problem.map = ctx.robot.occupancyGrid();
+  problem.params = ctx.params.nbv;
+  problem.occluders = ctx.occluders();
   ++ctx.nbv_estimates;
   if (ctx.callbacks.on_nbv_problem)
     ctx.log.offClock([&] { ctx.callbacks.on_nbv_problem(ctx.nbv_estimates, problem); });
