@@ -9,7 +9,6 @@ constexpr double kTableTop = 0.04;
 constexpr double kLeg = 0.05;
 constexpr double kLegInset = 0.05;
 constexpr double kPanel = 0.02;
-constexpr double kBar = 0.01;
 
 // A part whose centre `c_F` and size are given in the furniture frame F.
 SolidPart part(const Furniture& f, const Eigen::Vector3d& c_F, const Eigen::Vector3d& size) {
@@ -50,13 +49,13 @@ void addShelf(const Furniture& f, std::vector<SolidPart>& out) {
 // floor (the surface it stands on).
 void addRack(const Furniture& f, std::vector<SolidPart>& out) {
   const Eigen::Vector3d s = f.size;
-  const Eigen::Vector3d h = (s - Eigen::Vector3d::Constant(kBar)) / 2;  // bar centres' offsets
+  const Eigen::Vector3d h = (s - Eigen::Vector3d::Constant(kRackBar)) / 2;  // bar centres' offsets
   for (double a : {-1.0, 1.0})
     for (double b : {-1.0, 1.0}) {
-      out.push_back(part(f, {a * h.x(), b * h.y(), s.z() / 2}, {kBar, kBar, s.z()}));
-      const double z = b < 0 ? kBar / 2 : s.z() - kBar / 2;
-      out.push_back(part(f, {a * h.x(), 0, z}, {kBar, s.y(), kBar}));
-      out.push_back(part(f, {0, a * h.y(), z}, {s.x(), kBar, kBar}));
+      out.push_back(part(f, {a * h.x(), b * h.y(), s.z() / 2}, {kRackBar, kRackBar, s.z()}));
+      const double z = b < 0 ? kRackBar / 2 : s.z() - kRackBar / 2;
+      out.push_back(part(f, {a * h.x(), 0, z}, {kRackBar, s.y(), kRackBar}));
+      out.push_back(part(f, {0, a * h.y(), z}, {s.x(), kRackBar, kRackBar}));
     }
 }
 

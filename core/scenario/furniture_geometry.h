@@ -11,6 +11,9 @@
 
 namespace asr {
 
+// The side of a rack's square bars, m.
+constexpr double kRackBar = 0.01;
+
 struct SolidPart {
   std::string owner;  // furniture or wall name
   OrientedBox box;

@@ -5,6 +5,8 @@
 #include <numeric>
 #include <string>
 
+#include "core/scenario/furniture_geometry.h"
+
 namespace asr {
 namespace {
 
@@ -137,7 +139,7 @@ std::vector<Furniture> inferSupports(const std::vector<Eigen::AlignedBox3d>& box
     rack.kind = FurnitureKind::Rack;
     rack.name = "rack_" + std::to_string(++racks);
     rack.X_WF = makePlanarPose(e.center().x(), e.center().y(), 0, top);
-    const double grow = 2 * (params.rack_margin + 0.01);  // the margin and the 1 cm bars
+    const double grow = 2 * (params.rack_margin + kRackBar);  // the margin and the bars
     rack.size = Eigen::Vector3d(e.sizes().x() + grow, e.sizes().y() + grow, held_top - top);
     rack.color = Rgba{0.72f, 0.74f, 0.78f, 1.0f};
     out.push_back(rack);
