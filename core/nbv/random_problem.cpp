@@ -17,6 +17,21 @@ class Rng {
   double uniform(double lo, double hi) {
     return lo + (hi - lo) * static_cast<double>(engine_() >> 11) * 0x1.0p-53;
   }
+  // A point uniform in the square [lo, hi)^2, or the box [lo, hi) per axis, components drawn
+  // last first. Draws never share one call's arguments: C++ leaves their order unspecified
+  // (GCC evaluates them right to left, clang left to right), and the problem must not depend on
+  // the compiler. Last first is the order all earlier results were computed in (GCC's).
+  Eigen::Vector2d inSquare(double lo, double hi) {
+    const double y = uniform(lo, hi);
+    const double x = uniform(lo, hi);
+    return {x, y};
+  }
+  Eigen::Vector3d inBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    const double z = uniform(lo.z(), hi.z());
+    const double y = uniform(lo.y(), hi.y());
+    const double x = uniform(lo.x(), hi.x());
+    return {x, y, z};
+  }
   int integer(int lo, int hi) {  // [lo, hi]
     return lo + static_cast<int>(engine_() % static_cast<std::uint64_t>(hi - lo + 1));
   }
@@ -45,8 +60,8 @@ NbvProblem randomProblem(const RandomProblemSpec& s, std::uint64_t seed) {
 
   std::vector<Eigen::Vector3d> table_centres;
   for (int t = 0; t < s.tables; ++t) {
-    const Eigen::Vector2d c(rng.uniform(1.5, s.room - 1.5), rng.uniform(1.5, s.room - 1.5));
-    const Eigen::Vector2d half(rng.uniform(0.3, 0.6), rng.uniform(0.3, 0.6));
+    const Eigen::Vector2d c = rng.inSquare(1.5, s.room - 1.5);
+    const Eigen::Vector2d half = rng.inSquare(0.3, 0.6);
     pb.map.fillBox(c - half, c + half, CellState::Occupied);
     table_centres.emplace_back(c.x(), c.y(), rng.uniform(0.7, 0.9));
   }
@@ -64,14 +79,13 @@ NbvProblem randomProblem(const RandomProblemSpec& s, std::uint64_t seed) {
     }
     const int t = pb.poses.addType(type);
     const Eigen::Vector3d table = table_centres[o % table_centres.size()];
-    const Eigen::Vector3d centre =
-        table + Eigen::Vector3d(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), 0.05);
+    const Eigen::Vector2d shift = rng.inSquare(-0.5, 0.5);
+    const Eigen::Vector3d centre = table + Eigen::Vector3d(shift.x(), shift.y(), 0.05);
     const double facing = rng.uniform(-kPi, kPi);
     const int count = s.poses / s.objects + (o < s.poses % s.objects ? 1 : 0);
     for (int i = 0; i < count; ++i) {
       const Eigen::Vector3d x =
-          centre + Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-0.2, 0.2)) *
-                       s.cluster_spread;
+          centre + rng.inBox({-1, -1, -0.2}, {1, 1, 0.2}) * s.cluster_spread;
       const double yaw = facing + rng.uniform(-0.5, 0.5);
       pb.poses.addPose(t, "1", makePlanarPose(x.x(), x.y(), yaw, x.z()));
     }
@@ -79,7 +93,7 @@ NbvProblem randomProblem(const RandomProblemSpec& s, std::uint64_t seed) {
   // The robot starts somewhere free, away from the walls.
   const OccupancyGrid inflated = pb.map.inflated(pb.params.robot_radius);
   for (int attempt = 0; attempt < 1000; ++attempt) {
-    const Eigen::Vector2d xy(rng.uniform(1.0, s.room - 1.0), rng.uniform(1.0, s.room - 1.0));
+    const Eigen::Vector2d xy = rng.inSquare(1.0, s.room - 1.0);
     if (inflated.stateAt(xy) == CellState::Free) {
       pb.current = RobotConfiguration{xy.x(), xy.y(), rng.uniform(-kPi, kPi), 0.0, 0.0};
       return pb;

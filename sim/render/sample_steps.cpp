@@ -86,8 +86,12 @@ std::vector<StepRecord> sampleSearch(const Scenario& s, const Constellation& c,
     const ObjectId id = *catalogue->findObject(placed.type, placed.id);
     missing.push_back({&placed, id, type});
     for (int i = 0; i < spec.poses_per_object; ++i) {
-      const Eigen::Vector3d offset(uniform(rng, -spec.position_jitter, spec.position_jitter),
-                                   uniform(rng, -spec.position_jitter, spec.position_jitter), 0);
+      // One draw per statement, y first: a call's arguments are evaluated in an unspecified
+      // order (GCC right to left, clang left to right), and the pictures must not depend on
+      // the compiler; y first is the order the golden pictures were drawn in.
+      const double dy = uniform(rng, -spec.position_jitter, spec.position_jitter);
+      const double dx = uniform(rng, -spec.position_jitter, spec.position_jitter);
+      const Eigen::Vector3d offset(dx, dy, 0);
       const Pose3 jitter = makePlanarPose(0, 0, uniform(rng, -spec.yaw_jitter, spec.yaw_jitter));
       // Made-up box centres: the jittered object origins (pictures only, nothing rates them
       // against the true boxes).
