@@ -13,7 +13,7 @@ option(ASR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ASR_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench" ON)
 
 option(ASR_WERROR "Treat compiler warnings as errors (scripts/setup turns it on)" OFF)
-option(ASR_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang; the fuzz preset)" OFF)
+option(ASR_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang; the sanitize preset)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(ASR_WERROR)
@@ -21,11 +21,13 @@ if(ASR_WERROR)
 endif()
 
 # Repeated builds (a second clone, a clean rebuild) compile from ccache when it is installed.
-# Paths are made relative to the source tree, so clones in other folders share the cache.
+# Paths are made relative to the source tree, and the build folder is left out of the hash of
+# objects with debug information (the sanitize preset's line tables), so clones in other folders
+# share the cache; such an object's debug information may then name another clone's folder.
 find_program(ASR_CCACHE ccache)
 if(ASR_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
-      ${ASR_CCACHE})
+      CCACHE_NOHASHDIR=1 ${ASR_CCACHE})
 endif()
 
 # Dependencies (see docs/architecture.md and the pitfalls in docs/dependencies.md).
@@ -57,7 +59,7 @@ if(ASR_BUILD_TESTS)
 endif()
 if(ASR_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "ASR_BUILD_FUZZERS needs clang (libFuzzer): use the fuzz preset")
+    message(FATAL_ERROR "ASR_BUILD_FUZZERS needs clang (libFuzzer): use the sanitize preset")
   endif()
   add_subdirectory(tests/fuzz)
 endif()

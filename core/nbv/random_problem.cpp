@@ -84,8 +84,7 @@ NbvProblem randomProblem(const RandomProblemSpec& s, std::uint64_t seed) {
     const double facing = rng.uniform(-kPi, kPi);
     const int count = s.poses / s.objects + (o < s.poses % s.objects ? 1 : 0);
     for (int i = 0; i < count; ++i) {
-      const Eigen::Vector3d x =
-          centre + rng.inBox({-1, -1, -0.2}, {1, 1, 0.2}) * s.cluster_spread;
+      const Eigen::Vector3d x = centre + rng.inBox({-1, -1, -0.2}, {1, 1, 0.2}) * s.cluster_spread;
       const double yaw = facing + rng.uniform(-0.5, 0.5);
       pb.poses.addPose(t, "1", makePlanarPose(x.x(), x.y(), yaw, x.z()));
     }
