@@ -1,5 +1,5 @@
 // `asr evaluate SCENARIO [--constellation K] --family start|shift|group|rotate [--magnitude M...]
-// --runs N [--seed S] [--strategy asr|us|asr,us] [--jobs J] [--shard I/N] [--out DIR]
+// --runs N [--seed S] [--strategy NAME[,NAME...]] [--jobs J] [--shard I/N] [--out DIR]
 // [--write-scenarios DIR]` runs N seeded variants of one constellation per magnitude with every
 // strategy and writes runs.jsonl, summary.json, report.md and two plots into DIR;
 // `asr evaluate merge DIR... --out DIR` merges the folders of shards (docs/evaluation.md).
@@ -18,6 +18,7 @@
 #include "app/commands.h"
 #include "app/interrupt.h"
 #include "app/scenario_input.h"
+#include "app/strategy_options.h"
 #include "core/evaluation/emplacement_family.h"
 #include "sim/evaluation/batch_executor.h"
 #include "sim/evaluation/batch_output.h"
@@ -57,21 +58,12 @@ class InvalidInput : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-std::vector<sim::Strategy> parseStrategies(const std::string& list) {
-  std::vector<sim::Strategy> out;
-  std::stringstream items(list);
-  for (std::string item; std::getline(items, item, ',');) {
-    try {
-      const sim::Strategy s = sim::parseStrategy(item);
-      if (std::find(out.begin(), out.end(), s) != out.end())
-        throw InvalidInput("--strategy: '" + item + "' is given twice");
-      out.push_back(s);
-    } catch (const std::invalid_argument& e) {
-      throw InvalidInput(std::string("--strategy: ") + e.what());
-    }
+std::vector<std::string> parseStrategies(const std::string& list) {
+  try {
+    return parseStrategyList(list);
+  } catch (const std::invalid_argument& e) {
+    throw InvalidInput(std::string("--strategy: ") + e.what());
   }
-  if (out.empty()) throw InvalidInput("--strategy: give asr, us or asr,us");
-  return out;
 }
 
 sim::BatchSpec batchSpec(const EvaluateOptions& opt, unsigned long long scenario_seed) {
@@ -281,7 +273,8 @@ void addEvaluateCommand(CLI::App& cli, int& exit_code) {
                   "for start)");
   cmd->add_option("--runs", opt->runs, "Variants per magnitude, in [1, 100000]");
   cmd->add_option("--seed", opt->seed, "Seed of the batch (default: the scenario's)");
-  cmd->add_option("--strategy", opt->strategy, "asr, us or asr,us (default asr,us)");
+  cmd->add_option("--strategy", opt->strategy,
+                  "Strategies, comma-separated (default asr,us): " + strategyHelp());
   cmd->add_option("--jobs,-j", opt->jobs, "Variants run at once (default 1; same results)");
   cmd->add_option("--shard", opt->shard, "Run only shard I of N: every N-th variant from I");
   cmd->add_option("--out,-o", opt->out_dir, "Output folder (default out/eval/<scenario>-<family>)");

@@ -54,16 +54,13 @@ int run(const ExperimentsOptions& opt) {
       // ASR as asr-sim runs it, ASR as the paper's loop, and US.
       for (const char* name : {"asr", "asr-paper", "us"}) {
         const std::string label = name;
-        const sim::Strategy strategy = label == "us" ? sim::Strategy::Us : sim::Strategy::Asr;
-        sim::SearchOverrides run_overrides = overrides;
-        run_overrides.paper_loop = label == "asr-paper";
         sim::ExperimentRun r{
             plan.scenario,
             number,
             label,
             opt.seed,
             static_cast<int>(c->objects.size()),
-            sim::runSearch(s, *c, models, strategy, opt.seed, meshes, {}, {}, run_overrides)};
+            sim::runSearch(s, *c, models, label, opt.seed, meshes, {}, {}, overrides)};
         std::cerr << "asr experiments: " << r.scenario << " constellation " << number << " "
                   << r.strategy << ": " << outcomeName(r.report.outcome) << ", "
                   << r.report.views.size() << " views, " << r.report.found.size() << "/"

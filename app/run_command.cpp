@@ -1,4 +1,4 @@
-// `asr run SCENARIO [--constellation N] [--strategy asr|us] [--seed S] [--snapshots all|final|none]
+// `asr run SCENARIO [--constellation N] [--strategy NAME] [--seed S] [--snapshots all|final|none]
 // [--aggregation weighted_sum|mean_times_inverse_cost|sum_times_inverse_cost] [--out DIR]`:
 // validates the scenario, learns its scene models, runs the search with the simulated robot in one
 // constellation (with the NBV reward form --aggregation, docs/nbv.md) and writes DIR/run.json and
@@ -20,6 +20,7 @@
 #include "app/interrupt.h"
 #include "app/scenario_input.h"
 #include "app/search_options.h"
+#include "app/strategy_options.h"
 #include "core/asr/asr_loop.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/nbv_problem_file.h"
@@ -86,6 +87,13 @@ sim::RenderInfo writeOverview(const Scenario& s, sim::SnapshotWriter& snapshots)
 
 int run(const RunOptions& opt) {
   const auto t_start = std::chrono::steady_clock::now();
+  std::string strategy;
+  try {
+    strategy = strategyOf(opt.strategy, opt.search);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "asr run: " << e.what() << "\n";
+    return kInvalidInput;
+  }
   sim::MeshLibrary meshes;
   std::optional<Scenario> loaded = loadScenarioOrReport(opt.scenario, meshes);
   if (!loaded) return kInvalidInput;
@@ -135,8 +143,8 @@ int run(const RunOptions& opt) {
   }
   std::optional<RunReport> searched;
   try {
-    searched = sim::runSearch(s, *c, models, sim::parseStrategy(opt.strategy), s.parameters.seed,
-                              world, meshes, callbacks, {}, opt.search.overrides());
+    searched = sim::runSearch(s, *c, models, strategy, s.parameters.seed, world, meshes, callbacks,
+                              {}, opt.search.overrides());
   } catch (const RunInterrupted&) {
     if (snapshots) snapshots->finish();  // the step pictures in flight are written whole
     std::cerr << "asr run: interrupted; run.json, log.jsonl and summary.json not written (those "
@@ -147,7 +155,8 @@ int run(const RunOptions& opt) {
   const RunReport& report = *searched;
 
   std::filesystem::create_directories(dir);
-  sim::RunInfo info{s.name, c->number, opt.strategy, s.parameters.seed, {}};
+  sim::RunInfo info{s.name, c->number, strategy, findStrategy(strategy).oracle, s.parameters.seed,
+                    {}};
   std::vector<sim::OutputFile> outputs{{"run", "run.json"}, {"log", "log.jsonl"}};
   sim::RenderInfo render;
   if (mode != sim::SnapshotMode::None) {
@@ -191,9 +200,8 @@ void addRunCommand(CLI::App& cli, int& exit_code) {
   cmd->add_option("scenario", opt->scenario, "Scenario YAML file")->required();
   cmd->add_option("--constellation,-c", opt->constellation,
                   "Constellation number (default: the first in the file)");
-  cmd->add_option("--strategy", opt->strategy,
-                  "Search strategy: asr (the ASR loop, default) or us (the uninformed search)")
-      ->check(CLI::IsMember({"asr", "us"}));
+  cmd->add_option("--strategy", opt->strategy, "Search strategy (default asr): " + strategyHelp())
+      ->check(CLI::IsMember(strategyNameList()));
   cmd->add_option("--seed", opt->seed, "Seed of every random draw (default: the file's)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--snapshots", opt->snapshots,

@@ -6,6 +6,12 @@ include(GoogleTest)
 # there is no list to maintain.
 set(ASR_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+# Test support beside the product: step records of a made-up search for the step pictures'
+# tests and the render benchmark (tests/support/sample_steps.h).
+add_library(asr_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/sample_steps.cpp)
+target_include_directories(asr_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(asr_test_support PUBLIC asr_sim)
+
 foreach(area core sim app scenarios regression)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   list(FILTER sources EXCLUDE REGEX "/layering/")
@@ -18,7 +24,7 @@ foreach(area core sim app scenarios regression)
     target_link_libraries(${area}_tests PRIVATE asr_core GTest::gtest_main)
   else()
     # sqlite3: tests write the small recordings they read (tests/sim/recording)
-    target_link_libraries(${area}_tests PRIVATE asr_sim GTest::gtest_main
+    target_link_libraries(${area}_tests PRIVATE asr_sim asr_test_support GTest::gtest_main
                           PNG::PNG yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json SQLite::SQLite3)
   endif()
   target_compile_definitions(${area}_tests PRIVATE

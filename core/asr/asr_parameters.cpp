@@ -1,13 +1,11 @@
 #include "core/asr/asr_parameters.h"
 
-#include "core/scenario/scenario.h"
-
 namespace asr {
 
-AsrParameters::AsrParameters(const Scenario& scenario)
-    : StateMachineParameters(scenario.parameters.state_machine),
-      recognition(scenario.parameters.recognition),
-      nbv(scenario.parameters.nbv, scenario.robot) {
+AsrParameters::AsrParameters(const StateMachineParameters& state_machine,
+                             const ism::RecognitionParams& recognition_,
+                             const nbv::NbvSettings& nbv_, const Robot& robot)
+    : StateMachineParameters(state_machine), recognition(recognition_), nbv(nbv_, robot) {
   throwIfInvalid(StateMachineParameters::validate(), "state machine");
   throwIfInvalid(recognition.validate(), "recognition");
   nbv::requireValid(nbv);

@@ -87,11 +87,10 @@ void addPredictionsTo(DirectSearch& direct, const std::vector<ism::PredictedPose
 
 // Sec. VI-A: ASR begins once an initial set of objects is detected; at the start every type of
 // every scene is searched.
-Outcome initialObjectDetection(LoopContext& ctx) {
-  const DetectionResult r = ctx.robot.detect(ctx.scene_types);
-  ctx.recordView(ctx.robot.configuration(), ctx.scene_types, r);
+Outcome initialObjectDetection(LoopContext& ctx, const DetectionResult& r) {
+  ctx.recordView(ctx.scene_types);
   const FilteredDetections in_view =
-      keepInViewPair(r.detections, ctx.robot.cameraPoses(), ctx.params.nbv.frustum, ctx.catalogue);
+      keepInViewPair(r.detections, ctx.ep().cameras(), ctx.params.nbv.frustum, ctx.catalogue);
   const std::vector<Detection> added = ctx.addFound(in_view.kept);
   ctx.detail = (added.empty() ? "nothing detected" : "found " + ctx.names(added)) +
                rejectionNote(in_view, ctx.catalogue);
@@ -102,7 +101,7 @@ Outcome initialObjectDetection(LoopContext& ctx) {
 // complete are done, the incomplete instances of the other scenes fill the buffer.
 Outcome sceneRecognition(LoopContext& ctx) {
   const std::vector<ism::SceneInstance> results =
-      ctx.recognizer.recognize(observationsOf(ctx.report.found, ctx.catalogue));
+      ctx.recognizer.recognize(observationsOf(ctx.found, ctx.catalogue));
   std::vector<bool> seen(ctx.models.scenes.size(), false);
   std::vector<bool> recognised(ctx.models.scenes.size(), false);
   for (const auto& r : results) {  // by descending confidence: the first per scene is its best
@@ -163,13 +162,13 @@ Outcome posePrediction(LoopContext& ctx) {
     if (ctx.direct) addPredictionsTo(*ctx.direct, predictions, ctx.catalogue);
     SupportPlacement placed;
     if (ctx.params.place_on_support)
-      placed = placeOnSupport(predictions, ctx.surfaces, ctx.robot.occupancyGrid(),
-                              ctx.params.support_distance, /*inset=*/0.05,
-                              [&](const ism::PredictedPose& p) {
-                                const ObjectId o = ctx.catalogue.objectOfModel(p.type, p.instance);
-                                return ctx.catalogue.type(ctx.catalogue.typeOf(o)).box;
-                              });
-    ctx.search.start(makePredictionCloud(predictions, ctx.catalogue, ctx.report.found));
+      placed =
+          placeOnSupport(predictions, ctx.surfaces, ctx.ep().map(), ctx.params.support_distance,
+                         /*inset=*/0.05, [&](const ism::PredictedPose& p) {
+                           const ObjectId o = ctx.catalogue.objectOfModel(p.type, p.instance);
+                           return ctx.catalogue.type(ctx.catalogue.typeOf(o)).box;
+                         });
+    ctx.search.start(makePredictionCloud(predictions, ctx.catalogue, ctx.found));
     const nbv::PredictedPoses& cloud = ctx.search.cloud();
     if (cloud.size() == 0) {
       ++skipped;
@@ -193,10 +192,21 @@ Outcome posePrediction(LoopContext& ctx) {
   return Outcome::NoPredictionsLeft;
 }
 
-Outcome runState(State state, LoopContext& ctx) {
+std::optional<Look> lookOf(State state, const LoopContext& ctx) {
   switch (state) {
     case State::ObjectDetection:
-      return initialObjectDetection(ctx);
+      return Look{std::nullopt, ctx.scene_types};
+    case State::MoveToView:
+      return Look{ctx.search.view().best.configuration, ctx.search.viewTypes()};
+    case State::DirectMove:
+      return Look{ctx.direct_view->goal, missingTypes(ctx)};
+    default:
+      return std::nullopt;
+  }
+}
+
+Outcome runState(State state, LoopContext& ctx) {
+  switch (state) {
     case State::SceneRecognition:
       return sceneRecognition(ctx);
     case State::PosePrediction:
@@ -205,20 +215,13 @@ Outcome runState(State state, LoopContext& ctx) {
       return nbvSetPointCloud(ctx);
     case State::NbvCalculation:
       return nbvCalculation(ctx);
-    case State::MoveToView:
-      return moveToView(ctx);
-    case State::SearchDetection:
-      return searchDetection(ctx);
     case State::NbvUpdatePointCloud:
       return nbvUpdatePointCloud(ctx);
     case State::DirectSearch:
       return directSearch(ctx);
-    case State::DirectMove:
-      return directMove(ctx);
-    case State::DirectDetection:
-      return directDetection(ctx);
+    default:
+      throw std::logic_error(std::string(stateName(state)) + " needs a look, not a handler");
   }
-  throw std::logic_error("unknown state");
 }
 
 }  // namespace asr

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "core/asr/identity_catalogue.h"
-#include "core/asr/robot_interface.h"
+#include "core/episode/identity_catalogue.h"
+#include "core/episode/robot_interface.h"
 #include "core/geometry/frustum.h"
 #include "core/robot/kinematics.h"
 

@@ -9,12 +9,12 @@
 
 namespace asr {
 
-DirectSearch::DirectSearch(const Scenario& scenario, UninformedSearchParams params,
+DirectSearch::DirectSearch(const KnownWorld& world, UninformedSearchParams params,
                            double promising_radius)
-    : scenario_(scenario),
+    : world_(world),
       params_(std::move(params)),
       promising_radius_(promising_radius),
-      targets_(surfaceTargets(scenario.world, params_)),
+      targets_(surfaceTargets(world.world, params_)),
       covered_(static_cast<std::size_t>(targets_.count()), false),
       promising_(targets_.samples_W.size()) {
   if (!(promising_radius > 0) || !std::isfinite(promising_radius))
@@ -23,7 +23,7 @@ DirectSearch::DirectSearch(const Scenario& scenario, UninformedSearchParams para
 
 int DirectSearch::markSeen(const CameraPoses& cameras) {
   int added = 0;
-  for (const int t : targetsSeenBy(targets_, cameras, scenario_.robot.frustum)) {
+  for (const int t : targetsSeenBy(targets_, cameras, world_.robot.frustum)) {
     added += covered_[t] ? 0 : 1;
     covered_[t] = true;
   }
@@ -55,10 +55,10 @@ std::optional<DirectView> DirectSearch::next(const OccupancyGrid& floor,
                                              const std::vector<ObjectId>& missing,
                                              double detection_s) {
   if (!views_) {
-    views_ = candidateViews(scenario_, floor, {from.x, from.y}, targets_, params_);
+    views_ = candidateViews(world_, floor, {from.x, from.y}, targets_, params_);
     retired_.assign(views_->views.size(), false);
   }
-  const Robot& robot = scenario_.robot;
+  const Robot& robot = world_.robot;
   std::optional<DirectView> best;
   double best_rate = 0;
   for (std::size_t i = 0; i < views_->views.size(); ++i) {

@@ -16,10 +16,10 @@
 #include <optional>
 #include <vector>
 
-#include "core/asr/identity_catalogue.h"
 #include "core/asr/surface_coverage.h"
 #include "core/asr/uninformed_search_params.h"
-#include "core/scenario/scenario.h"
+#include "core/episode/identity_catalogue.h"
+#include "core/world/known_world.h"
 
 namespace asr {
 
@@ -33,9 +33,9 @@ struct DirectView {
 
 class DirectSearch {
  public:
-  // Targets of the scenario's world; candidate views are planned at the first next(). Throws
+  // Targets of the known world; candidate views are planned at the first next(). Throws
   // std::invalid_argument for invalid parameters or a non-positive radius.
-  DirectSearch(const Scenario& scenario, UninformedSearchParams params, double promising_radius);
+  DirectSearch(const KnownWorld& world, UninformedSearchParams params, double promising_radius);
 
   // A detection ran at `cameras`: the targets they saw are covered. Returns how many were new.
   int markSeen(const CameraPoses& cameras);
@@ -65,7 +65,7 @@ class DirectSearch {
  private:
   double weightOf(int target, const std::vector<ObjectId>& missing) const;
 
-  const Scenario& scenario_;
+  KnownWorld world_;  // the scenario it views outlives the search
   UninformedSearchParams params_;
   double promising_radius_;
   SurfaceTargets targets_;

@@ -28,20 +28,24 @@ std::vector<TypeId> typesOfObjects(const LoopContext& ctx, const std::vector<Obj
 
 }  // namespace
 
+std::vector<TypeId> missingTypes(const LoopContext& ctx) {
+  return typesOfObjects(ctx, ctx.missingObjects());
+}
+
 Outcome directSearch(LoopContext& ctx) {
-  if (static_cast<int>(ctx.report.views.size()) >= ctx.params.max_views) {
-    ctx.detail = std::to_string(ctx.report.views.size()) + " views reached";
+  if (ctx.ep().views() >= ctx.ep().budget().max_views) {
+    ctx.detail = std::to_string(ctx.ep().views()) + " views reached";
     return Outcome::ViewLimit;
   }
-  if (ctx.log.simNow() >= ctx.params.time_limit_s) {
+  if (ctx.log.simNow() >= ctx.ep().budget().time_limit_s) {
     ctx.detail = std::to_string(ctx.log.simNow()) + " s of simulated time reached";
     return Outcome::TimeLimit;
   }
   DirectSearch& direct = *ctx.direct;
   const std::vector<ObjectId> missing = ctx.missingObjects();
-  const std::vector<TypeId> types = typesOfObjects(ctx, missing);
-  ctx.direct_view = direct.next(ctx.robot.occupancyGrid(), ctx.robot.configuration(), missing,
-                                detectionSeconds(ctx, types));
+  const std::vector<TypeId> types = missingTypes(ctx);
+  ctx.direct_view =
+      direct.next(ctx.ep().map(), ctx.ep().configuration(), missing, detectionSeconds(ctx, types));
   std::ostringstream note;
   note << direct.coveredTargets() << " of " << direct.targetCount() << " surface targets covered";
   if (!ctx.direct_view) {
@@ -54,8 +58,8 @@ Outcome directSearch(LoopContext& ctx) {
 
   StepRecord step;
   step.catalogue = ctx.shared_catalogue;
-  step.before = ctx.robot.configuration();
-  step.cameras_before = ctx.robot.cameraPoses();
+  step.before = ctx.ep().configuration();
+  step.cameras_before = ctx.ep().cameras();
   step.nbv_parameters = ctx.nbv_parameters;
   nbv::NbvResult view;
   view.found = true;
@@ -72,9 +76,7 @@ Outcome directSearch(LoopContext& ctx) {
   return Outcome::FoundView;
 }
 
-Outcome directMove(LoopContext& ctx) {
-  const MoveResult m = ctx.robot.moveTo(ctx.direct_view->goal);
-  ctx.report.distance_m += m.distance_m;
+Outcome directMove(LoopContext& ctx, const MoveResult& m) {
   ctx.path_W.emplace_back(m.reached.x, m.reached.y);
   std::ostringstream note;
   note << "drove " << m.distance_m << " m in " << m.duration_s << " s";
@@ -88,13 +90,12 @@ Outcome directMove(LoopContext& ctx) {
   return Outcome::Reached;
 }
 
-Outcome directDetection(LoopContext& ctx) {
-  const std::vector<TypeId> types = typesOfObjects(ctx, ctx.missingObjects());
-  const DetectionResult r = ctx.robot.detect(types);
-  ctx.recordView(ctx.direct_view->goal, types, r);
+Outcome directDetection(LoopContext& ctx, const DetectionResult& r) {
+  const std::vector<TypeId> types = missingTypes(ctx);
+  ctx.recordView(types);
   ctx.direct->markSearched(ctx.direct_view->index);
   const FilteredDetections in_view =
-      keepInViewPair(r.detections, ctx.robot.cameraPoses(), ctx.params.nbv.frustum, ctx.catalogue);
+      keepInViewPair(r.detections, ctx.ep().cameras(), ctx.params.nbv.frustum, ctx.catalogue);
   const std::vector<Detection> added = ctx.addFound(in_view.kept);
   return ctx.finishDetection(State::DirectSearch, types, r, in_view, added);
 }

@@ -37,13 +37,11 @@ std::vector<TypeId> typesOfScenes(const std::vector<ism::ShortestPathPredictor>&
 
 }  // namespace
 
-LoopContext::LoopContext(RobotInterface& robot_,
-                         std::shared_ptr<const IdentityCatalogue> catalogue_,
-                         const Scenario& scenario, const ism::SceneModelSet& models_,
+LoopContext::LoopContext(std::shared_ptr<const IdentityCatalogue> catalogue_,
+                         const KnownWorld& world, const ism::SceneModelSet& models_,
                          const AsrParameters& params_, std::uint64_t seed,
                          const AsrCallbacks& callbacks_)
-    : robot(robot_),
-      shared_catalogue(std::move(catalogue_)),
+    : shared_catalogue(std::move(catalogue_)),
       catalogue(*shared_catalogue),
       models(models_),
       params(params_),
@@ -52,16 +50,12 @@ LoopContext::LoopContext(RobotInterface& robot_,
       predictors(makePredictors(models_, params_)),
       scene_types(typesOfScenes(predictors, catalogue)),
       view_index(params_.nbv),
-      surfaces(supportSurfaces(scenario.world)),
+      surfaces(supportSurfaces(world.world)),
       nbv_parameters(std::make_shared<const nbv::NbvParameters>(params_.nbv)),
-      rng(seed),
-      log(robot_) {
+      rng(seed) {
   if (models.scenes.empty()) throw std::invalid_argument("ASR needs at least one scene model");
   if (params.direct_search)
-    direct.emplace(scenario, UninformedSearchParams{}, params.direct_search_radius);
-  report.catalogue = shared_catalogue;
-  const RobotConfiguration start = robot.configuration();
-  path_W.emplace_back(start.x, start.y);
+    direct.emplace(world, UninformedSearchParams{}, params.direct_search_radius);
   for (const auto& tree : models.scenes) {
     SceneSnapshot s;
     s.name = tree.scene_name;
@@ -71,37 +65,34 @@ LoopContext::LoopContext(RobotInterface& robot_,
     scenes[i].missing = static_cast<int>(predictors[i].leafObjects().size());
 }
 
+void LoopContext::start() {
+  const RobotConfiguration start = ep().configuration();
+  path_W.emplace_back(start.x, start.y);
+}
+
 std::vector<Detection> LoopContext::addFound(const std::vector<Detection>& detections) {
   std::vector<Detection> added;
   for (const auto& d : detections) {
     const auto same = [&](const Detection& f) { return f.object == d.object; };
-    const auto found = std::find_if(report.found.begin(), report.found.end(), same);
-    if (found != report.found.end()) {
-      ObjectEstimate& e = estimates[static_cast<std::size_t>(found - report.found.begin())];
-      if (mergeDetection(e, d)) *found = e.estimate;
+    const auto known = std::find_if(found.begin(), found.end(), same);
+    if (known != found.end()) {
+      ObjectEstimate& e = estimates[static_cast<std::size_t>(known - found.begin())];
+      if (mergeDetection(e, d)) *known = e.estimate;
       continue;
     }
     if (std::any_of(added.begin(), added.end(), same)) continue;
     added.push_back(d);
   }
   for (const Detection& d : added) {
-    report.found.push_back(d);
+    found.push_back(d);
     estimates.push_back({d, 1});
   }
   return added;
 }
 
-void LoopContext::recordView(const RobotConfiguration& goal, const std::vector<TypeId>& types,
-                             const DetectionResult& result) {
-  ViewRecord v;
-  v.goal = goal;
-  v.reached = robot.configuration();
-  v.searched_types = types;
-  v.detections = result.detections;
-  v.sim_time_s = log.simNow();
-  report.views.push_back(std::move(v));
-  memory.add(robot.cameraPoses().X_WP, types);
-  if (direct) direct->markSeen(robot.cameraPoses());
+void LoopContext::recordView(const std::vector<TypeId>& types) {
+  memory.add(ep().cameras().X_WP, types);
+  if (direct) direct->markSeen(ep().cameras());
 }
 
 Outcome LoopContext::finishDetection(State state, const std::vector<TypeId>& types,
@@ -113,11 +104,11 @@ Outcome LoopContext::finishDetection(State state, const std::vector<TypeId>& typ
     step.state = stateName(state);
     step.sim_time_s = log.simNow();
     step.wall_time_s = log.wallNow();
-    step.reached = robot.configuration();
-    step.cameras_reached = robot.cameraPoses();
+    step.reached = ep().configuration();
+    step.cameras_reached = ep().cameras();
     step.path_W = path_W;
     step.detected = r.detections;
-    step.found = report.found;
+    step.found = found;
   }
   detail = "searched " + names(types) +
            (added.empty() ? ": nothing new" : ": found " + names(added)) +
@@ -130,7 +121,7 @@ Outcome LoopContext::finishDetection(State state, const std::vector<TypeId>& typ
 std::vector<OrientedBox> LoopContext::occluders() const {
   std::vector<OrientedBox> boxes;
   if (!params.occlusion_by_found_objects) return boxes;
-  for (const Detection& d : report.found) {
+  for (const Detection& d : found) {
     const Eigen::AlignedBox3d box_O = catalogue.type(catalogue.typeOf(d.object)).boxO();
     OrientedBox b;
     b.X_WB = d.X_WO * Eigen::Translation3d(box_O.center());
@@ -147,9 +138,9 @@ std::vector<ObjectId> LoopContext::missingObjects() const {
   for (const auto& p : predictors)
     for (const auto& leaf : p.leafObjects()) {
       const ObjectId object = catalogue.objectOfModel(leaf.type, leaf.instance);
-      const bool found = std::any_of(report.found.begin(), report.found.end(),
-                                     [&](const auto& f) { return f.object == object; });
-      if (!found) missing.insert(object);
+      const bool is_found = std::any_of(found.begin(), found.end(),
+                                        [&](const auto& f) { return f.object == object; });
+      if (!is_found) missing.insert(object);
     }
   return {missing.begin(), missing.end()};
 }
@@ -169,7 +160,7 @@ std::string LoopContext::names(const std::vector<TypeId>& types) const {
 void LoopContext::flushStep() {
   if (!pending_step) return;
   pending_step->scenes = scenes;
-  if (callbacks.on_step) log.offClock([&] { callbacks.on_step(*pending_step); });
+  if (callbacks.on_step) log.clock().offClock([&] { callbacks.on_step(*pending_step); });
   pending_step.reset();
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // What the states of one ASR run share (the run's state, apart from the immutable catalogue,
-// models and parameters): found objects, the instance buffer, the current cloud and NBV, the
-// stored views, the report being filled and the transition log.
+// models and parameters): the episode they act in (read-only: the states think, the episode
+// moves the robot), found objects, the instance buffer, the current cloud and NBV, the stored
+// views and the transition log.
 
 #include <deque>
 #include <memory>
@@ -12,17 +13,19 @@
 
 #include "core/asr/asr_loop.h"
 #include "core/asr/detection_filter.h"
-#include "core/asr/detection_merge.h"
 #include "core/asr/direct_search.h"
 #include "core/asr/object_search.h"
 #include "core/asr/scene_instance_buffer.h"
 #include "core/asr/state_machine.h"
-#include "core/asr/support_surfaces.h"
-#include "core/asr/transition_log.h"
 #include "core/asr/viewport_memory.h"
+#include "core/episode/detection_merge.h"
+#include "core/episode/episode.h"
+#include "core/episode/transition_log.h"
 #include "core/ism/recognizer.h"
 #include "core/ism/shortest_path_predictor.h"
 #include "core/nbv/nbv_estimator.h"
+#include "core/world/known_world.h"
+#include "core/world/support_surfaces.h"
 
 namespace asr {
 
@@ -32,12 +35,11 @@ struct WideningInstance {
 };
 
 struct LoopContext {
-  LoopContext(RobotInterface& robot, std::shared_ptr<const IdentityCatalogue> catalogue,
-              const Scenario& scenario, const ism::SceneModelSet& models,
-              const AsrParameters& params, std::uint64_t seed, const AsrCallbacks& callbacks);
+  LoopContext(std::shared_ptr<const IdentityCatalogue> catalogue, const KnownWorld& world,
+              const ism::SceneModelSet& models, const AsrParameters& params, std::uint64_t seed,
+              const AsrCallbacks& callbacks);
 
   // ---- fixed for the run ----
-  RobotInterface& robot;
   std::shared_ptr<const IdentityCatalogue> shared_catalogue;  // shared with records and report
   const IdentityCatalogue& catalogue;
   const ism::SceneModelSet& models;
@@ -51,10 +53,11 @@ struct LoopContext {
   std::shared_ptr<const nbv::NbvParameters> nbv_parameters;  // params.nbv, shared by step records
 
   // ---- changing ----
+  const Episode* episode = nullptr;  // the episode of the current AsrStrategy::next() call
   std::mt19937_64 rng;
   TransitionLog log;
-  RunReport report;                       // views, found, distance filled as the run goes
-  std::vector<ObjectEstimate> estimates;  // per report.found entry: its merged detections
+  std::vector<Detection> found;           // every object found: its estimate
+  std::vector<ObjectEstimate> estimates;  // per found entry: its merged detections
   std::vector<SceneSnapshot> scenes;      // best instance per scene, after the last recognition
   SceneInstanceBuffer buffer;
   // Instances searched at their narrower clouds, with the widening step to predict them at next
@@ -75,13 +78,17 @@ struct LoopContext {
   int nbv_estimates = 0;  // NBV_CALCULATION entries so far (AsrCallbacks::on_nbv_problem)
   std::string detail;     // the current state's note for the log
 
-  // Adds detections of objects not found before to report.found and returns them; a detection
+  // The episode (read-only): the robot's configuration, cameras and map, the clock, the views.
+  const Episode& ep() const { return *episode; }
+  // The run starts: the path begins at the robot's configuration.
+  void start();
+  // Adds detections of objects not found before to `found` and returns them; a detection
   // of an object found before is merged into its estimate when close to it
-  // (core/asr/detection_merge.h).
+  // (core/episode/detection_merge.h).
   std::vector<Detection> addFound(const std::vector<Detection>& detections);
-  // Records a view at which detection ran and stores it (viewport memory).
-  void recordView(const RobotConfiguration& goal, const std::vector<TypeId>& types,
-                  const DetectionResult& result);
+  // A detection of `types` ran at the robot's cameras: the view is stored (viewport memory) and
+  // the direct search's targets it saw are covered.
+  void recordView(const std::vector<TypeId>& types);
   // "type/id, type/id" of `detections`, for the log.
   std::string names(const std::vector<Detection>& detections) const;
   // "type, type" of `types`, for the log.

@@ -10,7 +10,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/asr/identity_catalogue.h"
+#include "core/episode/identity_catalogue.h"
 #include "core/nbv/nbv_estimator.h"
 #include "core/nbv/predicted_poses.h"
 

@@ -8,8 +8,8 @@
 
 #include <vector>
 
-#include "core/asr/identity_catalogue.h"
-#include "core/asr/robot_interface.h"
+#include "core/episode/identity_catalogue.h"
+#include "core/episode/robot_interface.h"
 #include "core/ism/pose_predictor.h"
 #include "core/nbv/predicted_poses.h"
 

@@ -41,24 +41,24 @@ Outcome nbvSetPointCloud(LoopContext& ctx) {
 // Algorithm 1 from the current configuration; the object set loses the types already searched
 // at a stored view equal to the NBV (filter_viewports).
 Outcome nbvCalculation(LoopContext& ctx) {
-  if (static_cast<int>(ctx.report.views.size()) >= ctx.params.max_views) {
-    ctx.detail = std::to_string(ctx.report.views.size()) + " views reached";
+  if (ctx.ep().views() >= ctx.ep().budget().max_views) {
+    ctx.detail = std::to_string(ctx.ep().views()) + " views reached";
     return Outcome::ViewLimit;
   }
-  if (ctx.log.simNow() >= ctx.params.time_limit_s) {
+  if (ctx.log.simNow() >= ctx.ep().budget().time_limit_s) {
     ctx.detail = std::to_string(ctx.log.simNow()) + " s of simulated time reached";
     return Outcome::TimeLimit;
   }
   const nbv::PredictedPoses& cloud = ctx.search.cloud();
   nbv::NbvProblem problem;
   problem.poses = cloud;
-  problem.current = ctx.robot.configuration();
-  problem.map = ctx.robot.occupancyGrid();
+  problem.current = ctx.ep().configuration();
+  problem.map = ctx.ep().map();
   problem.params = ctx.params.nbv;
   problem.occluders = ctx.occluders();
   ++ctx.nbv_estimates;
   if (ctx.callbacks.on_nbv_problem)
-    ctx.log.offClock([&] { ctx.callbacks.on_nbv_problem(ctx.nbv_estimates, problem); });
+    ctx.log.clock().offClock([&] { ctx.callbacks.on_nbv_problem(ctx.nbv_estimates, problem); });
   nbv::NbvResult estimate = nbv::estimateNbv(problem, ctx.view_index);
   // The first grid of Algorithm 1 is coarse (1 m): a small patch of good positions, e.g. between
   // a table and the inflated obstacles around it, can fall between its points. Before giving up,
@@ -108,12 +108,13 @@ Outcome nbvCalculation(LoopContext& ctx) {
   }
   StepRecord step;
   step.catalogue = ctx.shared_catalogue;
-  step.before = ctx.robot.configuration();
-  step.cameras_before = ctx.robot.cameraPoses();
+  step.before = ctx.ep().configuration();
+  step.cameras_before = ctx.ep().cameras();
   step.nbv_parameters = ctx.nbv_parameters;
   step.nbv = std::move(shared);
   step.searched_types = ctx.search.viewTypes();
   step.predictions = std::make_shared<const nbv::PredictedPoses>(cloud);
+  step.occluders = problem.occluders;
   step.widened_by = ctx.cloud_widened_by;
   step.seen_from_nbv = posesSeenFromNbv(cloud, *step.nbv, ctx.params.nbv);
   ctx.pending_step = std::move(step);
@@ -122,9 +123,7 @@ Outcome nbvCalculation(LoopContext& ctx) {
 }
 
 // Navigation and PTU; a view the robot cannot reach is retired at the NBV instead of detected.
-Outcome moveToView(LoopContext& ctx) {
-  const MoveResult m = ctx.robot.moveTo(ctx.search.view().best.configuration);
-  ctx.report.distance_m += m.distance_m;
+Outcome moveToView(LoopContext& ctx, const MoveResult& m) {
   ctx.path_W.emplace_back(m.reached.x, m.reached.y);
   std::ostringstream note;
   note << "drove " << m.distance_m << " m in " << m.duration_s << " s";
@@ -139,12 +138,11 @@ Outcome moveToView(LoopContext& ctx) {
 }
 
 // Detection of the NBV's object set at the reached view. A new object ends OBJECT_SEARCH.
-Outcome searchDetection(LoopContext& ctx) {
+Outcome searchDetection(LoopContext& ctx, const DetectionResult& r) {
   const std::vector<TypeId>& types = ctx.search.viewTypes();
-  const DetectionResult r = ctx.robot.detect(types);
-  ctx.recordView(ctx.search.view().best.configuration, types, r);
+  ctx.recordView(types);
   const FilteredDetections in_view =
-      keepInViewPair(r.detections, ctx.robot.cameraPoses(), ctx.params.nbv.frustum, ctx.catalogue);
+      keepInViewPair(r.detections, ctx.ep().cameras(), ctx.params.nbv.frustum, ctx.catalogue);
   std::vector<Detection> searched;
   for (const auto& d : in_view.kept)
     if (std::find(types.begin(), types.end(), ctx.catalogue.typeOf(d.object)) != types.end())
@@ -171,7 +169,7 @@ Outcome nbvUpdatePointCloud(LoopContext& ctx) {
   if (at_nbv) {
     retired = cloud.updateSet(best.X_WP, types, ctx.params.nbv, occluders).deactivated;
   } else {
-    const Pose3& X_WP = ctx.robot.cameraPoses().X_WP;
+    const Pose3& X_WP = ctx.ep().cameras().X_WP;
     retired = retireLinesSeenFrom(cloud, X_WP, types, boxSizesOf(cloud, ctx.catalogue),
                                   ctx.params.nbv, occluders);
     where = "the current view";

@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "core/asr/identity_catalogue.h"
+#include "core/episode/identity_catalogue.h"
 #include "core/geometry/oriented_box.h"
 #include "core/nbv/nbv_parameters.h"
 #include "core/nbv/predicted_poses.h"

@@ -13,7 +13,7 @@
 #include <array>
 #include <optional>
 
-#include "core/asr/run_report.h"
+#include "core/episode/run_report.h"
 
 namespace asr {
 

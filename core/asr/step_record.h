@@ -13,7 +13,8 @@
 
 #include <Eigen/Core>
 
-#include "core/asr/robot_interface.h"
+#include "core/episode/robot_interface.h"
+#include "core/geometry/oriented_box.h"
 #include "core/nbv/nbv_estimator.h"
 #include "core/nbv/predicted_poses.h"
 
@@ -45,6 +46,9 @@ struct StepRecord {
   // The cloud (with active flags) the NBV was rated on; its poses are bounding-box centres
   // (nbv::PredictedPose::X_WB).
   std::shared_ptr<const nbv::PredictedPoses> predictions;
+  // The boxes that hid predictions from the NBV (found objects, core/nbv/occlusion.h): the
+  // estimate's NbvProblem::occluders, so a picture that rates views again rates them the same.
+  std::vector<OrientedBox> occluders;
   // The orientation error the cloud was widened by (rad; 0: the paper's narrow cloud).
   double widened_by = 0;
   // Per pose of `predictions`: 1 when its box centre lies inside the stereo frustum of the NBV's

@@ -6,7 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "core/scenario/support_inference.h"
+#include "core/world/support_inference.h"
 
 namespace asr {
 namespace {

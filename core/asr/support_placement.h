@@ -3,7 +3,7 @@
 // stand on support surfaces; a predicted pose hanging in the air between tables, or sunk into a
 // table or a shelf board, cannot be an object, and a cloud of such poses draws views at empty
 // floor. Only the map is used, as by the uninformed search: the support surfaces of the world's
-// furniture (core/asr/support_surfaces.h) and the floor map. Each pose's origin (the bottom of
+// furniture (core/world/support_surfaces.h) and the floor map. Each pose's origin (the bottom of
 // its object's box) is placed:
 //  - over one or more support surfaces: onto the one nearest in height (x, y kept);
 //  - over free floor (nothing there to stand on): onto the nearest point of the nearest surface
@@ -18,9 +18,9 @@
 
 #include <Eigen/Geometry>
 
-#include "core/asr/support_surfaces.h"
 #include "core/geometry/occupancy_grid.h"
 #include "core/ism/pose_predictor.h"
+#include "core/world/support_surfaces.h"
 
 namespace asr {
 

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/asr/support_surfaces.h"
 #include "core/geometry/angles.h"
 #include "core/geometry/geodesic_sphere.h"
 #include "core/geometry/segment_box.h"
 #include "core/geometry/stereo_frustum.h"
+#include "core/world/support_surfaces.h"
 
 namespace asr {
 namespace {
@@ -143,11 +143,11 @@ std::vector<int> targetsSeenBy(const SurfaceTargets& targets, const CameraPoses&
   return out;
 }
 
-CandidateViews candidateViews(const Scenario& scenario, const OccupancyGrid& floor,
+CandidateViews candidateViews(const KnownWorld& world, const OccupancyGrid& floor,
                               const Eigen::Vector2d& start_W, const SurfaceTargets& targets,
                               const UninformedSearchParams& params) {
   throwIfInvalid(params.validate(), "uninformed search");
-  const Robot& robot = scenario.robot;
+  const Robot& robot = world.robot;
   CandidateViews out;
   const std::vector<PanTilt> views = tessellatedViews(
       robot.ptu,
@@ -155,7 +155,7 @@ CandidateViews candidateViews(const Scenario& scenario, const OccupancyGrid& flo
   out.sphere_views = static_cast<int>(views.size());
 
   const OccupancyGrid inflated = floor.inflated(robot.radius + params.clearance);
-  const auto positions = candidatePositions(scenario.world, inflated, start_W, params.grid_spacing);
+  const auto positions = candidatePositions(world.world, inflated, start_W, params.grid_spacing);
   out.positions = static_cast<int>(positions.size());
   const int headings = std::max(1, static_cast<int>(std::lround(2 * M_PI / params.heading_step)));
 

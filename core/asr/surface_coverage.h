@@ -14,8 +14,8 @@
 #include "core/asr/uninformed_search_params.h"
 #include "core/geometry/occupancy_grid.h"
 #include "core/robot/kinematics.h"
-#include "core/scenario/furniture_geometry.h"
-#include "core/scenario/scenario.h"
+#include "core/world/furniture_geometry.h"
+#include "core/world/known_world.h"
 
 namespace asr {
 
@@ -62,7 +62,7 @@ struct CandidateViews {
 
 // Steps 1-3 for the scenario's robot on `floor` (the map the robot reports, not inflated), with
 // positions connected to start_W (m). Throws std::invalid_argument for invalid parameters.
-CandidateViews candidateViews(const Scenario& scenario, const OccupancyGrid& floor,
+CandidateViews candidateViews(const KnownWorld& world, const OccupancyGrid& floor,
                               const Eigen::Vector2d& start_W, const SurfaceTargets& targets,
                               const UninformedSearchParams& params);
 

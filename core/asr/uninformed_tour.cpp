@@ -67,11 +67,11 @@ std::vector<TourStop> nearestNeighbourOrder(std::vector<TourStop> stops, Eigen::
 
 }  // namespace
 
-UninformedTour planUninformedTour(const Scenario& scenario, const OccupancyGrid& floor,
+UninformedTour planUninformedTour(const KnownWorld& world, const OccupancyGrid& floor,
                                   const Eigen::Vector2d& start_W,
                                   const UninformedSearchParams& params) {
-  const SurfaceTargets targets = surfaceTargets(scenario.world, params);
-  const CandidateViews views = candidateViews(scenario, floor, start_W, targets, params);
+  const SurfaceTargets targets = surfaceTargets(world.world, params);
+  const CandidateViews views = candidateViews(world, floor, start_W, targets, params);
   UninformedTour tour;
   tour.sphere_views = views.sphere_views;
   tour.surface_samples = static_cast<int>(targets.samples_W.size());

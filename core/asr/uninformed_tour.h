@@ -29,7 +29,7 @@
 #include "core/asr/surface_coverage.h"
 #include "core/asr/uninformed_search_params.h"
 #include "core/geometry/occupancy_grid.h"
-#include "core/scenario/scenario.h"
+#include "core/world/known_world.h"
 
 namespace asr {
 
@@ -48,9 +48,9 @@ struct UninformedTour {
   int candidates = 0;           // free, connected grid positions considered
 };
 
-// The whole tour for the scenario's world and robot on `floor` (the map the robot reports, not
+// The whole tour for the known world and robot on `floor` (the map the robot reports, not
 // inflated), starting from start_W (m). Throws std::invalid_argument for invalid parameters.
-UninformedTour planUninformedTour(const Scenario& scenario, const OccupancyGrid& floor,
+UninformedTour planUninformedTour(const KnownWorld& world, const OccupancyGrid& floor,
                                   const Eigen::Vector2d& start_W,
                                   const UninformedSearchParams& params);
 

@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include "core/asr/identity_catalogue.h"
+#include "core/episode/identity_catalogue.h"
 #include "core/geometry/oriented_box.h"
 #include "core/geometry/pose.h"
 #include "core/nbv/nbv_parameters.h"

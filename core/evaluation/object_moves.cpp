@@ -8,7 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "core/evaluation/seeded_draws.h"
-#include "core/scenario/support_inference.h"
+#include "core/world/support_inference.h"
 
 namespace asr::evaluation {
 namespace {

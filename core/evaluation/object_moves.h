@@ -1,6 +1,6 @@
 #pragma once
 // Moving the objects of a constellation as an emplacement family prescribes (docs/evaluation.md,
-// "Families"). Objects stay on the support surface they stand on (core/asr/support_surfaces.h)
+// "Families"). Objects stay on the support surface they stand on (core/world/support_surfaces.h)
 // and keep their height; turns are about the world's vertical. A draw that puts an object off its
 // surface or onto another object is drawn again, at most `max_tries` times.
 
@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "core/asr/support_surfaces.h"
 #include "core/evaluation/emplacement_family.h"
 #include "core/scenario/scenario.h"
+#include "core/world/support_surfaces.h"
 
 namespace asr::evaluation {
 

@@ -1,9 +1,9 @@
 #pragma once
-// Conversion of a scenario's demonstration (core/scenario/demonstration.h, trajectories of
+// Conversion of a scenario's demonstration (core/world/demonstration.h, trajectories of
 // poses per time step with string ids) into the ISM data model's Demonstration with interned ids.
 
 #include "core/ism/ism_model.h"
-#include "core/scenario/demonstration.h"
+#include "core/world/demonstration.h"
 
 namespace asr::ism {
 

@@ -31,16 +31,15 @@ ParameterErrors RenderParams::validate() const {
   return std::move(c).errors();
 }
 
-Eigen::AlignedBox3d ObjectType::boxO() const {
-  if (box) return *box;
-  const Eigen::Vector3d half(size.x() / 2, size.y() / 2, 0.0);
-  return Eigen::AlignedBox3d(-half, half + Eigen::Vector3d(0, 0, size.z()));
-}
-
 const ObjectType* Scenario::findType(const std::string& type_name) const {
   for (const auto& t : object_types)
     if (t.name == type_name) return &t;
   return nullptr;
+}
+
+AsrParameters asrParametersOf(const Scenario& s) {
+  return AsrParameters(s.parameters.state_machine, s.parameters.recognition, s.parameters.nbv,
+                       s.robot);
 }
 
 const Constellation* Scenario::findConstellation(int number) const {

@@ -18,7 +18,7 @@ std::vector<VariantSpec> batchVariants(const BatchSpec& spec) {
 
 std::vector<std::string> strategyNames(const BatchSpec& spec) {
   std::vector<std::string> out;
-  for (Strategy s : spec.strategies) out.push_back(toString(s));
+  for (const std::string& s : spec.strategies) out.push_back(s);
   return out;
 }
 

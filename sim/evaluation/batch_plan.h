@@ -18,7 +18,7 @@ struct BatchSpec {
   std::vector<double> magnitudes;  // scale factors, in the order given
   int runs = 1;                    // variants per magnitude
   std::uint64_t seed = 1;          // the batch's; each variant's is variantSeed(seed, variant)
-  std::vector<Strategy> strategies;
+  std::vector<std::string> strategies;
   evaluation::Shard shard;
 };
 

@@ -16,14 +16,14 @@ namespace {
 constexpr int kPlacementTries = 20;
 constexpr double kPenetrationTolerance = 0.01;  // m, as the scenario checks (scenario_checks.h)
 
-evaluation::RunRecord recordFor(const BatchSpec& spec, const VariantSpec& v, Strategy strategy,
-                                int objects_total) {
+evaluation::RunRecord recordFor(const BatchSpec& spec, const VariantSpec& v,
+                                const std::string& strategy, int objects_total) {
   evaluation::RunRecord r;
   r.family = evaluation::toString(spec.family);
   r.magnitude = v.magnitude;
   r.variant = v.variant;
   r.seed = v.seed;
-  r.strategy = toString(strategy);
+  r.strategy = strategy;
   r.objects_total = objects_total;
   return r;
 }
@@ -31,7 +31,7 @@ evaluation::RunRecord recordFor(const BatchSpec& spec, const VariantSpec& v, Str
 VariantRuns unplaceable(const BatchContext& ctx, const BatchSpec& spec, const VariantSpec& v,
                         const std::string& why) {
   VariantRuns out{v, {}, false, {}};
-  for (Strategy strategy : spec.strategies) {
+  for (const std::string& strategy : spec.strategies) {
     auto r = recordFor(spec, v, strategy, static_cast<int>(ctx.base.objects.size()));
     r.outcome = evaluation::kUnplaceable;
     r.scenes_total = static_cast<int>(ctx.models.scenes.size());
@@ -88,7 +88,7 @@ VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const Var
   // The same object lines as `placed`, so the same world; the start as the file holds it.
   const Constellation variant = readConstellationYaml(s, out.constellation_yaml);
 
-  for (Strategy strategy : spec.strategies) {
+  for (const std::string& strategy : spec.strategies) {
     const RunReport report = runSearch(s, variant, ctx.models, strategy, v.seed, world, ctx.meshes);
     auto r = recordFor(spec, v, strategy, static_cast<int>(variant.objects.size()));
     r.outcome = outcomeName(report.outcome);

@@ -55,6 +55,7 @@ nbv::NbvProblem stepProblem(const StepRecord& step, const OccupancyGrid& map) {
   problem.current = step.before;
   problem.map = map;
   problem.params = *step.nbv_parameters;
+  problem.occluders = step.occluders;  // the found objects the loop let hide predictions
   return problem;
 }
 

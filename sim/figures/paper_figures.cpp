@@ -57,21 +57,21 @@ struct Context {
   int width;
   int height;
   std::unique_ptr<ScenarioFigures> c1, c2;
-  std::map<std::pair<int, int>, RecordedRun> runs;  // (constellation, strategy)
+  std::map<std::pair<int, std::string>, RecordedRun> runs;  // (constellation, strategy)
   std::function<void(const std::string&)> progress;
   std::uint64_t seed;
 
   ScenarioFigures& of(int constellation) { return constellation <= 2 ? *c1 : *c2; }
 
-  const RecordedRun& run(int constellation, Strategy strategy) {
-    const auto key = std::make_pair(constellation, static_cast<int>(strategy));
+  const RecordedRun& run(int constellation, const std::string& strategy) {
+    const auto key = std::make_pair(constellation, strategy);
     auto it = runs.find(key);
     if (it != runs.end()) return it->second;
     ScenarioFigures& f = of(constellation);
     RecordedRun r = recordRun(f.scenario, constellation, f.models, strategy, seed, f.library);
     if (progress) {
       progress(textf("%s constellation %d %s: %s, %zu views, %zu NBV steps, %zu objects found",
-                     f.scenario.name.c_str(), constellation, toString(strategy),
+                     f.scenario.name.c_str(), constellation, strategy.c_str(),
                      outcomeName(r.report.outcome), r.report.views.size(), r.steps.size(),
                      r.report.found.size()));
     }
@@ -79,7 +79,7 @@ struct Context {
   }
 
   const RecordedRun& asrRunWithSteps(int constellation) {
-    const RecordedRun& r = run(constellation, Strategy::Asr);
+    const RecordedRun& r = run(constellation, "asr");
     if (r.steps.empty()) {
       throw std::runtime_error(textf("%s constellation %d: ASR made no NBV step to draw",
                                      of(constellation).scenario.name.c_str(), constellation));
@@ -132,7 +132,7 @@ std::string runSummary(const RecordedRun& run) {
       "%s constellation %d, %s: %s after %zu views, %zu objects found, %.0f s "
       "simulated; %s",
       run.scenario->name.c_str(), run.constellation->number,
-      run.strategy == Strategy::Asr ? "ASR" : "uninformed search", outcomeName(run.report.outcome),
+      run.strategy == "asr" ? "ASR" : "uninformed search", outcomeName(run.report.outcome),
       run.report.views.size(), run.report.found.size(), run.report.sim_time_s,
       scenesSummary(run).c_str());
 }
@@ -357,7 +357,7 @@ Figure fig7(Context& ctx) {
 
 ViewsPicture viewsOf(const RecordedRun& run, const Rgba& color) {
   ViewsPicture p;
-  p.frustums = run.strategy == Strategy::Asr;  // US's hundreds of frustums would hide the room
+  p.frustums = run.strategy == "asr";  // US's hundreds of frustums would hide the room
   p.start = configurationOf(run.constellation->robot_start);
   for (const ViewRecord& v : run.report.views) p.views.push_back(v.reached);
   p.view_color = color;
@@ -411,8 +411,8 @@ Figure fig8(Context& ctx) {
 Figure fig9(Context& ctx) {
   const RecordedRun& shifted = ctx.asrRunWithSteps(4);
   const RecordedRun& rotated = ctx.asrRunWithSteps(5);
-  const RecordedRun& us1 = ctx.run(1, Strategy::Us);
-  const RecordedRun& us3 = ctx.run(3, Strategy::Us);
+  const RecordedRun& us1 = ctx.run(1, "us");
+  const RecordedRun& us3 = ctx.run(3, "us");
   const Constellation* original = ctx.c2->scenario.findConstellation(3);
   const StepRecord& last = shifted.steps.back();
   const StepRecord& first = rotated.steps.front();

@@ -6,7 +6,7 @@
 namespace asr::sim {
 
 RecordedRun recordRun(const Scenario& s, int number, const ism::SceneModelSet& models,
-                      Strategy strategy, std::uint64_t seed, MeshLibrary& meshes) {
+                      const std::string& strategy, std::uint64_t seed, MeshLibrary& meshes) {
   const Constellation* c = s.findConstellation(number);
   if (c == nullptr) {
     throw std::invalid_argument(s.name + " has no constellation " + std::to_string(number));

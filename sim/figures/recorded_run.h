@@ -7,8 +7,8 @@
 #include <memory>
 #include <vector>
 
-#include "core/asr/run_report.h"
 #include "core/asr/step_record.h"
+#include "core/episode/run_report.h"
 #include "core/ism/ism_model.h"
 #include "core/scenario/scenario.h"
 #include "sim/assets/mesh_loader.h"
@@ -20,7 +20,7 @@ namespace asr::sim {
 struct RecordedRun {
   const Scenario* scenario = nullptr;
   const Constellation* constellation = nullptr;
-  Strategy strategy = Strategy::Asr;
+  std::string strategy = "asr";
   RunReport report;
   std::vector<StepRecord> steps;
   std::shared_ptr<const RunWorld> world;  // the one the robot searched in
@@ -29,6 +29,6 @@ struct RecordedRun {
 // Runs `strategy` in constellation `number` of `scenario` (sim::runSearch, every draw from
 // `seed`) and records its steps. Throws std::invalid_argument for an unknown constellation.
 RecordedRun recordRun(const Scenario& scenario, int number, const ism::SceneModelSet& models,
-                      Strategy strategy, std::uint64_t seed, MeshLibrary& meshes);
+                      const std::string& strategy, std::uint64_t seed, MeshLibrary& meshes);
 
 }  // namespace asr::sim

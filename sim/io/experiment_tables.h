@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "core/asr/run_report.h"
+#include "core/episode/run_report.h"
 
 namespace asr::sim {
 

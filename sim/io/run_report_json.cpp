@@ -38,6 +38,7 @@ std::string runReportJson(const RunReport& r, const RunInfo& info) {
   j["scenario"] = info.scenario;
   j["constellation"] = info.constellation;
   j["strategy"] = info.strategy;
+  j["oracle"] = info.oracle;
   j["seed"] = info.seed;
   j["outcome"] = outcomeName(r.outcome);
   j["views"] = r.views.size();
@@ -45,8 +46,11 @@ std::string runReportJson(const RunReport& r, const RunInfo& info) {
   for (const auto& d : r.found) found.push_back(detectionJson(d, catalogue));
   j["found"] = found;
   json scenes = json::array();
-  for (const auto& s : r.scenes)
-    scenes.push_back({{"name", s.name}, {"confidence", s.confidence}, {"complete", s.complete}});
+  for (const auto& s : r.scenes) {
+    json scene{{"name", s.name}, {"confidence", s.confidence}, {"complete", s.complete}};
+    if (s.presence) scene["presence"] = *s.presence;
+    scenes.push_back(std::move(scene));
+  }
   j["scenes"] = scenes;
   j["sim_time_s"] = r.sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
@@ -76,6 +80,12 @@ std::string runReportJson(const RunReport& r, const RunInfo& info) {
                      {"sim_time_s", v.sim_time_s}});
   }
   j["view_log"] = views;
+  if (r.score)
+    j["score"] = {{"objects_total", r.score->objects_total},
+                  {"objects_found", r.score->objects_found},
+                  {"objects_misplaced", r.score->objects_misplaced},
+                  {"objects_false", r.score->objects_false},
+                  {"scenes_complete", r.score->scenes_complete}};
   return j.dump(2) + "\n";
 }
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "core/asr/run_report.h"
+#include "core/episode/run_report.h"
 
 namespace asr::sim {
 
@@ -22,15 +22,18 @@ struct PictureTiming {
 struct RunInfo {
   std::string scenario;
   int constellation = 0;
-  std::string strategy;  // "asr" or "us"
+  std::string strategy;  // a name of the strategy registry (core/strategies/registry.h)
+  bool oracle = false;   // the strategy saw ground truth (an oracle bound, not a search)
   std::uint64_t seed = 0;
   PictureTiming pictures;
 };
 
-// Keys: scenario, constellation, strategy, seed, outcome, views (count), found, scenes,
+// Keys: scenario, constellation, strategy, oracle, seed, outcome, views (count), found, scenes,
 // sim_time_s, wall_time_s, distance_m, states {name: {count, avg_wall_s, avg_sim_s}},
-// pictures {observers_wall_s, steps, setup_s, render_s, encode_s, wait_s}, transitions (count)
-// and view_log (one entry per view). Pretty-printed. wall_time_s and the states' wall times are
+// pictures {observers_wall_s, steps, setup_s, render_s, encode_s, wait_s}, transitions (count),
+// view_log (one entry per view) and, when the run was scored against the ground truth, score
+// {objects_total, objects_found, objects_misplaced, objects_false, scenes_complete}
+// (core/episode/score.h). Pretty-printed. wall_time_s and the states' wall times are
 // the algorithm's; observers_wall_s is the loop's time in its observers (drawing the steps,
 // printing progress), counted in none of them.
 std::string runReportJson(const RunReport& report, const RunInfo& info);

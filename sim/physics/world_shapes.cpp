@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "core/scenario/furniture_geometry.h"
+#include "core/world/furniture_geometry.h"
 #include "sim/physics/bullet_convert.h"
 #include "sim/physics/bullet_shapes.h"
 

@@ -7,8 +7,8 @@
 #include <random>
 
 #include "core/geometry/angles.h"
-#include "core/scenario/furniture_geometry.h"
-#include "core/scenario/support_inference.h"
+#include "core/world/furniture_geometry.h"
+#include "core/world/support_inference.h"
 #include "sim/evaluation/start_pose.h"
 #include "sim/io/ism_sqlite.h"
 #include "sim/io/object_types_file.h"

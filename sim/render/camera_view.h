@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "core/asr/robot_interface.h"
+#include "core/episode/robot_interface.h"
 #include "core/geometry/frustum.h"
 #include "sim/render/image.h"
 #include "sim/render/renderer.h"

@@ -4,7 +4,7 @@
 
 #include "core/geometry/camera_convention.h"
 #include "core/geometry/stereo_frustum.h"
-#include "core/scenario/furniture_geometry.h"
+#include "core/world/furniture_geometry.h"
 #include "sim/render/shape_vertices.h"
 
 namespace asr::sim {

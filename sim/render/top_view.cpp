@@ -5,7 +5,7 @@
 #include <map>
 
 #include "core/geometry/camera_convention.h"
-#include "core/scenario/furniture_geometry.h"
+#include "core/world/furniture_geometry.h"
 #include "sim/render/shape_vertices.h"
 #include "sim/render/snapshot_style.h"
 #include "sim/render/step_overview.h"

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/geometry/angles.h"
+#include "core/scenario/scenario_catalogue.h"
 #include "sim/detection/detection_noise.h"
 #include "sim/navigation/path_follower.h"
 #include "sim/robot/ptu_pose_correction.h"
@@ -57,9 +58,10 @@ std::string formatXY(double x, double y) {
 
 SimulatedRobot::SimulatedRobot(const Scenario& scenario, const Constellation& constellation,
                                MeshLibrary& meshes, std::uint64_t seed)
-    : SimulatedRobot(scenario, constellation, buildRunWorld(scenario, constellation, meshes),
-                     std::make_shared<const IdentityCatalogue>(scenario, constellation), meshes,
-                     seed) {}
+    : SimulatedRobot(
+          scenario, constellation, buildRunWorld(scenario, constellation, meshes),
+          std::make_shared<const IdentityCatalogue>(catalogueOf(scenario, constellation)), meshes,
+          seed) {}
 
 SimulatedRobot::SimulatedRobot(const Scenario& scenario, const Constellation& constellation,
                                std::shared_ptr<const RunWorld> world,

@@ -14,7 +14,7 @@
 
 #include <Eigen/Core>
 
-#include "core/asr/robot_interface.h"
+#include "core/episode/robot_interface.h"
 #include "core/scenario/scenario.h"
 #include "sim/assets/mesh_loader.h"
 #include "sim/clock/sim_clock.h"
@@ -40,7 +40,7 @@ class SimulatedRobot : public RobotInterface {
                  std::shared_ptr<const IdentityCatalogue> catalogue, MeshLibrary& meshes,
                  std::uint64_t seed);
   // The same in a world of its own (buildRunWorld(scenario, constellation, meshes)) with a
-  // catalogue of its own (IdentityCatalogue(scenario, constellation)).
+  // catalogue of its own (catalogueOf(scenario, constellation)).
   SimulatedRobot(const Scenario& scenario, const Constellation& constellation, MeshLibrary& meshes,
                  std::uint64_t seed);
 

@@ -40,6 +40,21 @@ class EvaluateCommand : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir); }
 };
 
+// Any registered strategy runs in a batch beside the others (docs/strategies.md).
+TEST_F(EvaluateCommand, RunsEveryStrategyNamed) {
+  const auto r =
+      runCli("evaluate " + kC1 +
+             " --family shift --runs 2 --strategy asr,us,nearest-surface --out " + dir + "/s");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = runLines(dir + "/s/runs.jsonl");
+  ASSERT_EQ(lines.size(), 6u);  // 2 variants x 3 strategies
+  EXPECT_EQ(lines[2]["strategy"], "nearest-surface");
+  EXPECT_EQ(lines[5]["strategy"], "nearest-surface");
+  for (const auto& l : lines) EXPECT_GT(l["views"].get<int>(), 0) << l.dump();
+  EXPECT_NE(readTextFile(dir + "/s/report.md").find("| nearest-surface |"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir + "/s/views.png"));
+}
+
 TEST_F(EvaluateCommand, WritesRunsSummaryReportAndPlots) {
   const auto r =
       runCli("evaluate " + kC1 + " --family shift --magnitude 0.5 1 --runs 3 --out " + dir + "/b");

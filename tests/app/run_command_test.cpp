@@ -54,6 +54,44 @@ TEST(RunCommand, WritesOverviewAndSummaryOfC1) {
   std::filesystem::remove_all(std::filesystem::path(out).parent_path());
 }
 
+// Every registered strategy runs through asr run; run.json names it and says it is no oracle.
+TEST(RunCommand, RunsTheExampleStrategy) {
+  const std::string out = makeTempDir() + "/nearest";
+  const auto r = runCli("run " + kC1 + " --strategy nearest-surface --snapshots none --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto run = readJson(out + "/run.json");
+  EXPECT_EQ(run["strategy"], "nearest-surface");
+  EXPECT_EQ(run["oracle"], false);
+  EXPECT_EQ(run["outcome"], "all_scenes_recognized");
+  EXPECT_EQ(run["found"].size(), 4u);
+  EXPECT_GT(run["views"].get<int>(), 1);
+  // Scored against the constellation: every answered object is a true one, where it stands.
+  EXPECT_EQ(run["score"]["objects_total"], 4);
+  EXPECT_EQ(run["score"]["objects_found"], 4);
+  EXPECT_EQ(run["score"]["objects_false"], 0);
+}
+
+TEST(RunCommand, PaperLoopIsTheAsrPaperStrategy) {
+  const std::string out = makeTempDir() + "/paper";
+  const auto flag = runCli("run " + kC1 + " --paper-loop --snapshots none --out " + out + "/flag");
+  const auto named =
+      runCli("run " + kC1 + " --strategy asr-paper --snapshots none --out " + out + "/named");
+  ASSERT_EQ(flag.exit_code, 0) << flag.err;
+  ASSERT_EQ(named.exit_code, 0) << named.err;
+  const auto a = readJson(out + "/flag/run.json"), b = readJson(out + "/named/run.json");
+  EXPECT_EQ(a["strategy"], "asr-paper");
+  EXPECT_EQ(a["view_log"], b["view_log"]);
+  const auto clash = runCli("run " + kC1 + " --paper-loop --strategy us --out " + out + "/x");
+  EXPECT_EQ(clash.exit_code, 2);
+  EXPECT_NE(clash.err.find("--paper-loop"), std::string::npos) << clash.err;
+}
+
+TEST(RunCommand, UnknownStrategyIsInvalidInput) {
+  const auto r = runCli("run " + kC1 + " --strategy greedy --out " + makeTempDir() + "/x");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("nearest-surface"), std::string::npos) << r.err;
+}
+
 TEST(RunCommand, SameScenarioGivesTheSameImage) {
   const std::string a = makeTempDir(), b = makeTempDir();
   ASSERT_EQ(runCli("run " + kC1 + " -c 2 --out " + a).exit_code, 0);

@@ -4,7 +4,7 @@ file(GLOB ASR_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_benc
 foreach(src IN LISTS ASR_BENCH_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE asr_sim benchmark::benchmark_main)
+  target_link_libraries(${name} PRIVATE asr_sim asr_test_support benchmark::benchmark_main)
   target_compile_definitions(${name} PRIVATE ASR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              ASR_TEST_DATA_DIR="${ASR_TEST_DATA_DIR}"
                              ASR_CLI_PATH="$<TARGET_FILE:asr>")

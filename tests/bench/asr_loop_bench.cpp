@@ -18,7 +18,7 @@ void runScenario(benchmark::State& state, const char* file, int constellation) {
   RunReport report;
   for (auto _ : state) {
     const ism::SceneModelSet models = sim::learnScenarioSceneModels(s);
-    report = sim::runSearch(s, *s.findConstellation(constellation), models, sim::Strategy::Asr,
+    report = sim::runSearch(s, *s.findConstellation(constellation), models, "asr",
                             s.parameters.seed, meshes);
     benchmark::DoNotOptimize(report.views.size());
   }

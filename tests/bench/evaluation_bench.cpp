@@ -29,8 +29,8 @@ sim::BatchSpec batch(bool with_us) {
   b.magnitudes = {1.0};
   b.runs = kVariants;
   b.seed = 1;
-  b.strategies = {sim::Strategy::Asr};
-  if (with_us) b.strategies.push_back(sim::Strategy::Us);
+  b.strategies = {"asr"};
+  if (with_us) b.strategies.push_back("us");
   return b;
 }
 

@@ -22,13 +22,13 @@
 #include "sim/render/camera_view.h"
 #include "sim/render/image_io.h"
 #include "sim/render/renderer.h"
-#include "sim/render/sample_steps.h"
 #include "sim/render/snapshot_captions.h"
 #include "sim/render/snapshot_layout.h"
 #include "sim/render/snapshot_writer.h"
 #include "sim/render/step_overview.h"
 #include "sim/robot/run_world.h"
 #include "sim/scenario_checks.h"
+#include "tests/support/sample_steps.h"
 
 namespace asr::sim {
 namespace {
@@ -217,7 +217,7 @@ BENCHMARK(BM_WriteStepC1)->Unit(benchmark::kMillisecond)->UseRealTime();
 struct RealStepC2 {
   RealStepC2()
       : scenario(loadCheckedScenario(std::string(ASR_SOURCE_DIR) + "/scenarios/C2.yaml", meshes)),
-        run(recordRun(scenario, 3, learnScenarioSceneModels(scenario), Strategy::Asr, 1, meshes)) {}
+        run(recordRun(scenario, 3, learnScenarioSceneModels(scenario), "asr", 1, meshes)) {}
   MeshLibrary meshes;
   Scenario scenario;
   RecordedRun run;
@@ -258,8 +258,7 @@ void BM_RunC1WithSnapshots(benchmark::State& state) {
                           dir);
     AsrCallbacks callbacks;
     callbacks.on_step = [&writer](const StepRecord& step) { writer.writeStep(step); };
-    loop_s =
-        runSearch(scenario, c, models, Strategy::Asr, 1, world, library, callbacks).wall_time_s;
+    loop_s = runSearch(scenario, c, models, "asr", 1, world, library, callbacks).wall_time_s;
     writer.writeOverview();
     writer.writeContactSheet();
     wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -10,6 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include "core/geometry/angles.h"
+#include "core/scenario/scenario_catalogue.h"
 #include "sim/io/scenario_loader.h"
 #include "sim/io/scenario_scene_models.h"
 #include "sim/navigation/path_follower.h"
@@ -196,7 +197,7 @@ void BM_RobotC2InPrebuiltWorld(benchmark::State& state) {
   const Constellation& c = s.constellations[0];
   sim::MeshLibrary meshes;
   const auto world = sim::buildRunWorld(s, c, meshes);
-  const auto catalogue = std::make_shared<const IdentityCatalogue>(s, c);
+  const auto catalogue = std::make_shared<const IdentityCatalogue>(catalogueOf(s, c));
   for (auto _ : state) {
     sim::SimulatedRobot robot(s, c, world, catalogue, meshes, 1);
     benchmark::DoNotOptimize(robot.occupancyGrid());
@@ -240,8 +241,7 @@ void searchRunC2(benchmark::State& state, bool from_static) {
   const sim::StaticWorld statics(s, meshes);
   for (auto _ : state) {
     auto world = from_static ? sim::buildRunWorld(statics, s, c) : sim::buildRunWorld(s, c, meshes);
-    const RunReport r =
-        sim::runSearch(s, c, models, sim::Strategy::Asr, 1, std::move(world), meshes);
+    const RunReport r = sim::runSearch(s, c, models, "asr", 1, std::move(world), meshes);
     state.counters["views"] = static_cast<double>(r.views.size());
   }
 }

@@ -38,7 +38,7 @@ RunReport runScenario(const std::string& scenario, int constellation, const std:
   if (c == nullptr)
     throw std::invalid_argument(scenario + " has no constellation " +
                                 std::to_string(constellation));
-  return sim::runSearch(l.scenario, *c, l.models, sim::parseStrategy(strategy), seed, l.meshes);
+  return sim::runSearch(l.scenario, *c, l.models, strategy, seed, l.meshes);
 }
 
 }  // namespace asr::regression

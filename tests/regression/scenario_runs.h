@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "core/asr/run_report.h"
+#include "core/episode/run_report.h"
 
 namespace asr::regression {
 

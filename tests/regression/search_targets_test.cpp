@@ -50,7 +50,7 @@ TEST_P(SearchTargets, HoldOnSeededVariants) {
   spec.magnitudes = {evaluation::defaultMagnitude(spec.family)};
   spec.runs = kVariants;
   spec.seed = 1;
-  spec.strategies = {sim::Strategy::Asr, sim::Strategy::Us};
+  spec.strategies = {"asr", "us"};
   std::vector<evaluation::RunRecord> records;
   for (const sim::VariantSpec& v : sim::batchVariants(spec)) {
     const sim::VariantRuns runs = sim::runVariant(ctx, spec, v);
@@ -105,7 +105,7 @@ TEST_P(KitchenTargets, EachSceneIsRecognisedFromItsStarts) {
   spec.magnitudes = {0.0};
   spec.runs = 20;
   spec.seed = 1;
-  spec.strategies = {sim::Strategy::Asr};
+  spec.strategies = {"asr"};
   int placed = 0, recognised = 0;
   for (const sim::VariantSpec& v : sim::batchVariants(spec))
     for (const evaluation::RunRecord& r : sim::runVariant(ctx, spec, v).records) {

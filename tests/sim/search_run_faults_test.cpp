@@ -36,19 +36,19 @@ double allowedTime(const Scenario& s) {
 int expectCleanEnds(Faulty& f, const std::string& what, const std::string& mark) {
   int marked = 0;
   for (int number : {3, 4, 5}) {
-    for (Strategy strategy : {Strategy::Asr, Strategy::Us}) {
+    for (const std::string strategy : {"asr", "us"}) {
       for (std::uint64_t seed : {1, 2, 3}) {
         RunReport r;
         try {
           r = runSearch(f.s, *f.s.findConstellation(number), f.models, strategy, seed, f.meshes);
         } catch (const std::exception& e) {
-          ADD_FAILURE() << what << ", constellation " << number << ", " << toString(strategy)
-                        << ": " << e.what();
+          ADD_FAILURE() << what << ", constellation " << number << ", " << strategy << ": "
+                        << e.what();
           continue;
         }
         EXPECT_LE(r.sim_time_s, allowedTime(f.s)) << what;
-        const int max_views = strategy == Strategy::Asr ? f.s.parameters.state_machine.max_views
-                                                        : UninformedSearchParams{}.max_views;
+        const int max_views = strategy == "asr" ? f.s.parameters.state_machine.max_views
+                                                : UninformedSearchParams{}.max_views;
         EXPECT_LE(static_cast<int>(r.views.size()), max_views) << what;
         EXPECT_LE(r.found.size(), f.s.findConstellation(number)->objects.size()) << what;
         EXPECT_FALSE(r.transitions.empty());

@@ -55,7 +55,7 @@ bool sameReport(const RunReport& a, const RunReport& b) {
 
 struct Job {
   int constellation;
-  Strategy strategy;
+  std::string strategy;
 };
 
 TEST(SearchRun, ParallelRunsFromOneStaticWorldReportWhatSeparateRunsReport) {
@@ -63,8 +63,7 @@ TEST(SearchRun, ParallelRunsFromOneStaticWorldReportWhatSeparateRunsReport) {
   const Scenario s = loadScenario(std::string(ASR_SOURCE_DIR) + "/scenarios/C2.yaml");
   const ism::SceneModelSet models = learnScenarioSceneModels(s);
   const StaticWorld statics(s, meshes);
-  const std::vector<Job> jobs{
-      {3, Strategy::Asr}, {4, Strategy::Asr}, {5, Strategy::Asr}, {3, Strategy::Us}};
+  const std::vector<Job> jobs{{3, "asr"}, {4, "asr"}, {5, "asr"}, {3, "us"}};
   std::vector<RunReport> expected;
   for (const Job& j : jobs) {
     MeshLibrary own;  // as a separate process would

@@ -13,6 +13,7 @@
 #include "core/geometry/angles.h"
 #include "core/geometry/stereo_frustum.h"
 #include "core/robot/kinematics.h"
+#include "core/scenario/scenario_catalogue.h"
 #include "tests/core/asr/fake_robot.h"
 #include "tests/core/asr/test_world.h"
 
@@ -22,15 +23,16 @@ namespace {
 struct LoopSetup {
   Scenario scenario = tableScenario();
   ism::SceneModelSet models = learnModels(scenario);
-  AsrParameters params{scenario};
+  AsrParameters params = asrParametersOf(scenario);
 
   // The run's catalogue, made at its first use (after a test has changed the scenario).
   std::shared_ptr<const IdentityCatalogue> ids() {
-    if (!catalogue) catalogue = std::make_shared<const IdentityCatalogue>(scenario, models);
+    if (!catalogue)
+      catalogue = std::make_shared<const IdentityCatalogue>(catalogueOf(scenario, models));
     return catalogue;
   }
   RunReport run(FakeRobot& robot, std::uint64_t seed = 1, const AsrCallbacks& cb = {}) {
-    return runAsr(robot, ids(), scenario, models, params, seed, cb);
+    return runAsr(robot, ids(), scenario.known(), models, params, seed, cb);
   }
   std::shared_ptr<const IdentityCatalogue> catalogue;
   const Constellation& constellation() const { return scenario.constellations.front(); }
@@ -284,6 +286,27 @@ TEST(AsrLoop, SendsOneStepRecordPerNbvView) {
   EXPECT_TRUE(steps.back().scenes[0].complete);
   EXPECT_EQ(steps.back().found.size(), 3u);
   EXPECT_EQ(steps.back().scenes[0].matched.size(), 3u);
+}
+
+// A step record carries the boxes that hid predictions from its NBV, those of the problem the
+// estimate was made on, so that a picture rating views again (Fig. 4) rates them the same.
+TEST(AsrLoop, StepRecordsCarryTheOccludersOfTheirNbvProblem) {
+  LoopSetup r;
+  FakeRobot robot(r.scenario, r.constellation(), r.ids());
+  std::vector<StepRecord> steps;
+  std::vector<std::size_t> occluders;  // per NBV problem posed
+  AsrCallbacks cb;
+  cb.on_step = [&](const StepRecord& s) { steps.push_back(s); };
+  cb.on_nbv_problem = [&](int, const nbv::NbvProblem& p) {
+    occluders.push_back(p.occluders.size());
+  };
+  r.run(robot, 1, cb);
+  ASSERT_FALSE(steps.empty());
+  ASSERT_EQ(occluders.size(), steps.size());  // every estimate on this table led to a view
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    EXPECT_EQ(steps[i].occluders.size(), occluders[i]) << "step " << i + 1;
+    EXPECT_GT(steps[i].occluders.size(), 0u);  // something was found before every NBV
+  }
 }
 
 // Pictures are drawn in the step observer, inside SCENE_RECOGNITION or SEARCH_DETECTION: their

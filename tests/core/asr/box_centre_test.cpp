@@ -6,6 +6,7 @@
 #include "core/asr/detection_filter.h"
 #include "core/asr/prediction_cloud.h"
 #include "core/geometry/pose.h"
+#include "core/scenario/scenario_catalogue.h"
 
 namespace asr {
 namespace {
@@ -41,7 +42,7 @@ TEST(ObjectTypeBox, PredictionCloudPlacesTheRatedPointAtTheBoxCentre) {
   ism::SceneModelSet models;
   models.type_names = {"a"};
   models.instance_ids = {"1"};
-  const IdentityCatalogue catalogue(s, models);
+  const IdentityCatalogue catalogue = catalogueOf(s, models);
   // The object turned by 90 deg about z at (1, 2, 3): the centre's x offset points along +y.
   const Pose3 X_WO = makePlanarPose(1, 2, M_PI / 2, 3);
   const auto cloud = makePredictionCloud({{0, 0, X_WO}}, catalogue, {});
@@ -52,7 +53,7 @@ TEST(ObjectTypeBox, PredictionCloudPlacesTheRatedPointAtTheBoxCentre) {
 
 TEST(ObjectTypeBox, DetectionFilterTestsTheBoxCentre) {
   const Scenario s = offsetBox();
-  const IdentityCatalogue catalogue(s);
+  const IdentityCatalogue catalogue = catalogueOf(s);
   CameraPoses cameras;
   cameras.X_WL = cameras.X_WRc = Pose3::Identity();
   FrustumParams frustum;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/geometry/pose.h"
+#include "core/scenario/scenario_catalogue.h"
 
 namespace asr {
 namespace {
@@ -22,7 +23,7 @@ Scenario oneBox() {
 
 TEST(DetectionFilter, KeepsWhatEitherCameraSeesAndRejectsTheRest) {
   const Scenario s = oneBox();
-  const IdentityCatalogue catalogue(s);
+  const IdentityCatalogue catalogue = catalogueOf(s);
   const ObjectId box = *catalogue.findObject("box", "1");
   // Both cameras look along world +x (the camera convention's view axis); the right one 0.15 m
   // to the right (-y). fovx 30 deg: at 1 m depth a camera sees |y| <= tan 15 deg = 0.268 m.
@@ -60,7 +61,7 @@ TEST(DetectionFilter, KeepsWhatEitherCameraSeesAndRejectsTheRest) {
 // face has its centre inside.
 TEST(DetectionFilter, UsesTheBoxCentre) {
   const Scenario s = oneBox();
-  const IdentityCatalogue catalogue(s);
+  const IdentityCatalogue catalogue = catalogueOf(s);
   CameraPoses cameras;
   cameras.X_WL = cameras.X_WRc = Pose3::Identity();
   FrustumParams frustum;

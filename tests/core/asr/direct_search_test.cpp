@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/asr/direct_search.h"
+#include "core/scenario/scenario_catalogue.h"
 #include "tests/core/asr/fake_robot.h"
 #include "tests/core/asr/test_world.h"
 
@@ -16,9 +17,9 @@ namespace {
 struct DirectSetup {
   Scenario scenario = tableScenario();
   std::shared_ptr<const IdentityCatalogue> ids =
-      std::make_shared<const IdentityCatalogue>(scenario);
+      std::make_shared<const IdentityCatalogue>(catalogueOf(scenario));
   FakeRobot robot{scenario, scenario.constellations.front(), ids};
-  DirectSearch search{scenario, UninformedSearchParams{}, 0.5};
+  DirectSearch search{scenario.known(), UninformedSearchParams{}, 0.5};
   ObjectId c = *ids->findObject("c", "1");
   RobotConfiguration start() const {
     return configurationOf(scenario.constellations.front().robot_start);
@@ -110,7 +111,7 @@ TEST(DirectSearch, AnUnreachablePlaceIsNotChosenAgain) {
 
 TEST(DirectSearch, BadRadiusThrows) {
   const Scenario s = tableScenario();
-  EXPECT_THROW(DirectSearch(s, UninformedSearchParams{}, 0.0), std::invalid_argument);
+  EXPECT_THROW(DirectSearch(s.known(), UninformedSearchParams{}, 0.0), std::invalid_argument);
 }
 
 }  // namespace

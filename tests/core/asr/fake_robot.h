@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/asr/robot_interface.h"
+#include "core/episode/robot_interface.h"
 #include "core/scenario/scenario.h"
 
 namespace asr::testing {

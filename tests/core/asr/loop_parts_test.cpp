@@ -10,6 +10,7 @@
 #include "core/asr/viewport_memory.h"
 #include "core/geometry/angles.h"
 #include "core/geometry/camera_convention.h"
+#include "core/scenario/scenario_catalogue.h"
 
 namespace asr {
 namespace {
@@ -116,7 +117,7 @@ TEST(PredictionCloud, LeavesOutFoundObjectsAndCarriesTheCatalogueIds) {
   ism::SceneModelSet models;
   models.type_names = {"a", "ghost"};
   models.instance_ids = {"1", "2"};
-  const IdentityCatalogue catalogue(s, models);
+  const IdentityCatalogue catalogue = catalogueOf(s, models);
   const ObjectId a1 = *catalogue.findObject("a", "1"), a2 = *catalogue.findObject("a", "2");
   const std::vector<ism::PredictedPose> preds{{0, 0, makePlanarPose(1, 0, 0)},
                                               {0, 1, makePlanarPose(2, 0, 0)}};

@@ -33,13 +33,13 @@ TEST(AsrParameters, ComposeTheScenarioPartsAndRejectInvalidOnes) {
   s.parameters.recognition.sensitivity = 0.2;
   s.parameters.nbv.omega_base = 3;
   s.robot.radius = 0.4;
-  const AsrParameters p(s);
+  const AsrParameters p = asrParametersOf(s);
   EXPECT_EQ(p.max_views, 7);
   EXPECT_EQ(p.recognition.sensitivity, 0.2);
   EXPECT_EQ(p.nbv.omega_base, 3);
   EXPECT_DOUBLE_EQ(p.nbv.robot_radius, 0.4 + s.parameters.nbv.clearance);
   s.parameters.nbv.omega_utility = 0;
-  EXPECT_THROW(AsrParameters{s}, std::invalid_argument);
+  EXPECT_THROW(asrParametersOf(s), std::invalid_argument);
 }
 
 TEST(UninformedSearchParams, ValidateNamesEveryBadField) {

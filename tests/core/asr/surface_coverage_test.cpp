@@ -6,6 +6,7 @@
 
 #include "core/asr/surface_coverage.h"
 #include "core/geometry/angles.h"
+#include "core/scenario/scenario_catalogue.h"
 #include "tests/core/asr/fake_robot.h"
 #include "tests/core/asr/test_world.h"
 
@@ -61,12 +62,13 @@ TEST(SurfaceCoverage, AWallHidesTheSamplesBehindIt) {
 
 TEST(SurfaceCoverage, CandidateViewsAreFreeAndSeeWhatTheyList) {
   const Scenario s = tableScenario();
-  FakeRobot robot(s, s.constellations.front(), std::make_shared<const IdentityCatalogue>(s));
+  FakeRobot robot(s, s.constellations.front(),
+                  std::make_shared<const IdentityCatalogue>(catalogueOf(s)));
   const UninformedSearchParams params;
   const SurfaceTargets t = surfaceTargets(s.world, params);
   const RobotConfiguration start = atStart(s);
   const CandidateViews views =
-      candidateViews(s, robot.occupancyGrid(), {start.x, start.y}, t, params);
+      candidateViews(s.known(), robot.occupancyGrid(), {start.x, start.y}, t, params);
   ASSERT_FALSE(views.views.empty());
   EXPECT_GT(views.positions, 0);
   EXPECT_GT(views.sphere_views, 0);

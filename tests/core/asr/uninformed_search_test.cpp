@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "core/geometry/angles.h"
+#include "core/scenario/scenario_catalogue.h"
 #include "tests/core/asr/fake_robot.h"
 #include "tests/core/asr/test_world.h"
 
@@ -22,7 +23,7 @@ namespace {
 struct UsSetup {
   Scenario scenario = tableScenario();
   ism::SceneModelSet models = learnModels(scenario);
-  AsrParameters asr_params{scenario};
+  AsrParameters asr_params = asrParametersOf(scenario);
   UninformedSearchParams params;
 
   Constellation& constellation() { return scenario.constellations.front(); }
@@ -33,17 +34,18 @@ struct UsSetup {
   }
   // The run's catalogue, made at its first use (after a test has changed the scenario).
   std::shared_ptr<const IdentityCatalogue> ids() {
-    if (!catalogue) catalogue = std::make_shared<const IdentityCatalogue>(scenario, models);
+    if (!catalogue)
+      catalogue = std::make_shared<const IdentityCatalogue>(catalogueOf(scenario, models));
     return catalogue;
   }
   std::string typeOf(const Detection& d) { return ids()->typeName(ids()->typeOf(d.object)); }
   RunReport run(RobotInterface& robot) {
-    return runUninformedSearch(robot, ids(), scenario, models, asr_params, params);
+    return runUninformedSearch(robot, ids(), scenario.known(), models, asr_params, params);
   }
   std::shared_ptr<const IdentityCatalogue> catalogue;
   UninformedTour tour(const RobotInterface& robot) const {
     const RobotConfiguration c = robot.configuration();
-    return planUninformedTour(scenario, robot.occupancyGrid(), {c.x, c.y}, params);
+    return planUninformedTour(scenario.known(), robot.occupancyGrid(), {c.x, c.y}, params);
   }
 };
 
@@ -126,7 +128,7 @@ TEST(UninformedSearch, LogsItsStatesWithTimes) {
   FakeRobot robot(u.scenario, u.constellation(), u.ids());
   std::vector<TransitionRecord> streamed;
   const RunReport report =
-      runUninformedSearch(robot, u.ids(), u.scenario, u.models, u.asr_params, u.params,
+      runUninformedSearch(robot, u.ids(), u.scenario.known(), u.models, u.asr_params, u.params,
                           [&](const TransitionRecord& t) { streamed.push_back(t); });
   const auto& log = report.transitions;
   ASSERT_EQ(streamed.size(), log.size());
@@ -236,8 +238,8 @@ TEST(UninformedSearch, ProgressObserverCountsInNoStateWallTime) {
   const auto progress = [](const TransitionRecord&) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   };
-  const RunReport report =
-      runUninformedSearch(robot, u.ids(), u.scenario, u.models, u.asr_params, u.params, progress);
+  const RunReport report = runUninformedSearch(robot, u.ids(), u.scenario.known(), u.models,
+                                               u.asr_params, u.params, progress);
   ASSERT_GE(report.transitions.size(), 3u);
   EXPECT_GE(report.observer_wall_s, 0.01 * static_cast<double>(report.transitions.size()));
   double states_s = 0;

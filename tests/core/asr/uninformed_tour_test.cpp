@@ -13,6 +13,7 @@
 
 #include "core/geometry/angles.h"
 #include "core/geometry/geodesic_sphere.h"
+#include "core/scenario/scenario_catalogue.h"
 #include "tests/core/asr/fake_robot.h"
 #include "tests/core/asr/test_world.h"
 
@@ -22,11 +23,11 @@ namespace {
 struct TourSetup {
   Scenario scenario = tableScenario();
   FakeRobot robot{scenario, scenario.constellations.front(),
-                  std::make_shared<const IdentityCatalogue>(scenario)};
+                  std::make_shared<const IdentityCatalogue>(catalogueOf(scenario))};
   UninformedSearchParams params;
   Eigen::Vector2d start() const { return {robot.configuration().x, robot.configuration().y}; }
   UninformedTour plan(const OccupancyGrid& floor) const {
-    return planUninformedTour(scenario, floor, start(), params);
+    return planUninformedTour(scenario.known(), floor, start(), params);
   }
   UninformedTour plan() const { return plan(robot.occupancyGrid()); }
 };

@@ -19,3 +19,36 @@ target_include_directories(core_layering_probe_eigen PRIVATE ${PROJECT_SOURCE_DI
 add_test(NAME CoreLayering.AcceptsEigenAndStd
          COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target core_layering_probe_eigen)
 set_tests_properties(CoreLayering.AcceptsEigenAndStd PROPERTIES RUN_SERIAL TRUE)
+
+# A strategy cannot reach ground truth (docs/strategies.md): the strategy API alone compiles,
+# and naming the constellation or the scenario through it, or making a look from a strategy's
+# read-only episode, fails to compile.
+add_library(core_layering_probe_strategy_api OBJECT EXCLUDE_FROM_ALL probe_strategy_api.cpp)
+target_link_libraries(core_layering_probe_strategy_api PRIVATE Eigen3::Eigen)
+target_include_directories(core_layering_probe_strategy_api PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME StrategyApi.Compiles
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR}
+                 --target core_layering_probe_strategy_api)
+set_tests_properties(StrategyApi.Compiles PROPERTIES RUN_SERIAL TRUE)
+foreach(probe constellation scenario acts)
+  add_library(core_layering_probe_strategy_${probe} OBJECT EXCLUDE_FROM_ALL
+              probe_strategy_${probe}.cpp)
+  target_link_libraries(core_layering_probe_strategy_${probe} PRIVATE Eigen3::Eigen)
+  target_include_directories(core_layering_probe_strategy_${probe} PRIVATE ${PROJECT_SOURCE_DIR})
+endforeach()
+# Each passes only when the build fails for the reason it probes (GCC's and clang's wordings).
+add_test(NAME StrategyApi.DoesNotDeclareTheConstellation
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR}
+                 --target core_layering_probe_strategy_constellation)
+set_tests_properties(StrategyApi.DoesNotDeclareTheConstellation PROPERTIES RUN_SERIAL TRUE
+    PASS_REGULAR_EXPRESSION "Constellation.*(has not been declared|does not name|no type named|no member named|not a member)")
+add_test(NAME StrategyApi.DoesNotDeclareTheScenario
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR}
+                 --target core_layering_probe_strategy_scenario)
+set_tests_properties(StrategyApi.DoesNotDeclareTheScenario PROPERTIES RUN_SERIAL TRUE
+    PASS_REGULAR_EXPRESSION "Scenario.*(has not been declared|does not name|no type named|no member named|not a member)")
+add_test(NAME StrategyApi.SeesTheEpisodeReadOnly
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR}
+                 --target core_layering_probe_strategy_acts)
+set_tests_properties(StrategyApi.SeesTheEpisodeReadOnly PROPERTIES RUN_SERIAL TRUE
+    PASS_REGULAR_EXPRESSION "discards qualifiers|'this' argument has type 'const")

@@ -43,7 +43,7 @@ BatchSpec spec(evaluation::Family family, double magnitude, int runs) {
   b.magnitudes = {magnitude};
   b.runs = runs;
   b.seed = 1;
-  b.strategies = {Strategy::Asr};
+  b.strategies = {"asr"};
   return b;
 }
 
@@ -106,7 +106,7 @@ TEST(VariantRuns, SameSeedSameVariantAndRuns) {
   Loaded& l = c2();
   const BatchContext ctx{l.s, *l.s.findConstellation(3), l.models, l.meshes, l.statics};
   BatchSpec b = spec(evaluation::Family::Shift, 1.0, 2);
-  b.strategies = {Strategy::Asr, Strategy::Us};
+  b.strategies = {"asr", "us"};
   const VariantSpec v = batchVariants(b)[1];
   const VariantRuns first = runVariant(ctx, b, v), second = runVariant(ctx, b, v);
   EXPECT_EQ(first.constellation_yaml, second.constellation_yaml);
@@ -143,7 +143,7 @@ TEST(BatchExecutor, ThreadsGiveTheSameResultsInTheSameOrder) {
   Loaded& l = c1();
   const BatchContext ctx{l.s, *l.s.findConstellation(1), l.models, l.meshes, l.statics};
   BatchSpec b = spec(evaluation::Family::Shift, 1.0, 6);
-  b.strategies = {Strategy::Asr, Strategy::Us};
+  b.strategies = {"asr", "us"};
   const auto variants = batchVariants(b);
   auto collect = [&](int jobs) {
     std::vector<std::string> lines;

@@ -1,5 +1,5 @@
 // The sample search the picture tests and the benchmark draw: a consistent story, step by step.
-#include "sim/render/sample_steps.h"
+#include "tests/support/sample_steps.h"
 
 #include <gtest/gtest.h>
 

@@ -5,8 +5,8 @@
 
 #include "sim/navigation/occupancy_rasterizer.h"
 #include "sim/physics/collision_world.h"
-#include "sim/render/sample_steps.h"
 #include "sim/scenario_checks.h"
+#include "tests/support/sample_steps.h"
 
 namespace asr::sim::testing {
 

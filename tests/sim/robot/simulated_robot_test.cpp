@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "core/geometry/angles.h"
+#include "core/scenario/scenario_catalogue.h"
 #include "sim/robot/ptu_pose_correction.h"
 #include "tests/sim/robot/sim_test_world.h"
 
@@ -157,7 +158,7 @@ TEST(SimulatedRobot, WorksInTheRunsWorldAndNamesObjectsOfTheRunsCatalogue) {
   const Scenario s = testing::tableRoom();
   const Constellation c = lookingAtTheBox(s);
   const auto world = buildRunWorld(s, c, meshes);
-  const auto catalogue = std::make_shared<const IdentityCatalogue>(s, c);
+  const auto catalogue = std::make_shared<const IdentityCatalogue>(catalogueOf(s, c));
   SimulatedRobot robot(s, c, world, catalogue, meshes, 7);
   // One Bullet world and one floor map for the run: the robot's are the shared ones.
   EXPECT_EQ(&robot.collisionWorld(), world->collision.get());

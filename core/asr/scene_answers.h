@@ -1,0 +1,26 @@
+#pragma once
+// The scenes a set of found objects shows: passive recognition (paper Sec. IV) of every scene
+// model on the objects, for strategies that search without recognising as they go (US,
+// nearest-surface) and answer once at the end.
+
+#include <vector>
+
+#include "core/episode/answer.h"
+#include "core/episode/identity_catalogue.h"
+#include "core/ism/ism_model.h"
+#include "core/ism/recognizer.h"
+
+namespace asr {
+
+// The best instance of every scene model (in model order) recognised from `found`: its
+// confidence and whether it is complete (0 and false for a scene with no instance).
+std::vector<SceneAnswer> recogniseScenes(const ism::SceneModelSet& models,
+                                         const IdentityCatalogue& catalogue,
+                                         const ism::Recognizer& recognizer,
+                                         const std::vector<Detection>& found);
+
+// Every leaf object of every scene model, ascending.
+std::vector<ObjectId> sceneObjects(const ism::SceneModelSet& models,
+                                   const IdentityCatalogue& catalogue);
+
+}  // namespace asr

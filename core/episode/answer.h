@@ -1,0 +1,28 @@
+#pragma once
+// What a strategy answers when it stops (docs/strategies.md): the objects it found, with their
+// estimated poses, and what it concluded about every scene.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/episode/robot_interface.h"
+#include "core/episode/run_outcome.h"
+
+namespace asr {
+
+struct SceneAnswer {
+  std::string name;       // the scene model's name
+  double confidence = 0;  // of the best instance recognised, in [0, 1]
+  bool complete = false;  // the best instance matched every object of the scene
+  // The strategy's belief that the scene is present, in [0, 1]; nothing when it does not say.
+  std::optional<double> presence;
+};
+
+struct Answer {
+  RunOutcome reason = RunOutcome::PredictionsExhausted;  // why the strategy stopped
+  std::vector<Detection> found;                          // every object it found, by its estimate
+  std::vector<SceneAnswer> scenes;                       // one per scene model, in model order
+};
+
+}  // namespace asr

@@ -1,0 +1,81 @@
+#include "core/strategies/registry.h"
+
+#include <stdexcept>
+
+#include "core/asr/asr_strategy.h"
+#include "core/asr/uninformed_search.h"
+
+namespace asr {
+
+// The factories, each defined beside its strategy.
+std::unique_ptr<Strategy> makeNearestSurface(const StrategyInputs& in, const GroundTruth* truth);
+
+namespace {
+
+std::unique_ptr<Strategy> makeAsr(const StrategyInputs& in, const GroundTruth*) {
+  return std::make_unique<AsrStrategy>(in.catalogue, in.world, in.models, in.params, in.seed,
+                                       in.callbacks);
+}
+
+std::unique_ptr<Strategy> makeAsrPaper(const StrategyInputs& in, const GroundTruth*) {
+  AsrParameters params = in.params;
+  params.usePapersLoop();
+  return std::make_unique<AsrStrategy>(in.catalogue, in.world, in.models, params, in.seed,
+                                       in.callbacks);
+}
+
+std::unique_ptr<Strategy> makeUs(const StrategyInputs& in, const GroundTruth*) {
+  return std::make_unique<UninformedSearchStrategy>(in.catalogue, in.world, in.models, in.params,
+                                                    in.us, in.callbacks.on_transition);
+}
+
+Budget usBudgetOf(const StrategyInputs& in) { return usBudget(in.params, in.us); }
+
+}  // namespace
+
+Budget scenarioBudget(const StrategyInputs& in) { return asrBudget(in.params); }
+
+const std::vector<StrategyEntry>& strategyRegistry() {
+  static const std::vector<StrategyEntry> entries{
+      {"asr",
+       "Active Scene Recognition: the hierarchical state machine with relational NBV search, "
+       "widened predictions and direct search of uncovered surfaces (paper Fig. 1, and past it)",
+       false, &makeAsr, &scenarioBudget},
+      {"asr-paper",
+       "ASR as the paper's loop: no direct search, no widening, predictions kept where "
+       "predicted, no occlusion by found objects",
+       false, &makeAsrPaper, &scenarioBudget},
+      {"us",
+       "the paper's uninformed search: a fixed tour of grid positions and PTU views over the "
+       "support surfaces, every missing type detected at every view (its own 1000-view cap)",
+       false, &makeUs, &usBudgetOf},
+      {"nearest-surface",
+       "example strategy: look at the nearest support-surface point no view has covered yet, "
+       "no relations",
+       false, &makeNearestSurface, &scenarioBudget},
+  };
+  return entries;
+}
+
+const StrategyEntry& findStrategy(const std::string& name) {
+  for (const StrategyEntry& e : strategyRegistry())
+    if (name == e.name) return e;
+  throw std::invalid_argument("unknown strategy '" + name + "' (expected one of " +
+                              strategyNames() + ")");
+}
+
+std::string strategyNames(const std::string& separator) {
+  std::string out;
+  for (const StrategyEntry& e : strategyRegistry()) out += (out.empty() ? "" : separator) + e.name;
+  return out;
+}
+
+std::unique_ptr<Strategy> makeStrategy(const StrategyEntry& entry, const StrategyInputs& inputs,
+                                       const GroundTruth* truth) {
+  if (entry.oracle && truth == nullptr)
+    throw std::invalid_argument(std::string("strategy '") + entry.name +
+                                "' is an oracle and needs the ground truth");
+  return entry.make(inputs, entry.oracle ? truth : nullptr);
+}
+
+}  // namespace asr
