@@ -47,7 +47,7 @@ std::vector<ism::ObjectKey> keysOf(const std::vector<ism::Observation>& matched)
 // "S3 instance (confidence 0.5, 3 missing)", for the log.
 std::string describe(const LoopContext& ctx, const ism::SceneInstance& instance) {
   std::ostringstream note;
-  note << ctx.models.scenes[instance.scene].scene_name << " instance (confidence "
+  note << ctx.model.models.scenes[instance.scene].scene_name << " instance (confidence "
        << instance.confidence << ", " << instance.missing.size() << " missing)";
   return note.str();
 }
@@ -58,16 +58,16 @@ std::string describe(const LoopContext& ctx, const ism::SceneInstance& instance)
 // searched when every instance was searched at its narrower cloud.
 std::vector<ism::PredictedPose> predictFrom(LoopContext& ctx, const ism::SceneInstance& instance,
                                             int step) {
-  std::vector<ism::PredictedPose> predictions =
-      ctx.predictors[instance.scene].predict(instance.X_WF, keysOf(instance.matched), ctx.rng);
+  std::vector<ism::PredictedPose> predictions = ctx.model.predictors[instance.scene].predict(
+      instance.X_WF, keysOf(instance.matched), ctx.rng);
   if (step > 0 && !instance.matched.empty()) {
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
     for (const auto& o : instance.matched) centroid += o.X_WO.translation();
     centroid /= static_cast<double>(instance.matched.size());
-    widenPredictions(predictions, centroid, step * ctx.params.prediction_orientation_error,
+    widenPredictions(predictions, centroid, step * ctx.model.params.prediction_orientation_error,
                      ctx.rng);
   }
-  if (step < ctx.params.widening_steps && ctx.params.prediction_orientation_error > 0)
+  if (step < ctx.model.params.widening_steps && ctx.model.params.prediction_orientation_error > 0)
     ctx.widening.push_back({instance, step + 1});
   return predictions;
 }
@@ -88,12 +88,12 @@ void addPredictionsTo(DirectSearch& direct, const std::vector<ism::PredictedPose
 // Sec. VI-A: ASR begins once an initial set of objects is detected; at the start every type of
 // every scene is searched.
 Outcome initialObjectDetection(LoopContext& ctx, const DetectionResult& r) {
-  ctx.recordView(ctx.scene_types);
-  const FilteredDetections in_view =
-      keepInViewPair(r.detections, ctx.ep().cameras(), ctx.params.nbv.frustum, ctx.catalogue);
+  ctx.recordView(ctx.model.scene_types);
+  const FilteredDetections in_view = keepInViewPair(
+      r.detections, ctx.ep().cameras(), ctx.model.params.nbv.frustum, ctx.model.catalogue);
   const std::vector<Detection> added = ctx.addFound(in_view.kept);
   ctx.detail = (added.empty() ? "nothing detected" : "found " + ctx.names(added)) +
-               rejectionNote(in_view, ctx.catalogue);
+               rejectionNote(in_view, ctx.model.catalogue);
   return added.empty() ? Outcome::NoObjectsFound : Outcome::FoundObjects;
 }
 
@@ -101,13 +101,13 @@ Outcome initialObjectDetection(LoopContext& ctx, const DetectionResult& r) {
 // complete are done, the incomplete instances of the other scenes fill the buffer.
 Outcome sceneRecognition(LoopContext& ctx) {
   const std::vector<ism::SceneInstance> results =
-      ctx.recognizer.recognize(observationsOf(ctx.found, ctx.catalogue));
-  std::vector<bool> seen(ctx.models.scenes.size(), false);
-  std::vector<bool> recognised(ctx.models.scenes.size(), false);
+      ctx.model.recognizer.recognize(observationsOf(ctx.found, ctx.model.catalogue));
+  std::vector<bool> seen(ctx.model.models.scenes.size(), false);
+  std::vector<bool> recognised(ctx.model.models.scenes.size(), false);
   for (const auto& r : results) {  // by descending confidence: the first per scene is its best
-    if (!seen[r.scene]) ctx.scenes[r.scene] = snapshotOf(r, ctx.models, ctx.catalogue);
+    if (!seen[r.scene]) ctx.scenes[r.scene] = snapshotOf(r, ctx.model.models, ctx.model.catalogue);
     seen[r.scene] = true;
-    if (r.missing.empty() && r.confidence >= ctx.params.required_scene_confidence)
+    if (r.missing.empty() && r.confidence >= ctx.model.params.required_scene_confidence)
       recognised[r.scene] = true;
   }
   std::vector<ism::SceneInstance> incomplete;
@@ -140,42 +140,43 @@ Outcome posePrediction(LoopContext& ctx) {
       const WideningInstance next = ctx.widening.front();
       ctx.widening.pop_front();
       predictions = predictFrom(ctx, next.instance, next.step);
-      ctx.cloud_widened_by = next.step * ctx.params.prediction_orientation_error;
+      ctx.cloud_widened_by = next.step * ctx.model.params.prediction_orientation_error;
       note << describe(ctx, next.instance) << ", widened to "
-           << next.step * ctx.params.prediction_orientation_error * 180 / M_PI << " deg";
-    } else if (ctx.params.instance_selection == InstanceSelection::Greedy) {
+           << next.step * ctx.model.params.prediction_orientation_error * 180 / M_PI << " deg";
+    } else if (ctx.model.params.instance_selection == InstanceSelection::Greedy) {
       const ism::SceneInstance instance = ctx.buffer.takeBest(ctx.rng);
       predictions = predictFrom(ctx, instance, 0);
       ctx.cloud_widened_by = 0;
       note << describe(ctx, instance);
     } else {
-      const auto drawn = ctx.buffer.takeResampled(ctx.params.importance_resampled_size, ctx.rng);
+      const auto drawn =
+          ctx.buffer.takeResampled(ctx.model.params.importance_resampled_size, ctx.rng);
       for (const auto& d : drawn)
         for (int k = 0; k < d.times; ++k) {
-          auto p = ctx.predictors[d.instance.scene].predict(d.instance.X_WF,
-                                                            keysOf(d.instance.matched), ctx.rng);
+          auto p = ctx.model.predictors[d.instance.scene].predict(
+              d.instance.X_WF, keysOf(d.instance.matched), ctx.rng);
           predictions.insert(predictions.end(), p.begin(), p.end());
         }
       note << drawn.size() << " resampled instances";
       ctx.cloud_widened_by = 0;
     }
-    if (ctx.direct) addPredictionsTo(*ctx.direct, predictions, ctx.catalogue);
+    if (ctx.direct) addPredictionsTo(*ctx.direct, predictions, ctx.model.catalogue);
     SupportPlacement placed;
-    if (ctx.params.place_on_support)
-      placed =
-          placeOnSupport(predictions, ctx.surfaces, ctx.ep().map(), ctx.params.support_distance,
-                         /*inset=*/0.05, [&](const ism::PredictedPose& p) {
-                           const ObjectId o = ctx.catalogue.objectOfModel(p.type, p.instance);
-                           return ctx.catalogue.type(ctx.catalogue.typeOf(o)).box;
-                         });
-    ctx.search.start(makePredictionCloud(predictions, ctx.catalogue, ctx.found));
+    if (ctx.model.params.place_on_support)
+      placed = placeOnSupport(
+          predictions, ctx.model.surfaces, ctx.ep().map(), ctx.model.params.support_distance,
+          /*inset=*/0.05, [&](const ism::PredictedPose& p) {
+            const ObjectId o = ctx.model.catalogue.objectOfModel(p.type, p.instance);
+            return ctx.model.catalogue.type(ctx.model.catalogue.typeOf(o)).box;
+          });
+    ctx.search.start(makePredictionCloud(predictions, ctx.model.catalogue, ctx.found));
     const nbv::PredictedPoses& cloud = ctx.search.cloud();
     if (cloud.size() == 0) {
       ++skipped;
       continue;
     }
     note << ": " << cloud.size() << " poses of " << cloud.lineCounts().objects.size() << " objects";
-    if (ctx.params.place_on_support)
+    if (ctx.model.params.place_on_support)
       note << " (on support: " << placed.lifted << " lifted, " << placed.shifted << " shifted, "
            << placed.dropped << " dropped)";
     note << "; " << ctx.buffer.size() << " instances left";
@@ -195,7 +196,7 @@ Outcome posePrediction(LoopContext& ctx) {
 std::optional<Look> lookOf(State state, const LoopContext& ctx) {
   switch (state) {
     case State::ObjectDetection:
-      return Look{std::nullopt, ctx.scene_types};
+      return Look{std::nullopt, ctx.model.scene_types};
     case State::MoveToView:
       return Look{ctx.search.view().best.configuration, ctx.search.viewTypes()};
     case State::DirectMove:

@@ -4,6 +4,7 @@
 #include <string>
 #include <utility>
 
+#include "core/asr/asr_model.h"
 #include "core/asr/asr_states.h"
 #include "core/asr/loop_context.h"
 #include "core/episode/run_episode.h"
@@ -14,8 +15,9 @@ AsrStrategy::AsrStrategy(std::shared_ptr<const IdentityCatalogue> catalogue,
                          const KnownWorld& world, const ism::SceneModelSet& models,
                          const AsrParameters& params, std::uint64_t seed, AsrCallbacks callbacks)
     : params_(params), callbacks_(std::move(callbacks)) {
-  ctx_ =
-      std::make_unique<LoopContext>(std::move(catalogue), world, models, params_, seed, callbacks_);
+  model_ =
+      std::make_unique<const AsrModel>(std::move(catalogue), world, models, params_, callbacks_);
+  ctx_ = std::make_unique<LoopContext>(*model_, world, seed);
 }
 
 AsrStrategy::~AsrStrategy() = default;

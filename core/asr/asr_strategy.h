@@ -18,6 +18,7 @@
 
 namespace asr {
 
+struct AsrModel;
 struct LoopContext;
 
 class AsrStrategy : public Strategy {
@@ -38,7 +39,8 @@ class AsrStrategy : public Strategy {
  private:
   AsrParameters params_;
   AsrCallbacks callbacks_;
-  std::unique_ptr<LoopContext> ctx_;
+  std::unique_ptr<const AsrModel> model_;  // built once
+  std::unique_ptr<LoopContext> ctx_;       // the run's changing state
   State state_ = State::ObjectDetection;
   bool started_ = false;
   bool looking_ = false;  // the action returned last was the look of state_

@@ -13,14 +13,14 @@ namespace {
 // The time one detection of every missing object's type takes, s.
 double detectionSeconds(const LoopContext& ctx, const std::vector<TypeId>& types) {
   double s = 0;
-  for (const TypeId t : types) s += ctx.catalogue.type(t).detection_runtime_s;
+  for (const TypeId t : types) s += ctx.model.catalogue.type(t).detection_runtime_s;
   return s;
 }
 
 // The types of `objects`, ascending, each once.
 std::vector<TypeId> typesOfObjects(const LoopContext& ctx, const std::vector<ObjectId>& objects) {
   std::vector<TypeId> types;
-  for (const ObjectId o : objects) types.push_back(ctx.catalogue.typeOf(o));
+  for (const ObjectId o : objects) types.push_back(ctx.model.catalogue.typeOf(o));
   std::sort(types.begin(), types.end());
   types.erase(std::unique(types.begin(), types.end()), types.end());
   return types;
@@ -57,14 +57,14 @@ Outcome directSearch(LoopContext& ctx) {
        << v.weighted_gain << ") in " << v.cost_s << " s for " << ctx.names(types);
 
   StepRecord step;
-  step.catalogue = ctx.shared_catalogue;
+  step.catalogue = ctx.model.shared_catalogue;
   step.before = ctx.ep().configuration();
   step.cameras_before = ctx.ep().cameras();
-  step.nbv_parameters = ctx.nbv_parameters;
+  step.nbv_parameters = ctx.model.nbv_parameters;
   nbv::NbvResult view;
   view.found = true;
   view.best.configuration = v.goal;
-  view.best.X_WP = cameraPoses(ctx.params.nbv.mount, v.goal).X_WP;
+  view.best.X_WP = cameraPoses(ctx.model.params.nbv.mount, v.goal).X_WP;
   step.nbv = std::make_shared<const nbv::NbvResult>(std::move(view));
   step.searched_types = types;
   step.predictions = std::make_shared<const nbv::PredictedPoses>();
@@ -94,8 +94,8 @@ Outcome directDetection(LoopContext& ctx, const DetectionResult& r) {
   const std::vector<TypeId> types = missingTypes(ctx);
   ctx.recordView(types);
   ctx.direct->markSearched(ctx.direct_view->index);
-  const FilteredDetections in_view =
-      keepInViewPair(r.detections, ctx.ep().cameras(), ctx.params.nbv.frustum, ctx.catalogue);
+  const FilteredDetections in_view = keepInViewPair(
+      r.detections, ctx.ep().cameras(), ctx.model.params.nbv.frustum, ctx.model.catalogue);
   const std::vector<Detection> added = ctx.addFound(in_view.kept);
   return ctx.finishDetection(State::DirectSearch, types, r, in_view, added);
 }

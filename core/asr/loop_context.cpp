@@ -6,66 +6,23 @@
 #include <utility>
 
 namespace asr {
-namespace {
 
-// Poses per missing object and prediction (docs/original-system.md, Scene-instance buffer): the
-// original draws importance_resampled_size instances and predicts ceil(avg_votes * factor / size)
-// poses from each; greedy selection predicts from one instance, so it takes the whole count.
-int posesPerPrediction(const ism::SceneModelSet& models, const AsrParameters& p) {
-  const double share =
-      p.instance_selection == InstanceSelection::Greedy ? 1.0 : 1.0 / p.importance_resampled_size;
-  return ism::originalPoseCount(models, share, p.prediction_generation_factor);
-}
-
-std::vector<ism::ShortestPathPredictor> makePredictors(const ism::SceneModelSet& models,
-                                                       const AsrParameters& p) {
-  const ism::ShortestPathParams sp{posesPerPrediction(models, p)};
-  std::vector<ism::ShortestPathPredictor> predictors;
-  for (int s = 0; s < static_cast<int>(models.scenes.size()); ++s)
-    predictors.emplace_back(models, s, sp);
-  return predictors;
-}
-
-std::vector<TypeId> typesOfScenes(const std::vector<ism::ShortestPathPredictor>& predictors,
-                                  const IdentityCatalogue& catalogue) {
-  std::set<TypeId> types;  // ids in name order
-  for (const auto& p : predictors)
-    for (const auto& leaf : p.leafObjects())
-      types.insert(catalogue.typeOf(catalogue.objectOfModel(leaf.type, leaf.instance)));
-  return {types.begin(), types.end()};
-}
-
-}  // namespace
-
-LoopContext::LoopContext(std::shared_ptr<const IdentityCatalogue> catalogue_,
-                         const KnownWorld& world, const ism::SceneModelSet& models_,
-                         const AsrParameters& params_, std::uint64_t seed,
-                         const AsrCallbacks& callbacks_)
-    : shared_catalogue(std::move(catalogue_)),
-      catalogue(*shared_catalogue),
-      models(models_),
-      params(params_),
-      callbacks(callbacks_),
-      recognizer(models_, params_.recognition),
-      predictors(makePredictors(models_, params_)),
-      scene_types(typesOfScenes(predictors, catalogue)),
-      view_index(params_.nbv),
-      surfaces(supportSurfaces(world.world)),
-      nbv_parameters(std::make_shared<const nbv::NbvParameters>(params_.nbv)),
-      rng(seed) {
-  if (models.scenes.empty()) throw std::invalid_argument("ASR needs at least one scene model");
-  if (params.direct_search)
-    direct.emplace(world, UninformedSearchParams{}, params.direct_search_radius);
-  for (const auto& tree : models.scenes) {
+LoopContext::LoopContext(const AsrModel& model_, const KnownWorld& world, std::uint64_t seed)
+    : model(model_), rng(seed) {
+  if (model.params.direct_search)
+    direct.emplace(world, UninformedSearchParams{}, model.params.direct_search_radius);
+  for (const auto& tree : model.models.scenes) {
     SceneSnapshot s;
     s.name = tree.scene_name;
     scenes.push_back(s);
   }
   for (std::size_t i = 0; i < scenes.size(); ++i)
-    scenes[i].missing = static_cast<int>(predictors[i].leafObjects().size());
+    scenes[i].missing = static_cast<int>(model.predictors[i].leafObjects().size());
 }
 
 void LoopContext::start() {
+  inflated_map =
+      std::make_shared<const OccupancyGrid>(ep().map().inflated(model.params.nbv.robot_radius));
   const RobotConfiguration start = ep().configuration();
   path_W.emplace_back(start.x, start.y);
 }
@@ -112,7 +69,7 @@ Outcome LoopContext::finishDetection(State state, const std::vector<TypeId>& typ
   }
   detail = "searched " + names(types) +
            (added.empty() ? ": nothing new" : ": found " + names(added)) +
-           rejectionNote(in_view, catalogue);
+           rejectionNote(in_view, model.catalogue);
   if (!added.empty()) return Outcome::FoundObjects;  // the step is sent after recognition
   flushStep();
   return Outcome::NoObjectsFound;
@@ -120,9 +77,9 @@ Outcome LoopContext::finishDetection(State state, const std::vector<TypeId>& typ
 
 std::vector<OrientedBox> LoopContext::occluders() const {
   std::vector<OrientedBox> boxes;
-  if (!params.occlusion_by_found_objects) return boxes;
+  if (!model.params.occlusion_by_found_objects) return boxes;
   for (const Detection& d : found) {
-    const Eigen::AlignedBox3d box_O = catalogue.type(catalogue.typeOf(d.object)).boxO();
+    const Eigen::AlignedBox3d box_O = model.catalogue.type(model.catalogue.typeOf(d.object)).boxO();
     OrientedBox b;
     b.X_WB = d.X_WO * Eigen::Translation3d(box_O.center());
     b.size = box_O.sizes();
@@ -135,9 +92,9 @@ bool LoopContext::allObjectsFound() const { return missingObjects().empty(); }
 
 std::vector<ObjectId> LoopContext::missingObjects() const {
   std::set<ObjectId> missing;
-  for (const auto& p : predictors)
+  for (const auto& p : model.predictors)
     for (const auto& leaf : p.leafObjects()) {
-      const ObjectId object = catalogue.objectOfModel(leaf.type, leaf.instance);
+      const ObjectId object = model.catalogue.objectOfModel(leaf.type, leaf.instance);
       const bool is_found = std::any_of(found.begin(), found.end(),
                                         [&](const auto& f) { return f.object == object; });
       if (!is_found) missing.insert(object);
@@ -147,20 +104,22 @@ std::vector<ObjectId> LoopContext::missingObjects() const {
 
 std::string LoopContext::names(const std::vector<Detection>& detections) const {
   std::string s;
-  for (const auto& d : detections) s += (s.empty() ? "" : ", ") + catalogue.objectName(d.object);
+  for (const auto& d : detections)
+    s += (s.empty() ? "" : ", ") + model.catalogue.objectName(d.object);
   return s;
 }
 
 std::string LoopContext::names(const std::vector<TypeId>& types) const {
   std::string s;
-  for (const TypeId t : types) s += (s.empty() ? "" : ", ") + catalogue.typeName(t);
+  for (const TypeId t : types) s += (s.empty() ? "" : ", ") + model.catalogue.typeName(t);
   return s;
 }
 
 void LoopContext::flushStep() {
   if (!pending_step) return;
   pending_step->scenes = scenes;
-  if (callbacks.on_step) log.clock().offClock([&] { callbacks.on_step(*pending_step); });
+  if (model.callbacks.on_step)
+    log.clock().offClock([&] { model.callbacks.on_step(*pending_step); });
   pending_step.reset();
 }
 

@@ -1,8 +1,8 @@
 #pragma once
-// What the states of one ASR run share (the run's state, apart from the immutable catalogue,
-// models and parameters): the episode they act in (read-only: the states think, the episode
-// moves the robot), found objects, the instance buffer, the current cloud and NBV, the stored
-// views and the transition log.
+// What the states of one ASR run share and change (apart from what the run built once, its
+// AsrModel, core/asr/asr_model.h): the episode they act in (read-only: the states think, the
+// episode moves the robot), found objects, the instance buffer, the current cloud and NBV, the
+// stored views and the transition log.
 
 #include <deque>
 #include <memory>
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/asr/asr_loop.h"
+#include "core/asr/asr_model.h"
 #include "core/asr/detection_filter.h"
 #include "core/asr/direct_search.h"
 #include "core/asr/object_search.h"
@@ -35,25 +36,16 @@ struct WideningInstance {
 };
 
 struct LoopContext {
-  LoopContext(std::shared_ptr<const IdentityCatalogue> catalogue, const KnownWorld& world,
-              const ism::SceneModelSet& models, const AsrParameters& params, std::uint64_t seed,
-              const AsrCallbacks& callbacks);
+  // The run's state at its start: `model` (which must outlive it), every draw from `seed`.
+  LoopContext(const AsrModel& model, const KnownWorld& world, std::uint64_t seed);
 
-  // ---- fixed for the run ----
-  std::shared_ptr<const IdentityCatalogue> shared_catalogue;  // shared with records and report
-  const IdentityCatalogue& catalogue;
-  const ism::SceneModelSet& models;
-  const AsrParameters& params;
-  const AsrCallbacks& callbacks;
-  ism::Recognizer recognizer;
-  std::vector<ism::ShortestPathPredictor> predictors;  // one per scene, index = scene
-  std::vector<TypeId> scene_types;       // every type of every scene, sorted: the first search
-  nbv::ViewIndex view_index;             // of params.nbv: built once, used by every NBV estimate
-  std::vector<SupportSurface> surfaces;  // of the scenario's world: where predictions are placed
-  std::shared_ptr<const nbv::NbvParameters> nbv_parameters;  // params.nbv, shared by step records
+  const AsrModel& model;  // fixed for the run
 
   // ---- changing ----
   const Episode* episode = nullptr;  // the episode of the current AsrStrategy::next() call
+  // The episode's floor map inflated by the robot's radius, for every NBV estimate: built once,
+  // at the start (the map does not change during a run).
+  std::shared_ptr<const OccupancyGrid> inflated_map;
   std::mt19937_64 rng;
   TransitionLog log;
   std::vector<Detection> found;           // every object found: its estimate

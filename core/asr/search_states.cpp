@@ -26,13 +26,13 @@ std::string joined(const IdentityCatalogue& catalogue, const std::vector<ObjectI
 // is replayed on it (updateSet per view), and objects with nearly all lines retired leave it.
 Outcome nbvSetPointCloud(LoopContext& ctx) {
   nbv::PredictedPoses& cloud = ctx.search.cloud();
-  const int retired =
-      ctx.memory.replayOn(cloud, boxSizesOf(cloud, ctx.catalogue), ctx.params.nbv, ctx.occluders());
-  const auto removed = dropExhaustedObjects(cloud, ctx.params.too_many_deactivated_ratio);
-  ctx.search.resetAttempts(ctx.params.remaining_attempts);
+  const int retired = ctx.memory.replayOn(cloud, boxSizesOf(cloud, ctx.model.catalogue),
+                                          ctx.model.params.nbv, ctx.occluders());
+  const auto removed = dropExhaustedObjects(cloud, ctx.model.params.too_many_deactivated_ratio);
+  ctx.search.resetAttempts(ctx.model.params.remaining_attempts);
   std::ostringstream note;
   note << ctx.memory.views().size() << " stored views retired " << retired << " lines";
-  if (!removed.empty()) note << "; dropped " << joined(ctx.catalogue, removed);
+  if (!removed.empty()) note << "; dropped " << joined(ctx.model.catalogue, removed);
   note << "; " << cloud.lineCounts().active << " lines active";
   ctx.detail = note.str();
   return cloud.size() == 0 ? Outcome::TooManyDeactivatedLines : Outcome::PointCloudSet;
@@ -54,12 +54,14 @@ Outcome nbvCalculation(LoopContext& ctx) {
   problem.poses = cloud;
   problem.current = ctx.ep().configuration();
   problem.map = ctx.ep().map();
-  problem.params = ctx.params.nbv;
+  problem.inflated_map = ctx.inflated_map;
+  problem.params = ctx.model.params.nbv;
   problem.occluders = ctx.occluders();
   ++ctx.nbv_estimates;
-  if (ctx.callbacks.on_nbv_problem)
-    ctx.log.clock().offClock([&] { ctx.callbacks.on_nbv_problem(ctx.nbv_estimates, problem); });
-  nbv::NbvResult estimate = nbv::estimateNbv(problem, ctx.view_index);
+  if (ctx.model.callbacks.on_nbv_problem)
+    ctx.log.clock().offClock(
+        [&] { ctx.model.callbacks.on_nbv_problem(ctx.nbv_estimates, problem); });
+  nbv::NbvResult estimate = nbv::estimateNbv(problem, ctx.model.view_index);
   // The first grid of Algorithm 1 is coarse (1 m): a small patch of good positions, e.g. between
   // a table and the inflated obstacles around it, can fall between its points. Before giving up,
   // the estimate is repeated with the start spacing halved, twice at most (1 -> 0.25 m with the
@@ -68,20 +70,20 @@ Outcome nbvCalculation(LoopContext& ctx) {
   while (!estimate.found && problem.params.spacing_rule == nbv::SpacingRule::Doubling &&
          retries < 2 && problem.params.start_spacing / 2 >= problem.params.min_spacing) {
     problem.params.start_spacing /= 2;
-    estimate = nbv::estimateNbv(problem, ctx.view_index);
+    estimate = nbv::estimateNbv(problem, ctx.model.view_index);
     ++retries;
   }
   const nbv::RatedView& best = estimate.best;
   // The original's threshold is on the unnormalised utility sum its NBV service reports
   // (docs/original-system.md, NBV utility), whatever the reward's normalisation.
-  if (!estimate.found || best.utility_sum < ctx.params.min_utility_for_moving) {
+  if (!estimate.found || best.utility_sum < ctx.model.params.min_utility_for_moving) {
     ctx.detail = estimate.found
                      ? "utility sum " + std::to_string(best.utility_sum) + " below the minimum"
                      : "no view sees any active line";
     return Outcome::NoNbvFound;
   }
   bool aimed = false;
-  if (ctx.params.aim_views) {
+  if (ctx.model.params.aim_views) {
     if (auto v = aimAtPredictions(problem, estimate)) {
       estimate.best = std::move(*v);
       aimed = true;
@@ -89,9 +91,9 @@ Outcome nbvCalculation(LoopContext& ctx) {
   }
   const std::vector<TypeId> chosen = typeIdsOf(cloud, best.types);
   std::vector<TypeId> types =
-      ctx.params.filter_viewports
-          ? ctx.memory.unsearchedTypes(best.X_WP, chosen, ctx.params.viewport_distance,
-                                       ctx.params.viewport_angle)
+      ctx.model.params.filter_viewports
+          ? ctx.memory.unsearchedTypes(best.X_WP, chosen, ctx.model.params.viewport_distance,
+                                       ctx.model.params.viewport_angle)
           : chosen;
   const Eigen::Vector3d p = best.X_WP.translation();
   std::ostringstream note;
@@ -107,16 +109,16 @@ Outcome nbvCalculation(LoopContext& ctx) {
     return Outcome::ViewAlreadySearched;
   }
   StepRecord step;
-  step.catalogue = ctx.shared_catalogue;
+  step.catalogue = ctx.model.shared_catalogue;
   step.before = ctx.ep().configuration();
   step.cameras_before = ctx.ep().cameras();
-  step.nbv_parameters = ctx.nbv_parameters;
+  step.nbv_parameters = ctx.model.nbv_parameters;
   step.nbv = std::move(shared);
   step.searched_types = ctx.search.viewTypes();
   step.predictions = std::make_shared<const nbv::PredictedPoses>(cloud);
   step.occluders = problem.occluders;
   step.widened_by = ctx.cloud_widened_by;
-  step.seen_from_nbv = posesSeenFromNbv(cloud, *step.nbv, ctx.params.nbv);
+  step.seen_from_nbv = posesSeenFromNbv(cloud, *step.nbv, ctx.model.params.nbv);
   ctx.pending_step = std::move(step);
   ctx.detail = note.str();
   return Outcome::FoundNextBestView;
@@ -141,11 +143,11 @@ Outcome moveToView(LoopContext& ctx, const MoveResult& m) {
 Outcome searchDetection(LoopContext& ctx, const DetectionResult& r) {
   const std::vector<TypeId>& types = ctx.search.viewTypes();
   ctx.recordView(types);
-  const FilteredDetections in_view =
-      keepInViewPair(r.detections, ctx.ep().cameras(), ctx.params.nbv.frustum, ctx.catalogue);
+  const FilteredDetections in_view = keepInViewPair(
+      r.detections, ctx.ep().cameras(), ctx.model.params.nbv.frustum, ctx.model.catalogue);
   std::vector<Detection> searched;
   for (const auto& d : in_view.kept)
-    if (std::find(types.begin(), types.end(), ctx.catalogue.typeOf(d.object)) != types.end())
+    if (std::find(types.begin(), types.end(), ctx.model.catalogue.typeOf(d.object)) != types.end())
       searched.push_back(d);
   const std::vector<Detection> added = ctx.addFound(searched);
 
@@ -167,14 +169,14 @@ Outcome nbvUpdatePointCloud(LoopContext& ctx) {
   std::string where = "the NBV";
   const std::vector<OrientedBox> occluders = ctx.occluders();
   if (at_nbv) {
-    retired = cloud.updateSet(best.X_WP, types, ctx.params.nbv, occluders).deactivated;
+    retired = cloud.updateSet(best.X_WP, types, ctx.model.params.nbv, occluders).deactivated;
   } else {
     const Pose3& X_WP = ctx.ep().cameras().X_WP;
-    retired = retireLinesSeenFrom(cloud, X_WP, types, boxSizesOf(cloud, ctx.catalogue),
-                                  ctx.params.nbv, occluders);
+    retired = retireLinesSeenFrom(cloud, X_WP, types, boxSizesOf(cloud, ctx.model.catalogue),
+                                  ctx.model.params.nbv, occluders);
     where = "the current view";
     if (retired == 0) {
-      retired = cloud.updateSet(X_WP, types, ctx.params.nbv, occluders).deactivated;
+      retired = cloud.updateSet(X_WP, types, ctx.model.params.nbv, occluders).deactivated;
       where = "the current view (box centres)";
     }
   }
@@ -184,8 +186,8 @@ Outcome nbvUpdatePointCloud(LoopContext& ctx) {
     ctx.detail = note.str() + "; no attempts left";
     return Outcome::LinesExhausted;
   }
-  const auto removed = dropExhaustedObjects(cloud, ctx.params.too_many_deactivated_ratio);
-  if (!removed.empty()) note << "; dropped " << joined(ctx.catalogue, removed);
+  const auto removed = dropExhaustedObjects(cloud, ctx.model.params.too_many_deactivated_ratio);
+  if (!removed.empty()) note << "; dropped " << joined(ctx.model.catalogue, removed);
   note << "; " << cloud.lineCounts().active << " lines active";
   ctx.detail = note.str();
   return cloud.size() == 0 ? Outcome::LinesExhausted : Outcome::Updated;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <thread>
 
@@ -29,7 +30,9 @@ class StepRater {
  public:
   StepRater(const NbvProblem& pb, const ViewIndex& index)
       : pb_(pb),
-        map_(pb.map.inflated(pb.params.robot_radius)),
+        map_(pb.inflated_map
+                 ? pb.inflated_map
+                 : std::make_shared<const OccupancyGrid>(pb.map.inflated(pb.params.robot_radius))),
         rater_(pb.poses, pb.target_types, index, pb.params, pb.occluders) {
     // The configuration of orientation q at floor position (0, 0); a candidate at (x, y) only
     // shifts the base by (x, y), so the IK runs once per orientation.
@@ -67,7 +70,7 @@ class StepRater {
       const std::size_t end = positions.size() * (c + 1) / threads;
       for (std::size_t p = begin; p < end; ++p) {
         const Eigen::Vector2d& xy = positions[p];
-        if (map_.stateAt(xy) != CellState::Free) continue;
+        if (map_->stateAt(xy) != CellState::Free) continue;
         if (!rater_.rate(xy, ch.scratch, ch.rating)) continue;
         const int position = static_cast<int>(ch.positions.size());
         ch.positions.push_back(xy);
@@ -198,7 +201,7 @@ class StepRater {
     std::vector<TypeScore> flat;
   };
   const NbvProblem& pb_;
-  OccupancyGrid map_;
+  std::shared_ptr<const OccupancyGrid> map_;  // inflated by the robot's radius
   PositionRater rater_;
   std::vector<RobotConfiguration> config_at_origin_;
   std::vector<Chunk> chunks_;

@@ -5,6 +5,7 @@
 // bit for bit.
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -25,6 +26,9 @@ struct NbvProblem {
   std::vector<int> target_types;  // type indices to search; empty = every type
   RobotConfiguration current;     // C_C
   OccupancyGrid map;              // raw; inflated by params.robot_radius for the search
+  // `map` inflated by params.robot_radius, when the caller has built it already (the ASR loop,
+  // once per run); null: the estimate inflates `map` itself. Not written to problem files.
+  std::shared_ptr<const OccupancyGrid> inflated_map;
   NbvParameters params;
   // The boxes of objects already found: poses behind them add no utility (core/nbv/occlusion.h).
   std::vector<OrientedBox> occluders;

@@ -24,26 +24,25 @@ Rgba greyed(const Rgba& c) {
   return {grey + k * (c.r - grey), grey + k * (c.g - grey), grey + k * (c.b - grey), 1.0f};
 }
 
-void drawPredictions(Renderer& r, SceneMeshes& m, const StepScene& scene, const StepRecord& step) {
+void drawPredictions(Renderer& r, SceneMeshes& m, const StepRecord& step) {
   const auto& types = step.predictions->types();
   std::map<MeshId, std::vector<MeshInstance>> batches;
   Vertices lines;
   for (std::size_t k = 0; k < step.predictions->size(); ++k) {
     const nbv::PredictedPose& pose = step.predictions->poses()[k];
-    const ObjectType* type = scene.scenario.findType(types[pose.type].name);
+    const ObjectType& type = step.catalogue->type(TypeId{types[pose.type].id});
     const Eigen::Vector3d p = pose.X_WB.translation();
     for (std::size_t i = 0; i < pose.lines_W.size(); ++i) {
       if (pose.active[i]) lines.insert(lines.end(), {p, p + kLineOfSightLength * pose.lines_W[i]});
     }
-    if (type == nullptr) continue;
-    const SceneMeshes::Drawable d = m.objectType(*type);
+    const SceneMeshes::Drawable d = m.objectType(type);
     // The model is drawn with its origin at the box centre, shrunk about it:
     // X_WB * S * X_OM = X_WB * (R_OM, s t_OM) * S.
     Pose3 X_OM = d.X_OM;
     X_OM.translation() *= kPredictionScale;
     const bool inside = step.seen_from_nbv.at(k) != 0;
     batches[d.mesh].push_back(
-        {pose.X_WB * X_OM, inside ? type->color : greyed(type->color), kPredictionScale * d.scale});
+        {pose.X_WB * X_OM, inside ? type.color : greyed(type.color), kPredictionScale * d.scale});
   }
   for (const auto& [mesh, instances] : batches) r.drawMeshInstances(mesh, instances);
   r.drawLines(lines, style::kLineOfSight, 1.0f);
@@ -153,7 +152,7 @@ Image renderStepOverview(Renderer& r, SceneMeshes& m, const StepScene& scene,
   if (reference != nullptr) drawGhostObjects(r, m, s, *reference, style::kGhost);
   drawRobot(r, m, s, step.before, std::nullopt);
   const std::optional<StereoFrustum> nbv = nbvStereoFrustum(step);
-  drawPredictions(r, m, scene, step);
+  drawPredictions(r, m, step);
   r.drawLines(detectionBoxes(m, *step.catalogue, step.detected, kDetectionMargin), style::kDetected,
               2.5f);
   drawSceneRelations(r, m, step.scenes);

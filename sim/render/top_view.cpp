@@ -100,7 +100,7 @@ void drawRobotFootprint(Renderer& r, const RobotConfiguration& c, double radius,
   r.drawLines(v, color, width_px);
 }
 
-void drawPredictionDots(Renderer& r, const StepScene& scene, const StepRecord& step) {
+void drawPredictionDots(Renderer& r, const StepRecord& step) {
   std::map<std::pair<int, bool>, Vertices> dots;  // (type, inside the NBV)
   for (std::size_t k = 0; k < step.predictions->size(); ++k) {
     const nbv::PredictedPose& pose = step.predictions->poses()[k];
@@ -109,8 +109,8 @@ void drawPredictionDots(Renderer& r, const StepScene& scene, const StepRecord& s
     appendDisc(dots[{pose.type, inside}], p.head<2>(), kPredictionDot, kLayerPredictions, 6);
   }
   for (const auto& [key, triangles] : dots) {
-    const ObjectType* type = scene.scenario.findType(step.predictions->types()[key.first].name);
-    Rgba color = type != nullptr ? type->color : style::kPath;
+    const TypeId type{step.predictions->types()[key.first].id};
+    Rgba color = step.catalogue->type(type).color;
     if (!key.second) color = style::withAlpha(color, 0.45f);
     r.drawTriangles(triangles, color);
   }
@@ -199,7 +199,7 @@ Image TopView::render(Renderer& r, SceneMeshes& m, const StepScene& scene, const
     const SceneMeshes::Drawable d = m.objectType(*type);
     r.drawMesh(d.mesh, placed.X_WO * d.X_OM, type->color, d.scale);
   }
-  drawPredictionDots(r, scene, step);
+  drawPredictionDots(r, step);
   drawSurfaceTargets(r, step);
   const FrustumParams& frustum = step.nbv_parameters->frustum;
   drawPairFootprint(r, step.cameras_before.X_WL, step.cameras_before.X_WRc, frustum,

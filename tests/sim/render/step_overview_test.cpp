@@ -51,7 +51,8 @@ TEST(StepOverview, PredictionsInsideTheNbvKeepTheirColour) {
   const auto purpleRich = [&](const Eigen::Vector3d& at) {
     nbv::PredictedPoses poses;
     const ObjectType* purple = f.scenario.findType("box_purple");
-    const int t = poses.addType({purple->name, {}, 3.0});
+    const int t =
+        poses.addType({purple->name, {}, 3.0, step.catalogue->findType("box_purple")->value});
     for (int i = 0; i < 12; ++i) {
       poses.addPose(t, "1", makePlanarPose(at.x() + 0.01 * i, at.y(), 0.3 * i, at.z()));
     }

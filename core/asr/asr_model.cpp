@@ -1,0 +1,56 @@
+#include "core/asr/asr_model.h"
+
+#include <set>
+#include <stdexcept>
+#include <utility>
+
+namespace asr {
+namespace {
+
+// Poses per missing object and prediction (docs/original-system.md, Scene-instance buffer): the
+// original draws importance_resampled_size instances and predicts ceil(avg_votes * factor / size)
+// poses from each; greedy selection predicts from one instance, so it takes the whole count.
+int posesPerPrediction(const ism::SceneModelSet& models, const AsrParameters& p) {
+  const double share =
+      p.instance_selection == InstanceSelection::Greedy ? 1.0 : 1.0 / p.importance_resampled_size;
+  return ism::originalPoseCount(models, share, p.prediction_generation_factor);
+}
+
+std::vector<ism::ShortestPathPredictor> makePredictors(const ism::SceneModelSet& models,
+                                                       const AsrParameters& p) {
+  const ism::ShortestPathParams sp{posesPerPrediction(models, p)};
+  std::vector<ism::ShortestPathPredictor> predictors;
+  for (int s = 0; s < static_cast<int>(models.scenes.size()); ++s)
+    predictors.emplace_back(models, s, sp);
+  return predictors;
+}
+
+std::vector<TypeId> typesOfScenes(const std::vector<ism::ShortestPathPredictor>& predictors,
+                                  const IdentityCatalogue& catalogue) {
+  std::set<TypeId> types;  // ids in name order
+  for (const auto& p : predictors)
+    for (const auto& leaf : p.leafObjects())
+      types.insert(catalogue.typeOf(catalogue.objectOfModel(leaf.type, leaf.instance)));
+  return {types.begin(), types.end()};
+}
+
+}  // namespace
+
+AsrModel::AsrModel(std::shared_ptr<const IdentityCatalogue> catalogue_, const KnownWorld& world,
+                   const ism::SceneModelSet& models_, const AsrParameters& params_,
+                   const AsrCallbacks& callbacks_)
+    : shared_catalogue(std::move(catalogue_)),
+      catalogue(*shared_catalogue),
+      models(models_),
+      params(params_),
+      callbacks(callbacks_),
+      recognizer(models_, params_.recognition),
+      predictors(makePredictors(models_, params_)),
+      scene_types(typesOfScenes(predictors, catalogue)),
+      view_index(params_.nbv),
+      surfaces(supportSurfaces(world.world)),
+      nbv_parameters(std::make_shared<const nbv::NbvParameters>(params_.nbv)) {
+  if (models.scenes.empty()) throw std::invalid_argument("ASR needs at least one scene model");
+}
+
+}  // namespace asr

@@ -1,0 +1,43 @@
+#pragma once
+// What one ASR run builds once and never changes (docs/asr-loop.md): the catalogue, models and
+// parameters it was made with, the recogniser, one pose predictor per scene, the types searched
+// at the start, the NBV's view index and shared parameters, and the support surfaces. The state
+// that changes as the run goes is LoopContext's (core/asr/loop_context.h).
+
+#include <memory>
+#include <vector>
+
+#include "core/asr/asr_loop.h"
+#include "core/asr/asr_parameters.h"
+#include "core/episode/identity_catalogue.h"
+#include "core/ism/ism_model.h"
+#include "core/ism/recognizer.h"
+#include "core/ism/shortest_path_predictor.h"
+#include "core/nbv/nbv_parameters.h"
+#include "core/nbv/view_index.h"
+#include "core/world/known_world.h"
+#include "core/world/support_surfaces.h"
+
+namespace asr {
+
+struct AsrModel {
+  // `models`, `params` and `callbacks` must outlive the model. Throws std::invalid_argument for
+  // models without a scene.
+  AsrModel(std::shared_ptr<const IdentityCatalogue> catalogue, const KnownWorld& world,
+           const ism::SceneModelSet& models, const AsrParameters& params,
+           const AsrCallbacks& callbacks);
+
+  std::shared_ptr<const IdentityCatalogue> shared_catalogue;  // shared with records and report
+  const IdentityCatalogue& catalogue;
+  const ism::SceneModelSet& models;
+  const AsrParameters& params;
+  const AsrCallbacks& callbacks;
+  ism::Recognizer recognizer;
+  std::vector<ism::ShortestPathPredictor> predictors;  // one per scene, index = scene
+  std::vector<TypeId> scene_types;       // every type of every scene, sorted: the first search
+  nbv::ViewIndex view_index;             // of params.nbv: built once, used by every NBV estimate
+  std::vector<SupportSurface> surfaces;  // of the known world: where predictions are placed
+  std::shared_ptr<const nbv::NbvParameters> nbv_parameters;  // params.nbv, shared by step records
+};
+
+}  // namespace asr
