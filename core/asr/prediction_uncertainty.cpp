@@ -7,13 +7,6 @@
 
 namespace asr {
 
-double standardNormal(std::mt19937_64& rng) {
-  const auto uniform = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
-  const double u1 = 1.0 - uniform();  // in (0, 1]: the logarithm stays finite
-  const double u2 = uniform();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
-}
-
 void widenPredictions(std::vector<ism::PredictedPose>& predictions, const Eigen::Vector3d& pivot_W,
                       double sigma, std::mt19937_64& rng) {
   if (!(sigma >= 0) || !std::isfinite(sigma))

@@ -14,17 +14,15 @@
 
 #include <Eigen/Core>
 
+#include "core/common/random.h"
 #include "core/ism/pose_predictor.h"
 
 namespace asr {
 
-// A standard normal draw (Box-Muller on two 53-bit uniforms), written out so that the same seed
-// gives the same cloud on every platform.
-double standardNormal(std::mt19937_64& rng);
-
 // Turns every pose of `predictions` about the vertical through pivot_W by an angle drawn from
-// N(0, sigma^2) (rad; one draw per pose, in order). Throws std::invalid_argument for a negative
-// or non-finite sigma; sigma = 0 changes nothing and draws nothing.
+// N(0, sigma^2) (rad; one standardNormal of core/common/random.h per pose, in order). Throws
+// std::invalid_argument for a negative or non-finite sigma; sigma = 0 changes nothing and draws
+// nothing.
 void widenPredictions(std::vector<ism::PredictedPose>& predictions, const Eigen::Vector3d& pivot_W,
                       double sigma, std::mt19937_64& rng);
 

@@ -6,11 +6,7 @@
 
 namespace asr::evaluation {
 
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
-double uniformIn(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * uniform01(rng);
-}
+double uniformIn(std::mt19937_64& rng, double lo, double hi) { return uniform(rng, lo, hi); }
 
 int uniformIndex(std::mt19937_64& rng, int n) {
   const int i = static_cast<int>(uniform01(rng) * n);

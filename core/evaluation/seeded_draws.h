@@ -1,19 +1,24 @@
 #pragma once
-// The draws of the emplacement families, written out so that the same seed gives the same
-// variants on every platform (the standard library's distributions are implementation-defined).
+// The draws of the emplacement families, built on core/common/random.h so that the same seed
+// gives the same variants on every platform (the standard library's distributions are
+// implementation-defined).
 
 #include <cstdint>
 #include <random>
 
 #include <Eigen/Core>
 
+#include "core/common/random.h"
+
 namespace asr::evaluation {
 
-// Uniform in [0, 1), from the top 53 bits of one draw.
-double uniform01(std::mt19937_64& rng);
-// Uniform in [lo, hi).
+// Uniform in [0, 1), from the top 53 bits of one draw: the module's.
+using asr::uniform01;
+// Uniform in [lo, hi): asr::uniform.
 double uniformIn(std::mt19937_64& rng, double lo, double hi);
-// A uniform index in [0, n), n > 0.
+// A uniform index in [0, n), n > 0: floor(uniform01 * n), one draw. Not asr::uniformIndex (which
+// is unbiased for every n): the variants were drawn with this one, and its bias, below n / 2^53,
+// does not show at the family sizes.
 int uniformIndex(std::mt19937_64& rng, int n);
 // A point uniform over the disc of `radius` (m) around the origin.
 Eigen::Vector2d uniformInDisc(std::mt19937_64& rng, double radius);

@@ -5,18 +5,17 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/common/random.h"
 #include "core/geometry/angles.h"
 
 namespace asr::nbv {
 namespace {
 
-// Uniform in [lo, hi) from the top 53 bits: identical on every standard library.
+// The engine with the draws of core/common/random.h: identical on every standard library.
 class Rng {
  public:
   explicit Rng(std::uint64_t seed) : engine_(seed) {}
-  double uniform(double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(engine_() >> 11) * 0x1.0p-53;
-  }
+  double uniform(double lo, double hi) { return asr::uniform(engine_, lo, hi); }
   // A point uniform in the square [lo, hi)^2, or the box [lo, hi) per axis, components drawn
   // last first. Draws never share one call's arguments: C++ leaves their order unspecified
   // (GCC evaluates them right to left, clang left to right), and the problem must not depend on
@@ -32,9 +31,7 @@ class Rng {
     const double x = uniform(lo.x(), hi.x());
     return {x, y, z};
   }
-  int integer(int lo, int hi) {  // [lo, hi]
-    return lo + static_cast<int>(engine_() % static_cast<std::uint64_t>(hi - lo + 1));
-  }
+  int integer(int lo, int hi) { return uniformInt(engine_, lo, hi); }  // [lo, hi]
 
  private:
   std::mt19937_64 engine_;

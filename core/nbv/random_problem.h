@@ -2,7 +2,7 @@
 // Seeded random NBV problems for tests and benchmarks: a C2-like room (10 m x 10 m, walls and
 // tables in an occupancy grid) with clusters of predicted poses of missing objects around the
 // tables, each type with a fan of lines of sight. Same seed, same problem, on every platform
-// (std::mt19937_64 with hand-written distributions).
+// (std::mt19937_64 with the draws of core/common/random.h).
 
 #include <cstdint>
 

@@ -6,16 +6,12 @@
 #include <optional>
 #include <random>
 
+#include "core/common/random.h"
 #include "core/geometry/stereo_frustum.h"
 #include "core/nbv/nbv_estimator.h"
 
 namespace asr::sim {
 namespace {
-
-// Uniform in [lo, hi) from the top 53 bits: identical on every standard library.
-double uniform(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
-}
 
 struct Missing {
   const PlacedObject* object;
