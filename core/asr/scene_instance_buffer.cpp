@@ -4,6 +4,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "core/common/random.h"
+
 namespace asr {
 namespace {
 
@@ -24,7 +26,7 @@ ism::SceneInstance SceneInstanceBuffer::takeBest(std::mt19937_64& rng) {
          instances_[ties].confidence >= instances_.front().confidence - kTie)
     ++ties;
   std::size_t pick = 0;
-  if (ties > 1) pick = std::uniform_int_distribution<std::size_t>(0, ties - 1)(rng);
+  if (ties > 1) pick = uniformIndex(rng, ties);  // one draw, only on a tie
   ism::SceneInstance best = std::move(instances_[pick]);
   instances_.erase(instances_.begin() + static_cast<std::ptrdiff_t>(pick));
   return best;
@@ -48,9 +50,8 @@ std::vector<SceneInstanceBuffer::Drawn> SceneInstanceBuffer::takeResampled(int d
   double sum = 0;
   for (std::size_t i : candidates) sum += instances_[i].confidence;
   for (std::size_t i : candidates) weights.push_back(sum > 0 ? instances_[i].confidence : 1.0);
-  std::discrete_distribution<std::size_t> pick(weights.begin(), weights.end());
   std::vector<int> times(candidates.size(), 0);
-  for (int d = 0; d < draws; ++d) ++times[pick(rng)];
+  for (int d = 0; d < draws; ++d) ++times[discreteIndex(rng, weights)];  // one output each
 
   std::vector<Drawn> drawn;
   std::vector<bool> remove(instances_.size(), false);

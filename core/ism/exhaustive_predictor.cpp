@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/common/random.h"
+
 namespace asr::ism {
 
 ExhaustivePredictor::ExhaustivePredictor(const SceneModelSet& models, int scene,
@@ -87,23 +89,22 @@ std::vector<PredictedPose> ExhaustivePredictor::predict(const Pose3& X_WF,
       std::vector<unsigned long long> indices(static_cast<std::size_t>(total));
       std::iota(indices.begin(), indices.end(), 0ULL);
       for (std::size_t i = 0; i < cap; ++i) {
-        std::uniform_int_distribution<std::size_t> pick(i, indices.size() - 1);
-        std::swap(indices[i], indices[pick(rng)]);
+        const std::size_t j = i + uniformIndex(rng, indices.size() - i);  // in [i, size)
+        std::swap(indices[i], indices[j]);
         emit(decode(indices[i]));
       }
     } else {
       // Far more than the cap (the count may exceed 64 bits): draw a path with probability
       // proportional to its count, then a vote per edge uniformly, and reject repeats. Uniform
       // over the combinations, without replacement.
-      std::discrete_distribution<std::size_t> pick_path(lp.counts.begin(), lp.counts.end());
       std::set<std::vector<int>> drawn;
       while (drawn.size() < cap) {
-        const std::size_t p = pick_path(rng);
+        const std::size_t p = discreteIndex(rng, lp.counts);
         const PredictionPath& path = lp.paths[p];
         std::vector<int> key(path.edges.size() + 1);
         key[0] = static_cast<int>(p);
         for (std::size_t k = 0; k < path.edges.size(); ++k)
-          key[k + 1] = std::uniform_int_distribution<int>(0, votesOn(path.edges[k]) - 1)(rng);
+          key[k + 1] = uniformInt(rng, 0, votesOn(path.edges[k]) - 1);
         if (!drawn.insert(key).second) continue;
         votes.assign(key.begin() + 1, key.end());
         emit(path);

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/common/random.h"
+
 namespace asr::ism {
 
 ShortestPathPredictor::ShortestPathPredictor(const SceneModelSet& models, int scene,
@@ -49,7 +51,7 @@ std::vector<PredictedPose> ShortestPathPredictor::predict(const Pose3& X_WF,
     for (int n = 0; n < params_.poses_per_object; ++n) {
       for (std::size_t k = 0; k < path.edges.size(); ++k) {
         const int count = static_cast<int>(edges()[path.edges[k]].T_Fo.size());
-        votes[k] = std::uniform_int_distribution<int>(0, count - 1)(rng);
+        votes[k] = uniformInt(rng, 0, count - 1);
       }
       cloud.push_back({path.leaf.type, path.leaf.instance, poseAlong(X_WF, path, votes.data())});
     }

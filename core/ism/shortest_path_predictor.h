@@ -22,8 +22,9 @@ class ShortestPathPredictor : public PosePredictor {
   ShortestPathPredictor(const SceneModelSet& models, int scene, const ShortestPathParams& params);
 
   // poses_per_object poses per missing object. Each pose draws one vote per edge uniformly and
-  // independently (std::uniform_int_distribution on `rng`), so relative poses of different
-  // demonstration time steps are combined as in the original. Same rng state -> same cloud.
+  // independently (uniformInt of core/common/random.h on `rng`, in edge order), so relative poses
+  // of different demonstration time steps are combined as in the original. Same rng state ->
+  // same cloud, on every platform.
   std::vector<PredictedPose> predict(const Pose3& X_WF, const std::vector<ObjectKey>& found,
                                      std::mt19937_64& rng) const override;
   using PosePredictor::predict;

@@ -1,6 +1,6 @@
 #pragma once
 // The errors of the simulated detector (docs/simulator.md, "Detection"), all drawn from the
-// generator passed in, so a seed fixes them:
+// generator passed in with core/common/random.h, so a seed fixes them on every platform:
 //  - pose noise: a Gaussian offset of the position (per world axis) and a rotation by a
 //    Gaussian rotation vector (per object axis) applied in the object frame;
 //  - a false positive (paper Fig. 7, 4: a "false detection ... discarded as not in frustum"):

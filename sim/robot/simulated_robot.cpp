@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/common/random.h"
 #include "core/geometry/angles.h"
 #include "sim/detection/detection_noise.h"
 #include "sim/navigation/path_follower.h"
@@ -114,13 +115,12 @@ LaserScan SimulatedRobot::laserScan() const {
 
 void SimulatedRobot::applyPositioningNoise() {
   const NavigationParams& nav = scenario_.simulation.navigation;
-  std::normal_distribution<double> position(0.0, nav.position_noise_m);
-  std::normal_distribution<double> heading(0.0, nav.heading_noise_rad);
   BaseState s = base_.state();
   for (int i = 0; i < kNoiseDraws; ++i) {
-    const double dx = nav.position_noise_m > 0 ? position(rng_) : 0.0;
-    const double dy = nav.position_noise_m > 0 ? position(rng_) : 0.0;
-    const double dth = nav.heading_noise_rad > 0 ? heading(rng_) : 0.0;
+    // Two outputs per normal draw (core/common/random.h); no draw for a zero noise.
+    const double dx = nav.position_noise_m > 0 ? normal(rng_, 0.0, nav.position_noise_m) : 0.0;
+    const double dy = nav.position_noise_m > 0 ? normal(rng_, 0.0, nav.position_noise_m) : 0.0;
+    const double dth = nav.heading_noise_rad > 0 ? normal(rng_, 0.0, nav.heading_noise_rad) : 0.0;
     if (bodyCollides(s.x + dx, s.y + dy)) continue;  // never end up inside furniture
     s.x += dx;
     s.y += dy;
@@ -212,16 +212,15 @@ DetectionResult SimulatedRobot::detect(const std::vector<TypeId>& types) {
   }
   DetectionResult result;
   const CameraPoses cameras = cameraPoses();
-  std::bernoulli_distribution missed(p.false_negative_rate);
+  // One bernoulli draw per visible object and per searched type, also for a zero rate.
   for (const std::size_t i : detector_.visibleObjects(cameras, searched_names)) {
     const PlacedObject& o = *detector_.objects()[i].placed;
-    if (missed(rng_)) continue;
+    if (bernoulli(rng_, p.false_negative_rate)) continue;
     result.detections.push_back(Detection{
         object_ids_[i], perturbPose(o.X_WO, p.position_noise_m, p.orientation_noise_rad, rng_)});
   }
-  std::bernoulli_distribution spurious(p.false_positive_rate);
   for (const TypeId t : searched) {
-    if (!spurious(rng_)) continue;
+    if (!bernoulli(rng_, p.false_positive_rate)) continue;
     // A wrong pose claiming to be an object of the type: one of the constellation's, else one
     // the catalogue knows (a scene model's); a type without any object cannot be claimed.
     std::vector<ObjectId> ids;
@@ -229,7 +228,7 @@ DetectionResult SimulatedRobot::detect(const std::vector<TypeId>& types) {
       if (catalogue_->typeOf(object_ids_[i]) == t) ids.push_back(object_ids_[i]);
     if (ids.empty()) ids = catalogue_->objectsOf(t);
     if (ids.empty()) continue;
-    const ObjectId id = ids[std::uniform_int_distribution<std::size_t>(0, ids.size() - 1)(rng_)];
+    const ObjectId id = ids[uniformIndex(rng_, ids.size())];
     result.detections.push_back(
         Detection{id, falsePositivePose(cameras.X_WP, robot().frustum, rng_)});
   }
