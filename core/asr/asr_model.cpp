@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/asr/scene_answers.h"
+
 namespace asr {
 namespace {
 
@@ -47,6 +49,7 @@ AsrModel::AsrModel(std::shared_ptr<const IdentityCatalogue> catalogue_, const Kn
       recognizer(models_, params_.recognition),
       predictors(makePredictors(models_, params_)),
       scene_types(typesOfScenes(predictors, catalogue)),
+      scene_objects(sceneObjects(models_, catalogue)),
       view_index(params_.nbv),
       surfaces(supportSurfaces(world.world)),
       nbv_parameters(std::make_shared<const nbv::NbvParameters>(params_.nbv)) {

@@ -35,6 +35,7 @@ struct AsrModel {
   ism::Recognizer recognizer;
   std::vector<ism::ShortestPathPredictor> predictors;  // one per scene, index = scene
   std::vector<TypeId> scene_types;       // every type of every scene, sorted: the first search
+  std::vector<ObjectId> scene_objects;   // every leaf object of every scene, ascending
   nbv::ViewIndex view_index;             // of params.nbv: built once, used by every NBV estimate
   std::vector<SupportSurface> surfaces;  // of the known world: where predictions are placed
   std::shared_ptr<const nbv::NbvParameters> nbv_parameters;  // params.nbv, shared by step records

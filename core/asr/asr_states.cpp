@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/asr/detection_filter.h"
+#include "core/asr/prediction.h"
 #include "core/asr/prediction_cloud.h"
 #include "core/asr/prediction_uncertainty.h"
 #include "core/asr/support_placement.h"
@@ -56,10 +57,12 @@ std::string describe(const LoopContext& ctx, const ism::SceneInstance& instance)
 // prediction_uncertainty.h): turned about the centroid of its found objects by step times the
 // assumed orientation error. An instance still has a wider step ahead is queued for it, to be
 // searched when every instance was searched at its narrower cloud.
-std::vector<ism::PredictedPose> predictFrom(LoopContext& ctx, const ism::SceneInstance& instance,
-                                            int step) {
-  std::vector<ism::PredictedPose> predictions = ctx.model.predictors[instance.scene].predict(
-      instance.X_WF, keysOf(instance.matched), ctx.rng);
+std::vector<Prediction> predictFrom(LoopContext& ctx, const ism::SceneInstance& instance,
+                                    int step) {
+  std::vector<Prediction> predictions =
+      predictionsOf(ctx.model.predictors[instance.scene].predict(instance.X_WF,
+                                                                 keysOf(instance.matched), ctx.rng),
+                    ctx.model.catalogue);
   if (step > 0 && !instance.matched.empty()) {
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
     for (const auto& o : instance.matched) centroid += o.X_WO.translation();
@@ -75,11 +78,9 @@ std::vector<ism::PredictedPose> predictFrom(LoopContext& ctx, const ism::SceneIn
 // Every predicted object's positions go to the direct search (its promising surfaces), as
 // predicted: also those that placement drops for hanging in the air, which still say roughly
 // where the object is.
-void addPredictionsTo(DirectSearch& direct, const std::vector<ism::PredictedPose>& predictions,
-                      const IdentityCatalogue& catalogue) {
+void addPredictionsTo(DirectSearch& direct, const std::vector<Prediction>& predictions) {
   std::map<ObjectId, std::vector<Eigen::Vector3d>> by_object;
-  for (const ism::PredictedPose& p : predictions)
-    by_object[catalogue.objectOfModel(p.type, p.instance)].push_back(p.X_WO.translation());
+  for (const Prediction& p : predictions) by_object[p.object].push_back(p.X_WO.translation());
   for (const auto& [object, positions] : by_object) direct.addPredictions(object, positions);
 }
 
@@ -133,7 +134,7 @@ Outcome sceneRecognition(LoopContext& ctx) {
 Outcome posePrediction(LoopContext& ctx) {
   int skipped = 0;
   while (!ctx.buffer.empty() || !ctx.widening.empty()) {
-    std::vector<ism::PredictedPose> predictions;
+    std::vector<Prediction> predictions;
     std::ostringstream note;
     if (ctx.buffer.empty()) {
       // Every instance was searched at its narrower cloud: the next wider one (Sec. VII-C).
@@ -153,21 +154,22 @@ Outcome posePrediction(LoopContext& ctx) {
           ctx.buffer.takeResampled(ctx.model.params.importance_resampled_size, ctx.rng);
       for (const auto& d : drawn)
         for (int k = 0; k < d.times; ++k) {
-          auto p = ctx.model.predictors[d.instance.scene].predict(
-              d.instance.X_WF, keysOf(d.instance.matched), ctx.rng);
+          const std::vector<Prediction> p =
+              predictionsOf(ctx.model.predictors[d.instance.scene].predict(
+                                d.instance.X_WF, keysOf(d.instance.matched), ctx.rng),
+                            ctx.model.catalogue);
           predictions.insert(predictions.end(), p.begin(), p.end());
         }
       note << drawn.size() << " resampled instances";
       ctx.cloud_widened_by = 0;
     }
-    if (ctx.direct) addPredictionsTo(*ctx.direct, predictions, ctx.model.catalogue);
+    if (ctx.direct) addPredictionsTo(*ctx.direct, predictions);
     SupportPlacement placed;
     if (ctx.model.params.place_on_support)
       placed = placeOnSupport(
           predictions, ctx.model.surfaces, ctx.ep().map(), ctx.model.params.support_distance,
-          /*inset=*/0.05, [&](const ism::PredictedPose& p) {
-            const ObjectId o = ctx.model.catalogue.objectOfModel(p.type, p.instance);
-            return ctx.model.catalogue.type(ctx.model.catalogue.typeOf(o)).box;
+          /*inset=*/0.05, [&](const Prediction& p) {
+            return ctx.model.catalogue.type(ctx.model.catalogue.typeOf(p.object)).box;
           });
     ctx.search.start(makePredictionCloud(predictions, ctx.model.catalogue, ctx.found));
     const nbv::PredictedPoses& cloud = ctx.search.cloud();

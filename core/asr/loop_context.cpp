@@ -91,15 +91,13 @@ std::vector<OrientedBox> LoopContext::occluders() const {
 bool LoopContext::allObjectsFound() const { return missingObjects().empty(); }
 
 std::vector<ObjectId> LoopContext::missingObjects() const {
-  std::set<ObjectId> missing;
-  for (const auto& p : model.predictors)
-    for (const auto& leaf : p.leafObjects()) {
-      const ObjectId object = model.catalogue.objectOfModel(leaf.type, leaf.instance);
-      const bool is_found = std::any_of(found.begin(), found.end(),
-                                        [&](const auto& f) { return f.object == object; });
-      if (!is_found) missing.insert(object);
-    }
-  return {missing.begin(), missing.end()};
+  std::vector<ObjectId> missing;
+  for (const ObjectId object : model.scene_objects) {
+    const bool is_found = std::any_of(found.begin(), found.end(),
+                                      [&](const Detection& f) { return f.object == object; });
+    if (!is_found) missing.push_back(object);
+  }
+  return missing;
 }
 
 std::string LoopContext::names(const std::vector<Detection>& detections) const {

@@ -15,14 +15,14 @@ int cloudIndexOf(const nbv::PredictedPoses& cloud, TypeId type) {
 
 }  // namespace
 
-nbv::PredictedPoses makePredictionCloud(const std::vector<ism::PredictedPose>& predictions,
+nbv::PredictedPoses makePredictionCloud(const std::vector<Prediction>& predictions,
                                         const IdentityCatalogue& catalogue,
                                         const std::vector<Detection>& found) {
   std::set<ObjectId> found_objects;
   for (const auto& d : found) found_objects.insert(d.object);
   nbv::PredictedPoses cloud;
   for (const auto& p : predictions) {
-    const ObjectId object = catalogue.objectOfModel(p.type, p.instance);
+    const ObjectId object = p.object;
     if (found_objects.count(object)) continue;
     const TypeId type_id = catalogue.typeOf(object);
     const ObjectType& type = catalogue.type(type_id);

@@ -8,9 +8,9 @@
 
 #include <vector>
 
+#include "core/asr/prediction.h"
 #include "core/episode/identity_catalogue.h"
 #include "core/episode/robot_interface.h"
-#include "core/ism/pose_predictor.h"
 #include "core/nbv/predicted_poses.h"
 
 namespace asr {
@@ -20,7 +20,7 @@ namespace asr {
 // origin, docs/assets.md). Predictions of objects in `found` are left out: they are found
 // already, only not in the instance that predicted them. Throws std::out_of_range for a
 // prediction of an object the catalogue was not made with.
-nbv::PredictedPoses makePredictionCloud(const std::vector<ism::PredictedPose>& predictions,
+nbv::PredictedPoses makePredictionCloud(const std::vector<Prediction>& predictions,
                                         const IdentityCatalogue& catalogue,
                                         const std::vector<Detection>& found);
 

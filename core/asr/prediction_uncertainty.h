@@ -14,8 +14,8 @@
 
 #include <Eigen/Core>
 
+#include "core/asr/prediction.h"
 #include "core/common/random.h"
-#include "core/ism/pose_predictor.h"
 
 namespace asr {
 
@@ -23,7 +23,7 @@ namespace asr {
 // N(0, sigma^2) (rad; one standardNormal of core/common/random.h per pose, in order). Throws
 // std::invalid_argument for a negative or non-finite sigma; sigma = 0 changes nothing and draws
 // nothing.
-void widenPredictions(std::vector<ism::PredictedPose>& predictions, const Eigen::Vector3d& pivot_W,
+void widenPredictions(std::vector<Prediction>& predictions, const Eigen::Vector3d& pivot_W,
                       double sigma, std::mt19937_64& rng);
 
 }  // namespace asr

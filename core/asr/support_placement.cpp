@@ -31,16 +31,16 @@ Eigen::Vector3d nearestOn(const SupportSurface& s, const Eigen::Vector3d& p_W, d
 
 }  // namespace
 
-SupportPlacement placeOnSupport(std::vector<ism::PredictedPose>& predictions,
+SupportPlacement placeOnSupport(std::vector<Prediction>& predictions,
                                 const std::vector<SupportSurface>& surfaces,
                                 const OccupancyGrid& floor, double max_shift, double inset,
                                 const PredictionBox& box_of) {
   if (!(max_shift >= 0) || !std::isfinite(max_shift) || !(inset >= 0) || !std::isfinite(inset))
     throw std::invalid_argument("placeOnSupport: max_shift and inset must be finite and >= 0");
   SupportPlacement count;
-  std::vector<ism::PredictedPose> kept;
+  std::vector<Prediction> kept;
   kept.reserve(predictions.size());
-  for (ism::PredictedPose& pose : predictions) {
+  for (Prediction& pose : predictions) {
     // The point that stands on a surface: the origin, or a `box` type's lowest point.
     Eigen::Vector3d base = pose.X_WO.translation();
     if (const auto box_O = box_of ? box_of(pose) : std::nullopt) {

@@ -18,8 +18,8 @@
 
 #include <Eigen/Geometry>
 
+#include "core/asr/prediction.h"
 #include "core/geometry/occupancy_grid.h"
-#include "core/ism/pose_predictor.h"
 #include "core/world/support_surfaces.h"
 
 namespace asr {
@@ -32,13 +32,13 @@ struct SupportPlacement {
 
 // The box of a prediction's type when it is given as `box` (ObjectType::box), else nothing.
 using PredictionBox =
-    std::function<std::optional<Eigen::AlignedBox3d>(const ism::PredictedPose& prediction)>;
+    std::function<std::optional<Eigen::AlignedBox3d>(const Prediction& prediction)>;
 
 // Places `predictions` as above, removing the dropped ones (the order of the rest is kept). With
 // `box_of`, a prediction of a `box` type stands by its box's lowest point in the world (under
 // its box's centre) instead of its origin, and moves by the same offset. Throws
 // std::invalid_argument for a negative or non-finite max_shift or inset.
-SupportPlacement placeOnSupport(std::vector<ism::PredictedPose>& predictions,
+SupportPlacement placeOnSupport(std::vector<Prediction>& predictions,
                                 const std::vector<SupportSurface>& surfaces,
                                 const OccupancyGrid& floor, double max_shift, double inset = 0.05,
                                 const PredictionBox& box_of = nullptr);

@@ -64,6 +64,12 @@ const StrategyEntry& findStrategy(const std::string& name) {
                               strategyNames() + ")");
 }
 
+bool isOracle(const std::string& name) {
+  for (const StrategyEntry& e : strategyRegistry())
+    if (name == e.name) return e.oracle;
+  return false;
+}
+
 std::string strategyNames(const std::string& separator) {
   std::string out;
   for (const StrategyEntry& e : strategyRegistry()) out += (out.empty() ? "" : separator) + e.name;

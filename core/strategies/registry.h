@@ -50,6 +50,9 @@ struct StrategyEntry {
 const std::vector<StrategyEntry>& strategyRegistry();
 // The entry named `name`; throws std::invalid_argument naming every strategy otherwise.
 const StrategyEntry& findStrategy(const std::string& name);
+// Whether `name` is a registered oracle (false for a name the registry does not hold, e.g. in an
+// old batch file): what every output labels.
+bool isOracle(const std::string& name);
 // "asr, asr-paper, us, nearest-surface": the names joined by `separator`.
 std::string strategyNames(const std::string& separator = ", ");
 // The entry's strategy: with `truth` when it is an oracle (then truth may not be null).

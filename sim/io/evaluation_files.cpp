@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/strategies/registry.h"
+
 namespace asr::sim {
 namespace {
 
@@ -115,6 +117,7 @@ std::string runRecordLine(const evaluation::RunRecord& r) {
                {"variant", r.variant},
                {"seed", r.seed},
                {"strategy", r.strategy},
+               {"oracle", isOracle(r.strategy)},
                {"outcome", r.outcome},
                {"views", r.views},
                {"objects_found", r.objects_found},
@@ -185,8 +188,9 @@ std::string reportMarkdown(const BatchIdentity& id, const evaluation::BatchSumma
         "| views median / p90 | duration median / p90 (s) |\n";
   md << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : summary.cells) {
-    md << "| " << fixed(c.magnitude, 2) << " | " << c.strategy << " | " << c.runs << " | "
-       << c.unplaceable << " | " << percent(c.allObjectsRate())
+    md << "| " << fixed(c.magnitude, 2) << " | " << c.strategy
+       << (isOracle(c.strategy) ? " (oracle: saw the ground truth)" : "") << " | " << c.runs
+       << " | " << c.unplaceable << " | " << percent(c.allObjectsRate())
        << " [" + percent(c.all_objects_ci.lo) + ", " + percent(c.all_objects_ci.hi) + "]"
        << " | " << percent(c.allScenesRate()) << " [" << percent(c.all_scenes_ci.lo) << ", "
        << percent(c.all_scenes_ci.hi) << "] | " << fixed(c.views.median, 1) << " / "

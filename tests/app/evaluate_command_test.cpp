@@ -50,7 +50,10 @@ TEST_F(EvaluateCommand, RunsEveryStrategyNamed) {
   ASSERT_EQ(lines.size(), 6u);  // 2 variants x 3 strategies
   EXPECT_EQ(lines[2]["strategy"], "nearest-surface");
   EXPECT_EQ(lines[5]["strategy"], "nearest-surface");
-  for (const auto& l : lines) EXPECT_GT(l["views"].get<int>(), 0) << l.dump();
+  for (const auto& l : lines) {
+    EXPECT_GT(l["views"].get<int>(), 0) << l.dump();
+    EXPECT_EQ(l["oracle"], false) << l.dump();  // none of these saw the ground truth
+  }
   EXPECT_NE(readTextFile(dir + "/s/report.md").find("| nearest-surface |"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir + "/s/views.png"));
 }

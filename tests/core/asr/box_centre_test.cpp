@@ -45,7 +45,7 @@ TEST(ObjectTypeBox, PredictionCloudPlacesTheRatedPointAtTheBoxCentre) {
   const IdentityCatalogue catalogue = catalogueOf(s, models);
   // The object turned by 90 deg about z at (1, 2, 3): the centre's x offset points along +y.
   const Pose3 X_WO = makePlanarPose(1, 2, M_PI / 2, 3);
-  const auto cloud = makePredictionCloud({{0, 0, X_WO}}, catalogue, {});
+  const auto cloud = makePredictionCloud(predictionsOf({{0, 0, X_WO}}, catalogue), catalogue, {});
   ASSERT_EQ(cloud.size(), 1u);
   EXPECT_TRUE(cloud.poses()[0].X_WB.translation().isApprox(Eigen::Vector3d(1.05, 2.1, 2.7)))
       << cloud.poses()[0].X_WB.translation().transpose();

@@ -121,7 +121,8 @@ TEST(PredictionCloud, LeavesOutFoundObjectsAndCarriesTheCatalogueIds) {
   const ObjectId a1 = *catalogue.findObject("a", "1"), a2 = *catalogue.findObject("a", "2");
   const std::vector<ism::PredictedPose> preds{{0, 0, makePlanarPose(1, 0, 0)},
                                               {0, 1, makePlanarPose(2, 0, 0)}};
-  const auto cloud = makePredictionCloud(preds, catalogue, {{a1, Pose3::Identity()}});
+  const auto cloud =
+      makePredictionCloud(predictionsOf(preds, catalogue), catalogue, {{a1, Pose3::Identity()}});
   ASSERT_EQ(cloud.size(), 1u);
   EXPECT_EQ(cloud.poses()[0].instance_id, "2");
   EXPECT_EQ(cloud.poses()[0].object, a2.value);
@@ -129,8 +130,9 @@ TEST(PredictionCloud, LeavesOutFoundObjectsAndCarriesTheCatalogueIds) {
   EXPECT_EQ(cloud.poses()[0].lines_W.size(), 1u);
   // Placed at the centre of the box, half its height above the object's origin.
   EXPECT_DOUBLE_EQ(cloud.poses()[0].X_WB.translation().z(), 0.2);
-  // An object the catalogue was not made with (the models' "ghost" type).
-  EXPECT_THROW(makePredictionCloud({{1, 0, Pose3::Identity()}}, catalogue, {}), std::out_of_range);
+  // An object the catalogue was not made with (the models' "ghost" type): the predictors'
+  // boundary rejects it.
+  EXPECT_THROW(predictionsOf({{1, 0, Pose3::Identity()}}, catalogue), std::out_of_range);
 }
 
 TEST(ViewportMemory, FiltersTypesSearchedAtAnEqualView) {

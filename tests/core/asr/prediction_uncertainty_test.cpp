@@ -11,9 +11,9 @@
 namespace asr {
 namespace {
 
-std::vector<ism::PredictedPose> posesAt(const Eigen::Vector3d& p, int n) {
-  return std::vector<ism::PredictedPose>(
-      n, ism::PredictedPose{0, 0, makePlanarPose(p.x(), p.y(), 0, p.z())});
+std::vector<Prediction> posesAt(const Eigen::Vector3d& p, int n) {
+  return std::vector<Prediction>(n,
+                                 Prediction{ObjectId{0}, makePlanarPose(p.x(), p.y(), 0, p.z())});
 }
 
 TEST(PredictionUncertainty, StandardNormalHasMeanZeroAndUnitVariance) {
@@ -46,7 +46,7 @@ TEST(PredictionUncertainty, SpreadGrowsWithTheDistanceFromThePivot) {
   auto near = posesAt({2, 1, 0.75}, 4000), far = posesAt({5, 1, 0.75}, 4000);
   widenPredictions(near, pivot, sigma, rng);
   widenPredictions(far, pivot, sigma, rng);
-  const auto spread = [&](const std::vector<ism::PredictedPose>& poses, double radius) {
+  const auto spread = [&](const std::vector<Prediction>& poses, double radius) {
     double sum2 = 0;
     for (const auto& p : poses) {
       const Eigen::Vector3d d = p.X_WO.translation() - pivot;

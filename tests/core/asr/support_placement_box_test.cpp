@@ -18,10 +18,10 @@ TEST(SupportPlacementBox, ABoxTypeStandsByItsLowestPoint) {
   X_WO.translation() = Eigen::Vector3d(3.3, 3.1, 0.9);
   const Eigen::AlignedBox3d cup(Eigen::Vector3d(-0.04, -0.055, -0.04),
                                 Eigen::Vector3d(0.04, 0.036, 0.04));
-  std::vector<ism::PredictedPose> poses{{0, 0, X_WO}};
+  std::vector<Prediction> poses{{ObjectId{0}, X_WO}};
   auto with_box = poses;
   placeOnSupport(with_box, table, floor, 0.3, 0.05,
-                 [&](const ism::PredictedPose&) { return std::optional(cup); });
+                 [&](const Prediction&) { return std::optional(cup); });
   EXPECT_NEAR(with_box[0].X_WO.translation().z(), 0.786, 1e-9);  // base on 0.75
   EXPECT_NEAR(with_box[0].X_WO.translation().x(), 3.3, 1e-9);
   // without the box, the origin is taken for the base

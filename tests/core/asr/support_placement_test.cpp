@@ -26,8 +26,8 @@ struct Room {
   }
 };
 
-std::vector<ism::PredictedPose> at(double x, double y, double z, double yaw = 0) {
-  return {ism::PredictedPose{0, 0, makePlanarPose(x, y, yaw, z)}};
+std::vector<Prediction> at(double x, double y, double z, double yaw = 0) {
+  return {Prediction{ObjectId{0}, makePlanarPose(x, y, yaw, z)}};
 }
 
 TEST(SupportPlacement, AFloatingOrSunkenPoseGoesOntoTheSurfaceUnderIt) {
@@ -56,8 +56,8 @@ TEST(SupportPlacement, InAShelfTheBoardNearestInHeight) {
 
 TEST(SupportPlacement, OverFreeFloorNearATableOntoItsEdgeFarAwayDropped) {
   const Room room;
-  std::vector<ism::PredictedPose> poses = at(3.5, 3.6, 0.8);  // 0.2 m beyond the table's +y edge
-  const auto far = at(3.5, 4.2, 0.8);                         // 0.8 m beyond it
+  std::vector<Prediction> poses = at(3.5, 3.6, 0.8);  // 0.2 m beyond the table's +y edge
+  const auto far = at(3.5, 4.2, 0.8);                 // 0.8 m beyond it
   poses.insert(poses.end(), far.begin(), far.end());
   const SupportPlacement r = placeOnSupport(poses, room.surfaces, room.floor, 0.3);
   EXPECT_EQ(r.shifted, 1);

@@ -23,6 +23,8 @@ TEST(StrategyRegistry, ListsEveryStrategyOnceWithADescription) {
   for (const char* expected : {"asr", "asr-paper", "us", "nearest-surface"})
     EXPECT_TRUE(names.count(expected)) << expected;
   EXPECT_EQ(strategyNames(","), "asr,asr-paper,us,nearest-surface");
+  EXPECT_FALSE(isOracle("asr"));
+  EXPECT_FALSE(isOracle("no-such-strategy"));
 }
 
 TEST(StrategyRegistry, AnUnknownNameIsRejectedNamingEveryStrategy) {
