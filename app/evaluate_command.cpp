@@ -274,7 +274,7 @@ void addEvaluateCommand(CLI::App& cli, int& exit_code) {
   cmd->add_option("--runs", opt->runs, "Variants per magnitude, in [1, 100000]");
   cmd->add_option("--seed", opt->seed, "Seed of the batch (default: the scenario's)");
   cmd->add_option("--strategy", opt->strategy,
-                  "Strategies, comma-separated (default asr,us): " + strategyHelp());
+                  "Strategies, comma-separated (default asr,us):" + strategyHelp());
   cmd->add_option("--jobs,-j", opt->jobs, "Variants run at once (default 1; same results)");
   cmd->add_option("--shard", opt->shard, "Run only shard I of N: every N-th variant from I");
   cmd->add_option("--out,-o", opt->out_dir, "Output folder (default out/eval/<scenario>-<family>)");

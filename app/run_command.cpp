@@ -200,7 +200,7 @@ void addRunCommand(CLI::App& cli, int& exit_code) {
   cmd->add_option("scenario", opt->scenario, "Scenario YAML file")->required();
   cmd->add_option("--constellation,-c", opt->constellation,
                   "Constellation number (default: the first in the file)");
-  cmd->add_option("--strategy", opt->strategy, "Search strategy (default asr): " + strategyHelp())
+  cmd->add_option("--strategy", opt->strategy, "Search strategy (default asr):" + strategyHelp())
       ->check(CLI::IsMember(strategyNameList()));
   cmd->add_option("--seed", opt->seed, "Seed of every random draw (default: the file's)")
       ->check(CLI::NonNegativeNumber);

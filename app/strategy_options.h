@@ -17,13 +17,12 @@ inline std::vector<std::string> strategyNameList() {
   return names;
 }
 
-// "asr (...); us (...)": every strategy with its description, oracles marked, for --help.
+// Every strategy on a line of its own with its description, oracles marked, for --help.
 inline std::string strategyHelp() {
   std::string help;
   for (const StrategyEntry& e : strategyRegistry())
-    help += std::string(help.empty() ? "" : "; ") + e.name + (e.oracle ? " [oracle]" : "") + " (" +
-            e.description + ")";
-  return help;
+    help += std::string("\n    ") + e.name + (e.oracle ? " [oracle]" : "") + ": " + e.description;
+  return help + "\n    (docs/strategies.md)";
 }
 
 // "a,b,c" -> its names, each a registered strategy given once; throws std::invalid_argument.

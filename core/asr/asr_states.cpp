@@ -10,21 +10,11 @@
 #include "core/asr/prediction.h"
 #include "core/asr/prediction_cloud.h"
 #include "core/asr/prediction_uncertainty.h"
+#include "core/asr/scene_answers.h"
 #include "core/asr/support_placement.h"
 
 namespace asr {
 namespace {
-
-std::vector<ism::Observation> observationsOf(const std::vector<Detection>& found,
-                                             const IdentityCatalogue& catalogue) {
-  std::vector<ism::Observation> input;
-  for (const auto& d : found) {
-    const std::optional<ism::ObjectKey> key = catalogue.modelKeyOf(d.object);
-    if (!key) continue;  // an object no scene contains
-    input.push_back({key->type, key->instance, d.X_WO, 1.0});
-  }
-  return input;
-}
 
 SceneSnapshot snapshotOf(const ism::SceneInstance& instance, const ism::SceneModelSet& models,
                          const IdentityCatalogue& catalogue) {

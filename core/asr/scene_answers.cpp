@@ -5,15 +5,21 @@
 
 namespace asr {
 
-std::vector<SceneAnswer> recogniseScenes(const ism::SceneModelSet& models,
-                                         const IdentityCatalogue& catalogue,
-                                         const ism::Recognizer& recognizer,
-                                         const std::vector<Detection>& found) {
+std::vector<ism::Observation> observationsOf(const std::vector<Detection>& found,
+                                             const IdentityCatalogue& catalogue) {
   std::vector<ism::Observation> input;
   for (const Detection& d : found)
     if (const auto key = catalogue.modelKeyOf(d.object))
       input.push_back({key->type, key->instance, d.X_WO, 1.0});
-  const std::vector<ism::SceneInstance> instances = recognizer.recognize(input);
+  return input;
+}
+
+std::vector<SceneAnswer> recogniseScenes(const ism::SceneModelSet& models,
+                                         const IdentityCatalogue& catalogue,
+                                         const ism::Recognizer& recognizer,
+                                         const std::vector<Detection>& found) {
+  const std::vector<ism::SceneInstance> instances =
+      recognizer.recognize(observationsOf(found, catalogue));
   std::vector<SceneAnswer> out;
   for (std::size_t s = 0; s < models.scenes.size(); ++s) {
     SceneAnswer r{models.scenes[s].scene_name, 0.0, false, std::nullopt};

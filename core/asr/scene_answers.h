@@ -1,7 +1,8 @@
 #pragma once
-// The scenes a set of found objects shows: passive recognition (paper Sec. IV) of every scene
-// model on the objects, for strategies that search without recognising as they go (US,
-// nearest-surface) and answer once at the end.
+// The boundary between the run's ids and the ISM's own tables on the recognition side
+// (predictions: core/asr/prediction.h), and the scenes a set of found objects shows: passive
+// recognition (paper Sec. IV) of every scene model on the objects, for strategies that search
+// without recognising as they go (US, nearest-surface) and answer once at the end.
 
 #include <vector>
 
@@ -11,6 +12,11 @@
 #include "core/ism/recognizer.h"
 
 namespace asr {
+
+// The recogniser's input from found objects: the models' (type, instance) indices of each, the
+// one mapping from the catalogue into the ISM's tables (objects no scene contains are left out).
+std::vector<ism::Observation> observationsOf(const std::vector<Detection>& found,
+                                             const IdentityCatalogue& catalogue);
 
 // The best instance of every scene model (in model order) recognised from `found`: its
 // confidence and whether it is complete (0 and false for a scene with no instance).
