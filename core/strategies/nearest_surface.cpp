@@ -1,10 +1,10 @@
 // nearest-surface: the example strategy of docs/strategies.md, and a relation-free search. It
 // spreads points over every support surface (core/asr/surface_coverage.h), and at every step
 // looks at the nearest point no view has covered yet, from a free base position about a metre
-// from it, detecting every type still missing; points the detections' cameras saw count as
-// covered. It stops when every object of every scene model is found or no point is left, and
-// answers with the episode's world model and the scenes recognised in it. It uses no relation
-// and no object pose: only the map, the furniture and the detections.
+// from it (core/strategies/aimed_view.h), detecting every type still missing; points the
+// detections' cameras saw count as covered. It stops when every object of every scene model is
+// found or no point is left, and answers with the episode's world model and the scenes recognised
+// in it. It uses no relation and no object pose: only the map, the furniture and the detections.
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -15,14 +15,11 @@
 #include "core/asr/scene_answers.h"
 #include "core/asr/surface_coverage.h"
 #include "core/episode/episode.h"
-#include "core/robot/inverse_kinematics.h"
+#include "core/strategies/aimed_view.h"
 #include "core/strategies/registry.h"
 
 namespace asr {
 namespace {
-
-constexpr double kViewDistances[] = {0.9, 1.2, 1.5};  // m, base to point, nearest first
-constexpr int kBearings = 24;                         // base positions tried around a point
 
 class NearestSurface : public Strategy {
  public:
@@ -43,7 +40,8 @@ class NearestSurface : public Strategy {
     const RobotConfiguration at = episode.configuration();
     while (const std::optional<int> sample = nearestOpenSample(at)) {
       looked_at_ = *sample;
-      if (std::optional<RobotConfiguration> goal = viewOf(*sample, at))
+      if (std::optional<RobotConfiguration> goal =
+              viewAt(targets_.samples_W[*sample], at, *free_, world_.robot))
         return Action::lookAt({*goal, missingTypes()});
       done_[*sample] = true;  // no free base position sees it
     }
@@ -87,32 +85,6 @@ class NearestSurface : public Strategy {
       const double d =
           std::hypot(targets_.samples_W[i].x() - at.x, targets_.samples_W[i].y() - at.y);
       if (d < best_d) best_d = d, best = i;
-    }
-    return best;
-  }
-
-  // The free base position nearest the robot from which the camera looks straight at the
-  // sample; nothing when none is free or the PTU cannot aim there.
-  std::optional<RobotConfiguration> viewOf(int sample, const RobotConfiguration& at) const {
-    const Eigen::Vector3d p = targets_.samples_W[sample];
-    std::optional<RobotConfiguration> best;
-    double best_d = std::numeric_limits<double>::infinity();
-    for (const double r : kViewDistances) {
-      for (int k = 0; k < kBearings; ++k) {
-        const double bearing = 2 * M_PI * k / kBearings;
-        const Eigen::Vector2d base(p.x() + r * std::cos(bearing), p.y() + r * std::sin(bearing));
-        if (free_->stateAt(base) != CellState::Free) continue;
-        const double azimuth = bearing + M_PI;  // from the base towards the point
-        const double height = pivotHeight(world_.robot.mount, 0.0);
-        const double tilt = std::atan2(p.z() - height, r);
-        const Pose3 X_WP =
-            reachablePivotPose(world_.robot.mount, base.x(), base.y(), azimuth, tilt);
-        const auto c = configurationForView(world_.robot.mount, world_.robot.ptu, X_WP, azimuth);
-        if (!c || free_->stateAt({c->x, c->y}) != CellState::Free) continue;
-        const double d = std::hypot(c->x - at.x, c->y - at.y);
-        if (d < best_d) best_d = d, best = *c;
-      }
-      if (best) return best;  // the nearest ring with a free position
     }
     return best;
   }

@@ -9,6 +9,7 @@ namespace asr {
 
 // The factories, each defined beside its strategy.
 std::unique_ptr<Strategy> makeNearestSurface(const StrategyInputs& in, const GroundTruth* truth);
+std::unique_ptr<Strategy> makeOracle(const StrategyInputs& in, const GroundTruth* truth);
 
 namespace {
 
@@ -53,6 +54,10 @@ const std::vector<StrategyEntry>& strategyRegistry() {
        "example strategy: look at the nearest support-surface point no view has covered yet, "
        "no relations",
        false, &makeNearestSurface, &scenarioBudget},
+      {"oracle",
+       "a bound, not a search: sees the ground truth and looks at every present object of the "
+       "scenes, nearest first, from the nearest free view",
+       true, &makeOracle, &scenarioBudget},
   };
   return entries;
 }

@@ -58,6 +58,19 @@ TEST_F(EvaluateCommand, RunsEveryStrategyNamed) {
   EXPECT_TRUE(fs::exists(dir + "/s/views.png"));
 }
 
+// An oracle's runs are labelled in runs.jsonl and report.md.
+TEST_F(EvaluateCommand, LabelsTheOracle) {
+  const auto r = runCli("evaluate " + kC1 +
+                        " --family shift --runs 1 --strategy asr,oracle --out " + dir + "/o");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = runLines(dir + "/o/runs.jsonl");
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0]["oracle"], false);
+  EXPECT_EQ(lines[1]["oracle"], true);
+  EXPECT_NE(readTextFile(dir + "/o/report.md").find("| oracle (oracle: saw the ground truth) |"),
+            std::string::npos);
+}
+
 TEST_F(EvaluateCommand, WritesRunsSummaryReportAndPlots) {
   const auto r =
       runCli("evaluate " + kC1 + " --family shift --magnitude 0.5 1 --runs 3 --out " + dir + "/b");

@@ -71,6 +71,16 @@ TEST(RunCommand, RunsTheExampleStrategy) {
   EXPECT_EQ(run["score"]["objects_false"], 0);
 }
 
+// The oracle sees the ground truth: run.json says so.
+TEST(RunCommand, LabelsTheOracle) {
+  const std::string out = makeTempDir() + "/oracle";
+  const auto r = runCli("run " + kC1 + " --strategy oracle --snapshots none --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto run = readJson(out + "/run.json");
+  EXPECT_EQ(run["oracle"], true);
+  EXPECT_EQ(run["score"]["objects_found"], 4);
+}
+
 TEST(RunCommand, PaperLoopIsTheAsrPaperStrategy) {
   const std::string out = makeTempDir() + "/paper";
   const auto flag = runCli("run " + kC1 + " --paper-loop --snapshots none --out " + out + "/flag");
