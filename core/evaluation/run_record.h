@@ -16,8 +16,8 @@ struct RunRecord {
   double magnitude = 0.0;  // the scale factor on the family's defaults
   int variant = 0;         // 0-based index within (family, magnitude)
   std::uint64_t seed = 0;  // of the variant's draws and of the run (variantSeed)
-  std::string strategy;    // "asr" | "us"
-  std::string outcome;     // a RunOutcome name (core/episode/run_report.h) or kUnplaceable
+  std::string strategy;    // a name of the strategy registry (core/strategies/registry.h)
+  std::string outcome;     // a RunOutcome name (core/episode/run_outcome.h) or kUnplaceable
   int views = 0;           // detections run
   int objects_found = 0;
   int objects_total = 0;
