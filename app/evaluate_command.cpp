@@ -23,8 +23,8 @@
 #include "sim/evaluation/batch_executor.h"
 #include "sim/evaluation/batch_output.h"
 #include "sim/io/atomic_file.h"
-#include "sim/io/scenario_scene_models.h"
-#include "sim/io/variant_scenario.h"
+#include "sim/io/scenario/scenario_scene_models.h"
+#include "sim/io/scenario/variant_scenario.h"
 
 namespace asr::app {
 namespace {

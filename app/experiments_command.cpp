@@ -13,8 +13,8 @@
 #include "app/scenario_input.h"
 #include "app/search_options.h"
 #include "sim/io/atomic_file.h"
-#include "sim/io/experiment_tables.h"
-#include "sim/io/scenario_scene_models.h"
+#include "sim/io/reports/experiment_tables.h"
+#include "sim/io/scenario/scenario_scene_models.h"
 #include "sim/search_run.h"
 
 namespace asr::app {

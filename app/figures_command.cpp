@@ -9,7 +9,7 @@
 
 #include "app/commands.h"
 #include "sim/figures/paper_figures.h"
-#include "sim/io/diagnostic.h"
+#include "sim/io/yaml/diagnostic.h"
 
 namespace asr::app {
 namespace {

@@ -13,11 +13,11 @@
 #include "core/ism/scene_demonstration.h"
 #include "core/ism/shortest_path_predictor.h"
 #include "core/ism/tree_builder.h"
-#include "sim/io/ism_json.h"
-#include "sim/io/ism_model_file.h"
-#include "sim/io/ism_sqlite.h"
-#include "sim/io/objects_file.h"
-#include "sim/io/scenario_loader.h"
+#include "sim/io/ism/ism_json.h"
+#include "sim/io/ism/ism_model_file.h"
+#include "sim/io/ism/ism_sqlite.h"
+#include "sim/io/ism/objects_file.h"
+#include "sim/io/scenario/scenario_loader.h"
 
 namespace asr::app {
 namespace {

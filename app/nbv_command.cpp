@@ -13,9 +13,9 @@
 #include "core/geometry/angles.h"
 #include "core/nbv/nbv_estimator.h"
 #include "core/nbv/random_problem.h"
-#include "sim/io/diagnostic.h"
-#include "sim/io/nbv_problem_file.h"
-#include "sim/io/nbv_result_json.h"
+#include "sim/io/nbv/nbv_problem_file.h"
+#include "sim/io/nbv/nbv_result_json.h"
+#include "sim/io/yaml/diagnostic.h"
 
 namespace asr::app {
 namespace {

@@ -4,7 +4,7 @@
 #include <set>
 
 #include "core/robot/kinematics.h"
-#include "sim/io/scenario_loader.h"
+#include "sim/io/scenario/scenario_loader.h"
 #include "sim/physics/collision_world.h"
 
 namespace asr::sim {

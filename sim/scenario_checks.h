@@ -8,7 +8,7 @@
 
 #include "core/scenario/scenario.h"
 #include "sim/assets/mesh_loader.h"
-#include "sim/io/diagnostic.h"
+#include "sim/io/yaml/diagnostic.h"
 
 namespace asr::sim {
 

@@ -64,7 +64,7 @@ enum class SpacingRule {
 };
 
 // The estimator's settings: the `nbv:` section of a scenario (parameters.nbv) and of an NBV
-// problem file, read and written by sim/io/nbv_parameters_yaml. The scenario holds this struct.
+// problem file, read and written by sim/io/yaml/parameter_yaml. The scenario holds this struct.
 struct NbvSettings {
   // ---- candidate generation (Algo. 1 line 1, Algo. 2 line 1) ----
   int sphere_samples = 384;  // golden-angle spiral orientations

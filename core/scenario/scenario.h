@@ -1,7 +1,7 @@
 #pragma once
 // The scenario: everything a run needs, as plain data (metres, radians, seconds inside).
-// Filled by sim/io/scenario_loader from YAML (where angles are degrees); documented field by
-// field in docs/scenario-format.md. Immutable once loaded (model/state split,
+// Filled by sim/io/scenario/scenario_loader from YAML (where angles are degrees); documented field
+// by field in docs/scenario-format.md. Immutable once loaded (model/state split,
 // docs/architecture.md).
 
 #include <Eigen/Core>

@@ -19,7 +19,7 @@ struct ObjectTrajectory {
 };
 
 // A scene model's demonstration, either given in the file (trajectories) or read from an
-// original ASR sqlite recording (`recording_path`, sim/io/ism_sqlite).
+// original ASR sqlite recording (`recording_path`, sim/io/ism/ism_sqlite).
 struct SceneDemonstration {
   std::string name;
   std::vector<ObjectTrajectory> trajectories;  // all of equal length

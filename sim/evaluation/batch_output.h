@@ -13,7 +13,7 @@
 
 #include "core/evaluation/run_record.h"
 #include "sim/evaluation/batch_plan.h"
-#include "sim/io/evaluation_files.h"
+#include "sim/io/reports/evaluation_files.h"
 
 namespace asr::sim {
 

@@ -5,7 +5,7 @@
 
 #include "core/evaluation/object_moves.h"
 #include "sim/evaluation/start_pose.h"
-#include "sim/io/variant_scenario.h"
+#include "sim/io/scenario/variant_scenario.h"
 #include "sim/robot/run_world.h"
 
 namespace asr::sim {

@@ -17,7 +17,7 @@
 #include "sim/figures/recorded_run.h"
 #include "sim/figures/views_overview.h"
 #include "sim/io/atomic_file.h"
-#include "sim/io/scenario_scene_models.h"
+#include "sim/io/scenario/scenario_scene_models.h"
 #include "sim/render/image_io.h"
 #include "sim/render/printf_format.h"
 #include "sim/render/shape_vertices.h"

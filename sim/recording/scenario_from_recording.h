@@ -1,10 +1,10 @@
 #pragma once
 // `asr scenario from-recording` (docs/recordings.md): a runnable scenario from a recording of the
 // original ASR system. Scenes are the recording's patterns (as `recording:` entries, learnt from
-// the recording itself); object types come from a types file (sim/io/object_types_file.h); the
-// world is inferred from where the objects stand (core/world/support_inference.h) inside a
-// room with space for the robot around it; constellation k holds pattern k's objects at one
-// recorded set, with a robot start from which the first detection finds one of them.
+// the recording itself); object types come from a types file (sim/io/scenario/object_types_file.h);
+// the world is inferred from where the objects stand (core/world/support_inference.h) inside a room
+// with space for the robot around it; constellation k holds pattern k's objects at one recorded
+// set, with a robot start from which the first detection finds one of them.
 
 #include <optional>
 #include <stdexcept>

@@ -4,7 +4,7 @@
 // was recognised, and the loop's own wall time.
 #include <benchmark/benchmark.h>
 
-#include "sim/io/scenario_scene_models.h"
+#include "sim/io/scenario/scenario_scene_models.h"
 #include "sim/scenario_checks.h"
 #include "sim/search_run.h"
 

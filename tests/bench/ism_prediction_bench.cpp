@@ -9,7 +9,7 @@
 #include "core/ism/exhaustive_predictor.h"
 #include "core/ism/recognizer.h"
 #include "core/ism/shortest_path_predictor.h"
-#include "sim/io/ism_sqlite.h"
+#include "sim/io/ism/ism_sqlite.h"
 
 namespace {
 

@@ -12,7 +12,7 @@
 
 #include "core/geometry/angles.h"
 #include "core/ism/recognizer.h"
-#include "sim/io/ism_sqlite.h"
+#include "sim/io/ism/ism_sqlite.h"
 #include "tests/bench/golden_calls.h"
 
 namespace {

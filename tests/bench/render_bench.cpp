@@ -16,7 +16,7 @@
 
 #include "sim/assets/mesh.h"
 #include "sim/figures/recorded_run.h"
-#include "sim/io/scenario_scene_models.h"
+#include "sim/io/scenario/scenario_scene_models.h"
 #include "sim/navigation/occupancy_rasterizer.h"
 #include "sim/physics/collision_world.h"
 #include "sim/render/camera_view.h"

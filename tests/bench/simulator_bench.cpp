@@ -11,8 +11,8 @@
 
 #include "core/geometry/angles.h"
 #include "core/scenario/scenario_catalogue.h"
-#include "sim/io/scenario_loader.h"
-#include "sim/io/scenario_scene_models.h"
+#include "sim/io/scenario/scenario_loader.h"
+#include "sim/io/scenario/scenario_scene_models.h"
 #include "sim/navigation/path_follower.h"
 #include "sim/robot/ptu_pose_correction.h"
 #include "sim/robot/simulated_robot.h"

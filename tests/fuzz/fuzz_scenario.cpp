@@ -1,6 +1,6 @@
 // libFuzzer target: the scenario loader on arbitrary text. Its own error (ScenarioError, with
 // file, line and key) is the expected answer to bad input; anything else is a finding.
-#include "sim/io/scenario_loader.h"
+#include "sim/io/scenario/scenario_loader.h"
 #include "tests/fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

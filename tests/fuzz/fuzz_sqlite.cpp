@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/io/ism_sqlite.h"
+#include "sim/io/ism/ism_sqlite.h"
 #include "tests/fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -4,7 +4,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "sim/io/scenario_scene_models.h"
+#include "sim/io/scenario/scenario_scene_models.h"
 #include "sim/scenario_checks.h"
 #include "sim/search_run.h"
 

@@ -11,7 +11,7 @@
 
 #include "core/evaluation/batch_summary.h"
 #include "sim/evaluation/variant_runs.h"
-#include "sim/io/scenario_scene_models.h"
+#include "sim/io/scenario/scenario_scene_models.h"
 #include "sim/scenario_checks.h"
 #include "tests/regression/scenario_runs.h"
 

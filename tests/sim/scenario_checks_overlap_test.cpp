@@ -2,7 +2,7 @@
 // recorded objects' boxes overlap each other but never furniture.
 #include <gtest/gtest.h>
 
-#include "sim/io/scenario_loader.h"
+#include "sim/io/scenario/scenario_loader.h"
 #include "sim/scenario_checks.h"
 
 namespace asr::sim {

@@ -8,8 +8,8 @@
 
 #include <thread>
 
-#include "sim/io/scenario_loader.h"
-#include "sim/io/scenario_scene_models.h"
+#include "sim/io/scenario/scenario_loader.h"
+#include "sim/io/scenario/scenario_scene_models.h"
 #include "sim/robot/static_world.h"
 
 namespace asr::sim {

@@ -1,5 +1,5 @@
 # A small valid scenario: the required sections, one mesh type, generated and listed
-# demonstrations. tests/sim/io/scenario_loader_test.cpp checks the values it loads to.
+# demonstrations. tests/sim/io/scenario/scenario_loader_test.cpp checks the values it loads to.
 world:
   room: {size: [8.0, 6.0, 2.6]}
 object_types:

@@ -9,8 +9,8 @@
 #include "core/evaluation/object_moves.h"
 #include "sim/evaluation/batch_executor.h"
 #include "sim/io/atomic_file.h"
-#include "sim/io/scenario_scene_models.h"
-#include "sim/io/variant_scenario.h"
+#include "sim/io/scenario/scenario_scene_models.h"
+#include "sim/io/scenario/variant_scenario.h"
 #include "sim/robot/simulated_robot.h"
 #include "sim/scenario_checks.h"
 

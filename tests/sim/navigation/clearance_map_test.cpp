@@ -7,7 +7,7 @@
 #include <limits>
 #include <random>
 
-#include "sim/io/scenario_loader.h"
+#include "sim/io/scenario/scenario_loader.h"
 #include "sim/robot/run_world.h"
 
 namespace asr::sim {

@@ -8,7 +8,7 @@
 
 #include "core/robot/kinematics.h"
 #include "sim/detection/object_detector.h"
-#include "sim/io/scenario_loader.h"
+#include "sim/io/scenario/scenario_loader.h"
 #include "sim/recording/scenario_from_recording.h"
 #include "sim/robot/run_world.h"
 #include "sim/scenario_checks.h"

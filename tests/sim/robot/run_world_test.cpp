@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "core/geometry/angles.h"
-#include "sim/io/scenario_loader.h"
+#include "sim/io/scenario/scenario_loader.h"
 #include "tests/sim/physics/same_answers.h"
 
 namespace asr::sim {

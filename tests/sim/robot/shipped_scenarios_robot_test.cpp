@@ -2,7 +2,7 @@
 // is free, and the robot can leave it and come back.
 #include <gtest/gtest.h>
 
-#include "sim/io/scenario_loader.h"
+#include "sim/io/scenario/scenario_loader.h"
 #include "sim/robot/simulated_robot.h"
 
 namespace asr::sim {

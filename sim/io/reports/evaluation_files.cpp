@@ -1,0 +1,221 @@
+#include "sim/io/reports/evaluation_files.h"
+
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace asr::sim {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::string fixed(double v, int digits) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*f", digits, v);
+  return text;
+}
+
+std::string percent(double rate) { return fixed(100.0 * rate, 0) + " %"; }
+
+Json cellJson(const evaluation::CellSummary& c) {
+  Json outcomes = Json::object(), recognised = Json::object();
+  for (const auto& [name, n] : c.outcomes) outcomes[name] = n;
+  for (const auto& [name, n] : c.recognised_scenes) recognised[name] = n;
+  return Json{{"family", c.family},
+              {"magnitude", c.magnitude},
+              {"strategy", c.strategy},
+              {"runs", c.runs},
+              {"unplaceable", c.unplaceable},
+              {"all_objects_found",
+               {{"runs", c.all_objects},
+                {"rate", c.allObjectsRate()},
+                {"wilson95", {c.all_objects_ci.lo, c.all_objects_ci.hi}}}},
+              {"all_scenes_recognised",
+               {{"runs", c.all_scenes},
+                {"rate", c.allScenesRate()},
+                {"wilson95", {c.all_scenes_ci.lo, c.all_scenes_ci.hi}}}},
+              {"views", {{"median", c.views.median}, {"p90", c.views.p90}}},
+              {"sim_time_s", {{"median", c.sim_time_s.median}, {"p90", c.sim_time_s.p90}}},
+              {"outcomes", outcomes},
+              {"recognised_scenes", recognised}};
+}
+
+template <typename T>
+T required(const Json& j, const char* key) {
+  if (!j.contains(key)) throw std::invalid_argument(std::string("missing key '") + key + "'");
+  return j.at(key).get<T>();
+}
+
+}  // namespace
+
+bool BatchIdentity::sameBatch(const BatchIdentity& o, std::string& why) const {
+  auto differs = [&](bool same, const char* what) {
+    if (!same && why.empty()) why = std::string("the ") + what + " differ";
+    return !same;
+  };
+  why.clear();
+  differs(scenario_name == o.scenario_name, "scenario names");
+  differs(scenario_hash == o.scenario_hash, "scenario files");
+  differs(constellation == o.constellation, "constellations");
+  differs(family == o.family, "families");
+  differs(magnitudes == o.magnitudes, "magnitudes");
+  differs(runs == o.runs, "run counts");
+  differs(seed == o.seed, "seeds");
+  differs(strategies == o.strategies, "strategies");
+  return why.empty();
+}
+
+std::string contentHash(const std::string& bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char ch : bytes) h = (h ^ ch) * 0x100000001b3ULL;
+  char text[24];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+std::string batchIdentityJson(const BatchIdentity& id) {
+  const Json j{{"scenario", id.scenario},
+               {"scenario_name", id.scenario_name},
+               {"scenario_hash", id.scenario_hash},
+               {"constellation", id.constellation},
+               {"family", id.family},
+               {"magnitudes", id.magnitudes},
+               {"runs", id.runs},
+               {"seed", id.seed},
+               {"strategies", id.strategies},
+               {"shard", evaluation::toString(id.shard)}};
+  return j.dump(2) + "\n";
+}
+
+BatchIdentity parseBatchIdentity(const std::string& text, const std::string& path) {
+  try {
+    const Json j = Json::parse(text);
+    BatchIdentity id;
+    id.scenario = required<std::string>(j, "scenario");
+    id.scenario_name = required<std::string>(j, "scenario_name");
+    id.scenario_hash = required<std::string>(j, "scenario_hash");
+    id.constellation = required<int>(j, "constellation");
+    id.family = required<std::string>(j, "family");
+    id.magnitudes = required<std::vector<double>>(j, "magnitudes");
+    id.runs = required<int>(j, "runs");
+    id.seed = required<std::uint64_t>(j, "seed");
+    id.strategies = required<std::vector<std::string>>(j, "strategies");
+    id.shard = evaluation::parseShard(required<std::string>(j, "shard"));
+    return id;
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(path + ": not a batch description (" + e.what() + ")");
+  }
+}
+
+std::string runRecordLine(const evaluation::RunRecord& r) {
+  const Json j{{"family", r.family},
+               {"magnitude", r.magnitude},
+               {"variant", r.variant},
+               {"seed", r.seed},
+               {"strategy", r.strategy},
+               {"outcome", r.outcome},
+               {"views", r.views},
+               {"objects_found", r.objects_found},
+               {"objects_total", r.objects_total},
+               {"scenes_complete", r.scenes_complete},
+               {"scenes_total", r.scenes_total},
+               {"sim_time_s", r.sim_time_s},
+               {"wall_time_s", r.wall_time_s},
+               {"start_object", r.start_object},
+               {"note", r.note},
+               {"recognised_scenes", r.recognised_scenes}};
+  return j.dump() + "\n";
+}
+
+evaluation::RunRecord parseRunRecordLine(const std::string& line) {
+  try {
+    const Json j = Json::parse(line);
+    evaluation::RunRecord r;
+    r.family = required<std::string>(j, "family");
+    r.magnitude = required<double>(j, "magnitude");
+    r.variant = required<int>(j, "variant");
+    r.seed = required<std::uint64_t>(j, "seed");
+    r.strategy = required<std::string>(j, "strategy");
+    r.outcome = required<std::string>(j, "outcome");
+    r.views = required<int>(j, "views");
+    r.objects_found = required<int>(j, "objects_found");
+    r.objects_total = required<int>(j, "objects_total");
+    r.scenes_complete = required<int>(j, "scenes_complete");
+    r.scenes_total = required<int>(j, "scenes_total");
+    r.sim_time_s = required<double>(j, "sim_time_s");
+    r.wall_time_s = required<double>(j, "wall_time_s");
+    r.start_object = required<std::string>(j, "start_object");
+    r.note = required<std::string>(j, "note");
+    // optional: runs.jsonl files written before the field keep resuming
+    if (j.contains("recognised_scenes"))
+      r.recognised_scenes = j.at("recognised_scenes").get<std::vector<std::string>>();
+    return r;
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(std::string("not a run record: ") + e.what());
+  }
+}
+
+std::string summaryJson(const BatchIdentity& id, const evaluation::BatchSummary& summary) {
+  Json cells = Json::array();
+  for (const auto& c : summary.cells) cells.push_back(cellJson(c));
+  Json ratios = Json::array();
+  for (const auto& r : summary.ratios)
+    ratios.push_back({{"family", r.family},
+                      {"magnitude", r.magnitude},
+                      {"us_over_asr_views", r.views},
+                      {"us_over_asr_sim_time", r.sim_time}});
+  BatchIdentity whole = id;
+  whole.shard = {};  // a summary describes runs, not how they were split
+  const Json j{
+      {"batch", Json::parse(batchIdentityJson(whole))}, {"cells", cells}, {"us_over_asr", ratios}};
+  return j.dump(2) + "\n";
+}
+
+std::string reportMarkdown(const BatchIdentity& id, const evaluation::BatchSummary& summary) {
+  std::ostringstream md;
+  md << "# Batch evaluation: " << id.scenario_name << ", constellation " << id.constellation
+     << ", family " << id.family << "\n\n";
+  md << "Scenario `" << id.scenario << "` (hash " << id.scenario_hash << "), " << id.runs
+     << " variants per magnitude, seed " << id.seed << ". Rates are over placed variants, with "
+     << "Wilson 95 % intervals; views and durations (simulated) over the same runs "
+     << "(docs/evaluation.md, \"Reading the report\").\n\n";
+  md << "| magnitude | strategy | runs | unplaceable | all objects found | all scenes recognised "
+        "| views median / p90 | duration median / p90 (s) |\n";
+  md << "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& c : summary.cells) {
+    md << "| " << fixed(c.magnitude, 2) << " | " << c.strategy << " | " << c.runs << " | "
+       << c.unplaceable << " | " << percent(c.allObjectsRate())
+       << " [" + percent(c.all_objects_ci.lo) + ", " + percent(c.all_objects_ci.hi) + "]"
+       << " | " << percent(c.allScenesRate()) << " [" << percent(c.all_scenes_ci.lo) << ", "
+       << percent(c.all_scenes_ci.hi) << "] | " << fixed(c.views.median, 1) << " / "
+       << fixed(c.views.p90, 1) << " | " << fixed(c.sim_time_s.median, 0) << " / "
+       << fixed(c.sim_time_s.p90, 0) << " |\n";
+  }
+  if (!summary.ratios.empty()) {
+    md << "\nUS over ASR (medians):\n\n| magnitude | views | duration |\n|---|---|---|\n";
+    for (const auto& r : summary.ratios)
+      md << "| " << fixed(r.magnitude, 2) << " | " << fixed(r.views, 2) << " | "
+         << fixed(r.sim_time, 2) << " |\n";
+  }
+  md << "\nOutcomes:\n\n| magnitude | strategy | outcomes |\n|---|---|---|\n";
+  for (const auto& c : summary.cells) {
+    md << "| " << fixed(c.magnitude, 2) << " | " << c.strategy << " | ";
+    for (std::size_t i = 0; i < c.outcomes.size(); ++i)
+      md << (i ? ", " : "") << c.outcomes[i].first << " " << c.outcomes[i].second;
+    md << " |\n";
+  }
+  md << "\nScenes recognised (complete, at the required confidence; runs):\n\n"
+     << "| magnitude | strategy | scenes |\n|---|---|---|\n";
+  for (const auto& c : summary.cells) {
+    md << "| " << fixed(c.magnitude, 2) << " | " << c.strategy << " | ";
+    for (std::size_t i = 0; i < c.recognised_scenes.size(); ++i)
+      md << (i ? ", " : "") << c.recognised_scenes[i].first << " " << c.recognised_scenes[i].second
+         << " / " << c.runs;
+    md << " |\n";
+  }
+  return md.str();
+}
+
+}  // namespace asr::sim

@@ -1,0 +1,239 @@
+#include "sim/io/reports/experiment_tables.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+#include <tuple>
+
+namespace asr::sim {
+namespace {
+
+// The paper's Table I (Sec. VII-D): US and ASR in C1 (constellation 1) and C2 (constellation 3).
+struct PaperColumn {
+  const char* label;
+  const char* scenario;
+  int constellation;
+  const char* strategy;
+  int views;
+  double duration_min;
+};
+constexpr std::array<PaperColumn, 4> kTable1{{{"US - C1", "C1", 1, "us", 69, 17.00},
+                                              {"ASR - C1", "C1", 1, "asr", 7, 4.55},
+                                              {"US - C2", "C2", 3, "us", 117, 42.15},
+                                              {"ASR - C2", "C2", 3, "asr", 6, 3.52}}};
+
+// The steps of Tables II and III and the states of our machines they count.
+struct Step {
+  const char* label;
+  const char* state;
+};
+constexpr std::array<Step, 5> kSteps{{{"SCE REC", "SCENE_RECOGNITION"},
+                                      {"POS PRE", "POSE_PREDICTION"},
+                                      {"NBV CAL", "NBV_CALCULATION"},
+                                      {"MOVE TO VIEW", "MOVE_TO_VIEW"},
+                                      {"OBJ DET", "OBJECT_DETECTION"}}};
+
+struct PaperSteps {
+  const char* title;
+  const char* scenario;
+  int constellation;
+  std::array<int, 5> number;
+  std::array<double, 5> avg_s;
+};
+constexpr PaperSteps kTable2{"Table II: executions and average runtime of ASR's steps in C1",
+                             "C1",
+                             1,
+                             {4, 3, 6, 6, 7},
+                             {0.05, 0.03, 1.15, 37.38, 3.40}};
+constexpr PaperSteps kTable3{"Table III: executions and average runtime of ASR's steps in C2",
+                             "C2",
+                             3,
+                             {4, 3, 5, 5, 6},
+                             {0.27, 0.09, 1.45, 33.89, 2.77}};
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+double durationMin(const RunReport& r) { return (r.sim_time_s + r.wall_time_s) / 60.0; }
+
+int completeScenes(const RunReport& r) {
+  return static_cast<int>(std::count_if(r.scenes.begin(), r.scenes.end(),
+                                        [](const SceneResult& s) { return s.complete; }));
+}
+
+const ExperimentRun& find(const std::vector<ExperimentRun>& runs, const std::string& scenario,
+                          int constellation, const std::string& strategy) {
+  for (const auto& r : runs)
+    if (r.scenario == scenario && r.constellation == constellation && r.strategy == strategy)
+      return r;
+  throw std::invalid_argument("experiment tables: no " + strategy + " run of " + scenario +
+                              " constellation " + std::to_string(constellation));
+}
+
+StateStats statsOf(const RunReport& r, const char* state) {
+  const auto it = r.states.find(state);
+  return it == r.states.end() ? StateStats{} : it->second;
+}
+double avgSim(const StateStats& s) { return s.count ? s.total_sim_s / s.count : 0.0; }
+double avgWall(const StateStats& s) { return s.count ? s.total_wall_s / s.count : 0.0; }
+
+std::string row(const std::string& head, const std::vector<std::string>& cells) {
+  std::string out = "| " + head;
+  for (const auto& c : cells) out += " | " + c;
+  return out + " |\n";
+}
+
+std::string header(const std::string& head, const std::vector<std::string>& columns) {
+  std::string rule = "|---";
+  for (std::size_t i = 0; i < columns.size(); ++i) rule += "|---:";
+  return row(head, columns) + rule + "|\n";
+}
+
+void table1(const std::vector<ExperimentRun>& runs, std::ostringstream& md,
+            std::ostringstream& csv) {
+  std::vector<std::string> labels, views, views_paper, dur, dur_paper, outcome;
+  csv << "column,scenario,constellation,strategy,views,views_paper,duration_min,"
+         "duration_min_paper,outcome,found,objects\n";
+  for (const auto& c : kTable1) {
+    const ExperimentRun& run = find(runs, c.scenario, c.constellation, c.strategy);
+    const RunReport& r = run.report;
+    labels.push_back(c.label);
+    views.push_back(std::to_string(r.views.size()));
+    views_paper.push_back(std::to_string(c.views));
+    dur.push_back(fixed(durationMin(r), 2));
+    dur_paper.push_back(fixed(c.duration_min, 2));
+    outcome.push_back(outcomeName(r.outcome));
+    csv << c.label << "," << c.scenario << "," << c.constellation << "," << c.strategy << ","
+        << r.views.size() << "," << c.views << "," << fixed(durationMin(r), 4) << ","
+        << fixed(c.duration_min, 2) << "," << outcomeName(r.outcome) << "," << r.found.size() << ","
+        << run.objects << "\n";
+  }
+  md << "## Table I: views and object search duration, US and ASR\n\n"
+     << "C1 is constellation 1, C2 constellation 3. Duration: simulated time plus wall time.\n\n"
+     << header("", labels) << row("Views (ours)", views) << row("Views (paper)", views_paper)
+     << row("Duration [min] (ours)", dur) << row("Duration [min] (paper)", dur_paper)
+     << row("Outcome (ours)", outcome);
+  const auto speedup = [&](const char* scenario, int constellation) {
+    const double asr = durationMin(find(runs, scenario, constellation, "asr").report);
+    const double us = durationMin(find(runs, scenario, constellation, "us").report);
+    return asr > 0 ? fixed(us / asr, 2) : std::string("-");
+  };
+  md << "\nSpeed-up of ASR over US (duration): C1 " << speedup("C1", 1) << " (paper 3.73), C2 "
+     << speedup("C2", 3) << " (paper 11.97).\n\n";
+}
+
+void stepTable(const std::vector<ExperimentRun>& runs, const PaperSteps& paper,
+               std::ostringstream& md, std::ostringstream& csv) {
+  const RunReport& r = find(runs, paper.scenario, paper.constellation, "asr").report;
+  std::vector<std::string> labels, number, number_paper, avg, wall, avg_paper;
+  csv << "step,state,number,number_paper,avg_s,avg_sim_s,avg_wall_s,avg_s_paper\n";
+  for (std::size_t i = 0; i < kSteps.size(); ++i) {
+    const StateStats s = statsOf(r, kSteps[i].state);
+    labels.push_back(kSteps[i].label);
+    number.push_back(std::to_string(s.count));
+    number_paper.push_back(std::to_string(paper.number[i]));
+    avg.push_back(fixed(avgSim(s) + avgWall(s), 2));
+    wall.push_back(fixed(avgWall(s), 3));
+    avg_paper.push_back(fixed(paper.avg_s[i], 2));
+    csv << kSteps[i].label << "," << kSteps[i].state << "," << s.count << "," << paper.number[i]
+        << "," << fixed(avgSim(s) + avgWall(s), 4) << "," << fixed(avgSim(s), 4) << ","
+        << fixed(avgWall(s), 4) << "," << fixed(paper.avg_s[i], 2) << "\n";
+  }
+  md << "## " << paper.title << "\n\n"
+     << "Constellation " << paper.constellation
+     << ". Avg: simulated plus wall time per execution.\n\n"
+     << header("", labels) << row("Number (ours)", number) << row("Number (paper)", number_paper)
+     << row("Avg [s] (ours)", avg) << row("of which wall [s] (ours)", wall)
+     << row("Avg [s] (paper)", avg_paper) << "\n";
+}
+
+// Objects found and views of asr-sim's ASR against the paper's loop, per constellation with both
+// runs, beside the paper's count of objects found (Sec. VII-C: all in 1-3, 6 of 7 in 4, 3 of 7
+// in 5). Nothing without an asr-paper run.
+void loopComparison(const std::vector<ExperimentRun>& runs, std::ostringstream& md) {
+  const auto has = [&](const char* scenario, int constellation, const char* strategy) {
+    return std::any_of(runs.begin(), runs.end(), [&](const ExperimentRun& r) {
+      return r.scenario == scenario && r.constellation == constellation && r.strategy == strategy;
+    });
+  };
+  const std::vector<std::tuple<const char*, int, const char*>> plan{{"C1", 1, "4 / 4"},
+                                                                    {"C1", 2, "4 / 4"},
+                                                                    {"C2", 3, "7 / 7"},
+                                                                    {"C2", 4, "6 / 7"},
+                                                                    {"C2", 5, "3 / 7"}};
+  const auto compared = [&](const auto& p) {
+    return has(std::get<0>(p), std::get<1>(p), "asr") &&
+           has(std::get<0>(p), std::get<1>(p), "asr-paper");
+  };
+  if (std::none_of(plan.begin(), plan.end(), compared)) return;
+  md << "## ASR against the paper's loop\n\n"
+     << "`asr` searches on past the paper (direct search, widened predictions, predictions on "
+        "support surfaces); `asr-paper` is the paper's loop (docs/asr-loop.md, \"A search that "
+        "does not give up\").\n\n"
+     << header("Scenario", {"Constellation", "Found (asr)", "Views (asr)", "Found (asr-paper)",
+                            "Views (asr-paper)", "Found (paper)"});
+  const auto found = [](const ExperimentRun& r) {
+    return std::to_string(r.report.found.size()) + " / " + std::to_string(r.objects);
+  };
+  for (const auto& p : plan) {
+    if (!compared(p)) continue;
+    const auto& [scenario, constellation, paper] = p;
+    const ExperimentRun& ours = find(runs, scenario, constellation, "asr");
+    const ExperimentRun& loop = find(runs, scenario, constellation, "asr-paper");
+    md << row(scenario,
+              {std::to_string(constellation), found(ours), std::to_string(ours.report.views.size()),
+               found(loop), std::to_string(loop.report.views.size()), paper});
+  }
+  md << "\n";
+}
+
+void allRuns(const std::vector<ExperimentRun>& runs, std::ostringstream& md,
+             std::ostringstream& csv, std::ostringstream& steps) {
+  md << "## Every run\n\n"
+     << header("Scenario", {"Constellation", "Strategy", "Seed", "Outcome", "Views", "Found",
+                            "Scenes complete", "Duration [min]", "Wall [s]", "Distance [m]"});
+  csv << "scenario,constellation,strategy,seed,outcome,views,found,objects,scenes_complete,"
+         "scenes,sim_time_s,wall_time_s,duration_min,distance_m\n";
+  steps << "scenario,constellation,strategy,seed,state,count,avg_sim_s,avg_wall_s\n";
+  for (const auto& run : runs) {
+    const RunReport& r = run.report;
+    md << row(run.scenario,
+              {std::to_string(run.constellation), run.strategy, std::to_string(run.seed),
+               outcomeName(r.outcome), std::to_string(r.views.size()),
+               std::to_string(r.found.size()) + " / " + std::to_string(run.objects),
+               std::to_string(completeScenes(r)) + " / " + std::to_string(r.scenes.size()),
+               fixed(durationMin(r), 2), fixed(r.wall_time_s, 2), fixed(r.distance_m, 1)});
+    csv << run.scenario << "," << run.constellation << "," << run.strategy << "," << run.seed << ","
+        << outcomeName(r.outcome) << "," << r.views.size() << "," << r.found.size() << ","
+        << run.objects << "," << completeScenes(r) << "," << r.scenes.size() << ","
+        << fixed(r.sim_time_s, 4) << "," << fixed(r.wall_time_s, 4) << ","
+        << fixed(durationMin(r), 4) << "," << fixed(r.distance_m, 4) << "\n";
+    for (const auto& [state, s] : r.states)
+      steps << run.scenario << "," << run.constellation << "," << run.strategy << "," << run.seed
+            << "," << state << "," << s.count << "," << fixed(avgSim(s), 4) << ","
+            << fixed(avgWall(s), 4) << "\n";
+  }
+  md << "\n";
+}
+
+}  // namespace
+
+ExperimentTables experimentTables(const std::vector<ExperimentRun>& runs) {
+  std::ostringstream md, t1, t2, t3, all, steps;
+  md << "# Experiments: the paper's Tables I-III\n\n"
+     << "Written by `asr experiments` (docs/asr-loop.md, \"Experiments\"). Paper: Meissner et al. "
+        "2016, Sec. VII-D.\n\n";
+  table1(runs, md, t1);
+  stepTable(runs, kTable2, md, t2);
+  stepTable(runs, kTable3, md, t3);
+  loopComparison(runs, md);
+  allRuns(runs, md, all, steps);
+  return {md.str(), t1.str(), t2.str(), t3.str(), all.str(), steps.str()};
+}
+
+}  // namespace asr::sim

@@ -1,0 +1,129 @@
+#include "sim/io/scenario/variant_scenario.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+
+#include "core/geometry/angles.h"
+#include "sim/io/scenario/scenario_sections.h"
+#include "sim/io/yaml/diagnostic.h"
+#include "sim/io/yaml/yaml_diagnostics.h"
+#include "sim/io/yaml/yaml_document.h"
+
+namespace asr::sim {
+namespace {
+
+std::string exact(double v) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+std::string list(std::initializer_list<double> values) {
+  std::string out = "[";
+  for (double v : values) out += (out.size() > 1 ? ", " : "") + exact(v);
+  return out + "]";
+}
+
+// A YAML double-quoted scalar of `text`.
+std::string quoted(const std::string& text) {
+  YAML::Emitter e;
+  e << YAML::DoubleQuoted << text;
+  return e.c_str();
+}
+
+// `path` (absolute) relative to `dir` when both lie on one tree, else absolute.
+std::string relativeTo(const std::string& path, const std::filesystem::path& dir) {
+  std::error_code ec;
+  const auto abs_dir = std::filesystem::absolute(dir, ec).lexically_normal();
+  if (ec) return path;
+  const auto rel = std::filesystem::path(path).lexically_relative(abs_dir);
+  return rel.empty() ? path : rel.string();
+}
+
+void rewritePath(YAML::Node node, const char* key, const std::filesystem::path& base_dir,
+                 const std::filesystem::path& out_dir) {
+  if (!node.IsMap() || !node[key] || !node[key].IsScalar()) return;
+  std::filesystem::path p(node[key].Scalar());
+  if (p.is_relative()) p = base_dir / p;
+  node[key] = relativeTo(p.lexically_normal().string(), out_dir);
+}
+
+void rewriteListPaths(YAML::Node list, const char* key, const std::filesystem::path& base_dir,
+                      const std::filesystem::path& out_dir) {
+  if (!list || !list.IsSequence()) return;
+  for (YAML::Node item : list) rewritePath(item, key, base_dir, out_dir);
+}
+
+}  // namespace
+
+std::string constellationYaml(const Constellation& c) {
+  std::ostringstream y;
+  const RobotStart& r = c.robot_start;
+  y << "number: " << c.number << "\n";
+  y << "description: " << quoted(c.description) << "\n";
+  y << "robot_start: {x: " << exact(r.x) << ", y: " << exact(r.y)
+    << ", heading: " << exact(radToDeg(r.heading)) << ", pan: " << exact(radToDeg(r.pan))
+    << ", tilt: " << exact(radToDeg(r.tilt)) << "}\n";
+  y << "objects:\n";
+  for (const PlacedObject& o : c.objects) {
+    const Eigen::Vector3d p = o.X_WO.translation();
+    const Eigen::Quaterniond q(o.X_WO.rotation());
+    y << "  - {type: " << quoted(o.type) << ", id: " << quoted(o.id)
+      << ", position: " << list({p.x(), p.y(), p.z()})
+      << ", orientation: " << list({q.w(), q.x(), q.y(), q.z()}) << "}\n";
+  }
+  return y.str();
+}
+
+Constellation readConstellationYaml(const Scenario& s, const std::string& yaml_text) {
+  DiagnosticSink sink(s.source_path);
+  const auto document = parseYamlDocument(yaml_text, sink);
+  if (!document) sink.throwIfAny();
+  YAML::Node as_list(YAML::NodeType::Sequence);
+  as_list.push_back(*document);
+  YamlReader reader(sink);
+  std::vector<std::string> types;
+  for (const ObjectType& t : s.object_types) types.push_back(t.name);
+  scenario_io::Context ctx{reader, std::filesystem::path(s.source_path).parent_path(),
+                           s.world.room_size, types, true};
+  auto constellations = scenario_io::readConstellations(
+      ctx, YamlField{as_list, "constellations", document->Mark()}, s.robot);
+  sink.throwIfAny();
+  if (constellations.size() != 1)
+    throw std::logic_error("readConstellationYaml: expected one constellation");
+  return constellations.front();
+}
+
+std::string variantScenarioYaml(const Scenario& s, const std::string& constellation_yaml,
+                                const std::string& name, std::uint64_t seed,
+                                const std::filesystem::path& out_dir) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(s.source_path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(s.source_path + ": cannot read it again: " + e.what());
+  }
+  const std::filesystem::path base_dir = std::filesystem::path(s.source_path).parent_path();
+  root["name"] = name;
+  YAML::Node constellations(YAML::NodeType::Sequence);
+  constellations.push_back(YAML::Load(constellation_yaml));
+  root["constellations"] = constellations;
+  root["parameters"]["seed"] = seed;
+  rewriteListPaths(root["object_types"], "mesh", base_dir, out_dir);
+  if (root["world"]) rewriteListPaths(root["world"]["furniture"], "mesh", base_dir, out_dir);
+  if (root["scenes"] && root["scenes"].IsSequence())
+    for (YAML::Node scene : root["scenes"])
+      rewritePath(scene["recording"], "file", base_dir, out_dir);
+  YAML::Emitter out;
+  out << root;
+  return "# A variant written by `asr evaluate --write-scenarios` (docs/evaluation.md); replay it\n"
+         "# with `asr run` on this file.\n" +
+         std::string(out.c_str()) + "\n";
+}
+
+}  // namespace asr::sim

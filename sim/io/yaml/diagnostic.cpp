@@ -1,0 +1,34 @@
+#include "sim/io/yaml/diagnostic.h"
+
+namespace asr::sim {
+
+std::string Diagnostic::str() const {
+  std::string s = file;
+  if (line > 0) {
+    s += ':';
+    s += std::to_string(line);
+    s += ':';
+    s += std::to_string(column);
+  }
+  s += ": ";
+  if (!key_path.empty()) s += key_path + ": ";
+  return s + message;
+}
+
+namespace {
+
+std::string joinLines(const std::vector<Diagnostic>& diagnostics) {
+  std::string s;
+  for (const auto& d : diagnostics) {
+    if (!s.empty()) s += "\n";
+    s += d.str();
+  }
+  return s;
+}
+
+}  // namespace
+
+ScenarioError::ScenarioError(std::vector<Diagnostic> diagnostics)
+    : std::runtime_error(joinLines(diagnostics)), diagnostics_(std::move(diagnostics)) {}
+
+}  // namespace asr::sim

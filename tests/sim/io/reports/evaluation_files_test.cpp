@@ -1,0 +1,63 @@
+#include "sim/io/reports/evaluation_files.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+namespace asr::sim {
+namespace {
+
+TEST(EvaluationFiles, RunRecordLinesRoundTrip) {
+  evaluation::RunRecord r;
+  r.family = "group";
+  r.magnitude = 1.5;
+  r.variant = 12;
+  r.seed = (std::uint64_t{1} << 53) - 1;
+  r.strategy = "us";
+  r.outcome = "time_limit";
+  r.views = 244;
+  r.objects_found = 5;
+  r.objects_total = 7;
+  r.scenes_complete = 1;
+  r.scenes_total = 2;
+  r.sim_time_s = 3601.123456789012;
+  r.wall_time_s = 0.125;
+  r.start_object = "cup/1";
+  r.note = "turned: table_b";
+  r.recognised_scenes = {"breakfast"};
+  const std::string line = runRecordLine(r);
+  EXPECT_EQ(line.back(), '\n');
+  EXPECT_EQ(line.find('\n'), line.size() - 1);
+  const auto j = nlohmann::json::parse(line);
+  for (const char* key : {"family", "magnitude", "variant", "seed", "strategy", "outcome", "views",
+                          "objects_found", "objects_total", "scenes_complete", "scenes_total",
+                          "sim_time_s", "wall_time_s", "recognised_scenes"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(runRecordLine(parseRunRecordLine(line.substr(0, line.size() - 1))), line);
+}
+
+TEST(EvaluationFiles, BadLinesAreRejected) {
+  EXPECT_THROW(parseRunRecordLine("{\"family\": \"shift\""), std::invalid_argument);
+  EXPECT_THROW(parseRunRecordLine("{\"family\": \"shift\"}"), std::invalid_argument);
+  EXPECT_THROW(parseRunRecordLine("[]"), std::invalid_argument);
+}
+
+TEST(EvaluationFiles, BatchIdentityRoundTripsAndNamesDifferences) {
+  const BatchIdentity id{"a.yaml", "C2", contentHash("x"), 3,     "rotate", {0.5, 1.0},
+                         100,      1,    {"asr"},          {2, 4}};
+  EXPECT_EQ(parseBatchIdentity(batchIdentityJson(id), "batch.json"), id);
+  BatchIdentity other = id;
+  other.scenario = "elsewhere/a.yaml";  // the path does not matter
+  other.shard = {0, 4};
+  std::string why;
+  EXPECT_TRUE(id.sameBatch(other, why)) << why;
+  other.scenario_hash = contentHash("y");
+  EXPECT_FALSE(id.sameBatch(other, why));
+  EXPECT_EQ(why, "the scenario files differ");
+  EXPECT_THROW(parseBatchIdentity("{}", "batch.json"), std::invalid_argument);
+  EXPECT_EQ(contentHash(""), "cbf29ce484222325");  // FNV-1a 64 offset basis
+  EXPECT_EQ(contentHash("a"), "af63dc4c8601ec8c");
+}
+
+}  // namespace
+}  // namespace asr::sim
