@@ -144,13 +144,10 @@ void addRecognitionOptions(CLI::App* cmd, RecognitionOptions& o) {
 int guarded(const std::function<int()>& body) {
   try {
     return body();
-  } catch (const sim::ScenarioError& e) {
+  } catch (const sim::ScenarioError& e) {  // input files (ModelFileError among them)
     for (const auto& d : e.diagnostics()) std::cerr << d.str() << "\n";
     return kInvalidInput;
   } catch (const sim::RecordingError& e) {
-    std::cerr << e.what() << "\n";
-    return kInvalidInput;
-  } catch (const sim::ModelFileError& e) {
     std::cerr << e.what() << "\n";
     return kInvalidInput;
   } catch (const std::invalid_argument& e) {

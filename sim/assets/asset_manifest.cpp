@@ -1,110 +1,77 @@
 #include "sim/assets/asset_manifest.h"
 
-#include <yaml-cpp/yaml.h>
-
-#include <cmath>
-#include <sstream>
 #include <string>
+
+#include "sim/io/yaml/yaml_document.h"
+#include "sim/io/yaml/yaml_reader.h"
 
 namespace asr::sim {
 namespace {
 
 namespace fs = std::filesystem;
 
-// "file:line:column" (1-based) where yaml-cpp knows the position, else just "file".
-std::string where(const fs::path& file, const YAML::Mark& mark) {
-  std::ostringstream s;
-  s << file.string();
-  if (!mark.is_null()) s << ':' << mark.line + 1 << ':' << mark.column + 1;
-  return s.str();
+const InputKind kManifest{"a mesh manifest", "a mapping with the key 'meshes'"};
+
+std::optional<UpAxis> readUpAxis(YamlReader& r, const YamlField& field) {
+  const auto text = r.string(field);
+  if (!text) return std::nullopt;
+  if (*text == "z" || *text == "Z") return UpAxis::Z;
+  if (*text == "y" || *text == "Y") return UpAxis::Y;
+  r.error(field, "expected y or z, got '" + *text + "'");
+  return std::nullopt;
 }
 
-[[noreturn]] void fail(const fs::path& file, const YAML::Mark& mark, const std::string& what) {
-  throw MeshLoadError(where(file, mark) + ": malformed mesh manifest: " + what);
-}
-
-double readUnit(const fs::path& file, const std::string& mesh, const YAML::Node& value) {
-  const std::string what = "key 'unit_m' of '" + mesh + "' must be a positive number";
-  if (!value.IsScalar()) fail(file, value.Mark(), what);
-  double unit = 0.0;
-  try {
-    unit = value.as<double>();
-  } catch (const YAML::Exception&) {
-    fail(file, value.Mark(), what + ", got '" + value.Scalar() + "'");
-  }
-  if (!std::isfinite(unit) || unit <= 0.0) {
-    fail(file, value.Mark(), what + ", got '" + value.Scalar() + "'");
-  }
-  return unit;
-}
-
-UpAxis readUpAxis(const fs::path& file, const std::string& mesh, const YAML::Node& value) {
-  const std::string text = value.IsScalar() ? value.Scalar() : std::string();
-  if (text == "z" || text == "Z") return UpAxis::Z;
-  if (text == "y" || text == "Y") return UpAxis::Y;
-  fail(file, value.Mark(), "key 'up_axis' of '" + mesh + "' must be y or z, got '" + text + "'");
-}
-
-MeshUnits readEntry(const fs::path& file, const std::string& mesh, const YAML::Node& entry) {
-  if (!entry.IsMap()) {
-    fail(file, entry.Mark(), "entry '" + mesh + "' must be a map {unit_m: ..., up_axis: ...}");
-  }
-  std::optional<double> unit;
+// One entry {unit_m, up_axis}; nothing when it is bad (reported).
+std::optional<MeshUnits> readEntry(YamlReader& r, const YamlField& field) {
+  MapReader m(r, field, {"unit_m", "up_axis"});
+  if (!m.valid()) return std::nullopt;
+  const auto unit = m.requiredNumber("unit_m", NumberRange::positive());
   std::optional<UpAxis> up;
-  for (const auto& kv : entry) {
-    const std::string key = kv.first.Scalar();
-    if (key == "unit_m") {
-      unit = readUnit(file, mesh, kv.second);
-    } else if (key == "up_axis") {
-      up = readUpAxis(file, mesh, kv.second);
-    } else {
-      fail(file, kv.first.Mark(),
-           "unknown key '" + key + "' in entry '" + mesh + "' (expected unit_m, up_axis)");
-    }
-  }
-  if (!unit) fail(file, entry.Mark(), "entry '" + mesh + "' lacks the key 'unit_m'");
-  if (!up) fail(file, entry.Mark(), "entry '" + mesh + "' lacks the key 'up_axis'");
+  if (const auto f = m.require("up_axis")) up = readUpAxis(r, *f);
+  if (!unit || !up) return std::nullopt;
   return MeshUnits{*unit, *up};
+}
+
+void readMeshes(YamlReader& r, const YamlField& field, const fs::path& folder,
+                MeshManifest& manifest) {
+  if (field.node.IsNull()) return;  // `meshes:` with nothing listed
+  if (!field.node.IsMap()) {
+    r.error(field, "expected a mapping of mesh paths, got " + describeNode(field.node));
+    return;
+  }
+  for (const auto& kv : field.node) {
+    const YAML::Node& key = kv.first;
+    const YAML::Node& value = kv.second;
+    if (!key.IsScalar()) {
+      r.sink().error(key.Mark(), field.path, "keys must be mesh paths, got " + describeNode(key));
+      continue;
+    }
+    const std::string mesh = key.Scalar();
+    const std::string path = childKeyPath(field.path, mesh);
+    if (mesh.empty() || fs::path(mesh).is_absolute()) {
+      r.sink().error(key.Mark(), path,
+                     "mesh key '" + mesh + "' must be a path relative to the manifest's folder");
+      continue;
+    }
+    const auto units =
+        readEntry(r, YamlField{value, path, value.IsNull() ? key.Mark() : value.Mark()});
+    if (units) manifest.meshes[fs::weakly_canonical(folder / mesh)] = *units;
+  }
 }
 
 }  // namespace
 
 MeshManifest readMeshManifest(const fs::path& manifest_file) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(manifest_file.string());
-  } catch (const YAML::BadFile&) {
-    throw MeshLoadError(manifest_file.string() + ": cannot read mesh manifest");
-  } catch (const YAML::Exception& e) {
-    fail(manifest_file, e.mark, "YAML syntax error: " + e.msg);
-  }
-  if (!root.IsMap()) fail(manifest_file, root.Mark(), "expected a map with the key 'meshes'");
-  YAML::Node meshes;
-  for (const auto& kv : root) {
-    if (kv.first.Scalar() != "meshes") {
-      fail(manifest_file, kv.first.Mark(),
-           "unknown key '" + kv.first.Scalar() + "' (expected meshes)");
-    }
-    meshes = kv.second;
-  }
-  if (!meshes.IsDefined()) fail(manifest_file, root.Mark(), "lacks the key 'meshes'");
-  if (!meshes.IsMap() && !meshes.IsNull()) {
-    fail(manifest_file, meshes.Mark(), "key 'meshes' must be a map of mesh paths");
-  }
-
+  DiagnosticSink sink(manifest_file.string());
   MeshManifest manifest;
   manifest.file = manifest_file;
-  const fs::path folder = fs::weakly_canonical(fs::absolute(manifest_file)).parent_path();
-  if (meshes.IsNull()) return manifest;
-  for (const auto& kv : meshes) {
-    const std::string mesh = kv.first.Scalar();
-    if (mesh.empty() || fs::path(mesh).is_absolute()) {
-      fail(manifest_file, kv.first.Mark(),
-           "mesh key '" + mesh + "' must be a path relative to the manifest's folder");
-    }
-    manifest.meshes[fs::weakly_canonical(folder / mesh)] =
-        readEntry(manifest_file, mesh, kv.second);
+  if (const auto document = loadYamlDocument(manifest_file.string(), kManifest, sink)) {
+    YamlReader r(sink);
+    MapReader top(r, YamlField{*document, "", document->Mark()}, {"meshes"});
+    const fs::path folder = fs::weakly_canonical(fs::absolute(manifest_file)).parent_path();
+    if (const auto meshes = top.require("meshes")) readMeshes(r, *meshes, folder, manifest);
   }
+  if (!sink.empty()) throw MeshLoadError(diagnosticLines(sink.sorted()));
   return manifest;
 }
 

@@ -20,8 +20,10 @@ struct MeshManifest {
   std::map<std::filesystem::path, MeshUnits> meshes;  // by absolute, canonical mesh path
 };
 
-// Reads and checks one manifest. Throws MeshLoadError naming the manifest file, the 1-based line
-// and column and the offending key if it cannot be read or is malformed.
+// Reads and checks one manifest, opened and parsed as every YAML input file is
+// (sim/io/yaml/yaml_document.h: duplicate keys and syntax errors are errors). Throws MeshLoadError
+// listing every problem, one per line as "FILE:LINE:COLUMN: KEY.PATH: MESSAGE", if it cannot be
+// read or is malformed.
 MeshManifest readMeshManifest(const std::filesystem::path& manifest_file);
 
 // The units of `mesh_file` from the nearest `manifest.yaml` that lists it, looking in the mesh's

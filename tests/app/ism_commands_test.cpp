@@ -90,6 +90,38 @@ TEST_F(IsmCommands, BadObjectsFilesAreInvalidInputWithTheLine) {
   }
 }
 
+// The model and objects files are opened and parsed as every YAML input file: a duplicate key
+// or a syntax error is invalid input, named with file, line and key.
+TEST_F(IsmCommands, DuplicateKeysAndSyntaxErrorsInModelAndObjectsFilesAreInvalidInput) {
+  const std::string objects = kObjects + "c1_two_boxes.yaml";
+  {
+    std::ofstream(model_, std::ios::app) << "format: asr-sim/scene-models/1\n";
+    const auto r = runCli("recognize " + model_ + " " + objects);
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find(model_ + ":"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(": format: duplicate key 'format'"), std::string::npos) << r.err;
+  }
+  {
+    std::ofstream(model_, std::ios::trunc) << "format: [asr-sim/scene-models/1\n";
+    const auto r = runCli("recognize " + model_ + " " + objects);
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find(model_ + ":2:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("YAML syntax error"), std::string::npos) << r.err;
+  }
+  ASSERT_EQ(runCli("learn " + kC1 + " -o " + model_).exit_code, 0);
+  const std::string bad = dir_ + "/objects.yaml";
+  std::ofstream(bad) << "objects:\n  - {type: Cup, position: [1, 2, 3], type: Box}\n";
+  const auto dup = runCli("recognize " + model_ + " " + bad);
+  EXPECT_EQ(dup.exit_code, 2);
+  EXPECT_NE(dup.err.find(bad + ":2:38: objects[0].type: duplicate key 'type'"), std::string::npos)
+      << dup.err;
+  std::ofstream(bad, std::ios::trunc) << "objects:\n  - {type: Cup, position: [1, 2, 3]\n";
+  const auto syntax = runCli("predict " + model_ + " " + bad);
+  EXPECT_EQ(syntax.exit_code, 2);
+  EXPECT_NE(syntax.err.find(bad + ":3:"), std::string::npos) << syntax.err;
+  EXPECT_NE(syntax.err.find("YAML syntax error"), std::string::npos) << syntax.err;
+}
+
 TEST_F(IsmCommands, UnknownSceneIsInvalidInput) {
   const auto r = runCli("recognize " + model_ + " " + kObjects + "c1_two_boxes.yaml --scene S9");
   EXPECT_EQ(r.exit_code, 2);

@@ -119,5 +119,33 @@ TEST(NbvCommand, MalformedProblemIsInvalidInput) {
   EXPECT_NE(r.err.find("nan_quaternion.yaml"), std::string::npos) << r.err;
 }
 
+// The problem file is opened and parsed as every YAML input file: a duplicate key, a syntax
+// error and a missing file are invalid input, named with file, line and key.
+TEST(NbvCommand, DuplicateKeysSyntaxErrorsAndMissingFilesAreInvalidInput) {
+  const std::string dir = makeTempDir();
+  const std::string problem = dir + "/p.yaml";
+  const std::string body =
+      "nbv_problem: 1\n"
+      "map: {origin: [0, 0], resolution: 1, width: 2, height: 1, rows: [\"..\"]}\n"
+      "types: [{name: cup}]\n"
+      "poses: [{type: cup, position: [0, 0, 1]}]\n";
+  std::ofstream(problem) << body << "nbv_problem: 1\n";
+  const auto dup = runCli("nbv " + problem);
+  EXPECT_EQ(dup.exit_code, 2);
+  EXPECT_NE(dup.err.find(problem + ":5:1: nbv_problem: duplicate key 'nbv_problem'"),
+            std::string::npos)
+      << dup.err;
+  std::ofstream(problem, std::ios::trunc) << "nbv_problem: 1\ntypes: [{name: cup}\n";
+  const auto syntax = runCli("nbv " + problem);
+  EXPECT_EQ(syntax.exit_code, 2);
+  EXPECT_NE(syntax.err.find(problem + ":3:"), std::string::npos) << syntax.err;
+  EXPECT_NE(syntax.err.find("YAML syntax error"), std::string::npos) << syntax.err;
+  const auto missing = runCli("nbv " + dir + "/none.yaml");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find(dir + "/none.yaml: cannot open the file"), std::string::npos)
+      << missing.err;
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace asr::testing

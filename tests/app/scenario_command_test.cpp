@@ -48,12 +48,19 @@ TEST(ScenarioCommand, BadInputExitsTwoNamingTheFileAndWritesNothing) {
   const std::string out = dir + "/k.yaml";
   std::ofstream(dir + "/text.sqlite") << "not a database\n";
   std::ofstream(dir + "/bad_types.yaml") << "object_types:\n  - {name: Cup}\n";
+  std::ofstream(dir + "/dup_types.yaml")
+      << "object_types:\n  - {name: Cup, size: [0.1, 0.1, 0.1], name: Mug}\n";
+  std::ofstream(dir + "/cut_types.yaml")
+      << "object_types:\n  - {name: Cup, size: [0.1, 0.1, 0.1]\n";
   const std::vector<std::pair<std::string, std::string>> cases{
       {dir + "/text.sqlite", dir + "/text.sqlite"},
       {dir + "/missing.sqlite", dir + "/missing.sqlite"},
       {kStory1 + " --scenes gedeck,nope", "no pattern 'nope'"},
       {kStory1 + " --set 100000", "--set 100000"},
-      {kStory1 + " --types " + dir + "/bad_types.yaml", dir + "/bad_types.yaml:2:"}};
+      {kStory1 + " --types " + dir + "/bad_types.yaml", dir + "/bad_types.yaml:2:"},
+      {kStory1 + " --types " + dir + "/dup_types.yaml",
+       dir + "/dup_types.yaml:2:40: object_types[0].name: duplicate key 'name'"},
+      {kStory1 + " --types " + dir + "/cut_types.yaml", dir + "/cut_types.yaml:3:"}};
   for (const auto& [args, expected] : cases) {
     const auto r = runCli("scenario from-recording " + args + " -o " + out);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;

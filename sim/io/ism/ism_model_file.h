@@ -7,14 +7,16 @@
 #include <string>
 
 #include "core/ism/ism_model.h"
+#include "sim/io/yaml/diagnostic.h"
 
 namespace asr::sim {
 
-// A model file that cannot be read, is not valid YAML, or holds an invalid entry. The message
-// is "FILE:LINE:COLUMN: KEY.PATH: MESSAGE" (the position left out when there is none).
-class ModelFileError : public std::runtime_error {
+// A model file that cannot be read, is not valid YAML (syntax errors, duplicate keys), or holds
+// invalid entries: every problem found as a Diagnostic, what() one per line as
+// "FILE:LINE:COLUMN: KEY.PATH: MESSAGE" (the position left out when there is none).
+class ModelFileError : public ScenarioError {
  public:
-  using std::runtime_error::runtime_error;
+  using ScenarioError::ScenarioError;
 };
 
 // The YAML text of `models`. Votes are written member by member in vote order; tree structure
@@ -25,10 +27,11 @@ std::string sceneModelsToYaml(const ism::SceneModelSet& models);
 // Writes sceneModelsToYaml(models) to `path` atomically (writeFileAtomically).
 void writeSceneModels(const ism::SceneModelSet& models, const std::string& path);
 
-// Reads a file written by writeSceneModels. Name tables keep their order; each tree keeps its
-// ISM order and root; members are contiguous in vote order; parent, children (in member order),
-// heights and max_height are rebuilt and checked to form one tree per scene. Throws
-// ModelFileError.
+// Reads a file written by writeSceneModels, opened and parsed as every YAML input file is
+// (sim/io/yaml/yaml_document.h); every problem is reported, not only the first. Name tables keep
+// their order; each tree keeps its ISM order and root; members are contiguous in vote order;
+// parent, children (in member order), heights and max_height are rebuilt and checked to form one
+// tree per scene. Throws ModelFileError.
 ism::SceneModelSet readSceneModels(const std::string& path);
 
 // As readSceneModels, from YAML text; messages name `path_for_messages`.

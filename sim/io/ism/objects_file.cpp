@@ -1,8 +1,6 @@
 #include "sim/io/ism/objects_file.h"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "sim/io/scenario/scenario_sections.h"
 #include "sim/io/yaml/yaml_document.h"
@@ -10,19 +8,9 @@
 namespace asr::sim {
 
 std::vector<ObjectEntry> loadObjectsFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path))
-    throw ScenarioError({Diagnostic{path, 0, 0, "", "cannot open the file"}});
-  std::ostringstream text;
-  text << in.rdbuf();
-
   DiagnosticSink sink(path);
-  const auto document = parseYamlDocument(text.str(), sink);
+  const auto document = loadYamlDocument(path, {"an objects file", "`objects: [...]`"}, sink);
   if (!document) sink.throwIfAny();
-  if (document->IsNull()) {
-    sink.errorAtLine(1, 1, "", "the file is empty (expected `objects: [...]`)");
-    sink.throwIfAny();
-  }
   YamlReader reader(sink);
   scenario_io::Context ctx{reader, std::filesystem::absolute(path).parent_path(), std::nullopt,
                            std::nullopt, true};

@@ -1,7 +1,5 @@
 #include "sim/io/nbv/nbv_problem_file.h"
 
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include <yaml-cpp/yaml.h>
@@ -195,13 +193,13 @@ void readOccluders(YamlReader& r, const YamlField& field, std::vector<OrientedBo
   }
 }
 
-}  // namespace
+const InputKind kProblemFile{"an NBV problem file", "a mapping with 'nbv_problem: 1'"};
 
-NbvProblem parseNbvProblem(const std::string& text, const std::string& file_name) {
-  DiagnosticSink sink(file_name);
+// The problem of a parsed document (nothing when the file could not be parsed, the reasons in
+// the sink); throws the sink's ScenarioError if anything was reported.
+NbvProblem readProblem(const std::optional<YAML::Node>& doc, DiagnosticSink& sink) {
   YamlReader r(sink);
   NbvProblem pb;
-  const auto doc = parseYamlDocument(text, sink);
   if (doc) {
     const YamlField root{*doc, "", doc->Mark()};
     MapReader m(r, root,
@@ -237,12 +235,16 @@ NbvProblem parseNbvProblem(const std::string& text, const std::string& file_name
   return pb;
 }
 
+}  // namespace
+
+NbvProblem parseNbvProblem(const std::string& text, const std::string& file_name) {
+  DiagnosticSink sink(file_name);
+  return readProblem(parseYamlDocument(text, kProblemFile, sink), sink);
+}
+
 NbvProblem loadNbvProblem(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read NBV problem file '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseNbvProblem(ss.str(), path);
+  DiagnosticSink sink(path);
+  return readProblem(loadYamlDocument(path, kProblemFile, sink), sink);
 }
 
 namespace {

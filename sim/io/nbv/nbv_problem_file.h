@@ -9,8 +9,8 @@
 
 namespace asr::sim {
 
-// Reads a problem; throws ScenarioError (sim/io/yaml/yaml_diagnostics.h) listing every problem with
-// file, line, column and key path, or std::runtime_error when the file cannot be read.
+// Reads a problem; throws ScenarioError (sim/io/yaml/diagnostic.h) listing every problem with
+// file, line, column and key path (also for a file that cannot be read).
 nbv::NbvProblem loadNbvProblem(const std::string& path);
 nbv::NbvProblem parseNbvProblem(const std::string& yaml_text, const std::string& file_name);
 

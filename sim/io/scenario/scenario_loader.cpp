@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "sim/io/scenario/scenario_sections.h"
@@ -47,24 +46,12 @@ void checkFloorMapSize(const asr::Scenario& s, DiagnosticSink& sink) {
                    message.str());
 }
 
-}  // namespace
+const InputKind kScenarioFile{"a scenario file", "a mapping of scenario keys"};
 
-asr::Scenario loadScenario(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw ScenarioError({Diagnostic{path, 0, 0, "", "is a directory, not a scenario file"}});
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError({Diagnostic{path, 0, 0, "", "cannot open the file"}});
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ScenarioError({Diagnostic{path, 0, 0, "", "cannot read the file"}});
-  return loadScenarioFromString(text.str(), path);
-}
-
-asr::Scenario loadScenarioFromString(const std::string& yaml_text,
-                                     const std::string& path_for_messages) {
-  DiagnosticSink sink(path_for_messages);
-  const auto document = parseYamlDocument(yaml_text, sink);
+// The scenario of a parsed document (nothing when the file could not be parsed: the reasons are
+// in the sink, which is thrown at the end).
+asr::Scenario readScenario(const std::optional<YAML::Node>& document,
+                           const std::string& path_for_messages, DiagnosticSink& sink) {
   if (!document) sink.throwIfAny();
 
   std::error_code ec;
@@ -75,10 +62,6 @@ asr::Scenario loadScenarioFromString(const std::string& yaml_text,
   scenario.source_path = file.string();
   scenario.name = file.stem().string();
 
-  if (document->IsNull()) {
-    sink.errorAtLine(1, 1, "", "the file is empty (expected a mapping of scenario keys)");
-    sink.throwIfAny();
-  }
   YamlReader reader(sink);
   scenario_io::Context ctx{reader, file.parent_path(), std::nullopt, std::nullopt, true};
   MapReader top(reader, YamlField{*document, "", document->Mark()},
@@ -104,6 +87,21 @@ asr::Scenario loadScenarioFromString(const std::string& yaml_text,
   checkFloorMapSize(scenario, sink);
   sink.throwIfAny();
   return scenario;
+}
+
+}  // namespace
+
+asr::Scenario loadScenario(const std::string& path) {
+  DiagnosticSink sink(path);
+  const auto document = loadYamlDocument(path, kScenarioFile, sink);
+  return readScenario(document, path, sink);
+}
+
+asr::Scenario loadScenarioFromString(const std::string& yaml_text,
+                                     const std::string& path_for_messages) {
+  DiagnosticSink sink(path_for_messages);
+  const auto document = parseYamlDocument(yaml_text, kScenarioFile, sink);
+  return readScenario(document, path_for_messages, sink);
 }
 
 }  // namespace asr::sim

@@ -59,6 +59,8 @@ void rewriteListPaths(YAML::Node list, const char* key, const std::filesystem::p
   for (YAML::Node item : list) rewritePath(item, key, base_dir, out_dir);
 }
 
+const InputKind kConstellation{"a constellation", "a mapping of constellation keys"};
+
 }  // namespace
 
 std::string constellationYaml(const Constellation& c) {
@@ -82,7 +84,7 @@ std::string constellationYaml(const Constellation& c) {
 
 Constellation readConstellationYaml(const Scenario& s, const std::string& yaml_text) {
   DiagnosticSink sink(s.source_path);
-  const auto document = parseYamlDocument(yaml_text, sink);
+  const auto document = parseYamlDocument(yaml_text, kConstellation, sink);
   if (!document) sink.throwIfAny();
   YAML::Node as_list(YAML::NodeType::Sequence);
   as_list.push_back(*document);
@@ -102,25 +104,30 @@ Constellation readConstellationYaml(const Scenario& s, const std::string& yaml_t
 std::string variantScenarioYaml(const Scenario& s, const std::string& constellation_yaml,
                                 const std::string& name, std::uint64_t seed,
                                 const std::filesystem::path& out_dir) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(s.source_path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(s.source_path + ": cannot read it again: " + e.what());
-  }
+  // The file is read again as the loader read it; one changed since (or a constellation text
+  // that is no YAML mapping) is reported as the loader would, naming the file.
+  DiagnosticSink sink(s.source_path);
+  auto root =
+      loadYamlDocument(s.source_path, {"a scenario file", "a mapping of scenario keys"}, sink);
+  if (root && !root->IsMap()) sink.error(root->Mark(), "", "expected a mapping of scenario keys");
+  DiagnosticSink constellation_sink(s.source_path);
+  const auto constellation =
+      parseYamlDocument(constellation_yaml, kConstellation, constellation_sink);
+  sink.throwIfAny();
+  constellation_sink.throwIfAny();
   const std::filesystem::path base_dir = std::filesystem::path(s.source_path).parent_path();
-  root["name"] = name;
+  (*root)["name"] = name;
   YAML::Node constellations(YAML::NodeType::Sequence);
-  constellations.push_back(YAML::Load(constellation_yaml));
-  root["constellations"] = constellations;
-  root["parameters"]["seed"] = seed;
-  rewriteListPaths(root["object_types"], "mesh", base_dir, out_dir);
-  if (root["world"]) rewriteListPaths(root["world"]["furniture"], "mesh", base_dir, out_dir);
-  if (root["scenes"] && root["scenes"].IsSequence())
-    for (YAML::Node scene : root["scenes"])
-      rewritePath(scene["recording"], "file", base_dir, out_dir);
+  constellations.push_back(*constellation);
+  YAML::Node& r = *root;
+  r["constellations"] = constellations;
+  r["parameters"]["seed"] = seed;
+  rewriteListPaths(r["object_types"], "mesh", base_dir, out_dir);
+  if (r["world"]) rewriteListPaths(r["world"]["furniture"], "mesh", base_dir, out_dir);
+  if (r["scenes"] && r["scenes"].IsSequence())
+    for (YAML::Node scene : r["scenes"]) rewritePath(scene["recording"], "file", base_dir, out_dir);
   YAML::Emitter out;
-  out << root;
+  out << r;
   return "# A variant written by `asr evaluate --write-scenarios` (docs/evaluation.md); replay it\n"
          "# with `asr run` on this file.\n" +
          std::string(out.c_str()) + "\n";

@@ -25,7 +25,8 @@ Constellation readConstellationYaml(const Scenario& s, const std::string& yaml_t
 // same text the batch read, so that the file gives the same bits), and every mesh and recording
 // path rewritten
 // relative to `out_dir` (the folder the file will be written to), so that `asr run` of the file
-// runs the variant exactly. Throws std::runtime_error when the original file cannot be read.
+// runs the variant exactly. The original file is read again as the loader reads it
+// (loadYamlDocument): throws ScenarioError naming it when it can no longer be read or parsed.
 std::string variantScenarioYaml(const Scenario& s, const std::string& constellation_yaml,
                                 const std::string& name, std::uint64_t seed,
                                 const std::filesystem::path& out_dir);

@@ -15,9 +15,7 @@ std::string Diagnostic::str() const {
   return s + message;
 }
 
-namespace {
-
-std::string joinLines(const std::vector<Diagnostic>& diagnostics) {
+std::string diagnosticLines(const std::vector<Diagnostic>& diagnostics) {
   std::string s;
   for (const auto& d : diagnostics) {
     if (!s.empty()) s += "\n";
@@ -26,9 +24,7 @@ std::string joinLines(const std::vector<Diagnostic>& diagnostics) {
   return s;
 }
 
-}  // namespace
-
 ScenarioError::ScenarioError(std::vector<Diagnostic> diagnostics)
-    : std::runtime_error(joinLines(diagnostics)), diagnostics_(std::move(diagnostics)) {}
+    : std::runtime_error(diagnosticLines(diagnostics)), diagnostics_(std::move(diagnostics)) {}
 
 }  // namespace asr::sim

@@ -21,6 +21,9 @@ struct Diagnostic {
   std::string str() const;
 };
 
+// The diagnostics' str(), one per line (no newline after the last).
+std::string diagnosticLines(const std::vector<Diagnostic>& diagnostics);
+
 // Thrown by the loaders when the input has any problem; what() lists all diagnostics, one per
 // line, in file order.
 class ScenarioError : public std::runtime_error {

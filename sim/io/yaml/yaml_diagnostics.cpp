@@ -23,13 +23,17 @@ bool DiagnosticSink::reported(const std::string& key_path) const {
                      [&](const Diagnostic& d) { return d.key_path == key_path; });
 }
 
-void DiagnosticSink::throwIfAny() const {
-  if (diagnostics_.empty()) return;
+std::vector<Diagnostic> DiagnosticSink::sorted() const {
   std::vector<Diagnostic> sorted = diagnostics_;
   std::stable_sort(sorted.begin(), sorted.end(), [](const Diagnostic& a, const Diagnostic& b) {
     return a.line != b.line ? a.line < b.line : a.column < b.column;
   });
-  throw ScenarioError(std::move(sorted));
+  return sorted;
+}
+
+void DiagnosticSink::throwIfAny() const {
+  if (diagnostics_.empty()) return;
+  throw ScenarioError(sorted());
 }
 
 std::string childKeyPath(const std::string& parent, const std::string& key) {

@@ -28,6 +28,8 @@ class DiagnosticSink {
   // Whether a diagnostic was given for exactly this key path.
   bool reported(const std::string& key_path) const;
   std::size_t size() const { return diagnostics_.size(); }
+  // The diagnostics sorted by position (stable: equal positions keep their order).
+  std::vector<Diagnostic> sorted() const;
   // Throws ScenarioError with the diagnostics sorted by position, if there are any.
   void throwIfAny() const;
 

@@ -1,5 +1,7 @@
 #include "sim/io/yaml/yaml_document.h"
 
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -113,18 +115,41 @@ class DocumentChecker : public YAML::EventHandler {
 
 }  // namespace
 
-std::optional<YAML::Node> parseYamlDocument(const std::string& text, DiagnosticSink& sink) {
+std::optional<std::string> readInputFile(const std::string& path, const InputKind& kind,
+                                         DiagnosticSink& sink) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    sink.errorAtLine(0, 0, "", "is a directory, not " + kind.name);
+    return std::nullopt;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    sink.errorAtLine(0, 0, "", "cannot open the file");
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) {
+    sink.errorAtLine(0, 0, "", "cannot read the file");
+    return std::nullopt;
+  }
+  return text.str();
+}
+
+std::optional<YAML::Node> parseYamlDocument(const std::string& text, const InputKind& kind,
+                                            DiagnosticSink& sink) {
+  const std::string empty = "the file is empty (expected " + kind.expected + ")";
   DocumentChecker checker(text, sink);
   try {
     std::istringstream in(text);
     YAML::Parser parser(in);
     if (!parser.HandleNextDocument(checker)) {
-      sink.errorAtLine(1, 1, "", "the file is empty (expected a mapping of scenario keys)");
+      sink.errorAtLine(1, 1, "", empty);
       return std::nullopt;
     }
     if (parser.HandleNextDocument(checker))
       sink.error(checker.documentStart(), "",
-                 "a second YAML document ('---'); a scenario file holds exactly one");
+                 "a second YAML document ('---'); " + kind.name + " holds exactly one");
   } catch (const YAML::ParserException& e) {
     // After a syntax error yaml-cpp may emit made-up events (e.g. complex keys, "?"); the path
     // up to the first of them is where the parser really was.
@@ -140,7 +165,19 @@ std::optional<YAML::Node> parseYamlDocument(const std::string& text, DiagnosticS
   // Everything after an unterminated quote was swallowed into the string: checking the rest of
   // the document would only report consequences of that one error.
   if (checker.sawUnterminatedString()) return std::nullopt;
-  return YAML::Load(text);  // the same parser already accepted this text
+  YAML::Node document = YAML::Load(text);  // the same parser already accepted this text
+  if (document.IsNull()) {
+    sink.errorAtLine(1, 1, "", empty);
+    return std::nullopt;
+  }
+  return document;
+}
+
+std::optional<YAML::Node> loadYamlDocument(const std::string& path, const InputKind& kind,
+                                           DiagnosticSink& sink) {
+  const auto text = readInputFile(path, kind, sink);
+  if (!text) return std::nullopt;
+  return parseYamlDocument(*text, kind, sink);
 }
 
 }  // namespace asr::sim

@@ -74,20 +74,33 @@ TEST_F(ManifestFiles, ErrorsNameTheFileLineAndKey) {
   struct Case {
     std::string text, where, mentions;
   };
+  // The manifest is opened and parsed as every YAML input file (sim/io/yaml/yaml_document.h):
+  // "FILE:LINE:COLUMN: KEY.PATH: MESSAGE", duplicate keys and syntax errors included.
   const Case cases[] = {
       {"meshes:\n  a.obj: {unit_m: 1.0, up_axis: z}\n  b.obj: {unit_m: abc, up_axis: z}\n",
-       ":3:19:", "'unit_m' of 'b.obj'"},
-      {"meshes:\n  a.obj: {unit_m: -2, up_axis: z}\n", ":2:19:", "'unit_m' of 'a.obj'"},
-      {"meshes:\n  a.obj: {unit_m: .inf, up_axis: z}\n", ":2:19:", "'unit_m' of 'a.obj'"},
-      {"meshes:\n  a.obj: {unit_m: 1.0, up_axis: x}\n", ":2:33:", "'up_axis' of 'a.obj'"},
-      {"meshes:\n  a.obj: {unit_m: 1.0, up: z}\n", ":2:24:", "unknown key 'up'"},
-      {"meshes:\n  a.obj: {unit_m: 1.0}\n", ":2:10:", "lacks the key 'up_axis'"},
-      {"meshes:\n  a.obj: 0.001\n", ":2:10:", "entry 'a.obj' must be a map"},
+       ":3:19:", "meshes.b.obj.unit_m: expected a number, got 'abc'"},
+      {"meshes:\n  a.obj: {unit_m: -2, up_axis: z}\n",
+       ":2:19:", "meshes.a.obj.unit_m: must be > 0, got -2"},
+      {"meshes:\n  a.obj: {unit_m: .inf, up_axis: z}\n", ":2:19:", "meshes.a.obj.unit_m:"},
+      {"meshes:\n  a.obj: {unit_m: 1.0, up_axis: x}\n",
+       ":2:33:", "meshes.a.obj.up_axis: expected y or z, got 'x'"},
+      {"meshes:\n  a.obj: {unit_m: 1.0, up: z}\n",
+       ":2:10:", ":2:24: meshes.a.obj.up: unknown key 'up'"},
+      {"meshes:\n  a.obj: {unit_m: 1.0}\n",
+       ":2:10:", "meshes.a.obj.up_axis: missing required key 'up_axis'"},
+      {"meshes:\n  a.obj: 0.001\n", ":2:10:", "meshes.a.obj: expected a mapping"},
       {"meshes:\n  /abs/a.obj: {unit_m: 1.0, up_axis: z}\n", ":2:3:", "'/abs/a.obj'"},
-      {"meshes: [a.obj]\n", ":1:9:", "key 'meshes' must be a map"},
-      {"mesh:\n  a.obj: {unit_m: 1.0, up_axis: z}\n", ":1:1:", "unknown key 'mesh'"},
-      {"- a.obj\n", ":1:1:", "expected a map with the key 'meshes'"},
+      {"meshes: [a.obj]\n", ":1:9:", "meshes: expected a mapping of mesh paths"},
+      {"mesh:\n  a.obj: {unit_m: 1.0, up_axis: z}\n", ":1:1:", "mesh: unknown key 'mesh'"},
+      {"- a.obj\n", ":1:1:", "expected a mapping"},
       {"meshes:\n  a.obj: {unit_m: 1.0, up_axis: z\n", ":3:", "YAML syntax error"},
+      {"meshes:\n  a.obj: {unit_m: 1.0, up_axis: z, unit_m: 2.0}\n",
+       ":2:36:", "meshes.a.obj.unit_m: duplicate key 'unit_m' (first given on line 2)"},
+      {"meshes:\n  a.obj: {unit_m: 1.0, up_axis: z}\n  a.obj: {unit_m: 2.0, up_axis: z}\n",
+       ":3:3:", "meshes.a.obj: duplicate key 'a.obj' (first given on line 2)"},
+      {"meshes:\n  a.obj: {unit_m: 1.0, up_axis: z}\nmeshes:\n",
+       ":3:1:", "meshes: duplicate key 'meshes' (first given on line 1)"},
+      {"", ":1:1:", "the file is empty (expected a mapping with the key 'meshes')"},
   };
   for (const Case& c : cases) {
     const std::string msg = errorFor(c.text);
@@ -96,8 +109,22 @@ TEST_F(ManifestFiles, ErrorsNameTheFileLineAndKey) {
   }
 }
 
+TEST_F(ManifestFiles, EveryProblemIsReportedNotOnlyTheFirst) {
+  const std::string msg =
+      errorFor("meshes:\n  a.obj: {unit_m: abc, up_axis: z}\n  b.obj: {unit_m: 1.0, up_axis: w}\n");
+  const std::string file = (dir_ / "manifest.yaml").string();
+  EXPECT_EQ(msg, file + ":2:19: meshes.a.obj.unit_m: expected a number, got 'abc'\n" + file +
+                     ":3:33: meshes.b.obj.up_axis: expected y or z, got 'w'");
+}
+
 TEST_F(ManifestFiles, AnUnreadableManifestIsAnError) {
   EXPECT_THROW(readMeshManifest(dir_ / "absent.yaml"), MeshLoadError);
+  try {
+    readMeshManifest(dir_);
+    FAIL() << "expected a MeshLoadError";
+  } catch (const MeshLoadError& e) {
+    EXPECT_EQ(std::string(e.what()), dir_.string() + ": is a directory, not a mesh manifest");
+  }
 }
 
 TEST_F(ManifestFiles, LoadingAMeshReportsTheMalformedManifestCoveringIt) {

@@ -217,12 +217,63 @@ TEST(IsmModelFileTest, BadFilesGiveFileLineAndKey) {
       {replaced("\"Cup\", \"Box\"", "\"Cup\", \"Cup\""),
        "bad.yaml:2:21: type_names[1]: duplicate name 'Cup'"},
   };
+  // Every problem is reported, one per line: one of the lines is the expected one.
   for (const Case& c : cases) {
     const std::string error = errorOf(c.text);
-    EXPECT_EQ(error.rfind(c.expected, 0), 0u) << "got: " << error << "\nexpected: " << c.expected;
+    EXPECT_TRUE(error.rfind(c.expected, 0) == 0 ||
+                error.find("\n" + c.expected) != std::string::npos)
+        << "got: " << error << "\nexpected: " << c.expected;
   }
   EXPECT_EQ(errorOf("format: [").rfind("bad.yaml:", 0), 0u);
   EXPECT_THROW(readSceneModels(tempPath("does_not_exist.yaml")), ModelFileError);
+}
+
+// The model file is opened and parsed as every YAML input file (sim/io/yaml/yaml_document.h).
+TEST(IsmModelFileTest, ADuplicateKeyIsAnErrorAtItsSecondOccurrence) {
+  EXPECT_EQ(
+      errorOf(replaced("        reference: 1\n", "        reference: 1\n        reference: 0\n")),
+      "bad.yaml:11:9: scenes[0].isms[0].reference: duplicate key 'reference' (first given "
+      "on line 10)");
+  EXPECT_EQ(errorOf(std::string(kGood) + "type_names: [\"Cup\"]\n"),
+            "bad.yaml:20:1: type_names: duplicate key 'type_names' (first given on line 2)");
+}
+
+TEST(IsmModelFileTest, ASyntaxErrorNamesFileLineAndKey) {
+  const std::string error = errorOf(replaced("reference: 1", "reference: [1"));
+  EXPECT_EQ(error.rfind("bad.yaml:", 0), 0u) << error;
+  EXPECT_NE(error.find("YAML syntax error"), std::string::npos) << error;
+  EXPECT_EQ(errorOf("format: \"asr-sim/scene-models/1"),
+            "bad.yaml:1:32: format: YAML syntax error: illegal EOF in scalar (the file may be cut "
+            "short)");
+}
+
+TEST(IsmModelFileTest, EveryProblemIsReportedNotOnlyTheFirst) {
+  std::string text = replaced("type: Box", "type: Bx");
+  text.replace(text.find("[0.5,"), 5, "[abc,");
+  EXPECT_EQ(errorOf(text),
+            "bad.yaml:15:18: scenes[0].isms[0].members[0].votes[0][0]: 'abc' is not a finite "
+            "number\n"
+            "bad.yaml:16:19: scenes[0].isms[0].members[1].type: type 'Bx' is not in type_names");
+  EXPECT_EQ(errorOf(""),
+            "bad.yaml:1:1: the file is empty (expected a mapping with the keys "
+            "format, type_names, instance_ids, scenes)");
+}
+
+TEST(IsmModelFileTest, AMissingFileOrAFolderIsAnErrorNamingIt) {
+  const std::string path = tempPath("does_not_exist.yaml");
+  try {
+    readSceneModels(path);
+    FAIL() << "expected a ModelFileError";
+  } catch (const ModelFileError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": cannot open the file");
+  }
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  try {
+    readSceneModels(dir);
+    FAIL() << "expected a ModelFileError";
+  } catch (const ModelFileError& e) {
+    EXPECT_EQ(std::string(e.what()), dir + ": is a directory, not a model file");
+  }
 }
 
 }  // namespace

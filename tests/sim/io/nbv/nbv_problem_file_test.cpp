@@ -7,6 +7,7 @@
 
 #include "core/nbv/random_problem.h"
 #include "sim/io/nbv/nbv_result_json.h"
+#include "sim/io/yaml/diagnostic.h"
 #include "sim/io/yaml/yaml_diagnostics.h"
 
 namespace asr::sim {
@@ -185,6 +186,54 @@ TEST(NbvProblemFile, AMapBeyondTheCellBoundIsRejectedAtItsWidth) {
                                              0),
               0u)
         << e.what();
+  }
+}
+
+// The problem file is opened and parsed as every YAML input file (sim/io/yaml/yaml_document.h).
+std::string errorOfProblem(const std::string& text) {
+  try {
+    parseNbvProblem(text, "p.yaml");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kSmallProblem =
+    "nbv_problem: 1\n"
+    "map: {origin: [0, 0], resolution: 1, width: 2, height: 1, rows: [\"..\"]}\n"
+    "types: [{name: cup}]\n"
+    "poses: [{type: cup, position: [0, 0, 1]}]\n";
+
+TEST(NbvProblemFile, ADuplicateKeyIsAnErrorAtItsSecondOccurrence) {
+  ASSERT_EQ(errorOfProblem(kSmallProblem), "");
+  EXPECT_EQ(errorOfProblem(std::string(kSmallProblem) + "types: [{name: plate}]\n"),
+            "p.yaml:5:1: types: duplicate key 'types' (first given on line 3)");
+  EXPECT_EQ(
+      errorOfProblem("nbv_problem: 1\n"
+                     "map: {origin: [0, 0], resolution: 1, resolution: 2, width: 2, height: 1, "
+                     "rows: [\"..\"]}\n"
+                     "types: [{name: cup}]\n"
+                     "poses: []\n"),
+      "p.yaml:2:38: map.resolution: duplicate key 'resolution' (first given on line 2)");
+}
+
+TEST(NbvProblemFile, ASyntaxErrorNamesFileLineAndKey) {
+  const std::string error = errorOfProblem("nbv_problem: 1\ntypes: [{name: cup}\n");
+  EXPECT_EQ(error.rfind("p.yaml:3:", 0), 0u) << error;
+  EXPECT_NE(error.find("YAML syntax error"), std::string::npos) << error;
+  EXPECT_EQ(errorOfProblem(""),
+            "p.yaml:1:1: the file is empty (expected a mapping with 'nbv_problem: 1')");
+  EXPECT_EQ(errorOfProblem("~\n"),
+            "p.yaml:1:1: the file is empty (expected a mapping with 'nbv_problem: 1')");
+}
+
+TEST(NbvProblemFile, AMissingFileIsADiagnosticNamingIt) {
+  try {
+    loadNbvProblem("/no/such/problem.yaml");
+    FAIL() << "expected a ScenarioError";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), "/no/such/problem.yaml: cannot open the file");
   }
 }
 

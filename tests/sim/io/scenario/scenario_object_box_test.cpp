@@ -146,5 +146,28 @@ TEST_F(TypesFile, ErrorsNameTheFileAndLine) {
   EXPECT_THROW(loadObjectTypesFile((dir / "none.yaml").string()), ScenarioError);
 }
 
+// The types file is opened and parsed as every YAML input file (sim/io/yaml/yaml_document.h).
+TEST_F(TypesFile, ADuplicateKeyOrASyntaxErrorNamesFileLineAndKey) {
+  const auto errorOf = [this](const std::string& text) -> std::string {
+    try {
+      loadObjectTypesFile(write(text));
+    } catch (const ScenarioError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string path = (dir / "types.yaml").string();
+  EXPECT_EQ(errorOf("object_types:\n  - {name: Cup, size: [0.1, 0.1, 0.1], name: Mug}\n"),
+            path + ":2:40: object_types[0].name: duplicate key 'name' (first given on line 2)");
+  const std::string syntax = errorOf("object_types:\n  - {name: Cup, size: [0.1, 0.1, 0.1]\n");
+  EXPECT_EQ(syntax.rfind(path + ":3:", 0), 0u) << syntax;
+  EXPECT_NE(syntax.find("YAML syntax error"), std::string::npos) << syntax;
+  EXPECT_EQ(errorOf(""), path + ":1:1: the file is empty (expected a mapping with 'object_types')");
+  EXPECT_EQ(errorOf("a: 1\n---\nb: 2\n"),
+            path + ":1:1: a: unknown key 'a' (expected one of: object_types)\n" + path +
+                ":1:1: object_types: missing required key 'object_types'\n" + path +
+                ":2:1: a second YAML document ('---'); a types file holds exactly one");
+}
+
 }  // namespace
 }  // namespace asr::sim
