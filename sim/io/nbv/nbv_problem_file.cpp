@@ -9,6 +9,7 @@
 #include "sim/io/atomic_file.h"
 #include "sim/io/yaml/parameter_yaml.h"
 #include "sim/io/yaml/yaml_document.h"
+#include "sim/io/yaml/yaml_fields.h"
 #include "sim/io/yaml/yaml_reader.h"
 
 namespace asr::sim {
@@ -18,13 +19,15 @@ using nbv::NbvProblem;
 
 constexpr int kFormatVersion = 1;
 
+// The `current:` configuration, read and written.
+const FieldTable<RobotConfiguration> kCurrent = {
+    numberField("x", &RobotConfiguration::x), numberField("y", &RobotConfiguration::y),
+    degreesField("heading", &RobotConfiguration::heading),
+    degreesField("pan", &RobotConfiguration::pan), degreesField("tilt", &RobotConfiguration::tilt)};
+
 void readCurrent(YamlReader& r, const YamlField& field, RobotConfiguration& c) {
-  MapReader m(r, field, {"x", "y", "heading", "pan", "tilt"});
-  c.x = m.number("x", c.x);
-  c.y = m.number("y", c.y);
-  c.heading = m.degrees("heading", c.heading);
-  c.pan = m.degrees("pan", c.pan);
-  c.tilt = m.degrees("tilt", c.tilt);
+  MapReader m(r, field, fieldKeys(kCurrent));
+  readFields(m, kCurrent, c);
 }
 
 void readMap(YamlReader& r, const YamlField& field, OccupancyGrid& grid) {
@@ -267,11 +270,9 @@ std::string nbvProblemYaml(const NbvProblem& pb) {
   out << YAML::Key << "nbv" << YAML::Value;
   writeNbvSettings(out, p);
 
-  const auto& c = pb.current;
-  out << YAML::Key << "current" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "x"
-      << YAML::Value << c.x << YAML::Key << "y" << YAML::Value << c.y << YAML::Key << "heading"
-      << YAML::Value << radToDeg(c.heading) << YAML::Key << "pan" << YAML::Value << radToDeg(c.pan)
-      << YAML::Key << "tilt" << YAML::Value << radToDeg(c.tilt) << YAML::EndMap;
+  out << YAML::Key << "current" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  writeFields(out, kCurrent, pb.current);
+  out << YAML::EndMap;
 
   const auto& g = pb.map;
   out << YAML::Key << "map" << YAML::Value << YAML::BeginMap;

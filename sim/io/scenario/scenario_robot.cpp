@@ -4,6 +4,15 @@
 #include "sim/io/scenario/scenario_sections.h"
 
 namespace asr::sim::scenario_io {
+
+const std::vector<RobotNumber> kRobotNumbers = {
+    {"radius", &Robot::radius, false},
+    {"wheel_base", &Robot::wheel_base, false},
+    {"max_linear_speed", &Robot::max_linear_speed, false},
+    {"max_angular_speed", &Robot::max_angular_speed, true},
+    {"max_linear_accel", &Robot::max_linear_accel, false},
+    {"max_angular_accel", &Robot::max_angular_accel, true}};
+
 namespace {
 
 // A [min, max] limit pair in degrees, returned in radians.
@@ -64,16 +73,14 @@ void readCamera(Context& ctx, const YamlField& field, Robot& robot) {
 
 Robot readRobot(Context& ctx, const YamlField& field) {
   Robot robot;
-  MapReader m(ctx.reader, field,
-              {"radius", "wheel_base", "max_linear_speed", "max_angular_speed", "max_linear_accel",
-               "max_angular_accel", "ptu", "camera"});
+  std::vector<std::string> keys;
+  for (const RobotNumber& n : kRobotNumbers) keys.push_back(n.key);
+  keys.insert(keys.end(), {"ptu", "camera"});
+  MapReader m(ctx.reader, field, keys);
   const NumberRange positive = NumberRange::positive();
-  robot.radius = m.number("radius", robot.radius, positive);
-  robot.wheel_base = m.number("wheel_base", robot.wheel_base, positive);
-  robot.max_linear_speed = m.number("max_linear_speed", robot.max_linear_speed, positive);
-  robot.max_angular_speed = m.degrees("max_angular_speed", robot.max_angular_speed, positive);
-  robot.max_linear_accel = m.number("max_linear_accel", robot.max_linear_accel, positive);
-  robot.max_angular_accel = m.degrees("max_angular_accel", robot.max_angular_accel, positive);
+  for (const RobotNumber& n : kRobotNumbers)
+    robot.*n.member = n.degrees ? m.degrees(n.key, robot.*n.member, positive)
+                                : m.number(n.key, robot.*n.member, positive);
   if (const auto ptu = m.get("ptu")) {
     const std::size_t errors_before = ctx.reader.sink().size();
     readPtu(ctx, *ptu, robot.ptu);

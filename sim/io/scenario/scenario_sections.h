@@ -56,6 +56,15 @@ void checkObjectType(Context& ctx, const YamlField& field, const std::string& ty
 void checkUnique(Context& ctx, const YamlField& field, const std::string& key,
                  const std::string& description, std::vector<std::pair<std::string, int>>& seen);
 
+// The robot's own numbers (each > 0; the angular ones in degrees in the file), in the order that
+// readRobot allows them and scenarioYaml (scenario_yaml_writer.cpp) writes them.
+struct RobotNumber {
+  const char* key;
+  double Robot::*member;
+  bool degrees;
+};
+extern const std::vector<RobotNumber> kRobotNumbers;
+
 // ---- sections, one file each: scenario_world.cpp, scenario_object_types.cpp,
 // scenario_robot.cpp, scenario_scenes.cpp, scenario_constellations.cpp, scenario_parameters.cpp
 World readWorld(Context& ctx, const YamlField& field);

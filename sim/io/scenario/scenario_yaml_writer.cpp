@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/geometry/angles.h"
+#include "sim/io/scenario/scenario_sections.h"
 
 namespace asr::sim {
 namespace {
@@ -128,11 +129,8 @@ void writeTypes(std::ostringstream& o, const std::vector<ObjectType>& types,
 
 void writeRobot(std::ostringstream& o, const Robot& r) {
   o << "robot:\n";
-  o << "  radius: " << num(r.radius) << "\n  wheel_base: " << num(r.wheel_base) << "\n";
-  o << "  max_linear_speed: " << num(r.max_linear_speed) << "\n";
-  o << "  max_angular_speed: " << deg(r.max_angular_speed) << "\n";
-  o << "  max_linear_accel: " << num(r.max_linear_accel) << "\n";
-  o << "  max_angular_accel: " << deg(r.max_angular_accel) << "\n";
+  for (const scenario_io::RobotNumber& n : scenario_io::kRobotNumbers)
+    o << "  " << n.key << ": " << (n.degrees ? deg(r.*n.member) : num(r.*n.member)) << "\n";
   o << "  ptu: {pan: [" << deg(r.ptu.pan_min) << ", " << deg(r.ptu.pan_max) << "], tilt: ["
     << deg(r.ptu.tilt_min) << ", " << deg(r.ptu.tilt_max)
     << "], pan_speed: " << deg(r.ptu.pan_speed) << ", tilt_speed: " << deg(r.ptu.tilt_speed)

@@ -3,57 +3,72 @@
 #include <limits>
 
 #include "core/geometry/angles.h"
+#include "sim/io/yaml/yaml_fields.h"
 
 namespace asr::sim {
 namespace {
 
-constexpr int kAnyInt = std::numeric_limits<int>::min();
+using nbv::NbvSettings;
 
 // The keys of an `nbv:` mapping, in the order the writer emits them.
-const std::vector<std::string> kNbvKeys = {"sphere_samples",
-                                           "spacing_rule",
-                                           "start_spacing",
-                                           "min_spacing",
-                                           "box_radii",
-                                           "hex_radius",
-                                           "spacing_exponent",
-                                           "stop_rule",
-                                           "epsilon",
-                                           "position_threshold",
-                                           "max_iterations",
-                                           "refine_other_set",
-                                           "normal_angle_threshold",
-                                           "update_angle_threshold",
-                                           "line_reference",
-                                           "use_side_utility",
-                                           "use_proximity_utility",
-                                           "use_orientation_utility",
-                                           "omega_utility",
-                                           "omega_pan",
-                                           "omega_tilt",
-                                           "omega_rotation",
-                                           "omega_base",
-                                           "omega_recognition",
-                                           "sigma_base",
-                                           "aggregation",
-                                           "cost_terms",
-                                           "object_set_search",
-                                           "stereo_mode"};
+const FieldTable<NbvSettings> kNbvSettings = {
+    integerField("sphere_samples", &NbvSettings::sphere_samples),
+    enumField("spacing_rule", &NbvSettings::spacing_rule, &nbv::parseSpacingRule, &nbv::toString),
+    numberField("start_spacing", &NbvSettings::start_spacing),
+    numberField("min_spacing", &NbvSettings::min_spacing),
+    numberField("box_radii", &NbvSettings::box_radii),
+    numberField("hex_radius", &NbvSettings::hex_radius),
+    numberField("spacing_exponent", &NbvSettings::spacing_exponent),
+    enumField("stop_rule", &NbvSettings::stop_rule, &nbv::parseStopRule, &nbv::toString),
+    numberField("epsilon", &NbvSettings::epsilon),
+    numberField("position_threshold", &NbvSettings::position_threshold),
+    integerField("max_iterations", &NbvSettings::max_iterations),
+    booleanField("refine_other_set", &NbvSettings::refine_other_set),
+    degreesField("normal_angle_threshold", &NbvSettings::normal_angle_threshold),
+    degreesField("update_angle_threshold", &NbvSettings::update_angle_threshold),
+    enumField("line_reference", &NbvSettings::line_reference, &nbv::parseLineReference,
+              &nbv::toString),
+    booleanField("use_side_utility", &NbvSettings::use_side_utility),
+    booleanField("use_proximity_utility", &NbvSettings::use_proximity_utility),
+    booleanField("use_orientation_utility", &NbvSettings::use_orientation_utility),
+    numberField("omega_utility", &NbvSettings::omega_utility),
+    numberField("omega_pan", &NbvSettings::omega_pan),
+    numberField("omega_tilt", &NbvSettings::omega_tilt),
+    numberField("omega_rotation", &NbvSettings::omega_rotation),
+    numberField("omega_base", &NbvSettings::omega_base),
+    numberField("omega_recognition", &NbvSettings::omega_recognition),
+    numberField("sigma_base", &NbvSettings::sigma_base),
+    enumField("aggregation", &NbvSettings::aggregation, &nbv::parseAggregation, &nbv::toString),
+    enumField("cost_terms", &NbvSettings::cost_terms, &nbv::parseCostTerms, &nbv::toString),
+    enumField("object_set_search", &NbvSettings::object_set_search, &nbv::parseObjectSetSearch,
+              &nbv::toString),
+    enumField("stereo_mode", &NbvSettings::stereo_mode, &parseStereoMode, &toString)};
 
-template <typename E>
-void enumKey(MapReader& m, const std::string& key, E (*parse)(const std::string&), E& value) {
-  if (const auto f = m.get(key))
-    if (const auto v = readEnum(m.reader(), *f, parse)) value = *v;
-}
+// A scenario's `nbv:` also holds the clearance (a problem file gives the inflated radius).
+const FieldTable<NbvSettings> kScenarioOnly = {numberField("clearance", &NbvSettings::clearance)};
 
-void vector3Key(MapReader& m, const std::string& key, Eigen::Vector3d& value) {
-  if (const auto f = m.get(key))
-    if (const auto v = m.reader().numbers(*f, {3})) value = *v;
-}
+const FieldTable<FrustumParams> kFrustum = {
+    degreesField("fovx", &FrustumParams::fovx), degreesField("fovy", &FrustumParams::fovy),
+    numberField("ncp", &FrustumParams::ncp), numberField("fcp", &FrustumParams::fcp)};
 
-YAML::Emitter& flowVector(YAML::Emitter& out, const Eigen::Vector3d& v) {
-  return out << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z() << YAML::EndSeq;
-}
+const FieldTable<PanTiltUnit> kPtu = {degreesField("pan_min", &PanTiltUnit::pan_min),
+                                      degreesField("pan_max", &PanTiltUnit::pan_max),
+                                      degreesField("tilt_min", &PanTiltUnit::tilt_min),
+                                      degreesField("tilt_max", &PanTiltUnit::tilt_max),
+                                      degreesField("pan_speed", &PanTiltUnit::pan_speed),
+                                      degreesField("tilt_speed", &PanTiltUnit::tilt_speed)};
+
+const FieldTable<CameraMount> kMount = {
+    vector3Field("ptu_position", &CameraMount::ptu_position_R),
+    vector3Field("pivot_offset", &CameraMount::pivot_offset_T),
+    numberField("stereo_baseline", &CameraMount::stereo_baseline)};
+
+// The `robot:` mapping of a problem file.
+const FieldTable<nbv::NbvParameters> kHardware = {
+    numberField("radius", &nbv::NbvParameters::robot_radius),
+    mappingField("frustum", &nbv::NbvParameters::frustum, kFrustum, true),
+    mappingField("ptu", &nbv::NbvParameters::ptu, kPtu, true),
+    mappingField("mount", &nbv::NbvParameters::mount, kMount)};
 
 // The node at a dotted key below `node`, as far as the file has it; `complete` tells whether
 // every part was there.
@@ -94,127 +109,28 @@ void reportParameterErrors(YamlReader& reader, const YamlField& section,
 }
 
 void readNbvSettings(YamlReader& r, const YamlField& field, NbvKeys keys, nbv::NbvSettings& p) {
-  std::vector<std::string> allowed = kNbvKeys;
-  if (keys == NbvKeys::Scenario) allowed.push_back("clearance");
-  MapReader m(r, field, allowed);
-  p.sphere_samples = m.integer("sphere_samples", p.sphere_samples, kAnyInt, "an integer");
-  enumKey(m, "spacing_rule", &nbv::parseSpacingRule, p.spacing_rule);
-  p.start_spacing = m.number("start_spacing", p.start_spacing);
-  p.min_spacing = m.number("min_spacing", p.min_spacing);
-  p.box_radii = m.number("box_radii", p.box_radii);
-  p.hex_radius = m.number("hex_radius", p.hex_radius);
-  p.spacing_exponent = m.number("spacing_exponent", p.spacing_exponent);
-  enumKey(m, "stop_rule", &nbv::parseStopRule, p.stop_rule);
-  p.epsilon = m.number("epsilon", p.epsilon);
-  p.position_threshold = m.number("position_threshold", p.position_threshold);
-  p.max_iterations = m.integer("max_iterations", p.max_iterations, kAnyInt, "an integer");
-  p.refine_other_set = m.boolean("refine_other_set", p.refine_other_set);
-  p.normal_angle_threshold = m.degrees("normal_angle_threshold", p.normal_angle_threshold);
-  p.update_angle_threshold = m.degrees("update_angle_threshold", p.update_angle_threshold);
-  enumKey(m, "line_reference", &nbv::parseLineReference, p.line_reference);
-  p.use_side_utility = m.boolean("use_side_utility", p.use_side_utility);
-  p.use_proximity_utility = m.boolean("use_proximity_utility", p.use_proximity_utility);
-  p.use_orientation_utility = m.boolean("use_orientation_utility", p.use_orientation_utility);
-  p.omega_utility = m.number("omega_utility", p.omega_utility);
-  p.omega_pan = m.number("omega_pan", p.omega_pan);
-  p.omega_tilt = m.number("omega_tilt", p.omega_tilt);
-  p.omega_rotation = m.number("omega_rotation", p.omega_rotation);
-  p.omega_base = m.number("omega_base", p.omega_base);
-  p.omega_recognition = m.number("omega_recognition", p.omega_recognition);
-  p.sigma_base = m.number("sigma_base", p.sigma_base);
-  enumKey(m, "aggregation", &nbv::parseAggregation, p.aggregation);
-  enumKey(m, "cost_terms", &nbv::parseCostTerms, p.cost_terms);
-  enumKey(m, "object_set_search", &nbv::parseObjectSetSearch, p.object_set_search);
-  enumKey(m, "stereo_mode", &parseStereoMode, p.stereo_mode);
-  if (keys == NbvKeys::Scenario) p.clearance = m.number("clearance", p.clearance);
+  const bool scenario = keys == NbvKeys::Scenario;
+  MapReader m(
+      r, field,
+      fieldKeys(kNbvSettings, scenario ? fieldKeys(kScenarioOnly) : std::vector<std::string>{}));
+  readFields(m, kNbvSettings, p);
+  if (scenario) readFields(m, kScenarioOnly, p);
 }
 
 void writeNbvSettings(YAML::Emitter& out, const nbv::NbvSettings& p) {
-  auto key = [&out](const char* k) -> YAML::Emitter& {
-    return out << YAML::Key << k << YAML::Value;
-  };
   out << YAML::BeginMap;
-  key("sphere_samples") << p.sphere_samples;
-  key("spacing_rule") << nbv::toString(p.spacing_rule);
-  key("start_spacing") << p.start_spacing;
-  key("min_spacing") << p.min_spacing;
-  key("box_radii") << p.box_radii;
-  key("hex_radius") << p.hex_radius;
-  key("spacing_exponent") << p.spacing_exponent;
-  key("stop_rule") << nbv::toString(p.stop_rule);
-  key("epsilon") << p.epsilon;
-  key("position_threshold") << p.position_threshold;
-  key("max_iterations") << p.max_iterations;
-  key("refine_other_set") << p.refine_other_set;
-  key("normal_angle_threshold") << radToDeg(p.normal_angle_threshold);
-  key("update_angle_threshold") << radToDeg(p.update_angle_threshold);
-  key("line_reference") << nbv::toString(p.line_reference);
-  key("use_side_utility") << p.use_side_utility;
-  key("use_proximity_utility") << p.use_proximity_utility;
-  key("use_orientation_utility") << p.use_orientation_utility;
-  key("omega_utility") << p.omega_utility;
-  key("omega_pan") << p.omega_pan;
-  key("omega_tilt") << p.omega_tilt;
-  key("omega_rotation") << p.omega_rotation;
-  key("omega_base") << p.omega_base;
-  key("omega_recognition") << p.omega_recognition;
-  key("sigma_base") << p.sigma_base;
-  key("aggregation") << nbv::toString(p.aggregation);
-  key("cost_terms") << nbv::toString(p.cost_terms);
-  key("object_set_search") << nbv::toString(p.object_set_search);
-  key("stereo_mode") << toString(p.stereo_mode);
+  writeFields(out, kNbvSettings, p);
   out << YAML::EndMap;
 }
 
 void readNbvHardware(YamlReader& r, const YamlField& field, nbv::NbvParameters& p) {
-  MapReader m(r, field, {"radius", "frustum", "ptu", "mount"});
-  p.robot_radius = m.number("radius", p.robot_radius);
-  if (const auto f = m.get("frustum")) {
-    MapReader fr(r, *f, {"fovx", "fovy", "ncp", "fcp"});
-    p.frustum.fovx = fr.degrees("fovx", p.frustum.fovx);
-    p.frustum.fovy = fr.degrees("fovy", p.frustum.fovy);
-    p.frustum.ncp = fr.number("ncp", p.frustum.ncp);
-    p.frustum.fcp = fr.number("fcp", p.frustum.fcp);
-  }
-  if (const auto f = m.get("ptu")) {
-    MapReader t(r, *f, {"pan_min", "pan_max", "tilt_min", "tilt_max", "pan_speed", "tilt_speed"});
-    p.ptu.pan_min = t.degrees("pan_min", p.ptu.pan_min);
-    p.ptu.pan_max = t.degrees("pan_max", p.ptu.pan_max);
-    p.ptu.tilt_min = t.degrees("tilt_min", p.ptu.tilt_min);
-    p.ptu.tilt_max = t.degrees("tilt_max", p.ptu.tilt_max);
-    p.ptu.pan_speed = t.degrees("pan_speed", p.ptu.pan_speed);
-    p.ptu.tilt_speed = t.degrees("tilt_speed", p.ptu.tilt_speed);
-  }
-  if (const auto f = m.get("mount")) {
-    MapReader t(r, *f, {"ptu_position", "pivot_offset", "stereo_baseline"});
-    vector3Key(t, "ptu_position", p.mount.ptu_position_R);
-    vector3Key(t, "pivot_offset", p.mount.pivot_offset_T);
-    p.mount.stereo_baseline = t.number("stereo_baseline", p.mount.stereo_baseline);
-  }
+  MapReader m(r, field, fieldKeys(kHardware));
+  readFields(m, kHardware, p);
 }
 
 void writeNbvHardware(YAML::Emitter& out, const nbv::NbvParameters& p) {
   out << YAML::BeginMap;
-  out << YAML::Key << "radius" << YAML::Value << p.robot_radius;
-  out << YAML::Key << "frustum" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
-      << "fovx" << YAML::Value << radToDeg(p.frustum.fovx) << YAML::Key << "fovy" << YAML::Value
-      << radToDeg(p.frustum.fovy) << YAML::Key << "ncp" << YAML::Value << p.frustum.ncp << YAML::Key
-      << "fcp" << YAML::Value << p.frustum.fcp << YAML::EndMap;
-  out << YAML::Key << "ptu" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  for (const auto& [k, v] : {std::pair{"pan_min", p.ptu.pan_min},
-                             {"pan_max", p.ptu.pan_max},
-                             {"tilt_min", p.ptu.tilt_min},
-                             {"tilt_max", p.ptu.tilt_max},
-                             {"pan_speed", p.ptu.pan_speed},
-                             {"tilt_speed", p.ptu.tilt_speed}})
-    out << YAML::Key << k << YAML::Value << radToDeg(v);
-  out << YAML::EndMap;
-  out << YAML::Key << "mount" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "ptu_position" << YAML::Value;
-  flowVector(out, p.mount.ptu_position_R);
-  out << YAML::Key << "pivot_offset" << YAML::Value;
-  flowVector(out, p.mount.pivot_offset_T);
-  out << YAML::Key << "stereo_baseline" << YAML::Value << p.mount.stereo_baseline << YAML::EndMap;
+  writeFields(out, kHardware, p);
   out << YAML::EndMap;
 }
 

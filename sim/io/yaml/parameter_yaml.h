@@ -1,7 +1,8 @@
 #pragma once
 // The YAML edge of the parameter structs (core/*/..._parameters.h): one reader and one writer
 // per struct, shared by the scenario file (parameters.nbv, docs/scenario-format.md) and the NBV
-// problem file (nbv:, robot:, docs/nbv.md). The readers check only the form of each value
+// problem file (nbv:, robot:, docs/nbv.md), both driven by one table of the struct's keys
+// (yaml_fields.h). The readers check only the form of each value
 // (a number, an integer, a known name) and convert degrees to radians; whether the values are
 // valid is the struct's own validate(), whose errors reportParameterErrors places at the keys.
 
@@ -33,20 +34,5 @@ void writeNbvSettings(YAML::Emitter& out, const nbv::NbvSettings& settings);
 // The `robot:` mapping of a problem file: radius (the inflated one), frustum, ptu, mount.
 void readNbvHardware(YamlReader& reader, const YamlField& field, nbv::NbvParameters& p);
 void writeNbvHardware(YAML::Emitter& out, const nbv::NbvParameters& p);
-
-// `name` as an enum through `parse` (which throws std::invalid_argument with the accepted names);
-// a bad name is reported at the field and gives nothing.
-template <typename E>
-std::optional<E> readEnum(YamlReader& reader, const YamlField& field,
-                          E (*parse)(const std::string&)) {
-  const auto name = reader.string(field);
-  if (!name) return std::nullopt;
-  try {
-    return parse(*name);
-  } catch (const std::invalid_argument& e) {
-    reader.error(field, e.what());
-    return std::nullopt;
-  }
-}
 
 }  // namespace asr::sim
