@@ -13,11 +13,11 @@
 #include "core/ism/scene_demonstration.h"
 #include "core/ism/shortest_path_predictor.h"
 #include "core/ism/tree_builder.h"
-#include "sim/io/ism_json.h"
-#include "sim/io/ism_model_file.h"
-#include "sim/io/ism_sqlite.h"
-#include "sim/io/objects_file.h"
-#include "sim/io/scenario_loader.h"
+#include "sim/io/ism/ism_json.h"
+#include "sim/io/ism/ism_model_file.h"
+#include "sim/io/ism/ism_sqlite.h"
+#include "sim/io/ism/objects_file.h"
+#include "sim/io/scenario/scenario_loader.h"
 
 namespace asr::app {
 namespace {
@@ -144,13 +144,10 @@ void addRecognitionOptions(CLI::App* cmd, RecognitionOptions& o) {
 int guarded(const std::function<int()>& body) {
   try {
     return body();
-  } catch (const sim::ScenarioError& e) {
+  } catch (const sim::ScenarioError& e) {  // input files (ModelFileError among them)
     for (const auto& d : e.diagnostics()) std::cerr << d.str() << "\n";
     return kInvalidInput;
   } catch (const sim::RecordingError& e) {
-    std::cerr << e.what() << "\n";
-    return kInvalidInput;
-  } catch (const sim::ModelFileError& e) {
     std::cerr << e.what() << "\n";
     return kInvalidInput;
   } catch (const std::invalid_argument& e) {
