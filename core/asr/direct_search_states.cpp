@@ -17,19 +17,10 @@ double detectionSeconds(const LoopContext& ctx, const std::vector<TypeId>& types
   return s;
 }
 
-// The types of `objects`, ascending, each once.
-std::vector<TypeId> typesOfObjects(const LoopContext& ctx, const std::vector<ObjectId>& objects) {
-  std::vector<TypeId> types;
-  for (const ObjectId o : objects) types.push_back(ctx.model.catalogue.typeOf(o));
-  std::sort(types.begin(), types.end());
-  types.erase(std::unique(types.begin(), types.end()), types.end());
-  return types;
-}
-
 }  // namespace
 
 std::vector<TypeId> missingTypes(const LoopContext& ctx) {
-  return typesOfObjects(ctx, ctx.missingObjects());
+  return typesOf(ctx.model.catalogue, ctx.missingObjects());
 }
 
 Outcome directSearch(LoopContext& ctx) {

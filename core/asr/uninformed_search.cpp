@@ -12,13 +12,6 @@
 namespace asr {
 namespace {
 
-// The types of `objects`, in id (= name) order.
-std::vector<TypeId> typesOf(const std::set<ObjectId>& objects, const IdentityCatalogue& catalogue) {
-  std::set<TypeId> types;
-  for (const ObjectId o : objects) types.insert(catalogue.typeOf(o));
-  return {types.begin(), types.end()};
-}
-
 std::string join(const std::vector<std::string>& items) {
   std::string out;
   for (const auto& s : items) out += (out.empty() ? "" : ",") + s;
@@ -119,7 +112,7 @@ Action UninformedSearchStrategy::next(const Episode& episode) {
     log_.enter();
     looking_ = true;
     log_.clock().suspend();
-    return Action::lookAt({goal, typesOf(missing_, *catalogue_)});
+    return Action::lookAt({goal, typesOf(*catalogue_, missing_)});
   }
   log_.enter();
   Answer answer = answerSoFar();

@@ -90,6 +90,14 @@ class IdentityCatalogue {
   std::map<std::pair<int, int>, ObjectId> by_model_key_;
 };
 
+// The types of `objects`, ascending (= in name order), each once.
+template <class Objects>
+std::vector<TypeId> typesOf(const IdentityCatalogue& catalogue, const Objects& objects) {
+  std::set<TypeId> types;
+  for (const ObjectId o : objects) types.insert(catalogue.typeOf(o));
+  return {types.begin(), types.end()};
+}
+
 // Names of `ids`, in their order.
 std::vector<std::string> typeNames(const IdentityCatalogue& catalogue,
                                    const std::vector<TypeId>& ids);

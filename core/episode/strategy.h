@@ -49,4 +49,11 @@ class Strategy {
   virtual StrategyLog log() const { return {}; }
 };
 
+// Stops with `strategy`'s answer so far, stopped for `reason`.
+inline Action stopWithAnswerSoFar(const Strategy& strategy, RunOutcome reason) {
+  Answer answer = strategy.answerSoFar();
+  answer.reason = reason;
+  return Action::stopWith(std::move(answer));
+}
+
 }  // namespace asr

@@ -36,16 +36,16 @@ class NearestSurface : public Strategy {
   Action next(const Episode& episode) override {
     if (!free_) free_ = episode.map().inflated(world_.robot.radius);
     if (const LookResult* last = episode.lastLook()) learnFrom(*last);
-    if (missing_.empty()) return stop(RunOutcome::AllScenesRecognized);
+    if (missing_.empty()) return stopWithAnswerSoFar(*this, RunOutcome::AllScenesRecognized);
     const RobotConfiguration at = episode.configuration();
     while (const std::optional<int> sample = nearestOpenSample(at)) {
       looked_at_ = *sample;
       if (std::optional<RobotConfiguration> goal =
               viewAt(targets_.samples_W[*sample], at, *free_, world_.robot))
-        return Action::lookAt({*goal, missingTypes()});
+        return Action::lookAt({*goal, typesOf(*catalogue_, missing_)});
       done_[*sample] = true;  // no free base position sees it
     }
-    return stop(RunOutcome::SurfacesCovered);
+    return stopWithAnswerSoFar(*this, RunOutcome::SurfacesCovered);
   }
 
   Answer answerSoFar() const override {
@@ -87,18 +87,6 @@ class NearestSurface : public Strategy {
       if (d < best_d) best_d = d, best = i;
     }
     return best;
-  }
-
-  std::vector<TypeId> missingTypes() const {
-    std::set<TypeId> types;
-    for (const ObjectId o : missing_) types.insert(catalogue_->typeOf(o));
-    return {types.begin(), types.end()};
-  }
-
-  Action stop(RunOutcome reason) const {
-    Answer answer = answerSoFar();
-    answer.reason = reason;
-    return Action::stopWith(std::move(answer));
   }
 };
 

@@ -57,7 +57,8 @@ class Oracle : public Strategy {
       if (std::none_of(targets_.begin(), targets_.end(), open)) {
         const bool all =
             std::all_of(targets_.begin(), targets_.end(), [](const Target& t) { return t.found; });
-        return stop(all ? RunOutcome::AllScenesRecognized : RunOutcome::ViewsExhausted);
+        return stopWithAnswerSoFar(
+            *this, all ? RunOutcome::AllScenesRecognized : RunOutcome::ViewsExhausted);
       }
       Target* nearest = nullptr;
       double nearest_d = std::numeric_limits<double>::infinity();
@@ -121,16 +122,10 @@ class Oracle : public Strategy {
   }
 
   std::vector<TypeId> missingTypes() const {
-    std::set<TypeId> types;
+    std::vector<ObjectId> missing;
     for (const Target& t : targets_)
-      if (!t.found) types.insert(catalogue_->typeOf(t.object));
-    return {types.begin(), types.end()};
-  }
-
-  Action stop(RunOutcome reason) const {
-    Answer answer = answerSoFar();
-    answer.reason = reason;
-    return Action::stopWith(std::move(answer));
+      if (!t.found) missing.push_back(t.object);
+    return typesOf(*catalogue_, missing);
   }
 };
 
