@@ -89,9 +89,7 @@ std::optional<Action> AsrStrategy::transit(Outcome outcome) {
   ctx.flushStep();
   stopped_ = true;
   ctx.log.clock().suspend();
-  Answer answer = answerSoFar();
-  answer.reason = to->result;
-  return Action::stopWith(std::move(answer));
+  return stopWithAnswerSoFar(*this, to->result);
 }
 
 Answer AsrStrategy::answerSoFar() const {
