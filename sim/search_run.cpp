@@ -3,13 +3,32 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/asr/surface_coverage.h"
 #include "core/episode/episode.h"
 #include "core/episode/run_episode.h"
 #include "core/episode/score.h"
+#include "core/robot/kinematics.h"
 #include "core/scenario/scenario_catalogue.h"
 #include "sim/robot/simulated_robot.h"
 
 namespace asr::sim {
+namespace {
+
+// The objects `robot`'s detector reports from `at` when it neither errs nor misses.
+std::vector<ObjectId> visibleFrom(const SimulatedRobot& robot, const Scenario& s,
+                                  const RobotConfiguration& at) {
+  std::vector<std::string> types;
+  for (const ObjectType& t : s.object_types) types.push_back(t.name);
+  const ObjectDetector& detector = robot.detector();
+  std::vector<ObjectId> out;
+  for (const std::size_t i : detector.visibleObjects(cameraPoses(s.robot.mount, at), types)) {
+    const PlacedObject& o = *detector.objects()[i].placed;
+    out.push_back(*robot.catalogue().findObject(o.type, o.id));
+  }
+  return out;
+}
+
+}  // namespace
 
 std::uint64_t robotSeed(std::uint64_t seed) { return seed * 0x9E3779B97F4A7C15ULL + 1; }
 
@@ -48,12 +67,19 @@ RunReport runSearch(const Scenario& s, const Constellation& c, const ism::SceneM
   const auto catalogue = std::make_shared<const IdentityCatalogue>(catalogueOf(s, models, c));
   const StrategyInputs inputs{catalogue, s.known(), models,   searchParameters(s, overrides),
                               us_params, seed,      callbacks};
-  const GroundTruth truth = groundTruthOf(c, *catalogue);
-  const std::unique_ptr<Strategy> searcher = makeStrategy(entry, inputs, &truth);
   SimulatedRobot robot(s, c, std::move(world), catalogue, meshes, robotSeed(seed));
+  GroundTruth truth = groundTruthOf(c, *catalogue);
+  truth.detection_startup_s = s.simulation.detection.startup_s;
+  truth.visible_from = [&](const RobotConfiguration& at) { return visibleFrom(robot, s, at); };
+  const std::unique_ptr<Strategy> searcher = makeStrategy(entry, inputs, &truth);
   Episode episode(robot, catalogue, entry.budget(inputs));
   RunReport report = runEpisode(episode, *searcher);
   report.score = scoreAnswer(*episode.answer(), truth);
+  std::vector<CameraPoses> detected_from;
+  for (const LookResult& l : episode.looks())
+    if (l.detected) detected_from.push_back(l.cameras);
+  report.surfaces_seen =
+      seenSampleFraction(surfaceTargets(s.world, us_params), detected_from, s.robot.frustum);
   return report;
 }
 

@@ -113,9 +113,10 @@ Outcome sceneRecognition(LoopContext& ctx) {
     note << s.name << " " << s.confidence << (s.complete ? " complete" : "") << "; ";
   note << ctx.buffer.size() << " incomplete instances buffered";
   ctx.detail = note.str();
-  if (ctx.allObjectsFound()) return Outcome::FoundAllObjects;
+  // Every scene recognised says more than every object found, so it is asked first.
   if (std::all_of(recognised.begin(), recognised.end(), [](bool b) { return b; }))
     return Outcome::FoundAllRequiredScenes;
+  if (ctx.allObjectsFound()) return Outcome::FoundAllObjects;
   return Outcome::FoundScenes;
 }
 

@@ -80,7 +80,7 @@ inline constexpr std::array<Transition, 29> kTransitions{{
     {State::ObjectDetection, Outcome::NoObjectsFound, stop(RunOutcome::NothingDetected)},
 
     {State::SceneRecognition, Outcome::FoundScenes, toState(State::PosePrediction)},
-    {State::SceneRecognition, Outcome::FoundAllObjects, stop(RunOutcome::AllScenesRecognized)},
+    {State::SceneRecognition, Outcome::FoundAllObjects, stop(RunOutcome::AllObjectsFound)},
     {State::SceneRecognition, Outcome::FoundAllRequiredScenes,
      stop(RunOutcome::AllScenesRecognized)},
 

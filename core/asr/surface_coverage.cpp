@@ -143,6 +143,17 @@ std::vector<int> targetsSeenBy(const SurfaceTargets& targets, const CameraPoses&
   return out;
 }
 
+std::optional<double> seenSampleFraction(const SurfaceTargets& targets,
+                                         const std::vector<CameraPoses>& views,
+                                         const FrustumParams& frustum) {
+  if (targets.samples_W.empty()) return std::nullopt;
+  std::vector<bool> seen(targets.samples_W.size(), false);
+  for (const CameraPoses& v : views)
+    for (int t : targetsSeenBy(targets, v, frustum)) seen[t / 4] = true;
+  return static_cast<double>(std::count(seen.begin(), seen.end(), true)) /
+         static_cast<double>(seen.size());
+}
+
 CandidateViews candidateViews(const KnownWorld& world, const OccupancyGrid& floor,
                               const Eigen::Vector2d& start_W, const SurfaceTargets& targets,
                               const UninformedSearchParams& params) {

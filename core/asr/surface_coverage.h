@@ -7,6 +7,7 @@
 // single views among what no view has covered yet.
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -43,6 +44,13 @@ SurfaceTargets surfaceTargets(const World& world, const UninformedSearchParams& 
 // not hidden by a solid part from the pivot, each from the side the pivot looks from.
 std::vector<int> targetsSeenBy(const SurfaceTargets& targets, const CameraPoses& cameras,
                                const FrustumParams& frustum);
+
+// The share of the support-surface samples that at least one of `views` (stereo pairs) sees from
+// some side, by targetsSeenBy: how much of the surfaces a run looked at (run.json
+// `surfaces_seen`). Nothing for a world without support surfaces.
+std::optional<double> seenSampleFraction(const SurfaceTargets& targets,
+                                         const std::vector<CameraPoses>& views,
+                                         const FrustumParams& frustum);
 
 // One candidate view and the targets it covers (ascending, never empty).
 struct CandidateView {

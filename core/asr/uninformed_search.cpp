@@ -33,6 +33,7 @@ UninformedSearchStrategy::UninformedSearchStrategy(
       world_(world),
       models_(models),
       recognizer_(models, asr_params.recognition),
+      required_confidence_(asr_params.required_scene_confidence),
       us_params_(us_params),
       on_transition_(std::move(on_transition)) {
   throwIfInvalid(us_params.validate(), "uninformed search");
@@ -47,7 +48,7 @@ void UninformedSearchStrategy::leave(const char* state, const char* outcome, std
 
 std::string UninformedSearchStrategy::decide(const Episode& episode) {
   if (missing_.empty())
-    end_ = RunOutcome::AllScenesRecognized;
+    end_ = RunOutcome::AllObjectsFound;
   else if (stop_ >= tour_->stops.size())
     end_ = RunOutcome::ViewsExhausted;
   else if (episode.views() >= episode.budget().max_views)
@@ -116,6 +117,8 @@ Action UninformedSearchStrategy::next(const Episode& episode) {
   }
   log_.enter();
   Answer answer = answerSoFar();
+  if (*end_ == RunOutcome::AllObjectsFound)  // every object found: were the scenes recognised?
+    end_ = everythingFoundOutcome(answer.scenes, required_confidence_);
   answer.reason = *end_;
   leave("SCENE_RECOGNITION", "recognized_scenes", outcomeName(*end_),
         std::to_string(found_.size()) + " objects found");

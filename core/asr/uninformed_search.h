@@ -34,7 +34,8 @@ class UninformedSearchStrategy : public Strategy {
   // The searched objects are the leaf objects of `models` (which must outlive the strategy), ids
   // of `catalogue` (the episode's); the tour is planned in `world` at the first next(); scene
   // recognition uses `asr_params.recognition`. Outcomes: AllScenesRecognized (every searched
-  // object found), ViewsExhausted (after the tour's last view), ViewLimit, TimeLimit (the
+  // object found and every scene recognised), AllObjectsFound (found, not every scene
+  // recognised), ViewsExhausted (after the tour's last view), ViewLimit, TimeLimit (the
   // episode's budget, usBudget). No random draw. Throws std::invalid_argument for invalid
   // parameters.
   UninformedSearchStrategy(std::shared_ptr<const IdentityCatalogue> catalogue,
@@ -52,6 +53,7 @@ class UninformedSearchStrategy : public Strategy {
   KnownWorld world_;
   const ism::SceneModelSet& models_;
   ism::Recognizer recognizer_;
+  double required_confidence_;
   UninformedSearchParams us_params_;
   std::function<void(const TransitionRecord&)> on_transition_;
   TransitionLog log_;

@@ -25,4 +25,10 @@ struct Answer {
   std::vector<SceneAnswer> scenes;                       // one per scene model, in model order
 };
 
+// How a search that found every object it looks for ends: all_scenes_recognized when every scene
+// of `scenes` is complete with at least `required_confidence`, all_objects_found otherwise. No
+// outcome name claims more than the answer holds (docs/asr-loop.md, "Outcomes").
+RunOutcome everythingFoundOutcome(const std::vector<SceneAnswer>& scenes,
+                                  double required_confidence);
+
 }  // namespace asr

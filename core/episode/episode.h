@@ -52,7 +52,8 @@ class Episode {
   // and returns nothing. Throws std::logic_error once ended, std::invalid_argument for a type
   // not of the catalogue or a goal that is not finite.
   const LookResult* look(Look look);
-  // Ends the episode with `answer` (outcome: answer.reason). Throws std::logic_error once ended.
+  // Ends the episode with `answer` (outcome: answer.reason). Throws std::logic_error once ended,
+  // or for all_scenes_recognized with a scene the answer calls incomplete.
   void stop(Answer answer);
   // The answer of a strategy the budget ended (after look() returned nothing).
   void setAnswer(Answer answer);

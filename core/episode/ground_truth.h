@@ -3,6 +3,7 @@
 // driver (sim) makes it from the scenario; it scores answers (core/episode/score.h) and is the
 // one door through which an oracle strategy sees the world (core/strategies/registry.h).
 
+#include <functional>
 #include <vector>
 
 #include "core/episode/robot_interface.h"
@@ -11,6 +12,10 @@ namespace asr {
 
 struct GroundTruth {
   std::vector<Detection> objects;  // the constellation's objects, true poses X_WO
+  // The objects the detector reports from a configuration when it neither errs nor misses (the
+  // simulated detector's visibility rule): what an oracle plans with. Unset: not known.
+  std::function<std::vector<ObjectId>(const RobotConfiguration&)> visible_from;
+  double detection_startup_s = 0;  // the detector's fixed time per request, s
 };
 
 }  // namespace asr

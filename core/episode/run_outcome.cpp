@@ -6,6 +6,8 @@ const char* outcomeName(RunOutcome outcome) {
   switch (outcome) {
     case RunOutcome::AllScenesRecognized:
       return "all_scenes_recognized";
+    case RunOutcome::AllObjectsFound:
+      return "all_objects_found";
     case RunOutcome::PredictionsExhausted:
       return "predictions_exhausted";
     case RunOutcome::ViewLimit:

@@ -6,7 +6,8 @@ namespace asr {
 
 // The closed set of terminal outcomes (docs/asr-loop.md).
 enum class RunOutcome {
-  AllScenesRecognized,   // every scene has a complete instance (or all objects were found)
+  AllScenesRecognized,   // every scene has a complete instance with the required confidence
+  AllObjectsFound,       // every object of every scene was found, but not every scene recognised
   PredictionsExhausted,  // no scene instance left whose predictions could be searched
   ViewLimit,             // state_machine.max_views views reached
   TimeLimit,             // state_machine.time_limit_s of simulated time reached

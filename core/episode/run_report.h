@@ -66,6 +66,9 @@ struct RunReport {
   std::vector<TransitionRecord> transitions;
   // The answer against the ground truth (core/episode/score.h), when the driver had it.
   std::optional<Score> score;
+  // The share of the support surfaces' sample points some detection's view pair saw
+  // (core/asr/surface_coverage.h, seenSampleFraction), when the driver measured it.
+  std::optional<double> surfaces_seen;
 };
 
 }  // namespace asr

@@ -56,4 +56,12 @@ inline Action stopWithAnswerSoFar(const Strategy& strategy, RunOutcome reason) {
   return Action::stopWith(std::move(answer));
 }
 
+// Stops with answerSoFar() when every object looked for was found: all_scenes_recognized or
+// all_objects_found by everythingFoundOutcome (answer.h).
+inline Action stopWithEverythingFound(const Strategy& strategy, double required_confidence) {
+  Answer answer = strategy.answerSoFar();
+  answer.reason = everythingFoundOutcome(answer.scenes, required_confidence);
+  return Action::stopWith(std::move(answer));
+}
+
 }  // namespace asr

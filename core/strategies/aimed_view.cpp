@@ -49,6 +49,18 @@ std::vector<RobotConfiguration> viewsAlong(const Eigen::Vector3d& p,
   return out;
 }
 
+std::vector<RobotConfiguration> viewsAround(const Eigen::Vector3d& p, const OccupancyGrid& free,
+                                            const Robot& robot) {
+  std::vector<RobotConfiguration> out;
+  for (const double r : kViewDistances)
+    for (int k = 0; k < kBearings; ++k) {
+      const double bearing = 2 * M_PI * k / kBearings;
+      const Eigen::Vector2d base(p.x() + r * std::cos(bearing), p.y() + r * std::sin(bearing));
+      if (const auto c = aimFrom(p, base, r, free, robot)) out.push_back(*c);
+    }
+  return out;
+}
+
 std::optional<RobotConfiguration> viewAt(const Eigen::Vector3d& p, const RobotConfiguration& from,
                                          const OccupancyGrid& free, const Robot& robot) {
   for (const double r : kViewDistances) {

@@ -22,6 +22,11 @@ std::optional<RobotConfiguration> viewAt(const Eigen::Vector3d& point_W,
                                          const RobotConfiguration& from, const OccupancyGrid& free,
                                          const Robot& robot);
 
+// Every view at `point_W` from the rings' base positions (3 rings of 24 bearings, nearest ring
+// first) that is free in `free` and aimable: the candidates of the oracle's plan.
+std::vector<RobotConfiguration> viewsAround(const Eigen::Vector3d& point_W,
+                                            const OccupancyGrid& free, const Robot& robot);
+
 // Views at `point_W` from the rings' base positions that lie along `directions_W` (unit vectors
 // from the point outward, e.g. an object's lines of sight in the world; their horizontal parts
 // count), free in `free` and aimable, ordered by distance from `from`, nearest first.

@@ -28,6 +28,7 @@ class NearestSurface : public Strategy {
         world_(in.world),
         models_(in.models),
         recognizer_(in.models, in.params.recognition),
+        required_confidence_(in.params.required_scene_confidence),
         targets_(surfaceTargets(in.world.world, in.us)),
         done_(targets_.samples_W.size(), false) {
     for (const ObjectId o : sceneObjects(models_, *catalogue_)) missing_.insert(o);
@@ -36,7 +37,7 @@ class NearestSurface : public Strategy {
   Action next(const Episode& episode) override {
     if (!free_) free_ = episode.map().inflated(world_.robot.radius);
     if (const LookResult* last = episode.lastLook()) learnFrom(*last);
-    if (missing_.empty()) return stopWithAnswerSoFar(*this, RunOutcome::AllScenesRecognized);
+    if (missing_.empty()) return stopWithEverythingFound(*this, required_confidence_);
     const RobotConfiguration at = episode.configuration();
     while (const std::optional<int> sample = nearestOpenSample(at)) {
       looked_at_ = *sample;
@@ -60,6 +61,7 @@ class NearestSurface : public Strategy {
   KnownWorld world_;
   const ism::SceneModelSet& models_;
   ism::Recognizer recognizer_;
+  double required_confidence_;
   SurfaceTargets targets_;
   std::vector<bool> done_;  // per sample: covered by a view, or given up
   std::set<ObjectId> missing_;

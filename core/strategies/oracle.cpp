@@ -1,31 +1,51 @@
 // oracle: a bound, not a search (docs/strategies.md, "The oracle"). It is given the ground truth
-// (the registry's door for oracles) and looks at every object of the scene models that stands in
-// the world, the nearest first, straight at its box centre from a free view along one of its
-// lines of sight (core/strategies/aimed_view.h; any free view when none is), detecting every type
-// still missing there. It knows which modelled objects are absent and never searches for them.
-// An object the detector does not report from kMaxAttempts such views (hidden, or out of the
-// frustum) is given up. It stops when every present
-// object is found (all_scenes_recognized) or given up (views_exhausted). Its views are an upper
-// bound on what a search that knew everything would need, within the detector's rules: a greedy
-// tour, not the minimum.
+// (the registry's door for oracles): where every object stands and which objects the detector
+// reports from a configuration when it neither errs nor misses. It plans the cheapest tour of
+// looks that detects every object of the scene models present in the world
+// (core/strategies/covering_tour.h) over candidate views aimed at those objects and at the
+// midpoints of near pairs (core/strategies/aimed_view.h) and the view the robot starts in, each
+// look running only the detectors of what it is to detect. When a look misses what it was
+// planned to detect (a missed detection, or the base stopping a little off), it plans again
+// from where the robot is; an object missed kMaxAttempts times, or seen by no candidate view,
+// is given up. It stops when every present object is found (all_scenes_recognized or
+// all_objects_found) or given up (views_exhausted). Its time estimates are straight-line
+// drives and turns at the base's top speeds; the episode's clock measures what the tour took.
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <memory>
 #include <optional>
-#include <set>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/asr/scene_answers.h"
 #include "core/episode/episode.h"
+#include "core/episode/transition_log.h"
+#include "core/geometry/angles.h"
 #include "core/strategies/aimed_view.h"
+#include "core/strategies/covering_tour.h"
 #include "core/strategies/registry.h"
 
 namespace asr {
 namespace {
 
-constexpr int kMaxAttempts = 3;  // views tried per object
+constexpr int kMaxAttempts = 3;        // planned looks at an object that did not detect it
+constexpr double kPairDistance = 1.5;  // m: objects this close also get views at their midpoint
+
+// Time to go from a to b: a straight drive at top speed with the turns before and after it, and
+// the PTU's move (concurrent axes). An estimate for planning only.
+double travelTime(const RobotConfiguration& a, const RobotConfiguration& b, const Robot& robot) {
+  const double d = std::hypot(b.x - a.x, b.y - a.y);
+  double turns = std::abs(wrapToPi(b.heading - a.heading));
+  if (d > 0.05) {
+    const double along = std::atan2(b.y - a.y, b.x - a.x);
+    turns = std::abs(wrapToPi(along - a.heading)) + std::abs(wrapToPi(b.heading - along));
+  }
+  const double ptu = std::max(std::abs(b.pan - a.pan) / robot.ptu.pan_speed,
+                              std::abs(b.tilt - a.tilt) / robot.ptu.tilt_speed);
+  return d / robot.max_linear_speed + turns / robot.max_angular_speed + ptu;
+}
 
 class Oracle : public Strategy {
  public:
@@ -33,46 +53,23 @@ class Oracle : public Strategy {
       : catalogue_(in.catalogue),
         robot_(in.world.robot),
         models_(in.models),
-        recognizer_(in.models, in.params.recognition) {
+        recognizer_(in.models, in.params.recognition),
+        required_confidence_(in.params.required_scene_confidence),
+        truth_(truth) {
+    if (!truth.visible_from) throw std::invalid_argument("the oracle needs the detector's rule");
     const std::vector<ObjectId> modelled = sceneObjects(models_, *catalogue_);
     for (const Detection& t : truth.objects)
       if (std::binary_search(modelled.begin(), modelled.end(), t.object)) {
         const ObjectType& type = catalogue_->type(catalogue_->typeOf(t.object));
-        std::vector<Eigen::Vector3d> lines_W;
-        for (const Eigen::Vector3d& l : type.lines_of_sight) lines_W.push_back(t.X_WO.linear() * l);
-        Target target;
-        target.object = t.object;
-        target.centre_W = t.X_WO * type.boxO().center();
-        target.lines_W = std::move(lines_W);
-        targets_.push_back(std::move(target));
+        targets_.push_back({t.object, t.X_WO * type.boxO().center(), 0, false, false});
       }
   }
 
   Action next(const Episode& episode) override {
-    if (!free_) free_ = episode.map().inflated(robot_.radius);
-    if (const LookResult* last = episode.lastLook()) learnFrom(*last);
-    const RobotConfiguration at = episode.configuration();
-    while (true) {
-      const auto open = [&](const Target& t) { return !t.found && !t.given_up; };
-      if (std::none_of(targets_.begin(), targets_.end(), open)) {
-        const bool all =
-            std::all_of(targets_.begin(), targets_.end(), [](const Target& t) { return t.found; });
-        return stopWithAnswerSoFar(
-            *this, all ? RunOutcome::AllScenesRecognized : RunOutcome::ViewsExhausted);
-      }
-      Target* nearest = nullptr;
-      double nearest_d = std::numeric_limits<double>::infinity();
-      for (Target& t : targets_) {
-        if (!open(t)) continue;
-        const double d = std::hypot(t.centre_W.x() - at.x, t.centre_W.y() - at.y);
-        if (d < nearest_d) nearest_d = d, nearest = &t;
-      }
-      if (std::optional<RobotConfiguration> goal = viewOf(*nearest, at)) {
-        ++nearest->attempts;
-        return Action::lookAt({*goal, missingTypes()});
-      }
-      nearest->given_up = true;  // no free view of it left
-    }
+    log_.clock().resume(episode.time());
+    Action action = decide(episode);
+    log_.clock().suspend();
+    return action;
   }
 
   Answer answerSoFar() const override {
@@ -82,50 +79,156 @@ class Oracle : public Strategy {
     return answer;
   }
 
+  StrategyLog log() const override { return log_.log(); }
+
  private:
   struct Target {
     ObjectId object;
-    Eigen::Vector3d centre_W;               // of its bounding box, true
-    std::vector<Eigen::Vector3d> lines_W;   // its lines of sight in the world, true
-    int attempts = 0;                       // views aimed at it so far
-    std::vector<RobotConfiguration> views;  // along its lines, planned at the first attempt
+    Eigen::Vector3d centre_W;  // of its bounding box, true
+    int misses = 0;            // planned looks that did not detect it
     bool found = false;
     bool given_up = false;
+    bool open() const { return !found && !given_up; }
+  };
+  struct Planned {
+    std::optional<RobotConfiguration> goal;  // nothing: from where the robot stands
+    std::vector<TypeId> types;
+    std::vector<ObjectId> objects;  // what it is to detect
   };
 
   std::shared_ptr<const IdentityCatalogue> catalogue_;
   const Robot& robot_;
   const ism::SceneModelSet& models_;
   ism::Recognizer recognizer_;
+  double required_confidence_;
+  const GroundTruth& truth_;
   std::vector<Target> targets_;
   std::vector<Detection> found_;
+  std::vector<Planned> plan_;          // the looks still to make, in order
+  std::vector<ObjectId> expected_;     // what the last look was planned to detect
   std::optional<OccupancyGrid> free_;  // the map inflated by the robot's radius
+  TransitionLog log_;                  // one ORACLE_PLANNING record per plan
 
-  // The next view along its lines of sight (planned at the first attempt, nearest the robot
-  // first), else any free view at the first attempt; nothing after kMaxAttempts or when no view
-  // is free.
-  std::optional<RobotConfiguration> viewOf(Target& t, const RobotConfiguration& at) const {
-    if (t.attempts >= kMaxAttempts) return std::nullopt;
-    if (t.attempts == 0) t.views = viewsAlong(t.centre_W, t.lines_W, at, *free_, robot_);
-    if (t.attempts < static_cast<int>(t.views.size())) return t.views[t.attempts];
-    if (t.attempts == 0) return viewAt(t.centre_W, at, *free_, robot_);
-    return std::nullopt;
+  Action decide(const Episode& episode) {
+    if (!free_) free_ = episode.map().inflated(robot_.radius);
+    if (const LookResult* last = episode.lastLook()) learnFrom(*last);
+    if (std::none_of(targets_.begin(), targets_.end(), [](const Target& t) { return t.open(); })) {
+      const bool all =
+          std::all_of(targets_.begin(), targets_.end(), [](const Target& t) { return t.found; });
+      return all ? stopWithEverythingFound(*this, required_confidence_)
+                 : stopWithAnswerSoFar(*this, RunOutcome::ViewsExhausted);
+    }
+    if (plan_.empty()) {
+      log_.enter();
+      const std::string detail = planFrom(episode.configuration());
+      log_.leave("ORACLE_PLANNING", "ORACLE", "planned", "LOOK", detail);
+    }
+    if (plan_.empty())  // no candidate view sees an open object: they cannot be found
+      return stopWithAnswerSoFar(*this, RunOutcome::ViewsExhausted);
+    const Planned look = plan_.front();
+    plan_.erase(plan_.begin());
+    expected_ = look.objects;
+    return Action::lookAt({look.goal, look.types});
+  }
+
+  Target* targetOf(ObjectId object) {
+    for (Target& t : targets_)
+      if (t.object == object) return &t;
+    return nullptr;
   }
 
   void learnFrom(const LookResult& look) {
     for (const Detection& d : look.detection.detections)
-      for (Target& t : targets_)
-        if (t.object == d.object && !t.found) {
-          t.found = true;
-          found_.push_back(d);
-        }
+      if (Target* t = targetOf(d.object); t != nullptr && !t->found) {
+        t->found = true;
+        found_.push_back(d);
+      }
+    bool missed = false;
+    for (const ObjectId o : expected_)
+      if (Target* t = targetOf(o); t != nullptr && !t->found) {
+        missed = true;
+        if (++t->misses >= kMaxAttempts) t->given_up = true;
+      }
+    if (missed) plan_.clear();  // plan again from where the robot stopped
+    expected_.clear();
   }
 
-  std::vector<TypeId> missingTypes() const {
-    std::vector<ObjectId> missing;
-    for (const Target& t : targets_)
-      if (!t.found) missing.push_back(t.object);
-    return typesOf(*catalogue_, missing);
+  // The cheapest covering tour of the open objects from `at`; objects no candidate sees are
+  // given up. At most kMaxCoverItems objects, the nearest, are planned for at once. Returns the
+  // log's note: exact or greedy, looks, objects, estimated time.
+  std::string planFrom(const RobotConfiguration& at) {
+    std::vector<Target*> open;
+    for (Target& t : targets_)
+      if (t.open()) open.push_back(&t);
+    std::stable_sort(open.begin(), open.end(), [&](const Target* a, const Target* b) {
+      return std::hypot(a->centre_W.x() - at.x, a->centre_W.y() - at.y) <
+             std::hypot(b->centre_W.x() - at.x, b->centre_W.y() - at.y);
+    });
+    if (open.size() > static_cast<std::size_t>(kMaxCoverItems)) open.resize(kMaxCoverItems);
+
+    std::vector<RobotConfiguration> candidates{at};  // looking from where it stands
+    const auto aimAt = [&](const Eigen::Vector3d& p) {
+      const auto more = viewsAround(p, *free_, robot_);
+      candidates.insert(candidates.end(), more.begin(), more.end());
+    };
+    for (std::size_t i = 0; i < open.size(); ++i) {
+      aimAt(open[i]->centre_W);
+      for (std::size_t j = i + 1; j < open.size(); ++j)
+        if ((open[i]->centre_W - open[j]->centre_W).head<2>().norm() <= kPairDistance)
+          aimAt((open[i]->centre_W + open[j]->centre_W) / 2);
+    }
+
+    CoverProblem problem;
+    problem.items = static_cast<int>(open.size());
+    problem.look_cost = truth_.detection_startup_s;
+    std::vector<TypeId> group_types;
+    for (const Target* t : open) {
+      const TypeId type = catalogue_->typeOf(t->object);
+      auto g = std::find(group_types.begin(), group_types.end(), type);
+      if (g == group_types.end()) {
+        group_types.push_back(type);
+        problem.group_cost.push_back(catalogue_->type(type).detection_runtime_s);
+        g = group_types.end() - 1;
+      }
+      problem.item_group.push_back(static_cast<int>(g - group_types.begin()));
+    }
+    std::vector<RobotConfiguration> views;
+    int standing = -1;  // the index in `views` of where the robot stands, if it sees something
+    for (const RobotConfiguration& c : candidates) {
+      std::uint32_t covers = 0;
+      for (const ObjectId o : truth_.visible_from(c))
+        for (std::size_t i = 0; i < open.size(); ++i)
+          if (open[i]->object == o) covers |= 1u << i;
+      if (covers == 0) continue;
+      if (&c == &candidates.front()) standing = static_cast<int>(views.size());
+      problem.covers.push_back(covers);
+      views.push_back(c);
+    }
+    problem.travel.resize(static_cast<Eigen::Index>(views.size()) + 1,
+                          static_cast<Eigen::Index>(views.size()) + 1);
+    for (std::size_t a = 0; a <= views.size(); ++a)
+      for (std::size_t b = 0; b <= views.size(); ++b)
+        problem.travel(a, b) =
+            travelTime(a == 0 ? at : views[a - 1], b == 0 ? at : views[b - 1], robot_);
+
+    const CoveringTour tour = planCoveringTour(problem);
+    for (std::size_t i = 0; i < open.size(); ++i)
+      if (!(tour.covered >> i & 1u)) open[i]->given_up = true;  // no view sees it
+    for (const PlannedLook& l : tour.looks) {
+      Planned p{views[l.view], {}, {}};
+      if (l.view == standing) p.goal.reset();  // no move at all
+      for (std::size_t g = 0; g < group_types.size(); ++g)
+        if (l.groups >> g & 1u) p.types.push_back(group_types[g]);
+      std::sort(p.types.begin(), p.types.end());
+      for (std::size_t i = 0; i < open.size(); ++i)
+        if (l.items >> i & 1u) p.objects.push_back(open[i]->object);
+      plan_.push_back(std::move(p));
+    }
+    std::ostringstream note;
+    note << (tour.exact ? "exact" : "greedy") << " plan: " << tour.looks.size() << " looks for "
+         << __builtin_popcount(tour.covered) << " of " << open.size() << " objects, "
+         << views.size() << " candidate views, estimated " << tour.cost << " s";
+    return note.str();
   }
 };
 

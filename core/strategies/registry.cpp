@@ -10,6 +10,7 @@ namespace asr {
 // The factories, each defined beside its strategy.
 std::unique_ptr<Strategy> makeNearestSurface(const StrategyInputs& in, const GroundTruth* truth);
 std::unique_ptr<Strategy> makeOracle(const StrategyInputs& in, const GroundTruth* truth);
+std::unique_ptr<Strategy> makeCoverage(const StrategyInputs& in, const GroundTruth* truth);
 
 namespace {
 
@@ -46,17 +47,24 @@ const std::vector<StrategyEntry>& strategyRegistry() {
        "ASR as the paper's loop: no direct search, no widening, predictions kept where "
        "predicted, no occlusion by found objects",
        false, &makeAsrPaper, &scenarioBudget},
+      {"coverage",
+       "the strong relation-free baseline: the fewest single views that see every support "
+       "surface (any size) from all sides, as a nearest-neighbour + 2-opt tour, every missing "
+       "type detected at each",
+       false, &makeCoverage, &scenarioBudget},
       {"us",
-       "the paper's uninformed search: a fixed tour of grid positions and PTU views over the "
-       "support surfaces, every missing type detected at every view (its own 1000-view cap)",
+       "the paper's uninformed baseline (Sec. VII-D): a fixed tour of grid positions, turning "
+       "through every PTU view that sees a surface at each, every missing type detected at "
+       "every view (its own 1000-view cap); weak by design, not the strongest relation-free "
+       "search",
        false, &makeUs, &usBudgetOf},
       {"nearest-surface",
        "example strategy: look at the nearest support-surface point no view has covered yet, "
        "no relations",
        false, &makeNearestSurface, &scenarioBudget},
       {"oracle",
-       "a bound, not a search: sees the ground truth and looks at every present object of the "
-       "scenes, nearest first, from the nearest free view",
+       "a lower bound, not a competitor: sees the ground truth and makes the cheapest tour of "
+       "looks (set cover and tour together) that detects every present object of the scenes",
        true, &makeOracle, &scenarioBudget},
   };
   return entries;

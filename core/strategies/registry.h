@@ -53,7 +53,7 @@ const StrategyEntry& findStrategy(const std::string& name);
 // Whether `name` is a registered oracle (false for a name the registry does not hold, e.g. in an
 // old batch file): what every output labels.
 bool isOracle(const std::string& name);
-// "asr, asr-paper, us, nearest-surface": the names joined by `separator`.
+// "asr, asr-paper, coverage, us, nearest-surface, oracle": the names joined by `separator`.
 std::string strategyNames(const std::string& separator = ", ");
 // The entry's strategy: with `truth` when it is an oracle (then truth may not be null).
 std::unique_ptr<Strategy> makeStrategy(const StrategyEntry& entry, const StrategyInputs& inputs,

@@ -17,11 +17,6 @@ struct Faulty {
   ism::SceneModelSet models = learnScenarioSceneModels(s);
 };
 
-const std::vector<RunOutcome> kOutcomes{
-    RunOutcome::AllScenesRecognized, RunOutcome::PredictionsExhausted, RunOutcome::ViewLimit,
-    RunOutcome::TimeLimit,           RunOutcome::NothingDetected,      RunOutcome::ViewsExhausted,
-    RunOutcome::SurfacesCovered};
-
 // A run may overrun the time limit by the one action it was in when the limit passed: a move
 // (aborted after max_drive_time) and a detection of every type.
 double allowedTime(const Scenario& s) {

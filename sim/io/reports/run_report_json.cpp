@@ -55,6 +55,7 @@ std::string runReportJson(const RunReport& r, const RunInfo& info) {
   j["sim_time_s"] = r.sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
   j["distance_m"] = r.distance_m;
+  if (r.surfaces_seen) j["surfaces_seen"] = *r.surfaces_seen;
   json states = json::object();
   for (const auto& [name, s] : r.states)
     states[name] = {{"count", s.count},

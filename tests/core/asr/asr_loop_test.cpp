@@ -420,7 +420,9 @@ TEST(AsrLoop, WidenedPredictionsFindAnObjectTurnedAboutTheOthers) {
 }
 
 // Moved to the table's far end, c is nowhere near any prediction, widened or not: the direct
-// search looks at the table's uncovered parts and finds it, and the run ends with every object.
+// search looks at the table's uncovered parts and finds it, and the run ends with every object
+// found; so far from where the demonstrations had it, c does not complete the scene at the
+// required confidence, and the outcome says so (all_objects_found, not all_scenes_recognized).
 TEST(AsrLoop, DirectSearchFindsWhatNoPredictionReaches) {
   LoopSetup r;
   r.params.widening_steps = 0;
@@ -428,7 +430,10 @@ TEST(AsrLoop, DirectSearchFindsWhatNoPredictionReaches) {
   c.X_WO = makePlanarPose(2.05, 3.25, 0, 0.75);
   FakeRobot robot(r.scenario, r.constellation(), r.ids());
   const RunReport report = r.run(robot);
-  EXPECT_EQ(report.outcome, RunOutcome::AllScenesRecognized);
+  EXPECT_EQ(report.outcome, RunOutcome::AllObjectsFound);
+  ASSERT_EQ(report.scenes.size(), 1u);
+  EXPECT_FALSE(report.scenes[0].complete &&
+               report.scenes[0].confidence >= r.params.required_scene_confidence);
   EXPECT_EQ(report.found.size(), 3u);
   EXPECT_EQ(count(report, "search_directly"), 1);
   EXPECT_GE(count(report, "found_view"), 1);

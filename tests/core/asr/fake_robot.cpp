@@ -97,4 +97,13 @@ DetectionResult FakeRobot::detect(const std::vector<TypeId>& types) {
   return r;
 }
 
+std::vector<ObjectId> FakeRobot::visibleFrom(const RobotConfiguration& at) const {
+  const CameraPoses cameras = asr::cameraPoses(scenario_.robot.mount, at);
+  std::vector<ObjectId> out;
+  for (const auto& o : constellation_.objects)
+    if (detectable(o, *scenario_.findType(o.type), cameras, scenario_))
+      out.push_back(*catalogue_->findObject(o.type, o.id));
+  return out;
+}
+
 }  // namespace asr::testing

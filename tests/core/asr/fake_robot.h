@@ -27,6 +27,10 @@ class FakeRobot : public RobotInterface {
   MoveResult moveTo(const RobotConfiguration& goal) override;
   DetectionResult detect(const std::vector<TypeId>& types) override;
 
+  // The placed objects detect() would report from `at` with every type searched: the ground
+  // truth's visible_from for oracle tests.
+  std::vector<ObjectId> visibleFrom(const RobotConfiguration& at) const;
+
   bool refuse_moves = false;        // every move is Unreachable
   std::vector<Detection> phantoms;  // reported by every detect call as well: false positives
   std::vector<std::vector<std::string>> searches;  // the types of every detect call, by name

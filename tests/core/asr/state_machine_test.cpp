@@ -40,9 +40,10 @@ TEST(StateMachine, TerminalOutcomesAreTheDocumentedOnes) {
   for (const auto& t : kTransitions)
     if (t.to.terminal) results.insert(t.to.result);
   EXPECT_EQ(results,
-            (std::set<RunOutcome>{RunOutcome::AllScenesRecognized, RunOutcome::PredictionsExhausted,
-                                  RunOutcome::ViewLimit, RunOutcome::TimeLimit,
-                                  RunOutcome::NothingDetected, RunOutcome::SurfacesCovered}));
+            (std::set<RunOutcome>{RunOutcome::AllScenesRecognized, RunOutcome::AllObjectsFound,
+                                  RunOutcome::PredictionsExhausted, RunOutcome::ViewLimit,
+                                  RunOutcome::TimeLimit, RunOutcome::NothingDetected,
+                                  RunOutcome::SurfacesCovered}));
 }
 
 TEST(StateMachine, LooksUpTransitions) {
@@ -81,7 +82,7 @@ const std::vector<Edge> kFigureOne{
     // "ASR begins once an initial set of objects is detected in OBJECT DETECTION."
     {"OBJECT_DETECTION", "ASR", "found_objects", "SCENE_RECOGNITION"},
     // "In case all objects of all scenes are found, ASR stops" (found_all_objects in Fig. 1).
-    {"SCENE_RECOGNITION", "ASR", "found_all_objects", "all_scenes_recognized"},
+    {"SCENE_RECOGNITION", "ASR", "found_all_objects", "all_objects_found"},
     // Otherwise the incomplete instances are buffered and the best one predicts poses.
     {"SCENE_RECOGNITION", "ASR", "found_scenes", "POSE_PREDICTION"},
     // The poses go to OBJECT SEARCH, whose first substate is NBV SET POINT CLOUD.

@@ -50,6 +50,23 @@ TEST(SurfaceCoverage, AViewSeesSamplesFromItsSideOnly) {
   EXPECT_TRUE(targetsSeenBy(t, camerasAt(s, away), s.robot.frustum).empty());
 }
 
+// The share of samples seen: none without a view, those of the start view's side, all of them
+// from views all round, and nothing to measure in a world without support surfaces.
+TEST(SurfaceCoverage, SeenSampleFractionCountsSamplesSeenFromAnySide) {
+  const Scenario s = tableScenario();
+  const SurfaceTargets t = surfaceTargets(s.world, UninformedSearchParams{});
+  EXPECT_EQ(seenSampleFraction(t, {}, s.robot.frustum), 0.0);
+  const CameraPoses start = camerasAt(s, atStart(s));
+  std::vector<bool> samples(t.samples_W.size(), false);
+  for (const int target : targetsSeenBy(t, start, s.robot.frustum)) samples[target / 4] = true;
+  const double expected = static_cast<double>(std::count(samples.begin(), samples.end(), true)) /
+                          static_cast<double>(samples.size());
+  ASSERT_GT(expected, 0.0);
+  ASSERT_LT(expected, 1.0);
+  EXPECT_DOUBLE_EQ(*seenSampleFraction(t, {start, start}, s.robot.frustum), expected);
+  EXPECT_FALSE(seenSampleFraction(SurfaceTargets{}, {start}, s.robot.frustum).has_value());
+}
+
 TEST(SurfaceCoverage, AWallHidesTheSamplesBehindIt) {
   Scenario s = tableScenario();
   const RobotConfiguration start = atStart(s);

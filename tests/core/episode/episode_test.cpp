@@ -120,6 +120,32 @@ TEST(Episode, StopEndsItWithTheAnswer) {
   EXPECT_THROW(episode.look({std::nullopt, e.allTypes()}), std::logic_error);
 }
 
+// No outcome claims more than its answer holds: all_scenes_recognized with an incomplete scene is
+// a strategy's bug, and everythingFoundOutcome tells the two ends of a search that found
+// everything apart.
+TEST(Episode, AllScenesRecognizedNeedsEverySceneComplete) {
+  EpisodeSetup e;
+  Episode episode(e.robot, e.ids, Budget{});
+  Answer answer;
+  answer.reason = RunOutcome::AllScenesRecognized;
+  answer.scenes = {{"a", 0.9, true, std::nullopt}, {"b", 0.5, false, std::nullopt}};
+  EXPECT_THROW(episode.stop(answer), std::logic_error);
+  EXPECT_FALSE(episode.ended());
+  answer.scenes[1].complete = true;
+  episode.stop(answer);
+  EXPECT_EQ(episode.outcome(), RunOutcome::AllScenesRecognized);
+}
+
+TEST(Episode, EverythingFoundIsAllScenesRecognizedOnlyAtTheRequiredConfidence) {
+  std::vector<SceneAnswer> scenes{{"a", 0.9, true, std::nullopt}, {"b", 0.9, true, std::nullopt}};
+  EXPECT_EQ(everythingFoundOutcome(scenes, 0.85), RunOutcome::AllScenesRecognized);
+  scenes[1].confidence = 0.8;  // complete, but below the required confidence
+  EXPECT_EQ(everythingFoundOutcome(scenes, 0.85), RunOutcome::AllObjectsFound);
+  scenes[1] = {"b", 0.95, false, std::nullopt};  // confident but incomplete
+  EXPECT_EQ(everythingFoundOutcome(scenes, 0.85), RunOutcome::AllObjectsFound);
+  EXPECT_STREQ(outcomeName(RunOutcome::AllObjectsFound), "all_objects_found");
+}
+
 // Looks from where it stands until the episode stops it, then answers with the world model.
 class LookForever : public Strategy {
  public:

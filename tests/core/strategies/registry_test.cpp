@@ -20,9 +20,9 @@ TEST(StrategyRegistry, ListsEveryStrategyOnceWithADescription) {
     EXPECT_NE(e.make, nullptr);
     EXPECT_NE(e.budget, nullptr);
   }
-  for (const char* expected : {"asr", "asr-paper", "us", "nearest-surface", "oracle"})
+  for (const char* expected : {"asr", "asr-paper", "coverage", "us", "nearest-surface", "oracle"})
     EXPECT_TRUE(names.count(expected)) << expected;
-  EXPECT_EQ(strategyNames(","), "asr,asr-paper,us,nearest-surface,oracle");
+  EXPECT_EQ(strategyNames(","), "asr,asr-paper,coverage,us,nearest-surface,oracle");
   EXPECT_FALSE(isOracle("asr"));
   EXPECT_TRUE(isOracle("oracle"));
   EXPECT_FALSE(isOracle("no-such-strategy"));
