@@ -5,6 +5,7 @@
 // `asr evaluate merge DIR... --out DIR` merges the folders of shards (docs/evaluation.md).
 // Progress on stderr, the paths written on stdout.
 #include <unistd.h>
+#include <algorithm>
 
 #include <chrono>
 #include <cstdio>
@@ -20,6 +21,7 @@
 #include "app/scenario_input.h"
 #include "app/strategy_options.h"
 #include "core/evaluation/emplacement_family.h"
+#include "core/evaluation/run_scores.h"
 #include "sim/evaluation/batch_executor.h"
 #include "sim/evaluation/batch_output.h"
 #include "sim/io/atomic_file.h"
@@ -41,7 +43,7 @@ struct EvaluateOptions {
   std::vector<double> magnitudes;
   int runs = 0;
   std::optional<unsigned long long> seed;
-  std::string strategy = "asr,us";
+  std::string strategy = "asr,coverage";
   int jobs = 1;
   std::string shard = "0/1";
   std::string out_dir;
@@ -92,6 +94,10 @@ sim::BatchSpec batchSpec(const EvaluateOptions& opt, unsigned long long scenario
   spec.runs = opt.runs;
   spec.seed = opt.seed.value_or(scenario_seed);
   spec.strategies = parseStrategies(opt.strategy);
+  // The oracle is the bound every run's efficiency is measured against: always run, last.
+  if (std::find(spec.strategies.begin(), spec.strategies.end(), evaluation::kOracleStrategy) ==
+      spec.strategies.end())
+    spec.strategies.push_back(evaluation::kOracleStrategy);
   try {
     spec.shard = evaluation::parseShard(opt.shard);
   } catch (const std::invalid_argument& e) {
@@ -274,7 +280,9 @@ void addEvaluateCommand(CLI::App& cli, int& exit_code) {
   cmd->add_option("--runs", opt->runs, "Variants per magnitude, in [1, 100000]");
   cmd->add_option("--seed", opt->seed, "Seed of the batch (default: the scenario's)");
   cmd->add_option("--strategy", opt->strategy,
-                  "Strategies, comma-separated (default asr,us):" + strategyHelp());
+                  "Strategies, comma-separated (default asr,coverage; the oracle is always added, "
+                  "as the bound of the efficiency score):" +
+                      strategyHelp());
   cmd->add_option("--jobs,-j", opt->jobs, "Variants run at once (default 1; same results)");
   cmd->add_option("--shard", opt->shard, "Run only shard I of N: every N-th variant from I");
   cmd->add_option("--out,-o", opt->out_dir, "Output folder (default out/eval/<scenario>-<family>)");

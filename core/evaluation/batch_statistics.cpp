@@ -23,4 +23,18 @@ double quantile(std::vector<double> values, double p) {
   return values[lo] + (h - static_cast<double>(lo)) * (values[hi] - values[lo]);
 }
 
+MedianEstimate medianEstimate(std::vector<double> values) {
+  MedianEstimate e;
+  e.n = static_cast<int>(values.size());
+  if (values.empty()) return e;
+  std::sort(values.begin(), values.end());
+  e.median = quantile(values, 0.5);
+  const double half_width = 1.96 * std::sqrt(static_cast<double>(e.n)) / 2;
+  const auto rank = [&](double r) {  // 1-based, clamped
+    return std::clamp(static_cast<int>(std::lround(r)), 1, e.n);
+  };
+  e.ci95 = {values[rank(e.n / 2.0 - half_width) - 1], values[rank(1 + e.n / 2.0 + half_width) - 1]};
+  return e;
+}
+
 }  // namespace asr::evaluation

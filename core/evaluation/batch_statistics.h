@@ -18,4 +18,14 @@ Interval wilsonInterval(int successes, int n, double z = 1.96);
 // (Hyndman and Fan's definition 7, the default of R and NumPy); 0 for no values.
 double quantile(std::vector<double> values, double p);
 
+// A median with its distribution-free 95 % interval: the order statistics of ranks
+// n/2 -+ 1.96 sqrt(n)/2 (1-based, rounded; the normal approximation to the binomial, clamped to
+// [1, n]), which hold the true median with about 95 % probability for any distribution.
+struct MedianEstimate {
+  int n = 0;  // values it is over; median and interval 0 when none
+  double median = 0.0;
+  Interval ci95;
+};
+MedianEstimate medianEstimate(std::vector<double> values);
+
 }  // namespace asr::evaluation

@@ -1,5 +1,6 @@
 #include "core/evaluation/batch_summary.h"
 
+#include <algorithm>
 #include <map>
 
 namespace asr::evaluation {
@@ -27,7 +28,7 @@ BatchSummary summarise(const std::vector<RunRecord>& records, const std::string&
       cell.family = family;
       cell.magnitude = magnitude;
       cell.strategy = strategy;
-      std::vector<double> views, durations;
+      std::vector<double> views, durations, efficiency, views_rel, time_rel, oracle_time, seen;
       std::map<std::string, int> outcomes, recognised;
       for (const RunRecord& r : records) {
         if (r.family != family || r.magnitude != magnitude || r.strategy != strategy) continue;
@@ -42,7 +43,17 @@ BatchSummary summarise(const std::vector<RunRecord>& records, const std::string&
         for (const std::string& scene : r.recognised_scenes) ++recognised[scene];
         views.push_back(r.views);
         durations.push_back(r.sim_time_s);
+        if (r.efficiency) efficiency.push_back(*r.efficiency);
+        if (r.views_vs_coverage) views_rel.push_back(*r.views_vs_coverage);
+        if (r.time_vs_coverage) time_rel.push_back(*r.time_vs_coverage);
+        if (r.oracle_time_s) oracle_time.push_back(*r.oracle_time_s);
+        if (r.surfaces_seen) seen.push_back(*r.surfaces_seen);
       }
+      cell.efficiency = medianEstimate(efficiency);
+      cell.views_vs_coverage = medianEstimate(views_rel);
+      cell.time_vs_coverage = medianEstimate(time_rel);
+      cell.oracle_time_s = medianEstimate(oracle_time);
+      if (!seen.empty()) cell.surfaces_seen_median = quantile(seen, 0.5);
       cell.all_objects_ci = wilsonInterval(cell.all_objects, cell.runs);
       cell.all_scenes_ci = wilsonInterval(cell.all_scenes, cell.runs);
       cell.views = spreadOf(views);
@@ -51,13 +62,19 @@ BatchSummary summarise(const std::vector<RunRecord>& records, const std::string&
       cell.recognised_scenes.assign(recognised.begin(), recognised.end());
       out.cells.push_back(std::move(cell));
     }
-    const CellSummary* asr = findCell(out, magnitude, "asr");
-    const CellSummary* us = findCell(out, magnitude, "us");
-    if (asr && us && asr->runs > 0 && us->runs > 0 && asr->views.median > 0 &&
-        asr->sim_time_s.median > 0) {
-      out.ratios.push_back({family, magnitude, us->views.median / asr->views.median,
-                            us->sim_time_s.median / asr->sim_time_s.median});
+  }
+  std::vector<double> ascending = magnitudes;
+  std::sort(ascending.begin(), ascending.end());
+  for (const std::string& strategy : strategies) {
+    BreakingPoint point{strategy, std::nullopt};
+    for (const double magnitude : ascending) {
+      const CellSummary* c = findCell(out, magnitude, strategy);
+      if (c && c->runs > 0 && c->allObjectsRate() < kBreakingRate) {
+        point.magnitude = magnitude;
+        break;
+      }
     }
+    out.breaking_points.push_back(point);
   }
   return out;
 }

@@ -1,8 +1,9 @@
 #pragma once
 // The per-(family, magnitude, strategy) figures of a batch (docs/evaluation.md, "Metrics"):
 // success rates with Wilson 95 % intervals, median and 90th percentile of views and simulated
-// duration, and the US/ASR ratios where both strategies ran. Wall times are left out, so the
-// summary of merged shards equals that of one unsharded run.
+// duration, the scores against the oracle and coverage (core/evaluation/run_scores.h) as medians
+// with distribution-free 95 % intervals, and per strategy the magnitude where it breaks. Wall
+// times are left out, so the summary of merged shards equals that of one unsharded run.
 
 #include <optional>
 #include <string>
@@ -33,21 +34,25 @@ struct CellSummary {
   // constellation holding one scene of several succeeds by its own
   std::vector<std::pair<std::string, int>> recognised_scenes;
 
+  // Over the placed runs that have them (the oracle or coverage found every object there).
+  MedianEstimate efficiency, views_vs_coverage, time_vs_coverage, oracle_time_s;
+  std::optional<double> surfaces_seen_median;
+
   double allObjectsRate() const { return runs ? double(all_objects) / runs : 0.0; }
   double allScenesRate() const { return runs ? double(all_scenes) / runs : 0.0; }
 };
 
-// US over ASR at one (family, magnitude): median views and median simulated duration.
-struct StrategyRatio {
-  std::string family;
-  double magnitude = 0.0;
-  double views = 0.0;
-  double sim_time = 0.0;
+// Where a strategy breaks: the lowest magnitude (of those run, with placed runs) at which it
+// finds every object in less than kBreakingRate of the runs; nothing when it never does.
+inline constexpr double kBreakingRate = 0.9;
+struct BreakingPoint {
+  std::string strategy;
+  std::optional<double> magnitude;
 };
 
 struct BatchSummary {
-  std::vector<CellSummary> cells;  // by magnitude (as given), then strategy (as given)
-  std::vector<StrategyRatio> ratios;
+  std::vector<CellSummary> cells;              // by magnitude (as given), then strategy (as given)
+  std::vector<BreakingPoint> breaking_points;  // one per strategy, as given
 };
 
 // Summarises `records` for the magnitudes and strategies in the order given.

@@ -3,6 +3,7 @@
 // strategy, and what came of it.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,15 @@ struct RunRecord {
   // The scenes recognised completely with at least the required confidence, in model order: a
   // constellation that holds one scene of several (one made from a recording) succeeds by its own.
   std::vector<std::string> recognised_scenes;
+  // The share of the support surfaces the run's views saw (RunReport::surfaces_seen).
+  std::optional<double> surfaces_seen;
+  // Scores against the variant's reference runs (core/evaluation/run_scores.h), when the batch
+  // ran them: the oracle's views and time, the efficiency, and views and time over coverage's.
+  std::optional<int> oracle_views;
+  std::optional<double> oracle_time_s;
+  std::optional<double> efficiency;
+  std::optional<double> views_vs_coverage;
+  std::optional<double> time_vs_coverage;
 
   bool placed() const { return outcome != kUnplaceable; }
   bool allObjectsFound() const { return placed() && objects_found == objects_total; }

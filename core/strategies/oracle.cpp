@@ -4,12 +4,15 @@
 // looks that detects every object of the scene models present in the world
 // (core/strategies/covering_tour.h) over candidate views aimed at those objects and at the
 // midpoints of near pairs (core/strategies/aimed_view.h) and the view the robot starts in, each
-// look running only the detectors of what it is to detect. When a look misses what it was
-// planned to detect (a missed detection, or the base stopping a little off), it plans again
-// from where the robot is; an object missed kMaxAttempts times, or seen by no candidate view,
-// is given up. It stops when every present object is found (all_scenes_recognized or
-// all_objects_found) or given up (views_exhausted). Its time estimates are straight-line
-// drives and turns at the base's top speeds; the episode's clock measures what the tour took.
+// look running only the detectors of what it is to detect. A view counts for an object when the
+// detector sees it from the view and from the view with the base 5 cm or 3 degrees off (as
+// navigation may leave it), unless no view does. When a look misses what it was planned to
+// detect (a missed detection, or the base stopping further off), it plans again from where the
+// robot is, no longer counting that view for what it missed; an object missed kMaxAttempts
+// times, or seen by no candidate view, is given up. It stops when every present object is found
+// (all_scenes_recognized or all_objects_found) or given up (views_exhausted). Its time estimates
+// are straight-line drives and turns at the base's top speeds; the episode's clock measures what
+// the tour took.
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -32,6 +35,23 @@ namespace {
 
 constexpr int kMaxAttempts = 3;        // planned looks at an object that did not detect it
 constexpr double kPairDistance = 1.5;  // m: objects this close also get views at their midpoint
+
+// How far off navigation may leave the base when a view is checked for robustness, and how near
+// a candidate must be to a failed look to count as the same view.
+constexpr double kOffPosition = 0.05;               // m, each way along x and y
+constexpr double kOffHeading = 3.0 * M_PI / 180;    // rad, each way
+constexpr double kSameView = 0.15;                  // m
+constexpr double kSameHeading = 10.0 * M_PI / 180;  // rad
+
+// The base of `c` moved by the offsets above, one at a time.
+std::vector<RobotConfiguration> offsets(const RobotConfiguration& c) {
+  std::vector<RobotConfiguration> out(6, c);
+  out[0].x += kOffPosition, out[1].x -= kOffPosition;
+  out[2].y += kOffPosition, out[3].y -= kOffPosition;
+  out[4].heading = wrapToPi(c.heading + kOffHeading);
+  out[5].heading = wrapToPi(c.heading - kOffHeading);
+  return out;
+}
 
 // Time to go from a to b: a straight drive at top speed with the turns before and after it, and
 // the PTU's move (concurrent axes). An estimate for planning only.
@@ -108,6 +128,15 @@ class Oracle : public Strategy {
   std::vector<ObjectId> expected_;     // what the last look was planned to detect
   std::optional<OccupancyGrid> free_;  // the map inflated by the robot's radius
   TransitionLog log_;                  // one ORACLE_PLANNING record per plan
+  // Looks that were planned to detect an object and did not: not planned for it again.
+  std::vector<std::pair<ObjectId, RobotConfiguration>> failed_;
+
+  bool failedFrom(ObjectId object, const RobotConfiguration& c) const {
+    return std::any_of(failed_.begin(), failed_.end(), [&](const auto& f) {
+      return f.first == object && std::hypot(f.second.x - c.x, f.second.y - c.y) < kSameView &&
+             std::abs(wrapToPi(f.second.heading - c.heading)) < kSameHeading;
+    });
+  }
 
   Action decide(const Episode& episode) {
     if (!free_) free_ = episode.map().inflated(robot_.radius);
@@ -147,6 +176,7 @@ class Oracle : public Strategy {
     for (const ObjectId o : expected_)
       if (Target* t = targetOf(o); t != nullptr && !t->found) {
         missed = true;
+        failed_.push_back({o, look.look.goal.value_or(look.before)});
         if (++t->misses >= kMaxAttempts) t->given_up = true;
       }
     if (missed) plan_.clear();  // plan again from where the robot stopped
@@ -192,18 +222,33 @@ class Oracle : public Strategy {
       }
       problem.item_group.push_back(static_cast<int>(g - group_types.begin()));
     }
-    std::vector<RobotConfiguration> views;
-    int standing = -1;  // the index in `views` of where the robot stands, if it sees something
-    for (const RobotConfiguration& c : candidates) {
+    const auto coversFrom = [&](const RobotConfiguration& c) {
       std::uint32_t covers = 0;
       for (const ObjectId o : truth_.visible_from(c))
         for (std::size_t i = 0; i < open.size(); ++i)
-          if (open[i]->object == o) covers |= 1u << i;
+          if (open[i]->object == o && !failedFrom(o, c)) covers |= 1u << i;
+      return covers;
+    };
+    // A view covers an object robustly when it still sees it with the base a little off, as
+    // navigation leaves it; an object no view covers robustly is planned with the plain covers.
+    std::vector<RobotConfiguration> views;
+    std::vector<std::uint32_t> plain;
+    int standing = -1;  // the index in `views` of where the robot stands, if it sees something
+    std::uint32_t robust_somewhere = 0;
+    for (const RobotConfiguration& c : candidates) {
+      const std::uint32_t covers = coversFrom(c);
       if (covers == 0) continue;
+      std::uint32_t robust = covers;
+      if (&c != &candidates.front())  // where it stands, nothing is off
+        for (const RobotConfiguration& off : offsets(c)) robust &= coversFrom(off);
+      robust_somewhere |= robust;
       if (&c == &candidates.front()) standing = static_cast<int>(views.size());
-      problem.covers.push_back(covers);
+      problem.covers.push_back(robust);
+      plain.push_back(covers);
       views.push_back(c);
     }
+    for (std::size_t v = 0; v < views.size(); ++v)
+      problem.covers[v] |= plain[v] & ~robust_somewhere;
     problem.travel.resize(static_cast<Eigen::Index>(views.size()) + 1,
                           static_cast<Eigen::Index>(views.size()) + 1);
     for (std::size_t a = 0; a <= views.size(); ++a)

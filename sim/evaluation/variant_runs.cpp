@@ -4,6 +4,7 @@
 #include <random>
 
 #include "core/evaluation/object_moves.h"
+#include "core/evaluation/run_scores.h"
 #include "sim/evaluation/start_pose.h"
 #include "sim/io/scenario/variant_scenario.h"
 #include "sim/robot/run_world.h"
@@ -93,7 +94,9 @@ VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const Var
     auto r = recordFor(spec, v, strategy, static_cast<int>(variant.objects.size()));
     r.outcome = outcomeName(report.outcome);
     r.views = static_cast<int>(report.views.size());
-    r.objects_found = static_cast<int>(report.found.size());
+    // Found means answered within kScoreDistance of where it stands (core/episode/score.h):
+    // a false or misplaced detection finds nothing.
+    r.objects_found = report.score.value().objects_found;
     r.scenes_total = static_cast<int>(report.scenes.size());
     for (const auto& scene : report.scenes) {
       r.scenes_complete += scene.complete;
@@ -105,8 +108,10 @@ VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const Var
     r.wall_time_s = report.wall_time_s;
     r.start_object = start->object;
     r.note = note;
+    r.surfaces_seen = report.surfaces_seen;
     out.records.push_back(std::move(r));
   }
+  evaluation::scoreVariant(out.records);
   return out;
 }
 

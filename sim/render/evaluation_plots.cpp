@@ -16,10 +16,14 @@ namespace {
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 const cv::Scalar kInk(30, 30, 30, 255), kGrid(215, 215, 215, 255), kPaper(255, 255, 255, 255);
 
-// Strategy colours (RGBA): ASR blue, US orange, anything else grey.
+// Strategy colours (RGBA): ASR blue, asr-paper purple, coverage green, US orange, the oracle
+// black, anything else grey.
 cv::Scalar strategyColour(const std::string& strategy) {
   if (strategy == "asr") return {31, 119, 180, 255};
+  if (strategy == "asr-paper") return {148, 103, 189, 255};
+  if (strategy == "coverage") return {44, 160, 44, 255};
   if (strategy == "us") return {230, 120, 20, 255};
+  if (strategy == "oracle") return {20, 20, 20, 255};
   return {120, 120, 120, 255};
 }
 
@@ -64,7 +68,7 @@ void drawAxes(cv::Mat& m, const Axes& a, const std::vector<double>& x_ticks,
 
 void legend(cv::Mat& m, const std::vector<std::string>& strategies, cv::Point at) {
   for (std::size_t i = 0; i < strategies.size(); ++i) {
-    const cv::Point p = at + cv::Point(static_cast<int>(i) * 90, 0);
+    const cv::Point p = at + cv::Point(static_cast<int>(i) * 130, 0);
     cv::rectangle(m, cv::Rect(p.x, p.y - 10, 14, 10), strategyColour(strategies[i]), cv::FILLED);
     text(m,
          strategies[i] == "asr"  ? "ASR"
@@ -108,7 +112,7 @@ Image successRatePlot(const evaluation::BatchSummary& summary, const std::string
   const auto magnitudes = magnitudesOf(summary);
   const auto strategies = strategiesOf(summary);
   text(m, title, {20, 28}, 0.65);
-  legend(m, strategies, {760, 28});
+  legend(m, strategies, {20, 56});
   if (magnitudes.empty()) return toImage(m);
   const auto [x0, x1] = xRange(magnitudes);
   const std::vector<double> y_ticks{0.0, 0.25, 0.5, 0.75, 1.0};
@@ -139,6 +143,48 @@ Image successRatePlot(const evaluation::BatchSummary& summary, const std::string
   return toImage(m);
 }
 
+Image scoresPlot(const evaluation::BatchSummary& summary, const std::string& title) {
+  cv::Mat m(480, 1000, CV_8UC4, kPaper);
+  const auto magnitudes = magnitudesOf(summary);
+  const auto strategies = strategiesOf(summary);
+  text(m, title, {20, 28}, 0.65);
+  legend(m, strategies, {20, 56});
+  if (magnitudes.empty()) return toImage(m);
+  const auto [x0, x1] = xRange(magnitudes);
+  double top = 1.0;  // of time / coverage
+  for (const auto& c : summary.cells)
+    if (c.time_vs_coverage.n > 0) top = std::max(top, c.time_vs_coverage.ci95.hi);
+  top = std::ceil(top * 4) / 4;
+  for (int panel = 0; panel < 2; ++panel) {
+    const double y1 = panel == 0 ? 1.0 : top;
+    std::vector<double> y_ticks;
+    for (int i = 0; i <= 4; ++i) y_ticks.push_back(y1 * i / 4);
+    const Axes a{cv::Rect(80 + panel * 470, 80, 400, 320), x0, x1, 0.0, y1};
+    drawAxes(
+        m, a, magnitudes, y_ticks, "%.2f",
+        panel == 0 ? "efficiency: success x T_oracle / max(T_oracle, T)" : "time / coverage's time",
+        "magnitude (factor)");
+    for (std::size_t k = 0; k < strategies.size(); ++k) {
+      const cv::Scalar colour = strategyColour(strategies[k]);
+      const int nudge = static_cast<int>(k) * 6 - 3 * static_cast<int>(strategies.size() - 1);
+      std::optional<cv::Point> previous;
+      for (const auto& c : summary.cells) {
+        const evaluation::MedianEstimate& e = panel == 0 ? c.efficiency : c.time_vs_coverage;
+        if (c.strategy != strategies[k] || e.n == 0) continue;
+        const cv::Point p = a.at(c.magnitude, e.median) + cv::Point(nudge, 0);
+        const cv::Point lo = a.at(c.magnitude, e.ci95.lo) + cv::Point(nudge, 0);
+        const cv::Point hi = a.at(c.magnitude, e.ci95.hi) + cv::Point(nudge, 0);
+        cv::line(m, lo, hi, colour, 2, cv::LINE_AA);
+        if (previous) cv::line(m, *previous, p, colour, 2, cv::LINE_AA);
+        cv::circle(m, p, 5, colour, cv::FILLED, cv::LINE_AA);
+        previous = p;
+      }
+    }
+  }
+  text(m, "medians with distribution-free 95 % intervals", {80, 460}, 0.45);
+  return toImage(m);
+}
+
 Image viewsPlot(const std::vector<evaluation::RunRecord>& records,
                 const evaluation::BatchSummary& summary, const std::string& title) {
   const auto magnitudes = magnitudesOf(summary);
@@ -163,7 +209,7 @@ Image viewsPlot(const std::vector<evaluation::RunRecord>& records,
     for (double y = 0; y <= y1 + 1e-9; y += y1 / 4) y_ticks.push_back(y);
     const Axes a{cv::Rect(100 + static_cast<int>(k) * (panel_w + 80), 80, panel_w, 320), x0, x1,
                  0.0, y1};
-    const std::string name = strategies[k] == "asr" ? "ASR" : strategies[k] == "us" ? "US" : "";
+    const std::string& name = strategies[k];
     drawAxes(m, a, magnitudes, y_ticks, "%.0f", "views per run, " + name, "magnitude (factor)");
     const cv::Scalar colour = strategyColour(strategies[k]);
     const int half = std::max(6, a.frame.width / (6 * static_cast<int>(magnitudes.size()) + 2));

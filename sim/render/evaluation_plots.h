@@ -2,6 +2,8 @@
 // The plots of `asr evaluate` (docs/evaluation.md, "Plots"), drawn with OpenCV into Images:
 //  - success rate against magnitude, one line per strategy, with Wilson 95 % interval bars, in
 //    two panels (all objects found, all scenes recognised);
+//  - the scores (core/evaluation/run_scores.h) against magnitude, one line per strategy, in two
+//    panels (efficiency, time over coverage's), medians with their 95 % intervals;
 //  - the distribution of views per strategy: at each magnitude a box from the 25th to the 75th
 //    percentile, the median across it and whiskers to the 10th and 90th percentiles.
 
@@ -14,6 +16,8 @@
 namespace asr::sim {
 
 Image successRatePlot(const evaluation::BatchSummary& summary, const std::string& title);
+// Efficiency and time relative to coverage against magnitude, medians with their 95 % intervals.
+Image scoresPlot(const evaluation::BatchSummary& summary, const std::string& title);
 Image viewsPlot(const std::vector<evaluation::RunRecord>& records,
                 const evaluation::BatchSummary& summary, const std::string& title);
 

@@ -40,19 +40,22 @@ class EvaluateCommand : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir); }
 };
 
-// Any registered strategy runs in a batch beside the others (docs/strategies.md).
+// Any registered strategy runs in a batch beside the others (docs/strategies.md), and the
+// oracle, the bound of the scores, is added after them.
 TEST_F(EvaluateCommand, RunsEveryStrategyNamed) {
   const auto r =
       runCli("evaluate " + kC1 +
              " --family shift --runs 2 --strategy asr,us,nearest-surface --out " + dir + "/s");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto lines = runLines(dir + "/s/runs.jsonl");
-  ASSERT_EQ(lines.size(), 6u);  // 2 variants x 3 strategies
+  ASSERT_EQ(lines.size(), 8u);  // 2 variants x (3 strategies + the oracle)
   EXPECT_EQ(lines[2]["strategy"], "nearest-surface");
-  EXPECT_EQ(lines[5]["strategy"], "nearest-surface");
+  EXPECT_EQ(lines[6]["strategy"], "nearest-surface");
+  EXPECT_EQ(lines[7]["strategy"], "oracle");
   for (const auto& l : lines) {
     EXPECT_GT(l["views"].get<int>(), 0) << l.dump();
-    EXPECT_EQ(l["oracle"], false) << l.dump();  // none of these saw the ground truth
+    // none of the named ones saw the ground truth
+    EXPECT_EQ(l["oracle"], l["strategy"] == "oracle") << l.dump();
   }
   EXPECT_NE(readTextFile(dir + "/s/report.md").find("| nearest-surface |"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir + "/s/views.png"));
@@ -67,7 +70,8 @@ TEST_F(EvaluateCommand, LabelsTheOracle) {
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[0]["oracle"], false);
   EXPECT_EQ(lines[1]["oracle"], true);
-  EXPECT_NE(readTextFile(dir + "/o/report.md").find("| oracle (oracle: saw the ground truth) |"),
+  EXPECT_NE(readTextFile(dir + "/o/report.md")
+                .find("| oracle (oracle: a lower bound that saw the ground truth) |"),
             std::string::npos);
 }
 
@@ -75,23 +79,30 @@ TEST_F(EvaluateCommand, WritesRunsSummaryReportAndPlots) {
   const auto r =
       runCli("evaluate " + kC1 + " --family shift --magnitude 0.5 1 --runs 3 --out " + dir + "/b");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* f :
-       {"batch.json", "runs.jsonl", "summary.json", "report.md", "success-rate.png", "views.png"}) {
+  for (const char* f : {"batch.json", "runs.jsonl", "summary.json", "report.md", "success-rate.png",
+                        "views.png", "scores.png"}) {
     EXPECT_TRUE(fs::exists(dir + "/b/" + f)) << f;
     EXPECT_NE(r.out.find(dir + "/b/" + f), std::string::npos) << f;
   }
   const auto lines = runLines(dir + "/b/runs.jsonl");
-  ASSERT_EQ(lines.size(), 12u);  // 2 magnitudes x 3 variants x 2 strategies
+  ASSERT_EQ(lines.size(), 18u);  // 2 magnitudes x 3 variants x (asr, coverage, oracle)
   EXPECT_EQ(lines[0]["strategy"], "asr");
-  EXPECT_EQ(lines[1]["strategy"], "us");
+  EXPECT_EQ(lines[1]["strategy"], "coverage");
+  EXPECT_EQ(lines[2]["strategy"], "oracle");
   EXPECT_EQ(lines[0]["magnitude"], 0.5);
-  EXPECT_EQ(lines[11]["magnitude"], 1.0);
-  EXPECT_EQ(lines[0]["seed"], lines[6]["seed"]);  // variant 0 at both magnitudes
+  EXPECT_EQ(lines[17]["magnitude"], 1.0);
+  EXPECT_EQ(lines[0]["seed"], lines[9]["seed"]);  // variant 0 at both magnitudes
   for (const auto& l : lines) EXPECT_EQ(l["objects_total"], 4);
+  // Scored against the variant's oracle and coverage runs.
+  ASSERT_TRUE(lines[0].contains("efficiency")) << lines[0].dump();
+  EXPECT_LE(lines[0]["efficiency"].get<double>(), 1.0);
+  EXPECT_EQ(lines[0]["oracle_time_s"], lines[2]["sim_time_s"]);
+  EXPECT_EQ(lines[1]["views_vs_coverage"], 1.0);
   const auto summary = nlohmann::json::parse(readTextFile(dir + "/b/summary.json"));
-  ASSERT_EQ(summary["cells"].size(), 4u);
+  ASSERT_EQ(summary["cells"].size(), 6u);
   EXPECT_EQ(summary["cells"][0]["runs"], 3);
-  EXPECT_EQ(summary["us_over_asr"].size(), 2u);
+  EXPECT_EQ(summary["cells"][0]["efficiency"]["runs"], 3);
+  EXPECT_EQ(summary["breaking_points"].size(), 3u);
   EXPECT_NE(readTextFile(dir + "/b/report.md").find("| 0.50 | asr | 3 |"), std::string::npos);
   const sim::Image plot = sim::readPng(dir + "/b/success-rate.png");
   int blue = 0;  // the ASR series is drawn
@@ -101,7 +112,7 @@ TEST_F(EvaluateCommand, WritesRunsSummaryReportAndPlots) {
       blue += p.b > 150 && p.r < 60;
     }
   EXPECT_GT(blue, 50);
-  EXPECT_NE(r.err.find("12/12 runs"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("18/18 runs"), std::string::npos) << r.err;
 }
 
 TEST_F(EvaluateCommand, AWrittenVariantReplaysExactlyWithAsrRun) {
@@ -109,17 +120,18 @@ TEST_F(EvaluateCommand, AWrittenVariantReplaysExactlyWithAsrRun) {
                         dir + "/b --write-scenarios " + dir + "/variants");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto lines = runLines(dir + "/b/runs.jsonl");
-  ASSERT_EQ(lines.size(), 2u);
+  ASSERT_EQ(lines.size(), 4u);  // asr and the oracle, per variant
   for (int v = 0; v < 2; ++v) {
     const std::string file = dir + "/variants/C2-group-m1-v000" + std::to_string(v) + ".yaml";
     ASSERT_EQ(runCli("validate " + file).exit_code, 0) << file;
     const auto run = runCli("run " + file + " --snapshots none --out " + dir + "/replay");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto report = nlohmann::json::parse(readTextFile(dir + "/replay/run.json"));
-    EXPECT_EQ(report["views"], lines[v]["views"]);
-    EXPECT_EQ(report["sim_time_s"], lines[v]["sim_time_s"]);
-    EXPECT_EQ(report["outcome"], lines[v]["outcome"]);
-    EXPECT_EQ(report["seed"], lines[v]["seed"]);
+    const auto& line = lines[2 * v];
+    EXPECT_EQ(report["views"], line["views"]);
+    EXPECT_EQ(report["sim_time_s"], line["sim_time_s"]);
+    EXPECT_EQ(report["outcome"], line["outcome"]);
+    EXPECT_EQ(report["seed"], line["seed"]);
   }
 }
 
@@ -150,7 +162,7 @@ TEST_F(EvaluateCommand, AKilledBatchResumesWhereItStopped) {
   ASSERT_EQ(std::system(script.c_str()), 0);
   const auto partial = runLines(killed + "/runs.jsonl");
   ASSERT_GE(partial.size(), 3u);
-  ASSERT_LT(partial.size(), 30u) << "the batch finished before it was killed";
+  ASSERT_LT(partial.size(), 60u) << "the batch finished before it was killed";
   EXPECT_FALSE(fs::exists(killed + "/summary.json"));
   const auto again = runCli(args + killed);
   ASSERT_EQ(again.exit_code, 0) << again.err;
@@ -159,7 +171,7 @@ TEST_F(EvaluateCommand, AKilledBatchResumesWhereItStopped) {
   EXPECT_EQ(readTextFile(killed + "/summary.json"), readTextFile(dir + "/whole/summary.json"));
   // Run once more: nothing left to do, the same files.
   ASSERT_EQ(runCli(args + killed).exit_code, 0);
-  EXPECT_EQ(runLines(killed + "/runs.jsonl").size(), 30u);
+  EXPECT_EQ(runLines(killed + "/runs.jsonl").size(), 60u);  // us and the oracle
 }
 
 // Ctrl-C (SIGINT) stops the batch after the variants running: exit 130, whole lines only, no
@@ -189,7 +201,7 @@ TEST_F(EvaluateCommand, AnInterruptedBatchStopsCleanlyAndResumes) {
   EXPECT_EQ(text.back(), '\n');  // whole lines only
   const auto partial = runLines(stopped + "/runs.jsonl");
   EXPECT_GE(partial.size(), 3u);
-  EXPECT_LT(partial.size(), 30u) << "the batch finished before it was interrupted";
+  EXPECT_LT(partial.size(), 60u) << "the batch finished before it was interrupted";
   EXPECT_FALSE(fs::exists(stopped + "/summary.json"));
   ASSERT_EQ(runCli(args + stopped).exit_code, 0);
   EXPECT_EQ(withoutWallTimes(stopped + "/runs.jsonl"), withoutWallTimes(dir + "/whole/runs.jsonl"));

@@ -21,6 +21,11 @@ std::string fixed(double v, int digits) {
 
 std::string percent(double rate) { return fixed(100.0 * rate, 0) + " %"; }
 
+Json medianJson(const evaluation::MedianEstimate& e) {
+  if (e.n == 0) return Json{{"runs", 0}};
+  return Json{{"runs", e.n}, {"median", e.median}, {"ci95", {e.ci95.lo, e.ci95.hi}}};
+}
+
 Json cellJson(const evaluation::CellSummary& c) {
   Json outcomes = Json::object(), recognised = Json::object();
   for (const auto& [name, n] : c.outcomes) outcomes[name] = n;
@@ -41,7 +46,30 @@ Json cellJson(const evaluation::CellSummary& c) {
               {"views", {{"median", c.views.median}, {"p90", c.views.p90}}},
               {"sim_time_s", {{"median", c.sim_time_s.median}, {"p90", c.sim_time_s.p90}}},
               {"outcomes", outcomes},
-              {"recognised_scenes", recognised}};
+              {"recognised_scenes", recognised},
+              {"efficiency", medianJson(c.efficiency)},
+              {"views_vs_coverage", medianJson(c.views_vs_coverage)},
+              {"time_vs_coverage", medianJson(c.time_vs_coverage)},
+              {"oracle_time_s", medianJson(c.oracle_time_s)},
+              {"surfaces_seen_median",
+               c.surfaces_seen_median ? Json(*c.surfaces_seen_median) : Json(nullptr)}};
+}
+
+// "0.62 [0.55, 0.70]", or "-" for no runs.
+std::string medianText(const evaluation::MedianEstimate& e, int digits) {
+  if (e.n == 0) return "-";
+  return fixed(e.median, digits) + " [" + fixed(e.ci95.lo, digits) + ", " +
+         fixed(e.ci95.hi, digits) + "]";
+}
+
+// Optional fields of a run record: written when set, read when present.
+template <typename T>
+void putOptional(Json& j, const char* key, const std::optional<T>& value) {
+  if (value) j[key] = *value;
+}
+template <typename T>
+void getOptional(const Json& j, const char* key, std::optional<T>& value) {
+  if (j.contains(key) && !j.at(key).is_null()) value = j.at(key).get<T>();
 }
 
 template <typename T>
@@ -112,23 +140,29 @@ BatchIdentity parseBatchIdentity(const std::string& text, const std::string& pat
 }
 
 std::string runRecordLine(const evaluation::RunRecord& r) {
-  const Json j{{"family", r.family},
-               {"magnitude", r.magnitude},
-               {"variant", r.variant},
-               {"seed", r.seed},
-               {"strategy", r.strategy},
-               {"oracle", isOracle(r.strategy)},
-               {"outcome", r.outcome},
-               {"views", r.views},
-               {"objects_found", r.objects_found},
-               {"objects_total", r.objects_total},
-               {"scenes_complete", r.scenes_complete},
-               {"scenes_total", r.scenes_total},
-               {"sim_time_s", r.sim_time_s},
-               {"wall_time_s", r.wall_time_s},
-               {"start_object", r.start_object},
-               {"note", r.note},
-               {"recognised_scenes", r.recognised_scenes}};
+  Json j{{"family", r.family},
+         {"magnitude", r.magnitude},
+         {"variant", r.variant},
+         {"seed", r.seed},
+         {"strategy", r.strategy},
+         {"oracle", isOracle(r.strategy)},
+         {"outcome", r.outcome},
+         {"views", r.views},
+         {"objects_found", r.objects_found},
+         {"objects_total", r.objects_total},
+         {"scenes_complete", r.scenes_complete},
+         {"scenes_total", r.scenes_total},
+         {"sim_time_s", r.sim_time_s},
+         {"wall_time_s", r.wall_time_s},
+         {"start_object", r.start_object},
+         {"note", r.note},
+         {"recognised_scenes", r.recognised_scenes}};
+  putOptional(j, "surfaces_seen", r.surfaces_seen);
+  putOptional(j, "oracle_views", r.oracle_views);
+  putOptional(j, "oracle_time_s", r.oracle_time_s);
+  putOptional(j, "efficiency", r.efficiency);
+  putOptional(j, "views_vs_coverage", r.views_vs_coverage);
+  putOptional(j, "time_vs_coverage", r.time_vs_coverage);
   return j.dump() + "\n";
 }
 
@@ -154,6 +188,12 @@ evaluation::RunRecord parseRunRecordLine(const std::string& line) {
     // optional: runs.jsonl files written before the field keep resuming
     if (j.contains("recognised_scenes"))
       r.recognised_scenes = j.at("recognised_scenes").get<std::vector<std::string>>();
+    getOptional(j, "surfaces_seen", r.surfaces_seen);
+    getOptional(j, "oracle_views", r.oracle_views);
+    getOptional(j, "oracle_time_s", r.oracle_time_s);
+    getOptional(j, "efficiency", r.efficiency);
+    getOptional(j, "views_vs_coverage", r.views_vs_coverage);
+    getOptional(j, "time_vs_coverage", r.time_vs_coverage);
     return r;
   } catch (const std::exception& e) {
     throw std::invalid_argument(std::string("not a run record: ") + e.what());
@@ -163,16 +203,16 @@ evaluation::RunRecord parseRunRecordLine(const std::string& line) {
 std::string summaryJson(const BatchIdentity& id, const evaluation::BatchSummary& summary) {
   Json cells = Json::array();
   for (const auto& c : summary.cells) cells.push_back(cellJson(c));
-  Json ratios = Json::array();
-  for (const auto& r : summary.ratios)
-    ratios.push_back({{"family", r.family},
-                      {"magnitude", r.magnitude},
-                      {"us_over_asr_views", r.views},
-                      {"us_over_asr_sim_time", r.sim_time}});
+  Json breaking = Json::array();
+  for (const auto& b : summary.breaking_points)
+    breaking.push_back({{"strategy", b.strategy},
+                        {"oracle", isOracle(b.strategy)},
+                        {"below_90_percent_at", b.magnitude ? Json(*b.magnitude) : Json(nullptr)}});
   BatchIdentity whole = id;
   whole.shard = {};  // a summary describes runs, not how they were split
-  const Json j{
-      {"batch", Json::parse(batchIdentityJson(whole))}, {"cells", cells}, {"us_over_asr", ratios}};
+  const Json j{{"batch", Json::parse(batchIdentityJson(whole))},
+               {"cells", cells},
+               {"breaking_points", breaking}};
   return j.dump(2) + "\n";
 }
 
@@ -189,20 +229,32 @@ std::string reportMarkdown(const BatchIdentity& id, const evaluation::BatchSumma
   md << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : summary.cells) {
     md << "| " << fixed(c.magnitude, 2) << " | " << c.strategy
-       << (isOracle(c.strategy) ? " (oracle: saw the ground truth)" : "") << " | " << c.runs
-       << " | " << c.unplaceable << " | " << percent(c.allObjectsRate())
+       << (isOracle(c.strategy) ? " (oracle: a lower bound that saw the ground truth)" : "")
+       << " | " << c.runs << " | " << c.unplaceable << " | " << percent(c.allObjectsRate())
        << " [" + percent(c.all_objects_ci.lo) + ", " + percent(c.all_objects_ci.hi) + "]"
        << " | " << percent(c.allScenesRate()) << " [" << percent(c.all_scenes_ci.lo) << ", "
        << percent(c.all_scenes_ci.hi) << "] | " << fixed(c.views.median, 1) << " / "
        << fixed(c.views.p90, 1) << " | " << fixed(c.sim_time_s.median, 0) << " / "
        << fixed(c.sim_time_s.p90, 0) << " |\n";
   }
-  if (!summary.ratios.empty()) {
-    md << "\nUS over ASR (medians):\n\n| magnitude | views | duration |\n|---|---|---|\n";
-    for (const auto& r : summary.ratios)
-      md << "| " << fixed(r.magnitude, 2) << " | " << fixed(r.views, 2) << " | "
-         << fixed(r.sim_time, 2) << " |\n";
-  }
+  md << "\nScores (medians with distribution-free 95 % intervals; docs/evaluation.md, "
+        "\"Scores\"): efficiency = success x oracle time / max(oracle time, time), over the "
+        "runs whose oracle found every object; views and time over coverage's, over the runs "
+        "whose coverage run found every object; `-`: no such run.\n\n"
+     << "| magnitude | strategy | efficiency | views / coverage | time / coverage | oracle time "
+        "(s) | surfaces seen |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& c : summary.cells)
+    md << "| " << fixed(c.magnitude, 2) << " | " << c.strategy
+       << (isOracle(c.strategy) ? " (oracle)" : "") << " | " << medianText(c.efficiency, 2) << " | "
+       << medianText(c.views_vs_coverage, 2) << " | " << medianText(c.time_vs_coverage, 2) << " | "
+       << medianText(c.oracle_time_s, 0) << " | "
+       << (c.surfaces_seen_median ? percent(*c.surfaces_seen_median) : "-") << " |\n";
+  md << "\nWhere each strategy breaks (the lowest magnitude run at which it finds every object "
+        "in less than 90 % of the runs):\n\n| strategy | below 90 % at |\n|---|---|\n";
+  for (const auto& b : summary.breaking_points)
+    md << "| " << b.strategy << (isOracle(b.strategy) ? " (oracle)" : "") << " | "
+       << (b.magnitude ? "magnitude " + fixed(*b.magnitude, 2) : "not within the magnitudes run")
+       << " |\n";
   md << "\nOutcomes:\n\n| magnitude | strategy | outcomes |\n|---|---|---|\n";
   for (const auto& c : summary.cells) {
     md << "| " << fixed(c.magnitude, 2) << " | " << c.strategy << " | ";

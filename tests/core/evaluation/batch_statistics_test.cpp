@@ -37,5 +37,21 @@ TEST(Quantile, InterpolatesBetweenOrderStatistics) {
   EXPECT_DOUBLE_EQ(quantile({}, 0.5), 0.0);
 }
 
+// For n = 100 the 95 % interval of the median lies between the 40th and 61st order statistics
+// (the binomial table's ranks); the values' order does not matter.
+TEST(MedianEstimate, TakesTheOrderStatisticsOfTheBinomialRanks) {
+  std::vector<double> v;
+  for (int i = 100; i >= 1; --i) v.push_back(i);
+  const MedianEstimate e = medianEstimate(v);
+  EXPECT_EQ(e.n, 100);
+  EXPECT_DOUBLE_EQ(e.median, 50.5);
+  EXPECT_DOUBLE_EQ(e.ci95.lo, 40.0);
+  EXPECT_DOUBLE_EQ(e.ci95.hi, 61.0);
+  const MedianEstimate one = medianEstimate({3.0});
+  EXPECT_DOUBLE_EQ(one.ci95.lo, 3.0);
+  EXPECT_DOUBLE_EQ(one.ci95.hi, 3.0);
+  EXPECT_EQ(medianEstimate({}).n, 0);
+}
+
 }  // namespace
 }  // namespace asr::evaluation

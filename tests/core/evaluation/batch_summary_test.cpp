@@ -52,15 +52,35 @@ TEST(BatchSummary, CountsRatesOverPlacedRunsAndKeepsTheOrderGiven) {
   EXPECT_DOUBLE_EQ(asr1.sim_time_s.median, 50.0);
   EXPECT_NEAR(asr1.views.p90, 5.8, 1e-12);
   EXPECT_EQ(asr1.outcomes.size(), 2u);  // predictions_exhausted and unplaceable
-  ASSERT_EQ(s.ratios.size(), 2u);
-  EXPECT_DOUBLE_EQ(s.ratios[1].views, 50.0 / 5.0);
-  EXPECT_DOUBLE_EQ(s.ratios[1].sim_time, 600.0 / 50.0);
+  EXPECT_EQ(asr1.efficiency.n, 0);      // no oracle ran: no scores
 }
 
-TEST(BatchSummary, NoRatioWithOneStrategy) {
-  const BatchSummary s = summarise({run(1, "asr", 3, 4, 40)}, "shift", {1}, {"asr"});
-  EXPECT_TRUE(s.ratios.empty());
-  EXPECT_DOUBLE_EQ(s.cells[0].allObjectsRate(), 1.0);
+// Scores become medians over the runs that have them; the breaking point is the lowest
+// magnitude below 90 %, whatever order the magnitudes were given in.
+TEST(BatchSummary, SummarisesScoresAndFindsWhereAStrategyBreaks) {
+  std::vector<RunRecord> records;
+  for (int i = 0; i < 10; ++i) {
+    RunRecord a = run(1, "asr", 3, 4, 40);
+    a.efficiency = 0.1 * i;
+    a.views_vs_coverage = 0.5;
+    records.push_back(a);
+    records.push_back(run(2, "asr", i < 9 ? 3 : 2, 4, 40));  // 90 %: not below
+    records.push_back(run(4, "asr", i < 8 ? 3 : 2, 4, 40));  // 80 %
+    records.push_back(run(1, "coverage", 3, 30, 400));
+  }
+  const BatchSummary s = summarise(records, "shift", {4, 1, 2}, {"asr", "coverage"});
+  const CellSummary& asr1 = s.cells[2];
+  ASSERT_EQ(asr1.magnitude, 1);
+  ASSERT_EQ(asr1.strategy, "asr");
+  EXPECT_EQ(asr1.efficiency.n, 10);
+  EXPECT_NEAR(asr1.efficiency.median, 0.45, 1e-12);
+  EXPECT_LE(asr1.efficiency.ci95.lo, 0.45);
+  EXPECT_GE(asr1.efficiency.ci95.hi, 0.45);
+  EXPECT_DOUBLE_EQ(asr1.views_vs_coverage.median, 0.5);
+  ASSERT_EQ(s.breaking_points.size(), 2u);
+  EXPECT_EQ(s.breaking_points[0].strategy, "asr");
+  EXPECT_EQ(s.breaking_points[0].magnitude, 4.0);
+  EXPECT_FALSE(s.breaking_points[1].magnitude.has_value());  // coverage ran at 1 only: 100 %
 }
 
 }  // namespace
