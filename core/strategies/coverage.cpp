@@ -5,12 +5,13 @@
 //  2. Its plan (core/asr/surface_coverage.h): every support surface of any size sampled, each
 //     sample a target from each of its four sides; the candidate views of the uninformed tour's
 //     grid (base position, heading, PTU view) with the footprint of the detector's view pair.
-//     Two passes of greedy set cover by single views, each view adding at least one unit: first
-//     every sample from some side (objects are mostly seen from more than one side, so this
-//     finds most of them at a fraction of the views), then every remaining (sample, side).
+//     Three passes of greedy set cover by single views, each view adding at least one unit:
+//     every sample of a coarser grid (kFirstPassSpacing) from some side, then every fine sample
+//     from some side, then every remaining (fine sample, side). Objects are mostly seen from
+//     more than one side, so the first pass finds most of them at a fraction of the views.
 //  3. Its order: each pass's views grouped by base pose into stops, the stops ordered by nearest
-//     neighbour and 2-opt (core/strategies/tour.h) from the start (the second pass from the
-//     first's end), the views of a stop by nearest neighbour in (pan, tilt).
+//     neighbour and 2-opt (core/strategies/tour.h) from where the pass before ended, the views
+//     of a stop by nearest neighbour in (pan, tilt).
 //  4. At each view it detects every type still missing; a planned view whose targets earlier
 //     looks (from where the robot really stood) already saw is skipped.
 // It stops when every object of every scene model is found (all_scenes_recognized or
@@ -26,11 +27,17 @@
 #include "core/asr/surface_coverage.h"
 #include "core/episode/episode.h"
 #include "core/geometry/angles.h"
+#include "core/robot/kinematics.h"
 #include "core/strategies/registry.h"
 #include "core/strategies/tour.h"
 
 namespace asr {
 namespace {
+
+// The first pass's sample spacing (m): coarser than the targets' 0.25 m, so a few views see
+// every surface from some side before the fine passes fill the gaps. Chosen on C1 and C2 `shift`
+// and `group` variants of seed 7 (docs/strategies.md), not on the evaluation's seed 1.
+constexpr double kFirstPassSpacing = 0.45;
 
 struct PlannedView {
   RobotConfiguration goal;
@@ -126,14 +133,7 @@ class Coverage : public Strategy {
     if (missing_.empty()) return stopWithEverythingFound(*this, required_confidence_);
     if (last == nullptr) return Action::lookAt({std::nullopt, typesOf(*catalogue_, missing_)});
     if (!planned_) {
-      const RobotConfiguration at = episode.configuration();
-      const CandidateViews views =
-          candidateViews(world_, episode.map(), {at.x, at.y}, targets_, params_);
-      std::vector<bool> covered(static_cast<std::size_t>(targets_.count()), false);
-      plan_ = orderViews(cover(views, true, covered), at);
-      const RobotConfiguration end = plan_.empty() ? at : plan_.back().goal;
-      for (PlannedView& v : orderViews(cover(views, false, covered), end))
-        plan_.push_back(std::move(v));
+      plan(episode.map(), episode.configuration());
       planned_ = true;
     }
     while (next_ < plan_.size()) {
@@ -172,6 +172,32 @@ class Coverage : public Strategy {
   static UninformedSearchParams coverageParams(UninformedSearchParams p) {
     p.min_new_targets = 1;
     return p;
+  }
+
+  // The three passes, each toured from where the one before ends: coarse samples from some
+  // side, then fine samples from some side, then every remaining (fine sample, side).
+  void plan(const OccupancyGrid& floor, const RobotConfiguration& at) {
+    UninformedSearchParams coarse_params = params_;
+    coarse_params.surface_sample_spacing = kFirstPassSpacing;
+    const SurfaceTargets coarse = surfaceTargets(world_.world, coarse_params);
+    const Eigen::Vector2d start(at.x, at.y);
+    const CandidateViews coarse_views = candidateViews(world_, floor, start, coarse, params_);
+    const CandidateViews fine_views = candidateViews(world_, floor, start, targets_, params_);
+    const auto append = [&](const std::vector<const CandidateView*>& chosen) {
+      const RobotConfiguration from = plan_.empty() ? at : plan_.back().goal;
+      for (PlannedView& v : orderViews(chosen, from)) plan_.push_back(std::move(v));
+    };
+    std::vector<bool> coarse_covered(static_cast<std::size_t>(coarse.count()), false);
+    append(cover(coarse_views, true, coarse_covered));
+    // What the first pass's views see of the fine targets, from their real cameras.
+    std::vector<bool> covered(static_cast<std::size_t>(targets_.count()), false);
+    for (PlannedView& v : plan_) {
+      v.targets =
+          targetsSeenBy(targets_, cameraPoses(world_.robot.mount, v.goal), world_.robot.frustum);
+      for (const int t : v.targets) covered[t] = true;
+    }
+    append(cover(fine_views, true, covered));
+    append(cover(fine_views, false, covered));
   }
 
   void learnFrom(const LookResult& look) {
