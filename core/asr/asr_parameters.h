@@ -22,6 +22,11 @@ struct AsrParameters : StateMachineParameters {
   AsrParameters(const StateMachineParameters& state_machine,
                 const ism::RecognitionParams& recognition, const nbv::NbvSettings& nbv,
                 const Robot& robot);
+
+  // The paper's loop (strategy asr-paper): every choice of Sec. VI and Algorithms 1-3 that is a
+  // parameter, set here and only here; what it leaves unspecified keeps the original's value
+  // (docs/asr-loop.md, "The paper's loop"). Detection is the simulator's, not a parameter here.
+  void usePapersLoop();
 };
 
 }  // namespace asr

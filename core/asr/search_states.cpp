@@ -5,6 +5,7 @@
 
 #include "core/asr/asr_states.h"
 #include "core/asr/detection_filter.h"
+#include "core/asr/nbv_retries.h"
 #include "core/asr/prediction_cloud.h"
 #include "core/asr/seen_lines.h"
 #include "core/asr/step_record.h"
@@ -26,8 +27,9 @@ std::string joined(const IdentityCatalogue& catalogue, const std::vector<ObjectI
 // is replayed on it (updateSet per view), and objects with nearly all lines retired leave it.
 Outcome nbvSetPointCloud(LoopContext& ctx) {
   nbv::PredictedPoses& cloud = ctx.search.cloud();
-  const int retired = ctx.memory.replayOn(cloud, boxSizesOf(cloud, ctx.model.catalogue),
-                                          ctx.model.params.nbv, ctx.occluders());
+  const int retired =
+      ctx.memory.replayOn(cloud, boxSizesOf(cloud, ctx.model.catalogue), ctx.model.params.seen_test,
+                          ctx.model.params.nbv, ctx.occluders());
   const auto removed = dropExhaustedObjects(cloud, ctx.model.params.too_many_deactivated_ratio);
   ctx.search.resetAttempts(ctx.model.params.remaining_attempts);
   std::ostringstream note;
@@ -61,18 +63,9 @@ Outcome nbvCalculation(LoopContext& ctx) {
   if (ctx.model.callbacks.on_nbv_problem)
     ctx.log.clock().offClock(
         [&] { ctx.model.callbacks.on_nbv_problem(ctx.nbv_estimates, problem); });
-  nbv::NbvResult estimate = nbv::estimateNbv(problem, ctx.model.view_index);
-  // The first grid of Algorithm 1 is coarse (1 m): a small patch of good positions, e.g. between
-  // a table and the inflated obstacles around it, can fall between its points. Before giving up,
-  // the estimate is repeated with the start spacing halved, twice at most (1 -> 0.25 m with the
-  // defaults; finer whole-map grids would cost seconds).
   int retries = 0;
-  while (!estimate.found && problem.params.spacing_rule == nbv::SpacingRule::Doubling &&
-         retries < 2 && problem.params.start_spacing / 2 >= problem.params.min_spacing) {
-    problem.params.start_spacing /= 2;
-    estimate = nbv::estimateNbv(problem, ctx.model.view_index);
-    ++retries;
-  }
+  nbv::NbvResult estimate =
+      estimateWithRetries(problem, ctx.model.view_index, ctx.model.params.nbv_retries, retries);
   const nbv::RatedView& best = estimate.best;
   // The original's threshold is on the unnormalised utility sum its NBV service reports
   // (docs/original-system.md, NBV utility), whatever the reward's normalisation.
@@ -154,12 +147,12 @@ Outcome searchDetection(LoopContext& ctx, const DetectionResult& r) {
   return ctx.finishDetection(State::SearchDetection, types, r, in_view, added);
 }
 
-// Sec. VI-B: updateSet(V_C) retires the lines the current view looked along (for poses whose
-// whole box it saw, seen_lines.h); if that retires none, updateSet(V_C) on the poses' centres
-// (nbv's rule). Views that were not searched (unreachable, or searched before) retire at the
-// NBV, updateSet(V_N). A view retiring nothing
-// uses up an attempt (remaining_attempts); objects with too many retired lines leave the cloud,
-// and an empty cloud or no attempts left discards the instance.
+// Sec. VI-B: updateSet(V_C) retires the lines the current view looked along (seen_test: for
+// poses whose whole box it saw, or whose centre); if that retires none, update_fallback:
+// updateSet(V_C) on the poses' centres, or the paper's updateSet(V_N) (seen_lines.h). Views that
+// were not searched (unreachable, or searched before) retire at the NBV, updateSet(V_N). A view
+// retiring nothing uses up an attempt (remaining_attempts); objects with too many retired lines
+// leave the cloud, and an empty cloud or no attempts left discards the instance.
 Outcome nbvUpdatePointCloud(LoopContext& ctx) {
   const nbv::RatedView& best = ctx.search.view().best;
   nbv::PredictedPoses& cloud = ctx.search.cloud();
@@ -171,14 +164,10 @@ Outcome nbvUpdatePointCloud(LoopContext& ctx) {
   if (at_nbv) {
     retired = cloud.updateSet(best.X_WP, types, ctx.model.params.nbv, occluders).deactivated;
   } else {
-    const Pose3& X_WP = ctx.ep().cameras().X_WP;
-    retired = retireLinesSeenFrom(cloud, X_WP, types, boxSizesOf(cloud, ctx.model.catalogue),
-                                  ctx.model.params.nbv, occluders);
-    where = "the current view";
-    if (retired == 0) {
-      retired = cloud.updateSet(X_WP, types, ctx.model.params.nbv, occluders).deactivated;
-      where = "the current view (box centres)";
-    }
+    retired =
+        retireAfterSearch(cloud, ctx.ep().cameras().X_WP, best.X_WP, types,
+                          boxSizesOf(cloud, ctx.model.catalogue), ctx.model.params.seen_test,
+                          ctx.model.params.update_fallback, ctx.model.params.nbv, occluders, where);
   }
   std::ostringstream note;
   note << "retired " << retired << " lines at " << where;

@@ -52,4 +52,27 @@ int retireLinesSeenFrom(nbv::PredictedPoses& cloud, const Pose3& X_WP,
   return retired;
 }
 
+int retireLinesSeen(nbv::PredictedPoses& cloud, const Pose3& X_WP, const std::vector<int>& types,
+                    const std::vector<Eigen::Vector3d>& sizes, SeenTest test,
+                    const nbv::NbvParameters& params, const std::vector<OrientedBox>& occluders) {
+  if (test == SeenTest::WholeBox)
+    return retireLinesSeenFrom(cloud, X_WP, types, sizes, params, occluders);
+  return cloud.updateSet(X_WP, types, params, occluders).deactivated;
+}
+
+int retireAfterSearch(nbv::PredictedPoses& cloud, const Pose3& X_WC, const Pose3& X_WN,
+                      const std::vector<int>& types, const std::vector<Eigen::Vector3d>& sizes,
+                      SeenTest test, UpdateFallback fallback, const nbv::NbvParameters& params,
+                      const std::vector<OrientedBox>& occluders, std::string& where) {
+  where = "the current view";
+  const int retired = retireLinesSeen(cloud, X_WC, types, sizes, test, params, occluders);
+  if (retired > 0) return retired;
+  if (fallback == UpdateFallback::Nbv) {
+    where = "the NBV";
+    return cloud.updateSet(X_WN, types, params, occluders).deactivated;
+  }
+  where = "the current view (box centres)";
+  return cloud.updateSet(X_WC, types, params, occluders).deactivated;
+}
+
 }  // namespace asr

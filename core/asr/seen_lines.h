@@ -6,10 +6,12 @@
 // along which the object could not have been detected, and one such view can drop the object
 // from the search (docs/asr-loop.md). Lines are retired with nbv's angle rule otherwise.
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "core/asr/state_machine_parameters.h"
 #include "core/episode/identity_catalogue.h"
 #include "core/geometry/oriented_box.h"
 #include "core/nbv/nbv_parameters.h"
@@ -31,5 +33,20 @@ int retireLinesSeenFrom(nbv::PredictedPoses& cloud, const Pose3& X_WP,
                         const std::vector<int>& types, const std::vector<Eigen::Vector3d>& sizes,
                         const nbv::NbvParameters& params,
                         const std::vector<OrientedBox>& occluders);
+
+// updateSet(V) at pivot X_WP by `test`: retireLinesSeenFrom for WholeBox, nbv's updateSet on
+// the poses' centres for Centre (the paper's). Returns the number of lines retired.
+int retireLinesSeen(nbv::PredictedPoses& cloud, const Pose3& X_WP, const std::vector<int>& types,
+                    const std::vector<Eigen::Vector3d>& sizes, SeenTest test,
+                    const nbv::NbvParameters& params, const std::vector<OrientedBox>& occluders);
+
+// NBV_UPDATE_POINT_CLOUD after a view searched for `types` (Sec. VI-B): updateSet(V_C) at the
+// reached pivot X_WC by `test`; if that retires no line, `fallback`: updateSet(V_C) on the poses'
+// centres, or (the paper's) updateSet(V_N) at the pivot X_WN of the NBV the robot was sent to.
+// Returns the lines retired and sets `where` to the view that retired them, for the log.
+int retireAfterSearch(nbv::PredictedPoses& cloud, const Pose3& X_WC, const Pose3& X_WN,
+                      const std::vector<int>& types, const std::vector<Eigen::Vector3d>& sizes,
+                      SeenTest test, UpdateFallback fallback, const nbv::NbvParameters& params,
+                      const std::vector<OrientedBox>& occluders, std::string& where);
 
 }  // namespace asr

@@ -16,6 +16,8 @@ ParameterErrors StateMachineParameters::validate() const {
   c.nonNegative("viewport_distance", viewport_distance);
   c.degreesInRange("viewport_angle", viewport_angle, 0, 180, false, false);
   c.positiveCount("remaining_attempts", remaining_attempts);
+  c.nonNegative("nbv_retries", nbv_retries);
+  c.atMost("nbv_retries", nbv_retries, 4, "each retry rates a whole-map grid four times as fine");
   c.positiveCount("importance_resampled_size", importance_resampled_size);
   c.atMost("importance_resampled_size", importance_resampled_size, 10000,
            "each draw predicts a cloud of poses");
@@ -42,6 +44,24 @@ InstanceSelection parseInstanceSelection(const std::string& name) {
 
 const char* toString(InstanceSelection selection) {
   return selection == InstanceSelection::Greedy ? "greedy" : "resampling";
+}
+
+SeenTest parseSeenTest(const std::string& name) {
+  if (name == "whole_box") return SeenTest::WholeBox;
+  if (name == "centre") return SeenTest::Centre;
+  throw std::invalid_argument("unknown seen test '" + name + "' (expected whole_box or centre)");
+}
+
+const char* toString(SeenTest test) { return test == SeenTest::WholeBox ? "whole_box" : "centre"; }
+
+UpdateFallback parseUpdateFallback(const std::string& name) {
+  if (name == "centres") return UpdateFallback::CurrentViewCentres;
+  if (name == "nbv") return UpdateFallback::Nbv;
+  throw std::invalid_argument("unknown update fallback '" + name + "' (expected centres or nbv)");
+}
+
+const char* toString(UpdateFallback fallback) {
+  return fallback == UpdateFallback::CurrentViewCentres ? "centres" : "nbv";
 }
 
 }  // namespace asr

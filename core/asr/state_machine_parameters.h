@@ -15,6 +15,18 @@ enum class InstanceSelection {
   Resampling,  // original system: importance_resampled_size draws ~ confidence
 };
 
+// Which predicted poses updateSet(V) counts as seen from view V (Sec. VI-B).
+enum class SeenTest {
+  WholeBox,  // ours: the pose's whole box inside the frustums, as the detector needs (seen_lines.h)
+  Centre,    // paper: the pose (its box centre) inside the frustums
+};
+
+// What NBV_UPDATE_POINT_CLOUD does when updateSet(V_C) at a searched view retires no line.
+enum class UpdateFallback {
+  CurrentViewCentres,  // ours: updateSet(V_C) again, on the poses' centres
+  Nbv,                 // paper Sec. VI-B: updateSet(V_N) at the NBV the robot was sent to
+};
+
 struct StateMachineParameters {
   double min_utility_for_moving = 0.1;      // NBVs whose unnormalised U(V, T) is less end the cloud
   double too_many_deactivated_ratio = 0.8;  // an object with this share of lines retired is dropped
@@ -29,6 +41,11 @@ struct StateMachineParameters {
   int importance_resampled_size = 20;         // resampling: instances drawn per cloud
   double prediction_generation_factor = 1.0;  // scales the poses predicted per object
   bool aim_views = true;                      // turn each NBV to the centre of its predictions
+  // When no view rates, Algorithm 1 is run again with the start spacing halved, this often at
+  // most (ours; 0 is the paper's single run).
+  int nbv_retries = 2;
+  SeenTest seen_test = SeenTest::WholeBox;
+  UpdateFallback update_fallback = UpdateFallback::CurrentViewCentres;
   // Search uncovered support surfaces when no prediction is left (core/asr/direct_search.h);
   // false is the paper's behaviour: the run ends with predictions_exhausted.
   bool direct_search = true;
@@ -47,20 +64,15 @@ struct StateMachineParameters {
   // rates and retires them as if nothing stood in between, as the paper does.
   bool occlusion_by_found_objects = true;
 
-  // The paper's loop (docs/asr-loop.md, "A search that does not give up"): no direct search, no
-  // widened predictions, predicted poses kept where predicted, no occlusion by found objects.
-  void usePapersLoop() {
-    direct_search = false;
-    widening_steps = 0;
-    place_on_support = false;
-    occlusion_by_found_objects = false;
-  }
-
   // Every bad field under its key in the `state_machine:` section; empty when valid.
   ParameterErrors validate() const;
 };
 
 InstanceSelection parseInstanceSelection(const std::string& name);  // "greedy" | "resampling"
 const char* toString(InstanceSelection selection);
+SeenTest parseSeenTest(const std::string& name);  // "whole_box" | "centre"
+const char* toString(SeenTest test);
+UpdateFallback parseUpdateFallback(const std::string& name);  // "centres" | "nbv"
+const char* toString(UpdateFallback fallback);
 
 }  // namespace asr

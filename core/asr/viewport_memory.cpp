@@ -32,13 +32,13 @@ std::vector<TypeId> ViewportMemory::unsearchedTypes(const Pose3& X_WP,
 }
 
 int ViewportMemory::replayOn(nbv::PredictedPoses& cloud, const std::vector<Eigen::Vector3d>& sizes,
-                             const nbv::NbvParameters& params,
+                             SeenTest test, const nbv::NbvParameters& params,
                              const std::vector<OrientedBox>& occluders) const {
   int retired = 0;
   for (const auto& v : views_) {
     const std::vector<int> types = typeIndices(cloud, v.types);
     if (types.empty()) continue;  // an empty list would mean every type
-    retired += retireLinesSeenFrom(cloud, v.X_WP, types, sizes, params, occluders);
+    retired += retireLinesSeen(cloud, v.X_WP, types, sizes, test, params, occluders);
   }
   return retired;
 }

@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include "core/asr/state_machine_parameters.h"
 #include "core/episode/identity_catalogue.h"
 #include "core/geometry/oriented_box.h"
 #include "core/geometry/pose.h"
@@ -32,9 +33,9 @@ class ViewportMemory {
                                       double distance, double angle) const;
 
   // Retires on `cloud` the lines every stored view V has looked along for its searched types
-  // (retireLinesSeenFrom with the box `sizes` per cloud type; poses hidden behind `occluders`
-  // from V keep theirs). Returns the number retired.
-  int replayOn(nbv::PredictedPoses& cloud, const std::vector<Eigen::Vector3d>& sizes,
+  // (retireLinesSeen by `test`, with the box `sizes` per cloud type; poses hidden behind
+  // `occluders` from V keep theirs). Returns the number retired.
+  int replayOn(nbv::PredictedPoses& cloud, const std::vector<Eigen::Vector3d>& sizes, SeenTest test,
                const nbv::NbvParameters& params, const std::vector<OrientedBox>& occluders) const;
 
  private:

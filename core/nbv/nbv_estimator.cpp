@@ -210,6 +210,20 @@ class StepRater {
   std::vector<SetBest> per_set_;
 };
 
+// Half the side of the Doubling rule's box in step k >= 1 (c = 1/2^k, radius r), by box_rule.
+Eigen::Vector2d boxHalfSide(const NbvParameters& p, double c, double r,
+                            const Eigen::Vector2d& map_size) {
+  switch (p.box_rule) {
+    case BoxRule::HalvedExtent:
+      return 0.5 * c * map_size;
+    case BoxRule::HalvedArea:  // the area c times the map's
+      return 0.5 * std::sqrt(c) * map_size;
+    case BoxRule::Radii:
+      break;
+  }
+  return Eigen::Vector2d::Constant(0.5 * p.box_radii * r);
+}
+
 Eigen::Vector2d currentPivotXY(const NbvProblem& pb) {
   return cameraPoses(pb.params.mount, pb.current).X_WP.translation().head<2>();
 }
@@ -226,14 +240,12 @@ NbvResult estimateNbv(const NbvProblem& pb, const ViewIndex& index) {
   // Step k's radius and grid around `centre`, as params.spacing_rule says; true for the last.
   const auto makeGrid = [&](int k, double c, const Eigen::Vector2d& centre, double& r) {
     if (p.spacing_rule == SpacingRule::Doubling) {
-      // Radius start/2^k; step 0 covers the map, step k a box of side box_radii * r around the
-      // previous best (or (map size)/2^k when box_radii is 0).
+      // Radius start/2^k; step 0 covers the map, step k the box_rule's box around the previous
+      // best.
       r = std::max(p.start_spacing * c, p.min_spacing);
       Eigen::Vector2d lo = map_lo, hi = map_hi;
       if (k > 0) {
-        const Eigen::Vector2d half = p.box_radii > 0
-                                         ? Eigen::Vector2d::Constant(0.5 * p.box_radii * r)
-                                         : Eigen::Vector2d(0.5 * c * pb.map.size());
+        const Eigen::Vector2d half = boxHalfSide(p, c, r, pb.map.size());
         lo = (centre - half).cwiseMax(map_lo);
         hi = (centre + half).cwiseMin(map_hi);
       }
@@ -252,10 +264,14 @@ NbvResult estimateNbv(const NbvProblem& pb, const ViewIndex& index) {
     result.best = first.best;
     double previous_reward = first.best.reward, c = 0.5;
     Eigen::Vector2d centre = first.best.X_WP.translation().head<2>();
-    // Step 0 ends the search when it is the finest, or (rating rule, r_{-1} = 0) rates <= epsilon.
+    // Step 0 ends the search when it is the finest, or (rating rule, r_{-1} = 0) rates <= epsilon,
+    // or (position rule, Algo. 1 lines 1 and 5: V_A = V_C) its best lies within the threshold of
+    // the current pivot.
     const bool last =
         (p.spacing_rule == SpacingRule::Doubling && first.hex_radius <= p.min_spacing) ||
-        (p.stop_rule == StopRule::RatingChange && std::abs(first.best.reward) <= p.epsilon);
+        (p.stop_rule == StopRule::RatingChange && std::abs(first.best.reward) <= p.epsilon) ||
+        (p.stop_rule == StopRule::PositionChange &&
+         (centre - currentPivotXY(pb)).norm() < p.position_threshold);
     result.steps.push_back(std::move(first));
     if (!result.found || last) return result;
     for (int k = 1; k < p.max_iterations; ++k, c *= 0.5) {

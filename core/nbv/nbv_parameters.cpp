@@ -41,7 +41,7 @@ ParameterErrors NbvSettings::validate() const {
   c.positive("hex_radius", hex_radius);
   c.atLeast("hex_radius", hex_radius, 0.01, "positions per step grow as 1 / radius^2");
   c.inRange("spacing_exponent", spacing_exponent, 0, 2, false, false);
-  c.nonNegative("box_radii", box_radii);
+  c.positive("box_radii", box_radii);
   c.nonNegative("epsilon", epsilon);
   c.nonNegative("position_threshold", position_threshold);
   c.positiveCount("max_iterations", max_iterations);
@@ -119,6 +119,18 @@ const char* toString(StopRule r) {
 
 const char* toString(SpacingRule r) { return r == SpacingRule::Doubling ? "doubling" : "original"; }
 
+const char* toString(BoxRule r) {
+  switch (r) {
+    case BoxRule::HalvedExtent:
+      return "halved_extent";
+    case BoxRule::HalvedArea:
+      return "halved_area";
+    case BoxRule::Radii:
+      break;
+  }
+  return "radii";
+}
+
 Aggregation parseAggregation(const std::string& s) {
   return parseEnum(s,
                    {Aggregation::WeightedSum, Aggregation::MeanTimesInverseCost,
@@ -140,6 +152,10 @@ StopRule parseStopRule(const std::string& s) {
 
 SpacingRule parseSpacingRule(const std::string& s) {
   return parseEnum(s, {SpacingRule::Doubling, SpacingRule::Original}, "spacing rule");
+}
+
+BoxRule parseBoxRule(const std::string& s) {
+  return parseEnum(s, {BoxRule::Radii, BoxRule::HalvedExtent, BoxRule::HalvedArea}, "box rule");
 }
 
 }  // namespace asr::nbv

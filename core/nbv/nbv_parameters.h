@@ -53,14 +53,24 @@ enum class StopRule { RatingChange, PositionChange };
 
 // How the hexagon grids of Algorithm 1 shrink from step to step.
 enum class SpacingRule {
-  // Paper (Sec. VI-C): step k has radius start_spacing / 2^k (doubled resolution) over a box of
-  // half the previous side (halved extent; step 0 covers the whole map), centred on the best
-  // view so far. Every step holds about the same number of positions. The step whose radius
-  // reaches min_spacing is the last.
+  // Paper (Sec. VI-C, Algo. 1 line 5): step k has radius start_spacing / 2^k (doubled
+  // resolution e); step 0 covers the whole map, step k a box (box_rule) centred on the best view
+  // so far. The step whose radius reaches min_spacing is the last.
   Doubling,
   // Original system (asr_next_best_view, NextBestViewCalculator.cpp):
   // r = c^spacing_exponent * hex_radius with c = 1/2^k and a span from the map size times c.
   Original,
+};
+
+// The box of the Doubling rule's step k >= 1, centred on the previous step's best position.
+enum class BoxRule {
+  // Ours: side box_radii * r_k, about 28 positions per step whatever the map (docs/nbv.md).
+  Radii,
+  // Side (grid size) / 2^k: the extent halves, so the area quarters and the count stays.
+  HalvedExtent,
+  // Paper Sec. VI-C, "doubled resolution e and halved area": side (grid size) / sqrt(2)^k. With
+  // the radius halved as well, the positions per step double.
+  HalvedArea,
 };
 
 // The estimator's settings: the `nbv:` section of a scenario (parameters.nbv) and of an NBV
@@ -73,16 +83,17 @@ struct NbvSettings {
   double min_spacing = 0.0625;      // m, Doubling: the finest radius (last step)
   double hex_radius = 0.15;         // m, Original: hexagon radius R at c = 1
   double spacing_exponent = 0.382;  // Original: hexagon radius r = c^exponent * R
-  // Doubling, steps k >= 1: the side of the square box around the previous best, in multiples
-  // of the step's radius r_k (6: +-3 r_k = +-1.5 r_{k-1}, about 28 positions per step). 0 uses
-  // (map size) / 2^k, which makes the step's size grow with the map.
+  // Doubling, steps k >= 1: how the box around the previous best shrinks; for Radii, its side
+  // in multiples of the step's radius r_k (6: +-3 r_k = +-1.5 r_{k-1}, about 28 positions).
+  BoxRule box_rule = BoxRule::Radii;
   double box_radii = 6;
   // ---- iteration (Algo. 1) ----
   StopRule stop_rule = StopRule::PositionChange;
   double epsilon = 0.01;  // reward change that stops the iteration
-  // m, best-position move that stops it. 0 (never) by default: on a Doubling grid the best
-  // either stays at the centre or moves >= r_k / 2, so a small threshold stops at the first
-  // step whose centre stays best, however coarse (docs/nbv.md).
+  // m, best-position move that stops it (Algo. 1 line 6; step 0 against the current pivot,
+  // line 1's V_A = V_C). 0 (never) by default: on a Doubling grid the best either stays at the
+  // centre or moves >= r_k / 2, so a small threshold stops at the first step whose centre stays
+  // best, however coarse (docs/nbv.md).
   double position_threshold = 0;
   int max_iterations = 20;
   // Also refine, from step 1 on, step 0's best view of another object set than its best's, and
@@ -167,6 +178,7 @@ const char* toString(ObjectSetSearch s);
 const char* toString(LineReference r);
 const char* toString(StopRule r);
 const char* toString(SpacingRule r);
+const char* toString(BoxRule r);
 // Inverses of toString; throw std::invalid_argument listing the accepted names.
 Aggregation parseAggregation(const std::string& s);
 CostTerms parseCostTerms(const std::string& s);
@@ -174,5 +186,6 @@ ObjectSetSearch parseObjectSetSearch(const std::string& s);
 LineReference parseLineReference(const std::string& s);
 StopRule parseStopRule(const std::string& s);
 SpacingRule parseSpacingRule(const std::string& s);
+BoxRule parseBoxRule(const std::string& s);
 
 }  // namespace asr::nbv

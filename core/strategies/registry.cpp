@@ -43,8 +43,8 @@ const std::vector<StrategyEntry>& strategyRegistry() {
        "widened predictions and direct search of uncovered surfaces (paper Fig. 1, and past it)",
        false, &makeAsr, &scenarioBudget},
       {"asr-paper",
-       "ASR as the paper's loop: no direct search, no widening, predictions kept where "
-       "predicted, no occlusion by found objects",
+       "ASR as the paper's loop (Sec. VI, Algorithms 1-3): no search past the paper, the mean "
+       "reward, Algorithm 3's costs, halved areas down to a stop threshold, updateSet(V_N)",
        false, &makeAsrPaper, &scenarioBudget},
       {"us",
        "the paper's uninformed search: a fixed tour of grid positions and PTU views over the "

@@ -28,9 +28,13 @@ TEST_P(ViewCounts, MatchTheGoldenTableExactly) {
   EXPECT_EQ(outcomeName(r.outcome), g.outcome) << "outcome changed: scripts/update-golden";
 }
 
+// A test name from the row; GoogleTest allows letters, digits and '_' only (asr-paper ->
+// asr_paper).
 std::string rowName(const ::testing::TestParamInfo<GoldenRow>& info) {
   const GoldenRow& g = info.param;
-  return g.scenario + "_c" + std::to_string(g.constellation) + "_" + g.strategy + "_seed" +
+  std::string strategy = g.strategy;
+  std::replace(strategy.begin(), strategy.end(), '-', '_');
+  return g.scenario + "_c" + std::to_string(g.constellation) + "_" + strategy + "_seed" +
          std::to_string(g.seed);
 }
 

@@ -16,6 +16,7 @@ const FieldTable<NbvSettings> kNbvSettings = {
     enumField("spacing_rule", &NbvSettings::spacing_rule, &nbv::parseSpacingRule, &nbv::toString),
     numberField("start_spacing", &NbvSettings::start_spacing),
     numberField("min_spacing", &NbvSettings::min_spacing),
+    enumField("box_rule", &NbvSettings::box_rule, &nbv::parseBoxRule, &nbv::toString),
     numberField("box_radii", &NbvSettings::box_radii),
     numberField("hex_radius", &NbvSettings::hex_radius),
     numberField("spacing_exponent", &NbvSettings::spacing_exponent),

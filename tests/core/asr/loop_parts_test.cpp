@@ -157,7 +157,7 @@ TEST(ViewportMemory, ReplaysStoredViewsOnANewCloud) {
   // A view of pose a from 1 m in front (-y), searching a only.
   m.add(lookAt({1, 0.0, 1.3}, {1, 1, 0.75}), {TypeId{0}});
   const std::vector<Eigen::Vector3d> sizes(2, Eigen::Vector3d::Constant(0.1));
-  EXPECT_EQ(m.replayOn(c, sizes, p, {}), 2);
+  EXPECT_EQ(m.replayOn(c, sizes, SeenTest::WholeBox, p, {}), 2);
   EXPECT_EQ(retiredLines(c, 0), kLinesSeenFromFront);
   EXPECT_EQ(c.poses()[1].activeCount(), 10);
   EXPECT_EQ(typeIndices(c, {TypeId{1}, TypeId{7}}), std::vector<int>{1});
@@ -179,9 +179,9 @@ TEST(SeenLines, PosesHiddenBehindAFoundObjectKeepTheirLines) {
   nbv::PredictedPoses replayed = twoObjectCloud();
   ViewportMemory m;
   m.add(view, {TypeId{0}});
-  EXPECT_EQ(m.replayOn(replayed, sizes, p, {plate}), 0);
+  EXPECT_EQ(m.replayOn(replayed, sizes, SeenTest::WholeBox, p, {plate}), 0);
   EXPECT_EQ(replayed.poses()[0].activeCount(), 10);
-  EXPECT_EQ(m.replayOn(replayed, sizes, p, {beside}), 2);
+  EXPECT_EQ(m.replayOn(replayed, sizes, SeenTest::WholeBox, p, {beside}), 2);
 
   nbv::PredictedPoses current = twoObjectCloud();
   EXPECT_EQ(retireLinesSeenFrom(current, view, {}, sizes, p, {plate}), 0);
@@ -210,6 +210,54 @@ TEST(SeenLines, RetireOnlyWhereTheWholeBoxWasInView) {
   EXPECT_EQ(retireLinesSeenFrom(other, view, {1}, std::vector<Eigen::Vector3d>(2, {0.1, 0.1, 0.1}),
                                 p, {}),
             0);
+}
+
+// The paper's updateSet (Sec. VI-B, seen_test centre) counts a pose as seen when its centre is
+// in the frustums: the tall box that no view holds whole loses the lines the view looked along,
+// at the current view and in the replay of a stored one alike.
+TEST(SeenLines, CentreTestRetiresWhereTheWholeBoxIsNotInView) {
+  nbv::NbvParameters p;
+  const Pose3 view = lookAt({1, 0.0, 1.3}, {1, 1, 0.75});
+  const std::vector<Eigen::Vector3d> tall(2, {0.1, 0.1, 0.5});
+  nbv::PredictedPoses boxes = twoObjectCloud();
+  EXPECT_EQ(retireLinesSeen(boxes, view, {}, tall, SeenTest::WholeBox, p, {}), 0);
+  nbv::PredictedPoses centres = twoObjectCloud();
+  EXPECT_EQ(retireLinesSeen(centres, view, {}, tall, SeenTest::Centre, p, {}), 2);
+  EXPECT_EQ(retiredLines(centres, 0), kLinesSeenFromFront);
+  nbv::PredictedPoses replayed = twoObjectCloud();
+  ViewportMemory m;
+  m.add(view, {TypeId{0}});
+  EXPECT_EQ(m.replayOn(replayed, tall, SeenTest::WholeBox, p, {}), 0);
+  EXPECT_EQ(m.replayOn(replayed, tall, SeenTest::Centre, p, {}), 2);
+}
+
+// Sec. VI-B: "If lines exist, but none can be invalidated, updateSet(V_N) is called for the NBV
+// V_N instead." The robot stopped looking past pose a (at the wall behind it) and retired nothing
+// there; the paper's fallback retires a's lines at the NBV in front of it, ours tries the current
+// view again on the centres and retires nothing. A current view that retires lines needs no
+// fallback.
+TEST(SeenLines, UpdateFallbackRetiresAtTheNbvWhenTheCurrentViewRetiresNothing) {
+  nbv::NbvParameters p;
+  const Pose3 nbv_view = lookAt({1, 0.0, 1.3}, {1, 1, 0.75});
+  const Pose3 missed = lookAt({1, 0.0, 1.3}, {-1, 1, 0.75});  // 63 deg to the left of a
+  const std::vector<Eigen::Vector3d> sizes(2, {0.1, 0.1, 0.1});
+  std::string where;
+  nbv::PredictedPoses paper = twoObjectCloud();
+  EXPECT_EQ(retireAfterSearch(paper, missed, nbv_view, {0}, sizes, SeenTest::Centre,
+                              UpdateFallback::Nbv, p, {}, where),
+            2);
+  EXPECT_EQ(where, "the NBV");
+  EXPECT_EQ(retiredLines(paper, 0), kLinesSeenFromFront);
+  nbv::PredictedPoses ours = twoObjectCloud();
+  EXPECT_EQ(retireAfterSearch(ours, missed, nbv_view, {0}, sizes, SeenTest::WholeBox,
+                              UpdateFallback::CurrentViewCentres, p, {}, where),
+            0);
+  EXPECT_EQ(where, "the current view (box centres)");
+  nbv::PredictedPoses seen = twoObjectCloud();
+  EXPECT_EQ(retireAfterSearch(seen, nbv_view, missed, {0}, sizes, SeenTest::Centre,
+                              UpdateFallback::Nbv, p, {}, where),
+            2);
+  EXPECT_EQ(where, "the current view");
 }
 
 }  // namespace

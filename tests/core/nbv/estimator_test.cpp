@@ -207,8 +207,8 @@ TEST(Estimator, DoublingRuleHalvesRadiusAndExtent) {
     for (const auto& xy : r.steps[k].positions)
       EXPECT_TRUE(((xy - centre).cwiseAbs().array() <= half + 1e-12).all()) << "step " << k;
   }
-  // box_radii 0: the box of side (map size) / 2^k.
-  pb.params.box_radii = 0;
+  // halved_extent: the box of side (map size) / 2^k.
+  pb.params.box_rule = BoxRule::HalvedExtent;
   const NbvResult m = estimateNbv(pb);
   for (std::size_t k = 1; k < m.steps.size(); ++k) {
     const Eigen::Vector2d centre = m.steps[k - 1].best.X_WP.translation().head<2>();
@@ -309,6 +309,41 @@ TEST(Estimator, PositionThresholdStopsWhenTheBestMovesLittle) {
   // The threshold only decides when to stop: the steps both ran are the same.
   for (std::size_t k = 0; k < coarse.steps.size(); ++k)
     EXPECT_EQ(coarse.steps[k].positions, tiny.steps[k].positions) << "step " << k;
+}
+
+// The paper's "doubled resolution e and halved area" (Sec. VI-C; box_rule halved_area): step k's
+// box has side (map size) / sqrt(2)^k around step k - 1's best, not the halved extent's
+// (map size) / 2^k, and with the radius halved it holds about twice the positions of step k - 1.
+TEST(Estimator, HalvedAreaShrinksTheBoxBySqrtTwoPerStep) {
+  NbvProblem pb = smallProblem(4);
+  pb.params.box_rule = BoxRule::HalvedArea;
+  const NbvResult r = estimateNbv(pb);
+  ASSERT_EQ(r.steps.size(), 4u);  // 0.5 .. 0.0625 m
+  bool beyond_halved_extent = false;
+  for (std::size_t k = 1; k < r.steps.size(); ++k) {
+    const Eigen::Vector2d centre = r.steps[k - 1].best.X_WP.translation().head<2>();
+    const Eigen::Vector2d half = 0.5 * std::pow(0.5, 0.5 * k) * pb.map.size();
+    const Eigen::Vector2d extent = 0.5 * std::pow(0.5, k) * pb.map.size();
+    for (const auto& xy : r.steps[k].positions) {
+      const Eigen::Array2d off = (xy - centre).cwiseAbs().array();
+      EXPECT_TRUE((off <= half.array() + 1e-12).all()) << "step " << k;
+      beyond_halved_extent = beyond_halved_extent || (off > extent.array() + 1e-12).any();
+    }
+  }
+  EXPECT_TRUE(beyond_halved_extent);
+  pb.params.box_rule = BoxRule::HalvedExtent;
+  EXPECT_GT(r.candidates_rated, estimateNbv(pb).candidates_rated);
+}
+
+// Algo. 1 lines 1 and 5: V_A starts as the current view V_C, so step 0's best is compared with
+// the current pivot too. A threshold larger than the map stops the search after step 0; without
+// that first comparison it would run one more step.
+TEST(Estimator, PositionThresholdComparesStepZeroWithTheCurrentView) {
+  NbvProblem pb = smallProblem(6);
+  pb.params.position_threshold = 100;
+  const NbvResult r = estimateNbv(pb);
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(r.steps.size(), 1u);
 }
 
 // Rating positions on several threads joins their results in position order: the same result

@@ -69,7 +69,7 @@ parameters:
   nbv: {sphere_samples: 384, hex_radius: 0.15, epsilon: 0.01, max_iterations: 20,
         normal_angle_threshold: 45, update_angle_threshold: 45,
         omega_utility: 60, omega_pan: 1, omega_tilt: 1, omega_rotation: 10, omega_base: 135,
-        omega_recognition: 10, sigma_base: 2.0}
+        omega_recognition: 10, sigma_base: 2.0, box_rule: halved_area}
   state_machine: {min_utility_for_moving: 0.1, too_many_deactivated_ratio: 0.8,
                   required_scene_confidence: 0.85, max_views: 50, time_limit: 3600,
                   filter_viewports: false, viewport_distance: 0.2, viewport_angle: 20,
@@ -77,6 +77,7 @@ parameters:
                   importance_resampled_size: 10, prediction_generation_factor: 1.5,
                   prediction_orientation_error: 4, widening_steps: 3, place_on_support: false,
                   support_distance: 0.25, direct_search: false, direct_search_radius: 0.4,
-                  occlusion_by_found_objects: false}
+                  occlusion_by_found_objects: false, nbv_retries: 1, seen_test: centre,
+                  update_fallback: nbv}
   render: {width: 640, height: 480, overview_eye: [4, -2, 5], overview_target: [4, 3, 0],
            overview_fovy: 50, overview_framing: room, camera_width: 320}

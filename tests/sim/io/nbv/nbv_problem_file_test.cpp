@@ -24,6 +24,7 @@ TEST(NbvProblemFile, RoundTripKeepsEverything) {
   pb.params.spacing_rule = nbv::SpacingRule::Original;
   pb.params.start_spacing = 0.7;
   pb.params.min_spacing = 0.05;
+  pb.params.box_rule = nbv::BoxRule::HalvedArea;
   pb.target_types = {0, 2};
   OrientedBox plate;
   plate.X_WB =
@@ -45,6 +46,7 @@ TEST(NbvProblemFile, RoundTripKeepsEverything) {
   EXPECT_EQ(back.params.spacing_rule, nbv::SpacingRule::Original);
   EXPECT_EQ(back.params.start_spacing, 0.7);
   EXPECT_EQ(back.params.min_spacing, 0.05);
+  EXPECT_EQ(back.params.box_rule, nbv::BoxRule::HalvedArea);
   EXPECT_NEAR(back.params.ptu.tilt_min, pb.params.ptu.tilt_min, 1e-15);
   EXPECT_NEAR(back.current.heading, pb.current.heading, 1e-14);
   EXPECT_EQ(back.poses.types()[1].lines_O.size(), pb.poses.types()[1].lines_O.size());

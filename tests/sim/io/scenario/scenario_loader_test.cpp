@@ -166,6 +166,10 @@ TEST(ScenarioLoader, FullExampleLoadsEveryKey) {
   EXPECT_FALSE(p.state_machine.direct_search);
   EXPECT_DOUBLE_EQ(p.state_machine.direct_search_radius, 0.4);
   EXPECT_FALSE(p.state_machine.occlusion_by_found_objects);
+  EXPECT_EQ(p.state_machine.nbv_retries, 1);
+  EXPECT_EQ(p.state_machine.seen_test, SeenTest::Centre);
+  EXPECT_EQ(p.state_machine.update_fallback, UpdateFallback::Nbv);
+  EXPECT_EQ(p.nbv.box_rule, nbv::BoxRule::HalvedArea);
   EXPECT_EQ(p.render.width, 640);
   ASSERT_TRUE(p.render.overview_eye.has_value());
   EXPECT_TRUE(p.render.overview_eye->isApprox(Eigen::Vector3d(4, -2, 5)));
