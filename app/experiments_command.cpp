@@ -1,10 +1,11 @@
 // `asr experiments [--scenarios DIR] [--seed S] [--aggregation
 // weighted_sum|mean_times_inverse_cost|sum_times_inverse_cost]
 // [--out DIR]`: runs ASR (with the NBV reward form --aggregation, docs/nbv.md), ASR as the paper's
-// loop (strategy asr-paper: no direct search, no widened predictions) and the uninformed
-// search in every constellation of DIR/C1.yaml (1, 2) and DIR/C2.yaml (3, 4, 5) with the simulated
-// robot and writes the paper's Tables I-III beside its own numbers, plus every run, as Markdown and
-// CSV (docs/asr-loop.md, "Experiments"). Progress on stderr, the paths written on stdout.
+// loop (strategy asr-paper, every choice of the paper; it keeps the paper's mean reward) and the
+// uninformed search in every constellation of DIR/C1.yaml (1, 2) and DIR/C2.yaml (3, 4, 5) with
+// the simulated robot and writes the paper's Tables I-III beside its own numbers, asr, asr-paper
+// and the paper side by side, plus every run, as Markdown and CSV (docs/asr-loop.md,
+// "Experiments"). Progress on stderr, the paths written on stdout.
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -76,7 +77,8 @@ int run(const ExperimentsOptions& opt) {
   const std::vector<std::pair<const char*, const std::string*>> files{
       {"experiments.md", &tables.markdown}, {"table1.csv", &tables.table1_csv},
       {"table2.csv", &tables.table2_csv},   {"table3.csv", &tables.table3_csv},
-      {"runs.csv", &tables.runs_csv},       {"steps.csv", &tables.steps_csv}};
+      {"loops.csv", &tables.loops_csv},     {"runs.csv", &tables.runs_csv},
+      {"steps.csv", &tables.steps_csv}};
   for (const auto& [name, content] : files) {
     sim::writeFileAtomically((dir / name).string(), *content);
     std::cout << (dir / name).string() << "\n";
@@ -89,7 +91,8 @@ int run(const ExperimentsOptions& opt) {
 void addExperimentsCommand(CLI::App& cli, int& exit_code) {
   auto* cmd = cli.add_subcommand(
       "experiments",
-      "Run ASR and the uninformed search in constellations 1-5 and write the paper's Tables I-III");
+      "Run ASR, the paper's loop and the uninformed search in constellations 1-5 and write the "
+      "paper's Tables I-III");
   auto opt = std::make_shared<ExperimentsOptions>();
   cmd->add_option("--scenarios", opt->scenarios,
                   "Folder with C1.yaml and C2.yaml (default: scenarios)");

@@ -98,6 +98,35 @@ void expectTableOneFromTheRuns(const std::string& out) {
   EXPECT_GT(c2, 1.0);
 }
 
+// asr, asr-paper and the paper side by side (loops.csv): one row per constellation, the views
+// and objects found of both runs as runs.csv has them, the paper's views and duration for C1 1
+// and C2 3 only (Table I) and its objects found in all five (Sec. VII-B/C).
+void expectLoopsSideBySide(const std::string& out) {
+  const std::vector<CsvRow> runs = csvRows(readTextFile(out + "/runs.csv"));
+  const std::vector<CsvRow> loops = csvRows(readTextFile(out + "/loops.csv"));
+  ASSERT_EQ(loops.size(), 5u);
+  const std::map<std::string, std::vector<std::string>> paper{{"C1 1", {"7", "4", "4.55"}},
+                                                              {"C1 2", {"", "4", ""}},
+                                                              {"C2 3", {"6", "7", "3.52"}},
+                                                              {"C2 4", {"", "6", ""}},
+                                                              {"C2 5", {"", "3", ""}}};
+  for (const CsvRow& l : loops) {
+    const std::string& scenario = l.at("scenario");
+    const std::string& constellation = l.at("constellation");
+    const CsvRow& asr = runOf(runs, scenario, constellation, "asr");
+    const CsvRow& loop = runOf(runs, scenario, constellation, "asr-paper");
+    EXPECT_EQ(l.at("views_asr"), asr.at("views"));
+    EXPECT_EQ(l.at("views_asr_paper"), loop.at("views"));
+    EXPECT_EQ(l.at("found_asr"), asr.at("found"));
+    EXPECT_EQ(l.at("found_asr_paper"), loop.at("found"));
+    EXPECT_EQ(l.at("duration_min_asr_paper"), loop.at("duration_min"));
+    const auto& p = paper.at(scenario + " " + constellation);
+    EXPECT_EQ(l.count("views_paper") ? l.at("views_paper") : "", p[0]);
+    EXPECT_EQ(l.at("found_paper"), p[1]);
+    EXPECT_EQ(l.count("duration_min_paper") ? l.at("duration_min_paper") : "", p[2]);
+  }
+}
+
 // Tables II/III from the ASR run's states (steps.csv): counts and averages, simulated plus wall
 // time, detections = views, and simulated time only where the robot acts. Detection costs the
 // sim's 2 s start-up and 3 s per searched type: the first searches all `types`, the others one
@@ -141,8 +170,8 @@ TEST(ExperimentsCommand, WritesTablesOneToThreeAndEveryRun) {
   const auto r =
       runCli("experiments --scenarios " + std::string(ASR_SOURCE_DIR) + "/scenarios --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* f :
-       {"experiments.md", "table1.csv", "table2.csv", "table3.csv", "runs.csv", "steps.csv"}) {
+  for (const char* f : {"experiments.md", "table1.csv", "table2.csv", "table3.csv", "loops.csv",
+                        "runs.csv", "steps.csv"}) {
     EXPECT_NE(r.out.find(out + "/" + f), std::string::npos) << f;
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
   }
@@ -160,8 +189,8 @@ TEST(ExperimentsCommand, WritesTablesOneToThreeAndEveryRun) {
   // The paper's loop gives C2 constellation 5 up; ours finds every object.
   EXPECT_NE(runs.find("C2,5,asr-paper,1,predictions_exhausted,"), std::string::npos) << runs;
   EXPECT_NE(runs.find("C2,5,asr,1,all_scenes_recognized,"), std::string::npos) << runs;
-  EXPECT_NE(md.find("## ASR against the paper's loop"), std::string::npos);
-  EXPECT_NE(md.find("| C2 | 5 | 7 / 7 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("## ASR, the paper's loop and the paper"), std::string::npos);
+  expectLoopsSideBySide(out);
   EXPECT_NE(r.err.find("asr experiments: C2 constellation 5 us: "), std::string::npos) << r.err;
   expectTableOneFromTheRuns(out);
   expectStepTableFromTheRun(out, "table2.csv", "C1", "1", 4);  // S1's four boxes

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
-#include <tuple>
 
 namespace asr::sim {
 namespace {
@@ -66,11 +65,18 @@ int completeScenes(const RunReport& r) {
                                         [](const SceneResult& s) { return s.complete; }));
 }
 
-const ExperimentRun& find(const std::vector<ExperimentRun>& runs, const std::string& scenario,
-                          int constellation, const std::string& strategy) {
+const ExperimentRun* findOptional(const std::vector<ExperimentRun>& runs,
+                                  const std::string& scenario, int constellation,
+                                  const std::string& strategy) {
   for (const auto& r : runs)
     if (r.scenario == scenario && r.constellation == constellation && r.strategy == strategy)
-      return r;
+      return &r;
+  return nullptr;
+}
+
+const ExperimentRun& find(const std::vector<ExperimentRun>& runs, const std::string& scenario,
+                          int constellation, const std::string& strategy) {
+  if (const ExperimentRun* r = findOptional(runs, scenario, constellation, strategy)) return *r;
   throw std::invalid_argument("experiment tables: no " + strategy + " run of " + scenario +
                               " constellation " + std::to_string(constellation));
 }
@@ -127,11 +133,16 @@ void table1(const std::vector<ExperimentRun>& runs, std::ostringstream& md,
      << speedup("C2", 3) << " (paper 11.97).\n\n";
 }
 
+// A step table of asr's run, with the paper's loop's counts and averages beside it when that
+// run exists (CSV: empty cells otherwise).
 void stepTable(const std::vector<ExperimentRun>& runs, const PaperSteps& paper,
                std::ostringstream& md, std::ostringstream& csv) {
   const RunReport& r = find(runs, paper.scenario, paper.constellation, "asr").report;
-  std::vector<std::string> labels, number, number_paper, avg, wall, avg_paper;
-  csv << "step,state,number,number_paper,avg_s,avg_sim_s,avg_wall_s,avg_s_paper\n";
+  const ExperimentRun* loop = findOptional(runs, paper.scenario, paper.constellation, "asr-paper");
+  std::vector<std::string> labels, number, number_paper, avg, wall, avg_paper, number_loop,
+      avg_loop;
+  csv << "step,state,number,number_paper,avg_s,avg_sim_s,avg_wall_s,avg_s_paper,"
+         "number_asr_paper,avg_s_asr_paper\n";
   for (std::size_t i = 0; i < kSteps.size(); ++i) {
     const StateStats s = statsOf(r, kSteps[i].state);
     labels.push_back(kSteps[i].label);
@@ -142,52 +153,83 @@ void stepTable(const std::vector<ExperimentRun>& runs, const PaperSteps& paper,
     avg_paper.push_back(fixed(paper.avg_s[i], 2));
     csv << kSteps[i].label << "," << kSteps[i].state << "," << s.count << "," << paper.number[i]
         << "," << fixed(avgSim(s) + avgWall(s), 4) << "," << fixed(avgSim(s), 4) << ","
-        << fixed(avgWall(s), 4) << "," << fixed(paper.avg_s[i], 2) << "\n";
+        << fixed(avgWall(s), 4) << "," << fixed(paper.avg_s[i], 2) << ",";
+    if (loop) {
+      const StateStats l = statsOf(loop->report, kSteps[i].state);
+      number_loop.push_back(std::to_string(l.count));
+      avg_loop.push_back(fixed(avgSim(l) + avgWall(l), 2));
+      csv << l.count << "," << fixed(avgSim(l) + avgWall(l), 4);
+    } else {
+      csv << ",";
+    }
+    csv << "\n";
   }
   md << "## " << paper.title << "\n\n"
      << "Constellation " << paper.constellation
      << ". Avg: simulated plus wall time per execution.\n\n"
-     << header("", labels) << row("Number (ours)", number) << row("Number (paper)", number_paper)
-     << row("Avg [s] (ours)", avg) << row("of which wall [s] (ours)", wall)
-     << row("Avg [s] (paper)", avg_paper) << "\n";
+     << header("", labels) << row("Number (asr)", number);
+  if (loop) md << row("Number (asr-paper)", number_loop);
+  md << row("Number (paper)", number_paper) << row("Avg [s] (asr)", avg)
+     << row("of which wall [s] (asr)", wall);
+  if (loop) md << row("Avg [s] (asr-paper)", avg_loop);
+  md << row("Avg [s] (paper)", avg_paper) << "\n";
 }
 
-// Objects found and views of asr-sim's ASR against the paper's loop, per constellation with both
-// runs, beside the paper's count of objects found (Sec. VII-C: all in 1-3, 6 of 7 in 4, 3 of 7
-// in 5). Nothing without an asr-paper run.
-void loopComparison(const std::vector<ExperimentRun>& runs, std::ostringstream& md) {
-  const auto has = [&](const char* scenario, int constellation, const char* strategy) {
-    return std::any_of(runs.begin(), runs.end(), [&](const ExperimentRun& r) {
-      return r.scenario == scenario && r.constellation == constellation && r.strategy == strategy;
-    });
+// What the paper reports of each constellation (Sec. VII): views and duration in C1 1 and C2 3
+// (Table I), objects found in every one (VII-B/C: all in 1-3, 6 of 7 in 4, 3 of 7 in 5).
+struct PaperResult {
+  const char* scenario;
+  int constellation;
+  const char* views;  // "" where the paper gives none
+  int found;
+  const char* duration_min;
+};
+constexpr std::array<PaperResult, 5> kPaperResults{{{"C1", 1, "7", 4, "4.55"},
+                                                    {"C1", 2, "", 4, ""},
+                                                    {"C2", 3, "6", 7, "3.52"},
+                                                    {"C2", 4, "", 6, ""},
+                                                    {"C2", 5, "", 3, ""}}};
+
+// asr, asr-paper and the paper side by side, per constellation with both runs: views, objects
+// found and duration. Nothing without an asr-paper run.
+void loopComparison(const std::vector<ExperimentRun>& runs, std::ostringstream& md,
+                    std::ostringstream& csv) {
+  csv << "scenario,constellation,objects,views_asr,views_asr_paper,views_paper,found_asr,"
+         "found_asr_paper,found_paper,duration_min_asr,duration_min_asr_paper,"
+         "duration_min_paper\n";
+  const auto both = [&](const PaperResult& p) {
+    return findOptional(runs, p.scenario, p.constellation, "asr") &&
+           findOptional(runs, p.scenario, p.constellation, "asr-paper");
   };
-  const std::vector<std::tuple<const char*, int, const char*>> plan{{"C1", 1, "4 / 4"},
-                                                                    {"C1", 2, "4 / 4"},
-                                                                    {"C2", 3, "7 / 7"},
-                                                                    {"C2", 4, "6 / 7"},
-                                                                    {"C2", 5, "3 / 7"}};
-  const auto compared = [&](const auto& p) {
-    return has(std::get<0>(p), std::get<1>(p), "asr") &&
-           has(std::get<0>(p), std::get<1>(p), "asr-paper");
-  };
-  if (std::none_of(plan.begin(), plan.end(), compared)) return;
-  md << "## ASR against the paper's loop\n\n"
+  if (std::none_of(kPaperResults.begin(), kPaperResults.end(), both)) return;
+  md << "## ASR, the paper's loop and the paper\n\n"
      << "`asr` searches on past the paper (direct search, widened predictions, predictions on "
-        "support surfaces); `asr-paper` is the paper's loop (docs/asr-loop.md, \"A search that "
-        "does not give up\").\n\n"
-     << header("Scenario", {"Constellation", "Found (asr)", "Views (asr)", "Found (asr-paper)",
-                            "Views (asr-paper)", "Found (paper)"});
-  const auto found = [](const ExperimentRun& r) {
-    return std::to_string(r.report.found.size()) + " / " + std::to_string(r.objects);
-  };
-  for (const auto& p : plan) {
-    if (!compared(p)) continue;
-    const auto& [scenario, constellation, paper] = p;
-    const ExperimentRun& ours = find(runs, scenario, constellation, "asr");
-    const ExperimentRun& loop = find(runs, scenario, constellation, "asr-paper");
-    md << row(scenario,
-              {std::to_string(constellation), found(ours), std::to_string(ours.report.views.size()),
-               found(loop), std::to_string(loop.report.views.size()), paper});
+        "support surfaces, occlusion by found objects) with our NBV choices; `asr-paper` is the "
+        "paper's loop with every choice of Sec. VI and Algorithms 1-3 (docs/asr-loop.md, \"The "
+        "paper's loop\"); `paper` is Sec. VII (views and duration only for C1 1 and C2 3). "
+        "Duration: simulated time plus wall time.\n\n"
+     << header("Scenario",
+               {"Constellation", "Views (asr)", "Views (asr-paper)", "Views (paper)", "Found (asr)",
+                "Found (asr-paper)", "Found (paper)", "Duration [min] (asr)",
+                "Duration [min] (asr-paper)", "Duration [min] (paper)"});
+  const auto or_dash = [](const std::string& v) { return v.empty() ? std::string("-") : v; };
+  for (const PaperResult& p : kPaperResults) {
+    if (!both(p)) continue;
+    const ExperimentRun& ours = find(runs, p.scenario, p.constellation, "asr");
+    const ExperimentRun& loop = find(runs, p.scenario, p.constellation, "asr-paper");
+    const std::string objects = std::to_string(ours.objects);
+    const auto found = [&](std::size_t n) { return std::to_string(n) + " / " + objects; };
+    md << row(p.scenario,
+              {std::to_string(p.constellation), std::to_string(ours.report.views.size()),
+               std::to_string(loop.report.views.size()), or_dash(p.views),
+               found(ours.report.found.size()), found(loop.report.found.size()),
+               found(static_cast<std::size_t>(p.found)), fixed(durationMin(ours.report), 2),
+               fixed(durationMin(loop.report), 2), or_dash(p.duration_min)});
+    csv << p.scenario << "," << p.constellation << "," << objects << "," << ours.report.views.size()
+        << "," << loop.report.views.size() << "," << p.views << "," << ours.report.found.size()
+        << "," << loop.report.found.size() << "," << p.found << ","
+        << fixed(durationMin(ours.report), 4) << "," << fixed(durationMin(loop.report), 4) << ","
+        << p.duration_min << "\n";
   }
   md << "\n";
 }
@@ -224,16 +266,16 @@ void allRuns(const std::vector<ExperimentRun>& runs, std::ostringstream& md,
 }  // namespace
 
 ExperimentTables experimentTables(const std::vector<ExperimentRun>& runs) {
-  std::ostringstream md, t1, t2, t3, all, steps;
+  std::ostringstream md, t1, t2, t3, loops, all, steps;
   md << "# Experiments: the paper's Tables I-III\n\n"
      << "Written by `asr experiments` (docs/asr-loop.md, \"Experiments\"). Paper: Meissner et al. "
         "2016, Sec. VII-D.\n\n";
   table1(runs, md, t1);
   stepTable(runs, kTable2, md, t2);
   stepTable(runs, kTable3, md, t3);
-  loopComparison(runs, md);
+  loopComparison(runs, md, loops);
   allRuns(runs, md, all, steps);
-  return {md.str(), t1.str(), t2.str(), t3.str(), all.str(), steps.str()};
+  return {md.str(), t1.str(), t2.str(), t3.str(), loops.str(), all.str(), steps.str()};
 }
 
 }  // namespace asr::sim

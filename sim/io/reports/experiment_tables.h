@@ -2,8 +2,9 @@
 // The paper's evaluation tables from our runs (`asr experiments`, docs/asr-loop.md,
 // "Experiments"): Table I (views and duration of US and ASR in C1 constellation 1 and C2
 // constellation 3), Tables II and III (number and average runtime of ASR's steps SCE REC,
-// POS PRE, NBV CAL, MOVE TO VIEW, OBJ DET in those two runs), each beside the paper's own
-// numbers (Sec. VII-D), and every run of every constellation. As Markdown and CSV.
+// POS PRE, NBV CAL, MOVE TO VIEW, OBJ DET in those two runs, and of the paper's loop's), each
+// beside the paper's own numbers (Sec. VII-D), asr, asr-paper and the paper side by side per
+// constellation, and every run of every constellation. As Markdown and CSV.
 //
 // Duration and runtime are what a real robot would take: the simulated time of its actions
 // (driving, PTU, detection) plus the wall time of the computations, which the robot waits for.
@@ -30,6 +31,7 @@ struct ExperimentTables {
   std::string table1_csv;  // one row per column of Table I
   std::string table2_csv;  // one row per step of Table II (C1, constellation 1)
   std::string table3_csv;  // one row per step of Table III (C2, constellation 3)
+  std::string loops_csv;   // one row per constellation with asr and asr-paper runs
   std::string runs_csv;    // one row per run
   std::string steps_csv;   // one row per (run, state)
 };

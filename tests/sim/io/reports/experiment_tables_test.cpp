@@ -4,6 +4,7 @@
 
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -60,13 +61,36 @@ TEST(ExperimentTables, StepTablesMapOurStatesToThePapersSteps) {
   const ExperimentTables t = experimentTables(paperRuns());
   const auto csv = lines(t.table2_csv);
   ASSERT_EQ(csv.size(), 6u);
-  EXPECT_EQ(csv[1], "SCE REC,SCENE_RECOGNITION,0,4,0.0000,0.0000,0.0000,0.05");
-  EXPECT_EQ(csv[3], "NBV CAL,NBV_CALCULATION,2,6,0.0500,0.0000,0.0500,1.15");
-  EXPECT_EQ(csv[4], "MOVE TO VIEW,MOVE_TO_VIEW,4,6,30.1000,30.0000,0.1000,37.38");
-  EXPECT_EQ(lines(t.table3_csv)[5], "OBJ DET,OBJECT_DETECTION,0,6,0.0000,0.0000,0.0000,2.77");
+  EXPECT_EQ(csv[1], "SCE REC,SCENE_RECOGNITION,0,4,0.0000,0.0000,0.0000,0.05,,");
+  EXPECT_EQ(csv[3], "NBV CAL,NBV_CALCULATION,2,6,0.0500,0.0000,0.0500,1.15,,");
+  EXPECT_EQ(csv[4], "MOVE TO VIEW,MOVE_TO_VIEW,4,6,30.1000,30.0000,0.1000,37.38,,");
+  EXPECT_EQ(lines(t.table3_csv)[5], "OBJ DET,OBJECT_DETECTION,0,6,0.0000,0.0000,0.0000,2.77,,");
+  EXPECT_NE(t.markdown.find("| Number (asr) | 0 | 0 | 2 | 4 | 0 |"), std::string::npos);
   EXPECT_NE(t.markdown.find("| Number (paper) | 4 | 3 | 6 | 6 | 7 |"), std::string::npos);
   EXPECT_NE(t.markdown.find("| Avg [s] (paper) | 0.27 | 0.09 | 1.45 | 33.89 | 2.77 |"),
             std::string::npos);
+  EXPECT_EQ(t.markdown.find("(asr-paper)"), std::string::npos);  // no asr-paper run
+}
+
+// With a run of the paper's loop, Tables II/III show its counts and averages between ours and
+// the paper's.
+TEST(ExperimentTables, StepTablesShowThePapersLoopBesideOursAndThePapers) {
+  auto runs = paperRuns();
+  ExperimentRun loop = made("C1", 1, "asr-paper", 7, 300.0, 0.0);
+  loop.report.states["NBV_CALCULATION"] = {6, 0.6, 0.0};
+  runs.push_back(loop);
+  const ExperimentTables t = experimentTables(runs);
+  EXPECT_NE(t.markdown.find("| Number (asr) | 0 | 0 | 2 | 4 | 0 |\n"
+                            "| Number (asr-paper) | 0 | 0 | 6 | 4 | 0 |\n"
+                            "| Number (paper) | 4 | 3 | 6 | 6 | 7 |"),
+            std::string::npos)
+      << t.markdown;
+  EXPECT_NE(t.markdown.find("| Avg [s] (asr-paper) | 0.00 | 0.00 | 0.10 | 30.10 | 0.00 |\n"
+                            "| Avg [s] (paper) | 0.05 |"),
+            std::string::npos);
+  EXPECT_EQ(lines(t.table2_csv)[3],
+            "NBV CAL,NBV_CALCULATION,2,6,0.0500,0.0000,0.0500,1.15,6,0.1000");
+  EXPECT_EQ(lines(t.table3_csv)[3], "NBV CAL,NBV_CALCULATION,2,5,0.0500,0.0000,0.0500,1.45,,");
 }
 
 TEST(ExperimentTables, ListsEveryRunWithItsSteps) {
@@ -79,18 +103,42 @@ TEST(ExperimentTables, ListsEveryRunWithItsSteps) {
   EXPECT_EQ(lines(t.steps_csv).size(), 1u + 5u * 2u);
 }
 
-// asr against asr-paper per constellation with both runs, beside the paper's objects found.
-TEST(ExperimentTables, ComparesOurLoopWithThePapers) {
+// asr, asr-paper and the paper side by side per constellation with both runs: views, objects
+// found and duration, the paper's where Sec. VII gives them ("-" where it does not).
+TEST(ExperimentTables, ShowsAsrThePapersLoopAndThePaperSideBySide) {
   auto runs = paperRuns();
-  EXPECT_EQ(experimentTables(runs).markdown.find("ASR against the paper's loop"),
+  EXPECT_EQ(experimentTables(runs).markdown.find("the paper's loop and the paper"),
             std::string::npos);
-  ExperimentRun paper_loop = made("C2", 4, "asr-paper", 2, 50.0, 0.0);
-  paper_loop.report.found.resize(1);
-  runs.push_back(paper_loop);
-  const std::string md = experimentTables(runs).markdown;
-  EXPECT_NE(md.find("## ASR against the paper's loop"), std::string::npos);
-  EXPECT_NE(md.find("| C2 | 4 | 3 / 4 | 3 | 1 / 4 | 2 | 6 / 7 |"), std::string::npos) << md;
-  EXPECT_EQ(md.find("| C1 | 1 | 3 / 4"), std::string::npos);  // no asr-paper run of C1
+  EXPECT_EQ(lines(experimentTables(runs).loops_csv).size(), 1u);  // the header alone
+  for (auto [constellation, views, found, sim_s] : {std::tuple{3, 9, 2, 420.0}, {4, 2, 1, 50.0}}) {
+    ExperimentRun loop = made("C2", constellation, "asr-paper", views, sim_s, 0.0);
+    loop.report.found.resize(static_cast<std::size_t>(found));
+    runs.push_back(loop);
+  }
+  const ExperimentTables t = experimentTables(runs);
+  const std::string& md = t.markdown;
+  EXPECT_NE(md.find("## ASR, the paper's loop and the paper"), std::string::npos);
+  EXPECT_NE(md.find("| Scenario | Constellation | Views (asr) | Views (asr-paper) | Views (paper) "
+                    "| Found (asr) | Found (asr-paper) | Found (paper) | Duration [min] (asr) "
+                    "| Duration [min] (asr-paper) | Duration [min] (paper) |"),
+            std::string::npos)
+      << md;
+  // C2 3: asr 7 views, 300 s; asr-paper 9 views, 420 s; the paper 6 views, 3.52 min.
+  EXPECT_NE(md.find("| C2 | 3 | 7 | 9 | 6 | 3 / 4 | 2 / 4 | 7 / 4 | 5.00 | 7.00 | 3.52 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| C2 | 4 | 3 | 2 | - | 3 / 4 | 1 / 4 | 6 / 4 | 1.67 | 0.83 | - |"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("| C1 | 1 | 5 |"), std::string::npos);  // no asr-paper run of C1
+  const auto csv = lines(t.loops_csv);
+  ASSERT_EQ(csv.size(), 3u);
+  EXPECT_EQ(csv[0],
+            "scenario,constellation,objects,views_asr,views_asr_paper,views_paper,found_asr,"
+            "found_asr_paper,found_paper,duration_min_asr,duration_min_asr_paper,"
+            "duration_min_paper");
+  EXPECT_EQ(csv[1], "C2,3,4,7,9,6,3,2,7,5.0000,7.0000,3.52");
+  EXPECT_EQ(csv[2], "C2,4,4,3,2,,3,1,6,1.6667,0.8333,");
 }
 
 TEST(ExperimentTables, RejectsAMissingRunOfThePapersTables) {
