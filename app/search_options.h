@@ -39,9 +39,9 @@ inline std::string strategyOf(const std::string& strategy, const SearchOptions& 
 inline void addSearchOptions(CLI::App* cmd, SearchOptions& opt, bool with_paper_loop = true) {
   if (with_paper_loop)
     cmd->add_flag("--paper-loop", opt.paper_loop,
-                  "The same as --strategy asr-paper: ASR as the paper's loop, no direct search, no "
-                  "widened predictions, predicted poses kept where predicted, no occlusion by "
-                  "found objects (docs/asr-loop.md)");
+                  "The same as --strategy asr-paper: ASR as the paper's loop, every choice of "
+                  "its Sec. VI and Algorithms 1-3 (the mean reward whatever --aggregation says; "
+                  "docs/asr-loop.md, \"The paper's loop\")");
   const nbv::Aggregation defaults = nbv::NbvParameters{}.aggregation;
   cmd->add_option("--aggregation", opt.aggregation,
                   std::string("NBV reward form: weighted_sum (the original system's), "
