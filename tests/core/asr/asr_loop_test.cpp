@@ -36,7 +36,7 @@ struct LoopSetup {
   }
   std::shared_ptr<const IdentityCatalogue> catalogue;
   const Constellation& constellation() const { return scenario.constellations.front(); }
-  // The paper's loop: no direct search, no widened predictions, poses kept where predicted.
+  // The paper's loop (AsrParameters::usePapersLoop): nothing past the paper, its NBV choices.
   void paperLoop() { params.usePapersLoop(); }
 };
 
