@@ -52,8 +52,9 @@ int run(const ExperimentsOptions& opt) {
         std::cerr << path << ": no constellation " << number << "\n";
         return kInvalidInput;
       }
-      // ASR as asr-sim runs it, ASR as the paper's loop, and US.
-      for (const char* name : {"asr", "asr-paper", "us"}) {
+      // ASR as asr-sim runs it, ASR as the paper's loop, US, and the yardsticks of the scores:
+      // the relation-free baseline and the oracle bound.
+      for (const char* name : {"asr", "asr-paper", "us", "coverage", "oracle"}) {
         const std::string label = name;
         sim::ExperimentRun r{
             plan.scenario,
@@ -77,8 +78,8 @@ int run(const ExperimentsOptions& opt) {
   const std::vector<std::pair<const char*, const std::string*>> files{
       {"experiments.md", &tables.markdown}, {"table1.csv", &tables.table1_csv},
       {"table2.csv", &tables.table2_csv},   {"table3.csv", &tables.table3_csv},
-      {"loops.csv", &tables.loops_csv},     {"runs.csv", &tables.runs_csv},
-      {"steps.csv", &tables.steps_csv}};
+      {"loops.csv", &tables.loops_csv},     {"scores.csv", &tables.scores_csv},
+      {"runs.csv", &tables.runs_csv},       {"steps.csv", &tables.steps_csv}};
   for (const auto& [name, content] : files) {
     sim::writeFileAtomically((dir / name).string(), *content);
     std::cout << (dir / name).string() << "\n";

@@ -165,13 +165,37 @@ void expectStepTableFromTheRun(const std::string& out, const std::string& file,
   EXPECT_LE(detection_s, (2 + 3 * types) * detections + 1e-3);
 }
 
+// scores.csv: every run of every constellation against its oracle run, the oracle's own
+// efficiency 1 and coverage's ratios 1; the runs' views and times as runs.csv has them.
+void expectScoresAgainstTheOracle(const std::string& out) {
+  const std::vector<CsvRow> runs = csvRows(readTextFile(out + "/runs.csv"));
+  const std::vector<CsvRow> scores = csvRows(readTextFile(out + "/scores.csv"));
+  ASSERT_EQ(scores.size(), runs.size());
+  for (const CsvRow& s : scores) {
+    const CsvRow& r = runOf(runs, s.at("scenario"), s.at("constellation"), s.at("strategy"));
+    EXPECT_EQ(s.at("views"), r.at("views"));
+    const CsvRow& oracle = runOf(runs, s.at("scenario"), s.at("constellation"), "oracle");
+    EXPECT_NEAR(num(s, "oracle_time_s"), num(oracle, "sim_time_s"), 1e-3);
+    const double efficiency = num(s, "efficiency");
+    EXPECT_GE(efficiency, 0.0);
+    EXPECT_LE(efficiency, 1.0);
+    // A run that missed an object scores 0; one that found all scores more.
+    EXPECT_EQ(efficiency == 0.0, num(s, "found") < num(s, "objects")) << s.at("strategy");
+  }
+  for (const auto& [scenario, constellation] :
+       std::vector<std::pair<std::string, std::string>>{{"C1", "1"}, {"C2", "3"}, {"C2", "5"}}) {
+    EXPECT_EQ(num(runOf(scores, scenario, constellation, "oracle"), "efficiency"), 1.0);
+    EXPECT_EQ(num(runOf(scores, scenario, constellation, "coverage"), "time_vs_coverage"), 1.0);
+  }
+}
+
 TEST(ExperimentsCommand, WritesTablesOneToThreeAndEveryRun) {
   const std::string out = makeTempDir();
   const auto r =
       runCli("experiments --scenarios " + std::string(ASR_SOURCE_DIR) + "/scenarios --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* f : {"experiments.md", "table1.csv", "table2.csv", "table3.csv", "loops.csv",
-                        "runs.csv", "steps.csv"}) {
+                        "scores.csv", "runs.csv", "steps.csv"}) {
     EXPECT_NE(r.out.find(out + "/" + f), std::string::npos) << f;
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
   }
@@ -181,7 +205,8 @@ TEST(ExperimentsCommand, WritesTablesOneToThreeAndEveryRun) {
   EXPECT_NE(md.find("## Table III"), std::string::npos);
   EXPECT_EQ(lineCount(readTextFile(out + "/table1.csv")), 1 + 4);
   EXPECT_EQ(lineCount(readTextFile(out + "/table2.csv")), 1 + 5);
-  EXPECT_EQ(lineCount(readTextFile(out + "/runs.csv")), 1 + 5 * 3);  // 5 constellations x 3
+  // 5 constellations x (asr, asr-paper, us, coverage, oracle)
+  EXPECT_EQ(lineCount(readTextFile(out + "/runs.csv")), 1 + 5 * 5);
   const std::string runs = readTextFile(out + "/runs.csv");
   for (const char* run :
        {"C1,1,asr,", "C1,1,asr-paper,", "C1,1,us,", "C1,2,us,", "C2,3,asr,", "C2,5,us,"})
@@ -191,6 +216,7 @@ TEST(ExperimentsCommand, WritesTablesOneToThreeAndEveryRun) {
   EXPECT_NE(runs.find("C2,5,asr,1,all_scenes_recognized,"), std::string::npos) << runs;
   EXPECT_NE(md.find("## ASR, the paper's loop and the paper"), std::string::npos);
   expectLoopsSideBySide(out);
+  expectScoresAgainstTheOracle(out);
   EXPECT_NE(r.err.find("asr experiments: C2 constellation 5 us: "), std::string::npos) << r.err;
   expectTableOneFromTheRuns(out);
   expectStepTableFromTheRun(out, "table2.csv", "C1", "1", 4);  // S1's four boxes

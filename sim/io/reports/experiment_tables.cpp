@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+
+#include "core/evaluation/run_scores.h"
+#include "core/strategies/registry.h"
 
 namespace asr::sim {
 namespace {
@@ -234,6 +238,67 @@ void loopComparison(const std::vector<ExperimentRun>& runs, std::ostringstream& 
   md << "\n";
 }
 
+// A constellation's runs as batch records, scored against its oracle and coverage runs.
+std::vector<evaluation::RunRecord> scoredRecords(const std::vector<ExperimentRun>& runs,
+                                                 const std::string& scenario, int constellation) {
+  std::vector<evaluation::RunRecord> out;
+  for (const ExperimentRun& run : runs) {
+    if (run.scenario != scenario || run.constellation != constellation) continue;
+    evaluation::RunRecord r;
+    r.strategy = run.strategy;
+    r.outcome = outcomeName(run.report.outcome);
+    r.views = static_cast<int>(run.report.views.size());
+    r.objects_total = run.objects;
+    r.objects_found = run.report.score ? run.report.score->objects_found
+                                       : static_cast<int>(run.report.found.size());
+    r.sim_time_s = run.report.sim_time_s;
+    out.push_back(std::move(r));
+  }
+  evaluation::scoreVariant(out);
+  return out;
+}
+
+// Per constellation whose oracle ran, every run against it and against coverage (docs/
+// evaluation.md, "Scores"); simulated time only, as the batch scores have it.
+void scoreTable(const std::vector<ExperimentRun>& runs, std::ostringstream& md,
+                std::ostringstream& csv) {
+  csv << "scenario,constellation,strategy,oracle,views,found,objects,sim_time_s,oracle_views,"
+         "oracle_time_s,efficiency,views_vs_coverage,time_vs_coverage\n";
+  std::vector<std::pair<std::string, int>> constellations;
+  for (const ExperimentRun& r : runs)
+    if (r.strategy == evaluation::kOracleStrategy)
+      constellations.emplace_back(r.scenario, r.constellation);
+  if (constellations.empty()) return;
+  md << "## Against the oracle and coverage\n\n"
+     << "Efficiency = success x oracle time / max(oracle time, time), success = every object "
+        "found; views and time over `coverage`'s (the strongest search without relations); "
+        "simulated time (docs/evaluation.md, \"Scores\"). The oracle saw the ground truth: a "
+        "lower bound, not a competitor.\n\n"
+     << header("Scenario", {"Constellation", "Strategy", "Views", "Found", "Time [s]", "Efficiency",
+                            "Views / coverage", "Time / coverage"});
+  const auto text = [](const std::optional<double>& v) {
+    return v ? fixed(*v, 2) : std::string("-");
+  };
+  const auto value = [](const std::optional<double>& v) { return v ? fixed(*v, 4) : ""; };
+  for (const auto& [scenario, constellation] : constellations)
+    for (const evaluation::RunRecord& r : scoredRecords(runs, scenario, constellation)) {
+      const bool oracle = isOracle(r.strategy);
+      md << row(scenario,
+                {std::to_string(constellation), r.strategy + (oracle ? " (oracle)" : ""),
+                 std::to_string(r.views),
+                 std::to_string(r.objects_found) + " / " + std::to_string(r.objects_total),
+                 fixed(r.sim_time_s, 0), text(r.efficiency), text(r.views_vs_coverage),
+                 text(r.time_vs_coverage)});
+      csv << scenario << "," << constellation << "," << r.strategy << "," << (oracle ? 1 : 0) << ","
+          << r.views << "," << r.objects_found << "," << r.objects_total << ","
+          << fixed(r.sim_time_s, 4) << ","
+          << (r.oracle_views ? std::to_string(*r.oracle_views) : "") << ","
+          << value(r.oracle_time_s) << "," << value(r.efficiency) << ","
+          << value(r.views_vs_coverage) << "," << value(r.time_vs_coverage) << "\n";
+    }
+  md << "\n";
+}
+
 void allRuns(const std::vector<ExperimentRun>& runs, std::ostringstream& md,
              std::ostringstream& csv, std::ostringstream& steps) {
   md << "## Every run\n\n"
@@ -266,7 +331,7 @@ void allRuns(const std::vector<ExperimentRun>& runs, std::ostringstream& md,
 }  // namespace
 
 ExperimentTables experimentTables(const std::vector<ExperimentRun>& runs) {
-  std::ostringstream md, t1, t2, t3, loops, all, steps;
+  std::ostringstream md, t1, t2, t3, loops, scores, all, steps;
   md << "# Experiments: the paper's Tables I-III\n\n"
      << "Written by `asr experiments` (docs/asr-loop.md, \"Experiments\"). Paper: Meissner et al. "
         "2016, Sec. VII-D.\n\n";
@@ -274,8 +339,10 @@ ExperimentTables experimentTables(const std::vector<ExperimentRun>& runs) {
   stepTable(runs, kTable2, md, t2);
   stepTable(runs, kTable3, md, t3);
   loopComparison(runs, md, loops);
+  scoreTable(runs, md, scores);
   allRuns(runs, md, all, steps);
-  return {md.str(), t1.str(), t2.str(), t3.str(), loops.str(), all.str(), steps.str()};
+  return {md.str(),    t1.str(),     t2.str(),  t3.str(),
+          loops.str(), scores.str(), all.str(), steps.str()};
 }
 
 }  // namespace asr::sim

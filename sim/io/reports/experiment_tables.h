@@ -4,7 +4,8 @@
 // constellation 3), Tables II and III (number and average runtime of ASR's steps SCE REC,
 // POS PRE, NBV CAL, MOVE TO VIEW, OBJ DET in those two runs, and of the paper's loop's), each
 // beside the paper's own numbers (Sec. VII-D), asr, asr-paper and the paper side by side per
-// constellation, and every run of every constellation. As Markdown and CSV.
+// constellation, every run's scores against the oracle and coverage (core/evaluation/
+// run_scores.h) where they ran, and every run of every constellation. As Markdown and CSV.
 //
 // Duration and runtime are what a real robot would take: the simulated time of its actions
 // (driving, PTU, detection) plus the wall time of the computations, which the robot waits for.
@@ -20,7 +21,7 @@ namespace asr::sim {
 struct ExperimentRun {
   std::string scenario;  // e.g. "C1"
   int constellation = 0;
-  std::string strategy;  // "asr", "asr-paper" (the paper's loop) or "us"
+  std::string strategy;  // a name of the strategy registry
   std::uint64_t seed = 0;
   int objects = 0;  // objects the scene models search
   RunReport report;
@@ -32,6 +33,7 @@ struct ExperimentTables {
   std::string table2_csv;  // one row per step of Table II (C1, constellation 1)
   std::string table3_csv;  // one row per step of Table III (C2, constellation 3)
   std::string loops_csv;   // one row per constellation with asr and asr-paper runs
+  std::string scores_csv;  // one row per run of a constellation whose oracle ran
   std::string runs_csv;    // one row per run
   std::string steps_csv;   // one row per (run, state)
 };
