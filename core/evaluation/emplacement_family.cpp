@@ -16,12 +16,17 @@ const char* toString(Family family) {
       return "group";
     case Family::Rotate:
       return "rotate";
+    case Family::Drop:
+      return "drop";
+    case Family::Blind:
+      return "blind";
   }
   return "start";  // unreachable for valid enumerators
 }
 
 std::optional<Family> parseFamily(const std::string& name) {
-  for (Family f : {Family::Start, Family::Shift, Family::Group, Family::Rotate})
+  for (Family f :
+       {Family::Start, Family::Shift, Family::Group, Family::Rotate, Family::Drop, Family::Blind})
     if (name == toString(f)) return f;
   return std::nullopt;
 }
@@ -29,6 +34,8 @@ std::optional<Family> parseFamily(const std::string& name) {
 FamilyAmplitude defaultAmplitude(Family family) {
   switch (family) {
     case Family::Start:
+    case Family::Drop:
+    case Family::Blind:
       return {};
     case Family::Shift:
       return {0.04, 0.0, degToRad(10.0)};
@@ -47,14 +54,25 @@ FamilyAmplitude amplitudeAt(Family family, double factor) {
 
 std::optional<std::string> magnitudeError(Family family, double factor) {
   if (!std::isfinite(factor)) return "must be a finite number";
-  if (family == Family::Start) {
-    if (factor != 0.0) return "must be 0 for the start family (it moves no object)";
+  if (family == Family::Start || family == Family::Blind) {
+    if (factor != 0.0)
+      return std::string("must be 0 for the ") + toString(family) + " family (it moves no object)";
+    return std::nullopt;
+  }
+  if (family == Family::Drop) {
+    if (factor < 0.0 || factor > 1.0) return "must be within [0, 1] (the share of objects dropped)";
     return std::nullopt;
   }
   if (factor < 0.0 || factor > kMaxMagnitude) return "must be within [0, 4] (a scale factor)";
   return std::nullopt;
 }
 
-double defaultMagnitude(Family family) { return family == Family::Start ? 0.0 : 1.0; }
+int droppedCount(double share, int objects) {
+  return static_cast<int>(std::floor(share * objects + 0.5));
+}
+
+double defaultMagnitude(Family family) {
+  return family == Family::Start || family == Family::Blind ? 0.0 : 1.0;
+}
 
 }  // namespace asr::evaluation

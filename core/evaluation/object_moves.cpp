@@ -230,7 +230,11 @@ MovedObjects moveObjects(const Scenario& s, const Constellation& c, Family famil
   std::vector<PlacedObject> objects = c.objects;
   switch (family) {
     case Family::Start:
+    case Family::Blind:
       break;
+    case Family::Drop:
+      throw std::invalid_argument(
+          "moveObjects: drop is placed with physics (sim/evaluation/drop_placement.h)");
     case Family::Shift:
       for (std::size_t i = 0; i < objects.size(); ++i) {
         if (!moveGroup(p, objects, {i}, amplitude, rng, max_tries)) {

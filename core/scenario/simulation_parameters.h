@@ -23,7 +23,13 @@ struct NavigationParams {
   int max_planner_expansions = 1000000;          // A* gives up after expanding this many cells
 };
 
+// Named sets of detection settings (core/scenario/detection_profile.h): `ideal`, the defaults
+// below; `original`, the original system's simulated recogniser.
+enum class DetectionProfile { Ideal, Original };
+
 struct DetectionSimParams {
+  // The profile the other settings start from; a scenario's explicit keys may change them.
+  DetectionProfile profile = DetectionProfile::Ideal;
   StereoMode frustum_mode = StereoMode::Both;        // which cameras must see an object
   double startup_s = 2.0;                            // fixed cost of one detection request, s
   double favourable_angle_rad = 63.43 * M_PI / 180;  // max angle to a line of sight, rad

@@ -6,7 +6,6 @@
 #include "core/geometry/angles.h"
 #include "core/robot/inverse_kinematics.h"
 #include "core/robot/kinematics.h"
-#include "sim/detection/object_detector.h"
 
 namespace asr::sim {
 namespace {
@@ -21,24 +20,26 @@ double tiltTowards(const CameraMount& mount, double reach, double rise) {
 
 }  // namespace
 
-std::optional<DrawnStart> drawStart(const Scenario& s, const Constellation& c,
-                                    const RunWorld& world, MeshLibrary& meshes,
-                                    std::mt19937_64& rng, std::string& failure, int max_tries) {
-  using evaluation::uniformIn;
-  if (c.objects.empty()) {
-    failure = "the constellation has no object to start in front of";
-    return std::nullopt;
-  }
-  const ObjectDetector detector(s, c, *world.collision, meshes);
-  const Robot& robot = s.robot;
-  const OccupancyGrid inflated = world.floor.inflated(robot.radius);
-  const std::vector<bool> reachable =
-      reachableCells(inflated, Eigen::Vector2d(c.robot_start.x, c.robot_start.y));
-  const double body_radius = robot.radius + s.simulation.navigation.clearance_m;
-  const double body_height = robot.mount.ptu_position_R.z();
+StartPoses::StartPoses(const Scenario& s, const Constellation& c, const RunWorld& world,
+                       MeshLibrary& meshes)
+    : s_(s),
+      world_(world),
+      detector_(s, c, *world.collision, meshes),
+      inflated_(world.floor.inflated(s.robot.radius)),
+      reachable_(reachableCells(inflated_, Eigen::Vector2d(c.robot_start.x, c.robot_start.y))) {}
 
-  const int index = evaluation::uniformIndex(rng, static_cast<int>(detector.objects().size()));
-  const DetectableObject& target = detector.objects()[index];
+bool StartPoses::isFree(double x, double y) const {
+  const auto cell = inflated_.cellOf(Eigen::Vector2d(x, y));
+  if (!cell || !reachable_[static_cast<std::size_t>(cell->y()) * inflated_.width() + cell->x()])
+    return false;
+  const double body_radius = s_.robot.radius + s_.simulation.navigation.clearance_m;
+  return !world_.collision->cylinderCollides(x, y, body_radius, s_.robot.mount.ptu_position_R.z());
+}
+
+std::optional<RobotStart> StartPoses::viewOf(int index, std::mt19937_64& rng, int max_tries) const {
+  using evaluation::uniformIn;
+  const Robot& robot = s_.robot;
+  const DetectableObject& target = detector_.objects().at(index);
   const Eigen::Vector3d centre_W = target.placed->X_WO * target.centre_O;
   for (int attempt = 0; attempt < max_tries; ++attempt) {
     const double reach = uniformIn(rng, 0.2, robot.frustum.fcp);
@@ -50,18 +51,49 @@ std::optional<DrawnStart> drawStart(const Scenario& s, const Constellation& c,
         centre_W.head<2>() - reach * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
     const Pose3 X_WP = reachablePivotPose(robot.mount, pivot.x(), pivot.y(), bearing, tilt);
     const auto config = configurationForView(robot.mount, robot.ptu, X_WP, bearing - pan);
-    if (!config) continue;
-    const auto cell = inflated.cellOf(Eigen::Vector2d(config->x, config->y));
-    if (!cell || !reachable[static_cast<std::size_t>(cell->y()) * inflated.width() + cell->x()])
+    if (!config || !isFree(config->x, config->y)) continue;
+    if (detector_.visibility(cameraPoses(robot.mount, *config), target) != Visibility::Visible)
       continue;
-    if (world.collision->cylinderCollides(config->x, config->y, body_radius, body_height)) continue;
-    if (detector.visibility(cameraPoses(robot.mount, *config), target) != Visibility::Visible)
-      continue;
-    return DrawnStart{{config->x, config->y, config->heading, config->pan, config->tilt},
-                      target.owner};
+    return RobotStart{config->x, config->y, config->heading, config->pan, config->tilt};
   }
-  failure = "no free start in " + std::to_string(max_tries) + " tries from which " + target.owner +
+  return std::nullopt;
+}
+
+std::optional<DrawnStart> drawStart(const StartPoses& poses, std::mt19937_64& rng,
+                                    std::string& failure, int max_tries) {
+  if (poses.objects().empty()) {
+    failure = "the constellation has no object to start in front of";
+    return std::nullopt;
+  }
+  const int index = evaluation::uniformIndex(rng, static_cast<int>(poses.objects().size()));
+  const std::string& owner = poses.objects()[index].owner;
+  if (const auto start = poses.viewOf(index, rng, max_tries)) return DrawnStart{*start, owner};
+  failure = "no free start in " + std::to_string(max_tries) + " tries from which " + owner +
             " is detected";
+  return std::nullopt;
+}
+
+std::optional<DrawnStart> drawStart(const Scenario& s, const Constellation& c,
+                                    const RunWorld& world, MeshLibrary& meshes,
+                                    std::mt19937_64& rng, std::string& failure, int max_tries) {
+  const StartPoses poses(s, c, world, meshes);
+  return drawStart(poses, rng, failure, max_tries);
+}
+
+std::optional<RobotStart> drawBlindStart(const Scenario& s, const StartPoses& poses,
+                                         std::mt19937_64& rng, std::string& failure,
+                                         int max_tries) {
+  using evaluation::uniformIn;
+  const PanTiltUnit& ptu = s.robot.ptu;
+  for (int attempt = 0; attempt < max_tries; ++attempt) {
+    const double x = uniformIn(rng, 0.0, s.world.room_size.x());
+    const double y = uniformIn(rng, 0.0, s.world.room_size.y());
+    const double heading = uniformIn(rng, -kPi, kPi);
+    const double pan = uniformIn(rng, ptu.pan_min, ptu.pan_max);
+    const double tilt = uniformIn(rng, ptu.tilt_min, ptu.tilt_max);
+    if (poses.isFree(x, y)) return RobotStart{x, y, heading, pan, tilt};
+  }
+  failure = "no free position in " + std::to_string(max_tries) + " draws over the room";
   return std::nullopt;
 }
 

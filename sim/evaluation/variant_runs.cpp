@@ -1,9 +1,11 @@
 #include "sim/evaluation/variant_runs.h"
 
 #include <cstdio>
+#include <optional>
 #include <random>
 
 #include "core/evaluation/object_moves.h"
+#include "sim/evaluation/drop_placement.h"
 #include "sim/evaluation/start_pose.h"
 #include "sim/io/scenario/variant_scenario.h"
 #include "sim/robot/run_world.h"
@@ -12,9 +14,11 @@ namespace asr::sim {
 namespace {
 
 // Redraws of the whole object placement when Bullet finds an object inside furniture or a wall
-// (the footprint tests of object_moves.h do not see furniture).
+// (the footprint tests of object_moves.h do not see furniture), or no free pose sees an object
+// the drop family dropped.
 constexpr int kPlacementTries = 20;
 constexpr double kPenetrationTolerance = 0.01;  // m, as the scenario checks (scenario_checks.h)
+constexpr int kViewTries = 2000;                // per dropped object, as for a start
 
 evaluation::RunRecord recordFor(const BatchSpec& spec, const VariantSpec& v,
                                 const std::string& strategy, int objects_total) {
@@ -26,6 +30,15 @@ evaluation::RunRecord recordFor(const BatchSpec& spec, const VariantSpec& v,
   r.strategy = strategy;
   r.objects_total = objects_total;
   return r;
+}
+
+// The first of the objects `indices` (constellation order) that no free pose sees, by name;
+// nothing when a view of each is found (StartPoses::viewOf, as many tries as a start's).
+std::optional<std::string> unseenObject(const StartPoses& poses, const std::vector<int>& indices,
+                                        std::mt19937_64& rng) {
+  for (const int i : indices)
+    if (!poses.viewOf(i, rng, kViewTries)) return poses.objects()[i].owner;
+  return std::nullopt;
 }
 
 VariantRuns unplaceable(const BatchContext& ctx, const BatchSpec& spec, const VariantSpec& v,
@@ -61,27 +74,51 @@ VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const Var
                   " varied by `asr evaluate --family " + evaluation::toString(spec.family) + "`";
   Constellation placed;
   std::shared_ptr<const RunWorld> world;
-  std::string note;
+  std::optional<StartPoses> poses;
+  std::string note, why;
   for (int attempt = 0; attempt < kPlacementTries && !world; ++attempt) {
-    const auto moved = evaluation::moveObjects(s, ctx.base, spec.family, amplitude, rng);
-    if (!moved.failure.empty()) return unplaceable(ctx, spec, v, moved.failure);
-    c.objects = moved.objects;
-    note = moved.moved_group.empty() ? "" : "turned: " + moved.moved_group;
+    std::vector<int> dropped;
+    if (spec.family == evaluation::Family::Drop) {
+      auto drop = dropObjects(s, ctx.base, ctx.statics, v.magnitude, rng);
+      if (!drop.failure.empty()) return unplaceable(ctx, spec, v, drop.failure);
+      c.objects = std::move(drop.objects);
+      dropped = std::move(drop.dropped);
+      note = drop.note;
+    } else {
+      const auto moved = evaluation::moveObjects(s, ctx.base, spec.family, amplitude, rng);
+      if (!moved.failure.empty()) return unplaceable(ctx, spec, v, moved.failure);
+      c.objects = moved.objects;
+      note = moved.moved_group.empty() ? "" : "turned: " + moved.moved_group;
+    }
     placed = readConstellationYaml(s, constellationYaml(c));
     auto candidate = buildRunWorld(ctx.statics, s, placed);
-    if (candidate->collision
-            ->objectPenetrations(kPenetrationTolerance, !s.world.objects_may_overlap)
-            .empty())
-      world = std::move(candidate);
+    if (!candidate->collision
+             ->objectPenetrations(kPenetrationTolerance, !s.world.objects_may_overlap)
+             .empty()) {
+      why = "put an object inside furniture or a wall";
+      continue;
+    }
+    poses.emplace(s, placed, *candidate, ctx.meshes);
+    if (const auto hidden = unseenObject(*poses, dropped, rng)) {
+      why = "left " + *hidden + " where no free pose sees it";
+      poses.reset();
+      continue;
+    }
+    world = std::move(candidate);
   }
   if (!world) {
-    return unplaceable(ctx, spec, v,
-                       "every one of " + std::to_string(kPlacementTries) +
-                           " placements put an object inside furniture or a wall");
+    return unplaceable(
+        ctx, spec, v,
+        "no placement in " + std::to_string(kPlacementTries) + " tries (the last " + why + ")");
   }
 
   std::string failure;
-  const auto start = drawStart(s, placed, *world, ctx.meshes, rng, failure);
+  std::optional<DrawnStart> start;
+  if (spec.family == evaluation::Family::Blind) {
+    if (const auto blind = drawBlindStart(s, *poses, rng, failure)) start = DrawnStart{*blind, ""};
+  } else {
+    start = drawStart(*poses, rng, failure);
+  }
   if (!start) return unplaceable(ctx, spec, v, failure);
   c.robot_start = start->start;
   VariantRuns out{v, {}, true, constellationYaml(c)};

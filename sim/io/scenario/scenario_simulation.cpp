@@ -1,6 +1,7 @@
 // The `simulation:` section (docs/scenario-format.md, "Simulation"; docs/simulator.md): time
 // step, navigation, detection and laser settings of the simulated robot. Read for their form
 // only; SimulationParams::validate() checks the values.
+#include "core/scenario/detection_profile.h"
 #include "sim/io/scenario/scenario_sections.h"
 #include "sim/io/yaml/parameter_yaml.h"
 #include "sim/io/yaml/yaml_fields.h"
@@ -21,7 +22,21 @@ const FieldTable<Nav> kNavigation = {
     numberField("max_drive_time", &Nav::max_drive_time_s),
     integerField("max_planner_expansions", &Nav::max_planner_expansions)};
 
+// `profile` sets every detection setting to its profile's (docs/simulator.md, "Detection
+// profiles"); the keys after it in the table then override what the file gives, so it comes first.
+FieldOf<Det> profileField() {
+  FieldOf<Det> choice = choiceField("profile", &Det::profile, "detection profile",
+                                    detectionProfileNames(), &parseDetectionProfile);
+  return {choice.key,
+          [read = choice.read](MapReader& m, const std::string& key, Det& d) {
+            read(m, key, d);
+            d = detectionSettings(d.profile);
+          },
+          nullptr};
+}
+
 const FieldTable<Det> kDetection = {
+    profileField(),
     choiceField("frustum_mode", &Det::frustum_mode, "frustum mode",
                 {"both", "either", "left", "right"}, &parseStereoMode),
     numberField("startup_time", &Det::startup_s),

@@ -10,8 +10,11 @@ namespace asr::evaluation {
 namespace {
 
 TEST(EmplacementFamily, NamesRoundTrip) {
-  for (Family f : {Family::Start, Family::Shift, Family::Group, Family::Rotate})
+  for (Family f :
+       {Family::Start, Family::Shift, Family::Group, Family::Rotate, Family::Drop, Family::Blind})
     EXPECT_EQ(parseFamily(toString(f)), f);
+  EXPECT_EQ(parseFamily("drop"), Family::Drop);
+  EXPECT_EQ(parseFamily("blind"), Family::Blind);
   EXPECT_FALSE(parseFamily("shuffle"));
   EXPECT_FALSE(parseFamily("Shift"));
 }
@@ -48,6 +51,26 @@ TEST(EmplacementFamily, MagnitudesOutOfRangeAreRejected) {
   EXPECT_TRUE(magnitudeError(Family::Start, 1.0));
   EXPECT_EQ(defaultMagnitude(Family::Start), 0.0);
   EXPECT_EQ(defaultMagnitude(Family::Rotate), 1.0);
+}
+
+TEST(EmplacementFamily, BlindTakesOnlyZeroAndDropAShare) {
+  EXPECT_FALSE(magnitudeError(Family::Blind, 0.0));
+  EXPECT_TRUE(magnitudeError(Family::Blind, 1.0));
+  EXPECT_EQ(defaultMagnitude(Family::Blind), 0.0);
+  EXPECT_FALSE(magnitudeError(Family::Drop, 0.0));
+  EXPECT_FALSE(magnitudeError(Family::Drop, 1.0));
+  EXPECT_TRUE(magnitudeError(Family::Drop, 1.5));
+  EXPECT_TRUE(magnitudeError(Family::Drop, -0.1));
+  EXPECT_TRUE(magnitudeError(Family::Drop, NAN));
+  EXPECT_EQ(defaultMagnitude(Family::Drop), 1.0);
+}
+
+TEST(EmplacementFamily, DropMovesTheShareOfTheObjectsRoundedHalfUp) {
+  EXPECT_EQ(droppedCount(0.0, 7), 0);
+  EXPECT_EQ(droppedCount(0.5, 7), 4);  // 3.5
+  EXPECT_EQ(droppedCount(0.25, 4), 1);
+  EXPECT_EQ(droppedCount(0.1, 4), 0);  // 0.4
+  EXPECT_EQ(droppedCount(1.0, 7), 7);
 }
 
 }  // namespace

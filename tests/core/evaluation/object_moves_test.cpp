@@ -128,11 +128,17 @@ TEST_F(ObjectMoves, RotateTurnsOneGroupWithinItsRangeAndLeavesTheRest) {
   EXPECT_LT(table_turned, 35);
 }
 
-TEST_F(ObjectMoves, StartLeavesTheObjectsAlone) {
+TEST_F(ObjectMoves, StartAndBlindLeaveTheObjectsAloneAndDropNeedsPhysics) {
+  for (Family f : {Family::Start, Family::Blind}) {
+    std::mt19937_64 rng(1);
+    const MovedObjects m = moveObjects(s, c, f, amplitudeAt(f, 0.0), rng);
+    ASSERT_EQ(m.objects.size(), c.objects.size());
+    for (std::size_t i = 0; i < m.objects.size(); ++i)
+      EXPECT_TRUE(m.objects[i].X_WO.isApprox(c.objects[i].X_WO, 0.0));
+  }
   std::mt19937_64 rng(1);
-  const MovedObjects m = moveObjects(s, c, Family::Start, amplitudeAt(Family::Start, 0.0), rng);
-  for (std::size_t i = 0; i < m.objects.size(); ++i)
-    EXPECT_TRUE(m.objects[i].X_WO.isApprox(c.objects[i].X_WO, 0.0));
+  EXPECT_THROW(moveObjects(s, c, Family::Drop, amplitudeAt(Family::Drop, 1.0), rng),
+               std::invalid_argument);
 }
 
 TEST_F(ObjectMoves, ReportsAPlacementThatCannotBeFound) {

@@ -5,12 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
 
 #include "core/evaluation/object_moves.h"
+#include "core/scenario/detection_profile.h"
 #include "sim/evaluation/batch_executor.h"
+#include "sim/evaluation/start_pose.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/scenario/scenario_scene_models.h"
 #include "sim/io/scenario/variant_scenario.h"
+#include "sim/navigation/astar_planner.h"
 #include "sim/robot/simulated_robot.h"
 #include "sim/scenario_checks.h"
 
@@ -100,6 +104,102 @@ TEST(VariantRuns, GroupVariantsOfC2AreValidAndSeeTheirObject) {
 }
 TEST(VariantRuns, RotateVariantsOfC1AreValidAndSeeTheirObject) {
   checkFamily(c1(), 1, evaluation::Family::Rotate, 2.0);
+}
+
+// The first detection at `start` in variant `c` finds the object named `owner`.
+bool detectedFrom(Loaded& l, Constellation c, const RobotStart& start, const std::string& owner) {
+  c.robot_start = start;
+  SimulatedRobot robot(l.s, c, l.meshes, 1);
+  std::vector<TypeId> all;
+  for (int t = 0; t < robot.catalogue().typeCount(); ++t) all.push_back(TypeId{t});
+  for (const Detection& d : robot.detect(all).detections)
+    if (robot.catalogue().objectName(d.object) == owner) return true;
+  return false;
+}
+
+// Drop variants are valid scenarios (nothing inside anything, a free start that sees its object),
+// and the ideal detector (the scenario's) finds every object they dropped from some free pose.
+TEST(VariantRuns, DropVariantsOfC2AreValidAndTheIdealDetectorSeesEveryObject) {
+  Loaded& l = c2();
+  ASSERT_EQ(l.s.simulation.detection.profile, DetectionProfile::Ideal);
+  const Constellation& base = *l.s.findConstellation(3);
+  const BatchContext ctx{l.s, base, l.models, l.meshes, l.statics};
+  const BatchSpec b = spec(evaluation::Family::Drop, 1.0, 3);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "asr-variant-drop";
+  std::filesystem::create_directories(dir);
+  for (const VariantSpec& v : batchVariants(b)) {
+    const VariantRuns r = runVariant(ctx, b, v);
+    ASSERT_TRUE(r.placed) << r.records.front().note;
+    EXPECT_EQ(r.records.front().note.rfind("dropped: ", 0), 0u) << r.records.front().note;
+    const std::string name = variantName(l.s, b, v);
+    const auto file = dir / (name + ".yaml");
+    writeFileAtomically(file.string(),
+                        variantScenarioYaml(l.s, r.constellation_yaml, name, v.seed, dir));
+    MeshLibrary meshes;
+    EXPECT_NO_THROW(loadCheckedScenario(file.string(), meshes)) << file;
+
+    const Constellation c = readConstellationYaml(l.s, r.constellation_yaml);
+    EXPECT_TRUE(detectedFrom(l, c, c.robot_start, r.records.front().start_object));
+    const auto world = buildRunWorld(l.statics, l.s, c);
+    const StartPoses poses(l.s, c, *world, l.meshes);
+    std::mt19937_64 rng(v.seed);
+    for (int i = 0; i < static_cast<int>(c.objects.size()); ++i) {
+      const auto view = poses.viewOf(i, rng, 2000);
+      ASSERT_TRUE(view) << name << ": " << poses.objects()[i].owner;
+      EXPECT_TRUE(detectedFrom(l, c, *view, poses.objects()[i].owner))
+          << name << ": " << poses.objects()[i].owner;
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// Blind variants keep the objects where they stand; the start is free, the robot can drive to it
+// from the constellation's own start, and the same seed gives the same start.
+TEST(VariantRuns, BlindStartsAreFreeConnectedAndTheSameForASeed) {
+  Loaded& l = c2();
+  const Constellation& base = *l.s.findConstellation(3);
+  const BatchContext ctx{l.s, base, l.models, l.meshes, l.statics};
+  const BatchSpec b = spec(evaluation::Family::Blind, 0.0, 4);
+  const auto world = buildRunWorld(l.statics, l.s, base);
+  PlannerOptions options;
+  options.robot_radius = l.s.robot.radius;
+  const AStarPlanner planner(world->floor, options);
+  std::set<std::string> starts;
+  for (const VariantSpec& v : batchVariants(b)) {
+    const VariantRuns r = runVariant(ctx, b, v);
+    ASSERT_TRUE(r.placed) << r.records.front().note;
+    EXPECT_EQ(r.records.front().start_object, "");
+    const Constellation c = readConstellationYaml(l.s, r.constellation_yaml);
+    for (std::size_t i = 0; i < c.objects.size(); ++i)
+      EXPECT_TRUE(c.objects[i].X_WO.isApprox(base.objects[i].X_WO, 1e-12));
+    const RobotStart& start = c.robot_start;
+    EXPECT_FALSE(world->collision->cylinderCollides(
+        start.x, start.y, l.s.robot.radius + l.s.simulation.navigation.clearance_m,
+        l.s.robot.mount.ptu_position_R.z()));
+    const Plan plan = planner.plan({base.robot_start.x, base.robot_start.y}, {start.x, start.y});
+    EXPECT_EQ(plan.status, PlanStatus::Found) << toString(plan.status);
+    EXPECT_GE(start.pan, l.s.robot.ptu.pan_min);
+    EXPECT_LE(start.pan, l.s.robot.ptu.pan_max);
+    EXPECT_GE(start.tilt, l.s.robot.ptu.tilt_min);
+    EXPECT_LE(start.tilt, l.s.robot.ptu.tilt_max);
+    starts.insert(r.constellation_yaml);
+    EXPECT_EQ(runVariant(ctx, b, v).constellation_yaml, r.constellation_yaml);
+  }
+  EXPECT_EQ(starts.size(), 4u);  // every variant its own start
+}
+
+TEST(VariantRuns, ADropWithNothingToLandOnIsUnplaceable) {
+  Loaded& l = c1();
+  Scenario s = l.s;
+  s.world.furniture.clear();
+  const StaticWorld statics(s, l.meshes);
+  const BatchContext ctx{s, *s.findConstellation(1), l.models, l.meshes, statics};
+  const BatchSpec b = spec(evaluation::Family::Drop, 1.0, 1);
+  const VariantRuns r = runVariant(ctx, b, batchVariants(b)[0]);
+  EXPECT_FALSE(r.placed);
+  ASSERT_EQ(r.records.size(), 1u);
+  EXPECT_EQ(r.records[0].outcome, evaluation::kUnplaceable);
+  EXPECT_NE(r.records[0].note.find("no furniture"), std::string::npos) << r.records[0].note;
 }
 
 TEST(VariantRuns, SameSeedSameVariantAndRuns) {

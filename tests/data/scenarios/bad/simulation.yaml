@@ -1,5 +1,5 @@
 # Impossible values in the simulation section: a zero time step, rates outside [0, 1],
-# negative noise, an unknown frustum mode, zero counts and an unknown key.
+# negative noise, an unknown detection profile and frustum mode, zero counts and an unknown key.
 world:
   room: {size: [8, 6, 2.6]}
 object_types:
@@ -18,6 +18,7 @@ simulation:
     position_noise: -0.01  # expect: simulation.navigation.position_noise | >= 0
     max_planner_expansions: 0  # expect: simulation.navigation.max_planner_expansions | positive integer
   detection:
+    profile: perfect  # expect: simulation.detection.profile | unknown detection profile 'perfect'
     frustum_mode: intersection  # expect: simulation.detection.frustum_mode | unknown frustum mode
     false_negative_rate: -0.2  # expect: simulation.detection.false_negative_rate | [0, 1]
     false_positive_rate: 1.5  # expect: simulation.detection.false_positive_rate | [0, 1]

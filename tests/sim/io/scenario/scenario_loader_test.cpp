@@ -11,6 +11,7 @@
 
 #include "core/geometry/angles.h"
 #include "core/nbv/predicted_poses.h"
+#include "core/scenario/detection_profile.h"
 
 namespace asr::sim {
 namespace {
@@ -215,6 +216,31 @@ constellations: [{number: 1, robot_start: {x: 1, y: 1}, objects: []}]
   EXPECT_EQ(s.name, "inline");
   EXPECT_EQ(s.object_types[0].mesh_path,
             fs::absolute(kScenarios + "/meshes/triangle.obj").lexically_normal().string());
+}
+
+// `simulation.detection.profile` sets every detection setting; the section's other keys override
+// it wherever they stand in the mapping.
+TEST(ScenarioLoader, TheDetectionProfileSetsTheDefaultsAndExplicitKeysOverrideIt) {
+  const std::string head = R"(world: {room: {size: [4, 4, 3]}}
+object_types: [{name: cup, size: [0.1, 0.1, 0.1]}]
+robot: {}
+constellations: [{number: 1, robot_start: {x: 1, y: 1}, objects: []}]
+)";
+  const Scenario ideal = loadScenarioFromString(head, kScenarios + "/inline.yaml");
+  EXPECT_EQ(ideal.simulation.detection.profile, DetectionProfile::Ideal);
+  EXPECT_EQ(ideal.simulation.detection.min_inside_fraction, 0.5);
+
+  const Scenario s = loadScenarioFromString(
+      head + "simulation: {detection: {false_negative_rate: 0, profile: original}}\n",
+      kScenarios + "/inline.yaml");
+  const DetectionSimParams& d = s.simulation.detection;
+  EXPECT_EQ(d.profile, DetectionProfile::Original);
+  EXPECT_EQ(d.false_negative_rate, 0.0);  // the file's
+  EXPECT_EQ(d.min_inside_fraction, 1.0);  // the profile's
+  EXPECT_EQ(d.frustum_mode, StereoMode::Either);
+  EXPECT_EQ(d.position_noise_m, 0.01);
+  EXPECT_EQ(d.orientation_noise_rad, 0.02);
+  EXPECT_EQ(keysOffProfile(d), std::vector<std::string>{"false_negative_rate"});
 }
 
 }  // namespace
