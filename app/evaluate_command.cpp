@@ -1,9 +1,9 @@
-// `asr evaluate SCENARIO [--constellation K] --family start|shift|group|rotate [--magnitude M...]
-// --runs N [--seed S] [--strategy NAME[,NAME...]] [--jobs J] [--shard I/N] [--out DIR]
-// [--write-scenarios DIR]` runs N seeded variants of one constellation per magnitude with every
-// strategy and writes runs.jsonl, summary.json, report.md and two plots into DIR;
-// `asr evaluate merge DIR... --out DIR` merges the folders of shards (docs/evaluation.md).
-// Progress on stderr, the paths written on stdout.
+// `asr evaluate SCENARIO [--constellation K] --family start|shift|group|rotate|drop|blind
+// [--magnitude M...] --runs N [--seed S] [--strategy NAME[,NAME...]] [--detection ideal|original]
+// [--jobs J] [--shard I/N] [--out DIR] [--write-scenarios DIR]` runs N seeded variants of one
+// constellation per magnitude with every strategy and writes runs.jsonl, summary.json, report.md
+// and two plots into DIR; `asr evaluate merge DIR... --out DIR` merges the folders of shards
+// (docs/evaluation.md). Progress on stderr, the paths written on stdout.
 #include <unistd.h>
 
 #include <chrono>
@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/detection_option.h"
 #include "app/interrupt.h"
 #include "app/scenario_input.h"
 #include "app/strategy_options.h"
@@ -42,6 +43,7 @@ struct EvaluateOptions {
   int runs = 0;
   std::optional<unsigned long long> seed;
   std::string strategy = "asr,us";
+  std::string detection;  // empty: the scenario's profile
   int jobs = 1;
   std::string shard = "0/1";
   std::string out_dir;
@@ -71,7 +73,7 @@ sim::BatchSpec batchSpec(const EvaluateOptions& opt, unsigned long long scenario
   const auto family = evaluation::parseFamily(opt.family);
   if (!family)
     throw InvalidInput("--family: unknown family '" + opt.family +
-                       "' (expected start, shift, group or rotate)");
+                       "' (expected start, shift, group, rotate, drop or blind)");
   spec.family = *family;
   spec.magnitudes = opt.magnitudes;
   if (spec.magnitudes.empty()) spec.magnitudes = {evaluation::defaultMagnitude(*family)};
@@ -151,8 +153,9 @@ class Progress {
 
 int evaluate(const EvaluateOptions& opt) {
   sim::MeshLibrary meshes;
-  const std::optional<Scenario> loaded = loadScenarioOrReport(opt.scenario, meshes);
+  std::optional<Scenario> loaded = loadScenarioOrReport(opt.scenario, meshes);
   if (!loaded) return kInvalidInput;
+  applyDetectionOption(opt.detection, *loaded);
   const Scenario& s = *loaded;
   const sim::BatchSpec spec = batchSpec(opt, s.parameters.seed);
   const int number = opt.constellation.value_or(s.constellations.front().number);
@@ -175,11 +178,16 @@ int evaluate(const EvaluateOptions& opt) {
                         spec.runs,
                         spec.seed,
                         sim::strategyNames(spec),
-                        spec.shard};
+                        spec.shard,
+                        toString(s.simulation.detection.profile),
+                        keysOffProfile(s.simulation.detection)};
   const std::filesystem::path dir =
       opt.out_dir.empty() ? "out/eval/" + s.name + "-" + id.family : opt.out_dir;
   sim::BatchOutput output(dir, id);  // throws BatchOutputError, writing nothing, on a mismatch
   if (!opt.write_scenarios.empty()) std::filesystem::create_directories(opt.write_scenarios);
+  // Written variants replay with the profile the batch ran with.
+  std::optional<DetectionProfile> detection_override;
+  if (!opt.detection.empty()) detection_override = s.simulation.detection.profile;
 
   std::vector<sim::VariantSpec> todo;
   const auto all = sim::batchVariants(spec);
@@ -208,7 +216,7 @@ int evaluate(const EvaluateOptions& opt) {
               std::filesystem::path(opt.write_scenarios) / (name + ".yaml");
           sim::writeFileAtomically(
               path.string(), sim::variantScenarioYaml(s, v.constellation_yaml, name, v.spec.seed,
-                                                      opt.write_scenarios));
+                                                      opt.write_scenarios, detection_override));
         }
         if (!v.placed) {
           std::ostringstream line;
@@ -267,14 +275,18 @@ void addEvaluateCommand(CLI::App& cli, int& exit_code) {
   cmd->add_option("--constellation,-c", opt->constellation,
                   "Constellation to vary (default: the first in the file)");
   cmd->add_option("--family", opt->family,
-                  "Emplacement family: start, shift, group or rotate (docs/evaluation.md)");
+                  "Emplacement family: start, shift, group, rotate, drop (objects dropped with "
+                  "physics onto any furniture) or blind (a random free start, nothing need be in "
+                  "view) (docs/evaluation.md)");
   cmd->add_option("--magnitude", opt->magnitudes,
-                  "Scale factors on the family's default amplitudes, one or more (default 1; 0 "
-                  "for start)");
+                  "Magnitudes, one or more: for shift, group and rotate scale factors on the "
+                  "family's default amplitudes in [0, 4]; for drop the share of the objects "
+                  "dropped, in [0, 1]; default 1; start and blind take only 0, their default");
   cmd->add_option("--runs", opt->runs, "Variants per magnitude, in [1, 100000]");
   cmd->add_option("--seed", opt->seed, "Seed of the batch (default: the scenario's)");
   cmd->add_option("--strategy", opt->strategy,
                   "Strategies, comma-separated (default asr,us):" + strategyHelp());
+  addDetectionOption(cmd, opt->detection);
   cmd->add_option("--jobs,-j", opt->jobs, "Variants run at once (default 1; same results)");
   cmd->add_option("--shard", opt->shard, "Run only shard I of N: every N-th variant from I");
   cmd->add_option("--out,-o", opt->out_dir, "Output folder (default out/eval/<scenario>-<family>)");

@@ -1,5 +1,6 @@
 // `asr run SCENARIO [--constellation N] [--strategy NAME] [--seed S] [--snapshots all|final|none]
-// [--aggregation weighted_sum|mean_times_inverse_cost|sum_times_inverse_cost] [--out DIR]`:
+// [--aggregation weighted_sum|mean_times_inverse_cost|sum_times_inverse_cost]
+// [--detection ideal|original] [--out DIR]`:
 // validates the scenario, learns its scene models, runs the search with the simulated robot in one
 // constellation (with the NBV reward form --aggregation, docs/nbv.md) and writes DIR/run.json and
 // DIR/log.jsonl (every transition), plus DIR/overview.png and DIR/summary.json (DIR defaults to
@@ -17,6 +18,7 @@
 #include <optional>
 
 #include "app/commands.h"
+#include "app/detection_option.h"
 #include "app/interrupt.h"
 #include "app/scenario_input.h"
 #include "app/search_options.h"
@@ -40,6 +42,7 @@ struct RunOptions {
   std::optional<unsigned long long> seed;
   std::string strategy = "asr";
   std::string snapshots = "all";
+  std::string detection;  // empty: the scenario's profile
   bool nbv_problems = false;
   SearchOptions search;
   std::string out_dir;
@@ -99,6 +102,7 @@ int run(const RunOptions& opt) {
   if (!loaded) return kInvalidInput;
   Scenario& s = *loaded;
   if (opt.seed) s.parameters.seed = *opt.seed;
+  applyDetectionOption(opt.detection, s);
 
   const int number = opt.constellation.value_or(s.constellations.front().number);
   const Constellation* c = s.findConstellation(number);
@@ -155,8 +159,13 @@ int run(const RunOptions& opt) {
   const RunReport& report = *searched;
 
   std::filesystem::create_directories(dir);
-  sim::RunInfo info{s.name, c->number, strategy, findStrategy(strategy).oracle, s.parameters.seed,
-                    {}};
+  sim::RunInfo info{s.name,
+                    c->number,
+                    strategy,
+                    findStrategy(strategy).oracle,
+                    s.parameters.seed,
+                    {},
+                    s.simulation.detection};
   std::vector<sim::OutputFile> outputs{{"run", "run.json"}, {"log", "log.jsonl"}};
   sim::RenderInfo render;
   if (mode != sim::SnapshotMode::None) {
@@ -211,6 +220,7 @@ void addRunCommand(CLI::App& cli, int& exit_code) {
                 "Also write every NBV estimation's problem to DIR/nbv-problems/estimate-NNN.yaml, "
                 "to replay a step with asr nbv (docs/nbv.md)");
   addSearchOptions(cmd, opt->search);
+  addDetectionOption(cmd, opt->detection);
   cmd->add_option("--out,-o", opt->out_dir, "Output folder (default: out/<scenario-name>)");
   cmd->callback([opt, &exit_code] {
     try {

@@ -131,6 +131,63 @@ TEST_F(EvaluateCommand, JobsGiveTheSameResults) {
   EXPECT_EQ(readTextFile(dir + "/three/summary.json"), readTextFile(dir + "/one/summary.json"));
 }
 
+// Drop placements run Bullet and the original profile draws detection errors: both the same on
+// any number of threads.
+TEST_F(EvaluateCommand, DropAndBlindBatchesAreTheSameOnAnyNumberOfJobs) {
+  for (const std::string family : {"drop --magnitude 0.5 1 --detection original", "blind"}) {
+    SCOPED_TRACE(family);
+    const std::string args =
+        "evaluate " + kC2 + " -c 3 --family " + family + " --runs 3 --strategy asr --out ";
+    ASSERT_EQ(runCli(args + dir + "/one --jobs 1").exit_code, 0);
+    ASSERT_EQ(runCli(args + dir + "/two --jobs 2").exit_code, 0);
+    EXPECT_EQ(withoutWallTimes(dir + "/two/runs.jsonl"), withoutWallTimes(dir + "/one/runs.jsonl"));
+    for (const auto& l : runLines(dir + "/one/runs.jsonl")) {
+      EXPECT_NE(l["outcome"], "unplaceable") << l.dump();
+      if (l["family"] == "blind") {
+        EXPECT_EQ(l["start_object"], "") << l.dump();
+      } else {
+        EXPECT_EQ(l["note"].get<std::string>().rfind("dropped: ", 0), 0u) << l.dump();
+      }
+    }
+    fs::remove_all(dir + "/one");
+    fs::remove_all(dir + "/two");
+  }
+}
+
+// summary.json, report.md and run.json name the profile; a written variant carries it, so that
+// `asr run` replays the run; a folder of the batch with another profile is refused.
+TEST_F(EvaluateCommand, TheDetectionProfileIsRecordedAndWrittenVariantsReplayIt) {
+  const std::string args = "evaluate " + kC1 + " --family start --runs 2 --strategy asr --out ";
+  const auto r =
+      runCli(args + dir + "/b --detection original --write-scenarios " + dir + "/variants");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(readTextFile(dir + "/b/summary.json"));
+  EXPECT_EQ(summary["batch"]["detection"]["profile"], "original");
+  EXPECT_TRUE(summary["batch"]["detection"]["keys_off_profile"].empty());
+  EXPECT_NE(readTextFile(dir + "/b/report.md").find("detection profile `original`"),
+            std::string::npos);
+  const auto lines = runLines(dir + "/b/runs.jsonl");
+  ASSERT_EQ(lines.size(), 2u);
+  for (int v = 0; v < 2; ++v) {
+    const std::string file = dir + "/variants/C1-start-m0-v000" + std::to_string(v) + ".yaml";
+    EXPECT_NE(readTextFile(file).find("profile: original"), std::string::npos);
+    const auto run = runCli("run " + file + " --snapshots none --out " + dir + "/replay");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto report = nlohmann::json::parse(readTextFile(dir + "/replay/run.json"));
+    EXPECT_EQ(report["detection"]["profile"], "original");
+    EXPECT_EQ(report["views"], lines[v]["views"]);
+    EXPECT_EQ(report["sim_time_s"], lines[v]["sim_time_s"]);
+    EXPECT_EQ(report["outcome"], lines[v]["outcome"]);
+  }
+
+  const auto other = runCli(args + dir + "/b --detection ideal");
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.err.find("the detection settings differ"), std::string::npos) << other.err;
+  ASSERT_EQ(runCli(args + dir + "/ideal").exit_code, 0);
+  const auto ideal = nlohmann::json::parse(readTextFile(dir + "/ideal/summary.json"));
+  EXPECT_EQ(ideal["batch"]["detection"]["profile"], "ideal");
+}
+
 TEST_F(EvaluateCommand, AKilledBatchResumesWhereItStopped) {
   const std::string args =
       "evaluate " + kC2 + " -c 3 --family rotate --runs 30 --strategy us --out ";
@@ -257,6 +314,9 @@ TEST_F(EvaluateCommand, BadInputIsRejectedAndWritesNothing) {
   expectRejected(c1 + "--family shift --magnitude 5 --runs 2", "within [0, 4]", out);
   expectRejected(c1 + "--family shift --magnitude -1 --runs 2", "within [0, 4]", out);
   expectRejected(c1 + "--family start --magnitude 1 --runs 2", "must be 0 for the start", out);
+  expectRejected(c1 + "--family blind --magnitude 1 --runs 2", "must be 0 for the blind", out);
+  expectRejected(c1 + "--family drop --magnitude 1.5 --runs 2", "within [0, 1] (the share", out);
+  expectRejected(c1 + "--family shift --runs 2 --detection perfect", "{ideal,original}", out);
   expectRejected(c1 + "--family shift --magnitude 1 1 --runs 2", "given twice", out);
   expectRejected(c1 + "--family shift --runs 0", "--runs must be within [1, 100000]", out);
   expectRejected(c1 + "--family shift", "--runs is required", out);

@@ -102,6 +102,22 @@ TEST(RunCommand, UnknownStrategyIsInvalidInput) {
   EXPECT_NE(r.err.find("nearest-surface"), std::string::npos) << r.err;
 }
 
+// run.json names the detector's profile: the scenario's (ideal), or --detection's.
+TEST(RunCommand, DetectionProfileIsTheScenariosOrTheOptions) {
+  const std::string out = makeTempDir();
+  ASSERT_EQ(runCli("run " + kC1 + " --snapshots none --out " + out + "/i").exit_code, 0);
+  EXPECT_EQ(readJson(out + "/i/run.json")["detection"]["profile"], "ideal");
+  const auto r =
+      runCli("run " + kC1 + " --snapshots none --detection original --out " + out + "/o");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(readJson(out + "/o/run.json")["detection"]["profile"], "original");
+  const auto bad = runCli("run " + kC1 + " --detection perfect --out " + out + "/x");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("{ideal,original}"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(out + "/x"));
+  std::filesystem::remove_all(out);
+}
+
 TEST(RunCommand, SameScenarioGivesTheSameImage) {
   const std::string a = makeTempDir(), b = makeTempDir();
   ASSERT_EQ(runCli("run " + kC1 + " -c 2 --out " + a).exit_code, 0);

@@ -66,6 +66,9 @@ bool BatchIdentity::sameBatch(const BatchIdentity& o, std::string& why) const {
   differs(runs == o.runs, "run counts");
   differs(seed == o.seed, "seeds");
   differs(strategies == o.strategies, "strategies");
+  differs(detection_profile == o.detection_profile &&
+              detection_keys_off_profile == o.detection_keys_off_profile,
+          "detection settings");
   return why.empty();
 }
 
@@ -78,16 +81,19 @@ std::string contentHash(const std::string& bytes) {
 }
 
 std::string batchIdentityJson(const BatchIdentity& id) {
-  const Json j{{"scenario", id.scenario},
-               {"scenario_name", id.scenario_name},
-               {"scenario_hash", id.scenario_hash},
-               {"constellation", id.constellation},
-               {"family", id.family},
-               {"magnitudes", id.magnitudes},
-               {"runs", id.runs},
-               {"seed", id.seed},
-               {"strategies", id.strategies},
-               {"shard", evaluation::toString(id.shard)}};
+  const Json j{
+      {"scenario", id.scenario},
+      {"scenario_name", id.scenario_name},
+      {"scenario_hash", id.scenario_hash},
+      {"constellation", id.constellation},
+      {"family", id.family},
+      {"magnitudes", id.magnitudes},
+      {"runs", id.runs},
+      {"seed", id.seed},
+      {"strategies", id.strategies},
+      {"shard", evaluation::toString(id.shard)},
+      {"detection",
+       {{"profile", id.detection_profile}, {"keys_off_profile", id.detection_keys_off_profile}}}};
   return j.dump(2) + "\n";
 }
 
@@ -105,6 +111,11 @@ BatchIdentity parseBatchIdentity(const std::string& text, const std::string& pat
     id.seed = required<std::uint64_t>(j, "seed");
     id.strategies = required<std::vector<std::string>>(j, "strategies");
     id.shard = evaluation::parseShard(required<std::string>(j, "shard"));
+    if (j.contains("detection")) {  // optional: written since detection profiles exist
+      const Json& d = j.at("detection");
+      id.detection_profile = required<std::string>(d, "profile");
+      id.detection_keys_off_profile = required<std::vector<std::string>>(d, "keys_off_profile");
+    }
     return id;
   } catch (const std::exception& e) {
     throw std::invalid_argument(path + ": not a batch description (" + e.what() + ")");
@@ -181,7 +192,12 @@ std::string reportMarkdown(const BatchIdentity& id, const evaluation::BatchSumma
   md << "# Batch evaluation: " << id.scenario_name << ", constellation " << id.constellation
      << ", family " << id.family << "\n\n";
   md << "Scenario `" << id.scenario << "` (hash " << id.scenario_hash << "), " << id.runs
-     << " variants per magnitude, seed " << id.seed << ". Rates are over placed variants, with "
+     << " variants per magnitude, seed " << id.seed << ", detection profile `"
+     << id.detection_profile << "`";
+  for (std::size_t i = 0; i < id.detection_keys_off_profile.size(); ++i)
+    md << (i ? ", " : " with the scenario's own ") << "`" << id.detection_keys_off_profile[i]
+       << "`";
+  md << " (docs/simulator.md, \"Detection profiles\"). Rates are over placed variants, with "
      << "Wilson 95 % intervals; views and durations (simulated) over the same runs "
      << "(docs/evaluation.md, \"Reading the report\").\n\n";
   md << "| magnitude | strategy | runs | unplaceable | all objects found | all scenes recognised "

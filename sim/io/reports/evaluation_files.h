@@ -26,6 +26,11 @@ struct BatchIdentity {
   std::uint64_t seed = 0;
   std::vector<std::string> strategies;
   evaluation::Shard shard;
+  // The simulated detector (docs/simulator.md, "Detection profiles"): its profile, and the keys of
+  // the scenario's simulation.detection that change it (keysOffProfile). A batch.json written
+  // before profiles existed reads as "ideal" with none.
+  std::string detection_profile = "ideal";
+  std::vector<std::string> detection_keys_off_profile;
 
   // Whether the two describe the same command, shards aside; `why` names the first difference.
   bool sameBatch(const BatchIdentity& o, std::string& why) const;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/geometry/angles.h"
+#include "core/scenario/detection_profile.h"
 
 namespace asr::sim {
 namespace {
@@ -40,6 +41,8 @@ std::string runReportJson(const RunReport& r, const RunInfo& info) {
   j["strategy"] = info.strategy;
   j["oracle"] = info.oracle;
   j["seed"] = info.seed;
+  j["detection"] = {{"profile", toString(info.detection.profile)},
+                    {"keys_off_profile", keysOffProfile(info.detection)}};
   j["outcome"] = outcomeName(r.outcome);
   j["views"] = r.views.size();
   json found = json::array();

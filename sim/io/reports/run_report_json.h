@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/episode/run_report.h"
+#include "core/scenario/simulation_parameters.h"
 
 namespace asr::sim {
 
@@ -26,9 +27,11 @@ struct RunInfo {
   bool oracle = false;   // the strategy saw ground truth (an oracle bound, not a search)
   std::uint64_t seed = 0;
   PictureTiming pictures;
+  DetectionSimParams detection;  // the simulated detector's settings the run used
 };
 
-// Keys: scenario, constellation, strategy, oracle, seed, outcome, views (count), found, scenes,
+// Keys: scenario, constellation, strategy, oracle, seed, detection {profile, keys_off_profile}
+// (core/scenario/detection_profile.h), outcome, views (count), found, scenes,
 // sim_time_s, wall_time_s, distance_m, states {name: {count, avg_wall_s, avg_sim_s}},
 // pictures {observers_wall_s, steps, setup_s, render_s, encode_s, wait_s}, transitions (count),
 // view_log (one entry per view) and, when the run was scored against the ground truth, score

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "core/geometry/angles.h"
+#include "core/scenario/detection_profile.h"
 #include "sim/io/scenario/scenario_sections.h"
 #include "sim/io/yaml/diagnostic.h"
 #include "sim/io/yaml/yaml_diagnostics.h"
@@ -103,7 +104,8 @@ Constellation readConstellationYaml(const Scenario& s, const std::string& yaml_t
 
 std::string variantScenarioYaml(const Scenario& s, const std::string& constellation_yaml,
                                 const std::string& name, std::uint64_t seed,
-                                const std::filesystem::path& out_dir) {
+                                const std::filesystem::path& out_dir,
+                                const std::optional<DetectionProfile>& detection) {
   // The file is read again as the loader read it; one changed since (or a constellation text
   // that is no YAML mapping) is reported as the loader would, naming the file.
   DiagnosticSink sink(s.source_path);
@@ -122,6 +124,11 @@ std::string variantScenarioYaml(const Scenario& s, const std::string& constellat
   YAML::Node& r = *root;
   r["constellations"] = constellations;
   r["parameters"]["seed"] = seed;
+  if (detection) {
+    YAML::Node profile(YAML::NodeType::Map);
+    profile["profile"] = toString(*detection);
+    r["simulation"]["detection"] = profile;
+  }
   rewriteListPaths(r["object_types"], "mesh", base_dir, out_dir);
   if (r["world"]) rewriteListPaths(r["world"]["furniture"], "mesh", base_dir, out_dir);
   if (r["scenes"] && r["scenes"].IsSequence())

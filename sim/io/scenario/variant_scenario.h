@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "core/scenario/scenario.h"
@@ -22,13 +23,15 @@ Constellation readConstellationYaml(const Scenario& s, const std::string& yaml_t
 
 // The scenario file of a variant: the file `s` was read from with its name set to `name`, its
 // seed to `seed`, its only constellation the text `constellation_yaml` (constellationYaml's, the
-// same text the batch read, so that the file gives the same bits), and every mesh and recording
-// path rewritten
-// relative to `out_dir` (the folder the file will be written to), so that `asr run` of the file
-// runs the variant exactly. The original file is read again as the loader reads it
-// (loadYamlDocument): throws ScenarioError naming it when it can no longer be read or parsed.
+// same text the batch read, so that the file gives the same bits), every mesh and recording path
+// rewritten relative to `out_dir` (the folder the file will be written to) and, when `detection`
+// is set (the batch's --detection), its `simulation.detection` section replaced by that profile
+// alone, so that `asr run` of the file runs the variant exactly. The original file is read again
+// as the loader reads it (loadYamlDocument): throws ScenarioError naming it when it can no
+// longer be read or parsed.
 std::string variantScenarioYaml(const Scenario& s, const std::string& constellation_yaml,
                                 const std::string& name, std::uint64_t seed,
-                                const std::filesystem::path& out_dir);
+                                const std::filesystem::path& out_dir,
+                                const std::optional<DetectionProfile>& detection = std::nullopt);
 
 }  // namespace asr::sim

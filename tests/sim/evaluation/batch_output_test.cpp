@@ -16,8 +16,18 @@ namespace {
 namespace fs = std::filesystem;
 
 BatchIdentity identity(evaluation::Shard shard = {}) {
-  return BatchIdentity{"scenarios/C1.yaml", "C1", "0123456789abcdef", 1, "shift", {1.0, 2.0}, 3, 7,
-                       {"asr", "us"},       shard};
+  return BatchIdentity{"scenarios/C1.yaml",
+                       "C1",
+                       "0123456789abcdef",
+                       1,
+                       "shift",
+                       {1.0, 2.0},
+                       3,
+                       7,
+                       {"asr", "us"},
+                       shard,
+                       "ideal",
+                       {}};
 }
 
 evaluation::RunRecord record(const BatchIdentity& id, double magnitude, int variant,

@@ -36,6 +36,29 @@ TEST(EvaluationFiles, RunRecordLinesRoundTrip) {
   EXPECT_EQ(runRecordLine(parseRunRecordLine(line.substr(0, line.size() - 1))), line);
 }
 
+// A batch.json written before detection profiles existed reads as the ideal profile.
+TEST(EvaluationFiles, ABatchWithoutDetectionReadsAsIdeal) {
+  const BatchIdentity id{"a.yaml", "C2", contentHash("x"), 3,  "shift",    {1.0},
+                         10,       1,    {"asr"},          {}, "original", {}};
+  auto j = nlohmann::json::parse(batchIdentityJson(id));
+  EXPECT_EQ(j["detection"]["profile"], "original");
+  j.erase("detection");
+  const BatchIdentity old = parseBatchIdentity(j.dump(), "batch.json");
+  EXPECT_EQ(old.detection_profile, "ideal");
+  EXPECT_TRUE(old.detection_keys_off_profile.empty());
+}
+
+TEST(EvaluationFiles, TheReportNamesTheDetectionProfileAndTheKeysOffIt) {
+  const BatchIdentity id{
+      "a.yaml", "C2", contentHash("x"), 3,  "shift",    {1.0},
+      10,       1,    {"asr"},          {}, "original", {"false_negative_rate", "frustum_mode"}};
+  const std::string md = reportMarkdown(id, evaluation::summarise({}, "shift", {1.0}, {"asr"}));
+  EXPECT_NE(md.find("detection profile `original` with the scenario's own "
+                    "`false_negative_rate`, `frustum_mode`"),
+            std::string::npos)
+      << md;
+}
+
 TEST(EvaluationFiles, BadLinesAreRejected) {
   EXPECT_THROW(parseRunRecordLine("{\"family\": \"shift\""), std::invalid_argument);
   EXPECT_THROW(parseRunRecordLine("{\"family\": \"shift\"}"), std::invalid_argument);
@@ -43,8 +66,9 @@ TEST(EvaluationFiles, BadLinesAreRejected) {
 }
 
 TEST(EvaluationFiles, BatchIdentityRoundTripsAndNamesDifferences) {
-  const BatchIdentity id{"a.yaml", "C2", contentHash("x"), 3,     "rotate", {0.5, 1.0},
-                         100,      1,    {"asr"},          {2, 4}};
+  const BatchIdentity id{
+      "a.yaml", "C2", contentHash("x"), 3,      "rotate",   {0.5, 1.0},
+      100,      1,    {"asr"},          {2, 4}, "original", {"false_negative_rate"}};
   EXPECT_EQ(parseBatchIdentity(batchIdentityJson(id), "batch.json"), id);
   BatchIdentity other = id;
   other.scenario = "elsewhere/a.yaml";  // the path does not matter
@@ -54,6 +78,14 @@ TEST(EvaluationFiles, BatchIdentityRoundTripsAndNamesDifferences) {
   other.scenario_hash = contentHash("y");
   EXPECT_FALSE(id.sameBatch(other, why));
   EXPECT_EQ(why, "the scenario files differ");
+  other = id;
+  other.detection_profile = "ideal";
+  EXPECT_FALSE(id.sameBatch(other, why));
+  EXPECT_EQ(why, "the detection settings differ");
+  other = id;
+  other.detection_keys_off_profile.clear();
+  EXPECT_FALSE(id.sameBatch(other, why));
+  EXPECT_EQ(why, "the detection settings differ");
   EXPECT_THROW(parseBatchIdentity("{}", "batch.json"), std::invalid_argument);
   EXPECT_EQ(contentHash(""), "cbf29ce484222325");  // FNV-1a 64 offset basis
   EXPECT_EQ(contentHash("a"), "af63dc4c8601ec8c");
