@@ -16,6 +16,14 @@ inline btVector3 toBt(const Eigen::Vector3d& v) {
 
 inline Eigen::Vector3d fromBt(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
 
+inline Pose3 fromBt(const btTransform& t) {
+  const btQuaternion q = t.getRotation();
+  Pose3 X = Pose3::Identity();
+  X.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
+  X.translation() = fromBt(t.getOrigin());
+  return X;
+}
+
 inline btTransform toBt(const Pose3& X) {
   const Eigen::Quaterniond q(X.rotation());
   btTransform t;

@@ -3,7 +3,6 @@
 #include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <btBulletDynamicsCommon.h>
 
-#include <algorithm>
 #include <set>
 #include <stdexcept>
 
@@ -16,14 +15,6 @@ namespace {
 constexpr double kGravity = 9.81;  // m/s^2
 constexpr double kFriction = 0.6;  // wood or plastic on wood
 constexpr double kMass = 1.0;      // kg; alone on fixed bodies, its value does not matter
-
-Pose3 fromBt(const btTransform& t) {
-  const btQuaternion q = t.getRotation();
-  Pose3 X = Pose3::Identity();
-  X.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
-  X.translation() = sim::fromBt(t.getOrigin());
-  return X;
-}
 
 // Collects the owners of the bodies closer than kTouchDistance to one body.
 struct Touching : btCollisionWorld::ContactResultCallback {
@@ -103,7 +94,7 @@ struct DropWorld::Impl {
                   btTriangleRaycastCallback::kF_KeepUnflippedNormal;
     world.rayTest(from, to, cb);
     if (!cb.hasHit()) return std::nullopt;
-    return DownHit{sim::fromBt(cb.m_hitPointWorld), sim::fromBt(cb.m_hitNormalWorld).normalized(),
+    return DownHit{fromBt(cb.m_hitPointWorld), fromBt(cb.m_hitNormalWorld).normalized(),
                    *static_cast<const std::string*>(cb.m_collisionObject->getUserPointer())};
   }
 
@@ -133,8 +124,8 @@ Eigen::AlignedBox3d DropWorld::boundsOf(const std::string& owner) const {
     if (body.owner != owner) continue;
     btVector3 lo, hi;
     body.shape->getAabb(body.X_WS, lo, hi);
-    box.extend(sim::fromBt(lo));
-    box.extend(sim::fromBt(hi));
+    box.extend(fromBt(lo));
+    box.extend(fromBt(hi));
   }
   return box;
 }
@@ -171,7 +162,7 @@ Landing DropWorld::drop(const PlacedObject& object) {
   btTransform child = btTransform::getIdentity();
   child.setOrigin(-mid);
   compound.addChildShape(child, shape);
-  const Eigen::Vector3d mass_O = centre_O + sim::fromBt(mid);
+  const Eigen::Vector3d mass_O = centre_O + fromBt(mid);
 
   btVector3 inertia;
   compound.calculateLocalInertia(btScalar(kMass), inertia);
@@ -180,8 +171,8 @@ Landing DropWorld::drop(const PlacedObject& object) {
   info.m_friction = kFriction;
   btRigidBody body(info);
   body.setActivationState(DISABLE_DEACTIVATION);  // rest is decided below, not by Bullet
-  const std::string owner = object.type + "/" + object.id;
-  body.setUserPointer(const_cast<std::string*>(&owner));
+  std::string owner = object.type + "/" + object.id;
+  body.setUserPointer(&owner);
   I.world.addRigidBody(&body);
 
   Landing out;
