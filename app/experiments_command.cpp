@@ -1,5 +1,5 @@
 // `asr experiments [--scenarios DIR] [--seed S] [--aggregation
-// weighted_sum|mean_times_inverse_cost|sum_times_inverse_cost]
+// weighted_sum|mean_times_inverse_cost|sum_times_inverse_cost] [--detection ideal|original]
 // [--out DIR]`: runs ASR (with the NBV reward form --aggregation, docs/nbv.md), ASR as the paper's
 // loop (strategy asr-paper, every choice of the paper; it keeps the paper's mean reward) and the
 // uninformed search in every constellation of DIR/C1.yaml (1, 2) and DIR/C2.yaml (3, 4, 5) with
@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/detection_option.h"
 #include "app/scenario_input.h"
 #include "app/search_options.h"
 #include "sim/io/atomic_file.h"
@@ -21,8 +22,15 @@
 namespace asr::app {
 namespace {
 
+// "original", or "ideal + 2 keys" when the scenario changes keys of its profile.
+std::string detectionName(const DetectionSimParams& d) {
+  const std::size_t off = keysOffProfile(d).size();
+  return toString(d.profile) + (off ? " + " + std::to_string(off) + " keys" : "");
+}
+
 struct ExperimentsOptions {
   std::string scenarios = "scenarios";
+  std::string detection;  // empty: the scenarios' profiles
   unsigned long long seed = 1;
   SearchOptions search;
   std::string out_dir = "out/experiments";
@@ -42,8 +50,9 @@ int run(const ExperimentsOptions& opt) {
     const std::string path =
         (std::filesystem::path(opt.scenarios) / plan.scenario).string() + ".yaml";
     sim::MeshLibrary meshes;
-    const std::optional<Scenario> loaded = loadScenarioOrReport(path, meshes);
+    std::optional<Scenario> loaded = loadScenarioOrReport(path, meshes);
     if (!loaded) return kInvalidInput;
+    applyDetectionOption(opt.detection, *loaded);
     const Scenario& s = *loaded;
     const ism::SceneModelSet models = sim::learnScenarioSceneModels(s);
     for (int number : plan.constellations) {
@@ -62,7 +71,8 @@ int run(const ExperimentsOptions& opt) {
             label,
             opt.seed,
             static_cast<int>(c->objects.size()),
-            sim::runSearch(s, *c, models, label, opt.seed, meshes, {}, {}, overrides)};
+            sim::runSearch(s, *c, models, label, opt.seed, meshes, {}, {}, overrides),
+            detectionName(s.simulation.detection)};
         std::cerr << "asr experiments: " << r.scenario << " constellation " << number << " "
                   << r.strategy << ": " << outcomeName(r.report.outcome) << ", "
                   << r.report.views.size() << " views, " << r.report.found.size() << "/"
@@ -99,6 +109,7 @@ void addExperimentsCommand(CLI::App& cli, int& exit_code) {
                   "Folder with C1.yaml and C2.yaml (default: scenarios)");
   cmd->add_option("--seed", opt->seed, "Seed of every run (default: 1)");
   addSearchOptions(cmd, opt->search, false);
+  addDetectionOption(cmd, opt->detection);
   cmd->add_option("--out,-o", opt->out_dir, "Output folder (default: out/experiments)");
   cmd->callback([opt, &exit_code] {
     try {

@@ -212,8 +212,8 @@ TEST(ExperimentsCommand, WritesTablesOneToThreeAndEveryRun) {
        {"C1,1,asr,", "C1,1,asr-paper,", "C1,1,us,", "C1,2,us,", "C2,3,asr,", "C2,5,us,"})
     EXPECT_NE(runs.find(run), std::string::npos) << run;
   // The paper's loop gives C2 constellation 5 up; ours finds every object.
-  EXPECT_NE(runs.find("C2,5,asr-paper,1,predictions_exhausted,"), std::string::npos) << runs;
-  EXPECT_NE(runs.find("C2,5,asr,1,all_scenes_recognized,"), std::string::npos) << runs;
+  EXPECT_NE(runs.find("C2,5,asr-paper,1,ideal,predictions_exhausted,"), std::string::npos) << runs;
+  EXPECT_NE(runs.find("C2,5,asr,1,ideal,all_scenes_recognized,"), std::string::npos) << runs;
   EXPECT_NE(md.find("## ASR, the paper's loop and the paper"), std::string::npos);
   expectLoopsSideBySide(out);
   expectScoresAgainstTheOracle(out);
@@ -221,6 +221,18 @@ TEST(ExperimentsCommand, WritesTablesOneToThreeAndEveryRun) {
   expectTableOneFromTheRuns(out);
   expectStepTableFromTheRun(out, "table2.csv", "C1", "1", 4);  // S1's four boxes
   expectStepTableFromTheRun(out, "table3.csv", "C2", "3", 7);  // S2 and S3's seven objects
+}
+
+// --detection original runs every strategy with the original's recogniser and says so per run.
+TEST(ExperimentsCommand, RunsWithTheDetectionProfileNamed) {
+  const std::string out = makeTempDir();
+  const auto r = runCli("experiments --scenarios " + std::string(ASR_SOURCE_DIR) +
+                        "/scenarios --detection original --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<CsvRow> runs = csvRows(readTextFile(out + "/runs.csv"));
+  ASSERT_EQ(runs.size(), 25u);
+  for (const CsvRow& run : runs) EXPECT_EQ(run.at("detection"), "original");
+  EXPECT_EQ(runCli("experiments --detection perfect --out " + out).exit_code, 2);
 }
 
 TEST(ExperimentsCommand, RejectsAFolderWithoutTheScenarios) {

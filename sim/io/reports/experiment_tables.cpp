@@ -302,23 +302,24 @@ void scoreTable(const std::vector<ExperimentRun>& runs, std::ostringstream& md,
 void allRuns(const std::vector<ExperimentRun>& runs, std::ostringstream& md,
              std::ostringstream& csv, std::ostringstream& steps) {
   md << "## Every run\n\n"
-     << header("Scenario", {"Constellation", "Strategy", "Seed", "Outcome", "Views", "Found",
-                            "Scenes complete", "Duration [min]", "Wall [s]", "Distance [m]"});
-  csv << "scenario,constellation,strategy,seed,outcome,views,found,objects,scenes_complete,"
-         "scenes,sim_time_s,wall_time_s,duration_min,distance_m\n";
+     << header("Scenario",
+               {"Constellation", "Strategy", "Seed", "Detection", "Outcome", "Views", "Found",
+                "Scenes complete", "Duration [min]", "Wall [s]", "Distance [m]"});
+  csv << "scenario,constellation,strategy,seed,detection,outcome,views,found,objects,"
+         "scenes_complete,scenes,sim_time_s,wall_time_s,duration_min,distance_m\n";
   steps << "scenario,constellation,strategy,seed,state,count,avg_sim_s,avg_wall_s\n";
   for (const auto& run : runs) {
     const RunReport& r = run.report;
     md << row(run.scenario,
               {std::to_string(run.constellation), run.strategy, std::to_string(run.seed),
-               outcomeName(r.outcome), std::to_string(r.views.size()),
+               run.detection, outcomeName(r.outcome), std::to_string(r.views.size()),
                std::to_string(r.found.size()) + " / " + std::to_string(run.objects),
                std::to_string(completeScenes(r)) + " / " + std::to_string(r.scenes.size()),
                fixed(durationMin(r), 2), fixed(r.wall_time_s, 2), fixed(r.distance_m, 1)});
     csv << run.scenario << "," << run.constellation << "," << run.strategy << "," << run.seed << ","
-        << outcomeName(r.outcome) << "," << r.views.size() << "," << r.found.size() << ","
-        << run.objects << "," << completeScenes(r) << "," << r.scenes.size() << ","
-        << fixed(r.sim_time_s, 4) << "," << fixed(r.wall_time_s, 4) << ","
+        << run.detection << "," << outcomeName(r.outcome) << "," << r.views.size() << ","
+        << r.found.size() << "," << run.objects << "," << completeScenes(r) << ","
+        << r.scenes.size() << "," << fixed(r.sim_time_s, 4) << "," << fixed(r.wall_time_s, 4) << ","
         << fixed(durationMin(r), 4) << "," << fixed(r.distance_m, 4) << "\n";
     for (const auto& [state, s] : r.states)
       steps << run.scenario << "," << run.constellation << "," << run.strategy << "," << run.seed

@@ -25,6 +25,7 @@ struct ExperimentRun {
   std::uint64_t seed = 0;
   int objects = 0;  // objects the scene models search
   RunReport report;
+  std::string detection = "ideal";  // the detector's profile (core/scenario/detection_profile.h)
 };
 
 struct ExperimentTables {

@@ -97,9 +97,11 @@ TEST(ExperimentTables, ListsEveryRunWithItsSteps) {
   const ExperimentTables t = experimentTables(paperRuns());
   const auto runs = lines(t.runs_csv);
   ASSERT_EQ(runs.size(), 6u);  // header + 5 runs
-  EXPECT_EQ(runs[5], "C2,4,asr,1,all_scenes_recognized,3,3,4,1,2,100.0000,0.0000,1.6667,0.0000");
-  EXPECT_NE(t.markdown.find("| C2 | 4 | asr | 1 | all_scenes_recognized | 3 | 3 / 4 | 1 / 2 |"),
-            std::string::npos);
+  EXPECT_EQ(runs[5],
+            "C2,4,asr,1,ideal,all_scenes_recognized,3,3,4,1,2,100.0000,0.0000,1.6667,0.0000");
+  EXPECT_NE(
+      t.markdown.find("| C2 | 4 | asr | 1 | ideal | all_scenes_recognized | 3 | 3 / 4 | 1 / 2 |"),
+      std::string::npos);
   EXPECT_EQ(lines(t.steps_csv).size(), 1u + 5u * 2u);
 }
 
