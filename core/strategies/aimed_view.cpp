@@ -10,8 +10,8 @@
 namespace asr {
 namespace {
 
-constexpr double kViewDistances[] = {0.9, 1.2, 1.5};  // m, base to point, nearest first
-constexpr int kBearings = 24;                         // base positions tried on a ring
+const std::vector<double>& kViewDistances = kViewRings;  // m, base to point, nearest first
+constexpr int kBearings = 24;                            // base positions tried on a ring
 
 // The configuration looking at p from base position `base` (r from p horizontally), if the base
 // cell is free and the PTU can aim there.
@@ -50,9 +50,9 @@ std::vector<RobotConfiguration> viewsAlong(const Eigen::Vector3d& p,
 }
 
 std::vector<RobotConfiguration> viewsAround(const Eigen::Vector3d& p, const OccupancyGrid& free,
-                                            const Robot& robot) {
+                                            const Robot& robot, const std::vector<double>& rings) {
   std::vector<RobotConfiguration> out;
-  for (const double r : kViewDistances)
+  for (const double r : rings)
     for (int k = 0; k < kBearings; ++k) {
       const double bearing = 2 * M_PI * k / kBearings;
       const Eigen::Vector2d base(p.x() + r * std::cos(bearing), p.y() + r * std::sin(bearing));

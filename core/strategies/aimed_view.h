@@ -22,10 +22,12 @@ std::optional<RobotConfiguration> viewAt(const Eigen::Vector3d& point_W,
                                          const RobotConfiguration& from, const OccupancyGrid& free,
                                          const Robot& robot);
 
-// Every view at `point_W` from the rings' base positions (3 rings of 24 bearings, nearest ring
-// first) that is free in `free` and aimable: the candidates of the oracle's plan.
+// Every view at `point_W` from base positions on rings of these radii (m, 24 bearings each) that
+// is free in `free` and aimable: the candidates of the oracle's plan.
+inline const std::vector<double> kViewRings{0.9, 1.2, 1.5};
 std::vector<RobotConfiguration> viewsAround(const Eigen::Vector3d& point_W,
-                                            const OccupancyGrid& free, const Robot& robot);
+                                            const OccupancyGrid& free, const Robot& robot,
+                                            const std::vector<double>& rings = kViewRings);
 
 // Views at `point_W` from the rings' base positions that lie along `directions_W` (unit vectors
 // from the point outward, e.g. an object's lines of sight in the world; their horizontal parts

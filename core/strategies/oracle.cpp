@@ -42,6 +42,8 @@ constexpr double kOffPosition = 0.05;               // m, each way along x and y
 constexpr double kOffHeading = 3.0 * M_PI / 180;    // rad, each way
 constexpr double kSameView = 0.15;                  // m
 constexpr double kSameHeading = 10.0 * M_PI / 180;  // rad
+// The second chance of an object no view of the standard rings sees (m).
+const std::vector<double> kCloserRings{0.45, 0.6, 0.75, 1.05, 1.35};
 
 // The base of `c` moved by the offsets above, one at a time.
 std::vector<RobotConfiguration> offsets(const RobotConfiguration& c) {
@@ -235,8 +237,21 @@ class Oracle : public Strategy {
     std::vector<std::uint32_t> plain;
     int standing = -1;  // the index in `views` of where the robot stands, if it sees something
     std::uint32_t robust_somewhere = 0;
-    for (const RobotConfiguration& c : candidates) {
-      const std::uint32_t covers = coversFrom(c);
+    // Objects no view of the rings sees (low, or tucked away) get views from rings in between.
+    std::vector<std::uint32_t> candidate_covers;
+    std::uint32_t seen = 0;
+    for (const RobotConfiguration& c : candidates)
+      seen |= candidate_covers.emplace_back(coversFrom(c));
+    for (std::size_t i = 0; i < open.size(); ++i)
+      if (!(seen >> i & 1u))
+        for (const RobotConfiguration& c :
+             viewsAround(open[i]->centre_W, *free_, robot_, kCloserRings)) {
+          candidates.push_back(c);
+          candidate_covers.push_back(coversFrom(c));
+        }
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      const RobotConfiguration& c = candidates[k];
+      const std::uint32_t covers = candidate_covers[k];
       if (covers == 0) continue;
       std::uint32_t robust = covers;
       if (&c != &candidates.front())  // where it stands, nothing is off
