@@ -8,6 +8,7 @@
 #include "core/episode/run_episode.h"
 #include "core/episode/score.h"
 #include "core/robot/kinematics.h"
+#include "core/scenario/detection_profile.h"
 #include "core/scenario/scenario_catalogue.h"
 #include "sim/robot/simulated_robot.h"
 
@@ -65,8 +66,9 @@ RunReport runSearch(const Scenario& s, const Constellation& c, const ism::SceneM
   // The run's identities, from the scenario and its models: the robot's detections, the
   // strategy's ids and the report's names all come from this one catalogue.
   const auto catalogue = std::make_shared<const IdentityCatalogue>(catalogueOf(s, models, c));
-  const StrategyInputs inputs{catalogue, s.known(), models,   searchParameters(s, overrides),
-                              us_params, seed,      callbacks};
+  const StrategyInputs inputs{
+      catalogue, s.known(), models,    searchParameters(s, overrides),
+      us_params, seed,      callbacks, detectorModelOf(s.simulation.detection)};
   SimulatedRobot robot(s, c, std::move(world), catalogue, meshes, robotSeed(seed));
   GroundTruth truth = groundTruthOf(c, *catalogue);
   truth.detection_startup_s = s.simulation.detection.startup_s;

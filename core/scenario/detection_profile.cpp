@@ -57,4 +57,8 @@ std::vector<std::string> keysOffProfile(const DetectionSimParams& d) {
   return keys;
 }
 
+DetectorModel detectorModelOf(const DetectionSimParams& d) {
+  return {d.min_inside_fraction, d.frustum_mode, d.false_negative_rate};
+}
+
 }  // namespace asr

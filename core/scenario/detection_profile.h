@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/scenario/simulation_parameters.h"
+#include "core/world/detector_model.h"
 
 namespace asr {
 
@@ -27,5 +28,8 @@ DetectionSimParams detectionSettings(DetectionProfile profile);
 // The keys of the `simulation.detection` section whose values in `d` differ from those of
 // d.profile's settings, in the section's order: what a scenario changed of its profile.
 std::vector<std::string> keysOffProfile(const DetectionSimParams& d);
+
+// What a strategy may know of the detector these settings make (core/world/detector_model.h).
+DetectorModel detectorModelOf(const DetectionSimParams& d);
 
 }  // namespace asr

@@ -39,6 +39,11 @@ namespace {
 // and `group` variants of seed 7 (docs/strategies.md), not on the evaluation's seed 1.
 constexpr double kFirstPassSpacing = 0.45;
 
+// The ball a view must hold around a sample for a detector that needs the whole box in view
+// (m), where half the box suffices with UninformedSearchParams' 0.1 m. Chosen on 40 C2 and C1
+// `shift` variants of seed 7 with the `original` detector (docs/strategies.md).
+constexpr double kWholeBoxRadius = 0.12;
+
 struct PlannedView {
   RobotConfiguration goal;
   std::vector<int> targets;  // ascending
@@ -121,7 +126,7 @@ class Coverage : public Strategy {
         models_(in.models),
         recognizer_(in.models, in.params.recognition),
         required_confidence_(in.params.required_scene_confidence),
-        params_(coverageParams(in.us)),
+        params_(coverageParams(in.us, in.detector)),
         targets_(surfaceTargets(in.world.world, params_)),
         seen_(static_cast<std::size_t>(targets_.count()), false) {
     for (const ObjectId o : sceneObjects(models_, *catalogue_)) missing_.insert(o);
@@ -168,9 +173,11 @@ class Coverage : public Strategy {
   bool planned_ = false;
 
   // The tour's planning settings with every view that adds a target kept (any surface, however
-  // small), the rest as the scenario's `uninformed` section sets them.
-  static UninformedSearchParams coverageParams(UninformedSearchParams p) {
+  // small) and the footprint of the detector's rule; the rest as UninformedSearchParams sets them.
+  static UninformedSearchParams coverageParams(UninformedSearchParams p,
+                                               const DetectorModel& detector) {
     p.min_new_targets = 1;
+    if (detector.min_inside_fraction >= 1) p.object_radius = kWholeBoxRadius;
     return p;
   }
 

@@ -17,6 +17,7 @@
 #include "core/episode/identity_catalogue.h"
 #include "core/episode/strategy.h"
 #include "core/ism/ism_model.h"
+#include "core/world/detector_model.h"
 #include "core/world/known_world.h"
 
 namespace asr {
@@ -30,6 +31,7 @@ struct StrategyInputs {
   UninformedSearchParams us;         // the tour's planning (US, ASR's direct search)
   std::uint64_t seed = 1;            // of every random draw the strategy makes
   AsrCallbacks callbacks;            // observers: steps (pictures), transitions, NBV problems
+  DetectorModel detector;            // the detector's rule and miss rate, as the robot knows it
 };
 
 // Makes the strategy. `truth` is the door to ground truth: the constellation's objects, given

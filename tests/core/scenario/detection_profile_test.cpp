@@ -63,5 +63,17 @@ TEST(DetectionProfile, KeysOffTheProfileAreNamedInTheSectionsOrder) {
                                                          "orientation_noise"}));
 }
 
+// What strategies may know of the detector comes from its settings, and only from them.
+TEST(DetectionProfile, TheDetectorModelIsTheSettingsRule) {
+  const DetectorModel ideal = detectorModelOf(detectionSettings(DetectionProfile::Ideal));
+  EXPECT_EQ(ideal.min_inside_fraction, 0.5);
+  EXPECT_EQ(ideal.frustum_mode, StereoMode::Both);
+  EXPECT_EQ(ideal.miss_rate, 0.0);
+  const DetectorModel original = detectorModelOf(detectionSettings(DetectionProfile::Original));
+  EXPECT_EQ(original.min_inside_fraction, 1.0);
+  EXPECT_EQ(original.frustum_mode, StereoMode::Either);
+  EXPECT_EQ(original.miss_rate, 0.1);
+}
+
 }  // namespace
 }  // namespace asr

@@ -34,8 +34,9 @@ struct CoverageRun {
   std::shared_ptr<const IdentityCatalogue> ids =
       std::make_shared<const IdentityCatalogue>(catalogueOf(scenario, models));
 
-  RunReport run(FakeRobot& robot) {
-    const StrategyInputs in{ids, scenario.known(), models, asrParametersOf(scenario), {}, 1, {}};
+  RunReport run(FakeRobot& robot, const DetectorModel& detector = {}) {
+    const StrategyInputs in{ids, scenario.known(), models, asrParametersOf(scenario), {}, 1,
+                            {},  detector};
     const StrategyEntry& entry = findStrategy("coverage");
     const std::unique_ptr<Strategy> strategy = makeStrategy(entry, in, nullptr);
     Episode episode(robot, ids, entry.budget(in));
@@ -67,6 +68,21 @@ TEST(Coverage, EndsSurfacesCoveredWhenItsPlanIsDone) {
   EXPECT_EQ(report.outcome, RunOutcome::SurfacesCovered);
   EXPECT_EQ(report.views.size(), 1u);
   EXPECT_LT(report.found.size(), r.scenario.constellations.front().objects.size());
+}
+
+// A detector that needs the whole box in view (the test robot's, and the original's) makes
+// every view hold a larger ball around its samples: another plan, which still finds every object.
+TEST(Coverage, PlansWithTheFootprintOfItsDetectorsRule) {
+  CoverageRun r;
+  const Constellation& c = r.scenario.constellations.front();
+  FakeRobot half_box(r.scenario, c, r.ids), whole_box(r.scenario, c, r.ids);
+  const RunReport a = r.run(half_box);
+  const RunReport b = r.run(whole_box, DetectorModel{1.0, StereoMode::Both, 0.0});
+  EXPECT_EQ(b.found.size(), c.objects.size());
+  bool differs = a.views.size() != b.views.size();
+  for (std::size_t i = 0; !differs && i < a.views.size(); ++i)
+    differs = a.views[i].goal.x != b.views[i].goal.x || a.views[i].goal.pan != b.views[i].goal.pan;
+  EXPECT_TRUE(differs);
 }
 
 TEST(Coverage, IsDeterministic) {

@@ -20,7 +20,8 @@ struct SurfaceRun {
       std::make_shared<const IdentityCatalogue>(catalogueOf(scenario, models));
 
   RunReport run(FakeRobot& robot) {
-    const StrategyInputs in{ids, scenario.known(), models, asrParametersOf(scenario), {}, 1, {}};
+    const StrategyInputs in{ids, scenario.known(), models, asrParametersOf(scenario), {}, 1, {},
+                            {}};
     const StrategyEntry& entry = findStrategy("nearest-surface");
     const std::unique_ptr<Strategy> strategy = makeStrategy(entry, in, nullptr);
     Episode episode(robot, ids, entry.budget(in));

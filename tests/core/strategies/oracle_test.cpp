@@ -30,7 +30,8 @@ struct OracleRun {
     return truth;
   }
   RunReport run(FakeRobot& robot, const GroundTruth& truth) {
-    const StrategyInputs in{ids, scenario.known(), models, asrParametersOf(scenario), {}, 1, {}};
+    const StrategyInputs in{ids, scenario.known(), models, asrParametersOf(scenario), {}, 1, {},
+                            {}};
     const StrategyEntry& entry = findStrategy("oracle");
     const std::unique_ptr<Strategy> strategy = makeStrategy(entry, in, &truth);
     Episode episode(robot, ids, entry.budget(in));
@@ -94,8 +95,8 @@ TEST(Oracle, GivesUpWhatItCannotReach) {
 
 TEST(Oracle, NeedsTheTruthAndTheDetectorsRule) {
   OracleRun r;
-  const StrategyInputs in{r.ids, r.scenario.known(), r.models, asrParametersOf(r.scenario), {}, 1,
-                          {}};
+  const StrategyInputs in{
+      r.ids, r.scenario.known(), r.models, asrParametersOf(r.scenario), {}, 1, {}, {}};
   EXPECT_THROW(makeStrategy(findStrategy("oracle"), in, nullptr), std::invalid_argument);
   const GroundTruth without_rule;  // objects, but no visible_from
   EXPECT_THROW(makeStrategy(findStrategy("oracle"), in, &without_rule), std::invalid_argument);

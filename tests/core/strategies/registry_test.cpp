@@ -47,6 +47,7 @@ struct Inputs {
                         asrParametersOf(scenario),
                         {},
                         1,
+                        {},
                         {}};
 };
 
