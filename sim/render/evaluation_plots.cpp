@@ -117,7 +117,7 @@ Image successRatePlot(const evaluation::BatchSummary& summary, const std::string
   const auto [x0, x1] = xRange(magnitudes);
   const std::vector<double> y_ticks{0.0, 0.25, 0.5, 0.75, 1.0};
   for (int panel = 0; panel < 2; ++panel) {
-    const Axes a{cv::Rect(80 + panel * 470, 80, 400, 320), x0, x1, 0.0, 1.0};
+    const Axes a{cv::Rect(80 + panel * 470, 100, 400, 300), x0, x1, 0.0, 1.0};
     drawAxes(m, a, magnitudes, y_ticks, "%.2f",
              panel == 0 ? "all objects found" : "all scenes recognised", "magnitude (factor)");
     for (std::size_t k = 0; k < strategies.size(); ++k) {
@@ -159,11 +159,10 @@ Image scoresPlot(const evaluation::BatchSummary& summary, const std::string& tit
     const double y1 = panel == 0 ? 1.0 : top;
     std::vector<double> y_ticks;
     for (int i = 0; i <= 4; ++i) y_ticks.push_back(y1 * i / 4);
-    const Axes a{cv::Rect(80 + panel * 470, 80, 400, 320), x0, x1, 0.0, y1};
-    drawAxes(
-        m, a, magnitudes, y_ticks, "%.2f",
-        panel == 0 ? "efficiency: success x T_oracle / max(T_oracle, T)" : "time / coverage's time",
-        "magnitude (factor)");
+    const Axes a{cv::Rect(80 + panel * 470, 100, 400, 300), x0, x1, 0.0, y1};
+    drawAxes(m, a, magnitudes, y_ticks, "%.2f",
+             panel == 0 ? "efficiency against the oracle" : "time / coverage's time",
+             "magnitude (factor)");
     for (std::size_t k = 0; k < strategies.size(); ++k) {
       const cv::Scalar colour = strategyColour(strategies[k]);
       const int nudge = static_cast<int>(k) * 6 - 3 * static_cast<int>(strategies.size() - 1);
@@ -181,7 +180,10 @@ Image scoresPlot(const evaluation::BatchSummary& summary, const std::string& tit
       }
     }
   }
-  text(m, "medians with distribution-free 95 % intervals", {80, 460}, 0.45);
+  text(m,
+       "medians with distribution-free 95 % intervals; efficiency = success x T_oracle / "
+       "max(T_oracle, T)",
+       {80, 470}, 0.45);
   return toImage(m);
 }
 
