@@ -1,11 +1,11 @@
 #pragma once
 // The one place random numbers come from (docs/conventions.md, "Random draws"). The engine is
-// std::mt19937_64, whose output the standard fixes exactly; the standard's distributions
-// (std::uniform_real_distribution, std::normal_distribution, ...) are not fixed: each standard
-// library computes them its own way, so the same seed would give other draws with another
-// library. Every distribution here is written out from the engine's raw 64-bit outputs, so the
-// same seed gives the same numbers on every compiler and standard library. The caller owns the
-// engine and passes it in; nothing here keeps state between calls.
+// std::mt19937_64, whose output the standard fixes exactly; the standard's distribution classes
+// (uniform real, normal, ...) are not fixed: each standard library computes them its own way, so
+// the same seed would give other draws with another library. Every distribution here is written out
+// from the engine's raw 64-bit outputs, so the same seed gives the same numbers on every compiler
+// and standard library. The caller owns the engine and passes it in; nothing here keeps state
+// between calls.
 //
 // Each function says how many engine outputs one call consumes. Draw one number per statement:
 // the order in which a call's arguments are evaluated is unspecified (GCC right to left, clang

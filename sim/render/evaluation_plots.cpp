@@ -105,6 +105,37 @@ Image toImage(const cv::Mat& m) {
   return image;
 }
 
+// One point per cell of each strategy, with its interval as a bar (capped or not) and lines
+// between a strategy's points; `valueOf` gives a cell's value and interval, or nothing to skip it.
+struct PointWithInterval {
+  double value, lo, hi;
+};
+template <class ValueOf>
+void drawSeries(cv::Mat& m, const Axes& a, const evaluation::BatchSummary& summary,
+                const std::vector<std::string>& strategies, bool capped, ValueOf valueOf) {
+  for (std::size_t k = 0; k < strategies.size(); ++k) {
+    const cv::Scalar colour = strategyColour(strategies[k]);
+    const int nudge = static_cast<int>(k) * 6 - 3 * static_cast<int>(strategies.size() - 1);
+    std::optional<cv::Point> previous;
+    for (const auto& c : summary.cells) {
+      if (c.strategy != strategies[k]) continue;
+      const std::optional<PointWithInterval> v = valueOf(c);
+      if (!v) continue;
+      const cv::Point p = a.at(c.magnitude, v->value) + cv::Point(nudge, 0);
+      const cv::Point lo = a.at(c.magnitude, v->lo) + cv::Point(nudge, 0);
+      const cv::Point hi = a.at(c.magnitude, v->hi) + cv::Point(nudge, 0);
+      cv::line(m, lo, hi, colour, 2, cv::LINE_AA);
+      if (capped) {
+        cv::line(m, lo - cv::Point(5, 0), lo + cv::Point(5, 0), colour, 2);
+        cv::line(m, hi - cv::Point(5, 0), hi + cv::Point(5, 0), colour, 2);
+      }
+      if (previous) cv::line(m, *previous, p, colour, 2, cv::LINE_AA);
+      cv::circle(m, p, 5, colour, cv::FILLED, cv::LINE_AA);
+      previous = p;
+    }
+  }
+}
+
 }  // namespace
 
 Image successRatePlot(const evaluation::BatchSummary& summary, const std::string& title) {
@@ -120,25 +151,13 @@ Image successRatePlot(const evaluation::BatchSummary& summary, const std::string
     const Axes a{cv::Rect(80 + panel * 470, 100, 400, 300), x0, x1, 0.0, 1.0};
     drawAxes(m, a, magnitudes, y_ticks, "%.2f",
              panel == 0 ? "all objects found" : "all scenes recognised", "magnitude (factor)");
-    for (std::size_t k = 0; k < strategies.size(); ++k) {
-      const cv::Scalar colour = strategyColour(strategies[k]);
-      const int nudge = static_cast<int>(k) * 6 - 3 * static_cast<int>(strategies.size() - 1);
-      std::optional<cv::Point> previous;
-      for (const auto& c : summary.cells) {
-        if (c.strategy != strategies[k] || c.runs == 0) continue;
-        const double rate = panel == 0 ? c.allObjectsRate() : c.allScenesRate();
-        const auto ci = panel == 0 ? c.all_objects_ci : c.all_scenes_ci;
-        const cv::Point p = a.at(c.magnitude, rate) + cv::Point(nudge, 0);
-        const cv::Point lo = a.at(c.magnitude, ci.lo) + cv::Point(nudge, 0);
-        const cv::Point hi = a.at(c.magnitude, ci.hi) + cv::Point(nudge, 0);
-        cv::line(m, lo, hi, colour, 2, cv::LINE_AA);
-        cv::line(m, lo - cv::Point(5, 0), lo + cv::Point(5, 0), colour, 2);
-        cv::line(m, hi - cv::Point(5, 0), hi + cv::Point(5, 0), colour, 2);
-        if (previous) cv::line(m, *previous, p, colour, 2, cv::LINE_AA);
-        cv::circle(m, p, 5, colour, cv::FILLED, cv::LINE_AA);
-        previous = p;
-      }
-    }
+    drawSeries(m, a, summary, strategies, true,
+               [&](const evaluation::CellSummary& c) -> std::optional<PointWithInterval> {
+                 if (c.runs == 0) return std::nullopt;
+                 const auto ci = panel == 0 ? c.all_objects_ci : c.all_scenes_ci;
+                 return PointWithInterval{panel == 0 ? c.allObjectsRate() : c.allScenesRate(),
+                                          ci.lo, ci.hi};
+               });
   }
   return toImage(m);
 }
@@ -163,22 +182,13 @@ Image scoresPlot(const evaluation::BatchSummary& summary, const std::string& tit
     drawAxes(m, a, magnitudes, y_ticks, "%.2f",
              panel == 0 ? "efficiency against the oracle" : "time / coverage's time",
              "magnitude (factor)");
-    for (std::size_t k = 0; k < strategies.size(); ++k) {
-      const cv::Scalar colour = strategyColour(strategies[k]);
-      const int nudge = static_cast<int>(k) * 6 - 3 * static_cast<int>(strategies.size() - 1);
-      std::optional<cv::Point> previous;
-      for (const auto& c : summary.cells) {
-        const evaluation::MedianEstimate& e = panel == 0 ? c.efficiency : c.time_vs_coverage;
-        if (c.strategy != strategies[k] || e.n == 0) continue;
-        const cv::Point p = a.at(c.magnitude, e.median) + cv::Point(nudge, 0);
-        const cv::Point lo = a.at(c.magnitude, e.ci95.lo) + cv::Point(nudge, 0);
-        const cv::Point hi = a.at(c.magnitude, e.ci95.hi) + cv::Point(nudge, 0);
-        cv::line(m, lo, hi, colour, 2, cv::LINE_AA);
-        if (previous) cv::line(m, *previous, p, colour, 2, cv::LINE_AA);
-        cv::circle(m, p, 5, colour, cv::FILLED, cv::LINE_AA);
-        previous = p;
-      }
-    }
+    drawSeries(m, a, summary, strategies, false,
+               [&](const evaluation::CellSummary& c) -> std::optional<PointWithInterval> {
+                 const evaluation::MedianEstimate& e =
+                     panel == 0 ? c.efficiency : c.time_vs_coverage;
+                 if (e.n == 0) return std::nullopt;
+                 return PointWithInterval{e.median, e.ci95.lo, e.ci95.hi};
+               });
   }
   text(m,
        "medians with distribution-free 95 % intervals; efficiency = success x T_oracle / "
