@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <random>
 
@@ -24,6 +25,14 @@ namespace {
 // at, and must pass around the furniture.
 constexpr double kRoomMargin = 1.5;
 constexpr double kMinRoomHeight = 2.6;
+// A recording whose objects' up axes (-y, docs/recordings.md "Object frames") average more than
+// this from +z is not in a z-up map frame: the map-frame recordings average within 8 deg of +z
+// (story_1 7.7, Gedeck_Schrank_2 4.9), the gedeck recording aligned to marker_3 139.5 deg (its
+// frame seems a camera's: y down, z forward, looking down about 50 deg).
+constexpr double kMaxUpTilt = degToRad(45);
+// A turned recording has no floor: its lowest base is put where story_1's gedeck scene (the same
+// table setting) has its lowest base, on a table 0.699 m high (scenarios/kitchen.yaml).
+constexpr double kReorientedBaseHeight = 0.70;
 // Draws of drawStart (each a random object of the constellation and up to 2000 poses about it).
 constexpr int kStartDraws = 20;
 
@@ -87,6 +96,45 @@ std::vector<PlacedObject> objectsAtSet(const ism::Demonstration& demo, std::opti
     if (pose) out.push_back({type_names[track.type], instance_ids[track.instance], *pose});
   }
   return out;
+}
+
+// The mean of the up axes (-y) of every recorded pose of the chosen patterns, normalised.
+Eigen::Vector3d recordedUp(const std::vector<const ism::Demonstration*>& chosen) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const ism::Demonstration* d : chosen)
+    for (const ism::Track& t : d->tracks)
+      for (const auto& pose : t.poses)
+        if (pose) sum -= pose->linear().col(1);
+  return sum.norm() > 1e-9 ? Eigen::Vector3d(sum.normalized()) : Eigen::Vector3d::UnitZ();
+}
+
+// When the recording's up (recordedUp) is more than kMaxUpTilt from +z: turns every object of
+// the constellations about the recording's origin by the smallest rotation that takes that up to
+// +z, then lifts them all so that the lowest base (of the objects' boxes) is at
+// kReorientedBaseHeight. Relative poses are kept. Says what it did in `warnings`.
+void reorient(Scenario& s, const Eigen::Vector3d& up, std::vector<std::string>& warnings) {
+  const double tilt = std::acos(std::clamp(up.z(), -1.0, 1.0));
+  if (tilt <= kMaxUpTilt) return;
+  const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(up, Eigen::Vector3d::UnitZ());
+  double lowest = INFINITY;
+  for (Constellation& c : s.constellations) {
+    for (PlacedObject& o : c.objects) {
+      o.X_WO = Pose3(turn) * o.X_WO;
+      lowest = std::min(lowest, worldBox(s.findType(o.type)->boxO(), o.X_WO).min().z());
+    }
+  }
+  const double lift = kReorientedBaseHeight - lowest;
+  for (Constellation& c : s.constellations)
+    for (PlacedObject& o : c.objects) o.X_WO.translation().z() += lift;
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "the recording is not in a z-up frame: its objects' up axes (-y) average %.1f deg "
+                "from +z, along (%.3f, %.3f, %.3f); turned by that angle to make it +z, and "
+                "lifted by %.3f m so that the lowest base is at %.2f m",
+                radToDeg(tilt), up.x(), up.y(), up.z(), lift, kReorientedBaseHeight);
+  warnings.push_back(text);
+  for (Constellation& c : s.constellations)
+    c.description += ", turned and lifted into a z-up frame (the recording's is not)";
 }
 
 // The types the scenes use, from the file or, missing there, a default box (warned).
@@ -255,6 +303,7 @@ FromRecordingResult scenarioFromRecording(const FromRecordingOptions& options,
     s.constellations.push_back(c);
   }
   s.object_types = typesFor(s.constellations, file_types, options.types_file, result.warnings);
+  reorient(s, recordedUp(chosen), result.warnings);  // before the world is inferred
   const Eigen::Vector2d corner = inferWorld(s);
   // A provisional start in the free margin; the loaded scenario then places the real ones.
   for (Constellation& c : s.constellations) c.robot_start = {corner.x(), corner.y(), 0};

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/geometry/angles.h"
 #include "core/robot/kinematics.h"
 #include "sim/detection/object_detector.h"
 #include "sim/io/scenario/scenario_loader.h"
@@ -97,7 +98,9 @@ bool startSeesAnObject(const Scenario& s, const Constellation& c) {
 
 TEST_F(FromRecording, ATableUnderABreakfastAndTheLastSetPlaced) {
   const FromRecordingOptions o = options({breakfast()});
-  const Scenario s = generate(o);
+  std::vector<std::string> warnings;
+  const Scenario s = generate(o, &warnings);
+  EXPECT_TRUE(warnings.empty());  // a z-up recording: not turned
   MeshLibrary meshes;
   EXPECT_TRUE(checkScenarioGeometry(s, meshes).empty());
   ASSERT_EQ(s.scenes.size(), 1u);
@@ -188,6 +191,70 @@ TEST_F(FromRecording, SetPicksTheRecordedSet) {
   };
   EXPECT_NEAR(dx(first), -0.15, 1e-6);  // the mug at x 0, the disc at 0.15
   EXPECT_NEAR(dx(last), -0.10, 1e-6);   // the mug moved to 0.05
+}
+
+// `p` as recorded in a frame turned by `turn` about its origin (a camera's frame, as the gedeck
+// recording aligned to marker_3 is: docs/recordings.md).
+RecordedPattern turned(RecordedPattern p, const Eigen::Quaterniond& turn) {
+  for (auto& set : p.sets) {
+    for (auto& pose : set) {
+      pose.position = turn * pose.position;
+      pose.orientation = turn * pose.orientation;
+    }
+  }
+  return p;
+}
+
+TEST_F(FromRecording, ARecordingInAFrameThatIsNotZUpIsTurnedUprightOntoATable) {
+  // The breakfast seen from a camera looking down at it: its up (the objects' -y) is 140 deg
+  // from the frame's +z, and its table is 1.4 m below the origin.
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(degToRad(140), Eigen::Vector3d::UnitX()));
+  RecordedPattern p = breakfast();
+  for (auto& set : p.sets)
+    for (auto& pose : set) pose.position.z() -= 1.4;
+  std::vector<std::string> warnings;
+  const Scenario s = generate(options({turned(p, turn)}), &warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("not in a z-up frame"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("140.0 deg"), std::string::npos) << warnings[0];
+  MeshLibrary meshes;
+  EXPECT_TRUE(checkScenarioGeometry(s, meshes).empty());
+  const Constellation& c = s.constellations[0];
+  ASSERT_EQ(c.objects.size(), 3u);
+  // Upright again: every object's -y is world +z, as recorded in the map frame.
+  for (const auto& o : c.objects)
+    EXPECT_TRUE((-o.X_WO.linear().col(1)).isApprox(Eigen::Vector3d::UnitZ(), 1e-5)) << o.type;
+  EXPECT_TRUE(c.objects[0].X_WO.linear().isApprox(minusYUp(0.3).toRotationMatrix(), 1e-5));
+  // Relative poses kept; the lowest base (0.02 m below the mugs' origins, 0.005 m below the
+  // disc's: both at the same height) at 0.70 m, on one table 2 mm below it.
+  const Eigen::Vector3d mug1 = c.objects[0].X_WO.translation();
+  const Eigen::Vector3d mug2 = c.objects[1].X_WO.translation();
+  const Eigen::Vector3d disc = c.objects[2].X_WO.translation();
+  EXPECT_NEAR((mug2 - mug1).x(), 0.3, 1e-6);
+  EXPECT_NEAR((mug2 - mug1).y(), 0.1, 1e-6);
+  EXPECT_NEAR(mug1.z(), 0.72, 1e-6);
+  EXPECT_NEAR(disc.z(), 0.705, 1e-6);
+  ASSERT_EQ(s.world.furniture.size(), 1u);
+  EXPECT_EQ(s.world.furniture[0].kind, FurnitureKind::Table);
+  EXPECT_NEAR(s.world.furniture[0].size.z(), 0.698, 1e-6);
+  EXPECT_TRUE(startSeesAnObject(s, c));
+  EXPECT_NE(c.description.find("turned and lifted into a z-up frame"), std::string::npos)
+      << c.description;
+}
+
+TEST_F(FromRecording, ARecordingTiltedLessThan45DegreesIsKeptAsRecorded) {
+  // 30 deg off +z on average (story_1's objects average 7.7 deg off, the single-scene recording
+  // aligned to marker_3 139.5 deg): below 45 deg, so it is not turned.
+  const Eigen::Quaterniond tilt(Eigen::AngleAxisd(degToRad(30), Eigen::Vector3d::UnitX()));
+  RecordedPattern p = breakfast();
+  for (auto& set : p.sets)
+    for (auto& pose : set) pose.orientation = tilt * pose.orientation;
+  std::vector<std::string> warnings;
+  const Scenario s = generate(options({p}), &warnings);
+  EXPECT_TRUE(warnings.empty());
+  const Constellation& c = s.constellations[0];
+  EXPECT_NEAR(c.objects[0].X_WO.translation().z(), 0.77, 1e-6);
+  EXPECT_TRUE(c.objects[0].X_WO.linear().isApprox((tilt * minusYUp(0.3)).toRotationMatrix(), 1e-5));
 }
 
 TEST_F(FromRecording, ATypeTheFileLacksGetsTheDefaultBoxAndAWarning) {
