@@ -31,7 +31,7 @@ ism::SceneModelSet loadModels(const std::string& path, const std::string& scene)
   if (isSqlite(path)) return sim::loadIsmModels(path, scene);
   ism::SceneModelSet all = sim::readSceneModels(path);
   if (scene.empty()) return all;
-  ism::SceneModelSet one{all.type_names, all.instance_ids, {}};
+  ism::SceneModelSet one{all.type_names, all.instance_ids, {}, {}};
   std::string names;
   for (auto& tree : all.scenes) {
     names += " " + tree.scene_name;

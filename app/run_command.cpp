@@ -1,5 +1,6 @@
-// `asr run SCENARIO [--constellation N] [--strategy NAME] [--seed S] [--snapshots all|final|none]
-// [--aggregation weighted_sum|mean_times_inverse_cost|sum_times_inverse_cost]
+// `asr run SCENARIO [--constellation N] [--strategy NAME] [--find SCENE[,SCENE]] [--seed S]
+// [--snapshots all|final|none] [--aggregation
+// weighted_sum|mean_times_inverse_cost|sum_times_inverse_cost]
 // [--detection ideal|original] [--out DIR]`:
 // validates the scenario, learns its scene models, runs the search with the simulated robot in one
 // constellation (with the NBV reward form --aggregation, docs/nbv.md) and writes DIR/run.json and
@@ -42,7 +43,8 @@ struct RunOptions {
   std::optional<unsigned long long> seed;
   std::string strategy = "asr";
   std::string snapshots = "all";
-  std::string detection;  // empty: the scenario's profile
+  std::string detection;          // empty: the scenario's profile
+  std::vector<std::string> find;  // the question's scenes; empty: the scenario's
   bool nbv_problems = false;
   SearchOptions search;
   std::string out_dir;
@@ -77,6 +79,23 @@ void printSnapshotTiming(const sim::SnapshotTiming& t, double command_wall_s) {
   std::cerr << line;
 }
 
+// "asr run: answer: S1 present (presence 1), S2 absent (0.01)": what the run answers, for the
+// scenes of its question (docs/asr-loop.md, "Questions and answers").
+void printAnswer(const RunReport& report) {
+  std::string line;
+  for (const SceneResult& s : report.scenes) {
+    if (!s.asked) continue;
+    char presence[32] = "";
+    if (s.presence) std::snprintf(presence, sizeof presence, " (presence %.3g)", *s.presence);
+    line += (line.empty() ? "" : ", ") + s.name + " " +
+            (s.verdict    ? toString(*s.verdict)
+             : s.complete ? "complete"
+                          : "incomplete") +
+            presence;
+  }
+  std::cerr << "asr run: answer: " << line << "\n";
+}
+
 sim::RenderInfo writeOverview(const Scenario& s, sim::SnapshotWriter& snapshots) {
   const double drawing_s = snapshots.writeOverview();
   const sim::Renderer& r = snapshots.renderer();
@@ -103,6 +122,18 @@ int run(const RunOptions& opt) {
   Scenario& s = *loaded;
   if (opt.seed) s.parameters.seed = *opt.seed;
   applyDetectionOption(opt.detection, s);
+  if (!opt.find.empty()) {
+    for (const std::string& name : opt.find)
+      if (std::none_of(s.scenes.begin(), s.scenes.end(),
+                       [&](const SceneDemonstration& d) { return d.name == name; })) {
+        std::cerr << "asr run: --find: " << opt.scenario << " has no scene '" << name
+                  << "' (its scenes:";
+        for (const SceneDemonstration& d : s.scenes) std::cerr << " " << d.name;
+        std::cerr << ")\n";
+        return kInvalidInput;
+      }
+    s.parameters.state_machine.find = opt.find;
+  }
 
   const int number = opt.constellation.value_or(s.constellations.front().number);
   const Constellation* c = s.findConstellation(number);
@@ -196,6 +227,7 @@ int run(const RunOptions& opt) {
             << complete << "/" << report.scenes.size() << " scenes complete, "
             << report.found.size() << " objects found, " << report.sim_time_s << " s simulated, "
             << report.wall_time_s << " s wall\n";
+  printAnswer(report);
   for (const auto& o : outputs) std::cout << (dir / o.file).string() << "\n";
   return kOk;
 }
@@ -211,6 +243,11 @@ void addRunCommand(CLI::App& cli, int& exit_code) {
                   "Constellation number (default: the first in the file)");
   cmd->add_option("--strategy", opt->strategy, "Search strategy (default asr):" + strategyHelp())
       ->check(CLI::IsMember(strategyNameList()));
+  cmd->add_option("--find", opt->find,
+                  "The question: the scenes to decide, present or absent (comma-separated); the "
+                  "run stops when each is recognised or judged absent (default: the scenario's "
+                  "state_machine.find, else every scene; docs/asr-loop.md)")
+      ->delimiter(',');
   cmd->add_option("--seed", opt->seed, "Seed of every random draw (default: the file's)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--snapshots", opt->snapshots,

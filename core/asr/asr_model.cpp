@@ -1,10 +1,12 @@
 #include "core/asr/asr_model.h"
 
+#include <algorithm>
 #include <set>
 #include <stdexcept>
 #include <utility>
 
 #include "core/asr/scene_answers.h"
+#include "core/asr/scene_question.h"
 
 namespace asr {
 namespace {
@@ -40,7 +42,7 @@ std::vector<TypeId> typesOfScenes(const std::vector<ism::ShortestPathPredictor>&
 
 AsrModel::AsrModel(std::shared_ptr<const IdentityCatalogue> catalogue_, const KnownWorld& world,
                    const ism::SceneModelSet& models_, const AsrParameters& params_,
-                   const AsrCallbacks& callbacks_)
+                   const AsrCallbacks& callbacks_, const DetectorModel& detector)
     : shared_catalogue(std::move(catalogue_)),
       catalogue(*shared_catalogue),
       models(models_),
@@ -49,10 +51,17 @@ AsrModel::AsrModel(std::shared_ptr<const IdentityCatalogue> catalogue_, const Kn
       recognizer(models_, params_.recognition),
       predictors(makePredictors(models_, params_)),
       scene_types(typesOfScenes(predictors, catalogue)),
-      scene_objects(sceneObjects(models_, catalogue)),
       view_index(params_.nbv),
       surfaces(supportSurfaces(world.world)),
-      nbv_parameters(std::make_shared<const nbv::NbvParameters>(params_.nbv)) {
+      nbv_parameters(std::make_shared<const nbv::NbvParameters>(params_.nbv)),
+      question(questionScenes(models_, params_.find)),
+      surface_targets(surfaceTargets(world.world, UninformedSearchParams{})),
+      camera_frustum(world.robot.frustum),
+      presence{params_.presence_prior, std::max(params_.look_miss_probability, detector.miss_rate),
+               params_.unmatched_likelihood},
+      scene_evidence(sceneEvidenceModels(models_, catalogue, surface_targets.samples_W,
+                                         params_.demonstration_radius,
+                                         params_.demonstration_weight)) {
   if (models.scenes.empty()) throw std::invalid_argument("ASR needs at least one scene model");
 }
 

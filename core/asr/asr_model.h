@@ -9,12 +9,15 @@
 
 #include "core/asr/asr_loop.h"
 #include "core/asr/asr_parameters.h"
+#include "core/asr/presence_belief.h"
+#include "core/asr/surface_coverage.h"
 #include "core/episode/identity_catalogue.h"
 #include "core/ism/ism_model.h"
 #include "core/ism/recognizer.h"
 #include "core/ism/shortest_path_predictor.h"
 #include "core/nbv/nbv_parameters.h"
 #include "core/nbv/view_index.h"
+#include "core/world/detector_model.h"
 #include "core/world/known_world.h"
 #include "core/world/support_surfaces.h"
 
@@ -22,10 +25,10 @@ namespace asr {
 
 struct AsrModel {
   // `models`, `params` and `callbacks` must outlive the model. Throws std::invalid_argument for
-  // models without a scene.
+  // models without a scene or a question naming a scene the models lack.
   AsrModel(std::shared_ptr<const IdentityCatalogue> catalogue, const KnownWorld& world,
            const ism::SceneModelSet& models, const AsrParameters& params,
-           const AsrCallbacks& callbacks);
+           const AsrCallbacks& callbacks, const DetectorModel& detector);
 
   std::shared_ptr<const IdentityCatalogue> shared_catalogue;  // shared with records and report
   const IdentityCatalogue& catalogue;
@@ -35,10 +38,18 @@ struct AsrModel {
   ism::Recognizer recognizer;
   std::vector<ism::ShortestPathPredictor> predictors;  // one per scene, index = scene
   std::vector<TypeId> scene_types;       // every type of every scene, sorted: the first search
-  std::vector<ObjectId> scene_objects;   // every leaf object of every scene, ascending
   nbv::ViewIndex view_index;             // of params.nbv: built once, used by every NBV estimate
   std::vector<SupportSurface> surfaces;  // of the known world: where predictions are placed
   std::shared_ptr<const nbv::NbvParameters> nbv_parameters;  // params.nbv, shared by step records
+  std::vector<int> question;  // the scenes to decide (params.find; every scene when empty)
+  // Points on the support surfaces, each seen from four sides: what the direct search covers and
+  // where the presence belief places scenes.
+  SurfaceTargets surface_targets;
+  FrustumParams camera_frustum;  // the robot's cameras', for what a look holds
+  // The presence belief's settings (its miss chance at least the detector's miss rate) and
+  // every scene's model.
+  PresenceSettings presence;
+  std::vector<SceneEvidenceModel> scene_evidence;
 };
 
 }  // namespace asr

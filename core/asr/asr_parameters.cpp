@@ -15,6 +15,8 @@ void AsrParameters::usePapersLoop() {
   // Sec. VI-A/B: no search past the paper (docs/asr-loop.md, "A search that does not give up").
   direct_search = false;
   widening_steps = 0;
+  // Sec. VII: every modelled scene is present; no scene is judged absent.
+  absence_probability = 0;
   place_on_support = false;
   occlusion_by_found_objects = false;
   aim_views = false;  // the NBV as Algorithm 1 returns it

@@ -74,6 +74,13 @@ void addPredictionsTo(DirectSearch& direct, const std::vector<Prediction>& predi
   for (const auto& [object, positions] : by_object) direct.addPredictions(object, positions);
 }
 
+// Drops the predictions of objects no sought scene misses (found, or of scenes decided).
+void keepSought(std::vector<Prediction>& predictions, const std::vector<ObjectId>& sought) {
+  std::erase_if(predictions, [&](const Prediction& p) {
+    return !std::binary_search(sought.begin(), sought.end(), p.object);
+  });
+}
+
 }  // namespace
 
 // Sec. VI-A: ASR begins once an initial set of objects is detected; at the start every type of
@@ -85,7 +92,12 @@ Outcome initialObjectDetection(LoopContext& ctx, const DetectionResult& r) {
   const std::vector<Detection> added = ctx.addFound(in_view.kept);
   ctx.detail = (added.empty() ? "nothing detected" : "found " + ctx.names(added)) +
                rejectionNote(in_view, ctx.model.catalogue);
-  return added.empty() ? Outcome::NoObjectsFound : Outcome::FoundObjects;
+  if (!added.empty()) return Outcome::FoundObjects;
+  // Past the paper, which starts with an object in view: a start that sees nothing searches
+  // directly, where the demonstrations showed the objects first.
+  if (!ctx.direct) return Outcome::NoObjectsFound;
+  ctx.detail += "; searching directly";
+  return Outcome::SearchDirectly;
 }
 
 // Sec. VI-A: every localised object goes to passive recognition; scenes whose best instance is
@@ -93,17 +105,29 @@ Outcome initialObjectDetection(LoopContext& ctx, const DetectionResult& r) {
 Outcome sceneRecognition(LoopContext& ctx) {
   const std::vector<ism::SceneInstance> results =
       ctx.model.recognizer.recognize(observationsOf(ctx.found, ctx.model.catalogue));
-  std::vector<bool> seen(ctx.model.models.scenes.size(), false);
-  std::vector<bool> recognised(ctx.model.models.scenes.size(), false);
+  const std::size_t scene_count = ctx.model.models.scenes.size();
+  std::vector<bool> seen(scene_count, false);
+  std::vector<SceneRecognition> recognition(scene_count);
   for (const auto& r : results) {  // by descending confidence: the first per scene is its best
-    if (!seen[r.scene]) ctx.scenes[r.scene] = snapshotOf(r, ctx.model.models, ctx.model.catalogue);
+    if (!seen[r.scene]) {
+      ctx.scenes[r.scene] = snapshotOf(r, ctx.model.models, ctx.model.catalogue);
+      for (const Detection& m : ctx.scenes[r.scene].matched)
+        recognition[r.scene].matched.push_back(m.object);
+    }
     seen[r.scene] = true;
     if (r.missing.empty() && r.confidence >= ctx.model.params.required_scene_confidence)
-      recognised[r.scene] = true;
+      recognition[r.scene].recognised = true;
   }
+  std::vector<ObjectId> found;
+  for (const Detection& d : ctx.found) found.push_back(d.object);
+  ctx.belief.update(found, recognition);
+  ctx.updateVerdicts();
+  // Every scene not recognised predicts, also one judged absent or not asked: its instances
+  // say where their models expect the objects the sought scenes miss (posePrediction keeps only
+  // the predictions of those).
   std::vector<ism::SceneInstance> incomplete;
   for (const auto& r : results)
-    if (!r.missing.empty() && !recognised[r.scene]) incomplete.push_back(r);
+    if (!r.missing.empty() && !recognition[r.scene].recognised) incomplete.push_back(r);
   ctx.buffer.replace(std::move(incomplete));
   ctx.widening.clear();  // the new instances start at their narrowest clouds
   ctx.flushStep();
@@ -113,10 +137,14 @@ Outcome sceneRecognition(LoopContext& ctx) {
     note << s.name << " " << s.confidence << (s.complete ? " complete" : "") << "; ";
   note << ctx.buffer.size() << " incomplete instances buffered";
   ctx.detail = note.str();
-  // Every scene recognised says more than every object found, so it is asked first.
-  if (std::all_of(recognised.begin(), recognised.end(), [](bool b) { return b; }))
-    return Outcome::FoundAllRequiredScenes;
-  if (ctx.allObjectsFound()) return Outcome::FoundAllObjects;
+  if (ctx.questionAnswered()) {
+    ctx.detail += "; " + ctx.answerNote();
+    // Every scene of the question recognised says more than a question answered.
+    const bool all_present = std::all_of(ctx.model.question.begin(), ctx.model.question.end(),
+                                         [&](int s) { return recognition[s].recognised; });
+    return all_present ? Outcome::FoundAllRequiredScenes : Outcome::QuestionAnswered;
+  }
+  if (ctx.soughtObjects().empty()) return Outcome::FoundAllObjects;
   return Outcome::FoundScenes;
 }
 
@@ -154,6 +182,7 @@ Outcome posePrediction(LoopContext& ctx) {
       note << drawn.size() << " resampled instances";
       ctx.cloud_widened_by = 0;
     }
+    keepSought(predictions, ctx.soughtObjects());
     if (ctx.direct) addPredictionsTo(*ctx.direct, predictions);
     SupportPlacement placed;
     if (ctx.model.params.place_on_support)
@@ -193,7 +222,7 @@ std::optional<Look> lookOf(State state, const LoopContext& ctx) {
     case State::MoveToView:
       return Look{ctx.search.view().best.configuration, ctx.search.viewTypes()};
     case State::DirectMove:
-      return Look{ctx.direct_view->goal, missingTypes(ctx)};
+      return Look{ctx.direct_view->goal, soughtTypes(ctx)};
     default:
       return std::nullopt;
   }

@@ -35,8 +35,8 @@ Outcome nbvUpdatePointCloud(LoopContext& ctx);
 Outcome directSearch(LoopContext& ctx);
 Outcome directMove(LoopContext& ctx, const MoveResult& moved);
 Outcome directDetection(LoopContext& ctx, const DetectionResult& detected);
-// Every type of the objects still missing, ascending: what DIRECT_SEARCH detects.
-std::vector<TypeId> missingTypes(const LoopContext& ctx);
+// Every type of the sought scenes' objects still missing, ascending: what DIRECT_SEARCH detects.
+std::vector<TypeId> soughtTypes(const LoopContext& ctx);
 
 // The handler of `state`, one that needs no look (std::logic_error for the others).
 Outcome runState(State state, LoopContext& ctx);

@@ -13,10 +13,11 @@ namespace asr {
 
 AsrStrategy::AsrStrategy(std::shared_ptr<const IdentityCatalogue> catalogue,
                          const KnownWorld& world, const ism::SceneModelSet& models,
-                         const AsrParameters& params, std::uint64_t seed, AsrCallbacks callbacks)
-    : params_(params), callbacks_(std::move(callbacks)) {
-  model_ =
-      std::make_unique<const AsrModel>(std::move(catalogue), world, models, params_, callbacks_);
+                         const AsrParameters& params, std::uint64_t seed, AsrCallbacks callbacks,
+                         DetectorModel detector)
+    : params_(params), callbacks_(std::move(callbacks)), detector_(detector) {
+  model_ = std::make_unique<const AsrModel>(std::move(catalogue), world, models, params_,
+                                            callbacks_, detector_);
   ctx_ = std::make_unique<LoopContext>(*model_, world, seed);
 }
 
@@ -96,7 +97,7 @@ Answer AsrStrategy::answerSoFar() const {
   Answer answer;
   answer.found = ctx_->found;
   for (const SceneSnapshot& s : ctx_->scenes)
-    answer.scenes.push_back({s.name, s.confidence, s.complete, std::nullopt});
+    answer.scenes.push_back({s.name, s.confidence, s.complete, s.presence, s.asked, s.verdict});
   return answer;
 }
 

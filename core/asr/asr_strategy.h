@@ -14,6 +14,7 @@
 #include "core/asr/state_machine.h"
 #include "core/episode/strategy.h"
 #include "core/ism/ism_model.h"
+#include "core/world/detector_model.h"
 #include "core/world/known_world.h"
 
 namespace asr {
@@ -28,7 +29,7 @@ class AsrStrategy : public Strategy {
   // with `seed`. Throws std::invalid_argument for models without a scene.
   AsrStrategy(std::shared_ptr<const IdentityCatalogue> catalogue, const KnownWorld& world,
               const ism::SceneModelSet& models, const AsrParameters& params, std::uint64_t seed,
-              AsrCallbacks callbacks = {});
+              AsrCallbacks callbacks = {}, DetectorModel detector = {});
   ~AsrStrategy() override;
 
   // Throws std::logic_error if a state returns an outcome the table lacks, or after the stop.
@@ -39,6 +40,7 @@ class AsrStrategy : public Strategy {
  private:
   AsrParameters params_;
   AsrCallbacks callbacks_;
+  DetectorModel detector_;
   std::unique_ptr<const AsrModel> model_;  // built once
   std::unique_ptr<LoopContext> ctx_;       // the run's changing state
   State state_ = State::ObjectDetection;

@@ -9,21 +9,21 @@
 
 namespace asr {
 
-DirectSearch::DirectSearch(const KnownWorld& world, UninformedSearchParams params,
-                           double promising_radius)
+DirectSearch::DirectSearch(const KnownWorld& world, SurfaceTargets targets,
+                           UninformedSearchParams params, double promising_radius)
     : world_(world),
       params_(std::move(params)),
       promising_radius_(promising_radius),
-      targets_(surfaceTargets(world.world, params_)),
+      targets_(std::move(targets)),
       covered_(static_cast<std::size_t>(targets_.count()), false),
       promising_(targets_.samples_W.size()) {
   if (!(promising_radius > 0) || !std::isfinite(promising_radius))
     throw std::invalid_argument("direct search: promising radius must be > 0");
 }
 
-int DirectSearch::markSeen(const CameraPoses& cameras) {
+int DirectSearch::markSeen(const std::vector<int>& seen) {
   int added = 0;
-  for (const int t : targetsSeenBy(targets_, cameras, world_.robot.frustum)) {
+  for (const int t : seen) {
     added += covered_[t] ? 0 : 1;
     covered_[t] = true;
   }
@@ -53,7 +53,8 @@ double DirectSearch::weightOf(int target, const std::vector<ObjectId>& missing) 
 std::optional<DirectView> DirectSearch::next(const OccupancyGrid& floor,
                                              const RobotConfiguration& from,
                                              const std::vector<ObjectId>& missing,
-                                             double detection_s) {
+                                             double detection_s,
+                                             const std::vector<double>& sample_bonus) {
   if (!views_) {
     views_ = candidateViews(world_, floor, {from.x, from.y}, targets_, params_);
     retired_.assign(views_->views.size(), false);
@@ -66,12 +67,19 @@ std::optional<DirectView> DirectSearch::next(const OccupancyGrid& floor,
     const CandidateView& v = views_->views[i];
     int fresh = 0;
     double gain = 0;
-    for (const int t : v.targets) {
+    double bonus = 0;
+    int last_sample = -1;
+    for (const int t : v.targets) {  // ascending: a sample's four sides are adjacent
+      if (!sample_bonus.empty() && t / 4 != last_sample) {
+        last_sample = t / 4;
+        bonus += sample_bonus[static_cast<std::size_t>(last_sample)];
+      }
       if (covered_[t]) continue;
       ++fresh;
       gain += weightOf(t, missing);
     }
-    if (fresh < params_.min_new_targets) continue;
+    if (fresh < params_.min_new_targets && bonus < kMinBonus) continue;
+    gain += bonus;
     const double travel =
         (v.position_W - Eigen::Vector2d(from.x, from.y)).norm() / robot.max_linear_speed +
         std::abs(wrapToPi(v.heading - from.heading)) / robot.max_angular_speed;

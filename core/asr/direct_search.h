@@ -33,21 +33,27 @@ struct DirectView {
 
 class DirectSearch {
  public:
-  // Targets of the known world; candidate views are planned at the first next(). Throws
-  // std::invalid_argument for invalid parameters or a non-positive radius.
-  DirectSearch(const KnownWorld& world, UninformedSearchParams params, double promising_radius);
+  // `targets` of the known world (surfaceTargets); candidate views are planned at the first
+  // next(). Throws std::invalid_argument for invalid parameters or a non-positive radius.
+  DirectSearch(const KnownWorld& world, SurfaceTargets targets, UninformedSearchParams params,
+               double promising_radius);
 
-  // A detection ran at `cameras`: the targets they saw are covered. Returns how many were new.
-  int markSeen(const CameraPoses& cameras);
+  // A detection ran and saw these targets (targetsSeenBy): they are covered. Returns how many
+  // were new.
+  int markSeen(const std::vector<int>& seen);
   // Predictions of `object` at these positions (m): samples within the radius become promising
   // for it.
   void addPredictions(ObjectId object, const std::vector<Eigen::Vector3d>& positions_W);
 
   // The next view from configuration `from` on `floor`, `missing` being the objects still
   // missing and `detection_s` the time a detection there takes; nothing when no candidate adds
-  // enough targets.
+  // enough. `sample_bonus` (per sample, or empty) is added once per sample a view holds, covered
+  // or not: what looking there again is still worth (the presence belief's unexplained mass); a
+  // view whose bonus reaches kMinBonus counts as adding enough.
   std::optional<DirectView> next(const OccupancyGrid& floor, const RobotConfiguration& from,
-                                 const std::vector<ObjectId>& missing, double detection_s);
+                                 const std::vector<ObjectId>& missing, double detection_s,
+                                 const std::vector<double>& sample_bonus = {});
+  static constexpr double kMinBonus = 0.5;  // half an uncovered target's weight
   // A detection ran at view `index`: its own targets count as covered as well, whatever the
   // reached cameras saw, so that the search always moves on.
   void markSearched(int index);

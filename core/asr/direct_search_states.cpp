@@ -19,11 +19,15 @@ double detectionSeconds(const LoopContext& ctx, const std::vector<TypeId>& types
 
 }  // namespace
 
-std::vector<TypeId> missingTypes(const LoopContext& ctx) {
-  return typesOf(ctx.model.catalogue, ctx.missingObjects());
+std::vector<TypeId> soughtTypes(const LoopContext& ctx) {
+  return typesOf(ctx.model.catalogue, ctx.soughtObjects());
 }
 
 Outcome directSearch(LoopContext& ctx) {
+  if (ctx.questionAnswered()) {
+    ctx.detail = ctx.answerNote();
+    return Outcome::QuestionAnswered;
+  }
   if (ctx.ep().views() >= ctx.ep().budget().max_views) {
     ctx.detail = std::to_string(ctx.ep().views()) + " views reached";
     return Outcome::ViewLimit;
@@ -33,10 +37,10 @@ Outcome directSearch(LoopContext& ctx) {
     return Outcome::TimeLimit;
   }
   DirectSearch& direct = *ctx.direct;
-  const std::vector<ObjectId> missing = ctx.missingObjects();
-  const std::vector<TypeId> types = missingTypes(ctx);
-  ctx.direct_view =
-      direct.next(ctx.ep().map(), ctx.ep().configuration(), missing, detectionSeconds(ctx, types));
+  const std::vector<ObjectId> missing = ctx.soughtObjects();
+  const std::vector<TypeId> types = soughtTypes(ctx);
+  ctx.direct_view = direct.next(ctx.ep().map(), ctx.ep().configuration(), missing,
+                                detectionSeconds(ctx, types), ctx.absenceBonus());
   std::ostringstream note;
   note << direct.coveredTargets() << " of " << direct.targetCount() << " surface targets covered";
   if (!ctx.direct_view) {
@@ -82,7 +86,7 @@ Outcome directMove(LoopContext& ctx, const MoveResult& m) {
 }
 
 Outcome directDetection(LoopContext& ctx, const DetectionResult& r) {
-  const std::vector<TypeId> types = missingTypes(ctx);
+  const std::vector<TypeId> types = soughtTypes(ctx);
   ctx.recordView(types);
   ctx.direct->markSearched(ctx.direct_view->index);
   const FilteredDetections in_view = keepInViewPair(

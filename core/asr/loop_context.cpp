@@ -2,15 +2,40 @@
 
 #include <algorithm>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
+#include "core/asr/scene_question.h"
+
 namespace asr {
+namespace {
+
+// The direct search's planning: a view may add a single uncovered target, so that every support
+// surface, however small, is searched (the uninformed tour's stops must add three).
+UninformedSearchParams directSearchParams() {
+  UninformedSearchParams p;
+  p.min_new_targets = 1;
+  return p;
+}
+
+}  // namespace
 
 LoopContext::LoopContext(const AsrModel& model_, const KnownWorld& world, std::uint64_t seed)
-    : model(model_), rng(seed) {
-  if (model.params.direct_search)
-    direct.emplace(world, UninformedSearchParams{}, model.params.direct_search_radius);
+    : model(model_),
+      rng(seed),
+      belief(model_.scene_evidence, static_cast<int>(model_.surface_targets.samples_W.size()),
+             model_.presence) {
+  if (model.params.direct_search) {
+    direct.emplace(world, model.surface_targets, directSearchParams(),
+                   model.params.direct_search_radius);
+    // Before any prediction, the places the demonstrations showed the objects at are the
+    // promising ones: a start that sees nothing looks there first.
+    for (std::size_t s = 0; s < model.models.scenes.size(); ++s)
+      for (const auto& [object, positions] :
+           demonstratedPositions(model.models, model.catalogue, static_cast<int>(s)))
+        direct->addPredictions(object, positions);
+  }
   for (const auto& tree : model.models.scenes) {
     SceneSnapshot s;
     s.name = tree.scene_name;
@@ -48,8 +73,43 @@ std::vector<Detection> LoopContext::addFound(const std::vector<Detection>& detec
 }
 
 void LoopContext::recordView(const std::vector<TypeId>& types) {
-  memory.add(ep().cameras().X_WP, types);
-  if (direct) direct->markSeen(ep().cameras());
+  const CameraPoses cameras = ep().cameras();
+  memory.add(cameras.X_WP, types);
+  const std::vector<int> seen = targetsSeenBy(model.surface_targets, cameras, model.camera_frustum);
+  if (direct) direct->markSeen(seen);
+  std::vector<int> samples;
+  for (const int t : seen)
+    if (samples.empty() || samples.back() != t / 4) samples.push_back(t / 4);
+  belief.look(samples, types);
+  updateVerdicts();
+}
+
+bool LoopContext::sought(int scene) const {
+  return std::binary_search(model.question.begin(), model.question.end(), scene) &&
+         !belief.decided(scene, model.params.absence_probability);
+}
+
+bool LoopContext::questionAnswered() const {
+  return std::none_of(model.question.begin(), model.question.end(),
+                      [&](int s) { return sought(s); });
+}
+
+std::vector<ObjectId> LoopContext::soughtObjects() const {
+  std::set<ObjectId> out;
+  for (const int s : model.question)
+    if (sought(s))
+      for (const ObjectId o : belief.missing(s)) out.insert(o);
+  return {out.begin(), out.end()};
+}
+
+std::vector<double> LoopContext::absenceBonus() const {
+  const int samples = static_cast<int>(model.surface_targets.samples_W.size());
+  std::vector<double> bonus(static_cast<std::size_t>(samples), 0.0);
+  for (const int s : model.question)
+    if (sought(s))
+      for (int k = 0; k < samples; ++k)
+        bonus[static_cast<std::size_t>(k)] += samples * belief.unexplained(s, k);
+  return bonus;
 }
 
 Outcome LoopContext::finishDetection(State state, const std::vector<TypeId>& types,
@@ -88,16 +148,26 @@ std::vector<OrientedBox> LoopContext::occluders() const {
   return boxes;
 }
 
-bool LoopContext::allObjectsFound() const { return missingObjects().empty(); }
-
-std::vector<ObjectId> LoopContext::missingObjects() const {
-  std::vector<ObjectId> missing;
-  for (const ObjectId object : model.scene_objects) {
-    const bool is_found = std::any_of(found.begin(), found.end(),
-                                      [&](const Detection& f) { return f.object == object; });
-    if (!is_found) missing.push_back(object);
+void LoopContext::updateVerdicts() {
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    const int s = static_cast<int>(i);
+    SceneSnapshot& snapshot = scenes[i];
+    snapshot.presence = belief.presence(s);
+    snapshot.asked = std::binary_search(model.question.begin(), model.question.end(), s);
+    snapshot.verdict = belief.recognised(s) ? SceneVerdict::Present
+                       : snapshot.presence <= model.params.absence_probability
+                           ? SceneVerdict::Absent
+                           : SceneVerdict::Undecided;
   }
-  return missing;
+}
+
+std::string LoopContext::answerNote() const {
+  std::ostringstream note;
+  note << "answered:";
+  for (const int s : model.question)
+    note << " " << scenes[s].name << " " << toString(scenes[s].verdict) << " ("
+         << scenes[s].presence << ")";
+  return note.str();
 }
 
 std::string LoopContext::names(const std::vector<Detection>& detections) const {

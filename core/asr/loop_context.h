@@ -16,6 +16,7 @@
 #include "core/asr/detection_filter.h"
 #include "core/asr/direct_search.h"
 #include "core/asr/object_search.h"
+#include "core/asr/presence_belief.h"
 #include "core/asr/scene_instance_buffer.h"
 #include "core/asr/state_machine.h"
 #include "core/asr/viewport_memory.h"
@@ -66,6 +67,9 @@ struct LoopContext {
   // on) and the view it chose last.
   std::optional<DirectSearch> direct;
   std::optional<DirectView> direct_view;
+  // Per scene, the belief that it is present (core/asr/presence_belief.h): every look and every
+  // recognition update it.
+  PresenceBelief belief;
   int steps = 0;
   int nbv_estimates = 0;  // NBV_CALCULATION entries so far (AsrCallbacks::on_nbv_problem)
   std::string detail;     // the current state's note for the log
@@ -78,9 +82,20 @@ struct LoopContext {
   // of an object found before is merged into its estimate when close to it
   // (core/episode/detection_merge.h).
   std::vector<Detection> addFound(const std::vector<Detection>& detections);
-  // A detection of `types` ran at the robot's cameras: the view is stored (viewport memory) and
-  // the direct search's targets it saw are covered.
+  // A detection of `types` ran at the robot's cameras: the view is stored (viewport memory), the
+  // direct search's targets it saw are covered and the presence belief learns what it held.
   void recordView(const std::vector<TypeId>& types);
+  // Whether scene `scene` is still sought: in the question and not decided (recognised, or
+  // judged absent at state_machine.absence_probability).
+  bool sought(int scene) const;
+  // Every scene of the question is decided.
+  bool questionAnswered() const;
+  // The objects of the sought scenes not found yet, ascending.
+  std::vector<ObjectId> soughtObjects() const;
+  // Per surface sample, what a look there may still find of the sought scenes: their
+  // unexplained prior mass (PresenceBelief::unexplained) times the sample count, so that a
+  // scene's uniform share weighs as one uncovered target; for the direct search.
+  std::vector<double> absenceBonus() const;
   // "type/id, type/id" of `detections`, for the log.
   std::string names(const std::vector<Detection>& detections) const;
   // "type, type" of `types`, for the log.
@@ -88,10 +103,10 @@ struct LoopContext {
   // The boxes of the objects found so far, which hide predictions behind them (empty unless
   // params.occlusion_by_found_objects).
   std::vector<OrientedBox> occluders() const;
-  // True when every object of every scene has been found.
-  bool allObjectsFound() const;
-  // Every object of every scene not found yet, by id.
-  std::vector<ObjectId> missingObjects() const;
+  // Each scene snapshot's presence, asked and verdict from the belief, after it changed.
+  void updateVerdicts();
+  // "answered: S1 present (1), S2 absent (0.01)": the question's scenes, for the log.
+  std::string answerNote() const;
   // Sends the pending step record, if any, with the current scene snapshots.
   void flushStep();
   // The end of a search detection (OBJECT_SEARCH's or DIRECT_SEARCH's): completes the pending

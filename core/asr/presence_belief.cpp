@@ -28,9 +28,9 @@ PresenceBelief::PresenceBelief(std::vector<SceneEvidenceModel> scenes, int sampl
     for (const ObjectId o : scenes_[s].objects) {
       bool shared = false;
       for (std::size_t t = 0; t < scenes_.size(); ++t)
-        shared = shared || (t != s && std::find(scenes_[t].objects.begin(),
-                                                scenes_[t].objects.end(),
-                                                o) != scenes_[t].objects.end());
+        shared = shared ||
+                 (t != s && std::find(scenes_[t].objects.begin(), scenes_[t].objects.end(), o) !=
+                                scenes_[t].objects.end());
       own.push_back(!shared);
     }
     exclusive_.push_back(std::move(own));
@@ -48,9 +48,9 @@ void PresenceBelief::look(const std::vector<int>& samples, const std::vector<Typ
     if (st.miss.empty()) continue;
     bool searched = false;
     for (std::size_t i = 0; i < scenes_[s].objects.size(); ++i)
-      searched = searched || (!isFound(scenes_[s].objects[i]) &&
-                              std::find(types.begin(), types.end(), scenes_[s].types[i]) !=
-                                  types.end());
+      searched =
+          searched || (!isFound(scenes_[s].objects[i]) &&
+                       std::find(types.begin(), types.end(), scenes_[s].types[i]) != types.end());
     if (!searched) continue;
     for (const int k : samples) {
       if (k < 0 || k >= samples_)

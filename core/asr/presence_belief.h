@@ -38,7 +38,7 @@ struct PresenceSettings {
 // What the belief knows of one scene: its objects (with their types) and where it may stand.
 struct SceneEvidenceModel {
   std::vector<ObjectId> objects;
-  std::vector<TypeId> types;       // per object
+  std::vector<TypeId> types;        // per object
   std::vector<double> place_prior;  // pi_s per surface sample, summing to 1 (empty: no samples)
 };
 

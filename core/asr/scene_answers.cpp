@@ -22,7 +22,7 @@ std::vector<SceneAnswer> recogniseScenes(const ism::SceneModelSet& models,
       recognizer.recognize(observationsOf(found, catalogue));
   std::vector<SceneAnswer> out;
   for (std::size_t s = 0; s < models.scenes.size(); ++s) {
-    SceneAnswer r{models.scenes[s].scene_name, 0.0, false, std::nullopt};
+    SceneAnswer r{models.scenes[s].scene_name, 0.0, false, std::nullopt, true, std::nullopt};
     const auto best = std::find_if(instances.begin(), instances.end(),
                                    [&](const auto& i) { return i.scene == static_cast<int>(s); });
     if (best != instances.end()) {

@@ -28,8 +28,8 @@ std::vector<double> scenePlacePrior(const std::vector<Eigen::Vector3d>& samples_
   const double w = positions > 0 ? demonstration_weight : 0.0;
   std::vector<double> prior(n);
   for (std::size_t k = 0; k < n; ++k)
-    prior[k] = (1 - w) / static_cast<double>(n) +
-               (positions > 0 ? w * demonstrated[k] / positions : 0.0);
+    prior[k] =
+        (1 - w) / static_cast<double>(n) + (positions > 0 ? w * demonstrated[k] / positions : 0.0);
   return prior;
 }
 

@@ -43,6 +43,10 @@ Outcome nbvSetPointCloud(LoopContext& ctx) {
 // Algorithm 1 from the current configuration; the object set loses the types already searched
 // at a stored view equal to the NBV (filter_viewports).
 Outcome nbvCalculation(LoopContext& ctx) {
+  if (ctx.questionAnswered()) {  // the last look judged the last open scene absent
+    ctx.detail = ctx.answerNote();
+    return Outcome::QuestionAnswered;
+  }
   if (ctx.ep().views() >= ctx.ep().budget().max_views) {
     ctx.detail = std::to_string(ctx.ep().views()) + " views reached";
     return Outcome::ViewLimit;

@@ -100,6 +100,8 @@ const char* outcomeName(Outcome outcome) {
       return "found_view";
     case Outcome::SurfacesCovered:
       return "surfaces_covered";
+    case Outcome::QuestionAnswered:
+      return "question_answered";
   }
   return "unknown";
 }

@@ -49,14 +49,15 @@ enum class Outcome {
   Reached,     // the robot stopped at (or near) the view
   MoveFailed,  // unreachable or aborted: the view is retired without a detection
   Updated,
-  LinesExhausted,   // the current instance is discarded (lines or attempts used up)
-  SearchDirectly,   // the buffer is empty, objects are missing and direct search is on
-  FoundView,        // direct search chose a view at uncovered surfaces
-  SurfacesCovered,  // no candidate view adds enough uncovered targets
+  LinesExhausted,    // the current instance is discarded (lines or attempts used up)
+  SearchDirectly,    // the buffer is empty, objects are missing and direct search is on
+  FoundView,         // direct search chose a view at uncovered surfaces
+  SurfacesCovered,   // no candidate view adds enough uncovered targets
+  QuestionAnswered,  // every scene of the question is decided, some judged absent
 };
 
 inline constexpr int kStateCount = 11;
-inline constexpr int kOutcomeCount = 21;
+inline constexpr int kOutcomeCount = 22;
 
 // Where a transition leads: another state, or the end of the run with a RunOutcome.
 struct Target {
@@ -75,14 +76,16 @@ constexpr Target toState(State s) { return {false, s, RunOutcome::PredictionsExh
 constexpr Target stop(RunOutcome r) { return {true, State::ObjectDetection, r}; }
 
 // Every (state, outcome) pair a state handler may return, and where it leads.
-inline constexpr std::array<Transition, 29> kTransitions{{
+inline constexpr std::array<Transition, 33> kTransitions{{
     {State::ObjectDetection, Outcome::FoundObjects, toState(State::SceneRecognition)},
     {State::ObjectDetection, Outcome::NoObjectsFound, stop(RunOutcome::NothingDetected)},
+    {State::ObjectDetection, Outcome::SearchDirectly, toState(State::DirectSearch)},
 
     {State::SceneRecognition, Outcome::FoundScenes, toState(State::PosePrediction)},
     {State::SceneRecognition, Outcome::FoundAllObjects, stop(RunOutcome::AllObjectsFound)},
     {State::SceneRecognition, Outcome::FoundAllRequiredScenes,
      stop(RunOutcome::AllScenesRecognized)},
+    {State::SceneRecognition, Outcome::QuestionAnswered, stop(RunOutcome::QuestionAnswered)},
 
     {State::PosePrediction, Outcome::Predicted, toState(State::NbvSetPointCloud)},
     {State::PosePrediction, Outcome::NoPredictionsLeft, stop(RunOutcome::PredictionsExhausted)},
@@ -96,6 +99,7 @@ inline constexpr std::array<Transition, 29> kTransitions{{
     {State::NbvCalculation, Outcome::NoNbvFound, toState(State::PosePrediction)},
     {State::NbvCalculation, Outcome::ViewLimit, stop(RunOutcome::ViewLimit)},
     {State::NbvCalculation, Outcome::TimeLimit, stop(RunOutcome::TimeLimit)},
+    {State::NbvCalculation, Outcome::QuestionAnswered, stop(RunOutcome::QuestionAnswered)},
 
     {State::MoveToView, Outcome::Reached, toState(State::SearchDetection)},
     {State::MoveToView, Outcome::MoveFailed, toState(State::NbvUpdatePointCloud)},
@@ -110,6 +114,7 @@ inline constexpr std::array<Transition, 29> kTransitions{{
     {State::DirectSearch, Outcome::SurfacesCovered, stop(RunOutcome::SurfacesCovered)},
     {State::DirectSearch, Outcome::ViewLimit, stop(RunOutcome::ViewLimit)},
     {State::DirectSearch, Outcome::TimeLimit, stop(RunOutcome::TimeLimit)},
+    {State::DirectSearch, Outcome::QuestionAnswered, stop(RunOutcome::QuestionAnswered)},
 
     {State::DirectMove, Outcome::Reached, toState(State::DirectDetection)},
     {State::DirectMove, Outcome::MoveFailed, toState(State::DirectSearch)},

@@ -32,6 +32,16 @@ ParameterErrors StateMachineParameters::validate() const {
   c.nonNegative("support_distance", support_distance);
   c.atMost("support_distance", support_distance, 100, "larger than any room");
   c.atMost("direct_search_radius", direct_search_radius, 100, "larger than any room");
+  c.inRange("absence_probability", absence_probability, 0, 0.5, false, true);
+  c.inRange("presence_prior", presence_prior, 0, 1, true, true);
+  c.unitInterval("look_miss_probability", look_miss_probability);
+  c.unitInterval("unmatched_likelihood", unmatched_likelihood);
+  c.unitInterval("demonstration_weight", demonstration_weight);
+  c.positive("demonstration_radius", demonstration_radius);
+  c.atMost("demonstration_radius", demonstration_radius, 100, "larger than any room");
+  for (std::size_t i = 0; i < find.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (find[i] == find[j]) c.fail("find", "names scene '" + find[i] + "' twice");
   return std::move(c).errors();
 }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "core/common/parameter_check.h"
 
@@ -63,6 +64,22 @@ struct StateMachineParameters {
   // and keep their lines at the views they were hidden from (core/nbv/occlusion.h); false
   // rates and retires them as if nothing stood in between, as the paper does.
   bool occlusion_by_found_objects = true;
+
+  // The episode's question (docs/asr-loop.md, "Questions and answers"): the scenes to decide,
+  // present or absent; empty asks for every scene (the inventory). The run stops when each is
+  // recognised or its presence is at most `absence_probability` (epsilon).
+  std::vector<std::string> find;
+  double absence_probability = 0.02;
+  // The presence belief (core/asr/presence_belief.h): the prior presence of a scene, the chance
+  // that a look holding a place misses the scene there (at least the detector's miss rate), and
+  // the likelihood per shared object found outside a scene's instance.
+  double presence_prior = 0.5;
+  double look_miss_probability = 0.3;
+  double unmatched_likelihood = 0.1;
+  // Where a scene may stand (core/asr/scene_place_prior.h): this share of the prior on the
+  // surface points within demonstration_radius (m) of its demonstrated object positions.
+  double demonstration_weight = 0.5;
+  double demonstration_radius = 0.3;
 
   // Every bad field under its key in the `state_machine:` section; empty when valid.
   ParameterErrors validate() const;

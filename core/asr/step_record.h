@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "core/episode/answer.h"
 #include "core/episode/robot_interface.h"
 #include "core/geometry/oriented_box.h"
 #include "core/nbv/nbv_estimator.h"
@@ -28,6 +29,9 @@ struct SceneSnapshot {
   Pose3 X_WF = Pose3::Identity();  // the scene reference
   std::vector<Detection> matched;  // objects in the instance
   int missing = 0;                 // objects of the scene not matched
+  double presence = 0;             // the belief that the scene is present (presence_belief.h)
+  bool asked = true;               // in the run's question
+  SceneVerdict verdict = SceneVerdict::Undecided;
 };
 
 struct StepRecord {

@@ -11,12 +11,19 @@
 
 namespace asr {
 
+// What a strategy concluded about a scene: present (recognised completely at the required
+// confidence), absent (its presence at most the run's absence probability), or undecided.
+enum class SceneVerdict { Present, Absent, Undecided };
+const char* toString(SceneVerdict verdict);  // "present" | "absent" | "undecided"
+
 struct SceneAnswer {
   std::string name;       // the scene model's name
   double confidence = 0;  // of the best instance recognised, in [0, 1]
   bool complete = false;  // the best instance matched every object of the scene
   // The strategy's belief that the scene is present, in [0, 1]; nothing when it does not say.
   std::optional<double> presence;
+  bool asked = true;  // in the episode's question (every scene unless the run asks for some)
+  std::optional<SceneVerdict> verdict;  // nothing when the strategy does not say
 };
 
 struct Answer {

@@ -75,10 +75,11 @@ const LookResult* Episode::look(Look look) {
 void Episode::stop(Answer answer) {
   if (ended()) throw std::logic_error("the episode has ended already");
   // An outcome may not claim more than its answer holds (docs/asr-loop.md, "Outcomes").
-  const auto incomplete = [](const SceneAnswer& s) { return !s.complete; };
+  const auto incomplete = [](const SceneAnswer& s) { return s.asked && !s.complete; };
   if (answer.reason == RunOutcome::AllScenesRecognized &&
       std::any_of(answer.scenes.begin(), answer.scenes.end(), incomplete))
-    throw std::logic_error("a strategy stopped with all_scenes_recognized and an incomplete scene");
+    throw std::logic_error(
+        "a strategy stopped with all_scenes_recognized and an incomplete scene it was asked for");
   outcome_ = answer.reason;
   answer_ = std::move(answer);
 }

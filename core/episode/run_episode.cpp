@@ -34,7 +34,7 @@ RunReport reportOf(const Episode& episode, const StrategyLog& log, double wall_s
   const Answer& answer = *episode.answer();
   report.found = answer.found;
   for (const SceneAnswer& s : answer.scenes)
-    report.scenes.push_back({s.name, s.confidence, s.complete, s.presence});
+    report.scenes.push_back({s.name, s.confidence, s.complete, s.presence, s.asked, s.verdict});
   report.sim_time_s = episode.time();
   report.wall_time_s = wall_s - log.observer_wall_s;
   report.observer_wall_s = log.observer_wall_s;

@@ -20,6 +20,8 @@ const char* outcomeName(RunOutcome outcome) {
       return "views_exhausted";
     case RunOutcome::SurfacesCovered:
       return "surfaces_covered";
+    case RunOutcome::QuestionAnswered:
+      return "question_answered";
   }
   return "unknown";
 }

@@ -14,6 +14,7 @@ enum class RunOutcome {
   NothingDetected,       // the first detection at the start found nothing
   ViewsExhausted,        // uninformed search: every view of its tour was visited
   SurfacesCovered,       // ASR's direct search: no view adds enough uncovered surface targets
+  QuestionAnswered,      // every scene of the question decided, some of them judged absent
 };
 
 // "all_scenes_recognized", "predictions_exhausted", ... (snake case, stable: used in files).

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/episode/answer.h"
 #include "core/episode/robot_interface.h"
 #include "core/episode/run_outcome.h"
 #include "core/episode/score.h"
@@ -40,7 +41,9 @@ struct SceneResult {
   std::string name;
   double confidence = 0;
   bool complete = false;
-  std::optional<double> presence;  // the strategy's belief that the scene is present, if any
+  std::optional<double> presence;       // the strategy's belief that the scene is present, if any
+  bool asked = true;                    // in the run's question
+  std::optional<SceneVerdict> verdict;  // present, absent or undecided, if the strategy says
 };
 
 // One view at which detection ran.

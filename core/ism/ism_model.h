@@ -94,13 +94,6 @@ struct IsmTree {
   int max_height = 0;  // the largest Ism::height in the tree
 };
 
-// Several scene models recognised together, with the name tables their ids refer to.
-struct SceneModelSet {
-  std::vector<std::string> type_names;    // object type names; index = type id
-  std::vector<std::string> instance_ids;  // object instance id strings; index = instance id
-  std::vector<IsmTree> scenes;
-};
-
 // The index of `name` in `table`, appended when absent.
 int internName(std::vector<std::string>& table, const std::string& name);
 
@@ -122,6 +115,16 @@ struct Demonstration {
 
   // Number of time steps (0 without tracks).
   int length() const { return tracks.empty() ? 0 : static_cast<int>(tracks.front().poses.size()); }
+};
+
+// Several scene models recognised together, with the name tables their ids refer to.
+struct SceneModelSet {
+  std::vector<std::string> type_names;    // object type names; index = type id
+  std::vector<std::string> instance_ids;  // object instance id strings; index = instance id
+  std::vector<IsmTree> scenes;
+  // What the scenes were learnt from, one per scene in scene order, when the set was learnt
+  // (empty for models read from a file): where their objects stood, in the world frame.
+  std::vector<Demonstration> demonstrations;
 };
 
 }  // namespace asr::ism

@@ -16,14 +16,14 @@ namespace {
 
 std::unique_ptr<Strategy> makeAsr(const StrategyInputs& in, const GroundTruth*) {
   return std::make_unique<AsrStrategy>(in.catalogue, in.world, in.models, in.params, in.seed,
-                                       in.callbacks);
+                                       in.callbacks, in.detector);
 }
 
 std::unique_ptr<Strategy> makeAsrPaper(const StrategyInputs& in, const GroundTruth*) {
   AsrParameters params = in.params;
   params.usePapersLoop();
   return std::make_unique<AsrStrategy>(in.catalogue, in.world, in.models, params, in.seed,
-                                       in.callbacks);
+                                       in.callbacks, in.detector);
 }
 
 std::unique_ptr<Strategy> makeUs(const StrategyInputs& in, const GroundTruth*) {

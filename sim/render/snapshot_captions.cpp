@@ -97,7 +97,8 @@ std::vector<TextLine> overviewCaption(const StepRecord& step) {
     lines.emplace_back(textf("scene %s: confidence %.2f%s", s.name.c_str(), s.confidence,
                              s.complete ? ", complete" : ""),
                        swatch(style::relationColor(static_cast<int>(s.matched.size()), s.missing)));
-    lines.emplace_back(textf("  %zu matched, %d missing", s.matched.size(), s.missing));
+    lines.emplace_back(textf("  %zu matched, %d missing; presence %.2f, %s", s.matched.size(),
+                             s.missing, s.presence, s.asked ? toString(s.verdict) : "not asked"));
   }
   return lines;
 }

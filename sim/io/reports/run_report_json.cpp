@@ -49,12 +49,22 @@ std::string runReportJson(const RunReport& r, const RunInfo& info) {
   for (const auto& d : r.found) found.push_back(detectionJson(d, catalogue));
   j["found"] = found;
   json scenes = json::array();
+  json asked = json::array();
   for (const auto& s : r.scenes) {
-    json scene{{"name", s.name}, {"confidence", s.confidence}, {"complete", s.complete}};
+    json scene{{"name", s.name},
+               {"confidence", s.confidence},
+               {"complete", s.complete},
+               {"asked", s.asked}};
     if (s.presence) scene["presence"] = *s.presence;
+    if (s.verdict) scene["verdict"] = toString(*s.verdict);
     scenes.push_back(std::move(scene));
+    if (s.asked) asked.push_back(s.name);
   }
   j["scenes"] = scenes;
+  // The question and whether the run answered it (docs/asr-loop.md, "Questions and answers").
+  j["question"] = {{"scenes", asked},
+                   {"answered", r.outcome == RunOutcome::QuestionAnswered ||
+                                    r.outcome == RunOutcome::AllScenesRecognized}};
   j["sim_time_s"] = r.sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
   j["distance_m"] = r.distance_m;

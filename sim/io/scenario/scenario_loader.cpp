@@ -63,7 +63,7 @@ asr::Scenario readScenario(const std::optional<YAML::Node>& document,
   scenario.name = file.stem().string();
 
   YamlReader reader(sink);
-  scenario_io::Context ctx{reader, file.parent_path(), std::nullopt, std::nullopt, true};
+  scenario_io::Context ctx{reader, file.parent_path(), std::nullopt, std::nullopt, true, {}};
   MapReader top(reader, YamlField{*document, "", document->Mark()},
                 {"name", "world", "object_types", "robot", "scenes", "constellations", "parameters",
                  "simulation"});
@@ -77,6 +77,7 @@ asr::Scenario readScenario(const std::optional<YAML::Node>& document,
     scenario.object_types = scenario_io::readObjectTypes(ctx, *f);
   if (const auto f = top.require("robot")) scenario.robot = scenario_io::readRobot(ctx, *f);
   if (const auto f = top.get("scenes")) scenario.scenes = scenario_io::readScenes(ctx, *f);
+  for (const SceneDemonstration& scene : scenario.scenes) ctx.scene_names.push_back(scene.name);
   if (const auto f = top.require("constellations"))
     scenario.constellations = scenario_io::readConstellations(ctx, *f, scenario.robot);
   if (const auto f = top.get("parameters"))

@@ -1,8 +1,11 @@
 // The `parameters:` section (docs/scenario-format.md, "Parameters"). Each part is read into its
 // component's struct, checking only the form of the values; the struct's validate() then checks
 // them, the same check `asr run` relies on, reported at the keys.
+#include <algorithm>
+
 #include "sim/io/scenario/scenario_sections.h"
 #include "sim/io/yaml/parameter_yaml.h"
+#include "sim/io/yaml/yaml_diagnostics.h"
 #include "sim/io/yaml/yaml_fields.h"
 
 namespace asr::sim::scenario_io {
@@ -42,7 +45,13 @@ const FieldTable<SM> kStateMachine = {
     integerField("widening_steps", &SM::widening_steps),
     booleanField("place_on_support", &SM::place_on_support),
     numberField("support_distance", &SM::support_distance),
-    booleanField("occlusion_by_found_objects", &SM::occlusion_by_found_objects)};
+    booleanField("occlusion_by_found_objects", &SM::occlusion_by_found_objects),
+    numberField("absence_probability", &SM::absence_probability),
+    numberField("presence_prior", &SM::presence_prior),
+    numberField("look_miss_probability", &SM::look_miss_probability),
+    numberField("unmatched_likelihood", &SM::unmatched_likelihood),
+    numberField("demonstration_weight", &SM::demonstration_weight),
+    numberField("demonstration_radius", &SM::demonstration_radius)};
 
 // An optional point [x, y, z] (unset: derived from the room).
 FieldOf<RenderParams> pointField(std::string key,
@@ -73,6 +82,31 @@ void readChecked(Context& ctx, const YamlField& field, const FieldTable<P>& tabl
   reportParameterErrors(ctx.reader, field, p.validate());
 }
 
+// The question's scenes: a list of the scenario's scene names.
+std::vector<std::string> readSceneNames(Context& ctx, const YamlField& field) {
+  std::vector<std::string> names;
+  const auto items = ctx.reader.list(field);
+  if (!items) return names;
+  for (const YamlField& item : *items) {
+    const auto name = ctx.reader.string(item);
+    if (!name) continue;
+    if (std::find(ctx.scene_names.begin(), ctx.scene_names.end(), *name) == ctx.scene_names.end()) {
+      ctx.reader.error(item,
+                       "unknown scene '" + *name + "'" + didYouMean(*name, ctx.scene_names, true));
+      continue;
+    }
+    names.push_back(*name);
+  }
+  return names;
+}
+
+void readStateMachine(Context& ctx, const YamlField& field, StateMachineParameters& p) {
+  MapReader m(ctx.reader, field, fieldKeys(kStateMachine, {"find"}));
+  readFields(m, kStateMachine, p);
+  if (const auto f = m.get("find")) p.find = readSceneNames(ctx, *f);
+  reportParameterErrors(ctx.reader, field, p.validate());
+}
+
 void readNbv(Context& ctx, const YamlField& field, nbv::NbvSettings& p) {
   readNbvSettings(ctx.reader, field, NbvKeys::Scenario, p);
   reportParameterErrors(ctx.reader, field, p.validate());
@@ -86,7 +120,7 @@ Parameters readParameters(Context& ctx, const YamlField& field) {
   if (const auto f = m.get("seed")) p.seed = ctx.reader.unsignedInteger(*f).value_or(p.seed);
   if (const auto f = m.get("recognition")) readChecked(ctx, *f, kRecognition, p.recognition);
   if (const auto f = m.get("nbv")) readNbv(ctx, *f, p.nbv);
-  if (const auto f = m.get("state_machine")) readChecked(ctx, *f, kStateMachine, p.state_machine);
+  if (const auto f = m.get("state_machine")) readStateMachine(ctx, *f, p.state_machine);
   if (const auto f = m.get("render")) readChecked(ctx, *f, kRender, p.render);
   return p;
 }

@@ -27,6 +27,7 @@ ism::SceneModelSet learnScenarioSceneModels(const Scenario& scenario,
       throw std::invalid_argument(d.recording_path + ": no pattern '" + d.recording_pattern + "'");
   }
   for (const auto& d : demos) ism::addSceneModel(models, ism::learnSceneModel(d, params));
+  models.demonstrations = std::move(demos);
   return models;
 }
 

@@ -21,7 +21,8 @@ struct Context {
   std::filesystem::path base_dir;                      // directory of the scenario file, absolute
   std::optional<Eigen::Vector3d> room;                 // room size once read and valid
   std::optional<std::vector<std::string>> type_names;  // declared object types, once readable
-  bool ptu_valid = true;  // the robot's PTU limits were read without error
+  bool ptu_valid = true;                 // the robot's PTU limits were read without error
+  std::vector<std::string> scene_names;  // the scenes read (a question may name only these)
 };
 
 // ---- shared helpers (scenario_common.cpp) ----

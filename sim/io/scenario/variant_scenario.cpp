@@ -92,8 +92,9 @@ Constellation readConstellationYaml(const Scenario& s, const std::string& yaml_t
   YamlReader reader(sink);
   std::vector<std::string> types;
   for (const ObjectType& t : s.object_types) types.push_back(t.name);
-  scenario_io::Context ctx{reader, std::filesystem::path(s.source_path).parent_path(),
-                           s.world.room_size, types, true};
+  scenario_io::Context ctx{
+      reader, std::filesystem::path(s.source_path).parent_path(), s.world.room_size, types, true,
+      {}};
   auto constellations = scenario_io::readConstellations(
       ctx, YamlField{as_list, "constellations", document->Mark()}, s.robot);
   sink.throwIfAny();

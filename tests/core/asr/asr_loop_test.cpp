@@ -40,6 +40,53 @@ struct LoopSetup {
   void paperLoop() { params.usePapersLoop(); }
 };
 
+// The inventory with an absent scene: breakfast is recognised early, but the run must not stop
+// there; it looks for lunch (its side table first) until lunch is judged absent.
+TEST(AsrLoop, AnAbsentSceneIsSearchedUntilItIsJudgedAbsent) {
+  LoopSetup r;
+  r.scenario = tableScenarioWithAbsentLunch();
+  r.models = learnModels(r.scenario);
+  r.params = asrParametersOf(r.scenario);
+  FakeRobot robot(r.scenario, r.constellation(), r.ids());
+  const RunReport report = r.run(robot);
+  EXPECT_EQ(report.outcome, RunOutcome::QuestionAnswered);
+  ASSERT_EQ(report.scenes.size(), 2u);
+  EXPECT_EQ(report.scenes[0].verdict, SceneVerdict::Present);
+  EXPECT_DOUBLE_EQ(*report.scenes[0].presence, 1.0);
+  EXPECT_EQ(report.scenes[1].verdict, SceneVerdict::Absent);
+  EXPECT_LE(*report.scenes[1].presence, r.params.absence_probability);
+  // Breakfast alone takes fewer views: asked for it only, the run stops when it is recognised.
+  LoopSetup only;
+  only.scenario = r.scenario;
+  only.models = learnModels(only.scenario);
+  only.params = asrParametersOf(only.scenario);
+  only.params.find = {"breakfast"};
+  FakeRobot again(only.scenario, only.constellation(), only.ids());
+  const RunReport asked = only.run(again);
+  EXPECT_EQ(asked.outcome, RunOutcome::AllScenesRecognized);
+  EXPECT_FALSE(asked.scenes[1].asked);
+  EXPECT_LT(asked.views.size(), report.views.size());
+  EXPECT_LT(asked.sim_time_s, report.sim_time_s);
+}
+
+// With epsilon 0 no scene is ever judged absent: the run looks again and again where lunch could
+// still be until its budget ends, and the absent scene stays undecided.
+TEST(AsrLoop, WithoutAbsenceTheRunGoesOnUntilItsBudgetEnds) {
+  LoopSetup r;
+  r.scenario = tableScenarioWithAbsentLunch();
+  r.models = learnModels(r.scenario);
+  r.params = asrParametersOf(r.scenario);
+  r.params.absence_probability = 0;
+  r.params.max_views = 30;
+  FakeRobot robot(r.scenario, r.constellation(), r.ids());
+  const RunReport report = r.run(robot);
+  EXPECT_EQ(report.outcome, RunOutcome::ViewLimit);
+  EXPECT_EQ(report.views.size(), 30u);
+  EXPECT_EQ(report.scenes[1].verdict, SceneVerdict::Undecided);
+  EXPECT_GT(*report.scenes[1].presence, 0.0);
+  EXPECT_LT(*report.scenes[1].presence, 0.5);
+}
+
 TEST(AsrLoop, RecognisesTheSceneCompletely) {
   LoopSetup r;
   FakeRobot robot(r.scenario, r.constellation(), r.ids());
@@ -203,8 +250,25 @@ TEST(AsrLoop, DiscardsTheInstanceWhenLinesRunOut) {
   EXPECT_EQ(report.transitions.back().outcome, "no_predictions_left");
 }
 
-TEST(AsrLoop, NothingDetectedAtTheStart) {
+// A start that sees nothing searches directly, demonstrated places first, and hands over to
+// the relational search at the first find.
+TEST(AsrLoop, AStartThatSeesNothingSearchesDirectly) {
   LoopSetup r;
+  r.scenario.constellations.front().robot_start.heading = degToRad(-90);  // facing the wall
+  FakeRobot robot(r.scenario, r.constellation(), r.ids());
+  const RunReport report = r.run(robot);
+  ASSERT_GE(report.transitions.size(), 2u);
+  EXPECT_EQ(report.transitions[0].outcome, "search_directly");
+  EXPECT_EQ(report.transitions[1].state, "DIRECT_SEARCH");
+  EXPECT_EQ(report.outcome, RunOutcome::AllScenesRecognized);
+  EXPECT_TRUE(report.scenes[0].complete);
+  EXPECT_GT(report.views.size(), 1u);
+}
+
+// The paper's loop (no direct search) needs an object in view at the start.
+TEST(AsrLoop, NothingDetectedAtTheStartWithoutDirectSearch) {
+  LoopSetup r;
+  r.params.direct_search = false;
   r.scenario.constellations.front().robot_start.heading = degToRad(-90);  // facing the wall
   FakeRobot robot(r.scenario, r.constellation(), r.ids());
   const RunReport report = r.run(robot);

@@ -19,13 +19,18 @@ struct DirectSetup {
   std::shared_ptr<const IdentityCatalogue> ids =
       std::make_shared<const IdentityCatalogue>(catalogueOf(scenario));
   FakeRobot robot{scenario, scenario.constellations.front(), ids};
-  DirectSearch search{scenario.known(), UninformedSearchParams{}, 0.5};
+  DirectSearch search{scenario.known(), surfaceTargets(scenario.world, {}),
+                      UninformedSearchParams{}, 0.5};
   ObjectId c = *ids->findObject("c", "1");
   RobotConfiguration start() const {
     return configurationOf(scenario.constellations.front().robot_start);
   }
   CameraPoses camerasAt(const RobotConfiguration& q) const {
     return cameraPoses(scenario.robot.mount, q);
+  }
+  // The targets a detection at `q` saw.
+  std::vector<int> seenAt(const RobotConfiguration& q) const {
+    return targetsSeenBy(search.targets(), camerasAt(q), scenario.robot.frustum);
   }
 };
 
@@ -36,9 +41,9 @@ TEST(DirectSearch, AViewCoversWhatItSawOnce) {
   const int seen = static_cast<int>(
       targetsSeenBy(d.search.targets(), d.camerasAt(d.start()), d.scenario.robot.frustum).size());
   ASSERT_GT(seen, 0);
-  EXPECT_EQ(d.search.markSeen(d.camerasAt(d.start())), seen);
+  EXPECT_EQ(d.search.markSeen(d.seenAt(d.start())), seen);
   EXPECT_EQ(d.search.coveredTargets(), seen);
-  EXPECT_EQ(d.search.markSeen(d.camerasAt(d.start())), 0);
+  EXPECT_EQ(d.search.markSeen(d.seenAt(d.start())), 0);
 }
 
 // Every chosen view adds at least min_new_targets targets; looking there covers them; the search
@@ -46,7 +51,7 @@ TEST(DirectSearch, AViewCoversWhatItSawOnce) {
 TEST(DirectSearch, CoversTheTableViewByViewAndEnds) {
   DirectSetup d;
   RobotConfiguration at = d.start();
-  d.search.markSeen(d.camerasAt(at));
+  d.search.markSeen(d.seenAt(at));
   int views = 0, covered = d.search.coveredTargets();
   while (auto v = d.search.next(d.robot.occupancyGrid(), at, {d.c}, 3.0)) {
     ASSERT_LT(++views, 200);
@@ -54,7 +59,7 @@ TEST(DirectSearch, CoversTheTableViewByViewAndEnds) {
     EXPECT_DOUBLE_EQ(v->weighted_gain, v->new_targets) << "no predictions: every target weighs 1";
     EXPECT_GE(v->cost_s, 3.0);  // travel (none for a PTU turn) plus detection
     at = v->goal;
-    d.search.markSeen(d.camerasAt(at));
+    d.search.markSeen(d.seenAt(at));
     d.search.markSearched(v->index);
     EXPECT_GE(d.search.coveredTargets(), covered + v->new_targets) << "view " << views;
     covered = d.search.coveredTargets();
@@ -70,7 +75,7 @@ TEST(DirectSearch, PredictionsOfMissingObjectsDrawTheSearch) {
   const Eigen::Vector3d hint(3.9, 2.8, 0.8);
   drawn.search.addPredictions(drawn.c, {hint});
   const auto first = [](DirectSetup& d) {
-    d.search.markSeen(d.camerasAt(d.start()));
+    d.search.markSeen(d.seenAt(d.start()));
     return d.search.next(d.robot.occupancyGrid(), d.start(), {d.c}, 3.0);
   };
   const auto without = first(plain), with = first(drawn);
@@ -103,7 +108,7 @@ TEST(DirectSearch, AnUnreachablePlaceIsNotChosenAgain) {
     const auto w = d.search.next(d.robot.occupancyGrid(), d.start(), {d.c}, 3.0);
     ASSERT_TRUE(w);
     EXPECT_FALSE(w->goal.x == v->goal.x && w->goal.y == v->goal.y);
-    d.search.markSeen(d.camerasAt(w->goal));
+    d.search.markSeen(d.seenAt(w->goal));
   }
   EXPECT_THROW(d.search.retireUnreachable(-1), std::out_of_range);
   EXPECT_THROW(d.search.markSearched(1 << 30), std::out_of_range);
@@ -111,7 +116,8 @@ TEST(DirectSearch, AnUnreachablePlaceIsNotChosenAgain) {
 
 TEST(DirectSearch, BadRadiusThrows) {
   const Scenario s = tableScenario();
-  EXPECT_THROW(DirectSearch(s.known(), UninformedSearchParams{}, 0.0), std::invalid_argument);
+  EXPECT_THROW(DirectSearch(s.known(), surfaceTargets(s.world, {}), UninformedSearchParams{}, 0.0),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -110,8 +110,7 @@ TEST(ScenePlacePrior, MixesTheDemonstratedPlacesWithAUniformPrior) {
 }
 
 TEST(ScenePlacePrior, IsUniformWhenNoDemonstratedPositionIsNearASample) {
-  const std::vector<double> prior =
-      scenePlacePrior({{0, 0, 0}, {1, 0, 0}}, {{5, 5, 5}}, 0.3, 0.9);
+  const std::vector<double> prior = scenePlacePrior({{0, 0, 0}, {1, 0, 0}}, {{5, 5, 5}}, 0.3, 0.9);
   EXPECT_DOUBLE_EQ(prior[0], 0.5);
   EXPECT_DOUBLE_EQ(prior[1], 0.5);
   EXPECT_TRUE(scenePlacePrior({}, {{0, 0, 0}}, 0.3, 0.9).empty());

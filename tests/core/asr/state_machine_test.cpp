@@ -43,7 +43,7 @@ TEST(StateMachine, TerminalOutcomesAreTheDocumentedOnes) {
             (std::set<RunOutcome>{RunOutcome::AllScenesRecognized, RunOutcome::AllObjectsFound,
                                   RunOutcome::PredictionsExhausted, RunOutcome::ViewLimit,
                                   RunOutcome::TimeLimit, RunOutcome::NothingDetected,
-                                  RunOutcome::SurfacesCovered}));
+                                  RunOutcome::SurfacesCovered, RunOutcome::QuestionAnswered}));
 }
 
 TEST(StateMachine, LooksUpTransitions) {
@@ -123,6 +123,11 @@ const std::vector<Edge> kAdded{
     {"MOVE_TO_VIEW", "DIRECT_SEARCH", "move_failed", "DIRECT_SEARCH"},
     {"OBJECT_DETECTION", "DIRECT_SEARCH", "found_objects", "SCENE_RECOGNITION"},
     {"OBJECT_DETECTION", "DIRECT_SEARCH", "no_objects_found", "DIRECT_SEARCH"},
+    // A start that sees nothing searches directly; a question answered ends the run.
+    {"OBJECT_DETECTION", "ASR", "search_directly", "DIRECT_SEARCH"},
+    {"SCENE_RECOGNITION", "ASR", "question_answered", "question_answered"},
+    {"NBV_CALCULATION", "OBJECT_SEARCH", "question_answered", "question_answered"},
+    {"DIRECT_SEARCH", "DIRECT_SEARCH", "question_answered", "question_answered"},
 };
 
 TEST(StateMachine, HoldsEveryStateAndTransitionOfThePapersFigureOne) {

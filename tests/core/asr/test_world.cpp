@@ -69,11 +69,28 @@ Scenario tableScenario() {
   return s;
 }
 
+Scenario tableScenarioWithAbsentLunch() {
+  Scenario s = tableScenario();
+  Furniture side;
+  side.name = "side_table";
+  side.kind = FurnitureKind::Table;
+  side.X_WF = makePlanarPose(5.0, 1.0, 0);
+  side.size = {0.5, 0.5, 0.75};
+  s.world.furniture.push_back(side);
+  for (const char* n : {"d", "e"}) s.object_types.push_back(boxType(n));
+  SceneDemonstration lunch;
+  lunch.name = "lunch";
+  lunch.trajectories = {slide("d", 4.9, 0.95, 0), slide("e", 5.1, 1.05, 5)};
+  s.scenes.push_back(lunch);
+  return s;
+}
+
 ism::SceneModelSet learnModels(const Scenario& scenario) {
   ism::SceneModelSet models;
   std::vector<ism::Demonstration> demos;
   for (const auto& d : scenario.scenes) demos.push_back(ism::demonstrationFromScenario(d, models));
   for (const auto& d : demos) ism::addSceneModel(models, ism::learnSceneModel(d));
+  models.demonstrations = std::move(demos);  // as sim::learnScenarioSceneModels keeps them
   return models;
 }
 

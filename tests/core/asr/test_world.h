@@ -10,6 +10,9 @@
 namespace asr::testing {
 
 Scenario tableScenario();
+// tableScenario with a second scene, "lunch" (boxes d and e demonstrated on a 0.5 m side table
+// at (5, 1)), absent from the constellation.
+Scenario tableScenarioWithAbsentLunch();
 // The scene models learnt from the scenario's demonstrations (trees, default parameters).
 ism::SceneModelSet learnModels(const Scenario& scenario);
 

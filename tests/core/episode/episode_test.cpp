@@ -128,7 +128,8 @@ TEST(Episode, AllScenesRecognizedNeedsEverySceneComplete) {
   Episode episode(e.robot, e.ids, Budget{});
   Answer answer;
   answer.reason = RunOutcome::AllScenesRecognized;
-  answer.scenes = {{"a", 0.9, true, std::nullopt}, {"b", 0.5, false, std::nullopt}};
+  answer.scenes = {{"a", 0.9, true, std::nullopt, true, std::nullopt},
+                   {"b", 0.5, false, std::nullopt, true, std::nullopt}};
   EXPECT_THROW(episode.stop(answer), std::logic_error);
   EXPECT_FALSE(episode.ended());
   answer.scenes[1].complete = true;
@@ -137,11 +138,12 @@ TEST(Episode, AllScenesRecognizedNeedsEverySceneComplete) {
 }
 
 TEST(Episode, EverythingFoundIsAllScenesRecognizedOnlyAtTheRequiredConfidence) {
-  std::vector<SceneAnswer> scenes{{"a", 0.9, true, std::nullopt}, {"b", 0.9, true, std::nullopt}};
+  std::vector<SceneAnswer> scenes{{"a", 0.9, true, std::nullopt, true, std::nullopt},
+                                  {"b", 0.9, true, std::nullopt, true, std::nullopt}};
   EXPECT_EQ(everythingFoundOutcome(scenes, 0.85), RunOutcome::AllScenesRecognized);
   scenes[1].confidence = 0.8;  // complete, but below the required confidence
   EXPECT_EQ(everythingFoundOutcome(scenes, 0.85), RunOutcome::AllObjectsFound);
-  scenes[1] = {"b", 0.95, false, std::nullopt};  // confident but incomplete
+  scenes[1] = {"b", 0.95, false, std::nullopt, true, std::nullopt};  // confident but incomplete
   EXPECT_EQ(everythingFoundOutcome(scenes, 0.85), RunOutcome::AllObjectsFound);
   EXPECT_STREQ(outcomeName(RunOutcome::AllObjectsFound), "all_objects_found");
 }
@@ -156,7 +158,7 @@ class LookForever : public Strategy {
   Answer answerSoFar() const override {
     Answer a;
     for (const ObjectEstimate& e : seen_->worldModel()) a.found.push_back(e.estimate);
-    a.scenes.push_back({"breakfast", 0.25, false, 0.5});
+    a.scenes.push_back({"breakfast", 0.25, false, 0.5, true, std::nullopt});
     return a;
   }
 

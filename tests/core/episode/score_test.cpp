@@ -16,7 +16,8 @@ TEST(Score, CountsFoundMisplacedAndFalseObjects) {
   answer.found = {at(0, 1.0 + 0.9 * kScoreDistance),  // found, just inside the distance
                   at(1, 2.0 + 1.1 * kScoreDistance),  // of the truth, but too far away
                   at(7, 0.0)};                        // no such object in the truth
-  answer.scenes = {{"a", 1.0, true, std::nullopt}, {"b", 0.4, false, std::nullopt}};
+  answer.scenes = {{"a", 1.0, true, std::nullopt, true, std::nullopt},
+                   {"b", 0.4, false, std::nullopt, true, std::nullopt}};
   const Score s = scoreAnswer(answer, truth);
   EXPECT_EQ(s.objects_total, 3);
   EXPECT_EQ(s.objects_found, 1);

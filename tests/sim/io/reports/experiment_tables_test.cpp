@@ -17,7 +17,8 @@ ExperimentRun made(const std::string& scenario, int constellation, const std::st
   r.report.outcome = RunOutcome::AllScenesRecognized;
   r.report.views.resize(static_cast<std::size_t>(views));
   r.report.found.resize(3);
-  r.report.scenes = {{"S1", 1.0, true, std::nullopt}, {"S2", 0.5, false, std::nullopt}};
+  r.report.scenes = {{"S1", 1.0, true, std::nullopt, true, std::nullopt},
+                     {"S2", 0.5, false, std::nullopt, true, std::nullopt}};
   r.report.sim_time_s = sim_s;
   r.report.wall_time_s = wall_s;
   r.report.states["MOVE_TO_VIEW"] = {4, 0.4, 120.0};  // 4 moves: 30.1 s each on average
