@@ -89,6 +89,7 @@ constellations:
   - number: 1
     description: "Gedeck_Ende at recorded set 219; the robot starts in front of marker_6/052052051100"
     robot_start: {x: 1.015098, y: 3.515064, heading: 2.745, pan: -16.2835, tilt: -35.6225}
+    present: ["Gedeck_Ende"]
     objects:
       - {type: "Cup", id: "011021054100", position: [2.064052, 3.449462, 0.757207],
          orientation: [0.72841, -0.684704, 0.017297, 0.017297]}
@@ -109,6 +110,7 @@ constellations:
   - number: 2
     description: "gedeck at recorded set 111; the robot starts in front of Cup/011021054100"
     robot_start: {x: 1.037092, y: 3.813152, heading: -14.1117, pan: -4.3018, tilt: -33.3994}
+    present: ["gedeck"]
     objects:
       - {type: "Cup", id: "011021054100", position: [2.090657, 3.464879, 0.756664],
          orientation: [0.795075, -0.60651, 0, 0.001539]}
@@ -129,6 +131,7 @@ constellations:
   - number: 3
     description: "Gedeck_Schrank_2 at recorded set 102; the robot starts in front of marker_1/052052051100"
     robot_start: {x: 3.31031, y: 4.74548, heading: 114.0612, pan: -0.207, tilt: -39.5911}
+    present: ["Gedeck_Schrank_2"]
     objects:
       - {type: "Cup", id: "011021054100", position: [3.099951, 5.409828, 1.217047],
          orientation: [0.6986, -0.715511, 0.001217, 0.001217]}
@@ -151,6 +154,7 @@ constellations:
   - number: 4
     description: "Spuelkorb_3 at recorded set 116; the robot starts in front of PlateDeep/054042013100"
     robot_start: {x: 3.831487, y: 2.549128, heading: -28.2243, pan: 4.9914, tilt: -24.5693}
+    present: ["Spuelkorb_3"]
     objects:
       - {type: "Cup", id: "011021054100", position: [5.171677, 1.78392, 0.796918],
          orientation: [0.677976, -0.670449, 0.213127, 0.213127]}

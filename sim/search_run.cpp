@@ -46,6 +46,7 @@ GroundTruth groundTruthOf(const Constellation& c, const IdentityCatalogue& catal
     if (!id) throw std::invalid_argument("object " + o.type + "/" + o.id + " is not catalogued");
     truth.objects.push_back({*id, o.X_WO});
   }
+  truth.present_scenes = c.present_scenes;
   return truth;
 }
 

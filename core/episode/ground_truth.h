@@ -4,6 +4,7 @@
 // one door through which an oracle strategy sees the world (core/strategies/registry.h).
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "core/episode/robot_interface.h"
@@ -12,6 +13,9 @@ namespace asr {
 
 struct GroundTruth {
   std::vector<Detection> objects;  // the constellation's objects, true poses X_WO
+  // The scenes the constellation holds (Constellation::present_scenes), by scene model name:
+  // what a strategy's presence beliefs are scored against (core/evaluation/scene_presence.h).
+  std::vector<std::string> present_scenes;
   // The objects the detector reports from a configuration when it neither errs nor misses (the
   // simulated detector's visibility rule): what an oracle plans with. Unset: not known.
   std::function<std::vector<ObjectId>(const RobotConfiguration&)> visible_from;

@@ -38,6 +38,10 @@ struct Constellation {
   std::string description;
   RobotStart robot_start;
   std::vector<PlacedObject> objects;
+  // The scenes this constellation holds (`present:`, names of Scenario::scenes in the file's
+  // order): the ground truth of which scenes a search should call present. The loader fills
+  // every scene of the scenario when the key is absent, the paper's assumption.
+  std::vector<std::string> present_scenes;
 };
 
 // ---- parameters -----------------------------------------------------------------------------

@@ -252,6 +252,7 @@ FromRecordingResult scenarioFromRecording(const FromRecordingOptions& options,
     int set = 0;
     c.objects = objectsAtSet(demo, options.set, type_names, instance_ids, options.recording, set);
     c.description = demo.scene_name + " at recorded set " + std::to_string(set);
+    c.present_scenes = {demo.scene_name};  // pattern k's objects: the other scenes are not held
     s.constellations.push_back(c);
   }
   s.object_types = typesFor(s.constellations, file_types, options.types_file, result.warnings);

@@ -12,8 +12,9 @@ std::vector<ObjectEntry> loadObjectsFile(const std::string& path) {
   const auto document = loadYamlDocument(path, {"an objects file", "`objects: [...]`"}, sink);
   if (!document) sink.throwIfAny();
   YamlReader reader(sink);
-  scenario_io::Context ctx{reader, std::filesystem::absolute(path).parent_path(), std::nullopt,
-                           std::nullopt, true};
+  scenario_io::Context ctx{reader,       std::filesystem::absolute(path).parent_path(),
+                           std::nullopt, std::nullopt,
+                           true,         std::nullopt};
   MapReader top(reader, YamlField{*document, "", document->Mark()}, {"objects"});
   std::vector<ObjectEntry> out;
   if (!top.valid()) sink.throwIfAny();

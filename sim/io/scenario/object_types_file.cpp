@@ -15,7 +15,8 @@ std::vector<ObjectType> loadObjectTypesFile(const std::string& path) {
   YamlReader reader(sink);
   std::error_code ec;
   const std::filesystem::path file = std::filesystem::absolute(path, ec).lexically_normal();
-  scenario_io::Context ctx{reader, file.parent_path(), std::nullopt, std::nullopt, true};
+  scenario_io::Context ctx{reader, file.parent_path(), std::nullopt, std::nullopt,
+                           true,   std::nullopt};
   MapReader top(reader, YamlField{*document, "", document->Mark()}, {"object_types"});
   std::vector<ObjectType> types;
   if (top.valid())

@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include "core/geometry/angles.h"
 #include "sim/io/scenario/scenario_sections.h"
 
@@ -60,10 +62,30 @@ std::optional<PlacedObject> readPlacedObject(Context& ctx, const YamlField& fiel
   return object;
 }
 
+// `present: [SCENE, ...]`: names of the scenario's scenes, each at most once.
+std::vector<std::string> readPresentScenes(Context& ctx, const YamlField& field) {
+  std::vector<std::string> present;
+  const auto items = ctx.reader.list(field);
+  if (!items) return present;
+  const std::vector<std::string> names = ctx.scene_names.value_or(std::vector<std::string>{});
+  std::vector<std::pair<std::string, int>> seen;
+  for (const auto& item : *items) {
+    const auto name = ctx.reader.string(item);
+    if (!name) continue;
+    if (std::find(names.begin(), names.end(), *name) == names.end()) {
+      ctx.reader.error(item, "unknown scene '" + *name + "'" + didYouMean(*name, names, true));
+      continue;
+    }
+    checkUnique(ctx, item, *name, "scene '" + *name + "' in present", seen);
+    present.push_back(*name);
+  }
+  return present;
+}
+
 std::optional<Constellation> readConstellation(Context& ctx, const YamlField& field,
                                                const Robot& robot,
                                                std::vector<std::pair<std::string, int>>& numbers) {
-  MapReader m(ctx.reader, field, {"number", "description", "robot_start", "objects"});
+  MapReader m(ctx.reader, field, {"number", "description", "robot_start", "objects", "present"});
   if (!m.valid()) return std::nullopt;
   const std::size_t errors_before = ctx.reader.sink().size();
   Constellation c;
@@ -86,6 +108,10 @@ std::optional<Constellation> readConstellation(Context& ctx, const YamlField& fi
         if (auto object = readPlacedObject(ctx, item, seen)) c.objects.push_back(*object);
     }
   }
+  if (const auto f = m.get("present"))
+    c.present_scenes = readPresentScenes(ctx, *f);
+  else
+    c.present_scenes = ctx.scene_names.value_or(std::vector<std::string>{});
   if (ctx.reader.sink().size() != errors_before) return std::nullopt;
   return c;
 }

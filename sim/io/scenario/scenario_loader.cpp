@@ -63,7 +63,8 @@ asr::Scenario readScenario(const std::optional<YAML::Node>& document,
   scenario.name = file.stem().string();
 
   YamlReader reader(sink);
-  scenario_io::Context ctx{reader, file.parent_path(), std::nullopt, std::nullopt, true};
+  scenario_io::Context ctx{reader, file.parent_path(), std::nullopt, std::nullopt,
+                           true,   std::nullopt};
   MapReader top(reader, YamlField{*document, "", document->Mark()},
                 {"name", "world", "object_types", "robot", "scenes", "constellations", "parameters",
                  "simulation"});

@@ -198,6 +198,11 @@ std::vector<SceneDemonstration> readScenes(Context& ctx, const YamlField& field)
   std::vector<std::pair<std::string, int>> names;
   for (const auto& item : *items)
     if (auto scene = readScene(ctx, item, names)) scenes.push_back(std::move(*scene));
+  // Constellations name scenes as they do types: against every name given, also of scenes with
+  // other errors.
+  std::vector<std::string> declared;
+  for (const auto& [name, line] : names) declared.push_back(name);
+  ctx.scene_names = declared;
   return scenes;
 }
 

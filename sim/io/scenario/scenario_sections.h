@@ -22,6 +22,7 @@ struct Context {
   std::optional<Eigen::Vector3d> room;                 // room size once read and valid
   std::optional<std::vector<std::string>> type_names;  // declared object types, once readable
   bool ptu_valid = true;  // the robot's PTU limits were read without error
+  std::optional<std::vector<std::string>> scene_names;  // declared scene names, once readable
 };
 
 // ---- shared helpers (scenario_common.cpp) ----
@@ -70,8 +71,9 @@ extern const std::vector<RobotNumber> kRobotNumbers;
 World readWorld(Context& ctx, const YamlField& field);
 std::vector<ObjectType> readObjectTypes(Context& ctx, const YamlField& field);
 Robot readRobot(Context& ctx, const YamlField& field);
-// Needs ctx.room and ctx.type_names (read world and object types first).
+// Needs ctx.room and ctx.type_names (read world and object types first); sets ctx.scene_names.
 std::vector<SceneDemonstration> readScenes(Context& ctx, const YamlField& field);
+// Needs ctx.scene_names for `present` (none: the scenario has no scenes).
 std::vector<Constellation> readConstellations(Context& ctx, const YamlField& field,
                                               const Robot& robot);
 Parameters readParameters(Context& ctx, const YamlField& field);

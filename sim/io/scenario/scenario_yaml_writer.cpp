@@ -151,6 +151,10 @@ void writeConstellations(std::ostringstream& o, const std::vector<Constellation>
     o << "    robot_start: {x: " << num(r.x) << ", y: " << num(r.y)
       << ", heading: " << deg(r.heading) << ", pan: " << deg(r.pan) << ", tilt: " << deg(r.tilt)
       << "}\n";
+    o << "    present: [";
+    for (std::size_t i = 0; i < c.present_scenes.size(); ++i)
+      o << (i ? ", " : "") << quoted(c.present_scenes[i]);
+    o << "]\n";
     o << "    objects:" << (c.objects.empty() ? " []" : "") << "\n";
     for (const PlacedObject& p : c.objects) {
       o << "      - {type: " << quoted(p.type) << ", id: " << quoted(p.id)

@@ -1,8 +1,9 @@
 #pragma once
 // A scenario as YAML text in the format the loader reads (docs/scenario-format.md), for scenarios
 // made by a program (`asr scenario from-recording`): the room and its furniture, the object types,
-// the robot, scenes that reference recordings, the constellations. Lengths in metres with 6
-// decimals (1 um), angles in degrees; paths relative to the folder the file is written to.
+// the robot, scenes that reference recordings, the constellations (with the scenes each holds).
+// Lengths in metres with 6 decimals (1 um), angles in degrees; paths relative to the folder the
+// file is written to.
 
 #include <filesystem>
 #include <string>

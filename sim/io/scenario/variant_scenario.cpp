@@ -72,6 +72,10 @@ std::string constellationYaml(const Constellation& c) {
   y << "robot_start: {x: " << exact(r.x) << ", y: " << exact(r.y)
     << ", heading: " << exact(radToDeg(r.heading)) << ", pan: " << exact(radToDeg(r.pan))
     << ", tilt: " << exact(radToDeg(r.tilt)) << "}\n";
+  y << "present: [";
+  for (std::size_t i = 0; i < c.present_scenes.size(); ++i)
+    y << (i ? ", " : "") << quoted(c.present_scenes[i]);
+  y << "]\n";
   y << "objects:\n";
   for (const PlacedObject& o : c.objects) {
     const Eigen::Vector3d p = o.X_WO.translation();
@@ -92,8 +96,11 @@ Constellation readConstellationYaml(const Scenario& s, const std::string& yaml_t
   YamlReader reader(sink);
   std::vector<std::string> types;
   for (const ObjectType& t : s.object_types) types.push_back(t.name);
-  scenario_io::Context ctx{reader, std::filesystem::path(s.source_path).parent_path(),
-                           s.world.room_size, types, true};
+  std::vector<std::string> scenes;
+  for (const SceneDemonstration& d : s.scenes) scenes.push_back(d.name);
+  scenario_io::Context ctx{
+      reader, std::filesystem::path(s.source_path).parent_path(), s.world.room_size, types, true,
+      scenes};
   auto constellations = scenario_io::readConstellations(
       ctx, YamlField{as_list, "constellations", document->Mark()}, s.robot);
   sink.throwIfAny();

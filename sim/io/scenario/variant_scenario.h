@@ -13,7 +13,7 @@
 namespace asr::sim {
 
 // `c` as one YAML mapping of the `constellations` list: positions and quaternions with 17
-// significant digits, angles of the start in degrees.
+// significant digits, angles of the start in degrees, its present scenes always written.
 std::string constellationYaml(const Constellation& c);
 
 // The constellation of `constellationYaml` text as the loader of scenario `s` reads it (so

@@ -58,6 +58,8 @@ TEST(ScenarioLoader, MinimalFileLoadsWithItsValues) {
   EXPECT_NEAR(c.robot_start.heading, -M_PI / 2, 1e-12);  // 270 deg wrapped into (-180, 180]
   EXPECT_NEAR(c.robot_start.pan, degToRad(10), 1e-12);
   EXPECT_NEAR(c.robot_start.tilt, degToRad(-30), 1e-12);
+  // No `present`: every scene of the scenario, in the file's order.
+  EXPECT_EQ(c.present_scenes, (std::vector<std::string>{"breakfast", "listed"}));
   ASSERT_EQ(c.objects.size(), 2u);
   EXPECT_EQ(c.objects[0].id, "1");  // a number turned into a string
   EXPECT_EQ(c.objects[1].id, "0");  // default
@@ -75,6 +77,24 @@ TEST(ScenarioLoader, MinimalFileLoadsWithItsValues) {
   EXPECT_EQ(s.parameters.recognition.rater, ism::RaterType::Simple);
   EXPECT_TRUE(s.world.boundary_walls);
   EXPECT_DOUBLE_EQ(s.world.wall_thickness, 0.1);
+}
+
+TEST(ScenarioLoader, PresentListsTheScenesAConstellationHolds) {
+  const std::string text = R"(world: {room: {size: [4, 4, 3]}}
+object_types: [{name: cup, size: [0.1, 0.1, 0.1]}]
+robot: {}
+scenes:
+  - {name: a, objects: [{type: cup, trajectory: [{position: [2, 2, 0.8]}]}]}
+  - {name: b, objects: [{type: cup, trajectory: [{position: [2, 2, 0.8]}]}]}
+constellations:
+  - {number: 1, robot_start: {x: 1, y: 1}, present: [b], objects: []}
+  - {number: 2, robot_start: {x: 1, y: 1}, present: [], objects: []}
+  - {number: 3, robot_start: {x: 1, y: 1}, objects: []}
+)";
+  const Scenario s = loadScenarioFromString(text, kScenarios + "/present.yaml");
+  EXPECT_EQ(s.constellations[0].present_scenes, std::vector<std::string>{"b"});
+  EXPECT_TRUE(s.constellations[1].present_scenes.empty());  // holds none: every scene absent
+  EXPECT_EQ(s.constellations[2].present_scenes, (std::vector<std::string>{"a", "b"}));
 }
 
 TEST(ScenarioLoader, SlideSquareIsExpandedWithHeightsSplit) {

@@ -88,5 +88,30 @@ TEST_F(VariantSource, AMissingSourceIsAnError) {
   EXPECT_EQ(errorOfVariant(), path_ + ": cannot open the file");
 }
 
+// A variant's present scenes (the presence family's draw) are in its constellation's text and
+// come back as the loader reads them; a name no scene has is refused there too.
+TEST(VariantConstellation, CarriesItsPresentScenes) {
+  const Scenario s = loadScenarioFromString(R"(world: {room: {size: [4, 4, 2.5]}}
+object_types: [{name: cup, size: [0.1, 0.1, 0.1]}]
+robot: {}
+scenes:
+  - {name: a, objects: [{type: cup, trajectory: [{position: [2, 2, 0.5]}]}]}
+  - {name: b, objects: [{type: cup, trajectory: [{position: [2, 2, 0.5]}]}]}
+constellations:
+  - {number: 1, description: one cup, robot_start: {x: 1, y: 1},
+     objects: [{type: cup, position: [2, 2, 0.5]}]}
+)",
+                                            "/tmp/s.yaml");
+  Constellation c = s.constellations[0];
+  ASSERT_EQ(c.present_scenes, (std::vector<std::string>{"a", "b"}));
+  c.present_scenes = {"b"};
+  EXPECT_EQ(readConstellationYaml(s, constellationYaml(c)).present_scenes,
+            std::vector<std::string>{"b"});
+  c.present_scenes.clear();
+  EXPECT_TRUE(readConstellationYaml(s, constellationYaml(c)).present_scenes.empty());
+  c.present_scenes = {"c"};
+  EXPECT_THROW(readConstellationYaml(s, constellationYaml(c)), ScenarioError);
+}
+
 }  // namespace
 }  // namespace asr::sim
