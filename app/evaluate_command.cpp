@@ -1,8 +1,9 @@
-// `asr evaluate SCENARIO [--constellation K] --family start|shift|group|rotate|drop|blind
-// [--magnitude M...] --runs N [--seed S] [--strategy NAME[,NAME...]] [--detection ideal|original]
+// `asr evaluate SCENARIO [--constellation K] --family
+// start|shift|group|rotate|drop|blind|presence [--magnitude M...] --runs N [--seed S] [--strategy
+// NAME[,NAME...]] [--detection ideal|original]
 // [--jobs J] [--shard I/N] [--out DIR] [--write-scenarios DIR]` runs N seeded variants of one
 // constellation per magnitude with every strategy and writes runs.jsonl, summary.json, report.md
-// and two plots into DIR; `asr evaluate merge DIR... --out DIR` merges the folders of shards
+// and the plots into DIR; `asr evaluate merge DIR... --out DIR` merges the folders of shards
 // (docs/evaluation.md). Progress on stderr, the paths written on stdout.
 #include <unistd.h>
 #include <algorithm>
@@ -75,7 +76,7 @@ sim::BatchSpec batchSpec(const EvaluateOptions& opt, unsigned long long scenario
   const auto family = evaluation::parseFamily(opt.family);
   if (!family)
     throw InvalidInput("--family: unknown family '" + opt.family +
-                       "' (expected start, shift, group, rotate, drop or blind)");
+                       "' (expected start, shift, group, rotate, drop, blind or presence)");
   spec.family = *family;
   spec.magnitudes = opt.magnitudes;
   if (spec.magnitudes.empty()) spec.magnitudes = {evaluation::defaultMagnitude(*family)};
@@ -282,12 +283,14 @@ void addEvaluateCommand(CLI::App& cli, int& exit_code) {
                   "Constellation to vary (default: the first in the file)");
   cmd->add_option("--family", opt->family,
                   "Emplacement family: start, shift, group, rotate, drop (objects dropped with "
-                  "physics onto any furniture) or blind (a random free start, nothing need be in "
-                  "view) (docs/evaluation.md)");
+                  "physics onto any furniture), blind (a random free start, nothing need be in "
+                  "view) or presence (each scene present or absent at random, absent scenes' "
+                  "objects removed) (docs/evaluation.md)");
   cmd->add_option("--magnitude", opt->magnitudes,
                   "Magnitudes, one or more: for shift, group and rotate scale factors on the "
                   "family's default amplitudes in [0, 4]; for drop the share of the objects "
-                  "dropped, in [0, 1]; default 1; start and blind take only 0, their default");
+                  "dropped, in [0, 1]; default 1; start, blind and presence take only 0, their "
+                  "default");
   cmd->add_option("--runs", opt->runs, "Variants per magnitude, in [1, 100000]");
   cmd->add_option("--seed", opt->seed, "Seed of the batch (default: the scenario's)");
   cmd->add_option("--strategy", opt->strategy,

@@ -73,6 +73,9 @@ int run(const ExperimentsOptions& opt) {
             static_cast<int>(c->objects.size()),
             sim::runSearch(s, *c, models, label, opt.seed, meshes, {}, {}, overrides),
             detectionName(s.simulation.detection)};
+        r.scene_presence =
+            evaluation::scenePresences(r.report.scenes, c->present_scenes,
+                                       s.parameters.state_machine.required_scene_confidence);
         std::cerr << "asr experiments: " << r.scenario << " constellation " << number << " "
                   << r.strategy << ": " << outcomeName(r.report.outcome) << ", "
                   << r.report.views.size() << " views, " << r.report.found.size() << "/"

@@ -10,6 +10,31 @@ Spread spreadOf(const std::vector<double>& values) {
   return {quantile(values, 0.5), quantile(values, 0.9)};
 }
 
+PresenceSummary presenceOf(const std::vector<const RunRecord*>& placed) {
+  PresenceSummary out;
+  std::vector<double> times;
+  std::vector<Prediction> predictions;
+  double brier_sum = 0.0;
+  int brier_runs = 0;
+  for (const RunRecord* r : placed) {
+    times.push_back(r->sim_time_s);
+    for (const ScenePresence& p : r->scene_presence) {
+      ++out.decisions;
+      out.right += p.right();
+      predictions.push_back({p.predicted, p.present});
+    }
+    if (const auto brier = brierScore(r->scene_presence)) {
+      brier_sum += *brier;
+      ++brier_runs;
+    }
+  }
+  out.right_ci = wilsonInterval(out.right, out.decisions);
+  if (brier_runs > 0) out.brier_mean = brier_sum / brier_runs;
+  out.time_to_answer_s = medianEstimate(times);
+  out.reliability = reliabilityOf(predictions);
+  return out;
+}
+
 const CellSummary* findCell(const BatchSummary& s, double magnitude, const std::string& strategy) {
   for (const CellSummary& c : s.cells)
     if (c.magnitude == magnitude && c.strategy == strategy) return &c;
@@ -30,6 +55,7 @@ BatchSummary summarise(const std::vector<RunRecord>& records, const std::string&
       cell.strategy = strategy;
       std::vector<double> views, durations, efficiency, views_rel, time_rel, oracle_time, seen;
       std::map<std::string, int> outcomes, recognised;
+      std::vector<const RunRecord*> placed;
       for (const RunRecord& r : records) {
         if (r.family != family || r.magnitude != magnitude || r.strategy != strategy) continue;
         ++outcomes[r.outcome];
@@ -38,6 +64,7 @@ BatchSummary summarise(const std::vector<RunRecord>& records, const std::string&
           continue;
         }
         ++cell.runs;
+        placed.push_back(&r);
         cell.all_objects += r.allObjectsFound();
         cell.all_scenes += r.allScenesRecognised();
         for (const std::string& scene : r.recognised_scenes) ++recognised[scene];
@@ -54,6 +81,7 @@ BatchSummary summarise(const std::vector<RunRecord>& records, const std::string&
       cell.time_vs_coverage = medianEstimate(time_rel);
       cell.oracle_time_s = medianEstimate(oracle_time);
       if (!seen.empty()) cell.surfaces_seen_median = quantile(seen, 0.5);
+      cell.presence = presenceOf(placed);
       cell.all_objects_ci = wilsonInterval(cell.all_objects, cell.runs);
       cell.all_scenes_ci = wilsonInterval(cell.all_scenes, cell.runs);
       cell.views = spreadOf(views);

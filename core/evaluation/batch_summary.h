@@ -2,7 +2,9 @@
 // The per-(family, magnitude, strategy) figures of a batch (docs/evaluation.md, "Metrics"):
 // success rates with Wilson 95 % intervals, median and 90th percentile of views and simulated
 // duration, the scores against the oracle and coverage (core/evaluation/run_scores.h) as medians
-// with distribution-free 95 % intervals, and per strategy the magnitude where it breaks. Wall
+// with distribution-free 95 % intervals, how well each said which scenes are present (share of
+// decisions right, Brier score, reliability table), and per strategy the magnitude where it
+// breaks. Wall
 // times are left out, so the summary of merged shards equals that of one unsharded run.
 
 #include <optional>
@@ -10,6 +12,7 @@
 #include <vector>
 
 #include "core/evaluation/batch_statistics.h"
+#include "core/evaluation/reliability.h"
 #include "core/evaluation/run_record.h"
 
 namespace asr::evaluation {
@@ -17,6 +20,19 @@ namespace asr::evaluation {
 struct Spread {
   double median = 0.0;
   double p90 = 0.0;
+};
+
+// How well a cell's runs said which scenes are present (docs/evaluation.md, "Scene presence"),
+// over the scenes of its placed runs.
+struct PresenceSummary {
+  int decisions = 0;                 // scenes decided, one per scene per placed run
+  int right = 0;                     // of those, decided as the truth is
+  Interval right_ci;                 // Wilson 95 %
+  std::optional<double> brier_mean;  // the mean of the runs' Brier scores; nothing without runs
+  MedianEstimate time_to_answer_s;   // the runs' simulated time when they stopped
+  Reliability reliability;           // of every scene's p against its truth
+
+  double rightRate() const { return decisions ? double(right) / decisions : 0.0; }
 };
 
 struct CellSummary {
@@ -37,6 +53,7 @@ struct CellSummary {
   // Over the placed runs that have them (the oracle or coverage found every object there).
   MedianEstimate efficiency, views_vs_coverage, time_vs_coverage, oracle_time_s;
   std::optional<double> surfaces_seen_median;
+  PresenceSummary presence;
 
   double allObjectsRate() const { return runs ? double(all_objects) / runs : 0.0; }
   double allScenesRate() const { return runs ? double(all_scenes) / runs : 0.0; }

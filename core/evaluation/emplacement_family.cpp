@@ -5,6 +5,14 @@
 #include "core/geometry/angles.h"
 
 namespace asr::evaluation {
+namespace {
+
+// The families whose only magnitude is 0: they move no object by an amount.
+bool unscaled(Family family) {
+  return family == Family::Start || family == Family::Blind || family == Family::Presence;
+}
+
+}  // namespace
 
 const char* toString(Family family) {
   switch (family) {
@@ -20,13 +28,15 @@ const char* toString(Family family) {
       return "drop";
     case Family::Blind:
       return "blind";
+    case Family::Presence:
+      return "presence";
   }
   return "start";  // unreachable for valid enumerators
 }
 
 std::optional<Family> parseFamily(const std::string& name) {
-  for (Family f :
-       {Family::Start, Family::Shift, Family::Group, Family::Rotate, Family::Drop, Family::Blind})
+  for (Family f : {Family::Start, Family::Shift, Family::Group, Family::Rotate, Family::Drop,
+                   Family::Blind, Family::Presence})
     if (name == toString(f)) return f;
   return std::nullopt;
 }
@@ -36,6 +46,7 @@ FamilyAmplitude defaultAmplitude(Family family) {
     case Family::Start:
     case Family::Drop:
     case Family::Blind:
+    case Family::Presence:
       return {};
     case Family::Shift:
       return {0.04, 0.0, degToRad(10.0)};
@@ -54,9 +65,10 @@ FamilyAmplitude amplitudeAt(Family family, double factor) {
 
 std::optional<std::string> magnitudeError(Family family, double factor) {
   if (!std::isfinite(factor)) return "must be a finite number";
-  if (family == Family::Start || family == Family::Blind) {
+  if (unscaled(family)) {
     if (factor != 0.0)
-      return std::string("must be 0 for the ") + toString(family) + " family (it moves no object)";
+      return std::string("must be 0 for the ") + toString(family) +
+             " family (it has nothing to scale)";
     return std::nullopt;
   }
   if (family == Family::Drop) {
@@ -71,8 +83,6 @@ int droppedCount(double share, int objects) {
   return static_cast<int>(std::floor(share * objects + 0.5));
 }
 
-double defaultMagnitude(Family family) {
-  return family == Family::Start || family == Family::Blind ? 0.0 : 1.0;
-}
+double defaultMagnitude(Family family) { return unscaled(family) ? 0.0 : 1.0; }
 
 }  // namespace asr::evaluation

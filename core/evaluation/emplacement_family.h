@@ -15,9 +15,12 @@ enum class Family {
   Rotate,  // one group of objects turned about its centre (the paper's constellation 5)
   Drop,    // a share of the objects dropped with physics onto any furniture top (sim/evaluation)
   Blind,   // the same objects; the start a random free pose, nothing need be in view
+  // Each scene present or absent at random, its objects from a constellation that holds it
+  // (core/evaluation/presence_draw.h); absent scenes' objects removed
+  Presence,
 };
 
-// "start" | "shift" | "group" | "rotate" | "drop" | "blind" (stable: used in files).
+// "start" | "shift" | "group" | "rotate" | "drop" | "blind" | "presence" (stable: used in files).
 const char* toString(Family family);
 // Inverse of toString; nothing for any other name.
 std::optional<Family> parseFamily(const std::string& name);
@@ -31,20 +34,22 @@ struct FamilyAmplitude {
 };
 
 // The amplitudes at magnitude 1: shift 4 cm / 10 deg, group 15 cm / 25 deg, rotate 10-20 deg;
-// none for start, blind and drop (whose magnitude is the share of objects dropped, not a scale).
+// none for start, blind, presence and drop (whose magnitude is the share of objects dropped, not
+// a scale).
 FamilyAmplitude defaultAmplitude(Family family);
 // The amplitudes at `factor` times the defaults.
 FamilyAmplitude amplitudeAt(Family family, double factor);
 
 // The accepted magnitudes: factors in [0, kMaxMagnitude] for shift, group and rotate (at 4 a
 // group of objects turns by up to 100 deg, beyond which "a variant of the constellation" means
-// little); a share in [0, 1] for drop; exactly 0 for start and blind, which have nothing to scale.
+// little); a share in [0, 1] for drop; exactly 0 for start, blind and presence, which have
+// nothing to scale.
 constexpr double kMaxMagnitude = 4.0;
 // Why `factor` is not a magnitude of `family`, or nothing when it is.
 std::optional<std::string> magnitudeError(Family family, double factor);
 // The objects drop moves at `share` of `objects`: round(share * objects), halves up.
 int droppedCount(double share, int objects);
-// The magnitudes used when none are given: {0} for start and blind, {1} otherwise.
+// The magnitudes used when none are given: {0} for start, blind and presence, {1} otherwise.
 double defaultMagnitude(Family family);
 
 }  // namespace asr::evaluation

@@ -232,6 +232,10 @@ MovedObjects moveObjects(const Scenario& s, const Constellation& c, Family famil
     case Family::Start:
     case Family::Blind:
       break;
+    case Family::Presence:
+      throw std::invalid_argument(
+          "moveObjects: presence takes objects from constellations (core/evaluation/"
+          "presence_draw.h)");
     case Family::Drop:
       throw std::invalid_argument(
           "moveObjects: drop is placed with physics (sim/evaluation/drop_placement.h)");

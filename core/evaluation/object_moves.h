@@ -46,8 +46,9 @@ struct MovedObjects {
 
 // The objects of `c` moved by `family` at `amplitude`, every draw from `rng`. Start and blind
 // return the objects as they are. Objects on no surface are moved within the room and kept at
-// their height. Throws std::invalid_argument for an object of an unknown type, and for drop,
-// which needs physics (sim/evaluation/drop_placement.h).
+// their height. Throws std::invalid_argument for an object of an unknown type, for drop, which
+// needs physics (sim/evaluation/drop_placement.h), and for presence, which takes its objects from
+// the constellations (core/evaluation/presence_draw.h).
 MovedObjects moveObjects(const Scenario& s, const Constellation& c, Family family,
                          const FamilyAmplitude& amplitude, std::mt19937_64& rng,
                          int max_tries = 200);

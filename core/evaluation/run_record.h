@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/evaluation/scene_presence.h"
+
 namespace asr::evaluation {
 
 // The outcome of a variant that could not be placed (no free start, no placement of its objects).
@@ -31,6 +33,9 @@ struct RunRecord {
   // The scenes recognised completely with at least the required confidence, in model order: a
   // constellation that holds one scene of several (one made from a recording) succeeds by its own.
   std::vector<std::string> recognised_scenes;
+  // Every scene of the scenario, present or not, against the run's presence prediction
+  // (scene_presence.h); empty if unplaced. The time to the answer is sim_time_s.
+  std::vector<ScenePresence> scene_presence;
   // The share of the support surfaces the run's views saw (RunReport::surfaces_seen).
   std::optional<double> surfaces_seen;
   // Scores against the variant's reference runs (core/evaluation/run_scores.h), when the batch

@@ -165,15 +165,16 @@ std::vector<std::string> writeBatchResults(const std::filesystem::path& dir,
   const std::string title = id.scenario_name + " constellation " +
                             std::to_string(id.constellation) + ", family " + id.family + ", " +
                             std::to_string(id.runs) + " variants per magnitude";
-  const std::vector<std::string> paths{(dir / "summary.json").string(),
-                                       (dir / "report.md").string(),
-                                       (dir / "success-rate.png").string(),
-                                       (dir / "views.png").string(), (dir / "scores.png").string()};
+  const std::vector<std::string> paths{
+      (dir / "summary.json").string(),     (dir / "report.md").string(),
+      (dir / "success-rate.png").string(), (dir / "views.png").string(),
+      (dir / "scores.png").string(),       (dir / "reliability.png").string()};
   writeFileAtomically(paths[0], summaryJson(id, summary));
   writeFileAtomically(paths[1], reportMarkdown(id, summary));
   writePng(successRatePlot(summary, title), paths[2]);
   writePng(viewsPlot(records, summary, title), paths[3]);
   writePng(scoresPlot(summary, title), paths[4]);
+  writePng(reliabilityPlot(summary, title), paths[5]);
   return paths;
 }
 

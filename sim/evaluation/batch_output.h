@@ -52,7 +52,8 @@ class BatchOutput {
   // Appends the records of one variant (number `number`) to runs.jsonl and flushes.
   void append(int number, const std::vector<evaluation::RunRecord>& records);
 
-  // Writes summary.json, report.md, success-rate.png, views.png and scores.png of the records held;
+  // Writes summary.json, report.md, success-rate.png, views.png, scores.png and reliability.png
+  // of the records held;
   // returns the paths of every file of the folder.
   std::vector<std::string> finish() const;
 

@@ -3,8 +3,10 @@
 #include <cstdio>
 #include <optional>
 #include <random>
+#include <stdexcept>
 
 #include "core/evaluation/object_moves.h"
+#include "core/evaluation/presence_draw.h"
 #include "core/evaluation/run_scores.h"
 #include "sim/evaluation/drop_placement.h"
 #include "sim/evaluation/start_pose.h"
@@ -55,6 +57,32 @@ VariantRuns unplaceable(const BatchContext& ctx, const BatchSpec& spec, const Va
   return out;
 }
 
+// Draws the presence family's scenes into `c` (a copy of ctx.base): its objects, present scenes
+// and start, and `note`; returns why no draw was found, or "". The draw sees the scenario's
+// constellations with the varied one as the batch holds it.
+std::string drawPresentScenes(const BatchContext& ctx, Constellation& c, std::mt19937_64& rng,
+                              std::string& note) {
+  std::vector<Constellation> constellations = ctx.scenario.constellations;
+  int base = -1;
+  for (std::size_t i = 0; i < constellations.size(); ++i)
+    if (constellations[i].number == ctx.base.number) base = static_cast<int>(i);
+  if (base < 0)
+    throw std::logic_error("runVariant: the varied constellation is not the scenario's");
+  constellations[base] = ctx.base;
+  const auto draw =
+      evaluation::drawPresence(constellations, base, evaluation::sceneObjectsOf(ctx.models), rng);
+  if (!draw.failure.empty()) return draw.failure;
+  c.objects = draw.objects;
+  c.present_scenes = draw.present;
+  // The start of the constellation the first present scene came from, which faces its objects.
+  c.robot_start = constellations[draw.start_constellation].robot_start;
+  note = "present: ";
+  for (std::size_t i = 0; i < draw.present.size(); ++i) note += (i ? ", " : "") + draw.present[i];
+  note +=
+      "; start of constellation " + std::to_string(constellations[draw.start_constellation].number);
+  return "";
+}
+
 }  // namespace
 
 std::string variantName(const Scenario& s, const BatchSpec& spec, const VariantSpec& v) {
@@ -85,6 +113,9 @@ VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const Var
       c.objects = std::move(drop.objects);
       dropped = std::move(drop.dropped);
       note = drop.note;
+    } else if (spec.family == evaluation::Family::Presence) {
+      const std::string failure = drawPresentScenes(ctx, c, rng, note);
+      if (!failure.empty()) return unplaceable(ctx, spec, v, failure);
     } else {
       const auto moved = evaluation::moveObjects(s, ctx.base, spec.family, amplitude, rng);
       if (!moved.failure.empty()) return unplaceable(ctx, spec, v, moved.failure);
@@ -117,6 +148,8 @@ VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const Var
   std::optional<DrawnStart> start;
   if (spec.family == evaluation::Family::Blind) {
     if (const auto blind = drawBlindStart(s, *poses, rng, failure)) start = DrawnStart{*blind, ""};
+  } else if (spec.family == evaluation::Family::Presence) {
+    start = DrawnStart{c.robot_start, ""};  // drawPresentScenes' start, faced object not known
   } else {
     start = drawStart(*poses, rng, failure);
   }
@@ -141,6 +174,9 @@ VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const Var
           scene.confidence >= s.parameters.state_machine.required_scene_confidence)
         r.recognised_scenes.push_back(scene.name);
     }
+    r.scene_presence =
+        evaluation::scenePresences(report.scenes, variant.present_scenes,
+                                   s.parameters.state_machine.required_scene_confidence);
     r.sim_time_s = report.sim_time_s;
     r.wall_time_s = report.wall_time_s;
     r.start_object = start->object;

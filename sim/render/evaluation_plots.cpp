@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <tuple>
 
 #include <opencv2/imgproc.hpp>
 
@@ -194,6 +195,58 @@ Image scoresPlot(const evaluation::BatchSummary& summary, const std::string& tit
        "medians with distribution-free 95 % intervals; efficiency = success x T_oracle / "
        "max(T_oracle, T)",
        {80, 470}, 0.45);
+  return toImage(m);
+}
+
+Image reliabilityPlot(const evaluation::BatchSummary& summary, const std::string& title) {
+  const auto magnitudes = magnitudesOf(summary);
+  const auto strategies = strategiesOf(summary);
+  const int panels = std::max(1, static_cast<int>(magnitudes.size()));
+  cv::Mat m(540, std::max(1000, panels * 470 + 60), CV_8UC4, kPaper);
+  text(m, title, {20, 28}, 0.65);
+  legend(m, strategies, {20, 56});
+  int most = 1;  // the largest bin count: the largest point
+  for (const auto& c : summary.cells)
+    for (const auto& b : c.presence.reliability.bins) most = std::max(most, b.count);
+  const std::vector<double> ticks{0.0, 0.2, 0.4, 0.6, 0.8, 1.0};
+  for (std::size_t panel = 0; panel < magnitudes.size(); ++panel) {
+    const Axes a{cv::Rect(80 + static_cast<int>(panel) * 470, 100, 340, 340), 0.0, 1.0, 0.0, 1.0};
+    drawAxes(m, a, ticks, ticks, "%.1f",
+             "magnitude " + format("%g", magnitudes[panel]) + ": share present",
+             "predicted probability");
+    cv::line(m, a.at(0.0, 0.0), a.at(1.0, 1.0), kGrid, 2, cv::LINE_AA);  // perfect calibration
+    std::vector<std::tuple<std::string, cv::Point, cv::Scalar>> labels;  // over every point
+    for (std::size_t k = 0; k < strategies.size(); ++k) {
+      const cv::Scalar colour = strategyColour(strategies[k]);
+      // Strategies side by side, as in drawSeries, so that equal points stay apart; their
+      // counts one line apart.
+      const cv::Point nudge(static_cast<int>(k) * 6 - 3 * static_cast<int>(strategies.size() - 1),
+                            0);
+      const cv::Point label_row(0, 14 * static_cast<int>(k));
+      const cv::Point right_of_points(3 * static_cast<int>(strategies.size() - 1) + 16, -4);
+      for (const auto& c : summary.cells) {
+        if (c.strategy != strategies[k] || c.magnitude != magnitudes[panel]) continue;
+        std::optional<cv::Point> previous;
+        for (const auto& b : c.presence.reliability.bins) {
+          if (b.count == 0) continue;
+          const cv::Point p = a.at(b.mean_predicted, b.observed_frequency) + nudge;
+          if (previous) cv::line(m, *previous, p, colour, 2, cv::LINE_AA);
+          const int radius =
+              3 + static_cast<int>(std::lround(9.0 * std::sqrt(double(b.count) / most)));
+          cv::circle(m, p, radius, colour, cv::FILLED, cv::LINE_AA);
+          // Right of the largest point any strategy may draw there (radius 12).
+          labels.emplace_back("n=" + std::to_string(b.count),
+                              p - nudge + right_of_points + label_row, colour);
+          previous = p;
+        }
+      }
+    }
+    for (const auto& [label, at, colour] : labels) text(m, label, at, 0.4, colour);
+  }
+  text(m,
+       "share present against mean predicted probability per bin of 0.1; n: predictions in the "
+       "bin; grey: perfect calibration",
+       {20, 525}, 0.45);
   return toImage(m);
 }
 

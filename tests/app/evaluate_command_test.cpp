@@ -80,7 +80,7 @@ TEST_F(EvaluateCommand, WritesRunsSummaryReportAndPlots) {
       runCli("evaluate " + kC1 + " --family shift --magnitude 0.5 1 --runs 3 --out " + dir + "/b");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* f : {"batch.json", "runs.jsonl", "summary.json", "report.md", "success-rate.png",
-                        "views.png", "scores.png"}) {
+                        "views.png", "scores.png", "reliability.png"}) {
     EXPECT_TRUE(fs::exists(dir + "/b/" + f)) << f;
     EXPECT_NE(r.out.find(dir + "/b/" + f), std::string::npos) << f;
   }
@@ -98,11 +98,18 @@ TEST_F(EvaluateCommand, WritesRunsSummaryReportAndPlots) {
   EXPECT_LE(lines[0]["efficiency"].get<double>(), 1.0);
   EXPECT_EQ(lines[0]["oracle_time_s"], lines[2]["sim_time_s"]);
   EXPECT_EQ(lines[1]["views_vs_coverage"], 1.0);
+  // C1's one scene, present (the constellation gives no `present`: every scene), scored.
+  ASSERT_EQ(lines[0]["scene_presence"].size(), 1u) << lines[0].dump();
+  EXPECT_EQ(lines[0]["scene_presence"][0]["scene"], "S1");
+  EXPECT_EQ(lines[0]["scene_presence"][0]["present"], true);
+  EXPECT_TRUE(lines[0].contains("brier"));
   const auto summary = nlohmann::json::parse(readTextFile(dir + "/b/summary.json"));
   ASSERT_EQ(summary["cells"].size(), 6u);
   EXPECT_EQ(summary["cells"][0]["runs"], 3);
   EXPECT_EQ(summary["cells"][0]["efficiency"]["runs"], 3);
   EXPECT_EQ(summary["breaking_points"].size(), 3u);
+  EXPECT_EQ(summary["cells"][0]["presence"]["scene_decisions"], 3);
+  EXPECT_EQ(summary["cells"][0]["presence"]["reliability"]["predictions"], 3);
   EXPECT_NE(readTextFile(dir + "/b/report.md").find("| 0.50 | asr | 3 |"), std::string::npos);
   const sim::Image plot = sim::readPng(dir + "/b/success-rate.png");
   int blue = 0;  // the ASR series is drawn
@@ -164,6 +171,40 @@ TEST_F(EvaluateCommand, DropAndBlindBatchesAreTheSameOnAnyNumberOfJobs) {
     fs::remove_all(dir + "/one");
     fs::remove_all(dir + "/two");
   }
+}
+
+// Presence variants of C2 (two scenes on one constellation): the same on any number of threads,
+// every run scored against the drawn scenes, and a written variant (its `present` the drawn
+// scenes) validates and replays exactly.
+TEST_F(EvaluateCommand, PresenceBatchesAreTheSameOnAnyJobsAndReplay) {
+  const std::string args =
+      "evaluate " + kC2 + " -c 3 --family presence --runs 3 --strategy asr --out ";
+  ASSERT_EQ(runCli(args + dir + "/one --jobs 1 --write-scenarios " + dir + "/variants").exit_code,
+            0);
+  ASSERT_EQ(runCli(args + dir + "/two --jobs 2").exit_code, 0);
+  EXPECT_EQ(withoutWallTimes(dir + "/two/runs.jsonl"), withoutWallTimes(dir + "/one/runs.jsonl"));
+  const auto lines = runLines(dir + "/one/runs.jsonl");
+  ASSERT_EQ(lines.size(), 6u);
+  for (const auto& l : lines) {
+    EXPECT_EQ(l["note"].get<std::string>().rfind("present: ", 0), 0u) << l.dump();
+    ASSERT_EQ(l["scene_presence"].size(), 2u) << l.dump();
+    int present = 0;
+    for (const auto& p : l["scene_presence"]) {
+      const bool in_note =
+          l["note"].get<std::string>().find(p["scene"].get<std::string>()) != std::string::npos;
+      EXPECT_EQ(in_note, p["present"].get<bool>()) << l.dump();
+      present += p["present"].get<bool>();
+    }
+    EXPECT_GE(present, 1) << l.dump();
+  }
+  const std::string file = dir + "/variants/C2-presence-m0-v0000.yaml";
+  ASSERT_EQ(runCli("validate " + file).exit_code, 0) << file;
+  const auto run = runCli("run " + file + " --snapshots none --out " + dir + "/replay");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto report = nlohmann::json::parse(readTextFile(dir + "/replay/run.json"));
+  EXPECT_EQ(report["views"], lines[0]["views"]);
+  EXPECT_EQ(report["sim_time_s"], lines[0]["sim_time_s"]);
+  EXPECT_TRUE(fs::exists(dir + "/one/reliability.png"));
 }
 
 // summary.json, report.md and run.json name the profile; a written variant carries it, so that
@@ -329,6 +370,8 @@ TEST_F(EvaluateCommand, BadInputIsRejectedAndWritesNothing) {
   expectRejected(c1 + "--family shift --magnitude -1 --runs 2", "within [0, 4]", out);
   expectRejected(c1 + "--family start --magnitude 1 --runs 2", "must be 0 for the start", out);
   expectRejected(c1 + "--family blind --magnitude 1 --runs 2", "must be 0 for the blind", out);
+  expectRejected(c1 + "--family presence --magnitude 1 --runs 2", "must be 0 for the presence",
+                 out);
   expectRejected(c1 + "--family drop --magnitude 1.5 --runs 2", "within [0, 1] (the share", out);
   expectRejected(c1 + "--family shift --runs 2 --detection perfect", "{ideal,original}", out);
   expectRejected(c1 + "--family shift --magnitude 1 1 --runs 2", "given twice", out);

@@ -26,6 +26,28 @@ Json medianJson(const evaluation::MedianEstimate& e) {
   return Json{{"runs", e.n}, {"median", e.median}, {"ci95", {e.ci95.lo, e.ci95.hi}}};
 }
 
+Json reliabilityJson(const evaluation::Reliability& r) {
+  Json bins = Json::array();
+  for (const auto& b : r.bins)
+    bins.push_back({{"lo", b.lo},
+                    {"hi", b.hi},
+                    {"count", b.count},
+                    {"mean_predicted", b.count ? Json(b.mean_predicted) : Json(nullptr)},
+                    {"observed_frequency", b.count ? Json(b.observed_frequency) : Json(nullptr)}});
+  return Json{
+      {"predictions", r.count}, {"ece", r.count ? Json(r.ece) : Json(nullptr)}, {"bins", bins}};
+}
+
+Json presenceJson(const evaluation::PresenceSummary& p) {
+  return Json{{"scene_decisions", p.decisions},
+              {"right", p.right},
+              {"rate", p.rightRate()},
+              {"wilson95", {p.right_ci.lo, p.right_ci.hi}},
+              {"brier_mean", p.brier_mean ? Json(*p.brier_mean) : Json(nullptr)},
+              {"time_to_answer_s", medianJson(p.time_to_answer_s)},
+              {"reliability", reliabilityJson(p.reliability)}};
+}
+
 Json cellJson(const evaluation::CellSummary& c) {
   Json outcomes = Json::object(), recognised = Json::object();
   for (const auto& [name, n] : c.outcomes) outcomes[name] = n;
@@ -52,7 +74,8 @@ Json cellJson(const evaluation::CellSummary& c) {
               {"time_vs_coverage", medianJson(c.time_vs_coverage)},
               {"oracle_time_s", medianJson(c.oracle_time_s)},
               {"surfaces_seen_median",
-               c.surfaces_seen_median ? Json(*c.surfaces_seen_median) : Json(nullptr)}};
+               c.surfaces_seen_median ? Json(*c.surfaces_seen_median) : Json(nullptr)},
+              {"presence", presenceJson(c.presence)}};
 }
 
 // "0.62 [0.55, 0.70]", or "-" for no runs.
@@ -76,6 +99,43 @@ template <typename T>
 T required(const Json& j, const char* key) {
   if (!j.contains(key)) throw std::invalid_argument(std::string("missing key '") + key + "'");
   return j.at(key).get<T>();
+}
+
+// The scene presence tables: per cell the decisions, Brier score, time to the answer and ECE,
+// then per cell the non-empty bins of its reliability table.
+void presenceMarkdown(std::ostringstream& md, const evaluation::BatchSummary& summary) {
+  md << "\nScene presence (docs/evaluation.md, \"Scene presence\"): every scene of every placed "
+        "run decided present when its predicted probability p >= 0.5 (p the strategy's belief, "
+        "else 1 for a scene recognised completely at the required confidence and 0 otherwise); "
+        "decisions right with Wilson 95 % intervals; the Brier score mean((p - truth)^2) "
+        "averaged over the runs; the median time to the answer (simulated) with its "
+        "distribution-free 95 % interval; ECE = sum_b (n_b / N) |mean p_b - frequency_b| over 10 "
+        "equal bins of p.\n\n"
+     << "| magnitude | strategy | decisions right | mean Brier | time to answer (s) | ECE |\n"
+     << "|---|---|---|---|---|---|\n";
+  for (const auto& c : summary.cells) {
+    const evaluation::PresenceSummary& p = c.presence;
+    md << "| " << fixed(c.magnitude, 2) << " | " << c.strategy
+       << (isOracle(c.strategy) ? " (oracle)" : "") << " | ";
+    if (p.decisions == 0) {
+      md << "- | - | - | - |\n";
+      continue;
+    }
+    md << p.right << " / " << p.decisions << " = " << percent(p.rightRate()) << " ["
+       << percent(p.right_ci.lo) << ", " << percent(p.right_ci.hi) << "] | "
+       << (p.brier_mean ? fixed(*p.brier_mean, 3) : "-") << " | "
+       << medianText(p.time_to_answer_s, 0) << " | " << fixed(p.reliability.ece, 3) << " |\n";
+  }
+  md << "\nReliability (bins of p with predictions: count, mean p, share present):\n\n"
+     << "| magnitude | strategy | bin | count | mean p | share present |\n"
+     << "|---|---|---|---|---|---|\n";
+  for (const auto& c : summary.cells)
+    for (const auto& b : c.presence.reliability.bins) {
+      if (b.count == 0) continue;
+      md << "| " << fixed(c.magnitude, 2) << " | " << c.strategy << " | [" << fixed(b.lo, 1) << ", "
+         << fixed(b.hi, 1) << (b.hi >= 1.0 ? "]" : ")") << " | " << b.count << " | "
+         << fixed(b.mean_predicted, 3) << " | " << fixed(b.observed_frequency, 3) << " |\n";
+    }
 }
 
 }  // namespace
@@ -168,6 +228,18 @@ std::string runRecordLine(const evaluation::RunRecord& r) {
          {"start_object", r.start_object},
          {"note", r.note},
          {"recognised_scenes", r.recognised_scenes}};
+  if (!r.scene_presence.empty()) {
+    Json scenes = Json::array();
+    for (const evaluation::ScenePresence& p : r.scene_presence)
+      scenes.push_back({{"scene", p.scene},
+                        {"present", p.present},
+                        {"p", p.predicted},
+                        {"p_from", p.from_strategy ? "strategy" : "answer"},
+                        {"decided_present", p.decidedPresent()},
+                        {"right", p.right()}});
+    j["scene_presence"] = scenes;
+    j["brier"] = *evaluation::brierScore(r.scene_presence);
+  }
   putOptional(j, "surfaces_seen", r.surfaces_seen);
   putOptional(j, "oracle_views", r.oracle_views);
   putOptional(j, "oracle_time_s", r.oracle_time_s);
@@ -199,6 +271,16 @@ evaluation::RunRecord parseRunRecordLine(const std::string& line) {
     // optional: runs.jsonl files written before the field keep resuming
     if (j.contains("recognised_scenes"))
       r.recognised_scenes = j.at("recognised_scenes").get<std::vector<std::string>>();
+    // optional too; decided_present, right and brier follow from these
+    if (j.contains("scene_presence")) {
+      for (const Json& p : j.at("scene_presence")) {
+        const std::string from = required<std::string>(p, "p_from");
+        if (from != "strategy" && from != "answer")
+          throw std::invalid_argument("p_from must be strategy or answer, got " + from);
+        r.scene_presence.push_back({required<std::string>(p, "scene"), required<bool>(p, "present"),
+                                    required<double>(p, "p"), from == "strategy"});
+      }
+    }
     getOptional(j, "surfaces_seen", r.surfaces_seen);
     getOptional(j, "oracle_views", r.oracle_views);
     getOptional(j, "oracle_time_s", r.oracle_time_s);
@@ -287,6 +369,7 @@ std::string reportMarkdown(const BatchIdentity& id, const evaluation::BatchSumma
          << " / " << c.runs;
     md << " |\n";
   }
+  presenceMarkdown(md, summary);
   return md.str();
 }
 

@@ -302,25 +302,32 @@ void scoreTable(const std::vector<ExperimentRun>& runs, std::ostringstream& md,
 void allRuns(const std::vector<ExperimentRun>& runs, std::ostringstream& md,
              std::ostringstream& csv, std::ostringstream& steps) {
   md << "## Every run\n\n"
-     << header("Scenario",
-               {"Constellation", "Strategy", "Seed", "Detection", "Outcome", "Views", "Found",
-                "Scenes complete", "Duration [min]", "Wall [s]", "Distance [m]"});
+     << header("Scenario", {"Constellation", "Strategy", "Seed", "Detection", "Outcome", "Views",
+                            "Found", "Scenes complete", "Duration [min]", "Wall [s]",
+                            "Distance [m]", "Presence right", "Brier"});
   csv << "scenario,constellation,strategy,seed,detection,outcome,views,found,objects,"
-         "scenes_complete,scenes,sim_time_s,wall_time_s,duration_min,distance_m\n";
+         "scenes_complete,scenes,sim_time_s,wall_time_s,duration_min,distance_m,"
+         "presence_right,brier\n";
   steps << "scenario,constellation,strategy,seed,state,count,avg_sim_s,avg_wall_s\n";
   for (const auto& run : runs) {
     const RunReport& r = run.report;
+    int right = 0;
+    for (const auto& p : run.scene_presence) right += p.right();
+    const auto brier = evaluation::brierScore(run.scene_presence);
     md << row(run.scenario,
               {std::to_string(run.constellation), run.strategy, std::to_string(run.seed),
                run.detection, outcomeName(r.outcome), std::to_string(r.views.size()),
                std::to_string(r.found.size()) + " / " + std::to_string(run.objects),
                std::to_string(completeScenes(r)) + " / " + std::to_string(r.scenes.size()),
-               fixed(durationMin(r), 2), fixed(r.wall_time_s, 2), fixed(r.distance_m, 1)});
+               fixed(durationMin(r), 2), fixed(r.wall_time_s, 2), fixed(r.distance_m, 1),
+               std::to_string(right) + " / " + std::to_string(run.scene_presence.size()),
+               brier ? fixed(*brier, 3) : "-"});
     csv << run.scenario << "," << run.constellation << "," << run.strategy << "," << run.seed << ","
         << run.detection << "," << outcomeName(r.outcome) << "," << r.views.size() << ","
         << r.found.size() << "," << run.objects << "," << completeScenes(r) << ","
         << r.scenes.size() << "," << fixed(r.sim_time_s, 4) << "," << fixed(r.wall_time_s, 4) << ","
-        << fixed(durationMin(r), 4) << "," << fixed(r.distance_m, 4) << "\n";
+        << fixed(durationMin(r), 4) << "," << fixed(r.distance_m, 4) << "," << right << ","
+        << (brier ? fixed(*brier, 4) : "") << "\n";
     for (const auto& [state, s] : r.states)
       steps << run.scenario << "," << run.constellation << "," << run.strategy << "," << run.seed
             << "," << state << "," << s.count << "," << fixed(avgSim(s), 4) << ","

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/episode/run_report.h"
+#include "core/evaluation/scene_presence.h"
 
 namespace asr::sim {
 
@@ -26,6 +27,8 @@ struct ExperimentRun {
   int objects = 0;  // objects the scene models search
   RunReport report;
   std::string detection = "ideal";  // the detector's profile (core/scenario/detection_profile.h)
+  // Every scene against the constellation's present scenes (core/evaluation/scene_presence.h).
+  std::vector<evaluation::ScenePresence> scene_presence{};
 };
 
 struct ExperimentTables {
@@ -35,7 +38,7 @@ struct ExperimentTables {
   std::string table3_csv;  // one row per step of Table III (C2, constellation 3)
   std::string loops_csv;   // one row per constellation with asr and asr-paper runs
   std::string scores_csv;  // one row per run of a constellation whose oracle ran
-  std::string runs_csv;    // one row per run
+  std::string runs_csv;    // one row per run, with its scene presence decisions and Brier score
   std::string steps_csv;   // one row per (run, state)
 };
 

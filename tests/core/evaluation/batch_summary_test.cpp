@@ -85,3 +85,53 @@ TEST(BatchSummary, SummarisesScoresAndFindsWhereAStrategyBreaks) {
 
 }  // namespace
 }  // namespace asr::evaluation
+
+namespace asr::evaluation {
+namespace {
+
+RunRecord withScenes(const std::string& strategy, double time,
+                     std::vector<std::pair<double, bool>> scenes) {
+  RunRecord r = run(0, strategy, 3, 1, time);
+  r.family = "presence";
+  for (const auto& [p, present] : scenes) r.scene_presence.push_back({"s", present, p, true});
+  return r;
+}
+
+// Three runs, two scenes each, by hand: decisions right 5 of 6 (0.6 says present for an absent
+// scene); Brier per run ((0.2)^2 + 0^2) / 2 = 0.02, ((0.6)^2 + 0^2) / 2 = 0.18, (0 + 0) / 2 = 0:
+// mean 0.2 / 3; bins: 0 holds {0 absent, 0 absent}, 6 holds {0.6 absent}, 8 holds {0.8 present},
+// 9 holds {1 present, 1 present}: ECE = (1/6) 0.6 + (1/6) 0.2 = 0.8 / 6. Time to answer: the
+// median of 10, 20 and 30 s.
+TEST(BatchSummary, ScoresScenePresenceByHand) {
+  const std::vector<RunRecord> records{withScenes("asr", 20, {{0.8, true}, {0.0, false}}),
+                                       withScenes("asr", 10, {{0.6, false}, {1.0, true}}),
+                                       withScenes("asr", 30, {{1.0, true}, {0.0, false}}),
+                                       run(0, "asr", 0, 0, 0, false)};
+  const BatchSummary s = summarise(records, "presence", {0}, {"asr"});
+  const PresenceSummary& p = s.cells.at(0).presence;
+  EXPECT_EQ(p.decisions, 6);
+  EXPECT_EQ(p.right, 5);
+  EXPECT_NEAR(p.rightRate(), 5.0 / 6, 1e-12);
+  ASSERT_TRUE(p.brier_mean);
+  EXPECT_NEAR(*p.brier_mean, 0.2 / 3, 1e-12);
+  EXPECT_EQ(p.time_to_answer_s.n, 3);
+  EXPECT_EQ(p.time_to_answer_s.median, 20.0);
+  EXPECT_EQ(p.reliability.count, 6);
+  EXPECT_EQ(p.reliability.bins[0].count, 2);
+  EXPECT_EQ(p.reliability.bins[6].count, 1);
+  EXPECT_EQ(p.reliability.bins[8].count, 1);
+  EXPECT_EQ(p.reliability.bins[9].count, 2);
+  EXPECT_NEAR(p.reliability.ece, 0.8 / 6, 1e-12);
+}
+
+TEST(BatchSummary, ACellWithoutPlacedRunsHasNoPresenceScores) {
+  const BatchSummary s = summarise({run(0, "asr", 0, 0, 0, false)}, "shift", {0}, {"asr"});
+  const PresenceSummary& p = s.cells.at(0).presence;
+  EXPECT_EQ(p.decisions, 0);
+  EXPECT_FALSE(p.brier_mean);
+  EXPECT_EQ(p.time_to_answer_s.n, 0);
+  EXPECT_EQ(p.reliability.count, 0);
+}
+
+}  // namespace
+}  // namespace asr::evaluation

@@ -10,11 +10,12 @@ namespace asr::evaluation {
 namespace {
 
 TEST(EmplacementFamily, NamesRoundTrip) {
-  for (Family f :
-       {Family::Start, Family::Shift, Family::Group, Family::Rotate, Family::Drop, Family::Blind})
+  for (Family f : {Family::Start, Family::Shift, Family::Group, Family::Rotate, Family::Drop,
+                   Family::Blind, Family::Presence})
     EXPECT_EQ(parseFamily(toString(f)), f);
   EXPECT_EQ(parseFamily("drop"), Family::Drop);
   EXPECT_EQ(parseFamily("blind"), Family::Blind);
+  EXPECT_EQ(parseFamily("presence"), Family::Presence);
   EXPECT_FALSE(parseFamily("shuffle"));
   EXPECT_FALSE(parseFamily("Shift"));
 }
@@ -57,6 +58,10 @@ TEST(EmplacementFamily, BlindTakesOnlyZeroAndDropAShare) {
   EXPECT_FALSE(magnitudeError(Family::Blind, 0.0));
   EXPECT_TRUE(magnitudeError(Family::Blind, 1.0));
   EXPECT_EQ(defaultMagnitude(Family::Blind), 0.0);
+  EXPECT_FALSE(magnitudeError(Family::Presence, 0.0));
+  EXPECT_EQ(*magnitudeError(Family::Presence, 1.0),
+            "must be 0 for the presence family (it has nothing to scale)");
+  EXPECT_EQ(defaultMagnitude(Family::Presence), 0.0);
   EXPECT_FALSE(magnitudeError(Family::Drop, 0.0));
   EXPECT_FALSE(magnitudeError(Family::Drop, 1.0));
   EXPECT_TRUE(magnitudeError(Family::Drop, 1.5));

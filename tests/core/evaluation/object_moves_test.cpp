@@ -128,7 +128,7 @@ TEST_F(ObjectMoves, RotateTurnsOneGroupWithinItsRangeAndLeavesTheRest) {
   EXPECT_LT(table_turned, 35);
 }
 
-TEST_F(ObjectMoves, StartAndBlindLeaveTheObjectsAloneAndDropNeedsPhysics) {
+TEST_F(ObjectMoves, StartAndBlindLeaveTheObjectsAloneDropAndPresenceRefused) {
   for (Family f : {Family::Start, Family::Blind}) {
     std::mt19937_64 rng(1);
     const MovedObjects m = moveObjects(s, c, f, amplitudeAt(f, 0.0), rng);
@@ -138,6 +138,9 @@ TEST_F(ObjectMoves, StartAndBlindLeaveTheObjectsAloneAndDropNeedsPhysics) {
   }
   std::mt19937_64 rng(1);
   EXPECT_THROW(moveObjects(s, c, Family::Drop, amplitudeAt(Family::Drop, 1.0), rng),
+               std::invalid_argument);
+  // Presence takes its objects from the constellations (presence_draw.h), moving none.
+  EXPECT_THROW(moveObjects(s, c, Family::Presence, amplitudeAt(Family::Presence, 0.0), rng),
                std::invalid_argument);
 }
 

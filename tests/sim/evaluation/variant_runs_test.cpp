@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
 #include "core/evaluation/object_moves.h"
+#include "core/evaluation/presence_draw.h"
 #include "core/scenario/detection_profile.h"
 #include "sim/evaluation/batch_executor.h"
 #include "sim/evaluation/start_pose.h"
@@ -186,6 +188,83 @@ TEST(VariantRuns, BlindStartsAreFreeConnectedAndTheSameForASeed) {
     EXPECT_EQ(runVariant(ctx, b, v).constellation_yaml, r.constellation_yaml);
   }
   EXPECT_EQ(starts.size(), 4u);  // every variant its own start
+}
+
+// The kitchen's scenes all use the same dishes, each constellation holding one: every variant has
+// exactly one present scene, with the objects and the start of the constellation that holds it,
+// whatever constellation the batch varies; the same seed gives the same variant; the runs' truth
+// is the drawn scene.
+TEST(VariantRuns, PresenceVariantsOfTheKitchenHoldOneSceneWithItsConstellation) {
+  static Loaded kitchen("kitchen.yaml");
+  Loaded& l = kitchen;
+  const BatchContext ctx{l.s, *l.s.findConstellation(2), l.models, l.meshes, l.statics};
+  BatchSpec b = spec(evaluation::Family::Presence, 0.0, 6);
+  b.strategies = {"oracle"};
+  std::set<std::string> drawn;
+  for (const VariantSpec& v : batchVariants(b)) {
+    const VariantRuns r = runVariant(ctx, b, v);
+    ASSERT_TRUE(r.placed) << r.records.front().note;
+    const Constellation c = readConstellationYaml(l.s, r.constellation_yaml);
+    ASSERT_EQ(c.present_scenes.size(), 1u);
+    const std::string& scene = c.present_scenes[0];
+    drawn.insert(scene);
+    const Constellation* source = nullptr;
+    for (const Constellation& k : l.s.constellations)
+      if (k.present_scenes == std::vector<std::string>{scene}) source = &k;
+    ASSERT_NE(source, nullptr) << scene;
+    ASSERT_EQ(c.objects.size(), source->objects.size()) << scene;
+    for (std::size_t i = 0; i < c.objects.size(); ++i) {
+      EXPECT_EQ(c.objects[i].type + c.objects[i].id,
+                source->objects[i].type + source->objects[i].id);
+      EXPECT_TRUE(c.objects[i].X_WO.isApprox(source->objects[i].X_WO, 1e-12));
+    }
+    EXPECT_NEAR(c.robot_start.x, source->robot_start.x, 1e-12);
+    EXPECT_NEAR(c.robot_start.heading, source->robot_start.heading, 1e-12);
+    const auto& truth = r.records.front().scene_presence;
+    ASSERT_EQ(truth.size(), l.s.scenes.size());
+    for (const auto& p : truth) EXPECT_EQ(p.present, p.scene == scene) << p.scene;
+    EXPECT_EQ(runVariant(ctx, b, v).constellation_yaml, r.constellation_yaml);
+  }
+  EXPECT_GE(drawn.size(), 2u);  // not always the same scene
+}
+
+// In C2 (as in C1, which has one scene) a constellation holds both scenes with their own
+// objects: the objects of an absent scene go, the others stay where they stand, at least one
+// scene is present, and the start is the constellation's own.
+TEST(VariantRuns, PresenceVariantsOfC2RemoveTheAbsentScenesObjects) {
+  Loaded& l = c2();
+  const Constellation& base = *l.s.findConstellation(3);
+  ASSERT_EQ(base.present_scenes.size(), l.s.scenes.size());
+  const BatchContext ctx{l.s, base, l.models, l.meshes, l.statics};
+  BatchSpec b = spec(evaluation::Family::Presence, 0.0, 6);
+  b.strategies = {"oracle"};
+  const auto scenes = evaluation::sceneObjectsOf(l.models);
+  int with_absent = 0;
+  for (const VariantSpec& v : batchVariants(b)) {
+    const VariantRuns r = runVariant(ctx, b, v);
+    ASSERT_TRUE(r.placed) << r.records.front().note;
+    const Constellation c = readConstellationYaml(l.s, r.constellation_yaml);
+    ASSERT_FALSE(c.present_scenes.empty());
+    with_absent += c.present_scenes.size() < scenes.size();
+    std::set<std::string> expected;
+    for (const auto& scene : scenes) {
+      const bool present = std::find(c.present_scenes.begin(), c.present_scenes.end(),
+                                     scene.scene) != c.present_scenes.end();
+      for (const auto& [type, id] : scene.objects)
+        if (present) expected.insert(type + "/" + id);
+    }
+    std::set<std::string> got;
+    for (const PlacedObject& o : c.objects) {
+      got.insert(o.type + "/" + o.id);
+      bool stands = false;
+      for (const PlacedObject& b0 : base.objects)
+        stands = stands || (b0.type == o.type && b0.id == o.id && b0.X_WO.isApprox(o.X_WO, 1e-12));
+      EXPECT_TRUE(stands) << o.type << "/" << o.id;
+    }
+    EXPECT_EQ(got, expected);
+    EXPECT_NEAR(c.robot_start.x, base.robot_start.x, 1e-12);
+  }
+  EXPECT_GT(with_absent, 0);
 }
 
 TEST(VariantRuns, ADropWithNothingToLandOnIsUnplaceable) {

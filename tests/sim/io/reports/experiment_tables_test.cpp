@@ -94,11 +94,17 @@ TEST(ExperimentTables, StepTablesShowThePapersLoopBesideOursAndThePapers) {
 }
 
 TEST(ExperimentTables, ListsEveryRunWithItsSteps) {
-  const ExperimentTables t = experimentTables(paperRuns());
+  std::vector<ExperimentRun> all = paperRuns();
+  // S1 present and recognised, S2 absent but believed present at 0.6: 1 of 2 right, Brier
+  // (0 + 0.36) / 2.
+  all[4].scene_presence = {{"S1", true, 1.0, false}, {"S2", false, 0.6, true}};
+  const ExperimentTables t = experimentTables(all);
   const auto runs = lines(t.runs_csv);
   ASSERT_EQ(runs.size(), 6u);  // header + 5 runs
   EXPECT_EQ(runs[5],
-            "C2,4,asr,1,ideal,all_scenes_recognized,3,3,4,1,2,100.0000,0.0000,1.6667,0.0000");
+            "C2,4,asr,1,ideal,all_scenes_recognized,3,3,4,1,2,100.0000,0.0000,1.6667,0.0000,1,"
+            "0.1800");
+  EXPECT_EQ(runs[1].substr(runs[1].size() - 3), ",0,");  // no presence scored: no Brier
   EXPECT_NE(
       t.markdown.find("| C2 | 4 | asr | 1 | ideal | all_scenes_recognized | 3 | 3 / 4 | 1 / 2 |"),
       std::string::npos);
