@@ -90,9 +90,9 @@ std::vector<std::string> readSceneNames(Context& ctx, const YamlField& field) {
   for (const YamlField& item : *items) {
     const auto name = ctx.reader.string(item);
     if (!name) continue;
-    if (std::find(ctx.scene_names.begin(), ctx.scene_names.end(), *name) == ctx.scene_names.end()) {
-      ctx.reader.error(item,
-                       "unknown scene '" + *name + "'" + didYouMean(*name, ctx.scene_names, true));
+    const std::vector<std::string> known = ctx.scene_names.value_or(std::vector<std::string>{});
+    if (std::find(known.begin(), known.end(), *name) == known.end()) {
+      ctx.reader.error(item, "unknown scene '" + *name + "'" + didYouMean(*name, known, true));
       continue;
     }
     names.push_back(*name);

@@ -9,7 +9,7 @@ namespace {
 
 SceneResult scene(const std::string& name, double confidence, bool complete,
                   std::optional<double> presence = std::nullopt) {
-  return {name, confidence, complete, presence};
+  return {name, confidence, complete, presence, true, std::nullopt};
 }
 
 TEST(ScenePresence, TakesTheStrategysBeliefElseTheHardAnswer) {
