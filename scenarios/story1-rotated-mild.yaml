@@ -69,6 +69,7 @@ constellations:
   - number: 1
     description: "gedeck at recorded set 111, turned and lifted into a z-up frame (the recording's is not); the robot starts in front of marker_6/052052051100"
     robot_start: {x: 1.047262, y: 1.916473, heading: 2.745, pan: -16.2835, tilt: -35.0483}
+    present: ["gedeck"]
     objects:
       - {type: "Cup", id: "011021054100", position: [2.137101, 1.894518, 0.76215],
          orientation: [0.69574, -0.523284, 0.352965, -0.342834]}

@@ -75,6 +75,7 @@ constellations:
   - number: 1
     description: "Gedeck_Schrank_2 at recorded set 102; the robot starts in front of marker_6/052052051100"
     robot_start: {x: 1.988343, y: 0.715579, heading: 90.1585, pan: -1.7937, tilt: -31.0643}
+    present: ["Gedeck_Schrank_2"]
     objects:
       - {type: "Cup", id: "011021054100", position: [1.769951, 1.649828, 1.217047],
          orientation: [0.6986, -0.715511, 0.001217, 0.001217]}

@@ -102,6 +102,37 @@ TEST(RunCommand, UnknownStrategyIsInvalidInput) {
   EXPECT_NE(r.err.find("nearest-surface"), std::string::npos) << r.err;
 }
 
+// --find asks for some scenes: the kitchen's constellation 1 holds Gedeck_Ende (and gedeck, whose
+// arrangement is the same); asked for Gedeck_Ende alone, the run stops when it is recognised and
+// the other scenes are not asked. Asked for every scene, the others are judged absent.
+TEST(RunCommand, FindAsksForScenesAndTheRunAnswersThem) {
+  const std::string kitchen = std::string(ASR_SOURCE_DIR) + "/scenarios/kitchen.yaml";
+  const std::string out = makeTempDir();
+  const auto one =
+      runCli("run " + kitchen + " --find Gedeck_Ende --snapshots none --out " + out + "/one");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const auto asked = readJson(out + "/one/run.json");
+  EXPECT_EQ(asked["outcome"], "all_scenes_recognized");
+  EXPECT_EQ(asked["question"]["scenes"], nlohmann::json::array({"Gedeck_Ende"}));
+  EXPECT_TRUE(asked["question"]["answered"]);
+  EXPECT_EQ(asked["scenes"][0]["verdict"], "present");
+  EXPECT_FALSE(asked["scenes"][2]["asked"]);
+  EXPECT_NE(one.err.find("asr run: answer: Gedeck_Ende present"), std::string::npos) << one.err;
+
+  ASSERT_EQ(runCli("run " + kitchen + " --snapshots none --out " + out + "/all").exit_code, 0);
+  const auto all = readJson(out + "/all/run.json");
+  EXPECT_EQ(all["outcome"], "question_answered");
+  EXPECT_EQ(all["scenes"][2]["verdict"], "absent");
+  EXPECT_EQ(all["scenes"][3]["verdict"], "absent");
+  EXPECT_LE(all["scenes"][3]["presence"].get<double>(), 0.02);
+
+  const auto bad = runCli("run " + kitchen + " --find Gedeck --out " + out + "/x");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("no scene 'Gedeck'"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(out + "/x"));
+  std::filesystem::remove_all(out);
+}
+
 // run.json names the detector's profile: the scenario's (ideal), or --detection's.
 TEST(RunCommand, DetectionProfileIsTheScenariosOrTheOptions) {
   const std::string out = makeTempDir();

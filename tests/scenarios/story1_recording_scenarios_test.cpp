@@ -79,5 +79,16 @@ TEST(Story1RecordingScenarios, RotatedMildStandsUprightOnOneTableAndAsrRecognise
   EXPECT_EQ(r.found.size(), 8u);
 }
 
+// The cupboard's marker_1 stands on a board where no view adds three uncovered surface targets:
+// found since the direct search takes views that add one (docs/recordings.md).
+TEST(Story1RecordingScenarios, AsrRecognisesSchrank2) {
+  MeshLibrary meshes;
+  const Scenario s = loadCheckedScenario(kSource + "/scenarios/" + kSchrank2.scenario, meshes);
+  const RunReport r = runSearch(s, s.constellations[0], learnScenarioSceneModels(s), "asr",
+                                s.parameters.seed, meshes);
+  EXPECT_EQ(std::string(outcomeName(r.outcome)), "all_scenes_recognized");
+  EXPECT_EQ(r.found.size(), 9u);
+}
+
 }  // namespace
 }  // namespace asr::sim

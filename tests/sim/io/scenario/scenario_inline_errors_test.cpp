@@ -285,3 +285,39 @@ TEST(ScenarioInlineErrors, FloorMapCellsAreBounded) {
 
 }  // namespace
 }  // namespace asr::sim
+
+namespace asr::sim {
+namespace {
+
+// The question names scenes of the scenario; an unknown one, a repeated one or a scalar is an
+// error at its key (docs/asr-loop.md, "Questions and answers").
+TEST(ScenarioInlineErrors, TheQuestionNamesScenesOfTheScenario) {
+  const std::string with_scene = replaced(kValid, "constellations:", R"(scenes:
+  - name: breakfast
+    objects:
+      - type: cup
+        id: "1"
+        trajectory:
+          - {position: [2.0, 2.0, 0.8]}
+          - {position: [2.1, 2.0, 0.8]}
+constellations:)");
+  const std::string asking = with_scene + "parameters:\n  state_machine:\n    find: [";
+  const Scenario s = loadScenarioFromString(asking + "breakfast]\n", kScenarios + "/t.yaml");
+  EXPECT_EQ(s.parameters.state_machine.find, std::vector<std::string>{"breakfast"});
+
+  auto unknown = errorsOf(asking + "brekfast]\n");
+  ASSERT_EQ(unknown.size(), 1u);
+  EXPECT_EQ(unknown[0].key_path, "parameters.state_machine.find[0]");
+  EXPECT_NE(unknown[0].message.find("unknown scene 'brekfast'"), std::string::npos)
+      << unknown[0].message;
+  EXPECT_GT(unknown[0].line, 0);
+  auto twice = errorsOf(asking + "breakfast, breakfast]\n");
+  ASSERT_EQ(twice.size(), 1u);
+  EXPECT_EQ(twice[0].key_path, "parameters.state_machine.find");
+  auto scalar = errorsOf(with_scene + "parameters:\n  state_machine:\n    find: breakfast\n");
+  ASSERT_EQ(scalar.size(), 1u);
+  EXPECT_EQ(scalar[0].key_path, "parameters.state_machine.find");
+}
+
+}  // namespace
+}  // namespace asr::sim
