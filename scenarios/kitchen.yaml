@@ -89,7 +89,7 @@ constellations:
   - number: 1
     description: "Gedeck_Ende at recorded set 219; the robot starts in front of marker_6/052052051100"
     robot_start: {x: 1.015098, y: 3.515064, heading: 2.745, pan: -16.2835, tilt: -35.6225}
-    present: ["Gedeck_Ende"]
+    present: ["Gedeck_Ende", "gedeck"]
     objects:
       - {type: "Cup", id: "011021054100", position: [2.064052, 3.449462, 0.757207],
          orientation: [0.72841, -0.684704, 0.017297, 0.017297]}
@@ -110,7 +110,7 @@ constellations:
   - number: 2
     description: "gedeck at recorded set 111; the robot starts in front of Cup/011021054100"
     robot_start: {x: 1.037092, y: 3.813152, heading: -14.1117, pan: -4.3018, tilt: -33.3994}
-    present: ["gedeck"]
+    present: ["Gedeck_Ende", "gedeck"]
     objects:
       - {type: "Cup", id: "011021054100", position: [2.090657, 3.464879, 0.756664],
          orientation: [0.795075, -0.60651, 0, 0.001539]}

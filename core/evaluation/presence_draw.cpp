@@ -53,8 +53,25 @@ PresenceDraw objectsFor(const std::vector<Constellation>& constellations, int ba
         return out;
       }
     }
-    out.present.push_back(scenes[k].scene);
   }
+  // A scene not drawn is present all the same when a constellation the objects came from holds
+  // it and gave every object of it (the kitchen's gedeck and Gedeck_Ende share one arrangement).
+  auto heldWhole = [&](const SceneObjects& scene) {
+    for (std::size_t i = 0; i < constellations.size(); ++i) {
+      const auto& held = constellations[i].present_scenes;
+      if (std::find(held.begin(), held.end(), scene.scene) == held.end()) continue;
+      const bool whole =
+          !scene.objects.empty() &&
+          std::all_of(scene.objects.begin(), scene.objects.end(), [&](const auto& o) {
+            const auto at = source_of_object.find(o);
+            return at != source_of_object.end() && at->second == static_cast<int>(i);
+          });
+      if (whole) return true;
+    }
+    return false;
+  };
+  for (std::size_t k = 0; k < scenes.size(); ++k)
+    if (present[k] || heldWhole(scenes[k])) out.present.push_back(scenes[k].scene);
   auto inAnyScene = [&](const ObjectName& key) {
     return std::any_of(scenes.begin(), scenes.end(),
                        [&](const SceneObjects& s) { return inScene(s, key); });

@@ -24,7 +24,9 @@ struct SceneObjects {
 std::vector<SceneObjects> sceneObjectsOf(const ism::SceneModelSet& models);
 
 struct PresenceDraw {
-  std::vector<std::string> present;   // the drawn scenes, in the order of `scenes`
+  // The scenes the variant holds, in the order of `scenes`: the drawn ones, and any other that a
+  // constellation the objects came from holds and gave every object of.
+  std::vector<std::string> present;
   std::vector<PlacedObject> objects;  // the variant's objects
   // The constellation (index into the constellations given) the first present scene came from:
   // its robot start is the variant's.

@@ -7,7 +7,10 @@
 #include <filesystem>
 #include <random>
 
+#include "core/asr/state_machine_parameters.h"
 #include "core/geometry/angles.h"
+#include "core/ism/recognizer.h"
+#include "core/ism/tree_builder.h"
 #include "core/world/furniture_geometry.h"
 #include "core/world/support_inference.h"
 #include "sim/evaluation/start_pose.h"
@@ -135,6 +138,39 @@ void reorient(Scenario& s, const Eigen::Vector3d& up, std::vector<std::string>& 
   warnings.push_back(text);
   for (Constellation& c : s.constellations)
     c.description += ", turned and lifted into a z-up frame (the recording's is not)";
+}
+
+// The scenes each constellation holds (its `present` key): its own pattern, and every other chosen
+// pattern whose scene model (learnt as the scenario will learn it) recognises the constellation's
+// objects completely at the default required confidence. Patterns recorded with the same objects
+// in the same arrangement (story_1's gedeck and Gedeck_Ende) are then both held, as a run
+// recognises both.
+void markPresentScenes(std::vector<Constellation>& constellations,
+                       const std::vector<const ism::Demonstration*>& chosen,
+                       const std::vector<std::string>& type_names,
+                       const std::vector<std::string>& instance_ids) {
+  ism::SceneModelSet models{type_names, instance_ids, {}, {}};
+  for (const ism::Demonstration* d : chosen) ism::addSceneModel(models, ism::learnSceneModel(*d));
+  const ism::Recognizer recognizer(models, ism::RecognitionParams{});
+  const double required = StateMachineParameters{}.required_scene_confidence;
+  for (Constellation& c : constellations) {
+    std::vector<ism::Observation> observed;
+    for (const PlacedObject& o : c.objects)
+      observed.push_back(
+          {ism::findName(type_names, o.type), ism::findName(instance_ids, o.id), o.X_WO, 1.0});
+    for (const ism::SceneInstance& r : recognizer.recognize(observed)) {
+      const std::string& name = models.scenes[r.scene].scene_name;
+      const bool held = std::find(c.present_scenes.begin(), c.present_scenes.end(), name) !=
+                        c.present_scenes.end();
+      if (!held && r.missing.empty() && r.confidence >= required) c.present_scenes.push_back(name);
+    }
+    std::vector<std::string> ordered;  // in the scenario's scene order
+    for (const ism::Demonstration* d : chosen)
+      if (std::find(c.present_scenes.begin(), c.present_scenes.end(), d->scene_name) !=
+          c.present_scenes.end())
+        ordered.push_back(d->scene_name);
+    c.present_scenes = ordered;
+  }
 }
 
 // The types the scenes use, from the file or, missing there, a default box (warned).
@@ -300,9 +336,10 @@ FromRecordingResult scenarioFromRecording(const FromRecordingOptions& options,
     int set = 0;
     c.objects = objectsAtSet(demo, options.set, type_names, instance_ids, options.recording, set);
     c.description = demo.scene_name + " at recorded set " + std::to_string(set);
-    c.present_scenes = {demo.scene_name};  // pattern k's objects: the other scenes are not held
+    c.present_scenes = {demo.scene_name};  // pattern k's objects, and those markPresentScenes adds
     s.constellations.push_back(c);
   }
+  markPresentScenes(s.constellations, chosen, type_names, instance_ids);
   s.object_types = typesFor(s.constellations, file_types, options.types_file, result.warnings);
   reorient(s, recordedUp(chosen), result.warnings);  // before the world is inferred
   const Eigen::Vector2d corner = inferWorld(s);
