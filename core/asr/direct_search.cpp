@@ -60,8 +60,11 @@ std::optional<DirectView> DirectSearch::next(const OccupancyGrid& floor,
     retired_.assign(views_->views.size(), false);
   }
   const Robot& robot = world_.robot;
-  std::optional<DirectView> best;
-  double best_rate = 0;
+  // The best view that adds min_new_targets (or whose bonus reaches kMinBonus), and the best that
+  // adds fewer but at least one: taken only when no view of the first kind is left, so that
+  // small surfaces are searched once the large ones are covered.
+  std::optional<DirectView> best, small;
+  double best_rate = 0, small_rate = 0;
   for (std::size_t i = 0; i < views_->views.size(); ++i) {
     if (retired_[i]) continue;
     const CandidateView& v = views_->views[i];
@@ -78,22 +81,25 @@ std::optional<DirectView> DirectSearch::next(const OccupancyGrid& floor,
       ++fresh;
       gain += weightOf(t, missing);
     }
-    if (fresh < params_.min_new_targets && bonus < kMinBonus) continue;
+    if (fresh == 0 && bonus < kMinBonus) continue;
+    const bool enough = fresh >= params_.min_new_targets || bonus >= kMinBonus;
     gain += bonus;
     const double travel =
         (v.position_W - Eigen::Vector2d(from.x, from.y)).norm() / robot.max_linear_speed +
         std::abs(wrapToPi(v.heading - from.heading)) / robot.max_angular_speed;
     const double cost = travel + detection_s;
     const double rate = gain / cost;
-    if (best && rate <= best_rate) continue;
-    best_rate = rate;
-    best = DirectView{static_cast<int>(i),
+    std::optional<DirectView>& kept = enough ? best : small;
+    double& kept_rate = enough ? best_rate : small_rate;
+    if (kept && rate <= kept_rate) continue;
+    kept_rate = rate;
+    kept = DirectView{static_cast<int>(i),
                       {v.position_W.x(), v.position_W.y(), v.heading, v.view.pan, v.view.tilt},
                       fresh,
                       gain,
                       cost};
   }
-  return best;
+  return best ? best : small;
 }
 
 void DirectSearch::markSearched(int index) {

@@ -46,10 +46,12 @@ class DirectSearch {
   void addPredictions(ObjectId object, const std::vector<Eigen::Vector3d>& positions_W);
 
   // The next view from configuration `from` on `floor`, `missing` being the objects still
-  // missing and `detection_s` the time a detection there takes; nothing when no candidate adds
-  // enough. `sample_bonus` (per sample, or empty) is added once per sample a view holds, covered
-  // or not: what looking there again is still worth (the presence belief's unexplained mass); a
-  // view whose bonus reaches kMinBonus counts as adding enough.
+  // missing and `detection_s` the time a detection there takes. `sample_bonus` (per sample, or
+  // empty) is added once per sample a view holds, covered or not: what looking there again is
+  // still worth (the presence belief's unexplained mass). Views that add min_new_targets
+  // uncovered targets or whose bonus reaches kMinBonus come first; when none is left, the best
+  // view that adds at least one (so that every surface, however small, is searched); nothing
+  // when no view adds any.
   std::optional<DirectView> next(const OccupancyGrid& floor, const RobotConfiguration& from,
                                  const std::vector<ObjectId>& missing, double detection_s,
                                  const std::vector<double>& sample_bonus = {});

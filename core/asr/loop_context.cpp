@@ -9,17 +9,6 @@
 #include "core/asr/scene_question.h"
 
 namespace asr {
-namespace {
-
-// The direct search's planning: a view may add a single uncovered target, so that every support
-// surface, however small, is searched (the uninformed tour's stops must add three).
-UninformedSearchParams directSearchParams() {
-  UninformedSearchParams p;
-  p.min_new_targets = 1;
-  return p;
-}
-
-}  // namespace
 
 LoopContext::LoopContext(const AsrModel& model_, const KnownWorld& world, std::uint64_t seed)
     : model(model_),
@@ -27,7 +16,7 @@ LoopContext::LoopContext(const AsrModel& model_, const KnownWorld& world, std::u
       belief(model_.scene_evidence, static_cast<int>(model_.surface_targets.samples_W.size()),
              model_.presence) {
   if (model.params.direct_search) {
-    direct.emplace(world, model.surface_targets, directSearchParams(),
+    direct.emplace(world, model.surface_targets, UninformedSearchParams{},
                    model.params.direct_search_radius);
     // Before any prediction, the places the demonstrations showed the objects at are the
     // promising ones: a start that sees nothing looks there first.

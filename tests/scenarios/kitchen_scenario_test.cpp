@@ -39,5 +39,17 @@ TEST(KitchenScenario, PassesTheChecksWithFourScenesAndConstellations) {
   EXPECT_TRUE(s.world.objects_may_overlap);
 }
 
+// Each constellation holds its own pattern and every other whose model recognises its objects:
+// gedeck and Gedeck_Ende are one arrangement of the same dishes (docs/recordings.md).
+TEST(KitchenScenario, EachConstellationHoldsTheScenesItsObjectsShow) {
+  MeshLibrary meshes;
+  const Scenario s = loadCheckedScenario(kSource + "/scenarios/kitchen.yaml", meshes);
+  using Names = std::vector<std::string>;
+  EXPECT_EQ(s.constellations[0].present_scenes, (Names{"Gedeck_Ende", "gedeck"}));
+  EXPECT_EQ(s.constellations[1].present_scenes, (Names{"Gedeck_Ende", "gedeck"}));
+  EXPECT_EQ(s.constellations[2].present_scenes, (Names{"Gedeck_Schrank_2"}));
+  EXPECT_EQ(s.constellations[3].present_scenes, (Names{"Spuelkorb_3"}));
+}
+
 }  // namespace
 }  // namespace asr::sim

@@ -79,6 +79,25 @@ TEST(PresenceDraw, ScenesSharingObjectsInOtherConstellationsAreNeverPresentToget
   EXPECT_EQ(drawn.size(), 3u);
 }
 
+// Two scenes of one arrangement (the kitchen's gedeck and Gedeck_Ende): a constellation holds
+// both, so a draw of either holds the other too, since its objects all come from there.
+TEST(PresenceDraw, AnotherSceneGivenWholeIsPresentToo) {
+  const std::vector<Constellation> cs{
+      constellation(1, {"a", "b"}, {object("cup", "1", 1), object("fork", "1", 1)}),
+      constellation(2, {"c"}, {object("cup", "1", 2), object("knife", "1", 2)})};
+  const std::vector<SceneObjects> scenes{{"a", {{"cup", "1"}, {"fork", "1"}}},
+                                         {"b", {{"cup", "1"}, {"fork", "1"}}},
+                                         {"c", {{"cup", "1"}, {"knife", "1"}}}};
+  std::set<std::vector<std::string>> drawn;
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    std::mt19937_64 rng(seed);
+    const PresenceDraw d = drawPresence(cs, 0, scenes, rng);
+    ASSERT_TRUE(d.failure.empty()) << d.failure;
+    drawn.insert(d.present);
+  }
+  EXPECT_EQ(drawn, (std::set<std::vector<std::string>>{{"a", "b"}, {"c"}}));
+}
+
 // A present scene the varied constellation does not hold comes from the first that does; objects
 // of the varied constellation come first, then the others' in constellation order.
 TEST(PresenceDraw, TakesAPresentSceneFromTheFirstConstellationHoldingIt) {

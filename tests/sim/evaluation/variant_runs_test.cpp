@@ -193,7 +193,7 @@ TEST(VariantRuns, BlindStartsAreFreeConnectedAndTheSameForASeed) {
 // The kitchen's scenes all use the same dishes, each constellation holding one: every variant has
 // exactly one present scene, with the objects and the start of the constellation that holds it,
 // whatever constellation the batch varies; the same seed gives the same variant; the runs' truth
-// is the drawn scene.
+// is the scenes that constellation holds.
 TEST(VariantRuns, PresenceVariantsOfTheKitchenHoldOneSceneWithItsConstellation) {
   static Loaded kitchen("kitchen.yaml");
   Loaded& l = kitchen;
@@ -205,12 +205,15 @@ TEST(VariantRuns, PresenceVariantsOfTheKitchenHoldOneSceneWithItsConstellation) 
     const VariantRuns r = runVariant(ctx, b, v);
     ASSERT_TRUE(r.placed) << r.records.front().note;
     const Constellation c = readConstellationYaml(l.s, r.constellation_yaml);
-    ASSERT_EQ(c.present_scenes.size(), 1u);
-    const std::string& scene = c.present_scenes[0];
+    // The scenes of one constellation: constellations 1 and 2 hold gedeck and Gedeck_Ende (one
+    // arrangement), 3 and 4 one scene each. The varied constellation gives them if it holds
+    // them, else the first that does.
+    const std::string scene = c.present_scenes.empty() ? "" : c.present_scenes[0];
     drawn.insert(scene);
     const Constellation* source = nullptr;
+    if (ctx.base.present_scenes == c.present_scenes) source = &ctx.base;
     for (const Constellation& k : l.s.constellations)
-      if (k.present_scenes == std::vector<std::string>{scene}) source = &k;
+      if (source == nullptr && k.present_scenes == c.present_scenes) source = &k;
     ASSERT_NE(source, nullptr) << scene;
     ASSERT_EQ(c.objects.size(), source->objects.size()) << scene;
     for (std::size_t i = 0; i < c.objects.size(); ++i) {
@@ -222,7 +225,10 @@ TEST(VariantRuns, PresenceVariantsOfTheKitchenHoldOneSceneWithItsConstellation) 
     EXPECT_NEAR(c.robot_start.heading, source->robot_start.heading, 1e-12);
     const auto& truth = r.records.front().scene_presence;
     ASSERT_EQ(truth.size(), l.s.scenes.size());
-    for (const auto& p : truth) EXPECT_EQ(p.present, p.scene == scene) << p.scene;
+    for (const auto& p : truth)
+      EXPECT_EQ(p.present, std::find(c.present_scenes.begin(), c.present_scenes.end(), p.scene) !=
+                               c.present_scenes.end())
+          << p.scene;
     EXPECT_EQ(runVariant(ctx, b, v).constellation_yaml, r.constellation_yaml);
   }
   EXPECT_GE(drawn.size(), 2u);  // not always the same scene
