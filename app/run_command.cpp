@@ -216,8 +216,9 @@ int run(const RunOptions& opt) {
   outputs.push_back({"summary", "summary.json"});
   sim::writeFileAtomically((dir / "log.jsonl").string(), sim::transitionLogJsonl(report));
   sim::writeFileAtomically((dir / "run.json").string(), sim::runReportJson(report, info));
-  sim::writeFileAtomically((dir / "summary.json").string(),
-                           sim::worldSummaryJson(s, *c, *world->collision, render, outputs));
+  sim::writeFileAtomically(
+      (dir / "summary.json").string(),
+      sim::worldSummaryJson(s, *c, *world->collision, render, outputs, report.scenes));
 
   if (snapshots) printSnapshotTiming(snapshots->timing(), msSince(t_start) / 1e3);
   int complete = 0;

@@ -125,6 +125,9 @@ TEST(RunCommand, FindAsksForScenesAndTheRunAnswersThem) {
   EXPECT_EQ(all["scenes"][2]["verdict"], "absent");
   EXPECT_EQ(all["scenes"][3]["verdict"], "absent");
   EXPECT_LE(all["scenes"][3]["presence"].get<double>(), 0.02);
+  const auto summary = readJson(out + "/all/summary.json");
+  EXPECT_EQ(summary["answer"][3]["verdict"], "absent");
+  EXPECT_EQ(summary["answer"][0]["verdict"], "present");
 
   const auto bad = runCli("run " + kitchen + " --find Gedeck --out " + out + "/x");
   EXPECT_EQ(bad.exit_code, 2);

@@ -21,7 +21,8 @@ double deg(double rad) { return rad * 180.0 / M_PI; }
 }  // namespace
 
 std::string worldSummaryJson(const Scenario& s, const Constellation& c, const CollisionWorld& w,
-                             const RenderInfo& render, const std::vector<OutputFile>& outputs) {
+                             const RenderInfo& render, const std::vector<OutputFile>& outputs,
+                             const std::vector<SceneResult>& answer) {
   ordered_json j;
   j["asr_sim_version"] = "0.1.0";
   j["scenario"] = s.name;
@@ -66,6 +67,14 @@ std::string worldSummaryJson(const Scenario& s, const Constellation& c, const Co
     scenes.push_back(e);
   }
   j["scenes"] = scenes;
+  ordered_json answered = ordered_json::array();
+  for (const SceneResult& r : answer) {
+    ordered_json e = {{"name", r.name}, {"asked", r.asked}, {"complete", r.complete}};
+    if (r.verdict) e["verdict"] = toString(*r.verdict);
+    if (r.presence) e["presence"] = *r.presence;
+    answered.push_back(e);
+  }
+  j["answer"] = answered;
 
   j["renderer"] = {{"gl_version", render.gl_version},
                    {"gl_renderer", render.gl_renderer},

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/episode/run_report.h"
 #include "core/scenario/scenario.h"
 #include "sim/physics/collision_world.h"
 
@@ -21,9 +22,11 @@ struct RenderInfo {
 };
 
 // A pretty-printed JSON document describing the scenario, the constellation, the built world,
-// the renderer and the files written.
+// the renderer, the files written and the run's answer (`answer`: per scene whether it was
+// asked, its verdict and presence, as run.json's scenes give them).
 std::string worldSummaryJson(const Scenario& scenario, const Constellation& constellation,
                              const CollisionWorld& world, const RenderInfo& render,
-                             const std::vector<OutputFile>& outputs);
+                             const std::vector<OutputFile>& outputs,
+                             const std::vector<SceneResult>& answer);
 
 }  // namespace asr::sim
