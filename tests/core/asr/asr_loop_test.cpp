@@ -40,13 +40,19 @@ struct LoopSetup {
   void paperLoop() { params.usePapersLoop(); }
 };
 
-// The inventory with an absent scene: breakfast is recognised early, but the run must not stop
-// there; it looks for lunch (its side table first) until lunch is judged absent.
-TEST(AsrLoop, AnAbsentSceneIsSearchedUntilItIsJudgedAbsent) {
+// The test world with a second scene, lunch, that the constellation does not hold.
+LoopSetup withAbsentLunch() {
   LoopSetup r;
   r.scenario = tableScenarioWithAbsentLunch();
   r.models = learnModels(r.scenario);
   r.params = asrParametersOf(r.scenario);
+  return r;
+}
+
+// The inventory with an absent scene: breakfast is recognised early, but the run must not stop
+// there; it looks for lunch (its side table first) until lunch is judged absent.
+TEST(AsrLoop, AnAbsentSceneIsSearchedUntilItIsJudgedAbsent) {
+  LoopSetup r = withAbsentLunch();
   FakeRobot robot(r.scenario, r.constellation(), r.ids());
   const RunReport report = r.run(robot);
   EXPECT_EQ(report.outcome, RunOutcome::QuestionAnswered);
@@ -56,10 +62,7 @@ TEST(AsrLoop, AnAbsentSceneIsSearchedUntilItIsJudgedAbsent) {
   EXPECT_EQ(report.scenes[1].verdict, SceneVerdict::Absent);
   EXPECT_LE(*report.scenes[1].presence, r.params.absence_probability);
   // Breakfast alone takes fewer views: asked for it only, the run stops when it is recognised.
-  LoopSetup only;
-  only.scenario = r.scenario;
-  only.models = learnModels(only.scenario);
-  only.params = asrParametersOf(only.scenario);
+  LoopSetup only = withAbsentLunch();
   only.params.find = {"breakfast"};
   FakeRobot again(only.scenario, only.constellation(), only.ids());
   const RunReport asked = only.run(again);
@@ -72,10 +75,7 @@ TEST(AsrLoop, AnAbsentSceneIsSearchedUntilItIsJudgedAbsent) {
 // With epsilon 0 no scene is ever judged absent: the run looks again and again where lunch could
 // still be until its budget ends, and the absent scene stays undecided.
 TEST(AsrLoop, WithoutAbsenceTheRunGoesOnUntilItsBudgetEnds) {
-  LoopSetup r;
-  r.scenario = tableScenarioWithAbsentLunch();
-  r.models = learnModels(r.scenario);
-  r.params = asrParametersOf(r.scenario);
+  LoopSetup r = withAbsentLunch();
   r.params.absence_probability = 0;
   r.params.max_views = 30;
   FakeRobot robot(r.scenario, r.constellation(), r.ids());

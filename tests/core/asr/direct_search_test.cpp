@@ -46,16 +46,21 @@ TEST(DirectSearch, AViewCoversWhatItSawOnce) {
   EXPECT_EQ(d.search.markSeen(d.seenAt(d.start())), 0);
 }
 
-// Every chosen view adds at least min_new_targets targets; looking there covers them; the search
-// ends with nothing left that adds enough, long before the candidates run out.
+// Views that add min_new_targets come first, then those that add fewer (at least one), so that
+// small surfaces are searched too; looking there covers them; the search ends when no view adds
+// any, long before the candidates run out.
 TEST(DirectSearch, CoversTheTableViewByViewAndEnds) {
   DirectSetup d;
   RobotConfiguration at = d.start();
   d.search.markSeen(d.seenAt(at));
-  int views = 0, covered = d.search.coveredTargets();
+  int views = 0, small = 0, covered = d.search.coveredTargets();
   while (auto v = d.search.next(d.robot.occupancyGrid(), at, {d.c}, 3.0)) {
     ASSERT_LT(++views, 200);
-    EXPECT_GE(v->new_targets, UninformedSearchParams{}.min_new_targets);
+    EXPECT_GE(v->new_targets, 1);
+    if (small > 0) {  // once no view added enough, none does again: coverage only grows
+      EXPECT_LT(v->new_targets, UninformedSearchParams{}.min_new_targets) << "view " << views;
+    }
+    small += v->new_targets < UninformedSearchParams{}.min_new_targets ? 1 : 0;
     EXPECT_DOUBLE_EQ(v->weighted_gain, v->new_targets) << "no predictions: every target weighs 1";
     EXPECT_GE(v->cost_s, 3.0);  // travel (none for a PTU turn) plus detection
     at = v->goal;
@@ -64,8 +69,26 @@ TEST(DirectSearch, CoversTheTableViewByViewAndEnds) {
     EXPECT_GE(d.search.coveredTargets(), covered + v->new_targets) << "view " << views;
     covered = d.search.coveredTargets();
   }
-  EXPECT_GT(views, 3);
+  EXPECT_GT(views - small, 3);
+  EXPECT_GT(small, 0);
   EXPECT_GT(covered, d.search.targetCount() / 2);
+}
+
+// A bonus on samples a view holds makes it worth taking though it adds no uncovered target.
+TEST(DirectSearch, ABonusWhereAScenesMayStillBeBringsTheSearchBack) {
+  DirectSetup d;
+  const int samples = static_cast<int>(d.search.targets().samples_W.size());
+  // Everything covered: without a bonus no view is left.
+  for (int t = 0; t < d.search.targetCount(); t += 4) d.search.markSeen({t, t + 1, t + 2, t + 3});
+  EXPECT_FALSE(d.search.next(d.robot.occupancyGrid(), d.start(), {d.c}, 3.0));
+  std::vector<double> bonus(static_cast<std::size_t>(samples), 0.0);
+  bonus[0] = DirectSearch::kMinBonus;
+  const auto v = d.search.next(d.robot.occupancyGrid(), d.start(), {d.c}, 3.0, bonus);
+  ASSERT_TRUE(v);
+  EXPECT_EQ(v->new_targets, 0);
+  EXPECT_DOUBLE_EQ(v->weighted_gain, DirectSearch::kMinBonus);
+  bonus[0] = DirectSearch::kMinBonus / 2;  // below the threshold: not worth a view
+  EXPECT_FALSE(d.search.next(d.robot.occupancyGrid(), d.start(), {d.c}, 3.0, bonus));
 }
 
 // Predictions of a missing object near the table's +x end make the targets there weigh 2: the
