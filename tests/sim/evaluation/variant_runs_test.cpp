@@ -190,11 +190,11 @@ TEST(VariantRuns, BlindStartsAreFreeConnectedAndTheSameForASeed) {
   EXPECT_EQ(starts.size(), 4u);  // every variant its own start
 }
 
-// The kitchen's scenes all use the same dishes, each constellation holding one: every variant has
-// exactly one present scene, with the objects and the start of the constellation that holds it,
+// The kitchen's scenes all use the same dishes: every variant holds the scenes of one
+// constellation (1 and 2: gedeck and Gedeck_Ende, one arrangement), with its objects and start,
 // whatever constellation the batch varies; the same seed gives the same variant; the runs' truth
 // is the scenes that constellation holds.
-TEST(VariantRuns, PresenceVariantsOfTheKitchenHoldOneSceneWithItsConstellation) {
+TEST(VariantRuns, PresenceVariantsOfTheKitchenHoldTheScenesOfOneConstellation) {
   static Loaded kitchen("kitchen.yaml");
   Loaded& l = kitchen;
   const BatchContext ctx{l.s, *l.s.findConstellation(2), l.models, l.meshes, l.statics};
