@@ -55,12 +55,13 @@ AsrModel::AsrModel(std::shared_ptr<const IdentityCatalogue> catalogue_, const Kn
       surfaces(supportSurfaces(world.world)),
       nbv_parameters(std::make_shared<const nbv::NbvParameters>(params_.nbv)),
       question(questionScenes(models_, params_.find)),
+      demonstrated(demonstratedPositions(models_, catalogue)),
       surface_targets(surfaceTargets(world.world, UninformedSearchParams{})),
       camera_frustum(world.robot.frustum),
       presence{params_.presence_prior, std::max(params_.look_miss_probability, detector.miss_rate),
                params_.unmatched_likelihood},
-      scene_evidence(sceneEvidenceModels(models_, catalogue, surface_targets.samples_W,
-                                         params_.demonstration_radius,
+      scene_evidence(sceneEvidenceModels(models_, catalogue, demonstrated,
+                                         surface_targets.samples_W, params_.demonstration_radius,
                                          params_.demonstration_weight)) {
   if (models.scenes.empty()) throw std::invalid_argument("ASR needs at least one scene model");
 }

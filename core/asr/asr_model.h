@@ -10,6 +10,7 @@
 #include "core/asr/asr_loop.h"
 #include "core/asr/asr_parameters.h"
 #include "core/asr/presence_belief.h"
+#include "core/asr/scene_question.h"
 #include "core/asr/surface_coverage.h"
 #include "core/episode/identity_catalogue.h"
 #include "core/ism/ism_model.h"
@@ -42,6 +43,8 @@ struct AsrModel {
   std::vector<SupportSurface> surfaces;  // of the known world: where predictions are placed
   std::shared_ptr<const nbv::NbvParameters> nbv_parameters;  // params.nbv, shared by step records
   std::vector<int> question;  // the scenes to decide (params.find; every scene when empty)
+  // Per scene, where its demonstrations showed each object (empty for models without them).
+  std::vector<DemonstratedPositions> demonstrated;
   // Points on the support surfaces, each seen from four sides: what the direct search covers and
   // where the presence belief places scenes.
   SurfaceTargets surface_targets;

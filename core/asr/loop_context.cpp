@@ -6,8 +6,6 @@
 #include <stdexcept>
 #include <utility>
 
-#include "core/asr/scene_question.h"
-
 namespace asr {
 
 LoopContext::LoopContext(const AsrModel& model_, const KnownWorld& world, std::uint64_t seed)
@@ -20,10 +18,8 @@ LoopContext::LoopContext(const AsrModel& model_, const KnownWorld& world, std::u
                    model.params.direct_search_radius);
     // Before any prediction, the places the demonstrations showed the objects at are the
     // promising ones: a start that sees nothing looks there first.
-    for (std::size_t s = 0; s < model.models.scenes.size(); ++s)
-      for (const auto& [object, positions] :
-           demonstratedPositions(model.models, model.catalogue, static_cast<int>(s)))
-        direct->addPredictions(object, positions);
+    for (const DemonstratedPositions& scene : model.demonstrated)
+      for (const auto& [object, positions] : scene) direct->addPredictions(object, positions);
   }
   for (const auto& tree : model.models.scenes) {
     SceneSnapshot s;

@@ -35,12 +35,19 @@ std::vector<SceneAnswer> recogniseScenes(const ism::SceneModelSet& models,
 }
 
 std::vector<ObjectId> sceneObjects(const ism::SceneModelSet& models,
+                                   const IdentityCatalogue& catalogue, int scene) {
+  std::set<ObjectId> out;
+  for (const ism::Ism& ism : models.scenes.at(static_cast<std::size_t>(scene)).isms)
+    for (const ism::IsmMember& m : ism.members)
+      if (!m.isChildIsm()) out.insert(catalogue.objectOfModel(m.object));
+  return {out.begin(), out.end()};
+}
+
+std::vector<ObjectId> sceneObjects(const ism::SceneModelSet& models,
                                    const IdentityCatalogue& catalogue) {
   std::set<ObjectId> out;
-  for (const ism::IsmTree& tree : models.scenes)
-    for (const ism::Ism& ism : tree.isms)
-      for (const ism::IsmMember& m : ism.members)
-        if (!m.isChildIsm()) out.insert(catalogue.objectOfModel(m.object));
+  for (std::size_t s = 0; s < models.scenes.size(); ++s)
+    for (const ObjectId o : sceneObjects(models, catalogue, static_cast<int>(s))) out.insert(o);
   return {out.begin(), out.end()};
 }
 

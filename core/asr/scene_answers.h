@@ -28,5 +28,8 @@ std::vector<SceneAnswer> recogniseScenes(const ism::SceneModelSet& models,
 // Every leaf object of every scene model, ascending.
 std::vector<ObjectId> sceneObjects(const ism::SceneModelSet& models,
                                    const IdentityCatalogue& catalogue);
+// Every leaf object of scene model `scene`, ascending.
+std::vector<ObjectId> sceneObjects(const ism::SceneModelSet& models,
+                                   const IdentityCatalogue& catalogue, int scene);
 
 }  // namespace asr

@@ -3,6 +3,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "core/asr/scene_answers.h"
 #include "core/asr/scene_place_prior.h"
 
 namespace asr {
@@ -40,24 +41,28 @@ std::map<ObjectId, std::vector<Eigen::Vector3d>> demonstratedPositions(
   return out;
 }
 
-std::vector<SceneEvidenceModel> sceneEvidenceModels(const ism::SceneModelSet& models,
-                                                    const IdentityCatalogue& catalogue,
-                                                    const std::vector<Eigen::Vector3d>& samples_W,
-                                                    double radius, double demonstration_weight) {
+std::vector<DemonstratedPositions> demonstratedPositions(const ism::SceneModelSet& models,
+                                                         const IdentityCatalogue& catalogue) {
+  std::vector<DemonstratedPositions> out;
+  for (std::size_t s = 0; s < models.scenes.size(); ++s)
+    out.push_back(demonstratedPositions(models, catalogue, static_cast<int>(s)));
+  return out;
+}
+
+std::vector<SceneEvidenceModel> sceneEvidenceModels(
+    const ism::SceneModelSet& models, const IdentityCatalogue& catalogue,
+    const std::vector<DemonstratedPositions>& demonstrated,
+    const std::vector<Eigen::Vector3d>& samples_W, double radius, double demonstration_weight) {
   std::vector<SceneEvidenceModel> out;
   for (int s = 0; s < static_cast<int>(models.scenes.size()); ++s) {
-    std::set<ObjectId> objects;
-    for (const ism::Ism& ism : models.scenes[s].isms)
-      for (const ism::IsmMember& m : ism.members)
-        if (!m.isChildIsm()) objects.insert(catalogue.objectOfModel(m.object));
     SceneEvidenceModel model;
-    std::vector<Eigen::Vector3d> shown;
-    for (const auto& [object, positions] : demonstratedPositions(models, catalogue, s))
-      shown.insert(shown.end(), positions.begin(), positions.end());
-    for (const ObjectId o : objects) {
+    for (const ObjectId o : sceneObjects(models, catalogue, s)) {
       model.objects.push_back(o);
       model.types.push_back(catalogue.typeOf(o));
     }
+    std::vector<Eigen::Vector3d> shown;
+    for (const auto& [object, positions] : demonstrated.at(static_cast<std::size_t>(s)))
+      shown.insert(shown.end(), positions.begin(), positions.end());
     model.place_prior = scenePlacePrior(samples_W, shown, radius, demonstration_weight);
     out.push_back(std::move(model));
   }

@@ -25,12 +25,17 @@ std::vector<int> questionScenes(const ism::SceneModelSet& models,
 std::map<ObjectId, std::vector<Eigen::Vector3d>> demonstratedPositions(
     const ism::SceneModelSet& models, const IdentityCatalogue& catalogue, int scene);
 
+// Per scene (in model order), demonstratedPositions.
+using DemonstratedPositions = std::map<ObjectId, std::vector<Eigen::Vector3d>>;
+std::vector<DemonstratedPositions> demonstratedPositions(const ism::SceneModelSet& models,
+                                                         const IdentityCatalogue& catalogue);
+
 // The belief's model of every scene (in model order): its leaf objects with their types and its
-// place prior over `samples_W` (scenePlacePrior from its demonstrations, with `radius` and
-// `demonstration_weight`).
-std::vector<SceneEvidenceModel> sceneEvidenceModels(const ism::SceneModelSet& models,
-                                                    const IdentityCatalogue& catalogue,
-                                                    const std::vector<Eigen::Vector3d>& samples_W,
-                                                    double radius, double demonstration_weight);
+// place prior over `samples_W` (scenePlacePrior from its `demonstrated` positions, with
+// `radius` and `demonstration_weight`).
+std::vector<SceneEvidenceModel> sceneEvidenceModels(
+    const ism::SceneModelSet& models, const IdentityCatalogue& catalogue,
+    const std::vector<DemonstratedPositions>& demonstrated,
+    const std::vector<Eigen::Vector3d>& samples_W, double radius, double demonstration_weight);
 
 }  // namespace asr

@@ -35,18 +35,22 @@ ObjectTrajectory slide(const std::string& type, double x, double y, int phase) {
   return tr;
 }
 
+Furniture tableAt(const std::string& name, double x, double y, const Eigen::Vector3d& size) {
+  Furniture table;
+  table.name = name;
+  table.kind = FurnitureKind::Table;
+  table.X_WF = makePlanarPose(x, y, 0);
+  table.size = size;
+  return table;
+}
+
 }  // namespace
 
 Scenario tableScenario() {
   Scenario s;
   s.name = "table";
   s.world.room_size = {6, 5, 2.6};
-  Furniture table;
-  table.name = "table";
-  table.kind = FurnitureKind::Table;
-  table.X_WF = makePlanarPose(3.0, 3.0, 0);
-  table.size = {2.2, 0.8, 0.75};
-  s.world.furniture.push_back(table);
+  s.world.furniture.push_back(tableAt("table", 3.0, 3.0, {2.2, 0.8, 0.75}));
   for (const char* n : {"a", "b", "c"}) s.object_types.push_back(boxType(n));
   s.robot.radius = 0.33;
   s.robot.mount.ptu_position_R = {0, 0, 1.45};
@@ -71,12 +75,7 @@ Scenario tableScenario() {
 
 Scenario tableScenarioWithAbsentLunch() {
   Scenario s = tableScenario();
-  Furniture side;
-  side.name = "side_table";
-  side.kind = FurnitureKind::Table;
-  side.X_WF = makePlanarPose(5.0, 1.0, 0);
-  side.size = {0.5, 0.5, 0.75};
-  s.world.furniture.push_back(side);
+  s.world.furniture.push_back(tableAt("side_table", 5.0, 1.0, {0.5, 0.5, 0.75}));
   for (const char* n : {"d", "e"}) s.object_types.push_back(boxType(n));
   SceneDemonstration lunch;
   lunch.name = "lunch";
