@@ -12,6 +12,7 @@ endif()
 option(ASR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ASR_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench" ON)
 
+option(ASR_PYTHON "Build the Python module asr_sim into build/python (pybind11; docs/python.md)" ON)
 option(ASR_WERROR "Treat compiler warnings as errors (scripts/setup turns it on)" OFF)
 option(ASR_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang; the sanitize preset)" OFF)
 
@@ -52,6 +53,9 @@ find_package(CLI11 2 CONFIG REQUIRED)
 add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(app)
+if(ASR_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(ASR_BUILD_TESTS)
   enable_testing()

@@ -11,7 +11,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -22,21 +21,11 @@
 #include "app/interrupt.h"
 #include "app/scenario_input.h"
 #include "app/strategy_options.h"
-#include "core/evaluation/emplacement_family.h"
-#include "core/evaluation/run_scores.h"
-#include "sim/evaluation/batch_executor.h"
 #include "sim/evaluation/batch_output.h"
-#include "sim/io/atomic_file.h"
-#include "sim/io/scenario/scenario_scene_models.h"
-#include "sim/io/scenario/variant_scenario.h"
+#include "sim/evaluation/batch_run.h"
 
 namespace asr::app {
 namespace {
-
-// At most this many variants per magnitude: 100 000 variants of C2 with both strategies take
-// about a day on one core and 40 MB of records (docs/evaluation.md, "Bounds").
-constexpr int kMaxRuns = 100000;
-constexpr int kMaxJobs = 256;
 
 struct EvaluateOptions {
   std::string scenario;
@@ -69,44 +58,6 @@ std::vector<std::string> parseStrategies(const std::string& list) {
   } catch (const std::invalid_argument& e) {
     throw InvalidInput(std::string("--strategy: ") + e.what());
   }
-}
-
-sim::BatchSpec batchSpec(const EvaluateOptions& opt, unsigned long long scenario_seed) {
-  sim::BatchSpec spec;
-  const auto family = evaluation::parseFamily(opt.family);
-  if (!family)
-    throw InvalidInput("--family: unknown family '" + opt.family +
-                       "' (expected start, shift, group, rotate, drop, blind or presence)");
-  spec.family = *family;
-  spec.magnitudes = opt.magnitudes;
-  if (spec.magnitudes.empty()) spec.magnitudes = {evaluation::defaultMagnitude(*family)};
-  for (std::size_t i = 0; i < spec.magnitudes.size(); ++i) {
-    if (const auto why = evaluation::magnitudeError(*family, spec.magnitudes[i]))
-      throw InvalidInput("--magnitude " + std::to_string(spec.magnitudes[i]) + ": " + *why);
-    for (std::size_t j = 0; j < i; ++j)
-      if (spec.magnitudes[j] == spec.magnitudes[i])
-        throw InvalidInput("--magnitude: " + std::to_string(spec.magnitudes[i]) +
-                           " is given twice");
-  }
-  if (opt.runs < 1 || opt.runs > kMaxRuns)
-    throw InvalidInput("--runs must be within [1, " + std::to_string(kMaxRuns) + "], got " +
-                       std::to_string(opt.runs));
-  if (opt.jobs < 1 || opt.jobs > kMaxJobs)
-    throw InvalidInput("--jobs must be within [1, " + std::to_string(kMaxJobs) + "], got " +
-                       std::to_string(opt.jobs));
-  spec.runs = opt.runs;
-  spec.seed = opt.seed.value_or(scenario_seed);
-  spec.strategies = parseStrategies(opt.strategy);
-  // The oracle is the bound every run's efficiency is measured against: always run, last.
-  if (std::find(spec.strategies.begin(), spec.strategies.end(), evaluation::kOracleStrategy) ==
-      spec.strategies.end())
-    spec.strategies.push_back(evaluation::kOracleStrategy);
-  try {
-    spec.shard = evaluation::parseShard(opt.shard);
-  } catch (const std::invalid_argument& e) {
-    throw InvalidInput(std::string("--shard: ") + e.what());
-  }
-  return spec;
 }
 
 std::string clock(double seconds) {
@@ -164,86 +115,55 @@ int evaluate(const EvaluateOptions& opt) {
   if (!loaded) return kInvalidInput;
   applyDetectionOption(opt.detection, *loaded);
   const Scenario& s = *loaded;
-  const sim::BatchSpec spec = batchSpec(opt, s.parameters.seed);
-  const int number = opt.constellation.value_or(s.constellations.front().number);
-  const Constellation* base = s.findConstellation(number);
-  if (base == nullptr)
-    throw InvalidInput(opt.scenario + ": no constellation " + std::to_string(number));
-  if (base->objects.empty())
-    throw InvalidInput(opt.scenario + ": constellation " + std::to_string(number) +
-                       " has no object to start in front of");
-
-  std::ifstream in(opt.scenario, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  sim::BatchIdentity id{opt.scenario,
-                        s.name,
-                        sim::contentHash(bytes.str()),
-                        number,
-                        evaluation::toString(spec.family),
-                        spec.magnitudes,
-                        spec.runs,
-                        spec.seed,
-                        sim::strategyNames(spec),
-                        spec.shard,
-                        toString(s.simulation.detection.profile),
-                        keysOffProfile(s.simulation.detection)};
-  const std::filesystem::path dir =
-      opt.out_dir.empty() ? "out/eval/" + s.name + "-" + id.family : opt.out_dir;
-  sim::BatchOutput output(dir, id);  // throws BatchOutputError, writing nothing, on a mismatch
-  if (!opt.write_scenarios.empty()) std::filesystem::create_directories(opt.write_scenarios);
+  const sim::BatchOptions options{opt.family,
+                                  opt.magnitudes,
+                                  opt.runs,
+                                  opt.seed,
+                                  parseStrategies(opt.strategy),
+                                  opt.shard,
+                                  opt.jobs};
+  sim::BatchRequest request{opt.scenario,
+                            s,
+                            opt.constellation,
+                            sim::checkedBatchSpec(options, s.parameters.seed),
+                            opt.jobs,
+                            opt.out_dir,
+                            opt.write_scenarios,
+                            {}};
   // Written variants replay with the profile the batch ran with.
-  std::optional<DetectionProfile> detection_override;
-  if (!opt.detection.empty()) detection_override = s.simulation.detection.profile;
+  if (!opt.detection.empty()) request.detection_override = s.simulation.detection.profile;
 
-  std::vector<sim::VariantSpec> todo;
-  const auto all = sim::batchVariants(spec);
-  for (const auto& v : all)
-    if (!output.done().count(v.number)) todo.push_back(v);
-  int successes = 0;
-  for (const auto& r : output.records()) successes += r.allObjectsFound();
-  const int per_variant = static_cast<int>(spec.strategies.size());
-  if (todo.size() < all.size())
-    std::cerr << "asr evaluate: resuming " << dir.string() << ": " << all.size() - todo.size()
-              << " of " << all.size() << " variants already done\n";
-
-  const ism::SceneModelSet models = sim::learnScenarioSceneModels(s);
-  const sim::StaticWorld statics(s, meshes);
-  installInterruptHandlers();  // from here on, Ctrl-C stops after whole variants
-  const sim::BatchContext ctx{s, *base, models, meshes, statics};
-  Progress progress(static_cast<int>(all.size()) * per_variant,
-                    static_cast<int>(output.records().size()), successes);
-  sim::runVariants(
-      ctx, spec, todo, opt.jobs,
-      [&](const sim::VariantRuns& v) {
-        output.append(v.spec.number, v.records);
-        if (!opt.write_scenarios.empty() && v.placed) {
-          const std::string name = sim::variantName(s, spec, v.spec);
-          const std::filesystem::path path =
-              std::filesystem::path(opt.write_scenarios) / (name + ".yaml");
-          sim::writeFileAtomically(
-              path.string(), sim::variantScenarioYaml(s, v.constellation_yaml, name, v.spec.seed,
-                                                      opt.write_scenarios, detection_override));
-        }
-        if (!v.placed) {
-          std::ostringstream line;
-          line << "asr evaluate: variant " << v.spec.variant << " at magnitude " << v.spec.magnitude
-               << " is unplaceable: " << v.records.front().note;
-          progress.note(line.str());
-        }
-        int found = 0;
-        for (const auto& r : v.records) found += r.allObjectsFound();
-        progress.add(static_cast<int>(v.records.size()), found);
-      },
-      interrupted);
-  progress.end();
-  if (interrupted()) {
-    std::cerr << "asr evaluate: interrupted with " << output.done().size() << " of " << all.size()
-              << " variants in " << (dir / "runs.jsonl").string()
+  std::optional<Progress> progress;
+  sim::BatchHooks hooks;
+  hooks.on_start = [&](const sim::BatchStart& start) {
+    if (start.resumed_variants > 0)
+      std::cerr << "asr evaluate: resuming " << start.dir.string() << ": "
+                << start.resumed_variants << " of " << start.variants
+                << " variants already done\n";
+    installInterruptHandlers();  // from here on, Ctrl-C stops after whole variants
+    progress.emplace(start.runs, start.done_runs, start.successes);
+  };
+  hooks.on_variant = [&](const sim::VariantRuns& v) {
+    if (!v.placed) {
+      std::ostringstream line;
+      line << "asr evaluate: variant " << v.spec.variant << " at magnitude " << v.spec.magnitude
+           << " is unplaceable: " << v.records.front().note;
+      progress->note(line.str());
+    }
+    int found = 0;
+    for (const auto& r : v.records) found += r.allObjectsFound();
+    progress->add(static_cast<int>(v.records.size()), found);
+  };
+  hooks.stop = interrupted;
+  const sim::BatchResult result = sim::runBatch(request, meshes, hooks);
+  if (progress) progress->end();
+  if (result.stopped) {
+    std::cerr << "asr evaluate: interrupted with " << result.variants_done << " of "
+              << result.variants_total << " variants in " << (result.dir / "runs.jsonl").string()
               << "; the same command resumes the batch\n";
     return kInterrupted;
   }
-  for (const auto& path : output.finish()) std::cout << path << "\n";
+  for (const auto& path : result.paths) std::cout << path << "\n";
   return kOk;
 }
 
@@ -262,6 +182,9 @@ int guarded(const char* name, Body&& body) {
     std::cerr << name << ": " << e.what() << "\n";
     return kInvalidInput;
   } catch (const sim::BatchOutputError& e) {
+    std::cerr << name << ": " << e.what() << "\n";
+    return kInvalidInput;
+  } catch (const sim::BatchInputError& e) {
     std::cerr << name << ": " << e.what() << "\n";
     return kInvalidInput;
   } catch (const std::exception& e) {

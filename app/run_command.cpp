@@ -24,15 +24,8 @@
 #include "app/scenario_input.h"
 #include "app/search_options.h"
 #include "app/strategy_options.h"
-#include "core/asr/asr_loop.h"
-#include "sim/io/atomic_file.h"
-#include "sim/io/nbv/nbv_problem_file.h"
-#include "sim/io/reports/run_report_json.h"
-#include "sim/io/reports/world_summary.h"
 #include "sim/io/scenario/scenario_scene_models.h"
-#include "sim/render/snapshot_writer.h"
-#include "sim/robot/run_world.h"
-#include "sim/search_run.h"
+#include "sim/run/run_folder.h"
 
 namespace asr::app {
 namespace {
@@ -96,17 +89,6 @@ void printAnswer(const RunReport& report) {
   std::cerr << "asr run: answer: " << line << "\n";
 }
 
-sim::RenderInfo writeOverview(const Scenario& s, sim::SnapshotWriter& snapshots) {
-  const double drawing_s = snapshots.writeOverview();
-  const sim::Renderer& r = snapshots.renderer();
-  return {r.context().versionString(),
-          r.context().rendererString(),
-          s.parameters.render.width,
-          s.parameters.render.height,
-          r.msaaSamples(),
-          1e3 * drawing_s};
-}
-
 int run(const RunOptions& opt) {
   const auto t_start = std::chrono::steady_clock::now();
   std::string strategy;
@@ -122,105 +104,49 @@ int run(const RunOptions& opt) {
   Scenario& s = *loaded;
   if (opt.seed) s.parameters.seed = *opt.seed;
   applyDetectionOption(opt.detection, s);
-  if (!opt.find.empty()) {
-    for (const std::string& name : opt.find)
-      if (std::none_of(s.scenes.begin(), s.scenes.end(),
-                       [&](const SceneDemonstration& d) { return d.name == name; })) {
-        std::cerr << "asr run: --find: " << opt.scenario << " has no scene '" << name
-                  << "' (its scenes:";
-        for (const SceneDemonstration& d : s.scenes) std::cerr << " " << d.name;
-        std::cerr << ")\n";
-        return kInvalidInput;
-      }
-    s.parameters.state_machine.find = opt.find;
+  const Constellation* c = nullptr;
+  try {
+    if (!opt.find.empty()) sim::setQuestion(s, opt.find);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "asr run: --find: " << e.what() << "\n";
+    return kInvalidInput;
   }
-
-  const int number = opt.constellation.value_or(s.constellations.front().number);
-  const Constellation* c = s.findConstellation(number);
-  if (c == nullptr) {
-    std::cerr << opt.scenario << ": no constellation " << number << " (the file has";
-    for (const auto& k : s.constellations) std::cerr << " " << k.number;
-    std::cerr << ")\n";
+  try {
+    c = &sim::chosenConstellation(s, opt.constellation);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << e.what() << "\n";
     return kInvalidInput;
   }
 
   const ism::SceneModelSet models = sim::learnScenarioSceneModels(s);
   const std::filesystem::path dir = opt.out_dir.empty() ? "out/" + s.name : opt.out_dir;
-  // One Bullet world for the run: the robot's, the pictures' floor map, summary.json's.
-  const std::shared_ptr<const sim::RunWorld> world = sim::buildRunWorld(s, *c, meshes);
-  // Step pictures are written as the loop reports each step (US reports none).
-  const sim::SnapshotMode mode = sim::parseSnapshotMode(opt.snapshots);
-  std::unique_ptr<sim::SnapshotWriter> snapshots;
-  if (mode != sim::SnapshotMode::None) {
-    snapshots = std::make_unique<sim::SnapshotWriter>(
-        s, *c, meshes, world->floor, sim::searchParameters(s, opt.search.overrides()).nbv,
-        dir.string());
-  }
-  std::optional<StepRecord> last_step;
-  AsrCallbacks callbacks;
+  sim::RunRequest request{s,
+                          *c,
+                          models,
+                          strategy,
+                          sim::parseSnapshotMode(opt.snapshots),
+                          dir,
+                          opt.nbv_problems,
+                          opt.search.overrides(),
+                          {},
+                          {}};
   installInterruptHandlers();  // Ctrl-C ends the run after the state it is in
-  callbacks.on_transition = [](const TransitionRecord& t) {
+  request.on_transition = [](const TransitionRecord& t) {
     printProgress(t);
     if (interrupted()) throw RunInterrupted{};
   };
-  callbacks.on_step = [&](const StepRecord& step) {
-    if (mode == sim::SnapshotMode::All) snapshots->writeStep(step);
-    if (mode == sim::SnapshotMode::Final) last_step = step;
-  };
-  // NBV problems are written as they are posed (atomically, one file each), like the pictures.
-  if (opt.nbv_problems) {
-    std::filesystem::create_directories(dir / "nbv-problems");
-    callbacks.on_nbv_problem = [&](int estimate, const nbv::NbvProblem& problem) {
-      char name[32];
-      std::snprintf(name, sizeof name, "estimate-%03d.yaml", estimate);
-      sim::saveNbvProblem(problem, (dir / "nbv-problems" / name).string());
-    };
-  }
-  std::optional<RunReport> searched;
+  std::optional<sim::RunFolder> folder;
   try {
-    searched = sim::runSearch(s, *c, models, strategy, s.parameters.seed, world, meshes, callbacks,
-                              {}, opt.search.overrides());
+    folder = sim::runIntoFolder(request, meshes);
   } catch (const RunInterrupted&) {
-    if (snapshots) snapshots->finish();  // the step pictures in flight are written whole
     std::cerr << "asr run: interrupted; run.json, log.jsonl and summary.json not written (those "
                  "of an earlier run in "
               << dir.string() << " are left as they were)\n";
     return kInterrupted;
   }
-  const RunReport& report = *searched;
+  const RunReport& report = folder->report;
 
-  std::filesystem::create_directories(dir);
-  sim::RunInfo info{s.name,
-                    c->number,
-                    strategy,
-                    findStrategy(strategy).oracle,
-                    s.parameters.seed,
-                    {},
-                    s.simulation.detection};
-  std::vector<sim::OutputFile> outputs{{"run", "run.json"}, {"log", "log.jsonl"}};
-  sim::RenderInfo render;
-  if (mode != sim::SnapshotMode::None) {
-    render = writeOverview(s, *snapshots);
-    outputs.push_back({"overview", "overview.png"});
-    if (last_step) snapshots->writeStep(*last_step);
-    snapshots->finish();
-    if (snapshots->timing().steps > 0) {
-      snapshots->writeContactSheet();
-      outputs.push_back({"contact_sheet", "contact-sheet.png"});
-    }
-  }
-  if (snapshots) {
-    const sim::SnapshotTiming& t = snapshots->timing();
-    info.pictures = {t.steps, t.setup_s, t.render_s, t.encode_s, t.wait_s};
-  }
-  outputs.push_back({"summary", "summary.json"});
-  sim::writeFileAtomically((dir / "log.jsonl").string(), sim::transitionLogJsonl(report));
-  sim::writeFileAtomically((dir / "run.json").string(), sim::runReportJson(report, info));
-  sim::writeFileAtomically(
-      (dir / "summary.json").string(),
-      sim::worldSummaryJson(s, *c, *world->collision, render, outputs, report.scenes));
-
-  if (snapshots) printSnapshotTiming(snapshots->timing(), msSince(t_start) / 1e3);
+  if (folder->timing) printSnapshotTiming(*folder->timing, msSince(t_start) / 1e3);
   int complete = 0;
   for (const auto& scene : report.scenes) complete += scene.complete;
   std::cerr << "asr run: " << s.name << " constellation " << c->number << ": "
@@ -229,7 +155,7 @@ int run(const RunOptions& opt) {
             << report.found.size() << " objects found, " << report.sim_time_s << " s simulated, "
             << report.wall_time_s << " s wall\n";
   printAnswer(report);
-  for (const auto& o : outputs) std::cout << (dir / o.file).string() << "\n";
+  for (const auto& o : folder->outputs) std::cout << (dir / o.file).string() << "\n";
   return kOk;
 }
 

@@ -2,6 +2,8 @@
 file(GLOB_RECURSE ASR_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(asr_sim STATIC ${ASR_SIM_SOURCES})
 target_include_directories(asr_sim PUBLIC ${PROJECT_SOURCE_DIR})
+# Position-independent: the Python module (python/) links it into a shared object.
+set_target_properties(asr_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(asr_sim
   PUBLIC asr_core
   PRIVATE nlohmann_json::nlohmann_json SQLite::SQLite3 PkgConfig::BULLET PkgConfig::OSMesa assimp::assimp yaml-cpp::yaml-cpp

@@ -1,5 +1,6 @@
 #include "sim/search_run.h"
 
+#include <chrono>
 #include <stdexcept>
 #include <utility>
 
@@ -58,32 +59,65 @@ RunReport runSearch(const Scenario& s, const Constellation& c, const ism::SceneM
                    us_params, overrides);
 }
 
+SearchEpisode::SearchEpisode(const Scenario& s, const Constellation& c,
+                             const ism::SceneModelSet& models, const std::string& budget_of,
+                             std::uint64_t seed, std::shared_ptr<const RunWorld> world,
+                             MeshLibrary& meshes, const AsrCallbacks& callbacks,
+                             const UninformedSearchParams& us_params,
+                             const SearchOverrides& overrides)
+    : scenario_(s),
+      us_params_(us_params),
+      // The run's identities, from the scenario and its models: the robot's detections, the
+      // strategy's ids and the report's names all come from this one catalogue.
+      catalogue_(std::make_shared<const IdentityCatalogue>(catalogueOf(s, models, c))),
+      inputs_{catalogue_, s.known(), models,    searchParameters(s, overrides),
+              us_params,  seed,      callbacks, detectorModelOf(s.simulation.detection)} {
+  const StrategyEntry& budget_entry = findStrategy(budget_of);
+  auto robot = std::make_unique<SimulatedRobot>(s, c, std::move(world), catalogue_, meshes,
+                                                robotSeed(seed));
+  const SimulatedRobot& sim_robot = *robot;
+  truth_ = groundTruthOf(c, *catalogue_);
+  truth_.detection_startup_s = s.simulation.detection.startup_s;
+  truth_.visible_from = [&sim_robot, &s](const RobotConfiguration& at) {
+    return visibleFrom(sim_robot, s, at);
+  };
+  robot_ = std::move(robot);
+  episode_ = std::make_unique<Episode>(*robot_, catalogue_, budget_entry.budget(inputs_));
+}
+
+SearchEpisode::~SearchEpisode() = default;
+
+std::unique_ptr<Strategy> SearchEpisode::makeStrategy(const std::string& name) const {
+  return asr::makeStrategy(findStrategy(name), inputs_, &truth_);
+}
+
+RunReport SearchEpisode::drive(Strategy& strategy, const std::function<void()>& before_action) {
+  const auto t0 = std::chrono::steady_clock::now();
+  runEpisode(*episode_, strategy, before_action);
+  return report(strategy.log(),
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+}
+
+RunReport SearchEpisode::report(const StrategyLog& log, double wall_s) const {
+  RunReport report = reportOf(*episode_, log, wall_s);
+  report.score = scoreAnswer(*episode_->answer(), truth_);
+  std::vector<CameraPoses> detected_from;
+  for (const LookResult& l : episode_->looks())
+    if (l.detected) detected_from.push_back(l.cameras);
+  report.surfaces_seen = seenSampleFraction(surfaceTargets(scenario_.world, us_params_),
+                                            detected_from, scenario_.robot.frustum);
+  return report;
+}
+
 RunReport runSearch(const Scenario& s, const Constellation& c, const ism::SceneModelSet& models,
                     const std::string& strategy, std::uint64_t seed,
                     std::shared_ptr<const RunWorld> world, MeshLibrary& meshes,
                     const AsrCallbacks& callbacks, const UninformedSearchParams& us_params,
                     const SearchOverrides& overrides) {
-  const StrategyEntry& entry = findStrategy(strategy);
-  // The run's identities, from the scenario and its models: the robot's detections, the
-  // strategy's ids and the report's names all come from this one catalogue.
-  const auto catalogue = std::make_shared<const IdentityCatalogue>(catalogueOf(s, models, c));
-  const StrategyInputs inputs{
-      catalogue, s.known(), models,    searchParameters(s, overrides),
-      us_params, seed,      callbacks, detectorModelOf(s.simulation.detection)};
-  SimulatedRobot robot(s, c, std::move(world), catalogue, meshes, robotSeed(seed));
-  GroundTruth truth = groundTruthOf(c, *catalogue);
-  truth.detection_startup_s = s.simulation.detection.startup_s;
-  truth.visible_from = [&](const RobotConfiguration& at) { return visibleFrom(robot, s, at); };
-  const std::unique_ptr<Strategy> searcher = makeStrategy(entry, inputs, &truth);
-  Episode episode(robot, catalogue, entry.budget(inputs));
-  RunReport report = runEpisode(episode, *searcher);
-  report.score = scoreAnswer(*episode.answer(), truth);
-  std::vector<CameraPoses> detected_from;
-  for (const LookResult& l : episode.looks())
-    if (l.detected) detected_from.push_back(l.cameras);
-  report.surfaces_seen =
-      seenSampleFraction(surfaceTargets(s.world, us_params), detected_from, s.robot.frustum);
-  return report;
+  SearchEpisode run(s, c, models, strategy, seed, std::move(world), meshes, callbacks, us_params,
+                    overrides);
+  const std::unique_ptr<Strategy> searcher = run.makeStrategy(strategy);
+  return run.drive(*searcher, callbacks.before_action);
 }
 
 }  // namespace asr::sim

@@ -5,6 +5,7 @@
 // strategy of the registry (core/strategies/registry.h) driven through it.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -12,6 +13,7 @@
 #include "core/asr/asr_loop.h"
 #include "core/asr/asr_parameters.h"
 #include "core/asr/uninformed_search_params.h"
+#include "core/episode/episode.h"
 #include "core/episode/ground_truth.h"
 #include "core/episode/run_report.h"
 #include "core/ism/ism_model.h"
@@ -38,6 +40,42 @@ AsrParameters searchParameters(const Scenario& s, const SearchOverrides& overrid
 // The constellation's objects where they stand, by the catalogue's ids: the episode's ground
 // truth (for oracle strategies and scores).
 GroundTruth groundTruthOf(const Constellation& c, const IdentityCatalogue& catalogue);
+
+// One run's episode, built as runSearch builds it (docs/python.md, "Episodes"): the run's
+// catalogue, a fresh simulated robot at the constellation's start (its noise seeded by
+// robotSeed(seed)), the ground truth, the strategy inputs and an episode with the budget of the
+// strategy `budget_of` (a registry name). The scenario, constellation, models and meshes must
+// outlive it. Throws std::invalid_argument for an unknown strategy name.
+class SearchEpisode {
+ public:
+  SearchEpisode(const Scenario& s, const Constellation& c, const ism::SceneModelSet& models,
+                const std::string& budget_of, std::uint64_t seed,
+                std::shared_ptr<const RunWorld> world, MeshLibrary& meshes,
+                const AsrCallbacks& callbacks = {}, const UninformedSearchParams& us_params = {},
+                const SearchOverrides& overrides = {});
+  ~SearchEpisode();
+
+  Episode& episode() { return *episode_; }
+  const Episode& episode() const { return *episode_; }
+  const StrategyInputs& inputs() const { return inputs_; }
+  const GroundTruth& truth() const { return truth_; }
+  // The registry's strategy `name` for this episode (an oracle gets the ground truth).
+  std::unique_ptr<Strategy> makeStrategy(const std::string& name) const;
+  // Drives `strategy` until the episode ends (runEpisode) and reports it, scored.
+  RunReport drive(Strategy& strategy, const std::function<void()>& before_action = {});
+  // The report of the ended episode with `log`, scored against the ground truth, with the
+  // share of the surfaces its views saw.
+  RunReport report(const StrategyLog& log, double wall_s) const;
+
+ private:
+  const Scenario& scenario_;
+  UninformedSearchParams us_params_;
+  std::shared_ptr<const IdentityCatalogue> catalogue_;
+  StrategyInputs inputs_;
+  std::unique_ptr<RobotInterface> robot_;
+  GroundTruth truth_;
+  std::unique_ptr<Episode> episode_;
+};
 
 // Runs the registry's strategy `strategy` (a name; std::invalid_argument for an unknown one) in
 // constellation `c` of `s` with scene models `models` (learnt from s) and searchParameters(s,

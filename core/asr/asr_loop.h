@@ -24,6 +24,9 @@ struct AsrCallbacks {
   // Every NBV estimation's problem as NBV_CALCULATION posed it (before any start-spacing retry),
   // with its 1-based count in the run: `asr run --nbv-problems` writes them for `asr nbv`.
   std::function<void(int estimate, const nbv::NbvProblem&)> on_nbv_problem;
+  // Before each action of whatever strategy a run drives (sim::runSearch): may throw to end the
+  // run between two looks (Ctrl-C in Python, docs/python.md).
+  std::function<void()> before_action;
 };
 
 // Runs ASR from the robot's current configuration, in an episode with the budget

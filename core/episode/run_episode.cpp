@@ -6,9 +6,11 @@
 
 namespace asr {
 
-RunReport runEpisode(Episode& episode, Strategy& strategy) {
+RunReport runEpisode(Episode& episode, Strategy& strategy,
+                     const std::function<void()>& before_action) {
   const auto t0 = std::chrono::steady_clock::now();
   while (!episode.ended()) {
+    if (before_action) before_action();
     Action action = strategy.next(episode);
     if (action.stop)
       episode.stop(std::move(action.answer));

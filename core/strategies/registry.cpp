@@ -1,5 +1,7 @@
 #include "core/strategies/registry.h"
 
+#include <deque>
+#include <mutex>
 #include <stdexcept>
 
 #include "core/asr/asr_strategy.h"
@@ -32,6 +34,32 @@ std::unique_ptr<Strategy> makeUs(const StrategyInputs& in, const GroundTruth*) {
 }
 
 Budget usBudgetOf(const StrategyInputs& in) { return usBudget(in.params, in.us); }
+
+// Strategies registered at run time: a deque keeps every entry where it is, so a reference
+// findStrategy returned stays valid after later registrations (a replaced entry is shadowed,
+// not freed).
+struct Registered {
+  std::mutex mutex;
+  std::deque<StrategyEntry> entries;  // newest last; a name's newest entry wins
+};
+
+Registered& registered() {
+  static Registered r;
+  return r;
+}
+
+const StrategyEntry* builtIn(const std::string& name) {
+  for (const StrategyEntry& e : strategyRegistry())
+    if (name == e.name) return &e;
+  return nullptr;
+}
+
+// The newest registered entry named `name`; the caller holds the mutex.
+const StrategyEntry* registeredEntry(const Registered& r, const std::string& name) {
+  for (auto it = r.entries.rbegin(); it != r.entries.rend(); ++it)
+    if (it->name == name) return &*it;
+  return nullptr;
+}
 
 }  // namespace
 
@@ -70,29 +98,50 @@ const std::vector<StrategyEntry>& strategyRegistry() {
   return entries;
 }
 
+void registerStrategy(StrategyEntry entry) {
+  if (entry.name.empty()) throw std::invalid_argument("a strategy needs a name");
+  if (builtIn(entry.name))
+    throw std::invalid_argument("strategy '" + entry.name + "' is built in; choose another name");
+  if (!entry.make || !entry.budget)
+    throw std::invalid_argument("strategy '" + entry.name + "' needs a factory and a budget rule");
+  Registered& r = registered();
+  const std::lock_guard lock(r.mutex);
+  r.entries.push_back(std::move(entry));
+}
+
 const StrategyEntry& findStrategy(const std::string& name) {
-  for (const StrategyEntry& e : strategyRegistry())
-    if (name == e.name) return e;
+  if (const StrategyEntry* e = builtIn(name)) return *e;
+  {
+    Registered& r = registered();
+    const std::lock_guard lock(r.mutex);
+    if (const StrategyEntry* e = registeredEntry(r, name)) return *e;
+  }
   throw std::invalid_argument("unknown strategy '" + name + "' (expected one of " +
                               strategyNames() + ")");
 }
 
 bool isOracle(const std::string& name) {
-  for (const StrategyEntry& e : strategyRegistry())
-    if (name == e.name) return e.oracle;
-  return false;
+  if (const StrategyEntry* e = builtIn(name)) return e->oracle;
+  Registered& r = registered();
+  const std::lock_guard lock(r.mutex);
+  const StrategyEntry* e = registeredEntry(r, name);
+  return e != nullptr && e->oracle;
 }
 
 std::string strategyNames(const std::string& separator) {
   std::string out;
   for (const StrategyEntry& e : strategyRegistry()) out += (out.empty() ? "" : separator) + e.name;
+  Registered& r = registered();
+  const std::lock_guard lock(r.mutex);
+  for (const StrategyEntry& e : r.entries)
+    if (registeredEntry(r, e.name) == &e) out += separator + e.name;
   return out;
 }
 
 std::unique_ptr<Strategy> makeStrategy(const StrategyEntry& entry, const StrategyInputs& inputs,
                                        const GroundTruth* truth) {
   if (entry.oracle && truth == nullptr)
-    throw std::invalid_argument(std::string("strategy '") + entry.name +
+    throw std::invalid_argument("strategy '" + entry.name +
                                 "' is an oracle and needs the ground truth");
   return entry.make(inputs, entry.oracle ? truth : nullptr);
 }

@@ -5,6 +5,7 @@
 // its class and factory, and one line in registry.cpp.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,26 +37,34 @@ struct StrategyInputs {
 
 // Makes the strategy. `truth` is the door to ground truth: the constellation's objects, given
 // to an oracle entry alone and null for every other.
-using StrategyFactory = std::unique_ptr<Strategy> (*)(const StrategyInputs& inputs,
-                                                      const GroundTruth* truth);
-using BudgetRule = Budget (*)(const StrategyInputs& inputs);
+using StrategyFactory =
+    std::function<std::unique_ptr<Strategy>(const StrategyInputs& inputs, const GroundTruth* truth)>;
+using BudgetRule = std::function<Budget(const StrategyInputs& inputs)>;
 
 struct StrategyEntry {
-  const char* name;         // as --strategy writes it
-  const char* description;  // one line, for --help and docs
+  std::string name;         // as --strategy writes it
+  std::string description;  // one line, for --help and docs
   bool oracle;              // sees ground truth: labelled an oracle in every output
   StrategyFactory make;
   BudgetRule budget;
 };
 
-// Every strategy, in the order --help lists them.
+// Every built-in strategy, in the order --help lists them.
 const std::vector<StrategyEntry>& strategyRegistry();
-// The entry named `name`; throws std::invalid_argument naming every strategy otherwise.
+// Adds a strategy made outside the library (a Python class, docs/python.md) under entry.name,
+// found by findStrategy from then on, wherever a built-in one is. A name registered before is
+// replaced (entries handed out stay valid: none is ever freed). Throws std::invalid_argument for
+// an empty name, a built-in's name, or an entry without a factory or budget rule.
+// Thread-safe.
+void registerStrategy(StrategyEntry entry);
+// The entry named `name` (built-in first, then registered); throws std::invalid_argument naming
+// every strategy otherwise. Thread-safe.
 const StrategyEntry& findStrategy(const std::string& name);
 // Whether `name` is a registered oracle (false for a name the registry does not hold, e.g. in an
 // old batch file): what every output labels.
 bool isOracle(const std::string& name);
-// "asr, asr-paper, coverage, us, nearest-surface, oracle": the names joined by `separator`.
+// "asr, asr-paper, coverage, us, nearest-surface, oracle": the names joined by `separator`,
+// registered ones after the built-in ones.
 std::string strategyNames(const std::string& separator = ", ");
 // The entry's strategy: with `truth` when it is an oracle (then truth may not be null).
 std::unique_ptr<Strategy> makeStrategy(const StrategyEntry& entry, const StrategyInputs& inputs,

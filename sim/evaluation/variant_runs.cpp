@@ -92,8 +92,9 @@ std::string variantName(const Scenario& s, const BatchSpec& spec, const VariantS
   return s.name + text;
 }
 
-VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const VariantSpec& v) {
+PlacedVariant placeVariant(const BatchContext& ctx, const BatchSpec& spec, const VariantSpec& v) {
   const Scenario& s = ctx.scenario;
+  PlacedVariant out;
   std::mt19937_64 rng(v.seed);
   const auto amplitude = evaluation::amplitudeAt(spec.family, v.magnitude);
 
@@ -109,16 +110,16 @@ VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const Var
     std::vector<int> dropped;
     if (spec.family == evaluation::Family::Drop) {
       auto drop = dropObjects(s, ctx.base, ctx.statics, v.magnitude, rng);
-      if (!drop.failure.empty()) return unplaceable(ctx, spec, v, drop.failure);
+      if (!drop.failure.empty()) return out.failure = drop.failure, out;
       c.objects = std::move(drop.objects);
       dropped = std::move(drop.dropped);
       note = drop.note;
     } else if (spec.family == evaluation::Family::Presence) {
       const std::string failure = drawPresentScenes(ctx, c, rng, note);
-      if (!failure.empty()) return unplaceable(ctx, spec, v, failure);
+      if (!failure.empty()) return out.failure = failure, out;
     } else {
       const auto moved = evaluation::moveObjects(s, ctx.base, spec.family, amplitude, rng);
-      if (!moved.failure.empty()) return unplaceable(ctx, spec, v, moved.failure);
+      if (!moved.failure.empty()) return out.failure = moved.failure, out;
       c.objects = moved.objects;
       note = moved.moved_group.empty() ? "" : "turned: " + moved.moved_group;
     }
@@ -139,9 +140,9 @@ VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const Var
     world = std::move(candidate);
   }
   if (!world) {
-    return unplaceable(
-        ctx, spec, v,
-        "no placement in " + std::to_string(kPlacementTries) + " tries (the last " + why + ")");
+    out.failure =
+        "no placement in " + std::to_string(kPlacementTries) + " tries (the last " + why + ")";
+    return out;
   }
 
   std::string failure;
@@ -153,14 +154,26 @@ VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const Var
   } else {
     start = drawStart(*poses, rng, failure);
   }
-  if (!start) return unplaceable(ctx, spec, v, failure);
+  if (!start) return out.failure = failure, out;
   c.robot_start = start->start;
-  VariantRuns out{v, {}, true, constellationYaml(c)};
+  out.constellation_yaml = constellationYaml(c);
   // The same object lines as `placed`, so the same world; the start as the file holds it.
-  const Constellation variant = readConstellationYaml(s, out.constellation_yaml);
+  out.constellation = readConstellationYaml(s, out.constellation_yaml);
+  out.world = std::move(world);
+  out.start_object = start->object;
+  out.note = note;
+  return out;
+}
 
+VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const VariantSpec& v) {
+  const Scenario& s = ctx.scenario;
+  const PlacedVariant placed = placeVariant(ctx, spec, v);
+  if (!placed.world) return unplaceable(ctx, spec, v, placed.failure);
+  VariantRuns out{v, {}, true, placed.constellation_yaml};
+  const Constellation& variant = placed.constellation;
   for (const std::string& strategy : spec.strategies) {
-    const RunReport report = runSearch(s, variant, ctx.models, strategy, v.seed, world, ctx.meshes);
+    const RunReport report =
+        runSearch(s, variant, ctx.models, strategy, v.seed, placed.world, ctx.meshes);
     auto r = recordFor(spec, v, strategy, static_cast<int>(variant.objects.size()));
     r.outcome = outcomeName(report.outcome);
     r.views = static_cast<int>(report.views.size());
@@ -179,8 +192,8 @@ VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const Var
                                    s.parameters.state_machine.required_scene_confidence);
     r.sim_time_s = report.sim_time_s;
     r.wall_time_s = report.wall_time_s;
-    r.start_object = start->object;
-    r.note = note;
+    r.start_object = placed.start_object;
+    r.note = placed.note;
     r.surfaces_seen = report.surfaces_seen;
     out.records.push_back(std::move(r));
   }

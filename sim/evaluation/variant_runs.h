@@ -3,6 +3,7 @@
 // family, checked in its own Bullet world, a start drawn, then every strategy run in it with the
 // variant's seed. Scene models are the scenario's, learnt once per batch.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "core/scenario/scenario.h"
 #include "sim/assets/mesh_loader.h"
 #include "sim/evaluation/batch_plan.h"
+#include "sim/robot/run_world.h"
 #include "sim/robot/static_world.h"
 
 namespace asr::sim {
@@ -31,6 +33,21 @@ struct VariantRuns {
   bool placed = false;
   std::string constellation_yaml;  // placed only: the variant's constellation (variant_scenario.h)
 };
+
+// A variant placed (docs/evaluation.md, "Families"): its constellation as the scenario file of
+// the variant holds it, and the Bullet world it was checked in; or why it cannot be placed.
+struct PlacedVariant {
+  std::shared_ptr<const RunWorld> world;  // null: unplaceable, `failure` says why
+  std::string failure;
+  Constellation constellation;     // read back from constellation_yaml
+  std::string constellation_yaml;  // variant_scenario.h
+  std::string start_object;        // the object the start faces, when one was chosen
+  std::string note;                // what the family did (turned group, dropped, present scenes)
+};
+
+// Places the variant: the draws of runVariant before its runs, from the variant's seed.
+PlacedVariant placeVariant(const BatchContext& ctx, const BatchSpec& spec,
+                           const VariantSpec& variant);
 
 // Places the variant and runs it. Throws only for internal errors (an unplaceable variant is a
 // result: its records say kUnplaceable and why).
