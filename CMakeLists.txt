@@ -49,6 +49,10 @@ find_package(PNG 1.6 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(SQLite3 REQUIRED)                      # original ASR recordings (sim/io)
 find_package(CLI11 2 CONFIG REQUIRED)
+if(ASR_PYTHON)
+  # The interpreter the module is built for and the pytest suite runs with (python/CMakeLists.txt).
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(sim)

@@ -3,8 +3,7 @@
 # (or scripts/python) makes `import asr_sim` work. The interpreter is the one FindPython picks;
 # scripts/setup points it at Debian's /usr/bin/python3, whose numpy, pandas and pytest the
 # packages install.
-set(PYBIND11_FINDPYTHON ON)
-find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)  # the Python the top level found
 find_package(pybind11 2.10 CONFIG)
 if(NOT pybind11_FOUND)
   message(FATAL_ERROR "The Python module needs pybind11 (Debian: pybind11-dev, which scripts/setup "

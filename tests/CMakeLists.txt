@@ -42,6 +42,20 @@ endif()
 
 add_subdirectory(core/layering)
 
+# The Python module's pytest suite (tests/python/, docs/python.md), one CTest test per file so
+# that files run in parallel, with the package built into build/python and the asr CLI beside.
+if(ASR_PYTHON)
+  file(GLOB ASR_PYTEST_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(f ${ASR_PYTEST_FILES})
+    get_filename_component(name ${f} NAME_WE)
+    add_test(NAME python.${name}
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${f}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python.${name} PROPERTIES LABELS python
+        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ASR_CLI=$<TARGET_FILE:asr>")
+  endforeach()
+endif()
+
 if(ASR_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

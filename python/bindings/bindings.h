@@ -25,7 +25,8 @@ void bindErrors(py::module_& m);
 void bindScenarios(py::module_& m);
 void bindModels(py::module_& m);
 void bindNbv(py::module_& m);
-void bindEpisodes(py::module_& m);
+void bindEpisodeValues(py::module_& m);  // Configuration, Detection, Answer, LookResult, ...
+void bindEpisodes(py::module_& m);       // Episode
 void bindStrategies(py::module_& m);
 void bindRuns(py::module_& m);  // run, evaluate, read_image
 

@@ -109,7 +109,7 @@ py::object record(EpisodeHandle& h) {
   sim::RunInfo info{h.scenario.name, h.constellation.number, h.strategy, false,
                     h.scenario.parameters.seed, {}, h.scenario.simulation.detection};
   info.oracle = h.oracle;
-  return jsonToPython(nlohmann::json::parse(sim::runReportJson(*h.report, info)));
+  return jsonToPython(nlohmann::ordered_json::parse(sim::runReportJson(*h.report, info)));
 }
 
 py::object runOn(EpisodeHandle& h, const py::object& strategy) {
@@ -144,7 +144,7 @@ py::object runOn(EpisodeHandle& h, const py::object& strategy) {
 
 }  // namespace
 
-void bindEpisodes(py::module_& m) {
+void bindEpisodeValues(py::module_& m) {
   py::class_<RobotConfiguration>(m, "Configuration",
                                  "A robot configuration: base x, y (m), heading (rad), pan and "
                                  "tilt of the pan-tilt unit (rad), world frame")
@@ -257,7 +257,9 @@ void bindEpisodes(py::module_& m) {
                                "A running episode as a strategy's next() sees it (read-only, "
                                "valid during that call)");
   bindEpisodeReads(view, [](const EpisodeView& v) -> const Episode& { return v.get(); });
+}
 
+void bindEpisodes(py::module_& m) {
   py::class_<EpisodeHandle, EpisodePtr> episode(
       m, "Episode",
       "One search episode in a scenario's constellation with a fresh simulated robot: step it "
@@ -276,7 +278,8 @@ void bindEpisodes(py::module_& m) {
            "Runs a strategy on the episode from its start: a registered name ('asr', ...), a "
            "Strategy class (made with this episode's context) or object; returns run.json's dict")
       .def("record", &record, "run.json's dict of the ended episode (score included)")
-      .def_property_readonly("score", [](EpisodeHandle& h) { return record(h)["score"]; },
+      .def_property_readonly("score",
+                             [](EpisodeHandle& h) { return py::dict(record(h)["score"]); },
                              "The answer scored against the ground truth (after the end)")
       .def_property_readonly("error", [](const EpisodeHandle& h) { return h.error; },
                              "The exception that ended the episode, None otherwise")

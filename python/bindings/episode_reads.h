@@ -23,7 +23,9 @@ void bindEpisodeReads(Class& cls, Get get) {
       .def_property_readonly(
           "time_limit", [get](T& e) { return get(e).budget().time_limit_s; },
           "The budget's simulated seconds")
-      .def_property_readonly("ended", [get](T& e) { return get(e).ended(); })
+      .def_property_readonly(
+          "ended", [get](T& e) { return get(e).ended(); },
+          "Whether it ended (a stop, or the budget)")
       .def_property_readonly(
           "outcome",
           [get](T& e) -> std::optional<std::string> {

@@ -8,6 +8,6 @@
 
 namespace asr::python {
 
-pybind11::object jsonToPython(const nlohmann::json& j);
+pybind11::object jsonToPython(const nlohmann::ordered_json& j);
 
 }  // namespace asr::python

@@ -37,7 +37,7 @@ py::dict estimate(const ProblemHandle& h, bool exhaustive, int threads) {
     }
     json = sim::nbvResultJson(pb, result, std::nullopt);
   }
-  return jsonToPython(nlohmann::json::parse(json));
+  return jsonToPython(nlohmann::ordered_json::parse(json));
 }
 
 }  // namespace

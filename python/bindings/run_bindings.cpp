@@ -79,7 +79,7 @@ py::dict runScenario(const ScenarioPtr& source, const std::string& strategy,
                       s.parameters.seed, {}, s.simulation.detection};
     json = sim::runReportJson(report, info);
   });
-  py::dict result = jsonToPython(nlohmann::json::parse(json));
+  py::dict result = jsonToPython(nlohmann::ordered_json::parse(json));
   if (out) result["files"] = files;
   return result;
 }
@@ -111,9 +111,9 @@ py::dict evaluateScenario(const std::string& path, const std::string& family,
   runReleased([&] { result = sim::runBatch(request, meshes, hooks); });
   py::list records;
   for (const auto& r : result.records)
-    records.append(jsonToPython(nlohmann::json::parse(sim::runRecordLine(r))));
+    records.append(jsonToPython(nlohmann::ordered_json::parse(sim::runRecordLine(r))));
   py::dict d;
-  d["dir"] = result.dir;
+  d["dir"] = result.dir.string();
   d["records"] = records;
   d["files"] = result.paths;
   d["stopped"] = result.stopped;
