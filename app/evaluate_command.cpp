@@ -115,13 +115,9 @@ int evaluate(const EvaluateOptions& opt) {
   if (!loaded) return kInvalidInput;
   applyDetectionOption(opt.detection, *loaded);
   const Scenario& s = *loaded;
-  const sim::BatchOptions options{opt.family,
-                                  opt.magnitudes,
-                                  opt.runs,
-                                  opt.seed,
-                                  parseStrategies(opt.strategy),
-                                  opt.shard,
-                                  opt.jobs};
+  const sim::BatchOptions options{
+      opt.family, opt.magnitudes, opt.runs, opt.seed, parseStrategies(opt.strategy),
+      opt.shard,  opt.jobs};
   sim::BatchRequest request{opt.scenario,
                             s,
                             opt.constellation,
@@ -137,9 +133,8 @@ int evaluate(const EvaluateOptions& opt) {
   sim::BatchHooks hooks;
   hooks.on_start = [&](const sim::BatchStart& start) {
     if (start.resumed_variants > 0)
-      std::cerr << "asr evaluate: resuming " << start.dir.string() << ": "
-                << start.resumed_variants << " of " << start.variants
-                << " variants already done\n";
+      std::cerr << "asr evaluate: resuming " << start.dir.string() << ": " << start.resumed_variants
+                << " of " << start.variants << " variants already done\n";
     installInterruptHandlers();  // from here on, Ctrl-C stops after whole variants
     progress.emplace(start.runs, start.done_runs, start.successes);
   };

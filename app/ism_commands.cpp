@@ -8,10 +8,9 @@
 
 #include "app/commands.h"
 #include "app/median.h"
-#include "core/ism/exhaustive_predictor.h"
 #include "core/ism/rotation_invariance.h"
 #include "core/ism/scene_demonstration.h"
-#include "core/ism/shortest_path_predictor.h"
+#include "core/ism/scene_prediction.h"
 #include "core/ism/tree_builder.h"
 #include "sim/io/ism/ism_json.h"
 #include "sim/io/ism/ism_model_file.h"
@@ -203,19 +202,10 @@ int predict(const RecognitionOptions& o, const std::string& predictor, int poses
   const ism::Recognizer recognizer(models, recognitionParams(o));
   const auto instances = recognizer.recognize(input);
   std::mt19937_64 rng(seed);
-  std::vector<sim::ScenePrediction> out;
-  for (int scene = 0; scene < int(models.scenes.size()); ++scene) {
-    const auto best = std::find_if(instances.begin(), instances.end(),
-                                   [&](const ism::SceneInstance& s) { return s.scene == scene; });
-    if (best == instances.end()) continue;
-    std::unique_ptr<ism::PosePredictor> p;
-    if (predictor == "exhaustive")
-      p = std::make_unique<ism::ExhaustivePredictor>(models, scene, ism::ExhaustiveParams{poses});
-    else
-      p = std::make_unique<ism::ShortestPathPredictor>(models, scene,
-                                                       ism::ShortestPathParams{poses});
-    out.push_back({*best, p->predict(*best, rng)});
-  }
+  const std::vector<ism::ScenePrediction> out = ism::predictScenes(
+      models, instances,
+      predictor == "exhaustive" ? ism::PredictorKind::Exhaustive : ism::PredictorKind::ShortestPath,
+      poses, rng);
   if (o.json) {
     std::cout << sim::predictionJson(models, out);
     return kOk;

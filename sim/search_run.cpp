@@ -73,8 +73,8 @@ SearchEpisode::SearchEpisode(const Scenario& s, const Constellation& c,
       inputs_{catalogue_, s.known(), models,    searchParameters(s, overrides),
               us_params,  seed,      callbacks, detectorModelOf(s.simulation.detection)} {
   const StrategyEntry& budget_entry = findStrategy(budget_of);
-  auto robot = std::make_unique<SimulatedRobot>(s, c, std::move(world), catalogue_, meshes,
-                                                robotSeed(seed));
+  auto robot =
+      std::make_unique<SimulatedRobot>(s, c, std::move(world), catalogue_, meshes, robotSeed(seed));
   const SimulatedRobot& sim_robot = *robot;
   truth_ = groundTruthOf(c, *catalogue_);
   truth_.detection_startup_s = s.simulation.detection.startup_s;

@@ -37,8 +37,8 @@ struct StrategyInputs {
 
 // Makes the strategy. `truth` is the door to ground truth: the constellation's objects, given
 // to an oracle entry alone and null for every other.
-using StrategyFactory =
-    std::function<std::unique_ptr<Strategy>(const StrategyInputs& inputs, const GroundTruth* truth)>;
+using StrategyFactory = std::function<std::unique_ptr<Strategy>(const StrategyInputs& inputs,
+                                                                const GroundTruth* truth)>;
 using BudgetRule = std::function<Budget(const StrategyInputs& inputs)>;
 
 struct StrategyEntry {

@@ -7,9 +7,9 @@
 #include "python/bindings/bindings.h"
 #include "sim/evaluation/batch_output.h"
 #include "sim/evaluation/batch_run.h"
+#include "sim/io/ism/ism_sqlite.h"
 #include "sim/io/scenario/scenario_scene_models.h"
 #include "sim/io/yaml/diagnostic.h"
-#include "sim/io/ism/ism_sqlite.h"
 
 namespace asr::python {
 namespace {
@@ -66,7 +66,8 @@ py::array_t<double> quaternionArray(const Pose3& X) {
 }
 
 double finite(double value, const std::string& what) {
-  if (!std::isfinite(value)) throw py::value_error(what + " must be finite, got " + std::to_string(value));
+  if (!std::isfinite(value))
+    throw py::value_error(what + " must be finite, got " + std::to_string(value));
   return value;
 }
 

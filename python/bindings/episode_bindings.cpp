@@ -27,9 +27,9 @@ struct EpisodeHandle {
   Constellation constellation;
   std::shared_ptr<const ism::SceneModelSet> models;
   std::unique_ptr<sim::SearchEpisode> run;
-  std::string strategy = "python";  // what run.json calls the driver
+  std::string strategy = "python";   // what run.json calls the driver
   bool oracle = false;               // the driver saw the ground truth
-  std::optional<RunReport> report;  // once it ended through run()
+  std::optional<RunReport> report;   // once it ended through run()
   std::optional<std::string> error;  // the exception that ended it
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   std::shared_ptr<ContextState> context;
@@ -72,8 +72,9 @@ EpisodePtr makeEpisode(const ScenarioPtr& source, std::optional<int> constellati
 std::optional<PyLookResult> look(EpisodeHandle& h, std::optional<RobotConfiguration> goal,
                                  std::optional<std::vector<std::string>> types) {
   Episode& e = h.episode();
-  if (e.ended()) throw std::runtime_error("the episode has ended (" +
-                                          std::string(outcomeName(*e.outcome())) + ")");
+  if (e.ended())
+    throw std::runtime_error("the episode has ended (" + std::string(outcomeName(*e.outcome())) +
+                             ")");
   const Look l = fromPython(PyLook{goal, std::move(types)}, e.catalogue());
   const LookResult* result = nullptr;
   {
@@ -106,8 +107,13 @@ py::object record(EpisodeHandle& h) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - h.started).count();
     h.report = h.run->report({}, wall_s);
   }
-  sim::RunInfo info{h.scenario.name, h.constellation.number, h.strategy, false,
-                    h.scenario.parameters.seed, {}, h.scenario.simulation.detection};
+  sim::RunInfo info{h.scenario.name,
+                    h.constellation.number,
+                    h.strategy,
+                    false,
+                    h.scenario.parameters.seed,
+                    {},
+                    h.scenario.simulation.detection};
   info.oracle = h.oracle;
   return jsonToPython(nlohmann::ordered_json::parse(sim::runReportJson(*h.report, info)));
 }
@@ -142,6 +148,19 @@ py::object runOn(EpisodeHandle& h, const py::object& strategy) {
   return record(h);
 }
 
+// Benchmark support (tests/bench/python_bench.py): `n` looks of `goal` and `types` made from C++,
+// timed in C++, to set beside the same looks made from Python one call at a time.
+double timeLooks(EpisodeHandle& h, int n, std::optional<RobotConfiguration> goal,
+                 std::optional<std::vector<std::string>> types) {
+  Episode& e = h.episode();
+  const Look l = fromPython(PyLook{goal, std::move(types)}, e.catalogue());
+  py::gil_scoped_release release;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < n; ++i)
+    if (e.look(l) == nullptr) throw std::runtime_error("the budget ended the timed looks");
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 }  // namespace
 
 void bindEpisodeValues(py::module_& m) {
@@ -151,8 +170,8 @@ void bindEpisodeValues(py::module_& m) {
       .def(py::init([](double x, double y, double heading, double pan, double tilt) {
              return checked({x, y, heading, pan, tilt});
            }),
-           py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("heading") = 0.0,
-           py::arg("pan") = 0.0, py::arg("tilt") = 0.0)
+           py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("heading") = 0.0, py::arg("pan") = 0.0,
+           py::arg("tilt") = 0.0)
       .def_readwrite("x", &RobotConfiguration::x)
       .def_readwrite("y", &RobotConfiguration::y)
       .def_readwrite("heading", &RobotConfiguration::heading)
@@ -167,11 +186,11 @@ void bindEpisodeValues(py::module_& m) {
       });
 
   py::class_<PyDetection>(m, "Detection", "An object (type, id) at a pose in the world frame")
-      .def(py::init([](std::string type, std::string id, py::handle position,
-                       py::handle quaternion) {
-             return PyDetection{std::move(type), std::move(id),
-                                poseFrom(position, quaternion, "detection")};
-           }),
+      .def(py::init(
+               [](std::string type, std::string id, py::handle position, py::handle quaternion) {
+                 return PyDetection{std::move(type), std::move(id),
+                                    poseFrom(position, quaternion, "detection")};
+               }),
            py::arg("type"), py::arg("id"), py::arg("position"), py::arg("quaternion"))
       .def_readonly("type", &PyDetection::type)
       .def_readonly("id", &PyDetection::id)
@@ -191,9 +210,12 @@ void bindEpisodeValues(py::module_& m) {
                        std::optional<std::string> verdict) {
              SceneAnswer s{std::move(name), confidence, complete, presence, asked, std::nullopt};
              if (verdict) {
-               if (*verdict == "present") s.verdict = SceneVerdict::Present;
-               else if (*verdict == "absent") s.verdict = SceneVerdict::Absent;
-               else if (*verdict == "undecided") s.verdict = SceneVerdict::Undecided;
+               if (*verdict == "present")
+                 s.verdict = SceneVerdict::Present;
+               else if (*verdict == "absent")
+                 s.verdict = SceneVerdict::Absent;
+               else if (*verdict == "undecided")
+                 s.verdict = SceneVerdict::Undecided;
                else
                  throw py::value_error("verdict must be present, absent or undecided, got '" +
                                        *verdict + "'");
@@ -245,13 +267,16 @@ void bindEpisodeValues(py::module_& m) {
       .def_readonly("detection_duration", &PyLookResult::detection_duration)
       .def_readonly("time_after_move", &PyLookResult::time_after_move)
       .def_readonly("time_after_detection", &PyLookResult::time_after_detection)
-      .def_property_readonly("cameras", [](const PyLookResult& l) {
-        py::dict d;
-        d["pivot"] = poseTuple(l.cameras.X_WP);
-        d["left"] = poseTuple(l.cameras.X_WL);
-        d["right"] = poseTuple(l.cameras.X_WRc);
-        return d;
-      }, "Camera poses after the look: pivot, left, right as (position, quaternion w x y z)");
+      .def_property_readonly(
+          "cameras",
+          [](const PyLookResult& l) {
+            py::dict d;
+            d["pivot"] = poseTuple(l.cameras.X_WP);
+            d["left"] = poseTuple(l.cameras.X_WL);
+            d["right"] = poseTuple(l.cameras.X_WRc);
+            return d;
+          },
+          "Camera poses after the look: pivot, left, right as (position, quaternion w x y z)");
 
   py::class_<EpisodeView> view(m, "EpisodeView",
                                "A running episode as a strategy's next() sees it (read-only, "
@@ -277,16 +302,18 @@ void bindEpisodes(py::module_& m) {
       .def("run", &runOn, py::arg("strategy"),
            "Runs a strategy on the episode from its start: a registered name ('asr', ...), a "
            "Strategy class (made with this episode's context) or object; returns run.json's dict")
+      .def("_time_looks", &timeLooks, py::arg("n"), py::arg("goal") = py::none(),
+           py::arg("types") = py::none())
       .def("record", &record, "run.json's dict of the ended episode (score included)")
-      .def_property_readonly("score",
-                             [](EpisodeHandle& h) { return py::dict(record(h)["score"]); },
-                             "The answer scored against the ground truth (after the end)")
-      .def_property_readonly("error", [](const EpisodeHandle& h) { return h.error; },
-                             "The exception that ended the episode, None otherwise")
-      .def_property_readonly("view",
-                             [](EpisodeHandle& h) { return EpisodeView{&h.read()}; },
-                             py::keep_alive<0, 1>(),
-                             "This episode as a strategy's next() sees it")
+      .def_property_readonly(
+          "score", [](EpisodeHandle& h) { return py::dict(record(h)["score"]); },
+          "The answer scored against the ground truth (after the end)")
+      .def_property_readonly(
+          "error", [](const EpisodeHandle& h) { return h.error; },
+          "The exception that ended the episode, None otherwise")
+      .def_property_readonly(
+          "view", [](EpisodeHandle& h) { return EpisodeView{&h.read()}; }, py::keep_alive<0, 1>(),
+          "This episode as a strategy's next() sees it")
       .def_property_readonly(
           "context",
           [](EpisodeHandle& h) {

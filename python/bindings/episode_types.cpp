@@ -6,11 +6,9 @@ namespace asr::python {
 namespace {
 
 constexpr RunOutcome kOutcomes[] = {
-    RunOutcome::AllScenesRecognized, RunOutcome::AllObjectsFound,
-    RunOutcome::PredictionsExhausted, RunOutcome::ViewLimit,
-    RunOutcome::TimeLimit, RunOutcome::NothingDetected,
-    RunOutcome::ViewsExhausted, RunOutcome::SurfacesCovered,
-    RunOutcome::QuestionAnswered};
+    RunOutcome::AllScenesRecognized, RunOutcome::AllObjectsFound, RunOutcome::PredictionsExhausted,
+    RunOutcome::ViewLimit,           RunOutcome::TimeLimit,       RunOutcome::NothingDetected,
+    RunOutcome::ViewsExhausted,      RunOutcome::SurfacesCovered, RunOutcome::QuestionAnswered};
 
 const char* moveStatusName(MoveStatus s) {
   switch (s) {
@@ -60,8 +58,7 @@ RobotConfiguration checked(const RobotConfiguration& c) {
 }
 
 PyDetection toPython(const Detection& d, const IdentityCatalogue& catalogue) {
-  return {catalogue.typeName(catalogue.typeOf(d.object)), catalogue.instanceName(d.object),
-          d.X_WO};
+  return {catalogue.typeName(catalogue.typeOf(d.object)), catalogue.instanceName(d.object), d.X_WO};
 }
 
 Detection fromPython(const PyDetection& d, const IdentityCatalogue& catalogue) {

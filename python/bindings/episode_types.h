@@ -46,7 +46,7 @@ struct PyLookResult {
   double distance = 0, move_duration = 0;  // m, s
   bool detected = false;
   std::vector<PyDetection> detections;
-  double detection_duration = 0;  // s
+  double detection_duration = 0;                         // s
   double time_after_move = 0, time_after_detection = 0;  // s since the episode's start
   CameraPoses cameras;
 };

@@ -5,9 +5,8 @@
 #include <memory>
 #include <random>
 
-#include "core/ism/exhaustive_predictor.h"
 #include "core/ism/recognizer.h"
-#include "core/ism/shortest_path_predictor.h"
+#include "core/ism/scene_prediction.h"
 #include "core/ism/tree_builder.h"
 #include "python/bindings/bindings.h"
 #include "python/bindings/models.h"
@@ -35,8 +34,8 @@ ModelsHandle learnFrom(const std::string& path, const std::string& scene, bool f
           ism::addSceneModel(*models, ism::learnSceneModel(d, params));
       }
       if (models->scenes.empty())
-        throw std::invalid_argument(path + ": no scene '" + scene + "' to learn (it has:" +
-                                    names + ")");
+        throw std::invalid_argument(path + ": no scene '" + scene + "' to learn (it has:" + names +
+                                    ")");
       return;
     }
     sim::MeshLibrary meshes;
@@ -99,9 +98,11 @@ py::dict instanceDict(const ism::SceneModelSet& models, const ism::SceneInstance
   d["reference_quaternion"] = quaternionArray(s.X_WF);
   py::list matched, missing;
   for (const auto& o : s.matched)
-    matched.append(py::make_tuple(models.type_names.at(o.type), models.instance_ids.at(o.instance)));
+    matched.append(
+        py::make_tuple(models.type_names.at(o.type), models.instance_ids.at(o.instance)));
   for (const auto& k : s.missing)
-    missing.append(py::make_tuple(models.type_names.at(k.type), models.instance_ids.at(k.instance)));
+    missing.append(
+        py::make_tuple(models.type_names.at(k.type), models.instance_ids.at(k.instance)));
   d["matched"] = matched;
   d["missing"] = missing;
   return d;
@@ -146,23 +147,15 @@ py::list predict(const ModelsHandle& h, const py::sequence& objects, int poses,
   const ism::SceneModelSet& models = *h.models;
   const auto input = observationsOf(models, objects);
   const auto params = recognitionParams(sensitivity, max_angle, rater);
-  std::vector<std::pair<ism::SceneInstance, std::vector<ism::PredictedPose>>> out;
+  std::vector<ism::ScenePrediction> out;
   {
     py::gil_scoped_release release;
     const auto instances = ism::Recognizer(models, params).recognize(input);
     std::mt19937_64 rng(seed);
-    for (int scene = 0; scene < static_cast<int>(models.scenes.size()); ++scene) {
-      const auto best = std::find_if(instances.begin(), instances.end(),
-                                     [&](const ism::SceneInstance& s) { return s.scene == scene; });
-      if (best == instances.end()) continue;
-      std::unique_ptr<ism::PosePredictor> p;
-      if (predictor == "exhaustive")
-        p = std::make_unique<ism::ExhaustivePredictor>(models, scene, ism::ExhaustiveParams{poses});
-      else
-        p = std::make_unique<ism::ShortestPathPredictor>(models, scene,
-                                                         ism::ShortestPathParams{poses});
-      out.emplace_back(*best, p->predict(*best, rng));
-    }
+    out = ism::predictScenes(models, instances,
+                             predictor == "exhaustive" ? ism::PredictorKind::Exhaustive
+                                                       : ism::PredictorKind::ShortestPath,
+                             poses, rng);
   }
   py::list result;
   for (const auto& [instance, predicted] : out) {
@@ -192,8 +185,7 @@ py::list predict(const ModelsHandle& h, const py::sequence& objects, int poses,
 }  // namespace
 
 void bindModels(py::module_& m) {
-  py::class_<ModelsHandle>(m, "SceneModels",
-                           "ISM trees, one per scene (docs/scene-models.md)")
+  py::class_<ModelsHandle>(m, "SceneModels", "ISM trees, one per scene (docs/scene-models.md)")
       .def_property_readonly("scenes",
                              [](const ModelsHandle& h) {
                                std::vector<std::string> names;
@@ -214,8 +206,7 @@ void bindModels(py::module_& m) {
            "For each scene's best instance of `objects`, `poses` predicted poses of its missing "
            "objects (paper Sec. V): the instance's dict with types, ids (one per pose), positions "
            "(N, 3) and quaternions (N, 4, w x y z) as numpy arrays");
-  m.def("learn_models", &learnFrom, py::arg("path"), py::arg("scene") = "",
-        py::arg("flat") = false,
+  m.def("learn_models", &learnFrom, py::arg("path"), py::arg("scene") = "", py::arg("flat") = false,
         "Scene models learnt from a scenario file or an original .sqlite recording (each of its "
         "demonstrations, or only `scene`); flat: one ISM per scene instead of a tree");
 }

@@ -7,7 +7,8 @@
 PYBIND11_MODULE(_asr_sim, m) {
   using namespace asr::python;
   namespace py = pybind11;
-  m.doc() = "asr-sim: Active Scene Recognition in simulation (the C++ core; use the asr_sim package)";
+  m.doc() =
+      "asr-sim: Active Scene Recognition in simulation (the C++ core; use the asr_sim package)";
   // pybind11 looks numpy's C API up once, in a function-local static that imports numpy: first
   // done by a strategy on a batch thread, it waits for the GIL while holding the static's guard,
   // and a second thread holding the GIL waits for the guard. Done here, on import, it is done

@@ -46,22 +46,25 @@ void bindNbv(py::module_& m) {
   py::class_<ProblemHandle>(m, "NbvProblem",
                             "One next-best-view problem: predicted poses, the robot's state, the "
                             "map and the NBV parameters (docs/nbv.md, problem files)")
-      .def("save", [](const ProblemHandle& h, const std::string& path) {
-        sim::saveNbvProblem(h.problem, path);
-      }, py::arg("path"), "Writes it as a problem file `asr nbv` reads")
+      .def(
+          "save",
+          [](const ProblemHandle& h, const std::string& path) {
+            sim::saveNbvProblem(h.problem, path);
+          },
+          py::arg("path"), "Writes it as a problem file `asr nbv` reads")
       .def_property_readonly("predicted_poses", [](const ProblemHandle& h) {
         return static_cast<int>(h.problem.poses.size());
       });
-  m.def("load_nbv_problem",
-        [](const std::string& path) { return ProblemHandle{sim::loadNbvProblem(path)}; },
-        py::arg("path"),
-        "Reads a problem file (asr run --nbv-problems writes one per estimate); ValueError "
-        "naming file, line and key on bad input");
-  m.def("generate_nbv_problem",
-        [](std::uint64_t seed) {
-          return ProblemHandle{nbv::randomProblem(nbv::c2LikeSpec(), seed)};
-        },
-        py::arg("seed") = 1, "A reproducible C2-like problem (`asr nbv --generate c2-like`)");
+  m.def(
+      "load_nbv_problem",
+      [](const std::string& path) { return ProblemHandle{sim::loadNbvProblem(path)}; },
+      py::arg("path"),
+      "Reads a problem file (asr run --nbv-problems writes one per estimate); ValueError "
+      "naming file, line and key on bad input");
+  m.def(
+      "generate_nbv_problem",
+      [](std::uint64_t seed) { return ProblemHandle{nbv::randomProblem(nbv::c2LikeSpec(), seed)}; },
+      py::arg("seed") = 1, "A reproducible C2-like problem (`asr nbv --generate c2-like`)");
   m.def("estimate_nbv", &estimate, py::arg("problem"), py::arg("exhaustive") = false,
         py::arg("threads") = 1,
         "The next-best view of `problem` (paper Sec. VI-C), as `asr nbv --json` prints it: a dict "

@@ -35,9 +35,9 @@ void applyDetection(const std::optional<std::string>& detection, Scenario& s) {
 py::dict runScenario(const ScenarioPtr& source, const std::string& strategy,
                      std::optional<int> constellation, std::optional<std::uint64_t> seed,
                      std::optional<std::vector<std::string>> find,
-                     std::optional<std::string> detection,
-                     std::optional<std::filesystem::path> out, const std::string& snapshots,
-                     bool nbv_problems, std::optional<std::string> aggregation) {
+                     std::optional<std::string> detection, std::optional<std::filesystem::path> out,
+                     const std::string& snapshots, bool nbv_problems,
+                     std::optional<std::string> aggregation) {
   Scenario s = source->scenario;
   if (seed) s.parameters.seed = *seed;
   applyDetection(detection, s);
@@ -63,7 +63,7 @@ py::dict runScenario(const ScenarioPtr& source, const std::string& strategy,
   runReleased([&] {
     const auto models = source->models();
     if (out) {
-      sim::RunRequest request{s,         c, *models, strategy, mode, *out, nbv_problems,
+      sim::RunRequest request{s,         c,  *models,       strategy, mode, *out, nbv_problems,
                               overrides, {}, checkInterrupt};
       const sim::RunFolder folder = sim::runIntoFolder(request, *source->meshes);
       for (const auto& o : folder.outputs) files.push_back((*out / o.file).string());
@@ -75,8 +75,13 @@ py::dict runScenario(const ScenarioPtr& source, const std::string& strategy,
     callbacks.before_action = checkInterrupt;
     const RunReport report = sim::runSearch(s, c, *models, strategy, s.parameters.seed,
                                             *source->meshes, callbacks, {}, overrides);
-    sim::RunInfo info{s.name, c.number, strategy, findStrategy(strategy).oracle,
-                      s.parameters.seed, {}, s.simulation.detection};
+    sim::RunInfo info{s.name,
+                      c.number,
+                      strategy,
+                      findStrategy(strategy).oracle,
+                      s.parameters.seed,
+                      {},
+                      s.simulation.detection};
     json = sim::runReportJson(report, info);
   });
   py::dict result = jsonToPython(nlohmann::ordered_json::parse(json));
@@ -121,10 +126,16 @@ py::dict evaluateScenario(const std::string& path, const std::string& family,
 }
 
 py::array_t<std::uint8_t> readImage(const std::string& path) {
+  if (!std::filesystem::exists(path)) {
+    PyErr_SetString(PyExc_FileNotFoundError, (path + ": no such file").c_str());
+    throw py::error_already_set();
+  }
   sim::Image image;
-  {
+  try {
     py::gil_scoped_release release;
     image = sim::readPng(path);
+  } catch (const std::runtime_error& e) {
+    throw py::value_error(e.what());
   }
   py::array_t<std::uint8_t> a({image.height, image.width, 4});
   std::copy(image.rgba.begin(), image.rgba.end(), a.mutable_data());

@@ -39,9 +39,9 @@ py::dict constellationDict(const Constellation& c) {
   d["number"] = c.number;
   d["description"] = c.description;
   const RobotStart& r = c.robot_start;
-  d["robot_start"] = py::dict(py::arg("x") = r.x, py::arg("y") = r.y,
-                              py::arg("heading") = r.heading, py::arg("pan") = r.pan,
-                              py::arg("tilt") = r.tilt);
+  d["robot_start"] =
+      py::dict(py::arg("x") = r.x, py::arg("y") = r.y, py::arg("heading") = r.heading,
+               py::arg("pan") = r.pan, py::arg("tilt") = r.tilt);
   py::list objects;
   for (const PlacedObject& o : c.objects) objects.append(objectDict(o));
   d["objects"] = objects;
@@ -77,8 +77,8 @@ ScenarioPtr variantOf(const ScenarioPtr& base, const std::string& family, double
     const sim::BatchContext ctx{s, *c, *models, *base->meshes, statics};
     const sim::PlacedVariant placed = sim::placeVariant(ctx, spec, v);
     if (!placed.world)
-      throw std::invalid_argument(sim::variantName(s, spec, v) + " is unplaceable: " +
-                                  placed.failure);
+      throw std::invalid_argument(sim::variantName(s, spec, v) +
+                                  " is unplaceable: " + placed.failure);
     const std::string name = sim::variantName(s, spec, v);
     const std::filesystem::path dir = std::filesystem::path(s.source_path).parent_path();
     const std::string yaml =
@@ -98,10 +98,10 @@ void writeVariant(const ScenarioPtr& h, const std::filesystem::path& path) {
                           " is a scenario file already (only a variant is written)");
   const std::filesystem::path dir = path.parent_path();
   if (!dir.empty()) std::filesystem::create_directories(dir);
-  sim::writeFileAtomically(path.string(),
-                           sim::variantScenarioYaml(h->base->scenario, h->constellation_yaml,
-                                                    h->scenario.name, h->variant_seed,
-                                                    dir.empty() ? "." : dir));
+  sim::writeFileAtomically(
+      path.string(),
+      sim::variantScenarioYaml(h->base->scenario, h->constellation_yaml, h->scenario.name,
+                               h->variant_seed, dir.empty() ? "." : dir));
 }
 
 }  // namespace
@@ -111,8 +111,7 @@ void bindScenarios(py::module_& m) {
                                           "A scenario file, loaded and checked as `asr validate` "
                                           "checks it (docs/scenario-format.md)")
       .def_property_readonly("name", [](const ScenarioHandle& h) { return h.scenario.name; })
-      .def_property_readonly("path",
-                             [](const ScenarioHandle& h) { return h.scenario.source_path; })
+      .def_property_readonly("path", [](const ScenarioHandle& h) { return h.scenario.source_path; })
       .def_property_readonly("seed",
                              [](const ScenarioHandle& h) { return h.scenario.parameters.seed; })
       .def_property_readonly("scenes",
@@ -146,7 +145,8 @@ void bindScenarios(py::module_& m) {
           "The scene models learnt from the scenario's demonstrations (as every run learns them; "
           "learnt once, then cached)")
       .def("variant", &variantOf, py::arg("family"), py::arg("magnitude") = 1.0,
-           py::arg("seed") = py::none(), py::arg("index") = 0, py::arg("constellation") = py::none(),
+           py::arg("seed") = py::none(), py::arg("index") = 0,
+           py::arg("constellation") = py::none(),
            "Variant `index` of constellation `constellation` by `family` at `magnitude`, from the "
            "batch seed `seed` (default the scenario's): the variant `asr evaluate` runs with that "
            "number (docs/evaluation.md). A Scenario holding that one constellation")

@@ -36,11 +36,14 @@ ContextState& StrategyContext::get() const {
 
 PyStrategy::PyStrategy(py::object instance, std::shared_ptr<ContextState> context,
                        std::shared_ptr<const IdentityCatalogue> catalogue)
-    : instance_(std::move(instance)), context_(std::move(context)), catalogue_(std::move(catalogue)) {
+    : instance_(std::move(instance)),
+      context_(std::move(context)),
+      catalogue_(std::move(catalogue)) {
   py::gil_scoped_acquire gil;
   for (const char* method : {"next", "answer_so_far"})
     if (!py::hasattr(instance_, method))
-      throw py::type_error(std::string("a strategy needs a method ") + method + "() (docs/python.md)");
+      throw py::type_error(std::string("a strategy needs a method ") + method +
+                           "() (docs/python.md)");
 }
 
 PyStrategy::~PyStrategy() {
@@ -84,8 +87,9 @@ std::unique_ptr<Strategy> pythonStrategy(const py::object& strategy, const Strat
 }
 
 void bindStrategies(py::module_& m) {
-  py::class_<PyLook>(m, "Look", "A strategy's next action: move to `goal` (None: stay) and detect "
-                                "`types` (None: every type) there")
+  py::class_<PyLook>(m, "Look",
+                     "A strategy's next action: move to `goal` (None: stay) and detect "
+                     "`types` (None: every type) there")
       .def(py::init([](std::optional<RobotConfiguration> goal,
                        std::optional<std::vector<std::string>> types) {
              if (goal) checked(*goal);
@@ -144,8 +148,8 @@ void bindStrategies(py::module_& m) {
           "Points spread over every support surface, (N, 3) in metres, world frame")
       .def(
           "view_at",
-          [](const StrategyContext& c, py::handle point, const EpisodeView& episode)
-              -> std::optional<RobotConfiguration> {
+          [](const StrategyContext& c, py::handle point,
+             const EpisodeView& episode) -> std::optional<RobotConfiguration> {
             ContextState& s = c.get();
             const Pose3 at = poseFrom(point, py::make_tuple(1.0, 0.0, 0.0, 0.0), "point");
             const Episode& e = episode.get();
@@ -192,17 +196,20 @@ void bindStrategies(py::module_& m) {
                           &scenarioBudget});
       },
       py::arg("name"), py::arg("description"), py::arg("factory"));
-  m.def("strategies", [] {
-    const std::string names = strategyNames(",");
-    std::vector<std::string> out;
-    std::size_t from = 0;
-    while (from <= names.size()) {
-      const std::size_t comma = std::min(names.find(',', from), names.size());
-      out.push_back(names.substr(from, comma - from));
-      from = comma + 1;
-    }
-    return out;
-  }, "Every strategy a run can use by name: the built-in ones, then those registered");
+  m.def(
+      "strategies",
+      [] {
+        const std::string names = strategyNames(",");
+        std::vector<std::string> out;
+        std::size_t from = 0;
+        while (from <= names.size()) {
+          const std::size_t comma = std::min(names.find(',', from), names.size());
+          out.push_back(names.substr(from, comma - from));
+          from = comma + 1;
+        }
+        return out;
+      },
+      "Every strategy a run can use by name: the built-in ones, then those registered");
 }
 
 }  // namespace asr::python

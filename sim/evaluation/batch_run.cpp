@@ -35,11 +35,11 @@ BatchSpec checkedBatchSpec(const BatchOptions& opt, std::uint64_t scenario_seed)
                               " is given twice");
   }
   if (opt.runs < 1 || opt.runs > kMaxBatchRuns)
-    throw BatchInputError("--runs must be within [1, " + std::to_string(kMaxBatchRuns) +
-                          "], got " + std::to_string(opt.runs));
+    throw BatchInputError("--runs must be within [1, " + std::to_string(kMaxBatchRuns) + "], got " +
+                          std::to_string(opt.runs));
   if (opt.jobs < 1 || opt.jobs > kMaxBatchJobs)
-    throw BatchInputError("--jobs must be within [1, " + std::to_string(kMaxBatchJobs) +
-                          "], got " + std::to_string(opt.jobs));
+    throw BatchInputError("--jobs must be within [1, " + std::to_string(kMaxBatchJobs) + "], got " +
+                          std::to_string(opt.jobs));
   spec.runs = opt.runs;
   spec.seed = opt.seed.value_or(scenario_seed);
   if (opt.strategies.empty()) throw BatchInputError("--strategy: no strategy given");
@@ -92,10 +92,12 @@ BatchResult runBatch(const BatchRequest& request, MeshLibrary& meshes, const Bat
                          toString(s.simulation.detection.profile),
                          keysOffProfile(s.simulation.detection)};
   BatchResult result;
-  result.dir = request.out_dir.empty() ? std::filesystem::path("out/eval/" + s.name + "-" + id.family)
-                                        : request.out_dir;
+  result.dir = request.out_dir.empty()
+                   ? std::filesystem::path("out/eval/" + s.name + "-" + id.family)
+                   : request.out_dir;
   BatchOutput output(result.dir, id);  // throws BatchOutputError, writing nothing, on a mismatch
-  if (!request.write_scenarios.empty()) std::filesystem::create_directories(request.write_scenarios);
+  if (!request.write_scenarios.empty())
+    std::filesystem::create_directories(request.write_scenarios);
 
   std::vector<VariantSpec> todo;
   const auto all = batchVariants(spec);
@@ -105,8 +107,7 @@ BatchResult runBatch(const BatchRequest& request, MeshLibrary& meshes, const Bat
   int successes = 0;
   for (const auto& r : output.records()) successes += r.allObjectsFound();
   if (hooks.on_start)
-    hooks.on_start({result.dir, result.variants_total,
-                    static_cast<int>(all.size() - todo.size()),
+    hooks.on_start({result.dir, result.variants_total, static_cast<int>(all.size() - todo.size()),
                     static_cast<int>(all.size() * spec.strategies.size()),
                     static_cast<int>(output.records().size()), successes});
 

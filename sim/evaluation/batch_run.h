@@ -48,12 +48,12 @@ inline constexpr int kMaxBatchJobs = 256;
 BatchSpec checkedBatchSpec(const BatchOptions& options, std::uint64_t scenario_seed);
 
 struct BatchRequest {
-  std::string scenario_path;  // the file `scenario` was read from: hashed into batch.json
-  const Scenario& scenario;   // with the run's detection profile applied
+  std::string scenario_path;         // the file `scenario` was read from: hashed into batch.json
+  const Scenario& scenario;          // with the run's detection profile applied
   std::optional<int> constellation;  // the one to vary; nothing: the first
   BatchSpec spec;
   int jobs = 1;
-  std::filesystem::path out_dir;  // empty: out/eval/<scenario>-<family>
+  std::filesystem::path out_dir;          // empty: out/eval/<scenario>-<family>
   std::filesystem::path write_scenarios;  // empty: no variant scenario files
   // The profile written variants replay with (the batch's --detection); nothing: the file's.
   std::optional<DetectionProfile> detection_override;
@@ -70,15 +70,15 @@ struct BatchStart {
 };
 
 struct BatchHooks {
-  std::function<void(const BatchStart&)> on_start;  // once, before the first variant runs
+  std::function<void(const BatchStart&)> on_start;     // once, before the first variant runs
   std::function<void(const VariantRuns&)> on_variant;  // after each is appended, in order
   std::function<bool()> stop;  // true: start no further variant (whole variants are kept)
 };
 
 struct BatchResult {
   std::filesystem::path dir;
-  bool stopped = false;            // `stop` ended it before every variant was run
-  std::vector<std::string> paths;  // every file of the folder, when not stopped
+  bool stopped = false;                        // `stop` ended it before every variant was run
+  std::vector<std::string> paths;              // every file of the folder, when not stopped
   std::vector<evaluation::RunRecord> records;  // every run of the folder, in run order
   int variants_done = 0;
   int variants_total = 0;
@@ -87,6 +87,7 @@ struct BatchResult {
 // Runs the batch. Throws BatchInputError for a constellation the scenario does not have or one
 // without objects, BatchOutputError (batch_output.h) for a folder holding another batch, having
 // written nothing.
-BatchResult runBatch(const BatchRequest& request, MeshLibrary& meshes, const BatchHooks& hooks = {});
+BatchResult runBatch(const BatchRequest& request, MeshLibrary& meshes,
+                     const BatchHooks& hooks = {});
 
 }  // namespace asr::sim

@@ -43,8 +43,8 @@ void setQuestion(Scenario& s, const std::vector<std::string>& scenes) {
                      [&](const SceneDemonstration& d) { return d.name == name; })) {
       std::string held;
       for (const SceneDemonstration& d : s.scenes) held += " " + d.name;
-      throw std::invalid_argument(s.source_path + " has no scene '" + name + "' (its scenes:" +
-                                  held + ")");
+      throw std::invalid_argument(s.source_path + " has no scene '" + name +
+                                  "' (its scenes:" + held + ")");
     }
   s.parameters.state_machine.find = scenes;
 }
@@ -90,8 +90,8 @@ RunFolder runIntoFolder(const RunRequest& request, MeshLibrary& meshes) {
   }
   RunFolder out;
   try {
-    out.report = runSearch(s, c, request.models, request.strategy, s.parameters.seed, world,
-                           meshes, callbacks, {}, request.overrides);
+    out.report = runSearch(s, c, request.models, request.strategy, s.parameters.seed, world, meshes,
+                           callbacks, {}, request.overrides);
   } catch (...) {
     if (snapshots) snapshots->finish();  // the step pictures in flight are written whole
     throw;
@@ -117,8 +117,9 @@ RunFolder runIntoFolder(const RunRequest& request, MeshLibrary& meshes) {
   out.outputs.push_back({"summary", "summary.json"});
   writeFileAtomically((dir / "log.jsonl").string(), transitionLogJsonl(report));
   writeFileAtomically((dir / "run.json").string(), runReportJson(report, info));
-  writeFileAtomically((dir / "summary.json").string(),
-                      worldSummaryJson(s, c, *world->collision, render, out.outputs, report.scenes));
+  writeFileAtomically(
+      (dir / "summary.json").string(),
+      worldSummaryJson(s, c, *world->collision, render, out.outputs, report.scenes));
   return out;
 }
 

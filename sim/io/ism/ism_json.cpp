@@ -46,7 +46,7 @@ std::string recognitionJson(const ism::SceneModelSet& models,
 }
 
 std::string predictionJson(const ism::SceneModelSet& models,
-                           const std::vector<ScenePrediction>& predictions) {
+                           const std::vector<ism::ScenePrediction>& predictions) {
   ordered_json list = ordered_json::array();
   for (const auto& p : predictions) {
     ordered_json e = instanceJson(models, p.instance);

@@ -7,6 +7,7 @@
 
 #include "core/ism/pose_predictor.h"
 #include "core/ism/recognizer.h"
+#include "core/ism/scene_prediction.h"
 
 namespace asr::sim {
 
@@ -20,13 +21,8 @@ std::string recognitionJson(const ism::SceneModelSet& models,
                             const std::vector<ism::SceneInstance>& instances,
                             const std::optional<CallTiming>& timing);
 
-struct ScenePrediction {
-  ism::SceneInstance instance;            // the best instance of the scene
-  std::vector<ism::PredictedPose> poses;  // predicted poses of its missing objects
-};
-
 // {"predictions": [{"scene", "confidence", "reference_pose", "missing", "poses": [...]}]}
 std::string predictionJson(const ism::SceneModelSet& models,
-                           const std::vector<ScenePrediction>& predictions);
+                           const std::vector<ism::ScenePrediction>& predictions);
 
 }  // namespace asr::sim
