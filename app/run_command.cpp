@@ -6,10 +6,12 @@
 // constellation (with the NBV reward form --aggregation, docs/nbv.md) and writes DIR/run.json and
 // DIR/log.jsonl (every transition), plus DIR/overview.png and DIR/summary.json (DIR defaults to
 // out/<scenario-name>). With --snapshots all (default) the pictures of every NBV step go to
-// DIR/snapshots/ as the loop reaches it and DIR/contact-sheet.png shows them in order; with final,
-// only the last step's (docs/rendering.md). Progress goes to stderr, one line per transition; the
-// paths written to stdout. SIGINT or SIGTERM stops the run after its current state with exit 130,
-// writing none of the three files (pictures already drawn are whole).
+// DIR/snapshots/ as the loop reaches it and DIR/contact-sheet-N.png shows them in order, six a
+// page; with final, only the last step's (docs/rendering.md). A folder holding another run is
+// refused (exit 2) unless --force, which clears that run's outputs first; a folder that cannot be
+// written is refused before the search (sim/run/output_folder.h). Progress goes to stderr, one line
+// per transition; the paths written to stdout. SIGINT or SIGTERM stops the run after its current
+// state with exit 130, writing none of the three files (pictures already drawn are whole).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -25,6 +27,7 @@
 #include "app/search_options.h"
 #include "app/strategy_options.h"
 #include "sim/io/scenario/scenario_scene_models.h"
+#include "sim/run/output_folder.h"
 #include "sim/run/run_folder.h"
 
 namespace asr::app {
@@ -39,6 +42,7 @@ struct RunOptions {
   std::string detection;          // empty: the scenario's profile
   std::vector<std::string> find;  // the question's scenes; empty: the scenario's
   bool nbv_problems = false;
+  bool force = false;
   SearchOptions search;
   std::string out_dir;
 };
@@ -127,6 +131,7 @@ int run(const RunOptions& opt) {
                           sim::parseSnapshotMode(opt.snapshots),
                           dir,
                           opt.nbv_problems,
+                          opt.force,
                           opt.search.overrides(),
                           {},
                           {}};
@@ -138,15 +143,23 @@ int run(const RunOptions& opt) {
   std::optional<sim::RunFolder> folder;
   try {
     folder = sim::runIntoFolder(request, meshes);
+  } catch (const sim::RunFolderError& e) {
+    std::cerr << "asr run: " << e.what() << "\n";
+    return kInvalidInput;
   } catch (const RunInterrupted&) {
-    std::cerr << "asr run: interrupted; run.json, log.jsonl and summary.json not written (those "
-                 "of an earlier run in "
-              << dir.string() << " are left as they were)\n";
+    std::cerr << "asr run: interrupted; run.json, log.jsonl and summary.json not written (the "
+                 "step pictures drawn so far are in "
+              << (dir / "snapshots").string() << ")\n";
     return kInterrupted;
   }
   const RunReport& report = folder->report;
 
   if (folder->timing) printSnapshotTiming(*folder->timing, msSince(t_start) / 1e3);
+  if (folder->timing && folder->timing->steps == 0)
+    std::cerr << "asr run: " << strategy
+              << " records no NBV steps, so there are no step pictures and no contact sheet "
+                 "(overview.png shows the start; every view is in run.json's view_log; "
+                 "docs/strategies.md)\n";
   int complete = 0;
   for (const auto& scene : report.scenes) complete += scene.complete;
   std::cerr << "asr run: " << s.name << " constellation " << c->number << ": "
@@ -183,6 +196,9 @@ void addRunCommand(CLI::App& cli, int& exit_code) {
   cmd->add_flag("--nbv-problems", opt->nbv_problems,
                 "Also write every NBV estimation's problem to DIR/nbv-problems/estimate-NNN.yaml, "
                 "to replay a step with asr nbv (docs/nbv.md)");
+  cmd->add_flag("--force", opt->force,
+                "Clear an earlier run's outputs from the output folder first (without it a "
+                "folder holding another run is refused)");
   addSearchOptions(cmd, opt->search);
   addDetectionOption(cmd, opt->detection);
   cmd->add_option("--out,-o", opt->out_dir, "Output folder (default: out/<scenario-name>)");

@@ -10,6 +10,7 @@
 #include "sim/io/ism/ism_sqlite.h"
 #include "sim/io/scenario/scenario_scene_models.h"
 #include "sim/io/yaml/diagnostic.h"
+#include "sim/run/output_folder.h"
 
 namespace asr::python {
 namespace {
@@ -35,6 +36,10 @@ void bindErrors(py::module_& m) {
       PyErr_SetString(PyExc_ValueError, diagnosticsText(e).c_str());
     } catch (const sim::RecordingError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const sim::RunFolderTaken& e) {
+      PyErr_SetString(PyExc_FileExistsError, e.what());
+    } catch (const sim::RunFolderUnwritable& e) {
+      PyErr_SetString(PyExc_PermissionError, e.what());
     } catch (const sim::BatchOutputError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const Interrupted&) {

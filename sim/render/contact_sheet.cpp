@@ -24,10 +24,11 @@ Image scaledToHeight(const Image& image, int height) {
 
 }  // namespace
 
-ContactSheet::ContactSheet(int tile_height_px, int gap_px)
-    : tile_height_(tile_height_px), gap_(gap_px) {
-  if (tile_height_px < 16 || gap_px < 0) {
-    throw std::invalid_argument("ContactSheet: tile height must be >= 16 and gap >= 0");
+ContactSheet::ContactSheet(int tile_height_px, int gap_px, int rows_per_page)
+    : tile_height_(tile_height_px), gap_(gap_px), rows_per_page_(rows_per_page) {
+  if (tile_height_px < 16 || gap_px < 0 || rows_per_page < 1) {
+    throw std::invalid_argument(
+        "ContactSheet: tile height must be >= 16, gap >= 0 and rows per page >= 1");
   }
 }
 
@@ -42,28 +43,48 @@ void ContactSheet::addRow(const std::string& label, const std::vector<const Imag
   labels_.push_back(label);
 }
 
-Image ContactSheet::compose() const {
-  if (rows_.empty()) throw std::logic_error("ContactSheet::compose: no rows");
+namespace {
+
+// Dark text on the white sheet, on a strip of its own above the row's pictures.
+TextPanelStyle labelStyle(int tile_height) {
+  TextPanelStyle style;
+  style.font_px = std::max(10, tile_height / 12);
+  style.padding_px = 3;
+  style.text = {20, 24, 32, 255};
+  style.panel_opacity = 0;
+  return style;
+}
+
+}  // namespace
+
+int ContactSheet::labelHeight() const {
+  Image probe(64, 4 * tile_height_);  // the panel's height as drawTextPanelAt lays one line out
+  return drawTextPanelAt(probe, {{"Step"}}, 0, 0, labelStyle(tile_height_));
+}
+
+Image ContactSheet::composePage(int page) const {
+  if (page < 0 || page >= pages())
+    throw std::out_of_range("ContactSheet::composePage: no page " + std::to_string(page));
   int width = 0;
   for (const auto& row : rows_) {
     int w = gap_;
     for (const Image& tile : row) w += tile.width + gap_;
     width = std::max(width, w);
   }
-  const int height = gap_ + static_cast<int>(rows_.size()) * (tile_height_ + gap_);
-  Image sheet(width, height, Rgba8{255, 255, 255, 255});
-  TextPanelStyle label_style;
-  label_style.font_px = std::max(8, tile_height_ / 14);
-  label_style.padding_px = 3;
+  const int first = page * rows_per_page_;
+  const int count = std::min(rows_per_page_, rows() - first);
+  const int row_height = labelHeight() + tile_height_ + gap_;
+  Image sheet(width, gap_ + count * row_height, Rgba8{255, 255, 255, 255});
+  const TextPanelStyle style = labelStyle(tile_height_);
   int y = gap_;
-  for (std::size_t i = 0; i < rows_.size(); ++i) {
+  for (int i = first; i < first + count; ++i) {
+    if (!labels_[i].empty()) drawTextPanelAt(sheet, {{labels_[i]}}, gap_, y, style);
     int x = gap_;
     for (const Image& tile : rows_[i]) {
-      paste(sheet, tile, x, y);
+      paste(sheet, tile, x, y + labelHeight());
       x += tile.width + gap_;
     }
-    if (!labels_[i].empty()) drawTextPanelAt(sheet, {{labels_[i]}}, gap_, y, label_style);
-    y += tile_height_ + gap_;
+    y += row_height;
   }
   return sheet;
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <tuple>
 
+#include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/evaluation/batch_statistics.h"
@@ -37,6 +38,20 @@ std::string format(const char* f, double v) {
 void text(cv::Mat& m, const std::string& s, cv::Point at, double scale = 0.5,
           const cv::Scalar& colour = kInk) {
   cv::putText(m, s, at, kFont, scale, colour, 1, cv::LINE_AA);
+}
+
+// `s` written upwards (rotated a quarter turn) with its baseline's start at `at`: a y-axis title.
+void verticalText(cv::Mat& m, const std::string& s, cv::Point at, double scale = 0.5) {
+  int baseline = 0;
+  const cv::Size size = cv::getTextSize(s, kFont, scale, 1, &baseline);
+  cv::Mat strip(size.height + baseline + 2, size.width + 2, m.type(), kPaper);
+  cv::putText(strip, s, {1, size.height + 1}, kFont, scale, kInk, 1, cv::LINE_AA);
+  cv::Mat turned;
+  cv::rotate(strip, turned, cv::ROTATE_90_COUNTERCLOCKWISE);
+  const cv::Rect where(at.x - turned.cols, at.y - turned.rows, turned.cols, turned.rows);
+  const cv::Rect inside = where & cv::Rect(0, 0, m.cols, m.rows);
+  turned(cv::Rect(inside.x - where.x, inside.y - where.y, inside.width, inside.height))
+      .copyTo(m(inside));
 }
 
 // A plot area inside `frame` mapping data (x in [x0, x1], y in [y0, y1]) to pixels.
@@ -202,7 +217,9 @@ Image reliabilityPlot(const evaluation::BatchSummary& summary, const std::string
   const auto magnitudes = magnitudesOf(summary);
   const auto strategies = strategiesOf(summary);
   const int panels = std::max(1, static_cast<int>(magnitudes.size()));
-  cv::Mat m(540, std::max(1000, panels * 470 + 60), CV_8UC4, kPaper);
+  int baseline = 0;
+  const int title_w = cv::getTextSize(title, kFont, 0.65, 1, &baseline).width;
+  cv::Mat m(560, std::max({530, title_w + 40, panels * 470 + 60}), CV_8UC4, kPaper);
   text(m, title, {20, 28}, 0.65);
   legend(m, strategies, {20, 56});
   int most = 1;  // the largest bin count: the largest point
@@ -241,12 +258,29 @@ Image reliabilityPlot(const evaluation::BatchSummary& summary, const std::string
         }
       }
     }
-    for (const auto& [label, at, colour] : labels) text(m, label, at, 0.4, colour);
+    // Labels of points close together would overlap: each goes down a line until it is clear of
+    // the ones placed before it.
+    std::vector<cv::Rect> placed;
+    for (const auto& [label, at, colour] : labels) {
+      int baseline = 0;
+      const cv::Size size = cv::getTextSize(label, kFont, 0.4, 1, &baseline);
+      cv::Point where = at;
+      const auto box = [&] {
+        return cv::Rect(where.x, where.y - size.height, size.width, size.height + baseline);
+      };
+      for (int tries = 0; tries < 20; ++tries) {
+        const cv::Rect b = box();
+        if (std::none_of(placed.begin(), placed.end(),
+                         [&](const cv::Rect& r) { return (r & b).area() > 0; }))
+          break;
+        where.y += size.height + baseline + 2;
+      }
+      placed.push_back(box());
+      text(m, label, where, 0.4, colour);
+    }
   }
-  text(m,
-       "share present against mean predicted probability per bin of 0.1; n: predictions in the "
-       "bin; grey: perfect calibration",
-       {20, 525}, 0.45);
+  text(m, "share present against mean predicted probability per bin of 0.1;", {20, 522}, 0.45);
+  text(m, "n: predictions in the bin; grey: perfect calibration", {20, 544}, 0.45);
   return toImage(m);
 }
 
@@ -260,22 +294,29 @@ Image viewsPlot(const std::vector<evaluation::RunRecord>& records,
   text(m, title, {20, 28}, 0.65);
   if (magnitudes.empty()) return toImage(m);
   const auto [x0, x1] = xRange(magnitudes);
+  // One y scale for every panel, so that panels side by side compare at a glance.
+  double top = 1.0;
+  for (const auto& r : records)
+    if (r.placed()) top = std::max(top, static_cast<double>(r.views));
+  // Ticks at whole multiples of 1, 2 or 5 times a power of ten, four to six of them.
+  const double decade = std::pow(10.0, std::floor(std::log10(top / 4)));
+  double step = decade;
+  for (const double f : {1.0, 2.0, 5.0, 10.0})
+    if (top / (f * decade) <= 5) {
+      step = f * decade;
+      break;
+    }
+  const double y1 = std::max(1.0, std::ceil(top / step)) * step;
+  std::vector<double> y_ticks;
+  for (double y = 0; y <= y1 + 1e-9; y += step) y_ticks.push_back(y);
   for (std::size_t k = 0; k < strategies.size(); ++k) {
     std::map<double, std::vector<double>> views;  // by magnitude, placed runs only
-    double top = 1.0;
-    for (const auto& r : records) {
-      if (r.strategy != strategies[k] || !r.placed()) continue;
-      views[r.magnitude].push_back(r.views);
-      top = std::max(top, static_cast<double>(r.views));
-    }
-    const double step = std::pow(10.0, std::floor(std::log10(top)));
-    const double y1 = std::ceil(top / step) * step;
-    std::vector<double> y_ticks;
-    for (double y = 0; y <= y1 + 1e-9; y += y1 / 4) y_ticks.push_back(y);
+    for (const auto& r : records)
+      if (r.strategy == strategies[k] && r.placed()) views[r.magnitude].push_back(r.views);
     const Axes a{cv::Rect(100 + static_cast<int>(k) * (panel_w + 80), 80, panel_w, 320), x0, x1,
                  0.0, y1};
-    const std::string& name = strategies[k];
-    drawAxes(m, a, magnitudes, y_ticks, "%.0f", "views per run, " + name, "magnitude (factor)");
+    drawAxes(m, a, magnitudes, y_ticks, "%.0f", strategies[k], "magnitude (factor)");
+    verticalText(m, "views per run", {a.frame.x - 58, a.frame.y + a.frame.height / 2 + 45});
     const cv::Scalar colour = strategyColour(strategies[k]);
     const int half = std::max(6, a.frame.width / (6 * static_cast<int>(magnitudes.size()) + 2));
     for (const auto& [magnitude, values] : views) {
@@ -295,6 +336,8 @@ Image viewsPlot(const std::vector<evaluation::RunRecord>& records,
       text(m, "n=" + std::to_string(values.size()), {x - 14, a.frame.y + a.frame.height - 6}, 0.4);
     }
   }
+  text(m, "boxes: 25-75 % of the runs, whiskers 10-90 %, black: median; one scale for every panel",
+       {20, 470}, 0.45);
   return toImage(m);
 }
 

@@ -104,8 +104,9 @@ std::vector<TextLine> overviewCaption(const StepRecord& step) {
 }
 
 std::vector<TextLine> overviewLegend() {
-  return {{"current view pair", swatch(style::kCurrentView)},
-          {"next best view pair", swatch(style::kNextBestView)},
+  return {{"footprint before the move, current view pair", swatch(style::kCurrentView)},
+          {"NBV footprint and view pair", swatch(style::kNextBestView)},
+          {"robot: where it got to (the reached view)"},
           {"lines of sight (active)", swatch(style::kLineOfSight)},
           {"detected at the reached view", swatch(style::kDetected)},
           {"predicted poses, half size:"},
@@ -151,11 +152,15 @@ std::vector<TextLine> cameraCaption(const StepRecord& step, const std::string& w
 }
 
 std::string contactSheetLabel(const StepRecord& step) {
-  std::string label =
-      textf("Step %d  %s  t = %.0f s", step.step, step.state.c_str(), step.sim_time_s);
-  if (step.nbv && step.nbv->found && !step.direct_search)
-    label += textf("  U = %.2f", step.nbv->best.utility);
-  return label + "  detected: " + joined(names(*step.catalogue, step.detected), "-");
+  std::string label = textf("Step %d, t = %.0f s: ", step.step, step.sim_time_s);
+  if (step.direct_search)
+    label += "direct-search view";
+  else if (step.nbv && step.nbv->found)
+    label += textf("next-best view, U = %.2f", step.nbv->best.utility);
+  else
+    label += "view";
+  return label + "; searched: " + joined(typeNames(*step.catalogue, step.searched_types), "-") +
+         "; detected: " + joined(names(*step.catalogue, step.detected), "nothing");
 }
 
 }  // namespace asr::sim

@@ -20,7 +20,8 @@ std::vector<TextLine> topViewLegend(const StepRecord& step);
 // `which` is "left" or "right".
 std::vector<TextLine> cameraCaption(const StepRecord& step, const std::string& which);
 
-// One short line for the step's row of the contact sheet.
+// One line for the step's row of the contact sheet: its number and time, what kind of view it
+// was, the types searched and the objects detected.
 std::string contactSheetLabel(const StepRecord& step);
 
 }  // namespace asr::sim

@@ -180,18 +180,24 @@ double SnapshotWriter::writeOverview() {
   return drawing_s;
 }
 
-std::string SnapshotWriter::writeContactSheet() {
+std::vector<std::string> SnapshotWriter::writeContactSheets() {
   finish();
   if (sheet_.rows() == 0) {
-    throw std::logic_error("SnapshotWriter::writeContactSheet: no step was written");
+    throw std::logic_error("SnapshotWriter::writeContactSheets: no step was written");
   }
   auto t0 = Clock::now();
-  const Image sheet = sheet_.compose();
   std::filesystem::create_directories(out_dir_);
-  const std::string path = (std::filesystem::path(out_dir_) / "contact-sheet.png").string();
-  writePng(sheet, path);
+  std::vector<std::string> paths;
+  for (int page = 0; page < sheet_.pages(); ++page) {
+    paths.push_back((std::filesystem::path(out_dir_) / contactSheetFileName(page + 1)).string());
+    writePng(sheet_.composePage(page), paths.back());
+  }
   timing_.render_s += secondsSince(t0);
-  return path;
+  return paths;
+}
+
+std::string contactSheetFileName(int page) {
+  return "contact-sheet-" + std::to_string(page) + ".png";
 }
 
 }  // namespace asr::sim

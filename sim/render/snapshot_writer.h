@@ -1,12 +1,12 @@
 #pragma once
 // Pictures of every NBV step of a run (docs/rendering.md, Step pictures): for each StepRecord the
 // ASR loop hands over, DIR/snapshots/step-NN-overview.png, -top.png, -left.png and -right.png and
-// the overview's caption as plain text in step-NN-caption.txt, and at the end one contact sheet
-// DIR/contact-sheet.png with a row per step. One GL context and one upload of every mesh (and of
-// the occupancy map) serve the whole run. Drawing happens on the calling thread (the GL context's);
-// captions, contact-sheet rows, PNG encoding and file writes of each step run on a worker thread,
-// one step after another, so the loop goes on while a step's pictures are compressed.
-// docs/rendering.md.
+// the overview's caption as plain text in step-NN-caption.txt, and at the end the paged contact
+// sheet DIR/contact-sheet-1.png, -2.png, ... with a row per step. One GL context and one upload
+// of every mesh (and of the occupancy map) serve the whole run. Drawing happens on the calling
+// thread (the GL context's); captions, contact-sheet rows, PNG encoding and file writes of each
+// step run on a worker thread, one step after another, so the loop goes on while a step's pictures
+// are compressed. docs/rendering.md.
 
 #include <chrono>
 #include <functional>
@@ -83,9 +83,10 @@ class SnapshotWriter {
   // Returns the seconds spent drawing it (for summary.json; its encoding is the worker's).
   double writeOverview();
 
-  // finish(), then writes DIR/contact-sheet.png from the steps written so far and returns its
-  // path. Throws std::logic_error if no step was written.
-  std::string writeContactSheet();
+  // finish(), then writes the contact sheet of the steps written so far, a few rows a page, as
+  // DIR/contact-sheet-1.png, -2.png, ... and returns their paths. Throws std::logic_error if no
+  // step was written.
+  std::vector<std::string> writeContactSheets();
 
   ~SnapshotWriter();  // waits for the worker; its errors are only reported by finish()
   SnapshotWriter(const SnapshotWriter&) = delete;
@@ -117,6 +118,8 @@ class SnapshotWriter {
 
 // Name of a step's picture: "step-07-overview.png" (two digits, more when needed).
 std::string snapshotFileName(int step, const std::string& kind);
+// Name of page `page` (1-based) of the contact sheet: "contact-sheet-2.png".
+std::string contactSheetFileName(int page);
 // Name of a step's caption file: "step-07-caption.txt".
 std::string snapshotCaptionFileName(int step);
 

@@ -48,6 +48,15 @@ void drawPredictions(Renderer& r, SceneMeshes& m, const StepRecord& step) {
   r.drawLines(lines, style::kLineOfSight, 1.0f);
 }
 
+// A configuration's base on the floor: a circle of the robot's radius and an arrow along its
+// heading.
+Vertices footprintOf(const RobotConfiguration& c, double radius) {
+  Vertices out;
+  appendCircle(out, {c.x, c.y}, radius, 0.01);
+  appendArrow(out, {c.x, c.y}, {std::cos(c.heading), std::sin(c.heading)}, radius, 0.01);
+  return out;
+}
+
 }  // namespace
 
 // Relation lines run above the objects, from a marker over the scene reference, so the objects
@@ -109,6 +118,7 @@ OverviewView stepOverviewView(const StepScene& scene, const StepRecord& step,
       content.extend(corner);
   };
   addRobot(step.before);
+  addRobot(step.reached);
   addFrustum(step.cameras_before.X_WL);
   addFrustum(step.cameras_before.X_WRc);
   if (const auto nbv = nbvStereoFrustum(step)) {
@@ -150,7 +160,9 @@ Image renderStepOverview(Renderer& r, SceneMeshes& m, const StepScene& scene,
                style::kBackground, frame_width, frame_height);
   drawWorld(r, m, s, scene.constellation);
   if (reference != nullptr) drawGhostObjects(r, m, s, *reference, style::kGhost);
-  drawRobot(r, m, s, step.before, std::nullopt);
+  // The robot where it stands after the step's move, where its cameras saw this step's
+  // detections; where it stood when the NBV was estimated is the red footprint below.
+  drawRobot(r, m, s, step.reached, std::nullopt);
   const std::optional<StereoFrustum> nbv = nbvStereoFrustum(step);
   drawPredictions(r, m, step);
   r.drawLines(detectionBoxes(m, *step.catalogue, step.detected, kDetectionMargin), style::kDetected,
@@ -159,14 +171,11 @@ Image renderStepOverview(Renderer& r, SceneMeshes& m, const StepScene& scene,
   const FrustumParams& frustum = step.nbv_parameters->frustum;
   drawViewPair(r, step.cameras_before.X_WL, step.cameras_before.X_WRc, frustum,
                style::kCurrentView);
+  r.drawLines(footprintOf(step.before, s.robot.radius), style::kCurrentView, 2.0f);
   if (nbv) {
     drawViewPair(r, nbv->left().pose(), nbv->right().pose(), frustum, style::kNextBestView);
-    Vertices footprint;
-    const RobotConfiguration& goal = step.nbv->best.configuration;
-    appendCircle(footprint, {goal.x, goal.y}, s.robot.radius, 0.01);
-    appendArrow(footprint, {goal.x, goal.y}, {std::cos(goal.heading), std::sin(goal.heading)},
-                s.robot.radius, 0.01);
-    r.drawLines(footprint, style::kNextBestView, 2.0f);
+    r.drawLines(footprintOf(step.nbv->best.configuration, s.robot.radius), style::kNextBestView,
+                2.0f);
   }
   return r.endFrame();
 }

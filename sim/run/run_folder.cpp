@@ -9,6 +9,7 @@
 #include "sim/io/atomic_file.h"
 #include "sim/io/nbv/nbv_problem_file.h"
 #include "sim/robot/run_world.h"
+#include "sim/run/output_folder.h"
 
 namespace asr::sim {
 namespace {
@@ -64,6 +65,7 @@ RunFolder runIntoFolder(const RunRequest& request, MeshLibrary& meshes) {
   const Constellation& c = request.constellation;
   const std::filesystem::path& dir = request.dir;
   RunInfo info = runInfoOf(request);  // checks the strategy's name before anything is built
+  prepareRunFolder(dir, request.force);
   // One Bullet world for the run: the robot's, the pictures' floor map, summary.json's.
   const std::shared_ptr<const RunWorld> world = buildRunWorld(s, c, meshes);
   std::unique_ptr<SnapshotWriter> snapshots;
@@ -107,8 +109,8 @@ RunFolder runIntoFolder(const RunRequest& request, MeshLibrary& meshes) {
     if (last_step) snapshots->writeStep(*last_step);
     snapshots->finish();
     if (snapshots->timing().steps > 0) {
-      snapshots->writeContactSheet();
-      out.outputs.push_back({"contact_sheet", "contact-sheet.png"});
+      for (const std::string& page : snapshots->writeContactSheets())
+        out.outputs.push_back({"contact_sheet", std::filesystem::path(page).filename().string()});
     }
     const SnapshotTiming& t = snapshots->timing();
     info.pictures = {t.steps, t.setup_s, t.render_s, t.encode_s, t.wait_s};

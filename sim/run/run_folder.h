@@ -1,7 +1,7 @@
 #pragma once
 // One run written into its output folder, the same for `asr run` and asr_sim.run (docs/python.md):
 // the search (sim/search_run.h) with its step pictures drawn as the strategy reports each step,
-// then run.json, log.jsonl, overview.png, contact-sheet.png and summary.json
+// then run.json, log.jsonl, overview.png, the contact sheet's pages and summary.json
 // (docs/rendering.md). Printing is the caller's.
 
 #include <filesystem>
@@ -29,6 +29,7 @@ struct RunRequest {
   SnapshotMode snapshots = SnapshotMode::All;
   std::filesystem::path dir;  // the output folder
   bool nbv_problems = false;  // also DIR/nbv-problems/estimate-NNN.yaml
+  bool force = false;         // clear an earlier run's outputs from DIR (output_folder.h)
   SearchOverrides overrides;
   // Called at every transition of the strategy; may throw to end the run (the pictures already
   // queued are written whole, and the exception passes on with nothing else written).
@@ -42,7 +43,9 @@ struct RunFolder {
   std::optional<SnapshotTiming> timing;  // of the pictures, when any were drawn
 };
 
-// Runs the search and writes the folder (each file atomically, after the search).
+// Prepares the folder (prepareRunFolder: RunFolderError before the search when it holds another
+// run or cannot be written), runs the search and writes the folder (each file atomically,
+// after the search).
 RunFolder runIntoFolder(const RunRequest& request, MeshLibrary& meshes);
 
 // Constellation `number` of `s` (its first when not given); throws std::invalid_argument

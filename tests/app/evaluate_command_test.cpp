@@ -131,7 +131,7 @@ TEST_F(EvaluateCommand, AWrittenVariantReplaysExactlyWithAsrRun) {
   for (int v = 0; v < 2; ++v) {
     const std::string file = dir + "/variants/C2-group-m1-v000" + std::to_string(v) + ".yaml";
     ASSERT_EQ(runCli("validate " + file).exit_code, 0) << file;
-    const auto run = runCli("run " + file + " --snapshots none --out " + dir + "/replay");
+    const auto run = runCli("run " + file + " --snapshots none --force --out " + dir + "/replay");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto report = nlohmann::json::parse(readTextFile(dir + "/replay/run.json"));
     const auto& line = lines[2 * v];
@@ -199,7 +199,7 @@ TEST_F(EvaluateCommand, PresenceBatchesAreTheSameOnAnyJobsAndReplay) {
   }
   const std::string file = dir + "/variants/C2-presence-m0-v0000.yaml";
   ASSERT_EQ(runCli("validate " + file).exit_code, 0) << file;
-  const auto run = runCli("run " + file + " --snapshots none --out " + dir + "/replay");
+  const auto run = runCli("run " + file + " --snapshots none --force --out " + dir + "/replay");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto report = nlohmann::json::parse(readTextFile(dir + "/replay/run.json"));
   EXPECT_EQ(report["views"], lines[0]["views"]);
@@ -226,7 +226,7 @@ TEST_F(EvaluateCommand, TheDetectionProfileIsRecordedAndWrittenVariantsReplayIt)
   for (int v = 0; v < 2; ++v) {
     const std::string file = dir + "/variants/C1-start-m0-v000" + std::to_string(v) + ".yaml";
     EXPECT_NE(readTextFile(file).find("profile: original"), std::string::npos);
-    const auto run = runCli("run " + file + " --snapshots none --out " + dir + "/replay");
+    const auto run = runCli("run " + file + " --snapshots none --force --out " + dir + "/replay");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto report = nlohmann::json::parse(readTextFile(dir + "/replay/run.json"));
     EXPECT_EQ(report["detection"]["profile"], "original");

@@ -162,14 +162,10 @@ TEST(RunCommand, SameScenarioGivesTheSameImage) {
 }
 
 // Ctrl-C (SIGINT) to a real `asr run` process: it stops after the state it is in, exit 130 with
-// a message, writes no run.json, log.jsonl or summary.json and leaves an earlier run's as they
-// were; the step pictures it wrote are whole PNGs.
-TEST(RunCommand, AnInterruptedRunStopsCleanlyAndKeepsEarlierOutputs) {
+// a message, and writes no run.json, log.jsonl or summary.json; the step pictures it wrote are
+// whole PNGs.
+TEST(RunCommand, AnInterruptedRunStopsCleanly) {
   const std::string dir = makeTempDir();
-  std::filesystem::create_directories(dir + "/out");
-  for (const char* f : {"run.json", "log.jsonl", "summary.json"}) {
-    std::ofstream(dir + "/out/" + f) << "an earlier run's " << f << "\n";
-  }
   const std::string c2 = std::string(ASR_SOURCE_DIR) + "/scenarios/C2.yaml";
   const std::string script = "( " + std::string(ASR_CLI_PATH) + " run " + c2 + " -c 5 --out " +
                              dir + "/out >/dev/null 2>" + dir +
@@ -183,9 +179,8 @@ TEST(RunCommand, AnInterruptedRunStopsCleanlyAndKeepsEarlierOutputs) {
   const std::string err = readBytes(dir + "/err");
   EXPECT_EQ(readBytes(dir + "/rc"), "130\n") << err;
   EXPECT_NE(err.find("asr run: interrupted"), std::string::npos) << err;
-  for (const char* f : {"run.json", "log.jsonl", "summary.json"})
-    EXPECT_EQ(readBytes(dir + "/out/" + f), std::string("an earlier run's ") + f + "\n") << f;
-  EXPECT_FALSE(std::filesystem::exists(dir + "/out/contact-sheet.png"));
+  for (const char* f : {"run.json", "log.jsonl", "summary.json", "contact-sheet-1.png"})
+    EXPECT_FALSE(std::filesystem::exists(dir + "/out/" + f)) << f;
   int pictures = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir + "/out/snapshots")) {
     if (e.path().extension() != ".png") continue;
@@ -193,6 +188,53 @@ TEST(RunCommand, AnInterruptedRunStopsCleanlyAndKeepsEarlierOutputs) {
     EXPECT_GT(sim::readPng(e.path().string()).width, 0) << e.path();  // whole, decodable
   }
   EXPECT_GE(pictures, 3);
+}
+
+// A folder that holds another run is refused before anything is done (exit 2, naming it), its
+// files untouched; --force clears that run's outputs (an old step 24 among them) and nothing else.
+TEST(RunCommand, AFolderHoldingAnotherRunIsRefusedUnlessForced) {
+  const std::string out = makeTempDir() + "/out";
+  std::filesystem::create_directories(out + "/snapshots");
+  std::ofstream(out + "/run.json") << "an earlier run's run.json\n";
+  std::ofstream(out + "/snapshots/step-24-top.png") << "old";
+  std::ofstream(out + "/notes.txt") << "mine\n";
+  const auto refused = runCli("run " + kC1 + " --snapshots none --out " + out);
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_NE(refused.err.find(out + " holds another run"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("--force"), std::string::npos) << refused.err;
+  EXPECT_EQ(refused.err.find("-->"), std::string::npos) << "refused after searching";
+  EXPECT_EQ(readBytes(out + "/run.json"), "an earlier run's run.json\n");
+
+  const auto forced = runCli("run " + kC1 + " --force --out " + out);
+  ASSERT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_FALSE(std::filesystem::exists(out + "/snapshots/step-24-top.png"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/snapshots/step-01-top.png"));
+  EXPECT_NE(readBytes(out + "/run.json"), "an earlier run's run.json\n");
+  EXPECT_EQ(readBytes(out + "/notes.txt"), "mine\n");
+  // The same run again into its own folder is refused too.
+  EXPECT_EQ(runCli("run " + kC1 + " --snapshots none --out " + out).exit_code, 2);
+}
+
+// An output folder that cannot be made is reported before the search, exit 2, naming it.
+TEST(RunCommand, AnUnwritableOutputFolderIsReportedBeforeTheSearch) {
+  const std::string dir = makeTempDir();
+  std::ofstream(dir + "/a-file") << "x";
+  for (const std::string& out : {dir + "/a-file/out", std::string("/proc/asr-sim-out")}) {
+    const auto r = runCli("run " + kC1 + " --out " + out);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(out + ": cannot"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("-->"), std::string::npos) << "reported after searching: " << r.err;
+  }
+}
+
+// A strategy that records no NBV steps says why it leaves no step pictures.
+TEST(RunCommand, AStrategyWithoutStepsSaysWhyThereAreNoStepPictures) {
+  const std::string out = makeTempDir() + "/out";
+  const auto r = runCli("run " + kC1 + " --strategy us --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("us records no NBV steps"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(out + "/overview.png"));
+  EXPECT_FALSE(std::filesystem::exists(out + "/contact-sheet-1.png"));
 }
 
 // Every NBV estimation's problem is written, one per NBV_CALCULATION of the log, and `asr nbv`

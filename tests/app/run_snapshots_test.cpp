@@ -83,9 +83,10 @@ TEST(RunSnapshots, AllWritesEveryStepAndAContactSheet) {
   EXPECT_EQ(files.size(), static_cast<std::size_t>(5 * steps));  // nothing else
   EXPECT_NE(bytesOf(out + "/snapshots/step-01-overview.png"),
             bytesOf(out + "/snapshots/step-02-overview.png"));
-  const sim::Image sheet = sim::readPng(out + "/contact-sheet.png");
-  EXPECT_GT(sheet.height, steps * 200);  // a row per step
-  EXPECT_NE(r.out.find(out + "/contact-sheet.png"), std::string::npos) << r.out;
+  const sim::Image sheet = sim::readPng(out + "/contact-sheet-1.png");
+  EXPECT_GT(sheet.height, steps * 200);  // a row per step (C1 has fewer than a page's six)
+  EXPECT_FALSE(fs::exists(out + "/contact-sheet-2.png"));
+  EXPECT_NE(r.out.find(out + "/contact-sheet-1.png"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("asr run: pictures: " + std::to_string(steps) + " steps"), std::string::npos)
       << r.err;
   // The pictures' time is reported apart and counted in no state (docs/asr-loop.md).
@@ -107,7 +108,7 @@ TEST(RunSnapshots, AllWritesEveryStepAndAContactSheet) {
   // The same seed gives the same pictures.
   const std::string again = makeTempDir();
   ASSERT_EQ(runCli("run " + kC1 + " --snapshots all --out " + again).exit_code, 0);
-  EXPECT_EQ(bytesOf(out + "/contact-sheet.png"), bytesOf(again + "/contact-sheet.png"));
+  EXPECT_EQ(bytesOf(out + "/contact-sheet-1.png"), bytesOf(again + "/contact-sheet-1.png"));
   EXPECT_EQ(bytesOf(out + "/snapshots/step-01-overview.png"),
             bytesOf(again + "/snapshots/step-01-overview.png"));
   fs::remove_all(out);
@@ -126,7 +127,7 @@ TEST(RunSnapshots, FinalWritesOnlyTheLastStep) {
   EXPECT_TRUE(files.count(prefix + "overview.png")) << prefix;
   EXPECT_EQ(bytesOf(all + "/snapshots/" + prefix + "overview.png"),
             bytesOf(final_only + "/snapshots/" + prefix + "overview.png"));
-  EXPECT_TRUE(fs::exists(final_only + "/contact-sheet.png"));
+  EXPECT_TRUE(fs::exists(final_only + "/contact-sheet-1.png"));
   fs::remove_all(all);
   fs::remove_all(final_only);
 }
@@ -136,7 +137,7 @@ TEST(RunSnapshots, NoneWritesNoPictures) {
   const auto r = runCli("run " + kC1 + " --snapshots none --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_FALSE(fs::exists(out + "/snapshots"));
-  EXPECT_FALSE(fs::exists(out + "/contact-sheet.png"));
+  EXPECT_FALSE(fs::exists(out + "/contact-sheet-1.png"));
   EXPECT_FALSE(fs::exists(out + "/overview.png"));
   const auto run = nlohmann::json::parse(readTextFile(out + "/run.json"));
   EXPECT_EQ(run["pictures"]["steps"], 0);

@@ -260,7 +260,7 @@ void BM_RunC1WithSnapshots(benchmark::State& state) {
     callbacks.on_step = [&writer](const StepRecord& step) { writer.writeStep(step); };
     loop_s = runSearch(scenario, c, models, "asr", 1, world, library, callbacks).wall_time_s;
     writer.writeOverview();
-    writer.writeContactSheet();
+    writer.writeContactSheets();
     wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     pictures_s = writer.timing().callerSeconds();
     steps = writer.timing().steps;

@@ -92,7 +92,7 @@ def test_pictures_of_a_run(tmp_path, c1):
     record = asr_sim.run(c1, "asr", out=tmp_path)
     files = [os.path.basename(f) for f in record["files"]]
     assert files[:2] == ["run.json", "log.jsonl"]
-    assert "overview.png" in files and "contact-sheet.png" in files
+    assert "overview.png" in files and "contact-sheet-1.png" in files
     steps = record["pictures"]["steps"]
     assert steps >= 1
     images = asr_sim.step_images(tmp_path, 1)
@@ -119,3 +119,14 @@ def test_the_example_runs_and_plots(tmp_path, repo):
     assert "nearest-surface-py" in done.stdout
     plot = asr_sim.read_image(str(tmp_path / "python-example.png"))
     assert plot.shape[0] > 300 and plot[..., :3].std() > 10
+
+
+def test_output_folders_follow_the_cli_rules(tmp_path, c1):
+    asr_sim.run(c1, "asr", out=tmp_path / "a", snapshots="none")
+    with pytest.raises(FileExistsError, match="holds another run"):
+        asr_sim.run(c1, "asr", out=tmp_path / "a", snapshots="none")
+    again = asr_sim.run(c1, "asr", out=tmp_path / "a", snapshots="none", force=True)
+    assert again["views"] > 0
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(PermissionError, match="cannot create"):
+        asr_sim.run(c1, "asr", out=tmp_path / "file" / "out")

@@ -11,37 +11,59 @@ TEST(ContactSheet, RowsStackInOrderScaledToTheTileHeight) {
   sheet.addRow("", {&red, &blue});
   sheet.addRow("", {&blue});
   EXPECT_EQ(sheet.rows(), 2);
-  const Image out = sheet.compose();
-  // Row 1: 40 x 40 red and 80 x 40 blue; row 2: 80 x 40 blue; gaps of 4.
+  EXPECT_EQ(sheet.pages(), 1);
+  const Image out = sheet.composePage(0);
+  // Row 1: a label strip L, 40 x 40 red and 80 x 40 blue; row 2: L, 80 x 40 blue; gaps of 4.
+  const int l = sheet.labelHeight();
+  EXPECT_GT(l, 0);
   EXPECT_EQ(out.width, 4 + 40 + 4 + 80 + 4);
-  EXPECT_EQ(out.height, 4 + 40 + 4 + 40 + 4);
-  EXPECT_EQ(out.at(24, 24), (Rgba8{250, 0, 0, 255}));
-  EXPECT_EQ(out.at(48 + 40, 24), (Rgba8{0, 0, 250, 255}));
-  EXPECT_EQ(out.at(44, 68), (Rgba8{0, 0, 250, 255}));
-  EXPECT_EQ(out.at(120, 68), (Rgba8{255, 255, 255, 255}));  // row 2 is shorter
+  EXPECT_EQ(out.height, 4 + 2 * (l + 40 + 4));
+  EXPECT_EQ(out.at(24, 4 + l + 20), (Rgba8{250, 0, 0, 255}));
+  EXPECT_EQ(out.at(48 + 40, 4 + l + 20), (Rgba8{0, 0, 250, 255}));
+  const int row2 = 4 + (l + 40 + 4) + l;
+  EXPECT_EQ(out.at(44, row2 + 20), (Rgba8{0, 0, 250, 255}));
+  EXPECT_EQ(out.at(120, row2 + 20), (Rgba8{255, 255, 255, 255}));  // row 2 is shorter
   EXPECT_EQ(out.at(2, 2), (Rgba8{255, 255, 255, 255}));
 }
 
-TEST(ContactSheet, LabelsGoOnTheirRow) {
+// A label goes on the strip above its row and covers none of the row's pictures.
+TEST(ContactSheet, LabelsGoOnAStripAboveTheirRow) {
   ContactSheet sheet(64, 0);
   const Image white(128, 64, Rgba8{255, 255, 255, 255});
   sheet.addRow("", {&white});
   sheet.addRow("Step 2", {&white});
-  const Image out = sheet.compose();
-  int dark_row1 = 0, dark_row2 = 0;
-  for (int y = 0; y < 64; ++y)
-    for (int x = 0; x < 128; ++x) {
-      dark_row1 += out.at(x, y).r < 128 ? 1 : 0;
-      dark_row2 += out.at(x, 64 + y).r < 128 ? 1 : 0;
-    }
-  EXPECT_EQ(dark_row1, 0);
-  EXPECT_GT(dark_row2, 50);
+  const Image out = sheet.composePage(0);
+  const int l = sheet.labelHeight();
+  auto dark = [&](int y0, int y1) {
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < 128; ++x) n += out.at(x, y).r < 128 ? 1 : 0;
+    return n;
+  };
+  EXPECT_EQ(dark(0, l + 64), 0);                // row 1: no label, white picture
+  EXPECT_GT(dark(l + 64, l + 64 + l), 20);      // row 2's label strip
+  EXPECT_EQ(dark(2 * l + 64, 2 * l + 128), 0);  // row 2's picture, untouched
+}
+
+// Rows go on pages of at most rows_per_page, every page as wide as the widest row.
+TEST(ContactSheet, RowsArePaged) {
+  ContactSheet sheet(20, 2, 3);
+  const Image narrow(20, 20, Rgba8{0, 0, 0, 255}), wide(60, 20, Rgba8{0, 0, 0, 255});
+  for (int i = 0; i < 7; ++i) sheet.addRow("", {i == 5 ? &wide : &narrow});
+  EXPECT_EQ(sheet.pages(), 3);
+  const int row = sheet.labelHeight() + 20 + 2;
+  EXPECT_EQ(sheet.composePage(0).height, 2 + 3 * row);
+  EXPECT_EQ(sheet.composePage(2).height, 2 + 1 * row);
+  EXPECT_EQ(sheet.composePage(0).width, 2 + 60 + 2);
+  EXPECT_EQ(sheet.composePage(2).width, sheet.composePage(0).width);
+  EXPECT_THROW(sheet.composePage(3), std::out_of_range);
 }
 
 TEST(ContactSheet, RejectsMisuse) {
   EXPECT_THROW(ContactSheet(8), std::invalid_argument);
   EXPECT_THROW(ContactSheet(40, -1), std::invalid_argument);
-  EXPECT_THROW(ContactSheet().compose(), std::logic_error);
+  EXPECT_THROW(ContactSheet(40, 2, 0), std::invalid_argument);
+  EXPECT_THROW(ContactSheet().composePage(0), std::out_of_range);
 }
 
 }  // namespace

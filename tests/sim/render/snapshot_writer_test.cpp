@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -71,10 +72,12 @@ TEST(SnapshotWriter, WritesFourPicturesAndACaptionPerStepAndAContactSheet) {
     EXPECT_EQ(readPng(paths[2]).width, 160);
     EXPECT_GT(readPng(paths[2]).height, cameraImageHeight(f.scenario.robot.frustum, 160));
   }
-  const std::string sheet = writer.writeContactSheet();
-  EXPECT_EQ(sheet, (fs::path(dir) / "contact-sheet.png").string());
-  const Image image = readPng(sheet);
-  EXPECT_GT(image.height, static_cast<int>(f.steps.size()) * 200);  // a row of 200 px per step
+  const std::vector<std::string> sheets = writer.writeContactSheets();
+  ASSERT_EQ(sheets.size(), (f.steps.size() + 5) / 6);  // six rows a page
+  EXPECT_EQ(sheets.front(), (fs::path(dir) / "contact-sheet-1.png").string());
+  const Image image = readPng(sheets.front());
+  const int rows = std::min<int>(6, static_cast<int>(f.steps.size()));
+  EXPECT_GT(image.height, rows * 200);  // a row of 200 px per step, its label strip above
   EXPECT_EQ(writer.timing().steps, static_cast<int>(f.steps.size()));
   EXPECT_GT(writer.timing().render_s, 0.0);
   EXPECT_GT(writer.timing().encode_s, 0.0);
@@ -85,6 +88,7 @@ TEST(SnapshotWriter, FileNamesNumberSteps) {
   EXPECT_EQ(snapshotFileName(3, "top"), "step-03-top.png");
   EXPECT_EQ(snapshotFileName(123, "left"), "step-123-left.png");
   EXPECT_EQ(snapshotCaptionFileName(4), "step-04-caption.txt");
+  EXPECT_EQ(contactSheetFileName(2), "contact-sheet-2.png");
 }
 
 TEST(SnapshotWriter, SameStepsGiveIdenticalFiles) {
@@ -96,7 +100,7 @@ TEST(SnapshotWriter, SameStepsGiveIdenticalFiles) {
     for (const StepRecord& step : f.steps) {
       for (const std::string& p : writer.writeStep(step)) paths->push_back(p);
     }
-    paths->push_back(writer.writeContactSheet());
+    for (const std::string& p : writer.writeContactSheets()) paths->push_back(p);
   }
   ASSERT_EQ(first.size(), second.size());
   for (std::size_t i = 0; i < first.size(); ++i) {
@@ -129,7 +133,7 @@ TEST(SnapshotWriter, AFileTheWorkerCannotWriteIsReportedByFinish) {
   writer.writeStep(f.steps.front());
   EXPECT_THROW(writer.finish(), std::runtime_error);
   writer.writeStep(f.steps.front());
-  EXPECT_THROW(writer.writeContactSheet(), std::runtime_error);
+  EXPECT_THROW(writer.writeContactSheets(), std::runtime_error);
   fs::remove_all(dir);
 }
 
@@ -137,7 +141,7 @@ TEST(SnapshotWriter, ContactSheetNeedsAStep) {
   auto& f = stepFixture();
   SnapshotWriter writer(f.scenario, *f.constellation, f.meshes, f.map, runNbv(f),
                         freshDir("empty"));
-  EXPECT_THROW(writer.writeContactSheet(), std::logic_error);
+  EXPECT_THROW(writer.writeContactSheets(), std::logic_error);
 }
 
 TEST(SnapshotWriter, PicturesMatchGoldenImages) {
