@@ -16,6 +16,7 @@ inline constexpr float kFrustumFaceAlpha = 0.1f;
 inline constexpr Rgba kLineOfSight{0.85f, 0.65f, 0.0f, 1.0f};  // yellow, dark enough on grey
 inline constexpr Rgba kDetected{0.0f, 0.75f, 0.85f, 1.0f};     // cyan, unlike relations
 inline constexpr Rgba kPath{0.15f, 0.15f, 0.15f, 1.0f};
+inline constexpr Rgba kGridLine{0.55f, 0.6f, 0.68f, 1.0f};  // the top view's metre lines
 inline constexpr Rgba kOutline{0.0f, 0.0f, 0.0f, 1.0f};
 inline constexpr Rgba kRelationComplete{0.1f, 0.8f, 0.1f, 1.0f};  // every object matched
 inline constexpr Rgba kRelationEmpty{0.9f, 0.1f, 0.1f, 1.0f};     // none matched

@@ -6,15 +6,18 @@
 
 #include "core/geometry/camera_convention.h"
 #include "core/world/furniture_geometry.h"
+#include "sim/render/printf_format.h"
 #include "sim/render/shape_vertices.h"
 #include "sim/render/snapshot_style.h"
 #include "sim/render/step_overview.h"
+#include "sim/render/text_overlay.h"
 
 namespace asr::sim {
 namespace {
 
 // Overlays are drawn above everything in the room (the view looks down, larger z wins), each
 // kind on its own layer, so the map never hides them and their order is fixed.
+constexpr double kLayerGrid = 2.9;  // above the map and the furniture, under every overlay
 constexpr double kLayerPredictions = 3.0;
 constexpr double kLayerFrustums = 3.1;
 constexpr double kLayerPath = 3.2;
@@ -154,6 +157,48 @@ void drawIterations(Renderer& r, const nbv::NbvResult& result) {
   }
 }
 
+// Lines every metre across the part of the world shown (paper-ready top views have metric axes).
+Vertices metreGrid(const Eigen::AlignedBox2d& shown) {
+  Vertices lines;
+  for (double x = std::ceil(shown.min().x()); x <= shown.max().x(); x += 1.0)
+    lines.insert(lines.end(), {{x, shown.min().y(), kLayerGrid}, {x, shown.max().y(), kLayerGrid}});
+  for (double y = std::ceil(shown.min().y()); y <= shown.max().y(); y += 1.0)
+    lines.insert(lines.end(), {{shown.min().x(), y, kLayerGrid}, {shown.max().x(), y, kLayerGrid}});
+  return lines;
+}
+
+// Labels of the metre lines, in metres of the world frame: x along the bottom edge, y along the
+// left edge, each on a small light panel.
+void labelMetreGrid(Image& image, const Eigen::AlignedBox2d& frame_W) {
+  TextPanelStyle style;
+  style.font_px = std::max(8, image.height / 60);
+  style.padding_px = 2;
+  style.text = {40, 40, 40, 255};
+  style.panel = {255, 255, 255, 255};
+  style.panel_opacity = 0.8;
+  const auto pixelOf = [&](const Eigen::Vector2d& p_W) {
+    const Eigen::Vector2d u = (p_W - frame_W.min()).cwiseQuotient(frame_W.sizes());
+    return Eigen::Vector2i(static_cast<int>(std::lround(u.x() * image.width)),
+                           static_cast<int>(std::lround((1.0 - u.y()) * image.height)));
+  };
+  const int bottom = image.height - style.font_px - 2 * style.padding_px - 4;
+  const auto metres = [](double v) { return v == 0.0 ? 0.0 : v; };  // no "-0"
+  for (double x = std::ceil(frame_W.min().x()); x <= frame_W.max().x(); x += 1.0) {
+    const int px = pixelOf({x, 0.0}).x() + 2;
+    if (px > 0 && px < image.width - 4 * style.font_px)
+      drawTextPanelAt(
+          image, {TextLine(textf(x == std::ceil(frame_W.min().x()) ? "x %g m" : "%g", metres(x)))},
+          px, bottom, style);
+  }
+  for (double y = std::ceil(frame_W.min().y()); y <= frame_W.max().y(); y += 1.0) {
+    const int py = pixelOf({0.0, y}).y() + 2;
+    if (py > 2 * style.font_px && py < bottom - 2 * style.font_px)
+      drawTextPanelAt(
+          image, {TextLine(textf(y == std::ceil(frame_W.min().y()) ? "y %g m" : "%g", metres(y)))},
+          2, py, style);
+  }
+}
+
 }  // namespace
 
 double sampleDotRadius(double hex_radius) { return std::clamp(0.2 * hex_radius, 0.01, 0.05); }
@@ -186,6 +231,8 @@ Image TopView::render(Renderer& r, SceneMeshes& m, const StepScene& scene, const
   }
   r.beginFrame(RenderCamera::topDown(shown.center(), width_m, aspect), style::kBackground,
                frame_width, frame_height, antialiasing);
+  const Eigen::Vector2d half_frame(width_m / 2, width_m / aspect / 2);
+  const Eigen::AlignedBox2d frame_W(shown.center() - half_frame, shown.center() + half_frame);
   if (map_mesh_) {
     r.drawMesh(*map_mesh_, Pose3::Identity(), {1.0f, 1.0f, 1.0f, 1.0f}, Eigen::Vector3d::Ones(),
                Shading::Unlit);
@@ -199,6 +246,7 @@ Image TopView::render(Renderer& r, SceneMeshes& m, const StepScene& scene, const
     const SceneMeshes::Drawable d = m.objectType(*type);
     r.drawMesh(d.mesh, placed.X_WO * d.X_OM, type->color, d.scale);
   }
+  r.drawLines(metreGrid(frame_W), style::kGridLine, 1.0f);
   drawPredictionDots(r, step);
   drawSurfaceTargets(r, step);
   const FrustumParams& frustum = step.nbv_parameters->frustum;
@@ -216,7 +264,9 @@ Image TopView::render(Renderer& r, SceneMeshes& m, const StepScene& scene, const
   if (step.nbv) drawIterations(r, *step.nbv);
   drawRobotFootprint(r, step.before, s.robot.radius, style::kCurrentView, 2.0f);
   drawRobotFootprint(r, step.reached, s.robot.radius, style::kNextBestView, 2.0f);
-  return r.endFrame();
+  Image image = r.endFrame();
+  labelMetreGrid(image, frame_W);
+  return image;
 }
 
 }  // namespace asr::sim
