@@ -38,6 +38,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 # OSMesa only: linking libGL/libOpenGL as well makes every gl* call hit the GLVND dispatcher.
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+# 2-D drawings as PNG, SVG and PDF with real fonts (sim/render/vector_canvas.h).
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(assimp 5.2 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
 if(NOT TARGET yaml-cpp::yaml-cpp)

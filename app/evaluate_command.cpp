@@ -40,17 +40,27 @@ struct EvaluateOptions {
   std::string shard = "0/1";
   std::string out_dir;
   std::string write_scenarios;
+  std::string format = "png";
 };
 
 struct MergeOptions {
   std::vector<std::string> dirs;
   std::string out_dir;
+  std::string format = "png";
 };
 
 class InvalidInput : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+std::vector<sim::FigureFormat> parseFormats(const std::string& list) {
+  try {
+    return sim::parseFigureFormats(list);
+  } catch (const std::invalid_argument& e) {
+    throw InvalidInput(std::string("--format: ") + e.what());
+  }
+}
 
 std::vector<std::string> parseStrategies(const std::string& list) {
   try {
@@ -125,7 +135,8 @@ int evaluate(const EvaluateOptions& opt) {
                             opt.jobs,
                             opt.out_dir,
                             opt.write_scenarios,
-                            {}};
+                            {},
+                            parseFormats(opt.format)};
   // Written variants replay with the profile the batch ran with.
   if (!opt.detection.empty()) request.detection_override = s.simulation.detection.profile;
 
@@ -164,7 +175,8 @@ int evaluate(const EvaluateOptions& opt) {
 
 int merge(const MergeOptions& opt) {
   std::vector<std::filesystem::path> dirs(opt.dirs.begin(), opt.dirs.end());
-  for (const auto& path : sim::mergeShards(dirs, opt.out_dir)) std::cout << path << "\n";
+  for (const auto& path : sim::mergeShards(dirs, opt.out_dir, parseFormats(opt.format)))
+    std::cout << path << "\n";
   return kOk;
 }
 
@@ -219,6 +231,9 @@ void addEvaluateCommand(CLI::App& cli, int& exit_code) {
   cmd->add_option("--jobs,-j", opt->jobs, "Variants run at once (default 1; same results)");
   cmd->add_option("--shard", opt->shard, "Run only shard I of N: every N-th variant from I");
   cmd->add_option("--out,-o", opt->out_dir, "Output folder (default out/eval/<scenario>-<family>)");
+  cmd->add_option("--format", opt->format,
+                  "Formats of the plots, comma-separated: png (default), svg, pdf (vector files "
+                  "with real fonts; docs/evaluation.md)");
   cmd->add_option("--write-scenarios", opt->write_scenarios,
                   "Also write every variant as a scenario file into this folder");
 
@@ -226,6 +241,8 @@ void addEvaluateCommand(CLI::App& cli, int& exit_code) {
   auto merge_opt = std::make_shared<MergeOptions>();
   merge_cmd->add_option("dirs", merge_opt->dirs, "Shard output folders")->required();
   merge_cmd->add_option("--out,-o", merge_opt->out_dir, "Output folder")->required();
+  merge_cmd->add_option("--format", merge_opt->format,
+                        "Formats of the plots, comma-separated: png (default), svg, pdf");
   merge_cmd->callback([merge_opt, &exit_code] {
     exit_code = guarded("asr evaluate merge", [&] { return merge(*merge_opt); });
   });

@@ -6,7 +6,7 @@ target_include_directories(asr_sim PUBLIC ${PROJECT_SOURCE_DIR})
 set_target_properties(asr_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(asr_sim
   PUBLIC asr_core
-  PRIVATE nlohmann_json::nlohmann_json SQLite::SQLite3 PkgConfig::BULLET PkgConfig::OSMesa assimp::assimp yaml-cpp::yaml-cpp
+  PRIVATE nlohmann_json::nlohmann_json SQLite::SQLite3 PkgConfig::BULLET PkgConfig::OSMesa PkgConfig::CAIRO assimp::assimp yaml-cpp::yaml-cpp
           opencv_core opencv_imgproc PNG::PNG)
 # The project's own meshes (robot parts) are found through this compiled-in folder.
 target_compile_definitions(asr_sim PRIVATE ASR_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

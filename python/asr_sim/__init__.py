@@ -134,12 +134,13 @@ def evaluate(scenario: Union[str, os.PathLike], family: str, runs: int, *,
              constellation: Optional[int] = None, detection: Optional[str] = None, jobs: int = 1,
              out: Union[str, os.PathLike, None] = None,
              write_scenarios: Union[str, os.PathLike, None] = None, shard: str = "0/1",
-             frame: Optional[bool] = None):
+             formats: str = "png", frame: Optional[bool] = None):
     """A batch of seeded variants, as ``asr evaluate`` runs it (docs/evaluation.md), writing
     the same folder (default out/eval/<scenario>-<family>; a folder of the same batch is
     resumed). Strategies are names or Strategy classes (registered by their name); the oracle
     is always added. Returns the runs as runs.jsonl holds them: a pandas DataFrame when pandas
     is installed (``frame=False``: a list of dicts; ``frame=True``: a DataFrame or ImportError).
+    ``formats`` ("png,svg,pdf") are the plots' file formats, as ``asr evaluate --format``.
     Ctrl-C stops it after the variants running, as the CLI does, and raises KeyboardInterrupt."""
     if isinstance(scenario, Scenario):
         scenario = scenario.path
@@ -153,7 +154,7 @@ def evaluate(scenario: Union[str, os.PathLike], family: str, runs: int, *,
                                 int(runs), seed, _names(strategies), constellation, detection,
                                 int(jobs), os.fspath(out) if out is not None else None,
                                 os.fspath(write_scenarios) if write_scenarios is not None
-                                else None, shard)
+                                else None, shard, formats)
     records = result["records"]
     if frame is False:
         return records

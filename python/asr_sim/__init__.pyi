@@ -530,7 +530,7 @@ def evaluate(scenario: Union[str, os.PathLike[str], Scenario], family: str, runs
              constellation: Optional[int] = None, detection: Optional[str] = None, jobs: int = 1,
              out: Union[str, os.PathLike[str], None] = None,
              write_scenarios: Union[str, os.PathLike[str], None] = None, shard: str = "0/1",
-             frame: Literal[False]) -> list[dict[str, Any]]:
+             formats: str = "png", frame: Literal[False]) -> list[dict[str, Any]]:
     """A batch of seeded variants, as `asr evaluate` runs it: runs.jsonl's records."""
 
 
@@ -541,7 +541,7 @@ def evaluate(scenario: Union[str, os.PathLike[str], Scenario], family: str, runs
              constellation: Optional[int] = None, detection: Optional[str] = None, jobs: int = 1,
              out: Union[str, os.PathLike[str], None] = None,
              write_scenarios: Union[str, os.PathLike[str], None] = None, shard: str = "0/1",
-             frame: Optional[bool] = None) -> Any:
+             formats: str = "png", frame: Optional[bool] = None) -> Any:
     """A batch as `asr evaluate` runs it: a pandas DataFrame (a list of dicts without pandas)."""
 
 

@@ -95,7 +95,7 @@ py::dict evaluateScenario(const std::string& path, const std::string& family,
                           std::optional<int> constellation, std::optional<std::string> detection,
                           int jobs, std::optional<std::filesystem::path> out,
                           std::optional<std::filesystem::path> write_scenarios,
-                          const std::string& shard) {
+                          const std::string& shard, const std::string& formats) {
   sim::MeshLibrary meshes;
   Scenario s;
   runReleased([&] { s = sim::loadCheckedScenario(path, meshes); });
@@ -110,6 +110,11 @@ py::dict evaluateScenario(const std::string& path, const std::string& family,
                             write_scenarios.value_or(std::filesystem::path()),
                             {}};
   if (detection) request.detection_override = s.simulation.detection.profile;
+  try {
+    request.formats = sim::parseFigureFormats(formats);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(std::string("formats: ") + e.what());
+  }
   sim::BatchHooks hooks;
   hooks.stop = interruptRequested;
   sim::BatchResult result;
@@ -151,7 +156,7 @@ void bindRuns(py::module_& m) {
   m.def("_evaluate", &evaluateScenario, py::arg("scenario"), py::arg("family"),
         py::arg("magnitudes"), py::arg("runs"), py::arg("seed"), py::arg("strategies"),
         py::arg("constellation"), py::arg("detection"), py::arg("jobs"), py::arg("out"),
-        py::arg("write_scenarios"), py::arg("shard"));
+        py::arg("write_scenarios"), py::arg("shard"), py::arg("formats"));
   m.def("read_image", &readImage, py::arg("path"),
         "A PNG file (a step picture, an overview, a plot) as a (height, width, 4) uint8 RGBA "
         "array");

@@ -150,36 +150,39 @@ void BatchOutput::append(int number, const std::vector<evaluation::RunRecord>& r
   runs_.records.insert(runs_.records.end(), records.begin(), records.end());
 }
 
-std::vector<std::string> BatchOutput::finish() const {
+std::vector<std::string> BatchOutput::finish(const std::vector<FigureFormat>& formats) const {
   std::vector<evaluation::RunRecord> sorted = runs_.records;
   sortRecords(runs_.identity, sorted);
-  auto paths = writeBatchResults(dir_, runs_.identity, sorted);
+  auto paths = writeBatchResults(dir_, runs_.identity, sorted, formats);
   paths.insert(paths.begin(), {(dir_ / "batch.json").string(), (dir_ / "runs.jsonl").string()});
   return paths;
 }
 
 std::vector<std::string> writeBatchResults(const std::filesystem::path& dir,
                                            const BatchIdentity& id,
-                                           const std::vector<evaluation::RunRecord>& records) {
+                                           const std::vector<evaluation::RunRecord>& records,
+                                           const std::vector<FigureFormat>& formats) {
   const auto summary = evaluation::summarise(records, id.family, id.magnitudes, id.strategies);
   const std::string title = id.scenario_name + " constellation " +
                             std::to_string(id.constellation) + ", family " + id.family + ", " +
                             std::to_string(id.runs) + " variants per magnitude";
-  const std::vector<std::string> paths{
-      (dir / "summary.json").string(),     (dir / "report.md").string(),
-      (dir / "success-rate.png").string(), (dir / "views.png").string(),
-      (dir / "scores.png").string(),       (dir / "reliability.png").string()};
+  std::vector<std::string> paths{(dir / "summary.json").string(), (dir / "report.md").string()};
   writeFileAtomically(paths[0], summaryJson(id, summary));
   writeFileAtomically(paths[1], reportMarkdown(id, summary));
-  writePng(successRatePlot(summary, title), paths[2]);
-  writePng(viewsPlot(records, summary, title), paths[3]);
-  writePng(scoresPlot(summary, title), paths[4]);
-  writePng(reliabilityPlot(summary, title), paths[5]);
+  const auto figure = [&](const VectorCanvas& plot, const char* stem) {
+    for (const std::string& p : writeFigure(plot, (dir / stem).string(), formats))
+      paths.push_back(p);
+  };
+  figure(successRatePlot(summary, title), "success-rate");
+  figure(viewsPlot(records, summary, title), "views");
+  figure(scoresPlot(summary, title), "scores");
+  figure(reliabilityPlot(summary, title), "reliability");
   return paths;
 }
 
 std::vector<std::string> mergeShards(const std::vector<std::filesystem::path>& dirs,
-                                     const std::filesystem::path& out) {
+                                     const std::filesystem::path& out,
+                                     const std::vector<FigureFormat>& formats) {
   if (dirs.empty()) throw BatchOutputError("no shard folders to merge");
   std::vector<BatchRuns> shards;
   for (const auto& dir : dirs) shards.push_back(readBatchRuns(dir));
@@ -219,7 +222,7 @@ std::vector<std::string> mergeShards(const std::vector<std::filesystem::path>& d
   std::filesystem::create_directories(out);
   writeFileAtomically((out / "batch.json").string(), batchIdentityJson(whole));
   writeFileAtomically((out / "runs.jsonl").string(), lines);
-  auto paths = writeBatchResults(out, whole, records);
+  auto paths = writeBatchResults(out, whole, records, formats);
   paths.insert(paths.begin(), {(out / "batch.json").string(), (out / "runs.jsonl").string()});
   return paths;
 }

@@ -14,6 +14,7 @@
 #include "core/evaluation/run_record.h"
 #include "sim/evaluation/batch_plan.h"
 #include "sim/io/reports/evaluation_files.h"
+#include "sim/render/vector_canvas.h"
 
 namespace asr::sim {
 
@@ -52,10 +53,11 @@ class BatchOutput {
   // Appends the records of one variant (number `number`) to runs.jsonl and flushes.
   void append(int number, const std::vector<evaluation::RunRecord>& records);
 
-  // Writes summary.json, report.md, success-rate.png, views.png, scores.png and reliability.png
-  // of the records held;
-  // returns the paths of every file of the folder.
-  std::vector<std::string> finish() const;
+  // Writes summary.json, report.md and the plots success-rate, views, scores and reliability,
+  // each in every format of `formats` (.png, .svg, .pdf), of the records held; returns the
+  // paths of every file of the folder.
+  std::vector<std::string> finish(const std::vector<FigureFormat>& formats = {
+                                      FigureFormat::Png}) const;
 
  private:
   std::filesystem::path dir_;
@@ -69,13 +71,16 @@ void sortRecords(const BatchIdentity& id, std::vector<evaluation::RunRecord>& re
 // Writes the final files of `records` (batch `id`) into `dir`; returns their paths.
 std::vector<std::string> writeBatchResults(const std::filesystem::path& dir,
                                            const BatchIdentity& id,
-                                           const std::vector<evaluation::RunRecord>& records);
+                                           const std::vector<evaluation::RunRecord>& records,
+                                           const std::vector<FigureFormat>& formats);
 
 // Merges the folders of the shards of one batch into `out`: the same batch.json (shard 0/1),
 // runs.jsonl, summary and plots as one unsharded run writes (wall times aside). Throws
 // BatchOutputError, having written nothing, when the folders are not every shard of one batch
 // exactly once, or a shard is incomplete.
 std::vector<std::string> mergeShards(const std::vector<std::filesystem::path>& dirs,
-                                     const std::filesystem::path& out);
+                                     const std::filesystem::path& out,
+                                     const std::vector<FigureFormat>& formats = {
+                                         FigureFormat::Png});
 
 }  // namespace asr::sim

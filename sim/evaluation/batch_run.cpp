@@ -132,7 +132,7 @@ BatchResult runBatch(const BatchRequest& request, MeshLibrary& meshes, const Bat
   result.records = output.records();
   sortRecords(id, result.records);
   result.stopped = result.variants_done < result.variants_total;
-  if (!result.stopped) result.paths = output.finish();
+  if (!result.stopped) result.paths = output.finish(request.formats);
   return result;
 }
 

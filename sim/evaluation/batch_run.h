@@ -18,6 +18,7 @@
 #include "sim/assets/mesh_loader.h"
 #include "sim/evaluation/batch_plan.h"
 #include "sim/evaluation/variant_runs.h"
+#include "sim/render/vector_canvas.h"
 
 namespace asr::sim {
 
@@ -57,6 +58,8 @@ struct BatchRequest {
   std::filesystem::path write_scenarios;  // empty: no variant scenario files
   // The profile written variants replay with (the batch's --detection); nothing: the file's.
   std::optional<DetectionProfile> detection_override;
+  // The plots' file formats (vector_canvas.h); PNG alone by default.
+  std::vector<FigureFormat> formats{FigureFormat::Png};
 };
 
 // Where a batch starts: what BatchHooks::on_start is told.

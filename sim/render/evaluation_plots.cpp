@@ -8,14 +8,13 @@
 #include <tuple>
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "core/evaluation/batch_statistics.h"
+#include "sim/render/vector_canvas.h"
 
 namespace asr::sim {
 namespace {
 
-constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 const cv::Scalar kInk(30, 30, 30, 255), kGrid(215, 215, 215, 255), kPaper(255, 255, 255, 255);
 
 // Strategy colours (RGBA): ASR blue, asr-paper purple, coverage green, US orange, the oracle
@@ -35,23 +34,42 @@ std::string format(const char* f, double v) {
   return text;
 }
 
-void text(cv::Mat& m, const std::string& s, cv::Point at, double scale = 0.5,
+// The drawing calls of the plots on the cairo canvas, in OpenCV's geometry types (points and
+// rectangles in pixels; colours RGBA). Text sizes are OpenCV's font scales, as the layout was
+// made with: DejaVu Sans at 30 px per unit of scale has about the same cap height.
+constexpr double kPxPerFontScale = 30.0;
+constexpr int kFilled = -1;  // a rectangle's width for its area, as OpenCV's FILLED
+
+CanvasColour colourOf(const cv::Scalar& c) { return {c[0], c[1], c[2], c[3]}; }
+CanvasPoint pointOf(const cv::Point& p) { return {double(p.x), double(p.y)}; }
+
+void text(VectorCanvas& m, const std::string& s, cv::Point at, double scale = 0.5,
           const cv::Scalar& colour = kInk) {
-  cv::putText(m, s, at, kFont, scale, colour, 1, cv::LINE_AA);
+  m.text(s, pointOf(at), kPxPerFontScale * scale, colourOf(colour));
 }
 
-// `s` written upwards (rotated a quarter turn) with its baseline's start at `at`: a y-axis title.
-void verticalText(cv::Mat& m, const std::string& s, cv::Point at, double scale = 0.5) {
-  int baseline = 0;
-  const cv::Size size = cv::getTextSize(s, kFont, scale, 1, &baseline);
-  cv::Mat strip(size.height + baseline + 2, size.width + 2, m.type(), kPaper);
-  cv::putText(strip, s, {1, size.height + 1}, kFont, scale, kInk, 1, cv::LINE_AA);
-  cv::Mat turned;
-  cv::rotate(strip, turned, cv::ROTATE_90_COUNTERCLOCKWISE);
-  const cv::Rect where(at.x - turned.cols, at.y - turned.rows, turned.cols, turned.rows);
-  const cv::Rect inside = where & cv::Rect(0, 0, m.cols, m.rows);
-  turned(cv::Rect(inside.x - where.x, inside.y - where.y, inside.width, inside.height))
-      .copyTo(m(inside));
+void line(VectorCanvas& m, cv::Point a, cv::Point b, const cv::Scalar& colour, double width) {
+  m.line(pointOf(a), pointOf(b), colourOf(colour), width);
+}
+
+// The rectangle's outline `width` px wide, or its area for width kFilled.
+void rectangle(VectorCanvas& m, const cv::Rect& r, const cv::Scalar& colour, int width) {
+  m.rectangle(r.x, r.y, r.width, r.height, colourOf(colour), width, width == kFilled);
+}
+
+void disc(VectorCanvas& m, cv::Point centre, double radius, const cv::Scalar& colour) {
+  m.disc(pointOf(centre), radius, colourOf(colour));
+}
+
+// The size of `s` at font scale `scale` (height: about the cap height).
+cv::Size textSize(const VectorCanvas& m, const std::string& s, double scale) {
+  return {static_cast<int>(std::ceil(m.textWidth(s, kPxPerFontScale * scale))),
+          static_cast<int>(std::ceil(0.73 * kPxPerFontScale * scale))};
+}
+
+// `s` written upwards with its baseline's start at `at`: a y-axis title.
+void verticalText(VectorCanvas& m, const std::string& s, cv::Point at, double scale = 0.5) {
+  m.text(s, pointOf(at), kPxPerFontScale * scale, colourOf(kInk), true);
 }
 
 // A plot area inside `frame` mapping data (x in [x0, x1], y in [y0, y1]) to pixels.
@@ -68,24 +86,24 @@ struct Axes {
 };
 
 // Frame, horizontal grid lines with labels at `y_ticks` and x labels at `x_ticks`.
-void drawAxes(cv::Mat& m, const Axes& a, const std::vector<double>& x_ticks,
+void drawAxes(VectorCanvas& m, const Axes& a, const std::vector<double>& x_ticks,
               const std::vector<double>& y_ticks, const char* y_format, const std::string& title,
               const std::string& x_label) {
   for (double y : y_ticks) {
-    cv::line(m, a.at(a.x0, y) - cv::Point(0, 0), {a.frame.x + a.frame.width, a.at(a.x0, y).y},
-             kGrid, 1);
+    line(m, a.at(a.x0, y) - cv::Point(0, 0), {a.frame.x + a.frame.width, a.at(a.x0, y).y}, kGrid,
+         1);
     text(m, format(y_format, y), a.at(a.x0, y) + cv::Point(-52, 5), 0.45);
   }
   for (double x : x_ticks) text(m, format("%g", x), a.at(x, a.y0) + cv::Point(-10, 22), 0.45);
-  cv::rectangle(m, a.frame, kInk, 1);
+  rectangle(m, a.frame, kInk, 1);
   text(m, title, {a.frame.x, a.frame.y - 12}, 0.6);
   text(m, x_label, {a.frame.x + a.frame.width / 2 - 40, a.frame.y + a.frame.height + 44}, 0.5);
 }
 
-void legend(cv::Mat& m, const std::vector<std::string>& strategies, cv::Point at) {
+void legend(VectorCanvas& m, const std::vector<std::string>& strategies, cv::Point at) {
   for (std::size_t i = 0; i < strategies.size(); ++i) {
     const cv::Point p = at + cv::Point(static_cast<int>(i) * 130, 0);
-    cv::rectangle(m, cv::Rect(p.x, p.y - 10, 14, 10), strategyColour(strategies[i]), cv::FILLED);
+    rectangle(m, cv::Rect(p.x, p.y - 10, 14, 10), strategyColour(strategies[i]), kFilled);
     text(m,
          strategies[i] == "asr"  ? "ASR"
          : strategies[i] == "us" ? "US"
@@ -115,19 +133,13 @@ std::pair<double, double> xRange(const std::vector<double>& magnitudes) {
   return {*lo - pad, *hi + pad};
 }
 
-Image toImage(const cv::Mat& m) {
-  Image image(m.cols, m.rows);
-  std::copy(m.datastart, m.dataend, image.rgba.begin());
-  return image;
-}
-
 // One point per cell of each strategy, with its interval as a bar (capped or not) and lines
 // between a strategy's points; `valueOf` gives a cell's value and interval, or nothing to skip it.
 struct PointWithInterval {
   double value, lo, hi;
 };
 template <class ValueOf>
-void drawSeries(cv::Mat& m, const Axes& a, const evaluation::BatchSummary& summary,
+void drawSeries(VectorCanvas& m, const Axes& a, const evaluation::BatchSummary& summary,
                 const std::vector<std::string>& strategies, bool capped, ValueOf valueOf) {
   for (std::size_t k = 0; k < strategies.size(); ++k) {
     const cv::Scalar colour = strategyColour(strategies[k]);
@@ -140,13 +152,13 @@ void drawSeries(cv::Mat& m, const Axes& a, const evaluation::BatchSummary& summa
       const cv::Point p = a.at(c.magnitude, v->value) + cv::Point(nudge, 0);
       const cv::Point lo = a.at(c.magnitude, v->lo) + cv::Point(nudge, 0);
       const cv::Point hi = a.at(c.magnitude, v->hi) + cv::Point(nudge, 0);
-      cv::line(m, lo, hi, colour, 2, cv::LINE_AA);
+      line(m, lo, hi, colour, 2);
       if (capped) {
-        cv::line(m, lo - cv::Point(5, 0), lo + cv::Point(5, 0), colour, 2);
-        cv::line(m, hi - cv::Point(5, 0), hi + cv::Point(5, 0), colour, 2);
+        line(m, lo - cv::Point(5, 0), lo + cv::Point(5, 0), colour, 2);
+        line(m, hi - cv::Point(5, 0), hi + cv::Point(5, 0), colour, 2);
       }
-      if (previous) cv::line(m, *previous, p, colour, 2, cv::LINE_AA);
-      cv::circle(m, p, 5, colour, cv::FILLED, cv::LINE_AA);
+      if (previous) line(m, *previous, p, colour, 2);
+      disc(m, p, 5, colour);
       previous = p;
     }
   }
@@ -154,13 +166,13 @@ void drawSeries(cv::Mat& m, const Axes& a, const evaluation::BatchSummary& summa
 
 }  // namespace
 
-Image successRatePlot(const evaluation::BatchSummary& summary, const std::string& title) {
-  cv::Mat m(480, 1000, CV_8UC4, kPaper);
+VectorCanvas successRatePlot(const evaluation::BatchSummary& summary, const std::string& title) {
+  VectorCanvas m(1000, 480);
   const auto magnitudes = magnitudesOf(summary);
   const auto strategies = strategiesOf(summary);
   text(m, title, {20, 28}, 0.65);
   legend(m, strategies, {20, 56});
-  if (magnitudes.empty()) return toImage(m);
+  if (magnitudes.empty()) return m;
   const auto [x0, x1] = xRange(magnitudes);
   const std::vector<double> y_ticks{0.0, 0.25, 0.5, 0.75, 1.0};
   for (int panel = 0; panel < 2; ++panel) {
@@ -175,16 +187,16 @@ Image successRatePlot(const evaluation::BatchSummary& summary, const std::string
                                           ci.lo, ci.hi};
                });
   }
-  return toImage(m);
+  return m;
 }
 
-Image scoresPlot(const evaluation::BatchSummary& summary, const std::string& title) {
-  cv::Mat m(480, 1000, CV_8UC4, kPaper);
+VectorCanvas scoresPlot(const evaluation::BatchSummary& summary, const std::string& title) {
+  VectorCanvas m(1000, 480);
   const auto magnitudes = magnitudesOf(summary);
   const auto strategies = strategiesOf(summary);
   text(m, title, {20, 28}, 0.65);
   legend(m, strategies, {20, 56});
-  if (magnitudes.empty()) return toImage(m);
+  if (magnitudes.empty()) return m;
   const auto [x0, x1] = xRange(magnitudes);
   double top = 1.0;  // of time / coverage
   for (const auto& c : summary.cells)
@@ -210,16 +222,17 @@ Image scoresPlot(const evaluation::BatchSummary& summary, const std::string& tit
        "medians with distribution-free 95 % intervals; efficiency = success x T_oracle / "
        "max(T_oracle, T)",
        {80, 470}, 0.45);
-  return toImage(m);
+  return m;
 }
 
-Image reliabilityPlot(const evaluation::BatchSummary& summary, const std::string& title) {
+VectorCanvas reliabilityPlot(const evaluation::BatchSummary& summary, const std::string& title) {
   const auto magnitudes = magnitudesOf(summary);
   const auto strategies = strategiesOf(summary);
   const int panels = std::max(1, static_cast<int>(magnitudes.size()));
-  int baseline = 0;
-  const int title_w = cv::getTextSize(title, kFont, 0.65, 1, &baseline).width;
-  cv::Mat m(560, std::max({530, title_w + 40, panels * 470 + 60}), CV_8UC4, kPaper);
+  VectorCanvas m(1, 1);
+  const double title_w = m.textWidth(title, kPxPerFontScale * 0.65);
+  m = VectorCanvas(std::max({530, static_cast<int>(std::ceil(title_w)) + 40, panels * 470 + 60}),
+                   560);
   text(m, title, {20, 28}, 0.65);
   legend(m, strategies, {20, 56});
   int most = 1;  // the largest bin count: the largest point
@@ -231,7 +244,7 @@ Image reliabilityPlot(const evaluation::BatchSummary& summary, const std::string
     drawAxes(m, a, ticks, ticks, "%.1f",
              "magnitude " + format("%g", magnitudes[panel]) + ": share present",
              "predicted probability");
-    cv::line(m, a.at(0.0, 0.0), a.at(1.0, 1.0), kGrid, 2, cv::LINE_AA);  // perfect calibration
+    line(m, a.at(0.0, 0.0), a.at(1.0, 1.0), kGrid, 2);                   // perfect calibration
     std::vector<std::tuple<std::string, cv::Point, cv::Scalar>> labels;  // over every point
     for (std::size_t k = 0; k < strategies.size(); ++k) {
       const cv::Scalar colour = strategyColour(strategies[k]);
@@ -247,10 +260,10 @@ Image reliabilityPlot(const evaluation::BatchSummary& summary, const std::string
         for (const auto& b : c.presence.reliability.bins) {
           if (b.count == 0) continue;
           const cv::Point p = a.at(b.mean_predicted, b.observed_frequency) + nudge;
-          if (previous) cv::line(m, *previous, p, colour, 2, cv::LINE_AA);
+          if (previous) line(m, *previous, p, colour, 2);
           const int radius =
               3 + static_cast<int>(std::lround(9.0 * std::sqrt(double(b.count) / most)));
-          cv::circle(m, p, radius, colour, cv::FILLED, cv::LINE_AA);
+          disc(m, p, radius, colour);
           // Right of the largest point any strategy may draw there (radius 12).
           labels.emplace_back("n=" + std::to_string(b.count),
                               p - nudge + right_of_points + label_row, colour);
@@ -262,8 +275,8 @@ Image reliabilityPlot(const evaluation::BatchSummary& summary, const std::string
     // the ones placed before it.
     std::vector<cv::Rect> placed;
     for (const auto& [label, at, colour] : labels) {
-      int baseline = 0;
-      const cv::Size size = cv::getTextSize(label, kFont, 0.4, 1, &baseline);
+      const int baseline = 3;
+      const cv::Size size = textSize(m, label, 0.4);
       cv::Point where = at;
       const auto box = [&] {
         return cv::Rect(where.x, where.y - size.height, size.width, size.height + baseline);
@@ -281,18 +294,17 @@ Image reliabilityPlot(const evaluation::BatchSummary& summary, const std::string
   }
   text(m, "share present against mean predicted probability per bin of 0.1;", {20, 522}, 0.45);
   text(m, "n: predictions in the bin; grey: perfect calibration", {20, 544}, 0.45);
-  return toImage(m);
+  return m;
 }
 
-Image viewsPlot(const std::vector<evaluation::RunRecord>& records,
-                const evaluation::BatchSummary& summary, const std::string& title) {
+VectorCanvas viewsPlot(const std::vector<evaluation::RunRecord>& records,
+                       const evaluation::BatchSummary& summary, const std::string& title) {
   const auto magnitudes = magnitudesOf(summary);
   const auto strategies = strategiesOf(summary);
   const int panel_w = 420;
-  cv::Mat m(480, std::max(1, static_cast<int>(strategies.size())) * (panel_w + 80) + 60, CV_8UC4,
-            kPaper);
+  VectorCanvas m(std::max(1, static_cast<int>(strategies.size())) * (panel_w + 80) + 60, 480);
   text(m, title, {20, 28}, 0.65);
-  if (magnitudes.empty()) return toImage(m);
+  if (magnitudes.empty()) return m;
   const auto [x0, x1] = xRange(magnitudes);
   // One y scale for every panel, so that panels side by side compare at a glance.
   double top = 1.0;
@@ -327,18 +339,18 @@ Image viewsPlot(const std::vector<evaluation::RunRecord>& records,
       const int p50 = a.at(magnitude, quantile(values, 0.5)).y;
       const int p75 = a.at(magnitude, quantile(values, 0.75)).y;
       const int p90 = a.at(magnitude, quantile(values, 0.9)).y;
-      cv::line(m, {x, p10}, {x, p25}, colour, 2);
-      cv::line(m, {x, p75}, {x, p90}, colour, 2);
-      cv::line(m, {x - half / 2, p10}, {x + half / 2, p10}, colour, 2);
-      cv::line(m, {x - half / 2, p90}, {x + half / 2, p90}, colour, 2);
-      cv::rectangle(m, cv::Rect(x - half, p75, 2 * half, std::max(1, p25 - p75)), colour, 2);
-      cv::line(m, {x - half, p50}, {x + half, p50}, kInk, 2);
+      line(m, {x, p10}, {x, p25}, colour, 2);
+      line(m, {x, p75}, {x, p90}, colour, 2);
+      line(m, {x - half / 2, p10}, {x + half / 2, p10}, colour, 2);
+      line(m, {x - half / 2, p90}, {x + half / 2, p90}, colour, 2);
+      rectangle(m, cv::Rect(x - half, p75, 2 * half, std::max(1, p25 - p75)), colour, 2);
+      line(m, {x - half, p50}, {x + half, p50}, kInk, 2);
       text(m, "n=" + std::to_string(values.size()), {x - 14, a.frame.y + a.frame.height - 6}, 0.4);
     }
   }
   text(m, "boxes: 25-75 % of the runs, whiskers 10-90 %, black: median; one scale for every panel",
        {20, 470}, 0.45);
-  return toImage(m);
+  return m;
 }
 
 }  // namespace asr::sim

@@ -1,5 +1,6 @@
 #pragma once
-// The plots of `asr evaluate` (docs/evaluation.md, "Plots"), drawn with OpenCV into Images:
+// The plots of `asr evaluate` (docs/evaluation.md, "Plots"), drawn with cairo on a VectorCanvas
+// (sim/render/vector_canvas.h), so each is a PNG, an SVG and a PDF of one layout:
 //  - success rate against magnitude, one line per strategy, with Wilson 95 % interval bars, in
 //    two panels (all objects found, all scenes recognised);
 //  - the scores (core/evaluation/run_scores.h) against magnitude, one line per strategy, in two
@@ -15,15 +16,15 @@
 
 #include "core/evaluation/batch_summary.h"
 #include "core/evaluation/run_record.h"
-#include "sim/render/image.h"
+#include "sim/render/vector_canvas.h"
 
 namespace asr::sim {
 
-Image successRatePlot(const evaluation::BatchSummary& summary, const std::string& title);
+VectorCanvas successRatePlot(const evaluation::BatchSummary& summary, const std::string& title);
 // Efficiency and time relative to coverage against magnitude, medians with their 95 % intervals.
-Image scoresPlot(const evaluation::BatchSummary& summary, const std::string& title);
-Image reliabilityPlot(const evaluation::BatchSummary& summary, const std::string& title);
-Image viewsPlot(const std::vector<evaluation::RunRecord>& records,
-                const evaluation::BatchSummary& summary, const std::string& title);
+VectorCanvas scoresPlot(const evaluation::BatchSummary& summary, const std::string& title);
+VectorCanvas reliabilityPlot(const evaluation::BatchSummary& summary, const std::string& title);
+VectorCanvas viewsPlot(const std::vector<evaluation::RunRecord>& records,
+                       const evaluation::BatchSummary& summary, const std::string& title);
 
 }  // namespace asr::sim

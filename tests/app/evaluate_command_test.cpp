@@ -366,6 +366,8 @@ TEST_F(EvaluateCommand, BadInputIsRejectedAndWritesNothing) {
   const std::string c1 = "evaluate " + kC1 + " ";
   const std::string out = dir + "/never";
   expectRejected(c1 + "--family shuffle --runs 2", "unknown family 'shuffle'", out);
+  expectRejected(c1 + "--family shift --runs 2 --format png,gif",
+                 "--format: unknown figure format 'gif'", out);
   expectRejected(c1 + "--family shift --magnitude 5 --runs 2", "within [0, 4]", out);
   expectRejected(c1 + "--family shift --magnitude -1 --runs 2", "within [0, 4]", out);
   expectRejected(c1 + "--family start --magnitude 1 --runs 2", "must be 0 for the start", out);
@@ -429,6 +431,37 @@ TEST_F(EvaluateCommand, MergingShardsOfDifferentCommandsIsRefused) {
   const auto not_batch = runCli("evaluate merge " + dir + " --out " + out);
   EXPECT_EQ(not_batch.exit_code, 2);
   EXPECT_NE(not_batch.err.find("no batch.json"), std::string::npos) << not_batch.err;
+}
+
+// --format png,svg,pdf writes every plot three times; the PDF renders (pdftoppm, as a reader
+// would) to the PNG's size in points, and the SVG is an SVG of that size.
+TEST_F(EvaluateCommand, PlotsAreWrittenAsPngSvgAndPdf) {
+  const auto r = runCli("evaluate " + kC1 +
+                        " --family start --runs 2 --strategy coverage "
+                        "--format png,svg,pdf --out " +
+                        dir + "/v");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* plot : {"success-rate", "views", "scores", "reliability"})
+    for (const char* ext : {"png", "svg", "pdf"}) {
+      const std::string path = dir + "/v/" + plot + "." + ext;
+      EXPECT_TRUE(fs::exists(path)) << path;
+      EXPECT_NE(r.out.find(path), std::string::npos) << path;
+    }
+  const sim::Image png = sim::readPng(dir + "/v/views.png");
+  ASSERT_EQ(std::system(("pdftoppm -png -r 72 -singlefile " + dir + "/v/views.pdf " + dir +
+                         "/v/views-from-pdf")
+                            .c_str()),
+            0);
+  const sim::Image from_pdf = sim::readPng(dir + "/v/views-from-pdf.png");
+  EXPECT_EQ(from_pdf.width, png.width);
+  EXPECT_EQ(from_pdf.height, png.height);
+  int dark = 0;
+  for (std::size_t i = 0; i < from_pdf.rgba.size(); i += 4) dark += from_pdf.rgba[i] < 128;
+  EXPECT_GT(dark, 2000);  // axes, boxes and text, not a blank page
+  const std::string svg = readTextFile(dir + "/v/views.svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("width=\"" + std::to_string(png.width) + "pt\""), std::string::npos)
+      << svg.substr(0, 300);
 }
 
 }  // namespace

@@ -72,6 +72,16 @@ def test_evaluate_runs_python_beside_builtin_strategies(tmp_path, c1, cli):
     assert {key(r) for r in from_cli} == {key(r) for r in records if r["strategy"] != "nearest-surface-py"}
 
 
+def test_evaluate_writes_the_plots_in_every_format_asked(tmp_path, c1):
+    asr_sim.evaluate(c1, "start", 2, strategies=["coverage"], out=tmp_path, formats="svg,pdf",
+                     frame=False)
+    assert (tmp_path / "views.svg").exists() and (tmp_path / "views.pdf").exists()
+    assert not (tmp_path / "views.png").exists()
+    with pytest.raises(ValueError, match="unknown figure format 'tiff'"):
+        asr_sim.evaluate(c1, "start", 2, strategies=["coverage"], out=tmp_path / "x",
+                         formats="tiff")
+
+
 def test_evaluate_gives_a_data_frame(tmp_path, c1):
     table = asr_sim.evaluate(c1, "start", 2, strategies=["coverage"], out=tmp_path)
     assert list(table["strategy"]) == ["coverage", "oracle"] * 2

@@ -45,8 +45,8 @@ TEST(TopView, MapCellsShowTheirStateWherePlaced) {
   EXPECT_TRUE(near(pixel(3.4, 0.5), style::kMapOccupied));
   EXPECT_TRUE(near(pixel(0.2, 1.8), style::kMapUnknown));
   EXPECT_TRUE(near(pixel(2.88, 0.5), style::kMapInflated));  // just left of the block
-  EXPECT_TRUE(near(pixel(1.5, 0.4), style::kMapFree));  // between two metre lines
-  EXPECT_TRUE(near(pixel(1.0, 0.6), style::kGridLine));  // on the line x = 1 m
+  EXPECT_TRUE(near(pixel(1.5, 0.4), style::kMapFree));       // between two metre lines
+  EXPECT_TRUE(near(pixel(1.0, 0.6), style::kGridLine));      // on the line x = 1 m
 }
 
 TEST(TopView, SampleDotsShrinkWithTheGrid) {
