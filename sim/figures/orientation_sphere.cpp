@@ -8,8 +8,10 @@
 #include "core/geometry/camera_convention.h"
 #include "core/nbv/candidate_sampling.h"
 #include "core/robot/inverse_kinematics.h"
+#include "sim/render/printf_format.h"
 #include "sim/render/shape_vertices.h"
 #include "sim/render/snapshot_style.h"
+#include "sim/render/text_overlay.h"
 
 namespace asr::sim {
 namespace {
@@ -42,6 +44,33 @@ Vertices greatCircle(const Eigen::Vector3d& c, const Eigen::Vector3d& u, const E
     out.push_back(c + r * (std::cos(a1) * u + std::sin(a1) * v));
   }
   return out;
+}
+
+// The colour scale of the samples at the image's right edge: a bar from reward 0 (bottom) to the
+// best (top), labelled, and the grey of orientations without utility below it.
+void drawRewardColourBar(Image& image, double best) {
+  const int bar_w = std::max(8, image.width / 60);
+  const int bar_h = image.height / 2;
+  const int x0 = image.width - bar_w - std::max(100, image.width / 7);  // room for the labels
+  const int y0 = image.height / 6;
+  for (int y = 0; y < bar_h; ++y) {
+    const Rgba8 c = toRgba8(rewardColor(1.0 - static_cast<double>(y) / (bar_h - 1)));
+    for (int x = 0; x < bar_w; ++x) image.set(x0 + x, y0 + y, c);
+  }
+  const Rgba8 grey = toRgba8(kNoUtility);
+  for (int y = 0; y < bar_w; ++y)
+    for (int x = 0; x < bar_w; ++x) image.set(x0 + x, y0 + bar_h + bar_w + y, grey);
+  TextPanelStyle style;
+  style.font_px = std::max(8, image.height / 40);
+  style.padding_px = 2;
+  style.text = {30, 30, 30, 255};
+  style.panel = {255, 255, 255, 255};
+  style.panel_opacity = 0.8;
+  const int tx = x0 + bar_w + 4;
+  drawTextPanelAt(image, {TextLine("reward")}, x0, y0 - 3 * style.font_px, style);
+  drawTextPanelAt(image, {TextLine(textf("%.2f best", best))}, tx, y0 - style.font_px / 2, style);
+  drawTextPanelAt(image, {TextLine("0")}, tx, y0 + bar_h - style.font_px, style);
+  drawTextPanelAt(image, {TextLine("no utility")}, tx, y0 + bar_h + bar_w - 2, style);
 }
 
 }  // namespace
@@ -121,7 +150,9 @@ Image renderOrientationSphere(Renderer& r, SceneMeshes& m, const StepScene& scen
   r.drawLines(sphere, {0.55f, 0.55f, 0.6f, 1.0f}, 1.0f);
   const Eigen::Vector3d axis = viewDirection(X_WP);
   r.drawLines({centre, centre + 1.5 * kSphereRadius * axis}, style::kNextBestView, 4.0f);
-  return r.endFrame();
+  Image image = r.endFrame();
+  drawRewardColourBar(image, best);
+  return image;
 }
 
 }  // namespace asr::sim

@@ -38,7 +38,9 @@ std::vector<RatedOrientation> rateOrientations(const nbv::NbvProblem& problem,
 
 // The sphere (radius 0.45 m) around the pivot of `best` with `rated` on it, the robot at
 // `best`'s configuration, the world and the step's predicted poses, seen from the overview's
-// direction. Throws std::invalid_argument if the step has no NBV iteration.
+// direction, with the colour scale of the rewards (a bar from 0 to the best, and the grey of
+// orientations without utility) at the right. Throws std::invalid_argument if the step has no
+// NBV iteration.
 Image renderOrientationSphere(Renderer& renderer, SceneMeshes& meshes, const StepScene& scene,
                               const StepRecord& step, const std::vector<RatedOrientation>& rated,
                               const OverviewView& base, int width, int height);
