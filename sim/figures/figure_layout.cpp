@@ -50,4 +50,12 @@ Image composeFigure(const std::vector<FigurePanel>& panels, int columns, int gap
   return page;
 }
 
+Image withLegendBeside(const Image& figure, const Image& legend, int gap_px) {
+  const int height = std::max(figure.height, legend.height + 2 * gap_px);
+  Image page(figure.width + legend.width + gap_px, height, kPage);
+  paste(page, figure, 0, (height - figure.height) / 2);
+  paste(page, legend, figure.width, (height - legend.height) / 2);
+  return page;
+}
+
 }  // namespace asr::sim

@@ -20,4 +20,8 @@ struct FigurePanel {
 // columns < 1.
 Image composeFigure(const std::vector<FigurePanel>& panels, int columns, int gap_px = 8);
 
+// `figure` with `legend` at its right, `gap_px` apart and centred in height: a legend of its own
+// size rather than a grid cell as large as a panel.
+Image withLegendBeside(const Image& figure, const Image& legend, int gap_px = 8);
+
 }  // namespace asr::sim

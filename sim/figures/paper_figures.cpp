@@ -137,8 +137,9 @@ std::string runSummary(const RecordedRun& run) {
       scenesSummary(run).c_str());
 }
 
+// The legend as a panel of its own size: the lines on a light panel, their font as large as a
+// panel of the figure allows.
 Image legendPanel(const Context& ctx, const std::vector<TextLine>& lines) {
-  Image panel(ctx.width, ctx.height, Rgba8{255, 255, 255, 255});
   TextPanelStyle style;
   style.font_px = captionFontPx(ctx.height);
   style.text = {25, 28, 34, 255};
@@ -148,7 +149,9 @@ Image legendPanel(const Context& ctx, const std::vector<TextLine>& lines) {
                                measureTextPanel(lines, style).height > ctx.height - 20)) {
     --style.font_px;
   }
-  drawTextPanelAt(panel, lines, 10, 10, style);
+  const auto size = measureTextPanel(lines, style);
+  Image panel(size.width, size.height, Rgba8{255, 255, 255, 255});
+  drawTextPanelAt(panel, lines, 0, 0, style);
   return panel;
 }
 
@@ -288,8 +291,8 @@ Figure fig5(Context& ctx) {
   }
   std::vector<TextLine> legend = topViewLegend(step);
   legend.insert(legend.begin(), TextLine("Legend"));
-  panels.push_back({legendPanel(ctx, legend), "", false});
-  Figure fig{"fig5", composeFigure(panels, 3), {}};
+  // Two columns of iterations with the legend beside them: no empty cells on the page.
+  Figure fig{"fig5", withLegendBeside(composeFigure(panels, 2), legendPanel(ctx, legend)), {}};
   fig.caption =
       textf(
           "Fig. 5 analogue: the iteration steps of Algorithm 1 for NBV step %d in C2 "
@@ -301,11 +304,11 @@ Figure fig5(Context& ctx) {
       " robot before as red circle, where it arrived as blue; free "
       "space light, obstacles dark, cells too close to an obstacle for the base beige. The grid "
       "halves its spacing and its extent every step, centred on the best view so far.\n" +
-      lines + "The last panel is the legend.\nRun: " + runSummary(run) + ".\n";
+      lines + "The legend is at the right.\nRun: " + runSummary(run) + ".\n";
   return fig;
 }
 
-// The steps `picks` (indices into run.steps) and the final result, plus a legend panel.
+// The steps `picks` (indices into run.steps) and the final result, with the legend beside them.
 Figure stepsFigure(Context& ctx, const std::string& name, int constellation,
                    const std::vector<std::size_t>& picks, const std::string& intro) {
   const RecordedRun& run = ctx.asrRunWithSteps(constellation);
@@ -328,10 +331,8 @@ Figure stepsFigure(Context& ctx, const std::string& name, int constellation,
       panels.size());
   std::vector<TextLine> legend = overviewLegend();
   legend.insert(legend.begin(), TextLine("Legend"));
-  panels.push_back({legendPanel(ctx, legend), "", false});
-  Figure fig{name, composeFigure(panels, 3), {}};
-  fig.caption =
-      intro + lines + "The last panel is the legend.\n" + "Run: " + runSummary(run) + ".\n";
+  Figure fig{name, withLegendBeside(composeFigure(panels, 3), legendPanel(ctx, legend)), {}};
+  fig.caption = intro + lines + "The legend is at the right.\n" + "Run: " + runSummary(run) + ".\n";
   return fig;
 }
 

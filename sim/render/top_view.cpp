@@ -157,19 +157,37 @@ void drawIterations(Renderer& r, const nbv::NbvResult& result) {
   }
 }
 
-// Lines every metre across the part of the world shown (paper-ready top views have metric axes).
-Vertices metreGrid(const Eigen::AlignedBox2d& shown) {
+// The spacing of the grid lines for a view `width_m` across: 1 m over a room, finer in a
+// close-up (0.5, 0.25 or 0.1 m), about four lines or more across.
+double gridSpacing(double width_m) {
+  for (const double spacing : {1.0, 0.5, 0.25})
+    if (width_m >= 4 * spacing) return spacing;
+  return 0.1;
+}
+
+// The grid's line positions within [lo, hi]: whole multiples of `spacing`, computed from an
+// integer count so that they carry no accumulated rounding.
+std::vector<double> gridLines(double lo, double hi, double spacing) {
+  std::vector<double> out;
+  for (long k = std::lround(std::ceil(lo / spacing - 1e-9)); k * spacing <= hi + 1e-9; ++k)
+    out.push_back(k * spacing);
+  return out;
+}
+
+// Lines at every `spacing` across the part of the world shown (paper-ready top views have
+// metric axes).
+Vertices metreGrid(const Eigen::AlignedBox2d& shown, double spacing) {
   Vertices lines;
-  for (double x = std::ceil(shown.min().x()); x <= shown.max().x(); x += 1.0)
+  for (const double x : gridLines(shown.min().x(), shown.max().x(), spacing))
     lines.insert(lines.end(), {{x, shown.min().y(), kLayerGrid}, {x, shown.max().y(), kLayerGrid}});
-  for (double y = std::ceil(shown.min().y()); y <= shown.max().y(); y += 1.0)
+  for (const double y : gridLines(shown.min().y(), shown.max().y(), spacing))
     lines.insert(lines.end(), {{shown.min().x(), y, kLayerGrid}, {shown.max().x(), y, kLayerGrid}});
   return lines;
 }
 
-// Labels of the metre lines, in metres of the world frame: x along the bottom edge, y along the
-// left edge, each on a small light panel.
-void labelMetreGrid(Image& image, const Eigen::AlignedBox2d& frame_W) {
+// Labels of the grid lines, in metres of the world frame: x along the bottom edge, y along the
+// left edge, each on a small light panel; the first of each names its axis and unit.
+void labelMetreGrid(Image& image, const Eigen::AlignedBox2d& frame_W, double spacing) {
   TextPanelStyle style;
   style.font_px = std::max(8, image.height / 60);
   style.padding_px = 2;
@@ -182,20 +200,23 @@ void labelMetreGrid(Image& image, const Eigen::AlignedBox2d& frame_W) {
                            static_cast<int>(std::lround((1.0 - u.y()) * image.height)));
   };
   const int bottom = image.height - style.font_px - 2 * style.padding_px - 4;
-  const auto metres = [](double v) { return v == 0.0 ? 0.0 : v; };  // no "-0"
-  for (double x = std::ceil(frame_W.min().x()); x <= frame_W.max().x(); x += 1.0) {
+  const auto label = [](double v, bool first, const char* axis) {
+    const double shown = v == 0.0 ? 0.0 : v;  // no "-0"
+    return first ? textf("%s %g m", axis, shown) : textf("%g", shown);
+  };
+  bool first = true;
+  for (const double x : gridLines(frame_W.min().x(), frame_W.max().x(), spacing)) {
     const int px = pixelOf({x, 0.0}).x() + 2;
-    if (px > 0 && px < image.width - 4 * style.font_px)
-      drawTextPanelAt(
-          image, {TextLine(textf(x == std::ceil(frame_W.min().x()) ? "x %g m" : "%g", metres(x)))},
-          px, bottom, style);
+    if (px <= 0 || px >= image.width - 5 * style.font_px) continue;
+    drawTextPanelAt(image, {TextLine(label(x, first, "x"))}, px, bottom, style);
+    first = false;
   }
-  for (double y = std::ceil(frame_W.min().y()); y <= frame_W.max().y(); y += 1.0) {
+  first = true;
+  for (const double y : gridLines(frame_W.min().y(), frame_W.max().y(), spacing)) {
     const int py = pixelOf({0.0, y}).y() + 2;
-    if (py > 2 * style.font_px && py < bottom - 2 * style.font_px)
-      drawTextPanelAt(
-          image, {TextLine(textf(y == std::ceil(frame_W.min().y()) ? "y %g m" : "%g", metres(y)))},
-          2, py, style);
+    if (py <= 2 * style.font_px || py >= bottom - 2 * style.font_px) continue;
+    drawTextPanelAt(image, {TextLine(label(y, first, "y"))}, 2, py, style);
+    first = false;
   }
 }
 
@@ -246,7 +267,8 @@ Image TopView::render(Renderer& r, SceneMeshes& m, const StepScene& scene, const
     const SceneMeshes::Drawable d = m.objectType(*type);
     r.drawMesh(d.mesh, placed.X_WO * d.X_OM, type->color, d.scale);
   }
-  r.drawLines(metreGrid(frame_W), style::kGridLine, 1.0f);
+  const double spacing = gridSpacing(width_m);
+  r.drawLines(metreGrid(frame_W, spacing), style::kGridLine, 1.0f);
   drawPredictionDots(r, step);
   drawSurfaceTargets(r, step);
   const FrustumParams& frustum = step.nbv_parameters->frustum;
@@ -265,7 +287,7 @@ Image TopView::render(Renderer& r, SceneMeshes& m, const StepScene& scene, const
   drawRobotFootprint(r, step.before, s.robot.radius, style::kCurrentView, 2.0f);
   drawRobotFootprint(r, step.reached, s.robot.radius, style::kNextBestView, 2.0f);
   Image image = r.endFrame();
-  labelMetreGrid(image, frame_W);
+  labelMetreGrid(image, frame_W, spacing);
   return image;
 }
 
