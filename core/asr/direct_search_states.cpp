@@ -72,7 +72,6 @@ Outcome directSearch(LoopContext& ctx) {
 }
 
 Outcome directMove(LoopContext& ctx, const MoveResult& m) {
-  ctx.path_W.emplace_back(m.reached.x, m.reached.y);
   std::ostringstream note;
   note << "drove " << m.distance_m << " m in " << m.duration_s << " s";
   if (m.status != MoveStatus::Reached) {

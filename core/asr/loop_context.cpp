@@ -33,8 +33,6 @@ LoopContext::LoopContext(const AsrModel& model_, const KnownWorld& world, std::u
 void LoopContext::start() {
   inflated_map =
       std::make_shared<const OccupancyGrid>(ep().map().inflated(model.params.nbv.robot_radius));
-  const RobotConfiguration start = ep().configuration();
-  path_W.emplace_back(start.x, start.y);
 }
 
 std::vector<Detection> LoopContext::addFound(const std::vector<Detection>& detections) {
@@ -108,7 +106,8 @@ Outcome LoopContext::finishDetection(State state, const std::vector<TypeId>& typ
     step.wall_time_s = log.wallNow();
     step.reached = ep().configuration();
     step.cameras_reached = ep().cameras();
-    step.path_W = path_W;
+    step.view = ep().views();
+    step.path_W = ep().path();
     step.detected = r.detections;
     step.found = found;
   }

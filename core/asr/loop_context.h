@@ -58,8 +58,7 @@ struct LoopContext {
   std::deque<WideningInstance> widening;
   double cloud_widened_by = 0;  // rad: the current cloud's widening (for the step pictures)
   ViewportMemory memory;
-  ObjectSearch search;                  // the OBJECT_SEARCH sub-machine's own state
-  std::vector<Eigen::Vector2d> path_W;  // base positions: the start, then every reached one
+  ObjectSearch search;  // the OBJECT_SEARCH sub-machine's own state
   // Begun at NBV_CALCULATION, completed at SEARCH_DETECTION, sent after the recognition that
   // follows it (flushStep), dropped when the move fails.
   std::optional<StepRecord> pending_step;
@@ -76,7 +75,7 @@ struct LoopContext {
 
   // The episode (read-only): the robot's configuration, cameras and map, the clock, the views.
   const Episode& ep() const { return *episode; }
-  // The run starts: the path begins at the robot's configuration.
+  // The run starts: the floor map is inflated for the NBV estimates.
   void start();
   // Adds detections of objects not found before to `found` and returns them; a detection
   // of an object found before is merged into its estimate when close to it

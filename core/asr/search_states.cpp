@@ -123,7 +123,6 @@ Outcome nbvCalculation(LoopContext& ctx) {
 
 // Navigation and PTU; a view the robot cannot reach is retired at the NBV instead of detected.
 Outcome moveToView(LoopContext& ctx, const MoveResult& m) {
-  ctx.path_W.emplace_back(m.reached.x, m.reached.y);
   std::ostringstream note;
   note << "drove " << m.distance_m << " m in " << m.duration_s << " s";
   if (m.status != MoveStatus::Reached) {

@@ -37,6 +37,7 @@ struct SceneSnapshot {
 struct StepRecord {
   std::shared_ptr<const IdentityCatalogue> catalogue;  // the run's: names its types and objects
   int step = 0;           // 1-based, one per NBV estimate that led to a view
+  int view = 0;           // 1-based: the run's view (RunReport::views) this step detected at
   std::string state;      // the state that recorded it
   double sim_time_s = 0;  // when recorded, since the run's start
   double wall_time_s = 0;
@@ -58,12 +59,14 @@ struct StepRecord {
   // Per pose of `predictions`: 1 when its box centre lies inside the stereo frustum of the NBV's
   // best view (nbv_parameters' stereo mode), as updateSet(V_N) would see it (Sec. VI-B).
   std::vector<std::uint8_t> seen_from_nbv;
-  RobotConfiguration reached;           // after moving
-  CameraPoses cameras_reached;          // where the camera images are taken
-  std::vector<Eigen::Vector2d> path_W;  // base positions driven so far (x, y), m
-  std::vector<Detection> detected;      // found at this step's view
-  std::vector<Detection> found;         // found so far, this step included
-  std::vector<SceneSnapshot> scenes;    // best instance per scene after this step
+  RobotConfiguration reached;   // after moving
+  CameraPoses cameras_reached;  // where the camera images are taken
+  // The base positions driven so far (x, y, m), the start first: the planner's paths as the
+  // robot followed them (Episode::path()).
+  std::vector<Eigen::Vector2d> path_W;
+  std::vector<Detection> detected;    // found at this step's view
+  std::vector<Detection> found;       // found so far, this step included
+  std::vector<SceneSnapshot> scenes;  // best instance per scene after this step
   // Direct search steps (state DIRECT_SEARCH; `nbv` holds the chosen view, `predictions` is
   // empty): the surface points no view had covered from any side, and those near predictions of
   // missing objects (core/asr/direct_search.h).

@@ -27,6 +27,8 @@ Episode::Episode(RobotInterface& robot, std::shared_ptr<const IdentityCatalogue>
   if (!catalogue_) throw std::invalid_argument("an episode needs the run's identity catalogue");
   if (budget_.max_views < 1 || !(budget_.time_limit_s > 0))
     throw std::invalid_argument("an episode's budget needs at least one view and a positive time");
+  const RobotConfiguration start = robot_.configuration();
+  path_W_.emplace_back(start.x, start.y);
 }
 
 const LookResult* Episode::look(Look look) {
@@ -53,6 +55,7 @@ const LookResult* Episode::look(Look look) {
     r.move = robot_.moveTo(*look.goal);
     r.move_wall_s = secondsSince(t0);
     distance_m_ += r.move.distance_m;
+    extendPath(r.move);
   }
   r.time_after_move_s = time();
   r.time_after_detection_s = r.time_after_move_s;
@@ -67,6 +70,7 @@ const LookResult* Episode::look(Look look) {
   }
   r.reached = robot_.configuration();
   r.cameras = robot_.cameraPoses();
+  r.path_end = path_W_.size();
   r.look = std::move(look);
   looks_.push_back(std::move(r));
   return &looks_.back();
@@ -87,6 +91,13 @@ void Episode::stop(Answer answer) {
 void Episode::setAnswer(Answer answer) {
   if (!ended()) throw std::logic_error("setAnswer: the episode has not ended; stop() it");
   answer_ = std::move(answer);
+}
+
+void Episode::extendPath(const MoveResult& move) {
+  path_W_.insert(path_W_.end(), move.path_W.begin(), move.path_W.end());
+  // A robot that does not trace its drive still ends the path where it stands.
+  const Eigen::Vector2d reached(move.reached.x, move.reached.y);
+  if (path_W_.back() != reached) path_W_.push_back(reached);
 }
 
 void Episode::merge(const std::vector<Detection>& detections) {

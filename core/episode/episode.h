@@ -9,6 +9,8 @@
 #include <optional>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "core/episode/answer.h"
 #include "core/episode/budget.h"
 #include "core/episode/detection_merge.h"
@@ -40,6 +42,9 @@ class Episode {
   // Every object detected so far, repeated detections merged (core/episode/detection_merge.h).
   const std::vector<ObjectEstimate>& worldModel() const { return world_model_; }
   double distance() const { return distance_m_; }  // m, driven by the base
+  // The base positions driven (x, y, m): the start, then every move's trace (MoveResult::path_W)
+  // ending where it stopped.
+  const std::vector<Eigen::Vector2d>& path() const { return path_W_; }
 
   bool ended() const { return outcome_.has_value(); }
   // Why it ended (the strategy's reason, or ViewLimit / TimeLimit when the budget ended it).
@@ -65,12 +70,14 @@ class Episode {
   double start_s_ = 0;
   int views_ = 0;
   double distance_m_ = 0;
+  std::vector<Eigen::Vector2d> path_W_;
   std::vector<LookResult> looks_;
   std::vector<ObjectEstimate> world_model_;
   std::optional<RunOutcome> outcome_;
   std::optional<Answer> answer_;
 
   void merge(const std::vector<Detection>& detections);
+  void extendPath(const MoveResult& move);
 };
 
 }  // namespace asr

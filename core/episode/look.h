@@ -3,6 +3,7 @@
 // pan-tilt unit to a configuration, then detect some object types there) and what the episode
 // hands back. Simulated times are seconds since the episode's start; wall times are the robot's.
 
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct LookResult {
   DetectionResult detection;   // empty unless detected
   RobotConfiguration reached;  // the configuration afterwards
   CameraPoses cameras;         // the camera poses afterwards
+  std::size_t path_end = 0;    // the points of the episode's path() driven by then
   double time_after_move_s = 0;
   double time_after_detection_s = 0;  // the time after the move when nothing was detected
   double move_wall_s = 0;             // wall time the robot took to move

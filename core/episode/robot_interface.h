@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "core/episode/identity_catalogue.h"
 #include "core/geometry/occupancy_grid.h"
 #include "core/geometry/pose.h"
@@ -33,6 +35,11 @@ struct MoveResult {
   double distance_m = 0;       // travelled by the base
   double duration_s = 0;       // simulated time the move took
   std::string message;         // why it failed, for logs; empty on success
+  // The base positions the drive passed (x, y, m), after the start, in order, ending where it
+  // stopped: the planner's path as followed, so pictures draw the way around furniture. Empty
+  // when the base did not move, or when a robot does not trace its drive (the episode then
+  // joins the start and `reached` straight).
+  std::vector<Eigen::Vector2d> path_W;
 };
 
 struct DetectionResult {

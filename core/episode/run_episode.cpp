@@ -31,7 +31,7 @@ RunReport reportOf(const Episode& episode, const StrategyLog& log, double wall_s
   for (const LookResult& l : episode.looks()) {
     if (!l.detected) continue;
     report.views.push_back({l.look.goal.value_or(l.before), l.reached, l.look.types,
-                            l.detection.detections, l.time_after_detection_s});
+                            l.detection.detections, l.time_after_detection_s, l.path_end});
   }
   const Answer& answer = *episode.answer();
   report.found = answer.found;
@@ -41,6 +41,7 @@ RunReport reportOf(const Episode& episode, const StrategyLog& log, double wall_s
   report.wall_time_s = wall_s - log.observer_wall_s;
   report.observer_wall_s = log.observer_wall_s;
   report.distance_m = episode.distance();
+  report.path_W = episode.path();
   report.states = log.states;
   report.transitions = log.transitions;
   return report;

@@ -3,11 +3,14 @@
 // found, the recognised scenes, the time spent per state (simulated and wall) and every
 // transition. Filled by core/asr; written as run.json / log.jsonl by sim/io.
 
+#include <cstddef>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "core/episode/answer.h"
 #include "core/episode/robot_interface.h"
@@ -52,7 +55,8 @@ struct ViewRecord {
   RobotConfiguration reached;  // where the robot ended up
   std::vector<TypeId> searched_types;
   std::vector<Detection> detections;
-  double sim_time_s = 0;  // when the detection finished
+  double sim_time_s = 0;     // when the detection finished
+  std::size_t path_end = 0;  // the points of RunReport::path_W driven to get here
 };
 
 struct RunReport {
@@ -65,6 +69,8 @@ struct RunReport {
   double wall_time_s = 0;      // the algorithm's: without observer_wall_s
   double observer_wall_s = 0;  // in the observers (pictures, progress): in no state's wall time
   double distance_m = 0;       // travelled by the base
+  // The base positions driven (x, y, m), the start first: the episode's path (Episode::path()).
+  std::vector<Eigen::Vector2d> path_W;
   std::map<std::string, StateStats> states;  // by state name
   std::vector<TransitionRecord> transitions;
   // The answer against the ground truth (core/episode/score.h), when the driver had it.

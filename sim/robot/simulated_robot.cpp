@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -169,6 +170,7 @@ MoveResult SimulatedRobot::moveTo(const RobotConfiguration& goal) {
       result.message = blocked;
       return result;
     }
+    const std::size_t traced = path_driven_.size();
     const PathFollower follower(followerOptions(scenario_.simulation));
     const FollowResult f = follower.follow(
         base_, last_plan_, goal.heading, [this](double x, double y) { return bodyCollides(x, y); },
@@ -183,6 +185,8 @@ MoveResult SimulatedRobot::moveTo(const RobotConfiguration& goal) {
       result.message = std::string("stopped at ") + formatXY(base_.state().x, base_.state().y) +
                        ": " + describe(f.status);
     }
+    result.path_W.assign(path_driven_.begin() + static_cast<std::ptrdiff_t>(traced),
+                         path_driven_.end());
   }
   // The PTU turns to the goal's angles while the base drives, then corrects for where the base
   // really stopped (docs/original-system.md, PTU pose correction and Indirect search,

@@ -75,6 +75,11 @@ MoveResult FakeRobot::moveTo(const RobotConfiguration& goal) {
   m.duration_s =
       m.distance_m / scenario_.robot.max_linear_speed +
       std::abs(angleDifference(goal.heading, config_.heading)) / scenario_.robot.max_angular_speed;
+  if (trace_spacing_m > 0) {
+    const Eigen::Vector2d from(config_.x, config_.y), to(goal.x, goal.y);
+    const int points = static_cast<int>(std::ceil(m.distance_m / trace_spacing_m));
+    for (int i = 1; i <= points; ++i) m.path_W.push_back(from + (to - from) * i / points);
+  }
   config_ = goal;
   m.reached = goal;
   time_ += m.duration_s;

@@ -31,7 +31,10 @@ class FakeRobot : public RobotInterface {
   // truth's visible_from for oracle tests.
   std::vector<ObjectId> visibleFrom(const RobotConfiguration& at) const;
 
-  bool refuse_moves = false;        // every move is Unreachable
+  bool refuse_moves = false;  // every move is Unreachable
+  // Each move reports its drive as points every trace_spacing_m along the straight line (as
+  // the simulated robot traces the planner's path); 0: no trace, as a robot that keeps none.
+  double trace_spacing_m = 0;
   std::vector<Detection> phantoms;  // reported by every detect call as well: false positives
   std::vector<std::vector<std::string>> searches;  // the types of every detect call, by name
 

@@ -59,6 +59,42 @@ TEST(Episode, ALookWithAGoalDrivesThereAndRecordsIt) {
   EXPECT_EQ(episode.lastLook(), &episode.looks().back());
 }
 
+TEST(Episode, ThePathIsTheStartThenEveryMovesTraceEndingWhereTheRobotStands) {
+  EpisodeSetup e;
+  e.robot.trace_spacing_m = 0.1;
+  Episode episode(e.robot, e.ids, Budget{});
+  const RobotConfiguration start = episode.configuration();
+  ASSERT_EQ(episode.path().size(), 1u);
+  EXPECT_EQ(episode.path()[0], Eigen::Vector2d(start.x, start.y));
+  RobotConfiguration goal = start;
+  goal.x += 0.5;
+  const LookResult* first = episode.look({goal, e.allTypes()});
+  ASSERT_NE(first, nullptr);
+  ASSERT_EQ(episode.path().size(), 6u);  // the start and five points of the trace
+  EXPECT_EQ(first->path_end, 6u);
+  EXPECT_NEAR((episode.path()[1] - episode.path()[0]).norm(), 0.1, 1e-9);
+  EXPECT_EQ(episode.path().back(), Eigen::Vector2d(goal.x, goal.y));
+  episode.look({std::nullopt, e.allTypes()});  // no move: nothing driven
+  EXPECT_EQ(episode.looks().back().path_end, 6u);
+
+  episode.stop(Answer{});
+  const RunReport report = reportOf(episode, {}, 0);
+  EXPECT_EQ(report.path_W, episode.path());
+  ASSERT_EQ(report.views.size(), 2u);
+  EXPECT_EQ(report.views[0].path_end, 6u);
+  EXPECT_EQ(report.views[1].path_end, 6u);
+}
+
+TEST(Episode, ARobotWithoutATraceStillEndsThePathWhereItStands) {
+  EpisodeSetup e;
+  Episode episode(e.robot, e.ids, Budget{});
+  RobotConfiguration goal = episode.configuration();
+  goal.y -= 0.3;
+  ASSERT_NE(episode.look({goal, e.allTypes()}), nullptr);
+  ASSERT_EQ(episode.path().size(), 2u);
+  EXPECT_EQ(episode.path().back(), Eigen::Vector2d(goal.x, goal.y));
+}
+
 TEST(Episode, AFailedMoveDetectsNothingAndUsesNoView) {
   EpisodeSetup e;
   e.robot.refuse_moves = true;
@@ -71,6 +107,7 @@ TEST(Episode, AFailedMoveDetectsNothingAndUsesNoView) {
   EXPECT_TRUE(look->detection.detections.empty());
   EXPECT_EQ(episode.views(), 0);
   EXPECT_TRUE(e.robot.searches.empty());
+  EXPECT_EQ(episode.path().size(), 1u);  // the robot did not move
 }
 
 TEST(Episode, TheBudgetEndsItInsteadOfALook) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "core/geometry/angles.h"
@@ -53,12 +55,45 @@ TEST(SimulatedRobot, DrivesAroundTheTableToTheGoalWithoutCollision) {
     EXPECT_FALSE(robot.bodyCollides(p.x(), p.y())) << p.transpose();
 }
 
+// The planner's path as followed, not a straight line: the table (x 2..4, y 1.6..2.4) stands
+// between the start and the goal.
+TEST(SimulatedRobot, AMoveReportsThePathItDroveAroundTheTable) {
+  MeshLibrary meshes;
+  SimulatedRobot robot(noiseFree(), testing::southOfTable(), meshes, 7);
+  const Eigen::Vector2d start(robot.configuration().x, robot.configuration().y);
+  const MoveResult r = robot.moveTo(RobotConfiguration{3.0, 3.2, -M_PI / 2, 0, 0});
+  ASSERT_EQ(r.status, MoveStatus::Reached) << r.message;
+  ASSERT_GE(r.path_W.size(), 10u);
+  EXPECT_EQ(r.path_W.back(), Eigen::Vector2d(r.reached.x, r.reached.y));
+  // The robot's whole trace is the start and this move's.
+  ASSERT_EQ(robot.pathDriven().size(), r.path_W.size() + 1);
+  EXPECT_TRUE(std::equal(r.path_W.begin(), r.path_W.end(), robot.pathDriven().begin() + 1));
+  double length = (r.path_W.front() - start).norm();
+  double farthest_x = 0;
+  for (std::size_t i = 0; i < r.path_W.size(); ++i) {
+    if (i > 0) length += (r.path_W[i] - r.path_W[i - 1]).norm();
+    farthest_x = std::max(farthest_x, std::abs(r.path_W[i].x() - 3.0));
+    EXPECT_FALSE(robot.bodyCollides(r.path_W[i].x(), r.path_W[i].y())) << i;
+  }
+  EXPECT_GT(farthest_x, 1.0 + 0.3);  // past the table's end, by the robot's radius
+  // Points every 5 cm of the drive: chords of the distance driven, close to it.
+  EXPECT_LE(length, r.distance_m + 1e-9);
+  EXPECT_GT(length, 0.97 * r.distance_m);
+
+  const MoveResult back = robot.moveTo(RobotConfiguration{3.0, 0.8, M_PI / 2, 0, 0});
+  ASSERT_EQ(back.status, MoveStatus::Reached) << back.message;
+  EXPECT_LE((back.path_W.front() - r.path_W.back()).norm(), 0.1);  // this move's drive alone
+  const MoveResult stay = robot.moveTo(back.reached);
+  EXPECT_TRUE(stay.path_W.empty());  // already there: the base did not move
+}
+
 TEST(SimulatedRobot, AGoalInsideTheTableIsUnreachableAndNothingMoves) {
   MeshLibrary meshes;
   SimulatedRobot robot(testing::tableRoom(), testing::southOfTable(), meshes, 7);
   const MoveResult r = robot.moveTo(RobotConfiguration{3.0, 2.0, 0, 0, 0});
   EXPECT_EQ(r.status, MoveStatus::Unreachable);
   EXPECT_FALSE(r.message.empty());
+  EXPECT_TRUE(r.path_W.empty());
   EXPECT_DOUBLE_EQ(r.reached.x, 3.0);
   EXPECT_DOUBLE_EQ(r.reached.y, 0.8);
   EXPECT_EQ(robot.time(), 0.0);
