@@ -1,10 +1,11 @@
 // `asr evaluate SCENARIO [--constellation K] --family
 // start|shift|group|rotate|drop|blind|presence [--magnitude M...] --runs N [--seed S] [--strategy
 // NAME[,NAME...]] [--detection ideal|original]
-// [--jobs J] [--shard I/N] [--out DIR] [--write-scenarios DIR]` runs N seeded variants of one
-// constellation per magnitude with every strategy and writes runs.jsonl, summary.json, report.md
-// and the plots into DIR; `asr evaluate merge DIR... --out DIR` merges the folders of shards
-// (docs/evaluation.md). Progress on stderr, the paths written on stdout.
+// [--jobs J] [--shard I/N] [--out DIR] [--write-scenarios DIR] [--write-replays
+// none|failed|all|V[,V...]]` runs N seeded variants of one constellation per magnitude with
+// every strategy and writes runs.jsonl, summary.json, report.md and the plots into DIR, and the
+// chosen runs' replay pages into DIR/replays/; `asr evaluate merge DIR... --out DIR` merges the
+// folders of shards (docs/evaluation.md). Progress on stderr, the paths written on stdout.
 #include <unistd.h>
 #include <algorithm>
 
@@ -40,6 +41,7 @@ struct EvaluateOptions {
   std::string shard = "0/1";
   std::string out_dir;
   std::string write_scenarios;
+  std::string write_replays = "none";
 };
 
 struct MergeOptions {
@@ -125,7 +127,8 @@ int evaluate(const EvaluateOptions& opt) {
                             opt.jobs,
                             opt.out_dir,
                             opt.write_scenarios,
-                            {}};
+                            {},
+                            sim::parseReplayChoice(opt.write_replays)};  // checked by the option
   // Written variants replay with the profile the batch ran with.
   if (!opt.detection.empty()) request.detection_override = s.simulation.detection.profile;
 
@@ -221,6 +224,21 @@ void addEvaluateCommand(CLI::App& cli, int& exit_code) {
   cmd->add_option("--out,-o", opt->out_dir, "Output folder (default out/eval/<scenario>-<family>)");
   cmd->add_option("--write-scenarios", opt->write_scenarios,
                   "Also write every variant as a scenario file into this folder");
+  cmd->add_option("--write-replays", opt->write_replays,
+                  "Replay pages (asr run's replay.html) of none (default), the failed runs (not "
+                  "every object found), all, or every strategy's run of the variants listed "
+                  "(numbers as runs.jsonl's variant, e.g. 0,7), as DIR/replays/"
+                  "m<M>-v<VVVV>-<strategy>.html")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            try {
+              sim::parseReplayChoice(text);
+              return std::string();
+            } catch (const std::invalid_argument& e) {
+              return std::string(e.what());
+            }
+          },
+          "none|failed|all|V[,V...]"));
 
   auto* merge_cmd = cmd->add_subcommand("merge", "Merge the output folders of a batch's shards");
   auto merge_opt = std::make_shared<MergeOptions>();

@@ -1,13 +1,14 @@
 // `asr run SCENARIO [--constellation N] [--strategy NAME] [--find SCENE[,SCENE]] [--seed S]
 // [--snapshots all|final|none] [--aggregation
 // weighted_sum|mean_times_inverse_cost|sum_times_inverse_cost]
-// [--detection ideal|original] [--out DIR]`:
+// [--detection ideal|original] [--replay on|off] [--out DIR]`:
 // validates the scenario, learns its scene models, runs the search with the simulated robot in one
 // constellation (with the NBV reward form --aggregation, docs/nbv.md) and writes DIR/run.json and
 // DIR/log.jsonl (every transition), plus DIR/overview.png and DIR/summary.json (DIR defaults to
 // out/<scenario-name>). With --snapshots all (default) the pictures of every NBV step go to
 // DIR/snapshots/ as the loop reaches it and DIR/contact-sheet.png shows them in order; with final,
-// only the last step's (docs/rendering.md). Progress goes to stderr, one line per transition; the
+// only the last step's; DIR/replay.html shows the run in 3-D unless --replay off
+// (docs/rendering.md). Progress goes to stderr, one line per transition; the
 // paths written to stdout. SIGINT or SIGTERM stops the run after its current state with exit 130,
 // writing none of the three files (pictures already drawn are whole).
 #include <algorithm>
@@ -39,6 +40,7 @@ struct RunOptions {
   std::string detection;          // empty: the scenario's profile
   std::vector<std::string> find;  // the question's scenes; empty: the scenario's
   bool nbv_problems = false;
+  std::string replay = "on";
   SearchOptions search;
   std::string out_dir;
 };
@@ -127,6 +129,7 @@ int run(const RunOptions& opt) {
                           sim::parseSnapshotMode(opt.snapshots),
                           dir,
                           opt.nbv_problems,
+                          opt.replay == "on",
                           opt.search.overrides(),
                           {},
                           {}};
@@ -180,6 +183,10 @@ void addRunCommand(CLI::App& cli, int& exit_code) {
   cmd->add_option("--snapshots", opt->snapshots,
                   "Pictures: all (default), final or none (run.json and log.jsonl only)")
       ->check(CLI::IsMember({"all", "final", "none"}));
+  cmd->add_option("--replay", opt->replay,
+                  "DIR/replay.html, the run in 3-D in a browser: on (default) or off "
+                  "(docs/rendering.md#replay)")
+      ->check(CLI::IsMember({"on", "off"}));
   cmd->add_flag("--nbv-problems", opt->nbv_problems,
                 "Also write every NBV estimation's problem to DIR/nbv-problems/estimate-NNN.yaml, "
                 "to replay a step with asr nbv (docs/nbv.md)");

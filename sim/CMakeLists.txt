@@ -9,4 +9,6 @@ target_link_libraries(asr_sim
   PRIVATE nlohmann_json::nlohmann_json SQLite::SQLite3 PkgConfig::BULLET PkgConfig::OSMesa assimp::assimp yaml-cpp::yaml-cpp
           opencv_core opencv_imgproc PNG::PNG)
 # The project's own meshes (robot parts) are found through this compiled-in folder.
-target_compile_definitions(asr_sim PRIVATE ASR_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+# The replay page's template is there too (assets/replay/), three.js beside it in third_party/.
+target_compile_definitions(asr_sim PRIVATE ASR_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
+                           ASR_THIRD_PARTY_DIR="${PROJECT_SOURCE_DIR}/third_party")

@@ -42,6 +42,17 @@ endif()
 
 add_subdirectory(core/layering)
 
+# The replay page of real runs in headless Chromium (tests/app/replay_browser_test.py,
+# docs/rendering.md "Replay"): Debian's chromium and Python with PIL, both from scripts/setup.
+if(NOT Python_EXECUTABLE)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter)
+endif()
+add_test(NAME app.ReplayPageInChromium
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/replay_browser_test.py
+                 --asr $<TARGET_FILE:asr>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(app.ReplayPageInChromium PROPERTIES LABELS "app;browser" TIMEOUT 120)
+
 # The Python module's pytest suite (tests/python/, docs/python.md), one CTest test per file so
 # that files run in parallel, with the package built into build/python and the asr CLI beside.
 if(ASR_PYTHON)

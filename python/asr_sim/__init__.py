@@ -114,15 +114,17 @@ def run(scenario: Union[str, os.PathLike, Scenario], strategy: Union[str, type] 
         constellation: Optional[int] = None, seed: Optional[int] = None,
         find: Optional[Sequence[str]] = None, detection: Optional[str] = None,
         out: Union[str, os.PathLike, None] = None, snapshots: str = "all",
-        nbv_problems: bool = False, aggregation: Optional[str] = None) -> dict:
+        nbv_problems: bool = False, replay: bool = True,
+        aggregation: Optional[str] = None) -> dict:
     """One run, as ``asr run`` makes it: returns run.json's dict. With ``out`` the folder gets
-    the same files as ``asr run --out`` (run.json, log.jsonl, pictures, summary.json) and the
-    dict lists them under "files"; without it nothing is written and no picture drawn."""
+    the same files as ``asr run --out`` (run.json, log.jsonl, pictures, replay.html unless
+    ``replay=False``, summary.json) and the dict lists them under "files"; without it nothing is
+    written and no picture drawn."""
     name = _names([strategy])[0]
     return _asr_sim._run(_scenario(scenario), name, constellation, seed,
                          list(find) if find is not None else None, detection,
                          os.fspath(out) if out is not None else None, snapshots, nbv_problems,
-                         aggregation)
+                         replay, aggregation)
 
 
 def evaluate(scenario: Union[str, os.PathLike], family: str, runs: int, *,

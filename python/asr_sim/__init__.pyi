@@ -518,8 +518,10 @@ def run(scenario: Union[str, os.PathLike[str], Scenario], strategy: Union[str, t
         constellation: Optional[int] = None, seed: Optional[int] = None,
         find: Optional[Sequence[str]] = None, detection: Optional[str] = None,
         out: Union[str, os.PathLike[str], None] = None, snapshots: str = "all",
-        nbv_problems: bool = False, aggregation: Optional[str] = None) -> dict[str, Any]:
-    """One run, as `asr run` makes it: run.json's dict (with `out`, the files written too)."""
+        nbv_problems: bool = False, replay: bool = True,
+        aggregation: Optional[str] = None) -> dict[str, Any]:
+    """One run, as `asr run` makes it: run.json's dict (with `out`, the files written too,
+    replay.html unless `replay=False`)."""
 
 
 @overload

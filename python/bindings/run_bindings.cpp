@@ -36,7 +36,7 @@ py::dict runScenario(const ScenarioPtr& source, const std::string& strategy,
                      std::optional<int> constellation, std::optional<std::uint64_t> seed,
                      std::optional<std::vector<std::string>> find,
                      std::optional<std::string> detection, std::optional<std::filesystem::path> out,
-                     const std::string& snapshots, bool nbv_problems,
+                     const std::string& snapshots, bool nbv_problems, bool replay,
                      std::optional<std::string> aggregation) {
   Scenario s = source->scenario;
   if (seed) s.parameters.seed = *seed;
@@ -63,8 +63,8 @@ py::dict runScenario(const ScenarioPtr& source, const std::string& strategy,
   runReleased([&] {
     const auto models = source->models();
     if (out) {
-      sim::RunRequest request{s,         c,  *models,       strategy, mode, *out, nbv_problems,
-                              overrides, {}, checkInterrupt};
+      sim::RunRequest request{s,      c,         *models, strategy,      mode, *out, nbv_problems,
+                              replay, overrides, {},      checkInterrupt};
       const sim::RunFolder folder = sim::runIntoFolder(request, *source->meshes);
       for (const auto& o : folder.outputs) files.push_back((*out / o.file).string());
       std::ifstream in(*out / "run.json");
@@ -108,6 +108,7 @@ py::dict evaluateScenario(const std::string& path, const std::string& family,
                             jobs,
                             out.value_or(std::filesystem::path()),
                             write_scenarios.value_or(std::filesystem::path()),
+                            {},
                             {}};
   if (detection) request.detection_override = s.simulation.detection.profile;
   sim::BatchHooks hooks;
@@ -147,7 +148,7 @@ py::array_t<std::uint8_t> readImage(const std::string& path) {
 void bindRuns(py::module_& m) {
   m.def("_run", &runScenario, py::arg("scenario"), py::arg("strategy"), py::arg("constellation"),
         py::arg("seed"), py::arg("find"), py::arg("detection"), py::arg("out"),
-        py::arg("snapshots"), py::arg("nbv_problems"), py::arg("aggregation"));
+        py::arg("snapshots"), py::arg("nbv_problems"), py::arg("replay"), py::arg("aggregation"));
   m.def("_evaluate", &evaluateScenario, py::arg("scenario"), py::arg("family"),
         py::arg("magnitudes"), py::arg("runs"), py::arg("seed"), py::arg("strategies"),
         py::arg("constellation"), py::arg("detection"), py::arg("jobs"), py::arg("out"),

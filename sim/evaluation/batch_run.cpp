@@ -113,7 +113,9 @@ BatchResult runBatch(const BatchRequest& request, MeshLibrary& meshes, const Bat
 
   const ism::SceneModelSet models = learnScenarioSceneModels(s);
   const StaticWorld statics(s, meshes);
-  const BatchContext ctx{s, *base, models, meshes, statics};
+  const BatchContext ctx{
+      s, *base, models, meshes, statics, request.replays, result.dir / "replays"};
+  std::vector<std::string> replays;
   runVariants(
       ctx, spec, todo, request.jobs,
       [&](const VariantRuns& v) {
@@ -125,6 +127,7 @@ BatchResult runBatch(const BatchRequest& request, MeshLibrary& meshes, const Bat
               variantScenarioYaml(s, v.constellation_yaml, name, v.spec.seed,
                                   request.write_scenarios, request.detection_override));
         }
+        replays.insert(replays.end(), v.replays.begin(), v.replays.end());
         if (hooks.on_variant) hooks.on_variant(v);
       },
       hooks.stop);
@@ -132,7 +135,10 @@ BatchResult runBatch(const BatchRequest& request, MeshLibrary& meshes, const Bat
   result.records = output.records();
   sortRecords(id, result.records);
   result.stopped = result.variants_done < result.variants_total;
-  if (!result.stopped) result.paths = output.finish();
+  if (!result.stopped) {
+    result.paths = output.finish();
+    result.paths.insert(result.paths.end(), replays.begin(), replays.end());
+  }
   return result;
 }
 

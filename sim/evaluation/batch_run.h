@@ -17,6 +17,7 @@
 #include "core/scenario/scenario.h"
 #include "sim/assets/mesh_loader.h"
 #include "sim/evaluation/batch_plan.h"
+#include "sim/evaluation/replay_choice.h"
 #include "sim/evaluation/variant_runs.h"
 
 namespace asr::sim {
@@ -57,6 +58,8 @@ struct BatchRequest {
   std::filesystem::path write_scenarios;  // empty: no variant scenario files
   // The profile written variants replay with (the batch's --detection); nothing: the file's.
   std::optional<DetectionProfile> detection_override;
+  // The runs whose replay page goes to DIR/replays/ (replay_choice.h), as each variant finishes.
+  ReplayChoice replays;
 };
 
 // Where a batch starts: what BatchHooks::on_start is told.
@@ -77,8 +80,8 @@ struct BatchHooks {
 
 struct BatchResult {
   std::filesystem::path dir;
-  bool stopped = false;                        // `stop` ended it before every variant was run
-  std::vector<std::string> paths;              // every file of the folder, when not stopped
+  bool stopped = false;            // `stop` ended it before every variant was run
+  std::vector<std::string> paths;  // every file of the folder, when not stopped; replays last
   std::vector<evaluation::RunRecord> records;  // every run of the folder, in run order
   int variants_done = 0;
   int variants_total = 0;

@@ -11,6 +11,7 @@
 #include "sim/evaluation/drop_placement.h"
 #include "sim/evaluation/start_pose.h"
 #include "sim/io/scenario/variant_scenario.h"
+#include "sim/replay/replay_page.h"
 #include "sim/robot/run_world.h"
 
 namespace asr::sim {
@@ -46,7 +47,7 @@ std::optional<std::string> unseenObject(const StartPoses& poses, const std::vect
 
 VariantRuns unplaceable(const BatchContext& ctx, const BatchSpec& spec, const VariantSpec& v,
                         const std::string& why) {
-  VariantRuns out{v, {}, false, {}};
+  VariantRuns out{v, {}, false, {}, {}};
   for (const std::string& strategy : spec.strategies) {
     auto r = recordFor(spec, v, strategy, static_cast<int>(ctx.base.objects.size()));
     r.outcome = evaluation::kUnplaceable;
@@ -169,11 +170,16 @@ VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const Var
   const Scenario& s = ctx.scenario;
   const PlacedVariant placed = placeVariant(ctx, spec, v);
   if (!placed.world) return unplaceable(ctx, spec, v, placed.failure);
-  VariantRuns out{v, {}, true, placed.constellation_yaml};
+  VariantRuns out{v, {}, true, placed.constellation_yaml, {}};
   const Constellation& variant = placed.constellation;
   for (const std::string& strategy : spec.strategies) {
+    // Kept only while a replay may be wanted; whether it is is known after the run.
+    std::vector<StepRecord> steps;
+    AsrCallbacks callbacks;
+    if (ctx.replays.any())
+      callbacks.on_step = [&](const StepRecord& step) { steps.push_back(step); };
     const RunReport report =
-        runSearch(s, variant, ctx.models, strategy, v.seed, placed.world, ctx.meshes);
+        runSearch(s, variant, ctx.models, strategy, v.seed, placed.world, ctx.meshes, callbacks);
     auto r = recordFor(spec, v, strategy, static_cast<int>(variant.objects.size()));
     r.outcome = outcomeName(report.outcome);
     r.views = static_cast<int>(report.views.size());
@@ -195,6 +201,14 @@ VariantRuns runVariant(const BatchContext& ctx, const BatchSpec& spec, const Var
     r.start_object = placed.start_object;
     r.note = placed.note;
     r.surfaces_seen = report.surfaces_seen;
+    if (ctx.replays.wants(r)) {
+      const auto file = ctx.replay_dir / replayFileName(v.magnitude, v.variant, strategy);
+      writeReplay(file,
+                  {s, variant, report, steps, strategy, findStrategy(strategy).oracle,
+                   variantName(s, spec, v)},
+                  ctx.meshes);
+      out.replays.push_back(file.string());
+    }
     out.records.push_back(std::move(r));
   }
   evaluation::scoreVariant(out.records);

@@ -3,6 +3,7 @@
 // family, checked in its own Bullet world, a start drawn, then every strategy run in it with the
 // variant's seed. Scene models are the scenario's, learnt once per batch.
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "core/scenario/scenario.h"
 #include "sim/assets/mesh_loader.h"
 #include "sim/evaluation/batch_plan.h"
+#include "sim/evaluation/replay_choice.h"
 #include "sim/robot/run_world.h"
 #include "sim/robot/static_world.h"
 
@@ -25,6 +27,8 @@ struct BatchContext {
   const ism::SceneModelSet& models;
   MeshLibrary& meshes;
   const StaticWorld& statics;  // of `scenario`: each variant's world adds only its objects
+  ReplayChoice replays = {};   // the runs whose replay page is written into replay_dir
+  std::filesystem::path replay_dir = {};
 };
 
 struct VariantRuns {
@@ -32,6 +36,7 @@ struct VariantRuns {
   std::vector<evaluation::RunRecord> records;  // one per strategy, in the spec's order
   bool placed = false;
   std::string constellation_yaml;  // placed only: the variant's constellation (variant_scenario.h)
+  std::vector<std::string> replays;  // the replay pages written, in strategy order
 };
 
 // A variant placed (docs/evaluation.md, "Families"): its constellation as the scenario file of

@@ -6,15 +6,11 @@
 #include "core/geometry/stereo_frustum.h"
 #include "core/world/furniture_geometry.h"
 #include "sim/render/shape_vertices.h"
+#include "sim/render/snapshot_style.h"
 
 namespace asr::sim {
 namespace {
 
-constexpr double kWallCutHeight = 0.45;  // walls drawn this high so the camera sees inside
-const Rgba kFloorColor{0.82f, 0.82f, 0.8f, 1.0f};
-const Rgba kGridColor{0.65f, 0.65f, 0.63f, 1.0f};
-const Rgba kRobotColor{0.3f, 0.32f, 0.36f, 1.0f};
-const Rgba kPtuColor{0.15f, 0.15f, 0.15f, 1.0f};
 const Rgba kStartViewColor{0.9f, 0.1f, 0.1f, 1.0f};
 
 void drawBox(Renderer& r, SceneMeshes& m, const OrientedBox& box, const Rgba& color) {
@@ -24,14 +20,14 @@ void drawBox(Renderer& r, SceneMeshes& m, const OrientedBox& box, const Rgba& co
 void drawFloor(Renderer& r, SceneMeshes& m, const World& w) {
   const Eigen::Vector3d size(w.room_size.x(), w.room_size.y(), 0.01);
   drawBox(r, m, OrientedBox{makePlanarPose(size.x() / 2, size.y() / 2, 0, -0.005), size},
-          kFloorColor);
+          style::kFloor);
   // A 1 m grid gives the picture a scale.
   std::vector<Eigen::Vector3d> lines;
   for (double x = 1; x < w.room_size.x(); x += 1)
     lines.insert(lines.end(), {{x, 0, 0.002}, {x, w.room_size.y(), 0.002}});
   for (double y = 1; y < w.room_size.y(); y += 1)
     lines.insert(lines.end(), {{0, y, 0.002}, {w.room_size.x(), y, 0.002}});
-  r.drawLines(lines, kGridColor, 1.0f);
+  r.drawLines(lines, style::kFloorGrid, 1.0f);
 }
 
 }  // namespace
@@ -78,12 +74,12 @@ void drawWorld(Renderer& r, SceneMeshes& m, const Scenario& s, const Constellati
 void drawRobot(Renderer& r, SceneMeshes& m, const Scenario& s, const RobotConfiguration& config,
                const std::optional<Rgba>& frustum_color) {
   const Pose3 X_WR = basePose(config);
-  r.drawMesh(m.robotPart(RobotPart::Base), X_WR, kRobotColor);
+  r.drawMesh(m.robotPart(RobotPart::Base), X_WR, style::kRobot);
   const Pose3 X_WT = X_WR * Eigen::Translation3d(s.robot.mount.ptu_position_R);
   r.drawMesh(m.robotPart(RobotPart::Ptu), X_WT * panTiltRotation(config.pan, config.tilt),
-             kPtuColor);
+             style::kPtu);
   const CameraPoses cams = cameraPoses(s.robot.mount, config);
-  r.drawMesh(m.robotPart(RobotPart::StereoCamera), cams.X_WP, kPtuColor);
+  r.drawMesh(m.robotPart(RobotPart::StereoCamera), cams.X_WP, style::kPtu);
   if (!frustum_color) return;
   for (const Pose3* X : {&cams.X_WL, &cams.X_WRc})
     r.drawLines(frustumEdges(Frustum(*X, s.robot.frustum)), *frustum_color, 2.0f);

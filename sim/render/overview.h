@@ -22,6 +22,9 @@ struct OverviewView {
 // The scenario's configured overview camera, or one looking at the room from its -y side.
 OverviewView defaultOverviewView(const Scenario& scenario);
 
+// Walls are cut this high (m) in pictures from above the room, so the camera sees inside.
+inline constexpr double kWallCutHeight = 0.45;
+
 // How high walls are drawn: cut at knee height so a camera above the room looks in, or full
 // height (what the robot's cameras see).
 enum class Walls { CutAway, Full };

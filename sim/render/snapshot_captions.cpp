@@ -67,7 +67,11 @@ Rgba8 swatch(const Rgba& c) { return toRgba8(c); }
 }  // namespace
 
 std::vector<TextLine> overviewCaption(const StepRecord& step) {
-  std::vector<TextLine> lines = header(step, "overview");
+  return stepCaption(step, "overview");
+}
+
+std::vector<TextLine> stepCaption(const StepRecord& step, const std::string& what) {
+  std::vector<TextLine> lines = header(step, what);
   append(lines, wrapped("searched", typeNames(*step.catalogue, step.searched_types), "-"));
   if (step.direct_search) {
     lines.emplace_back("direct search view", swatch(style::kNextBestView));

@@ -10,7 +10,10 @@
 
 namespace asr::sim {
 
-std::vector<TextLine> overviewCaption(const StepRecord& step);
+// The step's caption headed "Step N  |  what": its state and time, what was searched, the NBV
+// and its costs, predictions, detections and scenes.
+std::vector<TextLine> stepCaption(const StepRecord& step, const std::string& what);
+std::vector<TextLine> overviewCaption(const StepRecord& step);  // stepCaption(step, "overview")
 std::vector<TextLine> overviewLegend();
 
 std::vector<TextLine> topViewCaption(const StepRecord& step);

@@ -10,8 +10,12 @@ namespace asr::sim::style {
 
 inline constexpr Rgba kBackground{1.0f, 1.0f, 1.0f, 1.0f};
 inline constexpr Rgba kCameraBackground{0.62f, 0.66f, 0.72f, 1.0f};  // beyond the far plane
-inline constexpr Rgba kCurrentView{0.9f, 0.1f, 0.1f, 1.0f};          // the view pair before
-inline constexpr Rgba kNextBestView{0.1f, 0.3f, 0.95f, 1.0f};        // the NBV's view pair
+inline constexpr Rgba kFloor{0.82f, 0.82f, 0.8f, 1.0f};
+inline constexpr Rgba kFloorGrid{0.65f, 0.65f, 0.63f, 1.0f};   // 1 m lines on the floor
+inline constexpr Rgba kRobot{0.3f, 0.32f, 0.36f, 1.0f};        // the base
+inline constexpr Rgba kPtu{0.15f, 0.15f, 0.15f, 1.0f};         // pan-tilt unit and stereo head
+inline constexpr Rgba kCurrentView{0.9f, 0.1f, 0.1f, 1.0f};    // the view pair before
+inline constexpr Rgba kNextBestView{0.1f, 0.3f, 0.95f, 1.0f};  // the NBV's view pair
 inline constexpr float kFrustumFaceAlpha = 0.1f;
 inline constexpr Rgba kLineOfSight{0.85f, 0.65f, 0.0f, 1.0f};  // yellow, dark enough on grey
 inline constexpr Rgba kDetected{0.0f, 0.75f, 0.85f, 1.0f};     // cyan, unlike relations

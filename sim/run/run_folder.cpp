@@ -8,6 +8,7 @@
 
 #include "sim/io/atomic_file.h"
 #include "sim/io/nbv/nbv_problem_file.h"
+#include "sim/replay/replay_page.h"
 #include "sim/robot/run_world.h"
 
 namespace asr::sim {
@@ -72,12 +73,14 @@ RunFolder runIntoFolder(const RunRequest& request, MeshLibrary& meshes) {
         s, c, meshes, world->floor, searchParameters(s, request.overrides).nbv, dir.string());
   }
   std::optional<StepRecord> last_step;
+  std::vector<StepRecord> steps;  // for the replay: records share their clouds, copies are cheap
   AsrCallbacks callbacks;
   callbacks.on_transition = request.on_transition;
   callbacks.before_action = request.before_action;
   callbacks.on_step = [&](const StepRecord& step) {
     if (request.snapshots == SnapshotMode::All) snapshots->writeStep(step);
     if (request.snapshots == SnapshotMode::Final) last_step = step;
+    if (request.replay) steps.push_back(step);
   };
   // NBV problems are written as they are posed (atomically, one file each), like the pictures.
   if (request.nbv_problems) {
@@ -113,6 +116,11 @@ RunFolder runIntoFolder(const RunRequest& request, MeshLibrary& meshes) {
     const SnapshotTiming& t = snapshots->timing();
     info.pictures = {t.steps, t.setup_s, t.render_s, t.encode_s, t.wait_s};
     out.timing = t;
+  }
+  if (request.replay) {
+    writeReplay(dir / "replay.html", {s, c, report, steps, request.strategy, info.oracle, s.name},
+                meshes);
+    out.outputs.push_back({"replay", "replay.html"});
   }
   out.outputs.push_back({"summary", "summary.json"});
   writeFileAtomically((dir / "log.jsonl").string(), transitionLogJsonl(report));

@@ -1,7 +1,7 @@
 #pragma once
 // One run written into its output folder, the same for `asr run` and asr_sim.run (docs/python.md):
 // the search (sim/search_run.h) with its step pictures drawn as the strategy reports each step,
-// then run.json, log.jsonl, overview.png, contact-sheet.png and summary.json
+// then run.json, log.jsonl, overview.png, contact-sheet.png, replay.html and summary.json
 // (docs/rendering.md). Printing is the caller's.
 
 #include <filesystem>
@@ -29,6 +29,7 @@ struct RunRequest {
   SnapshotMode snapshots = SnapshotMode::All;
   std::filesystem::path dir;  // the output folder
   bool nbv_problems = false;  // also DIR/nbv-problems/estimate-NNN.yaml
+  bool replay = true;         // also DIR/replay.html (sim/replay/replay_page.h)
   SearchOverrides overrides;
   // Called at every transition of the strategy; may throw to end the run (the pictures already
   // queued are written whole, and the exception passes on with nothing else written).

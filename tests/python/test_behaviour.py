@@ -92,7 +92,7 @@ def test_pictures_of_a_run(tmp_path, c1):
     record = asr_sim.run(c1, "asr", out=tmp_path)
     files = [os.path.basename(f) for f in record["files"]]
     assert files[:2] == ["run.json", "log.jsonl"]
-    assert "overview.png" in files and "contact-sheet.png" in files
+    assert "overview.png" in files and "contact-sheet.png" in files and "replay.html" in files
     steps = record["pictures"]["steps"]
     assert steps >= 1
     images = asr_sim.step_images(tmp_path, 1)
@@ -104,6 +104,9 @@ def test_pictures_of_a_run(tmp_path, c1):
     assert overview.shape[2] == 4
     with pytest.raises(FileNotFoundError):
         asr_sim.step_images(tmp_path, steps + 1)
+    without = asr_sim.run(c1, "asr", snapshots="none", replay=False, out=tmp_path / "plain")
+    assert not (tmp_path / "plain" / "replay.html").exists()
+    assert all(not f.endswith("replay.html") for f in without["files"])
     with pytest.raises(ValueError, match="snapshots"):
         asr_sim.run(c1, "asr", snapshots="some", out=tmp_path / "x")
     with pytest.raises(ValueError):

@@ -36,6 +36,9 @@ def test_python_and_cli_agree(tmp_path, repo, cli, scenario, constellation, stra
     assert same_part(from_run) == same_part(from_cli)
     assert json.loads((tmp_path / "py" / "run.json").read_text())["view_log"] == \
         from_cli["view_log"]
+    # The replay page is written by the same code too (sim::runIntoFolder).
+    assert (tmp_path / "py" / "replay.html").read_bytes() == \
+        (tmp_path / "cli" / "replay.html").read_bytes()
 
     in_memory = asr_sim.run(s, strategy, constellation=constellation, seed=seed)
     assert same_part(in_memory) == same_part(from_cli)

@@ -58,7 +58,7 @@ BatchSpec spec(evaluation::Family family, double magnitude, int runs) {
 // support surface, and its start's first detection finds the object it was drawn for.
 void checkFamily(Loaded& l, int constellation, evaluation::Family family, double magnitude) {
   const Constellation& base = *l.s.findConstellation(constellation);
-  const BatchContext ctx{l.s, base, l.models, l.meshes, l.statics};
+  const BatchContext ctx{l.s, base, l.models, l.meshes, l.statics, {}, {}};
   const BatchSpec b = spec(family, magnitude, 4);
   const auto surfaces = supportSurfaces(l.s.world);
   // One folder per test: CTest runs the tests of this file in parallel processes.
@@ -125,7 +125,7 @@ TEST(VariantRuns, DropVariantsOfC2AreValidAndTheIdealDetectorSeesEveryObject) {
   Loaded& l = c2();
   ASSERT_EQ(l.s.simulation.detection.profile, DetectionProfile::Ideal);
   const Constellation& base = *l.s.findConstellation(3);
-  const BatchContext ctx{l.s, base, l.models, l.meshes, l.statics};
+  const BatchContext ctx{l.s, base, l.models, l.meshes, l.statics, {}, {}};
   const BatchSpec b = spec(evaluation::Family::Drop, 1.0, 3);
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "asr-variant-drop";
   std::filesystem::create_directories(dir);
@@ -160,7 +160,7 @@ TEST(VariantRuns, DropVariantsOfC2AreValidAndTheIdealDetectorSeesEveryObject) {
 TEST(VariantRuns, BlindStartsAreFreeConnectedAndTheSameForASeed) {
   Loaded& l = c2();
   const Constellation& base = *l.s.findConstellation(3);
-  const BatchContext ctx{l.s, base, l.models, l.meshes, l.statics};
+  const BatchContext ctx{l.s, base, l.models, l.meshes, l.statics, {}, {}};
   const BatchSpec b = spec(evaluation::Family::Blind, 0.0, 4);
   const auto world = buildRunWorld(l.statics, l.s, base);
   PlannerOptions options;
@@ -197,7 +197,7 @@ TEST(VariantRuns, BlindStartsAreFreeConnectedAndTheSameForASeed) {
 TEST(VariantRuns, PresenceVariantsOfTheKitchenHoldTheScenesOfOneConstellation) {
   static Loaded kitchen("kitchen.yaml");
   Loaded& l = kitchen;
-  const BatchContext ctx{l.s, *l.s.findConstellation(2), l.models, l.meshes, l.statics};
+  const BatchContext ctx{l.s, *l.s.findConstellation(2), l.models, l.meshes, l.statics, {}, {}};
   BatchSpec b = spec(evaluation::Family::Presence, 0.0, 6);
   b.strategies = {"oracle"};
   std::set<std::string> drawn;
@@ -241,7 +241,7 @@ TEST(VariantRuns, PresenceVariantsOfC2RemoveTheAbsentScenesObjects) {
   Loaded& l = c2();
   const Constellation& base = *l.s.findConstellation(3);
   ASSERT_EQ(base.present_scenes.size(), l.s.scenes.size());
-  const BatchContext ctx{l.s, base, l.models, l.meshes, l.statics};
+  const BatchContext ctx{l.s, base, l.models, l.meshes, l.statics, {}, {}};
   BatchSpec b = spec(evaluation::Family::Presence, 0.0, 6);
   b.strategies = {"oracle"};
   const auto scenes = evaluation::sceneObjectsOf(l.models);
@@ -278,7 +278,7 @@ TEST(VariantRuns, ADropWithNothingToLandOnIsUnplaceable) {
   Scenario s = l.s;
   s.world.furniture.clear();
   const StaticWorld statics(s, l.meshes);
-  const BatchContext ctx{s, *s.findConstellation(1), l.models, l.meshes, statics};
+  const BatchContext ctx{s, *s.findConstellation(1), l.models, l.meshes, statics, {}, {}};
   const BatchSpec b = spec(evaluation::Family::Drop, 1.0, 1);
   const VariantRuns r = runVariant(ctx, b, batchVariants(b)[0]);
   EXPECT_FALSE(r.placed);
@@ -289,7 +289,7 @@ TEST(VariantRuns, ADropWithNothingToLandOnIsUnplaceable) {
 
 TEST(VariantRuns, SameSeedSameVariantAndRuns) {
   Loaded& l = c2();
-  const BatchContext ctx{l.s, *l.s.findConstellation(3), l.models, l.meshes, l.statics};
+  const BatchContext ctx{l.s, *l.s.findConstellation(3), l.models, l.meshes, l.statics, {}, {}};
   BatchSpec b = spec(evaluation::Family::Shift, 1.0, 2);
   b.strategies = {"asr", "us"};
   const VariantSpec v = batchVariants(b)[1];
@@ -315,7 +315,7 @@ TEST(VariantRuns, AVariantThatCannotBePlacedIsReported) {
   Constellation base = *s.findConstellation(1);
   base.robot_start.tilt = 0.65;
   const StaticWorld statics(s, l.meshes);
-  const BatchContext ctx{s, base, l.models, l.meshes, statics};
+  const BatchContext ctx{s, base, l.models, l.meshes, statics, {}, {}};
   const BatchSpec b = spec(evaluation::Family::Start, 0.0, 1);
   const VariantRuns r = runVariant(ctx, b, batchVariants(b)[0]);
   EXPECT_FALSE(r.placed);
@@ -326,7 +326,7 @@ TEST(VariantRuns, AVariantThatCannotBePlacedIsReported) {
 
 TEST(BatchExecutor, ThreadsGiveTheSameResultsInTheSameOrder) {
   Loaded& l = c1();
-  const BatchContext ctx{l.s, *l.s.findConstellation(1), l.models, l.meshes, l.statics};
+  const BatchContext ctx{l.s, *l.s.findConstellation(1), l.models, l.meshes, l.statics, {}, {}};
   BatchSpec b = spec(evaluation::Family::Shift, 1.0, 6);
   b.strategies = {"asr", "us"};
   const auto variants = batchVariants(b);
