@@ -44,11 +44,18 @@ add_subdirectory(core/layering)
 
 # The replay page of real runs in headless Chromium (tests/app/replay_browser_test.py,
 # docs/rendering.md "Replay"): Debian's chromium and Python with PIL, both from scripts/setup.
-if(NOT Python_EXECUTABLE)
+# The module's interpreter, else Debian's (another python3 first on PATH, e.g. pyenv's, may lack
+# PIL), as scripts/setup picks it.
+if(Python_EXECUTABLE)
+  set(ASR_BROWSER_TEST_PYTHON ${Python_EXECUTABLE})
+elseif(EXISTS /usr/bin/python3)
+  set(ASR_BROWSER_TEST_PYTHON /usr/bin/python3)
+else()
   find_package(Python 3.9 REQUIRED COMPONENTS Interpreter)
+  set(ASR_BROWSER_TEST_PYTHON ${Python_EXECUTABLE})
 endif()
 add_test(NAME app.ReplayPageInChromium
-         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/replay_browser_test.py
+         COMMAND ${ASR_BROWSER_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/app/replay_browser_test.py
                  --asr $<TARGET_FILE:asr>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(app.ReplayPageInChromium PROPERTIES LABELS "app;browser" TIMEOUT 120)

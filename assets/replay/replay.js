@@ -111,18 +111,20 @@ function frameRoom() {
   const corners = [];
   for (const x of [0, data.room[0]]) for (const y of [0, data.room[1]]) for (const z of [0, data.wall_cut])
     corners.push(new THREE.Vector3(x, y, z));
+  const seen = corners.map(() => new THREE.Vector3());
   const projected = (distance) => {
     camera.position.copy(target).addScaledVector(away, distance);
     camera.lookAt(target);
     camera.updateMatrixWorld();
-    return corners.map((c) => c.clone().project(camera));
+    corners.forEach((c, i) => seen[i].copy(c).project(camera));
+    return seen;
   };
   const fits = (distance) => projected(distance).every(
     (p) => p.z < 1 && Math.abs(p.x) <= 0.96 && Math.abs(p.y) <= 0.96);
   let distance = 10 * Math.hypot(data.room[0], data.room[1]);
   for (let round = 0; round < 3; ++round) {
     let near = 0.1, far = distance;
-    for (let k = 0; k < 40; ++k) {
+    for (let k = 0; k < 24; ++k) {  // to a millimetre or so
       const mid = (near + far) / 2;
       if (fits(mid)) far = mid; else near = mid;
     }
@@ -434,14 +436,15 @@ document.getElementById('reset').addEventListener('click', () => {
 });
 document.getElementById('walls').addEventListener('change', (e) => { buildWalls(e.target.checked); render(); });
 window.addEventListener('keydown', (e) => {
+  if (e.target === slider) return;  // the slider steps by itself
   if (e.key === 'ArrowLeft') go(current - 1);
   if (e.key === 'ArrowRight') go(current + 1);
 });
 window.addEventListener('hashchange', () => { if (stepFromFragment() !== current) go(stepFromFragment()); });
-controls.addEventListener('change', render);
 fitCanvas();  // before the first frame: each frame costs on a CPU renderer
 frameRoom();
 go(stepFromFragment());
+controls.addEventListener('change', render);  // after the first frame, which go() drew
 // Observing calls back once at once; that first call finds the size already right. Until the
 // camera is moved by hand, a new size frames the room anew.
 let fitted = [container.clientWidth, container.clientHeight];

@@ -91,7 +91,6 @@ Json colors() {
           {"robot", hex(style::kRobot)},
           {"ptu", hex(style::kPtu)},
           {"view", hex(style::kNextBestView)},
-          {"before", hex(style::kCurrentView)},
           {"line_of_sight", hex(style::kLineOfSight)},
           {"detected", hex(style::kDetected)},
           {"path", hex(style::kPath)},
@@ -214,18 +213,9 @@ Json scenes(const StepRecord& step) {
   return out;
 }
 
-Json stepJson(const StepRecord& step, const CameraMount& mount) {
-  Json nbv = nullptr;
-  if (step.nbv && step.nbv->found) {
-    const RobotConfiguration& c = step.nbv->best.configuration;
-    nbv = {{"configuration", configuration(c)}, {"cameras", viewPair(cameraPoses(mount, c))}};
-  }
+Json stepJson(const StepRecord& step) {
   return {{"number", step.step},
           {"state", step.state},
-          {"direct_search", step.direct_search},
-          {"before", configuration(step.before)},
-          {"cameras_before", viewPair(step.cameras_before)},
-          {"nbv", nbv},
           {"predictions", predictions(step)},
           {"scenes", scenes(step)}};
 }
@@ -304,9 +294,7 @@ std::string replayDataJson(const ReplayRun& run, MeshLibrary& library) {
   for (std::size_t i = 0; i < r.views.size(); ++i) {
     const ViewRecord& v = r.views[i];
     const CameraPoses cameras = cameraPoses(mount, v.reached);
-    Json view = {{"time", rounded(v.sim_time_s, 10)},
-                 {"goal", configuration(v.goal)},
-                 {"reached", configuration(v.reached)},
+    Json view = {{"reached", configuration(v.reached)},
                  {"robot", robotPoses(mount, v.reached)},
                  {"cameras", viewPair(cameras)},
                  {"detected", detections(catalogue, v.detections)},
@@ -315,7 +303,7 @@ std::string replayDataJson(const ReplayRun& run, MeshLibrary& library) {
     if (step != step_of_view.end()) {
       view["caption"] =
           caption(stepCaption(*step->second, textf("view %zu of %zu", i + 1, r.views.size())));
-      view["step"] = stepJson(*step->second, mount);
+      view["step"] = stepJson(*step->second);
     } else {
       view["caption"] = viewCaption(catalogue, v, i + 1, r.views.size());
     }
