@@ -305,15 +305,17 @@ let current = 0;  // index into views
 const layer = new THREE.Group();
 scene.add(layer);
 
+// Frees what the last view made for itself; the world's geometry and the lit materials stay.
+const sharedGeometry = new Set([unitBox, unitBoxEdges, ...meshGeometries, ...types.flatMap((t) => [t.model, t.edges])]);
 function disposeLayer() {
+  const shared = new Set(materials.values());
   layer.traverse((o) => {
     if (o.isInstancedMesh) o.dispose();
-    if ((o.isLineSegments || o.isMesh) && o.geometry && !isShared(o.geometry)) o.geometry.dispose();
+    if (o.geometry && !sharedGeometry.has(o.geometry)) o.geometry.dispose();
+    if (o.material && !shared.has(o.material)) o.material.dispose();
   });
   layer.clear();
 }
-const shared = new Set([unitBox, unitBoxEdges, ...meshGeometries, ...types.flatMap((t) => [t.model, t.edges])]);
-function isShared(g) { return shared.has(g); }
 
 function drawView(index) {
   current = Math.max(0, Math.min(views.length - 1, index));
