@@ -17,6 +17,7 @@
 #include "core/scenario/scenario.h"
 #include "sim/assets/mesh_loader.h"
 #include "sim/evaluation/batch_plan.h"
+#include "sim/evaluation/replay_choice.h"
 #include "sim/evaluation/variant_runs.h"
 #include "sim/render/vector_canvas.h"
 
@@ -60,6 +61,8 @@ struct BatchRequest {
   std::optional<DetectionProfile> detection_override;
   // The plots' file formats (vector_canvas.h); PNG alone by default.
   std::vector<FigureFormat> formats{FigureFormat::Png};
+  // The runs whose replay page goes to DIR/replays/ (replay_choice.h), as each variant finishes.
+  ReplayChoice replays;
 };
 
 // Where a batch starts: what BatchHooks::on_start is told.
@@ -80,8 +83,8 @@ struct BatchHooks {
 
 struct BatchResult {
   std::filesystem::path dir;
-  bool stopped = false;                        // `stop` ended it before every variant was run
-  std::vector<std::string> paths;              // every file of the folder, when not stopped
+  bool stopped = false;            // `stop` ended it before every variant was run
+  std::vector<std::string> paths;  // every file of the folder, when not stopped; replays last
   std::vector<evaluation::RunRecord> records;  // every run of the folder, in run order
   int variants_done = 0;
   int variants_total = 0;
