@@ -63,8 +63,8 @@ py::dict runScenario(const ScenarioPtr& source, const std::string& strategy,
   runReleased([&] {
     const auto models = source->models();
     if (out) {
-      sim::RunRequest request{s,      c,     *models,   strategy, mode,          *out,
-                              nbv_problems, force, replay, overrides, {}, checkInterrupt};
+      sim::RunRequest request{s,     c,      *models,   strategy, mode,          *out, nbv_problems,
+                              force, replay, overrides, {},       checkInterrupt};
       const sim::RunFolder folder = sim::runIntoFolder(request, *source->meshes);
       for (const auto& o : folder.outputs) files.push_back((*out / o.file).string());
       std::ifstream in(*out / "run.json");
@@ -108,6 +108,7 @@ py::dict evaluateScenario(const std::string& path, const std::string& family,
                             jobs,
                             out.value_or(std::filesystem::path()),
                             write_scenarios.value_or(std::filesystem::path()),
+                            {},
                             {},
                             {}};
   if (detection) request.detection_override = s.simulation.detection.profile;

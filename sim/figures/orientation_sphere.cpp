@@ -60,12 +60,7 @@ void drawRewardColourBar(Image& image, double best) {
   const Rgba8 grey = toRgba8(kNoUtility);
   for (int y = 0; y < bar_w; ++y)
     for (int x = 0; x < bar_w; ++x) image.set(x0 + x, y0 + bar_h + bar_w + y, grey);
-  TextPanelStyle style;
-  style.font_px = std::max(8, image.height / 40);
-  style.padding_px = 2;
-  style.text = {30, 30, 30, 255};
-  style.panel = {255, 255, 255, 255};
-  style.panel_opacity = 0.8;
+  const TextPanelStyle style = lightLabelStyle(std::max(8, image.height / 40));
   const int tx = x0 + bar_w + 4;
   drawTextPanelAt(image, {TextLine("reward")}, x0, y0 - 3 * style.font_px, style);
   drawTextPanelAt(image, {TextLine(textf("%.2f best", best))}, tx, y0 - style.font_px / 2, style);

@@ -104,4 +104,14 @@ int drawTextPanel(Image& image, const std::vector<TextLine>& lines, PanelCorner 
 
 int captionFontPx(int height_px) { return std::max(7, height_px / 45); }
 
+TextPanelStyle lightLabelStyle(int font_px) {
+  TextPanelStyle style;
+  style.font_px = font_px;
+  style.padding_px = 2;
+  style.text = {35, 35, 35, 255};
+  style.panel = {255, 255, 255, 255};
+  style.panel_opacity = 0.8;
+  return style;
+}
+
 }  // namespace asr::sim

@@ -49,4 +49,8 @@ int drawTextPanelAt(Image& image, const std::vector<TextLine>& lines, int x, int
 // Font size for an image `height_px` tall: readable at 720 px and still legible at 240 px.
 int captionFontPx(int height_px);
 
+// Dark text on a small, mostly opaque white panel: labels drawn over a picture (axis ticks,
+// colour-bar values) that stay readable on any background.
+TextPanelStyle lightLabelStyle(int font_px);
+
 }  // namespace asr::sim

@@ -188,12 +188,7 @@ Vertices metreGrid(const Eigen::AlignedBox2d& shown, double spacing) {
 // Labels of the grid lines, in metres of the world frame: x along the bottom edge, y along the
 // left edge, each on a small light panel; the first of each names its axis and unit.
 void labelMetreGrid(Image& image, const Eigen::AlignedBox2d& frame_W, double spacing) {
-  TextPanelStyle style;
-  style.font_px = std::max(8, image.height / 60);
-  style.padding_px = 2;
-  style.text = {40, 40, 40, 255};
-  style.panel = {255, 255, 255, 255};
-  style.panel_opacity = 0.8;
+  const TextPanelStyle style = lightLabelStyle(std::max(8, image.height / 60));
   const auto pixelOf = [&](const Eigen::Vector2d& p_W) {
     const Eigen::Vector2d u = (p_W - frame_W.min()).cwiseQuotient(frame_W.sizes());
     return Eigen::Vector2i(static_cast<int>(std::lround(u.x() * image.width)),

@@ -7,6 +7,7 @@
 
 namespace asr::sim {
 
+// contact-sheet.png: the one-page sheet of runs written before the sheet was paged.
 const std::vector<std::string>& runOutputNames() {
   static const std::vector<std::string> names{"run.json",     "log.jsonl",         "summary.json",
                                               "overview.png", "contact-sheet.png", "snapshots",
