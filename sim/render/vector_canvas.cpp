@@ -5,6 +5,7 @@
 #include <cairo.h>
 
 #include <cmath>
+#include <functional>
 #include <map>
 #include <regex>
 #include <stdexcept>
@@ -81,26 +82,34 @@ const char* extensionOf(FigureFormat format) {
   return "?";
 }
 
-// The drawing is recorded (unbounded recording surface) and replayed onto each output.
+// The drawing is kept as a list of cairo calls and run once on each output's context (a PNG's
+// image surface, an SVG's, a PDF's); a context on a one-pixel image measures text.
 struct VectorCanvas::Surface {
-  cairo_surface_t* recording = nullptr;
-  cairo_t* cr = nullptr;
+  std::vector<std::function<void(cairo_t*)>> ops;
+  cairo_surface_t* measure_surface = nullptr;
+  cairo_t* measure = nullptr;
   ~Surface() {
-    if (cr) cairo_destroy(cr);
-    if (recording) cairo_surface_destroy(recording);
+    if (measure) cairo_destroy(measure);
+    if (measure_surface) cairo_surface_destroy(measure_surface);
   }
 };
+
+namespace {
+
+void selectFont(cairo_t* cr) {
+  cairo_select_font_face(cr, kFontFamily, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+}
+
+}  // namespace
 
 VectorCanvas::VectorCanvas(int width, int height)
     : width_(width), height_(height), surface_(std::make_unique<Surface>()) {
   if (width < 1 || height < 1 || width > 20000 || height > 20000)
     throw std::invalid_argument("VectorCanvas: size " + std::to_string(width) + " x " +
                                 std::to_string(height) + " is outside [1, 20000]");
-  const cairo_rectangle_t extents{0, 0, static_cast<double>(width), static_cast<double>(height)};
-  surface_->recording = cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, &extents);
-  surface_->cr = cairo_create(surface_->recording);
-  cairo_select_font_face(surface_->cr, kFontFamily, CAIRO_FONT_SLANT_NORMAL,
-                         CAIRO_FONT_WEIGHT_NORMAL);
+  surface_->measure_surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+  surface_->measure = cairo_create(surface_->measure_surface);
+  selectFont(surface_->measure);
   rectangle(0, 0, width, height, {255, 255, 255, 255}, 0, true);
 }
 
@@ -109,64 +118,70 @@ VectorCanvas::VectorCanvas(VectorCanvas&&) noexcept = default;
 VectorCanvas& VectorCanvas::operator=(VectorCanvas&&) noexcept = default;
 
 void VectorCanvas::line(CanvasPoint a, CanvasPoint b, CanvasColour colour, double width_px) {
-  cairo_t* cr = surface_->cr;
-  setColour(cr, colour);
-  cairo_set_line_width(cr, width_px);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  cairo_move_to(cr, a.x, a.y);
-  cairo_line_to(cr, b.x, b.y);
-  cairo_stroke(cr);
+  surface_->ops.push_back([=](cairo_t* cr) {
+    setColour(cr, colour);
+    cairo_set_line_width(cr, width_px);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_move_to(cr, a.x, a.y);
+    cairo_line_to(cr, b.x, b.y);
+    cairo_stroke(cr);
+  });
 }
 
 void VectorCanvas::rectangle(double x, double y, double w, double h, CanvasColour colour,
                              double width_px, bool filled) {
-  cairo_t* cr = surface_->cr;
-  setColour(cr, colour);
-  cairo_rectangle(cr, x, y, w, h);
-  if (filled) {
-    cairo_fill(cr);
-  } else {
-    cairo_set_line_width(cr, width_px);
-    cairo_stroke(cr);
-  }
+  surface_->ops.push_back([=](cairo_t* cr) {
+    setColour(cr, colour);
+    cairo_rectangle(cr, x, y, w, h);
+    if (filled) {
+      cairo_fill(cr);
+    } else {
+      cairo_set_line_width(cr, width_px);
+      cairo_stroke(cr);
+    }
+  });
 }
 
 void VectorCanvas::disc(CanvasPoint centre, double radius_px, CanvasColour colour) {
-  cairo_t* cr = surface_->cr;
-  setColour(cr, colour);
-  cairo_new_sub_path(cr);
-  cairo_arc(cr, centre.x, centre.y, radius_px, 0, 2 * M_PI);
-  cairo_fill(cr);
+  surface_->ops.push_back([=](cairo_t* cr) {
+    setColour(cr, colour);
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, centre.x, centre.y, radius_px, 0, 2 * M_PI);
+    cairo_fill(cr);
+  });
 }
 
 void VectorCanvas::text(const std::string& s, CanvasPoint at, double size_px, CanvasColour colour,
                         bool upwards) {
-  cairo_t* cr = surface_->cr;
-  cairo_save(cr);
-  setColour(cr, colour);
-  cairo_set_font_size(cr, size_px);
-  cairo_translate(cr, at.x, at.y);
-  if (upwards) cairo_rotate(cr, -M_PI / 2);
-  cairo_move_to(cr, 0, 0);
-  cairo_show_text(cr, s.c_str());
-  cairo_restore(cr);
+  surface_->ops.push_back([=](cairo_t* cr) {
+    cairo_save(cr);
+    setColour(cr, colour);
+    cairo_set_font_size(cr, size_px);
+    cairo_translate(cr, at.x, at.y);
+    if (upwards) cairo_rotate(cr, -M_PI / 2);
+    cairo_move_to(cr, 0, 0);
+    cairo_show_text(cr, s.c_str());
+    cairo_restore(cr);
+  });
 }
 
 double VectorCanvas::textWidth(const std::string& s, double size_px) const {
-  cairo_t* cr = surface_->cr;
-  cairo_save(cr);
+  cairo_t* cr = surface_->measure;
   cairo_set_font_size(cr, size_px);
   cairo_text_extents_t e;
   cairo_text_extents(cr, s.c_str(), &e);
-  cairo_restore(cr);
   return e.x_advance;
+}
+
+void VectorCanvas::drawOn(cairo_t* cr) const {
+  selectFont(cr);
+  for (const auto& op : surface_->ops) op(cr);
 }
 
 Image VectorCanvas::raster() const {
   cairo_surface_t* target = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width_, height_);
   cairo_t* cr = cairo_create(target);
-  cairo_set_source_surface(cr, surface_->recording, 0, 0);
-  cairo_paint(cr);
+  drawOn(cr);
   cairo_destroy(cr);
   cairo_surface_flush(target);
   Image out(width_, height_);
@@ -203,8 +218,7 @@ void VectorCanvas::write(FigureFormat format, const std::string& path) const {
     cairo_pdf_surface_set_metadata(target, CAIRO_PDF_METADATA_CREATOR, "asr-sim");
   }
   cairo_t* cr = cairo_create(target);
-  cairo_set_source_surface(cr, surface_->recording, 0, 0);
-  cairo_paint(cr);
+  drawOn(cr);
   cairo_destroy(cr);
   cairo_surface_finish(target);
   const cairo_status_t status = cairo_surface_status(target);

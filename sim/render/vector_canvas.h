@@ -10,6 +10,8 @@
 
 #include "sim/render/image.h"
 
+typedef struct _cairo cairo_t;
+
 namespace asr::sim {
 
 struct CanvasColour {
@@ -56,6 +58,7 @@ class VectorCanvas {
 
  private:
   struct Surface;
+  void drawOn(cairo_t* cr) const;  // every call made so far, in order
   int width_, height_;
   std::unique_ptr<Surface> surface_;
 };
