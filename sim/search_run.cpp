@@ -1,6 +1,5 @@
 #include "sim/search_run.h"
 
-#include <chrono>
 #include <stdexcept>
 #include <utility>
 
@@ -92,14 +91,14 @@ std::unique_ptr<Strategy> SearchEpisode::makeStrategy(const std::string& name) c
 }
 
 RunReport SearchEpisode::drive(Strategy& strategy, const std::function<void()>& before_action) {
-  const auto t0 = std::chrono::steady_clock::now();
-  runEpisode(*episode_, strategy, before_action);
-  return report(strategy.log(),
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return scored(runEpisode(*episode_, strategy, before_action));
 }
 
 RunReport SearchEpisode::report(const StrategyLog& log, double wall_s) const {
-  RunReport report = reportOf(*episode_, log, wall_s);
+  return scored(reportOf(*episode_, log, wall_s));
+}
+
+RunReport SearchEpisode::scored(RunReport report) const {
   report.score = scoreAnswer(*episode_->answer(), truth_);
   std::vector<CameraPoses> detected_from;
   for (const LookResult& l : episode_->looks())

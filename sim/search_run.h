@@ -68,6 +68,9 @@ class SearchEpisode {
   RunReport report(const StrategyLog& log, double wall_s) const;
 
  private:
+  // `report` of the ended episode with its score and the share of the surfaces its views saw.
+  RunReport scored(RunReport report) const;
+
   const Scenario& scenario_;
   UninformedSearchParams us_params_;
   std::shared_ptr<const IdentityCatalogue> catalogue_;
