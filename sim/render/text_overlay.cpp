@@ -1,30 +1,23 @@
 #include "sim/render/text_overlay.h"
 
 #include <algorithm>
-#include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
+#include <cmath>
 #include <stdexcept>
+
+#include "sim/render/vector_canvas.h"
 
 namespace asr::sim {
 namespace {
 
-constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+// DejaVu Sans: capitals are 0.73 em tall, a line is 1.16 em.
+constexpr double kCapHeightEm = 0.73;
 
-cv::Scalar toScalar(Rgba8 c) { return cv::Scalar(c.r, c.g, c.b, c.a); }  // Image is RGBA
-
-// Blends opaque `color` over the rectangle with `opacity`; rendered images are opaque, so
-// their alpha stays 255.
-void blendRect(cv::Mat& rgba, cv::Rect rect, Rgba8 color, double opacity) {
-  rect &= cv::Rect(0, 0, rgba.cols, rgba.rows);
-  if (rect.empty()) return;
-  cv::Mat roi = rgba(rect);
-  const cv::Mat fill(roi.size(), roi.type(), cv::Scalar(color.r, color.g, color.b, 255));
-  cv::addWeighted(fill, opacity, roi, 1.0 - opacity, 0.0, roi);
+CanvasColour toCanvas(Rgba8 c, double opacity = 1.0) {
+  return {double(c.r), double(c.g), double(c.b), c.a * opacity};
 }
 
 struct Layout {
-  double scale;
-  int thickness;
+  double em;  // the font's size for cairo
   int line_px;
   int width;
   int height;
@@ -35,41 +28,57 @@ Layout layoutOf(const std::vector<TextLine>& lines, const TextPanelStyle& style)
     throw std::invalid_argument("drawTextPanel: font_px must be >= 4, panel_opacity in [0, 1]");
   }
   Layout l;
-  // Hershey Simplex is about 22 px tall at scale 1; thicker strokes for large text.
-  l.scale = style.font_px / 22.0;
-  l.thickness = style.font_px >= 18 ? 2 : 1;
-  l.line_px = style.font_px * 3 / 2;
-  int text_w = 0;
+  l.em = style.font_px / kCapHeightEm;
+  l.line_px = static_cast<int>(std::lround(1.6 * style.font_px));
+  double text_w = 0;
   for (const TextLine& line : lines) {
-    int baseline = 0;
-    const cv::Size size = cv::getTextSize(line.text, kFont, l.scale, l.thickness, &baseline);
-    // Anti-aliased strokes reach about a stroke width past what getTextSize reports.
-    text_w = std::max(text_w, size.width + l.thickness + 1 +
+    text_w = std::max(text_w, textAdvance(line.text, l.em) +
                                   (line.swatch ? style.font_px + style.padding_px : 0));
   }
-  l.width = text_w + 2 * style.padding_px;
-  // The last line needs the font height plus room for descenders, not a full line pitch.
-  l.height =
-      static_cast<int>(lines.size() - 1) * l.line_px + style.font_px * 4 / 3 + 2 * style.padding_px;
+  l.width = static_cast<int>(std::ceil(text_w)) + 2 * style.padding_px;
+  // The last line needs the capitals plus room for descenders, not a full line pitch.
+  l.height = static_cast<int>(lines.size() - 1) * l.line_px +
+             static_cast<int>(std::lround(1.35 * style.font_px)) + 2 * style.padding_px;
   return l;
 }
 
-void drawLines(cv::Mat& rgba, const std::vector<TextLine>& lines, int x0, int y0, const Layout& l,
-               const TextPanelStyle& style) {
-  blendRect(rgba, cv::Rect(x0, y0, l.width, l.height), style.panel, style.panel_opacity);
-  int y = y0 + style.padding_px + style.font_px;  // baseline of the first line
+void drawLines(VectorCanvas& canvas, const std::vector<TextLine>& lines, double x0, double y0,
+               const Layout& l, const TextPanelStyle& style) {
+  if (style.panel_opacity > 0)
+    canvas.rectangle(x0, y0, l.width, l.height, toCanvas(style.panel, style.panel_opacity), 0,
+                     true);
+  double y = y0 + style.padding_px + style.font_px;  // baseline of the first line
   for (const TextLine& line : lines) {
-    int x = x0 + style.padding_px;
+    double x = x0 + style.padding_px;
     if (line.swatch) {
-      const cv::Rect box(x, y - style.font_px, style.font_px, style.font_px);
-      cv::rectangle(rgba, box, toScalar(*line.swatch), cv::FILLED);
-      cv::rectangle(rgba, box, toScalar(style.text), 1);
+      canvas.rectangle(x, y - style.font_px, style.font_px, style.font_px, toCanvas(*line.swatch),
+                       0, true);
+      canvas.rectangle(x + 0.5, y - style.font_px + 0.5, style.font_px - 1, style.font_px - 1,
+                       toCanvas(style.text), 1.0);
       x += style.font_px + style.padding_px;
     }
-    cv::putText(rgba, line.text, cv::Point(x, y), kFont, l.scale, toScalar(style.text), l.thickness,
-                cv::LINE_AA);
+    canvas.text(line.text, {x, y}, l.em, toCanvas(style.text));
     y += l.line_px;
   }
+}
+
+// Draws the panel into the part of `image` it covers: that part is put on a canvas as a
+// picture, the panel drawn over it and the result pasted back.
+int drawOnImage(Image& image, const std::vector<TextLine>& lines, int x, int y, const Layout& l,
+                const TextPanelStyle& style) {
+  const int x0 = std::max(0, x), y0 = std::max(0, y);
+  const int x1 = std::min(image.width, x + l.width), y1 = std::min(image.height, y + l.height);
+  if (x1 <= x0 || y1 <= y0) return l.height;
+  Image region(x1 - x0, y1 - y0);
+  for (int row = y0; row < y1; ++row)
+    std::copy_n(&image.rgba[4 * (static_cast<std::size_t>(row) * image.width + x0)],
+                4 * region.width,
+                &region.rgba[4 * static_cast<std::size_t>(row - y0) * region.width]);
+  VectorCanvas canvas(region.width, region.height, std::nullopt);
+  canvas.image(region, 0, 0, region.width, region.height);
+  drawLines(canvas, lines, x - x0, y - y0, l, style);
+  paste(image, canvas.raster(), x0, y0);
+  return l.height;
 }
 
 }  // namespace
@@ -83,9 +92,14 @@ PanelSize measureTextPanel(const std::vector<TextLine>& lines, const TextPanelSt
 int drawTextPanelAt(Image& image, const std::vector<TextLine>& lines, int x, int y,
                     const TextPanelStyle& style) {
   if (lines.empty() || image.width == 0 || image.height == 0) return 0;
+  return drawOnImage(image, lines, x, y, layoutOf(lines, style), style);
+}
+
+int drawTextPanelAt(VectorCanvas& canvas, const std::vector<TextLine>& lines, double x, double y,
+                    const TextPanelStyle& style) {
+  if (lines.empty()) return 0;
   const Layout l = layoutOf(lines, style);
-  cv::Mat rgba(image.height, image.width, CV_8UC4, image.rgba.data());
-  drawLines(rgba, lines, x, y, l, style);
+  drawLines(canvas, lines, x, y, l, style);
   return l.height;
 }
 
@@ -97,9 +111,7 @@ int drawTextPanel(Image& image, const std::vector<TextLine>& lines, PanelCorner 
   const bool bottom = corner == PanelCorner::BottomLeft || corner == PanelCorner::BottomRight;
   const int x = right ? std::max(0, image.width - margin_px - l.width) : margin_px;
   const int y = bottom ? std::max(0, image.height - margin_px - l.height) : margin_px;
-  cv::Mat rgba(image.height, image.width, CV_8UC4, image.rgba.data());
-  drawLines(rgba, lines, x, y, l, style);
-  return l.height;
+  return drawOnImage(image, lines, x, y, l, style);
 }
 
 int captionFontPx(int height_px) { return std::max(7, height_px / 45); }

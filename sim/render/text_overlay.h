@@ -1,6 +1,6 @@
 #pragma once
-// Captions and legends drawn into a rendered Image (OpenCV's Hershey font, anti-aliased): lines
-// of text, each with an optional colour swatch, on a translucent panel.
+// Captions and legends drawn into a rendered Image or onto a VectorCanvas (cairo, DejaVu Sans):
+// lines of text, each with an optional colour swatch, on a translucent panel.
 
 #include <optional>
 #include <string>
@@ -10,6 +10,8 @@
 #include "sim/render/image.h"
 
 namespace asr::sim {
+
+class VectorCanvas;
 
 struct TextLine {
   // Implicit, so lists of lines read {"text"} or {"text", swatch}.
@@ -44,6 +46,9 @@ PanelSize measureTextPanel(const std::vector<TextLine>& lines, const TextPanelSt
 
 // The same with the panel's top-left corner at pixel (x, y).
 int drawTextPanelAt(Image& image, const std::vector<TextLine>& lines, int x, int y,
+                    const TextPanelStyle& style);
+// On a canvas, in its units (a vector file keeps the text as text).
+int drawTextPanelAt(VectorCanvas& canvas, const std::vector<TextLine>& lines, double x, double y,
                     const TextPanelStyle& style);
 
 // Font size for an image `height_px` tall: readable at 720 px and still legible at 240 px.

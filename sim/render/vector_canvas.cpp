@@ -4,9 +4,12 @@
 #include <cairo-svg.h>
 #include <cairo.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <regex>
 #include <stdexcept>
 
@@ -27,21 +30,36 @@ cairo_status_t appendTo(void* closure, const unsigned char* data, unsigned int l
   return CAIRO_STATUS_SUCCESS;
 }
 
-// cairo names an SVG's groups after a process-wide surface counter ("surface41"): numbered in
-// order of appearance instead, the same drawing gives the same file in any process.
-std::string renumberSurfaces(const std::string& svg) {
-  static const std::regex id("surface([0-9]+)");
-  std::map<std::string, int> numbers;
+// cairo names an SVG's groups, images and patterns after process-wide counters ("surface41",
+// "image7"): numbered per kind in order of appearance instead, the same drawing gives the same
+// file in any process.
+std::string renumberIds(const std::string& svg) {
+  static const std::regex id("(surface|image|source|pattern|mask|clip)([0-9]+)");
+  std::map<std::pair<std::string, std::string>, int> numbers;
+  std::map<std::string, int> counts;
   std::string out;
   auto from = svg.cbegin();
   for (std::sregex_iterator it(svg.begin(), svg.end(), id), end; it != end; ++it) {
     out.append(from, svg.cbegin() + it->position());
-    const auto [entry, added] = numbers.emplace((*it)[1].str(), static_cast<int>(numbers.size()));
-    out += "surface" + std::to_string(entry->second);
+    const std::string kind = (*it)[1].str();
+    const auto [entry, added] = numbers.emplace(std::pair{kind, (*it)[2].str()}, counts[kind]);
+    if (added) ++counts[kind];
+    out += kind + std::to_string(entry->second);
     from = svg.cbegin() + it->position() + it->length();
   }
   out.append(from, svg.cend());
   return out;
+}
+
+// `picture` as cairo's premultiplied, native-endian ARGB32 words.
+std::vector<std::uint32_t> premultipliedArgb(const Image& picture) {
+  std::vector<std::uint32_t> words(static_cast<std::size_t>(picture.width) * picture.height);
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const std::uint8_t* p = &picture.rgba[4 * i];
+    const auto pre = [&](int v) { return static_cast<std::uint32_t>((v * p[3] + 127) / 255); };
+    words[i] = (std::uint32_t{p[3]} << 24) | (pre(p[0]) << 16) | (pre(p[1]) << 8) | pre(p[2]);
+  }
+  return words;
 }
 
 }  // namespace
@@ -102,7 +120,7 @@ void selectFont(cairo_t* cr) {
 
 }  // namespace
 
-VectorCanvas::VectorCanvas(int width, int height)
+VectorCanvas::VectorCanvas(int width, int height, std::optional<CanvasColour> background)
     : width_(width), height_(height), surface_(std::make_unique<Surface>()) {
   if (width < 1 || height < 1 || width > 20000 || height > 20000)
     throw std::invalid_argument("VectorCanvas: size " + std::to_string(width) + " x " +
@@ -110,7 +128,7 @@ VectorCanvas::VectorCanvas(int width, int height)
   surface_->measure_surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
   surface_->measure = cairo_create(surface_->measure_surface);
   selectFont(surface_->measure);
-  rectangle(0, 0, width, height, {255, 255, 255, 255}, 0, true);
+  if (background) rectangle(0, 0, width, height, *background, 0, true);
 }
 
 VectorCanvas::~VectorCanvas() = default;
@@ -173,22 +191,56 @@ double VectorCanvas::textWidth(const std::string& s, double size_px) const {
   return e.x_advance;
 }
 
+double textAdvance(const std::string& s, double size_px) {
+  // One measuring context per thread: cairo contexts are not shared between threads.
+  thread_local const VectorCanvas measure(1, 1, std::nullopt);
+  return measure.textWidth(s, size_px);
+}
+
+void VectorCanvas::image(const Image& picture, double x, double y, double w, double h) {
+  if (picture.width == 0 || picture.height == 0 || w <= 0 || h <= 0) return;
+  const auto words = std::make_shared<const std::vector<std::uint32_t>>(premultipliedArgb(picture));
+  const int pw = picture.width, ph = picture.height;
+  surface_->ops.push_back([=](cairo_t* cr) {
+    // The words outlive every output: the canvas holds them, a PDF or SVG copies them.
+    cairo_surface_t* source = cairo_image_surface_create_for_data(
+        reinterpret_cast<unsigned char*>(const_cast<std::uint32_t*>(words->data())),
+        CAIRO_FORMAT_ARGB32, pw, ph, 4 * pw);
+    cairo_save(cr);
+    cairo_translate(cr, x, y);
+    cairo_scale(cr, w / pw, h / ph);
+    cairo_set_source_surface(cr, source, 0, 0);
+    cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_GOOD);
+    cairo_pattern_set_extend(cairo_get_source(cr), CAIRO_EXTEND_PAD);  // edges not faded
+    cairo_rectangle(cr, 0, 0, pw, ph);
+    cairo_fill(cr);
+    cairo_restore(cr);
+    cairo_surface_destroy(source);
+  });
+}
+
 void VectorCanvas::drawOn(cairo_t* cr) const {
   selectFont(cr);
   for (const auto& op : surface_->ops) op(cr);
 }
 
-Image VectorCanvas::raster() const {
-  cairo_surface_t* target = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width_, height_);
+Image VectorCanvas::raster(double scale) const {
+  const double w = std::round(scale * width_), h = std::round(scale * height_);
+  if (!(scale > 0 && scale <= 50) || w > 20000 || h > 20000)
+    throw std::invalid_argument("VectorCanvas: raster scale " + std::to_string(scale) +
+                                " is outside (0, 50] or gives more than 20000 px");
+  const int width = std::max(1, static_cast<int>(w)), height = std::max(1, static_cast<int>(h));
+  cairo_surface_t* target = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height);
   cairo_t* cr = cairo_create(target);
+  cairo_scale(cr, width / static_cast<double>(width_), height / static_cast<double>(height_));
   drawOn(cr);
   cairo_destroy(cr);
   cairo_surface_flush(target);
-  Image out(width_, height_);
+  Image out(width, height);
   const unsigned char* data = cairo_image_surface_get_data(target);
   const int stride = cairo_image_surface_get_stride(target);
-  for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) {
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
       // ARGB32 is a native-endian 32-bit word, premultiplied: undo both.
       const auto word = *reinterpret_cast<const std::uint32_t*>(data + y * stride + 4 * x);
       const std::uint8_t a = word >> 24;
@@ -202,9 +254,9 @@ Image VectorCanvas::raster() const {
   return out;
 }
 
-void VectorCanvas::write(FigureFormat format, const std::string& path) const {
+void VectorCanvas::write(FigureFormat format, const std::string& path, double png_scale) const {
   if (format == FigureFormat::Png) {
-    writePng(raster(), path);
+    writePng(raster(png_scale), path);
     return;
   }
   std::string bytes;
@@ -226,15 +278,15 @@ void VectorCanvas::write(FigureFormat format, const std::string& path) const {
   if (status != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error(path + ": cairo could not draw it (" + cairo_status_to_string(status) +
                              ")");
-  writeFileAtomically(path, format == FigureFormat::Svg ? renumberSurfaces(bytes) : bytes);
+  writeFileAtomically(path, format == FigureFormat::Svg ? renumberIds(bytes) : bytes);
 }
 
 std::vector<std::string> writeFigure(const VectorCanvas& canvas, const std::string& stem,
-                                     const std::vector<FigureFormat>& formats) {
+                                     const std::vector<FigureFormat>& formats, double png_scale) {
   std::vector<std::string> paths;
   for (const FigureFormat f : formats) {
     paths.push_back(stem + "." + extensionOf(f));
-    canvas.write(f, paths.back());
+    canvas.write(f, paths.back(), png_scale);
   }
   return paths;
 }

@@ -1,10 +1,13 @@
 #pragma once
 // A 2-D drawing recorded once and written as PNG, SVG or PDF (docs/rendering.md, "Vector
 // output"), drawn with cairo and real fonts (DejaVu Sans through fontconfig): the plots of
-// `asr evaluate`. Units are pixels of the PNG, which are points of the SVG and the PDF, so one
-// drawing gives a raster and a vector file of the same layout. Colours are RGBA, 0-255.
+// `asr evaluate`, the figures of `asr figures`, every caption and label over a picture. Units
+// are points of the SVG and the PDF, which are pixels of the PNG at scale 1 (a PNG at 300 dpi
+// of a figure laid out in points is the raster at scale 300/72). 3-D renders are embedded as
+// images. Colours are RGBA, 0-255.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,7 +34,9 @@ class VectorCanvas {
  public:
   // A white canvas of width x height px. Throws std::invalid_argument for a size outside
   // [1, 20000].
-  VectorCanvas(int width, int height);
+  // With `background` unset the canvas starts transparent.
+  VectorCanvas(int width, int height,
+               std::optional<CanvasColour> background = CanvasColour{255, 255, 255, 255});
   ~VectorCanvas();
   VectorCanvas(VectorCanvas&&) noexcept;
   VectorCanvas& operator=(VectorCanvas&&) noexcept;
@@ -49,12 +54,18 @@ class VectorCanvas {
   void text(const std::string& s, CanvasPoint at, double size_px, CanvasColour colour,
             bool upwards = false);
   double textWidth(const std::string& s, double size_px) const;
+  // `picture` scaled into the rectangle (x, y, w, h), smoothly filtered (a raster image in the
+  // SVG and the PDF, at its own resolution).
+  void image(const Image& picture, double x, double y, double w, double h);
 
-  Image raster() const;  // the PNG's pixels
+  // The PNG's pixels: round(scale * width) x round(scale * height). Throws
+  // std::invalid_argument for a scale outside (0, 50] or an image past 20000 px.
+  Image raster(double scale = 1.0) const;
   // The drawing as a file of `format`, written atomically (throws std::runtime_error naming
   // the path when it cannot be written). SVG and PDF are vector files: the SVG draws text as
   // glyph outlines (it reads the same without the font), the PDF embeds the font's subset.
-  void write(FigureFormat format, const std::string& path) const;
+  // `png_scale` is raster's scale for a PNG.
+  void write(FigureFormat format, const std::string& path, double png_scale = 1.0) const;
 
  private:
   struct Surface;
@@ -63,8 +74,13 @@ class VectorCanvas {
   std::unique_ptr<Surface> surface_;
 };
 
-// Writes `canvas` as `stem`.<ext> for every format; returns the paths written.
+// Writes `canvas` as `stem`.<ext> for every format (a PNG at `png_scale`); returns the paths
+// written.
 std::vector<std::string> writeFigure(const VectorCanvas& canvas, const std::string& stem,
-                                     const std::vector<FigureFormat>& formats);
+                                     const std::vector<FigureFormat>& formats,
+                                     double png_scale = 1.0);
+
+// The width of `s` in DejaVu Sans at the em size `size_px` (what VectorCanvas::textWidth says).
+double textAdvance(const std::string& s, double size_px);
 
 }  // namespace asr::sim

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/render/snapshot_layout.h"
+#include "sim/render/vector_canvas.h"
 
 namespace asr::sim {
 namespace {
@@ -44,6 +45,33 @@ TEST(TextOverlay, PanelSitsInItsCornerWithTheMeasuredSize) {
     EXPECT_EQ(b[3] - b[1] + 1, size.height);
     EXPECT_EQ(image.at(0, 0).a, 255);
   }
+}
+
+TEST(TextOverlay, APanelOnACanvasIsThePanelOnAnImage) {
+  const std::vector<TextLine> lines{{"Step 1"}, {"NBV", Rgba8{20, 60, 240, 255}}};
+  const TextPanelStyle style;
+  Image image(300, 120, kWhite);
+  const int drawn = drawTextPanelAt(image, lines, 20, 10, style);
+  VectorCanvas canvas(300, 120);
+  EXPECT_EQ(drawTextPanelAt(canvas, lines, 20, 10, style), drawn);
+  EXPECT_EQ(canvas.raster(), image);
+  // The swatch is drawn in its colour.
+  int swatch = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) swatch += image.at(x, y) == Rgba8{20, 60, 240, 255};
+  EXPECT_GT(swatch, 4 * 4);
+}
+
+TEST(TextOverlay, APanelPartlyOutsideTheImageIsCutOff) {
+  const std::vector<TextLine> lines{{"a label past the right edge"}};
+  Image image(60, 40, kWhite);
+  EXPECT_GT(drawTextPanelAt(image, lines, 30, -5, lightLabelStyle(10)), 0);
+  // The white label panel leaves white white: the text starts a padding in.
+  EXPECT_EQ(changedBounds(image)[0], 30 + lightLabelStyle(10).padding_px);
+  EXPECT_EQ(changedBounds(image)[1], 0);
+  Image untouched(60, 40, kWhite);
+  drawTextPanelAt(untouched, lines, 100, 100, lightLabelStyle(10));
+  EXPECT_EQ(untouched, Image(60, 40, kWhite));
 }
 
 TEST(TextOverlay, LongerTextNeedsMoreRoom) {

@@ -23,12 +23,24 @@ std::string freshDir(const std::string& name) {
   return dir.string();
 }
 
+// A 40 x 40 picture in quarters: red, green / blue, black.
+Image checker() {
+  Image i(40, 40, {0, 0, 0, 255});
+  for (int y = 0; y < 20; ++y)
+    for (int x = 0; x < 40; ++x)
+      i.set(x, y, x < 20 ? Rgba8{255, 0, 0, 255} : Rgba8{0, 255, 0, 255});
+  for (int y = 20; y < 40; ++y)
+    for (int x = 0; x < 20; ++x) i.set(x, y, {0, 0, 255, 255});
+  return i;
+}
+
 VectorCanvas sample() {
   VectorCanvas c(200, 100);
   c.rectangle(10, 10, 50, 40, {200, 30, 30, 255}, 0, true);
   c.line({0, 90}, {200, 90}, {0, 0, 0, 255}, 2);
   c.disc({150, 30}, 12, {30, 30, 200, 255});
   c.text("views per run", {80, 70}, 14, {20, 20, 20, 255});
+  c.image(checker(), 170, 5, 20, 20);  // at half its size
   return c;
 }
 
@@ -46,6 +58,40 @@ TEST(VectorCanvas, RastersWhatWasDrawn) {
   EXPECT_GT(ink, 60);
 }
 
+TEST(VectorCanvas, EmbedsAPictureScaledIntoItsRectangle) {
+  const Image image = sample().raster();
+  EXPECT_EQ(image.at(172, 7), (Rgba8{255, 0, 0, 255}));  // the checker's quarters, 10 px each
+  EXPECT_EQ(image.at(188, 7), (Rgba8{0, 255, 0, 255}));
+  EXPECT_EQ(image.at(172, 23), (Rgba8{0, 0, 255, 255}));
+  EXPECT_EQ(image.at(188, 23), (Rgba8{0, 0, 0, 255}));
+  EXPECT_EQ(image.at(168, 7), (Rgba8{255, 255, 255, 255}));   // left of it: the canvas
+  EXPECT_EQ(image.at(172, 27), (Rgba8{255, 255, 255, 255}));  // below it
+}
+
+TEST(VectorCanvas, RastersAtAScale) {
+  const Image image = sample().raster(2.5);
+  ASSERT_EQ(image.width, 500);
+  ASSERT_EQ(image.height, 250);
+  EXPECT_EQ(image.at(2 * 35 + 10, 2 * 30 + 10), (Rgba8{200, 30, 30, 255}));
+  EXPECT_EQ(image.at(static_cast<int>(2.5 * 150), 75), (Rgba8{30, 30, 200, 255}));
+  EXPECT_THROW(sample().raster(0), std::invalid_argument);
+  EXPECT_THROW(sample().raster(200), std::invalid_argument);  // 40000 px wide
+}
+
+TEST(VectorCanvas, StartsTransparentWithoutABackground) {
+  VectorCanvas c(20, 10, std::nullopt);
+  c.rectangle(0, 0, 10, 10, {10, 20, 30, 255}, 0, true);
+  const Image image = c.raster();
+  EXPECT_EQ(image.at(5, 5), (Rgba8{10, 20, 30, 255}));
+  EXPECT_EQ(image.at(15, 5).a, 0);
+}
+
+TEST(VectorCanvas, MeasuresTextAsItDrawsIt) {
+  EXPECT_DOUBLE_EQ(textAdvance("views per run", 14), sample().textWidth("views per run", 14));
+  EXPECT_GT(textAdvance("views per run", 28), 1.9 * textAdvance("views per run", 14));
+  EXPECT_EQ(textAdvance("", 14), 0.0);
+}
+
 TEST(VectorCanvas, WritesTheSameFilesEveryTime) {
   const std::string dir = freshDir("same");
   const auto formats = parseFigureFormats("png,svg,pdf");
@@ -56,6 +102,7 @@ TEST(VectorCanvas, WritesTheSameFilesEveryTime) {
   for (std::size_t i = 0; i < first.size(); ++i)
     EXPECT_EQ(bytesOf(first[i]), bytesOf(second[i])) << first[i];
   EXPECT_NE(bytesOf(first[1]).find("<svg"), std::string::npos);
+  EXPECT_NE(bytesOf(first[1]).find("<image"), std::string::npos);  // the picture, embedded
   EXPECT_EQ(bytesOf(first[2]).rfind("%PDF-", 0), 0u);
   std::filesystem::remove_all(dir);
 }
