@@ -1,27 +1,54 @@
 #pragma once
-// A figure as the paper lays them out: panels in a grid, each numbered in its top-left corner
-// with a one-line title ("1: first NBV ..."), on a white page.
+// A figure as the paper lays them out, in points on a page of a set width (the two-column
+// layout's column or text width): panels in a grid, each under a one-line title with its number
+// ("1: first NBV ..."), an optional legend beside them, every text real text in the vector files.
+// The panels are 3-D renders, embedded as pictures; their labels are drawn as text over them.
 
 #include <string>
 #include <vector>
 
-#include "sim/render/image.h"
+#include "sim/render/text_overlay.h"
+#include "sim/render/vector_canvas.h"
 
 namespace asr::sim {
 
-struct FigurePanel {
-  Image image;
-  std::string title;     // drawn after the panel's number; may be empty
-  bool numbered = true;  // false: no label at all (a legend), and no number used up
+// IEEEtran's two-column page (the paper's, IROS 2016): a column is 252 pt wide, the text 516 pt.
+inline constexpr double kColumnWidthPt = 252;
+inline constexpr double kTextWidthPt = 516;
+
+struct FigurePage {
+  double width_pt = kTextWidthPt;
+  int font_pt = 8;  // titles and legend, the size of the paper's captions
+  double gap_pt = 4;
 };
 
-// The panels row by row, `columns` per row, `gap_px` apart; each cell is as large as the largest
-// panel, smaller panels are centred in it. Throws std::invalid_argument for no panels or
-// columns < 1.
-Image composeFigure(const std::vector<FigurePanel>& panels, int columns, int gap_px = 8);
+struct FigurePanel {
+  LabelledImage picture;
+  std::string title;  // drawn after the panel's number; may be empty
+};
 
-// `figure` with `legend` at its right, `gap_px` apart and centred in height: a legend of its own
-// size rather than a grid cell as large as a panel.
-Image withLegendBeside(const Image& figure, const Image& legend, int gap_px = 8);
+// The cap height in a picture `picture_width_px` wide that reads as the page's label size
+// (1 pt below its font) once the picture is scaled to `panel_width_pt`.
+int labelFontPx(const FigurePage& page, int picture_width_px, double panel_width_pt);
+
+// Where the legend goes: in the grid's first empty cell when the last row has one and the legend
+// fits it, else at the right of the grid, centred in height (the panels narrower for it).
+struct FigureGrid {
+  int columns = 1;
+  double panel_width_pt = 0;
+  bool legend_in_cell = false;
+};
+
+// The grid for `count` panels of aspect `panel_aspect` (width / height), `columns` a row, with
+// `legend` (may be empty). Throws std::invalid_argument for count or columns < 1, or a page too
+// narrow for them.
+FigureGrid figureGrid(const FigurePage& page, int count, int columns, double panel_aspect,
+                      const std::vector<TextLine>& legend);
+
+// The panels row by row as figureGrid lays them out, each scaled to its panel width (the first
+// panel's aspect sets the grid). Throws std::invalid_argument for no panels, an empty picture
+// or what figureGrid rejects.
+VectorCanvas composeFigure(const std::vector<FigurePanel>& panels, int columns,
+                           const FigurePage& page, const std::vector<TextLine>& legend = {});
 
 }  // namespace asr::sim

@@ -48,11 +48,13 @@ Vertices greatCircle(const Eigen::Vector3d& c, const Eigen::Vector3d& u, const E
 
 // The colour scale of the samples at the image's right edge: a bar from reward 0 (bottom) to the
 // best (top), labelled, and the grey of orientations without utility below it.
-void drawRewardColourBar(Image& image, double best) {
+std::vector<PictureLabel> drawRewardColourBar(Image& image, double best, int font_px) {
+  const TextPanelStyle style = lightLabelStyle(font_px);
   const int bar_w = std::max(8, image.width / 60);
   const int bar_h = image.height / 2;
-  const int x0 = image.width - bar_w - std::max(100, image.width / 7);  // room for the labels
-  const int y0 = image.height / 6;
+  const int label_w = measureTextPanel({TextLine("no utility")}, style).width;
+  const int x0 = image.width - bar_w - label_w - 8;  // room for the labels
+  const int y0 = std::max(image.height / 6, 4 * font_px);
   for (int y = 0; y < bar_h; ++y) {
     const Rgba8 c = toRgba8(rewardColor(1.0 - static_cast<double>(y) / (bar_h - 1)));
     for (int x = 0; x < bar_w; ++x) image.set(x0 + x, y0 + y, c);
@@ -60,12 +62,11 @@ void drawRewardColourBar(Image& image, double best) {
   const Rgba8 grey = toRgba8(kNoUtility);
   for (int y = 0; y < bar_w; ++y)
     for (int x = 0; x < bar_w; ++x) image.set(x0 + x, y0 + bar_h + bar_w + y, grey);
-  const TextPanelStyle style = lightLabelStyle(std::max(8, image.height / 40));
   const int tx = x0 + bar_w + 4;
-  drawTextPanelAt(image, {TextLine("reward")}, x0, y0 - 3 * style.font_px, style);
-  drawTextPanelAt(image, {TextLine(textf("%.2f best", best))}, tx, y0 - style.font_px / 2, style);
-  drawTextPanelAt(image, {TextLine("0")}, tx, y0 + bar_h - style.font_px, style);
-  drawTextPanelAt(image, {TextLine("no utility")}, tx, y0 + bar_h + bar_w - 2, style);
+  return {{{TextLine("reward")}, x0, y0 - 3 * style.font_px, style},
+          {{TextLine(textf("%.2f best", best))}, tx, y0 - style.font_px / 2, style},
+          {{TextLine("0")}, tx, y0 + bar_h - style.font_px, style},
+          {{TextLine("no utility")}, tx, y0 + bar_h + bar_w - 2, style}};
 }
 
 }  // namespace
@@ -95,9 +96,11 @@ std::vector<RatedOrientation> rateOrientations(const nbv::NbvProblem& problem,
   return out;
 }
 
-Image renderOrientationSphere(Renderer& r, SceneMeshes& m, const StepScene& scene,
-                              const StepRecord& step, const std::vector<RatedOrientation>& rated,
-                              const OverviewView& base, int width, int height) {
+LabelledImage renderOrientationSphere(Renderer& r, SceneMeshes& m, const StepScene& scene,
+                                      const StepRecord& step,
+                                      const std::vector<RatedOrientation>& rated,
+                                      const OverviewView& base, int width, int height,
+                                      int label_font_px) {
   if (!step.nbv || step.nbv->steps.empty() || !step.nbv->steps.front().found) {
     throw std::invalid_argument("renderOrientationSphere: the step has no NBV iteration");
   }
@@ -145,9 +148,9 @@ Image renderOrientationSphere(Renderer& r, SceneMeshes& m, const StepScene& scen
   r.drawLines(sphere, {0.55f, 0.55f, 0.6f, 1.0f}, 1.0f);
   const Eigen::Vector3d axis = viewDirection(X_WP);
   r.drawLines({centre, centre + 1.5 * kSphereRadius * axis}, style::kNextBestView, 4.0f);
-  Image image = r.endFrame();
-  drawRewardColourBar(image, best);
-  return image;
+  LabelledImage out{r.endFrame(), {}};
+  out.labels = drawRewardColourBar(out.image, best, label_font_px);
+  return out;
 }
 
 }  // namespace asr::sim

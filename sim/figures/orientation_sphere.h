@@ -16,6 +16,7 @@
 #include "sim/render/renderer.h"
 #include "sim/render/scene_meshes.h"
 #include "sim/render/step_scene.h"
+#include "sim/render/text_overlay.h"
 
 namespace asr::sim {
 
@@ -39,10 +40,12 @@ std::vector<RatedOrientation> rateOrientations(const nbv::NbvProblem& problem,
 // The sphere (radius 0.45 m) around the pivot of `best` with `rated` on it, the robot at
 // `best`'s configuration, the world and the step's predicted poses, seen from the overview's
 // direction, with the colour scale of the rewards (a bar from 0 to the best, and the grey of
-// orientations without utility) at the right. Throws std::invalid_argument if the step has no
-// NBV iteration.
-Image renderOrientationSphere(Renderer& renderer, SceneMeshes& meshes, const StepScene& scene,
-                              const StepRecord& step, const std::vector<RatedOrientation>& rated,
-                              const OverviewView& base, int width, int height);
+// orientations without utility) at the right, its labels of cap height `label_font_px` kept
+// apart. Throws std::invalid_argument if the step has no NBV iteration.
+LabelledImage renderOrientationSphere(Renderer& renderer, SceneMeshes& meshes,
+                                      const StepScene& scene, const StepRecord& step,
+                                      const std::vector<RatedOrientation>& rated,
+                                      const OverviewView& base, int width, int height,
+                                      int label_font_px);
 
 }  // namespace asr::sim

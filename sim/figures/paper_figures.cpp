@@ -54,8 +54,10 @@ struct ScenarioFigures {
 };
 
 struct Context {
-  int width;
+  int width;  // of every 3-D render, px
   int height;
+  FigurePage text_page{kTextWidthPt};      // a figure across both columns
+  FigurePage column_page{kColumnWidthPt};  // a figure in one column
   std::unique_ptr<ScenarioFigures> c1, c2;
   std::map<std::pair<int, std::string>, RecordedRun> runs;  // (constellation, strategy)
   std::function<void(const std::string&)> progress;
@@ -90,14 +92,23 @@ struct Context {
 
 double aspectOf(const Context& ctx) { return static_cast<double>(ctx.width) / ctx.height; }
 
-Image stepOverview(Context& ctx, int constellation, const StepRecord& step,
-                   const Constellation* reference = nullptr) {
+// The cap height of labels over a render that is `panel_width_pt` wide on `page`.
+int labelFont(const Context& ctx, const FigurePage& page, int count, int columns,
+              const std::vector<TextLine>& legend = {}) {
+  const FigureGrid grid = figureGrid(page, count, columns, aspectOf(ctx), legend);
+  return labelFontPx(page, ctx.width, grid.panel_width_pt);
+}
+
+LabelledImage stepOverview(Context& ctx, int constellation, const StepRecord& step,
+                           const Constellation* reference = nullptr,
+                           const std::optional<OverviewView>& framing = std::nullopt) {
   ScenarioFigures& f = ctx.of(constellation);
   const StepScene scene = f.scene(*f.scenario.findConstellation(constellation));
-  const OverviewView view =
-      stepOverviewView(scene, step, defaultOverviewView(f.scenario), aspectOf(ctx));
-  return renderStepOverview(f.renderer, f.meshes, scene, step, view, ctx.width, ctx.height,
-                            reference);
+  const OverviewView view = framing.value_or(
+      stepOverviewView(scene, step, defaultOverviewView(f.scenario), aspectOf(ctx)));
+  return {
+      renderStepOverview(f.renderer, f.meshes, scene, step, view, ctx.width, ctx.height, reference),
+      {}};
 }
 
 // The scene recognition result after the last step: the robot where it ended, the objects found
@@ -137,22 +148,9 @@ std::string runSummary(const RecordedRun& run) {
       scenesSummary(run).c_str());
 }
 
-// The legend as a panel of its own size: the lines on a light panel, their font as large as a
-// panel of the figure allows.
-Image legendPanel(const Context& ctx, const std::vector<TextLine>& lines) {
-  TextPanelStyle style;
-  style.font_px = captionFontPx(ctx.height);
-  style.text = {25, 28, 34, 255};
-  style.panel = {243, 244, 246, 255};
-  style.panel_opacity = 1.0;
-  while (style.font_px > 7 && (measureTextPanel(lines, style).width > ctx.width - 20 ||
-                               measureTextPanel(lines, style).height > ctx.height - 20)) {
-    --style.font_px;
-  }
-  const auto size = measureTextPanel(lines, style);
-  Image panel(size.width, size.height, Rgba8{255, 255, 255, 255});
-  drawTextPanelAt(panel, lines, 0, 0, style);
-  return panel;
+std::vector<TextLine> withHeading(std::vector<TextLine> legend) {
+  legend.insert(legend.begin(), TextLine("Legend"));
+  return legend;
 }
 
 // ---- Fig. 4: the first NBV estimation in C2 (constellation 3) ----
@@ -192,18 +190,22 @@ Figure fig4(Context& ctx) {
     ++inside;
   }
 
-  Figure fig{"fig4", {}, {}};
-  fig.image = composeFigure(
-      {{top.render(f.renderer, f.meshes, scene, step, ctx.width, ctx.height, std::nullopt,
-                   Antialiasing::Msaa),
-        textf("position samples, %zu iterations", step.nbv->steps.size())},
-       {renderOrientationSphere(f.renderer, f.meshes, scene, step, rated, base, ctx.width,
-                                ctx.height),
-        "orientations at the best position of iteration 0"},
-       {renderStepOverview(f.renderer, f.meshes, scene, step,
-                           fittedView(detail, base, aspectOf(ctx)), ctx.width, ctx.height),
-        "the NBV in detail"}},
-      3);
+  const int label_px = labelFont(ctx, ctx.text_page, 3, 3);
+  Figure fig{
+      "fig4",
+      composeFigure(
+          {{top.renderLabelled(f.renderer, f.meshes, scene, step, ctx.width, ctx.height,
+                               std::nullopt, Antialiasing::Msaa, label_px),
+            textf("position samples, %zu iterations", step.nbv->steps.size())},
+           {renderOrientationSphere(f.renderer, f.meshes, scene, step, rated, base, ctx.width,
+                                    ctx.height, label_px),
+            "orientations, iteration 0"},
+           {{renderStepOverview(f.renderer, f.meshes, scene, step,
+                                fittedView(detail, base, aspectOf(ctx)), ctx.width, ctx.height),
+             {}},
+            "the NBV in detail"}},
+          3, ctx.text_page),
+      {}};
   const nbv::RatedView& v = step.nbv->best;
   fig.caption =
       "Fig. 4 analogue: the first NBV estimation in scenario C2 (constellation 3, seed " +
@@ -266,6 +268,9 @@ Figure fig5(Context& ctx) {
   std::vector<FigurePanel> panels;
   std::string lines;
   const auto& iterations = step.nbv->steps;
+  const std::vector<TextLine> legend = withHeading(topViewLegend(step));
+  const int count = static_cast<int>(iterations.size());
+  const int label_px = labelFont(ctx, ctx.text_page, count, 3, legend);
   for (std::size_t k = 0; k < iterations.size(); ++k) {
     const nbv::IterationStep& it = iterations[k];
     // The record with iterations 0..k only, the earlier ones without their positions (their
@@ -278,8 +283,8 @@ Figure fig5(Context& ctx) {
     std::optional<Eigen::AlignedBox2d> region;  // iteration 0 covers the whole map
     if (k > 0) region = zoomRegion(it);
     panels.push_back(
-        {top.render(f.renderer, f.meshes, scene, upto, ctx.width, ctx.height, region,
-                    Antialiasing::Msaa),
+        {top.renderLabelled(f.renderer, f.meshes, scene, upto, ctx.width, ctx.height, region,
+                            Antialiasing::Msaa, label_px),
          textf("iteration %zu, r = %.3f m, %zu positions", k, it.hex_radius, it.positions.size())});
     lines += textf(
         "%zu: iteration %zu, hexagon radius %.3f m, %zu positions, %zu views rated, "
@@ -289,10 +294,7 @@ Figure fig5(Context& ctx) {
         radToDeg(std::atan2(viewDirection(it.best.X_WP).y(), viewDirection(it.best.X_WP).x())),
         it.best.reward);
   }
-  std::vector<TextLine> legend = topViewLegend(step);
-  legend.insert(legend.begin(), TextLine("Legend"));
-  // Two columns of iterations with the legend beside them: no empty cells on the page.
-  Figure fig{"fig5", withLegendBeside(composeFigure(panels, 2), legendPanel(ctx, legend)), {}};
+  Figure fig{"fig5", composeFigure(panels, 3, ctx.text_page, legend), {}};
   fig.caption =
       textf(
           "Fig. 5 analogue: the iteration steps of Algorithm 1 for NBV step %d in C2 "
@@ -304,7 +306,7 @@ Figure fig5(Context& ctx) {
       " robot before as red circle, where it arrived as blue; free "
       "space light, obstacles dark, cells too close to an obstacle for the base beige. The grid "
       "halves its spacing and its extent every step, centred on the best view so far.\n" +
-      lines + "The legend is at the right.\nRun: " + runSummary(run) + ".\n";
+      lines + "Run: " + runSummary(run) + ".\n";
   return fig;
 }
 
@@ -329,10 +331,12 @@ Figure stepsFigure(Context& ctx, const std::string& name, int constellation,
       "boxes, each scene's best instance as relation lines (green: every object "
       "matched, redder the more are missing).\n",
       panels.size());
-  std::vector<TextLine> legend = overviewLegend();
-  legend.insert(legend.begin(), TextLine("Legend"));
-  Figure fig{name, withLegendBeside(composeFigure(panels, 3), legendPanel(ctx, legend)), {}};
-  fig.caption = intro + lines + "The legend is at the right.\n" + "Run: " + runSummary(run) + ".\n";
+  // Three a row for four or five panels, two for fewer: either way the legend takes an empty cell
+  // of the last row rather than a column of its own.
+  const int columns = panels.size() > 3 ? 3 : 2;
+  Figure fig{
+      name, composeFigure(panels, columns, ctx.text_page, withHeading(overviewLegend())), {}};
+  fig.caption = intro + lines + "Run: " + runSummary(run) + ".\n";
   return fig;
 }
 
@@ -369,10 +373,12 @@ ViewsPicture viewsOf(const RecordedRun& run, const Rgba& color) {
 constexpr Rgba kAsrViews{0.85f, 0.6f, 0.0f, 1.0f};  // the paper's yellow arrows, darker
 constexpr Rgba kUsViews{0.45f, 0.2f, 0.7f, 1.0f};
 
-Image viewsPanel(Context& ctx, const RecordedRun& run, const Rgba& color) {
+LabelledImage viewsPanel(Context& ctx, const RecordedRun& run, const Rgba& color) {
   ScenarioFigures& f = ctx.of(run.constellation->number);
-  return renderViewsOverview(f.renderer, f.meshes, f.scene(*run.constellation), viewsOf(run, color),
-                             defaultOverviewView(f.scenario), ctx.width, ctx.height);
+  return {
+      renderViewsOverview(f.renderer, f.meshes, f.scene(*run.constellation), viewsOf(run, color),
+                          defaultOverviewView(f.scenario), ctx.width, ctx.height),
+      {}};
 }
 
 int basePositions(const RecordedRun& run) {
@@ -392,7 +398,7 @@ Figure fig8(Context& ctx) {
                              textf("C1 constellation 1: %zu views", a.report.views.size())},
                             {viewsPanel(ctx, b, kAsrViews),
                              textf("C1 constellation 2: %zu views", b.report.views.size())}},
-                           1),
+                           1, ctx.column_page),
              {}};
   fig.caption =
       "Fig. 8 analogue: recognition results of ASR for S1 in both C1 constellations with all "
@@ -409,34 +415,63 @@ Figure fig8(Context& ctx) {
 }
 
 // ---- Fig. 9: shifted and rotated constellations; the uninformed search's views ----
+// The objects of `c` that stand elsewhere in `reference` (same type and id) and within 1 m of the
+// first of them, with where they stood there: one group of moved objects and their ghosts, close
+// enough to show both. Every object of `c` when none moved.
+std::vector<Eigen::Vector3d> movedGroup(const Constellation& c, const Constellation& reference) {
+  std::vector<Eigen::Vector3d> out, all;
+  for (const PlacedObject& o : c.objects) {
+    all.push_back(o.X_WO.translation());
+    for (const PlacedObject& r : reference.objects) {
+      if (r.type != o.type || r.id != o.id) continue;
+      const double moved_m = (r.X_WO.translation() - o.X_WO.translation()).norm();
+      const double turned_rad =
+          Eigen::AngleAxisd(r.X_WO.rotation().transpose() * o.X_WO.rotation()).angle();
+      const bool moved = moved_m > 0.005 || turned_rad > degToRad(0.5);
+      if (moved && (out.empty() || (o.X_WO.translation() - out.front()).norm() < 1.0)) {
+        out.push_back(o.X_WO.translation());
+        out.push_back(r.X_WO.translation());
+      }
+    }
+  }
+  return out.empty() ? all : out;
+}
+
+// The recognition result of `run` close up on a group of the objects it moved against
+// `original`, whose objects are drawn as ghosts; no detection boxes, which would hide them.
+LabelledImage movedResult(Context& ctx, const RecordedRun& run, const Constellation& original) {
+  const ScenarioFigures& f = ctx.of(run.constellation->number);
+  const OverviewView close = fittedView(movedGroup(*run.constellation, original),
+                                        defaultOverviewView(f.scenario), aspectOf(ctx));
+  StepRecord result = resultRecord(run);
+  result.detected.clear();
+  return stepOverview(ctx, run.constellation->number, result, &original, close);
+}
+
 Figure fig9(Context& ctx) {
   const RecordedRun& shifted = ctx.asrRunWithSteps(4);
   const RecordedRun& rotated = ctx.asrRunWithSteps(5);
   const RecordedRun& us1 = ctx.run(1, "us");
   const RecordedRun& us3 = ctx.run(3, "us");
   const Constellation* original = ctx.c2->scenario.findConstellation(3);
-  const StepRecord& last = shifted.steps.back();
-  const StepRecord& first = rotated.steps.front();
   Figure fig{
       "fig9",
       composeFigure(
-          {{stepOverview(ctx, 4, last, original),
-            textf("constellation 4 (shifted), step %d", last.step)},
-           {stepOverview(ctx, 5, first, original),
-            textf("constellation 5 (rotated), step %d", first.step)},
+          {{movedResult(ctx, shifted, *original), "constellation 4 (shifted): result"},
+           {movedResult(ctx, rotated, *original), "constellation 5 (rotated): result"},
            {viewsPanel(ctx, us1, kUsViews), textf("US in C1: %zu views", us1.report.views.size())},
            {viewsPanel(ctx, us3, kUsViews), textf("US in C2: %zu views", us3.report.views.size())}},
-          2),
+          2, ctx.text_page),
       {}};
   fig.caption =
       "Fig. 9 analogue: ASR on constellations derived from C2's constellation 3 (whose objects "
-      "are drawn as translucent blue ghosts), and the views of the uninformed search (US).\n" +
-      textf("1: constellation 4 (objects shifted by 30 cm), the last NBV step (%s). ",
-            stepTitle(last).c_str()) +
+      "are drawn as translucent blue ghosts), and the views of the uninformed search (US).\n"
+      "1: constellation 4 (objects shifted by 30 cm): the recognition result after the search, "
+      "close up on the first group of moved objects (those within 1 m of the first) beside their "
+      "ghosts, each scene's best instance as relation lines. " +
       runSummary(shifted) + ".\n" +
-      textf("2: constellation 5 (the two boxes rotated by 10 deg), the first NBV step (%s). ",
-            stepTitle(first).c_str()) +
-      runSummary(rotated) + ".\n" +
+      "2: the same for constellation 5 (the two boxes rotated by 10 deg). " + runSummary(rotated) +
+      ".\n" +
       textf(
           "3: every view of US in C1 (constellation 1) as a purple arrow from the camera; "
           "views from one base position form a cluster (%d positions). ",
@@ -472,15 +507,20 @@ std::vector<Figure> makePaperFigures(const FigureOptions& options,
       }
     }
   }
-  return {fig4(ctx), fig5(ctx), fig6(ctx), fig7(ctx), fig8(ctx), fig9(ctx)};
+  std::vector<Figure> figures;  // VectorCanvas moves, an initializer list would copy
+  for (Figure (*make)(Context&) : {fig4, fig5, fig6, fig7, fig8, fig9})
+    figures.push_back(make(ctx));
+  return figures;
 }
 
-std::vector<std::string> writeFigures(const std::vector<Figure>& figures, const std::string& dir) {
+std::vector<std::string> writeFigures(const std::vector<Figure>& figures, const std::string& dir,
+                                      const std::vector<FigureFormat>& formats, double dpi) {
   std::filesystem::create_directories(dir);
   std::vector<std::string> paths;
   for (const Figure& f : figures) {
-    paths.push_back((std::filesystem::path(dir) / (f.name + ".png")).string());
-    writePng(f.image, paths.back());
+    for (const std::string& path :
+         writeFigure(f.canvas, (std::filesystem::path(dir) / f.name).string(), formats, dpi / 72.0))
+      paths.push_back(path);
     paths.push_back((std::filesystem::path(dir) / (f.name + ".txt")).string());
     writeFileAtomically(paths.back(), f.caption);
   }

@@ -1,27 +1,28 @@
 #pragma once
 // Analogues of the paper's Figs. 4-9 from runs of the shipped scenarios C1 and C2 with the
-// simulated robot (`asr figures`, docs/rendering.md "Figures"). Each figure is one PNG of
-// numbered panels plus a plain-text caption that says what every panel shows and which run it
-// comes from.
+// simulated robot (`asr figures`, docs/rendering.md "Figures"). Each figure is laid out in points
+// at the paper's column or text width (figure_layout.h), numbered panels of 3-D renders with
+// their titles, labels and legend as text, written as PNG, SVG and/or PDF, plus a plain-text
+// caption that says what every panel shows and which run it comes from.
 
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "sim/render/image.h"
+#include "sim/render/vector_canvas.h"
 
 namespace asr::sim {
 
 struct FigureOptions {
   std::string scenarios_dir = "scenarios";  // holds C1.yaml and C2.yaml
   std::uint64_t seed = 1;                   // of every run
-  int panel_width = 800;                    // px; panels are 5/8 as high
+  int panel_width = 800;                    // px of each 3-D render; panels are 5/8 as high
 };
 
 struct Figure {
-  std::string name;  // "fig4" .. "fig9"
-  Image image;
+  std::string name;     // "fig4" .. "fig9"
+  VectorCanvas canvas;  // in points
   std::string caption;  // several lines of text
 };
 
@@ -33,8 +34,9 @@ struct Figure {
 std::vector<Figure> makePaperFigures(const FigureOptions& options,
                                      const std::function<void(const std::string&)>& progress = {});
 
-// Writes DIR/<name>.png and DIR/<name>.txt for every figure (creating DIR) and returns the paths
-// in that order.
-std::vector<std::string> writeFigures(const std::vector<Figure>& figures, const std::string& dir);
+// Writes DIR/<name>.<ext> for every format (a PNG at `dpi` pixels per inch) and DIR/<name>.txt
+// for every figure (creating DIR) and returns the paths in that order.
+std::vector<std::string> writeFigures(const std::vector<Figure>& figures, const std::string& dir,
+                                      const std::vector<FigureFormat>& formats, double dpi);
 
 }  // namespace asr::sim

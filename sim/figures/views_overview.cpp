@@ -38,12 +38,48 @@ OverviewView fittedView(const std::vector<Eigen::Vector3d>& points, const Overvi
                         double aspect) {
   Eigen::AlignedBox3d box;
   for (const Eigen::Vector3d& p : points) box.extend(p);
-  const double fovx = 2 * std::atan(aspect * std::tan(base.fovy / 2));
-  const double radius = std::max(0.5, 0.5 * box.diagonal().norm());
+  if (box.isEmpty()) box.extend(base.target_W);
+  // At least a 0.5 m radius: the box's centre 0.5 m out along every axis is framed too.
+  std::vector<Eigen::Vector3d> framed = points;
+  for (int axis = 0; axis < 3; ++axis)
+    for (const double sign : {-0.5, 0.5})
+      framed.push_back(box.center() + sign * Eigen::Vector3d::Unit(axis));
+
+  const Eigen::Vector3d back = (base.eye_W - base.target_W).normalized();  // target to eye
+  const Eigen::Vector3d forward = -back;
+  Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ());
+  if (right.norm() < 1e-9) right = Eigen::Vector3d::UnitX();  // looking straight down
+  right.normalize();
+  const Eigen::Vector3d up = right.cross(forward);
+  const double tan_y = std::tan(base.fovy / 2), tan_x = aspect * tan_y;
+
+  // Start from the bounding sphere, then move the target sideways to centre the points' image
+  // and the eye along the line of sight until they span the frame (the sphere leaves wide
+  // margins round flat content such as a room's floor).
+  constexpr double kFill = 0.94;  // of the half-frame, a thin margin
   OverviewView v = base;
   v.target_W = box.center();
-  v.eye_W = v.target_W + radius / std::sin(std::min(base.fovy, fovx) / 2) *
-                             (base.eye_W - base.target_W).normalized();
+  double distance = std::max(0.5, 0.5 * box.diagonal().norm()) /
+                    std::sin(std::min(base.fovy, 2 * std::atan(tan_x)) / 2);
+  for (int iteration = 0; iteration < 40; ++iteration) {
+    const Eigen::Vector3d eye = v.target_W + distance * back;
+    Eigen::AlignedBox2d image;  // normalised image coordinates, the frame is [-1, 1]^2
+    double depth_sum = 0;
+    for (const Eigen::Vector3d& p : framed) {
+      const Eigen::Vector3d rel = p - eye;
+      const double depth = std::max(0.05, rel.dot(forward));
+      image.extend(
+          Eigen::Vector2d(rel.dot(right) / (depth * tan_x), rel.dot(up) / (depth * tan_y)));
+      depth_sum += depth;
+    }
+    const double depth = depth_sum / framed.size();
+    const Eigen::Vector2d centre = image.center(), half = image.sizes() / 2;
+    v.target_W += centre.x() * depth * tan_x * right + centre.y() * depth * tan_y * up;
+    const double spread = std::max(half.x(), half.y()) / kFill;
+    // The image of the content scales about as 1 / distance; keep the nearest point ahead.
+    distance = std::max(distance * (1 + 0.8 * (spread - 1)), 0.3);
+  }
+  v.eye_W = v.target_W + distance * back;
   return v;
 }
 
@@ -54,7 +90,10 @@ Image renderViewsOverview(Renderer& r, SceneMeshes& m, const StepScene& scene,
   const CameraMount& mount = s.robot.mount;
   std::vector<Eigen::Vector3d> content;
   for (const PlacedObject& o : scene.constellation.objects) content.push_back(o.X_WO.translation());
-  content.emplace_back(picture.start.x, picture.start.y, 0.0);
+  for (const double dx : {-1.0, 1.0})  // the start's circle, the robot's radius round it
+    for (const double dy : {-1.0, 1.0})
+      content.emplace_back(picture.start.x + dx * s.robot.radius,
+                           picture.start.y + dy * s.robot.radius, 0.0);
   Vertices arrows, pillars, frustums, dots;
   for (const RobotConfiguration& c : picture.views) {
     const CameraPoses cams = cameraPoses(mount, c);
@@ -67,6 +106,7 @@ Image renderViewsOverview(Renderer& r, SceneMeshes& m, const StepScene& scene,
       frustums.insert(frustums.end(), edges.begin(), edges.end());
     }
     content.push_back(p);
+    content.push_back(p + kViewArrow * viewDirection(cams.X_WP));  // the arrow's tip
     content.emplace_back(c.x, c.y, 0.0);
   }
   const double aspect = static_cast<double>(width) / height;

@@ -33,8 +33,9 @@ Image renderViewsOverview(Renderer& renderer, SceneMeshes& meshes, const StepSce
                           const ViewsPicture& picture, const OverviewView& base, int width,
                           int height);
 
-// The view along base.eye_W -> base.target_W (same field of view) as close as fits `points`
-// (their bounding sphere, at least 0.5 m radius) in a frame of this aspect.
+// The view along base.eye_W -> base.target_W (same field of view) as close as fits `points` (and
+// at least a 0.5 m radius around their centre) in a frame of this aspect, centred on their image
+// with a thin margin.
 OverviewView fittedView(const std::vector<Eigen::Vector3d>& points, const OverviewView& base,
                         double aspect);
 

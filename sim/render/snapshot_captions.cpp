@@ -108,14 +108,15 @@ std::vector<TextLine> stepCaption(const StepRecord& step, const std::string& wha
 }
 
 std::vector<TextLine> overviewLegend() {
-  return {{"footprint before the move, current view pair", swatch(style::kCurrentView)},
-          {"NBV footprint and view pair", swatch(style::kNextBestView)},
-          {"robot: where it got to (the reached view)"},
-          {"lines of sight (active)", swatch(style::kLineOfSight)},
-          {"detected at the reached view", swatch(style::kDetected)},
-          {"predicted poses, half size:"},
-          {"  own colour inside the NBV, grey outside"},
-          {"scene relations, all matched", swatch(style::kRelationComplete)},
+  // Short lines: the legend fits a panel's cell in the paper's figures.
+  return {{"before the move", swatch(style::kCurrentView)},
+          {"NBV view pair", swatch(style::kNextBestView)},
+          {"robot: at the reached view"},
+          {"active lines of sight", swatch(style::kLineOfSight)},
+          {"detected there", swatch(style::kDetected)},
+          {"predictions, half size:"},
+          {"  coloured inside the NBV"},
+          {"relations, all matched", swatch(style::kRelationComplete)},
           {"  .. none matched", swatch(style::kRelationEmpty)}};
 }
 

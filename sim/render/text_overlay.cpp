@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "sim/render/vector_canvas.h"
 
@@ -112,6 +113,16 @@ int drawTextPanel(Image& image, const std::vector<TextLine>& lines, PanelCorner 
   const int x = right ? std::max(0, image.width - margin_px - l.width) : margin_px;
   const int y = bottom ? std::max(0, image.height - margin_px - l.height) : margin_px;
   return drawOnImage(image, lines, x, y, l, style);
+}
+
+Image withLabels(LabelledImage picture) {
+  for (const PictureLabel& l : picture.labels)
+    drawTextPanelAt(picture.image, l.lines, l.x, l.y, l.style);
+  return std::move(picture.image);
+}
+
+void drawLabels(VectorCanvas& canvas, const std::vector<PictureLabel>& labels) {
+  for (const PictureLabel& l : labels) drawTextPanelAt(canvas, l.lines, l.x, l.y, l.style);
 }
 
 int captionFontPx(int height_px) { return std::max(7, height_px / 45); }

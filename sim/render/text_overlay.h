@@ -54,6 +54,27 @@ int drawTextPanelAt(VectorCanvas& canvas, const std::vector<TextLine>& lines, do
 // Font size for an image `height_px` tall: readable at 720 px and still legible at 240 px.
 int captionFontPx(int height_px);
 
+// A label over a picture, in the picture's pixels, kept apart from them: a figure draws it as
+// text over the embedded picture (drawLabels), a PNG of its own has it drawn in (withLabels).
+struct PictureLabel {
+  std::vector<TextLine> lines;
+  int x = 0;  // the panel's top-left corner
+  int y = 0;
+  TextPanelStyle style;
+};
+
+struct LabelledImage {
+  Image image;
+  std::vector<PictureLabel> labels;
+};
+
+// The picture with its labels drawn into it.
+Image withLabels(LabelledImage picture);
+
+// The labels on a canvas whose units are the picture's pixels (under VectorCanvas::pushTransform
+// when the picture is scaled).
+void drawLabels(VectorCanvas& canvas, const std::vector<PictureLabel>& labels);
+
 // Dark text on a small, mostly opaque white panel: labels drawn over a picture (axis ticks,
 // colour-bar values) that stay readable on any background.
 TextPanelStyle lightLabelStyle(int font_px);

@@ -187,8 +187,10 @@ Vertices metreGrid(const Eigen::AlignedBox2d& shown, double spacing) {
 
 // Labels of the grid lines, in metres of the world frame: x along the bottom edge, y along the
 // left edge, each on a small light panel; the first of each names its axis and unit.
-void labelMetreGrid(Image& image, const Eigen::AlignedBox2d& frame_W, double spacing) {
-  const TextPanelStyle style = lightLabelStyle(std::max(8, image.height / 60));
+std::vector<PictureLabel> metreGridLabels(const Image& image, const Eigen::AlignedBox2d& frame_W,
+                                          double spacing, int font_px) {
+  const TextPanelStyle style = lightLabelStyle(font_px);
+  std::vector<PictureLabel> labels;
   const auto pixelOf = [&](const Eigen::Vector2d& p_W) {
     const Eigen::Vector2d u = (p_W - frame_W.min()).cwiseQuotient(frame_W.sizes());
     return Eigen::Vector2i(static_cast<int>(std::lround(u.x() * image.width)),
@@ -200,19 +202,27 @@ void labelMetreGrid(Image& image, const Eigen::AlignedBox2d& frame_W, double spa
     return first ? textf("%s %g m", axis, shown) : textf("%g", shown);
   };
   bool first = true;
+  int free_from = 0;  // labels stay apart: one that would touch the last is left out
   for (const double x : gridLines(frame_W.min().x(), frame_W.max().x(), spacing)) {
     const int px = pixelOf({x, 0.0}).x() + 2;
-    if (px <= 0 || px >= image.width - 5 * style.font_px) continue;
-    drawTextPanelAt(image, {TextLine(label(x, first, "x"))}, px, bottom, style);
+    const std::vector<TextLine> text{TextLine(label(x, first, "x"))};
+    const int w = measureTextPanel(text, style).width;
+    if (px <= free_from || px + w >= image.width) continue;
+    labels.push_back({text, px, bottom, style});
+    free_from = px + w + style.font_px / 2;
     first = false;
   }
   first = true;
+  int free_above = bottom - style.font_px;  // y labels go up from the x axis, apart likewise
+  const int label_h = measureTextPanel({TextLine("0")}, style).height;
   for (const double y : gridLines(frame_W.min().y(), frame_W.max().y(), spacing)) {
     const int py = pixelOf({0.0, y}).y() + 2;
-    if (py <= 2 * style.font_px || py >= bottom - 2 * style.font_px) continue;
-    drawTextPanelAt(image, {TextLine(label(y, first, "y"))}, 2, py, style);
+    if (py + label_h >= free_above || py <= 0) continue;
+    labels.push_back({{TextLine(label(y, first, "y"))}, 2, py, style});
+    free_above = py - style.font_px / 2;
     first = false;
   }
+  return labels;
 }
 
 }  // namespace
@@ -236,6 +246,14 @@ Image TopView::render(Renderer& r, SceneMeshes& m, const StepScene& scene, const
                       int frame_width, int frame_height,
                       const std::optional<Eigen::AlignedBox2d>& region,
                       Antialiasing antialiasing) const {
+  return withLabels(renderLabelled(r, m, scene, step, frame_width, frame_height, region,
+                                   antialiasing, std::max(8, frame_height / 60)));
+}
+
+LabelledImage TopView::renderLabelled(Renderer& r, SceneMeshes& m, const StepScene& scene,
+                                      const StepRecord& step, int frame_width, int frame_height,
+                                      const std::optional<Eigen::AlignedBox2d>& region,
+                                      Antialiasing antialiasing, int label_font_px) const {
   const Scenario& s = scene.scenario;
   const double aspect = static_cast<double>(frame_width) / frame_height;
   Eigen::AlignedBox2d shown(Eigen::Vector2d::Zero(), s.world.room_size.head<2>());
@@ -281,9 +299,9 @@ Image TopView::render(Renderer& r, SceneMeshes& m, const StepScene& scene, const
   if (step.nbv) drawIterations(r, *step.nbv);
   drawRobotFootprint(r, step.before, s.robot.radius, style::kCurrentView, 2.0f);
   drawRobotFootprint(r, step.reached, s.robot.radius, style::kNextBestView, 2.0f);
-  Image image = r.endFrame();
-  labelMetreGrid(image, frame_W, spacing);
-  return image;
+  LabelledImage out{r.endFrame(), {}};
+  out.labels = metreGridLabels(out.image, frame_W, spacing, label_font_px);
+  return out;
 }
 
 }  // namespace asr::sim

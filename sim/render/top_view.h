@@ -15,6 +15,7 @@
 #include "sim/render/renderer.h"
 #include "sim/render/scene_meshes.h"
 #include "sim/render/step_scene.h"
+#include "sim/render/text_overlay.h"
 
 namespace asr::sim {
 
@@ -33,6 +34,13 @@ class TopView {
                const StepRecord& step, int frame_width, int frame_height,
                const std::optional<Eigen::AlignedBox2d>& region = std::nullopt,
                Antialiasing antialiasing = Antialiasing::None) const;
+
+  // The same with the metric grid's labels (of cap height `label_font_px`) kept apart from the
+  // pixels, for a figure that draws them as text.
+  LabelledImage renderLabelled(Renderer& renderer, SceneMeshes& meshes, const StepScene& scene,
+                               const StepRecord& step, int frame_width, int frame_height,
+                               const std::optional<Eigen::AlignedBox2d>& region,
+                               Antialiasing antialiasing, int label_font_px) const;
 
   // Metres shown across the frame's width for a frame of this aspect (width / height).
   double widthShown(const Scenario& scenario, double aspect) const;

@@ -219,6 +219,21 @@ void VectorCanvas::image(const Image& picture, double x, double y, double w, dou
   });
 }
 
+void VectorCanvas::pushTransform(double dx, double dy, double scale) {
+  ++pushed_;
+  surface_->ops.push_back([=](cairo_t* cr) {
+    cairo_save(cr);
+    cairo_translate(cr, dx, dy);
+    cairo_scale(cr, scale, scale);
+  });
+}
+
+void VectorCanvas::popTransform() {
+  if (pushed_ == 0) throw std::logic_error("VectorCanvas::popTransform without pushTransform");
+  --pushed_;
+  surface_->ops.push_back([](cairo_t* cr) { cairo_restore(cr); });
+}
+
 void VectorCanvas::drawOn(cairo_t* cr) const {
   selectFont(cr);
   for (const auto& op : surface_->ops) op(cr);

@@ -61,6 +61,12 @@ class VectorCanvas {
   // The PNG's pixels: round(scale * width) x round(scale * height). Throws
   // std::invalid_argument for a scale outside (0, 50] or an image past 20000 px.
   Image raster(double scale = 1.0) const;
+
+  // Later calls draw with their coordinates scaled by `scale` and moved by (dx, dy) until the
+  // matching popTransform: a picture's labels over the picture scaled into a figure. Throws
+  // std::logic_error for a pop without a push.
+  void pushTransform(double dx, double dy, double scale);
+  void popTransform();
   // The drawing as a file of `format`, written atomically (throws std::runtime_error naming
   // the path when it cannot be written). SVG and PDF are vector files: the SVG draws text as
   // glyph outlines (it reads the same without the font), the PDF embeds the font's subset.
@@ -71,6 +77,7 @@ class VectorCanvas {
   struct Surface;
   void drawOn(cairo_t* cr) const;  // every call made so far, in order
   int width_, height_;
+  int pushed_ = 0;
   std::unique_ptr<Surface> surface_;
 };
 

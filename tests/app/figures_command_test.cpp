@@ -1,7 +1,9 @@
-// `asr figures`: six figures as PNG plus caption, the same bytes for the same seed, and invalid
-// input rejected before anything is written. Panels are small (240 px) to keep the runs short.
+// `asr figures`: six figures as PNG, SVG and PDF plus caption, laid out at the paper's column or
+// text width, the same bytes for the same seed, and invalid input rejected before anything is
+// written. Panels are small (240 px) and PNGs at 72 dpi to keep the runs short.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -35,7 +37,8 @@ const FiguresRun& figuresRun(int which) {
   FiguresRun& r = runs[which];
   if (r.dir.empty()) {
     r.dir = makeTempDir() + "/figures";
-    r.result = runCli("figures --scenarios " + kScenarios + " --panel-width 240 --out " + r.dir);
+    r.result = runCli("figures --scenarios " + kScenarios +
+                      " --panel-width 240 --format png,svg,pdf --dpi 72 --out " + r.dir);
   }
   return r;
 }
@@ -49,8 +52,8 @@ TEST(FiguresCommand, WritesSixFiguresWithCaptions) {
     EXPECT_NE(run.result.out.find(png), std::string::npos) << run.result.out;
     EXPECT_NE(run.result.out.find(txt), std::string::npos) << run.result.out;
     const sim::Image image = sim::readPng(png);  // throws for a missing or broken file
-    EXPECT_GE(image.width, 240) << name;
-    EXPECT_GE(image.height, 150) << name;
+    EXPECT_GE(image.width, 252) << name;         // points at 72 dpi
+    EXPECT_GE(image.height, 100) << name;
     // A figure is more than its white page: some pixels are far from white.
     int inked = 0;
     for (int y = 0; y < image.height; ++y)
@@ -67,16 +70,45 @@ TEST(FiguresCommand, WritesSixFiguresWithCaptions) {
   }
 }
 
-TEST(FiguresCommand, PanelsFollowTheLayout) {
+// At 72 dpi a PNG's pixels are the figure's points: Fig. 8 is a column wide (252 pt), the rest
+// span the text (516 pt). Fig. 4's three panels of aspect 8:5 make it one row high.
+TEST(FiguresCommand, FiguresHaveThePapersWidths) {
   const FiguresRun& run = figuresRun(0);
   ASSERT_EQ(run.result.exit_code, 0) << run.result.err;
-  // 240 x 150 panels, 8 px gaps: Fig. 4 has three in a row, Fig. 8 two in a column.
+  for (const char* name : kFigures) {
+    const sim::Image png = sim::readPng(run.dir + "/" + name + ".png");
+    EXPECT_EQ(png.width, std::string(name) == "fig8" ? 252 : 516) << name;
+  }
   const sim::Image fig4 = sim::readPng(run.dir + "/fig4.png");
-  EXPECT_EQ(fig4.width, 3 * 240 + 4 * 8);
-  EXPECT_EQ(fig4.height, 150 + 2 * 8);
-  const sim::Image fig8 = sim::readPng(run.dir + "/fig8.png");
-  EXPECT_EQ(fig8.width, 240 + 2 * 8);
-  EXPECT_EQ(fig8.height, 2 * 150 + 3 * 8);
+  const double panel_pt = (516 - 2 * 4) / 3.0;
+  EXPECT_NEAR(fig4.height, panel_pt * 5 / 8 + 12, 3);
+}
+
+// The PDF renders (pdftoppm, as a reader would) to the PNG's size and is not blank; the SVG is
+// an SVG of that size in points, its text kept as text (glyphs), its renders embedded.
+TEST(FiguresCommand, VectorFilesOpenAtThePngsSize) {
+  const FiguresRun& run = figuresRun(0);
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.err;
+  for (const char* name : kFigures) {
+    const std::string stem = run.dir + "/" + name;
+    const sim::Image png = sim::readPng(stem + ".png");
+    ASSERT_EQ(
+        std::system(("pdftoppm -png -r 72 -singlefile " + stem + ".pdf " + stem + "-pdf").c_str()),
+        0)
+        << name;
+    const sim::Image from_pdf = sim::readPng(stem + "-pdf.png");
+    EXPECT_EQ(from_pdf.width, png.width) << name;
+    EXPECT_EQ(from_pdf.height, png.height) << name;
+    int differing = 0;  // the same drawing: only anti-aliasing differs
+    for (std::size_t i = 0; i < png.rgba.size() && png.rgba.size() == from_pdf.rgba.size(); ++i)
+      differing += std::abs(int(png.rgba[i]) - int(from_pdf.rgba[i])) > 64;
+    EXPECT_LT(differing, static_cast<int>(png.rgba.size() / 10)) << name;
+    const std::string svg = bytesOf(stem + ".svg");
+    EXPECT_NE(svg.find("width=\"" + std::to_string(png.width) + "pt\""), std::string::npos)
+        << svg.substr(0, 300);
+    EXPECT_NE(svg.find("<image"), std::string::npos) << name;
+    EXPECT_NE(svg.find("glyph"), std::string::npos) << name;
+  }
 }
 
 TEST(FiguresCommand, SameSeedGivesIdenticalFiles) {
@@ -85,7 +117,7 @@ TEST(FiguresCommand, SameSeedGivesIdenticalFiles) {
   ASSERT_EQ(a.result.exit_code, 0) << a.result.err;
   ASSERT_EQ(b.result.exit_code, 0) << b.result.err;
   for (const char* name : kFigures) {
-    for (const char* ext : {".png", ".txt"}) {
+    for (const char* ext : {".png", ".svg", ".pdf", ".txt"}) {
       const std::string file = std::string(name) + ext;
       EXPECT_EQ(bytesOf(a.dir + "/" + file), bytesOf(b.dir + "/" + file)) << file;
     }
@@ -97,6 +129,17 @@ TEST(FiguresCommand, MissingScenariosWriteNothing) {
   const auto r = runCli("figures --scenarios " + makeTempDir() + " --out " + out);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("C1.yaml"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(FiguresCommand, BadFormatsAndResolutionsWriteNothing) {
+  const std::string out = makeTempDir() + "/never";
+  const auto format =
+      runCli("figures --scenarios " + kScenarios + " --format png,eps --out " + out);
+  EXPECT_EQ(format.exit_code, 2) << format.err;
+  EXPECT_NE(format.err.find("'eps'"), std::string::npos) << format.err;
+  const auto dpi = runCli("figures --scenarios " + kScenarios + " --dpi 5000 --out " + out);
+  EXPECT_EQ(dpi.exit_code, 2) << dpi.err;
   EXPECT_FALSE(fs::exists(out));
 }
 

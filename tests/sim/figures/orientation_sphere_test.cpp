@@ -45,16 +45,27 @@ TEST(OrientationSphere, DrawsTheSamplesAndTheChosenArrow) {
                                       first.best.X_WP.translation().head<2>(), first.u_max);
   Renderer renderer(320, 200);
   SceneMeshes meshes(renderer, f.meshes);
-  const Image image = renderOrientationSphere(renderer, meshes, scene, step, rated,
-                                              defaultOverviewView(f.scenario), 320, 200);
+  const LabelledImage picture = renderOrientationSphere(
+      renderer, meshes, scene, step, rated, defaultOverviewView(f.scenario), 320, 200, 8);
+  const Image& image = picture.image;
   EXPECT_EQ(image.width, 320);
+  // The colour bar's four labels, inside the picture and apart from its pixels.
+  ASSERT_EQ(picture.labels.size(), 4u);
+  EXPECT_EQ(picture.labels.front().lines.front().text, "reward");
+  for (const PictureLabel& l : picture.labels) {
+    const PanelSize size = measureTextPanel(l.lines, l.style);
+    EXPECT_GE(l.x, 0);
+    EXPECT_GE(l.y, 0);
+    EXPECT_LE(l.x + size.width, image.width) << l.lines.front().text;
+    EXPECT_EQ(l.style.font_px, 8);
+  }
   // The chosen orientation's blue arrow (style::kNextBestView) is drawn.
   EXPECT_GT(testing::countNear(image, toRgba8({0.1f, 0.3f, 0.95f, 1.0f}), 10), 20);
 
   StepRecord without = step;
   without.nbv.reset();
   EXPECT_THROW(renderOrientationSphere(renderer, meshes, scene, without, rated,
-                                       defaultOverviewView(f.scenario), 320, 200),
+                                       defaultOverviewView(f.scenario), 320, 200, 8),
                std::invalid_argument);
 }
 
