@@ -45,6 +45,7 @@ struct RunOptions {
   bool nbv_problems = false;
   bool force = false;
   std::string replay = "on";
+  std::string formats = "png";
   SearchOptions search;
   std::string out_dir;
 };
@@ -137,7 +138,8 @@ int run(const RunOptions& opt) {
                           opt.replay == "on",
                           opt.search.overrides(),
                           {},
-                          {}};
+                          {},
+                          sim::parseFigureFormats(opt.formats)};
   installInterruptHandlers();  // Ctrl-C ends the run after the state it is in
   request.on_transition = [](const TransitionRecord& t) {
     printProgress(t);
@@ -200,6 +202,17 @@ void addRunCommand(CLI::App& cli, int& exit_code) {
                   "DIR/replay.html, the run in 3-D in a browser: on (default) or off "
                   "(docs/rendering.md#replay)")
       ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--format", opt->formats,
+                  "Files of every picture (overview, step pictures, contact sheet), "
+                  "comma-separated from png, svg, pdf (default: png; docs/rendering.md)")
+      ->check([](const std::string& list) {
+        try {
+          sim::parseFigureFormats(list);
+          return std::string();
+        } catch (const std::invalid_argument& e) {
+          return std::string(e.what());
+        }
+      });
   cmd->add_flag("--nbv-problems", opt->nbv_problems,
                 "Also write every NBV estimation's problem to DIR/nbv-problems/estimate-NNN.yaml, "
                 "to replay a step with asr nbv (docs/nbv.md)");

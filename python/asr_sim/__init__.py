@@ -115,18 +115,19 @@ def run(scenario: Union[str, os.PathLike, Scenario], strategy: Union[str, type] 
         find: Optional[Sequence[str]] = None, detection: Optional[str] = None,
         out: Union[str, os.PathLike, None] = None, snapshots: str = "all",
         nbv_problems: bool = False, replay: bool = True, aggregation: Optional[str] = None,
-        force: bool = False) -> dict:
+        force: bool = False, formats: str = "png") -> dict:
     """One run, as ``asr run`` makes it: returns run.json's dict. With ``out`` the folder gets
     the same files as ``asr run --out`` (run.json, log.jsonl, pictures, replay.html unless
     ``replay=False``, summary.json) and the dict lists them under "files"; without it nothing is
-    written and no picture drawn. A folder holding another run raises FileExistsError unless
-    ``force`` (which clears its outputs first); one that cannot be written raises
-    PermissionError, before the search."""
+    written and no picture drawn. ``formats`` ("png,svg,pdf") are the pictures' file formats, as
+    ``asr run --format``. A folder holding another run raises FileExistsError unless ``force``
+    (which clears its outputs first); one that cannot be written raises PermissionError, before
+    the search."""
     name = _names([strategy])[0]
     return _asr_sim._run(_scenario(scenario), name, constellation, seed,
                          list(find) if find is not None else None, detection,
                          os.fspath(out) if out is not None else None, snapshots, nbv_problems,
-                         force, replay, aggregation)
+                         force, replay, aggregation, formats)
 
 
 def evaluate(scenario: Union[str, os.PathLike], family: str, runs: int, *,

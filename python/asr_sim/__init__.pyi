@@ -519,9 +519,9 @@ def run(scenario: Union[str, os.PathLike[str], Scenario], strategy: Union[str, t
         find: Optional[Sequence[str]] = None, detection: Optional[str] = None,
         out: Union[str, os.PathLike[str], None] = None, snapshots: str = "all",
         nbv_problems: bool = False, replay: bool = True, aggregation: Optional[str] = None,
-        force: bool = False) -> dict[str, Any]:
+        force: bool = False, formats: str = "png") -> dict[str, Any]:
     """One run, as `asr run` makes it: run.json's dict (with `out`, the files written too,
-    replay.html unless `replay=False`)."""
+    replay.html unless `replay=False`, pictures in every one of `formats`)."""
 
 
 @overload

@@ -37,7 +37,7 @@ py::dict runScenario(const ScenarioPtr& source, const std::string& strategy,
                      std::optional<std::vector<std::string>> find,
                      std::optional<std::string> detection, std::optional<std::filesystem::path> out,
                      const std::string& snapshots, bool nbv_problems, bool force, bool replay,
-                     std::optional<std::string> aggregation) {
+                     std::optional<std::string> aggregation, const std::string& formats) {
   Scenario s = source->scenario;
   if (seed) s.parameters.seed = *seed;
   applyDetection(detection, s);
@@ -58,13 +58,20 @@ py::dict runScenario(const ScenarioPtr& source, const std::string& strategy,
   } catch (const std::invalid_argument& e) {
     throw py::value_error(std::string("snapshots: ") + e.what());
   }
+  std::vector<sim::FigureFormat> picture_formats;
+  try {
+    picture_formats = sim::parseFigureFormats(formats);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(std::string("formats: ") + e.what());
+  }
   std::string json;
   std::vector<std::string> files;
   runReleased([&] {
     const auto models = source->models();
     if (out) {
-      sim::RunRequest request{s,     c,      *models,   strategy, mode,          *out, nbv_problems,
-                              force, replay, overrides, {},       checkInterrupt};
+      sim::RunRequest request{
+          s,     c,      *models,   strategy, mode,           *out,           nbv_problems,
+          force, replay, overrides, {},       checkInterrupt, picture_formats};
       const sim::RunFolder folder = sim::runIntoFolder(request, *source->meshes);
       for (const auto& o : folder.outputs) files.push_back((*out / o.file).string());
       std::ifstream in(*out / "run.json");
@@ -155,7 +162,7 @@ void bindRuns(py::module_& m) {
   m.def("_run", &runScenario, py::arg("scenario"), py::arg("strategy"), py::arg("constellation"),
         py::arg("seed"), py::arg("find"), py::arg("detection"), py::arg("out"),
         py::arg("snapshots"), py::arg("nbv_problems"), py::arg("force"), py::arg("replay"),
-        py::arg("aggregation"));
+        py::arg("aggregation"), py::arg("formats"));
   m.def("_evaluate", &evaluateScenario, py::arg("scenario"), py::arg("family"),
         py::arg("magnitudes"), py::arg("runs"), py::arg("seed"), py::arg("strategies"),
         py::arg("constellation"), py::arg("detection"), py::arg("jobs"), py::arg("out"),

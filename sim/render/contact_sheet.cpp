@@ -58,11 +58,12 @@ TextPanelStyle labelStyle(int tile_height) {
 }  // namespace
 
 int ContactSheet::labelHeight() const {
-  Image probe(64, 4 * tile_height_);  // the panel's height as drawTextPanelAt lays one line out
-  return drawTextPanelAt(probe, {{"Step"}}, 0, 0, labelStyle(tile_height_));
+  return measureTextPanel({{"Step"}}, labelStyle(tile_height_)).height;
 }
 
-Image ContactSheet::composePage(int page) const {
+Image ContactSheet::composePage(int page) const { return pageCanvas(page).raster(); }
+
+VectorCanvas ContactSheet::pageCanvas(int page) const {
   if (page < 0 || page >= pages())
     throw std::out_of_range("ContactSheet::composePage: no page " + std::to_string(page));
   int width = 0;
@@ -74,14 +75,14 @@ Image ContactSheet::composePage(int page) const {
   const int first = page * rows_per_page_;
   const int count = std::min(rows_per_page_, rows() - first);
   const int row_height = labelHeight() + tile_height_ + gap_;
-  Image sheet(width, gap_ + count * row_height, Rgba8{255, 255, 255, 255});
+  VectorCanvas sheet(width, gap_ + count * row_height);
   const TextPanelStyle style = labelStyle(tile_height_);
   int y = gap_;
   for (int i = first; i < first + count; ++i) {
     if (!labels_[i].empty()) drawTextPanelAt(sheet, {{labels_[i]}}, gap_, y, style);
     int x = gap_;
     for (const Image& tile : rows_[i]) {
-      paste(sheet, tile, x, y + labelHeight());
+      sheet.image(tile, x, y + labelHeight(), tile.width, tile.height);
       x += tile.width + gap_;
     }
     y += row_height;

@@ -35,20 +35,30 @@ int stripFontPx(int image_width) { return std::max(kMinFontPx, image_width / 45)
 
 int captionColumnWidth(int image_width) { return image_width * 3 / 10; }
 
-Image withCaptionColumn(const Image& picture, int column_width,
-                        const std::vector<TextLine>& caption, const std::vector<TextLine>& legend) {
-  Image out(picture.width + column_width, picture.height, kColumnBackground);
-  paste(out, picture, 0, 0);
-  const int font = captionFontPx(picture.height);
-  const int x = picture.width;
+VectorCanvas captionColumnCanvas(const LabelledImage& picture, int column_width,
+                                 const std::vector<TextLine>& caption,
+                                 const std::vector<TextLine>& legend) {
+  const Image& image = picture.image;
+  VectorCanvas out(image.width + column_width, image.height,
+                   CanvasColour{double(kColumnBackground.r), double(kColumnBackground.g),
+                                double(kColumnBackground.b), 255});
+  out.image(image, 0, 0, image.width, image.height);
+  drawLabels(out, picture.labels);
+  const int font = captionFontPx(image.height);
+  const int x = image.width;
   const TextPanelStyle caption_style = fitted(caption, font, column_width);
   drawTextPanelAt(out, caption, x, 0, caption_style);
   // The legend uses a smaller font than the caption, and never a larger one.
   const TextPanelStyle legend_style =
       fitted(legend, std::min(caption_style.font_px, font * 4 / 5), column_width);
   const int legend_h = measureTextPanel(legend, legend_style).height;
-  drawTextPanelAt(out, legend, x, std::max(0, out.height - legend_h), legend_style);
+  drawTextPanelAt(out, legend, x, std::max(0, image.height - legend_h), legend_style);
   return out;
+}
+
+Image withCaptionColumn(const Image& picture, int column_width,
+                        const std::vector<TextLine>& caption, const std::vector<TextLine>& legend) {
+  return captionColumnCanvas({picture, {}}, column_width, caption, legend).raster();
 }
 
 int captionStripHeight(int image_width, int lines) {
@@ -57,13 +67,19 @@ int captionStripHeight(int image_width, int lines) {
   return measureTextPanel(probe, columnStyle(stripFontPx(image_width))).height;
 }
 
-Image withCaptionStrip(const Image& picture, const std::vector<TextLine>& caption) {
+VectorCanvas captionStripCanvas(const Image& picture, const std::vector<TextLine>& caption) {
   const int strip = captionStripHeight(picture.width, static_cast<int>(caption.size()));
-  Image out(picture.width, picture.height + strip, kColumnBackground);
-  paste(out, picture, 0, 0);
+  VectorCanvas out(picture.width, picture.height + strip,
+                   CanvasColour{double(kColumnBackground.r), double(kColumnBackground.g),
+                                double(kColumnBackground.b), 255});
+  out.image(picture, 0, 0, picture.width, picture.height);
   drawTextPanelAt(out, caption, 0, picture.height,
                   fitted(caption, stripFontPx(picture.width), picture.width));
   return out;
+}
+
+Image withCaptionStrip(const Image& picture, const std::vector<TextLine>& caption) {
+  return captionStripCanvas(picture, caption).raster();
 }
 
 }  // namespace asr::sim

@@ -7,6 +7,7 @@
 
 #include "sim/render/image.h"
 #include "sim/render/text_overlay.h"
+#include "sim/render/vector_canvas.h"
 
 namespace asr::sim {
 
@@ -14,15 +15,22 @@ namespace asr::sim {
 int captionColumnWidth(int image_width);
 
 // `picture` with a column of `column_width` pixels on its right holding `caption` at the top
-// and `legend` at the bottom. Text is drawn at the font size for the picture's height, smaller
+// and `legend` at the bottom, drawn on a canvas (text as text in SVG and PDF; the picture's own
+// labels drawn over it). Text is drawn at the font size for the picture's height, smaller
 // if a line would not fit the column (never below 7 px; longer lines are cut off).
+VectorCanvas captionColumnCanvas(const LabelledImage& picture, int column_width,
+                                 const std::vector<TextLine>& caption,
+                                 const std::vector<TextLine>& legend);
+// Its pixels.
 Image withCaptionColumn(const Image& picture, int column_width,
                         const std::vector<TextLine>& caption, const std::vector<TextLine>& legend);
 
 // Height of the strip withCaptionStrip adds for `lines` lines under a picture this wide.
 int captionStripHeight(int image_width, int lines);
 
-// `picture` with captionStripHeight(width, caption.size()) pixels of caption below it.
+// `picture` with captionStripHeight(width, caption.size()) pixels of caption below it, on a
+// canvas, and its pixels.
+VectorCanvas captionStripCanvas(const Image& picture, const std::vector<TextLine>& caption);
 Image withCaptionStrip(const Image& picture, const std::vector<TextLine>& caption);
 
 }  // namespace asr::sim

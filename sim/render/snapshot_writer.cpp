@@ -51,8 +51,8 @@ std::string stepPrefix(int step) {
 }
 }  // namespace
 
-std::string snapshotFileName(int step, const std::string& kind) {
-  return stepPrefix(step) + kind + ".png";
+std::string snapshotFileName(int step, const std::string& kind, FigureFormat format) {
+  return stepPrefix(step) + kind + "." + extensionOf(format);
 }
 
 std::string snapshotCaptionFileName(int step) { return stepPrefix(step) + "caption.txt"; }
@@ -65,7 +65,8 @@ std::string captionText(const std::vector<TextLine>& lines) {
 
 SnapshotWriter::SnapshotWriter(const Scenario& scenario, const Constellation& constellation,
                                MeshLibrary& meshes, const OccupancyGrid& map,
-                               const nbv::NbvParameters& run_nbv, std::string out_dir)
+                               const nbv::NbvParameters& run_nbv, std::string out_dir,
+                               std::vector<FigureFormat> formats)
     : scene_{scenario, constellation},
       renderer_(std::max(scenario.parameters.render.width, scenario.parameters.render.camera_width),
                 std::max(scenario.parameters.render.height,
@@ -76,21 +77,24 @@ SnapshotWriter::SnapshotWriter(const Scenario& scenario, const Constellation& co
       view_(defaultOverviewView(scenario)),
       camera_width_(scenario.parameters.render.camera_width),
       camera_height_(cameraImageHeight(scenario.robot.frustum, camera_width_)),
-      out_dir_(std::move(out_dir)) {
+      out_dir_(std::move(out_dir)),
+      formats_(std::move(formats)) {
+  if (formats_.empty()) throw std::invalid_argument("SnapshotWriter: no picture format");
   timing_.setup_s = secondsSince(created_);
 }
 
-StepImages SnapshotWriter::renderPictures(const StepRecord& step) {
+SnapshotWriter::Renders SnapshotWriter::renderPictures(const StepRecord& step) {
   const auto& rp = scene_.scenario.parameters.render;
   const int picture_width = rp.width - captionColumnWidth(rp.width);
   const double aspect = static_cast<double>(picture_width) / rp.height;
   const OverviewView view = rp.overview_framing == OverviewFraming::Room
                                 ? view_
                                 : stepOverviewView(scene_, step, view_, aspect);
-  StepImages images;
+  Renders images;
   images.overview =
       renderStepOverview(renderer_, meshes_, scene_, step, view, picture_width, rp.height);
-  images.top = top_.render(renderer_, meshes_, scene_, step, picture_width, rp.height);
+  images.top = top_.renderLabelled(renderer_, meshes_, scene_, step, picture_width, rp.height,
+                                   std::nullopt, Antialiasing::None, topViewLabelFontPx(rp.height));
   images.left = renderCameraView(renderer_, meshes_, scene_, step.cameras_reached.X_WL,
                                  *step.catalogue, step.detected, camera_width_, camera_height_);
   images.right = renderCameraView(renderer_, meshes_, scene_, step.cameras_reached.X_WRc,
@@ -98,19 +102,20 @@ StepImages SnapshotWriter::renderPictures(const StepRecord& step) {
   return images;
 }
 
-void SnapshotWriter::addCaptions(StepImages& images, const StepRecord& step) const {
+SnapshotWriter::Captioned SnapshotWriter::withCaptions(const Renders& images,
+                                                       const StepRecord& step) const {
   const int column = captionColumnWidth(scene_.scenario.parameters.render.width);
-  images.overview =
-      withCaptionColumn(images.overview, column, overviewCaption(step), overviewLegend());
-  images.top = withCaptionColumn(images.top, column, topViewCaption(step), topViewLegend(step));
-  images.left = withCaptionStrip(images.left, cameraCaption(step, "left"));
-  images.right = withCaptionStrip(images.right, cameraCaption(step, "right"));
+  return {
+      captionColumnCanvas({images.overview, {}}, column, overviewCaption(step), overviewLegend()),
+      captionColumnCanvas(images.top, column, topViewCaption(step), topViewLegend(step)),
+      captionStripCanvas(images.left, cameraCaption(step, "left")),
+      captionStripCanvas(images.right, cameraCaption(step, "right"))};
 }
 
 StepImages SnapshotWriter::renderStep(const StepRecord& step) {
   const auto t0 = Clock::now();
-  StepImages images = renderPictures(step);
-  addCaptions(images, step);
+  const Captioned c = withCaptions(renderPictures(step), step);
+  StepImages images{c.overview.raster(), c.top.raster(), c.left.raster(), c.right.raster()};
   timing_.render_s += secondsSince(t0);
   return images;
 }
@@ -141,26 +146,28 @@ SnapshotWriter::~SnapshotWriter() {
 
 std::vector<std::string> SnapshotWriter::writeStep(const StepRecord& step) {
   const auto t0 = Clock::now();
-  auto images = std::make_shared<StepImages>(renderPictures(step));
+  auto images = std::make_shared<Renders>(renderPictures(step));
   timing_.render_s += secondsSince(t0);
 
   const std::filesystem::path dir = std::filesystem::path(out_dir_) / "snapshots";
   std::vector<std::string> paths;
-  for (const char* kind : {"overview", "top", "left", "right"}) {
-    paths.push_back((dir / snapshotFileName(step.step, kind)).string());
-  }
+  for (const char* kind : {"overview", "top", "left", "right"})
+    for (const FigureFormat f : formats_)
+      paths.push_back((dir / snapshotFileName(step.step, kind, f)).string());
   paths.push_back((dir / snapshotCaptionFileName(step.step)).string());
   ++timing_.steps;
   enqueue([this, images, step, dir, paths] {
     // The contact sheet shows the pictures without captions, which would be unreadable there;
     // its row label says what matters.
+    const Image top = withLabels(images->top);
     sheet_.addRow(contactSheetLabel(step),
-                  {&images->overview, &images->top, &images->left, &images->right});
-    addCaptions(*images, step);
+                  {&images->overview, &top, &images->left, &images->right});
+    const Captioned c = withCaptions(*images, step);
     std::filesystem::create_directories(dir);
-    const Image* files[] = {&images->overview, &images->top, &images->left, &images->right};
-    for (int i = 0; i < 4; ++i) writePng(*files[i], paths[i]);
-    writeFileAtomically(paths[4], captionText(overviewCaption(step)));
+    std::size_t next = 0;
+    for (const VectorCanvas* picture : {&c.overview, &c.top, &c.left, &c.right})
+      for (const FigureFormat f : formats_) picture->write(f, paths[next++]);
+    writeFileAtomically(paths[next], captionText(overviewCaption(step)));
   });
   return paths;
 }
@@ -173,9 +180,11 @@ double SnapshotWriter::writeOverview() {
   const double drawing_s = secondsSince(t0);
   timing_.render_s += drawing_s;
   const std::string dir = out_dir_;
-  enqueue([overview, dir] {
+  enqueue([this, overview, dir] {
     std::filesystem::create_directories(dir);
-    writePng(*overview, (std::filesystem::path(dir) / "overview.png").string());
+    VectorCanvas canvas(overview->width, overview->height);
+    canvas.image(*overview, 0, 0, overview->width, overview->height);
+    writeFigure(canvas, (std::filesystem::path(dir) / "overview").string(), formats_);
   });
   return drawing_s;
 }
@@ -189,15 +198,19 @@ std::vector<std::string> SnapshotWriter::writeContactSheets() {
   std::filesystem::create_directories(out_dir_);
   std::vector<std::string> paths;
   for (int page = 0; page < sheet_.pages(); ++page) {
-    paths.push_back((std::filesystem::path(out_dir_) / contactSheetFileName(page + 1)).string());
-    writePng(sheet_.composePage(page), paths.back());
+    const VectorCanvas sheet = sheet_.pageCanvas(page);
+    for (const FigureFormat f : formats_) {
+      paths.push_back(
+          (std::filesystem::path(out_dir_) / contactSheetFileName(page + 1, f)).string());
+      sheet.write(f, paths.back());
+    }
   }
   timing_.render_s += secondsSince(t0);
   return paths;
 }
 
-std::string contactSheetFileName(int page) {
-  return "contact-sheet-" + std::to_string(page) + ".png";
+std::string contactSheetFileName(int page, FigureFormat format) {
+  return "contact-sheet-" + std::to_string(page) + "." + extensionOf(format);
 }
 
 }  // namespace asr::sim

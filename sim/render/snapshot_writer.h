@@ -1,12 +1,12 @@
 #pragma once
 // Pictures of every NBV step of a run (docs/rendering.md, Step pictures): for each StepRecord the
-// ASR loop hands over, DIR/snapshots/step-NN-overview.png, -top.png, -left.png and -right.png and
-// the overview's caption as plain text in step-NN-caption.txt, and at the end the paged contact
-// sheet DIR/contact-sheet-1.png, -2.png, ... with a row per step. One GL context and one upload
-// of every mesh (and of the occupancy map) serve the whole run. Drawing happens on the calling
-// thread (the GL context's); captions, contact-sheet rows, PNG encoding and file writes of each
-// step run on a worker thread, one step after another, so the loop goes on while a step's pictures
-// are compressed. docs/rendering.md.
+// ASR loop hands over, DIR/snapshots/step-NN-overview.png, -top.png, -left.png and -right.png
+// (and .svg, .pdf when asked for) and the overview's caption as plain text in step-NN-caption.txt,
+// and at the end the paged contact sheet DIR/contact-sheet-1.png, -2.png, ... with a row per step.
+// One GL context and one upload of every mesh (and of the occupancy map) serve the whole run.
+// Drawing happens on the calling thread (the GL context's); captions, contact-sheet rows, PNG
+// encoding and file writes of each step run on a worker thread, one step after another, so the loop
+// goes on while a step's pictures are compressed. docs/rendering.md.
 
 #include <chrono>
 #include <functional>
@@ -26,6 +26,7 @@
 #include "sim/render/step_scene.h"
 #include "sim/render/text_overlay.h"
 #include "sim/render/top_view.h"
+#include "sim/render/vector_canvas.h"
 
 namespace asr::sim {
 
@@ -61,31 +62,36 @@ class SnapshotWriter {
   // buffers here, inflated by the run's NBV robot_radius as the NBV search inflates it
   // (`run_nbv`, the parameters every step record of the run carries). Throws
   // std::runtime_error if no GL context can be made.
+  // Every picture is written in each of `formats` (PNG, SVG, PDF: docs/rendering.md, "Vector
+  // output"); throws std::invalid_argument for none.
   SnapshotWriter(const Scenario& scenario, const Constellation& constellation, MeshLibrary& meshes,
-                 const OccupancyGrid& map, const nbv::NbvParameters& run_nbv, std::string out_dir);
+                 const OccupancyGrid& map, const nbv::NbvParameters& run_nbv, std::string out_dir,
+                 std::vector<FigureFormat> formats = {FigureFormat::Png});
 
   // The four captioned pictures of a step, without writing anything. Overviews are framed by
   // render.overview_framing ("step": stepOverviewView; "room": overviewView() as it is).
   StepImages renderStep(const StepRecord& step);
 
-  // Draws the step's four pictures and queues their captions, PNGs, caption file (creating
+  // Draws the step's four pictures and queues their captions, files, caption file (creating
   // DIR/snapshots) and contact-sheet row for the worker. Returns the paths it will write:
-  // overview, top, left, right, caption. The files are complete after finish().
+  // overview, top, left, right (each in every format, in the formats' order), caption. The files
+  // are complete after finish().
   std::vector<std::string> writeStep(const StepRecord& step);
 
   // Waits until every queued file is written; rethrows the first error of the worker (a file
   // that could not be written), after which nothing more is written.
   void finish();
 
-  // Queues DIR/overview.png: the constellation at the robot's start (renderOverview, the
-  // scenario's overview camera, render.width x render.height). Drawn with the writer's context,
-  // so a run compiles its shaders and uploads its meshes once; its time counts in timing() too.
-  // Returns the seconds spent drawing it (for summary.json; its encoding is the worker's).
+  // Queues DIR/overview.png (and .svg, .pdf): the constellation at the robot's start
+  // (renderOverview, the scenario's overview camera, render.width x render.height). Drawn with the
+  // writer's context, so a run compiles its shaders and uploads its meshes once; its time counts in
+  // timing() too. Returns the seconds spent drawing it (for summary.json; its encoding is the
+  // worker's).
   double writeOverview();
 
   // finish(), then writes the contact sheet of the steps written so far, a few rows a page, as
-  // DIR/contact-sheet-1.png, -2.png, ... and returns their paths. Throws std::logic_error if no
-  // step was written.
+  // DIR/contact-sheet-1.png, -2.png, ... (each in every format) and returns their paths. Throws
+  // std::logic_error if no step was written.
   std::vector<std::string> writeContactSheets();
 
   ~SnapshotWriter();  // waits for the worker; its errors are only reported by finish()
@@ -97,8 +103,17 @@ class SnapshotWriter {
   const Renderer& renderer() const { return renderer_; }
 
  private:
-  StepImages renderPictures(const StepRecord& step);  // without captions
-  void addCaptions(StepImages& images, const StepRecord& step) const;
+  // A step's renders, the top view's grid labels kept apart, and the four captioned pictures.
+  struct Renders {
+    Image overview;
+    LabelledImage top;
+    Image left, right;
+  };
+  struct Captioned {
+    VectorCanvas overview, top, left, right;
+  };
+  Renders renderPictures(const StepRecord& step);  // without captions
+  Captioned withCaptions(const Renders& renders, const StepRecord& step) const;
   // Runs `job` on the worker after every job queued before it; its time adds to encode_s.
   void enqueue(std::function<void()> job);
 
@@ -111,15 +126,17 @@ class SnapshotWriter {
   int camera_width_;
   int camera_height_;
   std::string out_dir_;
+  std::vector<FigureFormat> formats_;
   ContactSheet sheet_;  // touched by worker jobs only, until finish()
   SnapshotTiming timing_;
   std::shared_future<void> last_job_;  // the newest worker job; each waits for the one before
 };
 
 // Name of a step's picture: "step-07-overview.png" (two digits, more when needed).
-std::string snapshotFileName(int step, const std::string& kind);
+std::string snapshotFileName(int step, const std::string& kind,
+                             FigureFormat format = FigureFormat::Png);
 // Name of page `page` (1-based) of the contact sheet: "contact-sheet-2.png".
-std::string contactSheetFileName(int page);
+std::string contactSheetFileName(int page, FigureFormat format = FigureFormat::Png);
 // Name of a step's caption file: "step-07-caption.txt".
 std::string snapshotCaptionFileName(int step);
 

@@ -227,6 +227,8 @@ std::vector<PictureLabel> metreGridLabels(const Image& image, const Eigen::Align
 
 }  // namespace
 
+int topViewLabelFontPx(int frame_height) { return std::max(8, frame_height / 60); }
+
 double sampleDotRadius(double hex_radius) { return std::clamp(0.2 * hex_radius, 0.01, 0.05); }
 
 TopView::TopView(Renderer& r, const OccupancyGrid& map, double robot_radius) {
@@ -247,7 +249,7 @@ Image TopView::render(Renderer& r, SceneMeshes& m, const StepScene& scene, const
                       const std::optional<Eigen::AlignedBox2d>& region,
                       Antialiasing antialiasing) const {
   return withLabels(renderLabelled(r, m, scene, step, frame_width, frame_height, region,
-                                   antialiasing, std::max(8, frame_height / 60)));
+                                   antialiasing, topViewLabelFontPx(frame_height)));
 }
 
 LabelledImage TopView::renderLabelled(Renderer& r, SceneMeshes& m, const StepScene& scene,

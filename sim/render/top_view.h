@@ -50,6 +50,9 @@ class TopView {
   Eigen::AlignedBox2d map_extent_;
 };
 
+// The cap height of the grid labels of a step's top view `frame_height` px tall.
+int topViewLabelFontPx(int frame_height);
+
 // Radius of the dots that mark the positions of an iteration with this hexagon radius (m).
 double sampleDotRadius(double hex_radius);
 

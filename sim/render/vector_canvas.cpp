@@ -211,7 +211,10 @@ void VectorCanvas::image(const Image& picture, double x, double y, double w, dou
     cairo_scale(cr, w / pw, h / ph);
     cairo_set_source_surface(cr, source, 0, 0);
     cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_GOOD);
-    cairo_pattern_set_extend(cairo_get_source(cr), CAIRO_EXTEND_PAD);  // edges not faded
+    // Padded edges, not faded ones, when cairo itself scales the picture; a PDF or SVG leaves
+    // that to the viewer (and would draw a padded picture past its rectangle).
+    if (cairo_surface_get_type(cairo_get_target(cr)) == CAIRO_SURFACE_TYPE_IMAGE)
+      cairo_pattern_set_extend(cairo_get_source(cr), CAIRO_EXTEND_PAD);
     cairo_rectangle(cr, 0, 0, pw, ph);
     cairo_fill(cr);
     cairo_restore(cr);

@@ -9,9 +9,9 @@ namespace asr::sim {
 
 // contact-sheet.png: the one-page sheet of runs written before the sheet was paged.
 const std::vector<std::string>& runOutputNames() {
-  static const std::vector<std::string> names{"run.json",     "log.jsonl",         "summary.json",
-                                              "overview.png", "contact-sheet.png", "snapshots",
-                                              "nbv-problems", "replay.html"};
+  static const std::vector<std::string> names{
+      "run.json",     "log.jsonl",         "summary.json", "overview.png", "overview.svg",
+      "overview.pdf", "contact-sheet.png", "snapshots",    "nbv-problems", "replay.html"};
   return names;
 }
 
@@ -27,7 +27,8 @@ void prepareRunFolder(const std::filesystem::path& dir, bool force) {
     if (fs::exists(dir / name)) held.push_back(name);
   for (const auto& entry : fs::directory_iterator(dir, ec)) {  // the contact sheet's pages
     const std::string name = entry.path().filename().string();
-    if (name.rfind("contact-sheet", 0) == 0 && entry.path().extension() == ".png")
+    const std::string ext = entry.path().extension().string();
+    if (name.rfind("contact-sheet", 0) == 0 && (ext == ".png" || ext == ".svg" || ext == ".pdf"))
       held.push_back(name);
   }
   for (const std::string& name : held) {

@@ -71,8 +71,9 @@ RunFolder runIntoFolder(const RunRequest& request, MeshLibrary& meshes) {
   const std::shared_ptr<const RunWorld> world = buildRunWorld(s, c, meshes);
   std::unique_ptr<SnapshotWriter> snapshots;
   if (request.snapshots != SnapshotMode::None) {
-    snapshots = std::make_unique<SnapshotWriter>(
-        s, c, meshes, world->floor, searchParameters(s, request.overrides).nbv, dir.string());
+    snapshots = std::make_unique<SnapshotWriter>(s, c, meshes, world->floor,
+                                                 searchParameters(s, request.overrides).nbv,
+                                                 dir.string(), request.formats);
   }
   std::optional<StepRecord> last_step;
   std::vector<StepRecord> steps;  // for the replay: records share their clouds, copies are cheap
@@ -108,7 +109,8 @@ RunFolder runIntoFolder(const RunRequest& request, MeshLibrary& meshes) {
   RenderInfo render;
   if (snapshots) {
     render = overviewInfo(s, *snapshots);
-    out.outputs.push_back({"overview", "overview.png"});
+    for (const FigureFormat f : request.formats)
+      out.outputs.push_back({"overview", std::string("overview.") + extensionOf(f)});
     if (last_step) snapshots->writeStep(*last_step);
     snapshots->finish();
     if (snapshots->timing().steps > 0) {

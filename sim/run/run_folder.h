@@ -36,6 +36,8 @@ struct RunRequest {
   // queued are written whole, and the exception passes on with nothing else written).
   std::function<void(const TransitionRecord&)> on_transition;
   std::function<void()> before_action;  // before each action: may throw as on_transition
+  // The pictures' files (overview, step pictures, contact sheet): PNG and/or SVG, PDF.
+  std::vector<FigureFormat> formats{FigureFormat::Png};
 };
 
 struct RunFolder {

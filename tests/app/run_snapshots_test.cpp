@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -144,6 +145,61 @@ TEST(RunSnapshots, NoneWritesNoPictures) {
   EXPECT_EQ(run["pictures"]["render_s"], 0.0);
   EXPECT_EQ(run["pictures"]["setup_s"], 0.0);
   fs::remove_all(out);
+}
+
+// --format png,svg,pdf: every picture three times (overview, step pictures, contact sheet); each
+// PDF renders (pdftoppm, as a reader would) to its PNG's size with the same content, each SVG is
+// an SVG of that size with its text as glyphs; --force clears the vector files too.
+TEST(RunSnapshots, PicturesAreWrittenAsPngSvgAndPdf) {
+  const std::string out = makeTempDir();
+  const auto r = runCli("run " + kC1 + " --format png,svg,pdf --replay off --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<std::string> stems{"overview", "contact-sheet-1"};
+  for (const char* kind : {"overview", "top", "left", "right"})
+    stems.push_back(std::string("snapshots/step-01-") + kind);
+  for (const std::string& stem : stems) {
+    for (const char* ext : {".png", ".svg", ".pdf"}) {
+      const std::string path = out + "/" + stem + ext;
+      EXPECT_TRUE(fs::exists(path)) << path;
+      if (stem.rfind("snapshots", 0) != 0) {  // the run lists its folder's files, not the steps'
+        EXPECT_NE(r.out.find(path), std::string::npos) << path;
+      }
+    }
+    const sim::Image png = sim::readPng(out + "/" + stem + ".png");
+    const std::string rendered = out + "/rendered";
+    ASSERT_EQ(
+        std::system(
+            ("pdftoppm -png -r 72 -singlefile " + out + "/" + stem + ".pdf " + rendered).c_str()),
+        0)
+        << stem;
+    const sim::Image from_pdf = sim::readPng(rendered + ".png");
+    ASSERT_EQ(from_pdf.width, png.width) << stem;
+    ASSERT_EQ(from_pdf.height, png.height) << stem;
+    int differing = 0;  // the same drawing: the two rasterise text a little differently
+    for (std::size_t i = 0; i < png.rgba.size(); ++i)
+      differing += std::abs(int(png.rgba[i]) - int(from_pdf.rgba[i])) > 64;
+    EXPECT_LT(differing, static_cast<int>(png.rgba.size() / 20)) << stem;
+    const std::string svg = bytesOf(out + "/" + stem + ".svg");
+    EXPECT_NE(svg.find("width=\"" + std::to_string(png.width) + "pt\""), std::string::npos) << stem;
+    EXPECT_NE(svg.find("<image"), std::string::npos) << stem;
+    if (stem != "overview") {  // the start's overview has no text
+      EXPECT_NE(svg.find("glyph"), std::string::npos) << stem;
+    }
+  }
+  // The PNGs are those of a PNG-only run.
+  const std::string png_only = makeTempDir();
+  ASSERT_EQ(runCli("run " + kC1 + " --replay off --out " + png_only).exit_code, 0);
+  for (const std::string& stem : stems)
+    EXPECT_EQ(bytesOf(out + "/" + stem + ".png"), bytesOf(png_only + "/" + stem + ".png")) << stem;
+
+  ASSERT_EQ(runCli("run " + kC1 + " --snapshots none --force --out " + out).exit_code, 0);
+  EXPECT_FALSE(fs::exists(out + "/contact-sheet-1.svg"));
+  EXPECT_FALSE(fs::exists(out + "/overview.pdf"));
+  const auto bad = runCli("run " + kC1 + " --format png,tiff --out " + makeTempDir() + "/x");
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("'tiff'"), std::string::npos) << bad.err;
+  fs::remove_all(out);
+  fs::remove_all(png_only);
 }
 
 }  // namespace
