@@ -179,7 +179,10 @@ Figure fig4(Context& ctx) {
     for (const Eigen::Vector3d& c : Frustum(X_WC, params.frustum).corners()) detail.push_back(c);
   };
   const RobotConfiguration& at = step.nbv->best.configuration;
-  detail.emplace_back(at.x, at.y, 0.0);
+  const double radius = f.scenario.robot.radius;  // the whole robot in view, base to cameras
+  for (const double dx : {-radius, radius})
+    for (const double dy : {-radius, radius}) detail.emplace_back(at.x + dx, at.y + dy, 0.0);
+  detail.push_back(cameraPoses(f.scenario.robot.mount, at).X_WP.translation());
   const std::optional<StereoFrustum> nbv = nbvStereoFrustum(step);
   addFrustum(nbv->left().pose());
   addFrustum(nbv->right().pose());
@@ -189,6 +192,15 @@ Figure fig4(Context& ctx) {
     detail.push_back(step.predictions->poses()[k].X_WB.translation());
     ++inside;
   }
+  // Seen from the robot's left, at the overview's elevation: the view pair reaches across the
+  // picture instead of standing behind the robot's mast.
+  const Eigen::Vector3d to_eye = (base.eye_W - base.target_W).normalized();
+  const Eigen::Vector3d view = viewDirection(nbv->left().pose());
+  const Eigen::Vector2d side = Eigen::Vector2d(-view.y(), view.x()).normalized();
+  OverviewView beside = base;
+  beside.eye_W = base.target_W +
+                 std::hypot(to_eye.x(), to_eye.y()) * Eigen::Vector3d(side.x(), side.y(), 0.0) +
+                 to_eye.z() * Eigen::Vector3d::UnitZ();
 
   const int label_px = labelFont(ctx, ctx.text_page, 3, 3);
   Figure fig{
@@ -201,7 +213,7 @@ Figure fig4(Context& ctx) {
                                     ctx.height, label_px),
             "orientations, iteration 0"},
            {{renderStepOverview(f.renderer, f.meshes, scene, step,
-                                fittedView(detail, base, aspectOf(ctx)), ctx.width, ctx.height),
+                                fittedView(detail, beside, aspectOf(ctx)), ctx.width, ctx.height),
              {}},
             "the NBV in detail"}},
           3, ctx.text_page),
@@ -224,7 +236,8 @@ Figure fig4(Context& ctx) {
           "predicted poses as small cubes in their object's colour.\n",
           rated.size(), params.sphere_samples, rated.size() - useful) +
       textf(
-          "3: the NBV in detail: current view pair in red, the NBV's in blue (translucent "
+          "3: the NBV in detail, seen from the robot's left: current view pair in red, the NBV's "
+          "in blue (translucent "
           "frustums), predicted poses as half-size models, in their colour inside the NBV "
           "(%d of %zu) and grey outside, active lines of sight in yellow. Searched: %s; "
           "utility %.3f, reward %.3f.\n",

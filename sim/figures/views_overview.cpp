@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Geometry>
 
@@ -45,41 +46,29 @@ OverviewView fittedView(const std::vector<Eigen::Vector3d>& points, const Overvi
     for (const double sign : {-0.5, 0.5})
       framed.push_back(box.center() + sign * Eigen::Vector3d::Unit(axis));
 
-  const Eigen::Vector3d back = (base.eye_W - base.target_W).normalized();  // target to eye
-  const Eigen::Vector3d forward = -back;
-  Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ());
-  if (right.norm() < 1e-9) right = Eigen::Vector3d::UnitX();  // looking straight down
-  right.normalize();
-  const Eigen::Vector3d up = right.cross(forward);
-  const double tan_y = std::tan(base.fovy / 2), tan_x = aspect * tan_y;
-
-  // Start from the bounding sphere, then move the target sideways to centre the points' image
-  // and the eye along the line of sight until they span the frame (the sphere leaves wide
-  // margins round flat content such as a room's floor).
-  constexpr double kFill = 0.94;  // of the half-frame, a thin margin
+  // The camera's axes: forward f, right r, up u (world +z up in the image, or +y looking down).
+  const Eigen::Vector3d f = (base.target_W - base.eye_W).normalized();
+  Eigen::Vector3d r = f.cross(Eigen::Vector3d::UnitZ());
+  if (r.norm() < 1e-9) r = Eigen::Vector3d::UnitX();
+  r.normalize();
+  const Eigen::Vector3d u = r.cross(f);
+  // A point p is in the frame (with a thin margin) when |q.r| <= kx q.f and |q.u| <= ky q.f for
+  // q = p - eye: four half-spaces linear in the eye, eye . a >= max_p p . a for each side's
+  // normal a. The eye as far forward as they allow is the closest that frames every point.
+  constexpr double kFill = 0.94;
+  const double ky = kFill * std::tan(base.fovy / 2), kx = aspect * ky;
+  const auto bound = [&](const Eigen::Vector3d& a) {
+    double m = -std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3d& p : framed) m = std::max(m, p.dot(a));
+    return m;
+  };
+  const double right = bound(r - kx * f), left = bound(-r - kx * f);
+  const double top = bound(u - ky * f), bottom = bound(-u - ky * f);
+  const double e_r = (right - left) / 2, e_u = (top - bottom) / 2;
+  const double e_f = std::min(-(right + left) / (2 * kx), -(top + bottom) / (2 * ky));
   OverviewView v = base;
-  v.target_W = box.center();
-  double distance = std::max(0.5, 0.5 * box.diagonal().norm()) /
-                    std::sin(std::min(base.fovy, 2 * std::atan(tan_x)) / 2);
-  for (int iteration = 0; iteration < 40; ++iteration) {
-    const Eigen::Vector3d eye = v.target_W + distance * back;
-    Eigen::AlignedBox2d image;  // normalised image coordinates, the frame is [-1, 1]^2
-    double depth_sum = 0;
-    for (const Eigen::Vector3d& p : framed) {
-      const Eigen::Vector3d rel = p - eye;
-      const double depth = std::max(0.05, rel.dot(forward));
-      image.extend(
-          Eigen::Vector2d(rel.dot(right) / (depth * tan_x), rel.dot(up) / (depth * tan_y)));
-      depth_sum += depth;
-    }
-    const double depth = depth_sum / framed.size();
-    const Eigen::Vector2d centre = image.center(), half = image.sizes() / 2;
-    v.target_W += centre.x() * depth * tan_x * right + centre.y() * depth * tan_y * up;
-    const double spread = std::max(half.x(), half.y()) / kFill;
-    // The image of the content scales about as 1 / distance; keep the nearest point ahead.
-    distance = std::max(distance * (1 + 0.8 * (spread - 1)), 0.3);
-  }
-  v.eye_W = v.target_W + distance * back;
+  v.eye_W = e_r * r + e_u * u + e_f * f;
+  v.target_W = v.eye_W + std::max(0.1, (box.center() - v.eye_W).dot(f)) * f;
   return v;
 }
 
