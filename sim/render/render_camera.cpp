@@ -76,6 +76,16 @@ RenderCamera RenderCamera::lookAt(const Eigen::Vector3d& eye_W, const Eigen::Vec
   return perspective(X_WC, fovy_rad, aspect, near, far);
 }
 
+std::optional<Eigen::Vector2d> RenderCamera::pixelOf(const Eigen::Vector3d& p_W, int width,
+                                                     int height) const {
+  const Eigen::Vector4d clip =
+      projection_.cast<double>() * view_.cast<double>() * p_W.homogeneous();
+  if (!(clip.w() > 0.0)) return std::nullopt;
+  const Eigen::Vector2d ndc = clip.head<2>() / clip.w();
+  // GL's viewport transform, with the rows flipped as endFrame flips them.
+  return Eigen::Vector2d((ndc.x() + 1.0) / 2.0 * width, (1.0 - ndc.y()) / 2.0 * height);
+}
+
 RenderCamera RenderCamera::topDown(const Eigen::Vector2d& centre_W, double width_m, double aspect,
                                    double z_min, double z_max) {
   requirePositive(width_m, "width");

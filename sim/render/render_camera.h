@@ -2,6 +2,8 @@
 // The view and projection a frame is rendered with, built from the project's camera convention
 // (camera frame C: x along the view axis, y left, z up) or as a top-down map view.
 
+#include <optional>
+
 #include <Eigen/Core>
 
 #include "core/geometry/pose.h"
@@ -31,6 +33,12 @@ class RenderCamera {
   // Eye to clip coordinates.
   const Eigen::Matrix4f& projectionMatrix() const { return projection_; }
   bool isOrthographic() const { return orthographic_; }
+
+  // Where p_W lands in a width x height frame drawn with this camera, in pixels of Image: x to
+  // the right, y down, (0, 0) the top-left corner of the top-left pixel (its centre is at
+  // (0.5, 0.5)). Points off the frame give coordinates outside [0, width] x [0, height]; a point
+  // behind a perspective camera, or in its eye plane, projects nowhere (empty).
+  std::optional<Eigen::Vector2d> pixelOf(const Eigen::Vector3d& p_W, int width, int height) const;
 
   // GL eye frame E expressed in camera frame C (x_E = -y_C, y_E = z_C, z_E = -x_C).
   static Eigen::Matrix3d rotationEyeFromCamera();
