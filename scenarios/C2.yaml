@@ -221,6 +221,7 @@ parameters:
   render:
     width: 1280
     height: 720
-    overview_eye: [5.0, -3.0, 7.5]
+    # Left of the inner wall's plane (x = 5), so the overview shows the wall's side, not its edge.
+    overview_eye: [4.2, -2.5, 8.5]
     overview_target: [5.0, 4.0, 0.5]
     overview_fovy: 60

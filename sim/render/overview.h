@@ -4,10 +4,13 @@
 // frustums of its stereo cameras (paper Fig. 6-9 style).
 
 #include <optional>
+#include <vector>
 
 #include "core/robot/kinematics.h"
 #include "core/scenario/scenario.h"
 #include "sim/render/image.h"
+#include "sim/render/overview_labels.h"
+#include "sim/render/render_camera.h"
 #include "sim/render/renderer.h"
 #include "sim/render/scene_meshes.h"
 
@@ -21,6 +24,21 @@ struct OverviewView {
 
 // The scenario's configured overview camera, or one looking at the room from its -y side.
 OverviewView defaultOverviewView(const Scenario& scenario);
+
+// The view along base.eye_W -> base.target_W with base's field of view, moved (not turned) until
+// `points` fill a width x height frame: `margin_px` from its edges on the axis that binds (left
+// and right, or top and bottom), centred on the other axis. Tighter than fittedView's bounding
+// sphere, which leaves wide margins around a flat room. Throws std::invalid_argument for no
+// points or points on one line of sight.
+OverviewView framedView(const std::vector<Eigen::Vector3d>& points, const OverviewView& base,
+                        int width, int height, double margin_px);
+
+// The camera a width x height overview frame is drawn with from `view`.
+RenderCamera overviewCamera(const Scenario& scenario, const OverviewView& view, int width,
+                            int height);
+
+// Every drawn part of a furniture piece, in the world.
+Eigen::AlignedBox3d furnitureBounds(const Furniture& furniture, SceneMeshes& meshes);
 
 // Walls are cut this high (m) in pictures from above the room, so the camera sees inside.
 inline constexpr double kWallCutHeight = 0.45;
@@ -37,10 +55,28 @@ void drawWorld(Renderer& renderer, SceneMeshes& meshes, const Scenario& scenario
 void drawRobot(Renderer& renderer, SceneMeshes& meshes, const Scenario& scenario,
                const RobotConfiguration& config, const std::optional<Rgba>& frustum_color);
 
-// One complete frame of width x height (within the renderer's size): world, constellation, robot
-// at its start, start frustums in red.
-Image renderOverview(Renderer& renderer, SceneMeshes& meshes, const Scenario& scenario,
-                     const Constellation& constellation, const OverviewView& view, int width,
-                     int height);
+// One frame of width x height (within the renderer's size) from `view`: world, constellation,
+// robot at its start, start frustums in red; no labels.
+Image renderOverviewScene(Renderer& renderer, SceneMeshes& meshes, const Scenario& scenario,
+                          const Constellation& constellation, const OverviewView& view, int width,
+                          int height);
+
+// The view overview.png is drawn from: the scenario's overview direction and field of view
+// (defaultOverviewView), the camera moved so that the room with its walls, the furniture, the
+// robot at its start and the floor's metre marks fill the frame.
+OverviewView framedOverviewView(const Scenario& scenario, const Constellation& constellation,
+                                SceneMeshes& meshes, int width, int height);
+
+struct OverviewPicture {
+  Image image;
+  OverviewView view;  // the framed view it was drawn from
+  std::vector<PlacedLabel> labels;
+};
+
+// overview.png: renderOverviewScene from framedOverviewView, then labelled (overview_labels.h),
+// with a title naming the scenario, the constellation, its object count and the robot's start,
+// and a legend.
+OverviewPicture renderOverview(Renderer& renderer, SceneMeshes& meshes, const Scenario& scenario,
+                               const Constellation& constellation, int width, int height);
 
 }  // namespace asr::sim

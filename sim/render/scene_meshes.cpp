@@ -22,13 +22,16 @@ MeshId SceneMeshes::mesh(const std::string& path) {
   return uploaded_[path] = renderer_.upload(library_.get(path));
 }
 
+Eigen::AlignedBox3d SceneMeshes::meshBounds(const std::string& path) {
+  const TriangleMesh& loaded = library_.get(path);
+  return {loaded.minCorner().cast<double>(), loaded.maxCorner().cast<double>()};
+}
+
 SceneMeshes::Drawable SceneMeshes::objectType(const ObjectType& type) {
   if (!type.mesh_path.empty()) {
-    const TriangleMesh& loaded = library_.get(type.mesh_path);
     Drawable d;
     d.mesh = mesh(type.mesh_path);
-    d.bounds_O =
-        Eigen::AlignedBox3d(loaded.minCorner().cast<double>(), loaded.maxCorner().cast<double>());
+    d.bounds_O = meshBounds(type.mesh_path);
     return d;
   }
   // The unit box (centred on its origin) scaled to the type's box and moved to its centre.

@@ -26,6 +26,8 @@ class SceneMeshes {
 
   MeshId unitBox();                      // 1 x 1 x 1 m, centred on its origin
   MeshId mesh(const std::string& path);  // any mesh file, uploaded on first use
+  // The bounding box of a mesh file's vertices in its own frame (loaded, not uploaded).
+  Eigen::AlignedBox3d meshBounds(const std::string& path);
   MeshId robotPart(RobotPart part) const { return robot_parts_[static_cast<int>(part)]; }
   // The object type's mesh; a type without one is its box (ObjectType::boxO: `size` standing on
   // the origin, or `box` as given), returned as the unit box plus the scale and offset to draw

@@ -168,8 +168,9 @@ std::vector<std::string> SnapshotWriter::writeStep(const StepRecord& step) {
 double SnapshotWriter::writeOverview() {
   const auto& rp = scene_.scenario.parameters.render;
   const auto t0 = Clock::now();
-  auto overview = std::make_shared<Image>(renderOverview(
-      renderer_, meshes_, scene_.scenario, scene_.constellation, view_, rp.width, rp.height));
+  auto overview = std::make_shared<Image>(
+      renderOverview(renderer_, meshes_, scene_.scenario, scene_.constellation, rp.width, rp.height)
+          .image);
   const double drawing_s = secondsSince(t0);
   timing_.render_s += drawing_s;
   const std::string dir = out_dir_;

@@ -77,9 +77,10 @@ class SnapshotWriter {
   // that could not be written), after which nothing more is written.
   void finish();
 
-  // Queues DIR/overview.png: the constellation at the robot's start (renderOverview, the
-  // scenario's overview camera, render.width x render.height). Drawn with the writer's context,
-  // so a run compiles its shaders and uploads its meshes once; its time counts in timing() too.
+  // Queues DIR/overview.png: the constellation at the robot's start, labelled (renderOverview:
+  // the scenario's overview direction, framed to the room, render.width x render.height). Drawn
+  // with the writer's context, so a run compiles its shaders and uploads its meshes once; its
+  // time counts in timing() too.
   // Returns the seconds spent drawing it (for summary.json; its encoding is the worker's).
   double writeOverview();
 
