@@ -105,7 +105,7 @@ LabelledImage stepOverview(Context& ctx, int constellation, const StepRecord& st
   ScenarioFigures& f = ctx.of(constellation);
   const StepScene scene = f.scene(*f.scenario.findConstellation(constellation));
   const OverviewView view = framing.value_or(
-      stepOverviewView(scene, step, defaultOverviewView(f.scenario), aspectOf(ctx)));
+      stepOverviewView(scene, step, defaultOverviewView(f.scenario), ctx.width, ctx.height));
   return {
       renderStepOverview(f.renderer, f.meshes, scene, step, view, ctx.width, ctx.height, reference),
       {}};
@@ -205,18 +205,18 @@ Figure fig4(Context& ctx) {
   const int label_px = labelFont(ctx, ctx.text_page, 3, 3);
   Figure fig{
       "fig4",
-      composeFigure(
-          {{top.renderLabelled(f.renderer, f.meshes, scene, step, ctx.width, ctx.height,
-                               std::nullopt, Antialiasing::Msaa, label_px),
-            textf("position samples, %zu iterations", step.nbv->steps.size())},
-           {renderOrientationSphere(f.renderer, f.meshes, scene, step, rated, base, ctx.width,
-                                    ctx.height, label_px),
-            "orientations, iteration 0"},
-           {{renderStepOverview(f.renderer, f.meshes, scene, step,
-                                fittedView(detail, beside, aspectOf(ctx)), ctx.width, ctx.height),
-             {}},
-            "the NBV in detail"}},
-          3, ctx.text_page),
+      composeFigure({{top.renderLabelled(f.renderer, f.meshes, scene, step, ctx.width, ctx.height,
+                                         std::nullopt, Antialiasing::Msaa, label_px),
+                      textf("position samples, %zu iterations", step.nbv->steps.size())},
+                     {renderOrientationSphere(f.renderer, f.meshes, scene, step, rated, base,
+                                              ctx.width, ctx.height, label_px),
+                      "orientations, iteration 0"},
+                     {{renderStepOverview(f.renderer, f.meshes, scene, step,
+                                          fittedView(detail, beside, ctx.width, ctx.height),
+                                          ctx.width, ctx.height),
+                       {}},
+                      "the NBV in detail"}},
+                    3, ctx.text_page),
       {}};
   const nbv::RatedView& v = step.nbv->best;
   fig.caption =
@@ -455,7 +455,7 @@ std::vector<Eigen::Vector3d> movedGroup(const Constellation& c, const Constellat
 LabelledImage movedResult(Context& ctx, const RecordedRun& run, const Constellation& original) {
   const ScenarioFigures& f = ctx.of(run.constellation->number);
   const OverviewView close = fittedView(movedGroup(*run.constellation, original),
-                                        defaultOverviewView(f.scenario), aspectOf(ctx));
+                                        defaultOverviewView(f.scenario), ctx.width, ctx.height);
   StepRecord result = resultRecord(run);
   result.detected.clear();
   return stepOverview(ctx, run.constellation->number, result, &original, close);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include <Eigen/Geometry>
 
@@ -35,43 +34,6 @@ void append3dArrow(Vertices& out, const Eigen::Vector3d& from, const Eigen::Vect
 
 }  // namespace
 
-OverviewView fittedView(const std::vector<Eigen::Vector3d>& points, const OverviewView& base,
-                        double aspect) {
-  Eigen::AlignedBox3d box;
-  for (const Eigen::Vector3d& p : points) box.extend(p);
-  if (box.isEmpty()) box.extend(base.target_W);
-  // At least a 0.5 m radius: the box's centre 0.5 m out along every axis is framed too.
-  std::vector<Eigen::Vector3d> framed = points;
-  for (int axis = 0; axis < 3; ++axis)
-    for (const double sign : {-0.5, 0.5})
-      framed.push_back(box.center() + sign * Eigen::Vector3d::Unit(axis));
-
-  // The camera's axes: forward f, right r, up u (world +z up in the image, or +y looking down).
-  const Eigen::Vector3d f = (base.target_W - base.eye_W).normalized();
-  Eigen::Vector3d r = f.cross(Eigen::Vector3d::UnitZ());
-  if (r.norm() < 1e-9) r = Eigen::Vector3d::UnitX();
-  r.normalize();
-  const Eigen::Vector3d u = r.cross(f);
-  // A point p is in the frame (with a thin margin) when |q.r| <= kx q.f and |q.u| <= ky q.f for
-  // q = p - eye: four half-spaces linear in the eye, eye . a >= max_p p . a for each side's
-  // normal a. The eye as far forward as they allow is the closest that frames every point.
-  constexpr double kFill = 0.94;
-  const double ky = kFill * std::tan(base.fovy / 2), kx = aspect * ky;
-  const auto bound = [&](const Eigen::Vector3d& a) {
-    double m = -std::numeric_limits<double>::infinity();
-    for (const Eigen::Vector3d& p : framed) m = std::max(m, p.dot(a));
-    return m;
-  };
-  const double right = bound(r - kx * f), left = bound(-r - kx * f);
-  const double top = bound(u - ky * f), bottom = bound(-u - ky * f);
-  const double e_r = (right - left) / 2, e_u = (top - bottom) / 2;
-  const double e_f = std::min(-(right + left) / (2 * kx), -(top + bottom) / (2 * ky));
-  OverviewView v = base;
-  v.eye_W = e_r * r + e_u * u + e_f * f;
-  v.target_W = v.eye_W + std::max(0.1, (box.center() - v.eye_W).dot(f)) * f;
-  return v;
-}
-
 Image renderViewsOverview(Renderer& r, SceneMeshes& m, const StepScene& scene,
                           const ViewsPicture& picture, const OverviewView& base, int width,
                           int height) {
@@ -99,7 +61,7 @@ Image renderViewsOverview(Renderer& r, SceneMeshes& m, const StepScene& scene,
     content.emplace_back(c.x, c.y, 0.0);
   }
   const double aspect = static_cast<double>(width) / height;
-  const OverviewView view = fittedView(content, base, aspect);
+  const OverviewView view = fittedView(content, base, width, height);
   const double far = 4.0 * (s.world.room_size.norm() + (view.eye_W - view.target_W).norm());
   r.beginFrame(RenderCamera::lookAt(view.eye_W, view.target_W, view.fovy, aspect, 0.05, far),
                style::kBackground, width, height);

@@ -28,15 +28,9 @@ struct ViewsPicture {
 };
 
 // `base` gives the viewing direction and field of view; the camera moves as close as fits the
-// objects, the start and every view.
+// objects, the start and every view (fittedView, overview.h).
 Image renderViewsOverview(Renderer& renderer, SceneMeshes& meshes, const StepScene& scene,
                           const ViewsPicture& picture, const OverviewView& base, int width,
                           int height);
-
-// The view along base.eye_W -> base.target_W (same field of view) as close as fits `points` (and
-// at least a 0.5 m radius around their centre) in a frame of this aspect, centred on their image
-// with a thin margin.
-OverviewView fittedView(const std::vector<Eigen::Vector3d>& points, const OverviewView& base,
-                        double aspect);
 
 }  // namespace asr::sim

@@ -56,6 +56,14 @@ RenderCamera RenderCamera::perspective(const Pose3& X_WC, double fovy_rad, doubl
 
 RenderCamera RenderCamera::lookAt(const Eigen::Vector3d& eye_W, const Eigen::Vector3d& target_W,
                                   double fovy_rad, double aspect, double near, double far) {
+  Pose3 X_WC = Pose3::Identity();
+  X_WC.linear() = lookAtRotation(eye_W, target_W);
+  X_WC.translation() = eye_W;
+  return perspective(X_WC, fovy_rad, aspect, near, far);
+}
+
+Eigen::Matrix3d RenderCamera::lookAtRotation(const Eigen::Vector3d& eye_W,
+                                             const Eigen::Vector3d& target_W) {
   const Eigen::Vector3d forward = target_W - eye_W;
   if (!(forward.norm() > 1e-12)) {
     throw std::invalid_argument("RenderCamera::lookAt: eye and target coincide");
@@ -67,13 +75,19 @@ RenderCamera RenderCamera::lookAt(const Eigen::Vector3d& eye_W, const Eigen::Vec
     up = Eigen::Vector3d::UnitY();
   }
   const Eigen::Vector3d y = up.cross(x).normalized();
-  const Eigen::Vector3d z = x.cross(y);
-  Pose3 X_WC = Pose3::Identity();
-  X_WC.linear().col(0) = x;
-  X_WC.linear().col(1) = y;
-  X_WC.linear().col(2) = z;
-  X_WC.translation() = eye_W;
-  return perspective(X_WC, fovy_rad, aspect, near, far);
+  Eigen::Matrix3d R_WC;
+  R_WC << x, y, x.cross(y);
+  return R_WC;
+}
+
+std::optional<Eigen::Vector2d> RenderCamera::pixelOf(const Eigen::Vector3d& p_W, int width,
+                                                     int height) const {
+  const Eigen::Vector4d clip =
+      projection_.cast<double>() * view_.cast<double>() * p_W.homogeneous();
+  if (!(clip.w() > 0.0)) return std::nullopt;
+  const Eigen::Vector2d ndc = clip.head<2>() / clip.w();
+  // GL's viewport transform, with the rows flipped as endFrame flips them.
+  return Eigen::Vector2d((ndc.x() + 1.0) / 2.0 * width, (1.0 - ndc.y()) / 2.0 * height);
 }
 
 RenderCamera RenderCamera::topDown(const Eigen::Vector2d& centre_W, double width_m, double aspect,

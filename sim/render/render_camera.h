@@ -2,6 +2,8 @@
 // The view and projection a frame is rendered with, built from the project's camera convention
 // (camera frame C: x along the view axis, y left, z up) or as a top-down map view.
 
+#include <optional>
+
 #include <Eigen/Core>
 
 #include "core/geometry/pose.h"
@@ -21,6 +23,10 @@ class RenderCamera {
   static RenderCamera lookAt(const Eigen::Vector3d& eye_W, const Eigen::Vector3d& target_W,
                              double fovy_rad, double aspect, double near, double far);
 
+  // The rotation of lookAt's camera frame C in the world (x to the target, z up in the image).
+  static Eigen::Matrix3d lookAtRotation(const Eigen::Vector3d& eye_W,
+                                        const Eigen::Vector3d& target_W);
+
   // An orthographic map view looking down world -z: world +x to the right, +y up in the image,
   // `width_m` metres across, centred on `centre_W`. Geometry with z in [z_min, z_max] is drawn.
   static RenderCamera topDown(const Eigen::Vector2d& centre_W, double width_m, double aspect,
@@ -31,6 +37,12 @@ class RenderCamera {
   // Eye to clip coordinates.
   const Eigen::Matrix4f& projectionMatrix() const { return projection_; }
   bool isOrthographic() const { return orthographic_; }
+
+  // Where p_W lands in a width x height frame drawn with this camera, in pixels of Image: x to
+  // the right, y down, (0, 0) the top-left corner of the top-left pixel (its centre is at
+  // (0.5, 0.5)). Points off the frame give coordinates outside [0, width] x [0, height]; a point
+  // behind a perspective camera, or in its eye plane, projects nowhere (empty).
+  std::optional<Eigen::Vector2d> pixelOf(const Eigen::Vector3d& p_W, int width, int height) const;
 
   // GL eye frame E expressed in camera frame C (x_E = -y_C, y_E = z_C, z_E = -x_C).
   static Eigen::Matrix3d rotationEyeFromCamera();

@@ -86,10 +86,9 @@ SnapshotWriter::SnapshotWriter(const Scenario& scenario, const Constellation& co
 SnapshotWriter::Renders SnapshotWriter::renderPictures(const StepRecord& step) {
   const auto& rp = scene_.scenario.parameters.render;
   const int picture_width = rp.width - captionColumnWidth(rp.width);
-  const double aspect = static_cast<double>(picture_width) / rp.height;
   const OverviewView view = rp.overview_framing == OverviewFraming::Room
                                 ? view_
-                                : stepOverviewView(scene_, step, view_, aspect);
+                                : stepOverviewView(scene_, step, view_, picture_width, rp.height);
   Renders images;
   images.overview =
       renderStepOverview(renderer_, meshes_, scene_, step, view, picture_width, rp.height);
@@ -175,16 +174,15 @@ std::vector<std::string> SnapshotWriter::writeStep(const StepRecord& step) {
 double SnapshotWriter::writeOverview() {
   const auto& rp = scene_.scenario.parameters.render;
   const auto t0 = Clock::now();
-  auto overview = std::make_shared<Image>(renderOverview(
-      renderer_, meshes_, scene_.scenario, scene_.constellation, view_, rp.width, rp.height));
+  auto overview = std::make_shared<OverviewPicture>(renderOverview(
+      renderer_, meshes_, scene_.scenario, scene_.constellation, rp.width, rp.height));
   const double drawing_s = secondsSince(t0);
   timing_.render_s += drawing_s;
   const std::string dir = out_dir_;
   enqueue([this, overview, dir] {
     std::filesystem::create_directories(dir);
-    VectorCanvas canvas(overview->width, overview->height);
-    canvas.image(*overview, 0, 0, overview->width, overview->height);
-    writeFigure(canvas, (std::filesystem::path(dir) / "overview").string(), formats_);
+    writeFigure(overviewCanvas(*overview), (std::filesystem::path(dir) / "overview").string(),
+                formats_);
   });
   return drawing_s;
 }

@@ -106,7 +106,7 @@ void drawViewPair(Renderer& r, const Pose3& X_WL, const Pose3& X_WR, const Frust
 }
 
 OverviewView stepOverviewView(const StepScene& scene, const StepRecord& step,
-                              const OverviewView& base, double aspect) {
+                              const OverviewView& base, int width, int height) {
   Eigen::AlignedBox3d content;
   const double robot_height = scene.scenario.robot.mount.ptu_position_R.z();
   const auto addRobot = [&](const RobotConfiguration& c) {
@@ -129,14 +129,10 @@ OverviewView stepOverviewView(const StepScene& scene, const StepRecord& step,
   for (const auto& p : step.predictions->poses()) content.extend(p.X_WB.translation());
   for (const Detection& d : step.detected) content.extend(d.X_WO.translation());
 
-  // The bounding sphere of the content fits the narrower of the two fields of view.
-  const double fovx = 2 * std::atan(aspect * std::tan(base.fovy / 2));
-  const double radius = std::max(0.5, 0.5 * content.diagonal().norm());
-  const double distance = radius / std::sin(std::min(base.fovy, fovx) / 2);
-  OverviewView v = base;
-  v.target_W = content.center();
-  v.eye_W = v.target_W + distance * (base.eye_W - base.target_W).normalized();
-  return v;
+  std::vector<Eigen::Vector3d> corners;
+  for (int i = 0; i < 8; ++i)
+    corners.push_back(content.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)));
+  return fittedView(corners, base, width, height);
 }
 
 void drawGhostObjects(Renderer& r, SceneMeshes& m, const Scenario& s, const Constellation& c,

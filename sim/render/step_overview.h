@@ -36,10 +36,10 @@ void drawGhostObjects(Renderer& renderer, SceneMeshes& meshes, const Scenario& s
                       const Constellation& constellation, const Rgba& color);
 
 // The view along base.eye_W -> base.target_W (same field of view) moved as close as fits the
-// step's content in a frame of this aspect: the robot before and at the NBV, both view pairs'
-// frustums, the predicted poses and the detections.
+// step's content in a width x height frame (fittedView): the robot before and at the NBV, both
+// view pairs' frustums, the predicted poses and the detections.
 OverviewView stepOverviewView(const StepScene& scene, const StepRecord& step,
-                              const OverviewView& base, double aspect);
+                              const OverviewView& base, int width, int height);
 
 // Draws one stereo pair's two frustums: translucent faces and solid edges.
 void drawViewPair(Renderer& renderer, const Pose3& X_WL, const Pose3& X_WR,

@@ -144,8 +144,8 @@ void renderStepOverviewLoop(benchmark::State& state, const Scenario& scenario,
   Renderer renderer(kWidth, kHeight);
   SceneMeshes meshes(renderer, mesh_library);
   const StepScene scene{scenario, constellation};
-  const OverviewView view = stepOverviewView(scene, step, defaultOverviewView(scenario),
-                                             static_cast<double>(kWidth - column) / kHeight);
+  const OverviewView view =
+      stepOverviewView(scene, step, defaultOverviewView(scenario), kWidth - column, kHeight);
   for (auto _ : state) {
     const Image picture =
         renderStepOverview(renderer, meshes, scene, step, view, kWidth - column, kHeight);

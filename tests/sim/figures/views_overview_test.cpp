@@ -1,5 +1,6 @@
 // fittedView: every point in the frame, and the frame filled (no sphere margins), for flat,
-// tall and tiny point sets seen along C2's overview direction.
+// tall and tiny point sets seen along C2's overview direction (framedView's own tests are in
+// tests/sim/render/overview_test.cpp).
 #include "sim/figures/views_overview.h"
 
 #include <gtest/gtest.h>
@@ -42,9 +43,10 @@ TEST(FittedView, PointsFillTheFrameWithAThinMargin) {
       {{0, 0, 0}, {10, 0, 0}, {0, 8, 0}, {10, 8, 0}},                   // a room's floor
       {{3, 6, 0}, {3.5, 6.2, 0.75}, {2.8, 5.4, 1.4}, {3.2, 7.0, 1.0}},  // robot and frustum
       {{7.3, 1.9, 0.75}, {7.45, 1.85, 0.75}, {2.0, 1.8, 0.0}}};         // far apart, low
-  for (const double aspect : {1.6, 0.8}) {
+  for (const auto& [width, height] : {std::pair{1600, 1000}, std::pair{800, 1000}}) {
+    const double aspect = static_cast<double>(width) / height;
     for (const auto& points : sets) {
-      const OverviewView v = fittedView(points, base, aspect);
+      const OverviewView v = fittedView(points, base, width, height);
       EXPECT_NEAR(v.fovy, base.fovy, 1e-12);
       // The same direction as the base view.
       EXPECT_GT((v.target_W - v.eye_W).normalized().dot((base.target_W - base.eye_W).normalized()),
@@ -54,8 +56,8 @@ TEST(FittedView, PointsFillTheFrameWithAThinMargin) {
       EXPECT_LE(b.x_max, 1.0);
       EXPECT_GE(b.y_min, -1.0);
       EXPECT_LE(b.y_max, 1.0);
-      // As close as fits: a point touches the margin (6 % of the half-frame), where a bounding
-      // sphere leaves about half of the frame empty.
+      // As close as fits: a point touches the margin (3 % of the shorter side), where a
+      // bounding sphere leaves about half of the frame empty.
       EXPECT_GT(std::max({-b.x_min, b.x_max, -b.y_min, b.y_max}), 0.93)
           << b.x_min << " " << b.x_max << " " << b.y_min << " " << b.y_max;
     }
@@ -66,7 +68,7 @@ TEST(FittedView, ATinySetIsFramedWithHalfAMetreRound) {
   OverviewView base;
   base.eye_W = {0, -5, 5};
   base.target_W = {0, 0, 0};
-  const OverviewView v = fittedView({{1, 1, 0.5}}, base, 1.6);
+  const OverviewView v = fittedView({{1, 1, 0.5}}, base, 1600, 1000);
   const ImageBox b = imageOf({{1.5, 1, 0.5}, {0.5, 1, 0.5}}, v, 1.6);  // 0.5 m either side
   EXPECT_GE(b.x_min, -1.0);
   EXPECT_LE(b.x_max, 1.0);

@@ -18,7 +18,7 @@ TEST(StepOverview, StepFramingKeepsTheDirectionAndShowsTheContent) {
   const StepRecord& step = f.steps.front();
   const OverviewView base = defaultOverviewView(f.scenario);
   const double aspect = 1.25;
-  const OverviewView v = stepOverviewView(scene, step, base, aspect);
+  const OverviewView v = stepOverviewView(scene, step, base, 500, 400);
   const Eigen::Vector3d d0 = (base.eye_W - base.target_W).normalized();
   const Eigen::Vector3d d1 = (v.eye_W - v.target_W).normalized();
   EXPECT_TRUE(d0.isApprox(d1, 1e-9));
@@ -65,7 +65,7 @@ TEST(StepOverview, PredictionsInsideTheNbvKeepTheirColour) {
     SceneMeshes meshes(renderer, f.meshes);
     const Image image = renderStepOverview(
         renderer, meshes, scene, s,
-        stepOverviewView(scene, s, defaultOverviewView(f.scenario), 480.0 / 360), 480, 360);
+        stepOverviewView(scene, s, defaultOverviewView(f.scenario), 480, 360), 480, 360);
     int n = 0;
     for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
       const int r = image.rgba[i], g = image.rgba[i + 1], b = image.rgba[i + 2];
