@@ -26,9 +26,11 @@ struct Drawn {
   SceneMeshes meshes{renderer, library};
 };
 
+// Never destroyed: with several GL contexts alive, tearing them down in exit handlers crashes
+// inside OSMesa; the process's end frees them.
 Drawn& drawn(const std::string& name) {
-  static std::map<std::string, std::unique_ptr<Drawn>> cache;
-  auto& d = cache[name];
+  static auto* const cache = new std::map<std::string, std::unique_ptr<Drawn>>();
+  auto& d = (*cache)[name];
   if (!d) {
     d = std::make_unique<Drawn>();
     d->scenario = loadCheckedScenario(std::string(ASR_SOURCE_DIR) + "/scenarios/" + name + ".yaml",
