@@ -131,11 +131,11 @@ void drawSurfaceTargets(Renderer& r, const StepRecord& step) {
   if (!promising.empty()) r.drawLines(promising, style::kNextBestView, 1.5f);
 }
 
-void drawIterations(Renderer& r, const nbv::NbvResult& result) {
+void drawIterations(Renderer& r, const nbv::NbvResult& result, double metres_per_px) {
   for (std::size_t k = 0; k < result.steps.size(); ++k) {
     const nbv::IterationStep& it = result.steps[k];
     Vertices discs;
-    const double radius = sampleDotRadius(it.hex_radius);
+    const double radius = sampleDotRadius(it.hex_radius, metres_per_px);
     for (const Eigen::Vector2d& p : it.positions) {
       appendDisc(discs, p, radius, kLayerSamples + 0.01 * static_cast<double>(k), 8);
     }
@@ -147,7 +147,7 @@ void drawIterations(Renderer& r, const nbv::NbvResult& result) {
     if (!it.found) continue;
     const double z = kLayerBest + 0.01 * static_cast<double>(k);
     const Eigen::Vector2d p = it.best.X_WP.translation().head<2>();
-    const double radius = std::max(0.035, 1.6 * sampleDotRadius(it.hex_radius));
+    const double radius = std::max(0.035, 1.6 * sampleDotRadius(it.hex_radius, metres_per_px));
     Vertices disc, outline;
     appendDisc(disc, p, radius, z, 16);
     appendCircle(outline, p, radius, z + 0.001, 16);
@@ -229,7 +229,12 @@ std::vector<PictureLabel> metreGridLabels(const Image& image, const Eigen::Align
 
 int topViewLabelFontPx(int frame_height) { return std::max(8, frame_height / 60); }
 
-double sampleDotRadius(double hex_radius) { return std::clamp(0.2 * hex_radius, 0.01, 0.05); }
+double sampleDotRadius(double hex_radius, double metres_per_px) {
+  // A fifth of the spacing reads in a close-up; over a whole room the fine grids' dots would be a
+  // pixel across, so they get 2.5 px, as far as 0.4 of the spacing keeps them apart.
+  const double readable = std::min(2.5 * metres_per_px, 0.4 * hex_radius);
+  return std::max(std::clamp(0.2 * hex_radius, 0.01, 0.05), readable);
+}
 
 TopView::TopView(Renderer& r, const OccupancyGrid& map, double robot_radius) {
   if (map.width() == 0 || map.height() == 0) return;
@@ -298,7 +303,7 @@ LabelledImage TopView::renderLabelled(Renderer& r, SceneMeshes& m, const StepSce
                              {step.path_W[i].x(), step.path_W[i].y(), kLayerPath}});
   }
   r.drawLines(path, style::kPath, 2.5f);
-  if (step.nbv) drawIterations(r, *step.nbv);
+  if (step.nbv) drawIterations(r, *step.nbv, width_m / frame_width);
   drawRobotFootprint(r, step.before, s.robot.radius, style::kCurrentView, 2.0f);
   drawRobotFootprint(r, step.reached, s.robot.radius, style::kNextBestView, 2.0f);
   LabelledImage out{r.endFrame(), {}};

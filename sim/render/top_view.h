@@ -53,7 +53,8 @@ class TopView {
 // The cap height of the grid labels of a step's top view `frame_height` px tall.
 int topViewLabelFontPx(int frame_height);
 
-// Radius of the dots that mark the positions of an iteration with this hexagon radius (m).
-double sampleDotRadius(double hex_radius);
+// Radius (m) of the dots that mark the positions of an iteration with this hexagon radius (m),
+// in a top view of `metres_per_px` (0: no minimum in pixels).
+double sampleDotRadius(double hex_radius, double metres_per_px = 0.0);
 
 }  // namespace asr::sim

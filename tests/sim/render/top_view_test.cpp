@@ -52,6 +52,14 @@ TEST(TopView, MapCellsShowTheirStateWherePlaced) {
 TEST(TopView, SampleDotsShrinkWithTheGrid) {
   EXPECT_GT(sampleDotRadius(1.0), sampleDotRadius(0.125));
   EXPECT_GE(sampleDotRadius(0.001), 0.01);
+  // Over a whole room (1.16 cm a pixel) a 12.5 cm grid's dots are 2.5 px, a 6.25 cm grid's as
+  // large as keeps them apart (0.4 of the spacing, 2.2 px), not the 0.9 px of the 1 cm floor.
+  const double room_mpp = 0.0116;
+  EXPECT_NEAR(sampleDotRadius(0.125, room_mpp), 2.5 * room_mpp, 1e-12);
+  EXPECT_NEAR(sampleDotRadius(0.0625, room_mpp), 0.4 * 0.0625, 1e-12);
+  EXPECT_DOUBLE_EQ(sampleDotRadius(0.02, room_mpp), 0.01);  // a 2 cm grid: the 1 cm floor
+  // A close-up (2 mm a pixel) keeps a fifth of the spacing.
+  EXPECT_DOUBLE_EQ(sampleDotRadius(0.125, 0.002), 0.2 * 0.125);
 }
 
 }  // namespace
