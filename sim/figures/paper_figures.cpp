@@ -203,21 +203,20 @@ Figure fig4(Context& ctx) {
                  to_eye.z() * Eigen::Vector3d::UnitZ();
 
   const int label_px = labelFont(ctx, ctx.text_page, 3, 3);
-  Figure fig{
-      "fig4",
-      composeFigure({{top.renderLabelled(f.renderer, f.meshes, scene, step, ctx.width, ctx.height,
-                                         std::nullopt, Antialiasing::Msaa, label_px),
-                      textf("position samples, %zu iterations", step.nbv->steps.size())},
-                     {renderOrientationSphere(f.renderer, f.meshes, scene, step, rated, base,
-                                              ctx.width, ctx.height, label_px),
-                      "orientations, iteration 0"},
-                     {{renderStepOverview(f.renderer, f.meshes, scene, step,
-                                          fittedView(detail, beside, ctx.width, ctx.height),
-                                          ctx.width, ctx.height),
-                       {}},
-                      "the NBV in detail"}},
-                    3, ctx.text_page),
-      {}};
+  Figure fig{"fig4",
+             composeFigure({{top.render(f.renderer, f.meshes, scene, step, ctx.width, ctx.height,
+                                        std::nullopt, Antialiasing::Msaa, label_px),
+                             textf("position samples, %zu iterations", step.nbv->steps.size())},
+                            {renderOrientationSphere(f.renderer, f.meshes, scene, step, rated, base,
+                                                     ctx.width, ctx.height, label_px),
+                             "orientations, iteration 0"},
+                            {{renderStepOverview(f.renderer, f.meshes, scene, step,
+                                                 fittedView(detail, beside, ctx.width, ctx.height),
+                                                 ctx.width, ctx.height),
+                              {}},
+                             "the NBV in detail"}},
+                           3, ctx.text_page),
+             {}};
   const nbv::RatedView& v = step.nbv->best;
   fig.caption =
       "Fig. 4 analogue: the first NBV estimation in scenario C2 (constellation 3, seed " +
@@ -296,8 +295,8 @@ Figure fig5(Context& ctx) {
     std::optional<Eigen::AlignedBox2d> region;  // iteration 0 covers the whole map
     if (k > 0) region = zoomRegion(it);
     panels.push_back(
-        {top.renderLabelled(f.renderer, f.meshes, scene, upto, ctx.width, ctx.height, region,
-                            Antialiasing::Msaa, label_px),
+        {top.render(f.renderer, f.meshes, scene, upto, ctx.width, ctx.height, region,
+                    Antialiasing::Msaa, label_px),
          textf("iteration %zu, r = %.3f m, %zu positions", k, it.hex_radius, it.positions.size())});
     lines += textf(
         "%zu: iteration %zu, hexagon radius %.3f m, %zu positions, %zu views rated, "

@@ -61,11 +61,9 @@ int ContactSheet::labelHeight() const {
   return measureTextPanel({{"Step"}}, labelStyle(tile_height_)).height;
 }
 
-Image ContactSheet::composePage(int page) const { return pageCanvas(page).raster(); }
-
 VectorCanvas ContactSheet::pageCanvas(int page) const {
   if (page < 0 || page >= pages())
-    throw std::out_of_range("ContactSheet::composePage: no page " + std::to_string(page));
+    throw std::out_of_range("ContactSheet::pageCanvas: no page " + std::to_string(page));
   int width = 0;
   for (const auto& row : rows_) {
     int w = gap_;

@@ -24,9 +24,8 @@ class ContactSheet {
   int pages() const { return (rows() + rows_per_page_ - 1) / rows_per_page_; }
   // Page `page` (0-based): its rows, top to bottom, on a white sheet as wide as the widest row of
   // the run (every page the same width). Throws std::out_of_range for a page it does not have.
-  // On a canvas (the label as text in SVG and PDF), and its pixels.
+  // On a canvas: the label as text in SVG and PDF.
   VectorCanvas pageCanvas(int page) const;
-  Image composePage(int page) const;
 
   // The height of a row's label strip, px.
   int labelHeight() const;

@@ -56,11 +56,6 @@ VectorCanvas captionColumnCanvas(const LabelledImage& picture, int column_width,
   return out;
 }
 
-Image withCaptionColumn(const Image& picture, int column_width,
-                        const std::vector<TextLine>& caption, const std::vector<TextLine>& legend) {
-  return captionColumnCanvas({picture, {}}, column_width, caption, legend).raster();
-}
-
 int captionStripHeight(int image_width, int lines) {
   if (lines <= 0) return 0;
   std::vector<TextLine> probe(static_cast<std::size_t>(lines), TextLine{"x"});
@@ -76,10 +71,6 @@ VectorCanvas captionStripCanvas(const Image& picture, const std::vector<TextLine
   drawTextPanelAt(out, caption, 0, picture.height,
                   fitted(caption, stripFontPx(picture.width), picture.width));
   return out;
-}
-
-Image withCaptionStrip(const Image& picture, const std::vector<TextLine>& caption) {
-  return captionStripCanvas(picture, caption).raster();
 }
 
 }  // namespace asr::sim

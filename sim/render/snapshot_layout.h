@@ -21,16 +21,12 @@ int captionColumnWidth(int image_width);
 VectorCanvas captionColumnCanvas(const LabelledImage& picture, int column_width,
                                  const std::vector<TextLine>& caption,
                                  const std::vector<TextLine>& legend);
-// Its pixels.
-Image withCaptionColumn(const Image& picture, int column_width,
-                        const std::vector<TextLine>& caption, const std::vector<TextLine>& legend);
 
-// Height of the strip withCaptionStrip adds for `lines` lines under a picture this wide.
+// Height of the strip captionStripCanvas adds for `lines` lines under a picture this wide.
 int captionStripHeight(int image_width, int lines);
 
 // `picture` with captionStripHeight(width, caption.size()) pixels of caption below it, on a
-// canvas, and its pixels.
+// canvas.
 VectorCanvas captionStripCanvas(const Image& picture, const std::vector<TextLine>& caption);
-Image withCaptionStrip(const Image& picture, const std::vector<TextLine>& caption);
 
 }  // namespace asr::sim

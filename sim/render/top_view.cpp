@@ -249,18 +249,10 @@ double TopView::widthShown(const Scenario& s, double aspect) const {
   return 1.04 * std::max(size.x(), size.y() * aspect);  // a small margin around the room
 }
 
-Image TopView::render(Renderer& r, SceneMeshes& m, const StepScene& scene, const StepRecord& step,
-                      int frame_width, int frame_height,
-                      const std::optional<Eigen::AlignedBox2d>& region,
-                      Antialiasing antialiasing) const {
-  return withLabels(renderLabelled(r, m, scene, step, frame_width, frame_height, region,
-                                   antialiasing, topViewLabelFontPx(frame_height)));
-}
-
-LabelledImage TopView::renderLabelled(Renderer& r, SceneMeshes& m, const StepScene& scene,
-                                      const StepRecord& step, int frame_width, int frame_height,
-                                      const std::optional<Eigen::AlignedBox2d>& region,
-                                      Antialiasing antialiasing, int label_font_px) const {
+LabelledImage TopView::render(Renderer& r, SceneMeshes& m, const StepScene& scene,
+                              const StepRecord& step, int frame_width, int frame_height,
+                              const std::optional<Eigen::AlignedBox2d>& region,
+                              Antialiasing antialiasing, int label_font_px) const {
   const Scenario& s = scene.scenario;
   const double aspect = static_cast<double>(frame_width) / frame_height;
   Eigen::AlignedBox2d shown(Eigen::Vector2d::Zero(), s.world.room_size.head<2>());

@@ -27,20 +27,15 @@ class TopView {
 
   // Renders the step at frame_width x frame_height (at most the renderer's size), looking
   // straight down at the room and the map, or at `region` (x, y in m) when given (a close-up of
-  // one NBV iteration, paper Fig. 5); world +x points right, +y up. No caption. Step snapshots
-  // draw it without MSAA (a third of the cost; flat map colours need little smoothing), the
-  // paper's figures with it.
-  Image render(Renderer& renderer, SceneMeshes& meshes, const StepScene& scene,
-               const StepRecord& step, int frame_width, int frame_height,
-               const std::optional<Eigen::AlignedBox2d>& region = std::nullopt,
-               Antialiasing antialiasing = Antialiasing::None) const;
-
-  // The same with the metric grid's labels (of cap height `label_font_px`) kept apart from the
-  // pixels, for a figure that draws them as text.
-  LabelledImage renderLabelled(Renderer& renderer, SceneMeshes& meshes, const StepScene& scene,
-                               const StepRecord& step, int frame_width, int frame_height,
-                               const std::optional<Eigen::AlignedBox2d>& region,
-                               Antialiasing antialiasing, int label_font_px) const;
+  // one NBV iteration, paper Fig. 5); world +x points right, +y up. No caption; the metric
+  // grid's labels (of cap height `label_font_px`, topViewLabelFontPx for a step picture) kept
+  // apart from the pixels, for a canvas to draw as text (withLabels draws them in). Step
+  // snapshots draw it without MSAA (a third of the cost; flat map colours need little
+  // smoothing), the paper's figures with it.
+  LabelledImage render(Renderer& renderer, SceneMeshes& meshes, const StepScene& scene,
+                       const StepRecord& step, int frame_width, int frame_height,
+                       const std::optional<Eigen::AlignedBox2d>& region, Antialiasing antialiasing,
+                       int label_font_px) const;
 
   // Metres shown across the frame's width for a frame of this aspect (width / height).
   double widthShown(const Scenario& scenario, double aspect) const;

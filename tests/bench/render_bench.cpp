@@ -150,7 +150,8 @@ void renderStepOverviewLoop(benchmark::State& state, const Scenario& scenario,
     const Image picture =
         renderStepOverview(renderer, meshes, scene, step, view, kWidth - column, kHeight);
     benchmark::DoNotOptimize(
-        withCaptionColumn(picture, column, overviewCaption(step), overviewLegend()));
+        captionColumnCanvas({picture, {}}, column, overviewCaption(step), overviewLegend())
+            .raster());
   }
   state.counters["poses"] = static_cast<double>(step.predictions->size());
 }
@@ -170,9 +171,11 @@ void BM_TopViewC2(benchmark::State& state) {
   const StepRecord& step = w.steps.front();
   const TopView top(renderer, w.map, step.nbv_parameters->robot_radius);
   for (auto _ : state) {
-    const Image picture = top.render(renderer, meshes, scene, step, kWidth - column, kHeight);
+    const LabelledImage picture =
+        top.render(renderer, meshes, scene, step, kWidth - column, kHeight, std::nullopt,
+                   Antialiasing::None, topViewLabelFontPx(kHeight));
     benchmark::DoNotOptimize(
-        withCaptionColumn(picture, column, topViewCaption(step), topViewLegend(step)));
+        captionColumnCanvas(picture, column, topViewCaption(step), topViewLegend(step)).raster());
   }
 }
 BENCHMARK(BM_TopViewC2)->Unit(benchmark::kMillisecond)->UseRealTime();

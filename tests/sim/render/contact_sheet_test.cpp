@@ -12,7 +12,7 @@ TEST(ContactSheet, RowsStackInOrderScaledToTheTileHeight) {
   sheet.addRow("", {&blue});
   EXPECT_EQ(sheet.rows(), 2);
   EXPECT_EQ(sheet.pages(), 1);
-  const Image out = sheet.composePage(0);
+  const Image out = sheet.pageCanvas(0).raster();
   // Row 1: a label strip L, 40 x 40 red and 80 x 40 blue; row 2: L, 80 x 40 blue; gaps of 4.
   const int l = sheet.labelHeight();
   EXPECT_GT(l, 0);
@@ -32,7 +32,7 @@ TEST(ContactSheet, LabelsGoOnAStripAboveTheirRow) {
   const Image white(128, 64, Rgba8{255, 255, 255, 255});
   sheet.addRow("", {&white});
   sheet.addRow("Step 2", {&white});
-  const Image out = sheet.composePage(0);
+  const Image out = sheet.pageCanvas(0).raster();
   const int l = sheet.labelHeight();
   auto dark = [&](int y0, int y1) {
     int n = 0;
@@ -52,18 +52,18 @@ TEST(ContactSheet, RowsArePaged) {
   for (int i = 0; i < 7; ++i) sheet.addRow("", {i == 5 ? &wide : &narrow});
   EXPECT_EQ(sheet.pages(), 3);
   const int row = sheet.labelHeight() + 20 + 2;
-  EXPECT_EQ(sheet.composePage(0).height, 2 + 3 * row);
-  EXPECT_EQ(sheet.composePage(2).height, 2 + 1 * row);
-  EXPECT_EQ(sheet.composePage(0).width, 2 + 60 + 2);
-  EXPECT_EQ(sheet.composePage(2).width, sheet.composePage(0).width);
-  EXPECT_THROW(sheet.composePage(3), std::out_of_range);
+  EXPECT_EQ(sheet.pageCanvas(0).raster().height, 2 + 3 * row);
+  EXPECT_EQ(sheet.pageCanvas(2).raster().height, 2 + 1 * row);
+  EXPECT_EQ(sheet.pageCanvas(0).raster().width, 2 + 60 + 2);
+  EXPECT_EQ(sheet.pageCanvas(2).raster().width, sheet.pageCanvas(0).raster().width);
+  EXPECT_THROW(sheet.pageCanvas(3).raster(), std::out_of_range);
 }
 
 TEST(ContactSheet, RejectsMisuse) {
   EXPECT_THROW(ContactSheet(8), std::invalid_argument);
   EXPECT_THROW(ContactSheet(40, -1), std::invalid_argument);
   EXPECT_THROW(ContactSheet(40, 2, 0), std::invalid_argument);
-  EXPECT_THROW(ContactSheet().composePage(0), std::out_of_range);
+  EXPECT_THROW(ContactSheet().pageCanvas(0).raster(), std::out_of_range);
 }
 
 }  // namespace

@@ -97,8 +97,9 @@ TEST(TextOverlay, RejectsBadStyles) {
 
 TEST(SnapshotLayout, ColumnAndStripKeepThePicture) {
   Image picture(224, 180, Rgba8{10, 200, 30, 255});
-  const Image column =
-      withCaptionColumn(picture, captionColumnWidth(320), {{"caption"}}, {{"legend", kWhite}});
+  const Image column = captionColumnCanvas({picture, {}}, captionColumnWidth(320), {{"caption"}},
+                                           {{"legend", kWhite}})
+                           .raster();
   EXPECT_EQ(column.width, 320);
   EXPECT_EQ(column.height, 180);
   for (int y = 0; y < 180; y += 7)
@@ -114,7 +115,7 @@ TEST(SnapshotLayout, ColumnAndStripKeepThePicture) {
   EXPECT_EQ(inkIn(60, 120), 0);
   EXPECT_GT(inkIn(160, 180), 5);
 
-  const Image strip = withCaptionStrip(picture, {{"a"}, {"b"}});
+  const Image strip = captionStripCanvas(picture, {{"a"}, {"b"}}).raster();
   EXPECT_EQ(strip.width, 224);
   EXPECT_EQ(strip.height, 180 + captionStripHeight(224, 2));
   EXPECT_GT(captionStripHeight(224, 2), captionStripHeight(224, 1));
@@ -127,7 +128,7 @@ TEST(SnapshotLayout, LongLinesShrinkToFitTheColumn) {
   TextPanelStyle at16;
   at16.font_px = captionFontPx(720);
   ASSERT_GT(measureTextPanel(long_line, at16).width, 200);
-  const Image out = withCaptionColumn(Image(100, 720, kWhite), 200, long_line, {});
+  const Image out = captionColumnCanvas({Image(100, 720, kWhite), {}}, 200, long_line, {}).raster();
   int ink = 0, ink_at_edge = 0;
   for (int y = 0; y < 40; ++y)
     for (int x = 100; x < 300; ++x) {
