@@ -231,9 +231,11 @@ Figure fig4(Context& ctx) {
           "2: the camera orientation set at the best robot position of the first iteration: "
           "%zu reachable orientations of the %d-point golden-angle spiral on a sphere around "
           "the camera pivot, coloured by the reward of that view (pale yellow low, dark red "
-          "the best; grey: no utility, %zu of them), the chosen orientation as a blue arrow; "
+          "the best; grey: no utility, %zu of them: a %.0f x %.0f deg frustum holds the "
+          "predictions from few directions), the chosen orientation as a blue arrow; "
           "predicted poses as small cubes in their object's colour.\n",
-          rated.size(), params.sphere_samples, rated.size() - useful) +
+          rated.size(), params.sphere_samples, rated.size() - useful,
+          radToDeg(params.frustum.fovx), radToDeg(params.frustum.fovy)) +
       textf(
           "3: the NBV in detail, seen from the robot's left: current view pair in red, the NBV's "
           "in blue (translucent "
