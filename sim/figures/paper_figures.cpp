@@ -234,8 +234,8 @@ Figure fig4(Context& ctx) {
           "the best; grey: no utility, %zu of them: a %.0f x %.0f deg frustum holds the "
           "predictions from few directions), the chosen orientation as a blue arrow; "
           "predicted poses as small cubes in their object's colour.\n",
-          rated.size(), params.sphere_samples, rated.size() - useful,
-          radToDeg(params.frustum.fovx), radToDeg(params.frustum.fovy)) +
+          rated.size(), params.sphere_samples, rated.size() - useful, radToDeg(params.frustum.fovx),
+          radToDeg(params.frustum.fovy)) +
       textf(
           "3: the NBV in detail, seen from the robot's left: current view pair in red, the NBV's "
           "in blue (translucent "

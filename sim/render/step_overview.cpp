@@ -143,6 +143,11 @@ void drawGhostObjects(Renderer& r, SceneMeshes& m, const Scenario& s, const Cons
     const SceneMeshes::Drawable d = m.objectType(*type);
     // Slightly larger than the object, so a ghost at the true pose still shows around it.
     r.drawMesh(d.mesh, placed.X_WO * d.X_OM, color, 1.04 * d.scale);
+    // Its bounding box's edges, opaque: a small shift or turn reads off them where the
+    // translucent body is lost against the object itself.
+    const Eigen::AlignedBox3d b = d.bounds_O;
+    r.drawLines(boxEdges({placed.X_WO * Eigen::Translation3d(b.center()), b.sizes()}),
+                {color.r, color.g, color.b, 1.0f}, 1.5f);
   }
 }
 

@@ -31,7 +31,8 @@ Image renderStepOverview(Renderer& renderer, SceneMeshes& meshes, const StepScen
 void drawSceneRelations(Renderer& renderer, SceneMeshes& meshes,
                         const std::vector<SceneSnapshot>& scenes);
 
-// Draws the objects of `constellation` translucent in `color` (alpha < 1) into the frame.
+// Draws the objects of `constellation` translucent in `color` (alpha < 1) into the frame, each
+// with its bounding box's edges opaque.
 void drawGhostObjects(Renderer& renderer, SceneMeshes& meshes, const Scenario& scenario,
                       const Constellation& constellation, const Rgba& color);
 

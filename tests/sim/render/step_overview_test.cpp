@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/render/snapshot_style.h"
+#include "tests/sim/render/golden.h"
 #include "tests/sim/render/step_fixture.h"
 
 namespace asr::sim {
@@ -76,6 +77,24 @@ TEST(StepOverview, PredictionsInsideTheNbvKeepTheirColour) {
   const Eigen::Vector3d beside = centre + Eigen::Vector3d(0, 0, 1.0);
   ASSERT_FALSE(frustum->contains(beside, params.stereo_mode));
   EXPECT_GT(purpleRich(centre), purpleRich(beside) + 20);
+}
+
+// A reference constellation (paper Fig. 9) shows as ghosts whose box edges are opaque ghost
+// blue: moved 5 cm, they stand apart from the objects.
+TEST(StepOverview, GhostsOfAReferenceShowTheirEdges) {
+  auto& f = testing::stepFixture("C1", 1, 480, 360, 160);
+  const StepScene scene = sceneOf(f);
+  const StepRecord& step = f.steps.front();
+  Constellation moved = *f.constellation;
+  for (PlacedObject& o : moved.objects) o.X_WO.translation().x() += 0.05;
+  Renderer renderer(480, 360);
+  SceneMeshes meshes(renderer, f.meshes);
+  const OverviewView view =
+      stepOverviewView(scene, step, defaultOverviewView(f.scenario), 480, 360);
+  const Rgba8 edge = toRgba8({style::kGhost.r, style::kGhost.g, style::kGhost.b, 1.0f});
+  const Image plain = renderStepOverview(renderer, meshes, scene, step, view, 480, 360);
+  const Image ghosts = renderStepOverview(renderer, meshes, scene, step, view, 480, 360, &moved);
+  EXPECT_GT(testing::countNear(ghosts, edge, 12), testing::countNear(plain, edge, 12) + 40);
 }
 
 }  // namespace
