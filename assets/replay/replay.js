@@ -437,6 +437,23 @@ document.getElementById('reset').addEventListener('click', () => {
   render();
 });
 document.getElementById('walls').addEventListener('change', (e) => { buildWalls(e.target.checked); render(); });
+// The scene as drawn now (the world, this view's layer, the lights and the camera) as binary
+// glTF 2.0: three.js's own exporter, so a run's view opens in Blender and other 3-D tools. Loaded
+// when first asked for, not with the page: it is not needed to draw.
+async function sceneAsGlb() {
+  const { GLTFExporter } = await import('three/addons/exporters/GLTFExporter.js');
+  return new GLTFExporter().parseAsync(scene, { binary: true });
+}
+document.getElementById('gltf').addEventListener('click', () => {
+  sceneAsGlb().then((glb) => {
+    const link = document.createElement('a');
+    link.href = URL.createObjectURL(new Blob([glb], { type: 'model/gltf-binary' }));
+    link.download = `${data.title.replace(/[^A-Za-z0-9_-]+/g, '-')}-view-${current + 1}.glb`;
+    link.click();
+    setTimeout(() => URL.revokeObjectURL(link.href), 0);
+  });
+});
+window.replaySceneAsGlb = sceneAsGlb;  // for the browser test
 window.addEventListener('keydown', (e) => {
   if (e.target === slider) return;  // the slider steps by itself
   if (e.key === 'ArrowLeft') go(current - 1);

@@ -98,6 +98,7 @@ std::string replayPage(const std::string& title, const std::string& data_json) {
                 {{"TITLE", escapedHtml(title)},
                  {"THREE", dataUrl(thirdPartyDir() + "/three/three.module.min.js")},
                  {"ORBIT_CONTROLS", dataUrl(thirdPartyDir() + "/three/OrbitControls.js")},
+                 {"GLTF_EXPORTER", dataUrl(thirdPartyDir() + "/three/GLTFExporter.js")},
                  {"SCRIPT", script},
                  {"DATA", scriptSafeJson(data_json)}},
                 template_path);

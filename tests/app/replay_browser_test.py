@@ -212,6 +212,18 @@ def check_page(browser, page, name, failures):
                                   f"({100 * share:.2f} % of the pixels)")
     failures.check(browser.evaluate("location.hash") == f"#step={views}",
                    f"{name}: the fragment follows the slider")
+    # "Save glTF": the view's scene as binary glTF 2.0, its header and JSON chunk read back.
+    glb = browser.evaluate(
+        "window.replaySceneAsGlb().then((b) => { const v = new DataView(b);"
+        " const magic = String.fromCharCode(...new Uint8Array(b, 0, 4));"
+        " const json = JSON.parse(new TextDecoder().decode(new Uint8Array(b, 20, v.getUint32(12, true))));"
+        " return { bytes: b.byteLength, magic, version: v.getUint32(4, true),"
+        " length: v.getUint32(8, true), nodes: json.nodes.length, meshes: json.meshes.length,"
+        " lines: json.meshes.flatMap((m) => m.primitives).filter((p) => p.mode === 1).length }; })")
+    failures.check(glb["magic"] == "glTF" and glb["version"] == 2 and glb["length"] == glb["bytes"],
+                   f"{name}: the view saves as binary glTF 2.0 ({glb})")
+    failures.check(glb["meshes"] >= 10 and glb["lines"] >= 1 and glb["nodes"] >= glb["meshes"],
+                   f"{name}: the glTF holds the world's meshes and the view's lines ({glb})")
     failures.check(not browser.errors(), f"{name}: no console error after stepping "
                                          f"{browser.errors()}")
 

@@ -42,6 +42,12 @@ TEST(ReplayPage, HoldsThreeJsTheScriptAndTheDataAndNothingEndsItsScripts) {
   const std::string controls =
       fileBytes(std::string(ASR_SOURCE_DIR) + "/third_party/three/OrbitControls.js");
   EXPECT_NE(page.find(base64(controls)), std::string::npos);
+  const std::string exporter =
+      fileBytes(std::string(ASR_SOURCE_DIR) + "/third_party/three/GLTFExporter.js");
+  ASSERT_FALSE(exporter.empty());
+  EXPECT_NE(page.find("\"three/addons/exporters/GLTFExporter.js\": \"data:text/javascript;base64," +
+                      base64(exporter) + "\""),
+            std::string::npos);
   const std::string script = fileBytes(std::string(ASR_SOURCE_DIR) + "/assets/replay/replay.js");
   EXPECT_NE(page.find(script), std::string::npos);
   EXPECT_NE(page.find("<title>C1 &lt;x&gt; &amp; y - asr-sim replay</title>"), std::string::npos);
