@@ -8,7 +8,6 @@ namespace asr::sim {
 namespace {
 
 constexpr CanvasColour kTitleColour{25, 28, 34, 255};
-constexpr double kCapHeightEm = 0.73;  // DejaVu Sans
 
 TextPanelStyle legendStyle(const FigurePage& page) {
   TextPanelStyle style;

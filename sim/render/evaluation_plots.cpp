@@ -64,7 +64,7 @@ void disc(VectorCanvas& m, cv::Point centre, double radius, const cv::Scalar& co
 // The size of `s` at font scale `scale` (height: about the cap height).
 cv::Size textSize(const VectorCanvas& m, const std::string& s, double scale) {
   return {static_cast<int>(std::ceil(m.textWidth(s, kPxPerFontScale * scale))),
-          static_cast<int>(std::ceil(0.73 * kPxPerFontScale * scale))};
+          static_cast<int>(std::ceil(kCapHeightEm * kPxPerFontScale * scale))};
 }
 
 // `s` written upwards with its baseline's start at `at`: a y-axis title.

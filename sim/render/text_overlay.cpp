@@ -10,9 +10,6 @@
 namespace asr::sim {
 namespace {
 
-// DejaVu Sans: capitals are 0.73 em tall, a line is 1.16 em.
-constexpr double kCapHeightEm = 0.73;
-
 CanvasColour toCanvas(Rgba8 c, double opacity = 1.0) {
   return {double(c.r), double(c.g), double(c.b), c.a * opacity};
 }

@@ -90,4 +90,7 @@ std::vector<std::string> writeFigure(const VectorCanvas& canvas, const std::stri
 // The width of `s` in DejaVu Sans at the em size `size_px` (what VectorCanvas::textWidth says).
 double textAdvance(const std::string& s, double size_px);
 
+// DejaVu Sans's capitals are this share of its em tall: a cap height in px is a font size.
+inline constexpr double kCapHeightEm = 0.73;
+
 }  // namespace asr::sim
