@@ -194,13 +194,23 @@ std::vector<std::string> SnapshotWriter::writeContactSheets() {
   }
   auto t0 = Clock::now();
   std::filesystem::create_directories(out_dir_);
+  std::vector<VectorCanvas> pages;
+  for (int page = 0; page < sheet_.pages(); ++page) pages.push_back(sheet_.pageCanvas(page));
   std::vector<std::string> paths;
-  for (int page = 0; page < sheet_.pages(); ++page) {
-    const VectorCanvas sheet = sheet_.pageCanvas(page);
-    for (const FigureFormat f : formats_) {
-      paths.push_back(
-          (std::filesystem::path(out_dir_) / contactSheetFileName(page + 1, f)).string());
-      sheet.write(f, paths.back());
+  const auto pathOf = [&](const std::string& name) {
+    return (std::filesystem::path(out_dir_) / name).string();
+  };
+  for (const FigureFormat f : formats_) {
+    if (f == FigureFormat::Pdf) {  // a paged format: one file of every page
+      std::vector<const VectorCanvas*> all;
+      for (const VectorCanvas& page : pages) all.push_back(&page);
+      paths.push_back(pathOf(kContactSheetPdf));
+      VectorCanvas::writePdf(all, paths.back());
+      continue;
+    }
+    for (std::size_t page = 0; page < pages.size(); ++page) {
+      paths.push_back(pathOf(contactSheetFileName(static_cast<int>(page) + 1, f)));
+      pages[page].write(f, paths.back());
     }
   }
   timing_.render_s += secondsSince(t0);

@@ -90,8 +90,8 @@ class SnapshotWriter {
   double writeOverview();
 
   // finish(), then writes the contact sheet of the steps written so far, a few rows a page, as
-  // DIR/contact-sheet-1.png, -2.png, ... (each in every format) and returns their paths. Throws
-  // std::logic_error if no step was written.
+  // DIR/contact-sheet-1.png, -2.png, ... (and .svg), every page in one DIR/contact-sheet.pdf,
+  // and returns their paths. Throws std::logic_error if no step was written.
   std::vector<std::string> writeContactSheets();
 
   ~SnapshotWriter();  // waits for the worker; its errors are only reported by finish()
@@ -137,6 +137,8 @@ std::string snapshotFileName(int step, const std::string& kind,
                              FigureFormat format = FigureFormat::Png);
 // Name of page `page` (1-based) of the contact sheet: "contact-sheet-2.png".
 std::string contactSheetFileName(int page, FigureFormat format = FigureFormat::Png);
+// The contact sheet as one PDF of all its pages.
+inline constexpr const char* kContactSheetPdf = "contact-sheet.pdf";
 // Name of a step's caption file: "step-07-caption.txt".
 std::string snapshotCaptionFileName(int step);
 

@@ -51,6 +51,16 @@ std::string renumberIds(const std::string& svg) {
   return out;
 }
 
+// Finishes and frees `target`; throws std::runtime_error naming `path` if cairo failed.
+void finishInto(cairo_surface_t* target, const std::string& path) {
+  cairo_surface_finish(target);
+  const cairo_status_t status = cairo_surface_status(target);
+  cairo_surface_destroy(target);
+  if (status != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(path + ": cairo could not draw it (" + cairo_status_to_string(status) +
+                             ")");
+}
+
 // `picture` as cairo's premultiplied, native-endian ARGB32 words.
 std::vector<std::uint32_t> premultipliedArgb(const Image& picture) {
   std::vector<std::uint32_t> words(static_cast<std::size_t>(picture.width) * picture.height);
@@ -277,26 +287,37 @@ void VectorCanvas::write(FigureFormat format, const std::string& path, double pn
     writePng(raster(png_scale), path);
     return;
   }
-  std::string bytes;
-  cairo_surface_t* target =
-      format == FigureFormat::Svg
-          ? cairo_svg_surface_create_for_stream(appendTo, &bytes, width_, height_)
-          : cairo_pdf_surface_create_for_stream(appendTo, &bytes, width_, height_);
   if (format == FigureFormat::Pdf) {
-    // A fixed date: the same drawing gives the same bytes (docs/rendering.md).
-    cairo_pdf_surface_set_metadata(target, CAIRO_PDF_METADATA_CREATE_DATE, "2026-01-01T00:00:00");
-    cairo_pdf_surface_set_metadata(target, CAIRO_PDF_METADATA_CREATOR, "asr-sim");
+    writePdf({this}, path);
+    return;
   }
+  std::string bytes;
+  cairo_surface_t* target = cairo_svg_surface_create_for_stream(appendTo, &bytes, width_, height_);
   cairo_t* cr = cairo_create(target);
   drawOn(cr);
   cairo_destroy(cr);
-  cairo_surface_finish(target);
-  const cairo_status_t status = cairo_surface_status(target);
-  cairo_surface_destroy(target);
-  if (status != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(path + ": cairo could not draw it (" + cairo_status_to_string(status) +
-                             ")");
-  writeFileAtomically(path, format == FigureFormat::Svg ? renumberIds(bytes) : bytes);
+  finishInto(target, path);
+  writeFileAtomically(path, renumberIds(bytes));
+}
+
+void VectorCanvas::writePdf(const std::vector<const VectorCanvas*>& pages,
+                            const std::string& path) {
+  if (pages.empty()) throw std::invalid_argument(path + ": a PDF needs at least one page");
+  std::string bytes;
+  cairo_surface_t* target = cairo_pdf_surface_create_for_stream(
+      appendTo, &bytes, pages.front()->width_, pages.front()->height_);
+  // A fixed date: the same drawing gives the same bytes (docs/rendering.md).
+  cairo_pdf_surface_set_metadata(target, CAIRO_PDF_METADATA_CREATE_DATE, "2026-01-01T00:00:00");
+  cairo_pdf_surface_set_metadata(target, CAIRO_PDF_METADATA_CREATOR, "asr-sim");
+  for (const VectorCanvas* page : pages) {
+    cairo_pdf_surface_set_size(target, page->width_, page->height_);
+    cairo_t* cr = cairo_create(target);
+    page->drawOn(cr);
+    cairo_show_page(cr);
+    cairo_destroy(cr);
+  }
+  finishInto(target, path);
+  writeFileAtomically(path, bytes);
 }
 
 std::vector<std::string> writeFigure(const VectorCanvas& canvas, const std::string& stem,

@@ -72,6 +72,9 @@ class VectorCanvas {
   // glyph outlines (it reads the same without the font), the PDF embeds the font's subset.
   // `png_scale` is raster's scale for a PNG.
   void write(FigureFormat format, const std::string& path, double png_scale = 1.0) const;
+  // One PDF of `pages` in order, each page its canvas's size (a paged contact sheet). Throws
+  // std::invalid_argument for no pages, std::runtime_error as write.
+  static void writePdf(const std::vector<const VectorCanvas*>& pages, const std::string& path);
 
  private:
   struct Surface;

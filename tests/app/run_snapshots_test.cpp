@@ -147,9 +147,10 @@ TEST(RunSnapshots, NoneWritesNoPictures) {
   fs::remove_all(out);
 }
 
-// --format png,svg,pdf: every picture three times (overview, step pictures, contact sheet); each
-// PDF renders (pdftoppm, as a reader would) to its PNG's size with the same content, each SVG is
-// an SVG of that size with its text as glyphs; --force clears the vector files too.
+// --format png,svg,pdf: every picture three times (overview, step pictures, contact sheet: its
+// pages as PNG and SVG, one PDF of all); each PDF page renders (pdftoppm, as a reader would) to
+// its PNG's size with the same content, each SVG is an SVG of that size with its text as glyphs;
+// --force clears the vector files too.
 TEST(RunSnapshots, PicturesAreWrittenAsPngSvgAndPdf) {
   const std::string out = makeTempDir();
   const auto r = runCli("run " + kC1 + " --format png,svg,pdf --replay off --out " + out);
@@ -157,9 +158,12 @@ TEST(RunSnapshots, PicturesAreWrittenAsPngSvgAndPdf) {
   std::vector<std::string> stems{"overview", "contact-sheet-1"};
   for (const char* kind : {"overview", "top", "left", "right"})
     stems.push_back(std::string("snapshots/step-01-") + kind);
+  const auto pdfOf = [&](const std::string& stem) {
+    return out + "/" + (stem == "contact-sheet-1" ? std::string("contact-sheet") : stem) + ".pdf";
+  };
   for (const std::string& stem : stems) {
-    for (const char* ext : {".png", ".svg", ".pdf"}) {
-      const std::string path = out + "/" + stem + ext;
+    for (const std::string& path :
+         {out + "/" + stem + ".png", out + "/" + stem + ".svg", pdfOf(stem)}) {
       EXPECT_TRUE(fs::exists(path)) << path;
       if (stem.rfind("snapshots", 0) != 0) {  // the run lists its folder's files, not the steps'
         EXPECT_NE(r.out.find(path), std::string::npos) << path;
@@ -167,10 +171,9 @@ TEST(RunSnapshots, PicturesAreWrittenAsPngSvgAndPdf) {
     }
     const sim::Image png = sim::readPng(out + "/" + stem + ".png");
     const std::string rendered = out + "/rendered";
-    ASSERT_EQ(
-        std::system(
-            ("pdftoppm -png -r 72 -singlefile " + out + "/" + stem + ".pdf " + rendered).c_str()),
-        0)
+    ASSERT_EQ(std::system(
+                  ("pdftoppm -png -r 72 -f 1 -singlefile " + pdfOf(stem) + " " + rendered).c_str()),
+              0)
         << stem;
     const sim::Image from_pdf = sim::readPng(rendered + ".png");
     ASSERT_EQ(from_pdf.width, png.width) << stem;
@@ -182,9 +185,7 @@ TEST(RunSnapshots, PicturesAreWrittenAsPngSvgAndPdf) {
     const std::string svg = bytesOf(out + "/" + stem + ".svg");
     EXPECT_NE(svg.find("width=\"" + std::to_string(png.width) + "pt\""), std::string::npos) << stem;
     EXPECT_NE(svg.find("<image"), std::string::npos) << stem;
-    if (stem != "overview") {  // the start's overview has no text
-      EXPECT_NE(svg.find("glyph"), std::string::npos) << stem;
-    }
+    EXPECT_NE(svg.find("glyph"), std::string::npos) << stem;  // captions, labels as text
   }
   // The PNGs are those of a PNG-only run.
   const std::string png_only = makeTempDir();
@@ -194,6 +195,7 @@ TEST(RunSnapshots, PicturesAreWrittenAsPngSvgAndPdf) {
 
   ASSERT_EQ(runCli("run " + kC1 + " --snapshots none --force --out " + out).exit_code, 0);
   EXPECT_FALSE(fs::exists(out + "/contact-sheet-1.svg"));
+  EXPECT_FALSE(fs::exists(out + "/contact-sheet.pdf"));
   EXPECT_FALSE(fs::exists(out + "/overview.pdf"));
   const auto bad = runCli("run " + kC1 + " --format png,tiff --out " + makeTempDir() + "/x");
   EXPECT_EQ(bad.exit_code, 2) << bad.err;

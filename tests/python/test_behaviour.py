@@ -111,7 +111,8 @@ def test_pictures_of_a_run(tmp_path, c1):
         asr_sim.run(c1, "asr", snapshots="some", out=tmp_path / "x")
     vector = asr_sim.run(c1, "asr", replay=False, formats="svg,pdf", out=tmp_path / "vector")
     names = [os.path.basename(f) for f in vector["files"]]
-    assert "overview.svg" in names and "contact-sheet-1.pdf" in names
+    assert "overview.svg" in names and "contact-sheet-1.svg" in names
+    assert "contact-sheet.pdf" in names  # every page in one PDF
     assert "overview.png" not in names
     assert (tmp_path / "vector" / "snapshots" / "step-01-top.svg").read_text().startswith("<?xml")
     with pytest.raises(ValueError, match="formats"):

@@ -107,6 +107,27 @@ TEST(VectorCanvas, WritesTheSameFilesEveryTime) {
   std::filesystem::remove_all(dir);
 }
 
+// A paged PDF: each page at its canvas's size, in order; the same bytes every time.
+TEST(VectorCanvas, WritesSeveralPagesIntoOnePdf) {
+  const std::string dir = freshDir("pages");
+  const VectorCanvas first = sample();
+  VectorCanvas second(120, 300);
+  second.rectangle(0, 0, 120, 300, {0, 0, 0, 255}, 0, true);
+  VectorCanvas::writePdf({&first, &second, &first}, dir + "/a.pdf");
+  VectorCanvas::writePdf({&first, &second, &first}, dir + "/b.pdf");
+  const std::string pdf = bytesOf(dir + "/a.pdf");
+  EXPECT_EQ(pdf, bytesOf(dir + "/b.pdf"));
+  EXPECT_NE(pdf.find("/Count 3"), std::string::npos);
+  EXPECT_NE(pdf.find("/MediaBox [ 0 0 120 300 ]"), std::string::npos);
+  EXPECT_NE(pdf.find("/MediaBox [ 0 0 200 100 ]"), std::string::npos);
+  EXPECT_THROW(VectorCanvas::writePdf({}, dir + "/none.pdf"), std::invalid_argument);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/none.pdf"));
+  // One page written alone is one page, not followed by a blank one.
+  first.write(FigureFormat::Pdf, dir + "/one.pdf");
+  EXPECT_NE(bytesOf(dir + "/one.pdf").find("/Count 1"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(VectorCanvas, FormatsAreParsedAndBadOnesNamed) {
   EXPECT_EQ(parseFigureFormats("pdf"), std::vector<FigureFormat>{FigureFormat::Pdf});
   EXPECT_EQ(parseFigureFormats("svg,png").size(), 2u);
