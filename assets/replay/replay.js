@@ -450,7 +450,9 @@ document.getElementById('gltf').addEventListener('click', () => {
     link.href = URL.createObjectURL(new Blob([glb], { type: 'model/gltf-binary' }));
     link.download = `${data.title.replace(/[^A-Za-z0-9_-]+/g, '-')}-view-${current + 1}.glb`;
     link.click();
-    setTimeout(() => URL.revokeObjectURL(link.href), 0);
+    setTimeout(() => URL.revokeObjectURL(link.href), 60000);  // once the download has begun
+  }).catch((e) => {
+    document.getElementById('error').textContent = `glTF export failed: ${e.message}`;
   });
 });
 window.replaySceneAsGlb = sceneAsGlb;  // for the browser test

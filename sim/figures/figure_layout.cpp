@@ -26,9 +26,9 @@ std::string fitted(const std::string& title, double size, double width) {
   if (textAdvance(title, size) <= width) return title;
   std::string cut = title;
   while (!cut.empty() && textAdvance(cut + "\u2026", size) > width) {
-    cut.pop_back();
-    while (!cut.empty() && (static_cast<unsigned char>(cut.back()) & 0xC0) == 0x80)
-      cut.pop_back();  // never half a UTF-8 character
+    // Drop the last character whole: its UTF-8 continuation bytes, then its lead byte.
+    while (!cut.empty() && (static_cast<unsigned char>(cut.back()) & 0xC0) == 0x80) cut.pop_back();
+    if (!cut.empty()) cut.pop_back();
   }
   return cut + "\u2026";
 }

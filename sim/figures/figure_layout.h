@@ -1,7 +1,8 @@
 #pragma once
 // A figure as the paper lays them out, in points on a page of a set width (the two-column
-// layout's column or text width): panels in a grid, each under a one-line title with its number
-// ("1: first NBV ..."), an optional legend beside them, every text real text in the vector files.
+// layout's column or text width): panels in a grid, each under its numbered title ("1: first
+// NBV ...", wrapped onto a second line when long), an optional legend in an empty cell or beside
+// them, every text real text in the vector files.
 // The panels are 3-D renders, embedded as pictures; their labels are drawn as text over them.
 
 #include <string>

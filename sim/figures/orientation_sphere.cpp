@@ -52,8 +52,11 @@ std::vector<PictureLabel> drawRewardColourBar(Image& image, double best, int fon
   const TextPanelStyle style = lightLabelStyle(font_px);
   const int bar_w = std::max(8, image.width / 60);
   const int bar_h = image.height / 2;
-  const int label_w = measureTextPanel({TextLine("no utility")}, style).width;
-  const int x0 = image.width - bar_w - label_w - 8;  // room for the labels
+  const std::string top = textf("%.2f best", best);
+  int label_w = 0;  // the widest label beside the bar
+  for (const std::string& label : {top, std::string("0"), std::string("no utility")})
+    label_w = std::max(label_w, measureTextPanel({TextLine(label)}, style).width);
+  const int x0 = image.width - bar_w - 4 - label_w - 4;  // room for the labels
   const int y0 = std::max(image.height / 6, 4 * font_px);
   for (int y = 0; y < bar_h; ++y) {
     const Rgba8 c = toRgba8(rewardColor(1.0 - static_cast<double>(y) / (bar_h - 1)));
@@ -64,7 +67,7 @@ std::vector<PictureLabel> drawRewardColourBar(Image& image, double best, int fon
     for (int x = 0; x < bar_w; ++x) image.set(x0 + x, y0 + bar_h + bar_w + y, grey);
   const int tx = x0 + bar_w + 4;
   return {{{TextLine("reward")}, x0, y0 - 3 * style.font_px, style},
-          {{TextLine(textf("%.2f best", best))}, tx, y0 - style.font_px / 2, style},
+          {{TextLine(top)}, tx, y0 - style.font_px / 2, style},
           {{TextLine("0")}, tx, y0 + bar_h - style.font_px, style},
           {{TextLine("no utility")}, tx, y0 + bar_h + bar_w - 2, style}};
 }

@@ -324,7 +324,7 @@ Figure fig5(Context& ctx) {
   return fig;
 }
 
-// The steps `picks` (indices into run.steps) and the final result, with the legend beside them.
+// The steps `picks` (indices into run.steps) and the final result, with the overview's legend.
 Figure stepsFigure(Context& ctx, const std::string& name, int constellation,
                    const std::vector<std::size_t>& picks, const std::string& intro) {
   const RecordedRun& run = ctx.asrRunWithSteps(constellation);
@@ -345,8 +345,8 @@ Figure stepsFigure(Context& ctx, const std::string& name, int constellation,
       "boxes, each scene's best instance as relation lines (green: every object "
       "matched, redder the more are missing).\n",
       panels.size());
-  // Three a row for four or five panels, two for fewer: either way the legend takes an empty cell
-  // of the last row rather than a column of its own.
+  // Three a row for four or five panels, two for three: the legend takes an empty cell of the
+  // last row rather than a column of its own (two panels have none; it goes beside them).
   const int columns = panels.size() > 3 ? 3 : 2;
   Figure fig{
       name, composeFigure(panels, columns, ctx.text_page, withHeading(overviewLegend())), {}};

@@ -60,11 +60,8 @@ Image renderViewsOverview(Renderer& r, SceneMeshes& m, const StepScene& scene,
     content.push_back(p + kViewArrow * viewDirection(cams.X_WP));  // the arrow's tip
     content.emplace_back(c.x, c.y, 0.0);
   }
-  const double aspect = static_cast<double>(width) / height;
   const OverviewView view = fittedView(content, base, width, height);
-  const double far = 4.0 * (s.world.room_size.norm() + (view.eye_W - view.target_W).norm());
-  r.beginFrame(RenderCamera::lookAt(view.eye_W, view.target_W, view.fovy, aspect, 0.05, far),
-               style::kBackground, width, height);
+  r.beginFrame(overviewCamera(s, view, width, height), style::kBackground, width, height);
   drawWorld(r, m, s, scene.constellation);
   drawSceneRelations(r, m, picture.scenes);
   if (!dots.empty()) r.drawTriangles(dots, picture.view_color);

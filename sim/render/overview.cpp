@@ -100,6 +100,10 @@ RenderCamera overviewCamera(const Scenario& s, const OverviewView& view, int wid
 OverviewView framedView(const std::vector<Eigen::Vector3d>& points, const OverviewView& base,
                         int width, int height, double margin_px) {
   if (points.empty()) throw std::invalid_argument("framedView: no points to frame");
+  if (!(margin_px >= 0 && 2 * margin_px < std::min(width, height)))
+    throw std::invalid_argument("framedView: a margin of " + std::to_string(margin_px) +
+                                " px leaves nothing of a " + std::to_string(width) + " x " +
+                                std::to_string(height) + " frame");
   // The camera's axes in the world, as lookAt builds them: image right (-y_C) and up (z_C), then
   // forward (x_C).
   const Eigen::Matrix3d R_WC = RenderCamera::lookAtRotation(base.eye_W, base.target_W);
@@ -209,7 +213,9 @@ OverviewView framedOverviewView(const Scenario& s, const Constellation& c, Scene
   for (const WorldLabel& l : overviewWorldLabels(s, c, m, base.target_W - base.eye_W)) {
     if (l.kind == LabelKind::Metre) content.push_back(l.anchor_W);
   }
-  return framedView(content, base, width, height, std::max(4, height / 40));
+  // height / 40 (18 px at 720), at least 4 px, at most a quarter of a tiny frame's side.
+  const double margin = std::min(std::max(4.0, height / 40.0), std::min(width, height) / 4.0);
+  return framedView(content, base, width, height, margin);
 }
 
 OverviewPicture renderOverview(Renderer& r, SceneMeshes& m, const Scenario& s,
@@ -228,7 +234,6 @@ OverviewPicture renderOverview(Renderer& r, SceneMeshes& m, const Scenario& s,
   picture.labels = layoutOverviewLabels(
       title, legend, overviewWorldLabels(s, c, m, picture.view.target_W - picture.view.eye_W),
       overviewCamera(s, picture.view, width, height), picture.scene);
-  picture.image = overviewCanvas(picture).raster();
   return picture;
 }
 

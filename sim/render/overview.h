@@ -77,7 +77,6 @@ struct OverviewPicture {
   Image scene;        // the render, without labels
   OverviewView view;  // the framed view it was drawn from
   std::vector<PlacedLabel> labels;
-  Image image;  // the scene with its labels: overviewCanvas(*this).raster()
 };
 
 // overview.png: renderOverviewScene from framedOverviewView, then labelled (overview_labels.h),
@@ -87,7 +86,7 @@ OverviewPicture renderOverview(Renderer& renderer, SceneMeshes& meshes, const Sc
                                const Constellation& constellation, int width, int height);
 
 // The picture on a canvas: the scene embedded, its labels and leader lines drawn as text and
-// lines (overview.svg and overview.pdf; its raster is overview.png).
+// lines (overview.svg and overview.pdf; its raster is overview.png, drawn on the writer's worker).
 VectorCanvas overviewCanvas(const OverviewPicture& picture);
 
 }  // namespace asr::sim

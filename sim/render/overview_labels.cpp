@@ -141,7 +141,9 @@ std::vector<PlacedLabel> layoutOverviewLabels(const std::vector<TextLine>& title
       best = box;
       best_cover = cover;
     }
-    if (!best) continue;
+    // Every corner taken (a picture too narrow for title and legend side by side): the first
+    // preferred corner all the same, over what is there, rather than no title.
+    if (!best) best = cornerRect(preferred.front(), size, width, height);
     layout.keepClear(*best);
     out.push_back({kind, *lines, style, *best, std::nullopt});
   }

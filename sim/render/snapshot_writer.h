@@ -135,7 +135,8 @@ class SnapshotWriter {
 // Name of a step's picture: "step-07-overview.png" (two digits, more when needed).
 std::string snapshotFileName(int step, const std::string& kind,
                              FigureFormat format = FigureFormat::Png);
-// Name of page `page` (1-based) of the contact sheet: "contact-sheet-2.png".
+// Name of page `page` (1-based) of the contact sheet as PNG or SVG: "contact-sheet-2.png" (the
+// PDF is one file of every page, kContactSheetPdf).
 std::string contactSheetFileName(int page, FigureFormat format = FigureFormat::Png);
 // The contact sheet as one PDF of all its pages.
 inline constexpr const char* kContactSheetPdf = "contact-sheet.pdf";

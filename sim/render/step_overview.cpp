@@ -155,10 +155,8 @@ Image renderStepOverview(Renderer& r, SceneMeshes& m, const StepScene& scene,
                          const StepRecord& step, const OverviewView& view, int frame_width,
                          int frame_height, const Constellation* reference) {
   const Scenario& s = scene.scenario;
-  const double aspect = static_cast<double>(frame_width) / frame_height;
-  const double far = 4.0 * (s.world.room_size.norm() + (view.eye_W - view.target_W).norm());
-  r.beginFrame(RenderCamera::lookAt(view.eye_W, view.target_W, view.fovy, aspect, 0.05, far),
-               style::kBackground, frame_width, frame_height);
+  r.beginFrame(overviewCamera(s, view, frame_width, frame_height), style::kBackground, frame_width,
+               frame_height);
   drawWorld(r, m, s, scene.constellation);
   if (reference != nullptr) drawGhostObjects(r, m, s, *reference, style::kGhost);
   // The robot where it stands after the step's move, where its cameras saw this step's

@@ -34,27 +34,32 @@ cairo_status_t appendTo(void* closure, const unsigned char* data, unsigned int l
 // "image7"): numbered per kind in order of appearance instead, the same drawing gives the same
 // file in any process.
 std::string renumberIds(const std::string& svg) {
-  static const std::regex id("(surface|image|source|pattern|mask|clip)([0-9]+)");
+  // Only where an id is named: id="...", url(#...) and href="#..."; an embedded picture's
+  // base64 may hold "clip7" by chance and must stay as it is.
+  static const std::regex id(
+      R"((id="|url\(#|href="#)(surface|image|source|pattern|mask|clip)([0-9]+))");
   std::map<std::pair<std::string, std::string>, int> numbers;
   std::map<std::string, int> counts;
   std::string out;
   auto from = svg.cbegin();
   for (std::sregex_iterator it(svg.begin(), svg.end(), id), end; it != end; ++it) {
     out.append(from, svg.cbegin() + it->position());
-    const std::string kind = (*it)[1].str();
-    const auto [entry, added] = numbers.emplace(std::pair{kind, (*it)[2].str()}, counts[kind]);
+    const std::string kind = (*it)[2].str();
+    const auto [entry, added] = numbers.emplace(std::pair{kind, (*it)[3].str()}, counts[kind]);
     if (added) ++counts[kind];
-    out += kind + std::to_string(entry->second);
+    out += (*it)[1].str() + kind + std::to_string(entry->second);
     from = svg.cbegin() + it->position() + it->length();
   }
   out.append(from, svg.cend());
   return out;
 }
 
-// Finishes and frees `target`; throws std::runtime_error naming `path` if cairo failed.
-void finishInto(cairo_surface_t* target, const std::string& path) {
+// Finishes and frees `target`; throws std::runtime_error naming `path` if drawing on it
+// (`drawn`, the context's status) or the surface failed.
+void finishInto(cairo_surface_t* target, const std::string& path, cairo_status_t drawn) {
   cairo_surface_finish(target);
-  const cairo_status_t status = cairo_surface_status(target);
+  const cairo_status_t status =
+      drawn != CAIRO_STATUS_SUCCESS ? drawn : cairo_surface_status(target);
   cairo_surface_destroy(target);
   if (status != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error(path + ": cairo could not draw it (" + cairo_status_to_string(status) +
@@ -111,15 +116,9 @@ const char* extensionOf(FigureFormat format) {
 }
 
 // The drawing is kept as a list of cairo calls and run once on each output's context (a PNG's
-// image surface, an SVG's, a PDF's); a context on a one-pixel image measures text.
+// image surface, an SVG's, a PDF's).
 struct VectorCanvas::Surface {
   std::vector<std::function<void(cairo_t*)>> ops;
-  cairo_surface_t* measure_surface = nullptr;
-  cairo_t* measure = nullptr;
-  ~Surface() {
-    if (measure) cairo_destroy(measure);
-    if (measure_surface) cairo_surface_destroy(measure_surface);
-  }
 };
 
 namespace {
@@ -128,6 +127,55 @@ void selectFont(cairo_t* cr) {
   cairo_select_font_face(cr, kFontFamily, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
 }
 
+// `s` with every byte that does not belong to a well-formed UTF-8 sequence replaced by '?': cairo
+// puts a context that is handed invalid UTF-8 into an error state for good, after which it
+// draws and measures nothing.
+std::string validUtf8(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (std::size_t i = 0; i < s.size();) {
+    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+    const unsigned char b = byte(i);
+    const std::size_t n = b < 0x80           ? 1
+                          : (b >> 5) == 0x6  ? 2
+                          : (b >> 4) == 0xE  ? 3
+                          : (b >> 3) == 0x1E ? 4
+                                             : 0;
+    bool ok = n > 0 && i + n <= s.size() && !(n == 2 && b < 0xC2);
+    for (std::size_t k = 1; ok && k < n; ++k) ok = (byte(i + k) & 0xC0) == 0x80;
+    if (ok) {
+      out.append(s, i, n);
+      i += n;
+    } else {
+      out += '?';
+      ++i;
+    }
+  }
+  return out;
+}
+
+// Throws std::runtime_error naming `path` if drawing on `cr` failed.
+void checkDrawn(cairo_t* cr, const std::string& path) {
+  const cairo_status_t status = cairo_status(cr);
+  if (status != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(path + ": cairo could not draw it (" + cairo_status_to_string(status) +
+                             ")");
+}
+
+// A context on a one-pixel image that measures text, one per thread (a cairo context is used
+// by one thread at a time).
+struct Measurer {
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+  cairo_t* cr = cairo_create(surface);
+  Measurer() { selectFont(cr); }
+  ~Measurer() {
+    cairo_destroy(cr);
+    cairo_surface_destroy(surface);
+  }
+  Measurer(const Measurer&) = delete;
+  Measurer& operator=(const Measurer&) = delete;
+};
+
 }  // namespace
 
 VectorCanvas::VectorCanvas(int width, int height, std::optional<CanvasColour> background)
@@ -135,9 +183,6 @@ VectorCanvas::VectorCanvas(int width, int height, std::optional<CanvasColour> ba
   if (width < 1 || height < 1 || width > 20000 || height > 20000)
     throw std::invalid_argument("VectorCanvas: size " + std::to_string(width) + " x " +
                                 std::to_string(height) + " is outside [1, 20000]");
-  surface_->measure_surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
-  surface_->measure = cairo_create(surface_->measure_surface);
-  selectFont(surface_->measure);
   if (background) rectangle(0, 0, width, height, *background, 0, true);
 }
 
@@ -179,9 +224,9 @@ void VectorCanvas::disc(CanvasPoint centre, double radius_px, CanvasColour colou
   });
 }
 
-void VectorCanvas::text(const std::string& s, CanvasPoint at, double size_px, CanvasColour colour,
+void VectorCanvas::text(const std::string& raw, CanvasPoint at, double size_px, CanvasColour colour,
                         bool upwards) {
-  surface_->ops.push_back([=](cairo_t* cr) {
+  surface_->ops.push_back([=, s = validUtf8(raw)](cairo_t* cr) {
     cairo_save(cr);
     setColour(cr, colour);
     cairo_set_font_size(cr, size_px);
@@ -194,17 +239,15 @@ void VectorCanvas::text(const std::string& s, CanvasPoint at, double size_px, Ca
 }
 
 double VectorCanvas::textWidth(const std::string& s, double size_px) const {
-  cairo_t* cr = surface_->measure;
-  cairo_set_font_size(cr, size_px);
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
-  return e.x_advance;
+  return textAdvance(s, size_px);
 }
 
 double textAdvance(const std::string& s, double size_px) {
-  // One measuring context per thread: cairo contexts are not shared between threads.
-  thread_local const VectorCanvas measure(1, 1, std::nullopt);
-  return measure.textWidth(s, size_px);
+  thread_local const Measurer measure;
+  cairo_set_font_size(measure.cr, size_px);
+  cairo_text_extents_t e;
+  cairo_text_extents(measure.cr, validUtf8(s).c_str(), &e);
+  return e.x_advance;
 }
 
 void VectorCanvas::image(const Image& picture, double x, double y, double w, double h) {
@@ -258,13 +301,19 @@ Image VectorCanvas::raster(double scale) const {
     throw std::invalid_argument("VectorCanvas: raster scale " + std::to_string(scale) +
                                 " is outside (0, 50] or gives more than 20000 px");
   const int width = std::max(1, static_cast<int>(w)), height = std::max(1, static_cast<int>(h));
-  cairo_surface_t* target = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height);
-  cairo_t* cr = cairo_create(target);
-  cairo_scale(cr, width / static_cast<double>(width_), height / static_cast<double>(height_));
-  drawOn(cr);
-  cairo_destroy(cr);
+  Image out(width, height);  // first: no cairo object to free if this cannot be allocated
+  const std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
+      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height), cairo_surface_destroy);
+  cairo_surface_t* target = surface.get();
+  {
+    const std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(target),
+                                                                cairo_destroy);
+    cairo_scale(cr.get(), width / static_cast<double>(width_),
+                height / static_cast<double>(height_));
+    drawOn(cr.get());
+    checkDrawn(cr.get(), "VectorCanvas::raster");  // also a surface that could not be made
+  }
   cairo_surface_flush(target);
-  Image out(width, height);
   const unsigned char* data = cairo_image_surface_get_data(target);
   const int stride = cairo_image_surface_get_stride(target);
   for (int y = 0; y < height; ++y)
@@ -278,7 +327,6 @@ Image VectorCanvas::raster(double scale) const {
       };
       out.set(x, y, {channel(16), channel(8), channel(0), a});
     }
-  cairo_surface_destroy(target);
   return out;
 }
 
@@ -295,8 +343,9 @@ void VectorCanvas::write(FigureFormat format, const std::string& path, double pn
   cairo_surface_t* target = cairo_svg_surface_create_for_stream(appendTo, &bytes, width_, height_);
   cairo_t* cr = cairo_create(target);
   drawOn(cr);
+  const cairo_status_t drawn = cairo_status(cr);
   cairo_destroy(cr);
-  finishInto(target, path);
+  finishInto(target, path, drawn);
   writeFileAtomically(path, renumberIds(bytes));
 }
 
@@ -314,9 +363,13 @@ void VectorCanvas::writePdf(const std::vector<const VectorCanvas*>& pages,
     cairo_t* cr = cairo_create(target);
     page->drawOn(cr);
     cairo_show_page(cr);
+    const cairo_status_t drawn = cairo_status(cr);
     cairo_destroy(cr);
+    if (drawn != CAIRO_STATUS_SUCCESS) {
+      finishInto(target, path, drawn);  // frees the surface, throws
+    }
   }
-  finishInto(target, path);
+  finishInto(target, path, CAIRO_STATUS_SUCCESS);
   writeFileAtomically(path, bytes);
 }
 

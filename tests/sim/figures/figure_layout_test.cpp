@@ -42,6 +42,17 @@ TEST(FigureLayout, LongTitlesWrapOntoASecondLine) {
   EXPECT_NEAR(long_h - short_h, 1.25 * 8, 1.0);
 }
 
+// A long title of two-byte characters is cut between characters: the figure is drawn whole (a
+// cut inside a character would be invalid UTF-8, which cairo answers by drawing nothing more).
+TEST(FigureLayout, LongTitlesAreCutBetweenCharacters) {
+  std::string umlauts;
+  for (int i = 0; i < 40; ++i) umlauts += "\xC3\xBC\xC3\xA4 ";  // "üä "
+  const FigurePage page;
+  const Image fig = composeFigure({panel(umlauts), panel(), panel()}, 3, page).raster();
+  EXPECT_EQ(fig.at(fig.width - 5, fig.height - 5), kRed);  // panel 3, drawn after the title
+  EXPECT_GT(inkIn(fig, 0, 0, 160, static_cast<int>(2 * 1.25 * 8)), 20);  // the cut title
+}
+
 TEST(FigureLayout, LabelsAreDrawnOverTheirScaledPicture) {
   FigurePanel labelled = panel("");
   labelled.picture.labels.push_back({{TextLine("3 m")}, 80, 40, lightLabelStyle(20)});

@@ -43,8 +43,13 @@ TEST(OrientationSphere, DrawsTheSamplesAndTheChosenArrow) {
   const nbv::IterationStep& first = step.nbv->steps.front();
   const auto rated = rateOrientations(stepProblem(step, f.map),
                                       first.best.X_WP.translation().head<2>(), first.u_max);
-  Renderer renderer(320, 200);
+  Renderer renderer(800, 500);
   SceneMeshes meshes(renderer, f.meshes);
+  // The labels as large as fig. 4 prints them (24 px on an 800 px render).
+  const LabelledImage big = renderOrientationSphere(renderer, meshes, scene, step, rated,
+                                                    defaultOverviewView(f.scenario), 800, 500, 24);
+  for (const PictureLabel& l : big.labels)
+    EXPECT_LE(l.x + measureTextPanel(l.lines, l.style).width, 800) << l.lines.front().text;
   const LabelledImage picture = renderOrientationSphere(
       renderer, meshes, scene, step, rated, defaultOverviewView(f.scenario), 320, 200, 8);
   const Image& image = picture.image;

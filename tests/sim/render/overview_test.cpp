@@ -105,10 +105,14 @@ TEST(FramedView, ATallSetBindsTopAndBottom) {
   EXPECT_NEAR(lo.x(), 400 - hi.x(), 0.5);
 }
 
-TEST(FramedView, NeedsPoints) {
+TEST(FramedView, NeedsPointsAndRoomInsideTheMargins) {
   const OverviewView base{{0, -5, 5}, {0, 0, 0}, 1.0};
   EXPECT_THROW(framedView({}, base, 100, 100, 5), std::invalid_argument);
   EXPECT_THROW(framedView({{0, 0, 0}}, base, 100, 100, 5), std::invalid_argument);
+  const std::vector<Eigen::Vector3d> two{{0, 0, 0}, {1, 1, 0}};
+  EXPECT_THROW(framedView(two, base, 8, 100, 4), std::invalid_argument);  // nothing left
+  EXPECT_THROW(framedView(two, base, 100, 100, -1), std::invalid_argument);
+  EXPECT_NO_THROW(framedView(two, base, 9, 100, 4));
 }
 
 // On the real renders: C2's configured camera left 37 % of the columns and a third of the rows
@@ -183,10 +187,11 @@ TEST(Overview, LabelsStayInsideAndApart) {
       }
     }
     // Each leader ends on its object in a dot of the labels' ink.
+    const Image image = overviewCanvas(picture).raster();
     for (const PlacedLabel& l : labels) {
       if (!l.leader_to_px) continue;
-      const Rgba8 p = picture.image.at(static_cast<int>(l.leader_to_px->x()),
-                                       static_cast<int>(l.leader_to_px->y()));
+      const Rgba8 p =
+          image.at(static_cast<int>(l.leader_to_px->x()), static_cast<int>(l.leader_to_px->y()));
       EXPECT_LT(std::max({p.r, p.g, p.b}), 90) << name << ": " << l.lines.front().text;
     }
   }
@@ -195,8 +200,10 @@ TEST(Overview, LabelsStayInsideAndApart) {
 TEST(Overview, SameScenarioSamePicture) {
   Drawn& d = drawn("C2");
   const Constellation& c = *d.scenario.findConstellation(5);
-  const Image a = renderOverview(d.renderer, d.meshes, d.scenario, c, kWidth, kHeight).image;
-  const Image b = renderOverview(d.renderer, d.meshes, d.scenario, c, kWidth, kHeight).image;
+  const Image a =
+      overviewCanvas(renderOverview(d.renderer, d.meshes, d.scenario, c, kWidth, kHeight)).raster();
+  const Image b =
+      overviewCanvas(renderOverview(d.renderer, d.meshes, d.scenario, c, kWidth, kHeight)).raster();
   EXPECT_TRUE(a == b);
 }
 

@@ -86,10 +86,32 @@ TEST(VectorCanvas, StartsTransparentWithoutABackground) {
   EXPECT_EQ(image.at(15, 5).a, 0);
 }
 
+// The measured advance is where the drawn ink ends (to a pixel), and grows with the size.
 TEST(VectorCanvas, MeasuresTextAsItDrawsIt) {
-  EXPECT_DOUBLE_EQ(textAdvance("views per run", 14), sample().textWidth("views per run", 14));
+  const double advance = textAdvance("HHHH", 20);
+  VectorCanvas c(200, 40);
+  c.text("HHHH", {10, 30}, 20, {0, 0, 0, 255});
+  const Image image = c.raster();
+  int last_ink = -1;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      if (image.at(x, y).r < 128) last_ink = std::max(last_ink, x);
+  // H's right bearing is a little under a tenth of its advance.
+  EXPECT_NEAR(last_ink + 1, 10 + advance, 0.1 * advance / 4 + 1.5);
   EXPECT_GT(textAdvance("views per run", 28), 1.9 * textAdvance("views per run", 14));
   EXPECT_EQ(textAdvance("", 14), 0.0);
+}
+
+// Bytes that are not UTF-8 are drawn as '?' and spoil nothing: cairo would otherwise stop
+// drawing and measuring for good.
+TEST(VectorCanvas, InvalidUtf8SpoilsNothing) {
+  EXPECT_DOUBLE_EQ(textAdvance("a\xC3", 14), textAdvance("a?", 14));
+  VectorCanvas c(120, 40);
+  c.text("a\xC3\xA4\xFF", {5, 30}, 20, {0, 0, 0, 255});
+  c.rectangle(100, 0, 20, 40, {200, 30, 30, 255}, 0, true);  // drawn after the text
+  const Image image = c.raster();
+  EXPECT_EQ(image.at(110, 20), (Rgba8{200, 30, 30, 255}));
+  EXPECT_GT(textAdvance("after", 14), 0.0);
 }
 
 TEST(VectorCanvas, WritesTheSameFilesEveryTime) {
