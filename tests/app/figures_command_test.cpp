@@ -111,6 +111,21 @@ TEST(FiguresCommand, VectorFilesOpenAtThePngsSize) {
   }
 }
 
+// The PDFs' titles and legends are text (pdftotext reads them back), not pixels.
+TEST(FiguresCommand, PdfTextIsText) {
+  const FiguresRun& run = figuresRun(0);
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.err;
+  const auto textOf = [&](const std::string& name) {
+    const std::string pdf = run.dir + "/" + name + ".pdf", txt = run.dir + "/" + name + "-pdf.txt";
+    EXPECT_EQ(std::system(("pdftotext " + pdf + " " + txt).c_str()), 0) << name;
+    return bytesOf(txt);
+  };
+  EXPECT_NE(textOf("fig4").find("1: position samples"), std::string::npos);
+  EXPECT_NE(textOf("fig5").find("Legend"), std::string::npos);
+  EXPECT_NE(textOf("fig7").find("relations, all matched"), std::string::npos);
+  EXPECT_NE(textOf("fig9").find("4: US in C2"), std::string::npos);
+}
+
 TEST(FiguresCommand, SameSeedGivesIdenticalFiles) {
   const FiguresRun& a = figuresRun(0);
   const FiguresRun& b = figuresRun(1);

@@ -187,6 +187,16 @@ TEST(RunSnapshots, PicturesAreWrittenAsPngSvgAndPdf) {
     EXPECT_NE(svg.find("<image"), std::string::npos) << stem;
     EXPECT_NE(svg.find("glyph"), std::string::npos) << stem;  // captions, labels as text
   }
+  // The captions and labels of the PDFs are text (pdftotext reads them back), not pixels.
+  const auto textOf = [&](const std::string& pdf) {
+    EXPECT_EQ(std::system(("pdftotext " + pdf + " " + out + "/text.txt").c_str()), 0) << pdf;
+    return bytesOf(out + "/text.txt");
+  };
+  EXPECT_NE(textOf(out + "/snapshots/step-01-top.pdf").find("Step 1 | top view"),
+            std::string::npos);
+  EXPECT_NE(textOf(out + "/snapshots/step-01-left.pdf").find("left camera"), std::string::npos);
+  EXPECT_NE(textOf(out + "/overview.pdf").find("C1, constellation 1"), std::string::npos);
+  EXPECT_NE(textOf(out + "/contact-sheet.pdf").find("Step 1, t ="), std::string::npos);
   // The PNGs are those of a PNG-only run.
   const std::string png_only = makeTempDir();
   ASSERT_EQ(runCli("run " + kC1 + " --replay off --out " + png_only).exit_code, 0);

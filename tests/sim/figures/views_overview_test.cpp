@@ -72,6 +72,9 @@ TEST(FittedView, ATinySetIsFramedWithHalfAMetreRound) {
   const ImageBox b = imageOf({{1.5, 1, 0.5}, {0.5, 1, 0.5}}, v, 1.6);  // 0.5 m either side
   EXPECT_GE(b.x_min, -1.0);
   EXPECT_LE(b.x_max, 1.0);
+  // And no farther than that needs: the half-metre surroundings span most of the frame.
+  EXPECT_GT(std::max({-b.x_min, b.x_max, -b.y_min, b.y_max}), 0.5);
+  EXPECT_LT((v.eye_W - Eigen::Vector3d(1, 1, 0.5)).norm(), 3.0);
 }
 
 }  // namespace
