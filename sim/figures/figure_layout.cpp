@@ -7,13 +7,14 @@
 namespace asr::sim {
 namespace {
 
-constexpr CanvasColour kTitleColour{25, 28, 34, 255};
+constexpr CanvasColour kTitleColour{double(kPanelText.r), double(kPanelText.g),
+                                    double(kPanelText.b), 255};
 
 TextPanelStyle legendStyle(const FigurePage& page) {
   TextPanelStyle style;
   style.font_px = std::max(4, static_cast<int>(std::lround(kCapHeightEm * page.font_pt)));
-  style.text = {25, 28, 34, 255};
-  style.panel = {243, 244, 246, 255};
+  style.text = kPanelText;
+  style.panel = kPanelPaper;
   style.panel_opacity = 1.0;
   style.padding_px = 4;
   return style;

@@ -90,12 +90,11 @@ struct Context {
   }
 };
 
-double aspectOf(const Context& ctx) { return static_cast<double>(ctx.width) / ctx.height; }
-
 // The cap height of labels over a render that is `panel_width_pt` wide on `page`.
 int labelFont(const Context& ctx, const FigurePage& page, int count, int columns,
               const std::vector<TextLine>& legend = {}) {
-  const FigureGrid grid = figureGrid(page, count, columns, aspectOf(ctx), legend);
+  const FigureGrid grid =
+      figureGrid(page, count, columns, static_cast<double>(ctx.width) / ctx.height, legend);
   return labelFontPx(page, ctx.width, grid.panel_width_pt);
 }
 

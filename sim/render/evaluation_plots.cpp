@@ -62,8 +62,8 @@ void disc(VectorCanvas& m, cv::Point centre, double radius, const cv::Scalar& co
 }
 
 // The size of `s` at font scale `scale` (height: about the cap height).
-cv::Size textSize(const VectorCanvas& m, const std::string& s, double scale) {
-  return {static_cast<int>(std::ceil(m.textWidth(s, kPxPerFontScale * scale))),
+cv::Size textSize(const std::string& s, double scale) {
+  return {static_cast<int>(std::ceil(textAdvance(s, kPxPerFontScale * scale))),
           static_cast<int>(std::ceil(kCapHeightEm * kPxPerFontScale * scale))};
 }
 
@@ -230,7 +230,7 @@ VectorCanvas reliabilityPlot(const evaluation::BatchSummary& summary, const std:
   const auto strategies = strategiesOf(summary);
   const int panels = std::max(1, static_cast<int>(magnitudes.size()));
   VectorCanvas m(1, 1);
-  const double title_w = m.textWidth(title, kPxPerFontScale * 0.65);
+  const double title_w = textAdvance(title, kPxPerFontScale * 0.65);
   m = VectorCanvas(std::max({530, static_cast<int>(std::ceil(title_w)) + 40, panels * 470 + 60}),
                    560);
   text(m, title, {20, 28}, 0.65);
@@ -276,7 +276,7 @@ VectorCanvas reliabilityPlot(const evaluation::BatchSummary& summary, const std:
     std::vector<cv::Rect> placed;
     for (const auto& [label, at, colour] : labels) {
       const int baseline = 3;
-      const cv::Size size = textSize(m, label, 0.4);
+      const cv::Size size = textSize(label, 0.4);
       cv::Point where = at;
       const auto box = [&] {
         return cv::Rect(where.x, where.y - size.height, size.width, size.height + baseline);

@@ -17,8 +17,6 @@ constexpr double kObjectLabelGap = 16;  // px at least from an object's centre t
 constexpr int kObjectClearPad = 3;      // px kept clear around an object's picture
 constexpr double kLeaderMinLength = 3;  // px; a label nearer its point needs no leader
 
-const Rgba8 kLeader{35, 35, 35, 255};  // lightLabelStyle's text
-
 // "x 0 m", "1", "2", ...: one mark per metre from 0 to `length`, at `at(v)`.
 template <class At>
 void addMetreMarks(std::vector<WorldLabel>& out, const char* axis, double length, At at) {
@@ -38,7 +36,7 @@ TextPanelStyle styleOf(LabelKind kind, int height) {
     case LabelKind::Metre:
       break;
   }
-  return lightLabelStyle(std::max(8, height / 60));  // the top view's grid labels
+  return lightLabelStyle(markLabelFontPx(height));
 }
 
 constexpr int kCornerMargin = 8;  // px between a corner panel and the picture's edges
@@ -170,7 +168,7 @@ std::vector<PlacedLabel> layoutOverviewLabels(const std::vector<TextLine>& title
 void drawLabels(VectorCanvas& canvas, const std::vector<PlacedLabel>& labels) {
   // Continuous pixel coordinates, pixel (i, j) covering [i, i + 1) x [j, j + 1): pixelOf's and
   // cairo's convention alike.
-  const CanvasColour ink{double(kLeader.r), double(kLeader.g), double(kLeader.b), 255};
+  const CanvasColour ink{double(kLabelInk.r), double(kLabelInk.g), double(kLabelInk.b), 255};
   for (const PlacedLabel& l : labels) {
     if (!l.leader_to_px) continue;
     const Eigen::Vector2d from = l.box.nearestPoint(*l.leader_to_px);

@@ -5,15 +5,13 @@
 namespace asr::sim {
 namespace {
 
-constexpr Rgba8 kColumnBackground{243, 244, 246, 255};
-constexpr Rgba8 kColumnText{25, 28, 34, 255};
 constexpr int kMinFontPx = 7;
 
 TextPanelStyle columnStyle(int font_px) {
   TextPanelStyle s;
   s.font_px = font_px;
-  s.text = kColumnText;
-  s.panel = kColumnBackground;
+  s.text = kPanelText;
+  s.panel = kPanelPaper;
   s.panel_opacity = 1.0;
   s.padding_px = std::max(3, font_px / 2);
   return s;
@@ -39,9 +37,9 @@ VectorCanvas captionColumnCanvas(const LabelledImage& picture, int column_width,
                                  const std::vector<TextLine>& caption,
                                  const std::vector<TextLine>& legend) {
   const Image& image = picture.image;
-  VectorCanvas out(image.width + column_width, image.height,
-                   CanvasColour{double(kColumnBackground.r), double(kColumnBackground.g),
-                                double(kColumnBackground.b), 255});
+  VectorCanvas out(
+      image.width + column_width, image.height,
+      CanvasColour{double(kPanelPaper.r), double(kPanelPaper.g), double(kPanelPaper.b), 255});
   out.image(image, 0, 0, image.width, image.height);
   drawLabels(out, picture.labels);
   const int font = captionFontPx(image.height);
@@ -64,9 +62,9 @@ int captionStripHeight(int image_width, int lines) {
 
 VectorCanvas captionStripCanvas(const Image& picture, const std::vector<TextLine>& caption) {
   const int strip = captionStripHeight(picture.width, static_cast<int>(caption.size()));
-  VectorCanvas out(picture.width, picture.height + strip,
-                   CanvasColour{double(kColumnBackground.r), double(kColumnBackground.g),
-                                double(kColumnBackground.b), 255});
+  VectorCanvas out(
+      picture.width, picture.height + strip,
+      CanvasColour{double(kPanelPaper.r), double(kPanelPaper.g), double(kPanelPaper.b), 255});
   out.image(picture, 0, 0, picture.width, picture.height);
   drawTextPanelAt(out, caption, 0, picture.height,
                   fitted(caption, stripFontPx(picture.width), picture.width));

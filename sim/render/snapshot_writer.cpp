@@ -93,7 +93,7 @@ SnapshotWriter::Renders SnapshotWriter::renderPictures(const StepRecord& step) {
   images.overview =
       renderStepOverview(renderer_, meshes_, scene_, step, view, picture_width, rp.height);
   images.top = top_.render(renderer_, meshes_, scene_, step, picture_width, rp.height, std::nullopt,
-                           Antialiasing::None, topViewLabelFontPx(rp.height));
+                           Antialiasing::None, markLabelFontPx(rp.height));
   images.left = renderCameraView(renderer_, meshes_, scene_, step.cameras_reached.X_WL,
                                  *step.catalogue, step.detected, camera_width_, camera_height_);
   images.right = renderCameraView(renderer_, meshes_, scene_, step.cameras_reached.X_WRc,

@@ -124,11 +124,13 @@ void drawLabels(VectorCanvas& canvas, const std::vector<PictureLabel>& labels) {
 
 int captionFontPx(int height_px) { return std::max(7, height_px / 45); }
 
+int markLabelFontPx(int height_px) { return std::max(8, height_px / 60); }
+
 TextPanelStyle lightLabelStyle(int font_px) {
   TextPanelStyle style;
   style.font_px = font_px;
   style.padding_px = 2;
-  style.text = {35, 35, 35, 255};
+  style.text = kLabelInk;
   style.panel = {255, 255, 255, 255};
   style.panel_opacity = 0.8;
   return style;

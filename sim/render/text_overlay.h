@@ -53,6 +53,15 @@ int drawTextPanelAt(VectorCanvas& canvas, const std::vector<TextLine>& lines, do
 
 // Font size for an image `height_px` tall: readable at 720 px and still legible at 240 px.
 int captionFontPx(int height_px);
+// Cap height of the small marks over a picture `height_px` tall: the top view's grid values,
+// overview.png's metre marks and object names.
+int markLabelFontPx(int height_px);
+
+// Dark text on the light grey of caption columns and legends.
+inline constexpr Rgba8 kPanelText{25, 28, 34, 255};
+inline constexpr Rgba8 kPanelPaper{243, 244, 246, 255};
+// The ink of lightLabelStyle's text (and of overview.png's leader lines).
+inline constexpr Rgba8 kLabelInk{35, 35, 35, 255};
 
 // A label over a picture, in the picture's pixels, kept apart from them: a figure draws it as
 // text over the embedded picture (drawLabels), a PNG of its own has it drawn in (withLabels).

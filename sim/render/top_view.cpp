@@ -227,8 +227,6 @@ std::vector<PictureLabel> metreGridLabels(const Image& image, const Eigen::Align
 
 }  // namespace
 
-int topViewLabelFontPx(int frame_height) { return std::max(8, frame_height / 60); }
-
 double sampleDotRadius(double hex_radius, double metres_per_px) {
   // A fifth of the spacing reads in a close-up; over a whole room the fine grids' dots would be a
   // pixel across, so they get 2.5 px, as far as 0.4 of the spacing keeps them apart.

@@ -28,7 +28,7 @@ class TopView {
   // Renders the step at frame_width x frame_height (at most the renderer's size), looking
   // straight down at the room and the map, or at `region` (x, y in m) when given (a close-up of
   // one NBV iteration, paper Fig. 5); world +x points right, +y up. No caption; the metric
-  // grid's labels (of cap height `label_font_px`, topViewLabelFontPx for a step picture) kept
+  // grid's labels (of cap height `label_font_px`, markLabelFontPx for a step picture) kept
   // apart from the pixels, for a canvas to draw as text (withLabels draws them in). Step
   // snapshots draw it without MSAA (a third of the cost; flat map colours need little
   // smoothing), the paper's figures with it.
@@ -44,9 +44,6 @@ class TopView {
   std::optional<MeshId> map_mesh_;  // none for an empty map
   Eigen::AlignedBox2d map_extent_;
 };
-
-// The cap height of the grid labels of a step's top view `frame_height` px tall.
-int topViewLabelFontPx(int frame_height);
 
 // Radius (m) of the dots that mark the positions of an iteration with this hexagon radius (m),
 // in a top view of `metres_per_px` (0: no minimum in pixels).

@@ -238,10 +238,6 @@ void VectorCanvas::text(const std::string& raw, CanvasPoint at, double size_px, 
   });
 }
 
-double VectorCanvas::textWidth(const std::string& s, double size_px) const {
-  return textAdvance(s, size_px);
-}
-
 double textAdvance(const std::string& s, double size_px) {
   thread_local const Measurer measure;
   cairo_set_font_size(measure.cr, size_px);

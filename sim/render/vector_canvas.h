@@ -53,7 +53,6 @@ class VectorCanvas {
   // quarter turn counter-clockwise (a y-axis title, reading bottom to top).
   void text(const std::string& s, CanvasPoint at, double size_px, CanvasColour colour,
             bool upwards = false);
-  double textWidth(const std::string& s, double size_px) const;
   // `picture` scaled into the rectangle (x, y, w, h), smoothly filtered (a raster image in the
   // SVG and the PDF, at its own resolution).
   void image(const Image& picture, double x, double y, double w, double h);
@@ -90,7 +89,7 @@ std::vector<std::string> writeFigure(const VectorCanvas& canvas, const std::stri
                                      const std::vector<FigureFormat>& formats,
                                      double png_scale = 1.0);
 
-// The width of `s` in DejaVu Sans at the em size `size_px` (what VectorCanvas::textWidth says).
+// The width of `s` in DejaVu Sans at the em size `size_px`, as VectorCanvas::text draws it.
 double textAdvance(const std::string& s, double size_px);
 
 // DejaVu Sans's capitals are this share of its em tall: a cap height in px is a font size.

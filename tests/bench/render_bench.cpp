@@ -173,7 +173,7 @@ void BM_TopViewC2(benchmark::State& state) {
   for (auto _ : state) {
     const LabelledImage picture =
         top.render(renderer, meshes, scene, step, kWidth - column, kHeight, std::nullopt,
-                   Antialiasing::None, topViewLabelFontPx(kHeight));
+                   Antialiasing::None, markLabelFontPx(kHeight));
     benchmark::DoNotOptimize(
         captionColumnCanvas(picture, column, topViewCaption(step), topViewLegend(step)).raster());
   }

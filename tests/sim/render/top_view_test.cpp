@@ -29,7 +29,7 @@ TEST(TopView, MapCellsShowTheirStateWherePlaced) {
   SceneMeshes meshes(renderer, library);
   const TopView top(renderer, map, 0.3);
   const Image image = top.render(renderer, meshes, scene, step, 200, 100, std::nullopt,
-                                 Antialiasing::None, topViewLabelFontPx(100))
+                                 Antialiasing::None, markLabelFontPx(100))
                           .image;
   // The view spans widthShown metres across 200 px, centred on the room.
   const double px_per_m = 200 / top.widthShown(s, 2.0);
